@@ -1,0 +1,59 @@
+// The lesson's fragment shader: diffuse light times the colour texel, normal-mapped.
+// Effects arrive as #defines from the scene: DIFFUSE, NORMAL_MAP, Z_FROM_XY, COURSE_SAMPLER_NAME.
+precision highp float;
+
+#ifdef COURSE_SAMPLER_NAME
+// The course text's slip: it declares tex_image but the program looks up "tex_diffuse".
+// That lookup finds nothing, so uniform1i(…, 0) does nothing, and the picture is right only
+// because an unset sampler reads unit 0, where the colour texture happens to be bound.
+uniform sampler2D tex_image;
+#define COLOUR_TEXTURE tex_image
+#else
+uniform sampler2D tex_diffuse; // unit 0: the colour texture, sRGB, decoded to linear by the sampler
+#define COLOUR_TEXTURE tex_diffuse
+#endif
+
+#ifdef NORMAL_MAP
+uniform sampler2D tex_normals; // unit 1: the normal map, linear data
+#endif
+
+#ifdef DIFFUSE
+uniform vec3 u_lightDirection; // world space, unit length, pointing towards the light
+uniform float u_ambient;       // so that the faces turned away stay readable
+#endif
+
+in vec2 v_uv;
+in vec3 v_normal;
+in vec3 v_tangent;
+
+out vec4 fragColor;
+
+#include <srgb>
+#include <normal_unpack>
+
+void main() {
+  vec3 albedo = texture(COLOUR_TEXTURE, v_uv).rgb;
+  // Interpolation shortens the vertex normal between vertices: renormalise.
+  vec3 N = normalize(v_normal);
+
+#ifdef NORMAL_MAP
+  vec3 T = normalize(v_tangent);
+  vec3 B = cross(N, T);          // the lesson's bitangent: right-handed UVs assumed
+  mat3 TBN = mat3(T, B, N);      // columns: tangent space → world space
+  vec3 texel = texture(tex_normals, v_uv).rgb;
+#ifdef Z_FROM_XY
+  vec3 n = normalFromXY(texel.rg);            // z rebuilt from x² + y² + z² = 1
+#else
+  vec3 n = normalize(texel * 2.0 - 1.0);      // unpack [0,1] → [−1,1]; 8-bit and BC1 are not unit
+#endif
+  N = normalize(TBN * n);
+#endif
+
+#ifdef DIFFUSE
+  float diffuse = max(dot(N, u_lightDirection), 0.0);
+  vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
+#else
+  vec3 colour = albedo;
+#endif
+  fragColor = vec4(linearToSrgb(colour), 1.0);
+}

@@ -1,0 +1,48 @@
+/**
+ * The lesson's vertex type, interleaved in one buffer:
+ *
+ *   struct Vertex { vec3 position; vec2 uv; vec3 normal; vec3 tangent; }   // 11 floats, 44 bytes
+ *
+ * There is no bitangent: the fragment shader rebuilds it as B = cross(N, T).
+ * `VERTEX_ATTRIBUTES` is what the renderer feeds to one `vertexAttribPointer` call each.
+ */
+export interface VertexAttribute {
+  /** The `in` variable of the vertex shader. */
+  name: string;
+  location: number;
+  /** Floats. */
+  size: number;
+  /** Bytes from the start of the vertex. */
+  offset: number;
+}
+
+export const VERTEX_FLOATS = 11;
+export const VERTEX_STRIDE = VERTEX_FLOATS * 4;
+
+export const VERTEX_ATTRIBUTES: readonly VertexAttribute[] = [
+  { name: 'a_position', location: 0, size: 3, offset: 0 },
+  { name: 'a_uv', location: 1, size: 2, offset: 12 },
+  { name: 'a_normal', location: 2, size: 3, offset: 20 },
+  { name: 'a_tangent', location: 3, size: 3, offset: 32 },
+];
+
+export interface VertexStreams {
+  positions: Float32Array;
+  uvs: Float32Array;
+  normals: Float32Array;
+  tangents: Float32Array;
+}
+
+/** Interleaves the four streams into one Float32Array of VERTEX_FLOATS per vertex. */
+export function interleave(streams: VertexStreams): Float32Array {
+  const count = streams.positions.length / 3;
+  const out = new Float32Array(count * VERTEX_FLOATS);
+  for (let v = 0; v < count; v++) {
+    const o = v * VERTEX_FLOATS;
+    out.set(streams.positions.subarray(3 * v, 3 * v + 3), o);
+    out.set(streams.uvs.subarray(2 * v, 2 * v + 2), o + 3);
+    out.set(streams.normals.subarray(3 * v, 3 * v + 3), o + 5);
+    out.set(streams.tangents.subarray(3 * v, 3 * v + 3), o + 8);
+  }
+  return out;
+}

@@ -1,0 +1,73 @@
+/**
+ * Vertical flips, without decoding.
+ *
+ * Image files (PNG, DDS) store the top row first; OpenGL puts the first row it is given at
+ * v = 0, the *bottom* of texture space. Uploading a file as it is therefore turns the picture
+ * upside down, and a normal map whose green means "up in the picture" would then light every
+ * bump from the wrong side. The lesson flips every image on the way to the GPU, so that
+ * v grows upwards in the picture, green = +v = the bitangent, as OpenGL-convention maps expect.
+ *
+ * Block-compressed data can be flipped without decoding: reverse the order of the block rows
+ * and the order of the texel rows inside each block (each row's indices sit in their own bits).
+ * That is exact only when the level's height is a multiple of 4 or below 4 (one block row);
+ * `canFlipBlocks` says when.
+ */
+import { blocksAcross } from './blocks';
+import { BYTES_PER_BLOCK, type TextureFormat } from './formats';
+
+export function canFlipBlocks(height: number): boolean {
+  return height < 4 || height % 4 === 0;
+}
+
+/** Reverses rows 0..rows-1 of a BC1 colour block's indices (bytes 4–7, one byte per row). */
+function flipColourRows(src: Uint8Array, s: number, dst: Uint8Array, d: number, rows: number): void {
+  for (let i = 0; i < 4; i++) dst[d + i] = src[s + i];
+  for (let r = 0; r < 4; r++) dst[d + 4 + r] = src[s + 4 + (r < rows ? rows - 1 - r : r)];
+}
+
+/** Reverses rows of a BC4-style block: two endpoints, then 4 rows of 12 bits (3 bits × 4 texels). */
+function flipChannelRows(src: Uint8Array, s: number, dst: Uint8Array, d: number, rows: number): void {
+  dst[d] = src[s];
+  dst[d + 1] = src[s + 1];
+  // 48 bits as two 24-bit halves, each holding two rows.
+  const lo = src[s + 2] | (src[s + 3] << 8) | (src[s + 4] << 16);
+  const hi = src[s + 5] | (src[s + 6] << 8) | (src[s + 7] << 16);
+  const row = [lo & 0xfff, lo >>> 12, hi & 0xfff, hi >>> 12];
+  const out = row.map((_, r) => row[r < rows ? rows - 1 - r : r]);
+  const newLo = out[0] | (out[1] << 12);
+  const newHi = out[2] | (out[3] << 12);
+  dst[d + 2] = newLo & 255; dst[d + 3] = (newLo >>> 8) & 255; dst[d + 4] = (newLo >>> 16) & 255;
+  dst[d + 5] = newHi & 255; dst[d + 6] = (newHi >>> 8) & 255; dst[d + 7] = (newHi >>> 16) & 255;
+}
+
+/** Returns a vertically flipped copy of one level. Throws if the blocks cannot be flipped exactly. */
+export function flipLevelVertically(format: TextureFormat, width: number, height: number, data: Uint8Array): Uint8Array {
+  const out = new Uint8Array(data.byteLength);
+  if (format === 'rgba8') {
+    const stride = width * 4;
+    for (let y = 0; y < height; y++) {
+      out.set(data.subarray(y * stride, (y + 1) * stride), (height - 1 - y) * stride);
+    }
+    return out;
+  }
+  if (!canFlipBlocks(height)) {
+    throw new RangeError(`A ${format} level ${height} texels high cannot be flipped block by block.`);
+  }
+  const blockBytes = BYTES_PER_BLOCK[format];
+  const bw = blocksAcross(width);
+  const bh = blocksAcross(height);
+  const rows = Math.min(4, height);
+  for (let by = 0; by < bh; by++) {
+    for (let bx = 0; bx < bw; bx++) {
+      const s = (by * bw + bx) * blockBytes;
+      const d = ((bh - 1 - by) * bw + bx) * blockBytes;
+      switch (format) {
+        case 'bc1': flipColourRows(data, s, out, d, rows); break;
+        case 'bc4': flipChannelRows(data, s, out, d, rows); break;
+        case 'bc3': flipChannelRows(data, s, out, d, rows); flipColourRows(data, s + 8, out, d + 8, rows); break;
+        case 'bc5': flipChannelRows(data, s, out, d, rows); flipChannelRows(data, s + 8, out, d + 8, rows); break;
+      }
+    }
+  }
+  return out;
+}

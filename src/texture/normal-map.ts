@@ -1,0 +1,106 @@
+/**
+ * Normal maps as data: unit tangent-space normals, their 8-bit encoding, and their mip chain.
+ *
+ * Conventions (OpenGL, "green up"): x = red = +u (the tangent), y = green = +v (the bitangent,
+ * upwards in the picture), z = blue = out of the surface. A component c ∈ [−1, 1] is stored as
+ * round((c + 1) / 2 · 255); the shader undoes it with texel × 2 − 1.
+ *
+ * Normals are held as Float32Array xyz triples, rows top to bottom like the image files.
+ */
+
+export interface NormalField {
+  width: number;
+  height: number;
+  /** width × height × 3 floats, unit vectors. */
+  normals: Float32Array;
+}
+
+/** Encodes unit normals to RGBA8 (alpha 255). `zeroBlue` writes the Z-stripped variant. */
+export function encodeNormalsRGBA8(field: NormalField, options: { zeroBlue?: boolean } = {}): Uint8Array {
+  const { width, height, normals } = field;
+  const rgba = new Uint8Array(width * height * 4);
+  for (let i = 0; i < width * height; i++) {
+    rgba[4 * i] = toByte(normals[3 * i]);
+    rgba[4 * i + 1] = toByte(normals[3 * i + 1]);
+    rgba[4 * i + 2] = options.zeroBlue ? 0 : toByte(normals[3 * i + 2]);
+    rgba[4 * i + 3] = 255;
+  }
+  return rgba;
+}
+
+function toByte(c: number): number {
+  return Math.min(255, Math.max(0, Math.round((c * 0.5 + 0.5) * 255)));
+}
+
+/**
+ * Decodes RGBA8 back to unit normals, the way the shader does: ×2−1, then either normalise
+ * (`rgb`) or rebuild z from x² + y² + z² = 1 (`xy`, the Z-stripped map). The rebuilt z clamps
+ * 1 − x² − y² at 0, because compression can push (x, y) outside the unit disk.
+ */
+export function decodeNormalsRGBA8(
+  rgba: Uint8Array,
+  width: number,
+  height: number,
+  mode: 'rgb' | 'xy',
+): NormalField {
+  const normals = new Float32Array(width * height * 3);
+  for (let i = 0; i < width * height; i++) {
+    const x = (rgba[4 * i] / 255) * 2 - 1;
+    const y = (rgba[4 * i + 1] / 255) * 2 - 1;
+    let z: number;
+    if (mode === 'xy') {
+      z = Math.sqrt(Math.max(0, 1 - x * x - y * y));
+    } else {
+      z = (rgba[4 * i + 2] / 255) * 2 - 1;
+    }
+    const length = Math.hypot(x, y, z);
+    if (length > 1e-12) {
+      normals[3 * i] = x / length; normals[3 * i + 1] = y / length; normals[3 * i + 2] = z / length;
+    } else {
+      normals[3 * i + 2] = 1; // texel (128,128,128)-ish: no direction; the surface normal is the honest guess
+    }
+  }
+  return { width, height, normals };
+}
+
+/**
+ * The next mip level of a normal field: each texel is the average of the (up to) 2×2 texels
+ * above it, renormalised. Averaging then renormalising is what keeps a mip of a bumpy surface
+ * pointing the right way; averaging the 8-bit colours instead would shorten and bias it.
+ */
+export function downsampleNormals(field: NormalField): NormalField {
+  const { width, height, normals } = field;
+  const w = Math.max(1, width >> 1);
+  const h = Math.max(1, height >> 1);
+  const out = new Float32Array(w * h * 3);
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      let sx = 0, sy = 0, sz = 0;
+      for (let dy = 0; dy < 2; dy++) {
+        const py = Math.min(2 * y + dy, height - 1);
+        for (let dx = 0; dx < 2; dx++) {
+          const px = Math.min(2 * x + dx, width - 1);
+          const i = 3 * (py * width + px);
+          sx += normals[i]; sy += normals[i + 1]; sz += normals[i + 2];
+        }
+      }
+      const length = Math.hypot(sx, sy, sz);
+      const o = 3 * (y * w + x);
+      if (length > 1e-12) {
+        out[o] = sx / length; out[o + 1] = sy / length; out[o + 2] = sz / length;
+      } else {
+        out[o + 2] = 1; // opposite normals cancelled out: fall back to the surface normal
+      }
+    }
+  }
+  return { width: w, height: h, normals: out };
+}
+
+/** The whole chain, level 0 first, down to 1×1. */
+export function normalMipChain(field: NormalField): NormalField[] {
+  const chain = [field];
+  while (chain[chain.length - 1].width > 1 || chain[chain.length - 1].height > 1) {
+    chain.push(downsampleNormals(chain[chain.length - 1]));
+  }
+  return chain;
+}
