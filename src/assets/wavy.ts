@@ -25,26 +25,29 @@ export const WAVY_WAVES: readonly Wave[] = [
 /** Height of the surface relative to the map's width, per unit of wave amplitude. */
 export const WAVY_STRENGTH = 0.035;
 
+/** The unit normal of the wavy surface at (u, v), into out[offset..offset+2]. */
+export function wavyNormalAt(u: number, v: number, out: Float32Array | number[], offset = 0, waves = WAVY_WAVES, strength = WAVY_STRENGTH): void {
+  let dhdu = 0;
+  let dhdv = 0;
+  for (const wave of waves) {
+    const slope = wave.amplitude * 2 * Math.PI * Math.cos(2 * Math.PI * (wave.u * u + wave.v * v) + wave.phase);
+    dhdu += slope * wave.u;
+    dhdv += slope * wave.v;
+  }
+  const x = -strength * dhdu;
+  const y = -strength * dhdv;
+  const length = Math.hypot(x, y, 1);
+  out[offset] = x / length;
+  out[offset + 1] = y / length;
+  out[offset + 2] = 1 / length;
+}
+
 export function wavyNormals(width = 512, height = 512, waves = WAVY_WAVES, strength = WAVY_STRENGTH): NormalField {
   const normals = new Float32Array(width * height * 3);
   for (let row = 0; row < height; row++) {
     const v = 1 - (row + 0.5) / height;
     for (let column = 0; column < width; column++) {
-      const u = (column + 0.5) / width;
-      let dhdu = 0;
-      let dhdv = 0;
-      for (const wave of waves) {
-        const slope = wave.amplitude * 2 * Math.PI * Math.cos(2 * Math.PI * (wave.u * u + wave.v * v) + wave.phase);
-        dhdu += slope * wave.u;
-        dhdv += slope * wave.v;
-      }
-      const x = -strength * dhdu;
-      const y = -strength * dhdv;
-      const length = Math.hypot(x, y, 1);
-      const i = 3 * (row * width + column);
-      normals[i] = x / length;
-      normals[i + 1] = y / length;
-      normals[i + 2] = 1 / length;
+      wavyNormalAt((column + 0.5) / width, v, normals, 3 * (row * width + column), waves, strength);
     }
   }
   return { width, height, normals };

@@ -16,7 +16,7 @@
  */
 import { blocksAcross, readBlock } from './blocks';
 import { BC1_BLOCK_BYTES, bc1Palette } from './bc1';
-import { pack565, EXPAND5, EXPAND6 } from './rgb565';
+import { bracket565, pack565, EXPAND5, EXPAND6 } from './rgb565';
 
 export type BC1Quality = 'fast' | 'high';
 
@@ -207,8 +207,13 @@ export class BC1BlockEncoder {
 
   /** Quantises e0/e1 to 565 in the order the mode needs and tries the pair. */
   private considerEndpoints(texels: Float32Array, fourColour: boolean): number {
-    const a = pack565(this.e0[0], this.e0[1], this.e0[2]);
-    const b = pack565(this.e1[0], this.e1[1], this.e1[2]);
+    let a = pack565(this.e0[0], this.e0[1], this.e0[2]);
+    let b = pack565(this.e1[0], this.e1[1], this.e1[2]);
+    if (a === b) {
+      // Both ends rounded to one code, so the block would be one colour. Bracket the texels'
+      // mean with the codes just below and above it instead, which keeps a palette between.
+      [a, b] = bracket565((this.e0[0] + this.e1[0]) / 2, (this.e0[1] + this.e1[1]) / 2, (this.e0[2] + this.e1[2]) / 2);
+    }
     return fourColour
       ? this.consider(texels, Math.max(a, b), Math.min(a, b))
       : this.consider(texels, Math.min(a, b), Math.max(a, b));

@@ -31,6 +31,23 @@ export const NEAREST5 = nearestTable(EXPAND5);
 /** The 6-bit code whose expansion is nearest to each 8-bit value. */
 export const NEAREST6 = nearestTable(EXPAND6);
 
+function boundTable(expand: Uint8Array, up: boolean): Uint8Array {
+  const table = new Uint8Array(256);
+  for (let v = 0; v < 256; v++) {
+    let q = up ? expand.length - 1 : 0;
+    for (let k = 0; k < expand.length; k++) {
+      if (up ? expand[k] >= v && expand[k] < expand[q] : expand[k] <= v && expand[k] > expand[q]) q = k;
+    }
+    table[v] = q;
+  }
+  return table;
+}
+
+const FLOOR5 = boundTable(EXPAND5, false);
+const FLOOR6 = boundTable(EXPAND6, false);
+const CEIL5 = boundTable(EXPAND5, true);
+const CEIL6 = boundTable(EXPAND6, true);
+
 function clampByte(v: number): number {
   return v <= 0 ? 0 : v >= 255 ? 255 : Math.round(v);
 }
@@ -38,6 +55,18 @@ function clampByte(v: number): number {
 /** Packs an RGB colour (0..255, any real numbers) to the nearest 565 code. */
 export function pack565(r: number, g: number, b: number): number {
   return (NEAREST5[clampByte(r)] << 11) | (NEAREST6[clampByte(g)] << 5) | NEAREST5[clampByte(b)];
+}
+
+/**
+ * The 565 codes just below and just above a colour, channel by channel: the pair to try when
+ * two endpoints round to the same code although the texels differ.
+ */
+export function bracket565(r: number, g: number, b: number): [below: number, above: number] {
+  const [rr, gg, bb] = [clampByte(r), clampByte(g), clampByte(b)];
+  return [
+    (FLOOR5[rr] << 11) | (FLOOR6[gg] << 5) | FLOOR5[bb],
+    (CEIL5[rr] << 11) | (CEIL6[gg] << 5) | CEIL5[bb],
+  ];
 }
 
 /** Writes the expanded 8-bit RGB of a 565 code into out[offset..offset+2]. */
