@@ -8,7 +8,8 @@ const port = 4173;
 export default defineConfig({
   testDir: 'tests/e2e',
   // SwiftShader renders on the CPU: one worker per core keeps frames quick and timings sane.
-  workers: process.env.CI ? 2 : 2,
+  workers: 2,
+  fullyParallel: true,
   timeout: 60_000,
   expect: { timeout: 15_000, toHaveScreenshot: { maxDiffPixelRatio: 0.01, threshold: 0.1 } },
   snapshotPathTemplate: '{testDir}/__screenshots__/{testFilePath}/{arg}{ext}',

@@ -2,9 +2,9 @@
  * The lesson page: loads the assets, builds the renderer, and wires the controls, the orbit
  * and the URL to one Scene. Every change makes a new scene and asks for one frame.
  */
-import { loadLessonAssets } from './load-assets';
+import { LessonAssets } from './load-assets';
 import { Renderer, type RendererStatus } from './scene/renderer';
-import { defaultScene, DEFAULT_VIEW, EFFECT_NAMES, type Effects, type EffectName, type Scene, type View } from './scene/scene';
+import { defaultScene, DEFAULT_VIEW, EFFECT_NAMES, normalMapFor, type Effects, type EffectName, type Scene, type View } from './scene/scene';
 import { byId, showMessages } from './ui/dom';
 import { statusMessages, type Message } from './ui/messages';
 import { attachOrbit } from './ui/orbit';
@@ -58,7 +58,10 @@ function syncUrl(): void {
 
 async function start(): Promise<void> {
   showMessages(statusList, [{ kind: 'info', text: 'Loading the textures…' }]);
-  const assets = await loadLessonAssets();
+  const assets = await LessonAssets.load();
+  // The first frame waits for the map the first scene reads; later maps load when asked for.
+  const firstMap = normalMapFor(scene.effects);
+  if (firstMap) await assets.ensureNormalMap(firstMap);
   const renderer = new Renderer({
     canvas,
     assets,
@@ -74,6 +77,15 @@ async function start(): Promise<void> {
       }
     },
   });
+  assets.onNormalMapSettled = (name, error) => {
+    if (error) {
+      const text = `The ${name} normal map could not be used: ${error.message} The last image stays.`;
+      if (!notes.some((note) => note.text === text)) notes = [...notes, { kind: 'error', text }];
+      render();
+    } else {
+      renderer.requestFrame();
+    }
+  };
   const setScene = (next: Scene) => {
     scene = next;
     renderer.setScene(scene);

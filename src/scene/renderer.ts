@@ -21,12 +21,14 @@ import { composeShader, defineLines } from '../shader/compose';
 import { CHUNKS, CUBE_FRAGMENT, CUBE_VERTEX } from '../shader/lesson-shaders';
 import type { DDSImage } from '../texture/dds';
 import { lightDirection, viewProjection } from './camera';
-import { definesFor, normalMapFor, uniformsFor, type Scene } from './scene';
+import { definesFor, normalMapFor, uniformsFor, type NormalMapName, type Scene } from './scene';
 
-export interface LessonAssets {
+/** Where the renderer gets its CPU-side textures; it keeps them, to rebuild after a context loss. */
+export interface TextureSource {
   /** The colour texture, already flipped for GL (v = 0 at the bottom). */
   colour: TexImageSource & { width: number; height: number };
-  normalMaps: Readonly<Record<'bc1' | 'bc1-xy', DDSImage>>;
+  /** The normal map if it is loaded; null while it is on its way (the renderer then waits). */
+  normalMap(name: NormalMapName): DDSImage | null;
 }
 
 export interface RendererStatus {
@@ -41,7 +43,7 @@ export interface RendererStatus {
 
 export interface RendererOptions {
   canvas: HTMLCanvasElement;
-  assets: LessonAssets;
+  assets: TextureSource;
   scene: Scene;
   /** Called whenever what the page should say changes (texture path, warnings, errors, loss). */
   onStatus?: (status: RendererStatus) => void;
@@ -69,7 +71,7 @@ interface GpuState {
   mesh: GpuMesh;
   programs: Map<string, BuiltProgram>;
   colour: UploadedTexture;
-  normalMaps: Map<'bc1' | 'bc1-xy', UploadedTexture>;
+  normalMaps: Map<NormalMapName, UploadedTexture>;
 }
 
 export class Renderer {
@@ -88,7 +90,7 @@ export class Renderer {
   private readonly light = vec3.create();
 
   private readonly canvas: HTMLCanvasElement;
-  private readonly assets: LessonAssets;
+  private readonly assets: TextureSource;
   private readonly onStatus: (status: RendererStatus) => void;
   private readonly onFrame: () => void;
 
@@ -218,12 +220,15 @@ export class Renderer {
     return built;
   }
 
-  private normalMapTexture(gpu: GpuState): UploadedTexture | null {
+  /** The scene's normal map on the GPU; null when it needs none; 'waiting' while it loads. */
+  private normalMapTexture(gpu: GpuState): UploadedTexture | null | 'waiting' {
     const which = normalMapFor(this.scene.effects);
     if (!which) return null;
     let texture = gpu.normalMaps.get(which);
     if (!texture) {
-      texture = uploadDDS(gpu.gl, this.assets.normalMaps[which], gpu.support);
+      const image = this.assets.normalMap(which);
+      if (!image) return 'waiting';
+      texture = uploadDDS(gpu.gl, image, gpu.support);
       gpu.normalMaps.set(which, texture);
       this.stats.textureUploads++;
     }
@@ -234,10 +239,13 @@ export class Renderer {
     const gpu = this.gpu;
     if (!gpu || gpu.gl.isContextLost()) return;
     const { gl } = gpu;
+    const normalMap = this.normalMapTexture(gpu);
+    // Until the map arrives, draw nothing: the canvas keeps showing the last frame.
+    // Whoever supplies the map asks for a frame when it lands.
+    if (normalMap === 'waiting') return;
+    if (normalMap !== this.status.normalMap) this.report({ normalMap });
     this.fitCanvas();
     const built = this.programFor(gpu);
-    const normalMap = this.normalMapTexture(gpu);
-    if (normalMap !== this.status.normalMap) this.report({ normalMap });
 
     gl.viewport(0, 0, this.canvas.width, this.canvas.height);
     gl.clearColor(0.07, 0.08, 0.1, 1);

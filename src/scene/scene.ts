@@ -72,8 +72,11 @@ export function definesFor(effects: Effects): Record<string, boolean> {
   return Object.fromEntries(EFFECT_NAMES.filter((name) => active[name]).map((name) => [EFFECT_DEFINES[name], true]));
 }
 
+/** The lesson's two normal maps: RGB in BC1, and Z-stripped (blue zeroed) in BC1. */
+export type NormalMapName = 'bc1' | 'bc1-xy';
+
 /** Which normal map the scene needs on the GPU, if any. */
-export function normalMapFor(effects: Effects): 'bc1' | 'bc1-xy' | null {
+export function normalMapFor(effects: Effects): NormalMapName | null {
   const active = activeEffects(effects);
   if (!active.normalMap) return null;
   return active.zFromXY ? 'bc1-xy' : 'bc1';

@@ -1,0 +1,65 @@
+/**
+ * `npm test`: the unit tests (Vitest, in Node), then the browser tests (Playwright, headless
+ * Chromium with WebGL2 on SwiftShader), then one closing line over both:
+ *   N passed, N failed
+ * `--e2e-only` skips the unit tests. Exits non-zero when anything failed or could not run.
+ */
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
+import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
+
+const e2eOnly = process.argv.includes('--e2e-only');
+const results = 'test-results';
+mkdirSync(results, { recursive: true });
+let passed = 0;
+let failed = 0;
+let broken = false;
+
+function run(command, args) {
+  const child = spawnSync(command, args, { stdio: 'inherit', env: process.env });
+  return child.status ?? 1;
+}
+
+function readJson(path) {
+  try {
+    return JSON.parse(readFileSync(path, 'utf8'));
+  } catch {
+    return null;
+  }
+}
+
+if (run('npx', ['tsc', '--noEmit', '-p', '.']) !== 0) {
+  console.error('\nThe type check failed (npx tsc --noEmit).');
+  broken = true;
+}
+
+if (!e2eOnly) {
+  const unitReport = `${results}/unit.json`;
+  rmSync(unitReport, { force: true });
+  const status = run('npx', ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${unitReport}`]);
+  const report = readJson(unitReport);
+  if (report) {
+    passed += report.numPassedTests;
+    failed += report.numFailedTests;
+  }
+  if (!report || (status !== 0 && report.numFailedTests === 0)) broken = true;
+}
+
+const chromium = await findChromium();
+if (!chromium) {
+  console.error(`\n${CHROMIUM_HELP}\n`);
+  broken = true;
+} else {
+  const e2eReport = `${results}/e2e.json`;
+  rmSync(e2eReport, { force: true });
+  const status = run('npx', ['playwright', 'test']);
+  const report = existsSync(e2eReport) ? readJson(e2eReport) : null;
+  if (report?.stats) {
+    passed += report.stats.expected + (report.stats.flaky ?? 0);
+    failed += report.stats.unexpected;
+  }
+  if (!report?.stats || (status !== 0 && report.stats.unexpected === 0)) broken = true;
+}
+
+console.log(`\n${passed} passed, ${failed} failed`);
+process.exit(failed > 0 || broken ? 1 : 0);
