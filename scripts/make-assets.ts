@@ -10,7 +10,7 @@ import { ASSETS } from '../src/assets/manifest';
 import { stoneTiles } from '../src/assets/stone';
 import { wavyNormals } from '../src/assets/wavy';
 import { writeDDS } from '../src/texture/dds';
-import { encodeNormalMap } from '../src/texture/encode-normal-map';
+import { encodeNormalMap } from '../src/texture/normal-formats';
 import { encodeNormalsRGBA8 } from '../src/texture/normal-map';
 
 export const ASSET_DIR = join(dirname(fileURLToPath(import.meta.url)), '..', 'public', 'assets');
@@ -27,8 +27,8 @@ export function buildAssetFiles(): Map<string, Uint8Array> {
   return new Map([
     [ASSETS.normalSource, png(encodeNormalsRGBA8(normals), 512, 512)],
     [ASSETS.colour, png(stoneTiles(512), 512, 512)],
-    [ASSETS.normalBC1, writeDDS(encodeNormalMap(normals, { variant: 'bc1', quality: 'high' }))],
-    [ASSETS.normalBC1XY, writeDDS(encodeNormalMap(normals, { variant: 'bc1-xy', quality: 'high' }))],
+    [ASSETS.normalBC1, writeDDS(encodeNormalMap(normals, { format: 'bc1', quality: 'high' }))],
+    [ASSETS.normalBC1XY, writeDDS(encodeNormalMap(normals, { format: 'bc1-xy', quality: 'high' }))],
   ]);
 }
 

@@ -20,11 +20,23 @@ import { bracket565, pack565, EXPAND5, EXPAND6 } from './rgb565';
 
 export type BC1Quality = 'fast' | 'high';
 
+/**
+ * What "error" means when the encoder compares candidate blocks:
+ * - `rgb`: the weighted squared error of the colour channels (`weights`);
+ * - `normal`: the texels are normals; 1 − cos of the angle between each source normal and the
+ *   decoded entry after ×2−1 and normalising (≈ angle² / 2), summed, plus the worst texel again;
+ * - `normal-xy`: the same, with z rebuilt from x and y as the Z-stripped shader does.
+ */
+export type BC1Metric = 'rgb' | 'normal' | 'normal-xy';
+
 export interface BC1EncodeOptions {
   /** Effort: `fast` (axis, inset, one refit) or `high` (more refits and a 565 search). */
   quality?: BC1Quality;
-  /** Weights of the squared error per channel; [1, 1, 1] for normals, [1, 1, 0] for Z-stripped. */
+  /** Weights of the channels, for the principal axis and the `rgb` metric; [1, 1, 0] ignores blue. */
   weights?: readonly [number, number, number];
+  metric?: BC1Metric;
+  /** For BC3's colour half, which GPUs always decode in four-colour mode. */
+  fourColourOnly?: boolean;
 }
 
 /** For each 8-bit target, the endpoint codes (e0, e1) whose 1/3 point decodes nearest to it. */
@@ -49,6 +61,12 @@ function singleColourTable(expand: Uint8Array): Uint8Array {
 let single5: Uint8Array | undefined;
 let single6: Uint8Array | undefined;
 
+/**
+ * The normal metrics add the block's worst texel `WORST_WEIGHT` more times: minimising the plain
+ * sum lets one texel at a sharp rim go 55° wrong to gain a little everywhere else. At 6 the
+ * benchmark's worst texel drops from 55° to 38° for a 6 % higher mean (npm run bench:encode).
+ */
+const WORST_WEIGHT = 6;
 const ALPHA_FOUR = [1, 0, 2 / 3, 1 / 3];
 const ALPHA_THREE = [1, 0, 1 / 2, 0];
 /** Masks and one-step increments of the red, green and blue fields of a 565 code. */
@@ -58,10 +76,20 @@ const FIELD_UNITS = [0x0800, 0x0020, 0x0001];
 export class BC1BlockEncoder {
   private readonly weights: Float64Array;
   private readonly quality: BC1Quality;
+  private readonly metric: BC1Metric;
+  private readonly fourColourOnly: boolean;
+  /** Unit source normals of the block, for the normal metrics. */
+  private readonly targets = new Float64Array(48);
+  /** Unit normals of the four palette entries, for the normal metrics. */
+  private readonly entryNormals = new Float64Array(12);
   private readonly palette = new Int32Array(16);
   private readonly indices = new Uint8Array(16);
   private readonly bestIndices = new Uint8Array(16);
   private readonly e0 = new Float64Array(3);
+  /** Texels' positions along the principal axis, and their order along it (for cluster fit). */
+  private readonly projections = new Float64Array(16);
+  private readonly order = new Uint8Array(16);
+  private readonly prefix = new Float64Array(17 * 3);
   private readonly e1 = new Float64Array(3);
   private bestError = Infinity;
   private bestColour0 = 0;
@@ -71,20 +99,33 @@ export class BC1BlockEncoder {
     const [r, g, b] = options.weights ?? [1, 1, 1];
     this.weights = new Float64Array([r, g, b]);
     this.quality = options.quality ?? 'fast';
+    this.metric = options.metric ?? 'rgb';
+    this.fourColourOnly = options.fourColourOnly ?? false;
   }
 
   /** Encodes 16 RGB texels (48 floats, 0..255) into out[offset..offset+7]. */
   encode(texels: Float32Array, out: Uint8Array, offset: number): void {
     this.bestError = Infinity;
+    if (this.metric !== 'rgb') {
+      for (let i = 0; i < 16; i++) unpackNormal(texels[3 * i], texels[3 * i + 1], texels[3 * i + 2], this.metric === 'normal-xy', this.targets, 3 * i);
+    }
     if (this.isSolid(texels)) {
       this.encodeSolid(texels);
     } else {
-      const high = this.quality === 'high';
       this.principalAxisEndpoints(texels, 1 / 16);
-      this.fitMode(texels, true, high ? 6 : 1);
-      this.principalAxisEndpoints(texels, 0);
-      this.fitMode(texels, false, high ? 6 : 1);
-      if (high) this.searchNeighbours(texels);
+      if (this.quality === 'high') {
+        this.fitMode(texels, true, 6);
+        if (this.clusterFit(texels, true)) this.fitMode(texels, true, 2);
+        if (!this.fourColourOnly) {
+          this.principalAxisEndpoints(texels, 0);
+          this.fitMode(texels, false, 6);
+          if (this.clusterFit(texels, false)) this.fitMode(texels, false, 2);
+        }
+        this.searchNeighbours(texels);
+      } else {
+        // `fast` skips the three-colour mode: normal maps almost never gain from it.
+        this.fitMode(texels, true, 1);
+      }
     }
     this.write(out, offset);
   }
@@ -164,6 +205,7 @@ export class BC1BlockEncoder {
     let tMin = Infinity, tMax = -Infinity;
     for (let i = 0; i < 48; i += 3) {
       const t = (texels[i] - mr) * sr * ar + (texels[i + 1] - mg) * sg * ag + (texels[i + 2] - mb) * sb * ab;
+      this.projections[i / 3] = t;
       if (t < tMin) tMin = t;
       if (t > tMax) tMax = t;
     }
@@ -203,6 +245,72 @@ export class BC1BlockEncoder {
       x1[c] = (aa * q - ab * p) / det;
     }
     return true;
+  }
+
+  /**
+   * Cluster fit (after libsquish's ClusterFit): with the texels ordered along the principal
+   * axis, every split of that order into the palette's runs is a candidate set of indices; each
+   * has a closed-form least-squares pair and error, from prefix sums. The best split's real-valued
+   * endpoints go to e0/e1. Four-colour runs: e0, 2/3, 1/3, e1 (969 splits); three-colour: e0,
+   * ½, e1 (153). Uses the projections of the last principalAxisEndpoints call.
+   */
+  private clusterFit(texels: Float32Array, fourColour: boolean): boolean {
+    const order = this.order;
+    for (let i = 0; i < 16; i++) order[i] = i;
+    const t = this.projections;
+    // Insertion sort, largest projection first: the e0 end comes first.
+    for (let i = 1; i < 16; i++) {
+      const v = order[i];
+      let j = i - 1;
+      while (j >= 0 && t[order[j]] < t[v]) { order[j + 1] = order[j]; j--; }
+      order[j + 1] = v;
+    }
+    const P = this.prefix;
+    for (let c = 0; c < 3; c++) P[c] = 0;
+    for (let i = 0; i < 16; i++) {
+      for (let c = 0; c < 3; c++) P[3 * (i + 1) + c] = P[3 * i + c] + texels[3 * order[i] + c];
+    }
+    const w = this.weights;
+    let bestScore = -Infinity;
+    let found = false;
+    // A run [a, b) of the order has sum P[b] − P[a] and b − a texels.
+    const tryRuns = (i: number, j: number, k: number, alphaMid1: number, alphaMid2: number) => {
+      const n0 = i, n2 = j - i, n3 = k - j, n1 = 16 - k;
+      const a1 = alphaMid1, a2 = alphaMid2;
+      const A = n0 + n2 * a1 * a1 + n3 * a2 * a2;
+      const B = n1 + n2 * (1 - a1) * (1 - a1) + n3 * (1 - a2) * (1 - a2);
+      const C = n2 * a1 * (1 - a1) + n3 * a2 * (1 - a2);
+      const det = A * B - C * C;
+      if (!(det > 1e-9)) return;
+      let score = 0;
+      for (let c = 0; c < 3; c++) {
+        if (w[c] === 0) continue;
+        const s0 = P[3 * i + c], s2 = P[3 * j + c] - P[3 * i + c], s3 = P[3 * k + c] - P[3 * j + c], s1 = P[48 + c] - P[3 * k + c];
+        const x0 = s0 + a1 * s2 + a2 * s3;
+        const x1 = s1 + (1 - a1) * s2 + (1 - a2) * s3;
+        const e0 = (B * x0 - C * x1) / det;
+        const e1 = (A * x1 - C * x0) / det;
+        // At the least-squares optimum the error is Σx² − e0·x0 − e1·x1: maximise e0·x0 + e1·x1.
+        score += w[c] * (e0 * x0 + e1 * x1);
+      }
+      if (score > bestScore) {
+        bestScore = score;
+        found = true;
+        for (let c = 0; c < 3; c++) {
+          const s0 = P[3 * i + c], s2 = P[3 * j + c] - P[3 * i + c], s3 = P[3 * k + c] - P[3 * j + c], s1 = P[48 + c] - P[3 * k + c];
+          const x0 = s0 + a1 * s2 + a2 * s3;
+          const x1 = s1 + (1 - a1) * s2 + (1 - a2) * s3;
+          this.e0[c] = (B * x0 - C * x1) / det;
+          this.e1[c] = (A * x1 - C * x0) / det;
+        }
+      }
+    };
+    if (fourColour) {
+      for (let i = 0; i <= 16; i++) for (let j = i; j <= 16; j++) for (let k = j; k <= 16; k++) tryRuns(i, j, k, 2 / 3, 1 / 3);
+    } else {
+      for (let i = 0; i <= 16; i++) for (let j = i; j <= 16; j++) tryRuns(i, j, j, 1 / 2, 1 / 2);
+    }
+    return found;
   }
 
   /** Quantises e0/e1 to 565 in the order the mode needs and tries the pair. */
@@ -246,10 +354,23 @@ export class BC1BlockEncoder {
    * pair as the best if it is. Returns the pair's error.
    */
   private consider(texels: Float32Array, colour0: number, colour1: number): number {
+    if (this.fourColourOnly && colour0 < colour1) [colour0, colour1] = [colour1, colour0];
+    bc1Palette(colour0, colour1, this.palette, { forceFourColour: this.fourColourOnly });
+    const entries = colour0 === colour1 ? 1 : 4;
+    const total = this.metric === 'rgb' ? this.assignRGB(texels, entries) : this.assignNormals(entries);
+    if (total < this.bestError) {
+      this.bestError = total;
+      this.bestColour0 = colour0;
+      this.bestColour1 = colour1;
+      this.bestIndices.set(this.indices);
+    }
+    return total;
+  }
+
+  /** Nearest entry by weighted squared RGB distance; returns the block's total. */
+  private assignRGB(texels: Float32Array, entries: number): number {
     const p = this.palette;
     const w = this.weights;
-    bc1Palette(colour0, colour1, p);
-    const entries = colour0 === colour1 ? 1 : 4;
     let total = 0;
     for (let i = 0; i < 16; i++) {
       const r = texels[3 * i], g = texels[3 * i + 1], b = texels[3 * i + 2];
@@ -263,13 +384,30 @@ export class BC1BlockEncoder {
       this.indices[i] = best;
       total += bestError;
     }
-    if (total < this.bestError) {
-      this.bestError = total;
-      this.bestColour0 = colour0;
-      this.bestColour1 = colour1;
-      this.bestIndices.set(this.indices);
-    }
     return total;
+  }
+
+  /** Entry whose decoded normal is closest in angle; returns Σ (1 − cos) plus WORST_WEIGHT × the worst. */
+  private assignNormals(entries: number): number {
+    const p = this.palette;
+    const e = this.entryNormals;
+    const xy = this.metric === 'normal-xy';
+    for (let k = 0; k < entries; k++) unpackNormal(p[4 * k], p[4 * k + 1], p[4 * k + 2], xy, e, 3 * k);
+    const t = this.targets;
+    let total = 0;
+    let worst = 0;
+    for (let i = 0; i < 16; i++) {
+      const x = t[3 * i], y = t[3 * i + 1], z = t[3 * i + 2];
+      let best = 0, bestDot = -Infinity;
+      for (let k = 0; k < entries; k++) {
+        const d = x * e[3 * k] + y * e[3 * k + 1] + z * e[3 * k + 2];
+        if (d > bestDot) { bestDot = d; best = k; }
+      }
+      this.indices[i] = best;
+      total += 1 - bestDot;
+      if (1 - bestDot > worst) worst = 1 - bestDot;
+    }
+    return total + WORST_WEIGHT * worst;
   }
 
   private write(out: Uint8Array, offset: number): void {
@@ -281,6 +419,22 @@ export class BC1BlockEncoder {
     for (let i = 15; i >= 0; i--) bits = (bits << 2) | this.bestIndices[i];
     out[offset + 4] = bits & 255; out[offset + 5] = (bits >>> 8) & 255;
     out[offset + 6] = (bits >>> 16) & 255; out[offset + 7] = (bits >>> 24) & 255;
+  }
+}
+
+/**
+ * The unit normal an 8-bit texel stands for, as the shader reads it: ×2−1, then normalise, or
+ * (`xy`) rebuild z = sqrt(max(0, 1 − x² − y²)) first. A texel with no direction gives +z.
+ */
+function unpackNormal(r: number, g: number, b: number, xy: boolean, out: Float64Array, o: number): void {
+  const x = (r / 255) * 2 - 1;
+  const y = (g / 255) * 2 - 1;
+  const z = xy ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : (b / 255) * 2 - 1;
+  const length = Math.sqrt(x * x + y * y + z * z);
+  if (length > 1e-9) {
+    out[o] = x / length; out[o + 1] = y / length; out[o + 2] = z / length;
+  } else {
+    out[o] = 0; out[o + 1] = 0; out[o + 2] = 1;
   }
 }
 

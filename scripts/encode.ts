@@ -1,0 +1,100 @@
+/**
+ * `npm run encode -- <in.png|jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8 [--quality fast|high] [--no-mips] -o <out.dds>`
+ *
+ * The course's GIMP steps on the command line, for the C++ projects: reads an OpenGL-convention
+ * normal map, encodes it with the lesson's encoder and writes a DDS (bc1 and bc1-xy as FourCC
+ * DXT1, bc3n as DXT5 with x in alpha and y in green, bc5 as ATI2, rgba8 uncompressed). Prints
+ * the angular error against the input and the time taken. Bad input: a message and exit code 1.
+ */
+import { readFileSync, writeFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import jpeg from 'jpeg-js';
+import { PNG } from 'pngjs';
+import { writeDDS } from '../src/texture/dds';
+import { compareNormals } from '../src/texture/normal-error';
+import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
+import { decodeNormalsRGBA8 } from '../src/texture/normal-map';
+
+const USAGE = 'usage: npm run encode -- <in.png|in.jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8 [--quality fast|high] [--no-mips] -o <out.dds>';
+const MAX_SIDE = 16384;
+
+class UsageError extends Error {}
+
+function decodeImage(bytes: Uint8Array, name: string): { width: number; height: number; rgba: Uint8Array } {
+  const isPNG = bytes[0] === 0x89 && bytes[1] === 0x50 && bytes[2] === 0x4e && bytes[3] === 0x47;
+  const isJPEG = bytes[0] === 0xff && bytes[1] === 0xd8;
+  try {
+    if (isPNG) {
+      const png = PNG.sync.read(Buffer.from(bytes));
+      return { width: png.width, height: png.height, rgba: new Uint8Array(png.data) };
+    }
+    if (isJPEG) {
+      const image = jpeg.decode(bytes, { useTArray: true, formatAsRGBA: true, maxResolutionInMP: 270, maxMemoryUsageInMB: 2048 });
+      return { width: image.width, height: image.height, rgba: image.data };
+    }
+  } catch (error) {
+    throw new UsageError(`${name} could not be decoded: ${error instanceof Error ? error.message : String(error)}`);
+  }
+  throw new UsageError(`${name} is neither a PNG nor a JPEG file.`);
+}
+
+function main(argv: string[]): void {
+  let parsed;
+  try {
+    parsed = parseArgs({
+      args: argv,
+      allowPositionals: true,
+      options: {
+        format: { type: 'string', short: 'f' },
+        quality: { type: 'string', short: 'q', default: 'high' },
+        'no-mips': { type: 'boolean', default: false },
+        output: { type: 'string', short: 'o' },
+        help: { type: 'boolean', short: 'h', default: false },
+      },
+    });
+  } catch (error) {
+    throw new UsageError(`${error instanceof Error ? error.message : String(error)}\n${USAGE}`);
+  }
+  const { values, positionals } = parsed;
+  if (values.help) {
+    console.log(USAGE);
+    return;
+  }
+  if (positionals.length !== 1) throw new UsageError(`Give exactly one input image.\n${USAGE}`);
+  const format = values.format as NormalFormat | undefined;
+  if (!format || !NORMAL_FORMAT_NAMES.includes(format)) throw new UsageError(`--format must be one of ${NORMAL_FORMAT_NAMES.join(', ')}.\n${USAGE}`);
+  const quality = values.quality;
+  if (quality !== 'fast' && quality !== 'high') throw new UsageError('--quality must be fast or high.');
+  if (!values.output) throw new UsageError(`Name the output with -o out.dds.\n${USAGE}`);
+
+  const input = positionals[0];
+  let bytes: Uint8Array;
+  try {
+    bytes = new Uint8Array(readFileSync(input));
+  } catch {
+    throw new UsageError(`Cannot read ${input}.`);
+  }
+  const { width, height, rgba } = decodeImage(bytes, input);
+  if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) throw new UsageError(`${input} is ${width}×${height}; each side must be 1 to ${MAX_SIDE}.`);
+
+  const source = decodeNormalsRGBA8(rgba, width, height, 'rgb');
+  const started = performance.now();
+  const image = encodeNormalMap(source, { format, quality, mips: !values['no-mips'] });
+  const seconds = (performance.now() - started) / 1000;
+  const dds = writeDDS(image);
+  writeFileSync(values.output, dds);
+
+  const report = compareNormals(source, decodeNormalLevel(image.levels[0].data, width, height, format));
+  const s = report.stats;
+  const texels = image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
+  console.log(`${input} → ${values.output}: ${NORMAL_FORMATS[format].label}, ${quality}, ${width}×${height}, ${image.levels.length} level(s), ${dds.byteLength} bytes`);
+  console.log(`angular error of level 0 (degrees): mean ${s.mean.toFixed(3)}  rms ${s.rms.toFixed(3)}  p99 ${s.p99.toFixed(3)}  max ${s.max.toFixed(3)}`);
+  console.log(`encoded in ${seconds.toFixed(2)} s (${(texels / seconds / 1e6).toFixed(2)} MPix/s, all levels)`);
+}
+
+try {
+  main(process.argv.slice(2));
+} catch (error) {
+  console.error(`encode: ${error instanceof Error ? error.message : String(error)}`);
+  process.exit(1);
+}

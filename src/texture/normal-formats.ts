@@ -1,0 +1,141 @@
+/**
+ * The ways the lesson stores a normal map, from the course's DXT1 to the formats that truly fix
+ * its blockiness, each with its encoder, its decoder and how the shader reads it back.
+ *
+ * | format   | GPU format           | bits/texel | stores          | shader rebuilds        |
+ * |----------|----------------------|-----------:|-----------------|------------------------|
+ * | `rgba8`  | RGBA8                |         32 | x y z           | normalize(rgb × 2 − 1) |
+ * | `bc1`    | DXT1                 |          4 | x y z           | normalize(rgb × 2 − 1) |
+ * | `bc1-xy` | DXT1, blue zeroed    |          4 | x y             | z from x² + y² + z² = 1 |
+ * | `bc3n`   | DXT5 ("DXT5nm")      |          8 | x in a, y in g  | z from x and y         |
+ * | `bc5`    | RGTC2 / ATI2         |          8 | x in r, y in g  | z from x and y         |
+ *
+ * The encoders minimise what matters for a normal: BC1 compares the angle between the source
+ * normal and each candidate's decoded (for `bc1-xy`, rebuilt) normal; the BC4-style channels of
+ * BC3 and BC5 code x and y each to the least squared error.
+ */
+import { decodeBC1 } from './bc1';
+import { encodeBC1, type BC1Quality } from './bc1-encoder';
+import { decodeBC3, decodeBC5 } from './bc4';
+import { encodeBC4Channel, interleaveBlocks } from './bc4-encoder';
+import type { DDSImage } from './dds';
+import type { TextureFormat } from './formats';
+import { encodeNormalsRGBA8, normalMipChain, type NormalField } from './normal-map';
+
+export type NormalFormat = 'rgba8' | 'bc1' | 'bc1-xy' | 'bc3n' | 'bc5';
+export type EncodeQuality = BC1Quality;
+
+/** Where x and y (and z) sit in the decoded texel, i.e. what the shader does with it. */
+export type NormalLayout = 'xyz' | 'xy-rg' | 'xy-ag';
+
+export interface NormalFormatInfo {
+  label: string;
+  texture: TextureFormat;
+  bitsPerTexel: number;
+  layout: NormalLayout;
+}
+
+export const NORMAL_FORMATS: Readonly<Record<NormalFormat, NormalFormatInfo>> = {
+  rgba8: { label: 'RGBA8 (uncompressed)', texture: 'rgba8', bitsPerTexel: 32, layout: 'xyz' },
+  bc1: { label: 'DXT1 (BC1)', texture: 'bc1', bitsPerTexel: 4, layout: 'xyz' },
+  'bc1-xy': { label: 'Z-stripped DXT1', texture: 'bc1', bitsPerTexel: 4, layout: 'xy-rg' },
+  bc3n: { label: 'DXT5nm (BC3, x in alpha)', texture: 'bc3', bitsPerTexel: 8, layout: 'xy-ag' },
+  bc5: { label: 'BC5 (RGTC2)', texture: 'bc5', bitsPerTexel: 8, layout: 'xy-rg' },
+};
+
+export const NORMAL_FORMAT_NAMES = Object.keys(NORMAL_FORMATS) as NormalFormat[];
+
+const byte = (c: number) => Math.min(255, Math.max(0, Math.round((c * 0.5 + 0.5) * 255)));
+
+/** The texels each format's encoder starts from: x, y, z as bytes, moved where the format wants them. */
+function packForFormat(field: NormalField, format: NormalFormat): Uint8Array {
+  if (format !== 'bc3n') return encodeNormalsRGBA8(field, { zeroBlue: format !== 'rgba8' && format !== 'bc1' });
+  const { width, height, normals } = field;
+  const rgba = new Uint8Array(width * height * 4);
+  for (let i = 0; i < width * height; i++) {
+    rgba[4 * i + 1] = byte(normals[3 * i + 1]); // y in green, the 6-bit channel
+    rgba[4 * i + 3] = byte(normals[3 * i]); //     x in alpha, its own 8-bit block
+  }
+  return rgba;
+}
+
+/** Encodes one level. Returns the bytes of that level in the format's GPU layout. */
+export function encodeNormalLevel(field: NormalField, format: NormalFormat, quality: EncodeQuality = 'high'): Uint8Array {
+  const { width, height } = field;
+  const texels = packForFormat(field, format);
+  switch (format) {
+    case 'rgba8':
+      return texels;
+    case 'bc1':
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal' });
+    case 'bc1-xy':
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy' });
+    case 'bc3n': {
+      const alpha = encodeBC4Channel(texels, width, height, 3, quality);
+      const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true });
+      return interleaveBlocks(alpha, colour);
+    }
+    case 'bc5':
+      return interleaveBlocks(encodeBC4Channel(texels, width, height, 0, quality), encodeBC4Channel(texels, width, height, 1, quality));
+  }
+}
+
+/** Decodes one level to the normals the shader would see (unit vectors). */
+export function decodeNormalLevel(data: Uint8Array, width: number, height: number, format: NormalFormat): NormalField {
+  const info = NORMAL_FORMATS[format];
+  const rgba =
+    info.texture === 'bc1' ? decodeBC1(data, width, height)
+    : info.texture === 'bc3' ? decodeBC3(data, width, height)
+    : info.texture === 'bc5' ? decodeBC5(data, width, height)
+    : data;
+  return unpackNormals(rgba, width, height, info.layout);
+}
+
+/** RGBA8 texels to unit normals, for a layout: what the fragment shader does per texel. */
+export function unpackNormals(rgba: Uint8Array, width: number, height: number, layout: NormalLayout): NormalField {
+  const normals = new Float32Array(width * height * 3);
+  const xChannel = layout === 'xy-ag' ? 3 : 0;
+  for (let i = 0; i < width * height; i++) {
+    const x = (rgba[4 * i + xChannel] / 255) * 2 - 1;
+    const y = (rgba[4 * i + 1] / 255) * 2 - 1;
+    // Compression can push (x, y) outside the unit disk: clamp, or sqrt gives NaN.
+    const z = layout === 'xyz' ? (rgba[4 * i + 2] / 255) * 2 - 1 : Math.sqrt(Math.max(0, 1 - x * x - y * y));
+    const length = Math.hypot(x, y, z);
+    if (length > 1e-9) {
+      normals[3 * i] = x / length; normals[3 * i + 1] = y / length; normals[3 * i + 2] = z / length;
+    } else {
+      normals[3 * i + 2] = 1;
+    }
+  }
+  return { width, height, normals };
+}
+
+export interface EncodeNormalMapOptions {
+  format: NormalFormat;
+  quality?: EncodeQuality;
+  /** false: level 0 only. */
+  mips?: boolean;
+  /** Called after each level with the fraction done (by texels). Return false to stop. */
+  onProgress?: (fraction: number) => boolean | void;
+}
+
+export class EncodeCancelled extends Error {
+  override readonly name = 'EncodeCancelled';
+}
+
+/**
+ * A normal map, from unit normals to a DDS image with its mip chain — the job the course did
+ * with GIMP. Each level is made from the float normals (averaged, renormalised), then encoded.
+ */
+export function encodeNormalMap(field: NormalField, options: EncodeNormalMapOptions): DDSImage {
+  const chain = options.mips === false ? [field] : normalMipChain(field);
+  const total = chain.reduce((sum, level) => sum + level.width * level.height, 0);
+  let done = 0;
+  const levels = chain.map((level) => {
+    const data = encodeNormalLevel(level, options.format, options.quality ?? 'high');
+    done += level.width * level.height;
+    if (options.onProgress?.(done / total) === false) throw new EncodeCancelled('Encoding was cancelled.');
+    return { width: level.width, height: level.height, data };
+  });
+  return { format: NORMAL_FORMATS[options.format].texture, width: field.width, height: field.height, levels, srgb: false };
+}
