@@ -1,6 +1,24 @@
 // The lesson's fragment shader: diffuse light times the colour texel, normal-mapped.
-// Effects arrive as #defines from the scene: DIFFUSE, NORMAL_MAP, Z_FROM_XY, COURSE_SAMPLER_NAME.
+// Effects arrive as #defines from the scene: DIFFUSE, NORMAL_MAP, Z_FROM_XY, NORMAL_XY_AG,
+// ERROR_VIEW, COURSE_SAMPLER_NAME. Only what a scene declares is compiled in.
 precision highp float;
+
+in vec2 v_uv;
+in vec3 v_normal;
+in vec3 v_tangent;
+
+out vec4 fragColor;
+
+#ifdef ERROR_VIEW
+// unit 2: the angle between each decoded texel's normal and the source's, as a colour ramp.
+// Its texels are already display colours: no lighting, no sRGB encoding.
+uniform sampler2D tex_error;
+
+void main() {
+  fragColor = vec4(texture(tex_error, v_uv).rgb, 1.0);
+}
+
+#else
 
 #ifdef COURSE_SAMPLER_NAME
 // The course text's slip: it declares tex_image but the program looks up "tex_diffuse".
@@ -22,12 +40,6 @@ uniform vec3 u_lightDirection; // world space, unit length, pointing towards the
 uniform float u_ambient;       // so that the faces turned away stay readable
 #endif
 
-in vec2 v_uv;
-in vec3 v_normal;
-in vec3 v_tangent;
-
-out vec4 fragColor;
-
 #include <srgb>
 #include <normal_unpack>
 
@@ -40,11 +52,13 @@ void main() {
   vec3 T = normalize(v_tangent);
   vec3 B = cross(N, T);          // the lesson's bitangent: right-handed UVs assumed
   mat3 TBN = mat3(T, B, N);      // columns: tangent space → world space
-  vec3 texel = texture(tex_normals, v_uv).rgb;
-#ifdef Z_FROM_XY
+  vec4 texel = texture(tex_normals, v_uv);
+#if defined(NORMAL_XY_AG)
+  vec3 n = normalFromXY(texel.ag);            // DXT5nm: x in alpha, y in green; z rebuilt
+#elif defined(Z_FROM_XY)
   vec3 n = normalFromXY(texel.rg);            // z rebuilt from x² + y² + z² = 1
 #else
-  vec3 n = normalize(texel * 2.0 - 1.0);      // unpack [0,1] → [−1,1]; 8-bit and BC1 are not unit
+  vec3 n = normalize(texel.rgb * 2.0 - 1.0);  // unpack [0,1] → [−1,1]; 8-bit and BC1 are not unit
 #endif
   N = normalize(TBN * n);
 #endif
@@ -57,3 +71,5 @@ void main() {
 #endif
   fragColor = vec4(linearToSrgb(colour), 1.0);
 }
+
+#endif

@@ -1,14 +1,22 @@
 /**
- * The lesson page: loads the assets, builds the renderer, and wires the controls, the orbit
- * and the URL to one Scene. Every change makes a new scene and asks for one frame.
+ * The lesson page: loads the assets, builds the renderer, and wires the controls, the orbit,
+ * the split view, the workbench and the URL to one Scene. Every change makes a new scene and
+ * asks for one frame.
  */
-import { LessonAssets } from './load-assets';
-import { Renderer, type RendererStatus } from './scene/renderer';
-import { defaultScene, DEFAULT_VIEW, EFFECT_NAMES, normalMapFor, type Effects, type EffectName, type Scene, type View } from './scene/scene';
+import { ASSETS } from './assets/manifest';
+import { fetchAsset, fetchOnce, loadColourTexture } from './load-assets';
+import { Renderer, type RendererStatus, type TextureSource } from './scene/renderer';
+import { defaultScene, DEFAULT_VIEW, EFFECT_NAMES, planPasses, type EffectName, type MapChoice, type Scene, type View } from './scene/scene';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from './texture/normal-formats';
 import { byId, showMessages } from './ui/dom';
 import { statusMessages, type Message } from './ui/messages';
 import { attachOrbit } from './ui/orbit';
+import { attachDivider } from './ui/split-view';
 import { formatViewQuery, parseViewQuery } from './ui/url-state';
+import { drawErrorPicture, gainSentence, renderLegend, renderNumbers, renderTilt, sideLabel } from './ui/workbench-panel';
+import { EncoderClient } from './workbench/encoder-client';
+import { MapSet } from './workbench/map-set';
+import type { SourceFile } from './workbench/protocol';
 
 declare global {
   interface Window {
@@ -17,6 +25,7 @@ declare global {
       renderer: Renderer;
       scene(): Scene;
       setScene(scene: Scene): void;
+      maps(): MapSet;
       firstFrameAt: number | null;
     };
   }
@@ -28,24 +37,36 @@ const azimuth = byId('light-azimuth', HTMLInputElement);
 const elevation = byId('light-elevation', HTMLInputElement);
 const azimuthValue = byId('light-azimuth-value', HTMLOutputElement);
 const elevationValue = byId('light-elevation-value', HTMLOutputElement);
+const leftSelect = byId('map-left', HTMLSelectElement);
+const rightSelect = byId('map-right', HTMLSelectElement);
+const labelLeft = byId('label-left', HTMLParagraphElement);
+const labelRight = byId('label-right', HTMLParagraphElement);
+const fileInput = byId('map-file', HTMLInputElement);
+const qualitySelect = byId('quality', HTMLSelectElement);
+const work = byId('work', HTMLDivElement);
+const progress = byId('progress', HTMLProgressElement);
+const workLabel = byId('work-label', HTMLSpanElement);
+const workMessages = byId('work-messages', HTMLUListElement);
 const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
 
+for (const select of [leftSelect, rightSelect]) {
+  const options = NORMAL_FORMAT_NAMES.map((format) => new Option(NORMAL_FORMATS[format].label, format));
+  if (select === rightSelect) options.push(new Option('none (no split)', 'none'));
+  select.replaceChildren(...options);
+}
+renderLegend(byId('legend-bar', HTMLDivElement), byId('legend-ticks', HTMLDivElement));
+
 const parsed = parseViewQuery(location.search);
-let scene: Scene = { ...defaultScene(), view: parsed.view, effects: parsed.effects };
+let scene: Scene = { ...defaultScene(), view: parsed.view, effects: parsed.effects, maps: parsed.maps };
 let notes: Message[] = parsed.problems.map((text) => ({ kind: 'warning', text }));
+let workNotes: Message[] = [];
 let rendererStatus: RendererStatus | null = null;
 
-function render(): void {
-  showMessages(statusList, [...(rendererStatus ? statusMessages(rendererStatus) : []), ...notes]);
-}
-
-function syncControls(): void {
-  for (const [name, box] of effectBoxes) box.checked = scene.effects[name];
-  effectBoxes.get('zFromXY')!.disabled = !scene.effects.normalMap;
-  azimuth.value = String(Math.round(scene.view.lightAzimuth));
-  elevation.value = String(Math.round(scene.view.lightElevation));
-  azimuthValue.textContent = azimuth.value;
-  elevationValue.textContent = elevation.value;
+function addNote(list: 'page' | 'work', message: Message): void {
+  const target = list === 'page' ? notes : workNotes;
+  if (target.some((note) => note.text === message.text)) return;
+  if (list === 'page') notes = [...notes, message];
+  else workNotes = [...workNotes, message];
 }
 
 let urlTimer = 0;
@@ -58,13 +79,53 @@ function syncUrl(): void {
 
 async function start(): Promise<void> {
   showMessages(statusList, [{ kind: 'info', text: 'Loading the textures…' }]);
-  const assets = await LessonAssets.load();
-  // The first frame waits for the map the first scene reads; later maps load when asked for.
-  const firstMap = normalMapFor(scene.effects);
-  if (firstMap) await assets.ensureNormalMap(firstMap);
+  const client = new EncoderClient(() => new Worker(new URL('./workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
+  const sourcePng = fetchOnce(ASSETS.normalSource);
+  const [colour, bc1, bc1xy] = await Promise.all([loadColourTexture(), fetchAsset(ASSETS.normalBC1), fetchAsset(ASSETS.normalBC1XY)]);
+  const builtIn = new MapSet(client, {
+    name: 'wavy',
+    width: 512,
+    height: 512,
+    quality: 'high',
+    file: async () => ({ kind: 'image', name: ASSETS.normalSource, bytes: (await sourcePng()).slice().buffer }),
+    given: { bc1, 'bc1-xy': bc1xy },
+  });
+  let maps = builtIn;
+  let incoming: MapSet | null = null;
+
+  const source = (set: MapSet): TextureSource => ({
+    colour,
+    normalMap: (format) => set.normalMap(format),
+    errorImage: (format) => set.errorImage(format),
+  });
+
+  const render = () => {
+    const formats = planPasses(scene).map((pass) => pass.format);
+    showMessages(statusList, [...(rendererStatus ? statusMessages(rendererStatus, formats) : []), ...notes]);
+    showMessages(workMessages, workNotes);
+  };
+
+  const renderWorkbench = () => {
+    const passes = planPasses(scene);
+    const split = passes.length > 1;
+    labelLeft.textContent = scene.effects.normalMap ? sideLabel(maps, scene.maps.left) : '';
+    labelRight.textContent = split && scene.maps.right ? sideLabel(maps, scene.maps.right) : '';
+    renderNumbers(byId('numbers', HTMLTableElement), maps);
+    byId('gain', HTMLParagraphElement).textContent = gainSentence(maps);
+    renderTilt(byId('tilt', HTMLTableElement), maps);
+    drawErrorPicture(byId('error-left', HTMLCanvasElement), byId('error-left-caption', HTMLElement), maps, scene.maps.left);
+    drawErrorPicture(byId('error-right', HTMLCanvasElement), byId('error-right-caption', HTMLElement), maps, scene.maps.right);
+    const busy = incoming ?? maps;
+    work.hidden = !busy.progress;
+    if (busy.progress) {
+      progress.value = busy.progress.fraction;
+      workLabel.textContent = `${incoming ? `Encoding ${incoming.name}` : 'Encoding'}: ${NORMAL_FORMATS[busy.progress.format].label}, ${Math.round(busy.progress.fraction * 100)} %`;
+    }
+  };
+
   const renderer = new Renderer({
     canvas,
-    assets,
+    source: source(maps),
     scene,
     onStatus: (status) => {
       rendererStatus = status;
@@ -77,39 +138,127 @@ async function start(): Promise<void> {
       }
     },
   });
-  assets.onNormalMapSettled = (name, error) => {
-    if (error) {
-      const text = `The ${name} normal map could not be used: ${error.message} The last image stays.`;
-      if (!notes.some((note) => note.text === text)) notes = [...notes, { kind: 'error', text }];
-      render();
-    } else {
-      renderer.requestFrame();
-    }
+
+  const divider = attachDivider({
+    divider: byId('divider', HTMLDivElement),
+    track: canvas,
+    onChange: (fraction) => setMaps({ ...scene.maps, divider: fraction }),
+  });
+
+  const syncControls = () => {
+    for (const [name, box] of effectBoxes) box.checked = scene.effects[name];
+    effectBoxes.get('errorView')!.disabled = !scene.effects.normalMap;
+    leftSelect.value = scene.maps.left;
+    rightSelect.value = scene.maps.right ?? 'none';
+    azimuth.value = String(Math.round(scene.view.lightAzimuth));
+    elevation.value = String(Math.round(scene.view.lightElevation));
+    azimuthValue.textContent = azimuth.value;
+    elevationValue.textContent = elevation.value;
+    const passes = planPasses(scene);
+    divider.show(passes.length > 1 ? passes[0].to : null);
   };
+
   const setScene = (next: Scene) => {
     scene = next;
     renderer.setScene(scene);
     syncControls();
+    renderWorkbench();
     syncUrl();
   };
   const setView = (view: View) => setScene({ ...scene, view });
-  const setEffects = (effects: Effects) => setScene({ ...scene, effects });
-  const lab = { renderer, scene: () => scene, setScene, firstFrameAt: null as number | null };
+  const setMaps = (choice: MapChoice) => setScene({ ...scene, maps: choice });
+
+  const watch = (set: MapSet) => {
+    set.onChange = () => {
+      // A frame only if one was held back for this set's textures: idle stays idle.
+      if (set === maps && renderer.isWaiting) renderer.requestFrame();
+      for (const format of NORMAL_FORMAT_NAMES) {
+        const failure = set.failure(format);
+        if (failure) addNote('work', { kind: 'error', text: `${NORMAL_FORMATS[format].label} of ${set.name}: ${failure}` });
+      }
+      if (set === incoming) adoptIfReady(set);
+      renderWorkbench();
+      render();
+    };
+  };
+  watch(builtIn);
+
+  /** A map someone brought replaces the current one once both sides' formats are made. */
+  const adoptIfReady = (set: MapSet) => {
+    const wanted = planPasses(scene).map((pass) => pass.format).filter((f): f is NormalFormat => f !== null);
+    if (wanted.some((format) => set.failure(format))) {
+      incoming = null;
+      addNote('work', { kind: 'error', text: `${set.name} could not be encoded; the previous maps stay.` });
+      return;
+    }
+    if (wanted.every((format) => set.variant(format))) {
+      incoming = null;
+      maps = set;
+      renderer.setSource(source(set));
+      addNote('work', { kind: 'info', text: `Now showing ${set.name} (${set.width}×${set.height}).` });
+    }
+  };
+
+  const bringMap = async (file: File) => {
+    workNotes = [];
+    incoming?.cancel();
+    incoming = null;
+    const isDDS = /\.dds$/i.test(file.name);
+    const sourceFile: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer() };
+    const quality = qualitySelect.value as EncodeQuality;
+    try {
+      const set = await MapSet.open(client, { name: file.name, file: sourceFile, quality });
+      incoming = set;
+      watch(set);
+      for (const pass of planPasses(scene)) if (pass.format) set.request(pass.format);
+      renderWorkbench();
+    } catch (error) {
+      addNote('work', { kind: 'error', text: `${file.name} could not be used: ${error instanceof Error ? error.message : String(error)} The previous maps stay.` });
+      render();
+    }
+  };
+
+  const lab = { renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null };
   window.normalMapLab = lab;
 
   for (const [name, box] of effectBoxes) {
-    box.addEventListener('change', () => setEffects({ ...scene.effects, [name]: box.checked }));
+    box.addEventListener('change', () => setScene({ ...scene, effects: { ...scene.effects, [name]: box.checked } }));
   }
+  leftSelect.addEventListener('change', () => setMaps({ ...scene.maps, left: leftSelect.value as NormalFormat }));
+  rightSelect.addEventListener('change', () => setMaps({ ...scene.maps, right: rightSelect.value === 'none' ? null : (rightSelect.value as NormalFormat) }));
   azimuth.addEventListener('input', () => setView({ ...scene.view, lightAzimuth: Number(azimuth.value) }));
   elevation.addEventListener('input', () => setView({ ...scene.view, lightElevation: Number(elevation.value) }));
   byId('reset-view', HTMLButtonElement).addEventListener('click', () => setView({ ...DEFAULT_VIEW }));
+  byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => maps.request(format)));
+  byId('cancel', HTMLButtonElement).addEventListener('click', () => {
+    const set = incoming ?? maps;
+    set.cancel();
+    if (incoming) addNote('work', { kind: 'info', text: `Cancelled ${incoming.name}; the previous maps stay.` });
+    incoming = null;
+    renderWorkbench();
+    render();
+  });
+  fileInput.addEventListener('change', () => {
+    const file = fileInput.files?.[0];
+    if (file) void bringMap(file);
+    fileInput.value = '';
+  });
+  const viewport = byId('viewport', HTMLDivElement);
+  viewport.addEventListener('dragover', (event) => event.preventDefault());
+  viewport.addEventListener('drop', (event) => {
+    event.preventDefault();
+    const file = event.dataTransfer?.files[0];
+    if (file) void bringMap(file);
+  });
   attachOrbit({ element: canvas, getView: () => scene.view, onChange: setView });
   new ResizeObserver(() => renderer.requestFrame()).observe(canvas);
   syncControls();
+  renderWorkbench();
+  // The numbers of what is on screen; the other formats wait for "Measure every format".
+  for (const pass of planPasses(scene)) if (pass.format) builtIn.request(pass.format);
 }
 
-syncControls();
 start().catch((error: unknown) => {
   notes = [...notes, { kind: 'error', text: error instanceof Error ? error.message : String(error) }];
-  render();
+  showMessages(statusList, notes);
 });

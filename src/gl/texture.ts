@@ -97,6 +97,27 @@ export function uploadDDS(gl: WebGL2RenderingContext, image: DDSImage, support: 
 }
 
 /**
+ * Uploads an RGBA8 image given top row first (flipped on the way). `nearest` samples without
+ * filtering or mips, so every texel shows as the block it is: for data views such as the error map.
+ */
+export function uploadRGBA(gl: WebGL2RenderingContext, image: { width: number; height: number; rgba: Uint8Array }, options: { nearest?: boolean } = {}): UploadedTexture {
+  const texture = createTexture(gl);
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  const data = flipLevelVertically('rgba8', image.width, image.height, image.rgba);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, image.width, image.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, data);
+  if (options.nearest) {
+    setSampling(gl, 1);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  } else {
+    gl.generateMipmap(gl.TEXTURE_2D);
+    setSampling(gl, Math.floor(Math.log2(Math.max(image.width, image.height))) + 1);
+  }
+  return { texture, path: 'uncompressed', internalFormat: 'RGBA8', gpuBytes: data.byteLength };
+}
+
+/**
  * Uploads a colour image as SRGB8_ALPHA8 with a generated mip chain: the sampler then decodes
  * sRGB to linear before filtering, so lighting maths sees linear colour. The image must
  * already be flipped (createImageBitmap with imageOrientation: 'flipY').

@@ -3,38 +3,51 @@
  *
  * - Draws one frame per `requestFrame()`, coalesced into the next animation frame; there is no
  *   loop, so an unchanged scene costs nothing. `stats.frames` counts the frames drawn.
- * - Builds one program per set of declared effects (cached by its #define text) and uploads a
- *   texture only when an effect needs it.
+ * - Draws the passes the scene plans (one, or two for the split view), each scissored to its
+ *   strip, with a program built for exactly its #defines (cached by their text) and only the
+ *   textures it reads, uploaded the first time a pass needs them.
  * - Sets the sampler uniforms once per program, right after linking (unit 0 colour, unit 1
- *   normals), and reports any uniform it sets that the program lacks.
- * - Survives context loss: all GL objects are rebuilt from the CPU-side assets and scene.
+ *   normals, unit 2 error), and reports any uniform it sets that the program lacks.
+ * - Waits, drawing nothing, while a texture a pass needs is still on its way: the canvas keeps
+ *   its last frame.
+ * - Survives context loss: all GL objects are rebuilt from the CPU-side source and scene.
  */
 import { mat4, vec3 } from 'gl-matrix';
 import { createContext } from '../gl/context';
 import { GpuMesh } from '../gl/mesh';
 import { buildProgram, missingUniforms, ShaderCompileError, type BuiltProgram } from '../gl/program';
-import { queryCompressionSupport, uploadColourImage, uploadDDS, type CompressionSupport, type UploadedTexture } from '../gl/texture';
+import { queryCompressionSupport, uploadColourImage, uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
 import { createCube } from '../mesh/cube';
 import { computeFaceFrames } from '../mesh/face-tangents';
 import { VERTEX_ATTRIBUTES, interleave } from '../mesh/vertex-layout';
 import { composeShader, defineLines } from '../shader/compose';
 import { CHUNKS, CUBE_FRAGMENT, CUBE_VERTEX } from '../shader/lesson-shaders';
 import type { DDSImage } from '../texture/dds';
+import type { NormalFormat } from '../texture/normal-formats';
 import { lightDirection, viewProjection } from './camera';
-import { definesFor, normalMapFor, uniformsFor, type NormalMapName, type Scene } from './scene';
+import { planPasses, type Pass, type Scene } from './scene';
+
+export interface RGBAImage {
+  width: number;
+  height: number;
+  /** Rows top to bottom, like the files; the renderer flips on upload. */
+  rgba: Uint8Array;
+}
 
 /** Where the renderer gets its CPU-side textures; it keeps them, to rebuild after a context loss. */
 export interface TextureSource {
   /** The colour texture, already flipped for GL (v = 0 at the bottom). */
   colour: TexImageSource & { width: number; height: number };
-  /** The normal map if it is loaded; null while it is on its way (the renderer then waits). */
-  normalMap(name: NormalMapName): DDSImage | null;
+  /** A normal map, or null while it is on its way (whoever brings it then asks for a frame). */
+  normalMap(format: NormalFormat): DDSImage | null;
+  /** The per-texel error of a normal map as a colour ramp, or null while it is on its way. */
+  errorImage(format: NormalFormat): RGBAImage | null;
 }
 
 export interface RendererStatus {
-  /** How the normal map on screen reached the GPU, or null when no effect needs it. */
-  normalMap: UploadedTexture | null;
-  /** Uniforms the app sets that the current program does not declare. */
+  /** How each pass's normal map reached the GPU, in pass order; null for a pass that reads none. */
+  normalMaps: Array<UploadedTexture | null>;
+  /** Uniforms the app sets that the programs do not declare. */
   missingUniforms: string[];
   /** The last program build failure, or null. While set, the last good program keeps drawing. */
   error: ShaderCompileError | null;
@@ -43,7 +56,7 @@ export interface RendererStatus {
 
 export interface RendererOptions {
   canvas: HTMLCanvasElement;
-  assets: TextureSource;
+  source: TextureSource;
   scene: Scene;
   /** Called whenever what the page should say changes (texture path, warnings, errors, loss). */
   onStatus?: (status: RendererStatus) => void;
@@ -60,9 +73,11 @@ export interface RendererStats {
 
 const AMBIENT = 0.12;
 const IDENTITY = mat4.create();
+const UNIT = { colour: 0, normals: 1, error: 2 } as const;
 
-function variantKey(scene: Scene): string {
-  return defineLines(definesFor(scene.effects)).join('\n');
+interface PlannedPass extends Pass {
+  /** The #define text: the program cache's key. */
+  key: string;
 }
 
 interface GpuState {
@@ -70,38 +85,38 @@ interface GpuState {
   support: CompressionSupport;
   mesh: GpuMesh;
   programs: Map<string, BuiltProgram>;
+  /** Variants that failed to build, so a broken one is tried once, not every frame. */
+  failures: Map<string, ShaderCompileError>;
   colour: UploadedTexture;
-  normalMaps: Map<NormalMapName, UploadedTexture>;
+  normalMaps: Map<NormalFormat, UploadedTexture>;
+  errorImages: Map<NormalFormat, UploadedTexture>;
 }
 
 export class Renderer {
   readonly stats: RendererStats = { frames: 0, programBuilds: 0, textureUploads: 0, contextRestores: 0 };
   private gpu: GpuState | null = null;
   private scene: Scene;
-  /** The #define text of the scene's effects: the program cache's key. */
-  private variantKey: string;
+  private passes: PlannedPass[] = [];
+  private source: TextureSource;
   private pending = 0;
-  private lastGood: BuiltProgram | null = null;
-  private status: RendererStatus = { normalMap: null, missingUniforms: [], error: null, contextLost: false };
+  private waiting = false;
+  private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, contextLost: false };
+  private readonly canvas: HTMLCanvasElement;
+  private readonly onStatus: (status: RendererStatus) => void;
+  private readonly onFrame: () => void;
   private readonly context: ReturnType<typeof createContext>;
   private readonly vertices: Float32Array;
   private readonly indices: Uint16Array;
   private readonly viewProjection = mat4.create();
   private readonly light = vec3.create();
 
-  private readonly canvas: HTMLCanvasElement;
-  private readonly assets: TextureSource;
-  private readonly onStatus: (status: RendererStatus) => void;
-  private readonly onFrame: () => void;
-
   constructor(options: RendererOptions) {
     this.canvas = options.canvas;
-    this.assets = options.assets;
+    this.source = options.source;
     this.onStatus = options.onStatus ?? (() => {});
     this.onFrame = options.onFrame ?? (() => {});
-    const scene = options.scene;
-    this.scene = scene;
-    this.variantKey = variantKey(scene);
+    this.scene = options.scene;
+    this.passes = plan(options.scene);
     // The lesson's start-up step: per-face N and T from positions and UVs, then one interleaved buffer.
     const cube = createCube();
     const frames = computeFaceFrames(cube);
@@ -112,7 +127,6 @@ export class Renderer {
         cancelAnimationFrame(this.pending);
         this.pending = 0;
         this.gpu = null; // every GL object died with the context
-        this.lastGood = null;
         this.report({ contextLost: true });
       },
       onRestored: (gl) => {
@@ -130,13 +144,30 @@ export class Renderer {
     return this.context.gl;
   }
 
+  /** True while the last frame asked for could not be drawn for want of a texture. */
+  get isWaiting(): boolean {
+    return this.waiting;
+  }
+
   get currentStatus(): Readonly<RendererStatus> {
     return this.status;
   }
 
   setScene(scene: Scene): void {
     this.scene = scene;
-    this.variantKey = variantKey(scene);
+    this.passes = plan(scene);
+    this.requestFrame();
+  }
+
+  /** Switches to other textures (a map the user brought): the old ones leave the GPU. */
+  setSource(source: TextureSource): void {
+    this.source = source;
+    const gpu = this.gpu;
+    if (gpu) {
+      for (const texture of [...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(texture.texture);
+      gpu.normalMaps.clear();
+      gpu.errorImages.clear();
+    }
     this.requestFrame();
   }
 
@@ -152,32 +183,28 @@ export class Renderer {
   dispose(): void {
     cancelAnimationFrame(this.pending);
     this.pending = 0;
-    this.releaseGpu();
+    const gpu = this.gpu;
+    if (gpu) {
+      gpu.mesh.dispose();
+      for (const built of gpu.programs.values()) gpu.gl.deleteProgram(built.program);
+      for (const texture of [gpu.colour, ...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(texture.texture);
+      this.gpu = null;
+    }
     this.context.dispose();
   }
 
   private init(gl: WebGL2RenderingContext): void {
-    const colour = uploadColourImage(gl, this.assets.colour);
     this.gpu = {
       gl,
       support: queryCompressionSupport(gl),
       mesh: new GpuMesh(gl, this.vertices, this.indices),
       programs: new Map(),
-      colour,
+      failures: new Map(),
+      colour: uploadColourImage(gl, this.source.colour),
       normalMaps: new Map(),
+      errorImages: new Map(),
     };
     this.stats.textureUploads++;
-  }
-
-  private releaseGpu(): void {
-    const gpu = this.gpu;
-    if (!gpu) return;
-    gpu.mesh.dispose();
-    for (const built of gpu.programs.values()) gpu.gl.deleteProgram(built.program);
-    gpu.gl.deleteTexture(gpu.colour.texture);
-    for (const texture of gpu.normalMaps.values()) gpu.gl.deleteTexture(texture.texture);
-    this.gpu = null;
-    this.lastGood = null;
   }
 
   private report(change: Partial<RendererStatus>): void {
@@ -185,91 +212,124 @@ export class Renderer {
     this.onStatus(this.status);
   }
 
-  /** The program for the scene's effects, built and cached on first use. */
-  private programFor(gpu: GpuState): BuiltProgram | null {
-    let built = gpu.programs.get(this.variantKey);
-    if (!built) {
-      const defines = definesFor(this.scene.effects);
-      const vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines });
-      const fragment = composeShader({ name: CUBE_FRAGMENT.name, source: CUBE_FRAGMENT.source, chunks: CHUNKS, defines });
-      try {
-        built = buildProgram(gpu.gl, {
-          vertex,
-          fragment,
-          attributeLocations: Object.fromEntries(VERTEX_ATTRIBUTES.map((a) => [a.name, a.location])),
-        });
-      } catch (error) {
-        if (!(error instanceof ShaderCompileError)) throw error;
-        this.report({ error });
-        return this.lastGood;
-      }
-      this.stats.programBuilds++;
-      gpu.programs.set(this.variantKey, built);
-      // Set once, at start-up of this variant: which texture unit each sampler reads.
-      const { gl } = gpu;
-      gl.useProgram(built.program);
-      const colourSampler = built.uniforms.get('tex_diffuse');
-      if (colourSampler) gl.uniform1i(colourSampler, 0);
-      const normalSampler = built.uniforms.get('tex_normals');
-      if (normalSampler) gl.uniform1i(normalSampler, 1);
+  /** The program for a pass, built and cached on first use; null if it does not build. */
+  private programFor(gpu: GpuState, pass: PlannedPass): BuiltProgram | null {
+    let built = gpu.programs.get(pass.key);
+    if (built) return built;
+    if (gpu.failures.has(pass.key)) return null;
+    const vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
+    const fragment = composeShader({ name: CUBE_FRAGMENT.name, source: CUBE_FRAGMENT.source, chunks: CHUNKS, defines: pass.defines });
+    try {
+      built = buildProgram(gpu.gl, {
+        vertex,
+        fragment,
+        attributeLocations: Object.fromEntries(VERTEX_ATTRIBUTES.map((a) => [a.name, a.location])),
+      });
+    } catch (error) {
+      if (!(error instanceof ShaderCompileError)) throw error;
+      gpu.failures.set(pass.key, error);
+      return null;
     }
-    if (built !== this.lastGood) {
-      this.lastGood = built;
-      this.report({ error: null, missingUniforms: missingUniforms(built, uniformsFor(this.scene.effects)) });
+    this.stats.programBuilds++;
+    gpu.programs.set(pass.key, built);
+    // Set once, when this variant starts: which texture unit each sampler reads.
+    const { gl } = gpu;
+    gl.useProgram(built.program);
+    const samplers: Array<[string, number]> = [['tex_diffuse', UNIT.colour], ['tex_normals', UNIT.normals], ['tex_error', UNIT.error]];
+    for (const [name, unit] of samplers) {
+      const location = built.uniforms.get(name);
+      if (location) gl.uniform1i(location, unit);
     }
     return built;
   }
 
-  /** The scene's normal map on the GPU; null when it needs none; 'waiting' while it loads. */
-  private normalMapTexture(gpu: GpuState): UploadedTexture | null | 'waiting' {
-    const which = normalMapFor(this.scene.effects);
-    if (!which) return null;
-    let texture = gpu.normalMaps.get(which);
-    if (!texture) {
-      const image = this.assets.normalMap(which);
-      if (!image) return 'waiting';
-      texture = uploadDDS(gpu.gl, image, gpu.support);
-      gpu.normalMaps.set(which, texture);
-      this.stats.textureUploads++;
+  /** Every texture the passes read, uploading what is new; null while one is still on its way. */
+  private texturesFor(gpu: GpuState): Array<{ normalMap: UploadedTexture | null; errorImage: UploadedTexture | null }> | null {
+    const out = [];
+    for (const pass of this.passes) {
+      let normalMap: UploadedTexture | null = null;
+      let errorImage: UploadedTexture | null = null;
+      if (pass.format && pass.reads.normalMap) {
+        normalMap = gpu.normalMaps.get(pass.format) ?? null;
+        if (!normalMap) {
+          const image = this.source.normalMap(pass.format);
+          if (!image) return null;
+          normalMap = uploadDDS(gpu.gl, image, gpu.support);
+          gpu.normalMaps.set(pass.format, normalMap);
+          this.stats.textureUploads++;
+        }
+      }
+      if (pass.format && pass.reads.errorImage) {
+        errorImage = gpu.errorImages.get(pass.format) ?? null;
+        if (!errorImage) {
+          const image = this.source.errorImage(pass.format);
+          if (!image) return null;
+          errorImage = uploadRGBA(gpu.gl, image, { nearest: true });
+          gpu.errorImages.set(pass.format, errorImage);
+          this.stats.textureUploads++;
+        }
+      }
+      out.push({ normalMap, errorImage });
     }
-    return texture;
+    return out;
   }
 
   private draw(): void {
     const gpu = this.gpu;
     if (!gpu || gpu.gl.isContextLost()) return;
+    const textures = this.texturesFor(gpu);
+    this.waiting = textures === null;
+    if (!textures) return; // keep the last frame until the source brings what is missing
     const { gl } = gpu;
-    const normalMap = this.normalMapTexture(gpu);
-    // Until the map arrives, draw nothing: the canvas keeps showing the last frame.
-    // Whoever supplies the map asks for a frame when it lands.
-    if (normalMap === 'waiting') return;
-    if (normalMap !== this.status.normalMap) this.report({ normalMap });
-    this.fitCanvas();
-    const built = this.programFor(gpu);
+    const programs = this.passes.map((pass) => this.programFor(gpu, pass));
+    const failed = this.passes.findIndex((_, i) => !programs[i]);
+    const next: RendererStatus = {
+      normalMaps: textures.map((t) => t.normalMap),
+      missingUniforms: [...new Set(this.passes.flatMap((pass, i) => (programs[i] ? missingUniforms(programs[i], pass.uniforms) : [])))],
+      error: failed >= 0 ? gpu.failures.get(this.passes[failed].key) ?? null : null,
+      contextLost: false,
+    };
+    if (!sameStatus(next, this.status)) this.report(next);
+    // A variant that does not build draws nothing: the canvas keeps the last good frame.
+    if (failed >= 0) return;
 
-    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    this.fitCanvas();
+    const { width, height } = this.canvas;
+    gl.viewport(0, 0, width, height);
+    gl.disable(gl.SCISSOR_TEST);
     gl.clearColor(0.07, 0.08, 0.1, 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    if (!built) return;
     gl.enable(gl.DEPTH_TEST);
     gl.enable(gl.CULL_FACE);
-    gl.useProgram(built.program);
-
+    gl.enable(gl.SCISSOR_TEST);
     const { view } = this.scene;
-    viewProjection(this.viewProjection, view, this.canvas.width / Math.max(1, this.canvas.height));
-    const u = built.uniforms;
-    gl.uniformMatrix4fv(u.get('u_model') ?? null, false, IDENTITY);
-    gl.uniformMatrix4fv(u.get('u_viewProjection') ?? null, false, this.viewProjection);
-    gl.uniform3fv(u.get('u_lightDirection') ?? null, lightDirection(this.light, view));
-    gl.uniform1f(u.get('u_ambient') ?? null, AMBIENT);
-
-    gl.activeTexture(gl.TEXTURE0);
-    gl.bindTexture(gl.TEXTURE_2D, gpu.colour.texture);
-    gl.activeTexture(gl.TEXTURE1);
-    gl.bindTexture(gl.TEXTURE_2D, normalMap?.texture ?? null);
-    gpu.mesh.draw();
+    viewProjection(this.viewProjection, view, width / Math.max(1, height));
+    lightDirection(this.light, view);
+    this.passes.forEach((pass, i) => {
+      const built = programs[i]!;
+      const x0 = Math.round(pass.from * width);
+      const x1 = Math.round(pass.to * width);
+      gl.scissor(x0, 0, x1 - x0, height);
+      gl.useProgram(built.program);
+      const u = built.uniforms;
+      gl.uniformMatrix4fv(u.get('u_model') ?? null, false, IDENTITY);
+      gl.uniformMatrix4fv(u.get('u_viewProjection') ?? null, false, this.viewProjection);
+      gl.uniform3fv(u.get('u_lightDirection') ?? null, this.light);
+      gl.uniform1f(u.get('u_ambient') ?? null, AMBIENT);
+      if (pass.reads.colour) this.bind(UNIT.colour, gpu.colour.texture);
+      if (pass.reads.normalMap) this.bind(UNIT.normals, textures[i].normalMap?.texture ?? null);
+      if (pass.reads.errorImage) this.bind(UNIT.error, textures[i].errorImage?.texture ?? null);
+      gpu.mesh.draw();
+    });
+    gl.disable(gl.SCISSOR_TEST);
     this.stats.frames++;
     this.onFrame();
+  }
+
+  private bind(unit: number, texture: WebGLTexture | null): void {
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, texture);
   }
 
   /** Matches the drawing buffer to the canvas's CSS size × devicePixelRatio. */
@@ -280,4 +340,14 @@ export class Renderer {
     if (this.canvas.width !== width) this.canvas.width = width;
     if (this.canvas.height !== height) this.canvas.height = height;
   }
+}
+
+function plan(scene: Scene): PlannedPass[] {
+  return planPasses(scene).map((pass) => ({ ...pass, key: defineLines(pass.defines).join('\n') }));
+}
+
+function sameStatus(a: RendererStatus, b: RendererStatus): boolean {
+  return a.error === b.error && a.contextLost === b.contextLost &&
+    a.normalMaps.length === b.normalMaps.length && a.normalMaps.every((t, i) => t === b.normalMaps[i]) &&
+    a.missingUniforms.join('\n') === b.missingUniforms.join('\n');
 }

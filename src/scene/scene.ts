@@ -4,28 +4,30 @@
  * an effect that is off.
  */
 
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+
 export interface Effects {
   /** N·L diffuse light (off: the colour texel alone). */
   diffuse: boolean;
   /** Perturb N with the normal map through TBN. */
   normalMap: boolean;
-  /** Read the Z-stripped map and rebuild z from x and y (needs normalMap). */
-  zFromXY: boolean;
+  /** Show each side's per-texel angular error as a colour ramp instead of the lit cube. */
+  errorView: boolean;
   /** Declare the sampler as the course text does (`tex_image`), to show its slip. */
   courseSamplerName: boolean;
 }
 
 export type EffectName = keyof Effects;
 
-export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'zFromXY', 'courseSamplerName'];
+export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName'];
 
-/** The #define each effect turns on in the shaders. */
-export const EFFECT_DEFINES: Readonly<Record<EffectName, string>> = {
-  diffuse: 'DIFFUSE',
-  normalMap: 'NORMAL_MAP',
-  zFromXY: 'Z_FROM_XY',
-  courseSamplerName: 'COURSE_SAMPLER_NAME',
-};
+/** Which normal map each side of the split view reads; `right: null` means no split. */
+export interface MapChoice {
+  left: NormalFormat;
+  right: NormalFormat | null;
+  /** Where the divider sits, as a fraction of the canvas width. */
+  divider: number;
+}
 
 export interface View {
   /** Camera orbit around the cube, degrees. */
@@ -42,9 +44,14 @@ export interface Scene {
   mesh: 'cube';
   effects: Effects;
   view: View;
+  maps: MapChoice;
 }
 
-export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, zFromXY: false, courseSamplerName: false };
+export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false };
+
+/** The lesson's extra objective, side by side: DXT1 on the left, Z-stripped DXT1 on the right. */
+export const DEFAULT_MAPS: Readonly<MapChoice> = { left: 'bc1', right: 'bc1-xy', divider: 0.5 };
+export const DIVIDER_LIMITS = [0.05, 0.95] as const;
 
 /** The course's "fixed camera": a three-quarter view that shows three faces. */
 export const DEFAULT_VIEW: Readonly<View> = { yaw: -35, pitch: 25, distance: 6, lightAzimuth: -50, lightElevation: 35 };
@@ -58,40 +65,71 @@ export const VIEW_LIMITS: Readonly<Record<keyof View, readonly [number, number]>
 };
 
 export function defaultScene(): Scene {
-  return { mesh: 'cube', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW } };
+  return { mesh: 'cube', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS } };
 }
 
-/** Effects as they take part in drawing: z-from-xy means nothing without the normal map. */
-export function activeEffects(effects: Effects): Effects {
-  return { ...effects, zFromXY: effects.normalMap && effects.zFromXY };
+/**
+ * One draw of the cube into a vertical strip of the canvas, with everything it needs: the
+ * renderer builds exactly these programs and textures, and sets exactly these uniforms.
+ */
+export interface Pass {
+  /** The strip, as fractions of the canvas width: [from, to). */
+  from: number;
+  to: number;
+  /** The normal map this pass reads or shows the error of; null when it reads none. */
+  format: NormalFormat | null;
+  reads: { colour: boolean; normalMap: boolean; errorImage: boolean };
+  /** One #define per effect the pass simulates, and nothing else. */
+  defines: Record<string, boolean>;
+  /** The uniforms the app sets for this pass: what its program must declare. */
+  uniforms: string[];
 }
 
-/** One #define per active effect, and nothing else. */
-export function definesFor(effects: Effects): Record<string, boolean> {
-  const active = activeEffects(effects);
-  return Object.fromEntries(EFFECT_NAMES.filter((name) => active[name]).map((name) => [EFFECT_DEFINES[name], true]));
+function passFor(effects: Effects, format: NormalFormat, from: number, to: number): Pass {
+  const normalMap = effects.normalMap;
+  const errorView = normalMap && effects.errorView; // the error of a map nobody reads means nothing
+  const layout = NORMAL_FORMATS[format].layout;
+  const defines: Record<string, boolean> = {};
+  const uniforms = ['u_model', 'u_viewProjection'];
+  if (errorView) {
+    defines.ERROR_VIEW = true;
+    uniforms.push('tex_error');
+  } else {
+    if (effects.diffuse) {
+      defines.DIFFUSE = true;
+      uniforms.push('u_lightDirection', 'u_ambient');
+    }
+    if (normalMap) {
+      defines.NORMAL_MAP = true;
+      if (layout === 'xy-rg') defines.Z_FROM_XY = true;
+      if (layout === 'xy-ag') defines.NORMAL_XY_AG = true;
+      uniforms.push('tex_normals');
+    }
+    if (effects.courseSamplerName) defines.COURSE_SAMPLER_NAME = true;
+    // The app always sets this name; COURSE_SAMPLER_NAME shows what happens when the shader says otherwise.
+    uniforms.push('tex_diffuse');
+  }
+  return {
+    from,
+    to,
+    format: normalMap ? format : null,
+    reads: { colour: !errorView, normalMap: normalMap && !errorView, errorImage: errorView },
+    defines,
+    uniforms,
+  };
 }
 
-/** The lesson's two normal maps: RGB in BC1, and Z-stripped (blue zeroed) in BC1. */
-export type NormalMapName = 'bc1' | 'bc1-xy';
-
-/** Which normal map the scene needs on the GPU, if any. */
-export function normalMapFor(effects: Effects): NormalMapName | null {
-  const active = activeEffects(effects);
-  if (!active.normalMap) return null;
-  return active.zFromXY ? 'bc1-xy' : 'bc1';
-}
-
-/** The uniforms the app sets for these effects: what the linked program must declare. */
-export function uniformsFor(effects: Effects): string[] {
-  const active = activeEffects(effects);
-  return [
-    'u_model',
-    'u_viewProjection',
-    'tex_diffuse', // the app always sets this name; COURSE_SAMPLER_NAME shows what happens when the shader says otherwise
-    ...(active.normalMap ? ['tex_normals'] : []),
-    ...(active.diffuse ? ['u_lightDirection', 'u_ambient'] : []),
-  ];
+/**
+ * The passes a scene needs: two strips when the split view compares two maps that are read,
+ * otherwise one pass over the whole canvas.
+ */
+export function planPasses(scene: Pick<Scene, 'effects' | 'maps'>): Pass[] {
+  const { effects, maps } = scene;
+  if (!effects.normalMap || maps.right === null || maps.right === maps.left) {
+    return [passFor(effects, maps.left, 0, 1)];
+  }
+  const divider = Math.min(DIVIDER_LIMITS[1], Math.max(DIVIDER_LIMITS[0], maps.divider));
+  return [passFor(effects, maps.left, 0, divider), passFor(effects, maps.right, divider, 1)];
 }
 
 /** Angles wrapped to (−180, 180], the rest clamped to VIEW_LIMITS; anything not finite → default. */

@@ -37,6 +37,8 @@ export interface BC1EncodeOptions {
   metric?: BC1Metric;
   /** For BC3's colour half, which GPUs always decode in four-colour mode. */
   fourColourOnly?: boolean;
+  /** Called every few block rows with the fraction of the image done. */
+  onProgress?: (fraction: number) => void;
 }
 
 /** For each 8-bit target, the endpoint codes (e0, e1) whose 1/3 point decodes nearest to it. */
@@ -458,6 +460,7 @@ export function encodeBC1(
       readBlock(rgba, width, height, bx, by, texels);
       encoder.encode(texels, out, (by * bw + bx) * BC1_BLOCK_BYTES);
     }
+    if (options.onProgress && (by % 8 === 7 || by === bh - 1)) options.onProgress((by + 1) / bh);
   }
   return out;
 }

@@ -87,7 +87,14 @@ export class BC4BlockEncoder {
 }
 
 /** Encodes one channel (`channel` of each RGBA texel) of an image to BC4 blocks. */
-export function encodeBC4Channel(rgba: Uint8Array, width: number, height: number, channel: number, quality: BC4Quality = 'fast'): Uint8Array {
+export function encodeBC4Channel(
+  rgba: Uint8Array,
+  width: number,
+  height: number,
+  channel: number,
+  quality: BC4Quality = 'fast',
+  onProgress?: (fraction: number) => void,
+): Uint8Array {
   const bw = blocksAcross(width);
   const bh = blocksAcross(height);
   const out = new Uint8Array(bw * bh * 8);
@@ -98,6 +105,7 @@ export function encodeBC4Channel(rgba: Uint8Array, width: number, height: number
       readBlock(rgba, width, height, bx, by, values, channel, 1);
       encoder.encode(values, out, (by * bw + bx) * 8);
     }
+    if (onProgress && (by % 8 === 7 || by === bh - 1)) onProgress((by + 1) / bh);
   }
   return out;
 }

@@ -59,24 +59,35 @@ function packForFormat(field: NormalField, format: NormalFormat): Uint8Array {
   return rgba;
 }
 
-/** Encodes one level. Returns the bytes of that level in the format's GPU layout. */
-export function encodeNormalLevel(field: NormalField, format: NormalFormat, quality: EncodeQuality = 'high'): Uint8Array {
+/**
+ * Encodes one level. Returns the bytes of that level in the format's GPU layout.
+ * `onProgress` hears the fraction of the level done, every few block rows.
+ */
+export function encodeNormalLevel(
+  field: NormalField,
+  format: NormalFormat,
+  quality: EncodeQuality = 'high',
+  onProgress: (fraction: number) => void = () => {},
+): Uint8Array {
   const { width, height } = field;
   const texels = packForFormat(field, format);
+  const firstHalf = (f: number) => onProgress(f / 2);
+  const secondHalf = (f: number) => onProgress(0.5 + f / 2);
   switch (format) {
     case 'rgba8':
+      onProgress(1);
       return texels;
     case 'bc1':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal' });
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal', onProgress });
     case 'bc1-xy':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy' });
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy', onProgress });
     case 'bc3n': {
-      const alpha = encodeBC4Channel(texels, width, height, 3, quality);
-      const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true });
+      const alpha = encodeBC4Channel(texels, width, height, 3, quality, firstHalf);
+      const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true, onProgress: secondHalf });
       return interleaveBlocks(alpha, colour);
     }
     case 'bc5':
-      return interleaveBlocks(encodeBC4Channel(texels, width, height, 0, quality), encodeBC4Channel(texels, width, height, 1, quality));
+      return interleaveBlocks(encodeBC4Channel(texels, width, height, 0, quality, firstHalf), encodeBC4Channel(texels, width, height, 1, quality, secondHalf));
   }
 }
 
@@ -132,8 +143,11 @@ export function encodeNormalMap(field: NormalField, options: EncodeNormalMapOpti
   const total = chain.reduce((sum, level) => sum + level.width * level.height, 0);
   let done = 0;
   const levels = chain.map((level) => {
-    const data = encodeNormalLevel(level, options.format, options.quality ?? 'high');
-    done += level.width * level.height;
+    const texels = level.width * level.height;
+    const data = encodeNormalLevel(level, options.format, options.quality ?? 'high', (fraction) => {
+      options.onProgress?.((done + fraction * texels) / total);
+    });
+    done += texels;
     if (options.onProgress?.(done / total) === false) throw new EncodeCancelled('Encoding was cancelled.');
     return { width: level.width, height: level.height, data };
   });

@@ -3,26 +3,36 @@
  * sentences. The page renders each as text (never as markup: some carry compiler logs).
  */
 import type { RendererStatus } from '../scene/renderer';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 
 export interface Message {
   kind: 'info' | 'warning' | 'error';
   text: string;
 }
 
-const kib = (bytes: number) => `${(bytes / 1024).toFixed(1)} KiB`;
+export const kib = (bytes: number) => `${(bytes / 1024).toFixed(1)} KiB`;
 
-export function statusMessages(status: Readonly<RendererStatus>): Message[] {
+export function statusMessages(status: Readonly<RendererStatus>, formats: ReadonlyArray<NormalFormat | null>): Message[] {
   const messages: Message[] = [];
   if (status.contextLost) {
     messages.push({ kind: 'warning', text: 'The GPU context was lost. Waiting for the browser to give it back; everything will be rebuilt.' });
   }
-  const map = status.normalMap;
-  if (map?.path === 'compressed') {
-    messages.push({ kind: 'info', text: `Normal map: DXT1 (BC1) uploaded compressed with compressedTexImage2D as ${map.internalFormat}, all mip levels, ${kib(map.gpuBytes)} on the GPU.` });
-  } else if (map) {
-    messages.push({ kind: 'warning', text: `This GPU cannot sample DXT1 (no WEBGL_compressed_texture_s3tc), as on many phones. The map was decoded on the CPU and uploaded as ${map.internalFormat}: the same texels, ${kib(map.gpuBytes)} on the GPU instead of an eighth of that.` });
-  } else {
-    messages.push({ kind: 'info', text: 'No normal map: the effect is off, so no normal-map texture is on the GPU.' });
+  const sides = status.normalMaps.length > 1 ? ['Left', 'Right'] : [''];
+  status.normalMaps.forEach((map, i) => {
+    const format = formats[i];
+    const side = sides[i] ? `${sides[i]}: ` : '';
+    if (!map || !format) return;
+    const label = NORMAL_FORMATS[format].label;
+    if (map.path === 'compressed') {
+      messages.push({ kind: 'info', text: `${side}${label} uploaded compressed with compressedTexImage2D as ${map.internalFormat}, all mip levels, ${kib(map.gpuBytes)} on the GPU.` });
+    } else if (map.internalFormat === 'RGBA8' && format === 'rgba8') {
+      messages.push({ kind: 'info', text: `${side}${label} uploaded as RGBA8, ${kib(map.gpuBytes)} on the GPU.` });
+    } else {
+      messages.push({ kind: 'warning', text: `${side}this GPU cannot sample ${label} (its compressed-texture extension is missing, as on many phones). The map was decoded on the CPU and uploaded as ${map.internalFormat}: the same texels, ${kib(map.gpuBytes)} on the GPU.` });
+    }
+  });
+  if (status.normalMaps.every((map) => !map)) {
+    messages.push({ kind: 'info', text: 'No normal map is read: no normal-map texture is on the GPU.' });
   }
   for (const name of status.missingUniforms) {
     const why = name === 'tex_diffuse'
@@ -33,7 +43,7 @@ export function statusMessages(status: Readonly<RendererStatus>): Message[] {
   if (status.error) {
     const where = status.error.diagnostics[0]?.at;
     const place = where ? ` (${where.file}, line ${where.line})` : '';
-    messages.push({ kind: 'error', text: `${status.error.message}${place}. The last good shader keeps drawing.` });
+    messages.push({ kind: 'error', text: `${status.error.message}${place}. The last good image stays.` });
   }
   return messages;
 }

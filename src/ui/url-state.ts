@@ -1,10 +1,11 @@
 /**
  * The view's state in the URL query, so a teacher can link to exactly what the class should see:
- *   ?yaw=-35&pitch=25&dist=4.6&laz=-50&lel=35&fx=diffuse,normalMap
+ *   ?yaw=-35&pitch=25&dist=6&laz=-50&lel=35&fx=diffuse,normalMap&left=bc1&right=bc1-xy&split=0.5
  * Only values that differ from the defaults are written. The query is untrusted: every value is
  * parsed as a number or a known effect name, clamped, and anything else is dropped with a note.
  */
-import { clampView, DEFAULT_EFFECTS, DEFAULT_VIEW, EFFECT_NAMES, type Effects, type EffectName, type View } from '../scene/scene';
+import { clampView, DEFAULT_EFFECTS, DEFAULT_MAPS, DEFAULT_VIEW, DIVIDER_LIMITS, EFFECT_NAMES, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
+import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
 
 const VIEW_PARAMS: ReadonlyArray<readonly [keyof View, string]> = [
   ['yaw', 'yaw'],
@@ -17,6 +18,7 @@ const VIEW_PARAMS: ReadonlyArray<readonly [keyof View, string]> = [
 export interface ViewState {
   view: View;
   effects: Effects;
+  maps: MapChoice;
 }
 
 export interface ParsedViewState extends ViewState {
@@ -29,9 +31,10 @@ const MAX_QUERY_LENGTH = 2000;
 export function parseViewQuery(search: string): ParsedViewState {
   const view = { ...DEFAULT_VIEW };
   const effects = { ...DEFAULT_EFFECTS };
+  const maps = { ...DEFAULT_MAPS };
   const problems: string[] = [];
   if (search.length > MAX_QUERY_LENGTH) {
-    return { view, effects, problems: ['The link’s settings are too long to be real; the default view is shown.'] };
+    return { view, effects, maps, problems: ['The link’s settings are too long to be real; the default view is shown.'] };
   }
   const params = new URLSearchParams(search);
   for (const [key, param] of VIEW_PARAMS) {
@@ -49,7 +52,25 @@ export function parseViewQuery(search: string): ParsedViewState {
       else problems.push('Ignored an unknown effect name in fx.');
     }
   }
-  return { view: clampView(view), effects, problems };
+  const isFormat = (value: string): value is NormalFormat => (NORMAL_FORMAT_NAMES as readonly string[]).includes(value);
+  const left = params.get('left');
+  if (left !== null) {
+    if (isFormat(left)) maps.left = left;
+    else problems.push('Ignored left: not a normal-map format.');
+  }
+  const right = params.get('right');
+  if (right !== null) {
+    if (right === 'none') maps.right = null;
+    else if (isFormat(right)) maps.right = right;
+    else problems.push('Ignored right: not a normal-map format.');
+  }
+  const split = params.get('split');
+  if (split !== null) {
+    const value = Number(split);
+    if (split.trim() !== '' && Number.isFinite(value)) maps.divider = Math.min(DIVIDER_LIMITS[1], Math.max(DIVIDER_LIMITS[0], value));
+    else problems.push('Ignored split: not a number.');
+  }
+  return { view: clampView(view), effects, maps, problems };
 }
 
 function formatNumber(value: number): string {
@@ -64,6 +85,9 @@ export function formatViewQuery(state: ViewState): string {
   if (EFFECT_NAMES.some((name) => state.effects[name] !== DEFAULT_EFFECTS[name])) {
     params.set('fx', EFFECT_NAMES.filter((name) => state.effects[name]).join(','));
   }
+  if (state.maps.left !== DEFAULT_MAPS.left) params.set('left', state.maps.left);
+  if (state.maps.right !== DEFAULT_MAPS.right) params.set('right', state.maps.right ?? 'none');
+  if (formatNumber(state.maps.divider) !== formatNumber(DEFAULT_MAPS.divider)) params.set('split', formatNumber(state.maps.divider));
   const query = params.toString().replace(/%2C/g, ',');
   return query ? `?${query}` : '';
 }

@@ -31,9 +31,11 @@ test.describe('the lesson’s cube', () => {
     await openLesson(page);
     const calls = await page.evaluate(() => (window as unknown as { compressedCalls: Array<{ level: number; format: number; width: number }> }).compressedCalls);
     const DXT1 = 0x83f0; // COMPRESSED_RGB_S3TC_DXT1_EXT
-    expect(calls.map((c) => c.level)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8, 9]);
+    // Two maps, DXT1 and Z-stripped DXT1, each with its ten levels 512 … 1.
+    const levels = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9];
+    expect(calls.map((c) => c.level)).toEqual([...levels, ...levels]);
     expect(calls.every((c) => c.format === DXT1)).toBe(true);
-    expect(calls[0].width).toBe(512);
+    expect(calls.filter((c) => c.level === 0).map((c) => c.width)).toEqual([512, 512]);
     await expect(page.locator('#status')).toContainText('COMPRESSED_RGB_S3TC_DXT1_EXT');
   });
 
@@ -46,6 +48,7 @@ test.describe('the lesson’s cube', () => {
     const flat = await canvasShot(page);
     expect(differingFraction(mapped, flat)).toBeGreaterThan(0.05);
     await expect(page.locator('#status')).toContainText('no normal-map texture is on the GPU');
+    await expect(page.locator('#divider')).toBeHidden();
   });
 
   test('draws nothing while nothing changes', async ({ page }) => {
@@ -112,25 +115,30 @@ test.describe('the lesson’s cube', () => {
   });
 });
 
-test('a normal map that arrives broken gives a message, and the last image stays', async ({ page }) => {
-  await page.route('**/wavy-bc1-xy.dds', (route) => route.fulfill({ status: 200, body: 'not a DDS file at all, just text. '.repeat(10) }));
+test('a map that cannot be made gives a message, and the last image stays', async ({ page }) => {
+  // The source the workbench encodes BC5 from arrives as garbage.
+  await page.route('**/wavy-normal.png', (route) => route.fulfill({ status: 200, body: 'not a PNG at all. '.repeat(20) }));
   await openLesson(page);
   const before = await canvasShot(page);
-  await page.getByLabel(/Z-stripped map/).check();
-  await expect(page.locator('#status li.error')).toContainText('does not start with "DDS "');
+  await page.getByLabel('Right', { exact: true }).selectOption('bc5');
+  await expect(page.locator('#work-messages')).toContainText('BC5 (RGTC2) of wavy: This file is not an image the browser can decode');
   await settle(page);
   expect(differingFraction(before, await canvasShot(page))).toBe(0);
-  // Turning the effect back off returns to a map that works.
-  await page.getByLabel(/Z-stripped map/).uncheck();
-  await settle(page);
+  await expect(page.locator('#label-right')).toContainText('could not be measured');
+  // Another format still works.
+  const frame = await frames(page);
+  await page.getByLabel('Right', { exact: true }).selectOption('bc1');
+  await nextFrame(page, frame);
   expect(await glError(page)).toBe(0);
 });
 
 test.describe('camera, light and the URL', () => {
-  test('the query sets the view and the effects', async ({ page }) => {
-    await openLesson(page, '?yaw=60&pitch=-20&fx=diffuse');
+  test('the query sets the view, the effects and the maps', async ({ page }) => {
+    await openLesson(page, '?yaw=60&pitch=-20&fx=diffuse&left=bc5&right=none');
     await expect(page.getByLabel('Normal map through TBN')).not.toBeChecked();
     await expect(page.getByLabel(/Diffuse light/)).toBeChecked();
+    await expect(page.getByLabel('Left', { exact: true })).toHaveValue('bc5');
+    await expect(page.getByLabel('Right', { exact: true })).toHaveValue('none');
     const view = await page.evaluate(() => window.normalMapLab!.scene().view);
     expect(view).toMatchObject({ yaw: 60, pitch: -20 });
   });
@@ -138,9 +146,10 @@ test.describe('camera, light and the URL', () => {
   test('dragging orbits the camera and the URL follows', async ({ page }) => {
     await openLesson(page);
     const box = (await page.locator('#view').boundingBox())!;
-    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    // Away from the divider, which has its own drag.
+    await page.mouse.move(box.x + box.width / 4, box.y + box.height / 2);
     await page.mouse.down();
-    await page.mouse.move(box.x + box.width / 2 + 100, box.y + box.height / 2, { steps: 5 });
+    await page.mouse.move(box.x + box.width / 4 + 100, box.y + box.height / 2, { steps: 5 });
     await page.mouse.up();
     await settle(page);
     const view = await page.evaluate(() => window.normalMapLab!.scene().view);

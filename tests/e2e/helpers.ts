@@ -33,9 +33,12 @@ export async function nextFrame(page: Page, before: number): Promise<void> {
   await settle(page);
 }
 
+/** The canvas as drawn, without the labels and divider laid over it. */
 export async function canvasShot(page: Page): Promise<PNG> {
-  return PNG.sync.read(await page.locator('#view').screenshot());
+  return PNG.sync.read(await page.locator('#view').screenshot({ style: CANVAS_ONLY }));
 }
+
+export const CANVAS_ONLY = '.side-label, .divider { visibility: hidden !important; }';
 
 /** Fraction of pixels that differ beyond pixelmatch's colour threshold. */
 export function differingFraction(a: PNG, b: PNG, threshold = 0.1): number {

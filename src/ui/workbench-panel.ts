@@ -1,0 +1,127 @@
+/**
+ * The workbench's numbers, as DOM: the error table of every format measured, the gain of
+ * Z-stripping over plain DXT1, the error by tilt, the flat error pictures and the legend.
+ * All text goes in with textContent: map names come from the user's files.
+ */
+import { ERROR_RAMP_TOP_DEGREES, rampGradientCSS } from '../texture/error-ramp';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { TILT_BANDS } from '../texture/normal-error';
+import type { MapSet, Variant } from '../workbench/map-set';
+import { kib } from './messages';
+
+const degrees = (x: number) => (Number.isFinite(x) ? `${x.toFixed(2)}°` : '—');
+
+function cell(row: HTMLTableRowElement, text: string, header = false): HTMLTableCellElement {
+  const element = document.createElement(header ? 'th' : 'td');
+  if (header) element.scope = 'row';
+  element.textContent = text;
+  row.append(element);
+  return element;
+}
+
+/** A file name made only of safe characters, from whatever the user's file was called. */
+export function safeFileName(name: string): string {
+  const stem = name.replace(/\.[^.]*$/, '').replace(/[^\w-]+/g, '_').replace(/^_+|_+$/g, '').slice(0, 60);
+  return stem || 'normal-map';
+}
+
+function download(variant: Variant, set: MapSet): void {
+  const url = URL.createObjectURL(new Blob([variant.dds as BlobPart], { type: 'image/vnd-ms.dds' }));
+  const link = document.createElement('a');
+  link.href = url;
+  link.download = `${safeFileName(set.name)}-${variant.format}.dds`;
+  link.click();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+export function gpuBytes(variant: Variant): number {
+  return variant.image.levels.reduce((sum, level) => sum + level.data.byteLength, 0);
+}
+
+/** "DXT1 (BC1) · 4 bpp · 170.7 KiB · mean 0.72° · max 3.44°" — a side's label. */
+export function sideLabel(set: MapSet, format: NormalFormat): string {
+  const info = NORMAL_FORMATS[format];
+  const variant = set.variant(format);
+  const parts = [info.label, `${info.bitsPerTexel} bits/texel`];
+  if (variant) parts.push(kib(gpuBytes(variant)), `mean ${degrees(variant.stats.mean)}`, `max ${degrees(variant.stats.max)}`);
+  else parts.push(set.failure(format) ? 'could not be measured' : 'measuring…');
+  return parts.join(' · ');
+}
+
+export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
+  const body = table.tBodies[0];
+  const rows = NORMAL_FORMAT_NAMES.filter((format) => set.variant(format)).map((format) => {
+    const variant = set.variant(format)!;
+    const row = document.createElement('tr');
+    row.dataset.format = format;
+    cell(row, NORMAL_FORMATS[format].label, true);
+    cell(row, String(NORMAL_FORMATS[format].bitsPerTexel));
+    cell(row, kib(gpuBytes(variant)));
+    for (const value of [variant.stats.mean, variant.stats.rms, variant.stats.p99, variant.stats.max]) cell(row, degrees(value));
+    const texels = variant.image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
+    cell(row, variant.encodeMs === null ? 'given file' : `${variant.quality}: ${variant.encodeMs.toFixed(0)} ms (${(texels / variant.encodeMs / 1000).toFixed(2)} MPix/s)`);
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.textContent = 'Download';
+    button.setAttribute('aria-label', `Download ${NORMAL_FORMATS[format].label} as DDS`);
+    button.addEventListener('click', () => download(variant, set));
+    cell(row, '').append(button);
+    return row;
+  });
+  body.replaceChildren(...rows);
+}
+
+/** How much Z-stripping changes DXT1's mean error, in words; empty until both are measured. */
+export function gainSentence(set: MapSet): string {
+  const plain = set.variant('bc1');
+  const stripped = set.variant('bc1-xy');
+  if (!plain || !stripped) return '';
+  const change = (stripped.stats.mean - plain.stats.mean) / plain.stats.mean;
+  const verb = change < 0 ? 'lowers' : 'raises';
+  return `On this map, Z-stripping ${verb} DXT1's mean angular error by ${Math.abs(change * 100).toFixed(1)} % ` +
+    `(${degrees(plain.stats.mean)} → ${degrees(stripped.stats.mean)}) and changes the worst texel from ` +
+    `${degrees(plain.stats.max)} to ${degrees(stripped.stats.max)}, at the same 4 bits per texel.`;
+}
+
+export function renderTilt(table: HTMLTableElement, set: MapSet): void {
+  const variants = NORMAL_FORMAT_NAMES.map((format) => set.variant(format)).filter((v): v is Variant => v !== null);
+  const head = document.createElement('tr');
+  cell(head, 'Format', true).scope = 'col';
+  for (const [from, to] of TILT_BANDS) cell(head, `${from}–${Math.min(90, Math.round(to))}°`, true).scope = 'col';
+  table.tHead!.replaceChildren(head);
+  const counts = variants[0]?.byTilt.map((band) => band.texels) ?? [];
+  const rows = variants.map((variant) => {
+    const row = document.createElement('tr');
+    cell(row, NORMAL_FORMATS[variant.format].label, true);
+    for (const band of variant.byTilt) cell(row, band.texels ? degrees(band.mean) : '—');
+    return row;
+  });
+  if (variants.length) {
+    const row = document.createElement('tr');
+    cell(row, 'texels in the band', true);
+    for (const count of counts) cell(row, String(count));
+    rows.push(row);
+  }
+  table.tBodies[0].replaceChildren(...rows);
+}
+
+/** Draws a variant's error picture into a 2D canvas, one canvas pixel per texel. */
+export function drawErrorPicture(canvas: HTMLCanvasElement, caption: HTMLElement, set: MapSet, format: NormalFormat | null): void {
+  const variant = format ? set.variant(format) : null;
+  const context = canvas.getContext('2d');
+  if (!variant || !context) {
+    caption.textContent = format ? `${NORMAL_FORMATS[format].label}: measuring…` : '';
+    context?.clearRect(0, 0, canvas.width, canvas.height);
+    return;
+  }
+  canvas.width = set.width;
+  canvas.height = set.height;
+  context.putImageData(new ImageData(new Uint8ClampedArray(variant.errorImage.buffer as ArrayBuffer, variant.errorImage.byteOffset, variant.errorImage.byteLength), set.width, set.height), 0, 0);
+  caption.textContent = `${NORMAL_FORMATS[variant.format].label}: mean ${degrees(variant.stats.mean)}, max ${degrees(variant.stats.max)}`;
+}
+
+export function renderLegend(bar: HTMLElement, ticks: HTMLElement): void {
+  bar.style.background = rampGradientCSS();
+  const steps = Array.from({ length: 2 * ERROR_RAMP_TOP_DEGREES + 1 }, (_, i) => i / 2).map((d) => (d === ERROR_RAMP_TOP_DEGREES ? `≥ ${d}°` : `${d}°`));
+  ticks.replaceChildren(...steps.map((text) => Object.assign(document.createElement('span'), { textContent: text })));
+}

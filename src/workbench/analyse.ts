@@ -1,0 +1,71 @@
+/**
+ * The workbench's unit of work, pure so it runs in a Worker and in Node alike: one normal map
+ * in one format — encoded (or given as a DDS file), decoded as the GPU would, and measured
+ * against the source.
+ */
+import { readDDS, writeDDS } from '../texture/dds';
+import { decodeToRGBA8 } from '../texture/decode';
+import { errorImage } from '../texture/error-ramp';
+import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normal-error';
+import { decodeNormalLevel, encodeNormalMap, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-formats';
+import type { NormalField } from '../texture/normal-map';
+
+export interface VariantResult {
+  format: NormalFormat;
+  /** The DDS file, as it would be downloaded. */
+  dds: Uint8Array;
+  stats: ErrorStats;
+  byTilt: TiltBand[];
+  /** Level 0's per-texel error as the ramp's colours, rows top first. */
+  errorImage: Uint8Array;
+  /** Milliseconds the encoder took (all levels), or null for a DDS that was given. */
+  encodeMs: number | null;
+  quality: EncodeQuality | null;
+}
+
+export interface AnalyseOptions {
+  quality: EncodeQuality;
+  /** A DDS file to measure instead of encoding (the lesson's own DXT1 maps). */
+  given?: Uint8Array;
+  onProgress?: (fraction: number) => boolean | void;
+}
+
+export function analyseVariant(source: NormalField, format: NormalFormat, options: AnalyseOptions): VariantResult {
+  let dds: Uint8Array;
+  let encodeMs: number | null = null;
+  if (options.given) {
+    dds = options.given;
+  } else {
+    const started = performance.now();
+    const image = encodeNormalMap(source, { format, quality: options.quality, onProgress: options.onProgress });
+    encodeMs = performance.now() - started;
+    dds = writeDDS(image);
+  }
+  const level = readDDS(dds).levels[0];
+  if (level.width !== source.width || level.height !== source.height) {
+    throw new RangeError(`The ${format} map is ${level.width}×${level.height}, the source ${source.width}×${source.height}.`);
+  }
+  const report = compareNormals(source, decodeNormalLevel(level.data, level.width, level.height, format));
+  return {
+    format,
+    dds,
+    stats: report.stats,
+    byTilt: report.byTilt,
+    errorImage: errorImage(report.perTexel),
+    encodeMs,
+    quality: options.given ? null : options.quality,
+  };
+}
+
+/** How a DDS someone brings holds its normals, by its format: the usual convention of each. */
+export function layoutOfDDSFormat(format: string): NormalLayout {
+  return format === 'bc5' ? 'xy-rg' : format === 'bc3' ? 'xy-ag' : 'xyz';
+}
+
+/** The source normals of a DDS file someone brings: level 0, decoded, in its format's convention. */
+export function normalsFromDDS(bytes: Uint8Array): NormalField {
+  const image = readDDS(bytes);
+  const level = image.levels[0];
+  const rgba = decodeToRGBA8(image.format, level.width, level.height, level.data);
+  return unpackNormals(rgba, level.width, level.height, layoutOfDDSFormat(image.format));
+}

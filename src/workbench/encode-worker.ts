@@ -1,0 +1,74 @@
+/**
+ * The encoder's Worker: decodes the map someone brought, encodes and measures one format at a
+ * time, and reports progress, so even a 4096×4096 map never blocks the page. Cancelling is
+ * terminating this Worker; the page starts a fresh one.
+ */
+/// <reference lib="webworker" />
+import { decodeNormalsRGBA8, type NormalField } from '../texture/normal-map';
+import { analyseVariant, normalsFromDDS } from './analyse';
+import type { SourceFile, WorkerReply, WorkerRequest } from './protocol';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+/** Largest side accepted from an image file. */
+const MAX_SIDE = 8192;
+
+let source: NormalField | null = null;
+
+function reply(message: WorkerReply, transfer: Transferable[] = []): void {
+  self.postMessage(message, transfer);
+}
+
+async function decode(file: SourceFile): Promise<NormalField> {
+  if (file.kind === 'dds') return normalsFromDDS(new Uint8Array(file.bytes));
+  let bitmap: ImageBitmap;
+  try {
+    bitmap = await createImageBitmap(new Blob([file.bytes]), { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+  } catch {
+    throw new Error('This file is not an image the browser can decode (PNG or JPEG expected).');
+  }
+  const { width, height } = bitmap;
+  if (width > MAX_SIDE || height > MAX_SIDE) {
+    bitmap.close();
+    throw new Error(`The image is ${width}×${height}; the workbench takes up to ${MAX_SIDE}×${MAX_SIDE}.`);
+  }
+  const canvas = new OffscreenCanvas(width, height);
+  const context = canvas.getContext('2d', { willReadFrequently: true });
+  if (!context) throw new Error('This browser cannot read image pixels in a Worker.');
+  context.drawImage(bitmap, 0, 0);
+  bitmap.close();
+  const rgba = new Uint8Array(context.getImageData(0, 0, width, height).data.buffer);
+  return decodeNormalsRGBA8(rgba, width, height, 'rgb');
+}
+
+self.onmessage = async (event: MessageEvent<WorkerRequest>) => {
+  const request = event.data;
+  try {
+    if (request.type === 'load') {
+      source = await decode(request.source);
+      reply({ type: 'loaded', id: request.id, width: source.width, height: source.height });
+      return;
+    }
+    if (!source) throw new Error('No map is loaded.');
+    let lastReport = 0;
+    const result = analyseVariant(source, request.format, {
+      quality: request.quality,
+      given: request.given ? new Uint8Array(request.given) : undefined,
+      onProgress: (fraction) => {
+        const now = performance.now();
+        if (now - lastReport > 50 || fraction === 1) {
+          lastReport = now;
+          reply({ type: 'progress', id: request.id, fraction });
+        }
+      },
+    });
+    const dds = result.dds.slice().buffer;
+    const errorImage = result.errorImage.buffer as ArrayBuffer;
+    reply(
+      { type: 'variant', id: request.id, format: result.format, dds, stats: result.stats, byTilt: result.byTilt, errorImage, encodeMs: result.encodeMs, quality: result.quality },
+      [dds, errorImage],
+    );
+  } catch (error) {
+    reply({ type: 'failed', id: request.id, message: error instanceof Error ? error.message : String(error) });
+  }
+};

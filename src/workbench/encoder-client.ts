@@ -1,0 +1,108 @@
+/**
+ * The page's side of the encoder Worker: one request at a time, progress as it comes, and
+ * cancel by terminating the Worker (a fresh one starts for the next request). A Worker that
+ * dies turns every pending request into an error the page can show.
+ */
+import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
+import type { VariantResult } from './analyse';
+import type { SourceFile, WorkerReply, WorkerRequest } from './protocol';
+
+export class EncoderCancelled extends Error {
+  override readonly name = 'EncoderCancelled';
+}
+
+type Pending = { resolve: (reply: WorkerReply) => void; reject: (error: Error) => void; onProgress?: (fraction: number) => void };
+
+/** A map the Worker can hold: its file, and an identity so the client knows what is loaded. */
+export interface WorkerSource {
+  readonly key: object;
+  /** The file, fetched or read only when the Worker first needs it. */
+  file(): Promise<SourceFile>;
+}
+
+export class EncoderClient {
+  private worker: Worker | null = null;
+  /** Which source the Worker holds now (none after a cancel or a crash). */
+  private loaded: object | null = null;
+  private nextId = 1;
+  private readonly pending = new Map<number, Pending>();
+
+  constructor(private readonly createWorker: () => Worker) {}
+
+  /** Decodes a map in the Worker (a copy of its bytes); it stays there for the analyses that follow. */
+  async load(source: WorkerSource): Promise<{ width: number; height: number }> {
+    const file = await source.file();
+    const bytes = file.bytes.slice(0);
+    this.loaded = null;
+    const reply = await this.send({ type: 'load', id: 0, source: { ...file, bytes } }, [bytes]);
+    if (reply.type !== 'loaded') throw new Error('The encoder answered out of turn.');
+    this.loaded = source.key;
+    return { width: reply.width, height: reply.height };
+  }
+
+  async analyse(
+    source: WorkerSource,
+    format: NormalFormat,
+    quality: EncodeQuality,
+    options: { given?: Uint8Array; onProgress?: (fraction: number) => void } = {},
+  ): Promise<VariantResult> {
+    if (this.loaded !== source.key) await this.load(source);
+    const given = options.given ? options.given.slice().buffer : undefined;
+    const reply = await this.send({ type: 'analyse', id: 0, format, quality, given }, given ? [given] : [], options.onProgress);
+    if (reply.type !== 'variant') throw new Error('The encoder answered out of turn.');
+    return {
+      format: reply.format,
+      dds: new Uint8Array(reply.dds),
+      stats: reply.stats,
+      byTilt: reply.byTilt,
+      errorImage: new Uint8Array(reply.errorImage),
+      encodeMs: reply.encodeMs,
+      quality: reply.quality,
+    };
+  }
+
+  /** Stops whatever the Worker is doing; pending requests reject with EncoderCancelled. */
+  cancel(): void {
+    this.stop(new EncoderCancelled('Cancelled.'));
+  }
+
+  private stop(reason: Error): void {
+    this.worker?.terminate();
+    this.worker = null;
+    this.loaded = null;
+    for (const pending of this.pending.values()) pending.reject(reason);
+    this.pending.clear();
+  }
+
+  private ensureWorker(): Worker {
+    if (this.worker) return this.worker;
+    const worker = this.createWorker();
+    worker.onmessage = (event: MessageEvent<WorkerReply>) => {
+      const reply = event.data;
+      const pending = this.pending.get(reply.id);
+      if (!pending) return;
+      if (reply.type === 'progress') {
+        pending.onProgress?.(reply.fraction);
+        return;
+      }
+      this.pending.delete(reply.id);
+      if (reply.type === 'failed') pending.reject(new Error(reply.message));
+      else pending.resolve(reply);
+    };
+    worker.onerror = (event) => {
+      event.preventDefault();
+      this.stop(new Error('The encoder stopped unexpectedly; nothing was lost, and it will restart for the next map.'));
+    };
+    this.worker = worker;
+    return worker;
+  }
+
+  private send(request: WorkerRequest, transfer: Transferable[], onProgress?: (fraction: number) => void): Promise<WorkerReply> {
+    const id = this.nextId++;
+    const worker = this.ensureWorker();
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject, onProgress });
+      worker.postMessage({ ...request, id }, transfer);
+    });
+  }
+}

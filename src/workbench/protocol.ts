@@ -1,0 +1,26 @@
+/** Messages between the page and the encoder Worker. Buffers move (transfer), never copy. */
+import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
+import type { ErrorStats, TiltBand } from '../texture/normal-error';
+
+/** The map to work on: an image file (decoded in the Worker) or a DDS file. */
+export type SourceFile = { kind: 'image' | 'dds'; name: string; bytes: ArrayBuffer };
+
+export type WorkerRequest =
+  | { type: 'load'; id: number; source: SourceFile }
+  | { type: 'analyse'; id: number; format: NormalFormat; quality: EncodeQuality; given?: ArrayBuffer };
+
+export type WorkerReply =
+  | { type: 'loaded'; id: number; width: number; height: number }
+  | { type: 'progress'; id: number; fraction: number }
+  | {
+      type: 'variant';
+      id: number;
+      format: NormalFormat;
+      dds: ArrayBuffer;
+      stats: ErrorStats;
+      byTilt: TiltBand[];
+      errorImage: ArrayBuffer;
+      encodeMs: number | null;
+      quality: EncodeQuality | null;
+    }
+  | { type: 'failed'; id: number; message: string };
