@@ -42,13 +42,17 @@ export class BC4BlockEncoder {
     } else {
       this.consider(values, max, min); // eight-value mode
       if (this.quality === 'high') {
-        for (let a = max - SEARCH_RADIUS; a <= max + SEARCH_RADIUS; a++) {
-          for (let b = min - SEARCH_RADIUS; b <= min + SEARCH_RADIUS; b++) {
-            if (a < 0 || a > 255 || b < 0 || b > 255 || a === b) continue;
-            this.consider(values, Math.max(a, b), Math.min(a, b)); // eight values
-            this.consider(values, Math.min(a, b), Math.max(a, b)); // six values, plus 0 and 255
-          }
+        // Eight values spanning the block, and six spanning it too (with 0 and 255 spare).
+        this.searchAround(values, min, max);
+        // Six values spanning only what 0 and 255 do not already cover exactly.
+        let innerLo = 255, innerHi = 0;
+        for (let i = 0; i < 16; i++) {
+          const v = Math.round(values[i]);
+          if (v === 0 || v === 255) continue;
+          if (v < innerLo) innerLo = v;
+          if (v > innerHi) innerHi = v;
         }
+        if (innerLo <= innerHi && (innerLo !== min || innerHi !== max)) this.searchAround(values, innerLo, innerHi);
       } else {
         this.consider(values, min, max);
       }
@@ -61,6 +65,17 @@ export class BC4BlockEncoder {
     for (let i = 15; i >= 8; i--) highHalf = highHalf * 8 + this.bestIndices[i];
     out[offset + 2] = lowHalf & 255; out[offset + 3] = (lowHalf >>> 8) & 255; out[offset + 4] = (lowHalf >>> 16) & 255;
     out[offset + 5] = highHalf & 255; out[offset + 6] = (highHalf >>> 8) & 255; out[offset + 7] = (highHalf >>> 16) & 255;
+  }
+
+  /** Every pair within SEARCH_RADIUS of (lo, hi), in both modes. */
+  private searchAround(values: Float32Array, lo: number, hi: number): void {
+    for (let a = hi - SEARCH_RADIUS; a <= hi + SEARCH_RADIUS; a++) {
+      for (let b = lo - SEARCH_RADIUS; b <= lo + SEARCH_RADIUS; b++) {
+        if (a < 0 || a > 255 || b < 0 || b > 255) continue;
+        if (a !== b) this.consider(values, Math.max(a, b), Math.min(a, b)); // eight values
+        this.consider(values, Math.min(a, b), Math.max(a, b)); //               six values, plus 0 and 255
+      }
+    }
   }
 
   private consider(values: Float32Array, e0: number, e1: number): void {

@@ -21,7 +21,8 @@ function cell(row: HTMLTableRowElement, text: string, header = false): HTMLTable
 
 /** A file name made only of safe characters, from whatever the user's file was called. */
 export function safeFileName(name: string): string {
-  const stem = name.replace(/\.[^.]*$/, '').replace(/[^\w-]+/g, '_').replace(/^_+|_+$/g, '').slice(0, 60);
+  const base = name.split(/[\\/]/).pop() ?? '';
+  const stem = base.replace(/\.[^.]*$/, '').replace(/[^\w-]+/g, '_').replace(/^_+|_+$/g, '').slice(0, 60);
   return stem || 'normal-map';
 }
 

@@ -1,0 +1,65 @@
+import { execFile } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { promisify } from 'node:util';
+import { PNG } from 'pngjs';
+import { describe, expect, it } from 'vitest';
+import { testMap } from '../../src/assets/test-maps';
+import { readDDS } from '../../src/texture/dds';
+import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+
+const run = promisify(execFile);
+const dir = mkdtempSync(join(tmpdir(), 'nml-cli-'));
+const input = join(dir, 'bumps.png');
+const png = new PNG({ width: 64, height: 32 });
+png.data = Buffer.from(encodeNormalsRGBA8(testMap('bumps', 64)).subarray(0, 64 * 32 * 4));
+writeFileSync(input, PNG.sync.write(png));
+
+async function encode(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
+  try {
+    const { stdout, stderr } = await run('npx', ['tsx', 'scripts/encode.ts', ...args]);
+    return { code: 0, stdout, stderr };
+  } catch (error) {
+    const e = error as { code: number; stdout: string; stderr: string };
+    return { code: e.code, stdout: e.stdout, stderr: e.stderr };
+  }
+}
+
+describe('npm run encode', () => {
+  it.each([
+    ['bc1', 'bc1', 'DXT1'],
+    ['bc1-xy', 'bc1', 'DXT1'],
+    ['bc3n', 'bc3', 'DXT5'],
+    ['bc5', 'bc5', 'ATI2'],
+  ])('--format %s writes a DDS that readDDS reads back as %s (FourCC %s)', async (format, texture, fourCC) => {
+    const output = join(dir, `out-${format}.dds`);
+    const result = await encode(input, '--format', format, '--quality', 'fast', '-o', output);
+    expect(result.code).toBe(0);
+    expect(result.stdout).toMatch(/mean \d+\.\d+ {2}rms/);
+    expect(result.stdout).toMatch(/MPix\/s/);
+    const bytes = new Uint8Array(readFileSync(output));
+    expect(String.fromCharCode(...bytes.subarray(84, 88))).toBe(fourCC);
+    const image = readDDS(bytes);
+    expect(image).toMatchObject({ format: texture, width: 64, height: 32 });
+    expect(image.levels).toHaveLength(7);
+  }, 30_000);
+
+  it('--no-mips writes level 0 only', async () => {
+    const output = join(dir, 'single.dds');
+    expect((await encode(input, '--format', 'bc1', '--no-mips', '--quality', 'fast', '-o', output)).code).toBe(0);
+    expect(readDDS(new Uint8Array(readFileSync(output))).levels).toHaveLength(1);
+  }, 30_000);
+
+  it.each([
+    ['a file that is not an image', [join(dir, 'out-bc1.dds'), '--format', 'bc1', '-o', join(dir, 'x.dds')], /neither a PNG nor a JPEG/],
+    ['a missing file', [join(dir, 'nope.png'), '--format', 'bc1', '-o', join(dir, 'x.dds')], /Cannot read/],
+    ['an unknown format', [input, '--format', 'bc7', '-o', join(dir, 'x.dds')], /--format must be one of/],
+    ['no output', [input, '--format', 'bc1'], /Name the output/],
+    ['a bad quality', [input, '--format', 'bc1', '--quality', 'best', '-o', join(dir, 'x.dds')], /--quality must be fast or high/],
+  ])('%s: exit code 1 and a clear message', async (_, args, message) => {
+    const result = await encode(...(args as string[]));
+    expect(result.code).toBe(1);
+    expect(result.stderr).toMatch(message);
+  }, 30_000);
+});
