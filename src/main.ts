@@ -14,7 +14,7 @@ import { attachOrbit } from './ui/orbit';
 import { attachDivider } from './ui/split-view';
 import { formatViewQuery, parseViewQuery } from './ui/url-state';
 import { drawErrorPicture, gainSentence, renderLegend, renderNumbers, renderTilt, sideLabel } from './ui/workbench-panel';
-import { EncoderClient } from './workbench/encoder-client';
+import { EncoderCancelled, EncoderClient } from './workbench/encoder-client';
 import { MapSet } from './workbench/map-set';
 import type { SourceFile } from './workbench/protocol';
 
@@ -86,11 +86,13 @@ async function start(): Promise<void> {
     name: 'wavy',
     width: 512,
     height: 512,
-    quality: 'high',
+    quality: qualitySelect.value as EncodeQuality,
     file: async () => ({ kind: 'image', name: ASSETS.normalSource, bytes: (await sourcePng()).slice().buffer }),
     given: { bc1, 'bc1-xy': bc1xy },
   });
   let maps = builtIn;
+  /** A map someone brought: being read (`opening`), then encoded (`incoming`) until adopted. */
+  let opening: string | null = null;
   let incoming: MapSet | null = null;
 
   const source = (set: MapSet): TextureSource => ({
@@ -116,10 +118,14 @@ async function start(): Promise<void> {
     drawErrorPicture(byId('error-left', HTMLCanvasElement), byId('error-left-caption', HTMLElement), maps, scene.maps.left);
     drawErrorPicture(byId('error-right', HTMLCanvasElement), byId('error-right-caption', HTMLElement), maps, scene.maps.right);
     const busy = incoming ?? maps;
-    work.hidden = !busy.progress;
-    if (busy.progress) {
+    work.hidden = !busy.progress && !opening;
+    if (opening && !incoming) {
+      progress.removeAttribute('value'); // indeterminate while the Worker decodes the file
+      workLabel.textContent = `Reading ${opening}…`;
+    } else if (busy.progress) {
       progress.value = busy.progress.fraction;
-      workLabel.textContent = `${incoming ? `Encoding ${incoming.name}` : 'Encoding'}: ${NORMAL_FORMATS[busy.progress.format].label}, ${Math.round(busy.progress.fraction * 100)} %`;
+      const { format, quality, fraction } = busy.progress;
+      workLabel.textContent = `${incoming ? `Encoding ${incoming.name}` : 'Encoding'}: ${NORMAL_FORMATS[format].label}, ${quality} effort, ${Math.round(fraction * 100)} %`;
     }
   };
 
@@ -170,8 +176,8 @@ async function start(): Promise<void> {
 
   const watch = (set: MapSet) => {
     set.onChange = () => {
-      // A frame only if one was held back for this set's textures: idle stays idle.
-      if (set === maps && renderer.isWaiting) renderer.requestFrame();
+      // A frame only when this set has something new to draw: idle stays idle.
+      if (set === maps && (renderer.isWaiting || set.progress === null)) renderer.requestFrame();
       for (const format of NORMAL_FORMAT_NAMES) {
         const failure = set.failure(format);
         if (failure) addNote('work', { kind: 'error', text: `${NORMAL_FORMATS[format].label} of ${set.name}: ${failure}` });
@@ -203,17 +209,25 @@ async function start(): Promise<void> {
     workNotes = [];
     incoming?.cancel();
     incoming = null;
+    opening = file.name;
+    renderWorkbench();
+    render();
     const isDDS = /\.dds$/i.test(file.name);
-    const sourceFile: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer() };
     const quality = qualitySelect.value as EncodeQuality;
     try {
+      const sourceFile: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer() };
       const set = await MapSet.open(client, { name: file.name, file: sourceFile, quality });
+      if (opening !== file.name) return; // cancelled, or another file came since
       incoming = set;
       watch(set);
       for (const pass of planPasses(scene)) if (pass.format) set.request(pass.format);
-      renderWorkbench();
     } catch (error) {
-      addNote('work', { kind: 'error', text: `${file.name} could not be used: ${error instanceof Error ? error.message : String(error)} The previous maps stay.` });
+      if (!(error instanceof EncoderCancelled)) {
+        addNote('work', { kind: 'error', text: `${file.name} could not be used: ${error instanceof Error ? error.message : String(error)} The previous maps stay.` });
+      }
+    } finally {
+      if (opening === file.name) opening = null;
+      renderWorkbench();
       render();
     }
   };
@@ -230,11 +244,20 @@ async function start(): Promise<void> {
   elevation.addEventListener('input', () => setView({ ...scene.view, lightElevation: Number(elevation.value) }));
   byId('reset-view', HTMLButtonElement).addEventListener('click', () => setView({ ...DEFAULT_VIEW }));
   byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => maps.request(format)));
+  qualitySelect.addEventListener('change', () => {
+    maps.setQuality(qualitySelect.value as EncodeQuality);
+    for (const pass of planPasses(scene)) if (pass.format) maps.request(pass.format);
+    renderer.requestFrame();
+  });
   byId('cancel', HTMLButtonElement).addEventListener('click', () => {
-    const set = incoming ?? maps;
-    set.cancel();
-    if (incoming) addNote('work', { kind: 'info', text: `Cancelled ${incoming.name}; the previous maps stay.` });
+    const name = incoming?.name ?? opening;
+    (incoming ?? maps).cancel();
+    if (name) {
+      client.cancel(); // also a file still being read
+      addNote('work', { kind: 'info', text: `Cancelled ${name}; the previous maps stay.` });
+    }
     incoming = null;
+    opening = null;
     renderWorkbench();
     render();
   });

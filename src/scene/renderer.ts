@@ -88,8 +88,9 @@ interface GpuState {
   /** Variants that failed to build, so a broken one is tried once, not every frame. */
   failures: Map<string, ShaderCompileError>;
   colour: UploadedTexture;
-  normalMaps: Map<NormalFormat, UploadedTexture>;
-  errorImages: Map<NormalFormat, UploadedTexture>;
+  /** Each format's texture, with the CPU image it came from: a new image replaces the texture. */
+  normalMaps: Map<NormalFormat, { image: DDSImage; texture: UploadedTexture }>;
+  errorImages: Map<NormalFormat, { image: Uint8Array; texture: UploadedTexture }>;
 }
 
 export class Renderer {
@@ -164,7 +165,7 @@ export class Renderer {
     this.source = source;
     const gpu = this.gpu;
     if (gpu) {
-      for (const texture of [...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(texture.texture);
+      for (const entry of [...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(entry.texture.texture);
       gpu.normalMaps.clear();
       gpu.errorImages.clear();
     }
@@ -187,7 +188,8 @@ export class Renderer {
     if (gpu) {
       gpu.mesh.dispose();
       for (const built of gpu.programs.values()) gpu.gl.deleteProgram(built.program);
-      for (const texture of [gpu.colour, ...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(texture.texture);
+      gpu.gl.deleteTexture(gpu.colour.texture);
+      for (const entry of [...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(entry.texture.texture);
       this.gpu = null;
     }
     this.context.dispose();
@@ -250,28 +252,29 @@ export class Renderer {
       let normalMap: UploadedTexture | null = null;
       let errorImage: UploadedTexture | null = null;
       if (pass.format && pass.reads.normalMap) {
-        normalMap = gpu.normalMaps.get(pass.format) ?? null;
-        if (!normalMap) {
-          const image = this.source.normalMap(pass.format);
-          if (!image) return null;
-          normalMap = uploadDDS(gpu.gl, image, gpu.support);
-          gpu.normalMaps.set(pass.format, normalMap);
-          this.stats.textureUploads++;
-        }
+        const image = this.source.normalMap(pass.format);
+        if (!image) return null;
+        normalMap = this.cached(gpu.normalMaps, pass.format, image, () => uploadDDS(gpu.gl, image, gpu.support));
       }
       if (pass.format && pass.reads.errorImage) {
-        errorImage = gpu.errorImages.get(pass.format) ?? null;
-        if (!errorImage) {
-          const image = this.source.errorImage(pass.format);
-          if (!image) return null;
-          errorImage = uploadRGBA(gpu.gl, image, { nearest: true });
-          gpu.errorImages.set(pass.format, errorImage);
-          this.stats.textureUploads++;
-        }
+        const image = this.source.errorImage(pass.format);
+        if (!image) return null;
+        errorImage = this.cached(gpu.errorImages, pass.format, image.rgba, () => uploadRGBA(gpu.gl, image, { nearest: true }));
       }
       out.push({ normalMap, errorImage });
     }
     return out;
+  }
+
+  /** The texture made from `image`, uploading it (and dropping the one it replaces) if it is new. */
+  private cached<T>(cache: Map<NormalFormat, { image: T; texture: UploadedTexture }>, format: NormalFormat, image: T, upload: () => UploadedTexture): UploadedTexture {
+    const entry = cache.get(format);
+    if (entry?.image === image) return entry.texture;
+    if (entry) this.gl.deleteTexture(entry.texture.texture);
+    const texture = upload();
+    cache.set(format, { image, texture });
+    this.stats.textureUploads++;
+    return texture;
   }
 
   private draw(): void {

@@ -64,11 +64,13 @@ let single5: Uint8Array | undefined;
 let single6: Uint8Array | undefined;
 
 /**
- * The normal metrics add the block's worst texel `WORST_WEIGHT` more times: minimising the plain
- * sum lets one texel at a sharp rim go 55° wrong to gain a little everywhere else. At 6 the
- * benchmark's worst texel drops from 55° to 38° for a 6 % higher mean (npm run bench:encode).
+ * The normal metrics add the block's worst texel this many more times: minimising the plain sum
+ * lets one texel at a sharp rim go 55° wrong to gain a little everywhere else. Rebuilding z
+ * magnifies a steep texel's error by about 1/z, so the Z-stripped metric weighs it more.
+ * Measured with `npm run bench:encode` (4 maps, 256²): plain 4 → worst 43° (from 55°) for a 5 %
+ * higher mean; Z-stripped 6 → worst 38° (from 52°) for 5 %.
  */
-const WORST_WEIGHT = 6;
+const WORST_WEIGHT: Readonly<Record<Exclude<BC1Metric, 'rgb'>, number>> = { normal: 4, 'normal-xy': 6 };
 const ALPHA_FOUR = [1, 0, 2 / 3, 1 / 3];
 const ALPHA_THREE = [1, 0, 1 / 2, 0];
 /** Masks and one-step increments of the red, green and blue fields of a 565 code. */
@@ -80,6 +82,7 @@ export class BC1BlockEncoder {
   private readonly quality: BC1Quality;
   private readonly metric: BC1Metric;
   private readonly fourColourOnly: boolean;
+  private readonly worstWeight: number;
   /** Unit source normals of the block, for the normal metrics. */
   private readonly targets = new Float64Array(48);
   /** Unit normals of the four palette entries, for the normal metrics. */
@@ -103,6 +106,7 @@ export class BC1BlockEncoder {
     this.quality = options.quality ?? 'fast';
     this.metric = options.metric ?? 'rgb';
     this.fourColourOnly = options.fourColourOnly ?? false;
+    this.worstWeight = this.metric === 'rgb' ? 0 : WORST_WEIGHT[this.metric];
   }
 
   /** Encodes 16 RGB texels (48 floats, 0..255) into out[offset..offset+7]. */
@@ -409,7 +413,7 @@ export class BC1BlockEncoder {
       total += 1 - bestDot;
       if (1 - bestDot > worst) worst = 1 - bestDot;
     }
-    return total + WORST_WEIGHT * worst;
+    return total + this.worstWeight * worst;
   }
 
   private write(out: Uint8Array, offset: number): void {

@@ -30,7 +30,7 @@ function download(variant: Variant, set: MapSet): void {
   const url = URL.createObjectURL(new Blob([variant.dds as BlobPart], { type: 'image/vnd-ms.dds' }));
   const link = document.createElement('a');
   link.href = url;
-  link.download = `${safeFileName(set.name)}-${variant.format}.dds`;
+  link.download = `${safeFileName(set.name)}-${variant.format}-${variant.quality}.dds`;
   link.click();
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
@@ -49,27 +49,30 @@ export function sideLabel(set: MapSet, format: NormalFormat): string {
   return parts.join(' · ');
 }
 
+/** One row per variant measured, each format's effort levels together: error against time. */
 export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
-  const body = table.tBodies[0];
-  const rows = NORMAL_FORMAT_NAMES.filter((format) => set.variant(format)).map((format) => {
-    const variant = set.variant(format)!;
+  const order = (v: Variant) => NORMAL_FORMAT_NAMES.indexOf(v.format) * 2 + (v.quality === 'fast' ? 0 : 1);
+  const rows = set.allVariants().sort((a, b) => order(a) - order(b)).map((variant) => {
+    const { format } = variant;
     const row = document.createElement('tr');
     row.dataset.format = format;
+    row.dataset.quality = variant.quality;
     cell(row, NORMAL_FORMATS[format].label, true);
+    cell(row, format === 'rgba8' ? '—' : variant.quality);
     cell(row, String(NORMAL_FORMATS[format].bitsPerTexel));
     cell(row, kib(gpuBytes(variant)));
     for (const value of [variant.stats.mean, variant.stats.rms, variant.stats.p99, variant.stats.max]) cell(row, degrees(value));
     const texels = variant.image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
-    cell(row, variant.encodeMs === null ? 'given file' : `${variant.quality}: ${variant.encodeMs.toFixed(0)} ms (${(texels / variant.encodeMs / 1000).toFixed(2)} MPix/s)`);
+    cell(row, variant.encodeMs === null ? '—' : `${variant.encodeMs.toFixed(0)} ms (${(texels / variant.encodeMs / 1000).toFixed(2)} MPix/s)`);
     const button = document.createElement('button');
     button.type = 'button';
     button.textContent = 'Download';
-    button.setAttribute('aria-label', `Download ${NORMAL_FORMATS[format].label} as DDS`);
+    button.setAttribute('aria-label', `Download ${NORMAL_FORMATS[format].label}, ${variant.quality} effort, as DDS`);
     button.addEventListener('click', () => download(variant, set));
     cell(row, '').append(button);
     return row;
   });
-  body.replaceChildren(...rows);
+  table.tBodies[0].replaceChildren(...rows);
 }
 
 /** How much Z-stripping changes DXT1's mean error, in words; empty until both are measured. */
@@ -86,6 +89,7 @@ export function gainSentence(set: MapSet): string {
 
 export function renderTilt(table: HTMLTableElement, set: MapSet): void {
   const variants = NORMAL_FORMAT_NAMES.map((format) => set.variant(format)).filter((v): v is Variant => v !== null);
+  table.caption!.textContent = `Mean angular error by how far the source normal leans from the surface normal (${set.quality} effort)`;
   const head = document.createElement('tr');
   cell(head, 'Format', true).scope = 'col';
   for (const [from, to] of TILT_BANDS) cell(head, `${from}–${Math.min(90, Math.round(to))}°`, true).scope = 'col';
@@ -110,7 +114,7 @@ export function renderTilt(table: HTMLTableElement, set: MapSet): void {
 export function drawErrorPicture(canvas: HTMLCanvasElement, caption: HTMLElement, set: MapSet, format: NormalFormat | null): void {
   const variant = format ? set.variant(format) : null;
   const context = canvas.getContext('2d');
-  if (!variant || !context) {
+  if (!variant || !context || variant.errorImage.length !== set.width * set.height * 4) {
     caption.textContent = format ? `${NORMAL_FORMATS[format].label}: measuring…` : '';
     context?.clearRect(0, 0, canvas.width, canvas.height);
     return;

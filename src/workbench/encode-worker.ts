@@ -41,8 +41,7 @@ async function decode(file: SourceFile): Promise<NormalField> {
   return decodeNormalsRGBA8(rgba, width, height, 'rgb');
 }
 
-self.onmessage = async (event: MessageEvent<WorkerRequest>) => {
-  const request = event.data;
+async function handle(request: WorkerRequest): Promise<void> {
   try {
     if (request.type === 'load') {
       source = await decode(request.source);
@@ -71,4 +70,10 @@ self.onmessage = async (event: MessageEvent<WorkerRequest>) => {
   } catch (error) {
     reply({ type: 'failed', id: request.id, message: error instanceof Error ? error.message : String(error) });
   }
+}
+
+// One request at a time, in the order sent: a load must finish before the analyses after it.
+let queue = Promise.resolve();
+self.onmessage = (event: MessageEvent<WorkerRequest>) => {
+  queue = queue.then(() => handle(event.data));
 };

@@ -22,7 +22,11 @@ export interface WorkerSource {
 
 export class EncoderClient {
   private worker: Worker | null = null;
-  /** Which source the Worker holds now (none after a cancel or a crash). */
+  /**
+   * Which source the Worker will hold once it has handled everything sent so far (none after a
+   * cancel or a crash). Set when a load is sent, not when it is answered: the Worker handles
+   * messages in order, so every analysis sent after a load sees that load's map.
+   */
   private loaded: object | null = null;
   private nextId = 1;
   private readonly pending = new Map<number, Pending>();
@@ -31,12 +35,18 @@ export class EncoderClient {
 
   /** Decodes a map in the Worker (a copy of its bytes); it stays there for the analyses that follow. */
   async load(source: WorkerSource): Promise<{ width: number; height: number }> {
-    const file = await source.file();
-    const bytes = file.bytes.slice(0);
-    this.loaded = null;
-    const reply = await this.send({ type: 'load', id: 0, source: { ...file, bytes } }, [bytes]);
-    if (reply.type !== 'loaded') throw new Error('The encoder answered out of turn.');
     this.loaded = source.key;
+    let reply: WorkerReply;
+    try {
+      const file = await source.file();
+      const bytes = file.bytes.slice(0);
+      if (this.loaded !== source.key) throw new EncoderCancelled('Another map was loaded meanwhile.');
+      reply = await this.send({ type: 'load', id: 0, source: { ...file, bytes } }, [bytes]);
+    } catch (error) {
+      if (this.loaded === source.key) this.loaded = null;
+      throw error;
+    }
+    if (reply.type !== 'loaded') throw new Error('The encoder answered out of turn.');
     return { width: reply.width, height: reply.height };
   }
 
@@ -47,6 +57,8 @@ export class EncoderClient {
     options: { given?: Uint8Array; onProgress?: (fraction: number) => void } = {},
   ): Promise<VariantResult> {
     if (this.loaded !== source.key) await this.load(source);
+    // Another map may have been sent to the Worker while this one loaded: then try again later.
+    if (this.loaded !== source.key) throw new EncoderCancelled('Another map was loaded meanwhile.');
     const given = options.given ? options.given.slice().buffer : undefined;
     const reply = await this.send({ type: 'analyse', id: 0, format, quality, given }, given ? [given] : [], options.onProgress);
     if (reply.type !== 'variant') throw new Error('The encoder answered out of turn.');

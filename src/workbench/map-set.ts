@@ -1,7 +1,11 @@
 /**
- * One normal map in every format the workbench compares: the variants made so far (a DDS to
- * draw and to download, its error numbers, its error picture), and the ones on their way.
- * A variant is made only when something asks for it, one at a time, in the encoder Worker.
+ * One normal map in every format and effort the workbench compares: the variants made so far
+ * (a DDS to draw and to download, its error numbers, its error picture, its encode time), and
+ * the ones on their way. A variant is made only when something asks for it, one at a time, in
+ * the encoder Worker.
+ *
+ * `given` files (the lesson's own DXT1 maps) are drawn at once, before anything is measured;
+ * the measurement still encodes, so the page can show what the encode costs.
  */
 import type { RGBAImage } from '../scene/renderer';
 import { readDDS, type DDSImage } from '../texture/dds';
@@ -12,34 +16,39 @@ import type { SourceFile } from './protocol';
 
 export interface Variant extends VariantResult {
   image: DDSImage;
+  quality: EncodeQuality;
 }
 
 export interface MapSetOptions {
   /** Shown in labels and download names (plain text). */
   name: string;
-  /** The file the variants are made from, fetched only when the first variant is made. */
-  file: () => Promise<SourceFile>;
   width: number;
   height: number;
+  /** The effort of the variants made for display. */
   quality: EncodeQuality;
-  /** DDS files to use as they are for some formats (the lesson's own DXT1 maps). */
+  /** The file the variants are made from, fetched only when the first variant is made. */
+  file: () => Promise<SourceFile>;
+  /** DDS files to draw before any variant is made (the lesson's own DXT1 maps). */
   given?: Partial<Record<NormalFormat, Uint8Array>>;
 }
+
+const keyOf = (format: NormalFormat, quality: EncodeQuality) => `${format}:${quality}`;
 
 export class MapSet {
   readonly name: string;
   width: number;
   height: number;
-  readonly quality: EncodeQuality;
+  private effort: EncodeQuality;
   private readonly source: WorkerSource;
-  private readonly variants = new Map<NormalFormat, Variant>();
+  private readonly variants = new Map<string, Variant>();
   private readonly given: Map<NormalFormat, DDSImage>;
-  private readonly givenBytes: Partial<Record<NormalFormat, Uint8Array>>;
-  private readonly queue: NormalFormat[] = [];
-  private working: NormalFormat | null = null;
-  private readonly failures = new Map<NormalFormat, string>();
-  /** The format being made and how far along, for the progress bar. */
-  progress: { format: NormalFormat; fraction: number } | null = null;
+  private readonly queue: Array<{ format: NormalFormat; quality: EncodeQuality }> = [];
+  private working: string | null = null;
+  /** Set by this set's own cancel(); a cancel meant for another set re-queues the job instead. */
+  private cancelled = false;
+  private readonly failures = new Map<string, string>();
+  /** The variant being made and how far along, for the progress bar. */
+  progress: { format: NormalFormat; quality: EncodeQuality; fraction: number } | null = null;
   /** Called when a variant lands, fails or makes progress. */
   onChange: () => void = () => {};
 
@@ -57,77 +66,93 @@ export class MapSet {
     this.name = options.name;
     this.width = options.width;
     this.height = options.height;
-    this.quality = options.quality;
+    this.effort = options.quality;
     this.source = { key: this, file: options.file };
-    this.givenBytes = options.given ?? {};
-    this.given = new Map(Object.entries(this.givenBytes).map(([format, bytes]) => [format as NormalFormat, readDDS(bytes)]));
+    this.given = new Map(Object.entries(options.given ?? {}).map(([format, bytes]) => [format as NormalFormat, readDDS(bytes)]));
   }
 
-  /** The map to draw in `format`: a given file at once, else the variant once made (null until then). */
+  get quality(): EncodeQuality {
+    return this.effort;
+  }
+
+  /** Changes the effort of what is drawn; the variants of the other effort stay measured. */
+  setQuality(quality: EncodeQuality): void {
+    this.effort = quality;
+    this.onChange();
+  }
+
+  /**
+   * The map to draw in `format`: the variant of the current effort once made; meanwhile one of
+   * another effort or a given file, so the screen never goes empty; null only at the very start.
+   */
   normalMap(format: NormalFormat): DDSImage | null {
-    const ready = this.given.get(format) ?? this.variants.get(format)?.image;
-    if (!ready || !this.variants.has(format)) this.request(format);
-    return ready ?? null;
+    const current = this.variant(format);
+    if (current) return current.image;
+    this.request(format);
+    return this.variant(format, this.effort === 'high' ? 'fast' : 'high')?.image ?? this.given.get(format) ?? null;
   }
 
   errorImage(format: NormalFormat): RGBAImage | null {
-    const variant = this.variants.get(format);
-    if (!variant) {
-      this.request(format);
-      return null;
-    }
-    return { width: this.width, height: this.height, rgba: variant.errorImage };
+    const variant = this.variant(format) ?? this.variant(format, this.effort === 'high' ? 'fast' : 'high');
+    if (!this.variant(format)) this.request(format);
+    return variant ? { width: this.width, height: this.height, rgba: variant.errorImage } : null;
   }
 
-  variant(format: NormalFormat): Variant | null {
-    return this.variants.get(format) ?? null;
+  variant(format: NormalFormat, quality: EncodeQuality = this.effort): Variant | null {
+    return this.variants.get(keyOf(format, quality)) ?? null;
   }
 
-  failure(format: NormalFormat): string | null {
-    return this.failures.get(format) ?? null;
+  failure(format: NormalFormat, quality: EncodeQuality = this.effort): string | null {
+    return this.failures.get(keyOf(format, quality)) ?? null;
   }
 
-  /** Every variant made so far, in the order they landed. */
+  /** Every variant made so far. */
   allVariants(): Variant[] {
     return [...this.variants.values()];
   }
 
-  isPending(format: NormalFormat): boolean {
-    return this.working === format || this.queue.includes(format);
+  isPending(format: NormalFormat, quality: EncodeQuality = this.effort): boolean {
+    const key = keyOf(format, quality);
+    return this.working === key || this.queue.some((job) => keyOf(job.format, job.quality) === key);
   }
 
   /** Asks for a variant (once); the Worker makes them in turn. */
-  request(format: NormalFormat): void {
-    if (this.variants.has(format) || this.failures.has(format) || this.isPending(format)) return;
-    this.queue.push(format);
+  request(format: NormalFormat, quality: EncodeQuality = this.effort): void {
+    const key = keyOf(format, quality);
+    if (this.variants.has(key) || this.failures.has(key) || this.isPending(format, quality)) return;
+    this.queue.push({ format, quality });
     void this.pump();
   }
 
-  /** Drops whatever is queued or being made. */
+  /** Drops whatever this set has queued or is making. */
   cancel(): void {
     this.queue.length = 0;
+    this.cancelled = true;
     this.client.cancel();
   }
 
   private async pump(): Promise<void> {
     if (this.working) return;
-    const format = this.queue.shift();
-    if (!format) return;
-    this.working = format;
-    this.progress = { format, fraction: 0 };
+    const job = this.queue.shift();
+    if (!job) return;
+    const { format, quality } = job;
+    const key = keyOf(format, quality);
+    this.working = key;
+    this.progress = { format, quality, fraction: 0 };
     this.onChange();
     try {
-      const result = await this.client.analyse(this.source, format, this.quality, {
-        given: this.givenBytes[format],
+      const result = await this.client.analyse(this.source, format, quality, {
         onProgress: (fraction) => {
-          this.progress = { format, fraction };
+          this.progress = { format, quality, fraction };
           this.onChange();
         },
       });
-      this.variants.set(format, { ...result, image: readDDS(result.dds) });
+      this.variants.set(key, { ...result, quality, image: readDDS(result.dds) });
     } catch (error) {
-      if (!(error instanceof EncoderCancelled)) this.failures.set(format, error instanceof Error ? error.message : String(error));
+      if (!(error instanceof EncoderCancelled)) this.failures.set(key, error instanceof Error ? error.message : String(error));
+      else if (!this.cancelled) this.queue.unshift(job); // the Worker was stopped for another map: try again
     } finally {
+      this.cancelled = false;
       this.working = null;
       this.progress = null;
       this.onChange();

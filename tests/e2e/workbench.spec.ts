@@ -56,7 +56,7 @@ test.describe('the compression workbench', () => {
   test('the numbers, the gain of Z-stripping, the tilt table and the error legend appear', async ({ page }) => {
     await openLesson(page);
     await measured(page, ['bc1', 'bc1-xy']);
-    const mean = Number((await page.locator('#numbers tr[data-format="bc1"] td').nth(2).innerText()).replace('°', ''));
+    const mean = Number((await page.locator('#numbers tr[data-format="bc1"] td').nth(3).innerText()).replace('°', ''));
     expect(mean).toBeGreaterThan(0.2);
     expect(mean).toBeLessThan(1.5);
     await expect(page.locator('#gain')).toContainText(/Z-stripping (raises|lowers) DXT1's mean angular error by \d+\.\d %/);
@@ -82,7 +82,7 @@ test.describe('the compression workbench', () => {
     await openLesson(page);
     await page.getByRole('button', { name: 'Measure every format' }).click();
     await measured(page, ['bc1', 'bc1-xy', 'bc3n', 'bc5', 'rgba8']);
-    const meanOf = async (format: string) => Number((await page.locator(`#numbers tr[data-format="${format}"] td`).nth(2).innerText()).replace('°', ''));
+    const meanOf = async (format: string) => Number((await page.locator(`#numbers tr[data-format="${format}"] td`).nth(3).innerText()).replace('°', ''));
     expect(await meanOf('bc5')).toBeLessThan((await meanOf('bc1')) / 2);
     expect(await meanOf('bc3n')).toBeLessThan((await meanOf('bc1')) / 1.5);
     expect(await meanOf('rgba8')).toBeLessThan(0.05);
@@ -109,9 +109,9 @@ test.describe('the compression workbench', () => {
     expect(differingFraction(before, await canvasShot(page))).toBeGreaterThan(0.02);
     await measured(page, ['bc1', 'bc1-xy']);
     const downloading = page.waitForEvent('download');
-    await page.getByRole('button', { name: 'Download DXT1 (BC1) as DDS' }).click();
+    await page.getByRole('button', { name: 'Download DXT1 (BC1), high effort, as DDS' }).click();
     const download = await downloading;
-    expect(download.suggestedFilename()).toBe('bumps-bc1.dds');
+    expect(download.suggestedFilename()).toBe('bumps-bc1-high.dds');
     const chunks: Buffer[] = [];
     for await (const chunk of (await download.createReadStream())!) chunks.push(chunk as Buffer);
     const dds = readDDS(new Uint8Array(Buffer.concat(chunks)));
