@@ -19,15 +19,3 @@ export async function loadColourTexture(): Promise<ImageBitmap> {
     colorSpaceConversion: 'none',
   });
 }
-
-/** Fetches an asset once, however often it is asked for. */
-export function fetchOnce(name: string): () => Promise<Uint8Array> {
-  let pending: Promise<Uint8Array> | null = null;
-  return () => {
-    pending ??= fetchAsset(name).catch((error: unknown) => {
-      pending = null; // a later ask may try again
-      throw error;
-    });
-    return pending;
-  };
-}

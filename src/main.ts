@@ -4,7 +4,7 @@
  * asks for one frame.
  */
 import { ASSETS } from './assets/manifest';
-import { fetchAsset, fetchOnce, loadColourTexture } from './load-assets';
+import { fetchAsset, loadColourTexture } from './load-assets';
 import { Renderer, type RendererStatus, type TextureSource } from './scene/renderer';
 import { defaultScene, DEFAULT_VIEW, EFFECT_NAMES, planPasses, type EffectName, type MapChoice, type Scene, type View } from './scene/scene';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from './texture/normal-formats';
@@ -80,14 +80,14 @@ function syncUrl(): void {
 async function start(): Promise<void> {
   showMessages(statusList, [{ kind: 'info', text: 'Loading the textures…' }]);
   const client = new EncoderClient(() => new Worker(new URL('./workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
-  const sourcePng = fetchOnce(ASSETS.normalSource);
   const [colour, bc1, bc1xy] = await Promise.all([loadColourTexture(), fetchAsset(ASSETS.normalBC1), fetchAsset(ASSETS.normalBC1XY)]);
   const builtIn = new MapSet(client, {
     name: 'wavy',
     width: 512,
     height: 512,
     quality: qualitySelect.value as EncodeQuality,
-    file: async () => ({ kind: 'image', name: ASSETS.normalSource, bytes: (await sourcePng()).slice().buffer }),
+    // The exact surface, as `npm run assets` encodes it: the measured DXT1 variants are the committed files.
+    file: async () => ({ kind: 'wavy', name: 'wavy', width: 512, height: 512 }),
     given: { bc1, 'bc1-xy': bc1xy },
   });
   let maps = builtIn;

@@ -30,18 +30,41 @@ export class EncoderClient {
   private loaded: object | null = null;
   private nextId = 1;
   private readonly pending = new Map<number, Pending>();
+  /** Jobs (a load, or a load then an analysis) run one after another, never interleaved. */
+  private jobs: Promise<unknown> = Promise.resolve();
+  /** Bumped by cancel: jobs queued before it do not start. */
+  private generation = 0;
 
   constructor(private readonly createWorker: () => Worker) {}
 
+  /** Runs `job` after every job queued before it; a cancel in between rejects it unstarted. */
+  private exclusive<T>(job: () => Promise<T>): Promise<T> {
+    const generation = this.generation;
+    const run = this.jobs.then(() => {
+      if (generation !== this.generation) throw new EncoderCancelled('Cancelled.');
+      return job();
+    });
+    this.jobs = run.catch(() => {});
+    return run;
+  }
+
   /** Decodes a map in the Worker (a copy of its bytes); it stays there for the analyses that follow. */
-  async load(source: WorkerSource): Promise<{ width: number; height: number }> {
+  load(source: WorkerSource): Promise<{ width: number; height: number }> {
+    return this.exclusive(() => this.loadNow(source));
+  }
+
+  private async loadNow(source: WorkerSource): Promise<{ width: number; height: number }> {
     this.loaded = source.key;
     let reply: WorkerReply;
     try {
       const file = await source.file();
-      const bytes = file.bytes.slice(0);
       if (this.loaded !== source.key) throw new EncoderCancelled('Another map was loaded meanwhile.');
-      reply = await this.send({ type: 'load', id: 0, source: { ...file, bytes } }, [bytes]);
+      if (file.kind === 'wavy') {
+        reply = await this.send({ type: 'load', id: 0, source: file }, []);
+      } else {
+        const bytes = file.bytes.slice(0); // the set keeps its own copy, to load again later
+        reply = await this.send({ type: 'load', id: 0, source: { ...file, bytes } }, [bytes]);
+      }
     } catch (error) {
       if (this.loaded === source.key) this.loaded = null;
       throw error;
@@ -50,13 +73,22 @@ export class EncoderClient {
     return { width: reply.width, height: reply.height };
   }
 
-  async analyse(
+  analyse(
     source: WorkerSource,
     format: NormalFormat,
     quality: EncodeQuality,
     options: { given?: Uint8Array; onProgress?: (fraction: number) => void } = {},
   ): Promise<VariantResult> {
-    if (this.loaded !== source.key) await this.load(source);
+    return this.exclusive(() => this.analyseNow(source, format, quality, options));
+  }
+
+  private async analyseNow(
+    source: WorkerSource,
+    format: NormalFormat,
+    quality: EncodeQuality,
+    options: { given?: Uint8Array; onProgress?: (fraction: number) => void },
+  ): Promise<VariantResult> {
+    if (this.loaded !== source.key) await this.loadNow(source);
     // Another map may have been sent to the Worker while this one loaded: then try again later.
     if (this.loaded !== source.key) throw new EncoderCancelled('Another map was loaded meanwhile.');
     const given = options.given ? options.given.slice().buffer : undefined;
@@ -79,6 +111,7 @@ export class EncoderClient {
   }
 
   private stop(reason: Error): void {
+    this.generation++;
     this.worker?.terminate();
     this.worker = null;
     this.loaded = null;

@@ -2,8 +2,13 @@
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { ErrorStats, TiltBand } from '../texture/normal-error';
 
-/** The map to work on: an image file (decoded in the Worker) or a DDS file. */
-export type SourceFile = { kind: 'image' | 'dds'; name: string; bytes: ArrayBuffer };
+/**
+ * The map to work on: an image file (decoded in the Worker), a DDS file, or the lesson's own
+ * wavy surface, made exactly from its formula (the same input `npm run assets` encodes).
+ */
+export type SourceFile =
+  | { kind: 'image' | 'dds'; name: string; bytes: ArrayBuffer }
+  | { kind: 'wavy'; name: string; width: number; height: number };
 
 export type WorkerRequest =
   | { type: 'load'; id: number; source: SourceFile }

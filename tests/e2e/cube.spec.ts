@@ -116,12 +116,12 @@ test.describe('the lesson’s cube', () => {
 });
 
 test('a map that cannot be made gives a message, and the last image stays', async ({ page }) => {
-  // The source the workbench encodes BC5 from arrives as garbage.
-  await page.route('**/wavy-normal.png', (route) => route.fulfill({ status: 200, body: 'not a PNG at all. '.repeat(20) }));
+  // The encoder's Worker cannot even start.
+  await page.route('**/encode-worker*', (route) => route.fulfill({ status: 404, body: '' }));
   await openLesson(page);
   const before = await canvasShot(page);
   await page.getByLabel('Right', { exact: true }).selectOption('bc5');
-  await expect(page.locator('#work-messages')).toContainText('BC5 (RGTC2) of wavy: This file is not an image the browser can decode');
+  await expect(page.locator('#work-messages')).toContainText('BC5 (RGTC2) of wavy: The encoder stopped unexpectedly');
   await settle(page);
   expect(differingFraction(before, await canvasShot(page))).toBe(0);
   await expect(page.locator('#label-right')).toContainText('could not be measured');

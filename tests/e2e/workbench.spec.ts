@@ -63,6 +63,18 @@ test.describe('the compression workbench', () => {
     await expect(page.locator('#tilt tbody tr')).toHaveCount(3);
     await expect(page.locator('#legend-ticks')).toContainText('≥ 3°');
     await expect(page.locator('#label-left')).toContainText(/mean \d\.\d\d° · max \d\.\d\d°/);
+    // Measuring encodes the exact wavy surface in the Worker: byte for byte the committed files.
+    const same = await page.evaluate(async () => {
+      const maps = window.normalMapLab!.maps();
+      const results = [];
+      for (const [format, file] of [['bc1', 'wavy-bc1.dds'], ['bc1-xy', 'wavy-bc1-xy.dds']] as const) {
+        const committed = new Uint8Array(await (await fetch(`assets/${file}`)).arrayBuffer());
+        const measured = maps.variant(format)!.dds;
+        results.push(committed.length === measured.length && committed.every((b, i) => b === measured[i]));
+      }
+      return results;
+    });
+    expect(same).toEqual([true, true]);
   });
 
   test('the error view puts the angular error on the cube, per side', async ({ page }) => {
@@ -85,7 +97,9 @@ test.describe('the compression workbench', () => {
     const meanOf = async (format: string) => Number((await page.locator(`#numbers tr[data-format="${format}"] td`).nth(3).innerText()).replace('°', ''));
     expect(await meanOf('bc5')).toBeLessThan((await meanOf('bc1')) / 2);
     expect(await meanOf('bc3n')).toBeLessThan((await meanOf('bc1')) / 1.5);
-    expect(await meanOf('rgba8')).toBeLessThan(0.05);
+    // Uncompressed, only 8-bit rounding is left: about 0.17° on average.
+    expect(await meanOf('rgba8')).toBeLessThan(0.25);
+    expect(await meanOf('rgba8')).toBeLessThan(await meanOf('bc5'));
   });
 
   test('a dropped file that is not an image gives a message and keeps the old maps', async ({ page }) => {
