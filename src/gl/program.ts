@@ -35,6 +35,8 @@ export interface BuiltProgram {
   /** Info-log warnings of both stages (a program can compile with warnings). */
   warnings: Diagnostic[];
   uniforms: Map<string, WebGLUniformLocation>;
+  /** The active uniforms that are samplers. */
+  samplers: Set<string>;
 }
 
 function compile(gl: WebGL2RenderingContext, stage: ShaderStage, composed: ComposedShader): { shader: WebGLShader; warnings: Diagnostic[] } {
@@ -85,22 +87,27 @@ export function buildProgram(gl: WebGL2RenderingContext, sources: ProgramSources
     throw new ShaderCompileError('link', log, '', parseInfoLog(log, []));
   }
   const uniforms = new Map<string, WebGLUniformLocation>();
+  const samplers = new Set<string>();
+  const samplerTypes = new Set<number>([gl.SAMPLER_2D, gl.SAMPLER_3D, gl.SAMPLER_CUBE, gl.SAMPLER_2D_ARRAY, gl.SAMPLER_2D_SHADOW, gl.INT_SAMPLER_2D, gl.UNSIGNED_INT_SAMPLER_2D]);
   const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
   for (let i = 0; i < count; i++) {
     const info = gl.getActiveUniform(program, i);
     if (!info) continue;
     const name = info.name.replace(/\[0\]$/, '');
     const location = gl.getUniformLocation(program, name);
-    if (location) uniforms.set(name, location);
+    if (!location) continue;
+    uniforms.set(name, location);
+    if (samplerTypes.has(info.type)) samplers.add(name);
   }
-  return { program, warnings: [...vertex.warnings, ...fragment.warnings], uniforms };
+  return { program, warnings: [...vertex.warnings, ...fragment.warnings], uniforms, samplers };
 }
 
 /**
- * The uniforms the app means to set that the program does not have. getUniformLocation
+ * The uniforms the app means to set that the shader does not declare. getUniformLocation
  * returns null for them (a signed -1 in C), and every uniform* call on null silently does
- * nothing: the lesson's `tex_image` / `tex_diffuse` trap.
+ * nothing: the lesson's `tex_image` / `tex_diffuse` trap. A uniform that is declared but
+ * unused (the compiler removed it) is not missing: a shader may ignore its inputs.
  */
-export function missingUniforms(built: Pick<BuiltProgram, 'uniforms'>, wanted: readonly string[]): string[] {
-  return wanted.filter((name) => !built.uniforms.has(name));
+export function missingUniforms(built: Pick<BuiltProgram, 'uniforms'> & { declared: ReadonlySet<string> }, wanted: readonly string[]): string[] {
+  return wanted.filter((name) => !built.uniforms.has(name) && !built.declared.has(name));
 }

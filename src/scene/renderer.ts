@@ -15,16 +15,19 @@
 import { mat4, vec3 } from 'gl-matrix';
 import { createContext } from '../gl/context';
 import { GpuMesh } from '../gl/mesh';
-import { buildProgram, missingUniforms, ShaderCompileError, type BuiltProgram } from '../gl/program';
+import { missingUniforms, type ShaderCompileError } from '../gl/program';
 import { queryCompressionSupport, uploadColourImage, uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
 import { createCube } from '../mesh/cube';
 import { computeFaceFrames } from '../mesh/face-tangents';
-import { VERTEX_ATTRIBUTES, interleave } from '../mesh/vertex-layout';
-import { composeShader, defineLines } from '../shader/compose';
-import { CHUNKS, CUBE_FRAGMENT, CUBE_VERTEX } from '../shader/lesson-shaders';
+import { interleave } from '../mesh/vertex-layout';
+import { defineLines } from '../shader/compose';
+import type { Diagnostic } from '../shader/info-log';
+import { CUBE_FRAGMENT, type ShaderFile } from '../shader/lesson-shaders';
+import { samplerClashes } from '../shader/uniforms';
 import type { DDSImage } from '../texture/dds';
 import type { NormalFormat } from '../texture/normal-formats';
 import { lightDirection, viewProjection } from './camera';
+import { ProgramCache } from './program-cache';
 import { planPasses, type Pass, type Scene } from './scene';
 
 export interface RGBAImage {
@@ -49,8 +52,14 @@ export interface RendererStatus {
   normalMaps: Array<UploadedTexture | null>;
   /** Uniforms the app sets that the programs do not declare. */
   missingUniforms: string[];
-  /** The last program build failure, or null. While set, the last good program keeps drawing. */
+  /** Why the current shader does not build, or null. Meanwhile the last good program keeps drawing. */
   error: ShaderCompileError | null;
+  /** Compiler warnings of the programs drawing now. */
+  warnings: Diagnostic[];
+  /** Active samplers that read the same texture unit: [sampler, sampler, unit]. */
+  samplerClashes: Array<[string, string, number]>;
+  /** Compile + link time of the last program built, ms. */
+  lastBuildMs: number | null;
   contextLost: boolean;
 }
 
@@ -84,9 +93,7 @@ interface GpuState {
   gl: WebGL2RenderingContext;
   support: CompressionSupport;
   mesh: GpuMesh;
-  programs: Map<string, BuiltProgram>;
-  /** Variants that failed to build, so a broken one is tried once, not every frame. */
-  failures: Map<string, ShaderCompileError>;
+  programs: ProgramCache;
   colour: UploadedTexture;
   /** Each format's texture, with the CPU image it came from: a new image replaces the texture. */
   normalMaps: Map<NormalFormat, { image: DDSImage; texture: UploadedTexture }>;
@@ -98,10 +105,13 @@ export class Renderer {
   private gpu: GpuState | null = null;
   private scene: Scene;
   private passes: PlannedPass[] = [];
+  /** Each pass's program-cache key for the current fragment shader. */
+  private programKeys: string[] = [];
   private source: TextureSource;
   private pending = 0;
   private waiting = false;
-  private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, contextLost: false };
+  private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
+  private fragment: ShaderFile = CUBE_FRAGMENT;
   private readonly canvas: HTMLCanvasElement;
   private readonly onStatus: (status: RendererStatus) => void;
   private readonly onFrame: () => void;
@@ -117,7 +127,7 @@ export class Renderer {
     this.onStatus = options.onStatus ?? (() => {});
     this.onFrame = options.onFrame ?? (() => {});
     this.scene = options.scene;
-    this.passes = plan(options.scene);
+    this.replan();
     // The lesson's start-up step: per-face N and T from positions and UVs, then one interleaved buffer.
     const cube = createCube();
     const frames = computeFaceFrames(cube);
@@ -156,7 +166,19 @@ export class Renderer {
 
   setScene(scene: Scene): void {
     this.scene = scene;
-    this.passes = plan(scene);
+    this.replan();
+    this.requestFrame();
+  }
+
+  private replan(): void {
+    this.passes = plan(this.scene);
+    this.programKeys = this.passes.map((pass) => ProgramCache.keyOf(pass, this.fragment));
+  }
+
+  /** The fragment shader to draw with (the editor's text); the vertex shader stays the lesson's. */
+  setFragment(fragment: ShaderFile): void {
+    this.fragment = fragment;
+    this.replan();
     this.requestFrame();
   }
 
@@ -187,7 +209,7 @@ export class Renderer {
     const gpu = this.gpu;
     if (gpu) {
       gpu.mesh.dispose();
-      for (const built of gpu.programs.values()) gpu.gl.deleteProgram(built.program);
+      gpu.programs.dispose();
       gpu.gl.deleteTexture(gpu.colour.texture);
       for (const entry of [...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(entry.texture.texture);
       this.gpu = null;
@@ -200,8 +222,7 @@ export class Renderer {
       gl,
       support: queryCompressionSupport(gl),
       mesh: new GpuMesh(gl, this.vertices, this.indices),
-      programs: new Map(),
-      failures: new Map(),
+      programs: new ProgramCache(gl, [['tex_diffuse', UNIT.colour], ['tex_normals', UNIT.normals], ['tex_error', UNIT.error]]),
       colour: uploadColourImage(gl, this.source.colour),
       normalMaps: new Map(),
       errorImages: new Map(),
@@ -212,37 +233,6 @@ export class Renderer {
   private report(change: Partial<RendererStatus>): void {
     this.status = { ...this.status, ...change };
     this.onStatus(this.status);
-  }
-
-  /** The program for a pass, built and cached on first use; null if it does not build. */
-  private programFor(gpu: GpuState, pass: PlannedPass): BuiltProgram | null {
-    let built = gpu.programs.get(pass.key);
-    if (built) return built;
-    if (gpu.failures.has(pass.key)) return null;
-    const vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
-    const fragment = composeShader({ name: CUBE_FRAGMENT.name, source: CUBE_FRAGMENT.source, chunks: CHUNKS, defines: pass.defines });
-    try {
-      built = buildProgram(gpu.gl, {
-        vertex,
-        fragment,
-        attributeLocations: Object.fromEntries(VERTEX_ATTRIBUTES.map((a) => [a.name, a.location])),
-      });
-    } catch (error) {
-      if (!(error instanceof ShaderCompileError)) throw error;
-      gpu.failures.set(pass.key, error);
-      return null;
-    }
-    this.stats.programBuilds++;
-    gpu.programs.set(pass.key, built);
-    // Set once, when this variant starts: which texture unit each sampler reads.
-    const { gl } = gpu;
-    gl.useProgram(built.program);
-    const samplers: Array<[string, number]> = [['tex_diffuse', UNIT.colour], ['tex_normals', UNIT.normals], ['tex_error', UNIT.error]];
-    for (const [name, unit] of samplers) {
-      const location = built.uniforms.get(name);
-      if (location) gl.uniform1i(location, unit);
-    }
-    return built;
   }
 
   /** Every texture the passes read, uploading what is new; null while one is still on its way. */
@@ -284,17 +274,22 @@ export class Renderer {
     this.waiting = textures === null;
     if (!textures) return; // keep the last frame until the source brings what is missing
     const { gl } = gpu;
-    const programs = this.passes.map((pass) => this.programFor(gpu, pass));
-    const failed = this.passes.findIndex((_, i) => !programs[i]);
+    const lookups = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]));
+    const programs = lookups.map((lookup) => lookup.entry);
+    const fresh = lookups.find((lookup) => lookup.fresh)?.entry;
+    this.stats.programBuilds = gpu.programs.builds;
     const next: RendererStatus = {
       normalMaps: textures.map((t) => t.normalMap),
       missingUniforms: [...new Set(this.passes.flatMap((pass, i) => (programs[i] ? missingUniforms(programs[i], pass.uniforms) : [])))],
-      error: failed >= 0 ? gpu.failures.get(this.passes[failed].key) ?? null : null,
+      error: lookups.find((lookup) => lookup.error)?.error ?? null,
+      warnings: programs.flatMap((entry) => entry?.warnings ?? []),
+      samplerClashes: programs.flatMap((entry) => (entry ? samplerClashes(entry.samplerUnits) : [])),
+      lastBuildMs: fresh ? fresh.buildMs : this.status.lastBuildMs,
       contextLost: false,
     };
     if (!sameStatus(next, this.status)) this.report(next);
-    // A variant that does not build draws nothing: the canvas keeps the last good frame.
-    if (failed >= 0) return;
+    // Nothing that builds, not even an earlier version: draw nothing, keep the last frame.
+    if (programs.some((entry) => !entry)) return;
 
     this.fitCanvas();
     const { width, height } = this.canvas;
@@ -350,7 +345,8 @@ function plan(scene: Scene): PlannedPass[] {
 }
 
 function sameStatus(a: RendererStatus, b: RendererStatus): boolean {
-  return a.error === b.error && a.contextLost === b.contextLost &&
+  return a.error === b.error && a.contextLost === b.contextLost && a.lastBuildMs === b.lastBuildMs &&
+    a.warnings.length === b.warnings.length && a.samplerClashes.join('|') === b.samplerClashes.join('|') &&
     a.normalMaps.length === b.normalMaps.length && a.normalMaps.every((t, i) => t === b.normalMaps[i]) &&
     a.missingUniforms.join('\n') === b.missingUniforms.join('\n');
 }

@@ -15,11 +15,13 @@ export interface Effects {
   errorView: boolean;
   /** Declare the sampler as the course text does (`tex_image`), to show its slip. */
   courseSamplerName: boolean;
+  /** A lesson step's "show me the mistake": the SHOW_MISTAKE define. */
+  mistake: boolean;
 }
 
 export type EffectName = keyof Effects;
 
-export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName'];
+export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName', 'mistake'];
 
 /** Which normal map each side of the split view reads; `right: null` means no split. */
 export interface MapChoice {
@@ -47,7 +49,7 @@ export interface Scene {
   maps: MapChoice;
 }
 
-export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false };
+export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, mistake: false };
 
 /** The lesson's extra objective, side by side: DXT1 on the left, Z-stripped DXT1 on the right. */
 export const DEFAULT_MAPS: Readonly<MapChoice> = { left: 'bc1', right: 'bc1-xy', divider: 0.5 };
@@ -106,6 +108,7 @@ function passFor(effects: Effects, format: NormalFormat, from: number, to: numbe
       uniforms.push('tex_normals');
     }
     if (effects.courseSamplerName) defines.COURSE_SAMPLER_NAME = true;
+    if (effects.mistake) defines.SHOW_MISTAKE = true;
     // The app always sets this name; COURSE_SAMPLER_NAME shows what happens when the shader says otherwise.
     uniforms.push('tex_diffuse');
   }

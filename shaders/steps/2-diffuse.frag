@@ -1,0 +1,26 @@
+// Step 2 — diffuse light with the vertex normal: colour × (ambient + max(N·L, 0)).
+precision highp float;
+
+in vec2 v_uv;
+in vec3 v_normal;
+in vec3 v_tangent;
+
+out vec4 fragColor;
+
+uniform sampler2D tex_diffuse;  // unit 0
+uniform vec3 u_lightDirection;  // world space, unit, towards the light
+uniform float u_ambient;
+
+#include <srgb>
+
+void main() {
+  vec3 albedo = texture(tex_diffuse, v_uv).rgb;
+  vec3 N = normalize(v_normal);  // interpolation shortens it between vertices
+  float diffuse = max(dot(N, u_lightDirection), 0.0);
+  vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
+#ifdef SHOW_MISTAKE
+  fragColor = vec4(colour, 1.0);                 // linear light written as if it were sRGB: too dark
+#else
+  fragColor = vec4(linearToSrgb(colour), 1.0);   // the screen expects sRGB
+#endif
+}

@@ -1,0 +1,133 @@
+/**
+ * The renderer's programs: one per (set of #defines, fragment source), built on first use.
+ *
+ * - A variant that fails to build is remembered with its error (tried once, not every frame),
+ *   and the last good program with the same #defines keeps drawing in its place: an edit that
+ *   does not compile never blanks the picture.
+ * - At link time it records what the checks beyond the compiler need: the uniforms the source
+ *   *declares* (a declared-but-unused uniform is fine; an undeclared one is the lesson's
+ *   tex_image slip), and which texture unit each active sampler reads.
+ * - It holds at most MAX_PROGRAMS programs; the oldest unused ones are deleted.
+ */
+import { buildProgram, ShaderCompileError, type BuiltProgram } from '../gl/program';
+import { VERTEX_ATTRIBUTES } from '../mesh/vertex-layout';
+import { composeShader } from '../shader/compose';
+import { CHUNKS, CUBE_VERTEX, type ShaderFile } from '../shader/lesson-shaders';
+import { declaredUniforms } from '../shader/uniforms';
+import type { Pass } from './scene';
+
+export interface ProgramEntry extends BuiltProgram {
+  /** Uniforms the composed source declares under its defines. */
+  declared: Set<string>;
+  /** Texture unit of each active sampler, after the samplers were set. */
+  samplerUnits: Map<string, number>;
+  /** Compile and link time, ms. */
+  buildMs: number;
+}
+
+export interface ProgramLookup {
+  /** The program to draw with: this variant's, or the last good one with the same #defines. */
+  entry: ProgramEntry | null;
+  /** Why this variant did not build, or null. */
+  error: ShaderCompileError | null;
+  /** True when `entry` was built just now. */
+  fresh: boolean;
+}
+
+const MAX_PROGRAMS = 24;
+const ATTRIBUTES = Object.fromEntries(VERTEX_ATTRIBUTES.map((a) => [a.name, a.location]));
+
+export class ProgramCache {
+  private readonly programs = new Map<string, ProgramEntry>();
+  private readonly failures = new Map<string, ShaderCompileError>();
+  private readonly lastGood = new Map<string, ProgramEntry>();
+  builds = 0;
+
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    /** Sampler name → texture unit, set once on every program right after it links. */
+    private readonly samplerUnits: ReadonlyArray<readonly [string, number]>,
+  ) {}
+
+  /** The cache key of a pass drawn with a fragment shader; computed when either changes, not per frame. */
+  static keyOf(pass: Pass & { key: string }, fragment: ShaderFile): string {
+    return `${pass.key}\u0000${fragment.name}\u0000${fragment.source}`;
+  }
+
+  get(pass: Pass & { key: string }, fragment: ShaderFile, key = ProgramCache.keyOf(pass, fragment)): ProgramLookup {
+    const cached = this.programs.get(key);
+    if (cached) {
+      // Re-insert: Map order is the eviction order, oldest first.
+      this.programs.delete(key);
+      this.programs.set(key, cached);
+      this.lastGood.set(pass.key, cached);
+      return { entry: cached, error: null, fresh: false };
+    }
+    const failed = this.failures.get(key);
+    if (failed) return { entry: this.lastGood.get(pass.key) ?? null, error: failed, fresh: false };
+
+    const vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
+    let entry: ProgramEntry;
+    try {
+      const composed = composeShader({ name: fragment.name, source: fragment.source, chunks: CHUNKS, defines: pass.defines });
+      const started = performance.now();
+      const built = buildProgram(this.gl, { vertex, fragment: composed, attributeLocations: ATTRIBUTES });
+      const buildMs = performance.now() - started;
+      const declared = new Set([...declaredUniforms(vertex.code), ...declaredUniforms(composed.code)]);
+      entry = { ...built, declared, samplerUnits: this.setSamplers(built), buildMs };
+    } catch (error) {
+      const failure = error instanceof ShaderCompileError ? error : composeFailure(error, fragment.name);
+      if (this.failures.size > 64) this.failures.clear();
+      this.failures.set(key, failure);
+      return { entry: this.lastGood.get(pass.key) ?? null, error: failure, fresh: false };
+    }
+    this.builds++;
+    this.programs.set(key, entry);
+    this.lastGood.set(pass.key, entry);
+    this.evict();
+    return { entry, error: null, fresh: true };
+  }
+
+  dispose(): void {
+    for (const entry of this.programs.values()) this.gl.deleteProgram(entry.program);
+    this.programs.clear();
+    this.failures.clear();
+    this.lastGood.clear();
+  }
+
+  /** Sets each sampler's unit once, when the variant starts, and reads back every active one's. */
+  private setSamplers(built: BuiltProgram): Map<string, number> {
+    const gl = this.gl;
+    gl.useProgram(built.program);
+    for (const [name, unit] of this.samplerUnits) {
+      const location = built.uniforms.get(name);
+      if (location) gl.uniform1i(location, unit);
+    }
+    const units = new Map<string, number>();
+    for (const [name, location] of built.uniforms) {
+      if (built.samplers.has(name)) units.set(name, gl.getUniform(built.program, location) as number);
+    }
+    return units;
+  }
+
+  private evict(): void {
+    const inUse = new Set(this.lastGood.values());
+    for (const [key, entry] of this.programs) {
+      if (this.programs.size <= MAX_PROGRAMS) break;
+      if (inUse.has(entry)) continue;
+      this.gl.deleteProgram(entry.program);
+      this.programs.delete(key);
+    }
+  }
+}
+
+/** A composer error (unknown chunk, a #version line) reported like a compile error on its line. */
+function composeFailure(error: unknown, file: string): ShaderCompileError {
+  const message = error instanceof Error ? error.message : String(error);
+  const line = Number(/:(\d+):/.exec(message)?.[1] ?? NaN);
+  return new ShaderCompileError('fragment', message, '', [{
+    severity: 'error',
+    at: Number.isFinite(line) ? { file, line } : null,
+    message: message.replace(/^[^:]*:\d+:\s*/, ''),
+  }]);
+}
