@@ -13,6 +13,9 @@ import { statusMessages, type Message } from './ui/messages';
 import { attachOrbit } from './ui/orbit';
 import { attachDivider } from './ui/split-view';
 import { formatViewQuery, parseViewQuery } from './ui/url-state';
+import { decodeShare, ShareError } from './editor/share';
+import { DEFAULT_STEP, languageFrom, LANGUAGES, stepById, type Language } from './lesson/steps';
+import { LessonPanel } from './ui/lesson-panel';
 import { drawErrorPicture, gainSentence, renderLegend, renderNumbers, renderTilt, sideLabel } from './ui/workbench-panel';
 import { EncoderCancelled, EncoderClient } from './workbench/encoder-client';
 import { MapSet } from './workbench/map-set';
@@ -27,6 +30,8 @@ declare global {
       setScene(scene: Scene): void;
       maps(): MapSet;
       firstFrameAt: number | null;
+      editorReady: boolean;
+      lesson: LessonPanel;
     };
   }
 }
@@ -57,8 +62,17 @@ for (const select of [leftSelect, rightSelect]) {
 renderLegend(byId('legend-bar', HTMLDivElement), byId('legend-ticks', HTMLDivElement));
 
 const parsed = parseViewQuery(location.search);
-let scene: Scene = { ...defaultScene(), view: parsed.view, effects: parsed.effects, maps: parsed.maps };
 let notes: Message[] = parsed.problems.map((text) => ({ kind: 'warning', text }));
+const startStep = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
+if (parsed.step !== null && !stepById(parsed.step)) notes.push({ kind: 'warning', text: 'Ignored step: not a step of the lesson.' });
+const language: Language = LANGUAGES.includes(parsed.language as Language) ? (parsed.language as Language) : languageFrom(navigator.languages ?? [navigator.language]);
+let scene: Scene = {
+  ...defaultScene(),
+  view: parsed.view,
+  // A step brings its own effects and maps unless the link names them.
+  effects: parsed.given.effects ? parsed.effects : { ...startStep.effects, mistake: false },
+  maps: parsed.given.maps ? parsed.maps : { ...startStep.maps },
+};
 let workNotes: Message[] = [];
 let rendererStatus: RendererStatus | null = null;
 
@@ -69,11 +83,35 @@ function addNote(list: 'page' | 'work', message: Message): void {
   else workNotes = [...workNotes, message];
 }
 
+let sharedText: string | null = null;
+let shareProblem: string | null = null;
+try {
+  sharedText = decodeShare(location.hash);
+} catch (error) {
+  shareProblem = error instanceof ShareError ? error.message : 'The shared shader in this link could not be read.';
+}
+
+// Set once the renderer exists; the lesson panel calls them on a step change and after an edit.
+let setSceneFromLesson: ((scene: Scene) => void) | null = null;
+let compileFromLesson: ((file: string, text: string) => void) | null = null;
+const lesson = new LessonPanel({
+  step: startStep,
+  language,
+  sharedText,
+  onStep: (step) => setSceneFromLesson?.({ ...scene, effects: { ...step.effects, mistake: false }, maps: { ...step.maps } }),
+  onLanguage: () => syncUrl(),
+  onCompile: (step, text) => compileFromLesson?.(step.file, text),
+});
+if (shareProblem) lesson.addNote({ kind: 'warning', text: `${shareProblem} The step’s own shader is shown.` });
+
 let urlTimer = 0;
 function syncUrl(): void {
   clearTimeout(urlTimer);
   urlTimer = window.setTimeout(() => {
-    history.replaceState(null, '', `${location.pathname}${formatViewQuery(scene)}${location.hash}`);
+    const step = lesson.currentStep().id;
+    const extra: Record<string, string> = step === DEFAULT_STEP ? {} : { step };
+    extra.lang = byId('language', HTMLSelectElement).value;
+    history.replaceState(null, '', `${location.pathname}${formatViewQuery(scene, extra)}${location.hash}`);
   }, 200);
 }
 
@@ -136,14 +174,25 @@ async function start(): Promise<void> {
     onStatus: (status) => {
       rendererStatus = status;
       render();
+      lesson.showStatus(status);
     },
     onFrame: () => {
       if (lab.firstFrameAt === null) {
         lab.firstFrameAt = performance.now();
         performance.mark('first-lit-frame');
+        // The editor is not needed for the first picture: load it once the cube is on screen.
+        void import('./editor/editor').then(({ createShaderEditor }) => {
+          lesson.attachEditor(createShaderEditor);
+          lab.editorReady = true;
+        }).catch((error: unknown) => lesson.addNote({ kind: 'error', text: `The editor could not load: ${error instanceof Error ? error.message : String(error)}` }));
       }
+      if (lesson.isCompiling()) lesson.showStatus(renderer.currentStatus);
     },
   });
+  renderer.setFragment({ name: lesson.currentStep().file, source: lesson.currentText() });
+  compileFromLesson = (file, text) => {
+    renderer.setFragment({ name: file, source: text });
+  };
 
   const divider = attachDivider({
     divider: byId('divider', HTMLDivElement),
@@ -232,7 +281,8 @@ async function start(): Promise<void> {
     }
   };
 
-  const lab = { renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null };
+  setSceneFromLesson = setScene;
+  const lab = { renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null, editorReady: false, lesson };
   window.normalMapLab = lab;
 
   for (const [name, box] of effectBoxes) {

@@ -24,8 +24,8 @@ void main() {
   vec3 B = cross(N, T);   // along +v, for right-handed UVs
 #endif
   mat3 TBN = mat3(T, B, N);
-  vec3 n = texture(tex_normals, v_uv).rgb * 2.0 - 1.0;
-  N = normalize(TBN * n);
+  vec3 n = texture(tex_normals, v_uv).rgb * 2.0 - 1.0;   // not yet normalised: the next step
+  N = TBN * n;
   float diffuse = max(dot(N, u_lightDirection), 0.0);
   vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
   fragColor = vec4(linearToSrgb(colour), 1.0);

@@ -106,12 +106,12 @@ export const STEPS: readonly Step[] = [
     text: {
       es: {
         title: '4. TBN: del espacio tangente al de mundo',
-        body: 'T y N llegan del vértice ya en espacio de mundo; B = cross(N, T) completa la base y TBN = mat3(T, B, N) lleva la normal del mapa al mundo. Ahora todas las caras se iluminan igual de bien.',
+        body: 'T y N llegan del vértice ya en espacio de mundo; B = cross(N, T) completa la base y TBN = mat3(T, B, N) lleva la normal del mapa al mundo. Ahora todas las caras se iluminan bien. (La normal del texel aún no se normaliza: eso es el paso siguiente.)',
         mistake: 'Muéstrame el error: cross(T, N) en lugar de cross(N, T). B apunta al revés y cada relieve se ilumina desde el lado equivocado.',
       },
       en: {
         title: '4. TBN: from tangent space to world space',
-        body: 'T and N arrive from the vertex already in world space; B = cross(N, T) completes the basis, and TBN = mat3(T, B, N) takes the map’s normal to the world. Now every face is lit right.',
+        body: 'T and N arrive from the vertex already in world space; B = cross(N, T) completes the basis, and TBN = mat3(T, B, N) takes the map’s normal to the world. Now every face is lit right. (The texel’s normal is not normalised yet: that is the next step.)',
         mistake: 'Show me the mistake: cross(T, N) instead of cross(N, T). B points the other way, and every bump is lit from the wrong side.',
       },
     },

@@ -24,6 +24,11 @@ export interface ViewState {
 export interface ParsedViewState extends ViewState {
   /** What was ignored, in words, for the page to show. */
   problems: string[];
+  /** Whether the link said anything about the effects or the maps (else a step's own apply). */
+  given: { effects: boolean; maps: boolean };
+  /** The lesson step and language the link asks for, if any (checked by the caller). */
+  step: string | null;
+  language: string | null;
 }
 
 const MAX_QUERY_LENGTH = 2000;
@@ -34,7 +39,10 @@ export function parseViewQuery(search: string): ParsedViewState {
   const maps = { ...DEFAULT_MAPS };
   const problems: string[] = [];
   if (search.length > MAX_QUERY_LENGTH) {
-    return { view, effects, maps, problems: ['The link’s settings are too long to be real; the default view is shown.'] };
+    return {
+      view, effects, maps, step: null, language: null, given: { effects: false, maps: false },
+      problems: ['The link’s settings are too long to be real; the default view is shown.'],
+    };
   }
   const params = new URLSearchParams(search);
   for (const [key, param] of VIEW_PARAMS) {
@@ -70,15 +78,17 @@ export function parseViewQuery(search: string): ParsedViewState {
     if (split.trim() !== '' && Number.isFinite(value)) maps.divider = Math.min(DIVIDER_LIMITS[1], Math.max(DIVIDER_LIMITS[0], value));
     else problems.push('Ignored split: not a number.');
   }
-  return { view: clampView(view), effects, maps, problems };
+  const given = { effects: fx !== null, maps: left !== null || right !== null || split !== null };
+  return { view: clampView(view), effects, maps, problems, given, step: params.get('step'), language: params.get('lang') };
 }
 
 function formatNumber(value: number): string {
   return String(Math.round(value * 100) / 100);
 }
 
-export function formatViewQuery(state: ViewState): string {
-  const params = new URLSearchParams();
+/** The query for a state; `extra` (the lesson's step and language) goes first. */
+export function formatViewQuery(state: ViewState, extra: Readonly<Record<string, string>> = {}): string {
+  const params = new URLSearchParams(extra);
   for (const [key, param] of VIEW_PARAMS) {
     if (formatNumber(state.view[key]) !== formatNumber(DEFAULT_VIEW[key])) params.set(param, formatNumber(state.view[key]));
   }

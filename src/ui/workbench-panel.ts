@@ -113,6 +113,8 @@ export function renderTilt(table: HTMLTableElement, set: MapSet): void {
 /** Draws a variant's error picture into a 2D canvas, one canvas pixel per texel. */
 export function drawErrorPicture(canvas: HTMLCanvasElement, caption: HTMLElement, set: MapSet, format: NormalFormat | null): void {
   const variant = format ? set.variant(format) : null;
+  const figure = canvas.closest('figure');
+  if (figure) figure.hidden = format === null;
   const context = canvas.getContext('2d');
   if (!variant || !context || variant.errorImage.length !== set.width * set.height * 4) {
     caption.textContent = format ? `${NORMAL_FORMATS[format].label}: measuring…` : '';
