@@ -8,10 +8,6 @@ async function openEditor(page: Page, query = '?step=tbn&lang=en'): Promise<void
   await settle(page);
 }
 
-async function editorText(page: Page): Promise<string> {
-  return page.evaluate(() => (document.querySelector('.cm-content') as HTMLElement & { cmView?: unknown }).innerText);
-}
-
 /** Replaces the editor's whole text, as a student pasting would. */
 async function setEditorText(page: Page, text: string): Promise<void> {
   await page.locator('.cm-content').click();
@@ -23,7 +19,7 @@ async function currentShader(page: Page): Promise<string> {
   return page.evaluate(() => window.normalMapLab!.lesson.currentText());
 }
 
-/** The text of the editor line that carries an error mark, e.g. "vec3 N = normalize(v_nrmal);". */
+/** The line numbers that carry an error marker in the lint gutter. */
 async function erroredLines(page: Page): Promise<number[]> {
   return page.evaluate(() => {
     const lines = [...document.querySelectorAll('.cm-gutterElement')].filter((g) => g.querySelector('.cm-lint-marker-error'));
