@@ -104,7 +104,7 @@ test.describe('the lesson’s cube', () => {
     await phone.addInitScript(() => {
       const original = WebGL2RenderingContext.prototype.getExtension;
       WebGL2RenderingContext.prototype.getExtension = function (this: WebGL2RenderingContext, name: string) {
-        return /s3tc/i.test(name) ? null : original.call(this, name);
+        return /s3tc/i.test(name) ? null : original.call(this, name as Parameters<typeof original>[0]);
       } as typeof original;
     });
     await openLesson(phone);
