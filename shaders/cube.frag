@@ -1,11 +1,13 @@
 // The lesson's fragment shader: diffuse light times the colour texel, normal-mapped.
 // Effects arrive as #defines from the scene: DIFFUSE, NORMAL_MAP, Z_FROM_XY, NORMAL_XY_AG,
-// ERROR_VIEW, COURSE_SAMPLER_NAME. Only what a scene declares is compiled in.
+// ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX, FLOAT_TARGET. Only what a scene declares is
+// compiled in.
 precision highp float;
 
 in vec2 v_uv;
 in vec3 v_normal;
 in vec3 v_tangent;
+in float v_bitangentSign;
 
 out vec4 fragColor;
 
@@ -42,15 +44,24 @@ uniform float u_ambient;       // so that the faces turned away stay readable
 
 #include <srgb>
 #include <normal_unpack>
+#include <safe_math>
 
 void main() {
   vec3 albedo = texture(COLOUR_TEXTURE, v_uv).rgb;
-  // Interpolation shortens the vertex normal between vertices: renormalise.
-  vec3 N = normalize(v_normal);
+  // Interpolation shortens the vertex normal between vertices: renormalise (guarded: a
+  // degenerate triangle can interpolate to nothing).
+  vec3 N = safeNormalize(v_normal, vec3(0.0, 0.0, 1.0));
 
 #ifdef NORMAL_MAP
-  vec3 T = normalize(v_tangent);
-  vec3 B = cross(N, T);          // the lesson's bitangent: right-handed UVs assumed
+  vec3 T = v_tangent;
+#ifdef NORMAL_MATRIX
+  // Under a non-uniform scale T and N are no longer perpendicular: Gram–Schmidt, per fragment.
+  T -= N * dot(N, T);
+#endif
+  // A tangent with no direction left (parallel to N, or from a degenerate face): any perpendicular.
+  T = safeNormalize(T, safeNormalize(cross(N, abs(N.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)), vec3(1.0, 0.0, 0.0)));
+  // The lesson's B = cross(N, T), times the handedness: −1 where the UVs are mirrored.
+  vec3 B = v_bitangentSign * cross(N, T);
   mat3 TBN = mat3(T, B, N);      // columns: tangent space → world space
   vec4 texel = texture(tex_normals, v_uv);
 #if defined(NORMAL_XY_AG)
@@ -58,18 +69,26 @@ void main() {
 #elif defined(Z_FROM_XY)
   vec3 n = normalFromXY(texel.rg);            // z rebuilt from x² + y² + z² = 1
 #else
-  vec3 n = normalize(texel.rgb * 2.0 - 1.0);  // unpack [0,1] → [−1,1]; 8-bit and BC1 are not unit
+  // Unpack [0,1] → [−1,1] and normalise: 8-bit and BC1 texels are not unit (a mid-grey texel
+  // would be the zero vector, hence the guard).
+  vec3 n = safeNormalize(texel.rgb * 2.0 - 1.0, vec3(0.0, 0.0, 1.0));
 #endif
-  N = normalize(TBN * n);
+  N = safeNormalize(TBN * n, N);
 #endif
 
 #ifdef DIFFUSE
   float diffuse = max(dot(N, u_lightDirection), 0.0);
   vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
 #else
+  float diffuse = 1.0;
   vec3 colour = albedo;
 #endif
+#ifdef FLOAT_TARGET
+  // The stability check: the shaded normal and the light, unclamped, into a float target.
+  fragColor = vec4(N, diffuse);
+#else
   fragColor = vec4(linearToSrgb(colour), 1.0);
+#endif
 }
 
 #endif

@@ -5,21 +5,33 @@ precision highp float;
 in vec3 a_position;
 in vec2 a_uv;
 in vec3 a_normal;
-in vec3 a_tangent;
+// xyz: the tangent; w: the handedness sign (−1 where UVs are mirrored). The lesson's cube
+// gives only xyz, and an attribute with fewer components reads w = 1.
+in vec4 a_tangent;
 
 uniform mat4 u_model;
 uniform mat4 u_viewProjection;
+#ifdef NORMAL_MATRIX
+uniform mat3 u_normalMatrix; // inverse transpose of the model's 3×3
+#endif
 
 out vec2 v_uv;
 out vec3 v_normal;
 out vec3 v_tangent;
+out float v_bitangentSign;
 
 void main() {
-  // As in the lesson: mat3(model) turns T and N with the model. That is right only for
-  // rotations and uniform scale; a non-uniform scale needs the inverse transpose for N.
   mat3 model3x3 = mat3(u_model);
+#ifdef NORMAL_MATRIX
+  // Normals are not directions along the surface but perpendicular to it: under a non-uniform
+  // scale they transform with the inverse transpose. T lies in the surface and goes with the model.
+  v_normal = u_normalMatrix * a_normal;
+#else
+  // As in the lesson: mat3(model). Right only for rotations and uniform scale.
   v_normal = model3x3 * a_normal;
-  v_tangent = model3x3 * a_tangent;
+#endif
+  v_tangent = model3x3 * a_tangent.xyz;
+  v_bitangentSign = a_tangent.w < 0.0 ? -1.0 : 1.0;
   v_uv = a_uv;
   gl_Position = u_viewProjection * u_model * vec4(a_position, 1.0);
 }

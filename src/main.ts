@@ -19,6 +19,8 @@ import { LessonPanel } from './ui/lesson-panel';
 import { drawErrorPicture, gainSentence, renderLegend, renderNumbers, renderTilt, sideLabel } from './ui/workbench-panel';
 import { EncoderCancelled, EncoderClient } from './workbench/encoder-client';
 import { MapSet } from './workbench/map-set';
+import { MeshLibrary } from './scene/mesh-library';
+import { MESH_NAMES, type MeshName } from './scene/meshes';
 import type { SourceFile } from './workbench/protocol';
 
 declare global {
@@ -53,6 +55,12 @@ const progress = byId('progress', HTMLProgressElement);
 const workLabel = byId('work-label', HTMLSpanElement);
 const workMessages = byId('work-messages', HTMLUListElement);
 const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
+const meshSelect = byId('mesh', HTMLSelectElement);
+const overlayAt = byId('overlay-at', HTMLSelectElement);
+const overlayLength = byId('overlay-length', HTMLInputElement);
+const overlayOnTop = byId('overlay-on-top', HTMLInputElement);
+const MESH_LABELS: Record<MeshName, string> = { cube: 'The lesson’s cube', sphere: 'Sphere', 'torus-knot': 'Torus knot', 'hard-cases': 'Hard cases' };
+meshSelect.replaceChildren(...MESH_NAMES.map((name) => new Option(MESH_LABELS[name], name)));
 
 for (const select of [leftSelect, rightSelect]) {
   const options = NORMAL_FORMAT_NAMES.map((format) => new Option(NORMAL_FORMATS[format].label, format));
@@ -68,9 +76,10 @@ if (parsed.step !== null && !stepById(parsed.step)) notes.push({ kind: 'warning'
 const language: Language = LANGUAGES.includes(parsed.language as Language) ? (parsed.language as Language) : languageFrom(navigator.languages ?? [navigator.language]);
 let scene: Scene = {
   ...defaultScene(),
+  mesh: parsed.mesh,
   view: parsed.view,
   // A step brings its own effects and maps unless the link names them.
-  effects: parsed.given.effects ? parsed.effects : { ...startStep.effects, mistake: false },
+  effects: parsed.given.effects ? parsed.effects : { ...parsed.effects, ...startStep.effects, mistake: false },
   maps: parsed.given.maps ? parsed.maps : { ...startStep.maps },
 };
 let workNotes: Message[] = [];
@@ -98,7 +107,7 @@ const lesson = new LessonPanel({
   step: startStep,
   language,
   sharedText,
-  onStep: (step) => setSceneFromLesson?.({ ...scene, effects: { ...step.effects, mistake: false }, maps: { ...step.maps } }),
+  onStep: (step) => setSceneFromLesson?.({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps } }),
   onLanguage: () => syncUrl(),
   onCompile: (step, text) => compileFromLesson?.(step.file, text),
 });
@@ -110,6 +119,7 @@ function syncUrl(): void {
   urlTimer = window.setTimeout(() => {
     const step = lesson.currentStep().id;
     const extra: Record<string, string> = step === DEFAULT_STEP ? {} : { step };
+    if (scene.mesh !== 'cube') extra.mesh = scene.mesh;
     extra.lang = byId('language', HTMLSelectElement).value;
     history.replaceState(null, '', `${location.pathname}${formatViewQuery(scene, extra)}${location.hash}`);
   }, 200);
@@ -133,10 +143,16 @@ async function start(): Promise<void> {
   let opening: string | null = null;
   let incoming: MapSet | null = null;
 
+  const meshes = new MeshLibrary((name, error) => {
+    if (error) addNote('page', { kind: 'error', text: `The ${name} mesh could not be built: ${error.message}` });
+    else renderer.requestFrame();
+    render();
+  });
   const source = (set: MapSet): TextureSource => ({
     colour,
     normalMap: (format) => set.normalMap(format),
     errorImage: (format) => set.errorImage(format),
+    items: (mesh) => meshes.items(mesh),
   });
 
   const render = () => {
@@ -205,6 +221,10 @@ async function start(): Promise<void> {
     effectBoxes.get('errorView')!.disabled = !scene.effects.normalMap;
     leftSelect.value = scene.maps.left;
     rightSelect.value = scene.maps.right ?? 'none';
+    meshSelect.value = scene.mesh;
+    overlayAt.value = scene.overlay.at;
+    overlayLength.value = String(scene.overlay.length);
+    overlayOnTop.checked = scene.overlay.onTop;
     azimuth.value = String(Math.round(scene.view.lightAzimuth));
     elevation.value = String(Math.round(scene.view.lightElevation));
     azimuthValue.textContent = azimuth.value;
@@ -288,6 +308,15 @@ async function start(): Promise<void> {
   for (const [name, box] of effectBoxes) {
     box.addEventListener('change', () => setScene({ ...scene, effects: { ...scene.effects, [name]: box.checked } }));
   }
+  meshSelect.addEventListener('change', () => {
+    const mesh = meshSelect.value as MeshName;
+    // The hard cases stand in a row: look at them from the front, from further away.
+    const view = mesh === 'hard-cases' ? { ...scene.view, yaw: 0, pitch: 0, distance: 11 } : scene.view;
+    setScene({ ...scene, mesh, view, effects: { ...scene.effects, normalMatrix: mesh === 'hard-cases' || scene.effects.normalMatrix } });
+  });
+  overlayAt.addEventListener('change', () => setScene({ ...scene, overlay: { ...scene.overlay, at: overlayAt.value as 'vertices' | 'faces' } }));
+  overlayLength.addEventListener('input', () => setScene({ ...scene, overlay: { ...scene.overlay, length: Number(overlayLength.value) } }));
+  overlayOnTop.addEventListener('change', () => setScene({ ...scene, overlay: { ...scene.overlay, onTop: overlayOnTop.checked } }));
   leftSelect.addEventListener('change', () => setMaps({ ...scene.maps, left: leftSelect.value as NormalFormat }));
   rightSelect.addEventListener('change', () => setMaps({ ...scene.maps, right: rightSelect.value === 'none' ? null : (rightSelect.value as NormalFormat) }));
   azimuth.addEventListener('input', () => setView({ ...scene.view, lightAzimuth: Number(azimuth.value) }));

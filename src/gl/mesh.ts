@@ -1,8 +1,8 @@
 /**
- * The cube on the GPU: one interleaved vertex buffer, one index buffer, one VAO, and a
- * vertexAttribPointer per attribute of the lesson's vertex type.
+ * A mesh on the GPU: one interleaved vertex buffer, one index buffer, one VAO, and a
+ * vertexAttribPointer per attribute of its vertex type (the lesson's, or the general one).
  */
-import { VERTEX_ATTRIBUTES, VERTEX_STRIDE } from '../mesh/vertex-layout';
+import type { VertexLayout } from '../mesh/vertex-layout';
 
 export class GpuMesh {
   private vao: WebGLVertexArrayObject | null;
@@ -10,27 +10,30 @@ export class GpuMesh {
   private indexBuffer: WebGLBuffer | null;
   readonly indexCount: number;
 
-  constructor(private readonly gl: WebGL2RenderingContext, vertices: Float32Array, indices: Uint16Array) {
+  private readonly indexType: number;
+
+  constructor(private readonly gl: WebGL2RenderingContext, vertices: Float32Array, indices: Uint16Array | Uint32Array, layout: VertexLayout) {
     this.indexCount = indices.length;
+    this.indexType = indices instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
     this.vao = gl.createVertexArray();
     this.vertexBuffer = gl.createBuffer();
     this.indexBuffer = gl.createBuffer();
     gl.bindVertexArray(this.vao);
     gl.bindBuffer(gl.ARRAY_BUFFER, this.vertexBuffer);
     gl.bufferData(gl.ARRAY_BUFFER, vertices, gl.STATIC_DRAW);
-    for (const attribute of VERTEX_ATTRIBUTES) {
+    for (const attribute of layout.attributes) {
       gl.enableVertexAttribArray(attribute.location);
-      gl.vertexAttribPointer(attribute.location, attribute.size, gl.FLOAT, false, VERTEX_STRIDE, attribute.offset);
+      gl.vertexAttribPointer(attribute.location, attribute.size, gl.FLOAT, false, layout.stride, attribute.offset);
     }
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, this.indexBuffer); // recorded in the VAO
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, indices, gl.STATIC_DRAW);
     gl.bindVertexArray(null);
   }
 
-  draw(): void {
+  draw(mode: number = this.gl.TRIANGLES): void {
     const gl = this.gl;
     gl.bindVertexArray(this.vao);
-    gl.drawElements(gl.TRIANGLES, this.indexCount, gl.UNSIGNED_SHORT, 0);
+    gl.drawElements(mode, this.indexCount, this.indexType, 0);
     gl.bindVertexArray(null);
   }
 

@@ -28,7 +28,8 @@ export interface Step {
   /** File name shown in messages and downloads. */
   file: string;
   shader: string;
-  effects: Omit<Effects, 'mistake'>;
+  /** The effects the step sets; the overlay and the normal transform stay as the student left them. */
+  effects: Omit<Effects, 'mistake' | 'overlay' | 'normalMatrix'>;
   maps: MapChoice;
   hasMistake: boolean;
   text: Record<Language, StepText>;

@@ -26,6 +26,27 @@ export const VERTEX_ATTRIBUTES: readonly VertexAttribute[] = [
   { name: 'a_tangent', location: 3, size: 3, offset: 32 },
 ];
 
+export interface VertexLayout {
+  floats: number;
+  stride: number;
+  attributes: readonly VertexAttribute[];
+}
+
+/** The lesson's cube: tangent as vec3 (the shader reads w = 1). */
+export const LESSON_LAYOUT: VertexLayout = { floats: VERTEX_FLOATS, stride: VERTEX_STRIDE, attributes: VERTEX_ATTRIBUTES };
+
+/** Meshes with shared vertices: the tangent carries its handedness in w. 12 floats, 48 bytes. */
+export const GENERAL_LAYOUT: VertexLayout = {
+  floats: 12,
+  stride: 48,
+  attributes: [
+    { name: 'a_position', location: 0, size: 3, offset: 0 },
+    { name: 'a_uv', location: 1, size: 2, offset: 12 },
+    { name: 'a_normal', location: 2, size: 3, offset: 20 },
+    { name: 'a_tangent', location: 3, size: 4, offset: 32 },
+  ],
+};
+
 export interface VertexStreams {
   positions: Float32Array;
   uvs: Float32Array;
@@ -43,6 +64,20 @@ export function interleave(streams: VertexStreams): Float32Array {
     out.set(streams.uvs.subarray(2 * v, 2 * v + 2), o + 3);
     out.set(streams.normals.subarray(3 * v, 3 * v + 3), o + 5);
     out.set(streams.tangents.subarray(3 * v, 3 * v + 3), o + 8);
+  }
+  return out;
+}
+
+/** Interleaves a mesh with xyzw tangents in GENERAL_LAYOUT. */
+export function interleaveGeneral(streams: VertexStreams): Float32Array {
+  const count = streams.positions.length / 3;
+  const out = new Float32Array(count * GENERAL_LAYOUT.floats);
+  for (let v = 0; v < count; v++) {
+    const o = v * GENERAL_LAYOUT.floats;
+    out.set(streams.positions.subarray(3 * v, 3 * v + 3), o);
+    out.set(streams.uvs.subarray(2 * v, 2 * v + 2), o + 3);
+    out.set(streams.normals.subarray(3 * v, 3 * v + 3), o + 5);
+    out.set(streams.tangents.subarray(4 * v, 4 * v + 4), o + 8);
   }
   return out;
 }

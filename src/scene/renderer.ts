@@ -12,14 +12,10 @@
  *   its last frame.
  * - Survives context loss: all GL objects are rebuilt from the CPU-side source and scene.
  */
-import { mat4, vec3 } from 'gl-matrix';
+import { mat3, mat4, vec3 } from 'gl-matrix';
 import { createContext } from '../gl/context';
-import { GpuMesh } from '../gl/mesh';
 import { missingUniforms, type ShaderCompileError } from '../gl/program';
 import { queryCompressionSupport, uploadColourImage, uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
-import { createCube } from '../mesh/cube';
-import { computeFaceFrames } from '../mesh/face-tangents';
-import { interleave } from '../mesh/vertex-layout';
 import { defineLines } from '../shader/compose';
 import type { Diagnostic } from '../shader/info-log';
 import { CUBE_FRAGMENT, type ShaderFile } from '../shader/lesson-shaders';
@@ -27,6 +23,8 @@ import { samplerClashes } from '../shader/uniforms';
 import type { DDSImage } from '../texture/dds';
 import type { NormalFormat } from '../texture/normal-formats';
 import { lightDirection, viewProjection } from './camera';
+import { GeometryCache } from './geometry-cache';
+import { normalMatrixOf, type DrawItem, type MeshName } from './meshes';
 import { ProgramCache } from './program-cache';
 import { planPasses, type Pass, type Scene } from './scene';
 
@@ -45,6 +43,8 @@ export interface TextureSource {
   normalMap(format: NormalFormat): DDSImage | null;
   /** The per-texel error of a normal map as a colour ramp, or null while it is on its way. */
   errorImage(format: NormalFormat): RGBAImage | null;
+  /** What a mesh name draws, or null while it is being built (three.js loads on demand). */
+  items(mesh: MeshName): readonly DrawItem[] | null;
 }
 
 export interface RendererStatus {
@@ -81,7 +81,6 @@ export interface RendererStats {
 }
 
 const AMBIENT = 0.12;
-const IDENTITY = mat4.create();
 const UNIT = { colour: 0, normals: 1, error: 2 } as const;
 
 interface PlannedPass extends Pass {
@@ -92,7 +91,7 @@ interface PlannedPass extends Pass {
 interface GpuState {
   gl: WebGL2RenderingContext;
   support: CompressionSupport;
-  mesh: GpuMesh;
+  geometries: GeometryCache;
   programs: ProgramCache;
   colour: UploadedTexture;
   /** Each format's texture, with the CPU image it came from: a new image replaces the texture. */
@@ -116,9 +115,8 @@ export class Renderer {
   private readonly onStatus: (status: RendererStatus) => void;
   private readonly onFrame: () => void;
   private readonly context: ReturnType<typeof createContext>;
-  private readonly vertices: Float32Array;
-  private readonly indices: Uint16Array;
   private readonly viewProjection = mat4.create();
+  private readonly normalMatrix = mat3.create();
   private readonly light = vec3.create();
 
   constructor(options: RendererOptions) {
@@ -128,11 +126,6 @@ export class Renderer {
     this.onFrame = options.onFrame ?? (() => {});
     this.scene = options.scene;
     this.replan();
-    // The lesson's start-up step: per-face N and T from positions and UVs, then one interleaved buffer.
-    const cube = createCube();
-    const frames = computeFaceFrames(cube);
-    this.vertices = interleave({ positions: cube.positions, uvs: cube.uvs, ...frames });
-    this.indices = cube.indices;
     this.context = createContext(this.canvas, {
       onLost: () => {
         cancelAnimationFrame(this.pending);
@@ -208,7 +201,7 @@ export class Renderer {
     this.pending = 0;
     const gpu = this.gpu;
     if (gpu) {
-      gpu.mesh.dispose();
+      gpu.geometries.dispose();
       gpu.programs.dispose();
       gpu.gl.deleteTexture(gpu.colour.texture);
       for (const entry of [...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(entry.texture.texture);
@@ -221,7 +214,7 @@ export class Renderer {
     this.gpu = {
       gl,
       support: queryCompressionSupport(gl),
-      mesh: new GpuMesh(gl, this.vertices, this.indices),
+      geometries: new GeometryCache(gl),
       programs: new ProgramCache(gl, [['tex_diffuse', UNIT.colour], ['tex_normals', UNIT.normals], ['tex_error', UNIT.error]]),
       colour: uploadColourImage(gl, this.source.colour),
       normalMaps: new Map(),
@@ -271,8 +264,9 @@ export class Renderer {
     const gpu = this.gpu;
     if (!gpu || gpu.gl.isContextLost()) return;
     const textures = this.texturesFor(gpu);
-    this.waiting = textures === null;
-    if (!textures) return; // keep the last frame until the source brings what is missing
+    const items = this.source.items(this.scene.mesh);
+    this.waiting = textures === null || items === null;
+    if (!textures || !items) return; // keep the last frame until the source brings what is missing
     const { gl } = gpu;
     const lookups = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]));
     const programs = lookups.map((lookup) => lookup.entry);
@@ -310,18 +304,42 @@ export class Renderer {
       gl.scissor(x0, 0, x1 - x0, height);
       gl.useProgram(built.program);
       const u = built.uniforms;
-      gl.uniformMatrix4fv(u.get('u_model') ?? null, false, IDENTITY);
       gl.uniformMatrix4fv(u.get('u_viewProjection') ?? null, false, this.viewProjection);
       gl.uniform3fv(u.get('u_lightDirection') ?? null, this.light);
       gl.uniform1f(u.get('u_ambient') ?? null, AMBIENT);
       if (pass.reads.colour) this.bind(UNIT.colour, gpu.colour.texture);
       if (pass.reads.normalMap) this.bind(UNIT.normals, textures[i].normalMap?.texture ?? null);
       if (pass.reads.errorImage) this.bind(UNIT.error, textures[i].errorImage?.texture ?? null);
-      gpu.mesh.draw();
+      for (const item of items) {
+        gl.uniformMatrix4fv(u.get('u_model') ?? null, false, item.model);
+        const normal = u.get('u_normalMatrix');
+        if (normal) gl.uniformMatrix3fv(normal, false, normalMatrixOf(this.normalMatrix, item.model));
+        gpu.geometries.mesh(item.geometry).draw();
+      }
     });
     gl.disable(gl.SCISSOR_TEST);
+    if (this.scene.effects.overlay) this.drawOverlay(gpu, items);
     this.stats.frames++;
     this.onFrame();
+  }
+
+  /** The tangent frames over the whole canvas, transformed the way the mesh's shader does. */
+  private drawOverlay(gpu: GpuState, items: readonly DrawItem[]): void {
+    const { gl } = gpu;
+    const { at, length, onTop } = this.scene.overlay;
+    const overlay = gpu.geometries.overlayProgram();
+    const u = overlay.uniforms;
+    gl.useProgram(overlay.program);
+    gl.uniformMatrix4fv(u.get('u_viewProjection') ?? null, false, this.viewProjection);
+    gl.uniform1f(u.get('u_length') ?? null, length);
+    if (onTop) gl.disable(gl.DEPTH_TEST);
+    for (const item of items) {
+      gl.uniformMatrix4fv(u.get('u_model') ?? null, false, item.model);
+      const normal = this.scene.effects.normalMatrix ? normalMatrixOf(this.normalMatrix, item.model) : mat3.fromMat4(this.normalMatrix, item.model);
+      gl.uniformMatrix3fv(u.get('u_normalMatrix') ?? null, false, normal);
+      gpu.geometries.overlay(item.geometry, at).draw();
+    }
+    gl.enable(gl.DEPTH_TEST);
   }
 
   private bind(unit: number, texture: WebGLTexture | null): void {

@@ -5,6 +5,7 @@
  */
 
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import type { MeshName } from './meshes';
 
 export interface Effects {
   /** N·L diffuse light (off: the colour texel alone). */
@@ -17,11 +18,15 @@ export interface Effects {
   courseSamplerName: boolean;
   /** A lesson step's "show me the mistake": the SHOW_MISTAKE define. */
   mistake: boolean;
+  /** Normals through the inverse transpose (off: the lesson's mat3(model)). */
+  normalMatrix: boolean;
+  /** Draw the tangent frames over the mesh. */
+  overlay: boolean;
 }
 
 export type EffectName = keyof Effects;
 
-export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName', 'mistake'];
+export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName', 'mistake', 'normalMatrix', 'overlay'];
 
 /** Which normal map each side of the split view reads; `right: null` means no split. */
 export interface MapChoice {
@@ -42,14 +47,26 @@ export interface View {
   lightElevation: number;
 }
 
+export interface OverlayOptions {
+  /** At each vertex, or at each triangle's centre. */
+  at: 'vertices' | 'faces';
+  /** Segment length, world units. */
+  length: number;
+  /** Drawn over everything (off: hidden behind the surface, like any geometry). */
+  onTop: boolean;
+}
+
 export interface Scene {
-  mesh: 'cube';
+  mesh: MeshName;
   effects: Effects;
   view: View;
   maps: MapChoice;
+  overlay: OverlayOptions;
 }
 
-export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, mistake: false };
+export const DEFAULT_OVERLAY: Readonly<OverlayOptions> = { at: 'vertices', length: 0.35, onTop: false };
+
+export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, mistake: false, normalMatrix: false, overlay: false };
 
 /** The lesson's extra objective, side by side: DXT1 on the left, Z-stripped DXT1 on the right. */
 export const DEFAULT_MAPS: Readonly<MapChoice> = { left: 'bc1', right: 'bc1-xy', divider: 0.5 };
@@ -67,7 +84,7 @@ export const VIEW_LIMITS: Readonly<Record<keyof View, readonly [number, number]>
 };
 
 export function defaultScene(): Scene {
-  return { mesh: 'cube', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS } };
+  return { mesh: 'cube', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS }, overlay: { ...DEFAULT_OVERLAY } };
 }
 
 /**
@@ -93,6 +110,10 @@ function passFor(effects: Effects, format: NormalFormat, from: number, to: numbe
   const layout = NORMAL_FORMATS[format].layout;
   const defines: Record<string, boolean> = {};
   const uniforms = ['u_model', 'u_viewProjection'];
+  if (effects.normalMatrix) {
+    defines.NORMAL_MATRIX = true;
+    uniforms.push('u_normalMatrix');
+  }
   if (errorView) {
     defines.ERROR_VIEW = true;
     uniforms.push('tex_error');

@@ -5,6 +5,7 @@
  * parsed as a number or a known effect name, clamped, and anything else is dropped with a note.
  */
 import { clampView, DEFAULT_EFFECTS, DEFAULT_MAPS, DEFAULT_VIEW, DIVIDER_LIMITS, EFFECT_NAMES, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
+import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
 
 const VIEW_PARAMS: ReadonlyArray<readonly [keyof View, string]> = [
@@ -26,6 +27,7 @@ export interface ParsedViewState extends ViewState {
   problems: string[];
   /** Whether the link said anything about the effects or the maps (else a step's own apply). */
   given: { effects: boolean; maps: boolean };
+  mesh: MeshName;
   /** The lesson step and language the link asks for, if any (checked by the caller). */
   step: string | null;
   language: string | null;
@@ -40,7 +42,7 @@ export function parseViewQuery(search: string): ParsedViewState {
   const problems: string[] = [];
   if (search.length > MAX_QUERY_LENGTH) {
     return {
-      view, effects, maps, step: null, language: null, given: { effects: false, maps: false },
+      view, effects, maps, mesh: 'cube', step: null, language: null, given: { effects: false, maps: false },
       problems: ['The link’s settings are too long to be real; the default view is shown.'],
     };
   }
@@ -79,7 +81,13 @@ export function parseViewQuery(search: string): ParsedViewState {
     else problems.push('Ignored split: not a number.');
   }
   const given = { effects: fx !== null, maps: left !== null || right !== null || split !== null };
-  return { view: clampView(view), effects, maps, problems, given, step: params.get('step'), language: params.get('lang') };
+  const meshParam = params.get('mesh');
+  let mesh: MeshName = 'cube';
+  if (meshParam !== null) {
+    if ((MESH_NAMES as readonly string[]).includes(meshParam)) mesh = meshParam as MeshName;
+    else problems.push('Ignored mesh: not a mesh of the lab.');
+  }
+  return { view: clampView(view), effects, maps, mesh, problems, given, step: params.get('step'), language: params.get('lang') };
 }
 
 function formatNumber(value: number): string {
