@@ -14,6 +14,7 @@
  */
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import { createContext } from '../gl/context';
+import { readFloatTarget } from '../gl/float-target';
 import { missingUniforms, type ShaderCompileError } from '../gl/program';
 import { queryCompressionSupport, uploadColourImage, uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
 import { defineLines } from '../shader/compose';
@@ -25,7 +26,7 @@ import type { NormalFormat } from '../texture/normal-formats';
 import { lightDirection, viewProjection } from './camera';
 import { GeometryCache } from './geometry-cache';
 import { normalMatrixOf, type DrawItem, type MeshName } from './meshes';
-import { ProgramCache } from './program-cache';
+import { ProgramCache, type ProgramEntry } from './program-cache';
 import { planPasses, type Pass, type Scene } from './scene';
 
 export interface RGBAImage {
@@ -111,6 +112,8 @@ export class Renderer {
   private waiting = false;
   private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
   private fragment: ShaderFile = CUBE_FRAGMENT;
+  /** Set while readFloatFrame draws: every pass gets FLOAT_TARGET. */
+  private floatTarget = false;
   private readonly canvas: HTMLCanvasElement;
   private readonly onStatus: (status: RendererStatus) => void;
   private readonly onFrame: () => void;
@@ -164,7 +167,7 @@ export class Renderer {
   }
 
   private replan(): void {
-    this.passes = plan(this.scene);
+    this.passes = plan(this.scene, this.floatTarget);
     this.programKeys = this.passes.map((pass) => ProgramCache.keyOf(pass, this.fragment));
   }
 
@@ -267,7 +270,6 @@ export class Renderer {
     const items = this.source.items(this.scene.mesh);
     this.waiting = textures === null || items === null;
     if (!textures || !items) return; // keep the last frame until the source brings what is missing
-    const { gl } = gpu;
     const lookups = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]));
     const programs = lookups.map((lookup) => lookup.entry);
     const fresh = lookups.find((lookup) => lookup.fresh)?.entry;
@@ -286,7 +288,15 @@ export class Renderer {
     if (programs.some((entry) => !entry)) return;
 
     this.fitCanvas();
-    const { width, height } = this.canvas;
+    this.render(gpu, textures, items, programs as ProgramEntry[], this.canvas.width, this.canvas.height);
+    if (this.scene.effects.overlay) this.drawOverlay(gpu, items);
+    this.stats.frames++;
+    this.onFrame();
+  }
+
+  /** Draws every pass into the bound framebuffer. */
+  private render(gpu: GpuState, textures: NonNullable<ReturnType<Renderer['texturesFor']>>, items: readonly DrawItem[], programs: ProgramEntry[], width: number, height: number): void {
+    const { gl } = gpu;
     gl.viewport(0, 0, width, height);
     gl.disable(gl.SCISSOR_TEST);
     gl.clearColor(0.07, 0.08, 0.1, 1);
@@ -298,7 +308,7 @@ export class Renderer {
     viewProjection(this.viewProjection, view, width / Math.max(1, height));
     lightDirection(this.light, view);
     this.passes.forEach((pass, i) => {
-      const built = programs[i]!;
+      const built = programs[i];
       const x0 = Math.round(pass.from * width);
       const x1 = Math.round(pass.to * width);
       gl.scissor(x0, 0, x1 - x0, height);
@@ -318,9 +328,32 @@ export class Renderer {
       }
     });
     gl.disable(gl.SCISSOR_TEST);
-    if (this.scene.effects.overlay) this.drawOverlay(gpu, items);
-    this.stats.frames++;
-    this.onFrame();
+  }
+
+  /**
+   * Renders the scene once into an RGBA32F target and reads it back: per pixel the shaded
+   * normal (xyz) and the diffuse term (w), unclamped (the FLOAT_TARGET variant). The stability
+   * check: every value must be finite. Needs EXT_color_buffer_float.
+   */
+  readFloatFrame(): { width: number; height: number; data: Float32Array } {
+    const gpu = this.gpu;
+    if (!gpu) throw new Error('No GL context.');
+    const { gl } = gpu;
+    this.floatTarget = true;
+    this.replan();
+    try {
+      const textures = this.texturesFor(gpu);
+      const items = this.source.items(this.scene.mesh);
+      const programs = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]).entry);
+      if (!textures || !items || programs.some((p) => !p)) throw new Error('The scene is not ready to draw.');
+      this.fitCanvas();
+      const { width, height } = this.canvas;
+      const data = readFloatTarget(gl, width, height, () => this.render(gpu, textures, items, programs as ProgramEntry[], width, height));
+      return { width, height, data };
+    } finally {
+      this.floatTarget = false;
+      this.replan();
+    }
   }
 
   /** The tangent frames over the whole canvas, transformed the way the mesh's shader does. */
@@ -358,8 +391,11 @@ export class Renderer {
   }
 }
 
-function plan(scene: Scene): PlannedPass[] {
-  return planPasses(scene).map((pass) => ({ ...pass, key: defineLines(pass.defines).join('\n') }));
+function plan(scene: Scene, floatTarget = false): PlannedPass[] {
+  return planPasses(scene).map((pass) => {
+    const defines = floatTarget ? { ...pass.defines, FLOAT_TARGET: true } : pass.defines;
+    return { ...pass, defines, key: defineLines(defines).join('\n') };
+  });
 }
 
 function sameStatus(a: RendererStatus, b: RendererStatus): boolean {
