@@ -16,6 +16,7 @@
  */
 import { blocksAcross, readBlock } from './blocks';
 import { BC1_BLOCK_BYTES, bc1Palette } from './bc1';
+import { clusterFit, createClusterScratch } from './bc1-cluster-fit';
 import { bracket565, pack565, EXPAND5, EXPAND6 } from './rgb565';
 
 export type BC1Quality = 'fast' | 'high';
@@ -93,8 +94,7 @@ export class BC1BlockEncoder {
   private readonly e0 = new Float64Array(3);
   /** Texels' positions along the principal axis, and their order along it (for cluster fit). */
   private readonly projections = new Float64Array(16);
-  private readonly order = new Uint8Array(16);
-  private readonly prefix = new Float64Array(17 * 3);
+  private readonly scratch = createClusterScratch();
   private readonly e1 = new Float64Array(3);
   private bestError = Infinity;
   private bestColour0 = 0;
@@ -253,70 +253,9 @@ export class BC1BlockEncoder {
     return true;
   }
 
-  /**
-   * Cluster fit (after libsquish's ClusterFit): with the texels ordered along the principal
-   * axis, every split of that order into the palette's runs is a candidate set of indices; each
-   * has a closed-form least-squares pair and error, from prefix sums. The best split's real-valued
-   * endpoints go to e0/e1. Four-colour runs: e0, 2/3, 1/3, e1 (969 splits); three-colour: e0,
-   * ½, e1 (153). Uses the projections of the last principalAxisEndpoints call.
-   */
+  /** Cluster fit over the order of the last principal axis (see bc1-cluster-fit.ts); endpoints to e0/e1. */
   private clusterFit(texels: Float32Array, fourColour: boolean): boolean {
-    const order = this.order;
-    for (let i = 0; i < 16; i++) order[i] = i;
-    const t = this.projections;
-    // Insertion sort, largest projection first: the e0 end comes first.
-    for (let i = 1; i < 16; i++) {
-      const v = order[i];
-      let j = i - 1;
-      while (j >= 0 && t[order[j]] < t[v]) { order[j + 1] = order[j]; j--; }
-      order[j + 1] = v;
-    }
-    const P = this.prefix;
-    for (let c = 0; c < 3; c++) P[c] = 0;
-    for (let i = 0; i < 16; i++) {
-      for (let c = 0; c < 3; c++) P[3 * (i + 1) + c] = P[3 * i + c] + texels[3 * order[i] + c];
-    }
-    const w = this.weights;
-    let bestScore = -Infinity;
-    let found = false;
-    // A run [a, b) of the order has sum P[b] − P[a] and b − a texels.
-    const tryRuns = (i: number, j: number, k: number, alphaMid1: number, alphaMid2: number) => {
-      const n0 = i, n2 = j - i, n3 = k - j, n1 = 16 - k;
-      const a1 = alphaMid1, a2 = alphaMid2;
-      const A = n0 + n2 * a1 * a1 + n3 * a2 * a2;
-      const B = n1 + n2 * (1 - a1) * (1 - a1) + n3 * (1 - a2) * (1 - a2);
-      const C = n2 * a1 * (1 - a1) + n3 * a2 * (1 - a2);
-      const det = A * B - C * C;
-      if (!(det > 1e-9)) return;
-      let score = 0;
-      for (let c = 0; c < 3; c++) {
-        if (w[c] === 0) continue;
-        const s0 = P[3 * i + c], s2 = P[3 * j + c] - P[3 * i + c], s3 = P[3 * k + c] - P[3 * j + c], s1 = P[48 + c] - P[3 * k + c];
-        const x0 = s0 + a1 * s2 + a2 * s3;
-        const x1 = s1 + (1 - a1) * s2 + (1 - a2) * s3;
-        const e0 = (B * x0 - C * x1) / det;
-        const e1 = (A * x1 - C * x0) / det;
-        // At the least-squares optimum the error is Σx² − e0·x0 − e1·x1: maximise e0·x0 + e1·x1.
-        score += w[c] * (e0 * x0 + e1 * x1);
-      }
-      if (score > bestScore) {
-        bestScore = score;
-        found = true;
-        for (let c = 0; c < 3; c++) {
-          const s0 = P[3 * i + c], s2 = P[3 * j + c] - P[3 * i + c], s3 = P[3 * k + c] - P[3 * j + c], s1 = P[48 + c] - P[3 * k + c];
-          const x0 = s0 + a1 * s2 + a2 * s3;
-          const x1 = s1 + (1 - a1) * s2 + (1 - a2) * s3;
-          this.e0[c] = (B * x0 - C * x1) / det;
-          this.e1[c] = (A * x1 - C * x0) / det;
-        }
-      }
-    };
-    if (fourColour) {
-      for (let i = 0; i <= 16; i++) for (let j = i; j <= 16; j++) for (let k = j; k <= 16; k++) tryRuns(i, j, k, 2 / 3, 1 / 3);
-    } else {
-      for (let i = 0; i <= 16; i++) for (let j = i; j <= 16; j++) tryRuns(i, j, j, 1 / 2, 1 / 2);
-    }
-    return found;
+    return clusterFit(texels, this.projections, this.weights, fourColour, this.e0, this.e1, this.scratch);
   }
 
   /** Quantises e0/e1 to 565 in the order the mode needs and tries the pair. */
