@@ -1,17 +1,30 @@
 // The lesson's fragment shader: diffuse light times the colour texel, normal-mapped.
 // Effects arrive as #defines from the scene: DIFFUSE, NORMAL_MAP, Z_FROM_XY, NORMAL_XY_AG,
-// ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX, FLOAT_TARGET. Only what a scene declares is
-// compiled in.
+// ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX, FLOAT_TARGET, GBUFFER, and the accuracy
+// variants NO_NORMALIZE, NO_REORTHOGONALIZE, DERIVATIVE_TBN, MEDIUMP. Only what a scene declares
+// is compiled in.
+#ifdef MEDIUMP
+precision mediump float; // half the bits on many phones; SwiftShader computes in 32 bits anyway
+#else
 precision highp float;
+#endif
 
 in vec2 v_uv;
 in vec3 v_normal;
 in vec3 v_tangent;
 in float v_bitangentSign;
+in vec3 v_worldPosition;
 
 out vec4 fragColor;
 
-#ifdef ERROR_VIEW
+#if defined(GBUFFER)
+// For the accuracy measurement: where each pixel is (uv) and which face (its geometric normal),
+// so the CPU can compute the exact normal there in double precision.
+void main() {
+  fragColor = vec4(v_uv, v_normal.x * 4.0 + v_normal.y * 2.0 + v_normal.z, 1.0);
+}
+
+#elif defined(ERROR_VIEW)
 // unit 2: the angle between each decoded texel's normal and the source's, as a colour ramp.
 // Its texels are already display colours: no lighting, no sRGB encoding.
 uniform sampler2D tex_error;
@@ -53,17 +66,38 @@ void main() {
   vec3 N = safeNormalize(v_normal, vec3(0.0, 0.0, 1.0));
 
 #ifdef NORMAL_MAP
+#ifdef DERIVATIVE_TBN
+  // No tangent attribute at all: T and B from how position and uv change across the screen
+  // (Schüler, "Normal Mapping without Precomputed Tangents", ShaderX5 / 2013).
+  vec3 dp1 = dFdx(v_worldPosition), dp2 = dFdy(v_worldPosition);
+  vec2 duv1 = dFdx(v_uv), duv2 = dFdy(v_uv);
+  vec3 dp2perp = cross(dp2, N), dp1perp = cross(N, dp1);
+  vec3 T = dp2perp * duv1.x + dp1perp * duv2.x;
+  vec3 Bd = dp2perp * duv1.y + dp1perp * duv2.y;
+  // Scale-invariant frame; the guard stops a zero derivative (a pixel-sized face) becoming NaN.
+  float frameScale = inversesqrt(max(max(dot(T, T), dot(Bd, Bd)), 1e-30));
+  T *= frameScale;
+#else
   vec3 T = v_tangent;
-#ifdef NORMAL_MATRIX
+#endif
+#if defined(NORMAL_MATRIX) && !defined(NO_REORTHOGONALIZE)
   // Under a non-uniform scale T and N are no longer perpendicular: Gram–Schmidt, per fragment.
   T -= N * dot(N, T);
 #endif
   // A tangent with no direction left (parallel to N, or from a degenerate face): any perpendicular.
   T = safeNormalize(T, safeNormalize(cross(N, abs(N.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)), vec3(1.0, 0.0, 0.0)));
+#ifdef DERIVATIVE_TBN
+  vec3 B = safeNormalize(Bd * frameScale, cross(N, T)); // the handedness comes with the derivatives
+#else
   // The lesson's B = cross(N, T), times the handedness: −1 where the UVs are mirrored.
   vec3 B = v_bitangentSign * cross(N, T);
+#endif
   mat3 TBN = mat3(T, B, N);      // columns: tangent space → world space
+#ifdef SAMPLE_LEVEL0
+  vec4 texel = textureLod(tex_normals, v_uv, 0.0); // the accuracy measurement: level 0, as its CPU reference
+#else
   vec4 texel = texture(tex_normals, v_uv);
+#endif
 #if defined(NORMAL_XY_AG)
   vec3 n = normalFromXY(texel.ag);            // DXT5nm: x in alpha, y in green; z rebuilt
 #elif defined(Z_FROM_XY)
@@ -71,9 +105,17 @@ void main() {
 #else
   // Unpack [0,1] → [−1,1] and normalise: 8-bit and BC1 texels are not unit (a mid-grey texel
   // would be the zero vector, hence the guard).
+#ifdef NO_NORMALIZE
+  vec3 n = texel.rgb * 2.0 - 1.0;                                        // the accuracy variant: as it comes
+#else
   vec3 n = safeNormalize(texel.rgb * 2.0 - 1.0, vec3(0.0, 0.0, 1.0));
 #endif
+#endif
+#ifdef NO_NORMALIZE
+  N = TBN * n; // no renormalising anywhere: the variant's whole point
+#else
   N = safeNormalize(TBN * n, N);
+#endif
 #endif
 
 #ifdef DIFFUSE

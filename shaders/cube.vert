@@ -19,6 +19,7 @@ out vec2 v_uv;
 out vec3 v_normal;
 out vec3 v_tangent;
 out float v_bitangentSign;
+out vec3 v_worldPosition; // for the tangent frame from screen-space derivatives
 
 void main() {
   mat3 model3x3 = mat3(u_model);
@@ -33,5 +34,7 @@ void main() {
   v_tangent = model3x3 * a_tangent.xyz;
   v_bitangentSign = a_tangent.w < 0.0 ? -1.0 : 1.0;
   v_uv = a_uv;
-  gl_Position = u_viewProjection * u_model * vec4(a_position, 1.0);
+  vec4 world = u_model * vec4(a_position, 1.0);
+  v_worldPosition = world.xyz;
+  gl_Position = u_viewProjection * world;
 }

@@ -112,8 +112,8 @@ export class Renderer {
   private waiting = false;
   private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
   private fragment: ShaderFile = CUBE_FRAGMENT;
-  /** Set while readFloatFrame draws: every pass gets FLOAT_TARGET. */
-  private floatTarget = false;
+  /** Set while readFloatFrame draws: the defines every pass gets (FLOAT_TARGET and the measurement's). */
+  private floatTarget: Readonly<Record<string, boolean>> | null = null;
   private readonly canvas: HTMLCanvasElement;
   private readonly onStatus: (status: RendererStatus) => void;
   private readonly onFrame: () => void;
@@ -335,11 +335,11 @@ export class Renderer {
    * normal (xyz) and the diffuse term (w), unclamped (the FLOAT_TARGET variant). The stability
    * check: every value must be finite. Needs EXT_color_buffer_float.
    */
-  readFloatFrame(): { width: number; height: number; data: Float32Array } {
+  readFloatFrame(extraDefines: Readonly<Record<string, boolean>> = {}): { width: number; height: number; data: Float32Array } {
     const gpu = this.gpu;
     if (!gpu) throw new Error('No GL context.');
     const { gl } = gpu;
-    this.floatTarget = true;
+    this.floatTarget = { FLOAT_TARGET: true, ...extraDefines };
     this.replan();
     try {
       const textures = this.texturesFor(gpu);
@@ -351,7 +351,7 @@ export class Renderer {
       const data = readFloatTarget(gl, width, height, () => this.render(gpu, textures, items, programs as ProgramEntry[], width, height));
       return { width, height, data };
     } finally {
-      this.floatTarget = false;
+      this.floatTarget = null;
       this.replan();
     }
   }
@@ -391,9 +391,9 @@ export class Renderer {
   }
 }
 
-function plan(scene: Scene, floatTarget = false): PlannedPass[] {
+function plan(scene: Scene, extra: Readonly<Record<string, boolean>> | null = null): PlannedPass[] {
   return planPasses(scene).map((pass) => {
-    const defines = floatTarget ? { ...pass.defines, FLOAT_TARGET: true } : pass.defines;
+    const defines = extra ? { ...pass.defines, ...extra } : pass.defines;
     return { ...pass, defines, key: defineLines(defines).join('\n') };
   });
 }
