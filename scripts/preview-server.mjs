@@ -16,20 +16,37 @@ function freePort() {
   });
 }
 
+/** NML_SKIP_BUILD=1 serves the dist/ already there (the browser tests build it once for all). */
 export async function startPreview() {
-  const build = spawnSync('npx', ['vite', 'build', '--logLevel', 'warn'], { stdio: 'inherit' });
-  if (build.status !== 0) throw new Error('vite build failed');
+  if (process.env.NML_SKIP_BUILD !== '1') {
+    const build = spawnSync('npx', ['vite', 'build', '--logLevel', 'warn'], { stdio: 'inherit' });
+    if (build.status !== 0) throw new Error('vite build failed');
+  }
   const port = await freePort();
-  const child = spawn('npx', ['vite', 'preview', '--port', String(port), '--strictPort', '--host', '127.0.0.1'], { stdio: 'ignore', detached: true });
+    // --bypass-lock: Vite allows one preview per project, and the browser tests may hold it.
+  const child = spawn('npx', ['vite', 'preview', '--port', String(port), '--strictPort', '--host', '127.0.0.1', '--bypass-lock'], {
+    stdio: ['ignore', 'ignore', 'inherit'],
+    detached: true,
+  });
   const url = `http://127.0.0.1:${port}/`;
-  for (let i = 0; i < 100; i++) {
+  const deadline = Date.now() + 60_000;
+  for (;;) {
     try {
       if ((await fetch(url)).ok) break;
     } catch {
-      await new Promise((r) => setTimeout(r, 100));
+      // not listening yet
     }
+    if (Date.now() > deadline) throw new Error(`vite preview did not answer at ${url} within 60 s`);
+    await new Promise((r) => setTimeout(r, 200));
   }
-  return { url, stop: () => process.kill(-child.pid) };
+  const stop = () => {
+    try {
+      process.kill(-child.pid);
+    } catch (error) {
+      if (error.code !== 'ESRCH') throw error; // already gone
+    }
+  };
+  return { url, stop };
 }
 
 export const CHROMIUM_ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--no-first-run'];

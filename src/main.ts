@@ -34,6 +34,8 @@ declare global {
       firstFrameAt: number | null;
       editorReady: boolean;
       lesson: LessonPanel;
+      /** The cost-of-accuracy measurement (loaded on first use). */
+      measure(options?: import('./measure/run').MeasureOptions): Promise<import('./measure/run').CostResult[]>;
     };
   }
 }
@@ -302,7 +304,10 @@ async function start(): Promise<void> {
   };
 
   setSceneFromLesson = setScene;
-  const lab = { renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null, editorReady: false, lesson };
+  const lab = {
+    renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null, editorReady: false, lesson,
+    measure: async (options?: import('./measure/run').MeasureOptions) => (await import('./measure/run')).measureCosts(lab, options),
+  };
   window.normalMapLab = lab;
 
   for (const [name, box] of effectBoxes) {

@@ -15,6 +15,7 @@
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import { createContext } from '../gl/context';
 import { readFloatTarget } from '../gl/float-target';
+import { timeDraws, type Timing } from '../gl/gpu-timer';
 import { missingUniforms, type ShaderCompileError } from '../gl/program';
 import { queryCompressionSupport, uploadColourImage, uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
 import { defineLines } from '../shader/compose';
@@ -353,6 +354,40 @@ export class Renderer {
     } finally {
       this.floatTarget = null;
       this.replan();
+    }
+  }
+
+  /**
+   * GPU time of `draws` frames of the scene drawn with extra defines (an accuracy variant),
+   * into the canvas's framebuffer; the next ordinary frame redraws it.
+   */
+  async timeVariant(extraDefines: Readonly<Record<string, boolean>>, draws: number): Promise<Timing> {
+    const gpu = this.gpu;
+    if (!gpu) throw new Error('No GL context.');
+    // The variant's plan holds only while its draws are issued (synchronously); the wait for
+    // the query's result happens after the scene is back to normal.
+    const restore = () => {
+      this.floatTarget = null;
+      this.replan();
+    };
+    this.floatTarget = { ...extraDefines };
+    this.replan();
+    try {
+      const textures = this.texturesFor(gpu);
+      const items = this.source.items(this.scene.mesh);
+      const programs = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]).entry);
+      if (!textures || !items || programs.some((p) => !p)) throw new Error('The scene is not ready to draw.');
+      this.fitCanvas();
+      const { width, height } = this.canvas;
+      const frame = () => this.render(gpu, textures, items, programs as ProgramEntry[], width, height);
+      frame(); // warm-up: uploads, compilation, caches
+      return await timeDraws(gpu.gl, () => {
+        for (let i = 0; i < draws; i++) frame();
+        restore();
+      });
+    } finally {
+      restore();
+      this.requestFrame();
     }
   }
 
