@@ -16,6 +16,7 @@ import { formatViewQuery, parseViewQuery } from './ui/url-state';
 import { decodeShare, ShareError } from './editor/share';
 import { DEFAULT_STEP, languageFrom, LANGUAGES, stepById, type Language } from './lesson/steps';
 import { LessonPanel } from './ui/lesson-panel';
+import { attachCostPanel } from './ui/cost-panel';
 import { drawErrorPicture, gainSentence, renderLegend, renderNumbers, renderTilt, sideLabel } from './ui/workbench-panel';
 import { EncoderCancelled, EncoderClient } from './workbench/encoder-client';
 import { MapSet } from './workbench/map-set';
@@ -304,6 +305,7 @@ async function start(): Promise<void> {
   };
 
   setSceneFromLesson = setScene;
+  attachCostPanel((options) => lab.measure(options));
   const lab = {
     renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null, editorReady: false, lesson,
     measure: async (options?: import('./measure/run').MeasureOptions) => (await import('./measure/run')).measureCosts(lab, options),

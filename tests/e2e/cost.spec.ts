@@ -31,6 +31,29 @@ test.describe('what accuracy costs in time', () => {
     expect(await page.evaluate(() => window.normalMapLab!.scene().maps)).toEqual({ left: 'bc1', right: 'bc1-xy', divider: 0.5 });
   });
 
+  test('the panel times nothing while closed, and measures when opened and asked', async ({ page }) => {
+    test.setTimeout(180_000);
+    await page.addInitScript(() => {
+      const counter = { queries: 0 };
+      (window as unknown as { timerQueries: typeof counter }).timerQueries = counter;
+      const original = WebGL2RenderingContext.prototype.beginQuery;
+      WebGL2RenderingContext.prototype.beginQuery = function (this: WebGL2RenderingContext, target: number, query: WebGLQuery) {
+        counter.queries++;
+        return original.call(this, target, query);
+      };
+    });
+    await openLesson(page);
+    await page.locator('#view').focus();
+    await page.keyboard.press('ArrowLeft');
+    await page.waitForTimeout(1000);
+    expect(await page.evaluate(() => (window as unknown as { timerQueries: { queries: number } }).timerQueries.queries)).toBe(0);
+    await page.locator('#cost-panel summary').click();
+    await page.getByRole('button', { name: /^Measure \(/ }).click();
+    await expect(page.locator('#cost-table tbody tr')).toHaveCount(8, { timeout: 150_000 });
+    await expect(page.locator('#cost-plot')).toBeVisible();
+    expect(await page.evaluate(() => (window as unknown as { timerQueries: { queries: number } }).timerQueries.queries)).toBeGreaterThan(0);
+  });
+
   test('npm run bench -- --small finishes and writes its three files', async () => {
     test.setTimeout(300_000);
     const out = mkdtempSync(join(tmpdir(), 'nml-bench-'));
