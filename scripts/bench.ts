@@ -22,6 +22,7 @@ import { computeFaceFrames } from '../src/mesh/face-tangents';
 import { generateTangents } from '../src/mesh/tangents';
 import { costPlotSVG, paretoFront } from '../src/measure/plot';
 import type { CostResult } from '../src/measure/run';
+import type { ThreeComparison } from '../src/measure/three-compare';
 // @ts-expect-error: plain .mjs helpers shared with the other scripts
 import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
 // @ts-expect-error: plain .mjs helpers shared with the other scripts
@@ -95,7 +96,7 @@ async function cpuTangents(): Promise<CpuRow[]> {
   return rows;
 }
 
-async function gpuCosts(): Promise<CostResult[]> {
+async function gpuCosts(): Promise<{ shader: CostResult[]; three: ThreeComparison }> {
   const executablePath = await findChromium();
   if (!executablePath) throw new Error(CHROMIUM_HELP);
   const server = await startPreview();
@@ -104,21 +105,22 @@ async function gpuCosts(): Promise<CostResult[]> {
     const page = await browser.newPage({ viewport: { width: 1100, height: 800 }, deviceScaleFactor: 1 });
     await page.goto(server.url);
     await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
-    const results = await page.evaluate((repeats) => window.normalMapLab!.measure({ repeats, drawsPerSample: 20 }), REPEATS);
+    const shader = await page.evaluate((repeats) => window.normalMapLab!.measure({ repeats, drawsPerSample: 20 }), REPEATS);
+    const three = await page.evaluate(() => window.normalMapLab!.compareWithThree());
     await browser.close();
-    return results;
+    return { shader, three };
   } finally {
     server.stop();
   }
 }
 
 const f = (x: number, digits = 3) => x.toFixed(digits);
-const shader = await gpuCosts();
+const { shader, three } = await gpuCosts();
 const cpu = await cpuTangents();
 const reference = shader.find((r) => r.id === 'reference');
 mkdirSync(out, { recursive: true });
 const meta = { date: new Date().toISOString(), node: process.version, small, repeats: REPEATS, renderer: shader[0]?.renderer, browser: shader[0]?.browser };
-writeFileSync(join(out, 'results.json'), JSON.stringify({ meta, shader, cpu }, null, 2));
+writeFileSync(join(out, 'results.json'), JSON.stringify({ meta, shader, three, cpu }, null, 2));
 
 const front = paretoFront(shader.map((r) => ({ id: r.id, label: r.label, ms: r.gpu.medianMs, error: r.accuracy.meanAngle })));
 const lines = [
@@ -129,6 +131,12 @@ const lines = [
   '| choice | kind | mean error ° | max error ° | mean N·L error | GPU ms / frame, median (min–max) | × reference time | timing | Pareto |',
   '|---|---|---:|---:|---:|---:|---:|---|:-:|',
   ...shader.map((r) => `| ${r.label} | ${r.kind} | ${f(r.accuracy.meanAngle, 4)} | ${f(r.accuracy.maxAngle)} | ${f(r.accuracy.meanDiffuseError, 5)} | ${f(r.gpu.medianMs)} (${f(r.gpu.minMs)}–${f(r.gpu.maxMs)}) | ${reference ? f(r.gpu.medianMs / reference.gpu.medianMs, 2) : '—'} | ${r.gpu.method} | ${front.has(r.id) ? '★' : ''} |`),
+  '',
+  '## Against three.js',
+  '',
+  `The same scene in three.js (the lesson's cube, MikkTSpace tangents, the same textures, MeshLambertMaterial, the same lights and camera), ${three.width}×${three.height}:`,
+  `mean difference ${f(three.meanLevelDifference, 3)} of 255 levels per channel; ${f(100 * three.differingPixels, 2)} % of pixels differ by more than 8 levels;`,
+  `frame time (CPU time to gl.finish, ${three.frames} frames) ours ${f(three.oursMs)} ms, three.js ${f(three.threeMs)} ms: three.js / ours = ${f(three.frameTimeRatio, 2)}.`,
   '',
   '## Tangents on the CPU',
   '',

@@ -37,6 +37,8 @@ declare global {
       lesson: LessonPanel;
       /** The cost-of-accuracy measurement (loaded on first use). */
       measure(options?: import('./measure/run').MeasureOptions): Promise<import('./measure/run').CostResult[]>;
+      /** The same scene in three.js: pixel difference and frame-time ratio (loaded on first use). */
+      compareWithThree(): Promise<import('./measure/three-compare').ThreeComparison>;
     };
   }
 }
@@ -309,6 +311,7 @@ async function start(): Promise<void> {
   const lab = {
     renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null, editorReady: false, lesson,
     measure: async (options?: import('./measure/run').MeasureOptions) => (await import('./measure/run')).measureCosts(lab, options),
+    compareWithThree: async () => (await import('./measure/run')).measureAgainstThree(lab),
   };
   window.normalMapLab = lab;
 

@@ -12,6 +12,7 @@ import { DEFAULT_EFFECTS, type Scene } from '../scene/scene';
 import type { TimingMethod } from '../gl/gpu-timer';
 import type { MapSet } from '../workbench/map-set';
 import { measureAccuracy, type AccuracyResult, type SourceMap } from './accuracy';
+import { compareWithThree, type ThreeComparison } from './three-compare';
 import { COST_VARIANTS, type CostVariant } from './variants';
 
 export interface CostResult extends Omit<CostVariant, 'defines'> {
@@ -61,6 +62,30 @@ async function until(test: () => boolean, what: string, timeoutMs = 120_000): Pr
   }
 }
 
+/** Puts the plain cube with one normal map (made first if need be) on screen and waits for its frame. */
+async function showFormat(lab: Lab, original: Scene, format: CostVariant['format']): Promise<Scene> {
+  const maps = lab.maps();
+  maps.request(format, 'high');
+  await until(() => maps.variant(format, 'high') !== null || maps.failure(format, 'high') !== null, `the ${format} map`);
+  if (maps.failure(format, 'high')) throw new Error(`The ${format} map could not be made: ${maps.failure(format, 'high')}`);
+  const scene: Scene = { ...original, mesh: 'cube', effects: { ...DEFAULT_EFFECTS }, maps: { left: format, right: null, divider: 0.5 } };
+  const before = lab.renderer.stats.frames;
+  lab.setScene(scene);
+  await until(() => lab.renderer.stats.frames > before && !lab.renderer.isWaiting, 'a frame of the variant');
+  return scene;
+}
+
+/** The same scene in three.js against ours, on the uncompressed map (src/measure/three-compare.ts). */
+export async function measureAgainstThree(lab: Lab): Promise<ThreeComparison> {
+  const original = lab.scene();
+  try {
+    const scene = await showFormat(lab, original, 'rgba8');
+    return await compareWithThree(lab.renderer, scene);
+  } finally {
+    lab.setScene(original);
+  }
+}
+
 export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Promise<CostResult[]> {
   const repeats = options.repeats ?? 5;
   const draws = options.drawsPerSample ?? 20;
@@ -71,19 +96,7 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
   const results: CostResult[] = [];
   try {
     for (const variant of variants) {
-      const maps = lab.maps();
-      maps.request(variant.format, 'high');
-      await until(() => maps.variant(variant.format, 'high') !== null || maps.failure(variant.format, 'high') !== null, `the ${variant.format} map`);
-      if (maps.failure(variant.format, 'high')) throw new Error(`The ${variant.format} map could not be made: ${maps.failure(variant.format, 'high')}`);
-      const scene: Scene = {
-        ...original,
-        mesh: 'cube',
-        effects: { ...DEFAULT_EFFECTS },
-        maps: { left: variant.format, right: null, divider: 0.5 },
-      };
-      const before = lab.renderer.stats.frames;
-      lab.setScene(scene);
-      await until(() => lab.renderer.stats.frames > before && !lab.renderer.isWaiting, 'a frame of the variant');
+      const scene = await showFormat(lab, original, variant.format);
       const level0 = { SAMPLE_LEVEL0: true, ...variant.defines };
       const gbuffer = lab.renderer.readFloatFrame({ GBUFFER: true, ...level0 });
       const shaded = lab.renderer.readFloatFrame(level0);

@@ -391,6 +391,20 @@ export class Renderer {
     }
   }
 
+  /** Draws a frame now, outside the animation frame (for timing). */
+  drawNow(): void {
+    this.draw();
+  }
+
+  /** Draws a frame now and reads the canvas back in the same task (the buffer is not preserved). */
+  readCanvasPixels(): Uint8Array {
+    this.draw();
+    const gl = this.gl;
+    const pixels = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+    gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    return pixels;
+  }
+
   /** The tangent frames over the whole canvas, transformed the way the mesh's shader does. */
   private drawOverlay(gpu: GpuState, items: readonly DrawItem[]): void {
     const { gl } = gpu;

@@ -54,6 +54,17 @@ test.describe('what accuracy costs in time', () => {
     expect(await page.evaluate(() => (window as unknown as { timerQueries: { queries: number } }).timerQueries.queries)).toBeGreaterThan(0);
   });
 
+  test('our pipeline and three.js draw the same cube: pixel difference and frame-time ratio', async ({ page }) => {
+    test.setTimeout(120_000);
+    await openLesson(page);
+    const result = await page.evaluate(() => window.normalMapLab!.compareWithThree());
+    // Measured: 0.05 levels on average, 0.12 % of pixels (antialiased edges) more than 8 levels apart.
+    expect(result.meanLevelDifference).toBeLessThan(1);
+    expect(result.differingPixels).toBeLessThan(0.01);
+    expect(result.frameTimeRatio).toBeGreaterThan(0);
+    expect(Number.isFinite(result.frameTimeRatio)).toBe(true);
+  });
+
   test('npm run bench -- --small finishes and writes its three files', async () => {
     test.setTimeout(300_000);
     const out = mkdtempSync(join(tmpdir(), 'nml-bench-'));
@@ -65,6 +76,7 @@ test.describe('what accuracy costs in time', () => {
     for (const file of ['results.json', 'results.md', 'plot.svg']) expect(existsSync(join(out, file))).toBe(true);
     const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
     expect(results.shader.length).toBeGreaterThanOrEqual(8);
+    expect(results.three.meanLevelDifference).toBeLessThan(1);
     expect(results.cpu.map((r: { method: string }) => r.method)).toEqual(expect.arrayContaining(['per-face (the lesson)', 'generateTangents (per vertex)', 'MikkTSpace (three.js port)']));
     expect(readFileSync(join(out, 'plot.svg'), 'utf8')).toMatch(/^<svg/);
   });
