@@ -112,7 +112,7 @@ const lesson = new LessonPanel({
   step: startStep,
   language,
   sharedText,
-  onStep: (step) => setSceneFromLesson?.({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps } }),
+  onStep: (step) => setSceneFromLesson?.({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps }, variant: undefined }),
   onLanguage: () => syncUrl(),
   onCompile: (step, text) => compileFromLesson?.(step.file, text),
 });
@@ -307,7 +307,10 @@ async function start(): Promise<void> {
   };
 
   setSceneFromLesson = setScene;
-  attachCostPanel((options) => lab.measure(options));
+  attachCostPanel((options) => lab.measure(options), (result) => {
+    if (!result) return setScene({ ...scene, variant: undefined });
+    setScene({ ...scene, mesh: 'cube', maps: { left: result.format, right: null, divider: 0.5 }, variant: result.defines });
+  });
   const lab = {
     renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null, editorReady: false, lesson,
     measure: async (options?: import('./measure/run').MeasureOptions) => (await import('./measure/run')).measureCosts(lab, options),

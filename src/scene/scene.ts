@@ -62,6 +62,8 @@ export interface Scene {
   view: View;
   maps: MapChoice;
   overlay: OverlayOptions;
+  /** An accuracy variant's defines (src/measure/variants.ts), to show it on the cube; usually none. */
+  variant?: Readonly<Record<string, boolean>>;
 }
 
 export const DEFAULT_OVERLAY: Readonly<OverlayOptions> = { at: 'vertices', length: 0.35, onTop: false };
@@ -147,13 +149,14 @@ function passFor(effects: Effects, format: NormalFormat, from: number, to: numbe
  * The passes a scene needs: two strips when the split view compares two maps that are read,
  * otherwise one pass over the whole canvas.
  */
-export function planPasses(scene: Pick<Scene, 'effects' | 'maps'>): Pass[] {
+export function planPasses(scene: Pick<Scene, 'effects' | 'maps' | 'variant'>): Pass[] {
   const { effects, maps } = scene;
+  const withVariant = (pass: Pass): Pass => (scene.variant ? { ...pass, defines: { ...pass.defines, ...scene.variant } } : pass);
   if (!effects.normalMap || maps.right === null || maps.right === maps.left) {
-    return [passFor(effects, maps.left, 0, 1)];
+    return [withVariant(passFor(effects, maps.left, 0, 1))];
   }
   const divider = Math.min(DIVIDER_LIMITS[1], Math.max(DIVIDER_LIMITS[0], maps.divider));
-  return [passFor(effects, maps.left, 0, divider), passFor(effects, maps.right, divider, 1)];
+  return [withVariant(passFor(effects, maps.left, 0, divider)), withVariant(passFor(effects, maps.right, divider, 1))];
 }
 
 /** Angles wrapped to (−180, 180], the rest clamped to VIEW_LIMITS; anything not finite → default. */

@@ -6,7 +6,10 @@ import { costPlotSVG, paretoFront } from '../measure/plot';
 import type { CostResult, MeasureOptions } from '../measure/run';
 import { byId } from './dom';
 
-export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<CostResult[]>): void {
+/** Shows a measured choice on the cube: its map on the whole canvas, drawn with its defines. */
+export type ShowVariant = (result: CostResult | null) => void;
+
+export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<CostResult[]>, show: ShowVariant): void {
   const panel = byId('cost-panel', HTMLDetailsElement);
   const button = byId('cost-measure', HTMLButtonElement);
   const status = byId('cost-status', HTMLSpanElement);
@@ -36,6 +39,15 @@ export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<C
           cell.textContent = text;
           row.append(cell);
         });
+        const button = document.createElement('button');
+        button.type = 'button';
+        button.textContent = 'Show';
+        button.setAttribute('aria-label', `Show ${r.label} on the cube`);
+        button.addEventListener('click', () => show(r));
+        const cell = document.createElement('td');
+        cell.append(button);
+        row.append(cell);
+        row.dataset.variant = r.id;
         return row;
       }));
       plot.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(costPlotSVG(points, { title: 'Error against GPU time', xLabel: 'GPU ms per frame', yLabel: 'mean angular error, degrees' }))}`;

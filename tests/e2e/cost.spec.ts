@@ -52,6 +52,12 @@ test.describe('what accuracy costs in time', () => {
     await expect(page.locator('#cost-table tbody tr')).toHaveCount(8, { timeout: 150_000 });
     await expect(page.locator('#cost-plot')).toBeVisible();
     expect(await page.evaluate(() => (window as unknown as { timerQueries: { queries: number } }).timerQueries.queries)).toBeGreaterThan(0);
+    // Each measured choice can be shown on the cube.
+    const frame = await page.evaluate(() => window.normalMapLab!.renderer.stats.frames);
+    await page.getByRole('button', { name: /^Show tangent frame from screen-space derivatives/ }).click();
+    await page.waitForFunction((n) => window.normalMapLab!.renderer.stats.frames > n, frame);
+    expect(await page.evaluate(() => window.normalMapLab!.scene())).toMatchObject({ maps: { left: 'rgba8', right: null }, variant: { DERIVATIVE_TBN: true } });
+    expect(await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.error)).toBeNull();
   });
 
   test('our pipeline and three.js draw the same cube: pixel difference and frame-time ratio', async ({ page }) => {
