@@ -136,7 +136,7 @@ const lines = [
   '',
   `The same scene in three.js (the lesson's cube, MikkTSpace tangents, the same textures, MeshLambertMaterial, the same lights and camera), ${three.width}×${three.height}:`,
   `mean difference ${f(three.meanLevelDifference, 3)} of 255 levels per channel; ${f(100 * three.differingPixels, 2)} % of pixels differ by more than 8 levels;`,
-  `frame time (CPU time to gl.finish, ${three.frames} frames) ours ${f(three.oursMs)} ms, three.js ${f(three.threeMs)} ms: three.js / ours = ${f(three.frameTimeRatio, 2)}.`,
+  `frame time (${three.method}, ${three.frames} frames) ours ${f(three.oursMs)} ms, three.js ${f(three.threeMs)} ms: three.js / ours = ${f(three.frameTimeRatio, 2)}.`,
   '',
   '## Tangents on the CPU',
   '',

@@ -3,14 +3,15 @@
  * the lesson's cube (its positions, UVs and normals), MikkTSpace tangents (three.js's port),
  * the same colour texture and uncompressed normal map, a Lambert material lit by the same
  * ambient + directional light, the same camera, sRGB output. Then the pixel difference to our
- * renderer's image and the ratio of frame times, both timed the same way (CPU time to
- * gl.finish, over the same number of frames). Loaded only when asked for.
+ * renderer's image and the ratio of frame times, both timed the same way (src/gl/gpu-timer.ts,
+ * over the same number of frames). Loaded only when asked for.
  */
 import { vec3 } from 'gl-matrix';
 import { ASSETS } from '../assets/manifest';
 import { directionFromAngles } from '../scene/camera';
 import type { Renderer } from '../scene/renderer';
 import type { Scene } from '../scene/scene';
+import { timeDraws, type TimingMethod } from '../gl/gpu-timer';
 import { createCube } from '../mesh/cube';
 import { computeFaceFrames } from '../mesh/face-tangents';
 
@@ -25,6 +26,8 @@ export interface ThreeComparison {
   threeMs: number;
   /** threeMs / oursMs. */
   frameTimeRatio: number;
+  /** How both were timed (the same way for both: GPU timer queries where the browser has them). */
+  method: TimingMethod;
   frames: number;
 }
 
@@ -39,13 +42,13 @@ function pixelsOf(gl: WebGL2RenderingContext, width: number, height: number): Ui
   return pixels;
 }
 
-function cpuTime(gl: WebGL2RenderingContext, frames: number, draw: () => void): number {
+/** ms per frame over `frames` frames, after one warm-up frame; the same method for both renderers. */
+async function frameTime(gl: WebGL2RenderingContext, frames: number, draw: () => void): Promise<{ ms: number; method: TimingMethod }> {
   draw();
-  gl.finish();
-  const started = performance.now();
-  for (let i = 0; i < frames; i++) draw();
-  gl.finish();
-  return (performance.now() - started) / frames;
+  const timing = await timeDraws(gl, () => {
+    for (let i = 0; i < frames; i++) draw();
+  });
+  return { ms: timing.ms / frames, method: timing.method };
 }
 
 export async function compareWithThree(ours: Renderer, scene: Scene, options: { frames?: number } = {}): Promise<ThreeComparison> {
@@ -104,10 +107,11 @@ export async function compareWithThree(ours: Renderer, scene: Scene, options: { 
   camera.lookAt(0, 0, 0);
 
   const threeGl = renderer.getContext() as WebGL2RenderingContext;
-  const threeMs = cpuTime(threeGl, frames, () => renderer.render(world, camera));
+  const threeTime = await frameTime(threeGl, frames, () => renderer.render(world, camera));
+  renderer.render(world, camera);
   const theirs = pixelsOf(threeGl, width, height);
 
-  const oursMs = cpuTime(ours.gl, frames, () => ours.drawNow());
+  const oursTime = await frameTime(ours.gl, frames, () => ours.drawNow());
   // Our canvas may not keep its drawing buffer: draw once more and read in the same task.
   const mine = ours.readCanvasPixels();
   let sum = 0;
@@ -132,9 +136,10 @@ export async function compareWithThree(ours: Renderer, scene: Scene, options: { 
     height,
     meanLevelDifference: sum / (width * height * 3),
     differingPixels: differing / (width * height),
-    oursMs,
-    threeMs,
-    frameTimeRatio: threeMs / oursMs,
+    oursMs: oursTime.ms,
+    threeMs: threeTime.ms,
+    frameTimeRatio: threeTime.ms / oursTime.ms,
+    method: oursTime.method === threeTime.method ? oursTime.method : 'cpu-finish',
     frames,
   };
 }
