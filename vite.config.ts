@@ -10,5 +10,7 @@ export default defineConfig({
   test: {
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',
+    // Encoding whole maps and 10 000-case property tests take seconds on a 2-core machine.
+    testTimeout: 60_000,
   },
 });

@@ -17,7 +17,7 @@ import { createContext } from '../gl/context';
 import { readFloatTarget } from '../gl/float-target';
 import { timeDraws, type Timing } from '../gl/gpu-timer';
 import { missingUniforms, type ShaderCompileError } from '../gl/program';
-import { queryCompressionSupport, uploadColourImage, uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
+import { queryCompressionSupport, uploadColourImage, type CompressionSupport, type UploadedTexture } from '../gl/texture';
 import { defineLines } from '../shader/compose';
 import type { Diagnostic } from '../shader/info-log';
 import { CUBE_FRAGMENT, type ShaderFile } from '../shader/lesson-shaders';
@@ -28,6 +28,7 @@ import { lightDirection, viewProjection } from './camera';
 import { GeometryCache } from './geometry-cache';
 import { normalMatrixOf, type DrawItem, type MeshName } from './meshes';
 import { ProgramCache, type ProgramEntry } from './program-cache';
+import { TextureCache, type PassTextures } from './texture-cache';
 import { planPasses, type Pass, type Scene } from './scene';
 
 export interface RGBAImage {
@@ -96,9 +97,7 @@ interface GpuState {
   geometries: GeometryCache;
   programs: ProgramCache;
   colour: UploadedTexture;
-  /** Each format's texture, with the CPU image it came from: a new image replaces the texture. */
-  normalMaps: Map<NormalFormat, { image: DDSImage; texture: UploadedTexture }>;
-  errorImages: Map<NormalFormat, { image: Uint8Array; texture: UploadedTexture }>;
+  textures: TextureCache;
 }
 
 export class Renderer {
@@ -184,9 +183,7 @@ export class Renderer {
     this.source = source;
     const gpu = this.gpu;
     if (gpu) {
-      for (const entry of [...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(entry.texture.texture);
-      gpu.normalMaps.clear();
-      gpu.errorImages.clear();
+      gpu.textures.clear();
     }
     this.requestFrame();
   }
@@ -208,21 +205,21 @@ export class Renderer {
       gpu.geometries.dispose();
       gpu.programs.dispose();
       gpu.gl.deleteTexture(gpu.colour.texture);
-      for (const entry of [...gpu.normalMaps.values(), ...gpu.errorImages.values()]) gpu.gl.deleteTexture(entry.texture.texture);
+      gpu.textures.clear();
       this.gpu = null;
     }
     this.context.dispose();
   }
 
   private init(gl: WebGL2RenderingContext): void {
+    const support = queryCompressionSupport(gl);
     this.gpu = {
       gl,
-      support: queryCompressionSupport(gl),
+      support,
       geometries: new GeometryCache(gl),
       programs: new ProgramCache(gl, [['tex_diffuse', UNIT.colour], ['tex_normals', UNIT.normals], ['tex_error', UNIT.error]]),
       colour: uploadColourImage(gl, this.source.colour),
-      normalMaps: new Map(),
-      errorImages: new Map(),
+      textures: new TextureCache(gl, support, () => this.stats.textureUploads++),
     };
     this.stats.textureUploads++;
   }
@@ -232,36 +229,9 @@ export class Renderer {
     this.onStatus(this.status);
   }
 
-  /** Every texture the passes read, uploading what is new; null while one is still on its way. */
-  private texturesFor(gpu: GpuState): Array<{ normalMap: UploadedTexture | null; errorImage: UploadedTexture | null }> | null {
-    const out = [];
-    for (const pass of this.passes) {
-      let normalMap: UploadedTexture | null = null;
-      let errorImage: UploadedTexture | null = null;
-      if (pass.format && pass.reads.normalMap) {
-        const image = this.source.normalMap(pass.format);
-        if (!image) return null;
-        normalMap = this.cached(gpu.normalMaps, pass.format, image, () => uploadDDS(gpu.gl, image, gpu.support));
-      }
-      if (pass.format && pass.reads.errorImage) {
-        const image = this.source.errorImage(pass.format);
-        if (!image) return null;
-        errorImage = this.cached(gpu.errorImages, pass.format, image.rgba, () => uploadRGBA(gpu.gl, image, { nearest: true }));
-      }
-      out.push({ normalMap, errorImage });
-    }
-    return out;
-  }
-
-  /** The texture made from `image`, uploading it (and dropping the one it replaces) if it is new. */
-  private cached<T>(cache: Map<NormalFormat, { image: T; texture: UploadedTexture }>, format: NormalFormat, image: T, upload: () => UploadedTexture): UploadedTexture {
-    const entry = cache.get(format);
-    if (entry?.image === image) return entry.texture;
-    if (entry) this.gl.deleteTexture(entry.texture.texture);
-    const texture = upload();
-    cache.set(format, { image, texture });
-    this.stats.textureUploads++;
-    return texture;
+  /** Every texture the passes read (see TextureCache); null while one is still on its way. */
+  private texturesFor(gpu: GpuState): PassTextures[] | null {
+    return gpu.textures.forPasses(this.passes, this.source);
   }
 
   private draw(): void {
@@ -296,7 +266,7 @@ export class Renderer {
   }
 
   /** Draws every pass into the bound framebuffer. */
-  private render(gpu: GpuState, textures: NonNullable<ReturnType<Renderer['texturesFor']>>, items: readonly DrawItem[], programs: ProgramEntry[], width: number, height: number): void {
+  private render(gpu: GpuState, textures: PassTextures[], items: readonly DrawItem[], programs: ProgramEntry[], width: number, height: number): void {
     const { gl } = gpu;
     gl.viewport(0, 0, width, height);
     gl.disable(gl.SCISSOR_TEST);

@@ -1,0 +1,65 @@
+/**
+ * The normal maps and error pictures on the GPU, one texture per format, each remembered with
+ * the CPU image it came from: when the source hands over a new image for a format (a map
+ * measured at another effort, a map the user brought), the old texture is deleted and the new
+ * one uploaded. Nothing is uploaded that no pass reads.
+ */
+import { uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
+import type { DDSImage } from '../texture/dds';
+import type { NormalFormat } from '../texture/normal-formats';
+import type { Pass } from './scene';
+import type { TextureSource } from './renderer';
+
+export interface PassTextures {
+  normalMap: UploadedTexture | null;
+  errorImage: UploadedTexture | null;
+}
+
+export class TextureCache {
+  private readonly normalMaps = new Map<NormalFormat, { image: DDSImage; texture: UploadedTexture }>();
+  private readonly errorImages = new Map<NormalFormat, { image: Uint8Array; texture: UploadedTexture }>();
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    private readonly support: CompressionSupport,
+    private readonly onUpload: () => void = () => {},
+  ) {}
+
+  /** Every texture the passes read, uploading what is new; null while one is still on its way. */
+  forPasses(passes: readonly Pass[], source: TextureSource): PassTextures[] | null {
+    const out: PassTextures[] = [];
+    for (const pass of passes) {
+      let normalMap: UploadedTexture | null = null;
+      let errorImage: UploadedTexture | null = null;
+      if (pass.format && pass.reads.normalMap) {
+        const image = source.normalMap(pass.format);
+        if (!image) return null;
+        normalMap = this.cached(this.normalMaps, pass.format, image, () => uploadDDS(this.gl, image, this.support));
+      }
+      if (pass.format && pass.reads.errorImage) {
+        const image = source.errorImage(pass.format);
+        if (!image) return null;
+        errorImage = this.cached(this.errorImages, pass.format, image.rgba, () => uploadRGBA(this.gl, image, { nearest: true }));
+      }
+      out.push({ normalMap, errorImage });
+    }
+    return out;
+  }
+
+  /** Deletes every texture (a new source); safe to call twice. */
+  clear(): void {
+    for (const entry of [...this.normalMaps.values(), ...this.errorImages.values()]) this.gl.deleteTexture(entry.texture.texture);
+    this.normalMaps.clear();
+    this.errorImages.clear();
+  }
+
+  /** The texture made from `image`, uploading it (and dropping the one it replaces) if it is new. */
+  private cached<T>(cache: Map<NormalFormat, { image: T; texture: UploadedTexture }>, format: NormalFormat, image: T, upload: () => UploadedTexture): UploadedTexture {
+    const entry = cache.get(format);
+    if (entry?.image === image) return entry.texture;
+    if (entry) this.gl.deleteTexture(entry.texture.texture);
+    const texture = upload();
+    cache.set(format, { image, texture });
+    this.onUpload();
+    return texture;
+  }
+}
