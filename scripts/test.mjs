@@ -28,6 +28,8 @@ function readJson(path) {
   }
 }
 
+if (run('node', ['scripts/check-markup.mjs', 'src']) !== 0) broken = true;
+
 if (run('npx', ['tsc', '--noEmit', '-p', '.']) !== 0) {
   console.error('\nThe type check failed (npx tsc --noEmit).');
   broken = true;
