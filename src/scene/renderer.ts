@@ -301,6 +301,17 @@ export class Renderer {
     gl.disable(gl.SCISSOR_TEST);
   }
 
+  /** A function that draws the current plan now, for the measurements; throws if something is still on its way. */
+  private frameNow(gpu: GpuState): { frame: () => void; width: number; height: number } {
+    const textures = this.texturesFor(gpu);
+    const items = this.source.items(this.scene.mesh);
+    const programs = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]).entry);
+    if (!textures || !items || programs.some((p) => !p)) throw new Error('The scene is not ready to draw.');
+    this.fitCanvas();
+    const { width, height } = this.canvas;
+    return { frame: () => this.render(gpu, textures, items, programs as ProgramEntry[], width, height), width, height };
+  }
+
   /**
    * Renders the scene once into an RGBA32F target and reads it back: per pixel the shaded
    * normal (xyz) and the diffuse term (w), unclamped (the FLOAT_TARGET variant). The stability
@@ -313,13 +324,8 @@ export class Renderer {
     this.floatTarget = { FLOAT_TARGET: true, ...extraDefines };
     this.replan();
     try {
-      const textures = this.texturesFor(gpu);
-      const items = this.source.items(this.scene.mesh);
-      const programs = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]).entry);
-      if (!textures || !items || programs.some((p) => !p)) throw new Error('The scene is not ready to draw.');
-      this.fitCanvas();
-      const { width, height } = this.canvas;
-      const data = readFloatTarget(gl, width, height, () => this.render(gpu, textures, items, programs as ProgramEntry[], width, height));
+      const { frame, width, height } = this.frameNow(gpu);
+      const data = readFloatTarget(gl, width, height, frame);
       return { width, height, data };
     } finally {
       this.floatTarget = null;
@@ -343,13 +349,7 @@ export class Renderer {
     this.floatTarget = { ...extraDefines };
     this.replan();
     try {
-      const textures = this.texturesFor(gpu);
-      const items = this.source.items(this.scene.mesh);
-      const programs = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]).entry);
-      if (!textures || !items || programs.some((p) => !p)) throw new Error('The scene is not ready to draw.');
-      this.fitCanvas();
-      const { width, height } = this.canvas;
-      const frame = () => this.render(gpu, textures, items, programs as ProgramEntry[], width, height);
+      const { frame } = this.frameNow(gpu);
       frame(); // warm-up: uploads, compilation, caches
       return await timeDraws(gpu.gl, () => {
         for (let i = 0; i < draws; i++) frame();
