@@ -35,16 +35,11 @@ export interface VertexLayout {
 /** The lesson's cube: tangent as vec3 (the shader reads w = 1). */
 export const LESSON_LAYOUT: VertexLayout = { floats: VERTEX_FLOATS, stride: VERTEX_STRIDE, attributes: VERTEX_ATTRIBUTES };
 
-/** Meshes with shared vertices: the tangent carries its handedness in w. 12 floats, 48 bytes. */
+/** Meshes with shared vertices: the same attributes, the tangent carrying its handedness in w. 12 floats, 48 bytes. */
 export const GENERAL_LAYOUT: VertexLayout = {
   floats: 12,
   stride: 48,
-  attributes: [
-    { name: 'a_position', location: 0, size: 3, offset: 0 },
-    { name: 'a_uv', location: 1, size: 2, offset: 12 },
-    { name: 'a_normal', location: 2, size: 3, offset: 20 },
-    { name: 'a_tangent', location: 3, size: 4, offset: 32 },
-  ],
+  attributes: VERTEX_ATTRIBUTES.map((a) => (a.name === 'a_tangent' ? { ...a, size: 4 } : a)),
 };
 
 export interface VertexStreams {
