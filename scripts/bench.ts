@@ -122,15 +122,37 @@ mkdirSync(out, { recursive: true });
 const meta = { date: new Date().toISOString(), node: process.version, small, repeats: REPEATS, renderer: shader[0]?.renderer, browser: shader[0]?.browser };
 writeFileSync(join(out, 'results.json'), JSON.stringify({ meta, shader, three, cpu }, null, 2));
 
+/** The headline comparisons, as ratios within this run. */
+function ratios(): string[] {
+  const get = (id: string) => shader.find((r) => r.id === id);
+  const line = (text: string, a: string, b: string) => {
+    const x = get(a), y = get(b);
+    if (!x || !y) return [];
+    const error = y.accuracy.meanAngle > 1e-3 ? ` (× ${f(x.accuracy.meanAngle / y.accuracy.meanAngle, 2)})` : '';
+    return [`- ${text}: mean error ${f(x.accuracy.meanAngle, 4)}° against ${f(y.accuracy.meanAngle, 4)}°${error}, GPU time × ${f(x.gpu.medianMs / y.gpu.medianMs, 2)}.`];
+  };
+  return [
+    '**Ratios** (first choice against the second, this run):',
+    '',
+    ...line('Z-stripped DXT1 against DXT1 (high encoder)', 'bc1-xy-high', 'bc1-high'),
+    ...line('DXT1 fast encoder against high', 'bc1-fast', 'bc1-high'),
+    ...line('BC5 against DXT1 (high encoder)', 'bc5-high', 'bc1-high'),
+    ...line('sphere, T as interpolated against re-orthogonalised', 'sphere-no-reorthogonalize', 'sphere'),
+    ...line('non-uniform scale, the lesson’s mat3(model) against the normal matrix', 'scaled-model-matrix', 'scaled-normal-matrix'),
+  ];
+}
+
 const front = paretoFront(shader.map((r) => ({ id: r.id, label: r.label, ms: r.gpu.medianMs, error: r.accuracy.meanAngle })));
 const lines = [
   `# What accuracy costs in time`,
   '',
   `${meta.date} · ${meta.renderer} · ${REPEATS} repeats${small ? ' (small run)' : ''}. Software rendering: read times as ratios.`,
   '',
-  '| choice | kind | mean error ° | max error ° | mean N·L error | GPU ms / frame, median (min–max) | × reference time | timing | Pareto |',
-  '|---|---|---:|---:|---:|---:|---:|---|:-:|',
-  ...shader.map((r) => `| ${r.label} | ${r.kind} | ${f(r.accuracy.meanAngle, 4)} | ${f(r.accuracy.maxAngle)} | ${f(r.accuracy.meanDiffuseError, 5)} | ${f(r.gpu.medianMs)} (${f(r.gpu.minMs)}–${f(r.gpu.maxMs)}) | ${reference ? f(r.gpu.medianMs / reference.gpu.medianMs, 2) : '—'} | ${r.gpu.method} | ${front.has(r.id) ? '★' : ''} |`),
+  '| choice | kind | mean error ° | max error ° | mean N·L error | GPU ms / frame, median (min–max) | × reference time | timing | map error mean / max ° | encode ms (MPix/s) | Pareto |',
+  '|---|---|---:|---:|---:|---:|---:|---|---:|---:|:-:|',
+  ...shader.map((r) => `| ${r.label} | ${r.kind} | ${f(r.accuracy.meanAngle, 4)} | ${f(r.accuracy.maxAngle)} | ${f(r.accuracy.meanDiffuseError, 5)} | ${f(r.gpu.medianMs)} (${f(r.gpu.minMs)}–${f(r.gpu.maxMs)}) | ${reference ? f(r.gpu.medianMs / reference.gpu.medianMs, 2) : '—'} | ${r.gpu.method} | ${r.texture ? `${f(r.texture.meanAngle)} / ${f(r.texture.maxAngle, 2)}` : '—'} | ${r.texture?.encodeMs ? `${f(r.texture.encodeMs, 0)} (${f(r.texture.megapixelsPerSecond ?? 0, 2)})` : '—'} | ${front.has(r.id) ? '★' : ''} |`),
+  '',
+  ...ratios(),
   '',
   '## Against three.js',
   '',

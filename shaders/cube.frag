@@ -18,10 +18,12 @@ in vec3 v_worldPosition;
 out vec4 fragColor;
 
 #if defined(GBUFFER)
-// For the accuracy measurement: where each pixel is (uv) and which face (its geometric normal),
-// so the CPU can compute the exact normal there in double precision.
+// For the accuracy measurement: where each pixel is (uv) and which face (its normal in object
+// space, before the model matrix), so the CPU can compute the exact normal there in double precision.
+in vec3 v_objectNormal;
+
 void main() {
-  fragColor = vec4(v_uv, v_normal.x * 4.0 + v_normal.y * 2.0 + v_normal.z, 1.0);
+  fragColor = vec4(v_uv, v_objectNormal.x * 4.0 + v_objectNormal.y * 2.0 + v_objectNormal.z, 1.0);
 }
 
 #elif defined(ERROR_VIEW)
@@ -80,8 +82,10 @@ void main() {
 #else
   vec3 T = v_tangent;
 #endif
-#if defined(NORMAL_MATRIX) && !defined(NO_REORTHOGONALIZE)
-  // Under a non-uniform scale T and N are no longer perpendicular: Gram–Schmidt, per fragment.
+#if !defined(NO_REORTHOGONALIZE) && !defined(DERIVATIVE_TBN)
+  // Each vertex's T is perpendicular to its N, but their blend across a triangle need not be
+  // (on a sphere it is not), nor are they under mat3(model) with a non-uniform scale: Gram–Schmidt,
+  // per fragment. (The normal matrix keeps them perpendicular by itself: (M t)·(M⁻ᵀ n) = t·n = 0.)
   T -= N * dot(N, T);
 #endif
   // A tangent with no direction left (parallel to N, or from a degenerate face): any perpendicular.

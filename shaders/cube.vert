@@ -20,6 +20,9 @@ out vec3 v_normal;
 out vec3 v_tangent;
 out float v_bitangentSign;
 out vec3 v_worldPosition; // for the tangent frame from screen-space derivatives
+#ifdef GBUFFER
+out vec3 v_objectNormal;  // the accuracy measurement: which face, before any model transform
+#endif
 
 void main() {
   mat3 model3x3 = mat3(u_model);
@@ -34,6 +37,9 @@ void main() {
   v_tangent = model3x3 * a_tangent.xyz;
   v_bitangentSign = a_tangent.w < 0.0 ? -1.0 : 1.0;
   v_uv = a_uv;
+#ifdef GBUFFER
+  v_objectNormal = a_normal;
+#endif
   vec4 world = u_model * vec4(a_position, 1.0);
   v_worldPosition = world.xyz;
   gl_Position = u_viewProjection * world;

@@ -64,7 +64,7 @@ const meshSelect = byId('mesh', HTMLSelectElement);
 const overlayAt = byId('overlay-at', HTMLSelectElement);
 const overlayLength = byId('overlay-length', HTMLInputElement);
 const overlayOnTop = byId('overlay-on-top', HTMLInputElement);
-const MESH_LABELS: Record<MeshName, string> = { cube: 'The lesson’s cube', sphere: 'Sphere', 'torus-knot': 'Torus knot', 'hard-cases': 'Hard cases' };
+const MESH_LABELS: Record<MeshName, string> = { cube: 'The lesson’s cube', 'scaled-cube': 'The cube, scaled non-uniformly', sphere: 'Sphere', 'torus-knot': 'Torus knot', 'hard-cases': 'Hard cases' };
 meshSelect.replaceChildren(...MESH_NAMES.map((name) => new Option(MESH_LABELS[name], name)));
 
 for (const select of [leftSelect, rightSelect]) {
@@ -309,7 +309,11 @@ async function start(): Promise<void> {
   setSceneFromLesson = setScene;
   attachCostPanel((options) => lab.measure(options), (result) => {
     if (!result) return setScene({ ...scene, variant: undefined });
-    setScene({ ...scene, mesh: 'cube', maps: { left: result.format, right: null, divider: 0.5 }, variant: result.defines });
+    if (result.kind === 'texture' && maps.quality !== result.quality) {
+      qualitySelect.value = result.quality;
+      maps.setQuality(result.quality);
+    }
+    setScene({ ...scene, mesh: result.mesh, effects: { ...scene.effects, ...result.effects }, maps: { left: result.format, right: null, divider: 0.5 }, variant: result.defines });
   });
   const lab = {
     renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null, editorReady: false, lesson,

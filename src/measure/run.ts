@@ -5,19 +5,22 @@
  * Loaded on demand (it is not part of the lesson's first load); it borrows the page's renderer
  * and puts the scene back when it is done.
  */
-import { ASSETS } from '../assets/manifest';
 import { lightDirection } from '../scene/camera';
 import type { Renderer } from '../scene/renderer';
+import { cubeModel } from '../scene/meshes';
 import { DEFAULT_EFFECTS, type Scene } from '../scene/scene';
 import type { TimingMethod } from '../gl/gpu-timer';
-import type { MapSet } from '../workbench/map-set';
-import { measureAccuracy, type AccuracyResult, type SourceMap } from './accuracy';
+import type { MapSet, Variant } from '../workbench/map-set';
+import { cubeSurface, measureAccuracy, sphereSurface, type AccuracyResult, type ReferenceSurface, type SourceMap } from './accuracy';
 import { compareWithThree, type ThreeComparison } from './three-compare';
 import { COST_VARIANTS, type CostVariant } from './variants';
 
-export interface CostResult extends Omit<CostVariant, 'defines'> {
+export interface CostResult extends Omit<CostVariant, 'defines' | 'effects'> {
   defines: Record<string, boolean>;
+  effects: Record<string, boolean>;
   accuracy: AccuracyResult;
+  /** Texture variants: the decoded map's own error against the source, and what encoding it cost. */
+  texture: { meanAngle: number; maxAngle: number; encodeMs: number | null; megapixelsPerSecond: number | null; bytes: number } | null;
   gpu: { medianMs: number; minMs: number; maxMs: number; samplesMs: number[]; drawsPerSample: number; method: TimingMethod };
   renderer: string;
   browser: string;
@@ -39,19 +42,30 @@ export interface Lab {
 
 const pause = (ms: number) => new Promise((resolve) => setTimeout(resolve, ms));
 
-async function sourceMap(): Promise<SourceMap> {
-  const response = await fetch(new URL(`assets/${ASSETS.normalSource}`, document.baseURI));
-  const bitmap = await createImageBitmap(await response.blob(), { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
-  const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
-  const context = canvas.getContext('2d')!;
-  context.drawImage(bitmap, 0, 0);
-  const rgba = new Uint8Array(context.getImageData(0, 0, bitmap.width, bitmap.height).data.buffer);
-  return { width: bitmap.width, height: bitmap.height, rgba };
+/**
+ * The reference's source: the RGBA8 variant's level 0, which holds the map's own 8-bit texels
+ * (the built-in map or one someone brought), rows top first.
+ */
+function sourceMap(variant: Variant): SourceMap {
+  const level = variant.image.levels[0];
+  return { width: level.width, height: level.height, rgba: level.data };
 }
 
 function rendererName(gl: WebGL2RenderingContext): string {
   const info = gl.getExtension('WEBGL_debug_renderer_info');
   return String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+}
+
+/** The exact surface each measured mesh stands for. */
+function surfaceOf(mesh: CostVariant['mesh']): ReferenceSurface {
+  return mesh === 'sphere' ? sphereSurface() : cubeSurface(cubeModel(mesh));
+}
+
+function textureCost(variant: Variant): NonNullable<CostResult['texture']> {
+  const texels = variant.image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
+  const bytes = variant.image.levels.reduce((sum, level) => sum + level.data.byteLength, 0);
+  const encodeMs = variant.encodeMs;
+  return { meanAngle: variant.stats.mean, maxAngle: variant.stats.max, encodeMs, megapixelsPerSecond: encodeMs ? texels / 1e3 / encodeMs : null, bytes };
 }
 
 async function until(test: () => boolean, what: string, timeoutMs = 120_000): Promise<void> {
@@ -62,26 +76,38 @@ async function until(test: () => boolean, what: string, timeoutMs = 120_000): Pr
   }
 }
 
-/** Puts the plain cube with one normal map (made first if need be) on screen and waits for its frame. */
-async function showFormat(lab: Lab, original: Scene, format: CostVariant['format']): Promise<Scene> {
+/** The variant's map, made first if need be, at the variant's effort. */
+async function mapFor(lab: Lab, format: CostVariant['format'], quality: CostVariant['quality']): Promise<Variant> {
   const maps = lab.maps();
-  maps.request(format, 'high');
-  await until(() => maps.variant(format, 'high') !== null || maps.failure(format, 'high') !== null, `the ${format} map`);
-  if (maps.failure(format, 'high')) throw new Error(`The ${format} map could not be made: ${maps.failure(format, 'high')}`);
-  const scene: Scene = { ...original, mesh: 'cube', effects: { ...DEFAULT_EFFECTS }, maps: { left: format, right: null, divider: 0.5 } };
+  maps.request(format, quality);
+  await until(() => maps.variant(format, quality) !== null || maps.failure(format, quality) !== null, `the ${format} map`);
+  const failure = maps.failure(format, quality);
+  if (failure) throw new Error(`The ${format} map could not be made: ${failure}`);
+  return maps.variant(format, quality)!;
+}
+
+/** Puts the variant's mesh, effects and map (at its effort) on screen and waits for its frame. */
+async function showVariant(lab: Lab, original: Scene, variant: Pick<CostVariant, 'format' | 'quality' | 'mesh' | 'effects'>): Promise<Scene> {
+  await mapFor(lab, variant.format, variant.quality);
+  lab.maps().setQuality(variant.quality); // the renderer draws each format at the set's effort
+  const scene: Scene = { ...original, mesh: variant.mesh, effects: { ...DEFAULT_EFFECTS, ...variant.effects }, maps: { left: variant.format, right: null, divider: 0.5 } };
   const before = lab.renderer.stats.frames;
   lab.setScene(scene);
   await until(() => lab.renderer.stats.frames > before && !lab.renderer.isWaiting, 'a frame of the variant');
+  // Nothing may encode while the GPU is timed: on a software renderer the Worker takes its cores.
+  await until(() => !lab.maps().busy, 'the encoder to finish');
   return scene;
 }
 
 /** The same scene in three.js against ours, on the uncompressed map (src/measure/three-compare.ts). */
 export async function measureAgainstThree(lab: Lab): Promise<ThreeComparison> {
   const original = lab.scene();
+  const quality = lab.maps().quality;
   try {
-    const scene = await showFormat(lab, original, 'rgba8');
+    const scene = await showVariant(lab, original, { format: 'rgba8', quality: 'high', mesh: 'cube', effects: {} });
     return await compareWithThree(lab.renderer, scene);
   } finally {
+    lab.maps().setQuality(quality);
     lab.setScene(original);
   }
 }
@@ -91,17 +117,20 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
   const draws = options.drawsPerSample ?? 20;
   const variants = COST_VARIANTS.filter((v) => !options.ids || options.ids.includes(v.id));
   const original = lab.scene();
-  const source = await sourceMap();
+  const quality = lab.maps().quality;
   const gl = lab.renderer.gl;
   const results: CostResult[] = [];
   try {
+    const source = sourceMap(await mapFor(lab, 'rgba8', 'high'));
+    // Every map first, so that no encode runs while anything is timed.
+    for (const variant of variants) await mapFor(lab, variant.format, variant.quality);
     for (const variant of variants) {
-      const scene = await showFormat(lab, original, variant.format);
+      const scene = await showVariant(lab, original, variant);
       const level0 = { SAMPLE_LEVEL0: true, ...variant.defines };
       const gbuffer = lab.renderer.readFloatFrame({ GBUFFER: true, ...level0 });
       const shaded = lab.renderer.readFloatFrame(level0);
       const light = lightDirection([0, 0, 0], scene.view) as unknown as [number, number, number];
-      const accuracy = measureAccuracy(gbuffer, shaded, source, light);
+      const accuracy = measureAccuracy(gbuffer, shaded, source, light, surfaceOf(variant.mesh));
       const samples: number[] = [];
       let method: TimingMethod = 'timer-query';
       for (let r = 0; r < repeats; r++) {
@@ -113,7 +142,9 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
       results.push({
         ...variant,
         defines: { ...variant.defines },
+        effects: { ...variant.effects },
         accuracy,
+        texture: variant.kind === 'texture' ? textureCost(lab.maps().variant(variant.format, variant.quality)!) : null,
         gpu: { medianMs: sorted[Math.floor(sorted.length / 2)], minMs: sorted[0], maxMs: sorted[sorted.length - 1], samplesMs: samples, drawsPerSample: draws, method },
         renderer: rendererName(gl),
         browser: navigator.userAgent,
@@ -121,6 +152,7 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
       });
     }
   } finally {
+    lab.maps().setQuality(quality);
     lab.setScene(original);
   }
   return results;

@@ -9,8 +9,8 @@ import { computeFaceFrames } from '../mesh/face-tangents';
 import { generateTangents, type Mesh, type TangentMesh } from '../mesh/tangents';
 import { GENERAL_LAYOUT, LESSON_LAYOUT, interleave, interleaveGeneral, type VertexLayout } from '../mesh/vertex-layout';
 
-export type MeshName = 'cube' | 'sphere' | 'torus-knot' | 'hard-cases';
-export const MESH_NAMES: readonly MeshName[] = ['cube', 'sphere', 'torus-knot', 'hard-cases'];
+export type MeshName = 'cube' | 'scaled-cube' | 'sphere' | 'torus-knot' | 'hard-cases';
+export const MESH_NAMES: readonly MeshName[] = ['cube', 'scaled-cube', 'sphere', 'torus-knot', 'hard-cases'];
 
 export interface Geometry {
   vertices: Float32Array;
@@ -73,13 +73,17 @@ export function mirrorTwins(): Mesh {
   };
 }
 
-/** The non-uniform scale of the hard cases: rotate, then scale (2, 0.6, 1). */
-export function scaledCubeModel(out: mat4, at: [number, number, number]): mat4 {
+/**
+ * A non-uniform scale after a rotation: the faces become parallelograms, so a tangent carried by
+ * the model matrix is no longer perpendicular to a normal carried by its inverse transpose.
+ * (A scale along the cube's own axes would keep them perpendicular and teach nothing.)
+ */
+export function scaledCubeModel(out: mat4, at: [number, number, number], size = 0.5): mat4 {
   mat4.fromTranslation(out, at);
   mat4.scale(out, out, [1.1, 0.35, 0.55]);
   mat4.rotateY(out, out, Math.PI / 5);
   mat4.rotateX(out, out, -Math.PI / 7);
-  return mat4.scale(out, out, [0.5, 0.5, 0.5]);
+  return mat4.scale(out, out, [size, size, size]);
 }
 
 export const HARD_CASE_POSITIONS: Readonly<Record<string, [number, number, number]>> = {
@@ -124,9 +128,15 @@ async function threeMesh(name: 'sphere' | 'torus-knot'): Promise<Mesh> {
   };
 }
 
+/** The model matrix of the lesson's cube, plain or scaled (the cost measurement needs it too). */
+export function cubeModel(name: 'cube' | 'scaled-cube'): mat4 {
+  return name === 'cube' ? mat4.create() : scaledCubeModel(mat4.create(), [0, 0, 0], 1.6);
+}
+
 export async function meshItems(name: MeshName): Promise<DrawItem[]> {
   switch (name) {
-    case 'cube': return [{ label: 'cube', geometry: lessonCube(), model: mat4.create() }];
+    case 'cube': return [{ label: 'cube', geometry: lessonCube(), model: cubeModel('cube') }];
+    case 'scaled-cube': return [{ label: 'cube, non-uniform scale', geometry: lessonCube(), model: cubeModel('scaled-cube') }];
     case 'sphere':
     case 'torus-knot': return [{ label: name, geometry: general(await threeMesh(name)), model: mat4.create() }];
     case 'hard-cases': return hardCases();

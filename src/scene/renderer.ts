@@ -270,7 +270,9 @@ export class Renderer {
     const { gl } = gpu;
     gl.viewport(0, 0, width, height);
     gl.disable(gl.SCISSOR_TEST);
-    gl.clearColor(0.07, 0.08, 0.1, 1);
+    // A measurement's float target clears to zero, alpha 0: background no shaded pixel can be mistaken for.
+    if (this.floatTarget) gl.clearColor(0, 0, 0, 0);
+    else gl.clearColor(0.07, 0.08, 0.1, 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.enable(gl.DEPTH_TEST);
     gl.enable(gl.CULL_FACE);
@@ -315,7 +317,7 @@ export class Renderer {
   /**
    * Renders the scene once into an RGBA32F target and reads it back: per pixel the shaded
    * normal (xyz) and the diffuse term (w), unclamped (the FLOAT_TARGET variant). The stability
-   * check: every value must be finite. Needs EXT_color_buffer_float.
+   * check: every value must be finite. The background reads (0, 0, 0, 0). Needs EXT_color_buffer_float.
    */
   readFloatFrame(extraDefines: Readonly<Record<string, boolean>> = {}): { width: number; height: number; data: Float32Array } {
     const gpu = this.gpu;

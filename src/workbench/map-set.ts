@@ -111,6 +111,11 @@ export class MapSet {
     return [...this.variants.values()];
   }
 
+  /** True while the Worker is making a variant or has some queued (the measurements wait for quiet). */
+  get busy(): boolean {
+    return this.working !== null || this.queue.length > 0;
+  }
+
   isPending(format: NormalFormat, quality: EncodeQuality = this.effort): boolean {
     const key = keyOf(format, quality);
     return this.working === key || this.queue.some((job) => keyOf(job.format, job.quality) === key);
