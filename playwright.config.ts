@@ -11,13 +11,16 @@ export default defineConfig({
   workers: 2,
   fullyParallel: true,
   timeout: 60_000,
-  expect: { timeout: 15_000, toHaveScreenshot: { maxDiffPixelRatio: 0.01, threshold: 0.1, stylePath: './tests/e2e/screenshot.css' } },
+  expect: { timeout: 15_000, toHaveScreenshot: { maxDiffPixelRatio: 0.01, threshold: 0.1 } },
   snapshotPathTemplate: '{testDir}/__screenshots__/{testFilePath}/{arg}{ext}',
   reporter: [['list'], ['json', { outputFile: 'test-results/e2e.json' }]],
   use: {
     baseURL: `http://127.0.0.1:${port}/`,
     viewport: { width: 1100, height: 800 },
     deviceScaleFactor: 1,
+    // The built site registers a service worker; only the offline test lets it run, so that
+    // every other test sees the network (and page.route) as it is.
+    serviceWorkers: 'block',
     launchOptions: {
       executablePath,
       args: [

@@ -1,4 +1,5 @@
 import type { Plugin } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 import { defineConfig } from 'vitest/config';
 // @ts-expect-error: a plain .mjs module shared with the tests
 import { CSP_HEADER, CSP_META } from './scripts/csp.mjs';
@@ -15,7 +16,35 @@ function contentSecurityPolicy(): Plugin {
 export default defineConfig({
   // Relative base: dist/ works from any sub-path or static file host.
   base: './',
-  plugins: [contentSecurityPolicy()],
+  plugins: [
+    contentSecurityPolicy(),
+    // Offline after the first visit (classrooms have bad Wi-Fi): a Workbox service worker that
+    // precaches the whole built site, maps and lazy chunks included. Registered from src/main.ts.
+    VitePWA({
+      injectRegister: null,
+      registerType: 'prompt',
+      manifest: {
+        name: 'Normal Map Lab',
+        short_name: 'Normal Map Lab',
+        description: 'See, edit and measure tangent-space normal mapping on the lesson’s cube.',
+        lang: 'en',
+        background_color: '#111317',
+        theme_color: '#111317',
+        display: 'standalone',
+        icons: [{ src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml' }],
+      },
+      workbox: {
+        globPatterns: ['**/*.{html,js,css,svg,png,dds,wasm,webmanifest}'],
+        // three.js's chunk is about 700 kB; nothing else comes near the limit.
+        maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
+        // ?step=…&lang=… and share links are the same page: answer every navigation with it.
+        navigateFallback: 'index.html',
+        cleanupOutdatedCaches: true,
+        // The first visit is controlled at once; a later version waits for the tabs to close.
+        clientsClaim: true,
+      },
+    }),
+  ],
   // three.js (about 700 kB) is a chunk of its own, loaded only when a sphere or a knot is shown.
   build: { target: 'es2022', sourcemap: true, chunkSizeWarningLimit: 800 },
   preview: { port: 4173, strictPort: true, headers: { 'Content-Security-Policy': CSP_HEADER } },

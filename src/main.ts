@@ -206,6 +206,14 @@ async function start(): Promise<void> {
           lesson.attachEditor(createShaderEditor);
           lab.editorReady = true;
         }).catch((error: unknown) => lesson.addNote({ kind: 'error', text: `The editor could not load: ${error instanceof Error ? error.message : String(error)}` }));
+        // Offline after this visit: the service worker precaches the whole site (a no-op in `npm run dev`).
+        // A new version waits until every tab of the lesson is closed, so nothing reloads under a student.
+        void import('virtual:pwa-register').then(({ registerSW }) => registerSW({
+          immediate: true,
+          onNeedRefresh: () => addNote('page', { kind: 'info', text: 'A newer version of the lesson is ready: it is used the next time the lesson is opened.' }),
+          // Offline use is an extra (private windows and some browsers refuse service workers): say so quietly.
+          onRegisterError: (error: unknown) => console.info(`The lesson will not work offline: ${error instanceof Error ? error.message : String(error)}`),
+        }));
       }
       if (lesson.isCompiling()) lesson.showStatus(renderer.currentStatus);
     },

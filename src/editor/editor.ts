@@ -4,10 +4,11 @@
  * frame (a dynamic import), so the lesson's cube never waits for it.
  */
 import { defaultKeymap, history, historyKeymap, indentWithTab } from '@codemirror/commands';
-import { bracketMatching, defaultHighlightStyle, indentOnInput, syntaxHighlighting } from '@codemirror/language';
+import { bracketMatching, HighlightStyle, indentOnInput, syntaxHighlighting } from '@codemirror/language';
 import { lintGutter, setDiagnostics, type Diagnostic as EditorDiagnostic } from '@codemirror/lint';
 import { EditorState } from '@codemirror/state';
 import { EditorView, drawSelection, highlightActiveLine, highlightActiveLineGutter, keymap, lineNumbers } from '@codemirror/view';
+import { tags } from '@lezer/highlight';
 import type { Diagnostic } from '../shader/info-log';
 import { glsl } from './glsl';
 
@@ -35,7 +36,7 @@ const theme = EditorView.theme(
   {
     '&': { backgroundColor: '#15181d', color: '#e8e6e3', fontSize: '13px', height: '100%' },
     '.cm-content': { fontFamily: "ui-monospace, 'SFMono-Regular', Menlo, monospace", caretColor: '#e8e6e3' },
-    '.cm-gutters': { backgroundColor: '#15181d', color: '#7d828c', border: 'none' },
+    '.cm-gutters': { backgroundColor: '#15181d', color: '#9aa0aa', border: 'none' },
     '.cm-activeLine': { backgroundColor: '#1d2128' },
     '.cm-activeLineGutter': { backgroundColor: '#1d2128' },
     '&.cm-focused': { outline: '3px solid #7fb2ff' },
@@ -44,22 +45,44 @@ const theme = EditorView.theme(
   { dark: true },
 );
 
+/**
+ * The GLSL tokens' colours on the dark editor: each at least 6:1 against the active line's
+ * background (WCAG AA asks 4.5:1), checked by axe-core in tests/e2e/a11y.spec.ts.
+ */
+const highlight = HighlightStyle.define([
+  { tag: tags.keyword, color: '#ff9ac1' },
+  { tag: tags.typeName, color: '#7fd1ff' },
+  { tag: tags.modifier, color: '#d0a8ff' },
+  { tag: tags.number, color: '#f0c674' },
+  { tag: tags.comment, color: '#9aa5b1', fontStyle: 'italic' },
+  { tag: tags.meta, color: '#8fd18f' },
+  { tag: tags.standard(tags.variableName), color: '#7fe3d1' },
+  { tag: [tags.variableName, tags.operator, tags.bracket, tags.punctuation], color: '#e8e6e3' },
+]);
+
 export function createShaderEditor(options: ShaderEditorOptions): ShaderEditor {
   let file = options.file;
+  // Inside a shadow root CodeMirror's styles are constructed stylesheets (adoptedStyleSheets);
+  // in the document itself they would be a <style> element, which the page's Content Security
+  // Policy (style-src 'self') refuses.
+  const root = options.parent.shadowRoot ?? options.parent.attachShadow({ mode: 'open' });
+  root.replaceChildren();
   const view = new EditorView({
-    parent: options.parent,
+    root,
+    parent: root,
     state: EditorState.create({
       doc: options.text,
       extensions: [
         lineNumbers(),
         highlightActiveLineGutter(),
         history(),
-        drawSelection(),
+        // A caret that does not blink for whoever asks the system for less motion.
+        drawSelection({ cursorBlinkRate: matchMedia('(prefers-reduced-motion: reduce)').matches ? 0 : 1200 }),
         indentOnInput(),
         bracketMatching(),
         highlightActiveLine(),
         glsl,
-        syntaxHighlighting(defaultHighlightStyle),
+        syntaxHighlighting(highlight),
         lintGutter(),
         keymap.of([
           { key: 'Mod-Enter', run: () => (options.onCompileNow(), true) },
@@ -67,7 +90,9 @@ export function createShaderEditor(options: ShaderEditorOptions): ShaderEditor {
           ...defaultKeymap,
           ...historyKeymap,
         ]),
-        EditorView.contentAttributes.of({ 'aria-label': options.label }),
+        // tabindex: a contenteditable is focusable already; saying so lets checkers see that the
+        // scrolling editor can be reached by keyboard. It adds no second tab stop.
+        EditorView.contentAttributes.of({ 'aria-label': options.label, tabindex: '0' }),
         EditorView.updateListener.of((update) => {
           if (update.docChanged) options.onChange(update.state.doc.toString());
         }),

@@ -77,7 +77,8 @@ export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<C
         const result = byIdMap.get(id)!;
         element.setAttribute('tabindex', '0');
         element.setAttribute('role', 'button');
-        element.setAttribute('aria-label', `Show ${result.label} on the cube: ${result.accuracy.meanAngle.toFixed(4)}° mean error, ${result.gpu.medianMs.toFixed(3)} ms per frame`);
+        // The name starts with the point's visible text (its id), as speech input expects.
+        element.setAttribute('aria-label', `${id}: show ${result.label} on the cube; ${result.accuracy.meanAngle.toFixed(4)}° mean error, ${result.gpu.medianMs.toFixed(3)} ms per frame`);
         element.addEventListener('click', () => show(result));
         element.addEventListener('keydown', (event) => {
           if (event.key !== 'Enter' && event.key !== ' ') return;

@@ -18,12 +18,12 @@ export const COMPILE_DELAY_MS = 150;
 const UI: Record<Language, Record<string, string>> = {
   es: {
     steps: 'Pasos de la lección', language: 'Idioma', compile: 'Compilar (Ctrl+Intro)', reset: 'Restaurar el paso',
-    share: 'Compartir', download: 'Descargar .glsl', editor: 'Shader de fragmentos, editable', compiling: 'compilando…',
+    share: 'Compartir', download: 'Descargar .glsl', editor: 'Shader de fragmentos, editable. Tab sangra la línea; Escape y luego Tab sale del editor', compiling: 'compilando…',
     compiled: 'compilado en', linkCopied: 'Enlace copiado: lleva este shader en la URL.', linkReady: 'El enlace lleva este shader en la URL (en la barra de direcciones).',
   },
   en: {
     steps: 'Lesson steps', language: 'Language', compile: 'Compile (Ctrl+Enter)', reset: 'Reset step',
-    share: 'Share', download: 'Download .glsl', editor: 'Fragment shader, editable', compiling: 'compiling…',
+    share: 'Share', download: 'Download .glsl', editor: 'Fragment shader, editable. Tab indents; Escape then Tab leaves the editor', compiling: 'compiling…',
     compiled: 'compiled in', linkCopied: 'Link copied: it carries this shader in the URL.', linkReady: 'The link in the address bar now carries this shader.',
   },
 };

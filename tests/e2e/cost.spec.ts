@@ -4,7 +4,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { expect, test } from '@playwright/test';
 import { COST_VARIANTS } from '../../src/measure/variants';
-import { openLesson } from './helpers';
+import { openLesson, seriousViolations } from './helpers';
 
 test.describe('what accuracy costs in time', () => {
   test('the reference variant measures zero error; worse variants measure more; every result has its fields', async ({ page }) => {
@@ -83,6 +83,7 @@ test.describe('what accuracy costs in time', () => {
     await expect(page.locator('#cost-table tbody tr')).toHaveCount(COST_VARIANTS.length, { timeout: 240_000 });
     await expect(page.locator('#cost-plot svg')).toBeVisible();
     await expect(page.locator('#cost-plot [role=button]')).toHaveCount(COST_VARIANTS.length);
+    expect(await seriousViolations(page)).toEqual([]); // the measured panel is a main view too
     expect(await page.evaluate(() => (window as unknown as { timerQueries: { queries: number } }).timerQueries.queries)).toBeGreaterThan(0);
     // Each measured choice can be shown on the cube.
     const frame = await page.evaluate(() => window.normalMapLab!.renderer.stats.frames);

@@ -1,10 +1,12 @@
 import { expect, test } from '@playwright/test';
-import { canvasShot, differingFraction, frames, glError, nextFrame, openLesson, settle } from './helpers';
+import { canvasShot, differingFraction, frames, glError, nextFrame, openLesson, settle, withoutOverlays } from './helpers';
 
 test.describe('the lesson’s cube', () => {
   test('loads with no console errors and no GL error', async ({ page }) => {
     const problems: string[] = [];
     page.on('console', (message) => {
+      // The browser tests block service workers (playwright.config.ts), and Playwright says so.
+      if (message.text() === 'Service Worker registration blocked by Playwright') return;
       if (message.type() === 'error' || message.type() === 'warning') problems.push(message.text());
     });
     page.on('pageerror', (error) => problems.push(error.message));
@@ -15,7 +17,7 @@ test.describe('the lesson’s cube', () => {
 
   test('shows the lit, normal-mapped cube', async ({ page }) => {
     await openLesson(page);
-    await expect(page.locator('#view')).toHaveScreenshot('cube-default.png');
+    await withoutOverlays(page, () => expect(page.locator('#view')).toHaveScreenshot('cube-default.png'));
   });
 
   test('uploads the normal map as DXT1 with compressedTexImage2D, every mip level', async ({ page }) => {

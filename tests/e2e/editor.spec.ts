@@ -22,10 +22,11 @@ async function currentShader(page: Page): Promise<string> {
 /** The line numbers that carry an error marker in the lint gutter. */
 async function erroredLines(page: Page): Promise<number[]> {
   return page.evaluate(() => {
-    const lines = [...document.querySelectorAll('.cm-gutterElement')].filter((g) => g.querySelector('.cm-lint-marker-error'));
+    const root = document.getElementById('editor')!.shadowRoot!; // the editor lives in a shadow root (see src/editor/editor.ts)
+    const lines = [...root.querySelectorAll('.cm-gutterElement')].filter((g) => g.querySelector('.cm-lint-marker-error'));
     return lines.map((g) => {
       const top = (g as HTMLElement).offsetTop;
-      const numbers = [...document.querySelectorAll('.cm-lineNumbers .cm-gutterElement')] as HTMLElement[];
+      const numbers = [...root.querySelectorAll('.cm-lineNumbers .cm-gutterElement')] as HTMLElement[];
       return Number(numbers.find((n) => n.offsetTop === top)?.innerText ?? NaN);
     });
   });

@@ -1,6 +1,9 @@
+import AxeBuilder from '@axe-core/playwright';
 import { expect, type Page } from '@playwright/test';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
+import { testMap } from '../../src/assets/test-maps';
+import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
 
 /** Loads the lesson and waits for its first lit frame and for the frames to stop. */
 export async function openLesson(page: Page, query = ''): Promise<void> {
@@ -33,12 +36,30 @@ export async function nextFrame(page: Page, before: number): Promise<void> {
   await settle(page);
 }
 
-/** The canvas as drawn, without the labels and divider laid over it. */
-export async function canvasShot(page: Page): Promise<PNG> {
-  return PNG.sync.read(await page.locator('#view').screenshot({ style: CANVAS_ONLY }));
+/**
+ * Runs `shot` with the labels and the divider laid over the canvas hidden. Through element.style
+ * (CSSOM), because the page's Content Security Policy refuses the <style> element that
+ * Playwright's own `style` option would inject.
+ */
+export async function withoutOverlays<T>(page: Page, shot: () => Promise<T>): Promise<T> {
+  const set = (hidden: boolean) => page.evaluate((hidden) => {
+    for (const element of document.querySelectorAll<HTMLElement>('.side-label, .divider')) {
+      if (hidden) element.style.setProperty('visibility', 'hidden', 'important');
+      else element.style.removeProperty('visibility');
+    }
+  }, hidden);
+  await set(true);
+  try {
+    return await shot();
+  } finally {
+    await set(false);
+  }
 }
 
-export const CANVAS_ONLY = '.side-label, .divider { visibility: hidden !important; }';
+/** The canvas as drawn, without the labels and divider laid over it. */
+export async function canvasShot(page: Page): Promise<PNG> {
+  return PNG.sync.read(await withoutOverlays(page, () => page.locator('#view').screenshot()));
+}
 
 /** Fraction of pixels that differ beyond pixelmatch's colour threshold. */
 export function differingFraction(a: PNG, b: PNG, threshold = 0.1): number {
@@ -48,4 +69,19 @@ export function differingFraction(a: PNG, b: PNG, threshold = 0.1): number {
 
 export async function glError(page: Page): Promise<number> {
   return page.evaluate(() => window.normalMapLab!.renderer.gl.getError());
+}
+
+/** A PNG normal map of one of the test surfaces, as someone might bring one. */
+export function normalMapPng(size: number, name: 'bumps' | 'grazing' = 'bumps'): Buffer {
+  const png = new PNG({ width: size, height: size });
+  png.data = Buffer.from(encodeNormalsRGBA8(testMap(name, size)));
+  return PNG.sync.write(png);
+}
+
+/** axe-core's serious and critical findings on the page as it is (WCAG 2.1 A/AA and best practice). */
+export async function seriousViolations(page: Page): Promise<string[]> {
+  const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice']).analyze();
+  return results.violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
 }

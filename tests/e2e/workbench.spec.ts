@@ -1,17 +1,9 @@
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { testMap } from '../../src/assets/test-maps';
 import { decodeToRGBA8 } from '../../src/texture/decode';
 import { readDDS } from '../../src/texture/dds';
 import { levelByteLength, type TextureFormat } from '../../src/texture/formats';
-import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
-import { canvasShot, differingFraction, frames, nextFrame, openLesson, settle } from './helpers';
-
-function normalMapPng(size: number, name: 'bumps' | 'grazing' = 'bumps'): Buffer {
-  const png = new PNG({ width: size, height: size });
-  png.data = Buffer.from(encodeNormalsRGBA8(testMap(name, size)));
-  return PNG.sync.write(png);
-}
+import { canvasShot, differingFraction, frames, nextFrame, normalMapPng, openLesson, settle } from './helpers';
 
 function half(shot: PNG, side: 'left' | 'right'): PNG {
   const out = new PNG({ width: Math.floor(shot.width / 2) - 4, height: shot.height });
