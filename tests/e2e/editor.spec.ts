@@ -1,23 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
-import { canvasShot, differingFraction, frames, nextFrame, openLesson, settle } from './helpers';
-
-async function openEditor(page: Page, query = '?step=tbn&lang=en'): Promise<void> {
-  await openLesson(page, query);
-  await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
-  await settle(page);
-}
-
-/** Replaces the editor's whole text, as a student pasting would. */
-async function setEditorText(page: Page, text: string): Promise<void> {
-  await page.locator('.cm-content').click();
-  await page.keyboard.press('ControlOrMeta+a');
-  await page.keyboard.insertText(text);
-}
-
-async function currentShader(page: Page): Promise<string> {
-  return page.evaluate(() => window.normalMapLab!.lesson.currentText());
-}
+import { canvasShot, currentShader, differingFraction, frames, nextFrame, openEditor, setEditorText, settle } from './helpers';
 
 /** The line numbers that carry an error marker in the lint gutter. */
 async function erroredLines(page: Page): Promise<number[]> {

@@ -6,7 +6,7 @@
 import { expect, test, type Page } from '@playwright/test';
 // @ts-expect-error: a plain .mjs module shared with vite.config.ts
 import { CSP_HEADER, CSP_META } from '../../scripts/csp.mjs';
-import { canvasShot, differingFraction, frames, glError, nextFrame, normalMapPng, openLesson, settle } from './helpers';
+import { canvasShot, currentShader, differingFraction, frames, glError, nextFrame, normalMapPng, openEditor, openLesson, setEditorText, settle } from './helpers';
 
 type Probe = { violations: string[]; live: Record<string, number>; workers: Worker[] };
 const probe = (page: Page) => page.evaluate(() => (window as unknown as { probe: Probe }).probe);
@@ -56,20 +56,6 @@ async function loseAndRestore(page: Page, count: number, ms = 100): Promise<void
   }, ms);
   await page.waitForFunction((n) => window.normalMapLab!.renderer.stats.contextRestores === n, count);
 }
-
-async function openEditor(page: Page): Promise<void> {
-  await openLesson(page, '?step=tbn&lang=en');
-  await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
-  await settle(page);
-}
-
-async function setEditorText(page: Page, text: string): Promise<void> {
-  await page.locator('.cm-content').click();
-  await page.keyboard.press('ControlOrMeta+a');
-  await page.keyboard.insertText(text);
-}
-
-const currentShader = (page: Page) => page.evaluate(() => window.normalMapLab!.lesson.currentText());
 
 test.describe('the Content Security Policy', () => {
   test('the built page and the preview server both carry it: no inline script, no eval', async ({ page }) => {

@@ -85,3 +85,21 @@ export async function seriousViolations(page: Page): Promise<string[]> {
     .filter((v) => v.impact === 'serious' || v.impact === 'critical')
     .map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
 }
+
+/** Opens a lesson step and waits for its editor (loaded after the first frame). */
+export async function openEditor(page: Page, query = '?step=tbn&lang=en'): Promise<void> {
+  await openLesson(page, query);
+  await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
+  await settle(page);
+}
+
+/** Replaces the editor's whole text, as a student pasting would. */
+export async function setEditorText(page: Page, text: string): Promise<void> {
+  await page.locator('.cm-content').click();
+  await page.keyboard.press('ControlOrMeta+a');
+  await page.keyboard.insertText(text);
+}
+
+export async function currentShader(page: Page): Promise<string> {
+  return page.evaluate(() => window.normalMapLab!.lesson.currentText());
+}
