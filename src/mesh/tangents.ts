@@ -54,67 +54,104 @@ export function perpendicular(n: Vec3): Vec3 {
   return [1 + sign * n[0] * n[0] * a, sign * b, -sign * n[0]];
 }
 
-/** Angle at corner p of triangle (p, q, r), radians; 0 when an edge has no length. */
-function cornerAngle(p: Vec3, q: Vec3, r: Vec3): number {
-  const u = safeNormalize(q[0] - p[0], q[1] - p[1], q[2] - p[2]);
-  const v = safeNormalize(r[0] - p[0], r[1] - p[1], r[2] - p[2]);
-  if (!u || !v) return 0;
-  return Math.acos(Math.min(1, Math.max(-1, u[0] * v[0] + u[1] * v[1] + u[2] * v[2])));
+/**
+ * safeNormalize into `out` at `at` (the same arithmetic, without an array per call: the loops
+ * below run once per triangle and per corner). False, and `out` untouched, when v has no direction.
+ */
+function normalizeInto(x: number, y: number, z: number, out: Float64Array, at: number): boolean {
+  if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) return false;
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (!(m > 0)) return false;
+  const a = x / m, b = y / m, c = z / m;
+  const length = Math.sqrt(a * a + b * b + c * c);
+  out[at] = a / length;
+  out[at + 1] = b / length;
+  out[at + 2] = c / length;
+  return true;
 }
 
-const at3 = (a: ArrayLike<number>, i: number): Vec3 => [a[3 * i], a[3 * i + 1], a[3 * i + 2]];
+const scratch = new Float64Array(6);
 
-interface TriangleFrame {
-  tangent: Vec3;
-  bitangent: Vec3;
-  /** +1 for right-handed UVs, −1 for mirrored, 0 when the triangle gives no frame. */
-  handedness: number;
+/** Angle at corner p of triangle (p, q, r) whose positions start at p, q, r in `xyz`; 0 when an edge has no length. */
+function cornerAngle(xyz: ArrayLike<number>, p: number, q: number, r: number): number {
+  if (!normalizeInto(xyz[q] - xyz[p], xyz[q + 1] - xyz[p + 1], xyz[q + 2] - xyz[p + 2], scratch, 0)) return 0;
+  if (!normalizeInto(xyz[r] - xyz[p], xyz[r + 1] - xyz[p + 1], xyz[r + 2] - xyz[p + 2], scratch, 3)) return 0;
+  const cos = scratch[0] * scratch[3] + scratch[1] * scratch[4] + scratch[2] * scratch[5];
+  return Math.acos(Math.min(1, Math.max(-1, cos)));
 }
 
-/** The lesson's formula for one triangle, guarded; directions only (unnormalised is fine). */
-function triangleFrame(p0: Vec3, p1: Vec3, p2: Vec3, w0: [number, number], w1: [number, number], w2: [number, number]): TriangleFrame {
-  const none: TriangleFrame = { tangent: [0, 0, 0], bitangent: [0, 0, 0], handedness: 0 };
-  // Rescale positions and UVs so that products neither overflow nor underflow.
-  const e1 = [p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]];
-  const e2 = [p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]];
-  const ps = Math.max(...e1.map(Math.abs), ...e2.map(Math.abs));
-  const du1 = w1[0] - w0[0], dv1 = w1[1] - w0[1], du2 = w2[0] - w0[0], dv2 = w2[1] - w0[1];
-  const us = Math.max(Math.abs(du1), Math.abs(dv1), Math.abs(du2), Math.abs(dv2));
-  if (!(ps > 0) || !(us > 0) || !Number.isFinite(ps) || !Number.isFinite(us)) return none;
-  const a1 = du1 / us, b1 = dv1 / us, a2 = du2 / us, b2 = dv2 / us;
-  const det = a1 * b2 - a2 * b1;
-  // Relative test: the UV triangle's area against the lengths of its sides.
-  if (!(Math.abs(det) > 1e-9 * (Math.abs(a1 * b2) + Math.abs(a2 * b1)))) return none;
-  const f = 1 / det;
-  const tangent = [0, 1, 2].map((c) => f * (b2 * (e1[c] / ps) - b1 * (e2[c] / ps))) as Vec3;
-  const bitangent = [0, 1, 2].map((c) => f * (a1 * (e2[c] / ps) - a2 * (e1[c] / ps))) as Vec3;
-  if (!tangent.every(Number.isFinite) || !bitangent.every(Number.isFinite)) return none;
-  return { tangent, bitangent, handedness: det > 0 ? 1 : -1 };
+/**
+ * Every triangle's frame by the lesson's formula, guarded, as unit T and B (NaN-free: a flag
+ * says which exist), its handedness (+1 right-handed UVs, −1 mirrored, 0 no frame) and its
+ * geometric normal, for vertices whose own normal is unusable.
+ */
+interface TriangleFrames {
+  tangent: Float64Array;
+  bitangent: Float64Array;
+  normal: Float64Array;
+  /** Bit 1: tangent usable; bit 2: bitangent usable; bit 4: normal usable. */
+  usable: Uint8Array;
+  handedness: Int8Array;
+}
+
+function triangleFrames(mesh: Mesh, indices: ArrayLike<number>, triangleCount: number, vertexCount: number): TriangleFrames {
+  const frames: TriangleFrames = {
+    tangent: new Float64Array(3 * triangleCount),
+    bitangent: new Float64Array(3 * triangleCount),
+    normal: new Float64Array(3 * triangleCount),
+    usable: new Uint8Array(triangleCount),
+    handedness: new Int8Array(triangleCount),
+  };
+  const xyz = mesh.positions, st = mesh.uvs;
+  const edges = new Float64Array(6);
+  for (let t = 0; t < triangleCount; t++) {
+    const i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
+    if (!(i0 < vertexCount && i1 < vertexCount && i2 < vertexCount)) continue;
+    const e1x = xyz[3 * i1] - xyz[3 * i0], e1y = xyz[3 * i1 + 1] - xyz[3 * i0 + 1], e1z = xyz[3 * i1 + 2] - xyz[3 * i0 + 2];
+    const e2x = xyz[3 * i2] - xyz[3 * i0], e2y = xyz[3 * i2 + 1] - xyz[3 * i0 + 1], e2z = xyz[3 * i2 + 2] - xyz[3 * i0 + 2];
+    let usable = 0;
+    if (normalizeInto(e1x, e1y, e1z, edges, 0) && normalizeInto(e2x, e2y, e2z, edges, 3)) {
+      const ax = edges[0], ay = edges[1], az = edges[2], bx = edges[3], by = edges[4], bz = edges[5];
+      if (normalizeInto(ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx, frames.normal, 3 * t)) usable |= 4;
+    }
+    // Rescale positions and UVs so that products neither overflow nor underflow.
+    const ps = Math.max(Math.abs(e1x), Math.abs(e1y), Math.abs(e1z), Math.abs(e2x), Math.abs(e2y), Math.abs(e2z));
+    const u0 = st[2 * i0] ?? NaN, v0 = st[2 * i0 + 1] ?? NaN;
+    const du1 = (st[2 * i1] ?? NaN) - u0, dv1 = (st[2 * i1 + 1] ?? NaN) - v0;
+    const du2 = (st[2 * i2] ?? NaN) - u0, dv2 = (st[2 * i2 + 1] ?? NaN) - v0;
+    const us = Math.max(Math.abs(du1), Math.abs(dv1), Math.abs(du2), Math.abs(dv2));
+    frames.usable[t] = usable;
+    if (!(ps > 0) || !(us > 0) || !Number.isFinite(ps) || !Number.isFinite(us)) continue;
+    const a1 = du1 / us, b1 = dv1 / us, a2 = du2 / us, b2 = dv2 / us;
+    const det = a1 * b2 - a2 * b1;
+    // Relative test: the UV triangle's area against the lengths of its sides.
+    if (!(Math.abs(det) > 1e-9 * (Math.abs(a1 * b2) + Math.abs(a2 * b1)))) continue;
+    const f = 1 / det;
+    const sx1 = e1x / ps, sy1 = e1y / ps, sz1 = e1z / ps, sx2 = e2x / ps, sy2 = e2y / ps, sz2 = e2z / ps;
+    const tx = f * (b2 * sx1 - b1 * sx2), ty = f * (b2 * sy1 - b1 * sy2), tz = f * (b2 * sz1 - b1 * sz2);
+    const bx = f * (a1 * sx2 - a2 * sx1), by = f * (a1 * sy2 - a2 * sy1), bz = f * (a1 * sz2 - a2 * sz1);
+    if (!(Number.isFinite(tx) && Number.isFinite(ty) && Number.isFinite(tz) && Number.isFinite(bx) && Number.isFinite(by) && Number.isFinite(bz))) continue;
+    frames.handedness[t] = det > 0 ? 1 : -1;
+    if (normalizeInto(tx, ty, tz, frames.tangent, 3 * t)) usable |= 1;
+    if (normalizeInto(bx, by, bz, frames.bitangent, 3 * t)) usable |= 2;
+    frames.usable[t] = usable;
+  }
+  return frames;
 }
 
 export function generateTangents(mesh: Mesh): TangentMesh {
   const vertexCount = Math.floor(mesh.positions.length / 3);
   const indices = mesh.indices ?? Uint32Array.from({ length: vertexCount - (vertexCount % 3) }, (_, i) => i);
   const triangleCount = Math.floor(indices.length / 3);
-  const uv = (i: number): [number, number] => [mesh.uvs[2 * i] ?? NaN, mesh.uvs[2 * i + 1] ?? NaN];
 
   // 1. Per triangle: its frame, and the geometric normal for vertices whose own normal is unusable.
-  const frames: TriangleFrame[] = [];
-  const geometric: Array<Vec3 | null> = [];
-  for (let t = 0; t < triangleCount; t++) {
-    const [i0, i1, i2] = [indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]];
-    const valid = i0 < vertexCount && i1 < vertexCount && i2 < vertexCount;
-    const [p0, p1, p2] = valid ? [at3(mesh.positions, i0), at3(mesh.positions, i1), at3(mesh.positions, i2)] : [[0, 0, 0], [0, 0, 0], [0, 0, 0]] as Vec3[];
-    frames.push(valid ? triangleFrame(p0, p1, p2, uv(i0), uv(i1), uv(i2)) : { tangent: [0, 0, 0], bitangent: [0, 0, 0], handedness: 0 });
-    const e1 = safeNormalize(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]);
-    const e2 = safeNormalize(p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]);
-    geometric.push(e1 && e2 ? safeNormalize(e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]) : null);
-  }
+  const frames = triangleFrames(mesh, indices, triangleCount, vertexCount);
+  const handedness = frames.handedness;
 
   // 2. Split vertices where triangles of both handedness meet: the mirrored side gets a copy.
   const sides = new Uint8Array(vertexCount); // bit 1: right-handed triangles use it, bit 2: mirrored ones
   for (let t = 0; t < triangleCount; t++) {
-    const bit = frames[t].handedness < 0 ? 2 : frames[t].handedness > 0 ? 1 : 0;
+    const bit = handedness[t] < 0 ? 2 : handedness[t] > 0 ? 1 : 0;
     for (let k = 0; k < 3; k++) if (indices[3 * t + k] < vertexCount) sides[indices[3 * t + k]] |= bit;
   }
   const copyOf = new Int32Array(vertexCount).fill(-1);
@@ -124,7 +161,7 @@ export function generateTangents(mesh: Mesh): TangentMesh {
   for (let t = 0; t < triangleCount; t++) {
     for (let k = 0; k < 3; k++) {
       const v = indices[3 * t + k];
-      outIndices[3 * t + k] = frames[t].handedness < 0 && v < vertexCount && copyOf[v] >= 0 ? copyOf[v] : Math.min(v, Math.max(0, vertexCount - 1));
+      outIndices[3 * t + k] = handedness[t] < 0 && v < vertexCount && copyOf[v] >= 0 ? copyOf[v] : Math.min(v, Math.max(0, vertexCount - 1));
     }
   }
   const source = new Uint32Array(total);
@@ -137,21 +174,16 @@ export function generateTangents(mesh: Mesh): TangentMesh {
   const accT = new Float64Array(total * 3);
   const accB = new Float64Array(total * 3);
   const accN = new Float64Array(total * 3);
+  const { tangent: frameT, bitangent: frameB, normal: frameN, usable } = frames;
   for (let t = 0; t < triangleCount; t++) {
-    const corners = [outIndices[3 * t], outIndices[3 * t + 1], outIndices[3 * t + 2]];
-    const p = corners.map((v) => at3(mesh.positions, source[v]));
     for (let k = 0; k < 3; k++) {
-      const weight = cornerAngle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+      const v = outIndices[3 * t + k];
+      const weight = cornerAngle(mesh.positions, 3 * source[v], 3 * source[outIndices[3 * t + (k + 1) % 3]], 3 * source[outIndices[3 * t + (k + 2) % 3]]);
       if (!(weight > 0)) continue;
-      const v = corners[k];
-      const frame = frames[t];
-      const tn = safeNormalize(...frame.tangent);
-      const bn = safeNormalize(...frame.bitangent);
-      const g = geometric[t];
       for (let c = 0; c < 3; c++) {
-        if (tn) accT[3 * v + c] += weight * tn[c];
-        if (bn) accB[3 * v + c] += weight * bn[c];
-        if (g) accN[3 * v + c] += weight * g[c];
+        if (usable[t] & 1) accT[3 * v + c] += weight * frameT[3 * t + c];
+        if (usable[t] & 2) accB[3 * v + c] += weight * frameB[3 * t + c];
+        if (usable[t] & 4) accN[3 * v + c] += weight * frameN[3 * t + c];
       }
     }
   }
