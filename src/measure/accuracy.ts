@@ -47,19 +47,21 @@ interface Frame { t: V3; b: V3; n: V3 }
 
 /**
  * The surface a measurement knows exactly: for each G-buffer pixel (its uv and the face code,
- * 4·Nx + 2·Ny + Nz of its normal in object space) the orthonormal tangent frame there, in object
- * space, and the model matrix that places it in the world. Null for a pixel it cannot place.
+ * 4·Nx + 2·Ny + Nz of its normal in object space) the orthonormal tangent frame there, in world
+ * space. Null for a pixel it cannot place.
  */
 export interface ReferenceSurface {
   frameAt(u: number, v: number, faceCode: number): Frame | null;
-  /** Column-major, as GL takes it. */
-  model: ArrayLike<number>;
 }
 
 const IDENTITY = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
-/** The lesson's cube: each face's frame from the lesson's own per-face formula. */
+/**
+ * The lesson's cube under `model` (column-major, as GL takes it): each face's frame from the
+ * lesson's own per-face formula, taken to the world once per face (see the header).
+ */
 export function cubeSurface(model: ArrayLike<number> = IDENTITY): ReferenceSurface {
+  const normalMatrix = inverseTranspose3(model);
   const cube = createCube();
   const { normals, tangents } = computeFaceFrames(cube);
   const frames = new Map<number, Frame>();
@@ -68,14 +70,15 @@ export function cubeSurface(model: ArrayLike<number> = IDENTITY): ReferenceSurfa
     const n: V3 = [normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]];
     const t: V3 = [tangents[3 * v], tangents[3 * v + 1], tangents[3 * v + 2]];
     const b: V3 = [n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2], n[0] * t[1] - n[1] * t[0]];
-    frames.set(Math.round(4 * n[0] + 2 * n[1] + n[2]), { t, b, n });
+    frames.set(Math.round(4 * n[0] + 2 * n[1] + n[2]), worldFrame({ t, b, n }, model, normalMatrix));
   }
   // A code between two faces' is a pixel that straddles an edge.
-  return { frameAt: (_u, _v, code) => (Math.abs(code - Math.round(code)) < 1e-3 ? frames.get(Math.round(code)) ?? null : null), model };
+  return { frameAt: (_u, _v, code) => (Math.abs(code - Math.round(code)) < 1e-3 ? frames.get(Math.round(code)) ?? null : null) };
 }
 
 /**
- * The smooth sphere that three.js's SphereGeometry approximates, at the pixel's uv: φ = 2πu
+ * The smooth sphere that three.js's SphereGeometry approximates (drawn unmoved: its frame is
+ * the world's), at the pixel's uv: φ = 2πu
  * around y, θ = π(1 − v) from the north pole; P = (−cos φ sin θ, cos θ, sin φ sin θ). T follows
  * ∂P/∂u, B follows ∂P/∂v (= N × T: handedness +1), N = P. The mesh's interpolated frames are
  * measured against it, so the error counts the tessellation as well as the shader.
@@ -89,7 +92,6 @@ export function sphereSurface(): ReferenceSurface {
       const b: V3 = [Math.cos(phi) * Math.cos(theta), Math.sin(theta), -Math.sin(phi) * Math.cos(theta)];
       return { t, b, n };
     },
-    model: IDENTITY,
   };
 }
 
@@ -131,7 +133,7 @@ const cross3 = (a: V3, b: V3): V3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a
 const dot3 = (a: ArrayLike<number>, b: ArrayLike<number>) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 
 /** An object-space frame on the surface deformed by `model`, orthonormal (see the header). */
-export function worldFrame(frame: Frame, model: ArrayLike<number>, normalMatrix: readonly number[] = inverseTranspose3(model)): Frame {
+function worldFrame(frame: Frame, model: ArrayLike<number>, normalMatrix: readonly number[]): Frame {
   const carry = (v: V3) => [0, 1, 2].map((r) => model[r] * v[0] + model[4 + r] * v[1] + model[8 + r] * v[2]);
   const n = unit([0, 1, 2].map((r) => dot3(normalMatrix.slice(3 * r, 3 * r + 3), frame.n)));
   const along = carry(frame.t);
@@ -142,7 +144,6 @@ export function worldFrame(frame: Frame, model: ArrayLike<number>, normalMatrix:
 
 /** `surface`: where the exact frames come from (the lesson's unscaled cube if left out). */
 export function measureAccuracy(gbuffer: FloatImage, shaded: FloatImage, map: SourceMap, light: V3, surface: ReferenceSurface = cubeSurface()): AccuracyResult {
-  const normalMatrix = inverseTranspose3(surface.model);
   const sample = [0, 0, 0];
   let pixels = 0, angleSum = 0, angleMax = 0, diffuseSum = 0, diffuseMax = 0;
   for (let p = 0; p < gbuffer.width * gbuffer.height; p++) {
@@ -152,8 +153,7 @@ export function measureAccuracy(gbuffer: FloatImage, shaded: FloatImage, map: So
     sampleBilinear(map, gbuffer.data[4 * p], gbuffer.data[4 * p + 1], sample);
     const length = Math.hypot(sample[0], sample[1], sample[2]);
     const n = sample.map((s) => s / length);
-    const world = worldFrame(frame, surface.model, normalMatrix);
-    const ref: V3 = [0, 1, 2].map((c) => world.t[c] * n[0] + world.b[c] * n[1] + world.n[c] * n[2]) as V3;
+    const ref: V3 = [0, 1, 2].map((c) => frame.t[c] * n[0] + frame.b[c] * n[1] + frame.n[c] * n[2]) as V3;
     const got: V3 = [shaded.data[4 * p], shaded.data[4 * p + 1], shaded.data[4 * p + 2]];
     const cross = [got[1] * ref[2] - got[2] * ref[1], got[2] * ref[0] - got[0] * ref[2], got[0] * ref[1] - got[1] * ref[0]];
     const angle = Math.atan2(Math.hypot(cross[0], cross[1], cross[2]), got[0] * ref[0] + got[1] * ref[1] + got[2] * ref[2]) * DEG;
