@@ -50,6 +50,14 @@ function compressedFormat(format: TextureFormat, srgb: boolean, support: Compres
       return rgtc && [rgtc.COMPRESSED_RED_GREEN_RGTC2_EXT, 'COMPRESSED_RED_GREEN_RGTC2_EXT'];
     case 'rgba8':
       return null;
+    // Not wired yet (issue 17, the lead's part): null sends ETC2/EAC to the CPU decoder; BC7 and
+    // ASTC have none, so decodeToRGBA8 throws NoCPUDecoderError for them.
+    case 'etc2-rgb':
+    case 'eac-r11':
+    case 'eac-rg11':
+    case 'bc7':
+    case 'astc-4x4':
+      return null;
   }
 }
 

@@ -5,8 +5,13 @@
  * then every mip level in order, largest first, rows top to bottom. Reference: Microsoft's
  * "Programming Guide for DDS" (DDS_HEADER, DDS_PIXELFORMAT, DDS_HEADER_DXT10).
  *
+ * Uncompressed files are read by their bit masks (DDS_PIXELFORMAT's dwRGBBitCount and the four
+ * masks), as the format describes them: 24-bit RGB or BGR (ImageMagick's default), 32-bit with
+ * or without alpha in any channel order, 16-bit 565/1555/4444, L8, A8L8, L16, A8. They come back
+ * as RGBA8 copies; compressed levels are views into the caller's bytes.
+ *
  * The file is untrusted input. Every size is checked against the byte length before anything
- * is allocated, and the levels returned are views into the caller's bytes.
+ * is allocated; a converted copy is at most 4 bytes per byte of the input (L8 → RGBA8).
  */
 import { levelByteLength, mipChainSizes, type TextureFormat } from './formats';
 
@@ -40,7 +45,7 @@ const DX10_HEADER_SIZE = 20;
 
 const DDSD_CAPS = 0x1, DDSD_HEIGHT = 0x2, DDSD_WIDTH = 0x4, DDSD_PITCH = 0x8;
 const DDSD_PIXELFORMAT = 0x1000, DDSD_MIPMAPCOUNT = 0x20000, DDSD_LINEARSIZE = 0x80000;
-const DDPF_ALPHAPIXELS = 0x1, DDPF_FOURCC = 0x4, DDPF_RGB = 0x40;
+const DDPF_ALPHAPIXELS = 0x1, DDPF_ALPHA = 0x2, DDPF_FOURCC = 0x4, DDPF_RGB = 0x40, DDPF_YUV = 0x200, DDPF_LUMINANCE = 0x20000;
 const DDSCAPS_COMPLEX = 0x8, DDSCAPS_TEXTURE = 0x1000, DDSCAPS_MIPMAP = 0x400000;
 const DDSCAPS2_CUBEMAP = 0x200, DDSCAPS2_VOLUME = 0x200000;
 const DDS_DIMENSION_TEXTURE2D = 3;
@@ -83,10 +88,25 @@ const DXGI_FORMATS: Record<number, [TextureFormat, boolean]> = {
   80: ['bc4', false], //   BC4_UNORM
   82: ['bc5', false], //   BC5_TYPELESS
   83: ['bc5', false], //   BC5_UNORM
+  97: ['bc7', false], //   BC7_TYPELESS
+  98: ['bc7', false], //   BC7_UNORM
+  99: ['bc7', true], //    BC7_UNORM_SRGB
+  // ASTC codes that dxgiformat.h carried in early Windows 10 SDKs (later removed) and that some
+  // tools still write; nothing else names ASTC in a DDS file.
+  133: ['astc-4x4', false], // ASTC_4X4_TYPELESS
+  134: ['astc-4x4', false], // ASTC_4X4_UNORM
+  135: ['astc-4x4', true], //  ASTC_4X4_UNORM_SRGB
 };
 
-/** The FourCC each format is written with when no DX10 header is asked for. */
-const LEGACY_WRITE: Record<TextureFormat, string> = {
+/** DXGI formats that exist but that the lesson does not read, by name, for the message. */
+const DXGI_NAMES: Record<number, string> = {
+  2: 'R32G32B32A32_FLOAT', 10: 'R16G16B16A16_FLOAT', 11: 'R16G16B16A16_UNORM', 24: 'R10G10B10A2_UNORM',
+  49: 'R8G8_UNORM', 61: 'R8_UNORM', 73: 'BC2_UNORM', 74: 'BC2_UNORM', 81: 'BC4_SNORM', 84: 'BC5_SNORM',
+  87: 'B8G8R8A8_UNORM', 88: 'B8G8R8X8_UNORM', 94: 'BC6H_TYPELESS', 95: 'BC6H_UF16', 96: 'BC6H_SF16',
+};
+
+/** The FourCC each format is written with when no DX10 header is asked for (BC7 has none). */
+const LEGACY_WRITE: Partial<Record<TextureFormat, string>> = {
   rgba8: 'DX10', // written with masks instead; never looked up
   bc1: 'DXT1',
   bc3: 'DXT5',
@@ -94,12 +114,14 @@ const LEGACY_WRITE: Record<TextureFormat, string> = {
   bc5: 'ATI2',
 };
 
-const DXGI_WRITE: Record<TextureFormat, [number, number]> = {
+/** DXGI codes [linear, sRGB] written in a DX10 header. ETC2, EAC and ASTC have none: KTX2 it is. */
+const DXGI_WRITE: Partial<Record<TextureFormat, [number, number]>> = {
   rgba8: [28, 29],
   bc1: [71, 72],
   bc3: [77, 78],
   bc4: [80, 80],
   bc5: [83, 83],
+  bc7: [98, 99],
 };
 
 /** Parses a DDS file. Throws DDSError, with a message a student can act on, for anything else. */
@@ -131,7 +153,7 @@ export function readDDS(bytes: Uint8Array): DDSImage {
   let offset = 4 + HEADER_SIZE;
   let format: TextureFormat;
   let srgb = false;
-  let swapRedBlue = false;
+  let masked: MaskLayout | null = null;
   if (pfFlags & DDPF_FOURCC) {
     if (pfFourCC === fourCC('DX10')) {
       if (bytes.byteLength < offset + DX10_HEADER_SIZE) {
@@ -142,7 +164,10 @@ export function readDDS(bytes: Uint8Array): DDSImage {
       const miscFlag = u32(offset + 8);
       const arraySize = u32(offset + 12);
       const known = DXGI_FORMATS[dxgi];
-      if (!known) throw new DDSError(`Unsupported DDS format: DXGI format ${dxgi}.`);
+      if (!known) {
+        const name = DXGI_NAMES[dxgi];
+        throw new DDSError(`Unsupported DDS format: DXGI format ${dxgi}${name ? ` (${name})` : ''}; the lesson reads RGBA8, BC1, BC3, BC4, BC5, BC7 and ASTC 4×4.`);
+      }
       if (dimension !== DDS_DIMENSION_TEXTURE2D || miscFlag & DDS_RESOURCE_MISC_TEXTURECUBE) {
         throw new DDSError('Unsupported DDS: only plain 2D textures are read.');
       }
@@ -151,16 +176,18 @@ export function readDDS(bytes: Uint8Array): DDSImage {
       offset += DX10_HEADER_SIZE;
     } else {
       const known = LEGACY_FOURCC[pfFourCC];
-      if (!known) throw new DDSError(`Unsupported DDS compression "${fourCCText(pfFourCC)}".`);
+      if (!known) {
+        const hint = FOURCC_HINTS[fourCCText(pfFourCC)];
+        throw new DDSError(`Unsupported DDS compression "${fourCCText(pfFourCC)}"${hint ? ` (${hint})` : ''}; the lesson reads DXT1, DXT5, ATI1/BC4U, ATI2/BC5U and DX10 files.`);
+      }
       format = known;
     }
-  } else if (pfFlags & DDPF_RGB && u32(88) === 32) {
-    const [r, g, b] = [u32(92), u32(96), u32(100)];
-    if (r === 0xff && g === 0xff00 && b === 0xff0000) format = 'rgba8';
-    else if (r === 0xff0000 && g === 0xff00 && b === 0xff) { format = 'rgba8'; swapRedBlue = true; }
-    else throw new DDSError('Unsupported DDS: 32-bit RGB with an unusual channel layout.');
+  } else if (pfFlags & (DDPF_RGB | DDPF_LUMINANCE | DDPF_ALPHA)) {
+    if (pfFlags & DDPF_YUV) throw new DDSError('Unsupported DDS pixel format: YUV.');
+    masked = readMaskLayout(pfFlags, u32(88), [u32(92), u32(96), u32(100), u32(104)]);
+    format = 'rgba8';
   } else {
-    throw new DDSError('Unsupported DDS pixel format: only DXT1, DXT5, ATI1/ATI2, DX10 and 32-bit RGBA are read.');
+    throw new DDSError(`Unsupported DDS pixel format (flags 0x${pfFlags.toString(16)}): neither compressed (FourCC) nor described by RGB, luminance or alpha bit masks.`);
   }
 
   const sizes = mipChainSizes(width, height);
@@ -168,8 +195,9 @@ export function readDDS(bytes: Uint8Array): DDSImage {
   if (levelCount > sizes.length) {
     throw new DDSError(`Broken DDS: ${levelCount} mip levels declared, but ${width}×${height} has at most ${sizes.length}.`);
   }
+  const byteLength = (w: number, h: number) => (masked ? w * h * masked.bytesPerTexel : levelByteLength(format, w, h));
   let needed = offset;
-  for (let i = 0; i < levelCount; i++) needed += levelByteLength(format, sizes[i][0], sizes[i][1]);
+  for (let i = 0; i < levelCount; i++) needed += byteLength(sizes[i][0], sizes[i][1]);
   if (needed > bytes.byteLength) {
     throw new DDSError(`Truncated DDS: its header needs ${needed} bytes, the file has ${bytes.byteLength}.`);
   }
@@ -177,20 +205,82 @@ export function readDDS(bytes: Uint8Array): DDSImage {
   const levels: DDSLevel[] = [];
   for (let i = 0; i < levelCount; i++) {
     const [w, h] = sizes[i];
-    const length = levelByteLength(format, w, h);
+    const length = byteLength(w, h);
     let data = bytes.subarray(offset, offset + length);
-    if (swapRedBlue) data = swapRB(data);
+    if (masked && !masked.identity) data = unpackMasked(data, masked);
     levels.push({ width: w, height: h, data });
     offset += length;
   }
   return { format, width, height, levels, srgb };
 }
 
-function swapRB(bgra: Uint8Array): Uint8Array {
-  const rgba = new Uint8Array(bgra);
-  for (let i = 0; i < rgba.length; i += 4) {
-    rgba[i] = bgra[i + 2];
-    rgba[i + 2] = bgra[i];
+/** What tools call the FourCCs the lesson does not read. */
+const FOURCC_HINTS: Record<string, string> = {
+  DXT2: 'premultiplied DXT3', DXT3: 'BC2, explicit 4-bit alpha', DXT4: 'premultiplied DXT5',
+  RXGB: 'DOOM 3\'s swizzled DXT5', ATC: 'Qualcomm ATC', ETC: 'ETC1; use KTX2 for ETC', ETC2: 'ETC2; use KTX2 for ETC',
+  UYVY: 'YUV video', YUY2: 'YUV video',
+};
+
+/** An uncompressed layout: per channel R, G, B, A its shift and bit width (width 0: absent). */
+interface MaskLayout {
+  bytesPerTexel: number;
+  shifts: number[];
+  widths: number[];
+  luminance: boolean;
+  /** Exactly RGBA8 in byte order: the level can be handed out as a view. */
+  identity: boolean;
+}
+
+/** Validates the bit masks of an uncompressed pixel format. Throws DDSError naming what is wrong. */
+function readMaskLayout(flags: number, bitCount: number, masks: number[]): MaskLayout {
+  if (![8, 16, 24, 32].includes(bitCount)) {
+    throw new DDSError(`Unsupported DDS pixel format: ${bitCount} bits per texel (8, 16, 24 or 32 are read).`);
+  }
+  const luminance = (flags & DDPF_LUMINANCE) !== 0;
+  const hasColour = (flags & (DDPF_RGB | DDPF_LUMINANCE)) !== 0;
+  const hasAlpha = (flags & (DDPF_ALPHAPIXELS | DDPF_ALPHA)) !== 0;
+  const use = [hasColour, hasColour && !luminance, hasColour && !luminance, hasAlpha];
+  const limit = bitCount === 32 ? 0xffffffff : 2 ** bitCount - 1;
+  const shifts: number[] = [], widths: number[] = [];
+  let seen = 0;
+  for (let c = 0; c < 4; c++) {
+    const mask = use[c] ? masks[c] >>> 0 : 0;
+    if (mask === 0) {
+      if (use[c] && c < 3) throw new DDSError(`Broken DDS pixel format: the ${'RGB'[c]} mask is empty.`);
+      shifts.push(0); widths.push(0);
+      continue;
+    }
+    if (mask > limit) throw new DDSError(`Broken DDS pixel format: mask 0x${mask.toString(16)} does not fit in ${bitCount} bits.`);
+    let shift = 0;
+    while (((mask >>> shift) & 1) === 0) shift++;
+    let width = 0;
+    while (shift + width < 32 && ((mask >>> (shift + width)) & 1) === 1) width++;
+    if (shift + width < 32 && mask >>> (shift + width) !== 0) throw new DDSError(`Broken DDS pixel format: mask 0x${mask.toString(16)} is not one run of bits.`);
+    if ((seen & mask) !== 0) throw new DDSError('Broken DDS pixel format: two channel masks overlap.');
+    seen |= mask;
+    shifts.push(shift); widths.push(width);
+  }
+  const identity = bitCount === 32 && !luminance && widths.every((w, c) => w === 8 && shifts[c] === 8 * c);
+  return { bytesPerTexel: bitCount / 8, shifts, widths, luminance, identity };
+}
+
+/** Converts a level of masked texels (little-endian words) to RGBA8. Absent alpha reads 255. */
+function unpackMasked(source: Uint8Array, layout: MaskLayout): Uint8Array {
+  const { bytesPerTexel: size, shifts, widths, luminance } = layout;
+  const texels = source.byteLength / size;
+  const rgba = new Uint8Array(texels * 4);
+  const scale = widths.map((w) => (w === 0 ? 0 : 255 / (2 ** w - 1)));
+  for (let i = 0; i < texels; i++) {
+    const o = i * size;
+    let word = source[o];
+    if (size > 1) word += source[o + 1] * 256;
+    if (size > 2) word += source[o + 2] * 65536;
+    if (size > 3) word += source[o + 3] * 16777216;
+    for (let c = 0; c < 4; c++) {
+      const value = widths[c] === 0 ? (c === 3 ? 255 : 0) : Math.round((Math.floor(word / 2 ** shifts[c]) % 2 ** widths[c]) * scale[c]);
+      rgba[4 * i + c] = value;
+    }
+    if (luminance) rgba[4 * i + 1] = rgba[4 * i + 2] = rgba[4 * i];
   }
   return rgba;
 }
@@ -213,7 +303,11 @@ export function writeDDS(image: DDSImage, options: WriteDDSOptions = {}): Uint8A
       throw new DDSError(`Mip level ${i} should be ${sizes[i][0]}×${sizes[i][1]} in ${expected} bytes.`);
     }
   });
-  const dx10 = options.dx10 ?? image.srgb;
+  const dxgi = DXGI_WRITE[format];
+  if (!dxgi) {
+    throw new DDSError(`${format} has no DDS code that tools agree on; write it as KTX2 instead.`);
+  }
+  const dx10 = options.dx10 ?? (image.srgb || LEGACY_WRITE[format] === undefined);
   const headerBytes = 4 + HEADER_SIZE + (dx10 ? DX10_HEADER_SIZE : 0);
   const total = headerBytes + levels.reduce((sum, level) => sum + level.data.byteLength, 0);
   const bytes = new Uint8Array(total);
@@ -233,7 +327,7 @@ export function writeDDS(image: DDSImage, options: WriteDDSOptions = {}): Uint8A
   set(76, PIXEL_FORMAT_SIZE);
   if (dx10 || compressed) {
     set(80, DDPF_FOURCC);
-    set(84, fourCC(dx10 ? 'DX10' : LEGACY_WRITE[format]));
+    set(84, fourCC(dx10 ? 'DX10' : LEGACY_WRITE[format] ?? 'DX10'));
   } else {
     set(80, DDPF_RGB | DDPF_ALPHAPIXELS);
     set(88, 32);
@@ -241,7 +335,7 @@ export function writeDDS(image: DDSImage, options: WriteDDSOptions = {}): Uint8A
   }
   set(108, DDSCAPS_TEXTURE | (mipped ? DDSCAPS_COMPLEX | DDSCAPS_MIPMAP : 0));
   if (dx10) {
-    const [linear, srgb] = DXGI_WRITE[format];
+    const [linear, srgb] = dxgi;
     set(128, image.srgb ? srgb : linear);
     set(132, DDS_DIMENSION_TEXTURE2D);
     set(136, 0);

@@ -60,6 +60,24 @@ describe('writeDDS → readDDS', () => {
     expect(Array.from(readDDS(bytes).levels[0].data.subarray(0, 4))).toEqual([r, g, b, a]);
   });
 
+  it('writes BC7 with a DX10 header (BC7_UNORM, 98) and reads it back as raw blocks', () => {
+    const bytes = writeDDS(sampleImage('bc7', 16, 8));
+    expect(String.fromCharCode(...bytes.subarray(84, 88))).toBe('DX10');
+    expect(header(bytes).getUint32(128, true)).toBe(98);
+    const back = readDDS(bytes);
+    expect(back).toMatchObject({ format: 'bc7', width: 16, height: 8, srgb: false });
+    expect(back.levels[0].data).toEqual(sampleImage('bc7', 16, 8).levels[0].data);
+  });
+
+  it('reads ASTC 4×4 by the DXGI code some tools write (134), and refuses to write ETC2, EAC or ASTC as DDS', () => {
+    const bytes = writeDDS(sampleImage('bc7', 8, 8), { dx10: true });
+    header(bytes).setUint32(128, 134, true);
+    expect(readDDS(bytes).format).toBe('astc-4x4');
+    for (const format of ['etc2-rgb', 'eac-r11', 'eac-rg11', 'astc-4x4'] as const) {
+      expect(() => writeDDS(sampleImage(format, 8, 8))).toThrow(/no DDS code.*KTX2/);
+    }
+  });
+
   it('returns views into the caller’s bytes, not copies', () => {
     const bytes = writeDDS(sampleImage('bc1', 8, 8));
     expect(readDDS(bytes).levels[0].data.buffer).toBe(bytes.buffer);
@@ -85,10 +103,13 @@ describe('readDDS rejects malformed files with DDSError', () => {
     ['truncated mip chain', () => valid().subarray(0, 128 + 512 + 10), /Truncated DDS: its header needs \d+ bytes, the file has 650/],
     ['size that does not match the data', () => mutate((v) => v.setUint32(16, 64, true)), /Truncated DDS/],
     ['unsupported FourCC', () => mutate((v) => v.setUint32(84, 0x33545844, true)), /Unsupported DDS compression "DXT3"/],
-    ['unknown DXGI format', () => { const b = writeDDS(sampleImage('bc5', 8, 8), { dx10: true }); header(b).setUint32(128, 98, true); return b; }, /DXGI format 98/],
+    ['unknown DXGI format', () => { const b = writeDDS(sampleImage('bc5', 8, 8), { dx10: true }); header(b).setUint32(128, 200, true); return b; }, /DXGI format 200;/],
     ['cut-off DX10 header', () => writeDDS(sampleImage('bc5', 8, 8), { dx10: true }).subarray(0, 135), /DX10 header is cut off/],
     ['cube map', () => mutate((v) => v.setUint32(112, 0x200, true)), /cube maps/],
-    ['24-bit RGB', () => mutate((v) => { v.setUint32(80, 0x40, true); v.setUint32(88, 24, true); }), /Unsupported DDS pixel format/],
+    ['12 bits per texel', () => mutate((v) => { v.setUint32(80, 0x40, true); v.setUint32(88, 12, true); }), /12 bits per texel/],
+    ['no FourCC and no masks', () => mutate((v) => v.setUint32(80, 0, true)), /neither compressed \(FourCC\) nor described by RGB, luminance or alpha bit masks/],
+    ['BC6H (a DXGI format that exists but is not read)', () => { const b = writeDDS(sampleImage('bc5', 8, 8), { dx10: true }); header(b).setUint32(128, 95, true); return b; }, /DXGI format 95 \(BC6H_UF16\)/],
+    ['DXT3, named', () => mutate((v) => v.setUint32(84, 0x33545844, true)), /"DXT3" \(BC2, explicit 4-bit alpha\)/],
   ];
 
   it.each(cases)('%s', (_, make, message) => {
