@@ -9,6 +9,9 @@
  * | `bc1-xy` | DXT1, blue zeroed    |          4 | x y             | z from x² + y² + z² = 1 |
  * | `bc3n`   | DXT5 ("DXT5nm")      |          8 | x in a, y in g  | z from x and y         |
  * | `bc5`    | RGTC2 / ATI2         |          8 | x in r, y in g  | z from x and y         |
+ * | `etc2`   | ETC2 RGB             |          4 | x y z           | normalize(rgb × 2 − 1) |
+ * | `etc2-xy`| ETC2 RGB, blue free  |          4 | x y             | z from x and y         |
+ * | `eac-rg` | EAC RG11             |          8 | x in r, y in g  | z from x and y (11 bit) |
  *
  * The encoders minimise what matters for a normal: BC1 compares the angle between the source
  * normal and each candidate's decoded (for `bc1-xy`, rebuilt) normal; the BC4-style channels of
@@ -17,12 +20,16 @@
 import { decodeBC1 } from './bc1';
 import { encodeBC1, type BC1Quality } from './bc1-encoder';
 import { decodeBC3, decodeBC5 } from './bc4';
+import { decodeEAC11 } from './eac';
+import { encodeEACChannel } from './eac-encoder';
+import { decodeETC2 } from './etc2';
+import { encodeETC2 } from './etc2-encoder';
 import { encodeBC4Channel, interleaveBlocks } from './bc4-encoder';
 import type { DDSImage } from './dds';
 import type { TextureFormat } from './formats';
 import { encodeNormalsRGBA8, normalMipChain, type NormalField } from './normal-map';
 
-export type NormalFormat = 'rgba8' | 'bc1' | 'bc1-xy' | 'bc3n' | 'bc5';
+export type NormalFormat = 'rgba8' | 'bc1' | 'bc1-xy' | 'bc3n' | 'bc5' | 'etc2' | 'etc2-xy' | 'eac-rg';
 export type EncodeQuality = BC1Quality;
 
 /** Where x and y (and z) sit in the decoded texel, i.e. what the shader does with it. */
@@ -41,6 +48,9 @@ export const NORMAL_FORMATS: Readonly<Record<NormalFormat, NormalFormatInfo>> = 
   'bc1-xy': { label: 'Z-stripped DXT1', texture: 'bc1', bitsPerTexel: 4, layout: 'xy-rg' },
   bc3n: { label: 'DXT5nm (BC3, x in alpha)', texture: 'bc3', bitsPerTexel: 8, layout: 'xy-ag' },
   bc5: { label: 'BC5 (RGTC2)', texture: 'bc5', bitsPerTexel: 8, layout: 'xy-rg' },
+  etc2: { label: 'ETC2 RGB', texture: 'etc2-rgb', bitsPerTexel: 4, layout: 'xyz' },
+  'etc2-xy': { label: 'Z-stripped ETC2 RGB', texture: 'etc2-rgb', bitsPerTexel: 4, layout: 'xy-rg' },
+  'eac-rg': { label: 'EAC RG11', texture: 'eac-rg11', bitsPerTexel: 8, layout: 'xy-rg' },
 };
 
 export const NORMAL_FORMAT_NAMES = Object.keys(NORMAL_FORMATS) as NormalFormat[];
@@ -49,7 +59,7 @@ const byte = (c: number) => Math.min(255, Math.max(0, Math.round((c * 0.5 + 0.5)
 
 /** The texels each format's encoder starts from: x, y, z as bytes, moved where the format wants them. */
 function packForFormat(field: NormalField, format: NormalFormat): Uint8Array {
-  if (format !== 'bc3n') return encodeNormalsRGBA8(field, { zeroBlue: format !== 'rgba8' && format !== 'bc1' });
+  if (format !== 'bc3n') return encodeNormalsRGBA8(field, { zeroBlue: format !== 'rgba8' && format !== 'bc1' && format !== 'etc2' });
   const { width, height, normals } = field;
   const rgba = new Uint8Array(width * height * 4);
   for (let i = 0; i < width * height; i++) {
@@ -78,9 +88,9 @@ export function encodeNormalLevel(
       onProgress(1);
       return texels;
     case 'bc1':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal', onProgress });
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal', normals: field.normals, onProgress });
     case 'bc1-xy':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy', onProgress });
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy', normals: field.normals, onProgress });
     case 'bc3n': {
       const alpha = encodeBC4Channel(texels, width, height, 3, quality, firstHalf);
       const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true, onProgress: secondHalf });
@@ -88,16 +98,53 @@ export function encodeNormalLevel(
     }
     case 'bc5':
       return interleaveBlocks(encodeBC4Channel(texels, width, height, 0, quality, firstHalf), encodeBC4Channel(texels, width, height, 1, quality, secondHalf));
+    case 'etc2':
+      return encodeETC2(texels, width, height, { quality, metric: 'normal', normals: field.normals, onProgress });
+    case 'etc2-xy':
+      return encodeETC2(texels, width, height, { quality, metric: 'normal-xy', normals: field.normals, onProgress });
+    case 'eac-rg': {
+      // From the float normals, not the 8-bit texels: EAC keeps 11 bits.
+      const values = eacTargets(field);
+      return interleaveBlocks(
+        encodeEACChannel(values, width, height, { channel: 0, channels: 2, quality, onProgress: firstHalf }),
+        encodeEACChannel(values, width, height, { channel: 1, channels: 2, quality, onProgress: secondHalf }));
+    }
   }
+}
+
+/** x and y of each normal as EAC's 11-bit values, (c + 1) / 2 · 2047, two per texel. */
+function eacTargets(field: NormalField): Float32Array {
+  const values = new Float32Array(field.width * field.height * 2);
+  for (let i = 0; i < field.width * field.height; i++) {
+    values[2 * i] = (field.normals[3 * i] * 0.5 + 0.5) * 2047;
+    values[2 * i + 1] = (field.normals[3 * i + 1] * 0.5 + 0.5) * 2047;
+  }
+  return values;
+}
+
+/** EAC RG11 to normals at the 11 bits the GPU samples (value / 2047), z rebuilt. */
+function decodeEACNormals(data: Uint8Array, width: number, height: number): NormalField {
+  const values = decodeEAC11(data, width, height, 2);
+  const normals = new Float32Array(width * height * 3);
+  for (let i = 0; i < width * height; i++) {
+    const x = (values[2 * i] / 2047) * 2 - 1;
+    const y = (values[2 * i + 1] / 2047) * 2 - 1;
+    const z = Math.sqrt(Math.max(0, 1 - x * x - y * y));
+    const length = Math.hypot(x, y, z);
+    normals[3 * i] = x / length; normals[3 * i + 1] = y / length; normals[3 * i + 2] = z / length;
+  }
+  return { width, height, normals };
 }
 
 /** Decodes one level to the normals the shader would see (unit vectors). */
 export function decodeNormalLevel(data: Uint8Array, width: number, height: number, format: NormalFormat): NormalField {
   const info = NORMAL_FORMATS[format];
+  if (info.texture === 'eac-rg11') return decodeEACNormals(data, width, height);
   const rgba =
     info.texture === 'bc1' ? decodeBC1(data, width, height)
     : info.texture === 'bc3' ? decodeBC3(data, width, height)
     : info.texture === 'bc5' ? decodeBC5(data, width, height)
+    : info.texture === 'etc2-rgb' ? decodeETC2(data, width, height)
     : data;
   return unpackNormals(rgba, width, height, info.layout);
 }

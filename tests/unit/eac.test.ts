@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { decodeEAC11, decodeEACBlock, decodeEACRG11, eacValue } from '../../src/texture/eac';
+import { EACBlockEncoder, encodeEACChannel } from '../../src/texture/eac-encoder';
 
 const oracle = JSON.parse(readFileSync(new URL('./fixtures/etcpack-oracle.json', import.meta.url), 'utf8')) as { eac: Array<[string, string]> };
 const fromHex = (hex: string) => Uint8Array.from(hex.match(/../g) ?? [], (h) => parseInt(h, 16));
@@ -38,5 +39,56 @@ describe('EAC R11 / RG11 decoder', () => {
     expect(values[1]).toBe(200 * 8 + 4 - 3 * 16);
     const rgba = decodeEACRG11(Uint8Array.from([...red, ...green]), 4, 4);
     expect(Array.from(rgba.subarray(0, 4))).toEqual([Math.round((60 * 255) / 2047), Math.round((1556 * 255) / 2047), 0, 255]);
+  });
+});
+
+describe('EAC R11 encoder', () => {
+  let seed = 3;
+  const random = () => ((seed = (seed * 48271) % 2147483647) / 2147483647);
+
+  it('codes a solid block exactly (high) or within 1 of 2047 (fast)', () => {
+    const out = new Uint8Array(8);
+    const values = new Uint16Array(16);
+    for (const v of [0, 1, 4, 7, 1000, 1023, 2040, 2047]) {
+      for (const quality of ['fast', 'high'] as const) {
+        new EACBlockEncoder(quality).encode(new Float32Array(16).fill(v), out, 0);
+        decodeEACBlock(out, 0, values);
+        for (const d of values) expect(Math.abs(d - v)).toBeLessThanOrEqual(quality === 'high' ? 0 : 1);
+      }
+    }
+  });
+
+  it('reports the squared error of the block as decodeEACBlock decodes it, and high ≤ fast block by block', () => {
+    const out = new Uint8Array(8);
+    const decoded = new Uint16Array(16);
+    const fast = new EACBlockEncoder('fast');
+    const high = new EACBlockEncoder('high');
+    for (let n = 0; n < 200; n++) {
+      // Mixed blocks: narrow ramps, wide spreads, and values at the ends of the range.
+      const centre = random() * 2047, spread = [4, 60, 600, 2047][n % 4];
+      const values = Float32Array.from({ length: 16 }, () => Math.min(2047, Math.max(0, centre + (random() - 0.5) * spread)));
+      for (const encoder of [fast, high]) {
+        encoder.encode(values, out, 0);
+        decodeEACBlock(out, 0, decoded);
+        let error = 0;
+        for (let i = 0; i < 16; i++) error += (decoded[i] - values[i]) ** 2;
+        expect(error).toBeCloseTo(encoder.lastError, 3);
+      }
+      expect(high.lastError).toBeLessThanOrEqual(fast.lastError + 1e-9);
+    }
+  });
+
+  it('encodeEACChannel reads the right channel of interleaved values and pads partial blocks', () => {
+    // A 5×3 image, two channels: red = 100·x, green = 2000 − 300·y.
+    const width = 5, height = 3;
+    const values = new Float32Array(width * height * 2);
+    for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) {
+      values[2 * (y * width + x)] = 100 * x;
+      values[2 * (y * width + x) + 1] = 2000 - 300 * y;
+    }
+    const green = encodeEACChannel(values, width, height, { channel: 1, channels: 2, quality: 'high' });
+    expect(green.length).toBe(2 * 8);
+    const decoded = decodeEAC11(green, width, height, 1);
+    for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) expect(Math.abs(decoded[y * width + x] - (2000 - 300 * y))).toBeLessThan(40);
   });
 });

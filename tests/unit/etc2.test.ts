@@ -1,6 +1,13 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { testMap } from '../../src/assets/test-maps';
+import { wavyNormals } from '../../src/assets/wavy';
+import { readBlock } from '../../src/texture/blocks';
 import { decodeETC2, decodeETC2Block, etc2Mode } from '../../src/texture/etc2';
+import { ETC2BlockEncoder } from '../../src/texture/etc2-encoder';
+import { compareNormals } from '../../src/texture/normal-error';
+import { decodeNormalLevel, encodeNormalLevel } from '../../src/texture/normal-formats';
+import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
 
 /** Blocks and their texels from an independent decoder (see the fixture's `source`). */
 const oracle = JSON.parse(readFileSync(new URL('./fixtures/etcpack-oracle.json', import.meta.url), 'utf8')) as {
@@ -44,5 +51,80 @@ describe('ETC2 RGB decoder', () => {
     // Row 1, column 5 is texel (1, 1) of the second block.
     expect(Array.from(rgba.subarray((1 * 6 + 5) * 4, (1 * 6 + 5) * 4 + 3))).toEqual(Array.from(second.subarray(3 * 5, 3 * 5 + 3)));
     expect(Array.from(rgba.subarray(0, 3))).toEqual(Array.from(first.subarray(0, 3)));
+  });
+});
+
+describe('ETC2 RGB encoder', () => {
+  let seed = 7;
+  const random = () => ((seed = (seed * 48271) % 2147483647) / 2147483647);
+  const randomBlock = () => Float32Array.from({ length: 48 }, () => Math.round(random() * 255));
+
+  it('reports the error of the block as decodeETC2Block decodes it (rgb metric), in every mode it may choose', () => {
+    const seen = new Set<string>();
+    const out = new Uint8Array(8);
+    const decoded = new Uint8Array(48);
+    for (const quality of ['fast', 'high'] as const) {
+      const encoder = new ETC2BlockEncoder({ quality });
+      for (let n = 0; n < 60; n++) {
+        const texels = randomBlock();
+        encoder.encode(texels, out, 0);
+        const mode = decodeETC2Block(out, 0, decoded);
+        expect(mode).toBe(encoder.lastMode);
+        seen.add(mode);
+        let error = 0;
+        for (let i = 0; i < 48; i++) error += (decoded[i] - texels[i]) ** 2;
+        expect(error).toBeCloseTo(encoder.lastError, 6);
+      }
+    }
+    expect(seen.size).toBeGreaterThanOrEqual(3);
+  });
+
+  it.each(['individual', 'differential', 'T', 'H', 'planar'] as const)('restricted to %s, writes only blocks the decoder reads in that mode', (mode) => {
+    const encoder = new ETC2BlockEncoder({ quality: 'fast', modes: [mode] });
+    const out = new Uint8Array(8);
+    for (let n = 0; n < 40; n++) {
+      encoder.encode(randomBlock(), out, 0);
+      expect(etc2Mode(((out[0] << 24) | (out[1] << 16) | (out[2] << 8) | out[3]) >>> 0)).toBe(mode);
+    }
+  });
+
+  it('codes a block that is a plane in every channel (what smooth normals are) almost exactly, in planar mode', () => {
+    const texels = new Float32Array(48);
+    for (let y = 0; y < 4; y++) for (let x = 0; x < 4; x++) {
+      const i = 3 * (4 * y + x);
+      texels[i] = 60 + 12 * x + 4 * y; texels[i + 1] = 200 - 8 * y; texels[i + 2] = 128 + 3 * x - 5 * y;
+    }
+    const encoder = new ETC2BlockEncoder({ quality: 'high' });
+    const out = new Uint8Array(8);
+    encoder.encode(texels, out, 0);
+    const decoded = new Uint8Array(48);
+    expect(decodeETC2Block(out, 0, decoded)).toBe('planar');
+    // 6- and 7-bit corner colours: within 2 levels of 255 per channel.
+    for (let i = 0; i < 48; i++) expect(Math.abs(decoded[i] - texels[i])).toBeLessThanOrEqual(2);
+  });
+
+  it('high effort is never worse than fast in its own objective, block by block, on a hard map (both normal metrics)', () => {
+    const bumps = testMap('bumps', 32);
+    for (const metric of ['normal', 'normal-xy'] as const) {
+      const rgba = encodeNormalsRGBA8(bumps, { zeroBlue: metric === 'normal-xy' });
+      const fast = new ETC2BlockEncoder({ quality: 'fast', metric });
+      const high = new ETC2BlockEncoder({ quality: 'high', metric });
+      const texels = new Float32Array(48);
+      const out = new Uint8Array(8);
+      for (let by = 0; by < 8; by++) {
+        for (let bx = 0; bx < 8; bx++) {
+          readBlock(rgba, 32, 32, bx, by, texels);
+          fast.encode(texels, out, 0);
+          high.encode(texels, out, 0);
+          expect(high.lastError).toBeLessThanOrEqual(fast.lastError + 1e-9);
+        }
+      }
+    }
+  });
+
+  it('under the normal metric, beats DXT1 on the wavy map (planar mode fits smooth normals)', () => {
+    const field = wavyNormals(64, 64);
+    const mean = (format: 'bc1' | 'etc2') => compareNormals(field, decodeNormalLevel(encodeNormalLevel(field, format, 'fast'), 64, 64, format)).stats.mean;
+    expect(mean('etc2')).toBeLessThan(mean('bc1'));
   });
 });

@@ -56,6 +56,9 @@ describe('every normal format, encoded and decoded as the shader reads it', () =
     'bc1-xy': { mean: 1.4, max: 5 }, //   ~1.1 / ~3.8
     bc3n: { mean: 0.7, max: 4 }, //       ~0.5 / 3.1
     bc5: { mean: 0.5, max: 3 }, //        ~0.3 / 2.1
+    etc2: { mean: 0.55, max: 3 }, //      0.38 / 1.7 (planar mode carries smooth normals)
+    'etc2-xy': { mean: 0.7, max: 3.5 }, // 0.50 / 1.9
+    'eac-rg': { mean: 0.5, max: 3.2 }, // 0.35 / 2.3
   };
   it.each(NORMAL_FORMAT_NAMES)('%s: angular error within its bound', (format) => {
     const decoded = decodeNormalLevel(encodeNormalLevel(field, format, 'high'), 256, 256, format);
@@ -92,7 +95,7 @@ describe('every normal format, encoded and decoded as the shader reads it', () =
 
   it('never rebuilds a NaN, even where compression pushes (x, y) outside the unit disk', () => {
     const grazing = testMap('grazing', 64);
-    for (const format of ['bc1-xy', 'bc3n', 'bc5'] as const) {
+    for (const format of ['bc1-xy', 'bc3n', 'bc5', 'etc2-xy', 'eac-rg'] as const) {
       const decoded = decodeNormalLevel(encodeNormalLevel(grazing, format, 'fast'), 64, 64, format);
       expect(decoded.normals.every(Number.isFinite)).toBe(true);
     }
