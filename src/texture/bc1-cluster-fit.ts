@@ -3,31 +3,73 @@
  * block's principal axis, every split of that order into the palette's runs is a candidate set
  * of indices; each split has a closed-form least-squares endpoint pair and error, from prefix
  * sums. Four-colour runs e0, 2/3, 1/3, e1: 969 splits; three-colour runs e0, 1/2, e1: 153.
+ *
+ * The least-squares error is in RGB, while a normal map is judged by angle, so the fit hands
+ * back its few best splits rather than one (rgbcx in bc7enc_rdo likewise measures several
+ * candidate index sets exactly rather than trusting the first).
  */
 
 export interface ClusterScratch {
   order: Uint8Array;
   prefix: Float64Array;
+  /** Best splits so far: their scores (highest first) and (i, j, k). */
+  scores: Float64Array;
+  splits: Int32Array;
+  /** The endpoints of the splits found: 6 floats each (e0 rgb, e1 rgb). */
+  endpoints: Float64Array;
 }
 
-export function createClusterScratch(): ClusterScratch {
-  return { order: new Uint8Array(16), prefix: new Float64Array(17 * 3) };
+export function createClusterScratch(candidates = 1): ClusterScratch {
+  return {
+    order: new Uint8Array(16),
+    prefix: new Float64Array(17 * 3),
+    scores: new Float64Array(candidates),
+    splits: new Int32Array(3 * candidates),
+    endpoints: new Float64Array(6 * candidates),
+  };
 }
 
 /**
- * The best split's real-valued endpoints into e0 and e1. `projections` are the texels'
- * positions along the principal axis; `weights` the channels' weights. False if no split has a
- * solvable fit (all texels equal).
+ * Per split (i, j, k): prefix offsets 3i, 3j, 3k and the split's normal-equation terms A, B,
+ * 2C and 1/det, which depend only on the run lengths — precomputed once, as rgbcx does, so the
+ * search over splits is a few multiply-adds each. Splits with no solvable fit are left out.
+ */
+function splitTable(fourColour: boolean): Float64Array {
+  const a1 = fourColour ? 2 / 3 : 1 / 2, a2 = fourColour ? 1 / 3 : 1 / 2;
+  const b1 = 1 - a1, b2 = 1 - a2;
+  const rows: number[] = [];
+  // Three-colour mode is the four-colour split with its two middle runs merged (j = k).
+  for (let i = 0; i <= 16; i++) {
+    for (let j = i; j <= 16; j++) {
+      for (let k = j; k <= (fourColour ? 16 : j); k++) {
+        const n2 = j - i, n3 = k - j, n1 = 16 - k;
+        const A = i + n2 * a1 * a1 + n3 * a2 * a2;
+        const B = n1 + n2 * b1 * b1 + n3 * b2 * b2;
+        const C = n2 * a1 * b1 + n3 * a2 * b2;
+        const det = A * B - C * C;
+        if (det > 1e-9) rows.push(3 * i, 3 * j, 3 * k, A, B, 2 * C, 1 / det);
+      }
+    }
+  }
+  return Float64Array.from(rows);
+}
+
+const FOUR = splitTable(true);
+const THREE = splitTable(false);
+
+/**
+ * The best splits' real-valued endpoints into `scratch.endpoints`, best first; returns how many
+ * (at most the scratch's capacity; 0 if no split has a solvable fit, as when all texels are
+ * equal). `projections` are the texels' positions along the principal axis; `weights` the
+ * channels' weights.
  */
 export function clusterFit(
   texels: Float32Array,
   projections: Float64Array,
   weights: Float64Array,
   fourColour: boolean,
-  e0: Float64Array,
-  e1: Float64Array,
   scratch: ClusterScratch,
-): boolean {
+): number {
   const order = scratch.order;
   for (let i = 0; i < 16; i++) order[i] = i;
   const t = projections;
@@ -43,45 +85,55 @@ export function clusterFit(
   for (let i = 0; i < 16; i++) {
     for (let c = 0; c < 3; c++) P[3 * (i + 1) + c] = P[3 * i + c] + texels[3 * order[i] + c];
   }
-  const w = weights;
-  let bestScore = -Infinity;
-  let found = false;
-  // A run [a, b) of the order has sum P[b] − P[a] and b − a texels.
-  const tryRuns = (i: number, j: number, k: number, alphaMid1: number, alphaMid2: number) => {
-    const n0 = i, n2 = j - i, n3 = k - j, n1 = 16 - k;
-    const a1 = alphaMid1, a2 = alphaMid2;
-    const A = n0 + n2 * a1 * a1 + n3 * a2 * a2;
-    const B = n1 + n2 * (1 - a1) * (1 - a1) + n3 * (1 - a2) * (1 - a2);
-    const C = n2 * a1 * (1 - a1) + n3 * a2 * (1 - a2);
-    const det = A * B - C * C;
-    if (!(det > 1e-9)) return;
-    let score = 0;
-    for (let c = 0; c < 3; c++) {
-      if (w[c] === 0) continue;
-      const s0 = P[3 * i + c], s2 = P[3 * j + c] - P[3 * i + c], s3 = P[3 * k + c] - P[3 * j + c], s1 = P[48 + c] - P[3 * k + c];
-      const x0 = s0 + a1 * s2 + a2 * s3;
-      const x1 = s1 + (1 - a1) * s2 + (1 - a2) * s3;
-      const e0 = (B * x0 - C * x1) / det;
-      const e1 = (A * x1 - C * x0) / det;
-      // At the least-squares optimum the error is Σx² − e0·x0 − e1·x1: maximise e0·x0 + e1·x1.
-      score += w[c] * (e0 * x0 + e1 * x1);
-    }
-    if (score > bestScore) {
-      bestScore = score;
-      found = true;
-      for (let c = 0; c < 3; c++) {
-        const s0 = P[3 * i + c], s2 = P[3 * j + c] - P[3 * i + c], s3 = P[3 * k + c] - P[3 * j + c], s1 = P[48 + c] - P[3 * k + c];
-        const x0 = s0 + a1 * s2 + a2 * s3;
-        const x1 = s1 + (1 - a1) * s2 + (1 - a2) * s3;
-        e0[c] = (B * x0 - C * x1) / det;
-        e1[c] = (A * x1 - C * x0) / det;
+  const w0 = weights[0], w1 = weights[1], w2 = weights[2];
+  const capacity = scratch.scores.length;
+  const scores = scratch.scores, splits = scratch.splits;
+  scores.fill(-Infinity);
+  const table = fourColour ? FOUR : THREE;
+  const a1 = fourColour ? 2 / 3 : 1 / 2, a2 = fourColour ? 1 / 3 : 1 / 2;
+  const Tr = P[48], Tg = P[49], Tb = P[50];
+  const count = table.length / 7;
+  for (let s = 0; s < count; s++) {
+    const o = 7 * s;
+    const ir = table[o], jr = table[o + 1], kr = table[o + 2];
+    const A = table[o + 3], B = table[o + 4], C2 = table[o + 5], inverse = table[o + 6];
+    // x0 = Σ α x, x1 = Σ (1 − α) x = Σx − x0 per channel, from the prefix sums.
+    const x0r = P[ir] + a1 * (P[jr] - P[ir]) + a2 * (P[kr] - P[jr]);
+    const x0g = P[ir + 1] + a1 * (P[jr + 1] - P[ir + 1]) + a2 * (P[kr + 1] - P[jr + 1]);
+    const x0b = P[ir + 2] + a1 * (P[jr + 2] - P[ir + 2]) + a2 * (P[kr + 2] - P[jr + 2]);
+    const x1r = Tr - x0r, x1g = Tg - x0g, x1b = Tb - x0b;
+    // At the least-squares optimum the error is Σx² − e0·x0 − e1·x1: maximise
+    // e0·x0 + e1·x1 = (B·x0² − 2C·x0·x1 + A·x1²) / det.
+    const score = (w0 * (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r)
+      + w1 * (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
+      + w2 * (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * inverse;
+    if (score > scores[capacity - 1]) {
+      let t = capacity - 1;
+      while (t > 0 && scores[t - 1] < score) {
+        scores[t] = scores[t - 1];
+        splits[3 * t] = splits[3 * t - 3]; splits[3 * t + 1] = splits[3 * t - 2]; splits[3 * t + 2] = splits[3 * t - 1];
+        t--;
       }
+      scores[t] = score;
+      splits[3 * t] = ir / 3; splits[3 * t + 1] = jr / 3; splits[3 * t + 2] = kr / 3;
     }
-  };
-  if (fourColour) {
-    for (let i = 0; i <= 16; i++) for (let j = i; j <= 16; j++) for (let k = j; k <= 16; k++) tryRuns(i, j, k, 2 / 3, 1 / 3);
-  } else {
-    for (let i = 0; i <= 16; i++) for (let j = i; j <= 16; j++) tryRuns(i, j, j, 1 / 2, 1 / 2);
+  }
+  const b1 = 1 - a1, b2 = 1 - a2;
+  let found = 0;
+  const E = scratch.endpoints;
+  for (; found < capacity && scores[found] > -Infinity; found++) {
+    const i = splits[3 * found], j = splits[3 * found + 1], k = splits[3 * found + 2];
+    const n2 = j - i, n3 = k - j, n1 = 16 - k;
+    const A = i + n2 * a1 * a1 + n3 * a2 * a2;
+    const B = n1 + n2 * b1 * b1 + n3 * b2 * b2;
+    const C = n2 * a1 * b1 + n3 * a2 * b2;
+    const det = A * B - C * C;
+    for (let c = 0; c < 3; c++) {
+      const x0 = P[3 * i + c] + a1 * (P[3 * j + c] - P[3 * i + c]) + a2 * (P[3 * k + c] - P[3 * j + c]);
+      const x1 = P[48 + c] - x0;
+      E[6 * found + c] = (B * x0 - C * x1) / det;
+      E[6 * found + 3 + c] = (A * x1 - C * x0) / det;
+    }
   }
   return found;
 }

@@ -8,38 +8,72 @@
  * 2. a least-squares refit of both endpoints for the indices just chosen (the 2×2 normal
  *    equations of Σ‖αᵢ·e0 + (1−αᵢ)·e1 − xᵢ‖²), repeated while it helps;
  * 3. the same refit in three-colour mode (palette e0, e1, midpoint), kept only when it is better;
- * 4. `high` only: a local search that moves each endpoint channel one 565 step at a time,
- *    since rounding the real-valued optimum to 565 is not the best 565 pair.
+ * 4. `high` only: a cluster fit in both modes (bc1-cluster-fit.ts), whose few best splits are
+ *    all tried, then a local search that moves endpoint channels one 565 step at a time, since
+ *    rounding the real-valued optimum to 565 is not the best 565 pair.
  * A block of one colour gets the exact optimum from per-channel tables instead.
+ *
+ * For normal maps the error of a candidate is angular (see BC1Metric and BC1Objective). `high`
+ * tries every pair `fast` tries, and keeps `fast`'s block whenever it has the smaller sum of
+ * angles, so `high` is never worse than `fast` block by block in the objective.
  *
  * The encoder holds its scratch memory, so encoding a block allocates nothing.
  */
-import { blocksAcross, readBlock } from './blocks';
-import { BC1_BLOCK_BYTES, bc1Palette } from './bc1';
+import { blocksAcross, readBlock, readNormalBlock } from './blocks';
+import { BC1_BLOCK_BYTES } from './bc1';
 import { clusterFit, createClusterScratch } from './bc1-cluster-fit';
-import { bracket565, pack565, EXPAND5, EXPAND6 } from './rgb565';
+import { bracket565, EXPAND5 as EXPAND5_, EXPAND6 as EXPAND6_, NEAREST5 as NEAREST5_, NEAREST6 as NEAREST6_ } from './rgb565';
+
+// Module-local handles on the 565 tables: a bundler's (or tsx's) live import bindings can cost a
+// property read per use, and these are read on every candidate.
+const EXPAND5 = EXPAND5_, EXPAND6 = EXPAND6_, NEAREST5 = NEAREST5_, NEAREST6 = NEAREST6_;
+
+/** The nearest 565 code to a colour (0..255, any reals): pack565 from rgb565.ts, inlined. */
+function pack565(r: number, g: number, b: number): number {
+  const rr = r <= 0 ? 0 : r >= 255 ? 255 : Math.round(r);
+  const gg = g <= 0 ? 0 : g >= 255 ? 255 : Math.round(g);
+  const bb = b <= 0 ? 0 : b >= 255 ? 255 : Math.round(b);
+  return (NEAREST5[rr] << 11) | (NEAREST6[gg] << 5) | NEAREST5[bb];
+}
 
 export type BC1Quality = 'fast' | 'high';
 
 /**
  * What "error" means when the encoder compares candidate blocks:
  * - `rgb`: the weighted squared error of the colour channels (`weights`);
- * - `normal`: the texels are normals; 1 − cos of the angle between each source normal and the
- *   decoded entry after ×2−1 and normalising (≈ angle² / 2), summed, plus the worst texel again;
+ * - `normal`: the texels are normals; the angle between each source normal and the decoded
+ *   entry after ×2−1 and normalising (see BC1Objective for how the angles add up);
  * - `normal-xy`: the same, with z rebuilt from x and y as the Z-stripped shader does.
  */
 export type BC1Metric = 'rgb' | 'normal' | 'normal-xy';
 
+/**
+ * How the angles of a block's 16 texels add up, for the normal metrics:
+ * - `mean` (the default): their sum, so the encoder minimises the mean angular error, which is
+ *   what the benchmark and the workbench measure. Each angle θ is taken as the chord
+ *   ‖n − n̂‖ = 2·sin(θ/2) = sqrt(2 − 2·cos θ), a square root instead of an arccosine, within
+ *   θ²/24 of θ relatively (0.03 % at 5°);
+ * - `worst`: Σ (1 − cos θ) plus WORST_WEIGHT times the block's worst texel, which trades a
+ *   higher mean for a smaller worst texel at sharp rims (the cost is in `npm run bench:encode`).
+ */
+export type BC1Objective = 'mean' | 'worst';
+
 export interface BC1EncodeOptions {
-  /** Effort: `fast` (axis, inset, one refit) or `high` (more refits and a 565 search). */
+  /** Effort: `fast` (axis, inset, one refit) or `high` (cluster fit, more refits, a 565 search). */
   quality?: BC1Quality;
   /** Weights of the channels, for the principal axis and the `rgb` metric; [1, 1, 0] ignores blue. */
   weights?: readonly [number, number, number];
   metric?: BC1Metric;
+  objective?: BC1Objective;
   /** For BC3's colour half, which GPUs always decode in four-colour mode. */
   fourColourOnly?: boolean;
   /** Called every few block rows with the fraction of the image done. */
   onProgress?: (fraction: number) => void;
+  /**
+   * The unit normals the texels were made from (width × height × 3), for the normal metrics:
+   * the encoder then aims at them rather than at their 8-bit rounding.
+   */
+  normals?: Float32Array;
 }
 
 /** For each 8-bit target, the endpoint codes (e0, e1) whose 1/3 point decodes nearest to it. */
@@ -65,11 +99,9 @@ let single5: Uint8Array | undefined;
 let single6: Uint8Array | undefined;
 
 /**
- * The normal metrics add the block's worst texel this many more times: minimising the plain sum
- * lets one texel at a sharp rim go 55° wrong to gain a little everywhere else. Rebuilding z
+ * The `worst` objective adds the block's worst texel this many more times: minimising the plain
+ * sum lets one texel at a sharp rim go 55° wrong to gain a little everywhere else. Rebuilding z
  * magnifies a steep texel's error by about 1/z, so the Z-stripped metric weighs it more.
- * Measured with `npm run bench:encode` (4 maps, 256²): plain 4 → worst 43° (from 55°) for a 5 %
- * higher mean; Z-stripped 6 → worst 38° (from 52°) for 5 %.
  */
 const WORST_WEIGHT: Readonly<Record<Exclude<BC1Metric, 'rgb'>, number>> = { normal: 4, 'normal-xy': 6 };
 const ALPHA_FOUR = [1, 0, 2 / 3, 1 / 3];
@@ -77,25 +109,34 @@ const ALPHA_THREE = [1, 0, 1 / 2, 0];
 /** Masks and one-step increments of the red, green and blue fields of a 565 code. */
 const FIELD_MASKS = [0xf800, 0x07e0, 0x001f];
 const FIELD_UNITS = [0x0800, 0x0020, 0x0001];
+const GUARD_DEGREES = Number(process.env.GUARD ?? 30);
+const GUARD_CHORD = 2 * Math.sin((GUARD_DEGREES * Math.PI) / 360);
+const GUARD_SLOPE = Number(process.env.SLOPE ?? 3);
+/** How many of the cluster fit's best splits `high` quantises and measures, per mode. */
+const CLUSTER_CANDIDATES = 4;
+/** 8-bit channel value → component of the unpacked normal, c / 255 · 2 − 1. */
+const UNPACK = Float64Array.from({ length: 256 }, (_, c) => (c / 255) * 2 - 1);
 
 export class BC1BlockEncoder {
   private readonly weights: Float64Array;
   private readonly quality: BC1Quality;
   private readonly metric: BC1Metric;
+  private readonly objective: BC1Objective;
   private readonly fourColourOnly: boolean;
   private readonly worstWeight: number;
   /** Unit source normals of the block, for the normal metrics. */
   private readonly targets = new Float64Array(48);
   /** Unit normals of the four palette entries, for the normal metrics. */
   private readonly entryNormals = new Float64Array(12);
-  private readonly palette = new Int32Array(16);
+  private readonly palette = new Int32Array(12);
   private readonly indices = new Uint8Array(16);
   private readonly bestIndices = new Uint8Array(16);
+  private readonly fastIndices = new Uint8Array(16);
   private readonly e0 = new Float64Array(3);
-  /** Texels' positions along the principal axis, and their order along it (for cluster fit). */
-  private readonly projections = new Float64Array(16);
-  private readonly scratch = createClusterScratch();
   private readonly e1 = new Float64Array(3);
+  /** Texels' positions along the principal axis (for cluster fit). */
+  private readonly projections = new Float64Array(16);
+  private readonly scratch = createClusterScratch(CLUSTER_CANDIDATES);
   private bestError = Infinity;
   private bestColour0 = 0;
   private bestColour1 = 0;
@@ -105,38 +146,64 @@ export class BC1BlockEncoder {
     this.weights = new Float64Array([r, g, b]);
     this.quality = options.quality ?? 'fast';
     this.metric = options.metric ?? 'rgb';
+    this.objective = options.objective ?? 'mean';
     this.fourColourOnly = options.fourColourOnly ?? false;
-    this.worstWeight = this.metric === 'rgb' ? 0 : WORST_WEIGHT[this.metric];
+    this.worstWeight = this.metric === 'rgb' || this.objective === 'mean' ? 0 : WORST_WEIGHT[this.metric];
   }
 
-  /** Encodes 16 RGB texels (48 floats, 0..255) into out[offset..offset+7]. */
-  encode(texels: Float32Array, out: Uint8Array, offset: number): void {
+  /**
+   * Encodes 16 RGB texels (48 floats, 0..255) into out[offset..offset+7]. `normals` (48 floats,
+   * unit vectors), for the normal metrics, are the directions the texels stand for; without
+   * them the texels are unpacked as the shader would.
+   */
+  encode(texels: Float32Array, out: Uint8Array, offset: number, normals?: Float32Array): void {
     this.bestError = Infinity;
     if (this.metric !== 'rgb') {
-      for (let i = 0; i < 16; i++) unpackNormal(texels[3 * i], texels[3 * i + 1], texels[3 * i + 2], this.metric === 'normal-xy', this.targets, 3 * i);
+      const t = this.targets;
+      if (normals) {
+        for (let i = 0; i < 48; i++) t[i] = normals[i];
+      } else {
+        for (let i = 0; i < 16; i++) unpackNormal(texels[3 * i], texels[3 * i + 1], texels[3 * i + 2], this.metric === 'normal-xy', t, 3 * i);
+      }
     }
     if (this.isSolid(texels)) {
       this.encodeSolid(texels);
     } else {
+      // `fast`: the inset axis and one refit, in four-colour mode (normal maps almost never gain
+      // from three colours). `high` starts with exactly these, so it has `fast`'s block to beat.
       this.principalAxisEndpoints(texels, 1 / 16);
-      if (this.quality === 'high') {
-        this.fitMode(texels, true, 6);
-        if (this.clusterFit(texels, true)) this.fitMode(texels, true, 2);
-        if (!this.fourColourOnly) {
-          this.principalAxisEndpoints(texels, 0);
-          this.fitMode(texels, false, 6);
-          if (this.clusterFit(texels, false)) this.fitMode(texels, false, 2);
-        }
-        this.searchNeighbours(texels);
-      } else {
-        // `fast` skips the three-colour mode: normal maps almost never gain from it.
-        this.fitMode(texels, true, 1);
-      }
+      this.fitMode(texels, true, 1);
+      if (this.quality === 'high') this.encodeHigh(texels);
     }
     this.write(out, offset);
   }
 
-  /** Weighted squared error of the block last encoded. */
+  private encodeHigh(texels: Float32Array): void {
+    const fast0 = this.bestColour0, fast1 = this.bestColour1;
+    this.fastIndices.set(this.bestIndices);
+    this.leastSquaresFrom(this.bestIndices, texels, true);
+    this.fitMode(texels, true, 5);
+    this.clusterCandidates(texels, true);
+    if (!this.fourColourOnly) {
+      this.principalAxisEndpoints(texels, 0);
+      this.fitMode(texels, false, 6);
+      this.clusterCandidates(texels, false);
+    }
+    this.searchNeighbours(texels);
+    // The chord is not quite the angle: compare with `fast`'s block in exact angles, so that
+    // `high`'s sum of angles is never the larger one.
+    if (this.metric !== 'rgb' && this.objective === 'mean' && (fast0 !== this.bestColour0 || fast1 !== this.bestColour1)) {
+      const high = this.exactAngles(this.bestColour0, this.bestColour1, this.bestIndices);
+      const fast = this.exactAngles(fast0, fast1, this.fastIndices);
+      if (fast < high) {
+        this.bestColour0 = fast0;
+        this.bestColour1 = fast1;
+        this.bestIndices.set(this.fastIndices);
+      }
+    }
+  }
+
+  /** The objective of the block last encoded (weighted squared error for `rgb`). */
   get lastError(): number {
     return this.bestError;
   }
@@ -161,7 +228,7 @@ export class BC1BlockEncoder {
     const c1 = (single5[2 * r + 1] << 11) | (single6[2 * g + 1] << 5) | single5[2 * b + 1];
     // The colour is the 1/3 point of (c0, c1): index 2 in four-colour mode, or index 3 of the
     // swapped pair; equal codes mean every channel is exact and the mode does not matter.
-    this.consider(texels, Math.max(c0, c1), Math.min(c0, c1));
+    this.consider(texels, Math.max(c0, c1), Math.min(c0, c1), false);
   }
 
   /**
@@ -169,10 +236,10 @@ export class BC1BlockEncoder {
    * give, up to `refits` times, in one block mode. Every pair tried competes for the best.
    */
   private fitMode(texels: Float32Array, fourColour: boolean, refits: number): void {
-    let error = this.considerEndpoints(texels, fourColour);
+    let error = this.considerEndpoints(texels, fourColour, false);
     for (let k = 0; k < refits; k++) {
-      if (!this.leastSquares(texels, fourColour)) return;
-      const refitted = this.considerEndpoints(texels, fourColour);
+      if (!this.leastSquaresFrom(this.indices, texels, fourColour)) return;
+      const refitted = this.considerEndpoints(texels, fourColour, false);
       if (!(refitted < error)) return;
       error = refitted;
     }
@@ -202,15 +269,16 @@ export class BC1BlockEncoder {
       const nr = rr * ar + rg * ag + rb * ab;
       const ng = rg * ar + gg * ag + gb * ab;
       const nb = rb * ar + gb * ag + bb * ab;
-      const len = Math.hypot(nr, ng, nb);
+      const len = Math.sqrt(nr * nr + ng * ng + nb * nb);
       if (!(len > 1e-12)) break;
       ar = nr / len; ag = ng / len; ab = nb / len;
     }
-    const len = Math.hypot(ar, ag, ab);
+    const len = Math.sqrt(ar * ar + ag * ag + ab * ab);
     if (len > 1e-12) { ar /= len; ag /= len; ab /= len; } else { ar = sr; ag = sg; ab = sb; }
     let tMin = Infinity, tMax = -Infinity;
+    const ur = sr * ar, ug = sg * ag, ub = sb * ab;
     for (let i = 0; i < 48; i += 3) {
-      const t = (texels[i] - mr) * sr * ar + (texels[i + 1] - mg) * sg * ag + (texels[i + 2] - mb) * sb * ab;
+      const t = (texels[i] - mr) * ur + (texels[i + 1] - mg) * ug + (texels[i + 2] - mb) * ub;
       this.projections[i / 3] = t;
       if (t < tMin) tMin = t;
       if (t > tMax) tMax = t;
@@ -224,42 +292,47 @@ export class BC1BlockEncoder {
   }
 
   /**
-   * Least-squares endpoints for the indices in `this.indices`: the 2×2 normal equations of
+   * Least-squares endpoints into e0/e1 for the given indices: the 2×2 normal equations of
    * Σ‖αᵢ·e0 + (1−αᵢ)·e1 − xᵢ‖², solved per channel. False when the indices leave it singular.
    */
-  private leastSquares(texels: Float32Array, fourColour: boolean): boolean {
+  private leastSquaresFrom(indices: Uint8Array, texels: Float32Array, fourColour: boolean): boolean {
     const alphaOf = fourColour ? ALPHA_FOUR : ALPHA_THREE;
-    const indices = this.indices;
     let aa = 0, bb = 0, ab = 0;
-    const x0 = this.e0, x1 = this.e1;
-    x0.fill(0); x1.fill(0);
+    let p0 = 0, p1 = 0, p2 = 0, q0 = 0, q1 = 0, q2 = 0;
     for (let i = 0; i < 16; i++) {
       if (!fourColour && indices[i] === 3) continue; // black is fixed, not fitted
       const alpha = alphaOf[indices[i]];
       const beta = 1 - alpha;
       aa += alpha * alpha; bb += beta * beta; ab += alpha * beta;
-      for (let c = 0; c < 3; c++) {
-        x0[c] += alpha * texels[3 * i + c];
-        x1[c] += beta * texels[3 * i + c];
-      }
+      const r = texels[3 * i], g = texels[3 * i + 1], b = texels[3 * i + 2];
+      p0 += alpha * r; p1 += alpha * g; p2 += alpha * b;
+      q0 += beta * r; q1 += beta * g; q2 += beta * b;
     }
     const det = aa * bb - ab * ab;
     if (!(Math.abs(det) > 1e-9)) return false;
-    for (let c = 0; c < 3; c++) {
-      const p = x0[c], q = x1[c];
-      x0[c] = (bb * p - ab * q) / det;
-      x1[c] = (aa * q - ab * p) / det;
-    }
+    const x0 = this.e0, x1 = this.e1;
+    x0[0] = (bb * p0 - ab * q0) / det; x1[0] = (aa * q0 - ab * p0) / det;
+    x0[1] = (bb * p1 - ab * q1) / det; x1[1] = (aa * q1 - ab * p1) / det;
+    x0[2] = (bb * p2 - ab * q2) / det; x1[2] = (aa * q2 - ab * p2) / det;
     return true;
   }
 
-  /** Cluster fit over the order of the last principal axis (see bc1-cluster-fit.ts); endpoints to e0/e1. */
-  private clusterFit(texels: Float32Array, fourColour: boolean): boolean {
-    return clusterFit(texels, this.projections, this.weights, fourColour, this.e0, this.e1, this.scratch);
+  /**
+   * Cluster fit over the order of the last principal axis (see bc1-cluster-fit.ts): the few
+   * splits with the least RGB error are each quantised, measured and refitted, since the
+   * split best in RGB is not always the one best in angle.
+   */
+  private clusterCandidates(texels: Float32Array, fourColour: boolean): void {
+    const found = clusterFit(texels, this.projections, this.weights, fourColour, this.scratch);
+    const ends = this.scratch.endpoints;
+    for (let n = 0; n < found; n++) {
+      for (let c = 0; c < 3; c++) { this.e0[c] = ends[6 * n + c]; this.e1[c] = ends[6 * n + 3 + c]; }
+      this.fitMode(texels, fourColour, 2);
+    }
   }
 
   /** Quantises e0/e1 to 565 in the order the mode needs and tries the pair. */
-  private considerEndpoints(texels: Float32Array, fourColour: boolean): number {
+  private considerEndpoints(texels: Float32Array, fourColour: boolean, earlyOut: boolean): number {
     let a = pack565(this.e0[0], this.e0[1], this.e0[2]);
     let b = pack565(this.e1[0], this.e1[1], this.e1[2]);
     if (a === b) {
@@ -268,26 +341,27 @@ export class BC1BlockEncoder {
       [a, b] = bracket565((this.e0[0] + this.e1[0]) / 2, (this.e0[1] + this.e1[1]) / 2, (this.e0[2] + this.e1[2]) / 2);
     }
     return fourColour
-      ? this.consider(texels, Math.max(a, b), Math.min(a, b))
-      : this.consider(texels, Math.min(a, b), Math.max(a, b));
+      ? this.consider(texels, Math.max(a, b), Math.min(a, b), earlyOut)
+      : this.consider(texels, Math.min(a, b), Math.max(a, b), earlyOut);
   }
 
-  /** `high`: moves one endpoint channel by one code at a time while the error falls. */
+  /**
+   * `high`: moves endpoint channels one code at a time while the error falls: each channel of
+   * each end alone, then each channel of both ends together (which shifts the whole palette).
+   */
   private searchNeighbours(texels: Float32Array): void {
     for (let round = 0; round < 8; round++) {
       const before = this.bestError;
-      for (let end = 0; end < 2; end++) {
-        for (let f = 0; f < 3; f++) {
-          const mask = FIELD_MASKS[f];
-          const unit = FIELD_UNITS[f];
-          for (let direction = -1; direction <= 1; direction += 2) {
-            const c = end === 0 ? this.bestColour0 : this.bestColour1;
-            const field = (c & mask) + direction * unit;
-            if (field < 0 || field > mask) continue;
-            const moved = (c & ~mask) | field;
-            if (end === 0) this.consider(texels, moved, this.bestColour1);
-            else this.consider(texels, this.bestColour0, moved);
-          }
+      for (let f = 0; f < 3; f++) {
+        const mask = FIELD_MASKS[f];
+        const unit = FIELD_UNITS[f];
+        for (let direction = -1; direction <= 1; direction += 2) {
+          const c0 = this.bestColour0, c1 = this.bestColour1;
+          const f0 = (c0 & mask) + direction * unit, f1 = (c1 & mask) + direction * unit;
+          const in0 = f0 >= 0 && f0 <= mask, in1 = f1 >= 0 && f1 <= mask;
+          if (in0) this.consider(texels, (c0 & ~mask) | f0, c1, true);
+          if (in1) this.consider(texels, c0, (c1 & ~mask) | f1, true);
+          if (in0 && in1) this.consider(texels, (c0 & ~mask) | f0, (c1 & ~mask) | f1, true);
         }
       }
       if (!(this.bestError < before)) break;
@@ -296,13 +370,15 @@ export class BC1BlockEncoder {
 
   /**
    * Decodes the pair, gives each texel its nearest entry (into `this.indices`), and keeps the
-   * pair as the best if it is. Returns the pair's error.
+   * pair as the best if it is. Returns the pair's error; with `earlyOut`, stops (returning at
+   * least the best error, with the indices incomplete) once the pair cannot win.
    */
-  private consider(texels: Float32Array, colour0: number, colour1: number): number {
-    if (this.fourColourOnly && colour0 < colour1) [colour0, colour1] = [colour1, colour0];
-    bc1Palette(colour0, colour1, this.palette, { forceFourColour: this.fourColourOnly });
+  private consider(texels: Float32Array, colour0: number, colour1: number, earlyOut: boolean): number {
+    if (this.fourColourOnly && colour0 < colour1) { const c = colour0; colour0 = colour1; colour1 = c; }
+    this.fillPalette(colour0, colour1);
     const entries = colour0 === colour1 ? 1 : 4;
-    const total = this.metric === 'rgb' ? this.assignRGB(texels, entries) : this.assignNormals(entries);
+    const limit = earlyOut ? this.bestError : Infinity;
+    const total = this.metric === 'rgb' ? this.assignRGB(texels, entries, limit) : this.assignNormals(entries, limit);
     if (total < this.bestError) {
       this.bestError = total;
       this.bestColour0 = colour0;
@@ -312,47 +388,100 @@ export class BC1BlockEncoder {
     return total;
   }
 
-  /** Nearest entry by weighted squared RGB distance; returns the block's total. */
-  private assignRGB(texels: Float32Array, entries: number): number {
+  /** The pair's four RGB entries into `palette`, as bc1Palette decodes them. */
+  private fillPalette(colour0: number, colour1: number): void {
     const p = this.palette;
-    const w = this.weights;
+    const r0 = EXPAND5[colour0 >> 11], g0 = EXPAND6[(colour0 >> 5) & 63], b0 = EXPAND5[colour0 & 31];
+    const r1 = EXPAND5[colour1 >> 11], g1 = EXPAND6[(colour1 >> 5) & 63], b1 = EXPAND5[colour1 & 31];
+    p[0] = r0; p[1] = g0; p[2] = b0; p[3] = r1; p[4] = g1; p[5] = b1;
+    if (colour0 > colour1 || this.fourColourOnly) {
+      // Truncating divisions, as bc1Palette (and SwiftShader) decode.
+      p[6] = ((2 * r0 + r1) / 3) | 0; p[7] = ((2 * g0 + g1) / 3) | 0; p[8] = ((2 * b0 + b1) / 3) | 0;
+      p[9] = ((r0 + 2 * r1) / 3) | 0; p[10] = ((g0 + 2 * g1) / 3) | 0; p[11] = ((b0 + 2 * b1) / 3) | 0;
+    } else {
+      p[6] = (r0 + r1) >> 1; p[7] = (g0 + g1) >> 1; p[8] = (b0 + b1) >> 1;
+      p[9] = 0; p[10] = 0; p[11] = 0;
+    }
+  }
+
+  /** Nearest entry by weighted squared RGB distance; returns the block's total. */
+  private assignRGB(texels: Float32Array, entries: number, limit: number): number {
+    const p = this.palette;
+    const w0 = this.weights[0], w1 = this.weights[1], w2 = this.weights[2];
     let total = 0;
     for (let i = 0; i < 16; i++) {
       const r = texels[3 * i], g = texels[3 * i + 1], b = texels[3 * i + 2];
       let best = 0;
       let bestError = Infinity;
       for (let k = 0; k < entries; k++) {
-        const dr = p[4 * k] - r, dg = p[4 * k + 1] - g, db = p[4 * k + 2] - b;
-        const e = w[0] * dr * dr + w[1] * dg * dg + w[2] * db * db;
+        const dr = p[3 * k] - r, dg = p[3 * k + 1] - g, db = p[3 * k + 2] - b;
+        const e = w0 * dr * dr + w1 * dg * dg + w2 * db * db;
         if (e < bestError) { bestError = e; best = k; }
       }
       this.indices[i] = best;
       total += bestError;
+      if (total >= limit) return total;
     }
     return total;
   }
 
-  /** Entry whose decoded normal is closest in angle; returns Σ (1 − cos) plus WORST_WEIGHT × the worst. */
-  private assignNormals(entries: number): number {
+  /** The palette's entries as unit normals, the shader's way, into `entryNormals`. */
+  private unpackEntries(entries: number): void {
     const p = this.palette;
-    const e = this.entryNormals;
     const xy = this.metric === 'normal-xy';
-    for (let k = 0; k < entries; k++) unpackNormal(p[4 * k], p[4 * k + 1], p[4 * k + 2], xy, e, 3 * k);
+    for (let k = 0; k < entries; k++) {
+      const x = UNPACK[p[3 * k]], y = UNPACK[p[3 * k + 1]];
+      const z = xy ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : UNPACK[p[3 * k + 2]];
+      const length = Math.sqrt(x * x + y * y + z * z);
+      const o = 3 * k;
+      if (length > 1e-9) {
+        this.entryNormals[o] = x / length; this.entryNormals[o + 1] = y / length; this.entryNormals[o + 2] = z / length;
+      } else {
+        this.entryNormals[o] = 0; this.entryNormals[o + 1] = 0; this.entryNormals[o + 2] = 1;
+      }
+    }
+  }
+
+  /** Entry whose decoded normal is closest in angle; returns the block's objective. */
+  private assignNormals(entries: number, limit: number): number {
+    this.unpackEntries(entries);
+    const e = this.entryNormals;
     const t = this.targets;
+    const mean = this.worstWeight === 0;
     let total = 0;
     let worst = 0;
     for (let i = 0; i < 16; i++) {
       const x = t[3 * i], y = t[3 * i + 1], z = t[3 * i + 2];
-      let best = 0, bestDot = -Infinity;
-      for (let k = 0; k < entries; k++) {
+      let best = 0, bestDot = x * e[0] + y * e[1] + z * e[2];
+      for (let k = 1; k < entries; k++) {
         const d = x * e[3 * k] + y * e[3 * k + 1] + z * e[3 * k + 2];
         if (d > bestDot) { bestDot = d; best = k; }
       }
       this.indices[i] = best;
-      total += 1 - bestDot;
-      if (1 - bestDot > worst) worst = 1 - bestDot;
+      if (mean) {
+        const chord = Math.sqrt(Math.max(0, 2 - 2 * bestDot));
+        total += chord > GUARD_CHORD ? chord + GUARD_SLOPE * (chord - GUARD_CHORD) : chord;
+        if (total >= limit) return total;
+      } else {
+        total += 1 - bestDot;
+        if (1 - bestDot > worst) worst = 1 - bestDot;
+      }
     }
     return total + this.worstWeight * worst;
+  }
+
+  /** Σ of the exact angles (radians) of a pair with its indices. */
+  private exactAngles(colour0: number, colour1: number, indices: Uint8Array): number {
+    this.fillPalette(colour0, colour1);
+    this.unpackEntries(4);
+    const e = this.entryNormals, t = this.targets;
+    let total = 0;
+    for (let i = 0; i < 16; i++) {
+      const k = 3 * indices[i];
+      const d = t[3 * i] * e[k] + t[3 * i + 1] * e[k + 1] + t[3 * i + 2] * e[k + 2];
+      total += Math.acos(Math.min(1, Math.max(-1, d)));
+    }
+    return total;
   }
 
   private write(out: Uint8Array, offset: number): void {
@@ -398,10 +527,15 @@ export function encodeBC1(
   const out = new Uint8Array(bw * bh * BC1_BLOCK_BYTES);
   const encoder = new BC1BlockEncoder(options);
   const texels = new Float32Array(48);
+  const normals = options.normals ? new Float32Array(48) : undefined;
+  if (options.normals && options.normals.length !== width * height * 3) {
+    throw new RangeError(`encodeBC1: ${options.normals.length / 3} normals for a ${width}×${height} image.`);
+  }
   for (let by = 0; by < bh; by++) {
     for (let bx = 0; bx < bw; bx++) {
       readBlock(rgba, width, height, bx, by, texels);
-      encoder.encode(texels, out, (by * bw + bx) * BC1_BLOCK_BYTES);
+      if (normals && options.normals) readNormalBlock(options.normals, width, height, bx, by, normals);
+      encoder.encode(texels, out, (by * bw + bx) * BC1_BLOCK_BYTES, normals);
     }
     if (options.onProgress && (by % 8 === 7 || by === bh - 1)) options.onProgress((by + 1) / bh);
   }

@@ -55,3 +55,18 @@ export function forEachTexelInBlock(
     }
   }
 }
+
+/**
+ * Copies the unit normals of block (bx, by) of a width × height × 3 field into `out` (48
+ * floats), repeating the last row and column as readBlock does.
+ */
+export function readNormalBlock(normals: Float32Array, width: number, height: number, bx: number, by: number, out: Float32Array): void {
+  for (let y = 0; y < 4; y++) {
+    const sy = Math.min(by * 4 + y, height - 1);
+    for (let x = 0; x < 4; x++) {
+      const src = 3 * (sy * width + Math.min(bx * 4 + x, width - 1));
+      const dst = 3 * (y * 4 + x);
+      out[dst] = normals[src]; out[dst + 1] = normals[src + 1]; out[dst + 2] = normals[src + 2];
+    }
+  }
+}

@@ -88,9 +88,9 @@ export function encodeNormalLevel(
       onProgress(1);
       return texels;
     case 'bc1':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal', onProgress });
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal', normals: field.normals, onProgress });
     case 'bc1-xy':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy', onProgress });
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy', normals: field.normals, onProgress });
     case 'bc3n': {
       const alpha = encodeBC4Channel(texels, width, height, 3, quality, firstHalf);
       const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true, onProgress: secondHalf });
