@@ -5,7 +5,8 @@
  */
 import { ASSETS } from './assets/manifest';
 import { fetchAsset, loadColourTexture } from './load-assets';
-import { Renderer, type RendererStatus, type TextureSource } from './scene/renderer';
+import { ContextUnavailableError } from './gl/context';
+import { Renderer, type CompileAnswer, type RendererStatus, type TextureSource } from './scene/renderer';
 import { defaultScene, DEFAULT_VIEW, EFFECT_NAMES, planPasses, type EffectName, type MapChoice, type Scene, type View } from './scene/scene';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from './texture/normal-formats';
 import { byId, showMessages } from './ui/dom';
@@ -79,6 +80,8 @@ let notes: Message[] = parsed.problems.map((text) => ({ kind: 'warning', text })
 const startStep = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
 if (parsed.step !== null && !stepById(parsed.step)) notes.push({ kind: 'warning', text: 'Ignored step: not a step of the lesson.' });
 const language: Language = LANGUAGES.includes(parsed.language as Language) ? (parsed.language as Language) : languageFrom(navigator.languages ?? [navigator.language]);
+/** However the picture fares, the editor starts loading this long after the page's script at the latest. */
+const EDITOR_AT_THE_LATEST_MS = 400;
 let scene: Scene = {
   ...defaultScene(),
   mesh: parsed.mesh,
@@ -107,15 +110,36 @@ try {
 
 // Set once the renderer exists; the lesson panel calls them on a step change and after an edit.
 let setSceneFromLesson: ((scene: Scene) => void) | null = null;
-let compileFromLesson: ((file: string, text: string) => void) | null = null;
+let compileFromLesson: ((file: string, text: string, own: string) => CompileAnswer | null) | null = null;
+/** No WebGL2 at all: nothing will ever compile here. */
+let noWebGL2 = false;
 const lesson = new LessonPanel({
   step: startStep,
   language,
   sharedText,
   onStep: (step) => setSceneFromLesson?.({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps }, variant: undefined }),
   onLanguage: () => syncUrl(),
-  onCompile: (step, text) => compileFromLesson?.(step.file, text),
+  onCompile: (step, text) => (noWebGL2 ? 'no-webgl2' : compileFromLesson?.(step.file, text, step.shader) ?? 'context-lost'),
 });
+
+/**
+ * The editor never waits on the picture: it loads after the first frame (so the cube comes
+ * first), or as soon as the page knows no frame is coming (no WebGL2, a lost context, a shader
+ * that does not build), or after a short while whatever happened — an event that may never
+ * come is never the only way in.
+ */
+let editorRequested = false;
+function loadEditor(): void {
+  if (editorRequested) return;
+  editorRequested = true;
+  void import('./editor/editor').then(({ createShaderEditor }) => {
+    lesson.attachEditor(createShaderEditor);
+    if (window.normalMapLab) window.normalMapLab.editorReady = true;
+    editorReady = true;
+  }).catch((error: unknown) => lesson.addNote({ kind: 'error', text: `The editor could not load: ${error instanceof Error ? error.message : String(error)}` }));
+}
+let editorReady = false;
+setTimeout(loadEditor, EDITOR_AT_THE_LATEST_MS);
 if (shareProblem) lesson.addNote({ kind: 'warning', text: `${shareProblem} The step’s own shader is shown.` });
 
 let urlTimer = 0;
@@ -178,7 +202,10 @@ async function start(): Promise<void> {
     drawErrorPicture(byId('error-right', HTMLCanvasElement), byId('error-right-caption', HTMLElement), maps, scene.maps.right);
     const busy = incoming ?? maps;
     work.hidden = !busy.progress && !opening;
-    if (opening && !incoming) {
+    if (work.hidden) {
+      workLabel.textContent = ''; // the work ended: what became of it is in the messages below
+      progress.value = 0;
+    } else if (opening && !incoming) {
       progress.removeAttribute('value'); // indeterminate while the Worker decodes the file
       workLabel.textContent = `Reading ${opening}…`;
     } else if (busy.progress) {
@@ -196,16 +223,15 @@ async function start(): Promise<void> {
       rendererStatus = status;
       render();
       lesson.showStatus(status);
+      // No frame is coming for now: the student needs the editor to see why and to fix it.
+      if (status.contextLost || (status.error && !status.fallback)) loadEditor();
     },
     onFrame: () => {
       if (lab.firstFrameAt === null) {
         lab.firstFrameAt = performance.now();
         performance.mark('first-lit-frame');
         // The editor is not needed for the first picture: load it once the cube is on screen.
-        void import('./editor/editor').then(({ createShaderEditor }) => {
-          lesson.attachEditor(createShaderEditor);
-          lab.editorReady = true;
-        }).catch((error: unknown) => lesson.addNote({ kind: 'error', text: `The editor could not load: ${error instanceof Error ? error.message : String(error)}` }));
+        loadEditor();
         // Offline after this visit: the service worker precaches the whole site (a no-op in `npm run dev`).
         // A new version waits until every tab of the lesson is closed, so nothing reloads under a student.
         void import('virtual:pwa-register').then(({ registerSW }) => registerSW({
@@ -215,13 +241,10 @@ async function start(): Promise<void> {
           onRegisterError: (error: unknown) => console.info(`The lesson will not work offline: ${error instanceof Error ? error.message : String(error)}`),
         }));
       }
-      if (lesson.isCompiling()) lesson.showStatus(renderer.currentStatus);
     },
   });
-  renderer.setFragment({ name: lesson.currentStep().file, source: lesson.currentText() });
-  compileFromLesson = (file, text) => {
-    renderer.setFragment({ name: file, source: text });
-  };
+  compileFromLesson = (file, text, own) => renderer.setFragment({ name: file, source: text }, { name: file, source: own });
+  lesson.compileNow();
 
   const divider = attachDivider({
     divider: byId('divider', HTMLDivElement),
@@ -246,8 +269,13 @@ async function start(): Promise<void> {
     divider.show(passes.length > 1 ? passes[0].to : null);
   };
 
+  /** What is on screen is asked for: the variants the passes draw, at the current effort. */
+  const requestShown = (set: MapSet) => {
+    for (const pass of planPasses(scene)) if (pass.format) set.request(pass.format);
+  };
   const setScene = (next: Scene) => {
     scene = next;
+    requestShown(incoming ?? maps);
     renderer.setScene(scene);
     syncControls();
     renderWorkbench();
@@ -283,6 +311,7 @@ async function start(): Promise<void> {
       incoming = null;
       maps = set;
       renderer.setSource(source(set));
+      requestShown(set);
       addNote('work', { kind: 'info', text: `Now showing ${set.name} (${set.width}×${set.height}).` });
     }
   };
@@ -302,7 +331,7 @@ async function start(): Promise<void> {
       if (opening !== file.name) return; // cancelled, or another file came since
       incoming = set;
       watch(set);
-      for (const pass of planPasses(scene)) if (pass.format) set.request(pass.format);
+      requestShown(set);
     } catch (error) {
       if (!(error instanceof EncoderCancelled)) {
         addNote('work', { kind: 'error', text: `${file.name} could not be used: ${error instanceof Error ? error.message : String(error)} The previous maps stay.` });
@@ -324,7 +353,7 @@ async function start(): Promise<void> {
     setScene({ ...scene, mesh: result.mesh, effects: { ...scene.effects, ...result.effects }, maps: { left: result.format, right: null, divider: 0.5 }, variant: result.defines });
   });
   const lab = {
-    renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null, editorReady: false, lesson,
+    renderer, scene: () => scene, setScene, maps: () => maps, firstFrameAt: null as number | null, editorReady, lesson,
     measure: async (options?: import('./measure/run').MeasureOptions) => (await import('./measure/run')).measureCosts(lab, options),
     compareWithThree: async () => (await import('./measure/run')).measureAgainstThree(lab),
   };
@@ -350,16 +379,17 @@ async function start(): Promise<void> {
   byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => maps.request(format)));
   qualitySelect.addEventListener('change', () => {
     maps.setQuality(qualitySelect.value as EncodeQuality);
-    for (const pass of planPasses(scene)) if (pass.format) maps.request(pass.format);
+    requestShown(maps);
     renderer.requestFrame();
   });
   byId('cancel', HTMLButtonElement).addEventListener('click', () => {
     const name = incoming?.name ?? opening;
-    (incoming ?? maps).cancel();
-    if (name) {
-      client.cancel(); // also a file still being read
-      addNote('work', { kind: 'info', text: `Cancelled ${name}; the previous maps stay.` });
-    }
+    // Cancel stops whatever the bar shows: a map being brought and the current maps' measurements.
+    incoming?.cancel();
+    maps.cancel();
+    client.cancel(); // also a file still being read
+    if (name) addNote('work', { kind: 'info', text: `Cancelled ${name}; the previous maps stay.` });
+    else addNote('work', { kind: 'info', text: `Cancelled the measurement of ${maps.name}; ask again with “Measure every format”.` });
     incoming = null;
     opening = null;
     renderWorkbench();
@@ -382,10 +412,26 @@ async function start(): Promise<void> {
   syncControls();
   renderWorkbench();
   // The numbers of what is on screen; the other formats wait for "Measure every format".
-  for (const pass of planPasses(scene)) if (pass.format) builtIn.request(pass.format);
+  requestShown(builtIn);
 }
 
 start().catch((error: unknown) => {
-  notes = [...notes, { kind: 'error', text: error instanceof Error ? error.message : String(error) }];
+  const text = error instanceof ContextUnavailableError
+    ? `${error.message} So nothing is drawn here; the lesson's text and the editor still work. Try a current browser, or turn on its hardware acceleration.`
+    : error instanceof Error ? error.message : String(error);
+  if (error instanceof ContextUnavailableError) {
+    noWebGL2 = true;
+    // The debugging handle still answers what there is (the lesson, no frame); the rest says why it is missing.
+    const present = { firstFrameAt: null, editorReady, lesson };
+    window.normalMapLab ??= new Proxy(present, {
+      get(target, key) {
+        if (key in target) return target[key as keyof typeof present];
+        throw new ContextUnavailableError(`normalMapLab.${String(key)}: there is no renderer without WebGL2.`);
+      },
+    }) as unknown as NonNullable<Window['normalMapLab']>;
+  }
+  notes = [...notes, { kind: 'error', text }];
   showMessages(statusList, notes);
+  lesson.compileNow();
+  loadEditor();
 });

@@ -31,6 +31,16 @@ export interface MeasureOptions {
   ids?: readonly string[];
   repeats?: number;
   drawsPerSample?: number;
+  /** Stops the measurement between steps: it then rejects with MeasureStopped and puts the scene back. */
+  signal?: AbortSignal;
+}
+
+export class MeasureStopped extends Error {
+  override readonly name = 'MeasureStopped';
+}
+
+function checkStopped(signal: AbortSignal | undefined): void {
+  if (signal?.aborted) throw new MeasureStopped('The measurement was stopped.');
 }
 
 export interface Lab {
@@ -68,34 +78,35 @@ function textureCost(variant: Variant): NonNullable<CostResult['texture']> {
   return { meanAngle: variant.stats.mean, maxAngle: variant.stats.max, encodeMs, megapixelsPerSecond: encodeMs ? texels / 1e3 / encodeMs : null, bytes };
 }
 
-async function until(test: () => boolean, what: string, timeoutMs = 120_000): Promise<void> {
+async function until(test: () => boolean, what: string, signal?: AbortSignal, timeoutMs = 120_000): Promise<void> {
   const started = performance.now();
   while (!test()) {
+    checkStopped(signal);
     if (performance.now() - started > timeoutMs) throw new Error(`Timed out waiting for ${what}.`);
     await pause(50);
   }
 }
 
 /** The variant's map, made first if need be, at the variant's effort. */
-async function mapFor(lab: Lab, format: CostVariant['format'], quality: CostVariant['quality']): Promise<Variant> {
+async function mapFor(lab: Lab, format: CostVariant['format'], quality: CostVariant['quality'], signal?: AbortSignal): Promise<Variant> {
   const maps = lab.maps();
   maps.request(format, quality);
-  await until(() => maps.variant(format, quality) !== null || maps.failure(format, quality) !== null, `the ${format} map`);
+  await until(() => maps.variant(format, quality) !== null || maps.failure(format, quality) !== null, `the ${format} map`, signal);
   const failure = maps.failure(format, quality);
   if (failure) throw new Error(`The ${format} map could not be made: ${failure}`);
   return maps.variant(format, quality)!;
 }
 
 /** Puts the variant's mesh, effects and map (at its effort) on screen and waits for its frame. */
-async function showVariant(lab: Lab, original: Scene, variant: Pick<CostVariant, 'format' | 'quality' | 'mesh' | 'effects'>): Promise<Scene> {
-  await mapFor(lab, variant.format, variant.quality);
+async function showVariant(lab: Lab, original: Scene, variant: Pick<CostVariant, 'format' | 'quality' | 'mesh' | 'effects'>, signal?: AbortSignal): Promise<Scene> {
+  await mapFor(lab, variant.format, variant.quality, signal);
   lab.maps().setQuality(variant.quality); // the renderer draws each format at the set's effort
   const scene: Scene = { ...original, mesh: variant.mesh, effects: { ...DEFAULT_EFFECTS, ...variant.effects }, maps: { left: variant.format, right: null, divider: 0.5 } };
   const before = lab.renderer.stats.frames;
   lab.setScene(scene);
-  await until(() => lab.renderer.stats.frames > before && !lab.renderer.isWaiting, 'a frame of the variant');
+  await until(() => lab.renderer.stats.frames > before && !lab.renderer.isWaiting, 'a frame of the variant', signal);
   // Nothing may encode while the GPU is timed: on a software renderer the Worker takes its cores.
-  await until(() => !lab.maps().busy, 'the encoder to finish');
+  await until(() => !lab.maps().busy, 'the encoder to finish', signal);
   return scene;
 }
 
@@ -120,12 +131,14 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
   const quality = lab.maps().quality;
   const gl = lab.renderer.gl;
   const results: CostResult[] = [];
+  const { signal } = options;
   try {
-    const source = sourceMap(await mapFor(lab, 'rgba8', 'high'));
+    const source = sourceMap(await mapFor(lab, 'rgba8', 'high', signal));
     // Every map first, so that no encode runs while anything is timed.
-    for (const variant of variants) await mapFor(lab, variant.format, variant.quality);
+    for (const variant of variants) await mapFor(lab, variant.format, variant.quality, signal);
     for (const variant of variants) {
-      const scene = await showVariant(lab, original, variant);
+      checkStopped(signal);
+      const scene = await showVariant(lab, original, variant, signal);
       const level0 = { SAMPLE_LEVEL0: true, ...variant.defines };
       const gbuffer = lab.renderer.readFloatFrame({ GBUFFER: true, ...level0 });
       const shaded = lab.renderer.readFloatFrame(level0);
@@ -134,6 +147,7 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
       const samples: number[] = [];
       let method: TimingMethod = 'timer-query';
       for (let r = 0; r < repeats; r++) {
+        checkStopped(signal);
         const timing = await lab.renderer.timeVariant(variant.defines, draws);
         samples.push(timing.ms / draws);
         if (timing.method === 'cpu-finish') method = 'cpu-finish';

@@ -3,7 +3,9 @@
  *
  * - A variant that fails to build is remembered with its error (tried once, not every frame),
  *   and the last good program with the same #defines keeps drawing in its place: an edit that
- *   does not compile never blanks the picture.
+ *   does not compile never blanks the picture. Where nothing built before (a page opened on a
+ *   saved or shared text that does not build), the step's own shader — the `fallback` — draws
+ *   instead, so a student is never left without a picture or locked out of the editor.
  * - At link time it records what the checks beyond the compiler need: the uniforms the source
  *   *declares* (a declared-but-unused uniform is fine; an undeclared one is the lesson's
  *   tex_image slip), and which texture unit each active sampler reads.
@@ -32,6 +34,8 @@ export interface ProgramLookup {
   error: ShaderCompileError | null;
   /** True when `entry` was built just now. */
   fresh: boolean;
+  /** True when `entry` is the fallback shader's program, drawn because this variant failed and nothing built before. */
+  fallback: boolean;
 }
 
 const MAX_PROGRAMS = 24;
@@ -54,17 +58,28 @@ export class ProgramCache {
     return `${pass.key}\u0000${fragment.name}\u0000${fragment.source}`;
   }
 
-  get(pass: Pass & { key: string }, fragment: ShaderFile, key = ProgramCache.keyOf(pass, fragment)): ProgramLookup {
+  /**
+   * The program for a pass drawn with `fragment`; when that does not build, the last good one
+   * with the same #defines, else the `fallback` shader's (the step's own), else none.
+   */
+  get(pass: Pass & { key: string }, fragment: ShaderFile, key = ProgramCache.keyOf(pass, fragment), fallback?: ShaderFile): ProgramLookup {
+    const own = this.lookup(pass, fragment, key);
+    if (own.entry || !own.error || !fallback || fallback.source === fragment.source) return own;
+    const stand = this.lookup(pass, fallback, ProgramCache.keyOf(pass, fallback), false);
+    return { entry: stand.entry, error: own.error, fresh: stand.fresh, fallback: stand.entry !== null };
+  }
+
+  private lookup(pass: Pass & { key: string }, fragment: ShaderFile, key: string, remember = true): ProgramLookup {
     const cached = this.programs.get(key);
     if (cached) {
       // Re-insert: Map order is the eviction order, oldest first.
       this.programs.delete(key);
       this.programs.set(key, cached);
-      this.lastGood.set(pass.key, cached);
-      return { entry: cached, error: null, fresh: false };
+      if (remember) this.lastGood.set(pass.key, cached);
+      return { entry: cached, error: null, fresh: false, fallback: false };
     }
     const failed = this.failures.get(key);
-    if (failed) return { entry: this.lastGood.get(pass.key) ?? null, error: failed, fresh: false };
+    if (failed) return { entry: this.lastGood.get(pass.key) ?? null, error: failed, fresh: false, fallback: false };
 
     const vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
     let entry: ProgramEntry;
@@ -79,13 +94,14 @@ export class ProgramCache {
       const failure = error instanceof ShaderCompileError ? error : composeFailure(error, fragment.name);
       if (this.failures.size > 64) this.failures.clear();
       this.failures.set(key, failure);
-      return { entry: this.lastGood.get(pass.key) ?? null, error: failure, fresh: false };
+      return { entry: this.lastGood.get(pass.key) ?? null, error: failure, fresh: false, fallback: false };
     }
     this.builds++;
     this.programs.set(key, entry);
-    this.lastGood.set(pass.key, entry);
-    this.evict();
-    return { entry, error: null, fresh: true };
+    // The fallback is not "last good" for the student's text: once the student's text builds, it draws.
+    if (remember) this.lastGood.set(pass.key, entry);
+    this.evict(remember ? null : entry);
+    return { entry, error: null, fresh: true, fallback: false };
   }
 
   dispose(): void {
@@ -110,8 +126,9 @@ export class ProgramCache {
     return units;
   }
 
-  private evict(): void {
+  private evict(keep: ProgramEntry | null): void {
     const inUse = new Set(this.lastGood.values());
+    if (keep) inUse.add(keep);
     for (const [key, entry] of this.programs) {
       if (this.programs.size <= MAX_PROGRAMS) break;
       if (inUse.has(entry)) continue;

@@ -57,6 +57,8 @@ export interface RendererStatus {
   missingUniforms: string[];
   /** Why the current shader does not build, or null. Meanwhile the last good program keeps drawing. */
   error: ShaderCompileError | null;
+  /** True while the step's own shader draws in place of a text that does not build (nothing of it built before). */
+  fallback: boolean;
   /** Compiler warnings of the programs drawing now. */
   warnings: Diagnostic[];
   /** Active samplers that read the same texture unit: [sampler, sampler, unit]. */
@@ -64,6 +66,16 @@ export interface RendererStatus {
   /** Compile + link time of the last program built, ms. */
   lastBuildMs: number | null;
   contextLost: boolean;
+}
+
+/** The answer to one compile request, for that very text. */
+export interface CompileAnswer {
+  error: ShaderCompileError | null;
+  warnings: Diagnostic[];
+  /** Compile + link time when something was built just now; null when every program came from the cache. */
+  buildMs: number | null;
+  /** True when the step's own shader draws in place of this text. */
+  fallback: boolean;
 }
 
 export interface RendererOptions {
@@ -110,8 +122,10 @@ export class Renderer {
   private source: TextureSource;
   private pending = 0;
   private waiting = false;
-  private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
+  private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, fallback: false, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
   private fragment: ShaderFile = CUBE_FRAGMENT;
+  /** What draws while `fragment` does not build and nothing of it built before: the step's own shader. */
+  private fallback: ShaderFile | undefined = undefined;
   /** Set while readFloatFrame draws: the defines every pass gets (FLOAT_TARGET and the measurement's). */
   private floatTarget: Readonly<Record<string, boolean>> | null = null;
   private readonly canvas: HTMLCanvasElement;
@@ -171,11 +185,28 @@ export class Renderer {
     this.programKeys = this.passes.map((pass) => ProgramCache.keyOf(pass, this.fragment));
   }
 
-  /** The fragment shader to draw with (the editor's text); the vertex shader stays the lesson's. */
-  setFragment(fragment: ShaderFile): void {
+  /**
+   * The fragment shader to draw with (the editor's text); the vertex shader stays the lesson's.
+   * `fallback` (the step's own shader) draws while `fragment` does not build and nothing of it
+   * built before. Builds what the current passes need at once and answers for this very text;
+   * null when there is no GL context (the answer then comes with the status once it is back).
+   */
+  setFragment(fragment: ShaderFile, fallback?: ShaderFile): CompileAnswer | null {
     this.fragment = fragment;
+    this.fallback = fallback;
     this.replan();
     this.requestFrame();
+    const gpu = this.gpu;
+    if (!gpu || gpu.gl.isContextLost()) return null;
+    const lookups = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i], this.fallback));
+    const built = lookups.map((lookup) => lookup.entry).filter((entry): entry is ProgramEntry => entry !== null);
+    const error = lookups.find((lookup) => lookup.error)?.error ?? null;
+    return {
+      error,
+      warnings: error ? [] : built.flatMap((entry) => entry.warnings),
+      buildMs: lookups.find((lookup) => lookup.fresh)?.entry?.buildMs ?? null,
+      fallback: lookups.some((lookup) => lookup.fallback),
+    };
   }
 
   /** Switches to other textures (a map the user brought): the old ones leave the GPU. */
@@ -241,7 +272,7 @@ export class Renderer {
     const items = this.source.items(this.scene.mesh);
     this.waiting = textures === null || items === null;
     if (!textures || !items) return; // keep the last frame until the source brings what is missing
-    const lookups = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]));
+    const lookups = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i], this.fallback));
     const programs = lookups.map((lookup) => lookup.entry);
     const fresh = lookups.find((lookup) => lookup.fresh)?.entry;
     this.stats.programBuilds = gpu.programs.builds;
@@ -249,6 +280,7 @@ export class Renderer {
       normalMaps: textures.map((t) => t.normalMap),
       missingUniforms: [...new Set(this.passes.flatMap((pass, i) => (programs[i] ? missingUniforms(programs[i], pass.uniforms) : [])))],
       error: lookups.find((lookup) => lookup.error)?.error ?? null,
+      fallback: lookups.some((lookup) => lookup.fallback),
       warnings: programs.flatMap((entry) => entry?.warnings ?? []),
       samplerClashes: programs.flatMap((entry) => (entry ? samplerClashes(entry.samplerUnits) : [])),
       lastBuildMs: fresh ? fresh.buildMs : this.status.lastBuildMs,
@@ -307,7 +339,7 @@ export class Renderer {
   private frameNow(gpu: GpuState): { frame: () => void; width: number; height: number } {
     const textures = this.texturesFor(gpu);
     const items = this.source.items(this.scene.mesh);
-    const programs = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i]).entry);
+    const programs = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i], this.fallback).entry);
     if (!textures || !items || programs.some((p) => !p)) throw new Error('The scene is not ready to draw.');
     this.fitCanvas();
     const { width, height } = this.canvas;
@@ -419,9 +451,12 @@ function plan(scene: Scene, extra: Readonly<Record<string, boolean>> | null = nu
   });
 }
 
+/** Warnings compared by what they say, not by count: another cached program may warn as often about something else. */
+const warningText = (warnings: readonly Diagnostic[]) => warnings.map((w) => `${w.at?.file ?? ''}:${w.at?.line ?? ''}:${w.message}`).join('\n');
+
 function sameStatus(a: RendererStatus, b: RendererStatus): boolean {
-  return a.error === b.error && a.contextLost === b.contextLost && a.lastBuildMs === b.lastBuildMs &&
-    a.warnings.length === b.warnings.length && a.samplerClashes.join('|') === b.samplerClashes.join('|') &&
+  return a.error === b.error && a.fallback === b.fallback && a.contextLost === b.contextLost && a.lastBuildMs === b.lastBuildMs &&
+    warningText(a.warnings) === warningText(b.warnings) && a.samplerClashes.join('|') === b.samplerClashes.join('|') &&
     a.normalMaps.length === b.normalMaps.length && a.normalMaps.every((t, i) => t === b.normalMaps[i]) &&
     a.missingUniforms.join('\n') === b.missingUniforms.join('\n');
 }

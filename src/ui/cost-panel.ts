@@ -6,6 +6,7 @@
  */
 import { costPlot, paretoFront, type SvgNode } from '../measure/plot';
 import type { CostResult, MeasureOptions } from '../measure/run';
+import { isStopped } from '../measure/stopped';
 import { byId } from './dom';
 
 /** Shows a measured choice on the cube: its map on the whole canvas, drawn with its defines. */
@@ -59,15 +60,20 @@ function tableRow(r: CostResult, onFront: boolean, show: ShowVariant): HTMLTable
 export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<CostResult[]>, show: ShowVariant): void {
   const panel = byId('cost-panel', HTMLDetailsElement);
   const button = byId('cost-measure', HTMLButtonElement);
+  const stop = byId('cost-stop', HTMLButtonElement);
   const status = byId('cost-status', HTMLSpanElement);
+  let running: AbortController | null = null;
+  stop.addEventListener('click', () => running?.abort());
   const body = byId('cost-table', HTMLTableElement).tBodies[0];
   const plot = byId('cost-plot', HTMLElement);
   button.addEventListener('click', async () => {
     if (!panel.open) return;
     button.disabled = true;
+    running = new AbortController();
+    stop.hidden = false;
     status.textContent = 'Measuring…';
     try {
-      const results = await measure({ repeats: 5, drawsPerSample: 20 });
+      const results = await measure({ repeats: 5, drawsPerSample: 20, signal: running.signal });
       const byIdMap = new Map(results.map((r) => [r.id, r]));
       const points = results.map((r) => ({ id: r.id, label: r.label, ms: r.gpu.medianMs, error: r.accuracy.meanAngle }));
       const front = paretoFront(points);
@@ -90,10 +96,14 @@ export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<C
       svg.setAttribute('aria-label', 'Error against GPU time for each choice; the Pareto front dashed');
       plot.replaceChildren(svg);
       plot.hidden = false;
-      status.textContent = `Measured on ${results[0]?.renderer ?? 'this GPU'}.`;
+      status.textContent = `Measured ${results.length} choices on ${results[0]?.renderer ?? 'this GPU'}.`;
     } catch (error) {
-      status.textContent = `The measurement failed: ${error instanceof Error ? error.message : String(error)}`;
+      status.textContent = isStopped(error)
+        ? 'Measurement stopped; the table shows the last complete measurement, if any.'
+        : `The measurement failed: ${error instanceof Error ? error.message : String(error)}`;
     } finally {
+      running = null;
+      stop.hidden = true;
       button.disabled = false;
     }
   });

@@ -8,7 +8,7 @@ import { encodeShare, ShareError } from '../editor/share';
 import { loadStepText, saveStepText } from '../editor/storage';
 import type { ShaderEditor, ShaderEditorOptions } from '../editor/editor';
 import { LANGUAGES, STEPS, type Language, type Step } from '../lesson/steps';
-import type { RendererStatus } from '../scene/renderer';
+import type { CompileAnswer, RendererStatus } from '../scene/renderer';
 import { summarise } from '../shader/info-log';
 import { byId, showMessages } from './dom';
 import type { Message } from './messages';
@@ -18,12 +18,14 @@ export const COMPILE_DELAY_MS = 150;
 const UI: Record<Language, Record<string, string>> = {
   es: {
     steps: 'Pasos de la lección', language: 'Idioma', compile: 'Compilar (Ctrl+Intro)', reset: 'Restaurar el paso',
-    share: 'Compartir', download: 'Descargar .glsl', editor: 'Shader de fragmentos, editable. Tab sangra la línea; Escape y luego Tab sale del editor', compiling: 'compilando…',
+    share: 'Compartir', download: 'Descargar .glsl', editor: 'Shader de fragmentos, editable. Tab sangra la línea; Escape y luego Tab sale del editor',
+    waiting: 'esperando a la GPU: se compila cuando vuelva el contexto', noWebGL: 'sin WebGL2: no se puede compilar aquí',
     compiled: 'compilado en', linkCopied: 'Enlace copiado: lleva este shader en la URL.', linkReady: 'El enlace lleva este shader en la URL (en la barra de direcciones).',
   },
   en: {
     steps: 'Lesson steps', language: 'Language', compile: 'Compile (Ctrl+Enter)', reset: 'Reset step',
-    share: 'Share', download: 'Download .glsl', editor: 'Fragment shader, editable. Tab indents; Escape then Tab leaves the editor', compiling: 'compiling…',
+    share: 'Share', download: 'Download .glsl', editor: 'Fragment shader, editable. Tab indents; Escape then Tab leaves the editor',
+    waiting: 'waiting for the GPU: it compiles when the context is back', noWebGL: 'no WebGL2: nothing can be compiled here',
     compiled: 'compiled in', linkCopied: 'Link copied: it carries this shader in the URL.', linkReady: 'The link in the address bar now carries this shader.',
   },
 };
@@ -35,8 +37,12 @@ export interface LessonPanelOptions {
   sharedText: string | null;
   onStep(step: Step): void;
   onLanguage(language: Language): void;
-  /** The text to draw with: called after the pause in typing, or at once for Ctrl+Enter. */
-  onCompile(step: Step, text: string): void;
+  /**
+   * The text to draw with: called after the pause in typing, or at once for Ctrl+Enter. Answers
+   * for that very text, or says why there is no answer yet ('context-lost': it comes with the
+   * renderer's status once the context is back) or ever ('no-webgl2').
+   */
+  onCompile(step: Step, text: string): CompileAnswer | 'context-lost' | 'no-webgl2';
 }
 
 export class LessonPanel {
@@ -48,7 +54,8 @@ export class LessonPanel {
   private notes: Message[] = [];
   private saveProblem: string | null = null;
   private status: RendererStatus | null = null;
-  private compiling = false;
+  /** The last compile's result, shown in the status line and on the editor's lines. */
+  private answer: CompileAnswer | 'context-lost' | 'no-webgl2' | null = null;
   /** The pause in typing before a compile; tests may lengthen it to prove Ctrl+Enter. */
   compileDelayMs = COMPILE_DELAY_MS;
 
@@ -88,26 +95,41 @@ export class LessonPanel {
       onChange: (text) => this.edited(text),
       onCompileNow: () => this.compileNow(),
     });
-    if (this.status) this.showStatus(this.status);
+    this.renderAnswer();
   }
 
-  /** After each frame's status: diagnostics on their lines, the status line, the warnings. */
+  /** The renderer's status (after a frame, a loss, a restore): what the programs drawing now say. */
   showStatus(status: RendererStatus): void {
     this.status = status;
-    this.compiling = false;
+    if (!status.contextLost && (status.lastBuildMs !== null || status.error)) {
+      this.answer = { error: status.error, warnings: status.warnings, buildMs: status.lastBuildMs ?? 0, fallback: status.fallback };
+    } else if (status.contextLost) {
+      this.answer = 'context-lost';
+    }
+    this.renderAnswer();
+    this.renderNotes();
+  }
+
+  /** Diagnostics on their lines and the status line, for the last answer. */
+  private renderAnswer(): void {
     const ui = UI[this.language];
-    const diagnostics = status.error?.diagnostics ?? status.warnings;
-    this.editor?.showDiagnostics(diagnostics);
     const line = byId('compile-status', HTMLSpanElement);
-    if (status.error) {
-      line.textContent = summarise(status.error.diagnostics.length ? status.error.diagnostics : [{ severity: 'error', at: null, message: status.error.message }]);
+    const answer = this.answer;
+    line.className = 'compile-status';
+    if (answer === null) {
+      line.textContent = '';
+    } else if (answer === 'context-lost' || answer === 'no-webgl2') {
+      line.textContent = answer === 'context-lost' ? ui.waiting : ui.noWebGL;
+      line.className = 'compile-status warning';
+    } else if (answer.error) {
+      this.editor?.showDiagnostics(answer.error.diagnostics.length ? answer.error.diagnostics : [{ severity: 'error', at: null, message: answer.error.message }]);
+      line.textContent = summarise(answer.error.diagnostics.length ? answer.error.diagnostics : [{ severity: 'error', at: null, message: answer.error.message }]);
       line.className = 'compile-status error';
     } else {
-      const warnings = status.warnings.length ? `, ${summarise(status.warnings)}` : '';
-      line.textContent = status.lastBuildMs === null ? '' : `${ui.compiled} ${status.lastBuildMs.toFixed(0)} ms${warnings}`;
-      line.className = 'compile-status';
+      this.editor?.showDiagnostics(answer.warnings);
+      const warnings = answer.warnings.length ? `, ${summarise(answer.warnings)}` : '';
+      line.textContent = `${ui.compiled} ${(answer.buildMs ?? 0).toFixed(0)} ms${warnings}`;
     }
-    this.renderNotes();
   }
 
   private edited(text: string): void {
@@ -120,15 +142,12 @@ export class LessonPanel {
     this.timer = window.setTimeout(() => this.compileNow(), this.compileDelayMs);
   }
 
+  /** Compiles the text now; the answer is for this very text (or says why it has to wait). */
   compileNow(): void {
     clearTimeout(this.timer);
-    this.compiling = true;
-    byId('compile-status', HTMLSpanElement).textContent = UI[this.language].compiling;
-    this.options.onCompile(this.step, this.text);
-  }
-
-  isCompiling(): boolean {
-    return this.compiling;
+    this.answer = this.options.onCompile(this.step, this.text);
+    this.renderAnswer();
+    this.renderNotes();
   }
 
   setStep(step: Step, sharedText: string | null = null): void {

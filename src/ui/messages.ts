@@ -15,7 +15,7 @@ export const kib = (bytes: number) => `${(bytes / 1024).toFixed(1)} KiB`;
 export function statusMessages(status: Readonly<RendererStatus>, formats: ReadonlyArray<NormalFormat | null>): Message[] {
   const messages: Message[] = [];
   if (status.contextLost) {
-    messages.push({ kind: 'warning', text: 'The GPU context was lost. Waiting for the browser to give it back; everything will be rebuilt.' });
+    messages.push({ kind: 'warning', text: 'The GPU context was lost, so nothing is drawn until the browser gives it back; then everything is rebuilt. Your text in the editor is kept.' });
   }
   const sides = status.normalMaps.length > 1 ? ['Left', 'Right'] : [''];
   status.normalMaps.forEach((map, i) => {
@@ -43,7 +43,10 @@ export function statusMessages(status: Readonly<RendererStatus>, formats: Readon
   if (status.error) {
     const where = status.error.diagnostics[0]?.at;
     const place = where ? ` (${where.file}, line ${where.line})` : '';
-    messages.push({ kind: 'error', text: `${status.error.message}${place}. The last good image stays.` });
+    const stays = status.fallback
+      ? ' Nothing of your text has built yet, so the step’s own shader is drawn in its place; your text stays in the editor.'
+      : ' The last good image stays.';
+    messages.push({ kind: 'error', text: `${status.error.message}${place}.${stays}` });
   }
   return messages;
 }

@@ -83,19 +83,21 @@ export class MapSet {
 
   /**
    * The map to draw in `format`: the variant of the current effort once made; meanwhile one of
-   * another effort or a given file, so the screen never goes empty; null only at the very start.
+   * another effort or a given file, so the screen never goes empty; null until one exists.
+   * A pure read: whoever shows a format asks for it with `request`.
    */
   normalMap(format: NormalFormat): DDSImage | null {
-    const current = this.variant(format);
-    if (current) return current.image;
-    this.request(format);
-    return this.variant(format, this.effort === 'high' ? 'fast' : 'high')?.image ?? this.given.get(format) ?? null;
+    return this.variant(format)?.image ?? this.variant(format, this.otherEffort())?.image ?? this.given.get(format) ?? null;
   }
 
+  /** The per-texel error picture of `format` (the current effort's, else the other's), or null. A pure read. */
   errorImage(format: NormalFormat): RGBAImage | null {
-    const variant = this.variant(format) ?? this.variant(format, this.effort === 'high' ? 'fast' : 'high');
-    if (!this.variant(format)) this.request(format);
+    const variant = this.variant(format) ?? this.variant(format, this.otherEffort());
     return variant ? { width: this.width, height: this.height, rgba: variant.errorImage } : null;
+  }
+
+  private otherEffort(): EncodeQuality {
+    return this.effort === 'high' ? 'fast' : 'high';
   }
 
   variant(format: NormalFormat, quality: EncodeQuality = this.effort): Variant | null {

@@ -1,19 +1,6 @@
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
-import { canvasShot, currentShader, differingFraction, frames, nextFrame, openEditor, setEditorText, settle } from './helpers';
-
-/** The line numbers that carry an error marker in the lint gutter. */
-async function erroredLines(page: Page): Promise<number[]> {
-  return page.evaluate(() => {
-    const root = document.getElementById('editor')!.shadowRoot!; // the editor lives in a shadow root (see src/editor/editor.ts)
-    const lines = [...root.querySelectorAll('.cm-gutterElement')].filter((g) => g.querySelector('.cm-lint-marker-error'));
-    return lines.map((g) => {
-      const top = (g as HTMLElement).offsetTop;
-      const numbers = [...root.querySelectorAll('.cm-lineNumbers .cm-gutterElement')] as HTMLElement[];
-      return Number(numbers.find((n) => n.offsetTop === top)?.innerText ?? NaN);
-    });
-  });
-}
+import { canvasShot, currentShader, differingFraction, erroredLines, frames, nextFrame, openEditor, setEditorText, settle } from './helpers';
 
 test.describe('the live GLSL editor', () => {
   test('a syntax error shows on its line, the last good image stays, and fixing it brings the image back', async ({ page }) => {

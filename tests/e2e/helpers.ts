@@ -103,3 +103,16 @@ export async function setEditorText(page: Page, text: string): Promise<void> {
 export async function currentShader(page: Page): Promise<string> {
   return page.evaluate(() => window.normalMapLab!.lesson.currentText());
 }
+
+/** The line numbers that carry an error marker in the lint gutter. */
+export async function erroredLines(page: Page): Promise<number[]> {
+  return page.evaluate(() => {
+    const root = document.getElementById('editor')!.shadowRoot!; // the editor lives in a shadow root (see src/editor/editor.ts)
+    const lines = [...root.querySelectorAll('.cm-gutterElement')].filter((g) => g.querySelector('.cm-lint-marker-error'));
+    return lines.map((g) => {
+      const top = (g as HTMLElement).offsetTop;
+      const numbers = [...root.querySelectorAll('.cm-lineNumbers .cm-gutterElement')] as HTMLElement[];
+      return Number(numbers.find((n) => n.offsetTop === top)?.innerText ?? NaN);
+    });
+  });
+}
