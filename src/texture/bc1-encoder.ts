@@ -109,9 +109,6 @@ const ALPHA_THREE = [1, 0, 1 / 2, 0];
 /** Masks and one-step increments of the red, green and blue fields of a 565 code. */
 const FIELD_MASKS = [0xf800, 0x07e0, 0x001f];
 const FIELD_UNITS = [0x0800, 0x0020, 0x0001];
-const GUARD_DEGREES = Number(process.env.GUARD ?? 30);
-const GUARD_CHORD = 2 * Math.sin((GUARD_DEGREES * Math.PI) / 360);
-const GUARD_SLOPE = Number(process.env.SLOPE ?? 3);
 /** How many of the cluster fit's best splits `high` quantises and measures, per mode. */
 const CLUSTER_CANDIDATES = 4;
 /** 8-bit channel value → component of the unpacked normal, c / 255 · 2 − 1. */
@@ -459,8 +456,7 @@ export class BC1BlockEncoder {
       }
       this.indices[i] = best;
       if (mean) {
-        const chord = Math.sqrt(Math.max(0, 2 - 2 * bestDot));
-        total += chord > GUARD_CHORD ? chord + GUARD_SLOPE * (chord - GUARD_CHORD) : chord;
+        total += Math.sqrt(Math.max(0, 2 - 2 * bestDot));
         if (total >= limit) return total;
       } else {
         total += 1 - bestDot;

@@ -13,6 +13,7 @@
  *
  * Memory: a band needs its own rows of normals (and their mips), not the image's.
  */
+import type { BC1Objective } from './bc1-encoder';
 import type { DDSImage } from './dds';
 import { encodeNormalLevel, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from './normal-formats';
 import { normalMipChain, type NormalField } from './normal-map';
@@ -64,6 +65,7 @@ export interface BandResult {
 export interface BandEncodeOptions {
   format: NormalFormat;
   quality?: EncodeQuality;
+  objective?: BC1Objective;
   /** Hears the fraction of this band done. */
   onProgress?: (fraction: number) => void;
 }
@@ -124,7 +126,7 @@ export function encodeBand(plan: BandPlan, b: number, rows: Float32Array, option
   let done = 0;
   for (let k = 0; k <= plan.bandLevels; k++) {
     // The last band can hold no row of a level (a band of one row has none of the next).
-    levels.push(level.height === 0 ? new Uint8Array(0) : encodeNormalLevel(level, options.format, quality, (f) => options.onProgress?.((done + f * weights[k]) / total)));
+    levels.push(level.height === 0 ? new Uint8Array(0) : encodeNormalLevel(level, options.format, quality, (f) => options.onProgress?.((done + f * weights[k]) / total), options.objective));
     done += weights[k];
     if (k < plan.levels.length - 1) {
       const [from] = bandRowsOf(plan, b, k);
@@ -161,7 +163,7 @@ export function finishBands(plan: BandPlan, results: readonly BandResult[], opti
     let offset = 0;
     for (const r of byBand) { normals.set(r.next, offset); offset += r.next.length; }
     const rest = normalMipChain({ width: size.width, height: size.height, normals });
-    for (const level of rest) levels.push({ width: level.width, height: level.height, data: encodeNormalLevel(level, options.format, quality) });
+    for (const level of rest) levels.push({ width: level.width, height: level.height, data: encodeNormalLevel(level, options.format, quality, undefined, options.objective) });
   }
   return { format: NORMAL_FORMATS[options.format].texture, width: plan.width, height: plan.height, levels, srgb: false };
 }

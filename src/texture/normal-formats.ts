@@ -18,7 +18,7 @@
  * BC3 and BC5 code x and y each to the least squared error.
  */
 import { decodeBC1 } from './bc1';
-import { encodeBC1, type BC1Quality } from './bc1-encoder';
+import { encodeBC1, type BC1Objective, type BC1Quality } from './bc1-encoder';
 import { decodeBC3, decodeBC5 } from './bc4';
 import { decodeEAC11 } from './eac';
 import { encodeEACChannel } from './eac-encoder';
@@ -78,6 +78,8 @@ export function encodeNormalLevel(
   format: NormalFormat,
   quality: EncodeQuality = 'high',
   onProgress: (fraction: number) => void = () => {},
+  /** How BC1's angles add up: the mean (default) or with the worst texel weighed in. */
+  objective: BC1Objective = 'mean',
 ): Uint8Array {
   const { width, height } = field;
   const texels = packForFormat(field, format);
@@ -88,9 +90,9 @@ export function encodeNormalLevel(
       onProgress(1);
       return texels;
     case 'bc1':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal', normals: field.normals, onProgress });
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal', objective, normals: field.normals, onProgress });
     case 'bc1-xy':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy', normals: field.normals, onProgress });
+      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy', objective, normals: field.normals, onProgress });
     case 'bc3n': {
       const alpha = encodeBC4Channel(texels, width, height, 3, quality, firstHalf);
       const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true, onProgress: secondHalf });
@@ -171,6 +173,8 @@ export function unpackNormals(rgba: Uint8Array, width: number, height: number, l
 export interface EncodeNormalMapOptions {
   format: NormalFormat;
   quality?: EncodeQuality;
+  /** BC1 formats: `mean` (default) or `worst` (see BC1Objective). */
+  objective?: BC1Objective;
   /** false: level 0 only. */
   mips?: boolean;
   /** Called after each level with the fraction done (by texels). Return false to stop. */
@@ -193,7 +197,7 @@ export function encodeNormalMap(field: NormalField, options: EncodeNormalMapOpti
     const texels = level.width * level.height;
     const data = encodeNormalLevel(level, options.format, options.quality ?? 'high', (fraction) => {
       options.onProgress?.((done + fraction * texels) / total);
-    });
+    }, options.objective);
     done += texels;
     if (options.onProgress?.(done / total) === false) throw new EncodeCancelled('Encoding was cancelled.');
     return { width: level.width, height: level.height, data };
