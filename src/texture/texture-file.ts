@@ -1,0 +1,52 @@
+/**
+ * A texture file of any container the lesson knows, told apart by its first bytes: DDS
+ * (desktop tools, the course's C++ projects), KTX2 (the web, glTF, phones) or astcenc's .astc.
+ * All read into the same image shape (format, size, levels largest first, sRGB flag).
+ */
+import { ASTCFileError, isASTCFile, readASTCFile } from './astc-file';
+import { DDSError, readDDS, writeDDS, type DDSImage } from './dds';
+import type { TextureFormat } from './formats';
+import { KTX2Error, readKTX2, writeKTX2 } from './ktx2';
+
+export type TextureContainer = 'dds' | 'ktx2';
+
+/** Neither container, or too short to tell. */
+export class TextureFileError extends Error {
+  override readonly name = 'TextureFileError';
+}
+
+/** The container the first bytes announce, or null. */
+export function sniffContainer(bytes: Uint8Array): TextureContainer | null {
+  if (bytes.byteLength >= 4 && bytes[0] === 0x44 && bytes[1] === 0x44 && bytes[2] === 0x53 && bytes[3] === 0x20) return 'dds';
+  if (bytes.byteLength >= 12 && bytes[0] === 0xab && bytes[1] === 0x4b && bytes[2] === 0x54 && bytes[3] === 0x58 && bytes[4] === 0x20 && bytes[5] === 0x32 && bytes[6] === 0x30 && bytes[7] === 0xbb) return 'ktx2';
+  return null;
+}
+
+/** Reads a DDS or KTX2 file. Throws DDSError, KTX2Error or TextureFileError, each with a message a student can act on. */
+export function readTextureFile(bytes: Uint8Array): DDSImage {
+  const container = sniffContainer(bytes);
+  if (container === 'dds') return readDDS(bytes);
+  if (container === 'ktx2') return readKTX2(bytes);
+  if (isASTCFile(bytes)) return readASTCFile(bytes);
+  if (bytes.byteLength >= 12 && bytes[0] === 0xab && bytes[1] === 0x4b && bytes[2] === 0x54 && bytes[3] === 0x58 && bytes[5] === 0x31) {
+    throw new TextureFileError('A KTX 1 file: the lesson reads KTX 2 (re-save it with `ktx create` or toktx) and DDS.');
+  }
+  throw new TextureFileError('Not a texture file the lesson reads: it starts with none of "DDS ", the KTX 2.0 identifier or the .astc magic.');
+}
+
+/** DDS has no code for ETC2, EAC or ASTC that tools agree on: those go in KTX2. */
+export function canWriteDDS(format: TextureFormat): boolean {
+  return format !== 'etc2-rgb' && format !== 'eac-r11' && format !== 'eac-rg11' && format !== 'astc-4x4';
+}
+
+/** The container to save a format in when nobody asked: DDS where it can hold it, else KTX2. */
+export function defaultContainer(format: TextureFormat): TextureContainer {
+  return canWriteDDS(format) ? 'dds' : 'ktx2';
+}
+
+export function writeTextureFile(image: DDSImage, container: TextureContainer = defaultContainer(image.format)): Uint8Array {
+  return container === 'dds' ? writeDDS(image) : writeKTX2(image);
+}
+
+export const isTextureFileError = (error: unknown): error is DDSError | KTX2Error | ASTCFileError | TextureFileError =>
+  error instanceof DDSError || error instanceof KTX2Error || error instanceof ASTCFileError || error instanceof TextureFileError;
