@@ -1,5 +1,8 @@
 /**
- * `npm run encode -- <in.png|jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8 [--quality fast|high] [--no-mips] -o <out.dds>`
+ * `npm run encode -- <in.png|jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--no-mips] [--container dds|ktx2] -o <out.dds|out.ktx2>`
+ *
+ * The container follows the output's extension (.ktx2 → KTX2, otherwise DDS) unless
+ * --container says; ETC2 and EAC have no DDS code, so they go in KTX2 only.
  *
  * The course's GIMP steps on the command line, for the C++ projects: reads an OpenGL-convention
  * normal map, encodes it with the lesson's encoder and writes a DDS (bc1 and bc1-xy as FourCC
@@ -10,12 +13,13 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import jpeg from 'jpeg-js';
 import { PNG } from 'pngjs';
-import { writeDDS } from '../src/texture/dds';
+import { canWriteDDS, writeTextureFile, type TextureContainer } from '../src/texture/texture-file';
 import { compareNormals } from '../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
 import { decodeNormalsRGBA8 } from '../src/texture/normal-map';
+import { defaultThreads, encodeOnThreads } from './encode-pool';
 
-const USAGE = 'usage: npm run encode -- <in.png|in.jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8 [--quality fast|high] [--no-mips] -o <out.dds>';
+const USAGE = 'usage: npm run encode -- <in.png|in.jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--metric mean|worst] [--threads N] [--no-mips] [--container dds|ktx2] -o <out.dds|out.ktx2>';
 const MAX_SIDE = 16384;
 
 class UsageError extends Error {}
@@ -38,7 +42,7 @@ function decodeImage(bytes: Uint8Array, name: string): { width: number; height: 
   throw new UsageError(`${name} is neither a PNG nor a JPEG file.`);
 }
 
-function main(argv: string[]): void {
+async function main(argv: string[]): Promise<void> {
   let parsed;
   try {
     parsed = parseArgs({
@@ -49,6 +53,9 @@ function main(argv: string[]): void {
         quality: { type: 'string', short: 'q', default: 'high' },
         'no-mips': { type: 'boolean', default: false },
         output: { type: 'string', short: 'o' },
+        container: { type: 'string' },
+        metric: { type: 'string', default: 'mean' },
+        threads: { type: 'string' },
         help: { type: 'boolean', short: 'h', default: false },
       },
     });
@@ -66,6 +73,15 @@ function main(argv: string[]): void {
   const quality = values.quality;
   if (quality !== 'fast' && quality !== 'high') throw new UsageError('--quality must be fast or high.');
   if (!values.output) throw new UsageError(`Name the output with -o out.dds.\n${USAGE}`);
+  const objective = values.metric;
+  if (objective !== 'mean' && objective !== 'worst') throw new UsageError('--metric must be mean or worst.');
+  const threads = values.threads === undefined ? defaultThreads() : Number(values.threads);
+  if (!Number.isInteger(threads) || threads < 1 || threads > 64) throw new UsageError('--threads must be a whole number from 1 to 64.');
+  const container = (values.container ?? (/\.ktx2$/i.test(values.output) ? 'ktx2' : 'dds')) as TextureContainer;
+  if (container !== 'dds' && container !== 'ktx2') throw new UsageError('--container must be dds or ktx2.');
+  if (container === 'dds' && !canWriteDDS(NORMAL_FORMATS[format].texture)) {
+    throw new UsageError(`${NORMAL_FORMATS[format].label} has no DDS code that tools agree on: write KTX2 (--container ktx2 or -o ${values.output.replace(/\.[^./]*$/, '')}.ktx2).`);
+  }
 
   const input = positionals[0];
   let bytes: Uint8Array;
@@ -79,22 +95,23 @@ function main(argv: string[]): void {
 
   const source = decodeNormalsRGBA8(rgba, width, height, 'rgb');
   const started = performance.now();
-  const image = encodeNormalMap(source, { format, quality, mips: !values['no-mips'] });
+  // One thread encodes here; more split the map into bands of rows (the same bytes).
+  const image = threads === 1
+    ? encodeNormalMap(source, { format, quality, objective, mips: !values['no-mips'] })
+    : await encodeOnThreads(source, { format, quality, objective, threads, mips: !values['no-mips'] });
   const seconds = (performance.now() - started) / 1000;
-  const dds = writeDDS(image);
+  const dds = writeTextureFile(image, container);
   writeFileSync(values.output, dds);
 
   const report = compareNormals(source, decodeNormalLevel(image.levels[0].data, width, height, format));
   const s = report.stats;
   const texels = image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
-  console.log(`${input} → ${values.output}: ${NORMAL_FORMATS[format].label}, ${quality}, ${width}×${height}, ${image.levels.length} level(s), ${dds.byteLength} bytes`);
+  console.log(`${input} → ${values.output}: ${NORMAL_FORMATS[format].label}, ${quality}, --metric ${objective}, ${width}×${height}, ${image.levels.length} level(s), ${container.toUpperCase()}, ${dds.byteLength} bytes`);
   console.log(`angular error of level 0 (degrees): mean ${s.mean.toFixed(3)}  rms ${s.rms.toFixed(3)}  p99 ${s.p99.toFixed(3)}  max ${s.max.toFixed(3)}`);
-  console.log(`encoded in ${seconds.toFixed(2)} s (${(texels / seconds / 1e6).toFixed(2)} MPix/s, all levels)`);
+  console.log(`encoded in ${seconds.toFixed(2)} s (${(texels / seconds / 1e6).toFixed(2)} MPix/s, all levels, ${threads} thread${threads === 1 ? '' : 's'})`);
 }
 
-try {
-  main(process.argv.slice(2));
-} catch (error) {
+main(process.argv.slice(2)).catch((error: unknown) => {
   console.error(`encode: ${error instanceof Error ? error.message : String(error)}`);
   process.exit(1);
-}
+});

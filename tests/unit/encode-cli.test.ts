@@ -7,6 +7,7 @@ import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { readDDS } from '../../src/texture/dds';
+import { readKTX2 } from '../../src/texture/ktx2';
 import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
 
 const run = promisify(execFile);
@@ -45,6 +46,28 @@ describe('npm run encode', () => {
     expect(image.levels).toHaveLength(7);
   }, 30_000);
 
+  it.each([
+    ['eac-rg', 'eac-rg11', 155],
+    ['etc2', 'etc2-rgb', 147],
+    ['etc2-xy', 'etc2-rgb', 147],
+  ])('--format %s -o x.ktx2 writes a KTX2 file that readKTX2 reads back as %s (vkFormat %i)', async (format, texture, vkFormat) => {
+    const output = join(dir, `out-${format}.ktx2`);
+    const result = await encode(input, '--format', format, '--quality', 'fast', '-o', output);
+    expect(result.code).toBe(0);
+    expect(result.stdout).toMatch(/KTX2/);
+    const bytes = new Uint8Array(readFileSync(output));
+    expect(new DataView(bytes.buffer, bytes.byteOffset).getUint32(12, true)).toBe(vkFormat);
+    const image = readKTX2(bytes);
+    expect(image).toMatchObject({ format: texture, width: 64, height: 32 });
+    expect(image.levels).toHaveLength(7);
+  }, 60_000);
+
+  it('--container ktx2 overrides the extension; BC5 in KTX2 reads back as BC5', async () => {
+    const output = join(dir, 'bc5-as-ktx2.dds');
+    expect((await encode(input, '--format', 'bc5', '--container', 'ktx2', '--quality', 'fast', '-o', output)).code).toBe(0);
+    expect(readKTX2(new Uint8Array(readFileSync(output))).format).toBe('bc5');
+  }, 30_000);
+
   it('--no-mips writes level 0 only', async () => {
     const output = join(dir, 'single.dds');
     expect((await encode(input, '--format', 'bc1', '--no-mips', '--quality', 'fast', '-o', output)).code).toBe(0);
@@ -57,6 +80,8 @@ describe('npm run encode', () => {
     ['an unknown format', [input, '--format', 'bc7', '-o', join(dir, 'x.dds')], /--format must be one of/],
     ['no output', [input, '--format', 'bc1'], /Name the output/],
     ['a bad quality', [input, '--format', 'bc1', '--quality', 'best', '-o', join(dir, 'x.dds')], /--quality must be fast or high/],
+    ['EAC asked for in a DDS', [input, '--format', 'eac-rg', '-o', join(dir, 'x.dds')], /EAC RG11 has no DDS code.*x\.ktx2/],
+    ['a bad container', [input, '--format', 'bc1', '--container', 'zip', '-o', join(dir, 'x.dds')], /--container must be dds or ktx2/],
   ])('%s: exit code 1 and a clear message', async (_, args, message) => {
     const result = await encode(...(args as string[]));
     expect(result.code).toBe(1);
