@@ -1,0 +1,107 @@
+/**
+ * The CLI's encode over every core: the bands of src/texture/encode-rows.ts handed to a pool
+ * of worker_threads, joined in order, so the bytes are those of one thread (tested in
+ * tests/unit/encoder-pool.test.ts). The source normals sit in one SharedArrayBuffer that every
+ * thread reads; each band's result comes back transferred.
+ */
+import { availableParallelism } from 'node:os';
+import { Worker } from 'node:worker_threads';
+import type { BC1Objective } from '../src/texture/bc1-encoder';
+import type { DDSImage } from '../src/texture/dds';
+import { finishBands, planBands, type BandResult } from '../src/texture/encode-rows';
+import type { EncodeQuality, NormalFormat } from '../src/texture/normal-formats';
+import type { NormalField } from '../src/texture/normal-map';
+
+export interface PoolEncodeOptions {
+  format: NormalFormat;
+  quality?: EncodeQuality;
+  objective?: BC1Objective;
+  mips?: boolean;
+  /** Threads; default every core the machine reports, at most 16. */
+  threads?: number;
+  /** Level-0 rows per band (default 64, fewer when that leaves a thread idle). */
+  bandRows?: number;
+  onProgress?: (fraction: number) => void;
+  signal?: AbortSignal;
+}
+
+export interface BandTask {
+  width: number;
+  height: number;
+  mips: boolean;
+  bandRows: number;
+  band: number;
+  format: NormalFormat;
+  quality: EncodeQuality;
+  objective: BC1Objective;
+  normals: Float32Array;
+}
+
+/**
+ * Each thread registers tsx's loader before importing its module, so it runs this TypeScript as
+ * `npm run encode` itself does (a worker does not inherit the parent's loader hooks).
+ */
+const WORKER_SOURCE = `import('tsx/esm/api').then((tsx) => { tsx.register(); return import(${JSON.stringify(new URL('./encode-pool-worker.ts', import.meta.url).href)}); })`;
+
+export function defaultThreads(): number {
+  return Math.max(1, Math.min(16, availableParallelism()));
+}
+
+/** Encodes on `threads` worker_threads; resolves to the same image encodeNormalMap gives. */
+export async function encodeOnThreads(field: NormalField, options: PoolEncodeOptions): Promise<DDSImage> {
+  const threads = Math.max(1, Math.floor(options.threads ?? defaultThreads()));
+  // Bands small enough that every thread gets several, for an even finish.
+  let bandRows = options.bandRows ?? 64;
+  while (bandRows > 8 && Math.ceil(field.height / bandRows) < 4 * threads) bandRows >>= 1;
+  const plan = planBands(field.width, field.height, { mips: options.mips, bandRows });
+  const shared = new Float32Array(new SharedArrayBuffer(field.normals.byteLength));
+  shared.set(field.normals);
+  const quality = options.quality ?? 'high';
+  const objective = options.objective ?? 'mean';
+  const results: BandResult[] = [];
+  const progress = new Float64Array(plan.bands.length);
+  const report = () => {
+    let done = 0;
+    plan.bands.forEach(([y0, y1], b) => (done += progress[b] * (y1 - y0)));
+    options.onProgress?.(done / field.height);
+  };
+  let next = 0;
+  const workers: Worker[] = [];
+  try {
+    await new Promise<void>((resolve, reject) => {
+      let running = 0;
+      const abort = () => reject(new Error('Encoding was cancelled.'));
+      if (options.signal?.aborted) return abort();
+      options.signal?.addEventListener('abort', abort, { once: true });
+      const feed = (worker: Worker) => {
+        if (next >= plan.bands.length) {
+          if (--running === 0) resolve();
+          return;
+        }
+        const band = next++;
+        const task: BandTask = { width: field.width, height: field.height, mips: options.mips !== false, bandRows: plan.bandRows, band, format: options.format, quality, objective, normals: shared };
+        worker.postMessage(task);
+      };
+      for (let t = 0; t < Math.min(threads, plan.bands.length); t++) {
+        const worker = new Worker(WORKER_SOURCE, { eval: true });
+        workers.push(worker);
+        running++;
+        worker.on('message', (message: { type: 'progress'; band: number; fraction: number } | { type: 'done'; result: BandResult }) => {
+          if (message.type === 'progress') {
+            progress[message.band] = message.fraction;
+            report();
+            return;
+          }
+          progress[message.result.band] = 1;
+          results.push(message.result);
+          feed(worker);
+        });
+        worker.on('error', reject);
+        feed(worker);
+      }
+    });
+  } finally {
+    await Promise.all(workers.map((w) => w.terminate()));
+  }
+  return finishBands(plan, results, { format: options.format, quality, objective });
+}
