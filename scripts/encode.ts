@@ -17,8 +17,9 @@ import { canWriteDDS, writeTextureFile, type TextureContainer } from '../src/tex
 import { compareNormals } from '../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
 import { decodeNormalsRGBA8 } from '../src/texture/normal-map';
+import { defaultThreads, encodeOnThreads } from './encode-pool';
 
-const USAGE = 'usage: npm run encode -- <in.png|in.jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--no-mips] [--container dds|ktx2] -o <out.dds|out.ktx2>';
+const USAGE = 'usage: npm run encode -- <in.png|in.jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--metric mean|worst] [--threads N] [--no-mips] [--container dds|ktx2] -o <out.dds|out.ktx2>';
 const MAX_SIDE = 16384;
 
 class UsageError extends Error {}
@@ -41,7 +42,7 @@ function decodeImage(bytes: Uint8Array, name: string): { width: number; height: 
   throw new UsageError(`${name} is neither a PNG nor a JPEG file.`);
 }
 
-function main(argv: string[]): void {
+async function main(argv: string[]): Promise<void> {
   let parsed;
   try {
     parsed = parseArgs({
@@ -53,6 +54,8 @@ function main(argv: string[]): void {
         'no-mips': { type: 'boolean', default: false },
         output: { type: 'string', short: 'o' },
         container: { type: 'string' },
+        metric: { type: 'string', default: 'mean' },
+        threads: { type: 'string' },
         help: { type: 'boolean', short: 'h', default: false },
       },
     });
@@ -70,6 +73,10 @@ function main(argv: string[]): void {
   const quality = values.quality;
   if (quality !== 'fast' && quality !== 'high') throw new UsageError('--quality must be fast or high.');
   if (!values.output) throw new UsageError(`Name the output with -o out.dds.\n${USAGE}`);
+  const objective = values.metric;
+  if (objective !== 'mean' && objective !== 'worst') throw new UsageError('--metric must be mean or worst.');
+  const threads = values.threads === undefined ? defaultThreads() : Number(values.threads);
+  if (!Number.isInteger(threads) || threads < 1 || threads > 64) throw new UsageError('--threads must be a whole number from 1 to 64.');
   const container = (values.container ?? (/\.ktx2$/i.test(values.output) ? 'ktx2' : 'dds')) as TextureContainer;
   if (container !== 'dds' && container !== 'ktx2') throw new UsageError('--container must be dds or ktx2.');
   if (container === 'dds' && !canWriteDDS(NORMAL_FORMATS[format].texture)) {
@@ -88,7 +95,10 @@ function main(argv: string[]): void {
 
   const source = decodeNormalsRGBA8(rgba, width, height, 'rgb');
   const started = performance.now();
-  const image = encodeNormalMap(source, { format, quality, mips: !values['no-mips'] });
+  // One thread encodes here; more split the map into bands of rows (the same bytes).
+  const image = threads === 1
+    ? encodeNormalMap(source, { format, quality, objective, mips: !values['no-mips'] })
+    : await encodeOnThreads(source, { format, quality, objective, threads, mips: !values['no-mips'] });
   const seconds = (performance.now() - started) / 1000;
   const dds = writeTextureFile(image, container);
   writeFileSync(values.output, dds);
@@ -96,14 +106,12 @@ function main(argv: string[]): void {
   const report = compareNormals(source, decodeNormalLevel(image.levels[0].data, width, height, format));
   const s = report.stats;
   const texels = image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
-  console.log(`${input} → ${values.output}: ${NORMAL_FORMATS[format].label}, ${quality}, ${width}×${height}, ${image.levels.length} level(s), ${container.toUpperCase()}, ${dds.byteLength} bytes`);
+  console.log(`${input} → ${values.output}: ${NORMAL_FORMATS[format].label}, ${quality}, --metric ${objective}, ${width}×${height}, ${image.levels.length} level(s), ${container.toUpperCase()}, ${dds.byteLength} bytes`);
   console.log(`angular error of level 0 (degrees): mean ${s.mean.toFixed(3)}  rms ${s.rms.toFixed(3)}  p99 ${s.p99.toFixed(3)}  max ${s.max.toFixed(3)}`);
-  console.log(`encoded in ${seconds.toFixed(2)} s (${(texels / seconds / 1e6).toFixed(2)} MPix/s, all levels)`);
+  console.log(`encoded in ${seconds.toFixed(2)} s (${(texels / seconds / 1e6).toFixed(2)} MPix/s, all levels, ${threads} thread${threads === 1 ? '' : 's'})`);
 }
 
-try {
-  main(process.argv.slice(2));
-} catch (error) {
+main(process.argv.slice(2)).catch((error: unknown) => {
   console.error(`encode: ${error instanceof Error ? error.message : String(error)}`);
   process.exit(1);
-}
+});
