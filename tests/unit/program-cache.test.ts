@@ -105,7 +105,8 @@ describe('ProgramCache builds one program per (#defines, fragment source)', () =
     const built = program(cache.get(LIT, CUBE_FRAGMENT));
     expect(gl.live()).toEqual({ shaders: 0, programs: 1, textures: 0 });
     expect(built.attached.size).toBe(0);
-    expect(built.attributeLocations.size).toBeGreaterThanOrEqual(4); // position, uv, normal, tangent
+    // The locations the mesh's VAO uses (src/mesh/vertex-layout.ts), bound before linking.
+    expect(built.attributeLocations).toEqual(new Map([['a_position', 0], ['a_uv', 1], ['a_normal', 2], ['a_tangent', 3]]));
     expect(gl.errors).toEqual([]);
   });
 
