@@ -288,6 +288,12 @@ function unpackMasked(source: Uint8Array, layout: MaskLayout): Uint8Array {
 export interface WriteDDSOptions {
   /** Write a DX10 extension header (needed for sRGB); legacy FourCC otherwise. */
   dx10?: boolean;
+  /**
+   * Byte order of uncompressed texels: `rgba` (D3DFMT_A8B8G8R8, the default, the bytes as they
+   * are) or `bgra` (D3DFMT_A8R8G8B8, what readers that ignore the masks assume, ImageMagick 6
+   * among them). Both say so in their masks.
+   */
+  uncompressedOrder?: 'rgba' | 'bgra';
 }
 
 /** Serialises an image as DDS. BC5 is written as legacy "ATI2" unless `dx10` asks for BC5_UNORM. */
@@ -331,7 +337,8 @@ export function writeDDS(image: DDSImage, options: WriteDDSOptions = {}): Uint8A
   } else {
     set(80, DDPF_RGB | DDPF_ALPHAPIXELS);
     set(88, 32);
-    set(92, 0xff); set(96, 0xff00); set(100, 0xff0000); set(104, 0xff000000);
+    const bgra = options.uncompressedOrder === 'bgra';
+    set(92, bgra ? 0xff0000 : 0xff); set(96, 0xff00); set(100, bgra ? 0xff : 0xff0000); set(104, 0xff000000);
   }
   set(108, DDSCAPS_TEXTURE | (mipped ? DDSCAPS_COMPLEX | DDSCAPS_MIPMAP : 0));
   if (dx10) {
@@ -343,8 +350,16 @@ export function writeDDS(image: DDSImage, options: WriteDDSOptions = {}): Uint8A
     set(144, 0);
   }
   let offset = headerBytes;
+  const swap = !dx10 && !compressed && options.uncompressedOrder === 'bgra';
   for (const level of levels) {
     bytes.set(level.data, offset);
+    if (swap) {
+      for (let i = offset; i < offset + level.data.byteLength; i += 4) {
+        const red = bytes[i];
+        bytes[i] = bytes[i + 2];
+        bytes[i + 2] = red;
+      }
+    }
     offset += level.data.byteLength;
   }
   return bytes;

@@ -33,7 +33,12 @@ export type NormalFormat = 'rgba8' | 'bc1' | 'bc1-xy' | 'bc3n' | 'bc5' | 'etc2' 
 export type EncodeQuality = BC1Quality;
 
 /** Where x and y (and z) sit in the decoded texel, i.e. what the shader does with it. */
-export type NormalLayout = 'xyz' | 'xy-rg' | 'xy-ag';
+/**
+ * `xy-ra` is ARM's layout for ASTC normal maps (astcenc -normal, swizzle rrrg): x in red (and
+ * green and blue), y in alpha, z rebuilt; ASTC's endpoint modes then code one luminance and
+ * one alpha channel, the two it codes best.
+ */
+export type NormalLayout = 'xyz' | 'xy-rg' | 'xy-ag' | 'xy-ra';
 
 export interface NormalFormatInfo {
   label: string;
@@ -155,9 +160,10 @@ export function decodeNormalLevel(data: Uint8Array, width: number, height: numbe
 export function unpackNormals(rgba: Uint8Array, width: number, height: number, layout: NormalLayout): NormalField {
   const normals = new Float32Array(width * height * 3);
   const xChannel = layout === 'xy-ag' ? 3 : 0;
+  const yChannel = layout === 'xy-ra' ? 3 : 1;
   for (let i = 0; i < width * height; i++) {
     const x = (rgba[4 * i + xChannel] / 255) * 2 - 1;
-    const y = (rgba[4 * i + 1] / 255) * 2 - 1;
+    const y = (rgba[4 * i + yChannel] / 255) * 2 - 1;
     // Compression can push (x, y) outside the unit disk: clamp, or sqrt gives NaN.
     const z = layout === 'xyz' ? (rgba[4 * i + 2] / 255) * 2 - 1 : Math.sqrt(Math.max(0, 1 - x * x - y * y));
     const length = Math.hypot(x, y, z);

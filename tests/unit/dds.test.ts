@@ -78,6 +78,15 @@ describe('writeDDS → readDDS', () => {
     }
   });
 
+  it('writes uncompressed texels in BGRA order when asked, masks to match, and reads them back', () => {
+    const image = sampleImage('rgba8', 4, 2, { mips: false });
+    const bytes = writeDDS(image, { uncompressedOrder: 'bgra' });
+    expect([header(bytes).getUint32(92, true), header(bytes).getUint32(100, true)]).toEqual([0xff0000, 0xff]);
+    const [r, g, b, a] = image.levels[0].data;
+    expect(Array.from(bytes.subarray(128, 132))).toEqual([b, g, r, a]);
+    expect(readDDS(bytes).levels[0].data).toEqual(image.levels[0].data);
+  });
+
   it('returns views into the caller’s bytes, not copies', () => {
     const bytes = writeDDS(sampleImage('bc1', 8, 8));
     expect(readDDS(bytes).levels[0].data.buffer).toBe(bytes.buffer);
