@@ -3,7 +3,7 @@
  * in one format — encoded (or given as a DDS file), decoded as the GPU would, and measured
  * against the source.
  */
-import { readDDS, writeDDS } from '../texture/dds';
+import { readTextureFile, writeTextureFile } from '../texture/texture-file';
 import { decodeToRGBA8 } from '../texture/decode';
 import { errorImage } from '../texture/error-ramp';
 import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normal-error';
@@ -39,9 +39,10 @@ export function analyseVariant(source: NormalField, format: NormalFormat, option
     const started = performance.now();
     const image = encodeNormalMap(source, { format, quality: options.quality, onProgress: options.onProgress });
     encodeMs = performance.now() - started;
-    dds = writeDDS(image);
+    // DDS where it can hold the format; ETC2 and EAC have no DDS code and go in KTX2.
+    dds = writeTextureFile(image);
   }
-  const level = readDDS(dds).levels[0];
+  const level = readTextureFile(dds).levels[0];
   if (level.width !== source.width || level.height !== source.height) {
     throw new RangeError(`The ${format} map is ${level.width}×${level.height}, the source ${source.width}×${source.height}.`);
   }
@@ -59,13 +60,15 @@ export function analyseVariant(source: NormalField, format: NormalFormat, option
 
 /** How a DDS someone brings holds its normals, by its format: the usual convention of each. */
 export function layoutOfDDSFormat(format: string): NormalLayout {
-  return format === 'bc5' ? 'xy-rg' : format === 'bc3' ? 'xy-ag' : 'xyz';
+  return format === 'bc5' || format === 'eac-rg11' ? 'xy-rg' : format === 'bc3' ? 'xy-ag' : 'xyz';
 }
 
 /** The source normals of a DDS file someone brings: level 0, decoded, in its format's convention. */
 export function normalsFromDDS(bytes: Uint8Array): NormalField {
-  const image = readDDS(bytes);
+  const image = readTextureFile(bytes);
   const level = image.levels[0];
+  // EAC keeps 11 bits; an RGBA8 copy would round them away.
+  if (image.format === 'eac-rg11') return decodeNormalLevel(level.data, level.width, level.height, 'eac-rg');
   const rgba = decodeToRGBA8(image.format, level.width, level.height, level.data);
   return unpackNormals(rgba, level.width, level.height, layoutOfDDSFormat(image.format));
 }

@@ -7,6 +7,7 @@ import { channelPalette } from '../../src/texture/bc4';
 import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
 import { BC4BlockEncoder } from '../../src/texture/bc4-encoder';
 import { readDDS } from '../../src/texture/dds';
+import { readKTX2 } from '../../src/texture/ktx2';
 import { errorImage, rampColour } from '../../src/texture/error-ramp';
 import { angleBetween, compareNormals, statsOf } from '../../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-formats';
@@ -153,6 +154,18 @@ describe('the workbench’s analysis', () => {
     expect(again.encodeMs).toBeNull();
     expect(again.stats).toEqual(encoded.stats);
     expect(again.errorImage.length).toBe(64 * 64 * 4);
+  });
+
+  it('measures ETC2 and EAC variants, whose files are KTX2 (DDS has no code for them), and reads them back given', () => {
+    const field = wavyNormals(32, 32);
+    for (const [format, texture] of [['etc2', 'etc2-rgb'], ['eac-rg', 'eac-rg11']] as const) {
+      const encoded = analyseVariant(field, format, { quality: 'fast' });
+      expect(readKTX2(encoded.dds).format).toBe(texture);
+      expect(analyseVariant(field, format, { quality: 'fast', given: encoded.dds }).stats).toEqual(encoded.stats);
+    }
+    // An EAC RG11 file someone brings is read as x and y at 11 bits, z rebuilt: as measured.
+    const eac = analyseVariant(field, 'eac-rg', { quality: 'high' });
+    expect(compareNormals(field, normalsFromDDS(eac.dds)).stats).toEqual(eac.stats);
   });
 
   it('rejects a given DDS of another size', () => {
