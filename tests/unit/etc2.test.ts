@@ -8,6 +8,8 @@ import { ETC2BlockEncoder } from '../../src/texture/etc2-encoder';
 import { compareNormals } from '../../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalLevel } from '../../src/texture/normal-formats';
 import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { decodeEACRG11 } from '../../src/texture/eac';
+import { eacRG11OracleTexture, etc2OracleTexture, type OracleTexture } from './fixtures/etc-gpu-oracle';
 
 /** Blocks and their texels from an independent decoder (see the fixture's `source`). */
 const oracle = JSON.parse(readFileSync(new URL('./fixtures/etcpack-oracle.json', import.meta.url), 'utf8')) as {
@@ -126,5 +128,20 @@ describe('ETC2 RGB encoder', () => {
     const field = wavyNormals(64, 64);
     const mean = (format: 'bc1' | 'etc2') => compareNormals(field, decodeNormalLevel(encodeNormalLevel(field, format, 'fast'), 64, 64, format)).stats.mean;
     expect(mean('etc2')).toBeLessThan(mean('bc1'));
+  });
+});
+
+describe('the GPU oracle textures (for the browser tests)', () => {
+  it.each([
+    ['ETC2', etc2OracleTexture, (t: OracleTexture) => decodeETC2(t.data, t.width, t.height)],
+    ['EAC RG11', eacRG11OracleTexture, (t: OracleTexture) => decodeEACRG11(t.data, t.width, t.height)],
+  ] as const)('%s: blocks and expected texels line up (our decoder, which matches the reference, agrees)', (_, make, decode) => {
+    const texture = make();
+    expect(texture.width % 4).toBe(0);
+    expect(texture.data.length).toBe((texture.width / 4) * (texture.height / 4) * (texture.name === 'ETC2 RGB' ? 8 : 16));
+    const ours = decode(texture);
+    let max = 0;
+    for (let i = 0; i < ours.length; i++) max = Math.max(max, Math.abs(ours[i] - texture.expected[i]));
+    expect(max).toBe(0);
   });
 });
