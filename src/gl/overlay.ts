@@ -4,7 +4,7 @@
  * Built only when the overlay effect is on; the segment length is a uniform, so changing it
  * rebuilds nothing.
  */
-import type { Geometry } from '../scene/meshes';
+import type { Geometry } from '../mesh/geometry';
 
 export type OverlayAnchor = 'vertices' | 'faces';
 

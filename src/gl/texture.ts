@@ -78,6 +78,15 @@ function createTexture(gl: WebGL2RenderingContext): WebGLTexture {
 /** Uploads every mip level of a DDS image to a new texture bound on TEXTURE_2D. */
 export function uploadDDS(gl: WebGL2RenderingContext, image: DDSImage, support: CompressionSupport): UploadedTexture {
   const texture = createTexture(gl);
+  try {
+    return fillDDS(gl, texture, image, support);
+  } catch (error) {
+    gl.deleteTexture(texture); // nothing half-made stays on the GPU
+    throw error;
+  }
+}
+
+function fillDDS(gl: WebGL2RenderingContext, texture: WebGLTexture, image: DDSImage, support: CompressionSupport): UploadedTexture {
   gl.bindTexture(gl.TEXTURE_2D, texture);
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
   const compressed = compressedFormat(image.format, image.srgb, support);

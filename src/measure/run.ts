@@ -12,6 +12,7 @@ import { DEFAULT_EFFECTS, type Scene } from '../scene/scene';
 import type { TimingMethod } from '../gl/gpu-timer';
 import type { MapSet, Variant } from '../workbench/map-set';
 import { cubeSurface, measureAccuracy, sphereSurface, type AccuracyResult, type ReferenceSurface, type SourceMap } from './accuracy';
+import { timeVariant } from './frames';
 import { compareWithThree, type ThreeComparison } from './three-compare';
 import { COST_VARIANTS, type CostVariant } from './variants';
 
@@ -43,12 +44,15 @@ function checkStopped(signal: AbortSignal | undefined): void {
   if (signal?.aborted) throw new MeasureStopped('The measurement was stopped.');
 }
 
-export interface Lab {
+/** What a measurement needs of the page (the page's whole handle is src/app/lab.ts). */
+export interface MeasureLab {
   renderer: Renderer;
   scene(): Scene;
   setScene(scene: Scene): void;
   maps(): MapSet;
 }
+
+type Lab = MeasureLab;
 
 const pause = (ms: number) => new Promise((resolve) => setTimeout(resolve, ms));
 
@@ -148,7 +152,7 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
       let method: TimingMethod = 'timer-query';
       for (let r = 0; r < repeats; r++) {
         checkStopped(signal);
-        const timing = await lab.renderer.timeVariant(variant.defines, draws);
+        const timing = await timeVariant(lab.renderer, variant.defines, draws);
         samples.push(timing.ms / draws);
         if (timing.method === 'cpu-finish') method = 'cpu-finish';
       }

@@ -111,9 +111,11 @@ export async function compareWithThree(ours: Renderer, scene: Scene, options: { 
   renderer.render(world, camera);
   const theirs = pixelsOf(threeGl, width, height);
 
-  const oursTime = await frameTime(ours.gl, frames, () => ours.drawNow());
+  const frame = ours.frame();
+  const oursTime = await frameTime(ours.gl, frames, frame.draw);
   // Our canvas may not keep its drawing buffer: draw once more and read in the same task.
-  const mine = ours.readCanvasPixels();
+  frame.draw();
+  const mine = pixelsOf(ours.gl, width, height);
   let sum = 0;
   let differing = 0;
   for (let p = 0; p < width * height; p++) {

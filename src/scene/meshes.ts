@@ -6,19 +6,14 @@
 import { mat3, mat4 } from 'gl-matrix';
 import { createCube } from '../mesh/cube';
 import { computeFaceFrames } from '../mesh/face-tangents';
-import { generateTangents, type Mesh, type TangentMesh } from '../mesh/tangents';
-import { GENERAL_LAYOUT, LESSON_LAYOUT, interleave, interleaveGeneral, type VertexLayout } from '../mesh/vertex-layout';
+import type { Geometry } from '../mesh/geometry';
+import { generateTangents, type Mesh } from '../mesh/tangents';
+import { GENERAL_LAYOUT, LESSON_LAYOUT, interleave, interleaveGeneral } from '../mesh/vertex-layout';
+
+export type { Geometry } from '../mesh/geometry';
 
 export type MeshName = 'cube' | 'scaled-cube' | 'sphere' | 'torus-knot' | 'hard-cases';
 export const MESH_NAMES: readonly MeshName[] = ['cube', 'scaled-cube', 'sphere', 'torus-knot', 'hard-cases'];
-
-export interface Geometry {
-  vertices: Float32Array;
-  layout: VertexLayout;
-  indices: Uint16Array | Uint32Array;
-  /** The frames per vertex, for the overlay: xyz normals, xyzw tangents. */
-  frames: Pick<TangentMesh, 'positions' | 'normals' | 'tangents' | 'indices'>;
-}
 
 export interface DrawItem {
   label: string;

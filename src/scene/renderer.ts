@@ -11,72 +11,24 @@
  * - Waits, drawing nothing, while a texture a pass needs is still on its way: the canvas keeps
  *   its last frame.
  * - Survives context loss: all GL objects are rebuilt from the CPU-side source and scene.
+ * - Draws, and only draws: a measurement asks for a frame of its own with `frame({ defines })`
+ *   (src/measure/), which never changes what the next ordinary frame draws.
  */
-import { mat3, mat4, vec3 } from 'gl-matrix';
+import { fitCanvas } from '../gl/canvas';
 import { createContext } from '../gl/context';
 import { readFloatTarget } from '../gl/float-target';
-import { timeDraws, type Timing } from '../gl/gpu-timer';
-import { missingUniforms, type ShaderCompileError } from '../gl/program';
-import { queryCompressionSupport, uploadColourImage, type CompressionSupport, type UploadedTexture } from '../gl/texture';
-import { defineLines } from '../shader/compose';
-import type { Diagnostic } from '../shader/info-log';
 import { CUBE_FRAGMENT, type ShaderFile } from '../shader/lesson-shaders';
-import { samplerClashes } from '../shader/uniforms';
-import type { DDSImage } from '../texture/dds';
-import type { NormalFormat } from '../texture/normal-formats';
-import { lightDirection, viewProjection } from './camera';
-import { GeometryCache } from './geometry-cache';
-import { normalMatrixOf, type DrawItem, type MeshName } from './meshes';
-import { ProgramCache, type ProgramEntry } from './program-cache';
-import { TextureCache, type PassTextures } from './texture-cache';
-import { planPasses, type Pass, type Scene } from './scene';
+import { createDrawScratch, drawPasses, planFrame, type Frame, type FrameOptions, type FramePlan, type Ready } from './frame';
+import { GpuResources } from './gpu-resources';
+import type { ProgramEntry, ProgramLookup } from './program-cache';
+import { sameStatus, statusOf, type CompileAnswer, type RendererStatus } from './renderer-status';
+import type { TextureSource } from './texture-source';
+import type { Scene } from './scene';
 
-export interface RGBAImage {
-  width: number;
-  height: number;
-  /** Rows top to bottom, like the files; the renderer flips on upload. */
-  rgba: Uint8Array;
-}
-
-/** Where the renderer gets its CPU-side textures; it keeps them, to rebuild after a context loss. */
-export interface TextureSource {
-  /** The colour texture, already flipped for GL (v = 0 at the bottom). */
-  colour: TexImageSource & { width: number; height: number };
-  /** A normal map, or null while it is on its way (whoever brings it then asks for a frame). */
-  normalMap(format: NormalFormat): DDSImage | null;
-  /** The per-texel error of a normal map as a colour ramp, or null while it is on its way. */
-  errorImage(format: NormalFormat): RGBAImage | null;
-  /** What a mesh name draws, or null while it is being built (three.js loads on demand). */
-  items(mesh: MeshName): readonly DrawItem[] | null;
-}
-
-export interface RendererStatus {
-  /** How each pass's normal map reached the GPU, in pass order; null for a pass that reads none. */
-  normalMaps: Array<UploadedTexture | null>;
-  /** Uniforms the app sets that the programs do not declare. */
-  missingUniforms: string[];
-  /** Why the current shader does not build, or null. Meanwhile the last good program keeps drawing. */
-  error: ShaderCompileError | null;
-  /** True while the step's own shader draws in place of a text that does not build (nothing of it built before). */
-  fallback: boolean;
-  /** Compiler warnings of the programs drawing now. */
-  warnings: Diagnostic[];
-  /** Active samplers that read the same texture unit: [sampler, sampler, unit]. */
-  samplerClashes: Array<[string, string, number]>;
-  /** Compile + link time of the last program built, ms. */
-  lastBuildMs: number | null;
-  contextLost: boolean;
-}
-
-/** The answer to one compile request, for that very text. */
-export interface CompileAnswer {
-  error: ShaderCompileError | null;
-  warnings: Diagnostic[];
-  /** Compile + link time when something was built just now; null when every program came from the cache. */
-  buildMs: number | null;
-  /** True when the step's own shader draws in place of this text. */
-  fallback: boolean;
-}
+export type { RGBAImage } from '../texture/rgba-image';
+export type { TextureSource } from './texture-source';
+export type { CompileAnswer, RendererStatus } from './renderer-status';
+export type { Frame, FrameOptions } from './frame';
 
 export interface RendererOptions {
   canvas: HTMLCanvasElement;
@@ -95,30 +47,11 @@ export interface RendererStats {
   contextRestores: number;
 }
 
-const AMBIENT = 0.12;
-const UNIT = { colour: 0, normals: 1, error: 2 } as const;
-
-interface PlannedPass extends Pass {
-  /** The #define text: the program cache's key. */
-  key: string;
-}
-
-interface GpuState {
-  gl: WebGL2RenderingContext;
-  support: CompressionSupport;
-  geometries: GeometryCache;
-  programs: ProgramCache;
-  colour: UploadedTexture;
-  textures: TextureCache;
-}
-
 export class Renderer {
   readonly stats: RendererStats = { frames: 0, programBuilds: 0, textureUploads: 0, contextRestores: 0 };
-  private gpu: GpuState | null = null;
+  private gpu: GpuResources | null = null;
   private scene: Scene;
-  private passes: PlannedPass[] = [];
-  /** Each pass's program-cache key for the current fragment shader. */
-  private programKeys: string[] = [];
+  private plan: FramePlan = { passes: [], keys: [] };
   private source: TextureSource;
   private pending = 0;
   private waiting = false;
@@ -126,15 +59,11 @@ export class Renderer {
   private fragment: ShaderFile = CUBE_FRAGMENT;
   /** What draws while `fragment` does not build and nothing of it built before: the step's own shader. */
   private fallback: ShaderFile | undefined = undefined;
-  /** Set while readFloatFrame draws: the defines every pass gets (FLOAT_TARGET and the measurement's). */
-  private floatTarget: Readonly<Record<string, boolean>> | null = null;
   private readonly canvas: HTMLCanvasElement;
   private readonly onStatus: (status: RendererStatus) => void;
   private readonly onFrame: () => void;
   private readonly context: ReturnType<typeof createContext>;
-  private readonly viewProjection = mat4.create();
-  private readonly normalMatrix = mat3.create();
-  private readonly light = vec3.create();
+  private readonly scratch = createDrawScratch();
 
   constructor(options: RendererOptions) {
     this.canvas = options.canvas;
@@ -142,7 +71,7 @@ export class Renderer {
     this.onStatus = options.onStatus ?? (() => {});
     this.onFrame = options.onFrame ?? (() => {});
     this.scene = options.scene;
-    this.replan();
+    this.plan = this.planFor(null);
     this.context = createContext(this.canvas, {
       onLost: () => {
         cancelAnimationFrame(this.pending);
@@ -165,7 +94,7 @@ export class Renderer {
     return this.context.gl;
   }
 
-  /** True while the last frame asked for could not be drawn for want of a texture. */
+  /** True while the last frame asked for could not be drawn for want of a texture or a mesh. */
   get isWaiting(): boolean {
     return this.waiting;
   }
@@ -176,13 +105,8 @@ export class Renderer {
 
   setScene(scene: Scene): void {
     this.scene = scene;
-    this.replan();
+    this.plan = this.planFor(null);
     this.requestFrame();
-  }
-
-  private replan(): void {
-    this.passes = plan(this.scene, this.floatTarget);
-    this.programKeys = this.passes.map((pass) => ProgramCache.keyOf(pass, this.fragment));
   }
 
   /**
@@ -194,17 +118,17 @@ export class Renderer {
   setFragment(fragment: ShaderFile, fallback?: ShaderFile): CompileAnswer | null {
     this.fragment = fragment;
     this.fallback = fallback;
-    this.replan();
+    this.plan = this.planFor(null);
     this.requestFrame();
     const gpu = this.gpu;
     if (!gpu || gpu.gl.isContextLost()) return null;
-    const lookups = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i], this.fallback));
+    const lookups = this.lookups(gpu, this.plan);
     const built = lookups.map((lookup) => lookup.entry).filter((entry): entry is ProgramEntry => entry !== null);
     const error = lookups.find((lookup) => lookup.error)?.error ?? null;
     return {
       error,
       warnings: error ? [] : built.flatMap((entry) => entry.warnings),
-      buildMs: lookups.find((lookup) => lookup.fresh)?.entry?.buildMs ?? null,
+      buildMs: built.reduce((sum, entry) => sum + entry.buildMs, 0),
       fallback: lookups.some((lookup) => lookup.fallback),
     };
   }
@@ -212,10 +136,7 @@ export class Renderer {
   /** Switches to other textures (a map the user brought): the old ones leave the GPU. */
   setSource(source: TextureSource): void {
     this.source = source;
-    const gpu = this.gpu;
-    if (gpu) {
-      gpu.textures.clear();
-    }
+    this.gpu?.textures.clear();
     this.requestFrame();
   }
 
@@ -228,122 +149,20 @@ export class Renderer {
     });
   }
 
-  dispose(): void {
-    cancelAnimationFrame(this.pending);
-    this.pending = 0;
+  /**
+   * A frame of the current scene with extra defines, for the measurements (src/measure/): it
+   * builds what it needs now and throws if a texture or mesh is still on its way. Nothing of it
+   * outlives the call: the next ordinary frame draws the scene as it is.
+   */
+  frame(options: FrameOptions = {}): Frame {
     const gpu = this.gpu;
-    if (gpu) {
-      gpu.geometries.dispose();
-      gpu.programs.dispose();
-      gpu.gl.deleteTexture(gpu.colour.texture);
-      gpu.textures.clear();
-      this.gpu = null;
-    }
-    this.context.dispose();
-  }
-
-  private init(gl: WebGL2RenderingContext): void {
-    const support = queryCompressionSupport(gl);
-    this.gpu = {
-      gl,
-      support,
-      geometries: new GeometryCache(gl),
-      programs: new ProgramCache(gl, [['tex_diffuse', UNIT.colour], ['tex_normals', UNIT.normals], ['tex_error', UNIT.error]]),
-      colour: uploadColourImage(gl, this.source.colour),
-      textures: new TextureCache(gl, support, () => this.stats.textureUploads++),
-    };
-    this.stats.textureUploads++;
-  }
-
-  private report(change: Partial<RendererStatus>): void {
-    this.status = { ...this.status, ...change };
-    this.onStatus(this.status);
-  }
-
-  /** Every texture the passes read (see TextureCache); null while one is still on its way. */
-  private texturesFor(gpu: GpuState): PassTextures[] | null {
-    return gpu.textures.forPasses(this.passes, this.source);
-  }
-
-  private draw(): void {
-    const gpu = this.gpu;
-    if (!gpu || gpu.gl.isContextLost()) return;
-    const textures = this.texturesFor(gpu);
-    const items = this.source.items(this.scene.mesh);
-    this.waiting = textures === null || items === null;
-    if (!textures || !items) return; // keep the last frame until the source brings what is missing
-    const lookups = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i], this.fallback));
-    const programs = lookups.map((lookup) => lookup.entry);
-    const fresh = lookups.find((lookup) => lookup.fresh)?.entry;
-    this.stats.programBuilds = gpu.programs.builds;
-    const next: RendererStatus = {
-      normalMaps: textures.map((t) => t.normalMap),
-      missingUniforms: [...new Set(this.passes.flatMap((pass, i) => (programs[i] ? missingUniforms(programs[i], pass.uniforms) : [])))],
-      error: lookups.find((lookup) => lookup.error)?.error ?? null,
-      fallback: lookups.some((lookup) => lookup.fallback),
-      warnings: programs.flatMap((entry) => entry?.warnings ?? []),
-      samplerClashes: programs.flatMap((entry) => (entry ? samplerClashes(entry.samplerUnits) : [])),
-      lastBuildMs: fresh ? fresh.buildMs : this.status.lastBuildMs,
-      contextLost: false,
-    };
-    if (!sameStatus(next, this.status)) this.report(next);
-    // Nothing that builds, not even an earlier version: draw nothing, keep the last frame.
-    if (programs.some((entry) => !entry)) return;
-
-    this.fitCanvas();
-    this.render(gpu, textures, items, programs as ProgramEntry[], this.canvas.width, this.canvas.height);
-    if (this.scene.effects.overlay) this.drawOverlay(gpu, items);
-    this.stats.frames++;
-    this.onFrame();
-  }
-
-  /** Draws every pass into the bound framebuffer. */
-  private render(gpu: GpuState, textures: PassTextures[], items: readonly DrawItem[], programs: ProgramEntry[], width: number, height: number): void {
-    const { gl } = gpu;
-    gl.viewport(0, 0, width, height);
-    gl.disable(gl.SCISSOR_TEST);
-    // A measurement's float target clears to zero, alpha 0: background no shaded pixel can be mistaken for.
-    if (this.floatTarget) gl.clearColor(0, 0, 0, 0);
-    else gl.clearColor(0.07, 0.08, 0.1, 1);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    gl.enable(gl.DEPTH_TEST);
-    gl.enable(gl.CULL_FACE);
-    gl.enable(gl.SCISSOR_TEST);
-    const { view } = this.scene;
-    viewProjection(this.viewProjection, view, width / Math.max(1, height));
-    lightDirection(this.light, view);
-    this.passes.forEach((pass, i) => {
-      const built = programs[i];
-      const x0 = Math.round(pass.from * width);
-      const x1 = Math.round(pass.to * width);
-      gl.scissor(x0, 0, x1 - x0, height);
-      gl.useProgram(built.program);
-      const u = built.uniforms;
-      gl.uniformMatrix4fv(u.get('u_viewProjection') ?? null, false, this.viewProjection);
-      gl.uniform3fv(u.get('u_lightDirection') ?? null, this.light);
-      gl.uniform1f(u.get('u_ambient') ?? null, AMBIENT);
-      if (pass.reads.colour) this.bind(UNIT.colour, gpu.colour.texture);
-      if (pass.reads.normalMap) this.bind(UNIT.normals, textures[i].normalMap?.texture ?? null);
-      if (pass.reads.errorImage) this.bind(UNIT.error, textures[i].errorImage?.texture ?? null);
-      for (const item of items) {
-        gl.uniformMatrix4fv(u.get('u_model') ?? null, false, item.model);
-        const normal = u.get('u_normalMatrix');
-        if (normal) gl.uniformMatrix3fv(normal, false, normalMatrixOf(this.normalMatrix, item.model));
-        gpu.geometries.mesh(item.geometry).draw();
-      }
-    });
-    gl.disable(gl.SCISSOR_TEST);
-  }
-
-  /** A function that draws the current plan now, for the measurements; throws if something is still on its way. */
-  private frameNow(gpu: GpuState): { frame: () => void; width: number; height: number } {
-    const textures = this.texturesFor(gpu);
-    const items = this.source.items(this.scene.mesh);
-    const programs = this.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, this.programKeys[i], this.fallback).entry);
-    if (!textures || !items || programs.some((p) => !p)) throw new Error('The scene is not ready to draw.');
-    this.fitCanvas();
+    if (!gpu) throw new Error('No GL context.');
+    const plan = this.planFor(options.defines ?? null);
+    const ready = this.ready(gpu, plan);
+    if (!ready || ready.programs.length < ready.lookups.length) throw new Error('The scene is not ready to draw.');
+    fitCanvas(this.canvas);
     const { width, height } = this.canvas;
-    return { frame: () => this.render(gpu, textures, items, programs as ProgramEntry[], width, height), width, height };
+    return { gl: gpu.gl, width, height, draw: () => drawPasses(gpu, plan.passes, ready, { view: this.scene.view, width, height, transparent: options.transparent ?? false }, this.scratch) };
   }
 
   /**
@@ -352,111 +171,61 @@ export class Renderer {
    * check: every value must be finite. The background reads (0, 0, 0, 0). Needs EXT_color_buffer_float.
    */
   readFloatFrame(extraDefines: Readonly<Record<string, boolean>> = {}): { width: number; height: number; data: Float32Array } {
+    const frame = this.frame({ defines: { FLOAT_TARGET: true, ...extraDefines }, transparent: true });
+    return { width: frame.width, height: frame.height, data: readFloatTarget(frame.gl, frame.width, frame.height, frame.draw) };
+  }
+
+  dispose(): void {
+    cancelAnimationFrame(this.pending);
+    this.pending = 0;
+    this.gpu?.dispose();
+    this.gpu = null;
+    this.context.dispose();
+  }
+
+  private planFor(extra: Readonly<Record<string, boolean>> | null): FramePlan {
+    return planFrame(this.scene, this.fragment, extra);
+  }
+
+  private init(gl: WebGL2RenderingContext): void {
+    this.gpu = new GpuResources(gl, this.source.colour, () => this.stats.textureUploads++);
+  }
+
+  private report(change: Partial<RendererStatus>): void {
+    this.status = { ...this.status, ...change };
+    this.onStatus(this.status);
+  }
+
+  private lookups(gpu: GpuResources, plan: FramePlan): ProgramLookup[] {
+    const lookups = plan.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, plan.keys[i], this.fallback));
+    this.stats.programBuilds = gpu.programs.builds;
+    return lookups;
+  }
+
+  /** Everything a frame of `plan` needs, or null while a texture or a mesh is on its way. */
+  private ready(gpu: GpuResources, plan: FramePlan): Ready | null {
+    const textures = gpu.textures.forPasses(plan.passes, this.source);
+    const items = this.source.items(this.scene.mesh);
+    if (!textures || !items) return null;
+    const lookups = this.lookups(gpu, plan);
+    const programs = lookups.map((lookup) => lookup.entry).filter((entry): entry is ProgramEntry => entry !== null);
+    return { textures, items, lookups, programs };
+  }
+
+  private draw(): void {
     const gpu = this.gpu;
-    if (!gpu) throw new Error('No GL context.');
-    const { gl } = gpu;
-    this.floatTarget = { FLOAT_TARGET: true, ...extraDefines };
-    this.replan();
-    try {
-      const { frame, width, height } = this.frameNow(gpu);
-      const data = readFloatTarget(gl, width, height, frame);
-      return { width, height, data };
-    } finally {
-      this.floatTarget = null;
-      this.replan();
-    }
+    if (!gpu || gpu.gl.isContextLost()) return;
+    const ready = this.ready(gpu, this.plan);
+    this.waiting = ready === null;
+    if (!ready) return; // keep the last frame until the source brings what is missing
+    const next = statusOf(this.plan.passes, ready.lookups, ready.textures, this.status);
+    if (!sameStatus(next, this.status)) this.report(next);
+    // Nothing that builds, not even the step's own shader: draw nothing, keep the last frame.
+    if (ready.programs.length < ready.lookups.length) return;
+    fitCanvas(this.canvas);
+    drawPasses(gpu, this.plan.passes, ready, { view: this.scene.view, width: this.canvas.width, height: this.canvas.height, transparent: false }, this.scratch);
+    if (this.scene.effects.overlay) gpu.overlay.draw(ready.items, this.scene.overlay, this.scratch.viewProjection, this.scene.effects.normalMatrix);
+    this.stats.frames++;
+    this.onFrame();
   }
-
-  /**
-   * GPU time of `draws` frames of the scene drawn with extra defines (an accuracy variant),
-   * into the canvas's framebuffer; the next ordinary frame redraws it.
-   */
-  async timeVariant(extraDefines: Readonly<Record<string, boolean>>, draws: number): Promise<Timing> {
-    const gpu = this.gpu;
-    if (!gpu) throw new Error('No GL context.');
-    // The variant's plan holds only while its draws are issued (synchronously); the wait for
-    // the query's result happens after the scene is back to normal.
-    const restore = () => {
-      this.floatTarget = null;
-      this.replan();
-    };
-    this.floatTarget = { ...extraDefines };
-    this.replan();
-    try {
-      const { frame } = this.frameNow(gpu);
-      frame(); // warm-up: uploads, compilation, caches
-      return await timeDraws(gpu.gl, () => {
-        for (let i = 0; i < draws; i++) frame();
-        restore();
-      });
-    } finally {
-      restore();
-      this.requestFrame();
-    }
-  }
-
-  /** Draws a frame now, outside the animation frame (for timing). */
-  drawNow(): void {
-    this.draw();
-  }
-
-  /** Draws a frame now and reads the canvas back in the same task (the buffer is not preserved). */
-  readCanvasPixels(): Uint8Array {
-    this.draw();
-    const gl = this.gl;
-    const pixels = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
-    gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    return pixels;
-  }
-
-  /** The tangent frames over the whole canvas, transformed the way the mesh's shader does. */
-  private drawOverlay(gpu: GpuState, items: readonly DrawItem[]): void {
-    const { gl } = gpu;
-    const { at, length, onTop } = this.scene.overlay;
-    const overlay = gpu.geometries.overlayProgram();
-    const u = overlay.uniforms;
-    gl.useProgram(overlay.program);
-    gl.uniformMatrix4fv(u.get('u_viewProjection') ?? null, false, this.viewProjection);
-    gl.uniform1f(u.get('u_length') ?? null, length);
-    if (onTop) gl.disable(gl.DEPTH_TEST);
-    for (const item of items) {
-      gl.uniformMatrix4fv(u.get('u_model') ?? null, false, item.model);
-      const normal = this.scene.effects.normalMatrix ? normalMatrixOf(this.normalMatrix, item.model) : mat3.fromMat4(this.normalMatrix, item.model);
-      gl.uniformMatrix3fv(u.get('u_normalMatrix') ?? null, false, normal);
-      gpu.geometries.overlay(item.geometry, at).draw();
-    }
-    gl.enable(gl.DEPTH_TEST);
-  }
-
-  private bind(unit: number, texture: WebGLTexture | null): void {
-    const gl = this.gl;
-    gl.activeTexture(gl.TEXTURE0 + unit);
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-  }
-
-  /** Matches the drawing buffer to the canvas's CSS size × devicePixelRatio. */
-  private fitCanvas(): void {
-    const ratio = window.devicePixelRatio || 1;
-    const width = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
-    const height = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
-    if (this.canvas.width !== width) this.canvas.width = width;
-    if (this.canvas.height !== height) this.canvas.height = height;
-  }
-}
-
-function plan(scene: Scene, extra: Readonly<Record<string, boolean>> | null = null): PlannedPass[] {
-  return planPasses(scene).map((pass) => {
-    const defines = extra ? { ...pass.defines, ...extra } : pass.defines;
-    return { ...pass, defines, key: defineLines(defines).join('\n') };
-  });
-}
-
-/** Warnings compared by what they say, not by count: another cached program may warn as often about something else. */
-const warningText = (warnings: readonly Diagnostic[]) => warnings.map((w) => `${w.at?.file ?? ''}:${w.at?.line ?? ''}:${w.message}`).join('\n');
-
-function sameStatus(a: RendererStatus, b: RendererStatus): boolean {
-  return a.error === b.error && a.fallback === b.fallback && a.contextLost === b.contextLost && a.lastBuildMs === b.lastBuildMs &&
-    warningText(a.warnings) === warningText(b.warnings) && a.samplerClashes.join('|') === b.samplerClashes.join('|') &&
-    a.normalMaps.length === b.normalMaps.length && a.normalMaps.every((t, i) => t === b.normalMaps[i]) &&
-    a.missingUniforms.join('\n') === b.missingUniforms.join('\n');
 }

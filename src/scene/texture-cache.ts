@@ -8,7 +8,7 @@ import { uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } 
 import type { DDSImage } from '../texture/dds';
 import type { NormalFormat } from '../texture/normal-formats';
 import type { Pass } from './scene';
-import type { TextureSource } from './renderer';
+import type { TextureSource } from './texture-source';
 
 export interface PassTextures {
   normalMap: UploadedTexture | null;
@@ -56,8 +56,9 @@ export class TextureCache {
   private cached<T>(cache: Map<NormalFormat, { image: T; texture: UploadedTexture }>, format: NormalFormat, image: T, upload: () => UploadedTexture): UploadedTexture {
     const entry = cache.get(format);
     if (entry?.image === image) return entry.texture;
-    if (entry) this.gl.deleteTexture(entry.texture.texture);
+    // Upload first: if it throws, the cache still holds a live texture, never a deleted one.
     const texture = upload();
+    if (entry) this.gl.deleteTexture(entry.texture.texture);
     cache.set(format, { image, texture });
     this.onUpload();
     return texture;

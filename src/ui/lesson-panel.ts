@@ -84,6 +84,10 @@ export class LessonPanel {
     return this.step;
   }
 
+  currentLanguage(): Language {
+    return this.language;
+  }
+
   attachEditor(create: (options: ShaderEditorOptions) => ShaderEditor): void {
     const parent = byId('editor', HTMLDivElement);
     parent.replaceChildren();

@@ -109,3 +109,20 @@ export function formatViewQuery(state: ViewState, extra: Readonly<Record<string,
   const query = params.toString().replace(/%2C/g, ',');
   return query ? `?${query}` : '';
 }
+
+/** Everything a link carries: the view, effects and maps, and the mesh, the step and the language. */
+export interface LinkState extends ViewState {
+  mesh: MeshName;
+  /** The step's id; the default step is left out. */
+  step: string;
+  defaultStep: string;
+  language: string;
+}
+
+/** The whole query for the page's state: the one place the URL is written from. */
+export function formatLink(state: LinkState): string {
+  const extra: Record<string, string> = state.step === state.defaultStep ? {} : { step: state.step };
+  if (state.mesh !== 'cube') extra.mesh = state.mesh;
+  extra.lang = state.language;
+  return formatViewQuery(state, extra);
+}

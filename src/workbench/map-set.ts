@@ -7,7 +7,7 @@
  * `given` files (the lesson's own DXT1 maps) are drawn at once, before anything is measured;
  * the measurement still encodes, so the page can show what the encode costs.
  */
-import type { RGBAImage } from '../scene/renderer';
+import type { RGBAImage } from '../texture/rgba-image';
 import { readDDS, type DDSImage } from '../texture/dds';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { VariantResult } from './analyse';
@@ -34,7 +34,8 @@ export interface MapSetOptions {
 
 const keyOf = (format: NormalFormat, quality: EncodeQuality) => `${format}:${quality}`;
 
-export class MapSet {
+/** Dispatches 'change' when a variant lands, fails or makes progress, or the effort changes. */
+export class MapSet extends EventTarget {
   readonly name: string;
   width: number;
   height: number;
@@ -49,8 +50,6 @@ export class MapSet {
   private readonly failures = new Map<string, string>();
   /** The variant being made and how far along, for the progress bar. */
   progress: { format: NormalFormat; quality: EncodeQuality; fraction: number } | null = null;
-  /** Called when a variant lands, fails or makes progress. */
-  onChange: () => void = () => {};
 
   /** A map from a file someone brought: decoded in the Worker first, to learn its size. */
   static async open(client: EncoderClient, options: Omit<MapSetOptions, 'width' | 'height' | 'file'> & { file: SourceFile }): Promise<MapSet> {
@@ -63,12 +62,17 @@ export class MapSet {
   }
 
   constructor(private readonly client: EncoderClient, options: MapSetOptions) {
+    super();
     this.name = options.name;
     this.width = options.width;
     this.height = options.height;
     this.effort = options.quality;
     this.source = { key: this, file: options.file };
     this.given = new Map(Object.entries(options.given ?? {}).map(([format, bytes]) => [format as NormalFormat, readDDS(bytes)]));
+  }
+
+  private changed(): void {
+    this.dispatchEvent(new Event('change'));
   }
 
   get quality(): EncodeQuality {
@@ -78,7 +82,7 @@ export class MapSet {
   /** Changes the effort of what is drawn; the variants of the other effort stay measured. */
   setQuality(quality: EncodeQuality): void {
     this.effort = quality;
-    this.onChange();
+    this.changed();
   }
 
   /**
@@ -146,12 +150,12 @@ export class MapSet {
     const key = keyOf(format, quality);
     this.working = key;
     this.progress = { format, quality, fraction: 0 };
-    this.onChange();
+    this.changed();
     try {
       const result = await this.client.analyse(this.source, format, quality, {
         onProgress: (fraction) => {
           this.progress = { format, quality, fraction };
-          this.onChange();
+          this.changed();
         },
       });
       this.variants.set(key, { ...result, quality, image: readDDS(result.dds) });
@@ -162,7 +166,7 @@ export class MapSet {
       this.cancelled = false;
       this.working = null;
       this.progress = null;
-      this.onChange();
+      this.changed();
       void this.pump();
     }
   }

@@ -1,0 +1,80 @@
+/**
+ * The controls beside the cube, bound to the store both ways: each control writes its part of
+ * the scene, and every change of the scene is shown back in every control (a link, a step or a
+ * cost-panel point may change them too).
+ */
+import { DEFAULT_VIEW, EFFECT_NAMES, type EffectName, type View } from '../scene/scene';
+import { MESH_NAMES, type MeshName } from '../scene/meshes';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { byId } from '../ui/dom';
+import { attachOrbit } from '../ui/orbit';
+import { attachDivider } from '../ui/split-view';
+import type { Store } from './store';
+
+const MESH_LABELS: Record<MeshName, string> = { cube: 'The lesson’s cube', 'scaled-cube': 'The cube, scaled non-uniformly', sphere: 'Sphere', 'torus-knot': 'Torus knot', 'hard-cases': 'Hard cases' };
+
+export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
+  const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
+  const meshSelect = byId('mesh', HTMLSelectElement);
+  const overlayAt = byId('overlay-at', HTMLSelectElement);
+  const overlayLength = byId('overlay-length', HTMLInputElement);
+  const overlayOnTop = byId('overlay-on-top', HTMLInputElement);
+  const leftSelect = byId('map-left', HTMLSelectElement);
+  const rightSelect = byId('map-right', HTMLSelectElement);
+  const azimuth = byId('light-azimuth', HTMLInputElement);
+  const elevation = byId('light-elevation', HTMLInputElement);
+  const azimuthValue = byId('light-azimuth-value', HTMLOutputElement);
+  const elevationValue = byId('light-elevation-value', HTMLOutputElement);
+
+  meshSelect.replaceChildren(...MESH_NAMES.map((name) => new Option(MESH_LABELS[name], name)));
+  for (const select of [leftSelect, rightSelect]) {
+    const options = NORMAL_FORMAT_NAMES.map((format) => new Option(NORMAL_FORMATS[format].label, format));
+    if (select === rightSelect) options.push(new Option('none (no split)', 'none'));
+    select.replaceChildren(...options);
+  }
+
+  const setView = (view: View) => store.update((scene) => ({ ...scene, view }));
+  const divider = attachDivider({
+    divider: byId('divider', HTMLDivElement),
+    track: canvas,
+    onChange: (fraction) => store.update((scene) => ({ ...scene, maps: { ...scene.maps, divider: fraction } })),
+  });
+
+  const show = () => {
+    const { scene, passes } = store.state;
+    for (const [name, box] of effectBoxes) box.checked = scene.effects[name];
+    effectBoxes.get('errorView')!.disabled = !scene.effects.normalMap;
+    leftSelect.value = scene.maps.left;
+    rightSelect.value = scene.maps.right ?? 'none';
+    meshSelect.value = scene.mesh;
+    overlayAt.value = scene.overlay.at;
+    overlayLength.value = String(scene.overlay.length);
+    overlayOnTop.checked = scene.overlay.onTop;
+    azimuth.value = String(Math.round(scene.view.lightAzimuth));
+    elevation.value = String(Math.round(scene.view.lightElevation));
+    azimuthValue.textContent = azimuth.value;
+    elevationValue.textContent = elevation.value;
+    divider.show(passes.length > 1 ? passes[0].to : null);
+  };
+  store.subscribe(show);
+
+  for (const [name, box] of effectBoxes) {
+    box.addEventListener('change', () => store.update((scene) => ({ ...scene, effects: { ...scene.effects, [name]: box.checked } })));
+  }
+  meshSelect.addEventListener('change', () => store.update((scene) => {
+    const mesh = meshSelect.value as MeshName;
+    // The hard cases stand in a row: look at them from the front, from further away.
+    const view = mesh === 'hard-cases' ? { ...scene.view, yaw: 0, pitch: 0, distance: 11 } : scene.view;
+    return { ...scene, mesh, view, effects: { ...scene.effects, normalMatrix: mesh === 'hard-cases' || scene.effects.normalMatrix } };
+  }));
+  overlayAt.addEventListener('change', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, at: overlayAt.value as 'vertices' | 'faces' } })));
+  overlayLength.addEventListener('input', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, length: Number(overlayLength.value) } })));
+  overlayOnTop.addEventListener('change', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, onTop: overlayOnTop.checked } })));
+  leftSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: leftSelect.value as NormalFormat } })));
+  rightSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, right: rightSelect.value === 'none' ? null : (rightSelect.value as NormalFormat) } })));
+  azimuth.addEventListener('input', () => setView({ ...store.scene.view, lightAzimuth: Number(azimuth.value) }));
+  elevation.addEventListener('input', () => setView({ ...store.scene.view, lightElevation: Number(elevation.value) }));
+  byId('reset-view', HTMLButtonElement).addEventListener('click', () => setView({ ...DEFAULT_VIEW }));
+  attachOrbit({ element: canvas, getView: () => store.scene.view, onChange: setView });
+  show();
+}

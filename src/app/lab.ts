@@ -1,0 +1,24 @@
+/**
+ * `window.normalMapLab`: the page's handle for tests and for curious students in the devtools
+ * console, defined here once.
+ */
+import type { MeasureLab, CostResult, MeasureOptions } from '../measure/run';
+import type { ThreeComparison } from '../measure/three-compare';
+import type { LessonPanel } from '../ui/lesson-panel';
+
+export interface Lab extends MeasureLab {
+  /** performance.now() of the first lit frame, or null before it. */
+  firstFrameAt: number | null;
+  editorReady: boolean;
+  lesson: LessonPanel;
+  /** The cost-of-accuracy measurement (loaded on first use). */
+  measure(options?: MeasureOptions): Promise<CostResult[]>;
+  /** The same scene in three.js: pixel difference and frame-time ratio (loaded on first use). */
+  compareWithThree(): Promise<ThreeComparison>;
+}
+
+declare global {
+  interface Window {
+    normalMapLab?: Lab;
+  }
+}

@@ -1,0 +1,212 @@
+/**
+ * The lesson page, assembled: the state from the link, the lesson panel and its editor, the
+ * renderer, the controls, the workbench, the cost panel, the URL and the debugging handle.
+ * Every change goes through the store; the renderer draws one frame per change.
+ */
+import { ASSETS } from '../assets/manifest';
+import { decodeShare, ShareError } from '../editor/share';
+import { ContextUnavailableError } from '../gl/context';
+import { fetchAsset, loadColourTexture } from '../load-assets';
+import { DEFAULT_STEP, languageFrom, LANGUAGES, stepById, type Language } from '../lesson/steps';
+import { MeshLibrary } from '../scene/mesh-library';
+import { Renderer, type TextureSource } from '../scene/renderer';
+import { defaultScene, type Scene } from '../scene/scene';
+import { attachCostPanel } from '../ui/cost-panel';
+import { byId } from '../ui/dom';
+import { LessonPanel } from '../ui/lesson-panel';
+import { parseViewQuery } from '../ui/url-state';
+import { renderLegend } from '../ui/workbench-panel';
+import { EncoderClient } from '../workbench/encoder-client';
+import { MapSet } from '../workbench/map-set';
+import { bindControls } from './controls';
+import { EditorLoader } from './editor-loader';
+import type { Lab } from './lab';
+import { PageStatus } from './page-status';
+import { Store } from './store';
+import { syncUrl } from './url-sync';
+import { Workbench } from './workbench';
+
+/** The state a link asks for, with what it asked for that could not be had. */
+function fromLink(status: PageStatus): { scene: Scene; step: ReturnType<typeof stepById> & object; language: Language; sharedText: string | null; shareProblem: string | null } {
+  const parsed = parseViewQuery(location.search);
+  for (const text of parsed.problems) status.add({ kind: 'warning', text });
+  const step = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
+  if (parsed.step !== null && !stepById(parsed.step)) status.add({ kind: 'warning', text: 'Ignored step: not a step of the lesson.' });
+  const language = LANGUAGES.includes(parsed.language as Language) ? (parsed.language as Language) : languageFrom(navigator.languages ?? [navigator.language]);
+  const scene: Scene = {
+    ...defaultScene(),
+    mesh: parsed.mesh,
+    view: parsed.view,
+    // A step brings its own effects and maps unless the link names them.
+    effects: parsed.given.effects ? parsed.effects : { ...parsed.effects, ...step.effects, mistake: false },
+    maps: parsed.given.maps ? parsed.maps : { ...step.maps },
+  };
+  let sharedText: string | null = null;
+  let shareProblem: string | null = null;
+  try {
+    sharedText = decodeShare(location.hash);
+  } catch (error) {
+    shareProblem = error instanceof ShareError ? error.message : 'The shared shader in this link could not be read.';
+  }
+  return { scene, step, language, sharedText, shareProblem };
+}
+
+export function startLesson(): void {
+  const store = new Store(defaultScene());
+  const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
+  const link = fromLink(status);
+  store.setScene(link.scene);
+  /** The renderer once it exists; 'none' when this browser has no WebGL2. */
+  let renderer: Renderer | 'none' | null = null;
+  const lesson = new LessonPanel({
+    step: link.step,
+    language: link.language,
+    sharedText: link.sharedText,
+    onStep: (step) => store.update((scene) => ({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps }, variant: undefined })),
+    onLanguage: () => url.now(),
+    onCompile: (step, text) => {
+      if (renderer === 'none') return 'no-webgl2';
+      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: step.shader }) ?? 'context-lost';
+    },
+  });
+  if (link.shareProblem) lesson.addNote({ kind: 'warning', text: `${link.shareProblem} The step’s own shader is shown.` });
+  const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: lesson.currentLanguage() }));
+  const editor = new EditorLoader(lesson);
+  renderLegend(byId('legend-bar', HTMLDivElement), byId('legend-ticks', HTMLDivElement));
+  status.setWorking('Loading the textures…');
+
+  startRenderer(store, status, lesson, editor).then((made) => {
+    renderer = made;
+  }).catch((error: unknown) => {
+    status.setWorking(null);
+    if (error instanceof ContextUnavailableError) {
+      renderer = 'none';
+      status.add({ kind: 'error', text: `${error.message} So nothing is drawn here; the lesson's text and the editor still work. Try a current browser, or turn on its hardware acceleration.` });
+      // The debugging handle still answers what there is (the lesson, no frame); the rest says why it is missing.
+      const present = { firstFrameAt: null, editorReady: editor.ready, lesson };
+      editor.onReady(() => (present.editorReady = true));
+      window.normalMapLab ??= new Proxy(present, {
+        get(target, key) {
+          if (key in target) return target[key as keyof typeof present];
+          throw new ContextUnavailableError(`normalMapLab.${String(key)}: there is no renderer without WebGL2.`);
+        },
+      }) as unknown as Lab;
+    } else {
+      status.add({ kind: 'error', text: error instanceof Error ? error.message : String(error) });
+    }
+    lesson.compileNow();
+    editor.load();
+  });
+}
+
+async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader): Promise<Renderer> {
+  const canvas = byId('view', HTMLCanvasElement);
+  const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
+  const [colour, bc1, bc1xy] = await Promise.all([loadColourTexture(), fetchAsset(ASSETS.normalBC1), fetchAsset(ASSETS.normalBC1XY)]);
+  const builtIn = new MapSet(client, {
+    name: 'wavy',
+    width: 512,
+    height: 512,
+    quality: byId('quality', HTMLSelectElement).value as 'fast' | 'high',
+    // The exact surface, as `npm run assets` encodes it: the measured DXT1 variants are the committed files.
+    file: () => Promise.resolve({ kind: 'wavy', name: 'wavy', width: 512, height: 512 }),
+    given: { bc1, 'bc1-xy': bc1xy },
+  });
+  const meshes = new MeshLibrary((name, error) => {
+    if (error) status.add({ kind: 'error', text: `The ${name} mesh could not be built: ${error.message}` });
+    else renderer.requestFrame();
+  });
+  const source = (set: MapSet): TextureSource => ({
+    colour,
+    normalMap: (format) => set.normalMap(format),
+    errorImage: (format) => set.errorImage(format),
+    items: (mesh) => meshes.items(mesh),
+  });
+  status.setWorking(null);
+  // The renderer calls back only from later tasks (frames, context events), by when `lab` exists.
+  const renderer: Renderer = new Renderer({
+    canvas,
+    source: source(builtIn),
+    scene: store.scene,
+    onStatus: (next) => {
+      status.setRenderer(next);
+      lesson.showStatus(next);
+      // No frame is coming for now: the student needs the editor to see why and to fix it.
+      if (next.contextLost || (next.error && !next.fallback)) editor.load();
+    },
+    onFrame: () => {
+      if (lab.firstFrameAt !== null) return;
+      lab.firstFrameAt = performance.now();
+      performance.mark('first-lit-frame');
+      editor.load(); // the editor is not needed for the first picture: it loads once the cube is on screen
+      registerOffline(status);
+    },
+  });
+  const lab: Lab = {
+    renderer,
+    scene: () => store.scene,
+    setScene: (scene) => store.setScene(scene),
+    maps: () => workbench.maps,
+    firstFrameAt: null,
+    editorReady: editor.ready,
+    lesson,
+    measure: async (options) => (await import('../measure/run')).measureCosts(lab, options),
+    compareWithThree: async () => (await import('../measure/run')).measureAgainstThree(lab),
+  };
+  editor.onReady(() => (lab.editorReady = true));
+  window.normalMapLab = lab;
+  const workbench = new Workbench({
+    client,
+    builtIn,
+    store,
+    onAdopt: (set) => renderer.setSource(source(set)),
+    // A frame only when this set has something new to draw: idle stays idle.
+    onVariant: (set, always) => {
+      if (always || renderer.isWaiting || set.progress === null) renderer.requestFrame();
+    },
+  });
+  store.subscribe(({ scene }) => renderer.setScene(scene));
+  lesson.compileNow();
+  bindControls(store, canvas);
+  attachCostPanel((options) => lab.measure(options), (result) => {
+    if (!result) return store.update((scene) => ({ ...scene, variant: undefined }));
+    if (result.kind === 'texture' && workbench.maps.quality !== result.quality) workbench.setEffort(result.quality);
+    store.update((scene) => ({ ...scene, mesh: result.mesh, effects: { ...scene.effects, ...result.effects }, maps: { left: result.format, right: null, divider: 0.5 }, variant: result.defines }));
+  });
+  bindMapInputs(canvas, (file) => void workbench.bring(file));
+  new ResizeObserver(() => renderer.requestFrame()).observe(canvas);
+  workbench.render();
+  // The numbers of what is on screen; the other formats wait for "Measure every format".
+  workbench.requestShown(builtIn);
+  return renderer;
+}
+
+/** The file input and dropping a file on the cube both bring a map. */
+function bindMapInputs(canvas: HTMLCanvasElement, bring: (file: File) => void): void {
+  const fileInput = byId('map-file', HTMLInputElement);
+  fileInput.addEventListener('change', () => {
+    const file = fileInput.files?.[0];
+    if (file) bring(file);
+    fileInput.value = '';
+  });
+  const viewport = canvas.parentElement ?? canvas;
+  viewport.addEventListener('dragover', (event) => event.preventDefault());
+  viewport.addEventListener('drop', (event) => {
+    event.preventDefault();
+    const file = event.dataTransfer?.files[0];
+    if (file) bring(file);
+  });
+}
+
+/**
+ * Offline after this visit: the service worker precaches the whole site (a no-op in `npm run
+ * dev`). A new version waits until every tab of the lesson is closed, so nothing reloads under a student.
+ */
+function registerOffline(status: PageStatus): void {
+  void import('virtual:pwa-register').then(({ registerSW }) => registerSW({
+    immediate: true,
+    onNeedRefresh: () => status.add({ kind: 'info', text: 'A newer version of the lesson is ready: it is used the next time the lesson is opened.' }),
+    // Offline use is an extra (private windows and some browsers refuse service workers): say so quietly.
+    onRegisterError: (error: unknown) => console.info(`The lesson will not work offline: ${error instanceof Error ? error.message : String(error)}`),
+  }));
+}

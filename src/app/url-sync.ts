@@ -1,0 +1,26 @@
+/**
+ * One URL sync: the whole query is written from the state (scene, step, language) after each
+ * change settles, with history.replaceState (no history entry per drag); the hash (a shared
+ * shader) is kept.
+ */
+import { DEFAULT_STEP, type Language, type Step } from '../lesson/steps';
+import { formatLink } from '../ui/url-state';
+import type { Store } from './store';
+
+const SETTLE_MS = 200;
+
+export function syncUrl(store: Store, lesson: () => { step: Step; language: Language }): { now(): void } {
+  let timer = 0;
+  const write = () => {
+    const { step, language } = lesson();
+    const { scene } = store.state;
+    const query = formatLink({ ...scene, mesh: scene.mesh, step: step.id, defaultStep: DEFAULT_STEP, language });
+    history.replaceState(null, '', `${location.pathname}${query}${location.hash}`);
+  };
+  const later = () => {
+    clearTimeout(timer);
+    timer = window.setTimeout(write, SETTLE_MS);
+  };
+  store.subscribe(later);
+  return { now: later };
+}

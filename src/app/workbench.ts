@@ -1,0 +1,170 @@
+/**
+ * The workbench controller: which map set is drawn (the built-in one, or one the user brought
+ * and that has been adopted), bringing a map (read, encoded, adopted), the effort, "measure
+ * every format", Cancel, and the workbench's part of the page (numbers, tilt table, error
+ * pictures, the work line and its messages). A working state shows only while its work runs;
+ * when it ends, is cancelled or fails, the messages say so once.
+ */
+import type { Pass } from '../scene/scene';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
+import { byId, showMessages } from '../ui/dom';
+import type { Message } from '../ui/messages';
+import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } from '../ui/workbench-panel';
+import { EncoderCancelled, type EncoderClient } from '../workbench/encoder-client';
+import { MapSet } from '../workbench/map-set';
+import type { SourceFile } from '../workbench/protocol';
+import type { Store } from './store';
+
+export interface WorkbenchOptions {
+  client: EncoderClient;
+  builtIn: MapSet;
+  store: Store;
+  /** The set to draw changed (a map was adopted): the renderer takes its textures. */
+  onAdopt(set: MapSet): void;
+  /** Something of the current set changed that may need a frame; `always` when the effort changed. */
+  onVariant(set: MapSet, always?: boolean): void;
+}
+
+export class Workbench {
+  private current: MapSet;
+  /** A map someone brought: being read (`opening`), then encoded (`incoming`) until adopted. */
+  private opening: string | null = null;
+  private incoming: MapSet | null = null;
+  private notes: Message[] = [];
+  private readonly work = byId('work', HTMLDivElement);
+  private readonly progress = byId('progress', HTMLProgressElement);
+  private readonly workLabel = byId('work-label', HTMLSpanElement);
+  private readonly effort = byId('quality', HTMLSelectElement);
+
+  constructor(private readonly options: WorkbenchOptions) {
+    this.current = options.builtIn;
+    this.watch(options.builtIn);
+    options.store.subscribe(() => {
+      this.requestShown(this.incoming ?? this.current);
+      this.render();
+    });
+    this.effort.addEventListener('change', () => this.setEffort(this.effort.value as EncodeQuality));
+    byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => this.current.request(format)));
+    byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
+  }
+
+  get maps(): MapSet {
+    return this.current;
+  }
+
+  /** The effort the page asks for: the select's. */
+  get quality(): EncodeQuality {
+    return this.effort.value as EncodeQuality;
+  }
+
+  /** Changes the effort of what is drawn (and of what is encoded from now on). */
+  setEffort(quality: EncodeQuality): void {
+    this.effort.value = quality;
+    this.current.setQuality(quality);
+    this.requestShown(this.current);
+    this.options.onVariant(this.current, true);
+  }
+
+  /** What is on screen is asked for: the variants the passes draw, at the current effort. */
+  requestShown(set: MapSet, passes: readonly Pass[] = this.options.store.state.passes): void {
+    for (const pass of passes) if (pass.format) set.request(pass.format);
+  }
+
+  /** Reads, encodes and then shows a map someone brought; the maps on screen stay until it is ready. */
+  async bring(file: File): Promise<void> {
+    this.notes = [];
+    this.incoming?.cancel();
+    this.incoming = null;
+    this.opening = file.name;
+    this.render();
+    const isDDS = /\.dds$/i.test(file.name);
+    try {
+      const source: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer() };
+      const set = await MapSet.open(this.options.client, { name: file.name, file: source, quality: this.quality });
+      if (this.opening !== file.name) return; // cancelled, or another file came since
+      this.incoming = set;
+      this.watch(set);
+      this.requestShown(set);
+    } catch (error) {
+      if (!(error instanceof EncoderCancelled)) {
+        this.note({ kind: 'error', text: `${file.name} could not be used: ${error instanceof Error ? error.message : String(error)} The previous maps stay.` });
+      }
+    } finally {
+      if (this.opening === file.name) this.opening = null;
+      this.render();
+    }
+  }
+
+  /** Stops whatever the bar shows: a map being brought and the current maps' measurements. */
+  cancel(): void {
+    const name = this.incoming?.name ?? this.opening;
+    this.incoming?.cancel();
+    this.current.cancel();
+    this.options.client.cancel(); // also a file still being read
+    if (name) this.note({ kind: 'info', text: `Cancelled ${name}; the previous maps stay.` });
+    else this.note({ kind: 'info', text: `Cancelled the measurement of ${this.current.name}; ask again with “Measure every format”.` });
+    this.incoming = null;
+    this.opening = null;
+    this.render();
+  }
+
+  private note(message: Message): void {
+    if (!this.notes.some((note) => note.text === message.text)) this.notes = [...this.notes, message];
+  }
+
+  private watch(set: MapSet): void {
+    set.addEventListener('change', () => {
+      if (set === this.current) this.options.onVariant(set);
+      for (const format of NORMAL_FORMAT_NAMES) {
+        const failure = set.failure(format);
+        if (failure) this.note({ kind: 'error', text: `${NORMAL_FORMATS[format].label} of ${set.name}: ${failure}` });
+      }
+      if (set === this.incoming) this.adoptIfReady(set);
+      this.render();
+    });
+  }
+
+  /** A map someone brought replaces the current one once both sides' formats are made. */
+  private adoptIfReady(set: MapSet): void {
+    const wanted = this.options.store.state.passes.map((pass) => pass.format).filter((f): f is NormalFormat => f !== null);
+    if (wanted.some((format) => set.failure(format))) {
+      this.incoming = null;
+      this.note({ kind: 'error', text: `${set.name} could not be encoded; the previous maps stay.` });
+      return;
+    }
+    if (wanted.every((format) => set.variant(format))) {
+      this.incoming = null;
+      this.current = set;
+      this.options.onAdopt(set);
+      this.requestShown(set);
+      this.note({ kind: 'info', text: `Now showing ${set.name} (${set.width}×${set.height}).` });
+    }
+  }
+
+  /** The workbench's part of the page, from the current state. */
+  render(): void {
+    const { scene, passes } = this.options.store.state;
+    const maps = this.current;
+    byId('label-left', HTMLParagraphElement).textContent = scene.effects.normalMap ? sideLabel(maps, scene.maps.left) : '';
+    byId('label-right', HTMLParagraphElement).textContent = passes.length > 1 && scene.maps.right ? sideLabel(maps, scene.maps.right) : '';
+    renderNumbers(byId('numbers', HTMLTableElement), maps);
+    byId('gain', HTMLParagraphElement).textContent = gainSentence(maps);
+    renderTilt(byId('tilt', HTMLTableElement), maps);
+    drawErrorPicture(byId('error-left', HTMLCanvasElement), byId('error-left-caption', HTMLElement), maps, scene.maps.left);
+    drawErrorPicture(byId('error-right', HTMLCanvasElement), byId('error-right-caption', HTMLElement), maps, scene.maps.right);
+    const busy = this.incoming ?? maps;
+    this.work.hidden = !busy.progress && !this.opening;
+    if (this.work.hidden) {
+      this.workLabel.textContent = ''; // the work ended: what became of it is in the messages below
+      this.progress.value = 0;
+    } else if (this.opening && !this.incoming) {
+      this.progress.removeAttribute('value'); // indeterminate while the Worker decodes the file
+      this.workLabel.textContent = `Reading ${this.opening}…`;
+    } else if (busy.progress) {
+      const { format, quality, fraction } = busy.progress;
+      this.progress.value = fraction;
+      this.workLabel.textContent = `${this.incoming ? `Encoding ${this.incoming.name}` : 'Encoding'}: ${NORMAL_FORMATS[format].label}, ${quality} effort, ${Math.round(fraction * 100)} %`;
+    }
+    showMessages(byId('work-messages', HTMLUListElement), this.notes);
+  }
+}

@@ -1,0 +1,118 @@
+/**
+ * One frame of a scene, in two halves: the plan (pure: the passes with their #defines and their
+ * program-cache keys, computed once per change of scene or shader) and the drawing (the GL calls
+ * of every pass into whatever framebuffer is bound, given programs and textures that are ready).
+ */
+import { mat3, mat4, vec3 } from 'gl-matrix';
+import { defineLines } from '../shader/compose';
+import type { ShaderFile } from '../shader/lesson-shaders';
+import { lightDirection, viewProjection } from './camera';
+import type { GpuResources } from './gpu-resources';
+import { normalMatrixOf, type DrawItem } from './meshes';
+import { ProgramCache, type ProgramEntry, type ProgramLookup } from './program-cache';
+import { planPasses, type Pass, type Scene, type View } from './scene';
+import type { PassTextures } from './texture-cache';
+
+/** The light the lesson adds everywhere, so faces turned away from the light are not black. */
+const AMBIENT = 0.12;
+
+export interface PlannedPass extends Pass {
+  /** The #define text: the program cache's key for the defines. */
+  key: string;
+}
+
+/** The passes of a scene with their program-cache keys for one fragment shader. */
+export interface FramePlan {
+  passes: PlannedPass[];
+  keys: string[];
+}
+
+/** What a frame needs, all present: the textures and meshes, and the program lookups of each pass. */
+export interface Ready {
+  textures: PassTextures[];
+  items: readonly DrawItem[];
+  lookups: ProgramLookup[];
+  /** The programs that built, in pass order; fewer than `lookups` when a pass has none to draw with. */
+  programs: ProgramEntry[];
+}
+
+/** A frame of the scene with extra defines, ready to draw into whatever framebuffer is bound. */
+export interface Frame {
+  gl: WebGL2RenderingContext;
+  width: number;
+  height: number;
+  draw(): void;
+}
+
+export interface FrameOptions {
+  /** Defines every pass gets on top of its own (an accuracy variant, FLOAT_TARGET, GBUFFER). */
+  defines?: Readonly<Record<string, boolean>>;
+  /** Clear to transparent black, which no shaded pixel can be mistaken for (measurement targets). */
+  transparent?: boolean;
+}
+
+/** The scene's passes, each with `extra` defines on top of its own, keyed for `fragment`. */
+export function planFrame(scene: Scene, fragment: ShaderFile, extra: Readonly<Record<string, boolean>> | null): FramePlan {
+  const passes = planPasses(scene).map((pass) => {
+    const defines = extra ? { ...pass.defines, ...extra } : pass.defines;
+    return { ...pass, defines, key: defineLines(defines).join('\n') };
+  });
+  return { passes, keys: passes.map((pass) => ProgramCache.keyOf(pass, fragment)) };
+}
+
+/** Matrices a frame computes, held so drawing allocates nothing. */
+export interface DrawScratch {
+  viewProjection: mat4;
+  normalMatrix: mat3;
+  light: vec3;
+}
+
+export function createDrawScratch(): DrawScratch {
+  return { viewProjection: mat4.create(), normalMatrix: mat3.create(), light: vec3.create() };
+}
+
+/**
+ * Draws every pass into the bound framebuffer, each scissored to its strip of the canvas, with
+ * only the textures it reads bound (unit 0 colour, 1 normals, 2 error).
+ */
+export function drawPasses(
+  gpu: GpuResources,
+  passes: readonly PlannedPass[],
+  ready: Ready,
+  target: { view: View; width: number; height: number; transparent: boolean },
+  scratch: DrawScratch,
+): void {
+  const { gl } = gpu;
+  const { width, height } = target;
+  gl.viewport(0, 0, width, height);
+  gl.disable(gl.SCISSOR_TEST);
+  if (target.transparent) gl.clearColor(0, 0, 0, 0);
+  else gl.clearColor(0.07, 0.08, 0.1, 1);
+  gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+  gl.enable(gl.DEPTH_TEST);
+  gl.enable(gl.CULL_FACE);
+  gl.enable(gl.SCISSOR_TEST);
+  viewProjection(scratch.viewProjection, target.view, width / Math.max(1, height));
+  lightDirection(scratch.light, target.view);
+  passes.forEach((pass, i) => {
+    const built = ready.programs[i];
+    const x0 = Math.round(pass.from * width);
+    const x1 = Math.round(pass.to * width);
+    gl.scissor(x0, 0, x1 - x0, height);
+    gl.useProgram(built.program);
+    const u = built.uniforms;
+    gl.uniformMatrix4fv(u.get('u_viewProjection') ?? null, false, scratch.viewProjection);
+    gl.uniform3fv(u.get('u_lightDirection') ?? null, scratch.light);
+    gl.uniform1f(u.get('u_ambient') ?? null, AMBIENT);
+    if (pass.reads.colour) gpu.bind('colour', gpu.colour.texture);
+    if (pass.reads.normalMap) gpu.bind('normals', ready.textures[i].normalMap?.texture ?? null);
+    if (pass.reads.errorImage) gpu.bind('error', ready.textures[i].errorImage?.texture ?? null);
+    for (const item of ready.items) {
+      gl.uniformMatrix4fv(u.get('u_model') ?? null, false, item.model);
+      const normal = u.get('u_normalMatrix');
+      if (normal) gl.uniformMatrix3fv(normal, false, normalMatrixOf(scratch.normalMatrix, item.model));
+      gpu.geometries.mesh(item.geometry).draw();
+    }
+  });
+  gl.disable(gl.SCISSOR_TEST);
+}

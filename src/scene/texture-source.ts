@@ -1,0 +1,16 @@
+/** Where the renderer gets its CPU-side textures and meshes; it keeps them, to rebuild after a context loss. */
+import type { DDSImage } from '../texture/dds';
+import type { NormalFormat } from '../texture/normal-formats';
+import type { RGBAImage } from '../texture/rgba-image';
+import type { DrawItem, MeshName } from './meshes';
+
+export interface TextureSource {
+  /** The colour texture, already flipped for GL (v = 0 at the bottom). */
+  colour: TexImageSource & { width: number; height: number };
+  /** A normal map, or null while it is on its way (whoever brings it then asks for a frame). A pure read. */
+  normalMap(format: NormalFormat): DDSImage | null;
+  /** The per-texel error of a normal map as a colour ramp, or null while it is on its way. A pure read. */
+  errorImage(format: NormalFormat): RGBAImage | null;
+  /** What a mesh name draws, or null while it is being built (three.js loads on demand). */
+  items(mesh: MeshName): readonly DrawItem[] | null;
+}
