@@ -39,7 +39,7 @@ async function decodeOnGPU(page: Page, texture: OracleTexture): Promise<number[]
       gl.compileShader(s);
       return s;
     };
-    const program = gl.createProgram()!;
+    const program = gl.createProgram();
     gl.attachShader(program, shader(gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }'));
     gl.attachShader(program, shader(gl.FRAGMENT_SHADER, '#version 300 es\nprecision highp float; uniform sampler2D map; out vec4 colour; void main() { colour = texelFetch(map, ivec2(gl_FragCoord.xy), 0); }'));
     gl.linkProgram(program);
