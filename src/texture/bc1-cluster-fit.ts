@@ -38,7 +38,8 @@ function splitTable(fourColour: boolean): Float64Array {
   const a1 = fourColour ? 2 / 3 : 1 / 2, a2 = fourColour ? 1 / 3 : 1 / 2;
   const b1 = 1 - a1, b2 = 1 - a2;
   const rows: number[] = [];
-  // Three-colour mode is the four-colour split with its two middle runs merged (j = k).
+  // Three-colour mode is the four-colour split with its two middle runs merged (j = k). The
+  // order is the search's loop order; a split with no solvable fit gets 1/det = 0 (score 0).
   for (let i = 0; i <= 16; i++) {
     for (let j = i; j <= 16; j++) {
       for (let k = j; k <= (fourColour ? 16 : j); k++) {
@@ -47,7 +48,7 @@ function splitTable(fourColour: boolean): Float64Array {
         const B = n1 + n2 * b1 * b1 + n3 * b2 * b2;
         const C = n2 * a1 * b1 + n3 * a2 * b2;
         const det = A * B - C * C;
-        if (det > 1e-9) rows.push(3 * i, 3 * j, 3 * k, A, B, 2 * C, 1 / det);
+        rows.push(A, B, 2 * C, det > 1e-9 ? 1 / det : 0);
       }
     }
   }
@@ -92,30 +93,38 @@ export function clusterFit(
   const table = fourColour ? FOUR : THREE;
   const a1 = fourColour ? 2 / 3 : 1 / 2, a2 = fourColour ? 1 / 3 : 1 / 2;
   const Tr = P[48], Tg = P[49], Tb = P[50];
-  const count = table.length / 7;
-  for (let s = 0; s < count; s++) {
-    const o = 7 * s;
-    const ir = table[o], jr = table[o + 1], kr = table[o + 2];
-    const A = table[o + 3], B = table[o + 4], C2 = table[o + 5], inverse = table[o + 6];
-    // x0 = Σ α x, x1 = Σ (1 − α) x = Σx − x0 per channel, from the prefix sums.
-    const x0r = P[ir] + a1 * (P[jr] - P[ir]) + a2 * (P[kr] - P[jr]);
-    const x0g = P[ir + 1] + a1 * (P[jr + 1] - P[ir + 1]) + a2 * (P[kr + 1] - P[jr + 1]);
-    const x0b = P[ir + 2] + a1 * (P[jr + 2] - P[ir + 2]) + a2 * (P[kr + 2] - P[jr + 2]);
-    const x1r = Tr - x0r, x1g = Tg - x0g, x1b = Tb - x0b;
-    // At the least-squares optimum the error is Σx² − e0·x0 − e1·x1: maximise
-    // e0·x0 + e1·x1 = (B·x0² − 2C·x0·x1 + A·x1²) / det.
-    const score = (w0 * (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r)
-      + w1 * (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
-      + w2 * (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * inverse;
-    if (score > scores[capacity - 1]) {
-      let t = capacity - 1;
-      while (t > 0 && scores[t - 1] < score) {
-        scores[t] = scores[t - 1];
-        splits[3 * t] = splits[3 * t - 3]; splits[3 * t + 1] = splits[3 * t - 2]; splits[3 * t + 2] = splits[3 * t - 1];
-        t--;
+  let o = 0;
+  for (let i = 0; i <= 16; i++) {
+    const ir = 3 * i;
+    for (let j = i; j <= 16; j++) {
+      const jr = 3 * j;
+      // x0 = Σ α x = P[i] + a1·(P[j] − P[i]) + a2·(P[k] − P[j]) = u + a2·P[k], per channel;
+      // x1 = Σ (1 − α) x = Σx − x0.
+      const ur = P[ir] + a1 * (P[jr] - P[ir]) - a2 * P[jr];
+      const ug = P[ir + 1] + a1 * (P[jr + 1] - P[ir + 1]) - a2 * P[jr + 1];
+      const ub = P[ir + 2] + a1 * (P[jr + 2] - P[ir + 2]) - a2 * P[jr + 2];
+      const kEnd = fourColour ? 16 : j;
+      for (let k = j; k <= kEnd; k++, o += 4) {
+        const kr = 3 * k;
+        const x0r = ur + a2 * P[kr], x0g = ug + a2 * P[kr + 1], x0b = ub + a2 * P[kr + 2];
+        const x1r = Tr - x0r, x1g = Tg - x0g, x1b = Tb - x0b;
+        const A = table[o], B = table[o + 1], C2 = table[o + 2];
+        // At the least-squares optimum the error is Σx² − e0·x0 − e1·x1: maximise
+        // e0·x0 + e1·x1 = (B·x0² − 2C·x0·x1 + A·x1²) / det.
+        const score = (w0 * (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r)
+          + w1 * (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
+          + w2 * (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * table[o + 3];
+        if (score > scores[capacity - 1]) {
+          let t = capacity - 1;
+          while (t > 0 && scores[t - 1] < score) {
+            scores[t] = scores[t - 1];
+            splits[3 * t] = splits[3 * t - 3]; splits[3 * t + 1] = splits[3 * t - 2]; splits[3 * t + 2] = splits[3 * t - 1];
+            t--;
+          }
+          scores[t] = score;
+          splits[3 * t] = i; splits[3 * t + 1] = j; splits[3 * t + 2] = k;
+        }
       }
-      scores[t] = score;
-      splits[3 * t] = ir / 3; splits[3 * t + 1] = jr / 3; splits[3 * t + 2] = kr / 3;
     }
   }
   const b1 = 1 - a1, b2 = 1 - a2;
@@ -128,6 +137,7 @@ export function clusterFit(
     const B = n1 + n2 * b1 * b1 + n3 * b2 * b2;
     const C = n2 * a1 * b1 + n3 * a2 * b2;
     const det = A * B - C * C;
+    if (!(det > 1e-9)) break; // only unsolvable splits are left (all texels alike)
     for (let c = 0; c < 3; c++) {
       const x0 = P[3 * i + c] + a1 * (P[3 * j + c] - P[3 * i + c]) + a2 * (P[3 * k + c] - P[3 * j + c]);
       const x1 = P[48 + c] - x0;

@@ -104,11 +104,15 @@ let single6: Uint8Array | undefined;
  * magnifies a steep texel's error by about 1/z, so the Z-stripped metric weighs it more.
  */
 const WORST_WEIGHT: Readonly<Record<Exclude<BC1Metric, 'rgb'>, number>> = { normal: 4, 'normal-xy': 6 };
-const ALPHA_FOUR = [1, 0, 2 / 3, 1 / 3];
-const ALPHA_THREE = [1, 0, 1 / 2, 0];
 /** Masks and one-step increments of the red, green and blue fields of a 565 code. */
 const FIELD_MASKS = [0xf800, 0x07e0, 0x001f];
 const FIELD_UNITS = [0x0800, 0x0020, 0x0001];
+/**
+ * `high` with the mean objective gives a block back to `fast`'s when its worst texel is beyond
+ * this (radians) and beyond `fast`'s worst: measured on the real maps of bench:encode, this
+ * keeps the worst texel near libsquish's for a mean that moves in the fourth digit.
+ */
+const WORST_GUARD = (45 * Math.PI) / 180;
 /** How many of the cluster fit's best splits `high` quantises and measures, per mode. */
 const CLUSTER_CANDIDATES = 4;
 /** 8-bit channel value → component of the unpacked normal, c / 255 · 2 − 1. */
@@ -129,12 +133,15 @@ export class BC1BlockEncoder {
   private readonly indices = new Uint8Array(16);
   private readonly bestIndices = new Uint8Array(16);
   private readonly fastIndices = new Uint8Array(16);
+  /** Per index: Σr, Σg, Σb and the count, for the least-squares refit. */
+  private readonly indexSums = new Float64Array(16);
   private readonly e0 = new Float64Array(3);
   private readonly e1 = new Float64Array(3);
   /** Texels' positions along the principal axis (for cluster fit). */
   private readonly projections = new Float64Array(16);
   private readonly scratch = createClusterScratch(CLUSTER_CANDIDATES);
   private bestError = Infinity;
+  private worstAngle = 0;
   private bestColour0 = 0;
   private bestColour1 = 0;
 
@@ -168,7 +175,7 @@ export class BC1BlockEncoder {
     } else {
       // `fast`: the inset axis and one refit, in four-colour mode (normal maps almost never gain
       // from three colours). `high` starts with exactly these, so it has `fast`'s block to beat.
-      this.principalAxisEndpoints(texels, 1 / 16);
+      this.principalAxisEndpoints(texels, 1 / 16, 3);
       this.fitMode(texels, true, 1);
       if (this.quality === 'high') this.encodeHigh(texels);
     }
@@ -176,25 +183,29 @@ export class BC1BlockEncoder {
   }
 
   private encodeHigh(texels: Float32Array): void {
-    const fast0 = this.bestColour0, fast1 = this.bestColour1;
+    const fast0 = this.bestColour0, fast1 = this.bestColour1, fastError = this.bestError;
     this.fastIndices.set(this.bestIndices);
     this.leastSquaresFrom(this.bestIndices, texels, true);
     this.fitMode(texels, true, 5);
+    this.principalAxisEndpoints(texels, 1 / 16, 8);
     this.clusterCandidates(texels, true);
     if (!this.fourColourOnly) {
-      this.principalAxisEndpoints(texels, 0);
+      this.principalAxisEndpoints(texels, 0, 8);
       this.fitMode(texels, false, 6);
       this.clusterCandidates(texels, false);
     }
     this.searchNeighbours(texels);
     // The chord is not quite the angle: compare with `fast`'s block in exact angles, so that
-    // `high`'s sum of angles is never the larger one.
+    // `high`'s sum of angles is never the larger one. And a block whose worst texel goes past
+    // WORST_GUARD and past `fast`'s worst is not worth its mean: one texel that far off shows.
     if (this.metric !== 'rgb' && this.objective === 'mean' && (fast0 !== this.bestColour0 || fast1 !== this.bestColour1)) {
       const high = this.exactAngles(this.bestColour0, this.bestColour1, this.bestIndices);
+      const highWorst = this.worstAngle;
       const fast = this.exactAngles(fast0, fast1, this.fastIndices);
-      if (fast < high) {
+      if (fast < high || highWorst > Math.max(WORST_GUARD, this.worstAngle)) {
         this.bestColour0 = fast0;
         this.bestColour1 = fast1;
+        this.bestError = fastError;
         this.bestIndices.set(this.fastIndices);
       }
     }
@@ -229,21 +240,26 @@ export class BC1BlockEncoder {
   }
 
   /**
-   * Starts from the endpoints in e0/e1, then refits them by least squares for the indices they
-   * give, up to `refits` times, in one block mode. Every pair tried competes for the best.
+   * Tries the endpoints in e0/e1 in one block mode; if they make the best block so far, refits
+   * them by least squares for its indices, up to `refits` times while that keeps winning. A
+   * pair that loses is not refitted: measured, its refits seldom win, and `high` tries many.
    */
   private fitMode(texels: Float32Array, fourColour: boolean, refits: number): void {
-    let error = this.considerEndpoints(texels, fourColour, false);
-    for (let k = 0; k < refits; k++) {
-      if (!this.leastSquaresFrom(this.indices, texels, fourColour)) return;
-      const refitted = this.considerEndpoints(texels, fourColour, false);
-      if (!(refitted < error)) return;
-      error = refitted;
+    let before = this.bestError;
+    this.considerEndpoints(texels, fourColour, true);
+    for (let k = 0; k < refits && this.bestError < before; k++) {
+      if (!this.leastSquaresFrom(this.bestIndices, texels, fourColour)) return;
+      before = this.bestError;
+      this.considerEndpoints(texels, fourColour, true);
     }
   }
 
-  /** Ends of the principal axis of the texels, pulled in by `inset` of the range at each end. */
-  private principalAxisEndpoints(texels: Float32Array, inset: number): void {
+  /**
+   * Ends of the principal axis of the texels, pulled in by `inset` of the range at each end,
+   * after `steps` of power iteration (from the start chosen below, three already give the axis
+   * within a degree or two; `high` refines it for its cluster fit).
+   */
+  private principalAxisEndpoints(texels: Float32Array, inset: number, steps: number): void {
     const w = this.weights;
     let mr = 0, mg = 0, mb = 0;
     for (let i = 0; i < 48; i += 3) {
@@ -262,7 +278,7 @@ export class BC1BlockEncoder {
     let ar = rr, ag = rg, ab = rb;
     if (rg * rg + gg * gg + gb * gb > ar * ar + ag * ag + ab * ab) { ar = rg; ag = gg; ab = gb; }
     if (rb * rb + gb * gb + bb * bb > ar * ar + ag * ag + ab * ab) { ar = rb; ag = gb; ab = bb; }
-    for (let k = 0; k < 8; k++) {
+    for (let k = 0; k < steps; k++) {
       const nr = rr * ar + rg * ag + rb * ab;
       const ng = rg * ar + gg * ag + gb * ab;
       const nb = rb * ar + gb * ag + bb * ab;
@@ -293,24 +309,29 @@ export class BC1BlockEncoder {
    * Σ‖αᵢ·e0 + (1−αᵢ)·e1 − xᵢ‖², solved per channel. False when the indices leave it singular.
    */
   private leastSquaresFrom(indices: Uint8Array, texels: Float32Array, fourColour: boolean): boolean {
-    const alphaOf = fourColour ? ALPHA_FOUR : ALPHA_THREE;
-    let aa = 0, bb = 0, ab = 0;
-    let p0 = 0, p1 = 0, p2 = 0, q0 = 0, q1 = 0, q2 = 0;
+    // Sums and counts per index first; the normal equations are then a few products of them.
+    const sums = this.indexSums;
+    sums.fill(0);
     for (let i = 0; i < 16; i++) {
-      if (!fourColour && indices[i] === 3) continue; // black is fixed, not fitted
-      const alpha = alphaOf[indices[i]];
-      const beta = 1 - alpha;
-      aa += alpha * alpha; bb += beta * beta; ab += alpha * beta;
-      const r = texels[3 * i], g = texels[3 * i + 1], b = texels[3 * i + 2];
-      p0 += alpha * r; p1 += alpha * g; p2 += alpha * b;
-      q0 += beta * r; q1 += beta * g; q2 += beta * b;
+      const o = 4 * indices[i];
+      sums[o] += texels[3 * i]; sums[o + 1] += texels[3 * i + 1]; sums[o + 2] += texels[3 * i + 2]; sums[o + 3]++;
     }
+    // α per index: 1, 0, 2/3, 1/3 (four colours) or 1, 0, 1/2 and black, which is fixed (three).
+    const a2 = fourColour ? 2 / 3 : 1 / 2, a3 = fourColour ? 1 / 3 : 0;
+    const n0 = sums[3], n1 = sums[7], n2 = sums[11], n3 = fourColour ? sums[15] : 0;
+    const aa = n0 + n2 * a2 * a2 + n3 * a3 * a3;
+    const bb = n1 + n2 * (1 - a2) * (1 - a2) + n3 * (1 - a3) * (1 - a3);
+    const ab = n2 * a2 * (1 - a2) + n3 * a3 * (1 - a3);
     const det = aa * bb - ab * ab;
     if (!(Math.abs(det) > 1e-9)) return false;
     const x0 = this.e0, x1 = this.e1;
-    x0[0] = (bb * p0 - ab * q0) / det; x1[0] = (aa * q0 - ab * p0) / det;
-    x0[1] = (bb * p1 - ab * q1) / det; x1[1] = (aa * q1 - ab * p1) / det;
-    x0[2] = (bb * p2 - ab * q2) / det; x1[2] = (aa * q2 - ab * p2) / det;
+    for (let c = 0; c < 3; c++) {
+      const s3 = fourColour ? sums[12 + c] : 0;
+      const p = sums[c] + a2 * sums[8 + c] + a3 * s3;
+      const q = sums[4 + c] + (1 - a2) * sums[8 + c] + (1 - a3) * s3;
+      x0[c] = (bb * p - ab * q) / det;
+      x1[c] = (aa * q - ab * p) / det;
+    }
     return true;
   }
 
@@ -466,17 +487,20 @@ export class BC1BlockEncoder {
     return total + this.worstWeight * worst;
   }
 
-  /** Σ of the exact angles (radians) of a pair with its indices. */
+  /** Σ of the exact angles (radians) of a pair with its indices; the largest to worstAngle. */
   private exactAngles(colour0: number, colour1: number, indices: Uint8Array): number {
     this.fillPalette(colour0, colour1);
     this.unpackEntries(4);
     const e = this.entryNormals, t = this.targets;
-    let total = 0;
+    let total = 0, worst = 0;
     for (let i = 0; i < 16; i++) {
       const k = 3 * indices[i];
       const d = t[3 * i] * e[k] + t[3 * i + 1] * e[k + 1] + t[3 * i + 2] * e[k + 2];
-      total += Math.acos(Math.min(1, Math.max(-1, d)));
+      const angle = Math.acos(Math.min(1, Math.max(-1, d)));
+      total += angle;
+      if (angle > worst) worst = angle;
     }
+    this.worstAngle = worst;
     return total;
   }
 

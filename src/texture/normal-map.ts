@@ -19,18 +19,25 @@ export interface NormalField {
 export function encodeNormalsRGBA8(field: NormalField, options: { zeroBlue?: boolean } = {}): Uint8Array {
   const { width, height, normals } = field;
   const rgba = new Uint8Array(width * height * 4);
-  for (let i = 0; i < width * height; i++) {
-    rgba[4 * i] = toByte(normals[3 * i]);
-    rgba[4 * i + 1] = toByte(normals[3 * i + 1]);
-    rgba[4 * i + 2] = options.zeroBlue ? 0 : toByte(normals[3 * i + 2]);
+  const zeroBlue = options.zeroBlue === true;
+  for (let i = 0, n = width * height; i < n; i++) {
+    // toByte, inlined: this pass runs before every encode.
+    let x = (normals[3 * i] * 0.5 + 0.5) * 255, y = (normals[3 * i + 1] * 0.5 + 0.5) * 255;
+    x = x < 0 ? 0 : x > 255 ? 255 : x; y = y < 0 ? 0 : y > 255 ? 255 : y;
+    rgba[4 * i] = Math.round(x);
+    rgba[4 * i + 1] = Math.round(y);
+    if (zeroBlue) {
+      rgba[4 * i + 2] = 0;
+    } else {
+      let z = (normals[3 * i + 2] * 0.5 + 0.5) * 255;
+      z = z < 0 ? 0 : z > 255 ? 255 : z;
+      rgba[4 * i + 2] = Math.round(z);
+    }
     rgba[4 * i + 3] = 255;
   }
   return rgba;
 }
 
-function toByte(c: number): number {
-  return Math.min(255, Math.max(0, Math.round((c * 0.5 + 0.5) * 255)));
-}
 
 /**
  * Decodes RGBA8 back to unit normals, the way the shader does: ×2−1, then either normalise
