@@ -1,28 +1,96 @@
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
 import { ASSET_DIR, buildAssetFiles } from '../../scripts/make-assets';
-import { ASSETS } from '../../src/assets/manifest';
+import { builtInMapImages, builtInNormals } from '../../src/assets/built-in';
+import { ASSETS, BUILT_IN_MAPS, containerOf, manifestFiles, TEXTURE_NOT_SHIPPED } from '../../src/assets/manifest';
 import { wavyNormalAt, wavyNormals } from '../../src/assets/wavy';
-import { readDDS } from '../../src/texture/dds';
+import { encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS } from '../../src/texture/normal-formats';
 import { normalMipChain } from '../../src/texture/normal-map';
+import { readTextureFile, sniffContainer } from '../../src/texture/texture-file';
 
-describe('the committed assets', () => {
-  const built = buildAssetFiles();
+const committed = (name: string) => new Uint8Array(readFileSync(join(ASSET_DIR, name)));
 
-  it.each(Object.values(ASSETS))('%s is reproduced byte for byte by `npm run assets`', (name) => {
-    const committed = new Uint8Array(readFileSync(join(ASSET_DIR, name)));
-    const fresh = built.get(name)!;
-    expect(fresh.byteLength).toBe(committed.byteLength);
-    expect(Buffer.compare(Buffer.from(fresh), Buffer.from(committed))).toBe(0);
+/**
+ * The formats whose files this test encodes again. ETC2 RGB's `high` encoder takes about a minute
+ * per 512 map (two ETC2 formats × three maps: several minutes), so its files are not re-encoded
+ * here; tests/unit/assets-figures.test.ts still decodes and measures them, and `npm run assets`
+ * remakes them.
+ */
+const REBUILT = NORMAL_FORMAT_NAMES.filter((format) => NORMAL_FORMATS[format].texture !== 'etc2-rgb');
+
+describe('the manifest', () => {
+  it('names files that are all committed, and nothing else is in public/assets', () => {
+    const named = manifestFiles().sort();
+    expect(new Set(named).size).toBe(named.length);
+    expect(readdirSync(ASSET_DIR).sort()).toEqual(named);
   });
 
-  it('the DDS maps are BC1 with a full mip chain down to 1×1', () => {
-    for (const name of [ASSETS.normalBC1, ASSETS.normalBC1XY]) {
-      const image = readDDS(built.get(name)!);
-      expect(image).toMatchObject({ format: 'bc1', width: 512, height: 512 });
-      expect(image.levels).toHaveLength(10);
-      expect(image.levels.at(-1)).toMatchObject({ width: 1, height: 1 });
+  it('lists every format for every map, with a texture file in the container that holds it', () => {
+    for (const map of BUILT_IN_MAPS) {
+      for (const format of NORMAL_FORMAT_NAMES) {
+        const texture = map.textures[format];
+        if (TEXTURE_NOT_SHIPPED.has(format)) expect(texture).toBeNull();
+        else expect(texture).toBe(`${map.id}-${format}.${containerOf(format)}`);
+        expect(map.errorImage[format]).toBe(`${map.id}-${format}-error.png`);
+      }
+    }
+  });
+
+  it('keeps the names the page used before it (the wavy map’s)', () => {
+    const wavy = BUILT_IN_MAPS.find((m) => m.id === 'wavy')!;
+    expect(ASSETS).toEqual({ normalSource: wavy.normalSource, colour: wavy.colour, normalBC1: wavy.textures.bc1, normalBC1XY: wavy.textures['bc1-xy'] });
+    expect(ASSETS).toEqual({ normalSource: 'wavy-normal.png', colour: 'stone-color.png', normalBC1: 'wavy-bc1.dds', normalBC1XY: 'wavy-bc1-xy.dds' });
+  });
+});
+
+describe('the committed assets', () => {
+  const built = buildAssetFiles({ formats: REBUILT });
+  const names = [...built.keys()];
+
+  it('the rebuilt set covers every map’s sources and every format but ETC2 RGB', () => {
+    for (const map of BUILT_IN_MAPS) {
+      expect(names).toContain(map.normalSource);
+      expect(names).toContain(map.colour);
+      for (const format of REBUILT) expect(names).toContain(map.errorImage[format]);
+    }
+    expect(REBUILT.length).toBeGreaterThanOrEqual(NORMAL_FORMAT_NAMES.length - 2);
+  });
+
+  it.each(names)('%s is reproduced byte for byte by `npm run assets`', (name) => {
+    const fresh = built.get(name)!;
+    const file = committed(name);
+    expect(fresh.byteLength).toBe(file.byteLength);
+    expect(Buffer.compare(Buffer.from(fresh), Buffer.from(file))).toBe(0);
+  });
+
+  it('every texture is 512×512 in its format with a full mip chain down to 1×1', () => {
+    for (const map of BUILT_IN_MAPS) {
+      for (const format of NORMAL_FORMAT_NAMES) {
+        const name = map.textures[format];
+        if (!name) continue;
+        const bytes = committed(name);
+        expect(sniffContainer(bytes)).toBe(containerOf(format));
+        const image = readTextureFile(bytes);
+        expect(image).toMatchObject({ format: NORMAL_FORMATS[format].texture, width: 512, height: 512 });
+        expect(image.levels).toHaveLength(10);
+        expect(image.levels.at(-1)).toMatchObject({ width: 1, height: 1 });
+      }
+    }
+  });
+
+  it('the RGBA8 texture the page makes from builtInNormals is the lossless PNG at level 0', () => {
+    for (const map of BUILT_IN_MAPS) {
+      const level0 = encodeNormalMap(builtInNormals(map.id), { format: 'rgba8', mips: false }).levels[0].data;
+      const png = PNG.sync.read(Buffer.from(committed(map.normalSource)));
+      expect(Buffer.compare(Buffer.from(level0), png.data)).toBe(0);
+    }
+  });
+
+  it('builtInNormals gives the normals the files were made from, without the colour', () => {
+    for (const id of ['tiles', 'rock'] as const) {
+      expect(Buffer.compare(Buffer.from(builtInNormals(id, 64).normals.buffer), Buffer.from(builtInMapImages(id, 64).normals.normals.buffer))).toBe(0);
     }
   });
 });
