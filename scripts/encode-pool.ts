@@ -93,6 +93,7 @@ export async function encodeOnThreads(field: NormalField, options: PoolEncodeOpt
             return;
           }
           progress[message.result.band] = 1;
+          report();
           results.push(message.result);
           feed(worker);
         });
