@@ -10,7 +10,8 @@
  * - planar: the least-squares plane through the texels, channel by channel, rounded to 676;
  *   `high` moves each of its nine values one step at a time while it helps;
  * - T and H: the texels split in two along their principal axis, each half's mean a 444 colour,
- *   every distance (`high` also a second split and a one-step search on both colours).
+ *   every distance (`high` also a 2-means split, then a one-step search on both colours of the
+ *   best T and the best H, with the neighbouring distances).
  *
  * What "error" means follows the BC1 encoder (bc1-encoder.ts): `rgb` is the weighted squared
  * colour error; `normal` is 1 − cos of the angle between the source normal and the decoded
@@ -195,10 +196,10 @@ export class ETC2BlockEncoder {
   /** Sum + worst-weighted error of one sub-block with base (8-bit) and table; indices to `indices`. */
   private subBlockScore(texels: readonly number[], r: number, g: number, b: number, table: number, indices?: Uint8Array): number {
     const [small, large] = ETC_INTENSITY[table];
-    const offsets = [small, large, -small, -large];
     const colours = this.colours;
     for (let k = 0; k < 4; k++) {
-      colours[3 * k] = clamp255(r + offsets[k]); colours[3 * k + 1] = clamp255(g + offsets[k]); colours[3 * k + 2] = clamp255(b + offsets[k]);
+      const m = k === 0 ? small : k === 1 ? large : k === 2 ? -small : -large;
+      colours[3 * k] = clamp255(r + m); colours[3 * k + 1] = clamp255(g + m); colours[3 * k + 2] = clamp255(b + m);
     }
     this.setEntries(colours, 4);
     let total = 0, worst = 0;
@@ -238,7 +239,7 @@ export class ETC2BlockEncoder {
     return best;
   }
 
-  /** `high`: one code step per channel at a time, with every table, while the score falls. */
+  /** `high`: one code step per channel at a time, with the neighbouring tables, while the score falls. */
   private searchSubBlock(texels: readonly number[], bits: 4 | 5, fit: SubFit): SubFit {
     const extend = bits === 4 ? extend4 : extend5;
     const max = (1 << bits) - 1;
@@ -250,7 +251,8 @@ export class ETC2BlockEncoder {
           const base: [number, number, number] = [...fit.base];
           base[c] += step;
           if (base[c] < 0 || base[c] > max) continue;
-          for (let t = 0; t < 8; t++) {
+          const around = fit.table;
+          for (let t = Math.max(0, around - 1); t <= Math.min(7, around + 1); t++) {
             const score = this.subBlockScore(texels, extend(base[0]), extend(base[1]), extend(base[2]), t);
             if (score < fit.score) { fit = { base, table: t, score }; improved = true; }
           }
@@ -333,23 +335,44 @@ export class ETC2BlockEncoder {
       codes[3 + c] = quantise(table, o + 4 * bx);
       codes[6 + c] = quantise(table, o + 4 * by);
     }
-    let error = this.packPlanar(codes);
-    if (this.quality !== 'high') return;
-    for (let round = 0; round < 8; round++) {
-      let improved = false;
-      for (let k = 0; k < 9; k++) {
-        if (this.metric === 'normal-xy' && k % 3 === 2) continue;
-        const max = k % 3 === 1 ? 127 : 63;
-        for (const step of [-1, 1]) {
-          const was = codes[k];
-          if (was + step < 0 || was + step > max) continue;
-          codes[k] = was + step;
-          const e = this.packPlanar(codes);
-          if (e < error) { error = e; improved = true; } else codes[k] = was;
+    if (this.quality === 'high') {
+      // Scored from the plane's texels directly; only the result is packed and decoded.
+      let error = this.planarScore(codes);
+      for (let round = 0; round < 8; round++) {
+        let improved = false;
+        for (let k = 0; k < 9; k++) {
+          if (this.metric === 'normal-xy' && k % 3 === 2) continue;
+          const max = k % 3 === 1 ? 127 : 63;
+          for (const step of [-1, 1]) {
+            const was = codes[k];
+            if (was + step < 0 || was + step > max) continue;
+            codes[k] = was + step;
+            const e = this.planarScore(codes);
+            if (e < error) { error = e; improved = true; } else codes[k] = was;
+          }
         }
+        if (!improved) break;
       }
-      if (!improved) break;
     }
+    this.packPlanar(codes);
+  }
+
+  /** The error of the planar block with these codes, as decodeETC2Block would decode it. */
+  private planarScore(codes: Int32Array): number {
+    const o = [extend6(codes[0]), extend7(codes[1]), extend6(codes[2])];
+    const h = [extend6(codes[3]), extend7(codes[4]), extend6(codes[5])];
+    const v = [extend6(codes[6]), extend7(codes[7]), extend6(codes[8])];
+    let total = 0, worst = 0;
+    for (let i = 0; i < 16; i++) {
+      const x = i & 3, y = i >> 2;
+      const r = clamp255((x * (h[0] - o[0]) + y * (v[0] - o[0]) + 4 * o[0] + 2) >> 2);
+      const g = clamp255((x * (h[1] - o[1]) + y * (v[1] - o[1]) + 4 * o[1] + 2) >> 2);
+      const b = clamp255((x * (h[2] - o[2]) + y * (v[2] - o[2]) + 4 * o[2] + 2) >> 2);
+      const e = this.texelError(i, r, g, b);
+      total += e;
+      if (e > worst) worst = e;
+    }
+    return total + this.worstWeight * worst;
   }
 
   private packPlanar(codes: Int32Array): number {
@@ -365,6 +388,9 @@ export class ETC2BlockEncoder {
   private tryTH(): void {
     const split = this.principalSplit();
     const splits = this.quality === 'high' ? [split, this.kMeansSplit(split)] : [split];
+    const scoreT = (a: number[], b: number[], d: number) => this.scoreT(a, b, d);
+    const scoreH = (a: number[], b: number[], d: number) => this.scoreH(a, b, d);
+    let bestT: PairFit | null = null, bestH: PairFit | null = null;
     for (const groups of splits) {
       const means = [0, 1].map((g) => {
         const m = [0, 0, 0];
@@ -374,9 +400,47 @@ export class ETC2BlockEncoder {
       });
       if (!means[0] || !means[1]) continue;
       const [a, b] = means as number[][];
-      if (this.modes.has('T')) { this.fitT(a, b); this.fitT(b, a); }
-      if (this.modes.has('H')) this.fitH(a, b);
+      if (this.modes.has('T')) {
+        bestT = better(bestT, everyDistance(a, b, scoreT));
+        bestT = better(bestT, everyDistance(b, a, scoreT));
+      }
+      if (this.modes.has('H')) bestH = better(bestH, everyDistance(a, b, scoreH));
     }
+    if (bestT) {
+      if (this.quality === 'high') bestT = this.stepSearch(bestT, scoreT);
+      this.packT(bestT.a, bestT.b, bestT.d);
+    }
+    if (bestH) {
+      if (this.quality === 'high') bestH = this.stepSearch(bestH, scoreH);
+      this.packH(bestH.a, bestH.b, bestH.d);
+    }
+  }
+
+  /**
+   * `high`: moves one 4-bit channel of either colour one step at a time, with the distances
+   * next to the current one, while the score falls. Scores come from the paint colours; only
+   * the winner is packed and checked by decoding it.
+   */
+  private stepSearch(start: PairFit, score: (a: number[], b: number[], d: number) => number): PairFit {
+    let best = start;
+    for (let round = 0; round < 4; round++) {
+      const from = best;
+      for (let k = 0; k < 6; k++) {
+        if (this.metric === 'normal-xy' && k % 3 === 2) continue;
+        for (const step of [-1, 1]) {
+          const a = [...from.a], b = [...from.b];
+          const colour = k < 3 ? a : b;
+          colour[k % 3] += step;
+          if (colour[k % 3] < 0 || colour[k % 3] > 15) continue;
+          for (let d = Math.max(0, from.d - 1); d <= Math.min(7, from.d + 1); d++) {
+            const e = score(a, b, d);
+            if (e < best.score) best = { a, b, d, score: e };
+          }
+        }
+      }
+      if (best === from) break;
+    }
+    return best;
   }
 
   /** Texels on either side of the mean along the principal axis (group 0 or 1). */
@@ -427,53 +491,13 @@ export class ETC2BlockEncoder {
     return groups;
   }
 
-  /** T mode: `a` alone, `b` with b ± d, every distance; `high` adds a one-step search. */
-  private fitT(a: number[], b: number[]): void {
-    this.fitPair(a, b, (ca, cb, d) => this.scoreT(ca, cb, d), (ca, cb, d) => this.packT(ca, cb, d));
-  }
-
-  /** H mode: a ± d and b ± d, every distance (the order of a and b sets d's lowest bit). */
-  private fitH(a: number[], b: number[]): void {
-    this.fitPair(a, b, (ca, cb, d) => this.scoreH(ca, cb, d), (ca, cb, d) => this.packH(ca, cb, d));
-  }
-
-  /**
-   * Every distance for the colours, then (`high`) one 4-bit channel step at a time while the
-   * score falls; scores come from the paint colours directly, and only the winner is packed
-   * and checked by decoding it.
-   */
-  private fitPair(a: number[], b: number[], score: (a: number[], b: number[], d: number) => number, pack: (a: number[], b: number[], d: number) => void): void {
-    let best = Infinity, bestA = a, bestB = b, bestD = 0;
-    const tryAll = (ca: number[], cb: number[]) => {
-      for (let d = 0; d < 8; d++) {
-        const e = score(ca, cb, d);
-        if (e < best) { best = e; bestA = ca; bestB = cb; bestD = d; }
-      }
-    };
-    tryAll(a, b);
-    if (this.quality === 'high') {
-      for (let round = 0; round < 4; round++) {
-        const before = best;
-        const [fromA, fromB] = [bestA, bestB];
-        for (let k = 0; k < 6; k++) {
-          if (this.metric === 'normal-xy' && k % 3 === 2) continue;
-          for (const step of [-1, 1]) {
-            const ca = [...fromA], cb = [...fromB];
-            const colour = k < 3 ? ca : cb;
-            colour[k % 3] += step;
-            if (colour[k % 3] < 0 || colour[k % 3] > 15) continue;
-            tryAll(ca, cb);
-          }
-        }
-        if (!(best < before)) break;
-      }
+  /** T's paint colours into this.colours: a, b + d, b, b − d. */
+  private paintT(a: number[], b: number[], d: number): void {
+    const dist = ETC_DISTANCE[d], p = this.colours;
+    for (let c = 0; c < 3; c++) {
+      const bc = extend4(b[c]);
+      p[c] = extend4(a[c]); p[3 + c] = clamp255(bc + dist); p[6 + c] = bc; p[9 + c] = clamp255(bc - dist);
     }
-    if (best < Infinity) pack(bestA, bestB, bestD);
-  }
-
-  private paintT(a: number[], b: number[], d: number): number[][] {
-    const dist = ETC_DISTANCE[d];
-    return [a.map(extend4), b.map((v) => clamp255(extend4(v) + dist)), b.map(extend4), b.map((v) => clamp255(extend4(v) - dist))];
   }
 
   /** H's colours in the order that gives distance d, or null when no order does (a = b, d even). */
@@ -484,25 +508,32 @@ export class ETC2BlockEncoder {
     return key(a) === key(b) ? null : [b, a];
   }
 
-  private paintH(a: number[], b: number[], d: number): number[][] {
-    const dist = ETC_DISTANCE[d];
-    return [a.map((v) => clamp255(extend4(v) + dist)), a.map((v) => clamp255(extend4(v) - dist)), b.map((v) => clamp255(extend4(v) + dist)), b.map((v) => clamp255(extend4(v) - dist))];
+  /** H's paint colours into this.colours: a + d, a − d, b + d, b − d. */
+  private paintH(a: number[], b: number[], d: number): void {
+    const dist = ETC_DISTANCE[d], p = this.colours;
+    for (let c = 0; c < 3; c++) {
+      const ac = extend4(a[c]), bc = extend4(b[c]);
+      p[c] = clamp255(ac + dist); p[3 + c] = clamp255(ac - dist); p[6 + c] = clamp255(bc + dist); p[9 + c] = clamp255(bc - dist);
+    }
   }
 
   private scoreT(a: number[], b: number[], d: number): number {
-    this.assignPaint(this.paintT(a, b, d));
+    this.paintT(a, b, d);
+    this.assignPaint();
     return this.paintScore;
   }
 
   private scoreH(a: number[], b: number[], d: number): number {
     const ordered = this.orderH(a, b, d);
     if (!ordered) return Infinity;
-    this.assignPaint(this.paintH(ordered[0], ordered[1], d));
+    this.paintH(ordered[0], ordered[1], d);
+    this.assignPaint();
     return this.paintScore;
   }
 
   private packT(a: number[], b: number[], d: number): void {
-    const lo = this.assignPaint(this.paintT(a, b, d));
+    this.paintT(a, b, d);
+    const lo = this.assignPaint();
     const hi = ((a[0] >> 2) << 27) | ((a[0] & 3) << 24) | (a[1] << 20) | (a[2] << 16) | (b[0] << 12) | (b[1] << 8) | (b[2] << 4) | ((d >> 1) << 2) | 2 | (d & 1);
     if (this.writeStuffed(hi >>> 0, lo, T_FREE, 'T')) this.consider();
   }
@@ -511,16 +542,16 @@ export class ETC2BlockEncoder {
     const ordered = this.orderH(a, b, d);
     if (!ordered) return;
     [a, b] = ordered;
-    const lo = this.assignPaint(this.paintH(a, b, d));
+    this.paintH(a, b, d);
+    const lo = this.assignPaint();
     const hi = (a[0] << 27) | ((a[1] >> 1) << 24) | ((a[1] & 1) << 20) | ((a[2] >> 3) << 19) | ((a[2] & 7) << 15) |
       (b[0] << 11) | (b[1] << 7) | (b[2] << 3) | ((d >> 2) << 2) | 2 | ((d >> 1) & 1);
     if (this.writeStuffed(hi >>> 0, lo, H_FREE, 'H')) this.consider();
   }
 
-  /** Nearest paint colour per texel, as the index word (bits 31..0); the score to paintScore. */
-  private assignPaint(paint: number[][]): number {
+  /** Nearest of the paint colours in this.colours per texel, as the index word (bits 31..0); the score to paintScore. */
+  private assignPaint(): number {
     const indices = this.paintIndices;
-    for (let k = 0; k < 4; k++) for (let c = 0; c < 3; c++) this.colours[3 * k + c] = paint[k][c];
     this.setEntries(this.colours, 4);
     let total = 0, worst = 0;
     for (let i = 0; i < 16; i++) {
@@ -560,6 +591,25 @@ export class ETC2BlockEncoder {
     return false;
   }
 }
+
+/** A T or H candidate: two 444 colours, a distance index, and its score. */
+interface PairFit {
+  a: number[];
+  b: number[];
+  d: number;
+  score: number;
+}
+
+function everyDistance(a: number[], b: number[], score: (a: number[], b: number[], d: number) => number): PairFit {
+  let best: PairFit = { a, b, d: 0, score: Infinity };
+  for (let d = 0; d < 8; d++) {
+    const e = score(a, b, d);
+    if (e < best.score) best = { a, b, d, score: e };
+  }
+  return best;
+}
+
+const better = (x: PairFit | null, y: PairFit) => (x && x.score <= y.score ? x : y);
 
 /** Unused bits (of the high word, 0..31 = block bits 32..63) of each mode. */
 const T_FREE = [31, 30, 29, 26];
