@@ -16,9 +16,19 @@ function valid(): MapFigures {
   };
 }
 
-const parsed = () => JSON.parse(figuresToJSON(valid())) as Record<string, any>;
+type Json = null | boolean | number | string | Json[] | { [key: string]: Json };
+type JsonObject = { [key: string]: Json };
 
-function rejects(change: (file: Record<string, any>) => unknown, message: RegExp): void {
+const parsed = () => JSON.parse(figuresToJSON(valid())) as JsonObject;
+
+/** The object at a dotted path in the file ("formats.bc1.stats"); list items by index. */
+function at(file: JsonObject, path: string): JsonObject {
+  let node: Json = file;
+  for (const key of path.split('.')) node = (node as JsonObject)[key];
+  return node as JsonObject;
+}
+
+function rejects(change: (file: JsonObject) => Json | void, message: RegExp): void {
   const file = parsed();
   const replaced = change(file);
   const input = replaced === undefined ? file : replaced;
@@ -31,7 +41,7 @@ describe('readFigures', () => {
     const figures = readFigures(parsed(), { map: 'tiles' });
     expect(figures).toEqual(valid());
     expect(Number.isNaN(figures.variants.bc1!.byTilt[4].mean)).toBe(true);
-    expect(parsed().formats.bc1.byTilt[4].mean).toBeNull();
+    expect(at(parsed(), 'formats.bc1.byTilt.4').mean).toBeNull();
     expect(figuresToJSON(figures)).toBe(figuresToJSON(valid()));
   });
 
@@ -52,40 +62,39 @@ describe('readFigures', () => {
   });
 
   it('rejects unknown formats and malformed entries', () => {
-    rejects((f) => { f.formats.bc9 = f.formats.bc1; }, /formats\.bc9: the format/);
-    rejects((f) => { f.formats.__proto__ = f.formats.bc1; return JSON.parse(JSON.stringify(f).replace('"bc1":', '"__proto__":')); }, /__proto__/);
-    rejects((f) => { f.formats.bc1.stats.mean = -1; }, /formats\.bc1\.stats\.mean/);
-    rejects((f) => { f.formats.bc1.stats.rms = '0.7'; }, /formats\.bc1\.stats\.rms/);
-    rejects((f) => { delete f.formats.bc1.stats.p99; }, /formats\.bc1\.stats\.p99/);
-    rejects((f) => { f.formats.bc1.stats.texels = 15; }, /texels should be width × height = 16/);
-    rejects((f) => { f.formats.bc1.stats.max = 0.1; }, /mean ≤ rms ≤ max/);
-    rejects((f) => { f.formats.bc1.byTilt.pop(); }, /byTilt should be a list of 5/);
-    rejects((f) => { f.formats.bc1.byTilt[1].from = 10; }, /byTilt\[1\] should be the band from 15° to 30°/);
-    rejects((f) => { f.formats.bc1.byTilt[0].mean = null; }, /byTilt\[0\]\.mean/);
-    rejects((f) => { f.formats.bc1.byTilt[4].mean = 0; }, /should be null for a band with no texels/);
-    rejects((f) => { f.formats.bc1.byTilt[0].texels = 17; }, /byTilt\[0\]\.texels/);
-    rejects((f) => { f.formats.bc1.byTilt[0].texels = 10; }, /at most the map's 16 texels, not 22/);
-    rejects((f) => { f.formats.bc1.encodeMs = 12.5; }, /encodeMs should be null/);
-    rejects((f) => { f.formats.bc1.quality = 'fast'; }, /should be the file's quality, high/);
+    rejects((f) => { at(f, 'formats').bc9 = at(f, 'formats.bc1'); }, /formats\.bc9: the format/);
+    rejects((f) => JSON.parse(JSON.stringify(f).replace('"bc1":', '"__proto__":')) as Json, /__proto__/);
+    rejects((f) => { at(f, 'formats.bc1.stats').mean = -1; }, /formats\.bc1\.stats\.mean/);
+    rejects((f) => { at(f, 'formats.bc1.stats').rms = '0.7'; }, /formats\.bc1\.stats\.rms/);
+    rejects((f) => { delete at(f, 'formats.bc1.stats').p99; }, /formats\.bc1\.stats\.p99/);
+    rejects((f) => { at(f, 'formats.bc1.stats').texels = 15; }, /texels should be width × height = 16/);
+    rejects((f) => { at(f, 'formats.bc1.stats').max = 0.1; }, /mean ≤ rms ≤ max/);
+    rejects((f) => { (at(f, 'formats.bc1').byTilt as Json[]).pop(); }, /byTilt should be a list of 5/);
+    rejects((f) => { at(f, 'formats.bc1.byTilt.1').from = 10; }, /byTilt\[1\] should be the band from 15° to 30°/);
+    rejects((f) => { at(f, 'formats.bc1.byTilt.0').mean = null; }, /byTilt\[0\]\.mean/);
+    rejects((f) => { at(f, 'formats.bc1.byTilt.4').mean = 0; }, /should be null for a band with no texels/);
+    rejects((f) => { at(f, 'formats.bc1.byTilt.0').texels = 17; }, /byTilt\[0\]\.texels/);
+    rejects((f) => { at(f, 'formats.bc1.byTilt.0').texels = 10; }, /at most the map's 16 texels, not 22/);
+    rejects((f) => { at(f, 'formats.bc1').encodeMs = 12.5; }, /encodeMs should be null/);
+    rejects((f) => { at(f, 'formats.bc1').quality = 'fast'; }, /should be the file's quality, high/);
     for (const name of ['../secret.png', 'a/b.png', 'x.svg', 'https://example.com/x.png', '', 'UPPER.png']) {
-      rejects((f) => { f.formats.bc1.errorImage = name; }, /errorImage should be a plain \.png file name/);
+      rejects((f) => { at(f, 'formats.bc1').errorImage = name; }, /errorImage should be a plain \.png file name/);
     }
   });
 
   it('gives only FiguresError for 3000 seeded mutations of a valid file', () => {
     const random = seededRandom(2026);
-    const values = [null, -1, 0, 1e308, 'x', true, [], {}, 0.5, 16, 'high', 'bc1'];
+    const values: Json[] = [null, -1, 0, 1e308, 'x', true, [], {}, 0.5, 16, 'high', 'bc1'];
     const pick = <T,>(list: readonly T[]) => list[Math.floor(random() * list.length)];
     let accepted = 0;
     for (let n = 0; n < 3000; n++) {
       const file = parsed();
       // Walk to a random object inside the file and replace or delete one of its fields.
-      let node: any = file;
+      let node: JsonObject = file;
       for (let depth = 0; depth < 4; depth++) {
-        const keys = Object.keys(node);
-        const next = node[pick(keys)];
+        const next: Json = node[pick(Object.keys(node))];
         if (typeof next !== 'object' || next === null || random() < 0.25) break;
-        node = next;
+        node = next as JsonObject;
       }
       const key = pick(Object.keys(node));
       if (random() < 0.2) delete node[key];
