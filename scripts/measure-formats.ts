@@ -24,7 +24,7 @@ console.log('|---|---|---:|---:|---:|---:|---:|');
 for (const format of formats) {
   for (const quality of ['fast', 'high'] as const) {
     const times: number[] = [];
-    let data = new Uint8Array(0);
+    let data: Uint8Array = new Uint8Array(0);
     for (let r = 0; r < repeats; r++) {
       const started = process.cpuUsage();
       data = encodeNormalLevel(field, format, quality);
