@@ -6,9 +6,10 @@
 import { readTextureFile, writeTextureFile } from '../texture/texture-file';
 import { decodeToRGBA8 } from '../texture/decode';
 import { errorImage } from '../texture/error-ramp';
-import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normal-error';
+import { finishBands, type BandPlan, type BandResult } from '../texture/encode-rows';
+import { compareNormals, statsOf, TILT_BANDS, type ErrorStats, type TiltBand } from '../texture/normal-error';
 import { decodeNormalLevel, encodeNormalMap, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-formats';
-import type { NormalField } from '../texture/normal-map';
+import { decodeNormalsRGBA8, type NormalField } from '../texture/normal-map';
 
 export interface VariantResult {
   format: NormalFormat;
@@ -71,4 +72,63 @@ export function normalsFromDDS(bytes: Uint8Array): NormalField {
   if (image.format === 'eac-rg11') return decodeNormalLevel(level.data, level.width, level.height, 'eac-rg');
   const rgba = decodeToRGBA8(image.format, level.width, level.height, level.data);
   return unpackNormals(rgba, level.width, level.height, layoutOfDDSFormat(image.format));
+}
+
+/**
+ * The same analysis in bands of rows (src/texture/encode-rows.ts), for a pool of Workers that
+ * never holds the whole level as floats: each Worker gets a band's RGBA8 rows, decodes them
+ * (bandNormals), encodes them (encodeBand) and measures its own level-0 rows (measureBand); the
+ * page joins the bands (finishBandAnalysis). The file is encodeNormalMap's, byte for byte; the
+ * statistics are compareNormals' (the tilt bands' means summed in another order, so equal to
+ * within rounding).
+ */
+export interface BandMeasure {
+  band: number;
+  /** Degrees per texel of the band's level-0 rows. */
+  perTexel: Float32Array;
+  tiltSums: number[];
+  tiltCounts: number[];
+}
+
+/** A band's source normals from its RGBA8 rows (rows [y0, y1) of the image, width × rows × 4). */
+export function bandNormals(rgbaRows: Uint8Array, width: number): Float32Array {
+  return decodeNormalsRGBA8(rgbaRows, width, rgbaRows.length / (4 * width), 'rgb').normals;
+}
+
+/** Measures a band's level 0 against its source rows. */
+export function measureBand(plan: BandPlan, result: BandResult, rows: Float32Array, format: NormalFormat): BandMeasure {
+  const [y0, y1] = plan.bands[result.band];
+  const field = { width: plan.width, height: y1 - y0, normals: rows };
+  const report = compareNormals(field, decodeNormalLevel(result.levels[0], plan.width, y1 - y0, format));
+  return {
+    band: result.band,
+    perTexel: report.perTexel,
+    tiltSums: report.byTilt.map((t) => (t.texels > 0 ? t.mean * t.texels : 0)),
+    tiltCounts: report.byTilt.map((t) => t.texels),
+  };
+}
+
+/** Joins the bands' encodes and measures into the variant, as analyseVariant reports it. */
+export function finishBandAnalysis(
+  plan: BandPlan,
+  results: readonly BandResult[],
+  measures: readonly BandMeasure[],
+  options: { format: NormalFormat; quality: EncodeQuality; encodeMs: number | null },
+): VariantResult {
+  const image = finishBands(plan, results, { format: options.format, quality: options.quality });
+  const perTexel = new Float32Array(plan.width * plan.height);
+  const sums = TILT_BANDS.map(() => 0), counts = TILT_BANDS.map(() => 0);
+  for (const m of measures) {
+    perTexel.set(m.perTexel, plan.bands[m.band][0] * plan.width);
+    m.tiltSums.forEach((s, i) => { sums[i] += s; counts[i] += m.tiltCounts[i]; });
+  }
+  return {
+    format: options.format,
+    dds: writeTextureFile(image),
+    stats: statsOf(perTexel),
+    byTilt: TILT_BANDS.map(([from, to], i) => ({ from, to: Math.min(90, to), texels: counts[i], mean: sums[i] / counts[i] })),
+    errorImage: errorImage(perTexel),
+    encodeMs: options.encodeMs,
+    quality: options.quality,
+  };
 }

@@ -1,0 +1,82 @@
+/**
+ * `npx tsx scripts/encode-readme.ts`: the README's tables of "What the encoders cost", made
+ * from bench/encode-results.json (written by `npm run bench:encode`), between the markers
+ * <!-- bench:encode:start --> and <!-- bench:encode:end -->.
+ */
+import { readFileSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
+import type { EncodeRow } from './bench-encode';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const results = JSON.parse(readFileSync(join(root, 'bench', 'encode-results.json'), 'utf8')) as {
+  generated: string;
+  machine: { node: string; cpu: string; cores: number; loadAverage: number[] };
+  runs: number;
+  syntheticSize: number;
+  realMaps: { name?: string; version?: string; licence?: string; files?: Array<{ name: string; file: string }>; missing?: string };
+  rows: EncodeRow[];
+  targets: Array<{ map: string; format: NormalFormat; checks: Array<{ target: string; value: string; met: boolean }> }>;
+  threads: { threads: number; size: number; map: string; oneThreadSeconds: number; poolSeconds: number; speedUp: number; identical: boolean; loadAverage: number } | null;
+  memory: { side: number; inputMB: number; outputMB: number; streamedPeakMB: number; wholeLevelPeakMB: number } | null;
+};
+
+const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const f3 = (x: number) => x.toFixed(3);
+const f2 = (x: number) => x.toFixed(2);
+const rows = results.rows;
+const get = (map: string, format: string, encoder: string) => rows.find((r) => r.map === map && r.format === format && r.encoder === encoder);
+const maps = [...new Set(rows.map((r) => r.map))];
+const lines: string[] = [];
+
+lines.push(`From the run of ${results.generated.slice(0, 10)} (${results.machine.cpu}, ${results.machine.cores} cores, Node ${results.machine.node}, ${results.runs} timed runs, load average ${results.machine.loadAverage[0].toFixed(1)} at the end). Synthetic maps ${results.syntheticSize}², real maps 512²; speed in MPix per CPU-second of one thread.`, '');
+lines.push('DXT1 mean angular error (°) per map, plain and Z-stripped, and the speed ratios the issue asks for:', '');
+lines.push('| map | format | ours fast | ours high | high, `--metric worst` | libsquish range fit | libsquish cluster fit | ImageMagick | max °: high / libsquish cluster | fast ÷ range fit speed | high ÷ cluster fit speed |');
+lines.push('|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
+for (const map of maps) {
+  for (const format of ['bc1', 'bc1-xy']) {
+    const e = (encoder: string) => get(map, format, encoder);
+    const m = (encoder: string) => { const r = e(encoder); return r ? f3(r.stats.mean) : '—'; };
+    const fast = e('ours fast')!, high = e('ours high')!, range = e('libsquish range fit')!, cluster = e('libsquish cluster fit')!;
+    lines.push(`| ${map} | ${NORMAL_FORMATS[format as NormalFormat].label} | ${m('ours fast')} | **${m('ours high')}** | ${m('ours high --metric worst')} | ${m('libsquish range fit')} | ${m('libsquish cluster fit')} | ${m('ImageMagick cluster fit')} | ${high.stats.max.toFixed(1)} / ${cluster.stats.max.toFixed(1)} | ${f2(median(fast.mpix) / median(range.mpix))} | ${f2(median(high.mpix) / median(cluster.mpix))} |`);
+  }
+}
+
+lines.push('', 'Every encoder and format, mean over the maps of each kind, and its speed (median over the maps of each map’s median, with the range of those medians):', '');
+lines.push('| format | encoder | mean ° synthetic | mean ° real | worst max ° | MPix/CPU-s median (min–max) |');
+lines.push('|---|---|---:|---:|---:|---:|');
+const groups = new Map<string, EncodeRow[]>();
+for (const r of rows) groups.set(`${r.format}\u0000${r.encoder}`, [...(groups.get(`${r.format}\u0000${r.encoder}`) ?? []), r]);
+for (const [key, group] of groups) {
+  const [format, encoder] = key.split('\u0000');
+  const avg = (kind: string) => { const g = group.filter((r) => r.kind === kind); return g.length ? f3(g.reduce((s, r) => s + r.stats.mean, 0) / g.length) : '—'; };
+  const speeds = group.map((r) => median(r.mpix));
+  lines.push(`| ${NORMAL_FORMATS[format as NormalFormat].label} | ${encoder} | ${avg('synthetic')} | ${avg('real')} | ${Math.max(...group.map((r) => r.stats.max)).toFixed(1)} | ${f2(median(speeds))} (${f2(Math.min(...speeds))}–${f2(Math.max(...speeds))}) |`);
+}
+
+lines.push('', 'The targets, checked per map and DXT1 format (plain and Z-stripped) by the benchmark:', '');
+lines.push('| target | met on | not met on |');
+lines.push('|---|---:|---|');
+const names = [...new Set(results.targets.flatMap((t) => t.checks.map((c) => c.target)))];
+for (const name of names) {
+  const all = results.targets.map((t) => ({ t, c: t.checks.find((c) => c.target === name)! })).filter((x) => x.c);
+  const failed = all.filter((x) => !x.c.met).map((x) => `${x.t.map} ${x.t.format === 'bc1' ? 'plain' : 'Z-stripped'} (${x.c.value})`);
+  lines.push(`| ${name} | ${all.length - failed.length} of ${all.length} | ${failed.join('; ') || '—'} |`);
+}
+if (results.threads) {
+  const t = results.threads;
+  lines.push('', `Every core: ${t.map} at ${t.size}², DXT1 \`high\` with mips, ${f2(t.oneThreadSeconds)} s on one thread and ${f2(t.poolSeconds)} s on ${t.threads} worker_threads (start-up included), a speed-up of ${f2(t.speedUp)}× on this ${results.machine.cores}-core machine (load average ${t.loadAverage.toFixed(1)} while measured); the bytes ${t.identical ? 'are identical' : 'DIFFER'}.`);
+}
+if (results.memory) {
+  const m = results.memory;
+  lines.push('', `Memory: a ${m.side}² map (input ${m.inputMB.toFixed(0)} MB of RGBA8, output ${m.outputMB.toFixed(1)} MB of DXT1 with mips), encoded in bands of rows from the RGBA8, grows the process by ${m.streamedPeakMB.toFixed(1)} MB at its peak beyond the input it holds; made from whole-level float normals, as before, by ${m.wholeLevelPeakMB.toFixed(0)} MB.`);
+}
+if (results.realMaps.missing) lines.push('', `Real maps were missing in this run: ${results.realMaps.missing}.`);
+
+const readme = readFileSync(join(root, 'README.md'), 'utf8');
+const start = '<!-- bench:encode:start -->', end = '<!-- bench:encode:end -->';
+const a = readme.indexOf(start), b = readme.indexOf(end);
+if (a < 0 || b < a) throw new Error(`README.md has no ${start} … ${end} markers.`);
+writeFileSync(join(root, 'README.md'), `${readme.slice(0, a + start.length)}\n${lines.join('\n')}\n${readme.slice(b)}`);
+console.log(`README.md: ${lines.length} lines between the markers`);
