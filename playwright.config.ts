@@ -1,5 +1,4 @@
 import { defineConfig } from '@playwright/test';
-// @ts-expect-error: a plain .mjs helper shared with scripts/test.mjs
 import { findChromium } from './scripts/chromium.mjs';
 
 const executablePath: string | undefined = (await findChromium()) ?? undefined;

@@ -1,7 +1,6 @@
 import type { Plugin } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { defineConfig } from 'vitest/config';
-// @ts-expect-error: a plain .mjs module shared with the tests
 import { CSP_HEADER, CSP_META } from './scripts/csp.mjs';
 
 /** Puts the Content Security Policy into the built page, first thing in <head>. */

@@ -23,14 +23,12 @@ import { generateTangents } from '../src/mesh/tangents';
 import { costPlotSVG, paretoFront } from '../src/measure/plot';
 import type { CostResult } from '../src/measure/run';
 import type { ThreeComparison } from '../src/measure/three-compare';
-// @ts-expect-error: plain .mjs helpers shared with the other scripts
 import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
-// @ts-expect-error: plain .mjs helpers shared with the other scripts
 import { CHROMIUM_ARGS, startPreview } from './preview-server.mjs';
 
 const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench' } } });
-const small = values.small!;
-const out = values.out!;
+const small = values.small;
+const out = values.out;
 const REPEATS = small ? 3 : 7;
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 

@@ -75,9 +75,7 @@ export function startLesson(): void {
   renderLegend(byId('legend-bar', HTMLDivElement), byId('legend-ticks', HTMLDivElement));
   status.setWorking('Loading the textures…');
 
-  startRenderer(store, status, lesson, editor).then((made) => {
-    renderer = made;
-  }).catch((error: unknown) => {
+  startRenderer(store, status, lesson, editor, (made) => (renderer = made)).catch((error: unknown) => {
     status.setWorking(null);
     if (error instanceof ContextUnavailableError) {
       renderer = 'none';
@@ -99,7 +97,8 @@ export function startLesson(): void {
   });
 }
 
-async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader): Promise<Renderer> {
+/** Loads the textures, makes the renderer (handed to `made` at once, before the first compile) and wires the page to it. */
+async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, made: (renderer: Renderer) => void): Promise<void> {
   const canvas = byId('view', HTMLCanvasElement);
   const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
   const [colour, bc1, bc1xy] = await Promise.all([loadColourTexture(), fetchAsset(ASSETS.normalBC1), fetchAsset(ASSETS.normalBC1XY)]);
@@ -142,6 +141,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
       registerOffline(status);
     },
   });
+  made(renderer);
   const lab: Lab = {
     renderer,
     scene: () => store.scene,
@@ -178,7 +178,6 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
   workbench.render();
   // The numbers of what is on screen; the other formats wait for "Measure every format".
   workbench.requestShown(builtIn);
-  return renderer;
 }
 
 /** The file input and dropping a file on the cube both bring a map. */

@@ -13,8 +13,14 @@ export interface Timing {
 
 const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
 
+/** EXT_disjoint_timer_query_webgl2's constants (the DOM types have no interface for it). */
+interface TimerQueryExtension {
+  readonly TIME_ELAPSED_EXT: GLenum;
+  readonly GPU_DISJOINT_EXT: GLenum;
+}
+
 export async function timeDraws(gl: WebGL2RenderingContext, draw: () => void): Promise<Timing> {
-  const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2');
+  const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQueryExtension | null;
   if (ext) {
     const query = gl.createQuery();
     if (query) {

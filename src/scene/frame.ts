@@ -41,7 +41,7 @@ export interface Frame {
   gl: WebGL2RenderingContext;
   width: number;
   height: number;
-  draw(): void;
+  draw: () => void;
 }
 
 export interface FrameOptions {

@@ -24,7 +24,7 @@ export class GeometryCache {
 
   overlay(geometry: Geometry, anchor: OverlayAnchor): GpuOverlay {
     let byAnchor = this.overlays.get(geometry);
-    if (!byAnchor) this.overlays.set(geometry, (byAnchor = new Map()));
+    if (!byAnchor) this.overlays.set(geometry, (byAnchor = new Map<OverlayAnchor, GpuOverlay>()));
     let overlay = byAnchor.get(anchor);
     if (!overlay) {
       overlay = new GpuOverlay(this.gl, overlayLines(geometry, anchor));

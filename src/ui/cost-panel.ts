@@ -66,7 +66,7 @@ export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<C
   stop.addEventListener('click', () => running?.abort());
   const body = byId('cost-table', HTMLTableElement).tBodies[0];
   const plot = byId('cost-plot', HTMLElement);
-  button.addEventListener('click', async () => {
+  const run = async () => {
     if (!panel.open) return;
     button.disabled = true;
     running = new AbortController();
@@ -106,5 +106,6 @@ export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<C
       stop.hidden = true;
       button.disabled = false;
     }
-  });
+  };
+  button.addEventListener('click', () => void run());
 }

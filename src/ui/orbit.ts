@@ -9,8 +9,8 @@ import { clampView, DEFAULT_VIEW, type View } from '../scene/scene';
 
 export interface OrbitOptions {
   element: HTMLElement;
-  getView(): View;
-  onChange(view: View): void;
+  getView: () => View;
+  onChange: (view: View) => void;
   /** Degrees per CSS pixel of drag. */
   dragSpeed?: number;
 }

@@ -9,7 +9,7 @@ export interface DividerOptions {
   divider: HTMLElement;
   /** The element the fraction is measured across (the canvas's box). */
   track: HTMLElement;
-  onChange(fraction: number): void;
+  onChange: (fraction: number) => void;
 }
 
 const clamp = (x: number) => Math.min(DIVIDER_LIMITS[1], Math.max(DIVIDER_LIMITS[0], x));

@@ -54,7 +54,7 @@ export class MapSet extends EventTarget {
   /** A map from a file someone brought: decoded in the Worker first, to learn its size. */
   static async open(client: EncoderClient, options: Omit<MapSetOptions, 'width' | 'height' | 'file'> & { file: SourceFile }): Promise<MapSet> {
     const file = options.file;
-    const set = new MapSet(client, { ...options, width: 0, height: 0, file: async () => file });
+    const set = new MapSet(client, { ...options, width: 0, height: 0, file: () => Promise.resolve(file) });
     const size = await client.load(set.source);
     set.width = size.width;
     set.height = size.height;

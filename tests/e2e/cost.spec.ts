@@ -112,7 +112,7 @@ test.describe('what accuracy costs in time', () => {
     expect(Number.isFinite(result.frameTimeRatio)).toBe(true);
   });
 
-  test('npm run bench -- --small finishes and writes its three files', async () => {
+  test('npm run bench -- --small finishes and writes its three files', () => {
     test.setTimeout(300_000);
     const out = mkdtempSync(join(tmpdir(), 'nml-bench-'));
     // Serves the dist/ this test run already built, rather than rebuilding it under the other tests.
@@ -121,10 +121,10 @@ test.describe('what accuracy costs in time', () => {
     const run = spawnSync('npx', ['tsx', 'scripts/bench.ts', '--small', '--out', out], { encoding: 'utf8', timeout: 280_000, env: { ...env, NML_SKIP_BUILD: '1' } });
     expect(run.status, run.stderr).toBe(0);
     for (const file of ['results.json', 'results.md', 'plot.svg']) expect(existsSync(join(out, file))).toBe(true);
-    const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
+    const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8')) as { shader: unknown[]; three: { meanLevelDifference: number }; cpu: Array<{ method: string }> };
     expect(results.shader.length).toBeGreaterThanOrEqual(8);
     expect(results.three.meanLevelDifference).toBeLessThan(1);
-    expect(results.cpu.map((r: { method: string }) => r.method)).toEqual(expect.arrayContaining(['per-face (the lesson)', 'generateTangents (per vertex)', 'MikkTSpace (three.js port)']));
+    expect(results.cpu.map((r) => r.method)).toEqual(expect.arrayContaining(['per-face (the lesson)', 'generateTangents (per vertex)', 'MikkTSpace (three.js port)']));
     expect(readFileSync(join(out, 'plot.svg'), 'utf8')).toMatch(/^<svg/);
   });
 });

@@ -28,7 +28,7 @@ test.describe('the lesson’s cube', () => {
       WebGL2RenderingContext.prototype.compressedTexImage2D = function (this: WebGL2RenderingContext, ...args: unknown[]) {
         calls.push({ level: args[1] as number, format: args[2] as number, width: args[3] as number });
         return (original as (...a: unknown[]) => void).apply(this, args);
-      } as typeof original;
+      };
     });
     await openLesson(page);
     const calls = await page.evaluate(() => (window as unknown as { compressedCalls: Array<{ level: number; format: number; width: number }> }).compressedCalls);

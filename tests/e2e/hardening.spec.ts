@@ -4,7 +4,6 @@
  * the network gone. Accessibility has its own file (a11y.spec.ts).
  */
 import { expect, test, type Page } from '@playwright/test';
-// @ts-expect-error: a plain .mjs module shared with vite.config.ts
 import { CSP_HEADER, CSP_META } from '../../scripts/csp.mjs';
 import { canvasShot, currentShader, differingFraction, frames, glError, nextFrame, normalMapPng, openEditor, openLesson, setEditorText, settle } from './helpers';
 
@@ -113,7 +112,7 @@ test.describe('user-controlled text stays text', () => {
     const hostile = '<img src=x onerror=window.pwned=1>';
     await setEditorText(page, `#error ${hostile}\n${await currentShader(page)}`);
     await expect(page.locator('#compile-status')).toHaveText(/\d+ errors?/);
-    await expect.poll(() => page.evaluate((text) => document.body.textContent!.includes(text), hostile)).toBe(true);
+    await expect.poll(() => page.evaluate((text) => document.body.textContent.includes(text), hostile)).toBe(true);
     expect(await page.locator('img[src="x"]').count()).toBe(0);
     expect(await page.evaluate(() => (window as unknown as { pwned?: number }).pwned)).toBeUndefined();
   });

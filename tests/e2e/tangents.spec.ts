@@ -20,7 +20,7 @@ async function floatFrame(page: Page): Promise<FloatFrame> {
 /** Where a world point lands, in pixels (x from the left, y from the bottom, as GL reads), unrounded. */
 function projectExact(frame: FloatFrame, world: [number, number, number], view = { yaw: 0, pitch: 0, distance: 11, lightAzimuth: -50, lightElevation: 35 }): [number, number] {
   const vp = viewProjection(mat4.create(), view, frame.width / frame.height);
-  const clip = vec4.transformMat4(vec4.create(), [...world, 1] as unknown as vec4, vp);
+  const clip = vec4.transformMat4(vec4.create(), [...world, 1], vp);
   return [((clip[0] / clip[3]) * 0.5 + 0.5) * frame.width, ((clip[1] / clip[3]) * 0.5 + 0.5) * frame.height];
 }
 
@@ -81,7 +81,7 @@ test.describe('tangent frames and the hard cases', () => {
   test('non-uniform scale: the rendered normal equals the analytic one; mat3(model) does not', async ({ page }) => {
     const model = scaledCubeModel(mat4.create(), HARD_CASE_POSITIONS['non-uniform scale']);
     const faceCentre = vec3.transformMat4(vec3.create(), [0, 0, 1], model) as unknown as [number, number, number];
-    const analytic = vec3.normalize(vec3.create(), vec3.transformMat3(vec3.create(), [0, 0, 1], mat3.normalFromMat4(mat3.create(), model)!));
+    const analytic = vec3.normalize(vec3.create(), vec3.transformMat3(vec3.create(), [0, 0, 1], mat3.normalFromMat4(mat3.create(), model)));
     const naive = vec3.normalize(vec3.create(), vec3.transformMat3(vec3.create(), [0, 0, 1], mat3.fromMat4(mat3.create(), model)));
     expect(angle(Array.from(analytic), Array.from(naive))).toBeGreaterThan(5); // the case is a real test
 

@@ -119,7 +119,7 @@ test.describe('the compression workbench', () => {
     const download = await downloading;
     expect(download.suggestedFilename()).toBe('bumps-bc1-high.dds');
     const chunks: Buffer[] = [];
-    for await (const chunk of (await download.createReadStream())!) chunks.push(chunk as Buffer);
+    for await (const chunk of (await download.createReadStream())) chunks.push(chunk as Buffer);
     const dds = readDDS(new Uint8Array(Buffer.concat(chunks)));
     expect(dds).toMatchObject({ format: 'bc1', width: 128, height: 128 });
     expect(dds.levels).toHaveLength(8);
@@ -173,7 +173,7 @@ test.describe('the GPU decodes exactly what our decoders decode', () => {
           gl.compileShader(s);
           return s;
         };
-        const program = gl.createProgram()!;
+        const program = gl.createProgram();
         gl.attachShader(program, shader(gl.VERTEX_SHADER, '#version 300 es\nvoid main(){ vec2 p = vec2(gl_VertexID & 1, gl_VertexID >> 1) * 4.0 - 1.0; gl_Position = vec4(p, 0, 1); }'));
         gl.attachShader(program, shader(gl.FRAGMENT_SHADER, '#version 300 es\nprecision highp float; uniform sampler2D t; out vec4 o; void main(){ o = texelFetch(t, ivec2(gl_FragCoord.xy), 0); }'));
         gl.linkProgram(program);

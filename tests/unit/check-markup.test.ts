@@ -2,7 +2,6 @@ import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-// @ts-expect-error: a plain .mjs script
 import { findMarkupSinks } from '../../scripts/check-markup.mjs';
 
 describe('the markup lint rule', () => {
@@ -17,7 +16,7 @@ describe('the markup lint rule', () => {
       '// el.innerHTML in a comment is fine',
       'el.textContent = log;',
     ].join('\n'));
-    const found = (findMarkupSinks(dir) as string[]).map((f) => f.replace(/^.*bad\.ts:/, ''));
+    const found = (findMarkupSinks(dir)).map((f) => f.replace(/^.*bad\.ts:/, ''));
     expect(found).toEqual(['1: innerHTML', '2: insertAdjacentHTML', '3: eval', '4: new Function', '5: DOMParser']);
   });
 

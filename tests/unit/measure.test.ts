@@ -53,7 +53,7 @@ describe('the accuracy measurement', () => {
     mat4.rotateY(model, model, 0.7); // rotate, then scale: the +Z face becomes a parallelogram
     // Independently, with gl-matrix: N through the normal matrix; T (+X on the +Z face) through
     // the model with its N part removed; B = N × T.
-    const N = vec3.normalize(vec3.create(), vec3.transformMat3(vec3.create(), [0, 0, 1], mat3.normalFromMat4(mat3.create(), model)!));
+    const N = vec3.normalize(vec3.create(), vec3.transformMat3(vec3.create(), [0, 0, 1], mat3.normalFromMat4(mat3.create(), model)));
     const along = vec3.transformMat3(vec3.create(), [1, 0, 0], mat3.fromMat4(mat3.create(), model));
     const T = vec3.normalize(vec3.create(), vec3.scaleAndAdd(vec3.create(), along, N, -vec3.dot(N, along)));
     const B = vec3.cross(vec3.create(), N, T);
@@ -99,7 +99,7 @@ describe('the accuracy measurement', () => {
     mat4.rotateY(model, model, 0.6);
     mat4.rotateX(model, model, -0.45);
     const ours = inverseTranspose3(model); // row-major
-    const theirs = mat3.normalFromMat4(mat3.create(), model)!; // column-major
+    const theirs = mat3.normalFromMat4(mat3.create(), model); // column-major
     for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) expect(ours[3 * r + c]).toBeCloseTo(theirs[3 * c + r], 5);
     expect(() => inverseTranspose3(mat4.fromScaling(mat4.create(), [1, 0, 1]))).toThrow(RangeError);
   });
