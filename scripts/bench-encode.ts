@@ -29,7 +29,7 @@ import { encodeBands, type NormalRows } from '../src/texture/encode-rows';
 import { compareNormals, type ErrorStats } from '../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
 import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normal-map';
-import { encodeOnThreads } from './encode-pool';
+import { EncodePool, encodeOnThreads } from './encode-pool';
 import { loadRealMaps, REAL_MAP_PACKAGE, REAL_MAPS } from './encode-real-maps';
 
 const RUNS = Number(process.env.RUNS ?? 3);
@@ -193,8 +193,15 @@ if (!process.env.SKIP_THREADS) {
   started = performance.now();
   const many = await encodeOnThreads(field, { format: 'bc1', quality: 'high', threads: count });
   const manySeconds = (performance.now() - started) / 1000;
-  const identical = one.levels.every((l, k) => Buffer.from(l.data).equals(Buffer.from(many.levels[k].data)));
-  threads = { map: `${name}, tiled`, size: side, format: 'bc1', quality: 'high', threads: count, oneThreadSeconds: oneSeconds, poolSeconds: manySeconds, speedUp: oneSeconds / manySeconds, identical, loadAverage: loadavg()[0] };
+  // Again on threads already started, as a second encode in one process would run.
+  const pool = new EncodePool(count);
+  await encodeOnThreads(decodeNormalsRGBA8(rgba.subarray(0, 4 * side * 64), side, 64, 'rgb'), { format: 'bc1', quality: 'fast', pool });
+  started = performance.now();
+  const warm = await encodeOnThreads(field, { format: 'bc1', quality: 'high', pool });
+  const warmSeconds = (performance.now() - started) / 1000;
+  await pool.close();
+  const identical = [many, warm].every((image) => one.levels.every((l, k) => Buffer.from(l.data).equals(Buffer.from(image.levels[k].data))));
+  threads = { map: `${name}, tiled`, size: side, format: 'bc1', quality: 'high', threads: count, oneThreadSeconds: oneSeconds, poolSeconds: manySeconds, speedUp: oneSeconds / manySeconds, warmPoolSeconds: warmSeconds, warmSpeedUp: oneSeconds / warmSeconds, identical, loadAverage: loadavg()[0] };
 }
 
 /** A 4096² map (a real map tiled 8 × 8, or the noise map): peak memory of the two ways. */

@@ -23,6 +23,20 @@ export interface PoolEncodeOptions {
   bandRows?: number;
   onProgress?: (fraction: number) => void;
   signal?: AbortSignal;
+  /** Threads already started (for several encodes in a row); else started and closed here. */
+  pool?: EncodePool;
+}
+
+/** Started worker_threads, kept for several encodes: starting one costs tsx's compile of it. */
+export class EncodePool {
+  readonly workers: Worker[];
+  constructor(threads = defaultThreads()) {
+    this.workers = Array.from({ length: Math.max(1, Math.floor(threads)) }, () => new Worker(WORKER_SOURCE, { eval: true }));
+  }
+
+  async close(): Promise<void> {
+    await Promise.all(this.workers.map((w) => w.terminate()));
+  }
 }
 
 export interface BandTask {
@@ -49,7 +63,7 @@ export function defaultThreads(): number {
 
 /** Encodes on `threads` worker_threads; resolves to the same image encodeNormalMap gives. */
 export async function encodeOnThreads(field: NormalField, options: PoolEncodeOptions): Promise<DDSImage> {
-  const threads = Math.max(1, Math.floor(options.threads ?? defaultThreads()));
+  const threads = Math.max(1, Math.floor(options.threads ?? options.pool?.workers.length ?? defaultThreads()));
   // Bands small enough that every thread gets several, for an even finish.
   let bandRows = options.bandRows ?? 64;
   while (bandRows > 8 && Math.ceil(field.height / bandRows) < 4 * threads) bandRows >>= 1;
@@ -66,7 +80,8 @@ export async function encodeOnThreads(field: NormalField, options: PoolEncodeOpt
     options.onProgress?.(done / field.height);
   };
   let next = 0;
-  const workers: Worker[] = [];
+  const pool = options.pool ?? new EncodePool(threads);
+  const listeners: Array<() => void> = [];
   try {
     await new Promise<void>((resolve, reject) => {
       let running = 0;
@@ -82,11 +97,9 @@ export async function encodeOnThreads(field: NormalField, options: PoolEncodeOpt
         const task: BandTask = { width: field.width, height: field.height, mips: options.mips !== false, bandRows: plan.bandRows, band, format: options.format, quality, objective, normals: shared };
         worker.postMessage(task);
       };
-      for (let t = 0; t < Math.min(threads, plan.bands.length); t++) {
-        const worker = new Worker(WORKER_SOURCE, { eval: true });
-        workers.push(worker);
+      for (const worker of pool.workers.slice(0, Math.min(threads, plan.bands.length))) {
         running++;
-        worker.on('message', (message: { type: 'progress'; band: number; fraction: number } | { type: 'done'; result: BandResult }) => {
+        const onMessage = (message: { type: 'progress'; band: number; fraction: number } | { type: 'done'; result: BandResult }) => {
           if (message.type === 'progress') {
             progress[message.band] = message.fraction;
             report();
@@ -96,13 +109,16 @@ export async function encodeOnThreads(field: NormalField, options: PoolEncodeOpt
           report();
           results.push(message.result);
           feed(worker);
-        });
+        };
+        worker.on('message', onMessage);
         worker.on('error', reject);
+        listeners.push(() => { worker.off('message', onMessage); worker.off('error', reject); });
         feed(worker);
       }
     });
   } finally {
-    await Promise.all(workers.map((w) => w.terminate()));
+    listeners.forEach((remove) => remove());
+    if (!options.pool) await pool.close();
   }
   return finishBands(plan, results, { format: options.format, quality, objective });
 }

@@ -18,7 +18,7 @@ const results = JSON.parse(readFileSync(join(root, 'bench', 'encode-results.json
   realMaps: { name?: string; version?: string; licence?: string; files?: Array<{ name: string; file: string }>; missing?: string };
   rows: EncodeRow[];
   targets: Array<{ map: string; format: NormalFormat; checks: Array<{ target: string; value: string; met: boolean }> }>;
-  threads: { threads: number; size: number; map: string; oneThreadSeconds: number; poolSeconds: number; speedUp: number; identical: boolean; loadAverage: number } | null;
+  threads: { threads: number; size: number; map: string; oneThreadSeconds: number; poolSeconds: number; speedUp: number; warmPoolSeconds: number; warmSpeedUp: number; identical: boolean; loadAverage: number } | null;
   memory: { side: number; inputMB: number; outputMB: number; streamedPeakMB: number; wholeLevelPeakMB: number } | null;
 };
 
@@ -66,7 +66,7 @@ for (const name of names) {
 }
 if (results.threads) {
   const t = results.threads;
-  lines.push('', `Every core: ${t.map} at ${t.size}², DXT1 \`high\` with mips, ${f2(t.oneThreadSeconds)} s on one thread and ${f2(t.poolSeconds)} s on ${t.threads} worker_threads (start-up included), a speed-up of ${f2(t.speedUp)}× on this ${results.machine.cores}-core machine (load average ${t.loadAverage.toFixed(1)} while measured); the bytes ${t.identical ? 'are identical' : 'DIFFER'}.`);
+  lines.push('', `Every core: ${t.map} at ${t.size}², DXT1 \`high\` with mips, ${f2(t.oneThreadSeconds)} s on one thread and ${f2(t.poolSeconds)} s on ${t.threads} worker_threads counting their start-up (${f2(t.speedUp)}×), ${f2(t.warmPoolSeconds)} s on threads already started (${f2(t.warmSpeedUp)}×), on this ${results.machine.cores}-core machine with a load average of ${t.loadAverage.toFixed(1)} from other work while measured; the bytes ${t.identical ? 'are identical' : 'DIFFER'}.`);
 }
 if (results.memory) {
   const m = results.memory;

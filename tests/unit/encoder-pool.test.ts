@@ -22,3 +22,20 @@ describe('the CLI’s encode over worker_threads', () => {
     await expect(encodeOnThreads(testMap('noise', 64), { format: 'bc1', quality: 'fast', threads: 2, signal: controller.signal })).rejects.toThrow(/cancelled/);
   });
 });
+
+describe('a pool of threads kept for several encodes', () => {
+  it('gives the same bytes on its second encode as one thread', async () => {
+    const { EncodePool } = await import('../../scripts/encode-pool');
+    const pool = new EncodePool(2);
+    try {
+      for (const name of ['wavy', 'bumps'] as const) {
+        const field = testMap(name, 64);
+        const many = await encodeOnThreads(field, { format: 'bc1', quality: 'high', pool, bandRows: 8 });
+        const one = encodeNormalMap(field, { format: 'bc1', quality: 'high' });
+        many.levels.forEach((level, k) => expect(Buffer.from(level.data).equals(Buffer.from(one.levels[k].data))).toBe(true));
+      }
+    } finally {
+      await pool.close();
+    }
+  }, 120_000);
+});
