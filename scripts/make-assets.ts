@@ -30,15 +30,16 @@ export function png(rgba: Uint8Array, width: number, height: number): Uint8Array
 
 /**
  * An error picture as PNG, as small as pngjs makes it: RGB (its alpha is always 255, and a
- * decoder gives it back as 255), with whichever of adaptive or no row filtering comes out
- * smaller (per-texel noise, as the rock map's error is, packs better unfiltered).
+ * decoder gives it back as 255), zlib's default strategy rather than pngjs's run-length one,
+ * and whichever of no or adaptive row filtering comes out smaller (per-texel noise, as these
+ * pictures are, packs best unfiltered: about 30 % smaller than pngjs's defaults here).
  */
 export function errorPng(rgba: Uint8Array, width: number, height: number): Uint8Array {
   let best: Uint8Array | null = null;
-  for (const filterType of [-1, 0]) {
+  for (const filterType of [0, -1]) {
     const image = new PNG({ width, height, colorType: 2, inputHasAlpha: true });
     image.data = Buffer.from(rgba);
-    const bytes = PNG.sync.write(image, { colorType: 2, inputColorType: 6, inputHasAlpha: true, deflateLevel: 9, filterType });
+    const bytes = PNG.sync.write(image, { colorType: 2, inputColorType: 6, inputHasAlpha: true, deflateLevel: 9, deflateStrategy: 0, filterType });
     if (!best || bytes.byteLength < best.byteLength) best = bytes;
   }
   return best!;

@@ -13,10 +13,10 @@ import { readTextureFile, sniffContainer } from '../../src/texture/texture-file'
 const committed = (name: string) => new Uint8Array(readFileSync(join(ASSET_DIR, name)));
 
 /**
- * The formats whose files this test encodes again. ETC2 RGB's `high` encoder takes about a minute
- * per 512 map (two ETC2 formats × three maps: several minutes), so its files are not re-encoded
- * here; tests/unit/assets-figures.test.ts still decodes and measures them, and `npm run assets`
- * remakes them.
+ * The formats whose files this test encodes again. ETC2 RGB's `high` encoder takes tens of
+ * seconds per 512 map (two ETC2 formats × three maps: two minutes here, more than the rest of the
+ * test together), so its files are not re-encoded here; tests/unit/assets-figures.test.ts still
+ * measures them again, and `npm run assets` remakes them.
  */
 const REBUILT = NORMAL_FORMAT_NAMES.filter((format) => NORMAL_FORMATS[format].texture !== 'etc2-rgb');
 
