@@ -16,10 +16,11 @@ import { PNG } from 'pngjs';
 import { canWriteDDS, writeTextureFile, type TextureContainer } from '../src/texture/texture-file';
 import { compareNormals } from '../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
+import { detectGreenConvention, flipGreen } from '../src/texture/green-convention';
 import { decodeNormalsRGBA8 } from '../src/texture/normal-map';
 import { defaultThreads, encodeOnThreads } from './encode-pool';
 
-const USAGE = 'usage: npm run encode -- <in.png|in.jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--metric mean|worst] [--threads N] [--no-mips] [--container dds|ktx2] -o <out.dds|out.ktx2>';
+const USAGE = 'usage: npm run encode -- <in.png|in.jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--metric mean|worst] [--threads N] [--no-mips] [--container dds|ktx2] [--flip-green] -o <out.dds|out.ktx2>';
 const MAX_SIDE = 16384;
 
 class UsageError extends Error {}
@@ -52,6 +53,7 @@ async function main(argv: string[]): Promise<void> {
         format: { type: 'string', short: 'f' },
         quality: { type: 'string', short: 'q', default: 'high' },
         'no-mips': { type: 'boolean', default: false },
+        'flip-green': { type: 'boolean', default: false },
         output: { type: 'string', short: 'o' },
         container: { type: 'string' },
         metric: { type: 'string', default: 'mean' },
@@ -93,7 +95,11 @@ async function main(argv: string[]): Promise<void> {
   const { width, height, rgba } = decodeImage(bytes, input);
   if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) throw new UsageError(`${input} is ${width}×${height}; each side must be 1 to ${MAX_SIDE}.`);
 
-  const source = decodeNormalsRGBA8(rgba, width, height, 'rgb');
+  const read = decodeNormalsRGBA8(rgba, width, height, 'rgb');
+  // A guess, from the map's slopes, whether green points up (OpenGL, what the lesson expects) or down.
+  const green = detectGreenConvention(read);
+  console.log(`green: ${green.message}${values['flip-green'] ? ' Flipping green (--flip-green).' : green.convention === 'directx' ? ' Add --flip-green to flip it.' : ''}`);
+  const source = values['flip-green'] ? flipGreen(read) : read;
   const started = performance.now();
   // One thread encodes here; more split the map into bands of rows (the same bytes).
   const image = threads === 1

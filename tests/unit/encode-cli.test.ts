@@ -8,6 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { readDDS } from '../../src/texture/dds';
 import { readKTX2 } from '../../src/texture/ktx2';
+import { flipGreen } from '../../src/texture/green-convention';
 import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
 
 const run = promisify(execFile);
@@ -67,6 +68,25 @@ describe('npm run encode', () => {
     expect((await encode(input, '--format', 'bc5', '--container', 'ktx2', '--quality', 'fast', '-o', output)).code).toBe(0);
     expect(readKTX2(new Uint8Array(readFileSync(output))).format).toBe('bc5');
   }, 30_000);
+
+  it('says which way green points, as a guess, and --flip-green flips a DirectX-style map', async () => {
+    const flippedInput = join(dir, 'bumps-directx.png');
+    const flipped = new PNG({ width: 64, height: 32 });
+    flipped.data = Buffer.from(encodeNormalsRGBA8(flipGreen(testMap('bumps', 64))).subarray(0, 64 * 32 * 4));
+    writeFileSync(flippedInput, PNG.sync.write(flipped));
+    const asIs = await encode(input, '--format', 'rgba8', '--no-mips', '-o', join(dir, 'gl.dds'));
+    expect(asIs.stdout).toMatch(/green: Probably OpenGL-style/);
+    const directx = await encode(flippedInput, '--format', 'rgba8', '--no-mips', '-o', join(dir, 'dx.dds'));
+    expect(directx.stdout).toMatch(/green: Probably DirectX-style.*Add --flip-green/);
+    const fixed = await encode(flippedInput, '--format', 'rgba8', '--no-mips', '--flip-green', '-o', join(dir, 'fixed.dds'));
+    expect(fixed.code).toBe(0);
+    // Flipped back, the file holds the OpenGL-style map the test started from (to 1 level of rounding).
+    const original = readDDS(new Uint8Array(readFileSync(join(dir, 'gl.dds')))).levels[0].data;
+    const back = readDDS(new Uint8Array(readFileSync(join(dir, 'fixed.dds')))).levels[0].data;
+    let max = 0;
+    for (let i = 0; i < back.length; i++) max = Math.max(max, Math.abs(back[i] - original[i]));
+    expect(max).toBeLessThanOrEqual(1);
+  }, 120_000);
 
   it('--no-mips writes level 0 only', async () => {
     const output = join(dir, 'single.dds');
