@@ -58,6 +58,15 @@ describe('readDDS: uncompressed layouts by bit mask', () => {
     expect(rgbaOf(maskedDDS(DDPF_LUMINANCE, 16, [0xffff, 0, 0, 0], [0x00, 0x80], 1))).toEqual([128, 128, 128, 255]);
   });
 
+  it('GIMP\'s odd ones: R3G3B2 in 8 bits and A2R10G10B10 in 32', () => {
+    // 332: r = 7, g = 0, b = 1 → 255, 0, 85.
+    expect(rgbaOf(maskedDDS(DDPF_RGB, 8, [0xe0, 0x1c, 0x03, 0], [0xe1], 1))).toEqual([255, 0, 85, 255]);
+    // 2:10:10:10: a = 2, r = 1023, g = 512, b = 0 → 170, 255, round(512·255/1023) = 128, 0.
+    const word = (2 * 2 ** 30) + (1023 << 20) + (512 << 10);
+    const bytes = [word & 255, (word >>> 8) & 255, (word >>> 16) & 255, word >>> 24];
+    expect(rgbaOf(maskedDDS(DDPF_RGB | DDPF_ALPHAPIXELS, 32, [0x3ff00000, 0xffc00, 0x3ff, 0xc0000000], bytes, 1))).toEqual([255, 128, 0, 170]);
+  });
+
   it('reads a 24-bit mip chain: each level is width × height × 3 bytes, no row padding', () => {
     // 4×1, then 2×1, then 1×1: 12 + 6 + 3 bytes.
     const texels = Array.from({ length: 21 }, (_, i) => i * 10);
