@@ -1,8 +1,8 @@
 // The lesson's fragment shader: diffuse light times the colour texel, normal-mapped.
 // Effects arrive as #defines from the scene: DIFFUSE, NORMAL_MAP, Z_FROM_XY, NORMAL_XY_AG,
-// ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX, FLOAT_TARGET, GBUFFER, and the accuracy
-// variants NO_NORMALIZE, NO_REORTHOGONALIZE, DERIVATIVE_TBN, MEDIUMP. Only what a scene declares
-// is compiled in.
+// ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX (read by the vertex shader), and from the
+// measurements FLOAT_TARGET, GBUFFER, SAMPLE_LEVEL0 and the accuracy variants NO_NORMALIZE,
+// NO_REORTHOGONALIZE, DERIVATIVE_TBN, MEDIUMP. Only what a scene declares is compiled in.
 #ifdef MEDIUMP
 precision mediump float; // half the bits on many phones; SwiftShader computes in 32 bits anyway
 #else

@@ -10,7 +10,7 @@ import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFor
 import { byId, showMessages } from '../ui/dom';
 import type { Message } from '../ui/messages';
 import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } from '../ui/workbench-panel';
-import { EncoderCancelled, type EncoderClient } from '../workbench/encoder-client';
+import { EncodeCancelled, type EncoderClient } from '../workbench/encoder-client';
 import { MapSet } from '../workbench/map-set';
 import type { SourceFile } from '../workbench/protocol';
 import type { Store } from './store';
@@ -86,7 +86,7 @@ export class Workbench {
       this.watch(set);
       this.requestShown(set);
     } catch (error) {
-      if (!(error instanceof EncoderCancelled)) {
+      if (!(error instanceof EncodeCancelled)) {
         this.note({ kind: 'error', text: `${file.name} could not be used: ${error instanceof Error ? error.message : String(error)} The previous maps stay.` });
       }
     } finally {

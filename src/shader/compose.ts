@@ -41,7 +41,7 @@ export interface ComposedShader {
   prefixLines: number;
   /** lineMap[n - 1] is where line n of `code` came from; null for the lines the composer wrote. */
   lineMap: Array<SourceLine | null>;
-  /** The define lines as one string: the program cache's key part for this stage. */
+  /** The define lines as one string: equal sets of defines give equal text (the renderer keys its programs on the same lines, `defineLines`). */
   defineKey: string;
 }
 

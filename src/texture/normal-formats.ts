@@ -18,6 +18,7 @@
  * BC3 and BC5 code x and y each to the least squared error.
  */
 import { decodeBC1 } from './bc1';
+import { EncodeCancelled } from './encode-cancelled';
 import { encodeBC1, type BC1Objective, type BC1Quality } from './bc1-encoder';
 import { decodeBC3, decodeBC5 } from './bc4';
 import { decodeEAC11 } from './eac';
@@ -187,9 +188,7 @@ export interface EncodeNormalMapOptions {
   onProgress?: (fraction: number) => boolean | void;
 }
 
-export class EncodeCancelled extends Error {
-  override readonly name = 'EncodeCancelled';
-}
+export { EncodeCancelled } from './encode-cancelled';
 
 /**
  * A normal map, from unit normals to a DDS image with its mip chain — the job the course did

@@ -11,7 +11,8 @@ import { LANGUAGES, STEPS, type Language, type Step } from '../lesson/steps';
 import type { CompileAnswer, RendererStatus } from '../scene/renderer';
 import { summarise } from '../shader/info-log';
 import { byId, showMessages } from './dom';
-import type { Message } from './messages';
+import { downloadFile } from './download';
+import { missingUniformMessage, type Message } from './messages';
 
 export const COMPILE_DELAY_MS = 150;
 
@@ -202,12 +203,7 @@ export class LessonPanel {
   }
 
   private download(): void {
-    const url = URL.createObjectURL(new Blob([this.text], { type: 'text/plain' }));
-    const link = document.createElement('a');
-    link.href = url;
-    link.download = this.step.file.replace(/\.frag$/, '.glsl');
-    link.click();
-    setTimeout(() => URL.revokeObjectURL(url), 10_000);
+    downloadFile(this.step.file.replace(/\.frag$/, '.glsl'), this.text, 'text/plain');
   }
 
   private buildStepList(): void {
@@ -254,7 +250,7 @@ export class LessonPanel {
     const status = this.status;
     if (status) {
       for (const name of status.missingUniforms) {
-        messages.push({ kind: 'warning', text: `The shader does not declare "${name}", which the app sets: getUniformLocation returns null (−1 in C) and the uniform call does nothing.` });
+        messages.push(missingUniformMessage(name));
       }
       for (const [a, b, unit] of status.samplerClashes) {
         messages.push({ kind: 'warning', text: `Samplers "${a}" and "${b}" both read texture unit ${unit}: one of them reads the other's texture.` });

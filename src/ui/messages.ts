@@ -12,6 +12,14 @@ export interface Message {
 
 export const kib = (bytes: number) => `${(bytes / 1024).toFixed(1)} KiB`;
 
+/** The course's `tex_image` slip and its kin: a uniform the app sets that the shader does not declare. */
+export function missingUniformMessage(name: string): Message {
+  const why = name === 'tex_diffuse'
+    ? ' The colour still shows only because an unset sampler reads texture unit 0, where the colour texture is bound: swap the units and it breaks without a word.'
+    : '';
+  return { kind: 'warning', text: `The shader does not declare "${name}", which the app sets: getUniformLocation returns null (−1 in C) and every uniform call on it does nothing.${why}` };
+}
+
 export function statusMessages(status: Readonly<RendererStatus>, formats: ReadonlyArray<NormalFormat | null>): Message[] {
   const messages: Message[] = [];
   if (status.contextLost) {
@@ -34,12 +42,7 @@ export function statusMessages(status: Readonly<RendererStatus>, formats: Readon
   if (status.normalMaps.every((map) => !map)) {
     messages.push({ kind: 'info', text: 'No normal map is read: no normal-map texture is on the GPU.' });
   }
-  for (const name of status.missingUniforms) {
-    const why = name === 'tex_diffuse'
-      ? ' The colour still shows only because an unset sampler reads texture unit 0, where the colour texture is bound: swap the units and it breaks without a word.'
-      : '';
-    messages.push({ kind: 'warning', text: `The program has no uniform "${name}", which the app sets: getUniformLocation returns null (−1 in C) and every uniform call on it does nothing.${why}` });
-  }
+  for (const name of status.missingUniforms) messages.push(missingUniformMessage(name));
   if (status.error) {
     const where = status.error.diagnostics[0]?.at;
     const place = where ? ` (${where.file}, line ${where.line})` : '';

@@ -7,6 +7,7 @@ import { ERROR_RAMP_TOP_DEGREES, rampGradientCSS } from '../texture/error-ramp';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 import { TILT_BANDS } from '../texture/normal-error';
 import type { MapSet, Variant } from '../workbench/map-set';
+import { downloadFile } from './download';
 import { kib } from './messages';
 
 const degrees = (x: number) => (Number.isFinite(x) ? `${x.toFixed(2)}°` : '—');
@@ -27,12 +28,7 @@ export function safeFileName(name: string): string {
 }
 
 function download(variant: Variant, set: MapSet): void {
-  const url = URL.createObjectURL(new Blob([variant.dds as BlobPart], { type: 'image/vnd-ms.dds' }));
-  const link = document.createElement('a');
-  link.href = url;
-  link.download = `${safeFileName(set.name)}-${variant.format}-${variant.quality}.dds`;
-  link.click();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+  downloadFile(`${safeFileName(set.name)}-${variant.format}-${variant.quality}.dds`, variant.dds as BlobPart, 'image/vnd-ms.dds');
 }
 
 export function gpuBytes(variant: Variant): number {

@@ -3,13 +3,12 @@
  * cancel by terminating the Worker (a fresh one starts for the next request). A Worker that
  * dies turns every pending request into an error the page can show.
  */
+import { EncodeCancelled } from '../texture/encode-cancelled';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { VariantResult } from './analyse';
 import type { SourceFile, WorkerReply, WorkerRequest } from './protocol';
 
-export class EncoderCancelled extends Error {
-  override readonly name = 'EncoderCancelled';
-}
+export { EncodeCancelled } from '../texture/encode-cancelled';
 
 type Pending = { resolve: (reply: WorkerReply) => void; reject: (error: Error) => void; onProgress?: (fraction: number) => void };
 
@@ -41,7 +40,7 @@ export class EncoderClient {
   private exclusive<T>(job: () => Promise<T>): Promise<T> {
     const generation = this.generation;
     const run = this.jobs.then(() => {
-      if (generation !== this.generation) throw new EncoderCancelled('Cancelled.');
+      if (generation !== this.generation) throw new EncodeCancelled('Cancelled.');
       return job();
     });
     this.jobs = run.catch(() => {});
@@ -58,7 +57,7 @@ export class EncoderClient {
     let reply: WorkerReply;
     try {
       const file = await source.file();
-      if (this.loaded !== source.key) throw new EncoderCancelled('Another map was loaded meanwhile.');
+      if (this.loaded !== source.key) throw new EncodeCancelled('Another map was loaded meanwhile.');
       if (file.kind === 'wavy') {
         reply = await this.send({ type: 'load', id: 0, source: file }, []);
       } else {
@@ -90,7 +89,7 @@ export class EncoderClient {
   ): Promise<VariantResult> {
     if (this.loaded !== source.key) await this.loadNow(source);
     // Another map may have been sent to the Worker while this one loaded: then try again later.
-    if (this.loaded !== source.key) throw new EncoderCancelled('Another map was loaded meanwhile.');
+    if (this.loaded !== source.key) throw new EncodeCancelled('Another map was loaded meanwhile.');
     const given = options.given ? options.given.slice().buffer : undefined;
     const reply = await this.send({ type: 'analyse', id: 0, format, quality, given }, given ? [given] : [], options.onProgress);
     if (reply.type !== 'variant') throw new Error('The encoder answered out of turn.');
@@ -105,9 +104,9 @@ export class EncoderClient {
     };
   }
 
-  /** Stops whatever the Worker is doing; pending requests reject with EncoderCancelled. */
+  /** Stops whatever the Worker is doing; pending requests reject with EncodeCancelled. */
   cancel(): void {
-    this.stop(new EncoderCancelled('Cancelled.'));
+    this.stop(new EncodeCancelled('Cancelled.'));
   }
 
   private stop(reason: Error): void {

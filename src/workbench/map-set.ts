@@ -11,7 +11,7 @@ import type { RGBAImage } from '../texture/rgba-image';
 import { readDDS, type DDSImage } from '../texture/dds';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { VariantResult } from './analyse';
-import { EncoderCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
+import { EncodeCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
 import type { SourceFile } from './protocol';
 
 export interface Variant extends VariantResult {
@@ -160,7 +160,7 @@ export class MapSet extends EventTarget {
       });
       this.variants.set(key, { ...result, quality, image: readDDS(result.dds) });
     } catch (error) {
-      if (!(error instanceof EncoderCancelled)) this.failures.set(key, error instanceof Error ? error.message : String(error));
+      if (!(error instanceof EncodeCancelled)) this.failures.set(key, error instanceof Error ? error.message : String(error));
       else if (!this.cancelled) this.queue.unshift(job); // the Worker was stopped for another map: try again
     } finally {
       this.cancelled = false;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { EncoderCancelled, EncoderClient, type WorkerSource } from '../../src/workbench/encoder-client';
+import { EncodeCancelled, EncoderClient, type WorkerSource } from '../../src/workbench/encoder-client';
 import type { SourceFile, WorkerReply, WorkerRequest } from '../../src/workbench/protocol';
 import type { NormalFormat } from '../../src/texture/normal-formats';
 import { FakeWorkerFactory, type FakeWorker } from './fakes/fake-worker';
@@ -212,7 +212,7 @@ describe('progress reaches the request it belongs to', () => {
 });
 
 describe('cancel', () => {
-  it('rejects the running and the queued requests with EncoderCancelled and terminates the Worker', async () => {
+  it('rejects the running and the queued requests with EncodeCancelled and terminates the Worker', async () => {
     const { workers, client, answerLoad } = setUp();
     const source = userImage();
     const running = client.analyse(source, 'bc1', 'fast');
@@ -221,8 +221,8 @@ describe('cancel', () => {
     answerLoad();
     await settle();
     client.cancel();
-    await expect(running).rejects.toBeInstanceOf(EncoderCancelled);
-    await expect(queued).rejects.toBeInstanceOf(EncoderCancelled);
+    await expect(running).rejects.toBeInstanceOf(EncodeCancelled);
+    await expect(queued).rejects.toBeInstanceOf(EncodeCancelled);
     expect(workers.current.terminated).toBe(true);
     await settle();
     expect(log(workers.current)).toEqual(['load rock.png', 'analyse bc1']); // bc5 never sent
@@ -236,7 +236,7 @@ describe('cancel', () => {
     answerLoad();
     await settle();
     client.cancel();
-    await expect(cancelled).rejects.toBeInstanceOf(EncoderCancelled);
+    await expect(cancelled).rejects.toBeInstanceOf(EncodeCancelled);
     const again = client.analyse(source, 'bc1', 'fast');
     await settle();
     expect(workers.workers).toHaveLength(2);
@@ -257,7 +257,7 @@ describe('cancel', () => {
     await settle();
     client.cancel();
     deliver({ kind: 'image', name: 'slow.png', bytes: new ArrayBuffer(4) });
-    await expect(load).rejects.toBeInstanceOf(EncoderCancelled);
+    await expect(load).rejects.toBeInstanceOf(EncodeCancelled);
     await settle();
     expect(workers.workers.flatMap((w) => w.received)).toEqual([]);
   });
@@ -285,7 +285,7 @@ describe('a Worker that dies', () => {
     const event = workers.current.crash();
     const error = await running.then(() => null, (e: unknown) => e);
     expect(error).toBeInstanceOf(Error);
-    expect(error).not.toBeInstanceOf(EncoderCancelled);
+    expect(error).not.toBeInstanceOf(EncodeCancelled);
     expect((error as Error).message).toMatch(/encoder stopped unexpectedly/);
     expect(event.defaultPrevented).toBe(true); // so the page does not also report it as uncaught
     expect(workers.current.terminated).toBe(true);
