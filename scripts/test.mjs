@@ -1,6 +1,7 @@
 /**
- * `npm test`: the unit tests (Vitest, in Node), then the browser tests (Playwright, headless
- * Chromium with WebGL2 on SwiftShader), then one closing line over both:
+ * `npm test`: the markup check, the lint and the type check, then the unit tests (Vitest, in
+ * Node), then the browser tests (Playwright, headless Chromium with WebGL2 on SwiftShader), then
+ * one closing line over both:
  *   N passed, N failed
  * `--e2e-only` skips the unit tests. Exits non-zero when anything failed or could not run.
  */
@@ -29,6 +30,12 @@ function readJson(path) {
 }
 
 if (run('node', ['scripts/check-markup.mjs', 'src']) !== 0) broken = true;
+
+// typescript-eslint's type-checked rules and import-x/no-cycle over everything, no warning allowed.
+if (run('npx', ['eslint', '--max-warnings', '0', '.']) !== 0) {
+  console.error('\nThe lint failed (npx eslint --max-warnings 0 .).');
+  broken = true;
+}
 
 if (run('npx', ['tsc', '--noEmit', '-p', '.']) !== 0) {
   console.error('\nThe type check failed (npx tsc --noEmit).');

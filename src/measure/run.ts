@@ -54,7 +54,6 @@ export interface MeasureLab {
 
 type Lab = MeasureLab;
 
-const pause = (ms: number) => new Promise((resolve) => setTimeout(resolve, ms));
 
 /**
  * The reference's source: the RGBA8 variant's level 0, which holds the map's own 8-bit texels
@@ -82,20 +81,37 @@ function textureCost(variant: Variant): NonNullable<CostResult['texture']> {
   return { meanAngle: variant.stats.mean, maxAngle: variant.stats.max, encodeMs, megapixelsPerSecond: encodeMs ? texels / 1e3 / encodeMs : null, bytes };
 }
 
-async function until(test: () => boolean, what: string, signal?: AbortSignal, timeoutMs = 120_000): Promise<void> {
-  const started = performance.now();
-  while (!test()) {
-    checkStopped(signal);
-    if (performance.now() - started > timeoutMs) throw new Error(`Timed out waiting for ${what}.`);
-    await pause(50);
-  }
+/**
+ * Resolves once `test()` holds, looking again whenever one of `targets` says something changed
+ * (a map set's 'change', the renderer's 'frame'); rejects when stopped or after `timeoutMs`.
+ */
+function until(test: () => boolean, what: string, targets: readonly EventTarget[], signal?: AbortSignal, timeoutMs = 120_000): Promise<void> {
+  return new Promise((resolve, reject) => {
+    const events = ['change', 'frame'];
+    const done = (error?: Error) => {
+      clearTimeout(timer);
+      for (const target of targets) for (const type of events) target.removeEventListener(type, look);
+      signal?.removeEventListener('abort', stopped);
+      if (error) reject(error);
+      else resolve();
+    };
+    const look = () => {
+      if (test()) done();
+    };
+    const stopped = () => done(new MeasureStopped('The measurement was stopped.'));
+    const timer = setTimeout(() => done(new Error(`Timed out waiting for ${what}.`)), timeoutMs);
+    if (signal?.aborted) return stopped();
+    signal?.addEventListener('abort', stopped);
+    for (const target of targets) for (const type of events) target.addEventListener(type, look);
+    look();
+  });
 }
 
 /** The variant's map, made first if need be, at the variant's effort. */
 async function mapFor(lab: Lab, format: CostVariant['format'], quality: CostVariant['quality'], signal?: AbortSignal): Promise<Variant> {
   const maps = lab.maps();
   maps.request(format, quality);
-  await until(() => maps.variant(format, quality) !== null || maps.failure(format, quality) !== null, `the ${format} map`, signal);
+  await until(() => maps.variant(format, quality) !== null || maps.failure(format, quality) !== null, `the ${format} map`, [maps], signal);
   const failure = maps.failure(format, quality);
   if (failure) throw new Error(`The ${format} map could not be made: ${failure}`);
   return maps.variant(format, quality)!;
@@ -108,9 +124,9 @@ async function showVariant(lab: Lab, original: Scene, variant: Pick<CostVariant,
   const scene: Scene = { ...original, mesh: variant.mesh, effects: { ...DEFAULT_EFFECTS, ...variant.effects }, maps: { left: variant.format, right: null, divider: 0.5 } };
   const before = lab.renderer.stats.frames;
   lab.setScene(scene);
-  await until(() => lab.renderer.stats.frames > before && !lab.renderer.isWaiting, 'a frame of the variant', signal);
+  await until(() => lab.renderer.stats.frames > before && !lab.renderer.isWaiting, 'a frame of the variant', [lab.renderer, lab.maps()], signal);
   // Nothing may encode while the GPU is timed: on a software renderer the Worker takes its cores.
-  await until(() => !lab.maps().busy, 'the encoder to finish', signal);
+  await until(() => !lab.maps().busy, 'the encoder to finish', [lab.maps()], signal);
   return scene;
 }
 

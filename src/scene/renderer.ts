@@ -47,7 +47,8 @@ export interface RendererStats {
   contextRestores: number;
 }
 
-export class Renderer {
+/** Dispatches 'frame' after each frame it draws (the page's own hooks are the options' callbacks). */
+export class Renderer extends EventTarget {
   readonly stats: RendererStats = { frames: 0, programBuilds: 0, textureUploads: 0, contextRestores: 0 };
   private gpu: GpuResources | null = null;
   private scene: Scene;
@@ -66,6 +67,7 @@ export class Renderer {
   private readonly scratch = createDrawScratch();
 
   constructor(options: RendererOptions) {
+    super();
     this.canvas = options.canvas;
     this.source = options.source;
     this.onStatus = options.onStatus ?? (() => {});
@@ -227,5 +229,6 @@ export class Renderer {
     if (this.scene.effects.overlay) gpu.overlay.draw(ready.items, this.scene.overlay, this.scratch.viewProjection, this.scene.effects.normalMatrix);
     this.stats.frames++;
     this.onFrame();
+    this.dispatchEvent(new Event('frame'));
   }
 }
