@@ -94,7 +94,20 @@ describe('npm run encode', () => {
     expect(readDDS(new Uint8Array(readFileSync(output))).levels).toHaveLength(1);
   }, 30_000);
 
+  it('--threads 2 writes the bytes of --threads 1; --metric worst is a different file', async () => {
+    const files = [['1', 'mean'], ['2', 'mean'], ['1', 'worst']].map(([threads, metric]) => join(dir, `t${threads}-${metric}.dds`));
+    const results = await Promise.all([['1', 'mean'], ['2', 'mean'], ['1', 'worst']].map(([threads, metric], i) =>
+      encode(input, '--format', 'bc1', '--quality', 'high', '--threads', threads, '--metric', metric, '-o', files[i])));
+    expect(results.map((r) => r.code)).toEqual([0, 0, 0]);
+    expect(results[1].stdout).toMatch(/2 threads/);
+    const [one, two, worst] = files.map((f) => readFileSync(f));
+    expect(two.equals(one)).toBe(true);
+    expect(worst.equals(one)).toBe(false);
+  }, 120_000);
+
   it.each([
+    ['a bad metric', [input, '--format', 'bc1', '--metric', 'best', '-o', join(dir, 'x.dds')], /--metric must be mean or worst/],
+    ['a bad thread count', [input, '--format', 'bc1', '--threads', '0', '-o', join(dir, 'x.dds')], /--threads must be a whole number/],
     ['a file that is not an image', [join(dir, 'out-bc1.dds'), '--format', 'bc1', '-o', join(dir, 'x.dds')], /neither a PNG nor a JPEG/],
     ['a missing file', [join(dir, 'nope.png'), '--format', 'bc1', '-o', join(dir, 'x.dds')], /Cannot read/],
     ['an unknown format', [input, '--format', 'bc7', '-o', join(dir, 'x.dds')], /--format must be one of/],
