@@ -15,9 +15,9 @@ function userImage(name = 'rock.png', bytes = [1, 2, 3, 4]) {
     key: {},
     buffer,
     reads: () => reads,
-    file: async (): Promise<SourceFile> => {
+    file: (): Promise<SourceFile> => {
       reads++;
-      return { kind: 'image', name, bytes: buffer };
+      return Promise.resolve({ kind: 'image', name, bytes: buffer });
     },
   };
   return source;

@@ -177,6 +177,7 @@ export interface FakeCall {
   args: unknown[];
 }
 
+// eslint-disable-next-line @typescript-eslint/no-unsafe-declaration-merging -- the enums' interface below
 export class FakeGL {
   readonly calls: FakeCall[] = [];
   /** GL errors raised so far, as getError would return them, with the call that raised them. */
@@ -471,7 +472,9 @@ export class FakeGL {
   }
 }
 
-// The enums are instance properties (set in the constructor), as on a real context.
+// The enums are instance properties (set in the constructor), as on a real context; the
+// interface only tells TypeScript so, which is what declaration merging is for here.
+// eslint-disable-next-line @typescript-eslint/no-unsafe-declaration-merging, @typescript-eslint/no-empty-object-type
 export interface FakeGL extends Readonly<typeof ENUMS> {}
 
 /**
