@@ -65,7 +65,8 @@ function time(encode: () => Uint8Array, texels: number, runs = RUNS, child = fal
     data = encode();
     const after = cpuSeconds();
     const seconds = child ? after.children - before.children : after.self - before.self;
-    mpix.push(texels / (Math.max(seconds, 0.01) * 1e6));
+    // A child's time comes in clock ticks of 1/100 s: never less than one.
+    mpix.push(texels / ((child ? Math.max(seconds, 0.01) : seconds) * 1e6));
   }
   return { data, mpix };
 }
