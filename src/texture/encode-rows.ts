@@ -15,6 +15,7 @@
  */
 import type { BC1Objective } from './bc1-encoder';
 import type { DDSImage } from './dds';
+import { EncodeCancelled } from './encode-cancelled';
 import { encodeNormalLevel, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from './normal-formats';
 import { normalMipChain, type NormalField } from './normal-map';
 
@@ -194,11 +195,7 @@ export function encodeBands(source: NormalRows, options: BandEncodeOptions & { m
       ...options,
       onProgress: (f) => options.onProgress?.((y0 + f * (y1 - y0)) / plan.height),
     }));
-    if (options.shouldStop?.()) throw new BandsCancelled('Encoding was cancelled.');
+    if (options.shouldStop?.()) throw new EncodeCancelled('Encoding was cancelled.');
   }
   return finishBands(plan, results, options);
-}
-
-export class BandsCancelled extends Error {
-  override readonly name = 'EncodeCancelled';
 }
