@@ -33,7 +33,10 @@ export default defineConfig({
         icons: [{ src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml' }],
       },
       workbox: {
-        globPatterns: ['**/*.{html,js,css,svg,png,dds,wasm,webmanifest}'],
+        // The site and every map's textures and figures; the error pictures (8.9 MB of per-texel
+        // noise) are cached the first time a view shows them instead.
+        globPatterns: ['**/*.{html,js,css,svg,wasm,webmanifest}', 'assets/*.{dds,ktx2,json}', 'assets/*-{color,normal}.png'],
+        runtimeCaching: [{ urlPattern: /\/assets\/[\w-]+-error\.png$/, handler: 'CacheFirst', options: { cacheName: 'error-pictures' } }],
         // three.js's chunk is about 700 kB; nothing else comes near the limit.
         maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
         // ?step=…&lang=… and share links are the same page: answer every navigation with it.

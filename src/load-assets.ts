@@ -10,12 +10,23 @@ export async function fetchAsset(name: string): Promise<Uint8Array> {
   return new Uint8Array(await response.arrayBuffer());
 }
 
-/** The colour texture, flipped for GL (v = 0 at the bottom), like the DDS maps (src/texture/flip.ts). */
-export async function loadColourTexture(): Promise<ImageBitmap> {
-  const bytes = await fetchAsset(ASSETS.colour);
+/** A colour texture, flipped for GL (v = 0 at the bottom), like the DDS maps (src/texture/flip.ts). */
+export async function loadColourTexture(name: string = ASSETS.colour): Promise<ImageBitmap> {
+  const bytes = await fetchAsset(name);
   return createImageBitmap(new Blob([bytes as BlobPart], { type: 'image/png' }), {
     imageOrientation: 'flipY',
     premultiplyAlpha: 'none',
     colorSpaceConversion: 'none',
   });
+}
+
+/** An RGBA PNG's pixels exactly as stored, rows top first (no colour conversion, no premultiplication). */
+export async function fetchPixels(name: string): Promise<Uint8Array> {
+  const bitmap = await createImageBitmap(new Blob([(await fetchAsset(name)) as BlobPart], { type: 'image/png' }), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+  const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+  const context = canvas.getContext('2d', { willReadFrequently: true });
+  if (!context) throw new Error(`This browser cannot read the pixels of ${name}.`);
+  context.drawImage(bitmap, 0, 0);
+  bitmap.close();
+  return new Uint8Array(context.getImageData(0, 0, canvas.width, canvas.height).data.buffer);
 }

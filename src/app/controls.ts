@@ -3,6 +3,7 @@
  * the scene, and every change of the scene is shown back in every control (a link, a step or a
  * cost-panel point may change them too).
  */
+import { BUILT_IN_MAPS, type BuiltInMapId } from '../assets/manifest';
 import { DEFAULT_VIEW, EFFECT_NAMES, type EffectName, type View } from '../scene/scene';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
@@ -19,6 +20,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   const overlayAt = byId('overlay-at', HTMLSelectElement);
   const overlayLength = byId('overlay-length', HTMLInputElement);
   const overlayOnTop = byId('overlay-on-top', HTMLInputElement);
+  const mapSelect = byId('map-builtin', HTMLSelectElement);
   const leftSelect = byId('map-left', HTMLSelectElement);
   const rightSelect = byId('map-right', HTMLSelectElement);
   const azimuth = byId('light-azimuth', HTMLInputElement);
@@ -27,6 +29,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   const elevationValue = byId('light-elevation-value', HTMLOutputElement);
 
   meshSelect.replaceChildren(...MESH_NAMES.map((name) => new Option(MESH_LABELS[name], name)));
+  mapSelect.replaceChildren(...BUILT_IN_MAPS.map((map) => new Option(map.label.en, map.id)));
   for (const select of [leftSelect, rightSelect]) {
     const options = NORMAL_FORMAT_NAMES.map((format) => new Option(NORMAL_FORMATS[format].label, format));
     if (select === rightSelect) options.push(new Option('none (no split)', 'none'));
@@ -44,6 +47,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
     const { scene, passes } = store.state;
     for (const [name, box] of effectBoxes) box.checked = scene.effects[name];
     effectBoxes.get('errorView')!.disabled = !scene.effects.normalMap;
+    mapSelect.value = scene.map;
     leftSelect.value = scene.maps.left;
     rightSelect.value = scene.maps.right ?? 'none';
     meshSelect.value = scene.mesh;
@@ -70,6 +74,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   overlayAt.addEventListener('change', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, at: overlayAt.value as 'vertices' | 'faces' } })));
   overlayLength.addEventListener('input', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, length: Number(overlayLength.value) } })));
   overlayOnTop.addEventListener('change', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, onTop: overlayOnTop.checked } })));
+  mapSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, map: mapSelect.value as BuiltInMapId })));
   leftSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: leftSelect.value as NormalFormat } })));
   rightSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, right: rightSelect.value === 'none' ? null : (rightSelect.value as NormalFormat) } })));
   azimuth.addEventListener('input', () => setView({ ...store.scene.view, lightAzimuth: Number(azimuth.value) }));

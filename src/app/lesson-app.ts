@@ -3,10 +3,11 @@
  * renderer, the controls, the workbench, the cost panel, the URL and the debugging handle.
  * Every change goes through the store; the renderer draws one frame per change.
  */
-import { ASSETS } from '../assets/manifest';
+import { readFigures } from '../assets/figures';
+import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
 import { decodeShare, ShareError } from '../editor/share';
 import { ContextUnavailableError } from '../gl/context';
-import { fetchAsset, loadColourTexture } from '../load-assets';
+import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
 import { DEFAULT_STEP, languageFrom, LANGUAGES, stepById, type Language } from '../lesson/steps';
 import { MeshLibrary } from '../scene/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
@@ -36,6 +37,7 @@ function fromLink(status: PageStatus): { scene: Scene; step: ReturnType<typeof s
   const scene: Scene = {
     ...defaultScene(),
     mesh: parsed.mesh,
+    map: parsed.map,
     view: parsed.view,
     // A step brings its own effects and maps unless the link names them.
     effects: parsed.given.effects ? parsed.effects : { ...parsed.effects, ...step.effects, mistake: false },
@@ -101,22 +103,16 @@ export function startLesson(): void {
 async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, made: (renderer: Renderer) => void): Promise<void> {
   const canvas = byId('view', HTMLCanvasElement);
   const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
-  const [colour, bc1, bc1xy] = await Promise.all([loadColourTexture(), fetchAsset(ASSETS.normalBC1), fetchAsset(ASSETS.normalBC1XY)]);
-  const builtIn = new MapSet(client, {
-    name: 'wavy',
-    width: 512,
-    height: 512,
-    quality: byId('quality', HTMLSelectElement).value as 'fast' | 'high',
-    // The exact surface, as `npm run assets` encodes it: the measured DXT1 variants are the committed files.
-    file: () => Promise.resolve({ kind: 'wavy', name: 'wavy', width: 512, height: 512 }),
-    given: { bc1, 'bc1-xy': bc1xy },
-  });
+  const builtIns = new BuiltInMaps(client, () => byId('quality', HTMLSelectElement).value as 'fast' | 'high');
+  const first = await builtIns.open(store.scene.map);
+  const builtIn = first.set;
+  const colourOf = new Map<MapSet, ImageBitmap>([[builtIn, first.colour]]);
   const meshes = new MeshLibrary((name, error) => {
     if (error) status.add({ kind: 'error', text: `The ${name} mesh could not be built: ${error.message}` });
     else renderer.requestFrame();
   });
   const source = (set: MapSet): TextureSource => ({
-    colour,
+    colour: colourOf.get(set) ?? first.colour, // a map someone brought is shown on the current colour
     normalMap: (format) => set.normalMap(format),
     errorImage: (format) => set.errorImage(format),
     items: (mesh) => meshes.items(mesh),
@@ -165,7 +161,17 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
       if (always || renderer.isWaiting || set.progress === null) renderer.requestFrame();
     },
   });
-  store.subscribe(({ scene }) => renderer.setScene(scene));
+  store.subscribe(({ scene }, previous) => {
+    renderer.setScene(scene);
+    if (scene.map === previous.scene.map) return;
+    // Another built-in map: shown once its colour and figures are in; the old one stays until then.
+    const wanted = scene.map;
+    builtIns.open(wanted).then(({ set, colour }) => {
+      if (store.scene.map !== wanted) return;
+      colourOf.set(set, colour);
+      workbench.adopt(set);
+    }).catch((error: unknown) => status.add({ kind: 'error', text: `The ${wanted} map could not be loaded: ${error instanceof Error ? error.message : String(error)}` }));
+  });
   lesson.compileNow();
   bindControls(store, canvas);
   attachCostPanel((options) => lab.measure(options), (result) => {
@@ -208,4 +214,49 @@ function registerOffline(status: PageStatus): void {
     // Offline use is an extra (private windows and some browsers refuse service workers): say so quietly.
     onRegisterError: (error: unknown) => console.info(`The lesson will not work offline: ${error instanceof Error ? error.message : String(error)}`),
   }));
+}
+
+/**
+ * The built-in maps, each opened once: its colour texture and its shipped figures fetched; its
+ * textures and error pictures fetched when a view asks for them, never encoded
+ * (src/workbench/map-set.ts). The encoder Worker is only for the other effort, RGBA8 (made from
+ * the map's own generator) and "Measure every format".
+ */
+class BuiltInMaps {
+  private readonly opened = new Map<BuiltInMapId, Promise<{ set: MapSet; colour: ImageBitmap }>>();
+
+  constructor(private readonly client: EncoderClient, private readonly quality: () => 'fast' | 'high') {}
+
+  open(id: BuiltInMapId): Promise<{ set: MapSet; colour: ImageBitmap }> {
+    let opening = this.opened.get(id);
+    if (!opening) {
+      opening = this.load(id);
+      opening.catch(() => this.opened.delete(id)); // a failed fetch may be tried again
+      this.opened.set(id, opening);
+    }
+    return opening;
+  }
+
+  private async load(id: BuiltInMapId): Promise<{ set: MapSet; colour: ImageBitmap }> {
+    const map = builtInMapById(id);
+    const [colour, figuresBytes] = await Promise.all([loadColourTexture(map.colour), fetchAsset(map.figures)]);
+    const figures = readFigures(JSON.parse(new TextDecoder().decode(figuresBytes)), { map: id });
+    const set = new MapSet(this.client, {
+      name: id,
+      width: map.width,
+      height: map.height,
+      quality: this.quality(),
+      // The exact surface, as `npm run assets` encodes it, for what is not shipped.
+      file: () => Promise.resolve({ kind: 'built-in', id, name: id, width: map.width, height: map.height }),
+      shipped: {
+        figures,
+        texture: (format) => {
+          const file = map.textures[format];
+          return file ? fetchAsset(file) : null;
+        },
+        errorImage: (format) => fetchPixels(map.errorImage[format]),
+      },
+    });
+    return { set, colour };
+  }
 }

@@ -44,7 +44,8 @@ export class Workbench {
       this.render();
     });
     this.effort.addEventListener('change', () => this.setEffort(this.effort.value as EncodeQuality));
-    byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => this.current.request(format)));
+    // Measuring is encoding here, timed: even the shipped variants are made again.
+    byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => this.current.measure(format)));
     byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
   }
 
@@ -95,6 +96,20 @@ export class Workbench {
     }
   }
 
+  /** Shows another built-in map's set (a choice in the map list): at once, as it has its figures. */
+  adopt(set: MapSet): void {
+    if (set === this.current) return;
+    this.incoming?.cancel();
+    this.incoming = null;
+    this.opening = null;
+    if (!this.watched.has(set)) this.watch(set);
+    set.setQuality(this.quality);
+    this.current = set;
+    this.options.onAdopt(set);
+    this.requestShown(set);
+    this.render();
+  }
+
   /** Stops whatever the bar shows: a map being brought and the current maps' measurements. */
   cancel(): void {
     const name = this.incoming?.name ?? this.opening;
@@ -112,7 +127,10 @@ export class Workbench {
     if (!this.notes.some((note) => note.text === message.text)) this.notes = [...this.notes, message];
   }
 
+  private readonly watched = new WeakSet<MapSet>();
+
   private watch(set: MapSet): void {
+    this.watched.add(set);
     set.addEventListener('change', () => {
       if (set === this.current) this.options.onVariant(set);
       for (const format of NORMAL_FORMAT_NAMES) {

@@ -18,16 +18,32 @@ export class GpuResources {
   readonly overlay: OverlayRenderer;
   readonly programs: ProgramCache;
   readonly textures: TextureCache;
-  readonly colour: UploadedTexture;
+  private colourTexture: UploadedTexture;
+  private colourImage: TexImageSource;
 
-  constructor(readonly gl: WebGL2RenderingContext, colour: TexImageSource & { width: number; height: number }, onUpload: () => void) {
+  constructor(readonly gl: WebGL2RenderingContext, colour: TexImageSource & { width: number; height: number }, private readonly onUpload: () => void) {
     this.support = queryCompressionSupport(gl);
     this.geometries = new GeometryCache(gl);
     this.overlay = new OverlayRenderer(gl, this.geometries);
     this.programs = new ProgramCache(gl, [['tex_diffuse', UNITS.colour], ['tex_normals', UNITS.normals], ['tex_error', UNITS.error]]);
     this.textures = new TextureCache(gl, this.support, onUpload);
-    this.colour = uploadColourImage(gl, colour);
+    this.colourImage = colour;
+    this.colourTexture = uploadColourImage(gl, colour);
     onUpload();
+  }
+
+  get colour(): UploadedTexture {
+    return this.colourTexture;
+  }
+
+  /** Another map's colour texture: uploaded once, the old one deleted after. */
+  setColour(colour: TexImageSource & { width: number; height: number }): void {
+    if (colour === this.colourImage) return;
+    const texture = uploadColourImage(this.gl, colour);
+    this.gl.deleteTexture(this.colourTexture.texture);
+    this.colourTexture = texture;
+    this.colourImage = colour;
+    this.onUpload();
   }
 
   bind(unit: keyof typeof UNITS, texture: WebGLTexture | null): void {
@@ -40,6 +56,6 @@ export class GpuResources {
     this.overlay.dispose();
     this.programs.dispose();
     this.textures.clear();
-    this.gl.deleteTexture(this.colour.texture);
+    this.gl.deleteTexture(this.colourTexture.texture);
   }
 }

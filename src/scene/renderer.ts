@@ -139,6 +139,7 @@ export class Renderer extends EventTarget {
   setSource(source: TextureSource): void {
     this.source = source;
     this.gpu?.textures.clear();
+    this.gpu?.setColour(source.colour);
     this.requestFrame();
   }
 

@@ -4,6 +4,7 @@
  * an effect that is off.
  */
 
+import type { BuiltInMapId } from '../assets/manifest';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 import type { MeshName } from './meshes';
 
@@ -58,6 +59,8 @@ export interface OverlayOptions {
 
 export interface Scene {
   mesh: MeshName;
+  /** Which built-in normal map (and its colour texture) the lesson shows; a map someone brings replaces it until another is chosen. */
+  map: BuiltInMapId;
   effects: Effects;
   view: View;
   maps: MapChoice;
@@ -86,7 +89,7 @@ export const VIEW_LIMITS: Readonly<Record<keyof View, readonly [number, number]>
 };
 
 export function defaultScene(): Scene {
-  return { mesh: 'cube', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS }, overlay: { ...DEFAULT_OVERLAY } };
+  return { mesh: 'cube', map: 'wavy', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS }, overlay: { ...DEFAULT_OVERLAY } };
 }
 
 /**

@@ -5,6 +5,7 @@
  * parsed as a number or a known effect name, clamped, and anything else is dropped with a note.
  */
 import { clampView, DEFAULT_EFFECTS, DEFAULT_MAPS, DEFAULT_VIEW, DIVIDER_LIMITS, EFFECT_NAMES, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
+import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
 
@@ -28,6 +29,8 @@ export interface ParsedViewState extends ViewState {
   /** Whether the link said anything about the effects or the maps (else a step's own apply). */
   given: { effects: boolean; maps: boolean };
   mesh: MeshName;
+  /** The built-in normal map the link names (default: the wavy one). */
+  map: BuiltInMapId;
   /** The lesson step and language the link asks for, if any (checked by the caller). */
   step: string | null;
   language: string | null;
@@ -42,7 +45,7 @@ export function parseViewQuery(search: string): ParsedViewState {
   const problems: string[] = [];
   if (search.length > MAX_QUERY_LENGTH) {
     return {
-      view, effects, maps, mesh: 'cube', step: null, language: null, given: { effects: false, maps: false },
+      view, effects, maps, mesh: 'cube', map: 'wavy', step: null, language: null, given: { effects: false, maps: false },
       problems: ['The link’s settings are too long to be real; the default view is shown.'],
     };
   }
@@ -87,7 +90,13 @@ export function parseViewQuery(search: string): ParsedViewState {
     if ((MESH_NAMES as readonly string[]).includes(meshParam)) mesh = meshParam as MeshName;
     else problems.push('Ignored mesh: not a mesh of the lab.');
   }
-  return { view: clampView(view), effects, maps, mesh, problems, given, step: params.get('step'), language: params.get('lang') };
+  const mapParam = params.get('map');
+  let map: BuiltInMapId = 'wavy';
+  if (mapParam !== null) {
+    if ((BUILT_IN_MAP_IDS as readonly string[]).includes(mapParam)) map = mapParam as BuiltInMapId;
+    else problems.push('Ignored map: not a built-in normal map.');
+  }
+  return { view: clampView(view), effects, maps, mesh, map, problems, given, step: params.get('step'), language: params.get('lang') };
 }
 
 function formatNumber(value: number): string {
@@ -113,6 +122,7 @@ export function formatViewQuery(state: ViewState, extra: Readonly<Record<string,
 /** Everything a link carries: the view, effects and maps, and the mesh, the step and the language. */
 export interface LinkState extends ViewState {
   mesh: MeshName;
+  map: BuiltInMapId;
   /** The step's id; the default step is left out. */
   step: string;
   defaultStep: string;
@@ -123,6 +133,7 @@ export interface LinkState extends ViewState {
 export function formatLink(state: LinkState): string {
   const extra: Record<string, string> = state.step === state.defaultStep ? {} : { step: state.step };
   if (state.mesh !== 'cube') extra.mesh = state.mesh;
+  if (state.map !== 'wavy') extra.map = state.map;
   extra.lang = state.language;
   return formatViewQuery(state, extra);
 }

@@ -4,7 +4,7 @@
  * terminating this Worker; the page starts a fresh one.
  */
 /// <reference lib="webworker" />
-import { wavyNormals } from '../assets/wavy';
+import { builtInNormals } from '../assets/built-in';
 import { decodeNormalsRGBA8, type NormalField } from '../texture/normal-map';
 import { analyseVariant, normalsFromDDS } from './analyse';
 import type { SourceFile, WorkerReply, WorkerRequest } from './protocol';
@@ -21,7 +21,7 @@ function reply(message: WorkerReply, transfer: Transferable[] = []): void {
 }
 
 async function decode(file: SourceFile): Promise<NormalField> {
-  if (file.kind === 'wavy') return wavyNormals(file.width, file.height);
+  if (file.kind === 'built-in') return builtInNormals(file.id, file.width);
   if (file.kind === 'dds') return normalsFromDDS(new Uint8Array(file.bytes));
   let bitmap: ImageBitmap;
   try {

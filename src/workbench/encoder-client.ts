@@ -58,7 +58,7 @@ export class EncoderClient {
     try {
       const file = await source.file();
       if (this.loaded !== source.key) throw new EncodeCancelled('Another map was loaded meanwhile.');
-      if (file.kind === 'wavy') {
+      if (file.kind === 'built-in') {
         reply = await this.send({ type: 'load', id: 0, source: file }, []);
       } else {
         const bytes = file.bytes.slice(0); // the set keeps its own copy, to load again later

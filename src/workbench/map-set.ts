@@ -4,11 +4,15 @@
  * the ones on their way. A variant is made only when something asks for it, one at a time, in
  * the encoder Worker.
  *
- * `given` files (the lesson's own DXT1 maps) are drawn at once, before anything is measured;
- * the measurement still encodes, so the page can show what the encode costs.
+ * `given` files are drawn at once, before anything is measured. A built-in map's `shipped`
+ * variants (made and measured by `npm run assets`) are fetched when asked for instead of being
+ * encoded: no Worker works for them unless someone asks to measure the encoder itself
+ * (`measure`) or wants the other effort.
  */
+import type { MapFigures } from '../assets/figures';
+import type { DDSImage } from '../texture/dds';
 import type { RGBAImage } from '../texture/rgba-image';
-import { readDDS, type DDSImage } from '../texture/dds';
+import { readTextureFile } from '../texture/texture-file';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { VariantResult } from './analyse';
 import { EncodeCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
@@ -28,8 +32,19 @@ export interface MapSetOptions {
   quality: EncodeQuality;
   /** The file the variants are made from, fetched only when the first variant is made. */
   file: () => Promise<SourceFile>;
-  /** DDS files to draw before any variant is made (the lesson's own DXT1 maps). */
+  /** Texture files (DDS or KTX2) to draw before any variant is made. */
   given?: Partial<Record<NormalFormat, Uint8Array>>;
+  /** A built-in map's variants as `npm run assets` made them: fetched on request, not encoded. */
+  shipped?: ShippedVariants;
+}
+
+/** Where a built-in map's shipped variants come from (src/assets/manifest.ts names the files). */
+export interface ShippedVariants {
+  figures: MapFigures;
+  /** The texture file of a format at the figures' effort, or null where none is shipped (then it is encoded). */
+  texture(format: NormalFormat): Promise<Uint8Array> | null;
+  /** The error picture of a format, RGBA rows top first. */
+  errorImage(format: NormalFormat): Promise<Uint8Array>;
 }
 
 const keyOf = (format: NormalFormat, quality: EncodeQuality) => `${format}:${quality}`;
@@ -44,6 +59,9 @@ export class MapSet extends EventTarget {
   private readonly variants = new Map<string, Variant>();
   private readonly given: Map<NormalFormat, DDSImage>;
   private readonly queue: Array<{ format: NormalFormat; quality: EncodeQuality }> = [];
+  private readonly shipped: ShippedVariants | null;
+  /** Shipped variants being fetched, by key. */
+  private readonly fetching = new Set<string>();
   private working: string | null = null;
   /** Set by this set's own cancel(); a cancel meant for another set re-queues the job instead. */
   private cancelled = false;
@@ -68,7 +86,8 @@ export class MapSet extends EventTarget {
     this.height = options.height;
     this.effort = options.quality;
     this.source = { key: this, file: options.file };
-    this.given = new Map(Object.entries(options.given ?? {}).map(([format, bytes]) => [format as NormalFormat, readDDS(bytes)]));
+    this.given = new Map(Object.entries(options.given ?? {}).map(([format, bytes]) => [format as NormalFormat, readTextureFile(bytes)]));
+    this.shipped = options.shipped ?? null;
   }
 
   private changed(): void {
@@ -96,7 +115,8 @@ export class MapSet extends EventTarget {
 
   /** The per-texel error picture of `format` (the current effort's, else the other's), or null. A pure read. */
   errorImage(format: NormalFormat): RGBAImage | null {
-    const variant = this.variant(format) ?? this.variant(format, this.otherEffort());
+    const ready = (v: Variant | null) => (v && v.errorImage.length === this.width * this.height * 4 ? v : null);
+    const variant = ready(this.variant(format)) ?? ready(this.variant(format, this.otherEffort()));
     return variant ? { width: this.width, height: this.height, rgba: variant.errorImage } : null;
   }
 
@@ -117,20 +137,48 @@ export class MapSet extends EventTarget {
     return [...this.variants.values()];
   }
 
-  /** True while the Worker is making a variant or has some queued (the measurements wait for quiet). */
+  /** True while the Worker is making a variant or has some queued, or a shipped one is on its way (the measurements wait for quiet). */
   get busy(): boolean {
-    return this.working !== null || this.queue.length > 0;
+    return this.working !== null || this.queue.length > 0 || this.fetching.size > 0;
   }
 
   isPending(format: NormalFormat, quality: EncodeQuality = this.effort): boolean {
     const key = keyOf(format, quality);
-    return this.working === key || this.queue.some((job) => keyOf(job.format, job.quality) === key);
+    return this.working === key || this.fetching.has(key) || this.queue.some((job) => keyOf(job.format, job.quality) === key);
   }
 
-  /** Asks for a variant (once); the Worker makes them in turn. */
+  /** Asks for a variant (once): a shipped one is fetched, any other is made by the Worker, in turn. */
   request(format: NormalFormat, quality: EncodeQuality = this.effort): void {
     const key = keyOf(format, quality);
     if (this.variants.has(key) || this.failures.has(key) || this.isPending(format, quality)) return;
+    const shipped = this.shipped && this.shipped.figures.quality === quality ? this.shipped.figures.variants[format] : undefined;
+    const texture = shipped ? this.shipped!.texture(format) : null;
+    if (shipped && texture) {
+      // The texture first (the frame waits for it), then its error picture.
+      this.fetching.add(key);
+      const failed = (error: unknown) => this.failures.set(key, error instanceof Error ? error.message : String(error));
+      void texture.then((bytes) => {
+        const variant: Variant = { format, dds: bytes, stats: shipped.stats, byTilt: shipped.byTilt, errorImage: new Uint8Array(0), encodeMs: null, quality, image: readTextureFile(bytes) };
+        this.variants.set(key, variant);
+        this.changed();
+        return this.shipped!.errorImage(format).then((errorImage) => {
+          if (this.variants.get(key) === variant) this.variants.set(key, { ...variant, errorImage });
+        });
+      }).catch(failed).finally(() => {
+        this.fetching.delete(key);
+        this.changed();
+      });
+      return;
+    }
+    this.queue.push({ format, quality });
+    void this.pump();
+  }
+
+  /** Encodes a variant in the Worker even if it was shipped, to measure what the encoder costs here. */
+  measure(format: NormalFormat, quality: EncodeQuality = this.effort): void {
+    const key = keyOf(format, quality);
+    if (this.isPending(format, quality) || this.variants.get(key)?.encodeMs != null) return;
+    this.failures.delete(key);
     this.queue.push({ format, quality });
     void this.pump();
   }
@@ -158,7 +206,7 @@ export class MapSet extends EventTarget {
           this.changed();
         },
       });
-      this.variants.set(key, { ...result, quality, image: readDDS(result.dds) });
+      this.variants.set(key, { ...result, quality, image: readTextureFile(result.dds) });
     } catch (error) {
       if (!(error instanceof EncodeCancelled)) this.failures.set(key, error instanceof Error ? error.message : String(error));
       else if (!this.cancelled) this.queue.unshift(job); // the Worker was stopped for another map: try again

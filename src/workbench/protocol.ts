@@ -1,14 +1,15 @@
 /** Messages between the page and the encoder Worker. Buffers move (transfer), never copy. */
+import type { BuiltInMapId } from '../assets/manifest';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { ErrorStats, TiltBand } from '../texture/normal-error';
 
 /**
- * The map to work on: an image file (decoded in the Worker), a DDS file, or the lesson's own
- * wavy surface, made exactly from its formula (the same input `npm run assets` encodes).
+ * The map to work on: an image file (decoded in the Worker), a DDS file, or one of the lesson's
+ * built-in maps, made exactly from its generator (the same input `npm run assets` encodes).
  */
 export type SourceFile =
   | { kind: 'image' | 'dds'; name: string; bytes: ArrayBuffer }
-  | { kind: 'wavy'; name: string; width: number; height: number };
+  | { kind: 'built-in'; id: BuiltInMapId; name: string; width: number; height: number };
 
 export type WorkerRequest =
   | { type: 'load'; id: number; source: SourceFile }

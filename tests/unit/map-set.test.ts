@@ -22,7 +22,7 @@ function variantReply(id: number, format: NormalFormat, quality: EncodeQuality, 
 function setUp(given?: Partial<Record<NormalFormat, Uint8Array>>) {
   const workers = new FakeWorkerFactory();
   const client = new EncoderClient(workers.create);
-  const set = new MapSet(client, { name: 'wavy', width: 4, height: 4, quality: 'high', file: () => Promise.resolve({ kind: 'wavy', name: 'wavy', width: 4, height: 4 }), given });
+  const set = new MapSet(client, { name: 'wavy', width: 4, height: 4, quality: 'high', file: () => Promise.resolve({ kind: 'built-in', id: 'wavy', name: 'wavy', width: 4, height: 4 }), given });
   let changes = 0;
   set.addEventListener('change', () => changes++);
   /** Answers what the current Worker holds: a load, then analyses with `marker`. */
