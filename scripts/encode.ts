@@ -77,8 +77,8 @@ async function main(argv: string[]): Promise<void> {
   if (!values.output) throw new UsageError(`Name the output with -o out.dds.\n${USAGE}`);
   const objective = values.metric;
   if (objective !== 'mean' && objective !== 'worst') throw new UsageError('--metric must be mean or worst.');
-  const threads = values.threads === undefined ? defaultThreads() : Number(values.threads);
-  if (!Number.isInteger(threads) || threads < 1 || threads > 64) throw new UsageError('--threads must be a whole number from 1 to 64.');
+  const threadsGiven = values.threads === undefined ? undefined : Number(values.threads);
+  if (threadsGiven !== undefined && (!Number.isInteger(threadsGiven) || threadsGiven < 1 || threadsGiven > 64)) throw new UsageError('--threads must be a whole number from 1 to 64.');
   const container = (values.container ?? (/\.ktx2$/i.test(values.output) ? 'ktx2' : 'dds')) as TextureContainer;
   if (container !== 'dds' && container !== 'ktx2') throw new UsageError('--container must be dds or ktx2.');
   if (container === 'dds' && !canWriteDDS(NORMAL_FORMATS[format].texture)) {
@@ -100,6 +100,9 @@ async function main(argv: string[]): Promise<void> {
   const green = detectGreenConvention(read);
   console.log(`green: ${green.message}${values['flip-green'] ? ' Flipping green (--flip-green).' : green.convention === 'directx' ? ' Add --flip-green to flip it.' : ''}`);
   const source = values['flip-green'] ? flipGreen(read) : read;
+  // Starting a thread costs a second or two (tsx compiles the encoder in each): by default only
+  // maps of 2048² and more, where that is small against the encode, go to every core.
+  const threads = threadsGiven ?? (width * height >= 2048 * 2048 ? defaultThreads() : 1);
   const started = performance.now();
   // One thread encodes here; more split the map into bands of rows (the same bytes).
   const image = threads === 1
