@@ -453,7 +453,8 @@ export class BC1BlockEncoder {
       const length = Math.sqrt(x * x + y * y + z * z);
       const o = 3 * k;
       if (length > 1e-9) {
-        this.entryNormals[o] = x / length; this.entryNormals[o + 1] = y / length; this.entryNormals[o + 2] = z / length;
+        const inverse = 1 / length;
+        this.entryNormals[o] = x * inverse; this.entryNormals[o + 1] = y * inverse; this.entryNormals[o + 2] = z * inverse;
       } else {
         this.entryNormals[o] = 0; this.entryNormals[o + 1] = 0; this.entryNormals[o + 2] = 1;
       }
@@ -553,8 +554,21 @@ export function encodeBC1(
   }
   for (let by = 0; by < bh; by++) {
     for (let bx = 0; bx < bw; bx++) {
-      readBlock(rgba, width, height, bx, by, texels);
-      if (normals && options.normals) readNormalBlock(options.normals, width, height, bx, by, normals);
+      if (bx * 4 + 3 < width && by * 4 + 3 < height) {
+        // Inside the image (nearly every block): copy rows directly, no clamping.
+        const source = options.normals;
+        for (let y = 0; y < 4; y++) {
+          const row = (by * 4 + y) * width + bx * 4;
+          for (let x = 0; x < 4; x++) {
+            const s = 4 * (row + x), t = 12 * y + 3 * x;
+            texels[t] = rgba[s]; texels[t + 1] = rgba[s + 1]; texels[t + 2] = rgba[s + 2];
+            if (normals && source) { const n = 3 * (row + x); normals[t] = source[n]; normals[t + 1] = source[n + 1]; normals[t + 2] = source[n + 2]; }
+          }
+        }
+      } else {
+        readBlock(rgba, width, height, bx, by, texels);
+        if (normals && options.normals) readNormalBlock(options.normals, width, height, bx, by, normals);
+      }
       encoder.encode(texels, out, (by * bw + bx) * BC1_BLOCK_BYTES, normals);
     }
     if (options.onProgress && (by % 8 === 7 || by === bh - 1)) options.onProgress((by + 1) / bh);

@@ -20,18 +20,19 @@ export function encodeNormalsRGBA8(field: NormalField, options: { zeroBlue?: boo
   const { width, height, normals } = field;
   const rgba = new Uint8Array(width * height * 4);
   const zeroBlue = options.zeroBlue === true;
+  // toByte, inlined: this pass runs before every encode. For v in [0, 255], (v + 0.5) | 0 is
+  // Math.round(v) exactly (v + 0.5 is exact below 256, and both round halves up).
   for (let i = 0, n = width * height; i < n; i++) {
-    // toByte, inlined: this pass runs before every encode.
     let x = (normals[3 * i] * 0.5 + 0.5) * 255, y = (normals[3 * i + 1] * 0.5 + 0.5) * 255;
-    x = x < 0 ? 0 : x > 255 ? 255 : x; y = y < 0 ? 0 : y > 255 ? 255 : y;
-    rgba[4 * i] = Math.round(x);
-    rgba[4 * i + 1] = Math.round(y);
+    x = x > 0 ? (x < 255 ? x : 255) : 0; y = y > 0 ? (y < 255 ? y : 255) : 0;
+    rgba[4 * i] = (x + 0.5) | 0;
+    rgba[4 * i + 1] = (y + 0.5) | 0;
     if (zeroBlue) {
       rgba[4 * i + 2] = 0;
     } else {
       let z = (normals[3 * i + 2] * 0.5 + 0.5) * 255;
-      z = z < 0 ? 0 : z > 255 ? 255 : z;
-      rgba[4 * i + 2] = Math.round(z);
+      z = z > 0 ? (z < 255 ? z : 255) : 0;
+      rgba[4 * i + 2] = (z + 0.5) | 0;
     }
     rgba[4 * i + 3] = 255;
   }
