@@ -1,6 +1,7 @@
 // The lesson's fragment shader: diffuse light times the colour texel, normal-mapped.
-// Effects arrive as #defines from the scene: DIFFUSE, NORMAL_MAP, Z_FROM_XY, NORMAL_XY_AG,
-// ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX (read by the vertex shader), and from the
+// Effects arrive as #defines from the scene: DIFFUSE, SPECULAR, LIGHTING_ONLY, NORMAL_MAP,
+// Z_FROM_XY, NORMAL_XY_AG, ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX (read by the vertex
+// shader), and from the
 // measurements FLOAT_TARGET, GBUFFER, SAMPLE_LEVEL0 and the accuracy variants NO_NORMALIZE,
 // NO_REORTHOGONALIZE, DERIVATIVE_TBN, MEDIUMP. Only what a scene declares is compiled in.
 #ifdef MEDIUMP
@@ -57,12 +58,21 @@ uniform vec3 u_lightDirection; // world space, unit length, pointing towards the
 uniform float u_ambient;       // so that the faces turned away stay readable
 #endif
 
+#ifdef SPECULAR
+uniform vec3 u_cameraPosition; // world space
+uniform float u_shininess;     // the Blinn–Phong exponent
+#endif
+
 #include <srgb>
 #include <normal_unpack>
 #include <safe_math>
 
 void main() {
+#ifdef LIGHTING_ONLY
+  vec3 albedo = vec3(0.5); // a neutral grey: only the light varies, so only the normals show
+#else
   vec3 albedo = texture(COLOUR_TEXTURE, v_uv).rgb;
+#endif
   // Interpolation shortens the vertex normal between vertices: renormalise (guarded: a
   // degenerate triangle can interpolate to nothing).
   vec3 N = safeNormalize(v_normal, vec3(0.0, 0.0, 1.0));
@@ -125,6 +135,16 @@ void main() {
 #ifdef DIFFUSE
   float diffuse = max(dot(N, u_lightDirection), 0.0);
   vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
+#ifdef SPECULAR
+  // Blinn–Phong: the half vector between the light and the eye. A highlight turns with the
+  // normal much faster than N·L does (its exponent), so a normal map's errors show in it.
+  // (n + 8) / 8 keeps a sharper highlight about as bright in total (Akenine-Möller et al.,
+  // Real-Time Rendering, 4th ed., §9.8); none where the light is behind the surface.
+  vec3 V = safeNormalize(u_cameraPosition - v_worldPosition, N);
+  vec3 H = safeNormalize(u_lightDirection + V, N);
+  float highlight = diffuse > 0.0 ? pow(max(dot(N, H), 0.0), u_shininess) * (u_shininess + 8.0) / 8.0 : 0.0;
+  colour += vec3(0.35 * highlight);
+#endif
 #else
   float diffuse = 1.0;
   vec3 colour = albedo;

@@ -4,7 +4,7 @@
  * cost-panel point may change them too).
  */
 import { BUILT_IN_MAPS, type BuiltInMapId } from '../assets/manifest';
-import { DEFAULT_VIEW, EFFECT_NAMES, type EffectName, type View } from '../scene/scene';
+import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, type EffectName, type View } from '../scene/scene';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 import { byId } from '../ui/dom';
@@ -23,6 +23,8 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   const mapSelect = byId('map-builtin', HTMLSelectElement);
   const leftSelect = byId('map-left', HTMLSelectElement);
   const rightSelect = byId('map-right', HTMLSelectElement);
+  const shininess = byId('shininess', HTMLInputElement); // log2 of the exponent: even steps across 4…512
+  const shininessValue = byId('shininess-value', HTMLOutputElement);
   const azimuth = byId('light-azimuth', HTMLInputElement);
   const elevation = byId('light-elevation', HTMLInputElement);
   const azimuthValue = byId('light-azimuth-value', HTMLOutputElement);
@@ -54,6 +56,9 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
     overlayAt.value = scene.overlay.at;
     overlayLength.value = String(scene.overlay.length);
     overlayOnTop.checked = scene.overlay.onTop;
+    shininess.value = String(Math.log2(scene.shininess));
+    shininessValue.textContent = String(Math.round(scene.shininess));
+    shininess.disabled = !scene.effects.specular;
     azimuth.value = String(Math.round(scene.view.lightAzimuth));
     elevation.value = String(Math.round(scene.view.lightElevation));
     azimuthValue.textContent = azimuth.value;
@@ -77,6 +82,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   mapSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, map: mapSelect.value as BuiltInMapId })));
   leftSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: leftSelect.value as NormalFormat } })));
   rightSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, right: rightSelect.value === 'none' ? null : (rightSelect.value as NormalFormat) } })));
+  shininess.addEventListener('input', () => store.update((scene) => ({ ...scene, shininess: clampShininess(2 ** Number(shininess.value)) })));
   azimuth.addEventListener('input', () => setView({ ...store.scene.view, lightAzimuth: Number(azimuth.value) }));
   elevation.addEventListener('input', () => setView({ ...store.scene.view, lightElevation: Number(elevation.value) }));
   byId('reset-view', HTMLButtonElement).addEventListener('click', () => setView({ ...DEFAULT_VIEW }));

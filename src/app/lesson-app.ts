@@ -38,6 +38,7 @@ function fromLink(status: PageStatus): { scene: Scene; step: ReturnType<typeof s
     ...defaultScene(),
     mesh: parsed.mesh,
     map: parsed.map,
+    shininess: parsed.shininess,
     view: parsed.view,
     // A step brings its own effects and maps unless the link names them.
     effects: parsed.given.effects ? parsed.effects : { ...parsed.effects, ...step.effects, mistake: false },

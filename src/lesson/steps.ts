@@ -36,7 +36,7 @@ export interface Step {
 }
 
 const single = (left: MapChoice['left'] = 'bc1'): MapChoice => ({ left, right: null, divider: 0.5 });
-const lit = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false };
+const lit = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, specular: false, lightingOnly: false };
 
 export const STEPS: readonly Step[] = [
   {

@@ -19,6 +19,12 @@ export function lightDirection(out: vec3, view: View): vec3 {
   return directionFromAngles(out, view.lightAzimuth, view.lightElevation);
 }
 
+/** Where the orbiting camera is, world space. */
+export function eyePosition(out: vec3, view: View): vec3 {
+  directionFromAngles(out, view.yaw, view.pitch);
+  return vec3.scale(out, out, view.distance);
+}
+
 const eye = vec3.create();
 const origin = vec3.fromValues(0, 0, 0);
 const up = vec3.fromValues(0, 1, 0);

@@ -6,7 +6,7 @@
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import { defineLines } from '../shader/compose';
 import type { ShaderFile } from '../shader/lesson-shaders';
-import { lightDirection, viewProjection } from './camera';
+import { eyePosition, lightDirection, viewProjection } from './camera';
 import type { GpuResources } from './gpu-resources';
 import { normalMatrixOf, type DrawItem } from './meshes';
 import { ProgramCache, type ProgramEntry, type ProgramLookup } from './program-cache';
@@ -65,10 +65,11 @@ export interface DrawScratch {
   viewProjection: mat4;
   normalMatrix: mat3;
   light: vec3;
+  eye: vec3;
 }
 
 export function createDrawScratch(): DrawScratch {
-  return { viewProjection: mat4.create(), normalMatrix: mat3.create(), light: vec3.create() };
+  return { viewProjection: mat4.create(), normalMatrix: mat3.create(), light: vec3.create(), eye: vec3.create() };
 }
 
 /**
@@ -79,7 +80,7 @@ export function drawPasses(
   gpu: GpuResources,
   passes: readonly PlannedPass[],
   ready: Ready,
-  target: { view: View; width: number; height: number; transparent: boolean },
+  target: { view: View; shininess: number; width: number; height: number; transparent: boolean },
   scratch: DrawScratch,
 ): void {
   const { gl } = gpu;
@@ -94,6 +95,7 @@ export function drawPasses(
   gl.enable(gl.SCISSOR_TEST);
   viewProjection(scratch.viewProjection, target.view, width / Math.max(1, height));
   lightDirection(scratch.light, target.view);
+  eyePosition(scratch.eye, target.view);
   passes.forEach((pass, i) => {
     const built = ready.programs[i];
     const x0 = Math.round(pass.from * width);
@@ -104,6 +106,8 @@ export function drawPasses(
     gl.uniformMatrix4fv(u.get('u_viewProjection') ?? null, false, scratch.viewProjection);
     gl.uniform3fv(u.get('u_lightDirection') ?? null, scratch.light);
     gl.uniform1f(u.get('u_ambient') ?? null, AMBIENT);
+    gl.uniform3fv(u.get('u_cameraPosition') ?? null, scratch.eye);
+    gl.uniform1f(u.get('u_shininess') ?? null, target.shininess);
     if (pass.reads.colour) gpu.bind('colour', gpu.colour.texture);
     if (pass.reads.normalMap) gpu.bind('normals', ready.textures[i].normalMap?.texture ?? null);
     if (pass.reads.errorImage) gpu.bind('error', ready.textures[i].errorImage?.texture ?? null);

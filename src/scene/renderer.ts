@@ -165,7 +165,7 @@ export class Renderer extends EventTarget {
     if (!ready || ready.programs.length < ready.lookups.length) throw new Error('The scene is not ready to draw.');
     fitCanvas(this.canvas);
     const { width, height } = this.canvas;
-    return { gl: gpu.gl, width, height, draw: () => drawPasses(gpu, plan.passes, ready, { view: this.scene.view, width, height, transparent: options.transparent ?? false }, this.scratch) };
+    return { gl: gpu.gl, width, height, draw: () => drawPasses(gpu, plan.passes, ready, { view: this.scene.view, shininess: this.scene.shininess, width, height, transparent: options.transparent ?? false }, this.scratch) };
   }
 
   /**
@@ -226,7 +226,7 @@ export class Renderer extends EventTarget {
     // Nothing that builds, not even the step's own shader: draw nothing, keep the last frame.
     if (ready.programs.length < ready.lookups.length) return;
     fitCanvas(this.canvas);
-    drawPasses(gpu, this.plan.passes, ready, { view: this.scene.view, width: this.canvas.width, height: this.canvas.height, transparent: false }, this.scratch);
+    drawPasses(gpu, this.plan.passes, ready, { view: this.scene.view, shininess: this.scene.shininess, width: this.canvas.width, height: this.canvas.height, transparent: false }, this.scratch);
     if (this.scene.effects.overlay) gpu.overlay.draw(ready.items, this.scene.overlay, this.scratch.viewProjection, this.scene.effects.normalMatrix);
     this.stats.frames++;
     this.onFrame();

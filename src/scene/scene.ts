@@ -23,11 +23,15 @@ export interface Effects {
   normalMatrix: boolean;
   /** Draw the tangent frames over the mesh. */
   overlay: boolean;
+  /** A Blinn–Phong highlight on top of the diffuse light: normal-map errors show in highlights far more than in diffuse light. */
+  specular: boolean;
+  /** Lighting only: the colour texture replaced by a neutral grey, so only the normals vary. */
+  lightingOnly: boolean;
 }
 
 export type EffectName = keyof Effects;
 
-export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName', 'mistake', 'normalMatrix', 'overlay'];
+export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName', 'mistake', 'normalMatrix', 'overlay', 'specular', 'lightingOnly'];
 
 /** Which normal map each side of the split view reads; `right: null` means no split. */
 export interface MapChoice {
@@ -65,13 +69,25 @@ export interface Scene {
   view: View;
   maps: MapChoice;
   overlay: OverlayOptions;
+  /** The specular highlight's exponent (used while the specular effect is on). */
+  shininess: number;
   /** An accuracy variant's defines (src/measure/variants.ts), to show it on the cube; usually none. */
   variant?: Readonly<Record<string, boolean>>;
 }
 
 export const DEFAULT_OVERLAY: Readonly<OverlayOptions> = { at: 'vertices', length: 0.35, onTop: false };
 
-export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, mistake: false, normalMatrix: false, overlay: false };
+export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, mistake: false, normalMatrix: false, overlay: false, specular: false, lightingOnly: false };
+
+/** The Blinn–Phong exponent: from a broad sheen to a pin-point highlight. */
+export const SHININESS_LIMITS = [4, 512] as const;
+export const DEFAULT_SHININESS = 32;
+
+/** A shininess inside SHININESS_LIMITS; anything not finite → the default. */
+export function clampShininess(value: number): number {
+  if (!Number.isFinite(value)) return DEFAULT_SHININESS;
+  return Math.min(SHININESS_LIMITS[1], Math.max(SHININESS_LIMITS[0], value));
+}
 
 /** The lesson's extra objective, side by side: DXT1 on the left, Z-stripped DXT1 on the right. */
 export const DEFAULT_MAPS: Readonly<MapChoice> = { left: 'bc1', right: 'bc1-xy', divider: 0.5 };
@@ -89,7 +105,7 @@ export const VIEW_LIMITS: Readonly<Record<keyof View, readonly [number, number]>
 };
 
 export function defaultScene(): Scene {
-  return { mesh: 'cube', map: 'wavy', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS }, overlay: { ...DEFAULT_OVERLAY } };
+  return { mesh: 'cube', map: 'wavy', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS }, overlay: { ...DEFAULT_OVERLAY }, shininess: DEFAULT_SHININESS };
 }
 
 /**
@@ -126,6 +142,10 @@ function passFor(effects: Effects, format: NormalFormat, from: number, to: numbe
     if (effects.diffuse) {
       defines.DIFFUSE = true;
       uniforms.push('u_lightDirection', 'u_ambient');
+      if (effects.specular) {
+        defines.SPECULAR = true;
+        uniforms.push('u_cameraPosition', 'u_shininess');
+      }
     }
     if (normalMap) {
       defines.NORMAL_MAP = true;
@@ -135,14 +155,15 @@ function passFor(effects: Effects, format: NormalFormat, from: number, to: numbe
     }
     if (effects.courseSamplerName) defines.COURSE_SAMPLER_NAME = true;
     if (effects.mistake) defines.SHOW_MISTAKE = true;
+    if (effects.lightingOnly) defines.LIGHTING_ONLY = true;
     // The app always sets this name; COURSE_SAMPLER_NAME shows what happens when the shader says otherwise.
-    uniforms.push('tex_diffuse');
+    else uniforms.push('tex_diffuse');
   }
   return {
     from,
     to,
     format: normalMap ? format : null,
-    reads: { colour: !errorView, normalMap: normalMap && !errorView, errorImage: errorView },
+    reads: { colour: !errorView && !effects.lightingOnly, normalMap: normalMap && !errorView, errorImage: errorView },
     defines,
     uniforms,
   };

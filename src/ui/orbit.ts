@@ -34,7 +34,9 @@ export function attachOrbit(options: OrbitOptions): () => void {
     dragging.x = event.clientX;
     dragging.y = event.clientY;
     const view = getView();
-    onChange(clampView({ ...view, yaw: view.yaw - dx * speed, pitch: view.pitch + dy * speed }));
+    // Shift + drag moves the light, as Shift + the arrow keys do.
+    if (event.shiftKey) onChange(clampView({ ...view, lightAzimuth: view.lightAzimuth + dx * speed, lightElevation: view.lightElevation - dy * speed }));
+    else onChange(clampView({ ...view, yaw: view.yaw - dx * speed, pitch: view.pitch + dy * speed }));
   };
   const up = (event: PointerEvent) => {
     if (dragging && event.pointerId === dragging.id) dragging = null;

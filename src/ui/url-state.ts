@@ -4,7 +4,7 @@
  * Only values that differ from the defaults are written. The query is untrusted: every value is
  * parsed as a number or a known effect name, clamped, and anything else is dropped with a note.
  */
-import { clampView, DEFAULT_EFFECTS, DEFAULT_MAPS, DEFAULT_VIEW, DIVIDER_LIMITS, EFFECT_NAMES, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
+import { clampShininess, clampView, DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_MAPS, DEFAULT_VIEW, DIVIDER_LIMITS, EFFECT_NAMES, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
@@ -31,6 +31,8 @@ export interface ParsedViewState extends ViewState {
   mesh: MeshName;
   /** The built-in normal map the link names (default: the wavy one). */
   map: BuiltInMapId;
+  /** The specular exponent the link names (default DEFAULT_SHININESS). */
+  shininess: number;
   /** The lesson step and language the link asks for, if any (checked by the caller). */
   step: string | null;
   language: string | null;
@@ -45,7 +47,7 @@ export function parseViewQuery(search: string): ParsedViewState {
   const problems: string[] = [];
   if (search.length > MAX_QUERY_LENGTH) {
     return {
-      view, effects, maps, mesh: 'cube', map: 'wavy', step: null, language: null, given: { effects: false, maps: false },
+      view, effects, maps, mesh: 'cube', map: 'wavy', shininess: DEFAULT_SHININESS, step: null, language: null, given: { effects: false, maps: false },
       problems: ['The link’s settings are too long to be real; the default view is shown.'],
     };
   }
@@ -96,7 +98,14 @@ export function parseViewQuery(search: string): ParsedViewState {
     if ((BUILT_IN_MAP_IDS as readonly string[]).includes(mapParam)) map = mapParam as BuiltInMapId;
     else problems.push('Ignored map: not a built-in normal map.');
   }
-  return { view: clampView(view), effects, maps, mesh, map, problems, given, step: params.get('step'), language: params.get('lang') };
+  const shinParam = params.get('shin');
+  let shininess = DEFAULT_SHININESS;
+  if (shinParam !== null) {
+    const value = shinParam.trim() === '' ? NaN : Number(shinParam);
+    if (Number.isFinite(value)) shininess = clampShininess(value);
+    else problems.push('Ignored shin: not a number.');
+  }
+  return { view: clampView(view), effects, maps, mesh, map, shininess, problems, given, step: params.get('step'), language: params.get('lang') };
 }
 
 function formatNumber(value: number): string {
@@ -123,6 +132,7 @@ export function formatViewQuery(state: ViewState, extra: Readonly<Record<string,
 export interface LinkState extends ViewState {
   mesh: MeshName;
   map: BuiltInMapId;
+  shininess: number;
   /** The step's id; the default step is left out. */
   step: string;
   defaultStep: string;
@@ -134,6 +144,7 @@ export function formatLink(state: LinkState): string {
   const extra: Record<string, string> = state.step === state.defaultStep ? {} : { step: state.step };
   if (state.mesh !== 'cube') extra.mesh = state.mesh;
   if (state.map !== 'wavy') extra.map = state.map;
+  if (Math.round(state.shininess) !== DEFAULT_SHININESS) extra.shin = String(Math.round(state.shininess));
   extra.lang = state.language;
   return formatViewQuery(state, extra);
 }
