@@ -28,11 +28,20 @@ export interface UploadedTexture {
   texture: WebGLTexture;
   /** How the texels reached the GPU, for the page to say. */
   path: 'compressed' | 'cpu-decoded' | 'uncompressed';
+  /**
+   * Why a compressed image was decoded on the CPU: this GPU lacks its extension, or its blocks
+   * cannot be turned upside down without decoding (the lab flips every texture to GL's
+   * bottom-row-first order; ETC2, EAC, BC7 and ASTC blocks are not made of rows it can move).
+   */
+  decodedBecause?: 'no-extension' | 'not-flippable';
   /** The GL internal format's name, e.g. "COMPRESSED_RGB_S3TC_DXT1_EXT". */
   internalFormat: string;
   /** Bytes the texture takes on the GPU, all levels. */
   gpuBytes: number;
 }
+
+/** Formats whose blocks the lab cannot flip for GL without decoding them. */
+const NOT_FLIPPABLE: ReadonlySet<TextureFormat> = new Set<TextureFormat>(['etc2-rgb', 'eac-r11', 'eac-rg11', 'bc7', 'astc-4x4']);
 
 /** The compressed internal format for a DDS image, or null when this GPU cannot sample it. */
 function compressedFormat(format: TextureFormat, srgb: boolean, support: CompressionSupport): [number, string] | null {
@@ -50,8 +59,8 @@ function compressedFormat(format: TextureFormat, srgb: boolean, support: Compres
       return rgtc && [rgtc.COMPRESSED_RED_GREEN_RGTC2_EXT, 'COMPRESSED_RED_GREEN_RGTC2_EXT'];
     case 'rgba8':
       return null;
-    // Not wired yet (issue 17, the lead's part): null sends ETC2/EAC to the CPU decoder; BC7 and
-    // ASTC have none, so decodeToRGBA8 throws NoCPUDecoderError for them.
+    // Their blocks cannot be flipped without decoding (see NOT_FLIPPABLE): ETC2/EAC go through the
+    // CPU decoder; BC7 and ASTC have none, so decodeToRGBA8 throws NoCPUDecoderError for them.
     case 'etc2-rgb':
     case 'eac-r11':
     case 'eac-rg11':
@@ -110,7 +119,8 @@ function fillDDS(gl: WebGL2RenderingContext, texture: WebGLTexture, image: DDSIm
     gpuBytes += data.byteLength;
   });
   setSampling(gl, image.levels.length);
-  return { texture, path: 'cpu-decoded', internalFormat: image.srgb ? 'SRGB8_ALPHA8' : 'RGBA8', gpuBytes };
+  const decodedBecause = NOT_FLIPPABLE.has(image.format) || (compressed && !flippable) ? 'not-flippable' : 'no-extension';
+  return { texture, path: 'cpu-decoded', internalFormat: image.srgb ? 'SRGB8_ALPHA8' : 'RGBA8', gpuBytes, decodedBecause };
 }
 
 /**

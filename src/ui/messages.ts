@@ -35,6 +35,8 @@ export function statusMessages(status: Readonly<RendererStatus>, formats: Readon
       messages.push({ kind: 'info', text: `${side}${label} uploaded compressed with compressedTexImage2D as ${map.internalFormat}, all mip levels, ${kib(map.gpuBytes)} on the GPU.` });
     } else if (map.internalFormat === 'RGBA8' && format === 'rgba8') {
       messages.push({ kind: 'info', text: `${side}${label} uploaded as RGBA8, ${kib(map.gpuBytes)} on the GPU.` });
+    } else if (map.decodedBecause === 'not-flippable') {
+      messages.push({ kind: 'info', text: `${side}${label} was decoded on the CPU and uploaded as ${map.internalFormat} (${kib(map.gpuBytes)} on the GPU): the lab turns every texture upside down for GL, and these blocks cannot be turned without decoding them. The texels are the format's own.` });
     } else {
       messages.push({ kind: 'warning', text: `${side}this GPU cannot sample ${label} (its compressed-texture extension is missing, as on many phones). The map was decoded on the CPU and uploaded as ${map.internalFormat}: the same texels, ${kib(map.gpuBytes)} on the GPU.` });
     }
