@@ -52,7 +52,7 @@ describe('BC1 decoding of hand-made blocks', () => {
   });
 
   it('places texel i = y·4 + x from bits 2i, and clips blocks at the image edge', () => {
-    const indices = new Array(16).fill(0);
+    const indices = new Array<number>(16).fill(0);
     indices[4 * 1 + 2] = 1; // texel (2, 1)
     const rgba = decodeBC1(block(0xffff, 0x0000, indices), 3, 2);
     expect(rgba.length).toBe(3 * 2 * 4);
@@ -64,13 +64,13 @@ describe('BC1 decoding of hand-made blocks', () => {
 describe('BC1 encoding', () => {
   it('encodes every solid grey and a spread of solid colours within 1 level per channel', () => {
     for (let v = 0; v < 256; v++) {
-      const { decoded } = encodeBlock(new Array(16).fill([v, v, v]), 'fast');
-      expect(maxError(decoded, new Array(16).fill([v, v, v]))).toBeLessThanOrEqual(1);
+      const { decoded } = encodeBlock(new Array<number[]>(16).fill([v, v, v]), 'fast');
+      expect(maxError(decoded, new Array<number[]>(16).fill([v, v, v]))).toBeLessThanOrEqual(1);
     }
     for (let k = 0; k < 64; k++) {
       const colour = [(k * 37) % 256, (k * 91 + 13) % 256, (k * 53 + 101) % 256];
-      const { decoded } = encodeBlock(new Array(16).fill(colour), 'fast');
-      expect(maxError(decoded, new Array(16).fill(colour))).toBeLessThanOrEqual(1);
+      const { decoded } = encodeBlock(new Array<number[]>(16).fill(colour), 'fast');
+      expect(maxError(decoded, new Array<number[]>(16).fill(colour))).toBeLessThanOrEqual(1);
     }
   });
 

@@ -116,7 +116,7 @@ describe('npm run encode', () => {
     ['EAC asked for in a DDS', [input, '--format', 'eac-rg', '-o', join(dir, 'x.dds')], /EAC RG11 has no DDS code.*x\.ktx2/],
     ['a bad container', [input, '--format', 'bc1', '--container', 'zip', '-o', join(dir, 'x.dds')], /--container must be dds or ktx2/],
   ])('%s: exit code 1 and a clear message', async (_, args, message) => {
-    const result = await encode(...(args as string[]));
+    const result = await encode(...args);
     expect(result.code).toBe(1);
     expect(result.stderr).toMatch(message);
   }, 30_000);
