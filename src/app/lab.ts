@@ -5,12 +5,15 @@
 import type { MeasureLab, CostResult, MeasureOptions } from '../measure/run';
 import type { ThreeComparison } from '../measure/three-compare';
 import type { LessonPanel } from '../ui/lesson-panel';
+import type { Loupe } from '../ui/loupe';
 
 export interface Lab extends MeasureLab {
   /** performance.now() of the first lit frame, or null before it. */
   firstFrameAt: number | null;
   editorReady: boolean;
   lesson: LessonPanel;
+  /** The loupe, once the renderer exists. */
+  loupe?: Loupe;
   /** The cost-of-accuracy measurement (loaded on first use). */
   measure(options?: MeasureOptions): Promise<CostResult[]>;
   /** The same scene in three.js: pixel difference and frame-time ratio (loaded on first use). */

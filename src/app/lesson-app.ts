@@ -15,6 +15,8 @@ import { defaultScene, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
 import { LessonPanel } from '../ui/lesson-panel';
+import { Loupe } from '../ui/loupe';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 import { parseViewQuery } from '../ui/url-state';
 import { renderLegend } from '../ui/workbench-panel';
 import { EncoderClient } from '../workbench/encoder-client';
@@ -181,6 +183,25 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     store.update((scene) => ({ ...scene, mesh: result.mesh, effects: { ...scene.effects, ...result.effects }, maps: { left: result.format, right: null, divider: 0.5 }, variant: result.defines }));
   });
   bindMapInputs(canvas, (file) => void workbench.bring(file));
+  const loupe = new Loupe({
+    canvas,
+    sides: () => {
+      const formats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
+      const sides = formats.length > 1 ? ['Left', 'Right'] : [''];
+      return formats.map((format, i) => ({ format, label: `${sides[i] ? `${sides[i]}: ` : ''}${NORMAL_FORMATS[format].label}` }));
+    },
+    read: (format, rect) => {
+      try {
+        return renderer.readRegion(rect, { maps: { left: format, right: null, divider: 0.5 } });
+      } catch {
+        return null; // a map still on its way: the next frame brings the loupe up to date
+      }
+    },
+  });
+  renderer.addEventListener('frame', () => {
+    if (loupe.active) loupe.update();
+  });
+  lab.loupe = loupe;
   new ResizeObserver(() => renderer.requestFrame()).observe(canvas);
   workbench.render();
   // The numbers of what is on screen; the other formats wait for "Measure every format".

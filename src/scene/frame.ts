@@ -47,6 +47,8 @@ export interface Frame {
 export interface FrameOptions {
   /** Defines every pass gets on top of its own (an accuracy variant, FLOAT_TARGET, GBUFFER). */
   defines?: Readonly<Record<string, boolean>>;
+  /** Another choice of maps for this frame only (the loupe draws each side's map over the whole frame). */
+  maps?: Scene['maps'];
   /** Clear to transparent black, which no shaded pixel can be mistaken for (measurement targets). */
   transparent?: boolean;
 }

@@ -16,7 +16,7 @@
  */
 import { fitCanvas } from '../gl/canvas';
 import { createContext } from '../gl/context';
-import { readFloatTarget } from '../gl/float-target';
+import { readColourRegion, readFloatTarget } from '../gl/float-target';
 import { CUBE_FRAGMENT, type ShaderFile } from '../shader/lesson-shaders';
 import { createDrawScratch, drawPasses, planFrame, type Frame, type FrameOptions, type FramePlan, type Ready } from './frame';
 import { GpuResources } from './gpu-resources';
@@ -160,7 +160,8 @@ export class Renderer extends EventTarget {
   frame(options: FrameOptions = {}): Frame {
     const gpu = this.gpu;
     if (!gpu) throw new Error('No GL context.');
-    const plan = this.planFor(options.defines ?? null);
+    const scene = options.maps ? { ...this.scene, maps: options.maps } : this.scene;
+    const plan = planFrame(scene, this.fragment, options.defines ?? null);
     const ready = this.ready(gpu, plan);
     if (!ready || ready.programs.length < ready.lookups.length) throw new Error('The scene is not ready to draw.');
     fitCanvas(this.canvas);
@@ -184,6 +185,15 @@ export class Renderer extends EventTarget {
     this.gpu?.dispose();
     this.gpu = null;
     this.context.dispose();
+  }
+
+  /**
+   * One rectangle of a frame of the scene drawn with another choice of maps (or defines), into a
+   * framebuffer of the canvas's size, never the canvas: RGBA8 rows bottom first, as the canvas shows them.
+   */
+  readRegion(rect: { x: number; y: number; width: number; height: number }, options: FrameOptions = {}): Uint8Array {
+    const frame = this.frame(options);
+    return readColourRegion(frame.gl, frame, rect, frame.draw);
   }
 
   private planFor(extra: Readonly<Record<string, boolean>> | null): FramePlan {

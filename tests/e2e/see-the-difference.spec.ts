@@ -106,3 +106,48 @@ test.describe('maps that have something to show, and no work that was not asked 
     await expect.poll(() => page.evaluate(() => location.search)).toContain('map=tiles');
   });
 });
+
+test.describe('the loupe', () => {
+  test('magnifies the same spot with each side’s map, nearest-neighbour; pinned by a click, moved by Alt + arrows', async ({ page }) => {
+    await openLesson(page, '?lang=en&dist=2.5&yaw=-10&pitch=10');
+    await expect(page.locator('#loupe')).toBeHidden();
+    await page.locator('#loupe-on').check();
+    await page.locator('#loupe-grid').uncheck();
+    const box = (await page.locator('#view').boundingBox())!;
+    await page.mouse.click(box.x + box.width * 0.3, box.y + box.height * 0.5); // a click pins
+    await expect(page.locator('#loupe-status')).toContainText('Pinned');
+    await expect(page.locator('#loupe-left-label')).toHaveText('Left: DXT1 (BC1)');
+    await expect(page.locator('#loupe-right-label')).toHaveText('Right: Z-stripped DXT1');
+    const panels = () => page.evaluate(() => ['loupe-left', 'loupe-right'].map((id) => {
+      const canvas = document.getElementById(id) as HTMLCanvasElement;
+      return Array.from(canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data);
+    }));
+    const [left, right] = await panels();
+    // Nearest-neighbour at 8×: every 8 × 8 cell of the panel is one colour.
+    const cell = (x: number, y: number) => left.slice((y * 160 + x) * 4, (y * 160 + x) * 4 + 3).join();
+    for (const [cx, cy] of [[3, 3], [7, 11], [12, 5]]) {
+      expect(cell(cx * 8, cy * 8)).toBe(cell(cx * 8 + 7, cy * 8 + 7));
+    }
+    // The same spot, two maps: the panels differ where DXT1 and Z-stripped DXT1 do.
+    let differing = 0;
+    for (let i = 0; i < left.length; i += 4) if (Math.abs(left[i] - right[i]) + Math.abs(left[i + 1] - right[i + 1]) > 2) differing++;
+    expect(differing).toBeGreaterThan(0);
+    const before = await page.evaluate(() => window.normalMapLab!.loupe!.state.spot);
+    await page.locator('#view').focus();
+    await page.keyboard.press('Alt+ArrowRight');
+    const after = await page.evaluate(() => window.normalMapLab!.loupe!.state);
+    expect(after.pinned).toBe(true);
+    expect(after.spot!.x).toBeCloseTo(before!.x + 4, 5);
+  });
+
+  test('off, it draws nothing: the page stays quiet', async ({ page }) => {
+    await openLesson(page, '?lang=en');
+    const frame = await frames(page);
+    const box = (await page.locator('#view').boundingBox())!;
+    await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
+    await page.mouse.move(box.x + box.width * 0.6, box.y + box.height * 0.4, { steps: 5 });
+    await page.waitForTimeout(300);
+    expect(await frames(page)).toBe(frame);
+    await expect(page.locator('#loupe')).toBeHidden();
+  });
+});

@@ -53,8 +53,10 @@ describe('every normal format, encoded and decoded as the shader reads it', () =
   // Bounds on the 256² wavy map, level 0 (high effort); measured values in the comments.
   const bounds: Record<NormalFormat, { mean: number; max: number }> = {
     rgba8: { mean: 0.25, max: 0.5 }, //   0.17 / 0.38
-    bc1: { mean: 1.3, max: 5 }, //        ~1.0 / ~3.6
-    'bc1-xy': { mean: 1.4, max: 5 }, //   ~1.1 / ~3.8
+    // The BC1 encoder minimises the mean angle (issue 15): its worst texel here is 5.05° / 5.08°,
+    // libsquish's cluster fit 5.6° on the same map.
+    bc1: { mean: 1.3, max: 6 }, //        ~1.1 / ~5.1
+    'bc1-xy': { mean: 1.4, max: 6 }, //   ~1.1 / ~5.1
     bc3n: { mean: 0.7, max: 4 }, //       ~0.5 / 3.1
     bc5: { mean: 0.5, max: 3 }, //        ~0.3 / 2.1
     etc2: { mean: 0.55, max: 3 }, //      0.38 / 1.7 (planar mode carries smooth normals)
