@@ -159,9 +159,11 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     builtIn,
     store,
     onAdopt: (set) => renderer.setSource(source(set)),
-    // A frame only when this set has something new to draw: idle stays idle.
-    onVariant: (set, always) => {
-      if (always || renderer.isWaiting || set.progress === null) renderer.requestFrame();
+    // A frame only when something new is to be drawn: idle stays idle.
+    onVariant: (_set, drawn) => {
+      const { effects } = store.scene;
+      const errorShown = effects.normalMap && effects.errorView;
+      if (drawn === 'effort' || drawn === 'normal-map' || (drawn === 'error-image' && errorShown) || (drawn !== null && renderer.isWaiting)) renderer.requestFrame();
     },
   });
   store.subscribe(({ scene }, previous) => {

@@ -11,7 +11,7 @@ import { byId, showMessages } from '../ui/dom';
 import type { Message } from '../ui/messages';
 import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } from '../ui/workbench-panel';
 import { EncodeCancelled, type EncoderClient } from '../workbench/encoder-client';
-import { MapSet } from '../workbench/map-set';
+import { MapSet, type MapSetChange } from '../workbench/map-set';
 import type { SourceFile } from '../workbench/protocol';
 import type { Store } from './store';
 
@@ -21,8 +21,8 @@ export interface WorkbenchOptions {
   store: Store;
   /** The set to draw changed (a map was adopted): the renderer takes its textures. */
   onAdopt(set: MapSet): void;
-  /** Something of the current set changed that may need a frame; `always` when the effort changed. */
-  onVariant(set: MapSet, always?: boolean): void;
+  /** Something of the current set changed: `drawn` says what a frame would draw differently ('effort': the effort changed). */
+  onVariant(set: MapSet, drawn: MapSetChange['drawn'] | 'effort'): void;
 }
 
 export class Workbench {
@@ -63,7 +63,7 @@ export class Workbench {
     this.effort.value = quality;
     this.current.setQuality(quality);
     this.requestShown(this.current);
-    this.options.onVariant(this.current, true);
+    this.options.onVariant(this.current, 'effort');
   }
 
   /** What is on screen is asked for: the variants the passes draw, at the current effort. */
@@ -131,8 +131,8 @@ export class Workbench {
 
   private watch(set: MapSet): void {
     this.watched.add(set);
-    set.addEventListener('change', () => {
-      if (set === this.current) this.options.onVariant(set);
+    set.addEventListener('change', (event) => {
+      if (set === this.current) this.options.onVariant(set, (event as CustomEvent<MapSetChange>).detail.drawn);
       for (const format of NORMAL_FORMAT_NAMES) {
         const failure = set.failure(format);
         if (failure) this.note({ kind: 'error', text: `${NORMAL_FORMATS[format].label} of ${set.name}: ${failure}` });

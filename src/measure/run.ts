@@ -110,8 +110,9 @@ function until(test: () => boolean, what: string, targets: readonly EventTarget[
 /** The variant's map, made first if need be, at the variant's effort. */
 async function mapFor(lab: Lab, format: CostVariant['format'], quality: CostVariant['quality'], signal?: AbortSignal): Promise<Variant> {
   const maps = lab.maps();
-  maps.request(format, quality);
-  await until(() => maps.variant(format, quality) !== null || maps.failure(format, quality) !== null, `the ${format} map`, [maps], signal);
+  // Measured means encoded here: a shipped variant carries no encode time, so it is made again.
+  maps.measure(format, quality);
+  await until(() => (maps.variant(format, quality)?.encodeMs ?? null) !== null || maps.failure(format, quality) !== null, `the ${format} map`, [maps], signal);
   const failure = maps.failure(format, quality);
   if (failure) throw new Error(`The ${format} map could not be made: ${failure}`);
   return maps.variant(format, quality)!;

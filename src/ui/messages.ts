@@ -17,7 +17,7 @@ export function missingUniformMessage(name: string): Message {
   const why = name === 'tex_diffuse'
     ? ' The colour still shows only because an unset sampler reads texture unit 0, where the colour texture is bound: swap the units and it breaks without a word.'
     : '';
-  return { kind: 'warning', text: `The shader does not declare "${name}", which the app sets: getUniformLocation returns null (−1 in C) and every uniform call on it does nothing.${why}` };
+  return { kind: 'warning', text: `The program has no uniform "${name}": the shader does not declare "${name}", which the app sets, so getUniformLocation returns null (−1 in C) and every uniform call on it does nothing.${why}` };
 }
 
 export function statusMessages(status: Readonly<RendererStatus>, formats: ReadonlyArray<NormalFormat | null>): Message[] {

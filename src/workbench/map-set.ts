@@ -49,7 +49,12 @@ export interface ShippedVariants {
 
 const keyOf = (format: NormalFormat, quality: EncodeQuality) => `${format}:${quality}`;
 
-/** Dispatches 'change' when a variant lands, fails or makes progress, or the effort changes. */
+/** The detail of a MapSet's 'change': what a frame would draw differently now ('normal-map' also covers its error picture), or null. */
+export interface MapSetChange {
+  drawn: 'normal-map' | 'error-image' | null;
+}
+
+/** Dispatches 'change' (detail: MapSetChange) when a variant lands, fails or makes progress, or the effort changes. */
 export class MapSet extends EventTarget {
   readonly name: string;
   width: number;
@@ -90,8 +95,9 @@ export class MapSet extends EventTarget {
     this.shipped = options.shipped ?? null;
   }
 
-  private changed(): void {
-    this.dispatchEvent(new Event('change'));
+  /** Tells the listeners; `drawn` says what a frame would now draw differently, if anything. */
+  private changed(drawn: MapSetChange['drawn'] = null): void {
+    this.dispatchEvent(new CustomEvent<MapSetChange>('change', { detail: { drawn } }));
   }
 
   get quality(): EncodeQuality {
@@ -101,7 +107,7 @@ export class MapSet extends EventTarget {
   /** Changes the effort of what is drawn; the variants of the other effort stay measured. */
   setQuality(quality: EncodeQuality): void {
     this.effort = quality;
-    this.changed();
+    this.changed('normal-map');
   }
 
   /**
@@ -160,13 +166,13 @@ export class MapSet extends EventTarget {
       void texture.then((bytes) => {
         const variant: Variant = { format, dds: bytes, stats: shipped.stats, byTilt: shipped.byTilt, errorImage: new Uint8Array(0), encodeMs: null, quality, image: readTextureFile(bytes) };
         this.variants.set(key, variant);
-        this.changed();
+        this.changed('normal-map');
         return this.shipped!.errorImage(format).then((errorImage) => {
           if (this.variants.get(key) === variant) this.variants.set(key, { ...variant, errorImage });
         });
-      }).catch(failed).finally(() => {
+      }).then(() => 'error-image' as const, (error: unknown) => (failed(error), null)).then((drawn) => {
         this.fetching.delete(key);
-        this.changed();
+        this.changed(drawn);
       });
       return;
     }
@@ -198,6 +204,7 @@ export class MapSet extends EventTarget {
     const key = keyOf(format, quality);
     this.working = key;
     this.progress = { format, quality, fraction: 0 };
+    let landed = false;
     this.changed();
     try {
       const result = await this.client.analyse(this.source, format, quality, {
@@ -207,6 +214,7 @@ export class MapSet extends EventTarget {
         },
       });
       this.variants.set(key, { ...result, quality, image: readTextureFile(result.dds) });
+      landed = true;
     } catch (error) {
       if (!(error instanceof EncodeCancelled)) this.failures.set(key, error instanceof Error ? error.message : String(error));
       else if (!this.cancelled) this.queue.unshift(job); // the Worker was stopped for another map: try again
@@ -214,7 +222,7 @@ export class MapSet extends EventTarget {
       this.cancelled = false;
       this.working = null;
       this.progress = null;
-      this.changed();
+      this.changed(landed ? 'normal-map' : null);
       void this.pump();
     }
   }

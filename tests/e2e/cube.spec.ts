@@ -118,12 +118,13 @@ test.describe('the lesson’s cube', () => {
 });
 
 test('a map that cannot be made gives a message, and the last image stays', async ({ page }) => {
-  // The encoder's Worker cannot even start.
+  // The encoder's Worker cannot even start. (The built-in maps' compressed formats are shipped
+  // files; RGBA8 is made by the encoder from the map's own generator.)
   await page.route('**/encode-worker*', (route) => route.fulfill({ status: 404, body: '' }));
   await openLesson(page);
   const before = await canvasShot(page);
-  await page.getByLabel('Right', { exact: true }).selectOption('bc5');
-  await expect(page.locator('#work-messages')).toContainText('BC5 (RGTC2) of wavy: The encoder stopped unexpectedly');
+  await page.getByLabel('Right', { exact: true }).selectOption('rgba8');
+  await expect(page.locator('#work-messages')).toContainText('RGBA8 (uncompressed) of wavy: The encoder stopped unexpectedly');
   await settle(page);
   expect(differingFraction(before, await canvasShot(page))).toBe(0);
   await expect(page.locator('#label-right')).toContainText('could not be measured');
