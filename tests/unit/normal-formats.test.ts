@@ -32,7 +32,7 @@ describe('the BC4 channel block', () => {
   };
 
   it('encodes a solid block exactly', () => {
-    for (const v of [0, 1, 127, 200, 255]) expect(encode(new Array(16).fill(v), 'fast').decoded).toEqual(new Array(16).fill(v));
+    for (const v of [0, 1, 127, 200, 255]) expect(encode(new Array<number>(16).fill(v), 'fast').decoded).toEqual(new Array<number>(16).fill(v));
   });
 
   it('encodes eight evenly spaced values exactly (the eight-value palette)', () => {
