@@ -19,7 +19,7 @@
  *
  * The encoder holds its scratch memory, so encoding a block allocates nothing.
  */
-import { blocksAcross, readBlock, readNormalBlock } from './blocks';
+import { blocksAcross, readBlock, readNormalBlock, unpackNormal } from './blocks';
 import { BC1_BLOCK_BYTES } from './bc1';
 import { clusterFit, createClusterScratch } from './bc1-cluster-fit';
 import { bracket565, EXPAND5 as EXPAND5_, EXPAND6 as EXPAND6_, NEAREST5 as NEAREST5_, NEAREST6 as NEAREST6_ } from './rgb565';
@@ -514,22 +514,6 @@ export class BC1BlockEncoder {
     for (let i = 15; i >= 0; i--) bits = (bits << 2) | this.bestIndices[i];
     out[offset + 4] = bits & 255; out[offset + 5] = (bits >>> 8) & 255;
     out[offset + 6] = (bits >>> 16) & 255; out[offset + 7] = (bits >>> 24) & 255;
-  }
-}
-
-/**
- * The unit normal an 8-bit texel stands for, as the shader reads it: ×2−1, then normalise, or
- * (`xy`) rebuild z = sqrt(max(0, 1 − x² − y²)) first. A texel with no direction gives +z.
- */
-function unpackNormal(r: number, g: number, b: number, xy: boolean, out: Float64Array, o: number): void {
-  const x = (r / 255) * 2 - 1;
-  const y = (g / 255) * 2 - 1;
-  const z = xy ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : (b / 255) * 2 - 1;
-  const length = Math.sqrt(x * x + y * y + z * z);
-  if (length > 1e-9) {
-    out[o] = x / length; out[o + 1] = y / length; out[o + 2] = z / length;
-  } else {
-    out[o] = 0; out[o + 1] = 0; out[o + 2] = 1;
   }
 }
 

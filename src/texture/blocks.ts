@@ -70,3 +70,19 @@ export function readNormalBlock(normals: Float32Array, width: number, height: nu
     }
   }
 }
+
+/**
+ * The unit normal an 8-bit texel stands for, as the shader reads it: ×2−1, then normalise, or
+ * (`xy`) rebuild z = sqrt(max(0, 1 − x² − y²)) first. A texel with no direction gives +z.
+ */
+export function unpackNormal(r: number, g: number, b: number, xy: boolean, out: Float64Array, o: number): void {
+  const x = (r / 255) * 2 - 1;
+  const y = (g / 255) * 2 - 1;
+  const z = xy ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : (b / 255) * 2 - 1;
+  const length = Math.sqrt(x * x + y * y + z * z);
+  if (length > 1e-9) {
+    out[o] = x / length; out[o + 1] = y / length; out[o + 2] = z / length;
+  } else {
+    out[o] = 0; out[o + 1] = 0; out[o + 2] = 1;
+  }
+}

@@ -19,7 +19,7 @@
  * shader does, so blue is free. The normal metrics add the block's worst texel again
  * (WORST_WEIGHT), so one rim texel is not sacrificed to the average.
  */
-import { blocksAcross, readBlock } from './blocks';
+import { blocksAcross, readBlock, readNormalBlock, unpackNormal } from './blocks';
 import { decodeETC2Block, ETC2_BLOCK_BYTES, ETC_DISTANCE, ETC_INTENSITY, etc2Mode, type ETC2Mode } from './etc2';
 
 export type ETC2Quality = 'fast' | 'high';
@@ -626,31 +626,6 @@ function indexWord(indices: Uint8Array): number {
   return lo >>> 0;
 }
 
-/** As bc1-encoder.ts: the unit normal a texel stands for, ×2−1 then normalise, or z rebuilt (`xy`). */
-function unpackNormal(r: number, g: number, b: number, xy: boolean, out: Float64Array, o: number): void {
-  const x = (r / 255) * 2 - 1;
-  const y = (g / 255) * 2 - 1;
-  const z = xy ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : (b / 255) * 2 - 1;
-  const length = Math.sqrt(x * x + y * y + z * z);
-  if (length > 1e-9) {
-    out[o] = x / length; out[o + 1] = y / length; out[o + 2] = z / length;
-  } else {
-    out[o] = 0; out[o + 1] = 0; out[o + 2] = 1;
-  }
-}
-
-/** The block's source normals, edges repeated as readBlock repeats texels. */
-function readNormals(field: Float32Array, width: number, height: number, bx: number, by: number, out: Float32Array): void {
-  for (let y = 0; y < 4; y++) {
-    const sy = Math.min(by * 4 + y, height - 1);
-    for (let x = 0; x < 4; x++) {
-      const s = 3 * (sy * width + Math.min(bx * 4 + x, width - 1));
-      const d = 3 * (y * 4 + x);
-      out[d] = field[s]; out[d + 1] = field[s + 1]; out[d + 2] = field[s + 2];
-    }
-  }
-}
-
 /** Encodes an RGBA8 image (alpha ignored) to ETC2 RGB blocks. */
 export function encodeETC2(rgba: Uint8Array, width: number, height: number, options: ETC2EncodeOptions = {}): Uint8Array {
   const bw = blocksAcross(width);
@@ -662,7 +637,7 @@ export function encodeETC2(rgba: Uint8Array, width: number, height: number, opti
   for (let by = 0; by < bh; by++) {
     for (let bx = 0; bx < bw; bx++) {
       readBlock(rgba, width, height, bx, by, texels);
-      if (normals && options.normals) readNormals(options.normals, width, height, bx, by, normals);
+      if (normals && options.normals) readNormalBlock(options.normals, width, height, bx, by, normals);
       encoder.encode(texels, out, (by * bw + bx) * ETC2_BLOCK_BYTES, normals);
     }
     if (options.onProgress && (by % 8 === 7 || by === bh - 1)) options.onProgress((by + 1) / bh);
