@@ -2,7 +2,8 @@ import { defineConfig } from '@playwright/test';
 import { findChromium } from './scripts/chromium.mjs';
 
 const executablePath: string | undefined = (await findChromium()) ?? undefined;
-const port = 4173;
+// LAB_PORT lets two checkouts run their browser tests side by side.
+const port = Number(process.env.LAB_PORT ?? 4173);
 
 export default defineConfig({
   testDir: 'tests/e2e',

@@ -13,8 +13,8 @@ import step6 from '../../shaders/steps/6-z-stripped.frag?raw';
 import { CUBE_FRAGMENT } from '../shader/lesson-shaders';
 import type { Effects, MapChoice } from '../scene/scene';
 
-export type Language = 'es' | 'en';
-export const LANGUAGES: readonly Language[] = ['es', 'en'];
+import type { Language } from '../i18n/i18n';
+export { LANGUAGES, type Language } from '../i18n/i18n';
 
 interface StepText {
   title: string;

@@ -1,0 +1,73 @@
+/**
+ * The page's language: one table of keys, each with its Spanish (the course's language) and its
+ * English text. `t(key, vars)` gives the text in the current language, with `{name}` filled in
+ * from `vars`. Pure: no DOM (the markup is translated by `ui/translate-dom.ts`).
+ *
+ * Each room keeps its strings in a section of its own under `i18n/strings/`; `table.ts` joins the
+ * sections into the one table and refuses a key defined twice.
+ */
+export type Language = 'es' | 'en';
+export const LANGUAGES: readonly Language[] = ['es', 'en'];
+
+/** One text in both languages. Placeholders are `{name}` and must be the same in both. */
+export interface Entry {
+  es: string;
+  en: string;
+}
+
+export type Section = Readonly<Record<string, Entry>>;
+
+export type Vars = Readonly<Record<string, string | number>>;
+
+let current: Language = 'en';
+let table: Readonly<Record<string, Entry>> = {};
+const listeners = new Set<(language: Language) => void>();
+
+/** Installs the joined table (`table.ts` does this once, at import). */
+export function installTable(joined: Readonly<Record<string, Entry>>): void {
+  table = joined;
+}
+
+export function language(): Language {
+  return current;
+}
+
+export function setLanguage(next: Language): void {
+  if (next === current) return;
+  current = next;
+  for (const listener of listeners) listener(next);
+}
+
+/** Called after every change of language; returns the unsubscribe. */
+export function onLanguage(listener: (language: Language) => void): () => void {
+  listeners.add(listener);
+  return () => listeners.delete(listener);
+}
+
+/** Fills `{name}` from vars; an unknown placeholder stays as written, so a slip shows on screen. */
+export function fill(text: string, vars?: Vars): string {
+  if (!vars) return text;
+  return text.replace(/\{(\w+)\}/g, (whole, name: string) => (name in vars ? String(vars[name]) : whole));
+}
+
+/** The text of `key` in the current language (or in `lang`). An unknown key shows as itself. */
+export function t(key: string, vars?: Vars, lang: Language = current): string {
+  const entry = table[key];
+  return entry ? fill(entry[lang], vars) : key;
+}
+
+/** Both texts of a key, for a caller that must show or compare both. */
+export function entry(key: string): Entry | undefined {
+  return table[key];
+}
+
+/** The placeholders a text uses, sorted (for the table's test). */
+export function placeholders(text: string): string[] {
+  return [...text.matchAll(/\{(\w+)\}/g)].map((m) => m[1]).sort();
+}
+
+/** Numbers as the language writes them: 3.25 in English, 3,25 in Spanish. */
+export function num(value: number, digits: number, lang: Language = current): string {
+  const text = value.toFixed(digits);
+  return lang === 'es' ? text.replace('.', ',') : text;
+}

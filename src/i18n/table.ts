@@ -1,0 +1,22 @@
+/**
+ * The one table of the page's texts: every section joined, each key once. Importing this module
+ * installs the table for `t()`.
+ */
+import { installTable, type Entry, type Section } from './i18n';
+import { common } from './strings/common';
+
+export const SECTIONS: Readonly<Record<string, Section>> = { common };
+
+function join(sections: Readonly<Record<string, Section>>): Record<string, Entry> {
+  const joined: Record<string, Entry> = {};
+  for (const [name, section] of Object.entries(sections)) {
+    for (const [key, text] of Object.entries(section)) {
+      if (key in joined) throw new Error(`The text key "${key}" of section "${name}" is defined twice.`);
+      joined[key] = text;
+    }
+  }
+  return joined;
+}
+
+export const TABLE: Readonly<Record<string, Entry>> = join(SECTIONS);
+installTable(TABLE);
