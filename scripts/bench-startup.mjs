@@ -2,37 +2,60 @@
  * `npm run bench:startup`: what the first visit costs.
  * - bytes of the first load (the HTML, the script and style it pulls, and the assets the first
  *   scene fetches), raw and gzip-compressed;
- * - time from navigation to the first lit frame in headless Chromium (SwiftShader), 5 runs.
+ * - time from navigation to the first lit frame in headless Chromium (SwiftShader), beside the
+ *   same cube built with three.js (bench/three-startup/: a box, the same colour PNG and DXT1 map
+ *   through DDSLoader, MeshLambertMaterial, rendered once when both textures are in). Both pages
+ *   are served by one plain static server and loaded alternately, each in a fresh browser
+ *   context, RUNS times (default 9); the table gives medians, ranges and the ratio of medians.
  * Software rendering: read the times as a baseline to compare against, not as a phone's.
  */
+import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
 import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
-import { CHROMIUM_ARGS, startPreview } from './preview-server.mjs';
+import { CHROMIUM_ARGS } from './preview-server.mjs';
+import { serveStatic } from './static-server.mjs';
 
-const RUNS = Number(process.env.RUNS ?? 5);
+const RUNS = Number(process.env.RUNS ?? 9);
 const executablePath = await findChromium();
 if (!executablePath) {
   console.error(CHROMIUM_HELP);
   process.exit(1);
 }
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-const server = await startPreview();
+for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '--config', 'bench/three-startup/vite.config.ts']]) {
+  if (spawnSync('npx', args, { stdio: 'inherit' }).status !== 0) throw new Error(`npx ${args.join(' ')} failed`);
+}
+const server = await serveStatic({ '/': 'dist', '/three-startup/': 'dist-bench/three-startup' });
+/** Milliseconds from navigation to the first lit frame of one fresh load, and the paths it fetched. */
+async function firstFrame(browser, url, read) {
+  const context = await browser.newContext({ serviceWorkers: 'block' });
+  const page = await context.newPage();
+  const urls = [];
+  page.on('requestfinished', (request) => urls.push(new URL(request.url()).pathname));
+  await page.goto(url);
+  await page.waitForFunction(read, undefined, { timeout: 60_000 });
+  const at = await page.evaluate(read);
+  await context.close();
+  return { at, urls };
+}
+const spreadOf = (xs) => `${Math.min(...xs).toFixed(0)}–${Math.max(...xs).toFixed(0)}`;
 try {
   const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
   const times = [];
+  const threeTimes = [];
   let loaded = [];
+  let threeLoaded = [];
+  await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt); // warm the disk cache for both
+  await firstFrame(browser, `${server.url}three-startup/`, () => window.firstFrameAt);
   for (let run = 0; run < RUNS; run++) {
-    const context = await browser.newContext();
-    const page = await context.newPage();
-    const urls = [];
-    page.on('requestfinished', (request) => urls.push(new URL(request.url()).pathname));
-    await page.goto(server.url);
-    await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
-    times.push(await page.evaluate(() => window.normalMapLab.firstFrameAt));
-    loaded = urls;
-    await context.close();
+    const ours = await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt);
+    const three = await firstFrame(browser, `${server.url}three-startup/`, () => window.firstFrameAt);
+    times.push(ours.at);
+    threeTimes.push(three.at);
+    loaded = ours.urls;
+    threeLoaded = three.urls;
   }
   await browser.close();
   const rows = [...new Set(loaded)].filter((p) => !p.endsWith('.map')).map((path) => {
@@ -47,8 +70,13 @@ try {
   for (const r of rows) console.log(`| ${r.path} | ${r.raw} | ${r.gzip} |`);
   console.log(`| **code (html, js, css)** | ${sum(code, 'raw')} | ${sum(code, 'gzip')} |`);
   console.log(`| **everything** | ${sum(rows, 'raw')} | ${sum(rows, 'gzip')} |`);
-  const spread = `${Math.min(...times).toFixed(0)}–${Math.max(...times).toFixed(0)}`;
-  console.log(`\nNavigation → first lit frame, ${RUNS} runs: median ${median(times).toFixed(0)} ms (range ${spread} ms)`);
+  const threeFile = (p) => `dist-bench${p}`;
+  const threeCode = [...new Set(threeLoaded)].filter((p) => /\.(html|js)$|\/$/.test(p)).map((p) => readFileSync(threeFile(p.endsWith('/') ? `${p}index.html` : p)));
+  console.log(`\nNavigation → first lit frame, ${RUNS} runs each, alternating, one browser\n`);
+  console.log('| page | JS + HTML gzip | median ms | range ms |\n|---|---:|---:|---:|');
+  console.log(`| Normal Map Lab | ${sum(code, 'gzip')} | ${median(times).toFixed(0)} | ${spreadOf(times)} |`);
+  console.log(`| three.js cube (bench/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`);
+  console.log(`\nRatio of medians, lab / three.js: ${(median(times) / median(threeTimes)).toFixed(2)}×`);
 } finally {
   server.stop();
 }

@@ -6,8 +6,13 @@
  */
 import type { LessonPanel } from '../ui/lesson-panel';
 
-/** However the picture fares, the editor starts loading this long after the page's script at the latest. */
-export const EDITOR_AT_THE_LATEST_MS = 400;
+/**
+ * However the picture fares, the editor starts loading this long after the page's script at the
+ * latest. Every known way of getting no frame (no WebGL2, a lost context, nothing that builds)
+ * loads it at once; this is the net under the unknown ones, late enough that on a slow machine
+ * CodeMirror's start (tens of milliseconds of main thread) does not land before the first frame.
+ */
+export const EDITOR_AT_THE_LATEST_MS = 1000;
 
 export class EditorLoader {
   private requested = false;

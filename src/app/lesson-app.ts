@@ -106,25 +106,29 @@ export function startLesson(): void {
 async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, made: (renderer: Renderer) => void): Promise<void> {
   const canvas = byId('view', HTMLCanvasElement);
   const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
-  const builtIns = new BuiltInMaps(client, () => byId('quality', HTMLSelectElement).value as 'fast' | 'high');
-  const first = await builtIns.open(store.scene.map);
-  const builtIn = first.set;
-  const colourOf = new Map<MapSet, ImageBitmap>([[builtIn, first.colour]]);
+  let firstFrame: () => void = () => {};
+  // The first frame, or a few seconds at the latest: a frame that never comes holds nothing back.
+  const drawn = new Promise<void>((resolve) => {
+    firstFrame = resolve;
+    setTimeout(resolve, 5000);
+  });
+  // The error pictures wait for the first frame, unless that frame shows them (the error view).
+  const errorPictures = () => (store.state.passes.some((pass) => pass.reads.errorImage) ? Promise.resolve() : drawn);
+  const builtIns = new BuiltInMaps(client, () => byId('quality', HTMLSelectElement).value as 'fast' | 'high', errorPictures);
+  // What the first picture needs is asked for at once — the map's colour, its figures and the
+  // textures on screen — and the programs build while they travel (the renderer waits for them).
+  const shownFormats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
+  const opening = builtIns.open(store.scene.map, shownFormats);
+  opening.catch(() => {}); // awaited below; this only keeps an early failure from being reported twice
   const meshes = new MeshLibrary((name, error) => {
     if (error) status.add({ kind: 'error', text: `The ${name} mesh could not be built: ${error.message}` });
     else renderer.requestFrame();
   });
-  const source = (set: MapSet): TextureSource => ({
-    colour: colourOf.get(set) ?? first.colour, // a map someone brought is shown on the current colour
-    normalMap: (format) => set.normalMap(format),
-    errorImage: (format) => set.errorImage(format),
-    items: (mesh) => meshes.items(mesh),
-  });
-  status.setWorking(null);
-  // The renderer calls back only from later tasks (frames, context events), by when `lab` exists.
+  /** Until the map is in: nothing to draw with, so no frame (and no callback before `lab` exists). */
+  const nothingYet: TextureSource = { colour: null, normalMap: () => null, errorImage: () => null, items: () => null };
   const renderer: Renderer = new Renderer({
     canvas,
-    source: source(builtIn),
+    source: nothingYet,
     scene: store.scene,
     onStatus: (next) => {
       status.setRenderer(next);
@@ -136,11 +140,23 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
       if (lab.firstFrameAt !== null) return;
       lab.firstFrameAt = performance.now();
       performance.mark('first-lit-frame');
+      firstFrame();
       editor.load(); // the editor is not needed for the first picture: it loads once the cube is on screen
       registerOffline(status);
     },
   });
   made(renderer);
+  lesson.compileNow();
+  const first = await opening;
+  const builtIn = first.set;
+  const colourOf = new Map<MapSet, ImageBitmap>([[builtIn, first.colour]]);
+  const source = (set: MapSet): TextureSource => ({
+    colour: colourOf.get(set) ?? first.colour, // a map someone brought is shown on the current colour
+    normalMap: (format) => set.normalMap(format),
+    errorImage: (format) => set.errorImage(format),
+    items: (mesh) => meshes.items(mesh),
+  });
+  status.setWorking(null);
   const lab: Lab = {
     renderer,
     scene: () => store.scene,
@@ -177,7 +193,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
       workbench.adopt(set);
     }).catch((error: unknown) => status.add({ kind: 'error', text: `The ${wanted} map could not be loaded: ${error instanceof Error ? error.message : String(error)}` }));
   });
-  lesson.compileNow();
+  renderer.setSource(source(builtIn));
   bindControls(store, canvas);
   attachCostPanel((options) => lab.measure(options), (result) => {
     if (!result) return store.update((scene) => ({ ...scene, variant: undefined }));
@@ -249,20 +265,34 @@ function registerOffline(status: PageStatus): void {
 class BuiltInMaps {
   private readonly opened = new Map<BuiltInMapId, Promise<{ set: MapSet; colour: ImageBitmap }>>();
 
-  constructor(private readonly client: EncoderClient, private readonly quality: () => 'fast' | 'high') {}
+  /**
+   * `errorPictures` says when the error pictures may be fetched: they are decoded on the main
+   * thread and shown by the workbench's panel, so unless the view itself shows them they wait for
+   * the first frame, which then does not wait for them.
+   */
+  constructor(private readonly client: EncoderClient, private readonly quality: () => 'fast' | 'high', private readonly errorPictures: () => Promise<void>) {}
 
-  open(id: BuiltInMapId): Promise<{ set: MapSet; colour: ImageBitmap }> {
+  /** Opens a map; `formats` are fetched at once, beside the colour and the figures (the view needs them). */
+  open(id: BuiltInMapId, formats: readonly NormalFormat[] = []): Promise<{ set: MapSet; colour: ImageBitmap }> {
     let opening = this.opened.get(id);
     if (!opening) {
-      opening = this.load(id);
+      opening = this.load(id, formats);
       opening.catch(() => this.opened.delete(id)); // a failed fetch may be tried again
       this.opened.set(id, opening);
     }
     return opening;
   }
 
-  private async load(id: BuiltInMapId): Promise<{ set: MapSet; colour: ImageBitmap }> {
+  private async load(id: BuiltInMapId, formats: readonly NormalFormat[]): Promise<{ set: MapSet; colour: ImageBitmap }> {
     const map = builtInMapById(id);
+    const early = new Map<NormalFormat, Promise<Uint8Array>>();
+    for (const format of formats) {
+      const file = map.textures[format];
+      if (!file) continue;
+      const fetching = fetchAsset(file);
+      fetching.catch(() => {}); // the map set reports it when it asks for this texture
+      early.set(format, fetching);
+    }
     const [colour, figuresBytes] = await Promise.all([loadColourTexture(map.colour), fetchAsset(map.figures)]);
     const figures = readFigures(JSON.parse(new TextDecoder().decode(figuresBytes)), { map: id });
     const set = new MapSet(this.client, {
@@ -275,10 +305,12 @@ class BuiltInMaps {
       shipped: {
         figures,
         texture: (format) => {
+          const fetched = early.get(format);
+          early.delete(format); // once: a later request (after a failure) fetches again
           const file = map.textures[format];
-          return file ? fetchAsset(file) : null;
+          return fetched ?? (file ? fetchAsset(file) : null);
         },
-        errorImage: (format) => fetchPixels(map.errorImage[format]),
+        errorImage: (format) => this.errorPictures().then(() => fetchPixels(map.errorImage[format])),
       },
     });
     return { set, colour };

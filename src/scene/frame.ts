@@ -110,7 +110,7 @@ export function drawPasses(
     gl.uniform1f(u.get('u_ambient') ?? null, AMBIENT);
     gl.uniform3fv(u.get('u_cameraPosition') ?? null, scratch.eye);
     gl.uniform1f(u.get('u_shininess') ?? null, target.shininess);
-    if (pass.reads.colour) gpu.bind('colour', gpu.colour.texture);
+    if (pass.reads.colour) gpu.bind('colour', gpu.colour?.texture ?? null);
     if (pass.reads.normalMap) gpu.bind('normals', ready.textures[i].normalMap?.texture ?? null);
     if (pass.reads.errorImage) gpu.bind('error', ready.textures[i].errorImage?.texture ?? null);
     for (const item of ready.items) {

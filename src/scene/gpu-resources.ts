@@ -8,6 +8,7 @@ import { GeometryCache } from './geometry-cache';
 import { OverlayRenderer } from './overlay-renderer';
 import { ProgramCache } from './program-cache';
 import { TextureCache } from './texture-cache';
+import type { ColourImage } from './texture-source';
 
 /** The texture unit each sampler reads, set once on every program right after it links. */
 export const UNITS = { colour: 0, normals: 1, error: 2 } as const;
@@ -18,29 +19,28 @@ export class GpuResources {
   readonly overlay: OverlayRenderer;
   readonly programs: ProgramCache;
   readonly textures: TextureCache;
-  private colourTexture: UploadedTexture;
-  private colourImage: TexImageSource;
+  private colourTexture: UploadedTexture | null = null;
+  private colourImage: ColourImage | null = null;
 
-  constructor(readonly gl: WebGL2RenderingContext, colour: TexImageSource & { width: number; height: number }, private readonly onUpload: () => void) {
+  constructor(readonly gl: WebGL2RenderingContext, colour: ColourImage | null, private readonly onUpload: () => void) {
     this.support = queryCompressionSupport(gl);
     this.geometries = new GeometryCache(gl);
     this.overlay = new OverlayRenderer(gl, this.geometries);
     this.programs = new ProgramCache(gl, [['tex_diffuse', UNITS.colour], ['tex_normals', UNITS.normals], ['tex_error', UNITS.error]]);
     this.textures = new TextureCache(gl, this.support, onUpload);
-    this.colourImage = colour;
-    this.colourTexture = uploadColourImage(gl, colour);
-    onUpload();
+    this.setColour(colour);
   }
 
-  get colour(): UploadedTexture {
+  /** The colour texture on the GPU; null until the source has one. */
+  get colour(): UploadedTexture | null {
     return this.colourTexture;
   }
 
-  /** Another map's colour texture: uploaded once, the old one deleted after. */
-  setColour(colour: TexImageSource & { width: number; height: number }): void {
-    if (colour === this.colourImage) return;
+  /** Another map's colour texture: uploaded once, the old one deleted after (null: the old one stays). */
+  setColour(colour: ColourImage | null): void {
+    if (!colour || colour === this.colourImage) return;
     const texture = uploadColourImage(this.gl, colour);
-    this.gl.deleteTexture(this.colourTexture.texture);
+    if (this.colourTexture) this.gl.deleteTexture(this.colourTexture.texture);
     this.colourTexture = texture;
     this.colourImage = colour;
     this.onUpload();
@@ -56,6 +56,8 @@ export class GpuResources {
     this.overlay.dispose();
     this.programs.dispose();
     this.textures.clear();
-    this.gl.deleteTexture(this.colourTexture.texture);
+    if (this.colourTexture) this.gl.deleteTexture(this.colourTexture.texture);
+    this.colourTexture = null;
+    this.colourImage = null;
   }
 }

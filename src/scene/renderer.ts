@@ -8,8 +8,9 @@
  *   textures it reads, uploaded the first time a pass needs them.
  * - Sets the sampler uniforms once per program, right after linking (unit 0 colour, unit 1
  *   normals, unit 2 error), and reports any uniform it sets that the program lacks.
- * - Waits, drawing nothing, while a texture a pass needs is still on its way: the canvas keeps
- *   its last frame.
+ * - Waits, drawing nothing, while a texture a pass needs (the colour texture included) is still
+ *   on its way: the canvas keeps its last frame. Programs build before then: the first frame
+ *   does not wait for the textures to be compiled for.
  * - Survives context loss: all GL objects are rebuilt from the CPU-side source and scene.
  * - Draws, and only draws: a measurement asks for a frame of its own with `frame({ defines })`
  *   (src/measure/), which never changes what the next ordinary frame draws.
@@ -74,6 +75,9 @@ export class Renderer extends EventTarget {
     this.onFrame = options.onFrame ?? (() => {});
     this.scene = options.scene;
     this.plan = this.planFor(null);
+    // The drawing buffer at its final size before the context exists: resizing it later makes
+    // the browser allocate every buffer (multisampled ones included) a second time.
+    fitCanvas(this.canvas);
     this.context = createContext(this.canvas, {
       onLost: () => {
         cancelAnimationFrame(this.pending);
@@ -219,7 +223,8 @@ export class Renderer extends EventTarget {
   private ready(gpu: GpuResources, plan: FramePlan): Ready | null {
     const textures = gpu.textures.forPasses(plan.passes, this.source);
     const items = this.source.items(this.scene.mesh);
-    if (!textures || !items) return null;
+    const colourMissing = !gpu.colour && plan.passes.some((pass) => pass.reads.colour);
+    if (!textures || !items || colourMissing) return null;
     const lookups = this.lookups(gpu, plan);
     const programs = lookups.map((lookup) => lookup.entry).filter((entry): entry is ProgramEntry => entry !== null);
     return { textures, items, lookups, programs };

@@ -4,9 +4,14 @@ import type { NormalFormat } from '../texture/normal-formats';
 import type { RGBAImage } from '../texture/rgba-image';
 import type { DrawItem, MeshName } from './meshes';
 
+export type ColourImage = TexImageSource & { width: number; height: number };
+
 export interface TextureSource {
-  /** The colour texture, already flipped for GL (v = 0 at the bottom). */
-  colour: TexImageSource & { width: number; height: number };
+  /**
+   * The colour texture, already flipped for GL (v = 0 at the bottom); null while it is on its way
+   * (a pass that reads it waits, as for a normal map).
+   */
+  colour: ColourImage | null;
   /** A normal map, or null while it is on its way (whoever brings it then asks for a frame). A pure read. */
   normalMap(format: NormalFormat): DDSImage | null;
   /** The per-texel error of a normal map as a colour ramp, or null while it is on its way. A pure read. */

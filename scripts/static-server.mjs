@@ -1,0 +1,38 @@
+/**
+ * A plain static file server for the benchmarks that compare two pages: every page is served the
+ * same way (no compression, no cache headers), so neither gets an advantage from its server.
+ * `mounts` maps a URL prefix to a folder; the longest matching prefix wins.
+ */
+import { createReadStream, statSync } from 'node:fs';
+import { createServer } from 'node:http';
+import { extname, join, normalize } from 'node:path';
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml',
+  '.png': 'image/png', '.json': 'application/json', '.dds': 'application/octet-stream', '.ktx2': 'image/ktx2',
+  '.wasm': 'application/wasm', '.webmanifest': 'application/manifest+json', '.map': 'application/json',
+};
+
+export function serveStatic(mounts) {
+  const prefixes = Object.keys(mounts).sort((a, b) => b.length - a.length);
+  const server = createServer((request, response) => {
+    const path = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
+    const prefix = prefixes.find((p) => path.startsWith(p));
+    let file = prefix ? join(mounts[prefix], normalize(path.slice(prefix.length)).replace(/^(\.\.[/\\])+/, '')) : null;
+    try {
+      if (file && statSync(file).isDirectory()) file = join(file, 'index.html');
+      if (!file || !statSync(file).isFile()) throw new Error('not a file');
+    } catch {
+      response.writeHead(404).end();
+      return;
+    }
+    response.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream' });
+    createReadStream(file).pipe(response);
+  });
+  return new Promise((resolve) => {
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address();
+      resolve({ url: `http://127.0.0.1:${port}/`, stop: () => server.close() });
+    });
+  });
+}

@@ -1,0 +1,74 @@
+/**
+ * What the first frame waits for (issue 13, item 8): only what it draws. The textures on screen are
+ * asked for at once, beside the colour texture and the figures, not after them; the programs are
+ * built while they travel; the error pictures (the workbench's panel) wait for the first frame.
+ * Orders of events, read from the browser's resource timing: no durations are asserted.
+ */
+import { expect, test } from '@playwright/test';
+import { openLesson } from './helpers';
+
+interface Fetch {
+  name: string;
+  start: number;
+  end: number;
+}
+
+async function fetches(page: import('@playwright/test').Page): Promise<{ list: Fetch[]; firstFrameAt: number }> {
+  return page.evaluate(() => ({
+    list: performance.getEntriesByType('resource').map((entry) => {
+      const timing = entry as PerformanceResourceTiming;
+      return { name: new URL(timing.name).pathname.split('/').pop() ?? '', start: timing.startTime, end: timing.responseEnd };
+    }),
+    firstFrameAt: window.normalMapLab!.firstFrameAt!,
+  }));
+}
+
+test.describe('the first frame waits only for what it draws', () => {
+  for (const [query, textures] of [['', ['wavy-bc1.dds', 'wavy-bc1-xy.dds']], ['?step=diffuse&map=tiles', []], ['?step=tbn&map=rock', ['rock-bc1.dds']]] as const) {
+    test(`${query || 'the free lab'}: the textures on screen are fetched beside the colour, the error pictures after the first frame`, async ({ page }) => {
+      await openLesson(page, query);
+      const { list, firstFrameAt } = await fetches(page);
+      const colour = list.find((f) => f.name.endsWith('-color.png'));
+      expect(colour, 'the colour texture was fetched').toBeDefined();
+      for (const name of textures) {
+        const texture = list.find((f) => f.name === name);
+        expect(texture, `${name} was fetched`).toBeDefined();
+        // Asked for before the colour texture had even arrived: not queued behind it.
+        expect(texture!.start).toBeLessThan(colour!.end);
+      }
+      const drawnOnly = list.filter((f) => f.name.endsWith('.dds') || f.name.endsWith('.ktx2')).map((f) => f.name).sort();
+      expect(drawnOnly, 'no texture the view does not show').toEqual([...textures].sort());
+      for (const picture of list.filter((f) => f.name.endsWith('-error.png'))) {
+        expect(picture.start, `${picture.name} waits for the first frame`).toBeGreaterThanOrEqual(firstFrameAt);
+      }
+    });
+  }
+
+  test('with the error view on, the first frame shows the error pictures: they are not held back', async ({ page }) => {
+    await openLesson(page, '?fx=diffuse,normalMap,errorView');
+    const { list, firstFrameAt } = await fetches(page);
+    const pictures = list.filter((f) => f.name.endsWith('-error.png'));
+    expect(pictures.map((f) => f.name).sort()).toEqual(['wavy-bc1-error.png', 'wavy-bc1-xy-error.png']);
+    // Fetched for the first frame, not after it (nor after the few seconds' net).
+    for (const picture of pictures) expect(picture.end).toBeLessThan(firstFrameAt);
+  });
+
+  test('the programs are built before the textures arrive, so the first frame only uploads and draws', async ({ page }) => {
+    // Hold the normal maps back until the page has had time to build its programs.
+    let release: () => void = () => {};
+    const held = new Promise<void>((resolve) => (release = resolve));
+    await page.route('**/*.dds', async (route) => {
+      await held;
+      await route.continue();
+    });
+    await page.goto('./');
+    await page.waitForFunction(() => window.normalMapLab?.renderer != null || document.querySelector('#status li') !== null);
+    // Nothing is drawn while the maps are held, yet both programs of the split view are built.
+    await expect.poll(() => page.evaluate(() => window.normalMapLab?.renderer.stats.programBuilds ?? 0)).toBeGreaterThanOrEqual(2);
+    expect(await page.evaluate(() => window.normalMapLab!.renderer.stats.frames)).toBe(0);
+    const builds = await page.evaluate(() => window.normalMapLab!.renderer.stats.programBuilds);
+    release();
+    await page.waitForFunction(() => window.normalMapLab!.firstFrameAt != null);
+    expect(await page.evaluate(() => window.normalMapLab!.renderer.stats.programBuilds)).toBe(builds);
+  });
+});
