@@ -32,11 +32,11 @@ const server = await serveStatic({ '/': 'dist', '/three-startup/': 'dist-bench/t
 async function firstFrame(browser, url, read) {
   const context = await browser.newContext({ serviceWorkers: 'block' });
   const page = await context.newPage();
-  const urls = [];
-  page.on('requestfinished', (request) => urls.push(new URL(request.url()).pathname));
   await page.goto(url);
   await page.waitForFunction(read, undefined, { timeout: 60_000 });
   const at = await page.evaluate(read);
+  // The files asked for before the first frame: what the first picture may have waited for.
+  const urls = await page.evaluate((at) => [location.pathname, ...performance.getEntriesByType('resource').filter((r) => r.startTime < at).map((r) => new URL(r.name).pathname)], at);
   await context.close();
   return { at, urls };
 }

@@ -61,6 +61,8 @@ export function startLesson(): void {
   const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
   const link = fromLink(status);
   store.setScene(link.scene);
+  // The first picture's files are asked for before anything else is built.
+  const first = openFirstMap(store);
   /** The renderer once it exists; 'none' when this browser has no WebGL2. */
   let renderer: Renderer | 'none' | null = null;
   const lesson = new LessonPanel({
@@ -80,7 +82,7 @@ export function startLesson(): void {
   renderLegend(byId('legend-bar', HTMLDivElement), byId('legend-ticks', HTMLDivElement));
   status.setWorking('Loading the textures…');
 
-  startRenderer(store, status, lesson, editor, (made) => (renderer = made)).catch((error: unknown) => {
+  startRenderer(store, status, lesson, editor, first, (made) => (renderer = made)).catch((error: unknown) => {
     status.setWorking(null);
     if (error instanceof ContextUnavailableError) {
       renderer = 'none';
@@ -102,9 +104,23 @@ export function startLesson(): void {
   });
 }
 
-/** Loads the textures, makes the renderer (handed to `made` at once, before the first compile) and wires the page to it. */
-async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, made: (renderer: Renderer) => void): Promise<void> {
-  const canvas = byId('view', HTMLCanvasElement);
+/** The first map, being opened, and what settles with the first frame. */
+interface FirstMap {
+  client: EncoderClient;
+  builtIns: BuiltInMaps;
+  opening: Promise<{ set: MapSet; colour: ImageBitmap }>;
+  /** Settles with the first frame (or a few seconds after the start at the latest). */
+  drawn: Promise<void>;
+  /** Called by the first frame. */
+  firstFrame: () => void;
+}
+
+/**
+ * What the first picture needs is asked for at once — the map's colour, its figures and the
+ * textures on screen — before the page builds anything else; the programs build while they
+ * travel (the renderer waits for them).
+ */
+function openFirstMap(store: Store): FirstMap {
   const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
   let firstFrame: () => void = () => {};
   // The first frame, or a few seconds at the latest: a frame that never comes holds nothing back.
@@ -115,11 +131,16 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
   // The error pictures wait for the first frame, unless that frame shows them (the error view).
   const errorPictures = () => (store.state.passes.some((pass) => pass.reads.errorImage) ? Promise.resolve() : drawn);
   const builtIns = new BuiltInMaps(client, () => byId('quality', HTMLSelectElement).value as 'fast' | 'high', errorPictures);
-  // What the first picture needs is asked for at once — the map's colour, its figures and the
-  // textures on screen — and the programs build while they travel (the renderer waits for them).
   const shownFormats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
   const opening = builtIns.open(store.scene.map, shownFormats);
-  opening.catch(() => {}); // awaited below; this only keeps an early failure from being reported twice
+  opening.catch(() => {}); // awaited by startRenderer; this only keeps an early failure from being reported twice
+  return { client, builtIns, opening, drawn, firstFrame: () => firstFrame() };
+}
+
+/** Makes the renderer (handed to `made` at once, before the first compile), waits for the first map and wires the page to it. */
+async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, firstMap: FirstMap, made: (renderer: Renderer) => void): Promise<void> {
+  const canvas = byId('view', HTMLCanvasElement);
+  const { client, builtIns, opening, drawn, firstFrame } = firstMap;
   const meshes = new MeshLibrary((name, error) => {
     if (error) status.add({ kind: 'error', text: `The ${name} mesh could not be built: ${error.message}` });
     else renderer.requestFrame();
@@ -174,6 +195,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     client,
     builtIn,
     store,
+    firstFrame: drawn,
     onAdopt: (set) => renderer.setSource(source(set)),
     // A frame only when something new is to be drawn: idle stays idle.
     onVariant: (_set, drawn) => {

@@ -23,6 +23,11 @@ export interface WorkbenchOptions {
   onAdopt(set: MapSet): void;
   /** Something of the current set changed: `drawn` says what a frame would draw differently ('effort': the effort changed). */
   onVariant(set: MapSet, drawn: MapSetChange['drawn'] | 'effort'): void;
+  /**
+   * Settles with the page's first frame: until then the panel (tables, pictures, tens of
+   * milliseconds of DOM work below the cube) is rendered once, right after it, not before it.
+   */
+  firstFrame?: Promise<void>;
 }
 
 export class Workbench {
@@ -36,7 +41,16 @@ export class Workbench {
   private readonly workLabel = byId('work-label', HTMLSpanElement);
   private readonly effort = byId('quality', HTMLSelectElement);
 
+  /** Whether render() waits for the first frame, and whether a render was asked for meanwhile. */
+  private held: boolean;
+  private renderWanted = false;
+
   constructor(private readonly options: WorkbenchOptions) {
+    this.held = options.firstFrame !== undefined;
+    void options.firstFrame?.then(() => {
+      this.held = false;
+      if (this.renderWanted) this.render();
+    });
     this.current = options.builtIn;
     this.watch(options.builtIn);
     options.store.subscribe(() => {
@@ -161,6 +175,8 @@ export class Workbench {
 
   /** The workbench's part of the page, from the current state. */
   render(): void {
+    this.renderWanted = this.held;
+    if (this.held) return;
     const { scene, passes } = this.options.store.state;
     const maps = this.current;
     byId('label-left', HTMLParagraphElement).textContent = scene.effects.normalMap ? sideLabel(maps, scene.maps.left) : '';
