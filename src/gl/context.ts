@@ -42,3 +42,17 @@ export function createContext(canvas: HTMLCanvasElement, handlers: ContextHandle
     },
   };
 }
+
+/**
+ * Makes a context answer as a device without some extensions would: `getExtension` gives null
+ * for a name in `hidden()` and `getSupportedExtensions` leaves it out (asked each call, so a
+ * change of device profile takes effect at the next query). An extension enabled before it was
+ * hidden stays enabled inside GL, as WebGL gives no way back; the lab queries support again and
+ * uploads anew after each change, so what it uploads follows the mask.
+ */
+export function maskExtensions(gl: WebGL2RenderingContext, hidden: () => ReadonlySet<string>): void {
+  const getExtension = gl.getExtension.bind(gl) as (name: string) => unknown;
+  const getSupported = gl.getSupportedExtensions.bind(gl);
+  Object.defineProperty(gl, 'getExtension', { configurable: true, value: (name: string) => (hidden().has(name) ? null : getExtension(name)) });
+  Object.defineProperty(gl, 'getSupportedExtensions', { configurable: true, value: () => getSupported()?.filter((name) => !hidden().has(name)) ?? null });
+}
