@@ -1,6 +1,6 @@
 /**
- * Textures on the GPU: the DDS normal maps (compressed when the GPU can sample them, decoded
- * on the CPU when it cannot) and the sRGB colour texture.
+ * Textures on the GPU: the DDS and KTX2 normal maps (compressed when the GPU can sample them and
+ * the lab can flip their blocks, decoded on the CPU otherwise) and the sRGB colour texture.
  *
  * Both are flipped vertically on the way (see src/texture/flip.ts): files store the top row
  * first, GL puts the first row at v = 0.
@@ -14,6 +14,8 @@ export interface CompressionSupport {
   s3tc: WEBGL_compressed_texture_s3tc | null;
   s3tcSrgb: WEBGL_compressed_texture_s3tc_srgb | null;
   rgtc: EXT_texture_compression_rgtc | null;
+  /** ETC2 and EAC (the phones' formats): sampled compressed only where the lab can flip them, EAC. */
+  etc: WEBGL_compressed_texture_etc | null;
 }
 
 export function queryCompressionSupport(gl: WebGL2RenderingContext): CompressionSupport {
@@ -21,6 +23,7 @@ export function queryCompressionSupport(gl: WebGL2RenderingContext): Compression
     s3tc: gl.getExtension('WEBGL_compressed_texture_s3tc'),
     s3tcSrgb: gl.getExtension('WEBGL_compressed_texture_s3tc_srgb'),
     rgtc: gl.getExtension('EXT_texture_compression_rgtc'),
+    etc: gl.getExtension('WEBGL_compressed_texture_etc'),
   };
 }
 
@@ -40,12 +43,12 @@ export interface UploadedTexture {
   gpuBytes: number;
 }
 
-/** Formats whose blocks the lab cannot flip for GL without decoding them. */
-const NOT_FLIPPABLE: ReadonlySet<TextureFormat> = new Set<TextureFormat>(['etc2-rgb', 'eac-r11', 'eac-rg11', 'bc7', 'astc-4x4']);
+/** Formats whose blocks the lab cannot flip for GL without decoding them (src/texture/flip.ts). */
+const NOT_FLIPPABLE: ReadonlySet<TextureFormat> = new Set<TextureFormat>(['etc2-rgb', 'bc7', 'astc-4x4']);
 
 /** The compressed internal format for a DDS image, or null when this GPU cannot sample it. */
 function compressedFormat(format: TextureFormat, srgb: boolean, support: CompressionSupport): [number, string] | null {
-  const { s3tc, s3tcSrgb, rgtc } = support;
+  const { s3tc, s3tcSrgb, rgtc, etc } = support;
   switch (format) {
     case 'bc1':
       if (srgb) return s3tcSrgb && [s3tcSrgb.COMPRESSED_SRGB_S3TC_DXT1_EXT, 'COMPRESSED_SRGB_S3TC_DXT1_EXT'];
@@ -59,11 +62,13 @@ function compressedFormat(format: TextureFormat, srgb: boolean, support: Compres
       return rgtc && [rgtc.COMPRESSED_RED_GREEN_RGTC2_EXT, 'COMPRESSED_RED_GREEN_RGTC2_EXT'];
     case 'rgba8':
       return null;
-    // Their blocks cannot be flipped without decoding (see NOT_FLIPPABLE): ETC2/EAC go through the
+    case 'eac-r11':
+      return etc && [etc.COMPRESSED_R11_EAC, 'COMPRESSED_R11_EAC'];
+    case 'eac-rg11':
+      return etc && [etc.COMPRESSED_RG11_EAC, 'COMPRESSED_RG11_EAC'];
+    // Their blocks cannot be flipped without decoding (see NOT_FLIPPABLE): ETC2 goes through the
     // CPU decoder; BC7 and ASTC have none, so decodeToRGBA8 throws NoCPUDecoderError for them.
     case 'etc2-rgb':
-    case 'eac-r11':
-    case 'eac-rg11':
     case 'bc7':
     case 'astc-4x4':
       return null;

@@ -10,7 +10,10 @@
  * Block-compressed data can be flipped without decoding: reverse the order of the block rows
  * and the order of the texel rows inside each block (each row's indices sit in their own bits).
  * That is exact only when the level's height is a multiple of 4 or below 4 (one block row);
- * `canFlipBlocks` says when.
+ * `canFlipBlocks` says when. EAC (R11, RG11) flips the same way: its base, multiplier and table
+ * hold for the whole block, and each texel has its own 3-bit index, stored column by column.
+ * ETC2 RGB, BC7 and ASTC do not: their sub-blocks, partitions and planar gradients are shapes
+ * of the block that turning it over would change (src/gl/texture.ts decodes those instead).
  */
 import { blocksAcross } from './blocks';
 import { BYTES_PER_BLOCK, type TextureFormat } from './formats';
@@ -40,6 +43,26 @@ function flipChannelRows(src: Uint8Array, s: number, dst: Uint8Array, d: number,
   dst[d + 5] = newHi & 255; dst[d + 6] = (newHi >>> 8) & 255; dst[d + 7] = (newHi >>> 16) & 255;
 }
 
+/**
+ * Reverses rows of an EAC R11 block: byte 0 base, byte 1 multiplier and table, then 48 bits of
+ * 3-bit indices, big-endian from bit 47 down, texel (x, y) at position 4x + y (column by column).
+ */
+function flipEACRows(src: Uint8Array, s: number, dst: Uint8Array, d: number, rows: number): void {
+  dst[d] = src[s];
+  dst[d + 1] = src[s + 1];
+  let bits = 0; // 48 bits fit a double exactly
+  for (let i = 2; i < 8; i++) bits = bits * 256 + src[s + i];
+  const index = (texel: number) => Math.floor(bits / 2 ** (45 - 3 * texel)) % 8;
+  let out = 0;
+  for (let x = 0; x < 4; x++) {
+    for (let y = 0; y < 4; y++) out = out * 8 + index(4 * x + (y < rows ? rows - 1 - y : y));
+  }
+  for (let i = 7; i >= 2; i--) {
+    dst[d + i] = out % 256;
+    out = Math.floor(out / 256);
+  }
+}
+
 /** Returns a vertically flipped copy of one level. Throws if the blocks cannot be flipped exactly. */
 export function flipLevelVertically(format: TextureFormat, width: number, height: number, data: Uint8Array): Uint8Array {
   const out = new Uint8Array(data.byteLength);
@@ -66,6 +89,9 @@ export function flipLevelVertically(format: TextureFormat, width: number, height
         case 'bc4': flipChannelRows(data, s, out, d, rows); break;
         case 'bc3': flipChannelRows(data, s, out, d, rows); flipColourRows(data, s + 8, out, d + 8, rows); break;
         case 'bc5': flipChannelRows(data, s, out, d, rows); flipChannelRows(data, s + 8, out, d + 8, rows); break;
+        case 'eac-r11': flipEACRows(data, s, out, d, rows); break;
+        case 'eac-rg11': flipEACRows(data, s, out, d, rows); flipEACRows(data, s + 8, out, d + 8, rows); break;
+        default: throw new RangeError(`${format} blocks cannot be turned over without decoding them.`);
       }
     }
   }

@@ -12,7 +12,7 @@ function randomBytes(length: number, seed: number): Uint8Array {
 describe('flipping block-compressed levels without decoding', () => {
   // Any 8 or 16 bytes are a valid block, so random data exercises every mode and index.
   const sizes: Array<[number, number]> = [[8, 8], [16, 4], [4, 2], [2, 1], [12, 8], [1, 1]];
-  for (const format of ['bc1', 'bc3', 'bc4', 'bc5'] as const satisfies readonly TextureFormat[]) {
+  for (const format of ['bc1', 'bc3', 'bc4', 'bc5', 'eac-r11', 'eac-rg11'] as const satisfies readonly TextureFormat[]) {
     it.each(sizes)(`${format} %i×%i: decode(flip(x)) = flip(decode(x))`, (width, height) => {
       const data = randomBytes(levelByteLength(format, width, height), width * 31 + height);
       const flippedThenDecoded = decodeToRGBA8(format, width, height, flipLevelVertically(format, width, height, data));
@@ -24,6 +24,12 @@ describe('flipping block-compressed levels without decoding', () => {
   it('flipping twice gives the original bytes', () => {
     const data = randomBytes(levelByteLength('bc5', 16, 16), 9);
     expect(flipLevelVertically('bc5', 16, 16, flipLevelVertically('bc5', 16, 16, data))).toEqual(data);
+  });
+
+  it('refuses the blocks it cannot turn over exactly (ETC2 RGB, BC7, ASTC)', () => {
+    for (const format of ['etc2-rgb', 'bc7', 'astc-4x4'] as const) {
+      expect(() => flipLevelVertically(format, 4, 4, new Uint8Array(levelByteLength(format, 4, 4)))).toThrow(/cannot be turned over/);
+    }
   });
 
   it('refuses heights that do not split into whole block rows', () => {
