@@ -3,10 +3,11 @@
  * URLs, so the built site works from any sub-path or file host.
  */
 import { ASSETS } from './assets/manifest';
+import { PhrasedError } from './i18n/phrase';
 
 export async function fetchAsset(name: string): Promise<Uint8Array> {
   const response = await fetch(new URL(`assets/${name}`, document.baseURI));
-  if (!response.ok) throw new Error(`Could not load ${name} (HTTP ${response.status}).`);
+  if (!response.ok) throw new PhrasedError({ key: 'page.assetFailed', vars: { name, status: response.status } });
   return new Uint8Array(await response.arrayBuffer());
 }
 
@@ -25,7 +26,7 @@ export async function fetchPixels(name: string): Promise<Uint8Array> {
   const bitmap = await createImageBitmap(new Blob([(await fetchAsset(name)) as BlobPart], { type: 'image/png' }), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
   const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
   const context = canvas.getContext('2d', { willReadFrequently: true });
-  if (!context) throw new Error(`This browser cannot read the pixels of ${name}.`);
+  if (!context) throw new PhrasedError({ key: 'page.assetNoPixels', vars: { name } });
   context.drawImage(bitmap, 0, 0);
   bitmap.close();
   return new Uint8Array(context.getImageData(0, 0, canvas.width, canvas.height).data.buffer);

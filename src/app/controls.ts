@@ -4,15 +4,15 @@
  * cost-panel point may change them too).
  */
 import { BUILT_IN_MAPS, type BuiltInMapId } from '../assets/manifest';
+import { language, onLanguage, t } from '../i18n/i18n';
 import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, type EffectName, type View } from '../scene/scene';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
 import { byId } from '../ui/dom';
+import { formatLabel } from '../ui/messages';
 import { attachOrbit } from '../ui/orbit';
 import { attachDivider } from '../ui/split-view';
 import type { Store } from './store';
-
-const MESH_LABELS: Record<MeshName, string> = { cube: 'The lesson’s cube', 'scaled-cube': 'The cube, scaled non-uniformly', sphere: 'Sphere', 'torus-knot': 'Torus knot', 'hard-cases': 'Hard cases' };
 
 export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
@@ -30,13 +30,23 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   const azimuthValue = byId('light-azimuth-value', HTMLOutputElement);
   const elevationValue = byId('light-elevation-value', HTMLOutputElement);
 
-  meshSelect.replaceChildren(...MESH_NAMES.map((name) => new Option(MESH_LABELS[name], name)));
-  mapSelect.replaceChildren(...BUILT_IN_MAPS.map((map) => new Option(map.label.en, map.id)));
+  meshSelect.replaceChildren(...MESH_NAMES.map((name) => new Option('', name)));
+  mapSelect.replaceChildren(...BUILT_IN_MAPS.map((map) => new Option('', map.id)));
   for (const select of [leftSelect, rightSelect]) {
-    const options = NORMAL_FORMAT_NAMES.map((format) => new Option(NORMAL_FORMATS[format].label, format));
-    if (select === rightSelect) options.push(new Option('none (no split)', 'none'));
+    const options = NORMAL_FORMAT_NAMES.map((format) => new Option('', format));
+    if (select === rightSelect) options.push(new Option('', 'none'));
     select.replaceChildren(...options);
   }
+  // The options' words, in the page's language: written now and again on every change of language.
+  const nameOptions = () => {
+    for (const option of meshSelect.options) option.text = t(`controls.mesh.${option.value}`);
+    for (const option of mapSelect.options) option.text = BUILT_IN_MAPS.find((map) => map.id === option.value)!.label[language()];
+    for (const select of [leftSelect, rightSelect]) {
+      for (const option of select.options) option.text = option.value === 'none' ? t('controls.right.none') : formatLabel(option.value as NormalFormat);
+    }
+  };
+  nameOptions();
+  onLanguage(nameOptions);
 
   const setView = (view: View) => store.update((scene) => ({ ...scene, view }));
   const divider = attachDivider({

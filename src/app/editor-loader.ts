@@ -4,6 +4,7 @@
  * that does not build), or a short while after the page's script runs whatever happened. An
  * event that may never come is never the only way in.
  */
+import { phraseOf } from '../i18n/phrase';
 import type { LessonPanel } from '../ui/lesson-panel';
 
 /** However the picture fares, the editor starts loading this long after the page's script at the latest. */
@@ -33,7 +34,7 @@ export class EditorLoader {
       this.ready = true;
       for (const listener of this.listeners.splice(0)) listener();
     }).catch((error: unknown) => {
-      this.lesson.addNote({ kind: 'error', text: `The editor could not load: ${error instanceof Error ? error.message : String(error)}` });
+      this.lesson.addNote({ kind: 'error', phrase: { key: 'lesson.editorFailed', vars: { reason: phraseOf(error) } } });
     });
   }
 }

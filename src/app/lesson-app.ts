@@ -8,7 +8,9 @@ import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
 import { decodeShare, ShareError } from '../editor/share';
 import { ContextUnavailableError } from '../gl/context';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
-import { DEFAULT_STEP, languageFrom, LANGUAGES, stepById, type Language } from '../lesson/steps';
+import { language, LANGUAGES, onLanguage, setLanguage, type Language } from '../i18n/i18n';
+import { phraseOf } from '../i18n/phrase';
+import { DEFAULT_STEP, languageFrom, stepById } from '../lesson/steps';
 import { MeshLibrary } from '../scene/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
 import { defaultScene, type Scene } from '../scene/scene';
@@ -16,7 +18,9 @@ import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
 import { LessonPanel } from '../ui/lesson-panel';
 import { Loupe } from '../ui/loupe';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import type { NormalFormat } from '../texture/normal-formats';
+import { formatLabel, onSide } from '../ui/messages';
+import { translateDom } from '../ui/translate-dom';
 import { parseViewQuery } from '../ui/url-state';
 import { renderLegend } from '../ui/workbench-panel';
 import { EncoderClient } from '../workbench/encoder-client';
@@ -29,13 +33,33 @@ import { Store } from './store';
 import { syncUrl } from './url-sync';
 import { Workbench } from './workbench';
 
+/** The page's language: the link's `lang`, else the browser's preference (English unless it prefers Spanish). */
+function languageOfLink(): Language {
+  const asked = new URLSearchParams(location.search).get('lang');
+  return LANGUAGES.includes(asked as Language) ? (asked as Language) : languageFrom(navigator.languages ?? [navigator.language]);
+}
+
+/**
+ * One language for the whole page, set here before any panel renders: the markup's texts
+ * (data-i18n), `<html lang>` and the URL follow every change; each panel re-renders its own
+ * dynamic text on `onLanguage`.
+ */
+function startLanguage(): void {
+  setLanguage(languageOfLink());
+  const follow = () => {
+    document.documentElement.lang = language();
+    translateDom();
+  };
+  follow();
+  onLanguage(follow);
+}
+
 /** The state a link asks for, with what it asked for that could not be had. */
-function fromLink(status: PageStatus): { scene: Scene; step: ReturnType<typeof stepById> & object; language: Language; sharedText: string | null; shareProblem: string | null } {
+function fromLink(status: PageStatus): { scene: Scene; step: ReturnType<typeof stepById> & object; sharedText: string | null; shareProblem: ShareError | null } {
   const parsed = parseViewQuery(location.search);
-  for (const text of parsed.problems) status.add({ kind: 'warning', text });
+  for (const phrase of parsed.problems) status.add({ kind: 'warning', phrase });
   const step = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
-  if (parsed.step !== null && !stepById(parsed.step)) status.add({ kind: 'warning', text: 'Ignored step: not a step of the lesson.' });
-  const language = LANGUAGES.includes(parsed.language as Language) ? (parsed.language as Language) : languageFrom(navigator.languages ?? [navigator.language]);
+  if (parsed.step !== null && !stepById(parsed.step)) status.add({ kind: 'warning', phrase: { key: 'link.notStep' } });
   const scene: Scene = {
     ...defaultScene(),
     mesh: parsed.mesh,
@@ -47,16 +71,17 @@ function fromLink(status: PageStatus): { scene: Scene; step: ReturnType<typeof s
     maps: parsed.given.maps ? parsed.maps : { ...step.maps },
   };
   let sharedText: string | null = null;
-  let shareProblem: string | null = null;
+  let shareProblem: ShareError | null = null;
   try {
     sharedText = decodeShare(location.hash);
   } catch (error) {
-    shareProblem = error instanceof ShareError ? error.message : 'The shared shader in this link could not be read.';
+    shareProblem = error instanceof ShareError ? error : new ShareError({ key: 'editor.share.unreadable' });
   }
-  return { scene, step, language, sharedText, shareProblem };
+  return { scene, step, sharedText, shareProblem };
 }
 
 export function startLesson(): void {
+  startLanguage();
   const store = new Store(defaultScene());
   const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
   const link = fromLink(status);
@@ -65,26 +90,25 @@ export function startLesson(): void {
   let renderer: Renderer | 'none' | null = null;
   const lesson = new LessonPanel({
     step: link.step,
-    language: link.language,
     sharedText: link.sharedText,
     onStep: (step) => store.update((scene) => ({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps }, variant: undefined })),
-    onLanguage: () => url.now(),
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
       return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: step.shader }) ?? 'context-lost';
     },
   });
-  if (link.shareProblem) lesson.addNote({ kind: 'warning', text: `${link.shareProblem} The step’s own shader is shown.` });
-  const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: lesson.currentLanguage() }));
+  if (link.shareProblem) lesson.addNote({ kind: 'warning', phrase: { key: 'lesson.sharedProblem', vars: { problem: link.shareProblem.phrase } } });
+  const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: language() }));
+  onLanguage(() => url.now()); // the link keeps the language
   const editor = new EditorLoader(lesson);
   renderLegend(byId('legend-bar', HTMLDivElement), byId('legend-ticks', HTMLDivElement));
-  status.setWorking('Loading the textures…');
+  status.setWorking({ key: 'page.loading' });
 
   startRenderer(store, status, lesson, editor, (made) => (renderer = made)).catch((error: unknown) => {
     status.setWorking(null);
     if (error instanceof ContextUnavailableError) {
       renderer = 'none';
-      status.add({ kind: 'error', text: `${error.message} So nothing is drawn here; the lesson's text and the editor still work. Try a current browser, or turn on its hardware acceleration.` });
+      status.add({ kind: 'error', phrase: { key: 'page.noWebGL2' } });
       // The debugging handle still answers what there is (the lesson, no frame); the rest says why it is missing.
       const present = { firstFrameAt: null, editorReady: editor.ready, lesson };
       editor.onReady(() => (present.editorReady = true));
@@ -95,7 +119,7 @@ export function startLesson(): void {
         },
       }) as unknown as Lab;
     } else {
-      status.add({ kind: 'error', text: error instanceof Error ? error.message : String(error) });
+      status.add({ kind: 'error', phrase: phraseOf(error) });
     }
     lesson.compileNow();
     editor.load();
@@ -111,7 +135,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
   const builtIn = first.set;
   const colourOf = new Map<MapSet, ImageBitmap>([[builtIn, first.colour]]);
   const meshes = new MeshLibrary((name, error) => {
-    if (error) status.add({ kind: 'error', text: `The ${name} mesh could not be built: ${error.message}` });
+    if (error) status.add({ kind: 'error', phrase: { key: 'page.meshFailed', vars: { mesh: { key: `controls.mesh.${name}` }, reason: phraseOf(error) } } });
     else renderer.requestFrame();
   });
   const source = (set: MapSet): TextureSource => ({
@@ -175,7 +199,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
       if (store.scene.map !== wanted) return;
       colourOf.set(set, colour);
       workbench.adopt(set);
-    }).catch((error: unknown) => status.add({ kind: 'error', text: `The ${wanted} map could not be loaded: ${error instanceof Error ? error.message : String(error)}` }));
+    }).catch((error: unknown) => status.add({ kind: 'error', phrase: { key: 'page.mapFailed', vars: { map: builtInMapById(wanted).label, reason: phraseOf(error) } } }));
   });
   lesson.compileNow();
   bindControls(store, canvas);
@@ -189,8 +213,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     canvas,
     sides: () => {
       const formats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
-      const sides = formats.length > 1 ? ['Left', 'Right'] : [''];
-      return formats.map((format, i) => ({ format, label: `${sides[i] ? `${sides[i]}: ` : ''}${NORMAL_FORMATS[format].label}` }));
+      return formats.map((format, i) => ({ format, label: onSide(formatLabel(format), i, formats.length) }));
     },
     read: (format, rect) => {
       try {
@@ -234,7 +257,7 @@ function bindMapInputs(canvas: HTMLCanvasElement, bring: (file: File) => void): 
 function registerOffline(status: PageStatus): void {
   void import('virtual:pwa-register').then(({ registerSW }) => registerSW({
     immediate: true,
-    onNeedRefresh: () => status.add({ kind: 'info', text: 'A newer version of the lesson is ready: it is used the next time the lesson is opened.' }),
+    onNeedRefresh: () => status.add({ kind: 'info', phrase: { key: 'page.newVersion' } }),
     // Offline use is an extra (private windows and some browsers refuse service workers): say so quietly.
     onRegisterError: (error: unknown) => console.info(`The lesson will not work offline: ${error instanceof Error ? error.message : String(error)}`),
   }));

@@ -1,24 +1,31 @@
-/** "What the GPU got": the renderer's status in sentences, then the page's own notes, each once. */
+/**
+ * "What the GPU got": the renderer's status in sentences, then the page's own notes, each once,
+ * in the page's language (said again when it changes).
+ */
+import { onLanguage } from '../i18n/i18n';
+import { say, type Phrase } from '../i18n/phrase';
 import type { RendererStatus } from '../scene/renderer';
 import type { NormalFormat } from '../texture/normal-formats';
 import { byId, showMessages } from '../ui/dom';
-import { statusMessages, type Message } from '../ui/messages';
+import { said, statusMessages, type Message, type Note } from '../ui/messages';
 
 export class PageStatus {
-  private notes: Message[] = [];
+  private notes: Note[] = [];
   private renderer: RendererStatus | null = null;
   /** What the page is doing before the renderer reports (loading the textures), or null. */
-  private working: string | null = null;
+  private working: Phrase | null = null;
   private readonly list = byId('status', HTMLUListElement);
 
-  constructor(private readonly formats: () => ReadonlyArray<NormalFormat | null>) {}
+  constructor(private readonly formats: () => ReadonlyArray<NormalFormat | null>) {
+    onLanguage(() => this.render());
+  }
 
   get rendererStatus(): RendererStatus | null {
     return this.renderer;
   }
 
-  add(message: Message): void {
-    if (!this.notes.some((note) => note.text === message.text)) this.notes = [...this.notes, message];
+  add(note: Note): void {
+    if (!this.notes.some((known) => say(known.phrase) === say(note.phrase))) this.notes = [...this.notes, note];
     this.render();
   }
 
@@ -28,13 +35,13 @@ export class PageStatus {
   }
 
   /** A working state, shown until it is set to null (its end is said by what replaces it). */
-  setWorking(text: string | null): void {
-    this.working = text;
+  setWorking(phrase: Phrase | null): void {
+    this.working = phrase;
     this.render();
   }
 
   render(): void {
-    const working: Message[] = this.working ? [{ kind: 'info', text: this.working }] : [];
-    showMessages(this.list, [...working, ...(this.renderer ? statusMessages(this.renderer, this.formats()) : []), ...this.notes]);
+    const working: Message[] = this.working ? [{ kind: 'info', text: say(this.working) }] : [];
+    showMessages(this.list, [...working, ...(this.renderer ? statusMessages(this.renderer, this.formats()) : []), ...this.notes.map(said)]);
   }
 }

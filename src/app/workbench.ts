@@ -5,10 +5,12 @@
  * pictures, the work line and its messages). A working state shows only while its work runs;
  * when it ends, is cancelled or fails, the messages say so once.
  */
+import { onLanguage, t } from '../i18n/i18n';
+import { phraseOf, say } from '../i18n/phrase';
 import type { Pass } from '../scene/scene';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
 import { byId, showMessages } from '../ui/dom';
-import type { Message } from '../ui/messages';
+import { formatLabel, said, type Note } from '../ui/messages';
 import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } from '../ui/workbench-panel';
 import { EncodeCancelled, type EncoderClient } from '../workbench/encoder-client';
 import { MapSet, type MapSetChange } from '../workbench/map-set';
@@ -30,7 +32,7 @@ export class Workbench {
   /** A map someone brought: being read (`opening`), then encoded (`incoming`) until adopted. */
   private opening: string | null = null;
   private incoming: MapSet | null = null;
-  private notes: Message[] = [];
+  private notes: Note[] = [];
   private readonly work = byId('work', HTMLDivElement);
   private readonly progress = byId('progress', HTMLProgressElement);
   private readonly workLabel = byId('work-label', HTMLSpanElement);
@@ -47,6 +49,7 @@ export class Workbench {
     // Measuring is encoding here, timed: even the shipped variants are made again.
     byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => this.current.measure(format)));
     byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
+    onLanguage(() => this.render());
   }
 
   get maps(): MapSet {
@@ -88,7 +91,7 @@ export class Workbench {
       this.requestShown(set);
     } catch (error) {
       if (!(error instanceof EncodeCancelled)) {
-        this.note({ kind: 'error', text: `${file.name} could not be used: ${error instanceof Error ? error.message : String(error)} The previous maps stay.` });
+        this.note({ kind: 'error', phrase: { key: 'workbench.bringFailed', vars: { name: file.name, reason: phraseOf(error) } } });
       }
     } finally {
       if (this.opening === file.name) this.opening = null;
@@ -116,15 +119,15 @@ export class Workbench {
     this.incoming?.cancel();
     this.current.cancel();
     this.options.client.cancel(); // also a file still being read
-    if (name) this.note({ kind: 'info', text: `Cancelled ${name}; the previous maps stay.` });
-    else this.note({ kind: 'info', text: `Cancelled the measurement of ${this.current.name}; ask again with “Measure every format”.` });
+    if (name) this.note({ kind: 'info', phrase: { key: 'workbench.cancelledFile', vars: { name } } });
+    else this.note({ kind: 'info', phrase: { key: 'workbench.cancelledMeasure', vars: { name: this.current.name } } });
     this.incoming = null;
     this.opening = null;
     this.render();
   }
 
-  private note(message: Message): void {
-    if (!this.notes.some((note) => note.text === message.text)) this.notes = [...this.notes, message];
+  private note(note: Note): void {
+    if (!this.notes.some((known) => say(known.phrase) === say(note.phrase))) this.notes = [...this.notes, note];
   }
 
   private readonly watched = new WeakSet<MapSet>();
@@ -134,8 +137,8 @@ export class Workbench {
     set.addEventListener('change', (event) => {
       if (set === this.current) this.options.onVariant(set, (event as CustomEvent<MapSetChange>).detail.drawn);
       for (const format of NORMAL_FORMAT_NAMES) {
-        const failure = set.failure(format);
-        if (failure) this.note({ kind: 'error', text: `${NORMAL_FORMATS[format].label} of ${set.name}: ${failure}` });
+        const failure = set.failurePhrase(format);
+        if (failure) this.note({ kind: 'error', phrase: { key: 'workbench.failure', vars: { format: { key: `format.${format}` }, name: set.name, reason: failure } } });
       }
       if (set === this.incoming) this.adoptIfReady(set);
       this.render();
@@ -147,7 +150,7 @@ export class Workbench {
     const wanted = this.options.store.state.passes.map((pass) => pass.format).filter((f): f is NormalFormat => f !== null);
     if (wanted.some((format) => set.failure(format))) {
       this.incoming = null;
-      this.note({ kind: 'error', text: `${set.name} could not be encoded; the previous maps stay.` });
+      this.note({ kind: 'error', phrase: { key: 'workbench.notEncoded', vars: { name: set.name } } });
       return;
     }
     if (wanted.every((format) => set.variant(format))) {
@@ -155,7 +158,7 @@ export class Workbench {
       this.current = set;
       this.options.onAdopt(set);
       this.requestShown(set);
-      this.note({ kind: 'info', text: `Now showing ${set.name} (${set.width}×${set.height}).` });
+      this.note({ kind: 'info', phrase: { key: 'workbench.nowShowing', vars: { name: set.name, width: set.width, height: set.height } } });
     }
   }
 
@@ -177,12 +180,13 @@ export class Workbench {
       this.progress.value = 0;
     } else if (this.opening && !this.incoming) {
       this.progress.removeAttribute('value'); // indeterminate while the Worker decodes the file
-      this.workLabel.textContent = `Reading ${this.opening}…`;
+      this.workLabel.textContent = t('workbench.reading', { name: this.opening });
     } else if (busy.progress) {
       const { format, quality, fraction } = busy.progress;
       this.progress.value = fraction;
-      this.workLabel.textContent = `${this.incoming ? `Encoding ${this.incoming.name}` : 'Encoding'}: ${NORMAL_FORMATS[format].label}, ${quality} effort, ${Math.round(fraction * 100)} %`;
+      const vars = { format: formatLabel(format), effort: t(`effort.${quality}`), percent: Math.round(fraction * 100) };
+      this.workLabel.textContent = this.incoming ? t('workbench.encodingFile', { ...vars, name: this.incoming.name }) : t('workbench.encoding', vars);
     }
-    showMessages(byId('work-messages', HTMLUListElement), this.notes);
+    showMessages(byId('work-messages', HTMLUListElement), this.notes.map(said));
   }
 }

@@ -6,7 +6,7 @@
 import { defaultKeymap, history, historyKeymap, indentWithTab } from '@codemirror/commands';
 import { bracketMatching, HighlightStyle, indentOnInput, syntaxHighlighting } from '@codemirror/language';
 import { lintGutter, setDiagnostics, type Diagnostic as EditorDiagnostic } from '@codemirror/lint';
-import { EditorState } from '@codemirror/state';
+import { Compartment, EditorState } from '@codemirror/state';
 import { EditorView, drawSelection, highlightActiveLine, highlightActiveLineGutter, keymap, lineNumbers } from '@codemirror/view';
 import { tags } from '@lezer/highlight';
 import type { Diagnostic } from '../shader/info-log';
@@ -17,6 +17,7 @@ export interface ShaderEditorOptions {
   text: string;
   /** The file the editor holds, to place diagnostics: others (chunks) go on line 1. */
   file: string;
+  /** The editor's accessible name, in the page's language. */
   label: string;
   onChange(text: string): void;
   /** Ctrl/Cmd + Enter. */
@@ -29,6 +30,8 @@ export interface ShaderEditor {
   /** Replaces the whole text as one undoable edit. */
   replace(text: string, file: string): void;
   showDiagnostics(diagnostics: readonly Diagnostic[]): void;
+  /** A new accessible name (the page changed its language). */
+  setLabel(label: string): void;
   focus(): void;
 }
 
@@ -60,8 +63,13 @@ const highlight = HighlightStyle.define([
   { tag: [tags.variableName, tags.operator, tags.bracket, tags.punctuation], color: '#e8e6e3' },
 ]);
 
+// tabindex: a contenteditable is focusable already; saying so lets checkers see that the
+// scrolling editor can be reached by keyboard. It adds no second tab stop.
+const contentAttributes = (label: string) => EditorView.contentAttributes.of({ 'aria-label': label, tabindex: '0' });
+
 export function createShaderEditor(options: ShaderEditorOptions): ShaderEditor {
   let file = options.file;
+  const labelled = new Compartment();
   // Inside a shadow root CodeMirror's styles are constructed stylesheets (adoptedStyleSheets);
   // in the document itself they would be a <style> element, which the page's Content Security
   // Policy (style-src 'self') refuses.
@@ -90,9 +98,7 @@ export function createShaderEditor(options: ShaderEditorOptions): ShaderEditor {
           ...defaultKeymap,
           ...historyKeymap,
         ]),
-        // tabindex: a contenteditable is focusable already; saying so lets checkers see that the
-        // scrolling editor can be reached by keyboard. It adds no second tab stop.
-        EditorView.contentAttributes.of({ 'aria-label': options.label, tabindex: '0' }),
+        labelled.of(contentAttributes(options.label)),
         EditorView.updateListener.of((update) => {
           if (update.docChanged) options.onChange(update.state.doc.toString());
         }),
@@ -118,6 +124,7 @@ export function createShaderEditor(options: ShaderEditorOptions): ShaderEditor {
       });
       view.dispatch(setDiagnostics(view.state, items));
     },
+    setLabel: (label) => view.dispatch({ effects: labelled.reconfigure(contentAttributes(label)) }),
     focus: () => view.focus(),
   };
 }

@@ -4,11 +4,13 @@
  * Limits keep a hostile link from making the page inflate megabytes.
  */
 import { deflateSync, inflateSync, strFromU8, strToU8 } from 'fflate';
+import { PhrasedError } from '../i18n/phrase';
 
 export const MAX_SHARE_CHARS = 12_000; //   the encoded hash, about what every browser keeps in a URL
 export const MAX_SHARED_TEXT = 64 * 1024; // the decoded text
 
-export class ShareError extends Error {
+/** A link that cannot carry or give back a shader; its phrase says why (src/i18n/strings/lesson.ts). */
+export class ShareError extends PhrasedError {
   override readonly name = 'ShareError';
 }
 
@@ -19,12 +21,12 @@ function toBase64Url(bytes: Uint8Array): string {
 }
 
 function fromBase64Url(text: string): Uint8Array {
-  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new ShareError('The shared shader in this link is damaged (unexpected characters).');
+  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new ShareError({ key: 'editor.share.badCharacters' });
   let binary: string;
   try {
     binary = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
   } catch {
-    throw new ShareError('The shared shader in this link is damaged.');
+    throw new ShareError({ key: 'editor.share.damaged' });
   }
   return Uint8Array.from(binary, (c) => c.charCodeAt(0));
 }
@@ -33,7 +35,7 @@ function fromBase64Url(text: string): Uint8Array {
 export function encodeShare(text: string): string {
   const encoded = `src=${toBase64Url(deflateSync(strToU8(text), { level: 9 }))}`;
   if (encoded.length > MAX_SHARE_CHARS) {
-    throw new ShareError(`This shader is too long to share in a link (${encoded.length} characters; the limit is ${MAX_SHARE_CHARS}). Download it instead.`);
+    throw new ShareError({ key: 'editor.share.tooLongToShare', vars: { length: encoded.length, limit: MAX_SHARE_CHARS } });
   }
   return encoded;
 }
@@ -42,7 +44,7 @@ export function encodeShare(text: string): string {
 export function decodeShare(hash: string): string | null {
   const raw = hash.replace(/^#/, '');
   if (!raw) return null;
-  if (raw.length > MAX_SHARE_CHARS) throw new ShareError('The shared shader in this link is too long to be real; the step’s own shader is shown.');
+  if (raw.length > MAX_SHARE_CHARS) throw new ShareError({ key: 'editor.share.hashTooLong' });
   const src = new URLSearchParams(raw).get('src');
   if (src === null) return null;
   const bytes = fromBase64Url(src);
@@ -51,10 +53,10 @@ export function decodeShare(hash: string): string | null {
     // Inflate into a bounded buffer: a "zip bomb" link fails here instead of filling memory.
     inflated = inflateSync(bytes, { out: new Uint8Array(MAX_SHARED_TEXT + 1) });
   } catch {
-    throw new ShareError('The shared shader in this link is damaged and could not be unpacked.');
+    throw new ShareError({ key: 'editor.share.notUnpacked' });
   }
-  if (inflated.length > MAX_SHARED_TEXT) throw new ShareError('The shared shader in this link is too long; the step’s own shader is shown.');
+  if (inflated.length > MAX_SHARED_TEXT) throw new ShareError({ key: 'editor.share.textTooLong' });
   const text = strFromU8(inflated);
-  if (text.includes('\u0000')) throw new ShareError('The shared shader in this link is not text.');
+  if (text.includes('\u0000')) throw new ShareError({ key: 'editor.share.notText' });
   return text;
 }

@@ -4,10 +4,13 @@
  * version, a user's hand edit): every read is validated, every failure becomes a result, and
  * the editor works on without saving.
  */
+import type { Phrase } from '../i18n/phrase';
+
 export const MAX_STORED_TEXT = 256 * 1024;
 const PREFIX = 'normal-map-lab:step:';
 
-export type SaveResult = { ok: true } | { ok: false; reason: string };
+/** Why a save failed, as a phrase the page says in its language (src/i18n/strings/lesson.ts). */
+export type SaveResult = { ok: true } | { ok: false; reason: Phrase };
 
 function storage(): Storage | null {
   try {
@@ -19,13 +22,13 @@ function storage(): Storage | null {
 
 export function saveStepText(step: string, text: string): SaveResult {
   const s = storage();
-  if (!s) return { ok: false, reason: 'This browser does not let the page store anything, so your edits are not saved. Download the shader to keep it.' };
-  if (text.length > MAX_STORED_TEXT) return { ok: false, reason: 'This shader is too long to save here; download it to keep it.' };
+  if (!s) return { ok: false, reason: { key: 'editor.save.noStorage' } };
+  if (text.length > MAX_STORED_TEXT) return { ok: false, reason: { key: 'editor.save.tooLong' } };
   try {
     s.setItem(PREFIX + step, JSON.stringify({ version: 1, text }));
     return { ok: true };
   } catch {
-    return { ok: false, reason: 'The browser’s storage is full or refused the save, so your latest edits are not saved. Download the shader to keep it.' };
+    return { ok: false, reason: { key: 'editor.save.full' } };
   }
 }
 

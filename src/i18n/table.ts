@@ -4,8 +4,22 @@
  */
 import { installTable, type Entry, type Section } from './i18n';
 import { common } from './strings/common';
+import { controls } from './strings/controls';
+import { formats } from './strings/formats';
+import { lesson } from './strings/lesson';
+import { page } from './strings/page';
+import { status } from './strings/status';
+import { workbench } from './strings/workbench';
 
-export const SECTIONS: Readonly<Record<string, Section>> = { common };
+export const SECTIONS: Readonly<Record<string, Section>> = {
+  common,
+  page,
+  controls,
+  formats,
+  lesson,
+  status,
+  workbench,
+};
 
 function join(sections: Readonly<Record<string, Section>>): Record<string, Entry> {
   const joined: Record<string, Entry> = {};

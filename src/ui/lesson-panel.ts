@@ -7,37 +7,30 @@
 import { encodeShare, ShareError } from '../editor/share';
 import { loadStepText, saveStepText } from '../editor/storage';
 import type { ShaderEditor, ShaderEditorOptions } from '../editor/editor';
-import { LANGUAGES, STEPS, type Language, type Step } from '../lesson/steps';
+import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
+import { say, type Phrase } from '../i18n/phrase';
+import { STEPS, type Step } from '../lesson/steps';
 import type { CompileAnswer, RendererStatus } from '../scene/renderer';
-import { summarise } from '../shader/info-log';
+import type { Diagnostic } from '../shader/info-log';
 import { byId, showMessages } from './dom';
 import { downloadFile } from './download';
-import { missingUniformMessage, type Message } from './messages';
+import { missingUniformMessage, said, type Message, type Note } from './messages';
 
 export const COMPILE_DELAY_MS = 150;
 
-const UI: Record<Language, Record<string, string>> = {
-  es: {
-    steps: 'Pasos de la lección', language: 'Idioma', compile: 'Compilar (Ctrl+Intro)', reset: 'Restaurar el paso',
-    share: 'Compartir', download: 'Descargar .glsl', editor: 'Shader de fragmentos, editable. Tab sangra la línea; Escape y luego Tab sale del editor',
-    waiting: 'esperando a la GPU: se compila cuando vuelva el contexto', noWebGL: 'sin WebGL2: no se puede compilar aquí',
-    compiled: 'compilado en', linkCopied: 'Enlace copiado: lleva este shader en la URL.', linkReady: 'El enlace lleva este shader en la URL (en la barra de direcciones).',
-  },
-  en: {
-    steps: 'Lesson steps', language: 'Language', compile: 'Compile (Ctrl+Enter)', reset: 'Reset step',
-    share: 'Share', download: 'Download .glsl', editor: 'Fragment shader, editable. Tab indents; Escape then Tab leaves the editor',
-    waiting: 'waiting for the GPU: it compiles when the context is back', noWebGL: 'no WebGL2: nothing can be compiled here',
-    compiled: 'compiled in', linkCopied: 'Link copied: it carries this shader in the URL.', linkReady: 'The link in the address bar now carries this shader.',
-  },
-};
+/** "2 errors, 1 warning": the status line's count of what the compiler said. */
+function summarise(diagnostics: readonly Diagnostic[]): string {
+  const errors = diagnostics.filter((d) => d.severity === 'error').length;
+  const warnings = diagnostics.length - errors;
+  const count = (n: number, what: string) => t(`lesson.${what}.${n === 1 ? 'one' : 'other'}`, { count: n });
+  return [errors && count(errors, 'errors'), warnings && count(warnings, 'warnings')].filter(Boolean).join(', ') || t('lesson.noMessages');
+}
 
 export interface LessonPanelOptions {
   step: Step;
-  language: Language;
   /** Text to start the step with instead of its saved or original shader (a share link). */
   sharedText: string | null;
   onStep(step: Step): void;
-  onLanguage(language: Language): void;
   /**
    * The text to draw with: called after the pause in typing, or at once for Ctrl+Enter. Answers
    * for that very text, or says why there is no answer yet ('context-lost': it comes with the
@@ -48,12 +41,11 @@ export interface LessonPanelOptions {
 
 export class LessonPanel {
   private step: Step;
-  private language: Language;
   private text: string;
   private editor: ShaderEditor | null = null;
   private timer = 0;
-  private notes: Message[] = [];
-  private saveProblem: string | null = null;
+  private notes: Note[] = [];
+  private saveProblem: Phrase | null = null;
   private status: RendererStatus | null = null;
   /** The last compile's result, shown in the status line and on the editor's lines. */
   private answer: CompileAnswer | 'context-lost' | 'no-webgl2' | null = null;
@@ -62,13 +54,20 @@ export class LessonPanel {
 
   constructor(private readonly options: LessonPanelOptions) {
     this.step = options.step;
-    this.language = options.language;
     this.text = options.sharedText ?? loadStepText(this.step.id) ?? this.step.shader;
     this.buildStepList();
-    const language = byId('language', HTMLSelectElement);
-    language.replaceChildren(...LANGUAGES.map((l) => new Option(l === 'es' ? 'Español' : 'English', l)));
-    language.value = this.language;
-    language.addEventListener('change', () => this.setLanguage(language.value as Language));
+    // The Language select sets the page's one language (src/i18n); every panel follows it.
+    const select = byId('language', HTMLSelectElement);
+    select.value = language();
+    select.addEventListener('change', () => {
+      if ((LANGUAGES as readonly string[]).includes(select.value)) setLanguage(select.value as Language);
+    });
+    onLanguage(() => {
+      select.value = language();
+      this.renderTexts();
+      this.renderAnswer();
+      this.renderNotes();
+    });
     byId('compile-now', HTMLButtonElement).addEventListener('click', () => this.compileNow());
     byId('reset-step', HTMLButtonElement).addEventListener('click', () => this.resetStep());
     byId('share', HTMLButtonElement).addEventListener('click', () => void this.share());
@@ -86,7 +85,7 @@ export class LessonPanel {
   }
 
   currentLanguage(): Language {
-    return this.language;
+    return language();
   }
 
   attachEditor(create: (options: ShaderEditorOptions) => ShaderEditor): void {
@@ -96,7 +95,7 @@ export class LessonPanel {
       parent,
       text: this.text,
       file: this.step.file,
-      label: UI[this.language].editor,
+      label: t('lesson.editor'),
       onChange: (text) => this.edited(text),
       onCompileNow: () => this.compileNow(),
     });
@@ -117,14 +116,13 @@ export class LessonPanel {
 
   /** Diagnostics on their lines and the status line, for the last answer. */
   private renderAnswer(): void {
-    const ui = UI[this.language];
     const line = byId('compile-status', HTMLSpanElement);
     const answer = this.answer;
     line.className = 'compile-status';
     if (answer === null) {
       line.textContent = '';
     } else if (answer === 'context-lost' || answer === 'no-webgl2') {
-      line.textContent = answer === 'context-lost' ? ui.waiting : ui.noWebGL;
+      line.textContent = t(answer === 'context-lost' ? 'lesson.waiting' : 'lesson.noWebGL');
       line.className = 'compile-status warning';
     } else if (answer.error) {
       this.editor?.showDiagnostics(answer.error.diagnostics.length ? answer.error.diagnostics : [{ severity: 'error', at: null, message: answer.error.message }]);
@@ -133,7 +131,7 @@ export class LessonPanel {
     } else {
       this.editor?.showDiagnostics(answer.warnings);
       const warnings = answer.warnings.length ? `, ${summarise(answer.warnings)}` : '';
-      line.textContent = `${ui.compiled} ${(answer.buildMs ?? 0).toFixed(0)} ms${warnings}`;
+      line.textContent = `${t('lesson.compiled', { ms: (answer.buildMs ?? 0).toFixed(0) })}${warnings}`;
     }
   }
 
@@ -166,15 +164,8 @@ export class LessonPanel {
     this.compileNow();
   }
 
-  setLanguage(language: Language): void {
-    this.language = language;
-    byId('language', HTMLSelectElement).value = language;
-    this.renderTexts();
-    this.options.onLanguage(language);
-  }
-
-  addNote(message: Message): void {
-    if (!this.notes.some((note) => note.text === message.text)) this.notes = [...this.notes, message];
+  addNote(note: Note): void {
+    if (!this.notes.some((known) => say(known.phrase) === say(note.phrase))) this.notes = [...this.notes, note];
     this.renderNotes();
   }
 
@@ -185,20 +176,19 @@ export class LessonPanel {
   }
 
   private async share(): Promise<void> {
-    const ui = UI[this.language];
     let hash: string;
     try {
       hash = encodeShare(this.text);
     } catch (error) {
-      if (error instanceof ShareError) this.addNote({ kind: 'warning', text: error.message });
+      if (error instanceof ShareError) this.addNote({ kind: 'warning', phrase: error.phrase });
       return;
     }
     history.replaceState(null, '', `${location.pathname}${location.search}#${hash}`);
     try {
       await navigator.clipboard.writeText(location.href);
-      this.addNote({ kind: 'info', text: ui.linkCopied });
+      this.addNote({ kind: 'info', phrase: { key: 'lesson.linkCopied' } });
     } catch {
-      this.addNote({ kind: 'info', text: ui.linkReady });
+      this.addNote({ kind: 'info', phrase: { key: 'lesson.linkReady' } });
     }
   }
 
@@ -222,15 +212,8 @@ export class LessonPanel {
   }
 
   private renderTexts(): void {
-    const ui = UI[this.language];
-    const text = this.step.text[this.language];
-    document.documentElement.lang = this.language;
-    byId('steps-nav', HTMLElement).setAttribute('aria-label', ui.steps);
-    byId('language-label', HTMLLabelElement).textContent = ui.language;
-    byId('compile-now', HTMLButtonElement).textContent = ui.compile;
-    byId('reset-step', HTMLButtonElement).textContent = ui.reset;
-    byId('share', HTMLButtonElement).textContent = ui.share;
-    byId('download-glsl', HTMLButtonElement).textContent = ui.download;
+    // The buttons and labels of the panel are markup (data-i18n); the step's texts are the step's own.
+    const text = this.step.text[language()];
     byId('step-title', HTMLHeadingElement).textContent = text.title;
     byId('step-body', HTMLParagraphElement).textContent = text.body;
     const mistake = byId('mistake-row', HTMLLabelElement);
@@ -238,22 +221,22 @@ export class LessonPanel {
     byId('mistake-label', HTMLSpanElement).textContent = text.mistake ?? '';
     for (const button of byId('steps', HTMLOListElement).querySelectorAll('button')) {
       const step = STEPS.find((s) => s.id === button.dataset.step)!;
-      button.textContent = step.text[this.language].title;
+      button.textContent = step.text[language()].title;
       button.setAttribute('aria-current', step.id === this.step.id ? 'step' : 'false');
     }
-    this.editor?.view.contentDOM.setAttribute('aria-label', ui.editor);
+    this.editor?.setLabel(t('lesson.editor'));
   }
 
   private renderNotes(): void {
-    const messages: Message[] = [...this.notes];
-    if (this.saveProblem) messages.push({ kind: 'warning', text: this.saveProblem });
+    const messages: Message[] = this.notes.map(said);
+    if (this.saveProblem) messages.push({ kind: 'warning', text: say(this.saveProblem) });
     const status = this.status;
     if (status) {
       for (const name of status.missingUniforms) {
         messages.push(missingUniformMessage(name));
       }
       for (const [a, b, unit] of status.samplerClashes) {
-        messages.push({ kind: 'warning', text: `Samplers "${a}" and "${b}" both read texture unit ${unit}: one of them reads the other's texture.` });
+        messages.push({ kind: 'warning', text: t('lesson.samplerClash', { a, b, unit }) });
       }
     }
     showMessages(byId('editor-messages', HTMLUListElement), messages);

@@ -6,6 +6,7 @@
  * pinned spot from the keyboard. It draws only while it is on: each update reads two small
  * regions of frames drawn off screen (src/scene/renderer.ts, `readRegion`).
  */
+import { onLanguage, t } from '../i18n/i18n';
 import type { NormalFormat } from '../texture/normal-formats';
 import { byId } from './dom';
 
@@ -15,6 +16,7 @@ const KEY_STEP = 4;
 
 export interface LoupeSide {
   format: NormalFormat;
+  /** The side and its format, in the page's language ("Left: DXT1 (BC1)"). */
   label: string;
 }
 
@@ -43,6 +45,7 @@ export class Loupe {
   constructor(private readonly options: LoupeOptions) {
     const { canvas } = options;
     for (const control of [this.on, this.zoom, this.grid]) control.addEventListener('change', () => this.update());
+    onLanguage(() => this.update());
     let down: { x: number; y: number } | null = null;
     canvas.addEventListener('pointerdown', (event) => (down = { x: event.clientX, y: event.clientY }));
     canvas.addEventListener('pointerup', (event) => {
@@ -113,7 +116,7 @@ export class Loupe {
       view.label.textContent = side.label;
       draw(view.canvas, pixels, size, zoom, this.grid.checked);
     });
-    this.status.textContent = this.pinned ? 'Pinned: click the cube (or tap) to let it follow again; Alt + arrows move it.' : 'Following the pointer: click the cube (or tap) to pin it.';
+    this.status.textContent = t(this.pinned ? 'loupe.pinned' : 'loupe.following');
   }
 
   private later(): void {

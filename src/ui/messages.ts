@@ -1,57 +1,76 @@
 /**
  * What the page says about the GPU's state, as plain data: the renderer's status turned into
- * sentences. The page renders each as text (never as markup: some carry compiler logs).
+ * sentences in the page's language (src/i18n). The page renders each as text (never as markup:
+ * some carry compiler logs). A message the page keeps is a `Note`: its phrase, said again in the
+ * language of the moment each time it is shown.
  */
+import { num, t } from '../i18n/i18n';
+import { say, type Phrase } from '../i18n/phrase';
 import type { RendererStatus } from '../scene/renderer';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import type { NormalFormat } from '../texture/normal-formats';
 
 export interface Message {
   kind: 'info' | 'warning' | 'error';
   text: string;
 }
 
-export const kib = (bytes: number) => `${(bytes / 1024).toFixed(1)} KiB`;
+/** A message kept by a panel (a note): its words are made when it is shown. */
+export interface Note {
+  kind: Message['kind'];
+  phrase: Phrase;
+}
+
+export const said = (note: Note): Message => ({ kind: note.kind, text: say(note.phrase) });
+
+/** A format's name as the panels show it ("DXT1 sin Z" / "Z-stripped DXT1"). */
+export const formatLabel = (format: NormalFormat) => t(`format.${format}`);
+
+export const kib = (bytes: number) => t('unit.kib', { value: num(bytes / 1024, 1) });
+
+/** An angle for people: two decimals, the language's decimal mark; a dash when there is none. */
+export const degrees = (x: number, digits = 2) => (Number.isFinite(x) ? t('unit.degrees', { value: num(x, digits) }) : '—');
+
+/** "Left: …" / "Right: …" before what a side of the split shows; nothing when the view is not split. */
+export function onSide(text: string, side: number, sides: number): string {
+  if (sides < 2) return text;
+  return t(side === 0 ? 'page.side.left' : 'page.side.right', { what: text });
+}
 
 /** The course's `tex_image` slip and its kin: a uniform the app sets that the shader does not declare. */
 export function missingUniformMessage(name: string): Message {
-  const why = name === 'tex_diffuse'
-    ? ' The colour still shows only because an unset sampler reads texture unit 0, where the colour texture is bound: swap the units and it breaks without a word.'
-    : '';
-  return { kind: 'warning', text: `The program has no uniform "${name}": the shader does not declare "${name}", which the app sets, so getUniformLocation returns null (−1 in C) and every uniform call on it does nothing.${why}` };
+  const text = t('status.missingUniform', { name });
+  return { kind: 'warning', text: name === 'tex_diffuse' ? `${text} ${t('status.missingUniform.diffuse')}` : text };
 }
+
+const capitalised = (text: string) => text.charAt(0).toUpperCase() + text.slice(1);
 
 export function statusMessages(status: Readonly<RendererStatus>, formats: ReadonlyArray<NormalFormat | null>): Message[] {
   const messages: Message[] = [];
-  if (status.contextLost) {
-    messages.push({ kind: 'warning', text: 'The GPU context was lost, so nothing is drawn until the browser gives it back; then everything is rebuilt. Your text in the editor is kept.' });
-  }
-  const sides = status.normalMaps.length > 1 ? ['Left', 'Right'] : [''];
+  if (status.contextLost) messages.push({ kind: 'warning', text: t('status.contextLost') });
+  const sides = status.normalMaps.length;
   status.normalMaps.forEach((map, i) => {
     const format = formats[i];
-    const side = sides[i] ? `${sides[i]}: ` : '';
     if (!map || !format) return;
-    const label = NORMAL_FORMATS[format].label;
+    const vars = { format: formatLabel(format), internal: map.internalFormat, size: kib(map.gpuBytes) };
     if (map.path === 'compressed') {
-      messages.push({ kind: 'info', text: `${side}${label} uploaded compressed with compressedTexImage2D as ${map.internalFormat}, all mip levels, ${kib(map.gpuBytes)} on the GPU.` });
+      messages.push({ kind: 'info', text: onSide(t('status.compressed', vars), i, sides) });
     } else if (map.internalFormat === 'RGBA8' && format === 'rgba8') {
-      messages.push({ kind: 'info', text: `${side}${label} uploaded as RGBA8, ${kib(map.gpuBytes)} on the GPU.` });
+      messages.push({ kind: 'info', text: onSide(t('status.rgba8', vars), i, sides) });
     } else if (map.decodedBecause === 'not-flippable') {
-      messages.push({ kind: 'info', text: `${side}${label} was decoded on the CPU and uploaded as ${map.internalFormat} (${kib(map.gpuBytes)} on the GPU): the lab turns every texture upside down for GL, and these blocks cannot be turned without decoding them. The texels are the format's own.` });
+      messages.push({ kind: 'info', text: onSide(t('status.notFlippable', vars), i, sides) });
     } else {
-      messages.push({ kind: 'warning', text: `${side}this GPU cannot sample ${label} (its compressed-texture extension is missing, as on many phones). The map was decoded on the CPU and uploaded as ${map.internalFormat}: the same texels, ${kib(map.gpuBytes)} on the GPU.` });
+      // "this GPU cannot…": lower case after "Left: ", a capital when it opens the sentence.
+      const text = t('status.noExtension', vars);
+      messages.push({ kind: 'warning', text: sides > 1 ? onSide(text, i, sides) : capitalised(text) });
     }
   });
-  if (status.normalMaps.every((map) => !map)) {
-    messages.push({ kind: 'info', text: 'No normal map is read: no normal-map texture is on the GPU.' });
-  }
+  if (status.normalMaps.every((map) => !map)) messages.push({ kind: 'info', text: t('status.noNormalMap') });
   for (const name of status.missingUniforms) messages.push(missingUniformMessage(name));
   if (status.error) {
     const where = status.error.diagnostics[0]?.at;
-    const place = where ? ` (${where.file}, line ${where.line})` : '';
-    const stays = status.fallback
-      ? ' Nothing of your text has built yet, so the step’s own shader is drawn in its place; your text stays in the editor.'
-      : ' The last good image stays.';
-    messages.push({ kind: 'error', text: `${status.error.message}${place}.${stays}` });
+    const place = where ? t('status.compileError.place', { file: where.file, line: where.line }) : '';
+    const stays = t(status.fallback ? 'status.compileError.fallback' : 'status.compileError.lastGood');
+    messages.push({ kind: 'error', text: `${t('status.compileError', { message: status.error.message, place })} ${stays}` });
   }
   return messages;
 }

@@ -1,7 +1,7 @@
 /**
  * Translates the page's markup: an element with `data-i18n="key"` gets the key's text as its
- * text content; `data-i18n-aria-label`, `data-i18n-title` and `data-i18n-placeholder` set those
- * attributes. Text only, never markup.
+ * text content; `data-i18n-aria-label`, `data-i18n-title`, `data-i18n-placeholder` and `data-i18n-content`
+ * (the page's description) set those attributes. Text only, never markup.
  */
 import { t } from '../i18n/i18n';
 
@@ -9,6 +9,7 @@ const ATTRIBUTES = [
   ['data-i18n-aria-label', 'aria-label'],
   ['data-i18n-title', 'title'],
   ['data-i18n-placeholder', 'placeholder'],
+  ['data-i18n-content', 'content'],
 ] as const;
 
 export function translateDom(root: ParentNode = document): void {

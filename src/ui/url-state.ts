@@ -8,6 +8,7 @@ import { clampShininess, clampView, DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
+import type { Phrase } from '../i18n/phrase';
 
 const VIEW_PARAMS: ReadonlyArray<readonly [keyof View, string]> = [
   ['yaw', 'yaw'],
@@ -24,8 +25,8 @@ export interface ViewState {
 }
 
 export interface ParsedViewState extends ViewState {
-  /** What was ignored, in words, for the page to show. */
-  problems: string[];
+  /** What was ignored, as phrases for the page to say (src/i18n/strings/page.ts, `link.*`). */
+  problems: Phrase[];
   /** Whether the link said anything about the effects or the maps (else a step's own apply). */
   given: { effects: boolean; maps: boolean };
   mesh: MeshName;
@@ -44,11 +45,11 @@ export function parseViewQuery(search: string): ParsedViewState {
   const view = { ...DEFAULT_VIEW };
   const effects = { ...DEFAULT_EFFECTS };
   const maps = { ...DEFAULT_MAPS };
-  const problems: string[] = [];
+  const problems: Phrase[] = [];
   if (search.length > MAX_QUERY_LENGTH) {
     return {
       view, effects, maps, mesh: 'cube', map: 'wavy', shininess: DEFAULT_SHININESS, step: null, language: null, given: { effects: false, maps: false },
-      problems: ['The link’s settings are too long to be real; the default view is shown.'],
+      problems: [{ key: 'link.tooLong' }],
     };
   }
   const params = new URLSearchParams(search);
@@ -57,53 +58,53 @@ export function parseViewQuery(search: string): ParsedViewState {
     if (raw === null) continue;
     const value = raw.trim() === '' ? NaN : Number(raw);
     if (Number.isFinite(value)) view[key] = value;
-    else problems.push(`Ignored ${param}: not a number.`);
+    else problems.push({ key: 'link.notNumber', vars: { param } });
   }
   const fx = params.get('fx');
   if (fx !== null) {
     for (const name of EFFECT_NAMES) effects[name] = false;
     for (const name of fx.split(',').map((s) => s.trim()).filter(Boolean)) {
       if ((EFFECT_NAMES as readonly string[]).includes(name)) effects[name as EffectName] = true;
-      else problems.push('Ignored an unknown effect name in fx.');
+      else problems.push({ key: 'link.unknownEffect' });
     }
   }
   const isFormat = (value: string): value is NormalFormat => (NORMAL_FORMAT_NAMES as readonly string[]).includes(value);
   const left = params.get('left');
   if (left !== null) {
     if (isFormat(left)) maps.left = left;
-    else problems.push('Ignored left: not a normal-map format.');
+    else problems.push({ key: 'link.notFormat', vars: { param: 'left' } });
   }
   const right = params.get('right');
   if (right !== null) {
     if (right === 'none') maps.right = null;
     else if (isFormat(right)) maps.right = right;
-    else problems.push('Ignored right: not a normal-map format.');
+    else problems.push({ key: 'link.notFormat', vars: { param: 'right' } });
   }
   const split = params.get('split');
   if (split !== null) {
     const value = Number(split);
     if (split.trim() !== '' && Number.isFinite(value)) maps.divider = Math.min(DIVIDER_LIMITS[1], Math.max(DIVIDER_LIMITS[0], value));
-    else problems.push('Ignored split: not a number.');
+    else problems.push({ key: 'link.notNumber', vars: { param: 'split' } });
   }
   const given = { effects: fx !== null, maps: left !== null || right !== null || split !== null };
   const meshParam = params.get('mesh');
   let mesh: MeshName = 'cube';
   if (meshParam !== null) {
     if ((MESH_NAMES as readonly string[]).includes(meshParam)) mesh = meshParam as MeshName;
-    else problems.push('Ignored mesh: not a mesh of the lab.');
+    else problems.push({ key: 'link.notMesh' });
   }
   const mapParam = params.get('map');
   let map: BuiltInMapId = 'wavy';
   if (mapParam !== null) {
     if ((BUILT_IN_MAP_IDS as readonly string[]).includes(mapParam)) map = mapParam as BuiltInMapId;
-    else problems.push('Ignored map: not a built-in normal map.');
+    else problems.push({ key: 'link.notMap' });
   }
   const shinParam = params.get('shin');
   let shininess = DEFAULT_SHININESS;
   if (shinParam !== null) {
     const value = shinParam.trim() === '' ? NaN : Number(shinParam);
     if (Number.isFinite(value)) shininess = clampShininess(value);
-    else problems.push('Ignored shin: not a number.');
+    else problems.push({ key: 'link.notNumber', vars: { param: 'shin' } });
   }
   return { view: clampView(view), effects, maps, mesh, map, shininess, problems, given, step: params.get('step'), language: params.get('lang') };
 }

@@ -3,14 +3,13 @@
  * Z-stripping over plain DXT1, the error by tilt, the flat error pictures and the legend.
  * All text goes in with textContent: map names come from the user's files.
  */
+import { num, t } from '../i18n/i18n';
 import { ERROR_RAMP_TOP_DEGREES, rampGradientCSS } from '../texture/error-ramp';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 import { TILT_BANDS } from '../texture/normal-error';
 import type { MapSet, Variant } from '../workbench/map-set';
 import { downloadFile } from './download';
-import { kib } from './messages';
-
-const degrees = (x: number) => (Number.isFinite(x) ? `${x.toFixed(2)}°` : '—');
+import { degrees, formatLabel, kib } from './messages';
 
 function cell(row: HTMLTableRowElement, text: string, header = false): HTMLTableCellElement {
   const element = document.createElement(header ? 'th' : 'td');
@@ -35,13 +34,12 @@ export function gpuBytes(variant: Variant): number {
   return variant.image.levels.reduce((sum, level) => sum + level.data.byteLength, 0);
 }
 
-/** "DXT1 (BC1) · 4 bpp · 170.7 KiB · mean 0.72° · max 3.44°" — a side's label. */
+/** "DXT1 (BC1) · 4 bits/texel · 170.7 KiB · mean 0.72° · max 3.44°" — a side's label. */
 export function sideLabel(set: MapSet, format: NormalFormat): string {
-  const info = NORMAL_FORMATS[format];
   const variant = set.variant(format);
-  const parts = [info.label, `${info.bitsPerTexel} bits/texel`];
-  if (variant) parts.push(kib(gpuBytes(variant)), `mean ${degrees(variant.stats.mean)}`, `max ${degrees(variant.stats.max)}`);
-  else parts.push(set.failure(format) ? 'could not be measured' : 'measuring…');
+  const parts = [formatLabel(format), t('workbench.side.bits', { bits: NORMAL_FORMATS[format].bitsPerTexel })];
+  if (variant) parts.push(kib(gpuBytes(variant)), t('workbench.side.mean', { value: degrees(variant.stats.mean) }), t('workbench.side.max', { value: degrees(variant.stats.max) }));
+  else parts.push(t(set.failure(format) ? 'workbench.side.failed' : 'workbench.side.measuring'));
   return parts.join(' · ');
 }
 
@@ -53,17 +51,17 @@ export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
     const row = document.createElement('tr');
     row.dataset.format = format;
     row.dataset.quality = variant.quality;
-    cell(row, NORMAL_FORMATS[format].label, true);
-    cell(row, format === 'rgba8' ? '—' : variant.quality);
+    cell(row, formatLabel(format), true);
+    cell(row, format === 'rgba8' ? '—' : t(`effort.${variant.quality}`));
     cell(row, String(NORMAL_FORMATS[format].bitsPerTexel));
     cell(row, kib(gpuBytes(variant)));
     for (const value of [variant.stats.mean, variant.stats.rms, variant.stats.p99, variant.stats.max]) cell(row, degrees(value));
     const texels = variant.image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
-    cell(row, variant.encodeMs === null ? '—' : `${variant.encodeMs.toFixed(0)} ms (${(texels / variant.encodeMs / 1000).toFixed(2)} MPix/s)`);
+    cell(row, variant.encodeMs === null ? '—' : t('workbench.encodeTime', { ms: variant.encodeMs.toFixed(0), rate: num(texels / variant.encodeMs / 1000, 2) }));
     const button = document.createElement('button');
     button.type = 'button';
-    button.textContent = 'Download';
-    button.setAttribute('aria-label', `Download ${NORMAL_FORMATS[format].label}, ${variant.quality} effort, as DDS`);
+    button.textContent = t('workbench.download');
+    button.setAttribute('aria-label', t('workbench.download.label', { format: formatLabel(format), effort: t(`effort.${variant.quality}`) }));
     button.addEventListener('click', () => download(variant, set));
     cell(row, '').append(button);
     return row;
@@ -77,29 +75,32 @@ export function gainSentence(set: MapSet): string {
   const stripped = set.variant('bc1-xy');
   if (!plain || !stripped) return '';
   const change = (stripped.stats.mean - plain.stats.mean) / plain.stats.mean;
-  const verb = change < 0 ? 'lowers' : 'raises';
-  return `On this map, Z-stripping ${verb} DXT1's mean angular error by ${Math.abs(change * 100).toFixed(1)} % ` +
-    `(${degrees(plain.stats.mean)} → ${degrees(stripped.stats.mean)}) and changes the worst texel from ` +
-    `${degrees(plain.stats.max)} to ${degrees(stripped.stats.max)}, at the same 4 bits per texel.`;
+  return t(change < 0 ? 'workbench.gain.lower' : 'workbench.gain.raise', {
+    percent: num(Math.abs(change * 100), 1),
+    from: degrees(plain.stats.mean),
+    to: degrees(stripped.stats.mean),
+    maxFrom: degrees(plain.stats.max),
+    maxTo: degrees(stripped.stats.max),
+  });
 }
 
 export function renderTilt(table: HTMLTableElement, set: MapSet): void {
   const variants = NORMAL_FORMAT_NAMES.map((format) => set.variant(format)).filter((v): v is Variant => v !== null);
-  table.caption!.textContent = `Mean angular error by how far the source normal leans from the surface normal (${set.quality} effort)`;
+  table.caption!.textContent = t('workbench.tilt.effort', { effort: t(`effort.${set.quality}`) });
   const head = document.createElement('tr');
-  cell(head, 'Format', true).scope = 'col';
-  for (const [from, to] of TILT_BANDS) cell(head, `${from}–${Math.min(90, Math.round(to))}°`, true).scope = 'col';
+  cell(head, t('workbench.col.format'), true).scope = 'col';
+  for (const [from, to] of TILT_BANDS) cell(head, t('workbench.tilt.band', { from, to: Math.min(90, Math.round(to)) }), true).scope = 'col';
   table.tHead!.replaceChildren(head);
   const counts = variants[0]?.byTilt.map((band) => band.texels) ?? [];
   const rows = variants.map((variant) => {
     const row = document.createElement('tr');
-    cell(row, NORMAL_FORMATS[variant.format].label, true);
+    cell(row, formatLabel(variant.format), true);
     for (const band of variant.byTilt) cell(row, band.texels ? degrees(band.mean) : '—');
     return row;
   });
   if (variants.length) {
     const row = document.createElement('tr');
-    cell(row, 'texels in the band', true);
+    cell(row, t('workbench.tilt.texels'), true);
     for (const count of counts) cell(row, String(count));
     rows.push(row);
   }
@@ -113,18 +114,22 @@ export function drawErrorPicture(canvas: HTMLCanvasElement, caption: HTMLElement
   if (figure) figure.hidden = format === null;
   const context = canvas.getContext('2d');
   if (!variant || !context || variant.errorImage.length !== set.width * set.height * 4) {
-    caption.textContent = format ? `${NORMAL_FORMATS[format].label}: measuring…` : '';
+    caption.textContent = format ? t('workbench.caption.measuring', { format: formatLabel(format) }) : '';
     context?.clearRect(0, 0, canvas.width, canvas.height);
     return;
   }
   canvas.width = set.width;
   canvas.height = set.height;
   context.putImageData(new ImageData(new Uint8ClampedArray(variant.errorImage.buffer as ArrayBuffer, variant.errorImage.byteOffset, variant.errorImage.byteLength), set.width, set.height), 0, 0);
-  caption.textContent = `${NORMAL_FORMATS[variant.format].label}: mean ${degrees(variant.stats.mean)}, max ${degrees(variant.stats.max)}`;
+  caption.textContent = t('workbench.caption', { format: formatLabel(variant.format), mean: degrees(variant.stats.mean), max: degrees(variant.stats.max) });
 }
 
 export function renderLegend(bar: HTMLElement, ticks: HTMLElement): void {
   bar.style.background = rampGradientCSS();
-  const steps = Array.from({ length: 2 * ERROR_RAMP_TOP_DEGREES + 1 }, (_, i) => i / 2).map((d) => (d === ERROR_RAMP_TOP_DEGREES ? `≥ ${d}°` : `${d}°`));
+  const halves = Array.from({ length: 2 * ERROR_RAMP_TOP_DEGREES + 1 }, (_, i) => i / 2);
+  const steps = halves.map((d) => {
+    const value = Number.isInteger(d) ? String(d) : num(d, 1);
+    return d === ERROR_RAMP_TOP_DEGREES ? t('workbench.legend.top', { value }) : t('unit.degrees', { value });
+  });
   ticks.replaceChildren(...steps.map((text) => Object.assign(document.createElement('span'), { textContent: text })));
 }

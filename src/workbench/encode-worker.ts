@@ -5,6 +5,7 @@
  */
 /// <reference lib="webworker" />
 import { builtInNormals } from '../assets/built-in';
+import { PhrasedError } from '../i18n/phrase';
 import { decodeNormalsRGBA8, type NormalField } from '../texture/normal-map';
 import { analyseVariant, normalsFromDDS } from './analyse';
 import type { SourceFile, WorkerReply, WorkerRequest } from './protocol';
@@ -27,16 +28,16 @@ async function decode(file: SourceFile): Promise<NormalField> {
   try {
     bitmap = await createImageBitmap(new Blob([file.bytes]), { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
   } catch {
-    throw new Error('This file is not an image the browser can decode (PNG or JPEG expected).');
+    throw new PhrasedError({ key: 'file.notImage' });
   }
   const { width, height } = bitmap;
   if (width > MAX_SIDE || height > MAX_SIDE) {
     bitmap.close();
-    throw new Error(`The image is ${width}×${height}; the workbench takes up to ${MAX_SIDE}×${MAX_SIDE}.`);
+    throw new PhrasedError({ key: 'file.imageTooBig', vars: { width, height, max: MAX_SIDE } });
   }
   const canvas = new OffscreenCanvas(width, height);
   const context = canvas.getContext('2d', { willReadFrequently: true });
-  if (!context) throw new Error('This browser cannot read image pixels in a Worker.');
+  if (!context) throw new PhrasedError({ key: 'file.noPixels' });
   context.drawImage(bitmap, 0, 0);
   bitmap.close();
   const rgba = new Uint8Array(context.getImageData(0, 0, width, height).data.buffer);
@@ -50,7 +51,7 @@ async function handle(request: WorkerRequest): Promise<void> {
       reply({ type: 'loaded', id: request.id, width: source.width, height: source.height });
       return;
     }
-    if (!source) throw new Error('No map is loaded.');
+    if (!source) throw new PhrasedError({ key: 'workbench.noMap' });
     let lastReport = 0;
     const result = analyseVariant(source, request.format, {
       quality: request.quality,
@@ -70,7 +71,8 @@ async function handle(request: WorkerRequest): Promise<void> {
       [dds, errorImage],
     );
   } catch (error) {
-    reply({ type: 'failed', id: request.id, message: error instanceof Error ? error.message : String(error) });
+    const phrase = error instanceof PhrasedError ? error.phrase : undefined;
+    reply({ type: 'failed', id: request.id, message: error instanceof Error ? error.message : String(error), phrase });
   }
 }
 

@@ -3,6 +3,7 @@
  * cancel by terminating the Worker (a fresh one starts for the next request). A Worker that
  * dies turns every pending request into an error the page can show.
  */
+import { PhrasedError } from '../i18n/phrase';
 import { EncodeCancelled } from '../texture/encode-cancelled';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { VariantResult } from './analyse';
@@ -68,7 +69,7 @@ export class EncoderClient {
       if (this.loaded === source.key) this.loaded = null;
       throw error;
     }
-    if (reply.type !== 'loaded') throw new Error('The encoder answered out of turn.');
+    if (reply.type !== 'loaded') throw new PhrasedError({ key: 'workbench.outOfTurn' });
     return { width: reply.width, height: reply.height };
   }
 
@@ -92,7 +93,7 @@ export class EncoderClient {
     if (this.loaded !== source.key) throw new EncodeCancelled('Another map was loaded meanwhile.');
     const given = options.given ? options.given.slice().buffer : undefined;
     const reply = await this.send({ type: 'analyse', id: 0, format, quality, given }, given ? [given] : [], options.onProgress);
-    if (reply.type !== 'variant') throw new Error('The encoder answered out of turn.');
+    if (reply.type !== 'variant') throw new PhrasedError({ key: 'workbench.outOfTurn' });
     return {
       format: reply.format,
       dds: new Uint8Array(reply.dds),
@@ -130,12 +131,12 @@ export class EncoderClient {
         return;
       }
       this.pending.delete(reply.id);
-      if (reply.type === 'failed') pending.reject(new Error(reply.message));
+      if (reply.type === 'failed') pending.reject(reply.phrase ? new PhrasedError(reply.phrase) : new Error(reply.message));
       else pending.resolve(reply);
     };
     worker.onerror = (event) => {
       event.preventDefault();
-      this.stop(new Error('The encoder stopped unexpectedly; nothing was lost, and it will restart for the next map.'));
+      this.stop(new PhrasedError({ key: 'workbench.encoderStopped' }));
     };
     this.worker = worker;
     return worker;

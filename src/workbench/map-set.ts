@@ -10,6 +10,7 @@
  * (`measure`) or wants the other effort.
  */
 import type { MapFigures } from '../assets/figures';
+import { phraseOf, say, type Phrase } from '../i18n/phrase';
 import type { DDSImage } from '../texture/dds';
 import type { RGBAImage } from '../texture/rgba-image';
 import { readTextureFile } from '../texture/texture-file';
@@ -70,7 +71,8 @@ export class MapSet extends EventTarget {
   private working: string | null = null;
   /** Set by this set's own cancel(); a cancel meant for another set re-queues the job instead. */
   private cancelled = false;
-  private readonly failures = new Map<string, string>();
+  /** Why a variant could not be made, as a phrase (said in the page's language when shown). */
+  private readonly failures = new Map<string, Phrase>();
   /** The variant being made and how far along, for the progress bar. */
   progress: { format: NormalFormat; quality: EncodeQuality; fraction: number } | null = null;
 
@@ -134,7 +136,13 @@ export class MapSet extends EventTarget {
     return this.variants.get(keyOf(format, quality)) ?? null;
   }
 
+  /** Why the variant could not be made, in the page's language; null when it did not fail. */
   failure(format: NormalFormat, quality: EncodeQuality = this.effort): string | null {
+    const phrase = this.failurePhrase(format, quality);
+    return phrase ? say(phrase) : null;
+  }
+
+  failurePhrase(format: NormalFormat, quality: EncodeQuality = this.effort): Phrase | null {
     return this.failures.get(keyOf(format, quality)) ?? null;
   }
 
@@ -162,7 +170,7 @@ export class MapSet extends EventTarget {
     if (shipped && texture) {
       // The texture first (the frame waits for it), then its error picture.
       this.fetching.add(key);
-      const failed = (error: unknown) => this.failures.set(key, error instanceof Error ? error.message : String(error));
+      const failed = (error: unknown) => this.failures.set(key, phraseOf(error));
       void texture.then((bytes) => {
         const variant: Variant = { format, dds: bytes, stats: shipped.stats, byTilt: shipped.byTilt, errorImage: new Uint8Array(0), encodeMs: null, quality, image: readTextureFile(bytes) };
         this.variants.set(key, variant);
@@ -216,7 +224,7 @@ export class MapSet extends EventTarget {
       this.variants.set(key, { ...result, quality, image: readTextureFile(result.dds) });
       landed = true;
     } catch (error) {
-      if (!(error instanceof EncodeCancelled)) this.failures.set(key, error instanceof Error ? error.message : String(error));
+      if (!(error instanceof EncodeCancelled)) this.failures.set(key, phraseOf(error));
       else if (!this.cancelled) this.queue.unshift(job); // the Worker was stopped for another map: try again
     } finally {
       this.cancelled = false;

@@ -1,5 +1,6 @@
 /** Messages between the page and the encoder Worker. Buffers move (transfer), never copy. */
 import type { BuiltInMapId } from '../assets/manifest';
+import type { Phrase } from '../i18n/phrase';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { ErrorStats, TiltBand } from '../texture/normal-error';
 
@@ -29,4 +30,5 @@ export type WorkerReply =
       encodeMs: number | null;
       quality: EncodeQuality | null;
     }
-  | { type: 'failed'; id: number; message: string };
+  /** `message` in English; `phrase`, when the Worker knows one, for the page to say in its own language. */
+  | { type: 'failed'; id: number; message: string; phrase?: Phrase };

@@ -116,7 +116,7 @@ describe('per-step storage', () => {
 
   it('says why it cannot save when storage is full or missing', () => {
     vi.stubGlobal('localStorage', fakeStorage({ full: true }));
-    expect(saveStepText('tbn', 'x')).toMatchObject({ ok: false, reason: expect.stringMatching(/full/) });
+    expect(saveStepText('tbn', 'x')).toMatchObject({ ok: false, reason: { key: 'editor.save.full' } });
     vi.stubGlobal('localStorage', undefined);
     expect(saveStepText('tbn', 'x')).toMatchObject({ ok: false });
     expect(loadStepText('tbn')).toBeNull();

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { clampView, DEFAULT_EFFECTS, DEFAULT_MAPS, DEFAULT_VIEW, planPasses, type Effects, type MapChoice } from '../../src/scene/scene';
 import type { NormalFormat } from '../../src/texture/normal-formats';
 import { formatViewQuery, parseViewQuery } from '../../src/ui/url-state';
+import { say } from '../../src/i18n/phrase';
 
 const effects = (change: Partial<Effects>): Effects => ({ ...DEFAULT_EFFECTS, ...change });
 const scene = (fx: Partial<Effects>, maps: Partial<MapChoice> = {}) => ({ effects: effects(fx), maps: { ...DEFAULT_MAPS, ...maps } });
@@ -84,7 +85,7 @@ describe('the view in the URL', () => {
     expect(parsed.effects).toEqual(effects({ diffuse: false, normalMap: true }));
     expect(parsed.maps).toEqual(DEFAULT_MAPS);
     expect(parsed.problems).toHaveLength(4);
-    expect(parsed.problems.join(' ')).not.toContain('<script>');
+    expect(parsed.problems.map((problem) => say(problem, 'en')).join(' ')).not.toContain('<script>');
   });
 
   it('refuses an absurdly long query and keeps the defaults', () => {
