@@ -5,6 +5,7 @@
 import { installTable, type Entry, type Section } from './i18n';
 import { common } from './strings/common';
 import { controls } from './strings/controls';
+import { files } from './strings/files';
 import { formats } from './strings/formats';
 import { lesson } from './strings/lesson';
 import { page } from './strings/page';
@@ -19,6 +20,7 @@ export const SECTIONS: Readonly<Record<string, Section>> = {
   lesson,
   status,
   workbench,
+  files,
 };
 
 function join(sections: Readonly<Record<string, Section>>): Record<string, Entry> {

@@ -6,10 +6,12 @@
  * The lesson reads 2D, 4×4 blocks (16 bytes each), one mip level: the format astcenc makes with
  * `-cl in.png out.astc 4x4 -medium`.
  */
+import { asIs, PhrasedError } from '../i18n/phrase';
 import type { DDSImage } from './dds';
 import { levelByteLength } from './formats';
 
-export class ASTCFileError extends Error {
+/** An .astc file the lesson does not read; its phrase says what is wrong in the page's language (src/i18n/strings/files.ts), its message in English. */
+export class ASTCFileError extends PhrasedError {
   override readonly name = 'ASTCFileError';
 }
 
@@ -21,22 +23,22 @@ export function isASTCFile(bytes: Uint8Array): boolean {
 }
 
 export function readASTCFile(bytes: Uint8Array): DDSImage {
-  if (!isASTCFile(bytes)) throw new ASTCFileError('Not an .astc file: it does not start with 0x5CA1AB13.');
-  if (bytes.byteLength < 16) throw new ASTCFileError(`Truncated .astc file: ${bytes.byteLength} bytes is shorter than its 16-byte header.`);
+  if (!isASTCFile(bytes)) throw new ASTCFileError({ key: 'file.astc.magic' });
+  if (bytes.byteLength < 16) throw new ASTCFileError({ key: 'file.astc.short', vars: { bytes: bytes.byteLength } });
   const [bx, by, bz] = [bytes[4], bytes[5], bytes[6]];
   const side = (o: number) => bytes[o] | (bytes[o + 1] << 8) | (bytes[o + 2] << 16);
   const [width, height, depth] = [side(7), side(10), side(13)];
-  if (bx !== 4 || by !== 4 || bz !== 1) throw new ASTCFileError(`Unsupported .astc file: ${bx}×${by}${bz > 1 ? `×${bz}` : ''} blocks; the lesson reads ASTC 4×4.`);
-  if (depth !== 1) throw new ASTCFileError(`Unsupported .astc file: ${depth} slices (a 3D texture is not a normal map).`);
-  if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) throw new ASTCFileError(`Unsupported .astc size ${width}×${height}: each side must be 1 to ${MAX_SIDE}.`);
+  if (bx !== 4 || by !== 4 || bz !== 1) throw new ASTCFileError({ key: 'file.astc.blocks', vars: { blocks: `${bx}×${by}${bz > 1 ? `×${bz}` : ''}` } });
+  if (depth !== 1) throw new ASTCFileError({ key: 'file.astc.slices', vars: { slices: depth } });
+  if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) throw new ASTCFileError({ key: 'file.astc.size', vars: { width, height, max: MAX_SIDE } });
   const length = levelByteLength('astc-4x4', width, height);
-  if (bytes.byteLength < 16 + length) throw new ASTCFileError(`Truncated .astc file: ${width}×${height} needs ${16 + length} bytes, the file has ${bytes.byteLength}.`);
+  if (bytes.byteLength < 16 + length) throw new ASTCFileError({ key: 'file.astc.truncated', vars: { width, height, needed: 16 + length, bytes: bytes.byteLength } });
   return { format: 'astc-4x4', width, height, srgb: false, levels: [{ width, height, data: bytes.subarray(16, 16 + length) }] };
 }
 
 /** Writes level 0 of an ASTC 4×4 image as an .astc file (the container holds no mips). */
 export function writeASTCFile(image: DDSImage): Uint8Array {
-  if (image.format !== 'astc-4x4') throw new ASTCFileError(`An .astc file holds ASTC blocks, not ${image.format}.`);
+  if (image.format !== 'astc-4x4') throw new ASTCFileError(asIs(`An .astc file holds ASTC blocks, not ${image.format}.`)); // a programmer's slip
   const level = image.levels[0];
   const out = new Uint8Array(16 + level.data.byteLength);
   out.set([0x13, 0xab, 0xa1, 0x5c, 4, 4, 1]);

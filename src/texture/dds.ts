@@ -13,9 +13,12 @@
  * The file is untrusted input. Every size is checked against the byte length before anything
  * is allocated; a converted copy is at most 4 bytes per byte of the input (L8 → RGBA8).
  */
+import type { Entry } from '../i18n/i18n';
+import { asIs, PhrasedError, type Phrase } from '../i18n/phrase';
 import { levelByteLength, mipChainSizes, type TextureFormat } from './formats';
 
-export class DDSError extends Error {
+/** A DDS file the lesson does not read; its phrase says what is wrong in the page's language (src/i18n/strings/files.ts), its message in English. */
+export class DDSError extends PhrasedError {
   override readonly name = 'DDSError';
 }
 
@@ -126,28 +129,28 @@ const DXGI_WRITE: Partial<Record<TextureFormat, [number, number]>> = {
 
 /** Parses a DDS file. Throws DDSError, with a message a student can act on, for anything else. */
 export function readDDS(bytes: Uint8Array): DDSImage {
-  if (!(bytes instanceof Uint8Array)) throw new DDSError('Not a DDS file: expected bytes.');
+  if (!(bytes instanceof Uint8Array)) throw new DDSError({ key: 'file.dds.notBytes' });
   if (bytes.byteLength < 4 + HEADER_SIZE) {
-    throw new DDSError(`Not a DDS file: ${bytes.byteLength} bytes is shorter than the 128-byte header.`);
+    throw new DDSError({ key: 'file.dds.short', vars: { bytes: bytes.byteLength } });
   }
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const u32 = (offset: number) => view.getUint32(offset, true);
-  if (u32(0) !== MAGIC) throw new DDSError('Not a DDS file: it does not start with "DDS ".');
-  if (u32(4) !== HEADER_SIZE) throw new DDSError(`Broken DDS header: header size is ${u32(4)}, not 124.`);
+  if (u32(0) !== MAGIC) throw new DDSError({ key: 'file.dds.magic' });
+  if (u32(4) !== HEADER_SIZE) throw new DDSError({ key: 'file.dds.headerSize', vars: { size: u32(4) } });
   const height = u32(12);
   const width = u32(16);
   const declaredMips = u32(28);
   if (u32(76) !== PIXEL_FORMAT_SIZE) {
-    throw new DDSError(`Broken DDS header: pixel-format size is ${u32(76)}, not 32.`);
+    throw new DDSError({ key: 'file.dds.pixelFormatSize', vars: { size: u32(76) } });
   }
   const pfFlags = u32(80);
   const pfFourCC = u32(84);
   const caps2 = u32(112);
   if (width < 1 || height < 1 || width > MAX_DDS_SIDE || height > MAX_DDS_SIDE) {
-    throw new DDSError(`Unsupported DDS size ${width}×${height}: each side must be 1 to ${MAX_DDS_SIDE}.`);
+    throw new DDSError({ key: 'file.dds.size', vars: { width, height, max: MAX_DDS_SIDE } });
   }
   if (caps2 & (DDSCAPS2_CUBEMAP | DDSCAPS2_VOLUME)) {
-    throw new DDSError('Unsupported DDS: cube maps and volume textures are not normal maps.');
+    throw new DDSError({ key: 'file.dds.cube' });
   }
 
   let offset = 4 + HEADER_SIZE;
@@ -157,7 +160,7 @@ export function readDDS(bytes: Uint8Array): DDSImage {
   if (pfFlags & DDPF_FOURCC) {
     if (pfFourCC === fourCC('DX10')) {
       if (bytes.byteLength < offset + DX10_HEADER_SIZE) {
-        throw new DDSError('Truncated DDS: the DX10 header is cut off.');
+        throw new DDSError({ key: 'file.dds.dx10Cut' });
       }
       const dxgi = u32(offset);
       const dimension = u32(offset + 4);
@@ -166,40 +169,41 @@ export function readDDS(bytes: Uint8Array): DDSImage {
       const known = DXGI_FORMATS[dxgi];
       if (!known) {
         const name = DXGI_NAMES[dxgi];
-        throw new DDSError(`Unsupported DDS format: DXGI format ${dxgi}${name ? ` (${name})` : ''}; the lesson reads RGBA8, BC1, BC3, BC4, BC5, BC7 and ASTC 4×4.`);
+        throw new DDSError({ key: 'file.dds.dxgi', vars: { format: name ? `${dxgi} (${name})` : dxgi } });
       }
       if (dimension !== DDS_DIMENSION_TEXTURE2D || miscFlag & DDS_RESOURCE_MISC_TEXTURECUBE) {
-        throw new DDSError('Unsupported DDS: only plain 2D textures are read.');
+        throw new DDSError({ key: 'file.dds.not2D' });
       }
-      if (arraySize > 1) throw new DDSError(`Unsupported DDS: a texture array of ${arraySize} layers.`);
+      if (arraySize > 1) throw new DDSError({ key: 'file.dds.array', vars: { layers: arraySize } });
       [format, srgb] = known;
       offset += DX10_HEADER_SIZE;
     } else {
       const known = LEGACY_FOURCC[pfFourCC];
       if (!known) {
         const hint = FOURCC_HINTS[fourCCText(pfFourCC)];
-        throw new DDSError(`Unsupported DDS compression "${fourCCText(pfFourCC)}"${hint ? ` (${hint})` : ''}; the lesson reads DXT1, DXT5, ATI1/BC4U, ATI2/BC5U and DX10 files.`);
+        const said: Phrase | string = hint ? { key: 'file.dds.fourCCHint', vars: { hint } } : '';
+        throw new DDSError({ key: 'file.dds.fourCC', vars: { fourCC: fourCCText(pfFourCC), hint: said } });
       }
       format = known;
     }
   } else if (pfFlags & (DDPF_RGB | DDPF_LUMINANCE | DDPF_ALPHA)) {
-    if (pfFlags & DDPF_YUV) throw new DDSError('Unsupported DDS pixel format: YUV.');
+    if (pfFlags & DDPF_YUV) throw new DDSError({ key: 'file.dds.yuv' });
     masked = readMaskLayout(pfFlags, u32(88), [u32(92), u32(96), u32(100), u32(104)]);
     format = 'rgba8';
   } else {
-    throw new DDSError(`Unsupported DDS pixel format (flags 0x${pfFlags.toString(16)}): neither compressed (FourCC) nor described by RGB, luminance or alpha bit masks.`);
+    throw new DDSError({ key: 'file.dds.pixelFormat', vars: { flags: pfFlags.toString(16) } });
   }
 
   const sizes = mipChainSizes(width, height);
   const levelCount = declaredMips === 0 ? 1 : declaredMips;
   if (levelCount > sizes.length) {
-    throw new DDSError(`Broken DDS: ${levelCount} mip levels declared, but ${width}×${height} has at most ${sizes.length}.`);
+    throw new DDSError({ key: 'file.dds.levels', vars: { levels: levelCount, width, height, most: sizes.length } });
   }
   const byteLength = (w: number, h: number) => (masked ? w * h * masked.bytesPerTexel : levelByteLength(format, w, h));
   let needed = offset;
   for (let i = 0; i < levelCount; i++) needed += byteLength(sizes[i][0], sizes[i][1]);
   if (needed > bytes.byteLength) {
-    throw new DDSError(`Truncated DDS: its header needs ${needed} bytes, the file has ${bytes.byteLength}.`);
+    throw new DDSError({ key: 'file.dds.truncated', vars: { needed, bytes: bytes.byteLength } });
   }
 
   const levels: DDSLevel[] = [];
@@ -214,11 +218,17 @@ export function readDDS(bytes: Uint8Array): DDSImage {
   return { format, width, height, levels, srgb };
 }
 
-/** What tools call the FourCCs the lesson does not read. */
-const FOURCC_HINTS: Record<string, string> = {
-  DXT2: 'premultiplied DXT3', DXT3: 'BC2, explicit 4-bit alpha', DXT4: 'premultiplied DXT5',
-  RXGB: 'DOOM 3\'s swizzled DXT5', ATC: 'Qualcomm ATC', ETC: 'ETC1; use KTX2 for ETC', ETC2: 'ETC2; use KTX2 for ETC',
-  UYVY: 'YUV video', YUY2: 'YUV video',
+/** What tools call the FourCCs the lesson does not read, in both languages. */
+const FOURCC_HINTS: Record<string, Entry> = {
+  DXT2: { es: 'DXT3 premultiplicado', en: 'premultiplied DXT3' },
+  DXT3: { es: 'BC2, alfa explícito de 4 bits', en: 'BC2, explicit 4-bit alpha' },
+  DXT4: { es: 'DXT5 premultiplicado', en: 'premultiplied DXT5' },
+  RXGB: { es: 'el DXT5 con los canales cambiados de DOOM 3', en: 'DOOM 3\'s swizzled DXT5' },
+  ATC: { es: 'Qualcomm ATC', en: 'Qualcomm ATC' },
+  ETC: { es: 'ETC1; para ETC usa KTX2', en: 'ETC1; use KTX2 for ETC' },
+  ETC2: { es: 'ETC2; para ETC usa KTX2', en: 'ETC2; use KTX2 for ETC' },
+  UYVY: { es: 'vídeo YUV', en: 'YUV video' },
+  YUY2: { es: 'vídeo YUV', en: 'YUV video' },
 };
 
 /** An uncompressed layout: per channel R, G, B, A its shift and bit width (width 0: absent). */
@@ -234,7 +244,7 @@ interface MaskLayout {
 /** Validates the bit masks of an uncompressed pixel format. Throws DDSError naming what is wrong. */
 function readMaskLayout(flags: number, bitCount: number, masks: number[]): MaskLayout {
   if (![8, 16, 24, 32].includes(bitCount)) {
-    throw new DDSError(`Unsupported DDS pixel format: ${bitCount} bits per texel (8, 16, 24 or 32 are read).`);
+    throw new DDSError({ key: 'file.dds.bitCount', vars: { bits: bitCount } });
   }
   const luminance = (flags & DDPF_LUMINANCE) !== 0;
   const hasColour = (flags & (DDPF_RGB | DDPF_LUMINANCE)) !== 0;
@@ -246,17 +256,17 @@ function readMaskLayout(flags: number, bitCount: number, masks: number[]): MaskL
   for (let c = 0; c < 4; c++) {
     const mask = use[c] ? masks[c] >>> 0 : 0;
     if (mask === 0) {
-      if (use[c] && c < 3) throw new DDSError(`Broken DDS pixel format: the ${'RGB'[c]} mask is empty.`);
+      if (use[c] && c < 3) throw new DDSError({ key: 'file.dds.emptyMask', vars: { channel: 'RGB'[c] } });
       shifts.push(0); widths.push(0);
       continue;
     }
-    if (mask > limit) throw new DDSError(`Broken DDS pixel format: mask 0x${mask.toString(16)} does not fit in ${bitCount} bits.`);
+    if (mask > limit) throw new DDSError({ key: 'file.dds.maskTooWide', vars: { mask: mask.toString(16), bits: bitCount } });
     let shift = 0;
     while (((mask >>> shift) & 1) === 0) shift++;
     let width = 0;
     while (shift + width < 32 && ((mask >>> (shift + width)) & 1) === 1) width++;
-    if (shift + width < 32 && mask >>> (shift + width) !== 0) throw new DDSError(`Broken DDS pixel format: mask 0x${mask.toString(16)} is not one run of bits.`);
-    if ((seen & mask) !== 0) throw new DDSError('Broken DDS pixel format: two channel masks overlap.');
+    if (shift + width < 32 && mask >>> (shift + width) !== 0) throw new DDSError({ key: 'file.dds.maskRuns', vars: { mask: mask.toString(16) } });
+    if ((seen & mask) !== 0) throw new DDSError({ key: 'file.dds.masksOverlap' });
     seen |= mask;
     shifts.push(shift); widths.push(width);
   }
@@ -296,22 +306,25 @@ export interface WriteDDSOptions {
   uncompressedOrder?: 'rgba' | 'bgra';
 }
 
-/** Serialises an image as DDS. BC5 is written as legacy "ATI2" unless `dx10` asks for BC5_UNORM. */
+/**
+ * Serialises an image as DDS. BC5 is written as legacy "ATI2" unless `dx10` asks for BC5_UNORM.
+ * Its errors are a programmer's slip (the encoders hand over whole mip chains), in English only.
+ */
 export function writeDDS(image: DDSImage, options: WriteDDSOptions = {}): Uint8Array {
   const { format, width, height, levels } = image;
   const sizes = mipChainSizes(width, height);
   if (levels.length < 1 || levels.length > sizes.length) {
-    throw new DDSError(`Cannot write ${levels.length} mip levels for a ${width}×${height} texture.`);
+    throw new DDSError(asIs(`Cannot write ${levels.length} mip levels for a ${width}×${height} texture.`));
   }
   levels.forEach((level, i) => {
     const expected = levelByteLength(format, sizes[i][0], sizes[i][1]);
     if (level.width !== sizes[i][0] || level.height !== sizes[i][1] || level.data.byteLength !== expected) {
-      throw new DDSError(`Mip level ${i} should be ${sizes[i][0]}×${sizes[i][1]} in ${expected} bytes.`);
+      throw new DDSError(asIs(`Mip level ${i} should be ${sizes[i][0]}×${sizes[i][1]} in ${expected} bytes.`));
     }
   });
   const dxgi = DXGI_WRITE[format];
   if (!dxgi) {
-    throw new DDSError(`${format} has no DDS code that tools agree on; write it as KTX2 instead.`);
+    throw new DDSError(asIs(`${format} has no DDS code that tools agree on; write it as KTX2 instead.`));
   }
   const dx10 = options.dx10 ?? (image.srgb || LEGACY_WRITE[format] === undefined);
   const headerBytes = 4 + HEADER_SIZE + (dx10 ? DX10_HEADER_SIZE : 0);

@@ -3,10 +3,11 @@ import { decodeBC1 } from './bc1';
 import { decodeBC3, decodeBC4, decodeBC5 } from './bc4';
 import { decodeEACR11, decodeEACRG11 } from './eac';
 import { decodeETC2 } from './etc2';
+import { PhrasedError } from '../i18n/phrase';
 import type { TextureFormat } from './formats';
 
 /** A format the lesson reads and uploads compressed, but cannot decode on the CPU (BC7, ASTC). */
-export class NoCPUDecoderError extends Error {
+export class NoCPUDecoderError extends PhrasedError {
   override readonly name = 'NoCPUDecoderError';
 }
 
@@ -36,6 +37,6 @@ export function decodeToRGBA8(format: TextureFormat, width: number, height: numb
     case 'rgba8': return data;
     case 'bc7':
     case 'astc-4x4':
-      throw new NoCPUDecoderError(`${GPU_ONLY[format]} has no decoder on the CPU here: it can only be shown where the GPU samples it.`);
+      throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: GPU_ONLY[format]! } });
   }
 }

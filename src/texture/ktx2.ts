@@ -22,10 +22,12 @@ import {
   KHR_SUPERCOMPRESSION_NONE, createDefaultContainer, read, write,
   type KTX2BasicFormatSample, type KTX2Container, type KTX2DataFormatDescriptorBasicFormat,
 } from 'ktx-parse';
+import { asIs, PhrasedError, type Phrase } from '../i18n/phrase';
 import type { DDSImage, DDSLevel } from './dds';
 import { levelByteLength, mipChainSizes, type TextureFormat } from './formats';
 
-export class KTX2Error extends Error {
+/** A KTX2 file the lesson does not read; its phrase says what is wrong in the page's language (src/i18n/strings/files.ts), its message in English. */
+export class KTX2Error extends PhrasedError {
   override readonly name = 'KTX2Error';
 }
 
@@ -77,9 +79,9 @@ const VK_WRITE: Record<TextureFormat, [number, number]> = {
 
 /** Reads a KTX2 file into the lesson's image (the same shape readDDS returns). Throws KTX2Error. */
 export function readKTX2(bytes: Uint8Array): DDSImage {
-  if (!(bytes instanceof Uint8Array)) throw new KTX2Error('Not a KTX2 file: expected bytes.');
+  if (!(bytes instanceof Uint8Array)) throw new KTX2Error({ key: 'file.ktx2.notBytes' });
   if (bytes.byteLength < HEADER_END || IDENTIFIER.some((b, i) => bytes[i] !== b)) {
-    throw new KTX2Error(bytes.byteLength < 12 ? `Not a KTX2 file: ${bytes.byteLength} bytes is shorter than its identifier.` : 'Not a KTX2 file: it does not start with the KTX 2.0 identifier.');
+    throw new KTX2Error(bytes.byteLength < 12 ? { key: 'file.ktx2.short', vars: { bytes: bytes.byteLength } } : { key: 'file.ktx2.identifier' });
   }
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const u32 = (offset: number) => view.getUint32(offset, true);
@@ -91,35 +93,36 @@ export function readKTX2(bytes: Uint8Array): DDSImage {
   const converted = VK_CONVERTED[vkFormat];
   if (!known && !converted) {
     const name = VK_NAMES[vkFormat];
-    throw new KTX2Error(`Unsupported KTX2 format: vkFormat ${vkFormat}${name ? ` (${name})` : ''}; the lesson reads RGBA8/RGB8/RG8/R8, BC1, BC3, BC4, BC5, BC7, ETC2 RGB, EAC R11/RG11 and ASTC 4×4.`);
+    throw new KTX2Error({ key: 'file.ktx2.format', vars: { format: name ? `${vkFormat} (${name})` : vkFormat } });
   }
   if (scheme !== KHR_SUPERCOMPRESSION_NONE) {
-    throw new KTX2Error(`Unsupported KTX2: its levels are supercompressed with ${SUPERCOMPRESSION_NAMES[scheme] ?? `scheme ${scheme}`}; save it without supercompression.`);
+    const named: Phrase | string = SUPERCOMPRESSION_NAMES[scheme] ?? { key: 'file.ktx2.scheme', vars: { scheme } };
+    throw new KTX2Error({ key: 'file.ktx2.supercompressed', vars: { scheme: named } });
   }
   if (width < 1 || height < 1 || width > MAX_KTX2_SIDE || height > MAX_KTX2_SIDE) {
-    throw new KTX2Error(`Unsupported KTX2 size ${width}×${height}: each side must be 1 to ${MAX_KTX2_SIDE} (1D textures are not normal maps).`);
+    throw new KTX2Error({ key: 'file.ktx2.size', vars: { width, height, max: MAX_KTX2_SIDE } });
   }
-  if (depth > 0) throw new KTX2Error('Unsupported KTX2: a 3D texture is not a normal map.');
-  if (faces !== 1) throw new KTX2Error(faces === 6 ? 'Unsupported KTX2: cube maps are not normal maps.' : `Broken KTX2 header: faceCount is ${faces}.`);
-  if (layers > 1) throw new KTX2Error(`Unsupported KTX2: a texture array of ${layers} layers.`);
+  if (depth > 0) throw new KTX2Error({ key: 'file.ktx2.volume' });
+  if (faces !== 1) throw new KTX2Error(faces === 6 ? { key: 'file.ktx2.cube' } : { key: 'file.ktx2.faces', vars: { faces } });
+  if (layers > 1) throw new KTX2Error({ key: 'file.ktx2.array', vars: { layers } });
   const sizes = mipChainSizes(width, height);
   if (declaredLevels === 0 && vkFormat !== 37 && vkFormat !== 43 && !converted) {
-    throw new KTX2Error('Broken KTX2: levelCount 0 (mips made by the loader) is not allowed for a block-compressed format.');
+    throw new KTX2Error({ key: 'file.ktx2.noLevels' });
   }
   const levelCount = Math.max(1, declaredLevels);
   if (levelCount > sizes.length) {
-    throw new KTX2Error(`Broken KTX2: ${levelCount} mip levels declared, but ${width}×${height} has at most ${sizes.length}.`);
+    throw new KTX2Error({ key: 'file.ktx2.levels', vars: { levels: levelCount, width, height, most: sizes.length } });
   }
   const indexEnd = HEADER_END + 24 * levelCount;
-  if (indexEnd > bytes.byteLength) throw new KTX2Error('Truncated KTX2: the level index is cut off.');
+  if (indexEnd > bytes.byteLength) throw new KTX2Error({ key: 'file.ktx2.indexCut' });
   const [dfdOffset, dfdLength, kvdOffset, kvdLength] = [48, 52, 56, 60].map(u32);
-  const region = (what: string, offset: number, length: number) => {
-    if (offset + length > bytes.byteLength) throw new KTX2Error(`Truncated KTX2: its ${what} (bytes ${offset}–${offset + length}) lies past the end of the ${bytes.byteLength}-byte file.`);
+  const region = (part: Phrase, offset: number, length: number) => {
+    if (offset + length > bytes.byteLength) throw new KTX2Error({ key: 'file.ktx2.region', vars: { part, from: offset, to: offset + length, bytes: bytes.byteLength } });
   };
-  if (dfdLength < 28 + 16) throw new KTX2Error('Broken KTX2: the Data Format Descriptor is missing or too short.');
-  region('Data Format Descriptor', dfdOffset, dfdLength);
-  region('key/value data', kvdOffset, kvdLength);
-  if (u64(64) !== 0 || u64(72) !== 0) region('supercompression data', u64(64), u64(72));
+  if (dfdLength < 28 + 16) throw new KTX2Error({ key: 'file.ktx2.dfdShort' });
+  region({ key: 'file.ktx2.part.dfd' }, dfdOffset, dfdLength);
+  region({ key: 'file.ktx2.part.keyValue' }, kvdOffset, kvdLength);
+  if (u64(64) !== 0 || u64(72) !== 0) region({ key: 'file.ktx2.part.supercompression' }, u64(64), u64(72));
 
   const levels: DDSLevel[] = [];
   for (let i = 0; i < levelCount; i++) {
@@ -127,9 +130,9 @@ export function readKTX2(bytes: Uint8Array): DDSImage {
     const offset = u64(HEADER_END + 24 * i);
     const length = u64(HEADER_END + 24 * i + 8);
     const expected = converted ? w * h * converted.size : levelByteLength(known[0], w, h);
-    if (length !== expected) throw new KTX2Error(`Broken KTX2: mip level ${i} (${w}×${h}) holds ${length} bytes, its format needs ${expected}.`);
-    if (u64(HEADER_END + 24 * i + 16) !== length) throw new KTX2Error(`Broken KTX2: mip level ${i}'s uncompressed length disagrees with its length.`);
-    region(`mip level ${i}`, offset, length);
+    if (length !== expected) throw new KTX2Error({ key: 'file.ktx2.levelLength', vars: { level: i, width: w, height: h, length, expected } });
+    if (u64(HEADER_END + 24 * i + 16) !== length) throw new KTX2Error({ key: 'file.ktx2.levelUncompressed', vars: { level: i } });
+    region({ key: 'file.ktx2.part.level', vars: { level: i } }, offset, length);
     levels.push({ width: w, height: h, data: bytes.subarray(offset, offset + length) });
   }
 
@@ -138,15 +141,15 @@ export function readKTX2(bytes: Uint8Array): DDSImage {
   try {
     container = read(bytes);
   } catch (error) {
-    throw new KTX2Error(`Broken KTX2: ${error instanceof Error ? error.message : String(error)}`);
+    throw new KTX2Error({ key: 'file.ktx2.parse', vars: { reason: error instanceof Error ? error.message : String(error) } });
   }
   const orientation = container.keyValue.KTXorientation;
   if (typeof orientation === 'string' && orientation.length >= 2 && orientation[1] !== 'd') {
-    throw new KTX2Error(`Unsupported KTX2: KTXorientation "${orientation}" stores the bottom row first; the lesson reads files stored top row first ("rd").`);
+    throw new KTX2Error({ key: 'file.ktx2.orientation', vars: { orientation } });
   }
   const dfd = container.dataFormatDescriptor[0];
   if (dfd && dfd.descriptorType === KHR_DF_KHR_DESCRIPTORTYPE_BASICFORMAT && dfd.colorModel !== 0 && dfd.colorModel !== expectedModel(vkFormat)) {
-    throw new KTX2Error(`Broken KTX2: its Data Format Descriptor says colour model ${dfd.colorModel}, vkFormat ${vkFormat} means ${expectedModel(vkFormat)}.`);
+    throw new KTX2Error({ key: 'file.ktx2.model', vars: { model: dfd.colorModel, format: vkFormat, expected: expectedModel(vkFormat) } });
   }
 
   if (converted) {
@@ -220,16 +223,16 @@ export function writeKTX2(image: DDSImage): Uint8Array {
   const { format, width, height, levels } = image;
   const sizes = mipChainSizes(width, height);
   if (levels.length < 1 || levels.length > sizes.length) {
-    throw new KTX2Error(`Cannot write ${levels.length} mip levels for a ${width}×${height} texture.`);
+    throw new KTX2Error(asIs(`Cannot write ${levels.length} mip levels for a ${width}×${height} texture.`));
   }
   levels.forEach((level, i) => {
     const expected = levelByteLength(format, sizes[i][0], sizes[i][1]);
     if (level.width !== sizes[i][0] || level.height !== sizes[i][1] || level.data.byteLength !== expected) {
-      throw new KTX2Error(`Mip level ${i} should be ${sizes[i][0]}×${sizes[i][1]} in ${expected} bytes.`);
+      throw new KTX2Error(asIs(`Mip level ${i} should be ${sizes[i][0]}×${sizes[i][1]} in ${expected} bytes.`));
     }
   });
   const srgb = image.srgb && VK_WRITE[format][1] !== VK_WRITE[format][0];
-  if (image.srgb && !srgb) throw new KTX2Error(`${format} has no sRGB variant.`);
+  if (image.srgb && !srgb) throw new KTX2Error(asIs(`${format} has no sRGB variant.`));
   const container = createDefaultContainer();
   container.vkFormat = VK_WRITE[format][srgb ? 1 : 0] as KTX2Container['vkFormat'];
   container.typeSize = 1;

@@ -5,13 +5,14 @@
  */
 import { ASTCFileError, isASTCFile, readASTCFile } from './astc-file';
 import { DDSError, readDDS, writeDDS, type DDSImage } from './dds';
+import { PhrasedError } from '../i18n/phrase';
 import type { TextureFormat } from './formats';
 import { KTX2Error, readKTX2, writeKTX2 } from './ktx2';
 
 export type TextureContainer = 'dds' | 'ktx2';
 
-/** Neither container, or too short to tell. */
-export class TextureFileError extends Error {
+/** Neither container, or too short to tell; its phrase says so in the page's language. */
+export class TextureFileError extends PhrasedError {
   override readonly name = 'TextureFileError';
 }
 
@@ -29,9 +30,9 @@ export function readTextureFile(bytes: Uint8Array): DDSImage {
   if (container === 'ktx2') return readKTX2(bytes);
   if (isASTCFile(bytes)) return readASTCFile(bytes);
   if (bytes.byteLength >= 12 && bytes[0] === 0xab && bytes[1] === 0x4b && bytes[2] === 0x54 && bytes[3] === 0x58 && bytes[5] === 0x31) {
-    throw new TextureFileError('A KTX 1 file: the lesson reads KTX 2 (re-save it with `ktx create` or toktx) and DDS.');
+    throw new TextureFileError({ key: 'file.ktx1' });
   }
-  throw new TextureFileError('Not a texture file the lesson reads: it starts with none of "DDS ", the KTX 2.0 identifier or the .astc magic.');
+  throw new TextureFileError({ key: 'file.unknown' });
 }
 
 /** DDS has no code for ETC2, EAC or ASTC that tools agree on: those go in KTX2. */

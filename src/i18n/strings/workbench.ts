@@ -80,16 +80,4 @@ export const workbench: Section = {
   },
   'workbench.outOfTurn': { es: 'El codificador ha respondido fuera de turno.', en: 'The encoder answered out of turn.' },
   'workbench.noMap': { es: 'No hay ningún mapa cargado.', en: 'No map is loaded.' },
-  'file.notImage': {
-    es: 'Este archivo no es una imagen que el navegador sepa decodificar (se espera PNG o JPEG).',
-    en: 'This file is not an image the browser can decode (PNG or JPEG expected).',
-  },
-  'file.imageTooBig': {
-    es: 'La imagen mide {width}×{height}; el banco admite hasta {max}×{max}.',
-    en: 'The image is {width}×{height}; the workbench takes up to {max}×{max}.',
-  },
-  'file.noPixels': {
-    es: 'Este navegador no puede leer los píxeles de una imagen en un Worker.',
-    en: 'This browser cannot read image pixels in a Worker.',
-  },
 };
