@@ -236,6 +236,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
 /** The file input and dropping a file on the cube both bring a map. */
 function bindMapInputs(canvas: HTMLCanvasElement, bring: (file: File) => void): void {
   const fileInput = byId('map-file', HTMLInputElement);
+  byId('map-file-choose', HTMLButtonElement).addEventListener('click', () => fileInput.click());
   fileInput.addEventListener('change', () => {
     const file = fileInput.files?.[0];
     if (file) bring(file);

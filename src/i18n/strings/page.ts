@@ -36,8 +36,8 @@ export const page: Section = {
     es: 'Este navegador no puede darle a la página un contexto WebGL2, que la lección necesita. Por eso aquí no se dibuja nada; el texto de la lección y el editor siguen funcionando. Prueba con un navegador actual o activa su aceleración por hardware.',
     en: 'This browser cannot give the page a WebGL2 context, which the lesson needs. So nothing is drawn here; the lesson’s text and the editor still work. Try a current browser, or turn on its hardware acceleration.',
   },
-  'page.meshFailed': { es: 'No se pudo construir la malla «{mesh}»: {reason}', en: 'The mesh “{mesh}” could not be built: {reason}' },
-  'page.mapFailed': { es: 'No se pudo cargar el mapa «{map}»: {reason}', en: 'The map “{map}” could not be loaded: {reason}' },
+  'page.meshFailed': { es: 'No se ha podido construir la malla «{mesh}»: {reason}', en: 'The mesh “{mesh}” could not be built: {reason}' },
+  'page.mapFailed': { es: 'No se ha podido cargar el mapa «{map}»: {reason}', en: 'The map “{map}” could not be loaded: {reason}' },
   'page.assetFailed': { es: 'No se ha podido cargar {name} (HTTP {status}).', en: 'Could not load {name} (HTTP {status}).' },
   'page.assetNoPixels': { es: 'Este navegador no puede leer los píxeles de {name}.', en: 'This browser cannot read the pixels of {name}.' },
   'page.newVersion': {
