@@ -5,11 +5,10 @@
  */
 import { readFigures } from '../assets/figures';
 import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
-import { decodeShare, ShareError } from '../editor/share';
 import { ContextUnavailableError } from '../gl/context';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
 import { language, LANGUAGES, onLanguage, setLanguage, type Language } from '../i18n/i18n';
-import { phraseOf } from '../i18n/phrase';
+import { phraseOf, type Phrase } from '../i18n/phrase';
 import { DEFAULT_STEP, languageFrom, stepById } from '../lesson/steps';
 import { MeshLibrary } from '../scene/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
@@ -55,7 +54,10 @@ function startLanguage(): void {
 }
 
 /** The state a link asks for, with what it asked for that could not be had. */
-function fromLink(status: PageStatus): { scene: Scene; step: ReturnType<typeof stepById> & object; sharedText: string | null; shareProblem: ShareError | null } {
+/** src/editor/share.ts, loaded only for a link that carries a shader (it brings fflate). */
+type ShareModule = typeof import('../editor/share');
+
+function fromLink(status: PageStatus, share: ShareModule | 'unavailable' | null): { scene: Scene; step: ReturnType<typeof stepById> & object; sharedText: string | null; shareProblem: Phrase | null } {
   const parsed = parseViewQuery(location.search);
   for (const phrase of parsed.problems) status.add({ kind: 'warning', phrase });
   const step = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
@@ -71,20 +73,29 @@ function fromLink(status: PageStatus): { scene: Scene; step: ReturnType<typeof s
     maps: parsed.given.maps ? parsed.maps : { ...step.maps },
   };
   let sharedText: string | null = null;
-  let shareProblem: ShareError | null = null;
-  try {
-    sharedText = decodeShare(location.hash);
-  } catch (error) {
-    shareProblem = error instanceof ShareError ? error : new ShareError({ key: 'editor.share.unreadable' });
+  let shareProblem: Phrase | null = null;
+  if (share === 'unavailable') shareProblem = { key: 'editor.share.unreadable' };
+  else if (share) {
+    try {
+      sharedText = share.decodeShare(location.hash);
+    } catch (error) {
+      shareProblem = error instanceof share.ShareError ? error.phrase : { key: 'editor.share.unreadable' };
+    }
   }
   return { scene, step, sharedText, shareProblem };
 }
 
+/** Starts the page; a link with a hash waits for the module that reads shared shaders (fflate's inflate) first. */
 export function startLesson(): void {
+  if (!location.hash.replace(/^#/, '')) return startWith(null);
+  import('../editor/share').then(startWith, () => startWith('unavailable'));
+}
+
+function startWith(share: ShareModule | 'unavailable' | null): void {
   startLanguage();
   const store = new Store(defaultScene());
   const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
-  const link = fromLink(status);
+  const link = fromLink(status, share);
   store.setScene(link.scene);
   // The first picture's files are asked for before anything else is built.
   const first = openFirstMap(store);
@@ -99,7 +110,7 @@ export function startLesson(): void {
       return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: step.shader }) ?? 'context-lost';
     },
   });
-  if (link.shareProblem) lesson.addNote({ kind: 'warning', phrase: { key: 'lesson.sharedProblem', vars: { problem: link.shareProblem.phrase } } });
+  if (link.shareProblem) lesson.addNote({ kind: 'warning', phrase: { key: 'lesson.sharedProblem', vars: { problem: link.shareProblem } } });
   const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: language() }));
   onLanguage(() => url.now()); // the link keeps the language
   const editor = new EditorLoader(lesson);

@@ -4,7 +4,6 @@
  * download). Every edit is saved before it is compiled; compiling waits for a pause in typing
  * (about 150 ms) unless Ctrl/Cmd + Enter asks for it now.
  */
-import { encodeShare, ShareError } from '../editor/share';
 import { loadStepText, saveStepText } from '../editor/storage';
 import type { ShaderEditor, ShaderEditorOptions } from '../editor/editor';
 import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
@@ -176,9 +175,12 @@ export class LessonPanel {
   }
 
   private async share(): Promise<void> {
+    const text = this.text;
+    // fflate's deflate comes with the first share, not with the page.
+    const { encodeShare, ShareError } = await import('../editor/share');
     let hash: string;
     try {
-      hash = encodeShare(this.text);
+      hash = encodeShare(text);
     } catch (error) {
       if (error instanceof ShareError) this.addNote({ kind: 'warning', phrase: error.phrase });
       return;
