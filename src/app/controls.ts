@@ -4,10 +4,11 @@
  * cost-panel point may change them too).
  */
 import { BUILT_IN_MAPS, type BuiltInMapId } from '../assets/manifest';
-import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, type EffectName, type View } from '../scene/scene';
+import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, planDifference, type EffectName, type View } from '../scene/scene';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 import { byId } from '../ui/dom';
+import { attachDifferenceControls } from '../ui/difference-legend';
 import { attachOrbit } from '../ui/orbit';
 import { attachDivider } from '../ui/split-view';
 import type { Store } from './store';
@@ -38,6 +39,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
     select.replaceChildren(...options);
   }
 
+  const difference = attachDifferenceControls((differenceScale) => store.update((scene) => ({ ...scene, differenceScale })));
   const setView = (view: View) => store.update((scene) => ({ ...scene, view }));
   const divider = attachDivider({
     divider: byId('divider', HTMLDivElement),
@@ -64,6 +66,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
     azimuthValue.textContent = azimuth.value;
     elevationValue.textContent = elevation.value;
     divider.show(passes.length > 1 ? passes[0].to : null);
+    difference.show({ on: scene.effects.differenceView, possible: planDifference(scene) !== null, scale: scene.differenceScale });
   };
   store.subscribe(show);
 

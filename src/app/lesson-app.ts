@@ -8,16 +8,17 @@ import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
 import { decodeShare, ShareError } from '../editor/share';
 import { ContextUnavailableError } from '../gl/context';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
-import { DEFAULT_STEP, languageFrom, LANGUAGES, stepById, type Language } from '../lesson/steps';
+import { DEFAULT_STEP, languageFrom, LANGUAGES, openingOf, stepById, type Language } from '../lesson/steps';
+import { setLanguage, t } from '../i18n/i18n';
 import { MeshLibrary } from '../scene/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
-import { defaultScene, type Scene } from '../scene/scene';
+import { defaultScene, planDifference, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
 import { LessonPanel } from '../ui/lesson-panel';
 import { Loupe } from '../ui/loupe';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
-import { parseViewQuery } from '../ui/url-state';
+import { openedBy, parseViewQuery } from '../ui/url-state';
 import { renderLegend } from '../ui/workbench-panel';
 import { EncoderClient } from '../workbench/encoder-client';
 import { MapSet } from '../workbench/map-set';
@@ -36,16 +37,8 @@ function fromLink(status: PageStatus): { scene: Scene; step: ReturnType<typeof s
   const step = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
   if (parsed.step !== null && !stepById(parsed.step)) status.add({ kind: 'warning', text: 'Ignored step: not a step of the lesson.' });
   const language = LANGUAGES.includes(parsed.language as Language) ? (parsed.language as Language) : languageFrom(navigator.languages ?? [navigator.language]);
-  const scene: Scene = {
-    ...defaultScene(),
-    mesh: parsed.mesh,
-    map: parsed.map,
-    shininess: parsed.shininess,
-    view: parsed.view,
-    // A step brings its own effects and maps unless the link names them.
-    effects: parsed.given.effects ? parsed.effects : { ...parsed.effects, ...step.effects, mistake: false },
-    maps: parsed.given.maps ? parsed.maps : { ...step.maps },
-  };
+  // A step opens on its own view (camera, light, map, effects, maps) except what the link names.
+  const scene: Scene = { ...defaultScene(), mesh: parsed.mesh, differenceScale: parsed.differenceScale, ...openedBy(parsed, openingOf(step)) };
   let sharedText: string | null = null;
   let shareProblem: string | null = null;
   try {
@@ -60,6 +53,7 @@ export function startLesson(): void {
   const store = new Store(defaultScene());
   const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
   const link = fromLink(status);
+  setLanguage(link.language);
   store.setScene(link.scene);
   /** The renderer once it exists; 'none' when this browser has no WebGL2. */
   let renderer: Renderer | 'none' | null = null;
@@ -67,8 +61,12 @@ export function startLesson(): void {
     step: link.step,
     language: link.language,
     sharedText: link.sharedText,
-    onStep: (step) => store.update((scene) => ({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps }, variant: undefined })),
-    onLanguage: () => url.now(),
+    // The step's opening view; the overlay and the normal transform stay as the student left them.
+    onStep: (step) => store.update((scene) => ({ ...scene, ...openingOf(step), effects: { ...scene.effects, ...step.effects, mistake: false }, variant: undefined })),
+    onLanguage: (language) => {
+      setLanguage(language);
+      url.now();
+    },
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
       return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: step.shader }) ?? 'context-lost';
@@ -190,11 +188,14 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     sides: () => {
       const formats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
       const sides = formats.length > 1 ? ['Left', 'Right'] : [''];
-      return formats.map((format, i) => ({ format, label: `${sides[i] ? `${sides[i]}: ` : ''}${NORMAL_FORMATS[format].label}` }));
+      const label = (format: NormalFormat, i: number) => `${sides[i] ? `${sides[i]}: ` : ''}${NORMAL_FORMATS[format].label}`;
+      // With the difference view on, the loupe magnifies the difference, as the canvas shows it.
+      const difference = planDifference(store.scene) !== null;
+      return formats.map((format, i) => ({ format, label: difference ? t('views.loupe.difference', { label: label(format, i), k: store.scene.differenceScale }) : label(format, i) }));
     },
     read: (format, rect) => {
       try {
-        return renderer.readRegion(rect, { maps: { left: format, right: null, divider: 0.5 } });
+        return renderer.readRegion(rect, { maps: { left: format, right: null, divider: 0.5 }, differenceView: true });
       } catch {
         return null; // a map still on its way: the next frame brings the loupe up to date
       }

@@ -3,7 +3,7 @@
  * change settles, with history.replaceState (no history entry per drag); the hash (a shared
  * shader) is kept.
  */
-import { DEFAULT_STEP, type Language, type Step } from '../lesson/steps';
+import { DEFAULT_STEP, openingOf, type Language, type Step } from '../lesson/steps';
 import { formatLink } from '../ui/url-state';
 import type { Store } from './store';
 
@@ -14,7 +14,7 @@ export function syncUrl(store: Store, lesson: () => { step: Step; language: Lang
   const write = () => {
     const { step, language } = lesson();
     const { scene } = store.state;
-    const query = formatLink({ ...scene, mesh: scene.mesh, step: step.id, defaultStep: DEFAULT_STEP, language });
+    const query = formatLink({ ...scene, mesh: scene.mesh, step: step.id, defaultStep: DEFAULT_STEP, language, opening: openingOf(step) });
     history.replaceState(null, '', `${location.pathname}${query}${location.hash}`);
   };
   const later = () => {

@@ -5,7 +5,7 @@
  * pictures, the work line and its messages). A working state shows only while its work runs;
  * when it ends, is cancelled or fails, the messages say so once.
  */
-import type { Pass } from '../scene/scene';
+import { planDifference, REFERENCE_FORMAT, type Pass } from '../scene/scene';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
 import { byId, showMessages } from '../ui/dom';
 import type { Message } from '../ui/messages';
@@ -69,6 +69,8 @@ export class Workbench {
   /** What is on screen is asked for: the variants the passes draw, at the current effort. */
   requestShown(set: MapSet, passes: readonly Pass[] = this.options.store.state.passes): void {
     for (const pass of passes) if (pass.format) set.request(pass.format);
+    // The difference view compares every side with the uncompressed map: that one is on screen too.
+    if (planDifference(this.options.store.scene)) set.request(REFERENCE_FORMAT);
   }
 
   /** Reads, encodes and then shows a map someone brought; the maps on screen stay until it is ready. */
@@ -145,6 +147,7 @@ export class Workbench {
   /** A map someone brought replaces the current one once both sides' formats are made. */
   private adoptIfReady(set: MapSet): void {
     const wanted = this.options.store.state.passes.map((pass) => pass.format).filter((f): f is NormalFormat => f !== null);
+    if (planDifference(this.options.store.scene)) wanted.push(REFERENCE_FORMAT);
     if (wanted.some((format) => set.failure(format))) {
       this.incoming = null;
       this.note({ kind: 'error', text: `${set.name} could not be encoded; the previous maps stay.` });

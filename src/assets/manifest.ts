@@ -17,7 +17,7 @@
  * gives exactly the bytes a shipped file would hold, in milliseconds once the normals are made.
  * Its figures and error picture are shipped like every other format's.
  */
-import type { Language } from '../lesson/steps';
+import type { Language } from '../i18n/i18n';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
 import { defaultContainer, type TextureContainer } from '../texture/texture-file';
 

@@ -1,8 +1,9 @@
 /**
  * The lesson's guided path: from the colour texel alone to the extra objective. Each step has
- * its own fragment shader (loaded in the editor), the scene effects it needs, and, where it
- * teaches a mistake, a "show me the mistake" toggle (the SHOW_MISTAKE define). Texts in the
- * course's language (Spanish) and in English.
+ * its own fragment shader (loaded in the editor), the view it opens on (camera, light, built-in
+ * map, effects: what shows its point, unless the link names them), and, where it teaches a
+ * mistake, a "show me the mistake" toggle (the SHOW_MISTAKE define). Texts in the course's
+ * language (Spanish) and in English.
  */
 import step1 from '../../shaders/steps/1-colour.frag?raw';
 import step2 from '../../shaders/steps/2-diffuse.frag?raw';
@@ -10,10 +11,11 @@ import step3 from '../../shaders/steps/3-no-tbn.frag?raw';
 import step4 from '../../shaders/steps/4-tbn.frag?raw';
 import step5 from '../../shaders/steps/5-normalize.frag?raw';
 import step6 from '../../shaders/steps/6-z-stripped.frag?raw';
+import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
+import { num, type Language } from '../i18n/i18n';
 import { CUBE_FRAGMENT } from '../shader/lesson-shaders';
-import type { Effects, MapChoice } from '../scene/scene';
+import { DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_VIEW, type Effects, type MapChoice, type View } from '../scene/scene';
 
-import type { Language } from '../i18n/i18n';
 export { LANGUAGES, type Language } from '../i18n/i18n';
 
 interface StepText {
@@ -31,12 +33,53 @@ export interface Step {
   /** The effects the step sets; the overlay and the normal transform stay as the student left them. */
   effects: Omit<Effects, 'mistake' | 'overlay' | 'normalMatrix'>;
   maps: MapChoice;
+  /** The camera and the light it opens on. */
+  view: View;
+  /** The built-in map it opens on. */
+  map: BuiltInMapId;
+  /** The highlight's exponent it opens on (it matters where the step's effects have the highlight on). */
+  shininess: number;
   hasMistake: boolean;
   text: Record<Language, StepText>;
 }
 
 const single = (left: MapChoice['left'] = 'bc1'): MapChoice => ({ left, right: null, divider: 0.5 });
-const lit = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, specular: false, lightingOnly: false };
+const lit = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, specular: false, lightingOnly: false, differenceView: false };
+/** Light from high on the left: the three faces in sight get clearly different N·L (0.22, 0.60, 0.77 for +Z, −X, +Y). */
+const HIGH_LEFT_LIGHT = { lightAzimuth: -70, lightElevation: 50 };
+
+/**
+ * The shipped figures step 6 quotes (public/assets/tiles-figures.json, made by `npm run assets`):
+ * the panels-and-rivets map's mean angular error (degrees) of DXT1 and of Z-stripped DXT1, by how
+ * far the source normal leans from the surface's, and over the whole map. Bands are given to 2
+ * decimals, the worst texel to 1; tests/unit/step-figures.test.ts checks every figure and every
+ * "wins"/"loses" against the file, so the text cannot drift from the numbers.
+ */
+export const Z_STRIPPING_FIGURES = {
+  map: 'tiles',
+  wins: [{ from: 0, to: 15, bc1: 0.84, stripped: 0.83 }, { from: 15, to: 30, bc1: 6.61, stripped: 6.32 }],
+  loses: [{ from: 30, to: 45, bc1: 3.73, stripped: 4.0 }, { from: 45, to: 60, bc1: 1.82, stripped: 2.14 }],
+  mean: { bc1: 1.16, stripped: 1.18 },
+  max: { bc1: 43.0, stripped: 34.1 },
+} as const satisfies { map: BuiltInMapId } & Record<string, unknown>;
+
+type Band = { from: number; to: number; bc1: number; stripped: number };
+const degrees = (value: number, lang: Language, digits = 2) => `${num(value, digits, lang)}°`;
+const bandText = (band: Band, lang: Language) =>
+  `${lang === 'es' ? 'de' : 'from'} ${band.from} ${lang === 'es' ? 'a' : 'to'} ${band.to}°, ${degrees(band.bc1, lang)} → ${degrees(band.stripped, lang)}`;
+
+/** Step 6's reading of the figures, in each language, from Z_STRIPPING_FIGURES. */
+function zStrippingFigures(lang: Language): string {
+  const f = Z_STRIPPING_FIGURES;
+  const wins = f.wins.map((band) => bandText(band, lang)).join('; ');
+  const loses = f.loses.map((band) => bandText(band, lang)).join('; ');
+  const mean = `${degrees(f.mean.bc1, lang)} → ${degrees(f.mean.stripped, lang)}`;
+  const max = `${degrees(f.max.bc1, lang, 1)} → ${degrees(f.max.stripped, lang, 1)}`;
+  const name = builtInMapById(f.map).label[lang];
+  return lang === 'es'
+    ? `Las cifras del mapa «${name}» (error angular medio, DXT1 → sin Z, según cuánto se inclina la normal): quitar z gana donde la normal se inclina poco (${wins}) y pierde donde se inclina más (${loses}), porque al reconstruir z el error de x e y crece como 1 / z. En todo el mapa la media casi no cambia (${mean}), aunque el peor texel mejora (${max}).`
+    : `The figures of the “${name}” map (mean angular error, DXT1 → Z-stripped, by how far the normal leans): removing z wins where the normal leans little (${wins}) and loses where it leans more (${loses}), because rebuilding z magnifies the error of x and y by about 1 / z. Over the whole map the mean hardly changes (${mean}), though the worst texel improves (${max}).`;
+}
 
 export const STEPS: readonly Step[] = [
   {
@@ -45,6 +88,9 @@ export const STEPS: readonly Step[] = [
     shader: step1,
     effects: { ...lit, diffuse: false, normalMap: false },
     maps: single(),
+    view: { ...DEFAULT_VIEW },
+    map: 'wavy',
+    shininess: DEFAULT_SHININESS,
     hasMistake: true,
     text: {
       es: {
@@ -65,6 +111,9 @@ export const STEPS: readonly Step[] = [
     shader: step2,
     effects: { ...lit, normalMap: false },
     maps: single(),
+    view: { ...DEFAULT_VIEW, ...HIGH_LEFT_LIGHT }, // one brightness per face, a different one on each
+    map: 'wavy',
+    shininess: DEFAULT_SHININESS,
     hasMistake: true,
     text: {
       es: {
@@ -85,6 +134,9 @@ export const STEPS: readonly Step[] = [
     shader: step3,
     effects: lit,
     maps: single(),
+    view: { ...DEFAULT_VIEW, ...HIGH_LEFT_LIGHT }, // step 2's light: the top face should be the brightest, and is not
+    map: 'tiles', // bevels and rivets: which way each one is lit is plain to see
+    shininess: DEFAULT_SHININESS,
     hasMistake: false,
     text: {
       es: {
@@ -103,6 +155,9 @@ export const STEPS: readonly Step[] = [
     shader: step4,
     effects: lit,
     maps: single(),
+    view: { ...DEFAULT_VIEW, ...HIGH_LEFT_LIGHT },
+    map: 'tiles',
+    shininess: DEFAULT_SHININESS,
     hasMistake: true,
     text: {
       es: {
@@ -123,6 +178,9 @@ export const STEPS: readonly Step[] = [
     shader: step5,
     effects: lit,
     maps: single(),
+    view: { ...DEFAULT_VIEW, ...HIGH_LEFT_LIGHT, distance: 4 }, // closer: the blotches follow 4×4 blocks
+    map: 'tiles',
+    shininess: DEFAULT_SHININESS,
     hasMistake: true,
     text: {
       es: {
@@ -141,18 +199,24 @@ export const STEPS: readonly Step[] = [
     id: 'z-stripped',
     file: '6-z-stripped.frag',
     shader: step6,
-    effects: lit,
+    effects: { ...lit, specular: true },
     maps: { left: 'bc1', right: 'bc1-xy', divider: 0.5 },
+    // The front face under a low light from the right, its highlight sweeping across the panels:
+    // the highlight turns with the normal far faster than N·L, so DXT1's 4×4 blocks show in it
+    // (tests/e2e/views.spec.ts measures how many pixels change against the uncompressed map).
+    view: { yaw: -25, pitch: 20, distance: 4, lightAzimuth: 20, lightElevation: 8 },
+    map: 'tiles',
+    shininess: 64,
     hasMistake: true,
     text: {
       es: {
         title: '6. Objetivo extra: DXT1 contra DXT1 sin Z',
-        body: 'A la izquierda, el mapa en DXT1; a la derecha, el mismo mapa sin el canal azul antes de comprimir, con z reconstruida de x² + y² + z² = 1. Mira las cifras del banco de compresión: quitar z no siempre mejora DXT1; BC5 o DXT5nm sí eliminan los bloques.',
+        body: `A la izquierda, el mapa en DXT1; a la derecha, el mismo mapa sin el canal azul antes de comprimir, con z reconstruida de x² + y² + z² = 1. El brillo especular delata los bloques de 4×4 que la luz difusa disimula: míralos con la lupa o con la vista de diferencia. ${zStrippingFigures('es')} Lo que elimina los bloques es un formato que guarde x e y por separado: BC5 o DXT5nm.`,
         mistake: 'Muéstrame el error: sqrt(1 − x² − y²) sin max(0, …). La compresión deja algunos (x, y) fuera del círculo unidad, y la raíz de un negativo es NaN.',
       },
       en: {
         title: '6. Extra objective: DXT1 against Z-stripped DXT1',
-        body: 'On the left, the map in DXT1; on the right, the same map with its blue channel removed before compression and z rebuilt from x² + y² + z² = 1. Read the workbench’s numbers: removing z does not always make DXT1 better; BC5 or DXT5nm do remove the blocks.',
+        body: `On the left, the map in DXT1; on the right, the same map with its blue channel removed before compression and z rebuilt from x² + y² + z² = 1. The specular highlight gives away the 4×4 blocks that diffuse light hides: look at them with the loupe or the difference view. ${zStrippingFigures('en')} What removes the blocks is a format that stores x and y separately: BC5 or DXT5nm.`,
         mistake: 'Show me the mistake: sqrt(1 − x² − y²) without max(0, …). Compression leaves some (x, y) outside the unit circle, and the square root of a negative is NaN.',
       },
     },
@@ -163,6 +227,9 @@ export const STEPS: readonly Step[] = [
     shader: CUBE_FRAGMENT.source,
     effects: lit,
     maps: { left: 'bc1', right: 'bc1-xy', divider: 0.5 },
+    view: { ...DEFAULT_VIEW },
+    map: 'wavy',
+    shininess: DEFAULT_SHININESS,
     hasMistake: false,
     text: {
       es: {
@@ -178,6 +245,20 @@ export const STEPS: readonly Step[] = [
 ];
 
 export const DEFAULT_STEP = 'workbench';
+
+/** What a step opens on, whole: its camera and light, map, highlight, effects and maps. */
+export interface Opening {
+  view: View;
+  map: BuiltInMapId;
+  shininess: number;
+  effects: Effects;
+  maps: MapChoice;
+}
+
+/** A step's opening view; the effects a step leaves alone (overlay, normal transform) at their defaults, no mistake shown. */
+export function openingOf(step: Step): Opening {
+  return { view: { ...step.view }, map: step.map, shininess: step.shininess, effects: { ...DEFAULT_EFFECTS, ...step.effects, mistake: false }, maps: { ...step.maps } };
+}
 
 export function stepById(id: string | null): Step | null {
   return STEPS.find((step) => step.id === id) ?? null;

@@ -10,7 +10,7 @@ import { eyePosition, lightDirection, viewProjection } from './camera';
 import type { GpuResources } from './gpu-resources';
 import { normalMatrixOf, type DrawItem } from './meshes';
 import { ProgramCache, type ProgramEntry, type ProgramLookup } from './program-cache';
-import { planPasses, type Pass, type Scene, type View } from './scene';
+import { planDifference, planPasses, type Pass, type Scene, type View } from './scene';
 import type { PassTextures } from './texture-cache';
 
 /** The light the lesson adds everywhere, so faces turned away from the light are not black. */
@@ -25,6 +25,8 @@ export interface PlannedPass extends Pass {
 export interface FramePlan {
   passes: PlannedPass[];
   keys: string[];
+  /** The difference view's second frame (src/scene/scene.ts, planDifference), or null when it is off. */
+  reference: { passes: PlannedPass[]; keys: string[]; scale: number } | null;
 }
 
 /** What a frame needs, all present: the textures and meshes, and the program lookups of each pass. */
@@ -34,6 +36,8 @@ export interface Ready {
   lookups: ProgramLookup[];
   /** The programs that built, in pass order; fewer than `lookups` when a pass has none to draw with. */
   programs: ProgramEntry[];
+  /** The same for the difference view's reference frame, when the plan has one. */
+  reference?: Ready;
 }
 
 /** A frame of the scene with extra defines, ready to draw into whatever framebuffer is bound. */
@@ -51,15 +55,24 @@ export interface FrameOptions {
   maps?: Scene['maps'];
   /** Clear to transparent black, which no shaded pixel can be mistaken for (measurement targets). */
   transparent?: boolean;
+  /** Draw the difference view when the scene has it on, as the canvas shows it (the loupe); measurements leave it off. */
+  differenceView?: boolean;
 }
 
-/** The scene's passes, each with `extra` defines on top of its own, keyed for `fragment`. */
-export function planFrame(scene: Scene, fragment: ShaderFile, extra: Readonly<Record<string, boolean>> | null): FramePlan {
-  const passes = planPasses(scene).map((pass) => {
-    const defines = extra ? { ...pass.defines, ...extra } : pass.defines;
-    return { ...pass, defines, key: defineLines(defines).join('\n') };
-  });
-  return { passes, keys: passes.map((pass) => ProgramCache.keyOf(pass, fragment)) };
+/**
+ * The scene's passes, each with `extra` defines on top of its own, keyed for `fragment`; with
+ * `differenceView`, also the reference frame the difference view compares them with.
+ */
+export function planFrame(scene: Scene, fragment: ShaderFile, extra: Readonly<Record<string, boolean>> | null, differenceView = false): FramePlan {
+  const planned = (passes: Pass[]) => {
+    const out = passes.map((pass) => {
+      const defines = extra ? { ...pass.defines, ...extra } : pass.defines;
+      return { ...pass, defines, key: defineLines(defines).join('\n') };
+    });
+    return { passes: out, keys: out.map((pass) => ProgramCache.keyOf(pass, fragment)) };
+  };
+  const reference = differenceView ? planDifference(scene) : null;
+  return { ...planned(planPasses(scene)), reference: reference ? { ...planned(reference), scale: scene.differenceScale } : null };
 }
 
 /** Matrices a frame computes, held so drawing allocates nothing. */
@@ -74,6 +87,30 @@ export function createDrawScratch(): DrawScratch {
   return { viewProjection: mat4.create(), normalMatrix: mat3.create(), light: vec3.create(), eye: vec3.create() };
 }
 
+export interface DrawTarget {
+  view: View;
+  shininess: number;
+  width: number;
+  height: number;
+  transparent: boolean;
+}
+
+/**
+ * Draws a planned frame into the bound framebuffer: its passes, or, when the plan has the
+ * difference view's reference (and `ready` has what it needs), the difference of the two frames.
+ * Returns whether it drew the difference view.
+ */
+export function drawFrame(gpu: GpuResources, plan: FramePlan, ready: Ready, target: DrawTarget, scratch: DrawScratch): boolean {
+  const reference = plan.reference;
+  const referenceReady = ready.reference;
+  if (!reference || !referenceReady) {
+    drawPasses(gpu, plan.passes, ready, target, scratch);
+    return false;
+  }
+  gpu.difference.draw(target, reference.scale, () => drawPasses(gpu, plan.passes, ready, target, scratch), () => drawPasses(gpu, reference.passes, referenceReady, target, scratch));
+  return true;
+}
+
 /**
  * Draws every pass into the bound framebuffer, each scissored to its strip of the canvas, with
  * only the textures it reads bound (unit 0 colour, 1 normals, 2 error).
@@ -82,7 +119,7 @@ export function drawPasses(
   gpu: GpuResources,
   passes: readonly PlannedPass[],
   ready: Ready,
-  target: { view: View; shininess: number; width: number; height: number; transparent: boolean },
+  target: DrawTarget,
   scratch: DrawScratch,
 ): void {
   const { gl } = gpu;

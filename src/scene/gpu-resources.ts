@@ -4,13 +4,17 @@
  * a loss), freed together; dispose() is safe to call twice.
  */
 import { queryCompressionSupport, uploadColourImage, type CompressionSupport, type UploadedTexture } from '../gl/texture';
+import { DifferenceView } from './difference-view';
 import { GeometryCache } from './geometry-cache';
 import { OverlayRenderer } from './overlay-renderer';
 import { ProgramCache } from './program-cache';
 import { TextureCache } from './texture-cache';
 
-/** The texture unit each sampler reads, set once on every program right after it links. */
-export const UNITS = { colour: 0, normals: 1, error: 2 } as const;
+/**
+ * The texture unit each sampler reads, set once on every program right after it links. The
+ * difference view's two frames sit on units of their own, which no cube shader reads.
+ */
+export const UNITS = { colour: 0, normals: 1, error: 2, shown: 3, reference: 4 } as const;
 
 export class GpuResources {
   readonly support: CompressionSupport;
@@ -20,6 +24,7 @@ export class GpuResources {
   readonly textures: TextureCache;
   private colourTexture: UploadedTexture;
   private colourImage: TexImageSource;
+  private differenceView: DifferenceView | null = null;
 
   constructor(readonly gl: WebGL2RenderingContext, colour: TexImageSource & { width: number; height: number }, private readonly onUpload: () => void) {
     this.support = queryCompressionSupport(gl);
@@ -46,6 +51,12 @@ export class GpuResources {
     this.onUpload();
   }
 
+  /** The difference view's targets and program, made the first time the view is drawn. */
+  get difference(): DifferenceView {
+    this.differenceView ??= new DifferenceView(this.gl, { shown: UNITS.shown, reference: UNITS.reference });
+    return this.differenceView;
+  }
+
   bind(unit: keyof typeof UNITS, texture: WebGLTexture | null): void {
     this.gl.activeTexture(this.gl.TEXTURE0 + UNITS[unit]);
     this.gl.bindTexture(this.gl.TEXTURE_2D, texture);
@@ -56,6 +67,8 @@ export class GpuResources {
     this.overlay.dispose();
     this.programs.dispose();
     this.textures.clear();
+    this.differenceView?.dispose();
+    this.differenceView = null;
     this.gl.deleteTexture(this.colourTexture.texture);
   }
 }

@@ -18,7 +18,7 @@ import { fitCanvas } from '../gl/canvas';
 import { createContext } from '../gl/context';
 import { readColourRegion, readFloatTarget } from '../gl/float-target';
 import { CUBE_FRAGMENT, type ShaderFile } from '../shader/lesson-shaders';
-import { createDrawScratch, drawPasses, planFrame, type Frame, type FrameOptions, type FramePlan, type Ready } from './frame';
+import { createDrawScratch, drawFrame, planFrame, type Frame, type FrameOptions, type FramePlan, type Ready } from './frame';
 import { GpuResources } from './gpu-resources';
 import type { ProgramEntry, ProgramLookup } from './program-cache';
 import { sameStatus, statusOf, type CompileAnswer, type RendererStatus } from './renderer-status';
@@ -52,7 +52,7 @@ export class Renderer extends EventTarget {
   readonly stats: RendererStats = { frames: 0, programBuilds: 0, textureUploads: 0, contextRestores: 0 };
   private gpu: GpuResources | null = null;
   private scene: Scene;
-  private plan: FramePlan = { passes: [], keys: [] };
+  private plan: FramePlan = { passes: [], keys: [], reference: null };
   private source: TextureSource;
   private pending = 0;
   private waiting = false;
@@ -161,12 +161,12 @@ export class Renderer extends EventTarget {
     const gpu = this.gpu;
     if (!gpu) throw new Error('No GL context.');
     const scene = options.maps ? { ...this.scene, maps: options.maps } : this.scene;
-    const plan = planFrame(scene, this.fragment, options.defines ?? null);
+    const plan = planFrame(scene, this.fragment, options.defines ?? null, options.differenceView ?? false);
     const ready = this.ready(gpu, plan);
-    if (!ready || ready.programs.length < ready.lookups.length) throw new Error('The scene is not ready to draw.');
+    if (!ready || !complete(ready)) throw new Error('The scene is not ready to draw.');
     fitCanvas(this.canvas);
     const { width, height } = this.canvas;
-    return { gl: gpu.gl, width, height, draw: () => drawPasses(gpu, plan.passes, ready, { view: this.scene.view, shininess: this.scene.shininess, width, height, transparent: options.transparent ?? false }, this.scratch) };
+    return { gl: gpu.gl, width, height, draw: () => void drawFrame(gpu, plan, ready, { view: this.scene.view, shininess: this.scene.shininess, width, height, transparent: options.transparent ?? false }, this.scratch) };
   }
 
   /**
@@ -196,8 +196,9 @@ export class Renderer extends EventTarget {
     return readColourRegion(frame.gl, frame, rect, frame.draw);
   }
 
+  /** What an ordinary frame draws: the scene as the canvas shows it, the difference view included. */
   private planFor(extra: Readonly<Record<string, boolean>> | null): FramePlan {
-    return planFrame(this.scene, this.fragment, extra);
+    return planFrame(this.scene, this.fragment, extra, true);
   }
 
   private init(gl: WebGL2RenderingContext): void {
@@ -209,20 +210,30 @@ export class Renderer extends EventTarget {
     this.onStatus(this.status);
   }
 
-  private lookups(gpu: GpuResources, plan: FramePlan): ProgramLookup[] {
+  private lookups(gpu: GpuResources, plan: Pick<FramePlan, 'passes' | 'keys'>): ProgramLookup[] {
     const lookups = plan.passes.map((pass, i) => gpu.programs.get(pass, this.fragment, plan.keys[i], this.fallback));
     this.stats.programBuilds = gpu.programs.builds;
     return lookups;
   }
 
-  /** Everything a frame of `plan` needs, or null while a texture or a mesh is on its way. */
+  /**
+   * Everything a frame of `plan` needs, or null while a texture or a mesh is on its way (the
+   * difference view's uncompressed map included: until it is made, the last frame stays).
+   */
   private ready(gpu: GpuResources, plan: FramePlan): Ready | null {
-    const textures = gpu.textures.forPasses(plan.passes, this.source);
     const items = this.source.items(this.scene.mesh);
-    if (!textures || !items) return null;
-    const lookups = this.lookups(gpu, plan);
-    const programs = lookups.map((lookup) => lookup.entry).filter((entry): entry is ProgramEntry => entry !== null);
-    return { textures, items, lookups, programs };
+    if (!items) return null;
+    const readyFor = (part: Pick<FramePlan, 'passes' | 'keys'>): Ready | null => {
+      const textures = gpu.textures.forPasses(part.passes, this.source);
+      if (!textures) return null;
+      const lookups = this.lookups(gpu, part);
+      const programs = lookups.map((lookup) => lookup.entry).filter((entry): entry is ProgramEntry => entry !== null);
+      return { textures, items, lookups, programs };
+    };
+    const ready = readyFor(plan);
+    if (!ready || !plan.reference) return ready;
+    const reference = readyFor(plan.reference);
+    return reference ? { ...ready, reference } : null;
   }
 
   private draw(): void {
@@ -234,12 +245,18 @@ export class Renderer extends EventTarget {
     const next = statusOf(this.plan.passes, ready.lookups, ready.textures, this.status);
     if (!sameStatus(next, this.status)) this.report(next);
     // Nothing that builds, not even the step's own shader: draw nothing, keep the last frame.
-    if (ready.programs.length < ready.lookups.length) return;
+    if (!complete(ready)) return;
     fitCanvas(this.canvas);
-    drawPasses(gpu, this.plan.passes, ready, { view: this.scene.view, shininess: this.scene.shininess, width: this.canvas.width, height: this.canvas.height, transparent: false }, this.scratch);
-    if (this.scene.effects.overlay) gpu.overlay.draw(ready.items, this.scene.overlay, this.scratch.viewProjection, this.scene.effects.normalMatrix);
+    const difference = drawFrame(gpu, this.plan, ready, { view: this.scene.view, shininess: this.scene.shininess, width: this.canvas.width, height: this.canvas.height, transparent: false }, this.scratch);
+    // Not over the difference view: it shows what differs between two frames, and lines drawn on it would read as differences.
+    if (this.scene.effects.overlay && !difference) gpu.overlay.draw(ready.items, this.scene.overlay, this.scratch.viewProjection, this.scene.effects.normalMatrix);
     this.stats.frames++;
     this.onFrame();
     this.dispatchEvent(new Event('frame'));
   }
+}
+
+/** Whether every pass of a frame (and of its reference frame) has a program to draw with. */
+function complete(ready: Ready): boolean {
+  return ready.programs.length === ready.lookups.length && (!ready.reference || complete(ready.reference));
 }

@@ -27,11 +27,16 @@ export interface Effects {
   specular: boolean;
   /** Lighting only: the colour texture replaced by a neutral grey, so only the normals vary. */
   lightingOnly: boolean;
+  /**
+   * Each side's picture against the same picture drawn with the uncompressed map, as
+   * |difference| × `differenceScale` (planDifference; drawn by src/scene/difference-view.ts).
+   */
+  differenceView: boolean;
 }
 
 export type EffectName = keyof Effects;
 
-export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName', 'mistake', 'normalMatrix', 'overlay', 'specular', 'lightingOnly'];
+export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName', 'mistake', 'normalMatrix', 'overlay', 'specular', 'lightingOnly', 'differenceView'];
 
 /** Which normal map each side of the split view reads; `right: null` means no split. */
 export interface MapChoice {
@@ -71,13 +76,15 @@ export interface Scene {
   overlay: OverlayOptions;
   /** The specular highlight's exponent (used while the specular effect is on). */
   shininess: number;
+  /** The difference view's k: a difference of d levels shows as min(255, k·d) (used while that view is on). */
+  differenceScale: DifferenceScale;
   /** An accuracy variant's defines (src/measure/variants.ts), to show it on the cube; usually none. */
   variant?: Readonly<Record<string, boolean>>;
 }
 
 export const DEFAULT_OVERLAY: Readonly<OverlayOptions> = { at: 'vertices', length: 0.35, onTop: false };
 
-export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, mistake: false, normalMatrix: false, overlay: false, specular: false, lightingOnly: false };
+export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, mistake: false, normalMatrix: false, overlay: false, specular: false, lightingOnly: false, differenceView: false };
 
 /** The Blinn–Phong exponent: from a broad sheen to a pin-point highlight. */
 export const SHININESS_LIMITS = [4, 512] as const;
@@ -87,6 +94,16 @@ export const DEFAULT_SHININESS = 32;
 export function clampShininess(value: number): number {
   if (!Number.isFinite(value)) return DEFAULT_SHININESS;
   return Math.min(SHININESS_LIMITS[1], Math.max(SHININESS_LIMITS[0], value));
+}
+
+/** The difference view's choices of k: 4× shows only gross changes, 64× a change of 4 levels at full scale. */
+export const DIFFERENCE_SCALES = [4, 16, 64] as const;
+export type DifferenceScale = (typeof DIFFERENCE_SCALES)[number];
+export const DEFAULT_DIFFERENCE_SCALE: DifferenceScale = 16;
+
+/** A k from a number someone typed (a link): one of DIFFERENCE_SCALES, or null. */
+export function differenceScaleOf(value: number): DifferenceScale | null {
+  return (DIFFERENCE_SCALES as readonly number[]).includes(value) ? (value as DifferenceScale) : null;
 }
 
 /** The lesson's extra objective, side by side: DXT1 on the left, Z-stripped DXT1 on the right. */
@@ -105,7 +122,7 @@ export const VIEW_LIMITS: Readonly<Record<keyof View, readonly [number, number]>
 };
 
 export function defaultScene(): Scene {
-  return { mesh: 'cube', map: 'wavy', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS }, overlay: { ...DEFAULT_OVERLAY }, shininess: DEFAULT_SHININESS };
+  return { mesh: 'cube', map: 'wavy', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS }, overlay: { ...DEFAULT_OVERLAY }, shininess: DEFAULT_SHININESS, differenceScale: DEFAULT_DIFFERENCE_SCALE };
 }
 
 /**
@@ -181,6 +198,29 @@ export function planPasses(scene: Pick<Scene, 'effects' | 'maps' | 'variant'>): 
   }
   const divider = Math.min(DIVIDER_LIMITS[1], Math.max(DIVIDER_LIMITS[0], maps.divider));
   return [withVariant(passFor(effects, maps.left, 0, divider)), withVariant(passFor(effects, maps.right, divider, 1))];
+}
+
+/** The map every side is compared with in the difference view: the uncompressed one. */
+export const REFERENCE_FORMAT: NormalFormat = 'rgba8';
+
+/**
+ * The difference view's second frame: the same scene, every pass's effects and shader the same,
+ * drawn with the uncompressed map over the whole canvas; null when the view is off, or means
+ * nothing (no normal map read; the error view, which draws no shaded picture).
+ *
+ * What "difference" is here, and why: the shaded colour, as the screen shows it (8-bit sRGB),
+ * not the decoded normal. The angular-error view beside it already shows each map's own error,
+ * texel by texel and whatever the light; this view shows how much of that error reaches the
+ * picture under this light, this shader and this highlight: turning the light, sharpening the
+ * highlight or switching on "lighting only" changes it, which is the lesson of the highlight
+ * (errors show in it far more than in diffuse light). It is also the measure the lesson quotes
+ * (how many pixels change by 8 levels or more), and, being made from two frames of the same
+ * shader, it works with every step's own shader and with the student's edits.
+ */
+export function planDifference(scene: Pick<Scene, 'effects' | 'maps' | 'variant'>): Pass[] | null {
+  const { effects } = scene;
+  if (!effects.differenceView || !effects.normalMap || effects.errorView) return null;
+  return planPasses({ ...scene, maps: { left: REFERENCE_FORMAT, right: null, divider: scene.maps.divider } });
 }
 
 /** Angles wrapped to (−180, 180], the rest clamped to VIEW_LIMITS; anything not finite → default. */

@@ -1,10 +1,13 @@
 /**
  * The view's state in the URL query, so a teacher can link to exactly what the class should see:
  *   ?yaw=-35&pitch=25&dist=6&laz=-50&lel=35&fx=diffuse,normalMap&left=bc1&right=bc1-xy&split=0.5
- * Only values that differ from the defaults are written. The query is untrusted: every value is
+ * Only values that differ from the step's opening view (src/lesson/steps.ts, `openingOf`; for
+ * the free lab, the defaults) are written, and what a link names wins over that opening, field
+ * by field. The query is untrusted: every value is
  * parsed as a number or a known effect name, clamped, and anything else is dropped with a note.
  */
-import { clampShininess, clampView, DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_MAPS, DEFAULT_VIEW, DIVIDER_LIMITS, EFFECT_NAMES, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
+import { clampShininess, clampView, DEFAULT_DIFFERENCE_SCALE, DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_MAPS, DEFAULT_VIEW, differenceScaleOf, DIVIDER_LIMITS, EFFECT_NAMES, type DifferenceScale, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
+import type { Opening } from '../lesson/steps';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
@@ -36,6 +39,10 @@ export interface ParsedViewState extends ViewState {
   /** The lesson step and language the link asks for, if any (checked by the caller). */
   step: string | null;
   language: string | null;
+  /** The difference view's k the link names (default DEFAULT_DIFFERENCE_SCALE). */
+  differenceScale: DifferenceScale;
+  /** What the link names, field by field (valid values only): each wins over the step's opening view (`openedBy`). */
+  named: { view: Partial<View>; maps: Partial<MapChoice>; map: boolean; shininess: boolean };
 }
 
 const MAX_QUERY_LENGTH = 2000;
@@ -48,16 +55,19 @@ export function parseViewQuery(search: string): ParsedViewState {
   if (search.length > MAX_QUERY_LENGTH) {
     return {
       view, effects, maps, mesh: 'cube', map: 'wavy', shininess: DEFAULT_SHININESS, step: null, language: null, given: { effects: false, maps: false },
+      differenceScale: DEFAULT_DIFFERENCE_SCALE, named: { view: {}, maps: {}, map: false, shininess: false },
       problems: ['The link’s settings are too long to be real; the default view is shown.'],
     };
   }
   const params = new URLSearchParams(search);
+  const namedView: Array<keyof View> = [];
   for (const [key, param] of VIEW_PARAMS) {
     const raw = params.get(param);
     if (raw === null) continue;
     const value = raw.trim() === '' ? NaN : Number(raw);
     if (Number.isFinite(value)) view[key] = value;
     else problems.push(`Ignored ${param}: not a number.`);
+    if (Number.isFinite(value)) namedView.push(key);
   }
   const fx = params.get('fx');
   if (fx !== null) {
@@ -105,25 +115,59 @@ export function parseViewQuery(search: string): ParsedViewState {
     if (Number.isFinite(value)) shininess = clampShininess(value);
     else problems.push('Ignored shin: not a number.');
   }
-  return { view: clampView(view), effects, maps, mesh, map, shininess, problems, given, step: params.get('step'), language: params.get('lang') };
+  const dk = params.get('dk');
+  let differenceScale = DEFAULT_DIFFERENCE_SCALE;
+  if (dk !== null) {
+    const value = differenceScaleOf(dk.trim() === '' ? NaN : Number(dk));
+    if (value !== null) differenceScale = value;
+    else problems.push('Ignored dk: not one of the difference view’s scales (4, 16, 64).');
+  }
+  const clamped = clampView(view);
+  const named = {
+    view: Object.fromEntries(namedView.map((key) => [key, clamped[key]])) as Partial<View>,
+    maps: {
+      ...(left !== null && isFormat(left) ? { left: maps.left } : {}),
+      ...(right !== null && (right === 'none' || isFormat(right)) ? { right: maps.right } : {}),
+      ...(split !== null && split.trim() !== '' && Number.isFinite(Number(split)) ? { divider: maps.divider } : {}),
+    },
+    map: mapParam !== null && map === mapParam,
+    shininess: shinParam !== null && shinParam.trim() !== '' && Number.isFinite(Number(shinParam)),
+  };
+  return { view: clamped, effects, maps, mesh, map, shininess, problems, given, step: params.get('step'), language: params.get('lang'), differenceScale, named };
+}
+
+/**
+ * The state a link opens on: what it names, field by field, and the rest from `opening` (the
+ * step's opening view). Effects are all or nothing: a link's `fx` is the whole list.
+ */
+export function openedBy(parsed: ParsedViewState, opening: Opening): Opening {
+  return {
+    view: clampView({ ...opening.view, ...parsed.named.view }),
+    map: parsed.named.map ? parsed.map : opening.map,
+    shininess: parsed.named.shininess ? parsed.shininess : opening.shininess,
+    effects: parsed.given.effects ? parsed.effects : { ...opening.effects },
+    maps: { ...opening.maps, ...parsed.named.maps },
+  };
 }
 
 function formatNumber(value: number): string {
   return String(Math.round(value * 100) / 100);
 }
 
-/** The query for a state; `extra` (the lesson's step and language) goes first. */
-export function formatViewQuery(state: ViewState, extra: Readonly<Record<string, string>> = {}): string {
+const DEFAULT_STATE: ViewState = { view: DEFAULT_VIEW, effects: DEFAULT_EFFECTS, maps: DEFAULT_MAPS };
+
+/** The query for a state, with what equals `base` (a step's opening view) left out; `extra` (the lesson's step and language) goes first. */
+export function formatViewQuery(state: ViewState, extra: Readonly<Record<string, string>> = {}, base: ViewState = DEFAULT_STATE): string {
   const params = new URLSearchParams(extra);
   for (const [key, param] of VIEW_PARAMS) {
-    if (formatNumber(state.view[key]) !== formatNumber(DEFAULT_VIEW[key])) params.set(param, formatNumber(state.view[key]));
+    if (formatNumber(state.view[key]) !== formatNumber(base.view[key])) params.set(param, formatNumber(state.view[key]));
   }
-  if (EFFECT_NAMES.some((name) => state.effects[name] !== DEFAULT_EFFECTS[name])) {
+  if (EFFECT_NAMES.some((name) => state.effects[name] !== base.effects[name])) {
     params.set('fx', EFFECT_NAMES.filter((name) => state.effects[name]).join(','));
   }
-  if (state.maps.left !== DEFAULT_MAPS.left) params.set('left', state.maps.left);
-  if (state.maps.right !== DEFAULT_MAPS.right) params.set('right', state.maps.right ?? 'none');
-  if (formatNumber(state.maps.divider) !== formatNumber(DEFAULT_MAPS.divider)) params.set('split', formatNumber(state.maps.divider));
+  if (state.maps.left !== base.maps.left) params.set('left', state.maps.left);
+  if (state.maps.right !== base.maps.right) params.set('right', state.maps.right ?? 'none');
+  if (formatNumber(state.maps.divider) !== formatNumber(base.maps.divider)) params.set('split', formatNumber(state.maps.divider));
   const query = params.toString().replace(/%2C/g, ',');
   return query ? `?${query}` : '';
 }
@@ -137,14 +181,18 @@ export interface LinkState extends ViewState {
   step: string;
   defaultStep: string;
   language: string;
+  differenceScale: DifferenceScale;
+  /** The step's opening view: what equals it is left out of the link (default: the defaults). */
+  opening?: Opening;
 }
 
 /** The whole query for the page's state: the one place the URL is written from. */
 export function formatLink(state: LinkState): string {
   const extra: Record<string, string> = state.step === state.defaultStep ? {} : { step: state.step };
   if (state.mesh !== 'cube') extra.mesh = state.mesh;
-  if (state.map !== 'wavy') extra.map = state.map;
-  if (Math.round(state.shininess) !== DEFAULT_SHININESS) extra.shin = String(Math.round(state.shininess));
+  if (state.map !== (state.opening?.map ?? 'wavy')) extra.map = state.map;
+  if (Math.round(state.shininess) !== Math.round(state.opening?.shininess ?? DEFAULT_SHININESS)) extra.shin = String(Math.round(state.shininess));
+  if (state.differenceScale !== DEFAULT_DIFFERENCE_SCALE) extra.dk = String(state.differenceScale);
   extra.lang = state.language;
-  return formatViewQuery(state, extra);
+  return formatViewQuery(state, extra, state.opening);
 }
