@@ -45,8 +45,12 @@ export interface Step {
 
 const single = (left: MapChoice['left'] = 'bc1'): MapChoice => ({ left, right: null, divider: 0.5 });
 const lit = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, specular: false, lightingOnly: false, differenceView: false };
-/** Light from high on the left: the three faces in sight get clearly different N·L (0.22, 0.60, 0.77 for +Z, −X, +Y). */
-const HIGH_LEFT_LIGHT = { lightAzimuth: -70, lightElevation: 50 };
+/**
+ * Light from high above, a little to the left: the three faces in sight get clearly different
+ * N·L (0.47 the front, +Z; 0.17 the left, −X; 0.87 the top), and on every face a bump's upper
+ * edge is lit and its lower edge dark, so a bump lit from the wrong side is plain to see.
+ */
+const HIGH_LIGHT = { lightAzimuth: -20, lightElevation: 60 };
 
 /**
  * The shipped figures step 6 quotes (public/assets/tiles-figures.json, made by `npm run assets`):
@@ -111,7 +115,7 @@ export const STEPS: readonly Step[] = [
     shader: step2,
     effects: { ...lit, normalMap: false },
     maps: single(),
-    view: { ...DEFAULT_VIEW, ...HIGH_LEFT_LIGHT }, // one brightness per face, a different one on each
+    view: { ...DEFAULT_VIEW, ...HIGH_LIGHT }, // one brightness per face, a different one on each
     map: 'wavy',
     shininess: DEFAULT_SHININESS,
     hasMistake: true,
@@ -134,7 +138,7 @@ export const STEPS: readonly Step[] = [
     shader: step3,
     effects: lit,
     maps: single(),
-    view: { ...DEFAULT_VIEW, ...HIGH_LEFT_LIGHT }, // step 2's light: the top face should be the brightest, and is not
+    view: { ...DEFAULT_VIEW, ...HIGH_LIGHT }, // step 2's light: the top face should be the brightest, and is not
     map: 'tiles', // bevels and rivets: which way each one is lit is plain to see
     shininess: DEFAULT_SHININESS,
     hasMistake: false,
@@ -155,7 +159,7 @@ export const STEPS: readonly Step[] = [
     shader: step4,
     effects: lit,
     maps: single(),
-    view: { ...DEFAULT_VIEW, ...HIGH_LEFT_LIGHT },
+    view: { ...DEFAULT_VIEW, ...HIGH_LIGHT, distance: 4.5 }, // closer: the rivets and bevels, each lit from above
     map: 'tiles',
     shininess: DEFAULT_SHININESS,
     hasMistake: true,
@@ -178,7 +182,7 @@ export const STEPS: readonly Step[] = [
     shader: step5,
     effects: lit,
     maps: single(),
-    view: { ...DEFAULT_VIEW, ...HIGH_LEFT_LIGHT, distance: 4 }, // closer: the blotches follow 4×4 blocks
+    view: { ...DEFAULT_VIEW, ...HIGH_LIGHT, distance: 4 }, // closer: the blotches follow 4×4 blocks
     map: 'tiles',
     shininess: DEFAULT_SHININESS,
     hasMistake: true,
