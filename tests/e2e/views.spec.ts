@@ -6,7 +6,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { canvasShot, frames, nextFrame, openLesson } from './helpers';
+import { canvasShot, differingFraction, frames, glError, nextFrame, openLesson, settle } from './helpers';
 
 /**
  * Each side of the split in a canvas screenshot: its x range, a few pixels clear of the divider,
@@ -141,6 +141,60 @@ test.describe('the difference view', () => {
     await after(page, () => page.locator('#fx-differenceView').uncheck());
     await expect(page.locator('#loupe-left-label')).toHaveText('Left: RGBA8 (uncompressed)');
     expect((await panels())[0].lit).toBeGreaterThan(0.5);
+  });
+});
+
+test.describe('the difference view’s GL objects', () => {
+  test('made once, remade at another canvas size without piling up, rebuilt after a context loss with the same picture', async ({ page }) => {
+    // Live GL objects per kind: created minus deleted (zeroed when the context is lost: they die with it).
+    await page.addInitScript(() => {
+      const live: Record<string, number> = {};
+      (window as unknown as { live: typeof live }).live = live;
+      const prototype = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
+      for (const kind of ['Texture', 'Framebuffer', 'Renderbuffer', 'VertexArray', 'Program']) {
+        const create = prototype[`create${kind}`];
+        const remove = prototype[`delete${kind}`];
+        prototype[`create${kind}`] = function (this: WebGL2RenderingContext, ...args: unknown[]) {
+          const made = create.apply(this, args);
+          if (made) live[kind] = (live[kind] ?? 0) + 1;
+          return made;
+        };
+        prototype[`delete${kind}`] = function (this: WebGL2RenderingContext, object: unknown) {
+          if (object && !this.isContextLost()) live[kind] = (live[kind] ?? 0) - 1;
+          return remove.call(this, object);
+        };
+      }
+      document.addEventListener('webglcontextlost', () => { for (const kind of Object.keys(live)) live[kind] = 0; }, true);
+    });
+    const live = () => page.evaluate(() => ({ ...(window as unknown as { live: Record<string, number> }).live }));
+    await openLesson(page, '?step=z-stripped&lang=en');
+    const off = await live();
+    const on = await after(page, () => page.locator('#fx-differenceView').check());
+    const made = await live();
+    // Two colour targets, one depth buffer, two framebuffers, one program and its empty vertex array.
+    expect(made.Framebuffer - (off.Framebuffer ?? 0)).toBe(2);
+    expect(made.Renderbuffer - (off.Renderbuffer ?? 0)).toBe(1);
+    expect(made.VertexArray - (off.VertexArray ?? 0)).toBe(1);
+    for (const k of ['4', '64', '16']) await after(page, () => page.locator('#difference-scale').selectOption(k));
+    expect(await live()).toEqual(made); // k is a uniform: nothing made
+    const width = () => page.evaluate(() => window.normalMapLab!.renderer.gl.canvas.width);
+    const wide = await width();
+    await page.setViewportSize({ width: 900, height: 800 });
+    await settle(page);
+    expect(await width()).not.toBe(wide);
+    await page.setViewportSize({ width: 1100, height: 800 });
+    await settle(page);
+    expect(await live()).toEqual(made); // the targets remade at each size, the old ones deleted
+    expect(differingFraction(on, await canvasShot(page))).toBe(0);
+    await page.evaluate(() => {
+      const lose = window.normalMapLab!.renderer.gl.getExtension('WEBGL_lose_context')!;
+      lose.loseContext();
+      setTimeout(() => lose.restoreContext(), 50);
+    });
+    await page.waitForFunction(() => window.normalMapLab!.renderer.stats.contextRestores === 1);
+    await settle(page);
+    expect(differingFraction(on, await canvasShot(page))).toBe(0);
+    expect(await glError(page)).toBe(0);
   });
 });
 
