@@ -3,11 +3,17 @@
  * with each side's map and once with the uncompressed map (src/scene/scene.ts, planDifference,
  * says why the shaded colour is what is compared), then |shown − reference| × k into whatever
  * framebuffer was bound: the canvas, or the loupe's off-screen frame. Everything here is made
- * the first time the view is on, and only then; dispose() frees it and is safe to call twice.
+ * the first time the view is on, and only then; this module (and its shaders) is loaded then too,
+ * never in the first load (src/scene/gpu-resources.ts). dispose() is safe to call twice.
  */
+import differenceFragment from '../../shaders/difference.frag?raw';
+import differenceVertex from '../../shaders/difference.vert?raw';
 import { buildProgram, type BuiltProgram } from '../gl/program';
 import { composeShader } from '../shader/compose';
-import { CHUNKS, DIFFERENCE_FRAGMENT, DIFFERENCE_VERTEX } from '../shader/lesson-shaders';
+import { CHUNKS, type ShaderFile } from '../shader/lesson-shaders';
+
+const DIFFERENCE_VERTEX: ShaderFile = { name: 'difference.vert', source: differenceVertex };
+const DIFFERENCE_FRAGMENT: ShaderFile = { name: 'difference.frag', source: differenceFragment };
 
 type Unit = 'shown' | 'reference';
 

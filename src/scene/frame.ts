@@ -7,6 +7,7 @@ import { mat3, mat4, vec3 } from 'gl-matrix';
 import { defineLines } from '../shader/compose';
 import type { ShaderFile } from '../shader/lesson-shaders';
 import { eyePosition, lightDirection, viewProjection } from './camera';
+import type { DifferenceView } from './difference-view';
 import type { GpuResources } from './gpu-resources';
 import { normalMatrixOf, type DrawItem } from './meshes';
 import { ProgramCache, type ProgramEntry, type ProgramLookup } from './program-cache';
@@ -36,8 +37,8 @@ export interface Ready {
   lookups: ProgramLookup[];
   /** The programs that built, in pass order; fewer than `lookups` when a pass has none to draw with. */
   programs: ProgramEntry[];
-  /** The same for the difference view's reference frame, when the plan has one. */
-  reference?: Ready;
+  /** The same for the difference view's reference frame, when the plan has one, with what draws their difference. */
+  reference?: Ready & { difference: DifferenceView };
 }
 
 /** A frame of the scene with extra defines, ready to draw into whatever framebuffer is bound. */
@@ -107,7 +108,7 @@ export function drawFrame(gpu: GpuResources, plan: FramePlan, ready: Ready, targ
     drawPasses(gpu, plan.passes, ready, target, scratch);
     return false;
   }
-  gpu.difference.draw(target, reference.scale, () => drawPasses(gpu, plan.passes, ready, target, scratch), () => drawPasses(gpu, reference.passes, referenceReady, target, scratch));
+  referenceReady.difference.draw(target, reference.scale, () => drawPasses(gpu, plan.passes, ready, target, scratch), () => drawPasses(gpu, reference.passes, referenceReady, target, scratch));
   return true;
 }
 

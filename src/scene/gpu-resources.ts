@@ -4,7 +4,7 @@
  * a loss), freed together; dispose() is safe to call twice.
  */
 import { queryCompressionSupport, uploadColourImage, type CompressionSupport, type UploadedTexture } from '../gl/texture';
-import { DifferenceView } from './difference-view';
+import type { DifferenceView } from './difference-view';
 import { GeometryCache } from './geometry-cache';
 import { OverlayRenderer } from './overlay-renderer';
 import { ProgramCache } from './program-cache';
@@ -24,7 +24,11 @@ export class GpuResources {
   readonly textures: TextureCache;
   private colourTexture: UploadedTexture;
   private colourImage: TexImageSource;
+  /** Why the difference view's code could not be loaded, if it could not. */
+  failed: Error | null = null;
   private differenceView: DifferenceView | null = null;
+  private differenceLoad: Promise<void> | null = null;
+  private disposed = false;
 
   constructor(readonly gl: WebGL2RenderingContext, colour: TexImageSource & { width: number; height: number }, private readonly onUpload: () => void) {
     this.support = queryCompressionSupport(gl);
@@ -51,10 +55,25 @@ export class GpuResources {
     this.onUpload();
   }
 
-  /** The difference view's targets and program, made the first time the view is drawn. */
-  get difference(): DifferenceView {
-    this.differenceView ??= new DifferenceView(this.gl, { shown: UNITS.shown, reference: UNITS.reference });
-    return this.differenceView;
+  /**
+   * The difference view's targets and program, made the first time the view is drawn; null while
+   * its code is still loading (it is not part of the first load), and `loaded` is called once it
+   * has come. Should it fail to load, `failed` is set and the view is drawn without it.
+   */
+  difference(loaded: () => void): DifferenceView | null {
+    if (this.differenceView || this.failed) return this.differenceView;
+    this.differenceLoad ??= import('./difference-view').then(
+      ({ DifferenceView }) => {
+        if (this.disposed) return;
+        this.differenceView = new DifferenceView(this.gl, { shown: UNITS.shown, reference: UNITS.reference });
+        loaded();
+      },
+      (error: unknown) => {
+        this.failed = error instanceof Error ? error : new Error(String(error));
+        loaded();
+      },
+    );
+    return null;
   }
 
   bind(unit: keyof typeof UNITS, texture: WebGLTexture | null): void {
@@ -69,6 +88,7 @@ export class GpuResources {
     this.textures.clear();
     this.differenceView?.dispose();
     this.differenceView = null;
+    this.disposed = true;
     this.gl.deleteTexture(this.colourTexture.texture);
   }
 }

@@ -231,9 +231,10 @@ export class Renderer extends EventTarget {
       return { textures, items, lookups, programs };
     };
     const ready = readyFor(plan);
-    if (!ready || !plan.reference) return ready;
+    if (!ready || !plan.reference || gpu.failed) return ready;
+    const difference = gpu.difference(() => this.requestFrame());
     const reference = readyFor(plan.reference);
-    return reference ? { ...ready, reference } : null;
+    return reference && difference ? { ...ready, reference: { ...reference, difference } } : null;
   }
 
   private draw(): void {

@@ -1,8 +1,6 @@
 /** The lesson's GLSL files, imported as text (Vite's `?raw`), and their chunks by include name. */
 import cubeFragment from '../../shaders/cube.frag?raw';
 import cubeVertex from '../../shaders/cube.vert?raw';
-import differenceFragment from '../../shaders/difference.frag?raw';
-import differenceVertex from '../../shaders/difference.vert?raw';
 import normalUnpack from '../../shaders/chunks/normal_unpack.glsl?raw';
 import safeMath from '../../shaders/chunks/safe_math.glsl?raw';
 import srgb from '../../shaders/chunks/srgb.glsl?raw';
@@ -25,6 +23,3 @@ export const CUBE_FRAGMENT: ShaderFile = { name: 'cube.frag', source: cubeFragme
 
 export const OVERLAY_VERTEX: ShaderFile = { name: 'overlay.vert', source: overlayVertex };
 export const OVERLAY_FRAGMENT: ShaderFile = { name: 'overlay.frag', source: overlayFragment };
-
-export const DIFFERENCE_VERTEX: ShaderFile = { name: 'difference.vert', source: differenceVertex };
-export const DIFFERENCE_FRAGMENT: ShaderFile = { name: 'difference.frag', source: differenceFragment };

@@ -145,6 +145,20 @@ test.describe('the difference view', () => {
 });
 
 test.describe('the difference view’s GL objects', () => {
+  test('nothing of it is fetched or built while it is off; turned on, its code comes', async ({ page }) => {
+    const fetched: string[] = [];
+    page.on('requestfinished', (request) => fetched.push(new URL(request.url()).pathname));
+    await openLesson(page, '?step=z-stripped&lang=en');
+    await page.waitForTimeout(500);
+    expect(fetched.filter((path) => path.includes('difference-view'))).toEqual([]);
+    const builds = await page.evaluate(() => window.normalMapLab!.renderer.stats.programBuilds);
+    await after(page, () => page.locator('#fx-differenceView').check());
+    expect(fetched.filter((path) => path.includes('difference-view'))).toHaveLength(1);
+    // Its own program is not a cube program: the reference frame has the defines of a side that reads x, y, z (DXT1's here), so at most one more.
+    expect(await page.evaluate(() => window.normalMapLab!.renderer.stats.programBuilds)).toBeLessThanOrEqual(builds + 1);
+  });
+
+
   test('made once, remade at another canvas size without piling up, rebuilt after a context loss with the same picture', async ({ page }) => {
     // Live GL objects per kind: created minus deleted (zeroed when the context is lost: they die with it).
     await page.addInitScript(() => {
