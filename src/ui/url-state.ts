@@ -6,8 +6,10 @@
  * by field. The query is untrusted: every value is
  * parsed as a number or a known effect name, clamped, and anything else is dropped with a note.
  */
-import { clampShininess, clampView, DEFAULT_DIFFERENCE_SCALE, DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_MAPS, DEFAULT_VIEW, differenceScaleOf, DIVIDER_LIMITS, EFFECT_NAMES, type DifferenceScale, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
+import { clampShininess, clampView, DEFAULT_DIFFERENCE_SCALE, DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_MAPS, DEFAULT_VIEW, DIFFERENCE_SCALES, differenceScaleOf, DIVIDER_LIMITS, EFFECT_NAMES, type DifferenceScale, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
 import type { Opening } from '../lesson/steps';
+import { t } from '../i18n/i18n';
+import '../i18n/table'; // installs the table t() reads
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
@@ -120,7 +122,7 @@ export function parseViewQuery(search: string): ParsedViewState {
   if (dk !== null) {
     const value = differenceScaleOf(dk.trim() === '' ? NaN : Number(dk));
     if (value !== null) differenceScale = value;
-    else problems.push('Ignored dk: not one of the difference view’s scales (4, 16, 64).');
+    else problems.push(t('views.link.badScale', { scales: DIFFERENCE_SCALES.join(', ') }));
   }
   const clamped = clampView(view);
   const named = {

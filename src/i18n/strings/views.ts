@@ -19,5 +19,9 @@ export const views: Section = {
     es: 'La vista de diferencia compara la imagen sombreada: sin el mapa de normales, o con la vista del error angular, no hay nada que comparar.',
     en: 'The difference view compares the shaded picture: without the normal map, or with the angular-error view on, there is nothing to compare.',
   },
+  'views.link.badScale': {
+    es: 'Se ignoró dk: no es una de las escalas de la vista de diferencia ({scales}).',
+    en: 'Ignored dk: not one of the difference view’s scales ({scales}).',
+  },
   'views.loupe.difference': { es: '{label}, diferencia × {k}', en: '{label}, difference × {k}' },
 };
