@@ -5,11 +5,12 @@
  */
 import { BUILT_IN_MAPS, type BuiltInMapId } from '../assets/manifest';
 import { language, onLanguage, t } from '../i18n/i18n';
-import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, type EffectName, type View } from '../scene/scene';
+import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, planDifference, type EffectName, type View } from '../scene/scene';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
 import { byId } from '../ui/dom';
 import { formatLabel } from '../ui/messages';
+import { attachDifferenceControls } from '../ui/difference-legend';
 import { attachOrbit } from '../ui/orbit';
 import { attachDivider } from '../ui/split-view';
 import type { Store } from './store';
@@ -48,6 +49,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   nameOptions();
   onLanguage(nameOptions);
 
+  const difference = attachDifferenceControls((differenceScale) => store.update((scene) => ({ ...scene, differenceScale })));
   const setView = (view: View) => store.update((scene) => ({ ...scene, view }));
   const divider = attachDivider({
     divider: byId('divider', HTMLDivElement),
@@ -74,6 +76,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
     azimuthValue.textContent = azimuth.value;
     elevationValue.textContent = elevation.value;
     divider.show(passes.length > 1 ? passes[0].to : null);
+    difference.show({ on: scene.effects.differenceView, possible: planDifference(scene) !== null, scale: scene.differenceScale });
   };
   store.subscribe(show);
 

@@ -7,12 +7,12 @@ import { readFigures } from '../assets/figures';
 import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
 import { ContextUnavailableError } from '../gl/context';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
-import { language, LANGUAGES, onLanguage, setLanguage, type Language } from '../i18n/i18n';
+import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
 import { phraseOf, type Phrase } from '../i18n/phrase';
-import { DEFAULT_STEP, languageFrom, stepById } from '../lesson/steps';
+import { DEFAULT_STEP, languageFrom, openingOf, stepById } from '../lesson/steps';
 import { MeshLibrary } from '../scene/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
-import { defaultScene, type Scene } from '../scene/scene';
+import { defaultScene, planDifference, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
 import { LessonPanel } from '../ui/lesson-panel';
@@ -20,7 +20,7 @@ import { Loupe } from '../ui/loupe';
 import type { NormalFormat } from '../texture/normal-formats';
 import { formatLabel, onSide } from '../ui/messages';
 import { translateDom } from '../ui/translate-dom';
-import { parseViewQuery } from '../ui/url-state';
+import { openedBy, parseViewQuery } from '../ui/url-state';
 import { renderLegend } from '../ui/workbench-panel';
 import { EncoderClient } from '../workbench/encoder-client';
 import { MapSet } from '../workbench/map-set';
@@ -62,16 +62,8 @@ function fromLink(status: PageStatus, share: ShareModule | 'unavailable' | null)
   for (const phrase of parsed.problems) status.add({ kind: 'warning', phrase });
   const step = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
   if (parsed.step !== null && !stepById(parsed.step)) status.add({ kind: 'warning', phrase: { key: 'link.notStep' } });
-  const scene: Scene = {
-    ...defaultScene(),
-    mesh: parsed.mesh,
-    map: parsed.map,
-    shininess: parsed.shininess,
-    view: parsed.view,
-    // A step brings its own effects and maps unless the link names them.
-    effects: parsed.given.effects ? parsed.effects : { ...parsed.effects, ...step.effects, mistake: false },
-    maps: parsed.given.maps ? parsed.maps : { ...step.maps },
-  };
+  // A step opens on its own view (camera, light, map, effects, maps) except what the link names.
+  const scene: Scene = { ...defaultScene(), mesh: parsed.mesh, differenceScale: parsed.differenceScale, ...openedBy(parsed, openingOf(step)) };
   let sharedText: string | null = null;
   let shareProblem: Phrase | null = null;
   if (share === 'unavailable') shareProblem = { key: 'editor.share.unreadable' };
@@ -104,7 +96,8 @@ function startWith(share: ShareModule | 'unavailable' | null): void {
   const lesson = new LessonPanel({
     step: link.step,
     sharedText: link.sharedText,
-    onStep: (step) => store.update((scene) => ({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps }, variant: undefined })),
+    // The step's opening view; the overlay and the normal transform stay as the student left them.
+    onStep: (step) => store.update((scene) => ({ ...scene, ...openingOf(step), effects: { ...scene.effects, ...step.effects, mistake: false }, variant: undefined })),
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
       return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: step.shader }) ?? 'context-lost';
@@ -262,11 +255,16 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     canvas,
     sides: () => {
       const formats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
-      return formats.map((format, i) => ({ format, label: onSide(formatLabel(format), i, formats.length) }));
+      // With the difference view on, the loupe magnifies the difference, as the canvas shows it.
+      const difference = planDifference(store.scene) !== null;
+      return formats.map((format, i) => {
+        const label = onSide(formatLabel(format), i, formats.length);
+        return { format, label: difference ? t('views.loupe.difference', { label, k: store.scene.differenceScale }) : label };
+      });
     },
     read: (format, rect) => {
       try {
-        return renderer.readRegion(rect, { maps: { left: format, right: null, divider: 0.5 } });
+        return renderer.readRegion(rect, { maps: { left: format, right: null, divider: 0.5 }, differenceView: true });
       } catch {
         return null; // a map still on its way: the next frame brings the loupe up to date
       }

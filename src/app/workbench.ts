@@ -7,7 +7,7 @@
  */
 import { onLanguage, t } from '../i18n/i18n';
 import { phraseOf, say } from '../i18n/phrase';
-import type { Pass } from '../scene/scene';
+import { planDifference, REFERENCE_FORMAT, type Pass } from '../scene/scene';
 import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
 import { byId, showMessages } from '../ui/dom';
 import { formatLabel, said, type Note } from '../ui/messages';
@@ -86,6 +86,8 @@ export class Workbench {
   /** What is on screen is asked for: the variants the passes draw, at the current effort. */
   requestShown(set: MapSet, passes: readonly Pass[] = this.options.store.state.passes): void {
     for (const pass of passes) if (pass.format) set.request(pass.format);
+    // The difference view compares every side with the uncompressed map: that one is on screen too.
+    if (planDifference(this.options.store.scene)) set.request(REFERENCE_FORMAT);
   }
 
   /** Reads, encodes and then shows a map someone brought; the maps on screen stay until it is ready. */
@@ -162,6 +164,7 @@ export class Workbench {
   /** A map someone brought replaces the current one once both sides' formats are made. */
   private adoptIfReady(set: MapSet): void {
     const wanted = this.options.store.state.passes.map((pass) => pass.format).filter((f): f is NormalFormat => f !== null);
+    if (planDifference(this.options.store.scene)) wanted.push(REFERENCE_FORMAT);
     if (wanted.some((format) => set.failure(format))) {
       this.incoming = null;
       this.note({ kind: 'error', phrase: { key: 'workbench.notEncoded', vars: { name: set.name } } });

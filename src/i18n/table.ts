@@ -10,6 +10,7 @@ import { formats } from './strings/formats';
 import { lesson } from './strings/lesson';
 import { page } from './strings/page';
 import { status } from './strings/status';
+import { views } from './strings/views';
 import { workbench } from './strings/workbench';
 
 export const SECTIONS: Readonly<Record<string, Section>> = {
@@ -21,6 +22,7 @@ export const SECTIONS: Readonly<Record<string, Section>> = {
   status,
   workbench,
   files,
+  views,
 };
 
 function join(sections: Readonly<Record<string, Section>>): Record<string, Entry> {

@@ -4,14 +4,18 @@
  * a loss), freed together; dispose() is safe to call twice.
  */
 import { queryCompressionSupport, uploadColourImage, type CompressionSupport, type UploadedTexture } from '../gl/texture';
+import type { DifferenceView } from './difference-view';
 import { GeometryCache } from './geometry-cache';
 import { OverlayRenderer } from './overlay-renderer';
 import { ProgramCache } from './program-cache';
 import { TextureCache } from './texture-cache';
 import type { ColourImage } from './texture-source';
 
-/** The texture unit each sampler reads, set once on every program right after it links. */
-export const UNITS = { colour: 0, normals: 1, error: 2 } as const;
+/**
+ * The texture unit each sampler reads, set once on every program right after it links. The
+ * difference view's two frames sit on units of their own, which no cube shader reads.
+ */
+export const UNITS = { colour: 0, normals: 1, error: 2, shown: 3, reference: 4 } as const;
 
 export class GpuResources {
   readonly support: CompressionSupport;
@@ -21,6 +25,11 @@ export class GpuResources {
   readonly textures: TextureCache;
   private colourTexture: UploadedTexture | null = null;
   private colourImage: ColourImage | null = null;
+  /** Why the difference view's code could not be loaded, if it could not. */
+  failed: Error | null = null;
+  private differenceView: DifferenceView | null = null;
+  private differenceLoad: Promise<void> | null = null;
+  private disposed = false;
 
   constructor(readonly gl: WebGL2RenderingContext, colour: ColourImage | null, private readonly onUpload: () => void) {
     this.support = queryCompressionSupport(gl);
@@ -46,6 +55,27 @@ export class GpuResources {
     this.onUpload();
   }
 
+  /**
+   * The difference view's targets and program, made the first time the view is drawn; null while
+   * its code is still loading (it is not part of the first load), and `loaded` is called once it
+   * has come. Should it fail to load, `failed` is set and the view is drawn without it.
+   */
+  difference(loaded: () => void): DifferenceView | null {
+    if (this.differenceView || this.failed) return this.differenceView;
+    this.differenceLoad ??= import('./difference-view').then(
+      ({ DifferenceView }) => {
+        if (this.disposed) return;
+        this.differenceView = new DifferenceView(this.gl, { shown: UNITS.shown, reference: UNITS.reference });
+        loaded();
+      },
+      (error: unknown) => {
+        this.failed = error instanceof Error ? error : new Error(String(error));
+        loaded();
+      },
+    );
+    return null;
+  }
+
   bind(unit: keyof typeof UNITS, texture: WebGLTexture | null): void {
     this.gl.activeTexture(this.gl.TEXTURE0 + UNITS[unit]);
     this.gl.bindTexture(this.gl.TEXTURE_2D, texture);
@@ -56,6 +86,9 @@ export class GpuResources {
     this.overlay.dispose();
     this.programs.dispose();
     this.textures.clear();
+    this.differenceView?.dispose();
+    this.differenceView = null;
+    this.disposed = true;
     if (this.colourTexture) this.gl.deleteTexture(this.colourTexture.texture);
     this.colourTexture = null;
     this.colourImage = null;
