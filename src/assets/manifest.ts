@@ -19,7 +19,7 @@
  */
 import type { Language } from '../i18n/i18n';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
-import { defaultContainer, type TextureContainer } from '../texture/texture-file';
+import { defaultContainer, type TextureContainer } from '../texture/containers';
 
 export type BuiltInMapId = 'wavy' | 'tiles' | 'rock';
 export const BUILT_IN_MAP_IDS: readonly BuiltInMapId[] = ['wavy', 'tiles', 'rock'];

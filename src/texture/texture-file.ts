@@ -6,21 +6,14 @@
 import { ASTCFileError, isASTCFile, readASTCFile } from './astc-file';
 import { DDSError, readDDS, writeDDS, type DDSImage } from './dds';
 import { PhrasedError } from '../i18n/phrase';
-import type { TextureFormat } from './formats';
+import { defaultContainer, sniffContainer, type TextureContainer } from './containers';
 import { KTX2Error, readKTX2, writeKTX2 } from './ktx2';
 
-export type TextureContainer = 'dds' | 'ktx2';
+export { canWriteDDS, defaultContainer, sniffContainer, type TextureContainer } from './containers';
 
 /** Neither container, or too short to tell; its phrase says so in the page's language. */
 export class TextureFileError extends PhrasedError {
   override readonly name = 'TextureFileError';
-}
-
-/** The container the first bytes announce, or null. */
-export function sniffContainer(bytes: Uint8Array): TextureContainer | null {
-  if (bytes.byteLength >= 4 && bytes[0] === 0x44 && bytes[1] === 0x44 && bytes[2] === 0x53 && bytes[3] === 0x20) return 'dds';
-  if (bytes.byteLength >= 12 && bytes[0] === 0xab && bytes[1] === 0x4b && bytes[2] === 0x54 && bytes[3] === 0x58 && bytes[4] === 0x20 && bytes[5] === 0x32 && bytes[6] === 0x30 && bytes[7] === 0xbb) return 'ktx2';
-  return null;
 }
 
 /** Reads a DDS or KTX2 file. Throws DDSError, KTX2Error or TextureFileError, each with a message a student can act on. */
@@ -33,16 +26,6 @@ export function readTextureFile(bytes: Uint8Array): DDSImage {
     throw new TextureFileError({ key: 'file.ktx1' });
   }
   throw new TextureFileError({ key: 'file.unknown' });
-}
-
-/** DDS has no code for ETC2, EAC or ASTC that tools agree on: those go in KTX2. */
-export function canWriteDDS(format: TextureFormat): boolean {
-  return format !== 'etc2-rgb' && format !== 'eac-r11' && format !== 'eac-rg11' && format !== 'astc-4x4';
-}
-
-/** The container to save a format in when nobody asked: DDS where it can hold it, else KTX2. */
-export function defaultContainer(format: TextureFormat): TextureContainer {
-  return canWriteDDS(format) ? 'dds' : 'ktx2';
 }
 
 export function writeTextureFile(image: DDSImage, container: TextureContainer = defaultContainer(image.format)): Uint8Array {

@@ -13,7 +13,8 @@ import type { MapFigures } from '../assets/figures';
 import { phraseOf, say, type Phrase } from '../i18n/phrase';
 import type { DDSImage } from '../texture/dds';
 import type { RGBAImage } from '../texture/rgba-image';
-import { readTextureFile } from '../texture/texture-file';
+import { sniffContainer } from '../texture/containers';
+import { readDDS } from '../texture/dds';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { VariantResult } from './analyse';
 import { EncodeCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
@@ -34,7 +35,7 @@ export interface MapSetOptions {
   /** The file the variants are made from, fetched only when the first variant is made. */
   file: () => Promise<SourceFile>;
   /** Texture files (DDS or KTX2) to draw before any variant is made. */
-  given?: Partial<Record<NormalFormat, Uint8Array>>;
+  given?: Partial<Record<NormalFormat, Uint8Array>>; // DDS files
   /** A built-in map's variants as `npm run assets` made them: fetched on request, not encoded. */
   shipped?: ShippedVariants;
 }
@@ -53,6 +54,15 @@ const keyOf = (format: NormalFormat, quality: EncodeQuality) => `${format}:${qua
 /** The detail of a MapSet's 'change': what a frame would draw differently now ('normal-map' also covers its error picture), or null. */
 export interface MapSetChange {
   drawn: 'normal-map' | 'error-image' | null;
+}
+
+/**
+ * A texture file's image: a DDS file read at once; KTX2 (the ETC2 and EAC variants) with its
+ * reader and ktx-parse, loaded the first time one is needed, not with the page.
+ */
+async function readTexture(bytes: Uint8Array): Promise<DDSImage> {
+  if (sniffContainer(bytes) === 'dds') return readDDS(bytes);
+  return (await import('../texture/texture-file')).readTextureFile(bytes);
 }
 
 /** Dispatches 'change' (detail: MapSetChange) when a variant lands, fails or makes progress, or the effort changes. */
@@ -93,7 +103,7 @@ export class MapSet extends EventTarget {
     this.height = options.height;
     this.effort = options.quality;
     this.source = { key: this, file: options.file };
-    this.given = new Map(Object.entries(options.given ?? {}).map(([format, bytes]) => [format as NormalFormat, readTextureFile(bytes)]));
+    this.given = new Map(Object.entries(options.given ?? {}).map(([format, bytes]) => [format as NormalFormat, readDDS(bytes)]));
     this.shipped = options.shipped ?? null;
   }
 
@@ -171,8 +181,8 @@ export class MapSet extends EventTarget {
       // The texture first (the frame waits for it), then its error picture.
       this.fetching.add(key);
       const failed = (error: unknown) => this.failures.set(key, phraseOf(error));
-      void texture.then((bytes) => {
-        const variant: Variant = { format, dds: bytes, stats: shipped.stats, byTilt: shipped.byTilt, errorImage: new Uint8Array(0), encodeMs: null, quality, image: readTextureFile(bytes) };
+      void texture.then(async (bytes) => {
+        const variant: Variant = { format, dds: bytes, stats: shipped.stats, byTilt: shipped.byTilt, errorImage: new Uint8Array(0), encodeMs: null, quality, image: await readTexture(bytes) };
         this.variants.set(key, variant);
         this.changed('normal-map');
         return this.shipped!.errorImage(format).then((errorImage) => {
@@ -221,7 +231,7 @@ export class MapSet extends EventTarget {
           this.changed();
         },
       });
-      this.variants.set(key, { ...result, quality, image: readTextureFile(result.dds) });
+      this.variants.set(key, { ...result, quality, image: await readTexture(result.dds) });
       landed = true;
     } catch (error) {
       if (!(error instanceof EncodeCancelled)) this.failures.set(key, phraseOf(error));

@@ -16,7 +16,7 @@ const SAME_IN_BOTH = new Set([
   'language.es', 'language.en', 'unit.degrees', 'unit.kib', 'unit.ms', 'unit.percent', 'common.asIs',
   'format.bc1', 'format.bc5', 'format.etc2', 'format.eac-rg',
   'workbench.col.bits', 'workbench.col.rms', 'workbench.tilt.band', 'workbench.legend.top', 'workbench.side.bits', 'workbench.encodeTime',
-  'lesson.errors.one', 'status.compileError', 'file.dds.fourCCHint',
+  'lesson.errors.one', 'status.compileError', 'file.dds.fourCCHint', 'views.difference.times', 'views.difference.tick.zero',
 ]);
 
 const html = readFileSync('index.html', 'utf8');
