@@ -11,8 +11,8 @@ export const page: Section = {
     en: 'See, edit and measure tangent-space normal mapping on the lesson’s cube.',
   },
   'page.lede': {
-    es: 'El cubo de la práctica: la luz difusa por el texel de color, con la normal de cada fragmento leída de un mapa de normales ondulado en espacio tangente, a través de la matriz TBN que forman la tangente T y la normal N de la cara y B = cross(N, T). El mapa de normales está en DXT1 (BC1), como en el enunciado.',
-    en: 'The lesson’s cube: diffuse light times the colour texel, with the normal of every fragment read from a wavy normal map in tangent space, through the matrix TBN built from the face’s tangent T, normal N and B = cross(N, T). The normal map is DXT1 (BC1), as in the course.',
+    es: 'El cubo de la práctica: la luz difusa por el texel de color, con la normal de cada fragmento leída de un mapa de normales en espacio tangente, a través de la matriz TBN que forman la tangente T y la normal N de la cara y B = cross(N, T). El mapa de normales está en DXT1 (BC1), como en el enunciado.',
+    en: 'The lesson’s cube: diffuse light times the colour texel, with the normal of every fragment read from a normal map in tangent space, through the matrix TBN built from the face’s tangent T, normal N and B = cross(N, T). The normal map is DXT1 (BC1), as in the course.',
   },
   'page.stage': { es: 'El cubo', en: 'The cube' },
   'page.canvas': {
