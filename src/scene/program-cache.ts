@@ -10,10 +10,15 @@
  *   *declares* (a declared-but-unused uniform is fine; an undeclared one is the lesson's
  *   tex_image slip), and which texture unit each active sampler reads.
  * - It holds at most MAX_PROGRAMS programs; the oldest unused ones are deleted.
+ * - A text with a loop that might never end is refused before it reaches the GPU, like a
+ *   compile error on the loop's line (src/shader/loop-guard.ts): on a software GPU such a draw
+ *   would freeze the page, and nothing can stop a draw call once it runs.
  */
 import { buildProgram, ShaderCompileError, type BuiltProgram } from '../gl/program';
 import { VERTEX_ATTRIBUTES } from '../mesh/vertex-layout';
-import { composeShader } from '../shader/compose';
+import { t } from '../i18n/i18n';
+import { composeShader, type ComposedShader } from '../shader/compose';
+import { findLoopProblems, MAX_LOOP_TURNS } from '../shader/loop-guard';
 import { CHUNKS, CUBE_VERTEX, type ShaderFile } from '../shader/lesson-shaders';
 import { declaredUniforms } from '../shader/uniforms';
 import type { Pass } from './scene';
@@ -69,6 +74,15 @@ export class ProgramCache {
     return { entry: stand.entry, error: own.error, fresh: stand.fresh, fallback: stand.entry !== null };
   }
 
+  /**
+   * The program for a frame of its own (the exercise's check draws the student's shader, the
+   * solution and the known mistakes): built and kept like any, but never the "last good" program
+   * that stands in for the page's own text when an edit does not build.
+   */
+  forCheck(pass: Pass & { key: string }, fragment: ShaderFile): ProgramLookup {
+    return this.lookup(pass, fragment, ProgramCache.keyOf(pass, fragment), false);
+  }
+
   private lookup(pass: Pass & { key: string }, fragment: ShaderFile, key: string, remember = true): ProgramLookup {
     const cached = this.programs.get(key);
     if (cached) {
@@ -85,6 +99,9 @@ export class ProgramCache {
     let entry: ProgramEntry;
     try {
       const composed = composeShader({ name: fragment.name, source: fragment.source, chunks: CHUNKS, defines: pass.defines });
+      // A loop that might never end never reaches the GPU (src/shader/loop-guard.ts).
+      const loops = findLoopProblems(composed.code);
+      if (loops.length) throw loopFailure(loops, composed);
       const started = performance.now();
       const built = buildProgram(this.gl, { vertex, fragment: composed, attributeLocations: ATTRIBUTES });
       const buildMs = performance.now() - started;
@@ -147,4 +164,14 @@ function composeFailure(error: unknown, file: string): ShaderCompileError {
     at: Number.isFinite(line) ? { file, line } : null,
     message: message.replace(/^[^:]*:\d+:\s*/, ''),
   }]);
+}
+
+/** The loop guard's findings, reported like compile errors on the student's own lines. */
+function loopFailure(problems: ReturnType<typeof findLoopProblems>, composed: ComposedShader): ShaderCompileError {
+  const diagnostics = problems.map((problem) => ({
+    severity: 'error' as const,
+    at: composed.lineMap[problem.line - 1] ?? null,
+    message: t(`exercise.guard.${problem.kind}`, { index: problem.index ?? '', turns: problem.turns ?? 0, max: MAX_LOOP_TURNS }),
+  }));
+  return new ShaderCompileError('fragment', diagnostics.map((d) => d.message).join('\n'), composed.code, diagnostics);
 }

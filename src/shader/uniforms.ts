@@ -11,7 +11,14 @@
 
 /** Lines of `code` that survive the preprocessor's conditionals for the given defines. */
 export function activeLines(code: string, defined: ReadonlySet<string>): string[] {
-  const out: string[] = [];
+  const lines = code.split(/\r\n|\r|\n/);
+  const active = activeLineFlags(code, defined);
+  return lines.filter((_, i) => active[i]);
+}
+
+/** For each line of `code`, whether it survives the preprocessor's conditionals (directive lines: false). */
+export function activeLineFlags(code: string, defined: ReadonlySet<string>): boolean[] {
+  const out: boolean[] = [];
   // Each level: is this branch on, has any branch of the group been taken, was the parent on?
   const stack: Array<{ on: boolean; taken: boolean; parent: boolean }> = [];
   const on = () => stack.every((level) => level.on);
@@ -33,8 +40,9 @@ export function activeLines(code: string, defined: ReadonlySet<string>): string[
   };
   for (const line of code.split(/\r\n|\r|\n/)) {
     const directive = /^\s*#\s*(ifdef|ifndef|if|elif|else|endif)\b(.*)$/.exec(line);
+    out.push(false);
     if (!directive) {
-      if (on()) out.push(line);
+      out[out.length - 1] = on();
       continue;
     }
     const [, keyword, rest] = directive;
