@@ -4,6 +4,7 @@
  */
 import type { MeasureLab, CostResult, MeasureOptions } from '../measure/run';
 import type { ThreeComparison } from '../measure/three-compare';
+import type { ExercisePanel } from '../ui/exercise-panel';
 import type { LessonPanel } from '../ui/lesson-panel';
 import type { Loupe } from '../ui/loupe';
 
@@ -12,6 +13,8 @@ export interface Lab extends MeasureLab {
   firstFrameAt: number | null;
   editorReady: boolean;
   lesson: LessonPanel;
+  /** The exercise mode: its check, its last answer, the progress. */
+  exercise?: ExercisePanel;
   /** The loupe, once the renderer exists. */
   loupe?: Loupe;
   /** The cost-of-accuracy measurement (loaded on first use). */

@@ -8,12 +8,15 @@ import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
 import { decodeShare, ShareError } from '../editor/share';
 import { ContextUnavailableError } from '../gl/context';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
+import { modeFromQuery } from '../exercise/starters';
+import { setLanguage } from '../i18n/i18n';
 import { DEFAULT_STEP, languageFrom, LANGUAGES, stepById, type Language } from '../lesson/steps';
 import { MeshLibrary } from '../scene/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
 import { defaultScene, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
+import { ExercisePanel, exerciseTexts, type ModeHolder } from '../ui/exercise-panel';
 import { LessonPanel } from '../ui/lesson-panel';
 import { Loupe } from '../ui/loupe';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
@@ -63,27 +66,40 @@ export function startLesson(): void {
   store.setScene(link.scene);
   /** The renderer once it exists; 'none' when this browser has no WebGL2. */
   let renderer: Renderer | 'none' | null = null;
+  // The exercise or the worked example (?mode=…): the lesson panel's texts follow it.
+  const mode: ModeHolder = { current: modeFromQuery(location.search) ?? 'solution' };
+  setLanguage(link.language);
   const lesson = new LessonPanel({
     step: link.step,
     language: link.language,
     sharedText: link.sharedText,
-    onStep: (step) => store.update((scene) => ({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps }, variant: undefined })),
-    onLanguage: () => url.now(),
+    texts: exerciseTexts(mode),
+    onStep: (step) => {
+      store.update((scene) => ({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps }, variant: undefined }));
+      exercise.showStep(step);
+    },
+    onLanguage: (language) => {
+      setLanguage(language);
+      url.now();
+    },
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
-      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: step.shader }) ?? 'context-lost';
+        // What draws while the text does not build: the mode's own text (the starter, or the step's shader).
+      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: exerciseTexts(mode).original(step) }) ?? 'context-lost';
     },
   });
   if (link.shareProblem) lesson.addNote({ kind: 'warning', text: `${link.shareProblem} The step’s own shader is shown.` });
-  const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: lesson.currentLanguage() }));
+  const exercise = new ExercisePanel({ lesson, mode, onMode: () => url.now() });
+  const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: lesson.currentLanguage(), mode: mode.current }));
   const editor = new EditorLoader(lesson);
   renderLegend(byId('legend-bar', HTMLDivElement), byId('legend-ticks', HTMLDivElement));
   status.setWorking('Loading the textures…');
 
-  startRenderer(store, status, lesson, editor, (made) => (renderer = made)).catch((error: unknown) => {
+  startRenderer(store, status, lesson, editor, exercise, (made) => (renderer = made)).catch((error: unknown) => {
     status.setWorking(null);
     if (error instanceof ContextUnavailableError) {
       renderer = 'none';
+      exercise.attach('none');
       status.add({ kind: 'error', text: `${error.message} So nothing is drawn here; the lesson's text and the editor still work. Try a current browser, or turn on its hardware acceleration.` });
       // The debugging handle still answers what there is (the lesson, no frame); the rest says why it is missing.
       const present = { firstFrameAt: null, editorReady: editor.ready, lesson };
@@ -103,7 +119,7 @@ export function startLesson(): void {
 }
 
 /** Loads the textures, makes the renderer (handed to `made` at once, before the first compile) and wires the page to it. */
-async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, made: (renderer: Renderer) => void): Promise<void> {
+async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, exercise: ExercisePanel, made: (renderer: Renderer) => void): Promise<void> {
   const canvas = byId('view', HTMLCanvasElement);
   const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
   const builtIns = new BuiltInMaps(client, () => byId('quality', HTMLSelectElement).value as 'fast' | 'high');
@@ -149,11 +165,13 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     firstFrameAt: null,
     editorReady: editor.ready,
     lesson,
+    exercise,
     measure: async (options) => (await import('../measure/run')).measureCosts(lab, options),
     compareWithThree: async () => (await import('../measure/run')).measureAgainstThree(lab),
   };
   editor.onReady(() => (lab.editorReady = true));
   window.normalMapLab = lab;
+  exercise.attach(renderer, (format) => workbench.maps.request(format));
   const workbench = new Workbench({
     client,
     builtIn,

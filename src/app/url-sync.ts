@@ -9,12 +9,12 @@ import type { Store } from './store';
 
 const SETTLE_MS = 200;
 
-export function syncUrl(store: Store, lesson: () => { step: Step; language: Language }): { now(): void } {
+export function syncUrl(store: Store, lesson: () => { step: Step; language: Language; mode?: string }): { now(): void } {
   let timer = 0;
   const write = () => {
-    const { step, language } = lesson();
+    const { step, language, mode } = lesson();
     const { scene } = store.state;
-    const query = formatLink({ ...scene, mesh: scene.mesh, step: step.id, defaultStep: DEFAULT_STEP, language });
+    const query = formatLink({ ...scene, mesh: scene.mesh, step: step.id, defaultStep: DEFAULT_STEP, language, mode });
     history.replaceState(null, '', `${location.pathname}${query}${location.hash}`);
   };
   const later = () => {

@@ -4,8 +4,9 @@
  */
 import { installTable, type Entry, type Section } from './i18n';
 import { common } from './strings/common';
+import { exercise } from './strings/exercise';
 
-export const SECTIONS: Readonly<Record<string, Section>> = { common };
+export const SECTIONS: Readonly<Record<string, Section>> = { common, exercise };
 
 function join(sections: Readonly<Record<string, Section>>): Record<string, Entry> {
   const joined: Record<string, Entry> = {};

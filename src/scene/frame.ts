@@ -14,7 +14,7 @@ import { planPasses, type Pass, type Scene, type View } from './scene';
 import type { PassTextures } from './texture-cache';
 
 /** The light the lesson adds everywhere, so faces turned away from the light are not black. */
-const AMBIENT = 0.12;
+export const AMBIENT = 0.12;
 
 export interface PlannedPass extends Pass {
   /** The #define text: the program cache's key for the defines. */

@@ -68,6 +68,11 @@ export function mirrorTwins(): Mesh {
   };
 }
 
+/** The mirror twins as a mesh the renderer draws (tangents with their handedness sign). */
+export function mirroredQuads(): Geometry {
+  return general(mirrorTwins());
+}
+
 /**
  * A non-uniform scale after a rotation: the faces become parallelograms, so a tangent carried by
  * the model matrix is no longer perpendicular to a normal carried by its inverse transpose.

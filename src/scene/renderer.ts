@@ -179,6 +179,22 @@ export class Renderer extends EventTarget {
     return { width: frame.width, height: frame.height, data: readFloatTarget(frame.gl, frame.width, frame.height, frame.draw) };
   }
 
+  /**
+   * Lends this context's GL objects (programs, textures, meshes) and the CPU-side source for the
+   * length of `use`, for a check that draws poses of its own into its own targets (the exercise,
+   * src/exercise/check-runner.ts); the canvas and the next ordinary frame are untouched. Null
+   * when there is no context (lost, and not yet given back).
+   */
+  lend<T>(use: (gpu: GpuResources, source: TextureSource) => T): T | null {
+    const gpu = this.gpu;
+    if (!gpu || gpu.gl.isContextLost()) return null;
+    try {
+      return use(gpu, this.source);
+    } finally {
+      this.stats.programBuilds = gpu.programs.builds;
+    }
+  }
+
   dispose(): void {
     cancelAnimationFrame(this.pending);
     this.pending = 0;

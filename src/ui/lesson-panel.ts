@@ -5,7 +5,7 @@
  * (about 150 ms) unless Ctrl/Cmd + Enter asks for it now.
  */
 import { encodeShare, ShareError } from '../editor/share';
-import { loadStepText, saveStepText } from '../editor/storage';
+import { loadStepText, saveStepText, type SaveResult } from '../editor/storage';
 import type { ShaderEditor, ShaderEditorOptions } from '../editor/editor';
 import { LANGUAGES, STEPS, type Language, type Step } from '../lesson/steps';
 import type { CompileAnswer, RendererStatus } from '../scene/renderer';
@@ -31,6 +31,26 @@ const UI: Record<Language, Record<string, string>> = {
   },
 };
 
+/**
+ * Where a step's text comes from and goes to. The default: the step's own shader, and the
+ * student's edit of it saved under the step's id. The exercise mode (src/ui/exercise-panel.ts)
+ * gives the starter and the student's answer instead.
+ */
+export interface StepTexts {
+  original(step: Step): string;
+  load(step: Step): string | null;
+  save(step: Step, text: string): SaveResult;
+  /** Whether "show me the mistake" means anything for the text (it switches the step's own shader's SHOW_MISTAKE blocks). */
+  showsMistake(step: Step): boolean;
+}
+
+const OWN_TEXTS: StepTexts = {
+  original: (step) => step.shader,
+  load: (step) => loadStepText(step.id),
+  save: (step, text) => saveStepText(step.id, text),
+  showsMistake: () => true,
+};
+
 export interface LessonPanelOptions {
   step: Step;
   language: Language;
@@ -44,6 +64,8 @@ export interface LessonPanelOptions {
    * renderer's status once the context is back) or ever ('no-webgl2').
    */
   onCompile(step: Step, text: string): CompileAnswer | 'context-lost' | 'no-webgl2';
+  /** Where the texts come from (default: each step's own shader and its saved edit). */
+  texts?: StepTexts;
 }
 
 export class LessonPanel {
@@ -59,11 +81,13 @@ export class LessonPanel {
   private answer: CompileAnswer | 'context-lost' | 'no-webgl2' | null = null;
   /** The pause in typing before a compile; tests may lengthen it to prove Ctrl+Enter. */
   compileDelayMs = COMPILE_DELAY_MS;
+  private readonly texts: StepTexts;
 
   constructor(private readonly options: LessonPanelOptions) {
     this.step = options.step;
     this.language = options.language;
-    this.text = options.sharedText ?? loadStepText(this.step.id) ?? this.step.shader;
+    this.texts = options.texts ?? OWN_TEXTS;
+    this.text = options.sharedText ?? this.texts.load(this.step) ?? this.texts.original(this.step);
     this.buildStepList();
     const language = byId('language', HTMLSelectElement);
     language.replaceChildren(...LANGUAGES.map((l) => new Option(l === 'es' ? 'Español' : 'English', l)));
@@ -140,7 +164,7 @@ export class LessonPanel {
   private edited(text: string): void {
     this.text = text;
     // Saved first: whatever happens next, the student's text is kept.
-    const saved = saveStepText(this.step.id, text);
+    const saved = this.texts.save(this.step, text);
     this.saveProblem = saved.ok ? null : saved.reason;
     this.renderNotes();
     clearTimeout(this.timer);
@@ -158,7 +182,7 @@ export class LessonPanel {
   setStep(step: Step, sharedText: string | null = null): void {
     clearTimeout(this.timer);
     this.step = step;
-    this.text = sharedText ?? loadStepText(step.id) ?? step.shader;
+    this.text = sharedText ?? this.texts.load(step) ?? this.texts.original(step);
     this.notes = [];
     this.editor?.replace(this.text, step.file);
     this.renderTexts();
@@ -180,8 +204,8 @@ export class LessonPanel {
 
   private resetStep(): void {
     // One undoable edit: Ctrl+Z brings the student's text back.
-    if (this.editor) this.editor.replace(this.step.shader, this.step.file);
-    else this.edited(this.step.shader);
+    if (this.editor) this.editor.replace(this.texts.original(this.step), this.step.file);
+    else this.edited(this.texts.original(this.step));
   }
 
   private async share(): Promise<void> {
@@ -234,7 +258,7 @@ export class LessonPanel {
     byId('step-title', HTMLHeadingElement).textContent = text.title;
     byId('step-body', HTMLParagraphElement).textContent = text.body;
     const mistake = byId('mistake-row', HTMLLabelElement);
-    mistake.hidden = !this.step.hasMistake;
+    mistake.hidden = !this.step.hasMistake || !this.texts.showsMistake(this.step);
     byId('mistake-label', HTMLSpanElement).textContent = text.mistake ?? '';
     for (const button of byId('steps', HTMLOListElement).querySelectorAll('button')) {
       const step = STEPS.find((s) => s.id === button.dataset.step)!;

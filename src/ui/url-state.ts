@@ -137,6 +137,8 @@ export interface LinkState extends ViewState {
   step: string;
   defaultStep: string;
   language: string;
+  /** The exercise or the worked example (?mode=exercise); the worked example, the default, is left out. */
+  mode?: string;
 }
 
 /** The whole query for the page's state: the one place the URL is written from. */
@@ -146,5 +148,6 @@ export function formatLink(state: LinkState): string {
   if (state.map !== 'wavy') extra.map = state.map;
   if (Math.round(state.shininess) !== DEFAULT_SHININESS) extra.shin = String(Math.round(state.shininess));
   extra.lang = state.language;
+  if (state.mode && state.mode !== 'solution') extra.mode = state.mode;
   return formatViewQuery(state, extra);
 }

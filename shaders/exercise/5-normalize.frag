@@ -1,0 +1,30 @@
+// Step 5 — unpack and normalise. Your exercise: turn the texel into a unit normal.
+precision highp float;
+
+in vec2 v_uv;
+in vec3 v_normal;
+in vec3 v_tangent;
+
+out vec4 fragColor;
+
+uniform sampler2D tex_diffuse;  // unit 0
+uniform sampler2D tex_normals;  // unit 1
+uniform vec3 u_lightDirection;
+uniform float u_ambient;
+
+#include <srgb>
+
+void main() {
+  vec3 albedo = texture(tex_diffuse, v_uv).rgb;
+  vec3 N = normalize(v_normal);
+  vec3 T = normalize(v_tangent);
+  vec3 B = cross(N, T);
+  mat3 TBN = mat3(T, B, N);
+  // TODO: the texel holds [0, 1]; a direction needs [−1, 1]. And 8-bit or DXT1 texels are not
+  // unit vectors: give n length 1.
+  vec3 n = texture(tex_normals, v_uv).rgb;
+  N = TBN * n;
+  float diffuse = max(dot(N, u_lightDirection), 0.0);
+  vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
+  fragColor = vec4(linearToSrgb(colour), 1.0);
+}

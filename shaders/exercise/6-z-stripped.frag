@@ -1,0 +1,36 @@
+// Step 6 — the extra objective: DXT1 on the left, Z-stripped DXT1 on the right.
+// The right half is compiled with Z_FROM_XY: its map has no blue. Your exercise: rebuild z there.
+precision highp float;
+
+in vec2 v_uv;
+in vec3 v_normal;
+in vec3 v_tangent;
+
+out vec4 fragColor;
+
+uniform sampler2D tex_diffuse;  // unit 0
+uniform sampler2D tex_normals;  // unit 1
+uniform vec3 u_lightDirection;
+uniform float u_ambient;
+
+#include <srgb>
+
+void main() {
+  vec3 albedo = texture(tex_diffuse, v_uv).rgb;
+  vec3 N = normalize(v_normal);
+  vec3 T = normalize(v_tangent);
+  mat3 TBN = mat3(T, cross(N, T), N);
+  vec4 texel = texture(tex_normals, v_uv);
+#ifdef Z_FROM_XY
+  vec2 xy = texel.rg * 2.0 - 1.0;
+  // TODO: a unit normal has x² + y² + z² = 1: rebuild z from x and y. (Compression can leave
+  // (x, y) just outside the unit circle: mind what a square root does with a negative.)
+  vec3 n = vec3(xy, 1.0);
+#else
+  vec3 n = normalize(texel.rgb * 2.0 - 1.0);
+#endif
+  N = normalize(TBN * n);
+  float diffuse = max(dot(N, u_lightDirection), 0.0);
+  vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
+  fragColor = vec4(linearToSrgb(colour), 1.0);
+}

@@ -1,0 +1,437 @@
+/**
+ * The exercise panel: the switch between the exercise (the student writes the step's shader,
+ * starting from its TODOs) and the worked example (the step's own shader), the teachers' links
+ * for both, "Check my shader" with its verdict, the known mistake it resembles, the heat map,
+ * the progress marks in the step list and the printable progress report. Every text through
+ * the table of texts (src/i18n/strings/exercise.ts), and into the page as text only.
+ *
+ * The check itself (src/exercise/check-runner.ts) is loaded on the first press.
+ */
+import { loadStepText, saveStepText } from '../editor/storage';
+import { language, onLanguage, t, num } from '../i18n/i18n';
+import { STEPS, type Step } from '../lesson/steps';
+import type { CheckResult, CheckRunner } from '../exercise/check-runner';
+import { agrees, TOLERANCE } from '../exercise/compare';
+import { loadProgress, recordCheck, saveProgress, stateOf, type Progress } from '../exercise/progress';
+import { EXERCISES, exerciseFor, originalText, storageKey, type ExerciseMode } from '../exercise/starters';
+import type { Renderer } from '../scene/renderer';
+import type { NormalFormat } from '../texture/normal-formats';
+import { byId } from './dom';
+import type { LessonPanel, StepTexts } from './lesson-panel';
+
+/** The mode the page is in, read by the lesson panel's texts and written by this panel. */
+export interface ModeHolder {
+  current: ExerciseMode;
+}
+
+/** Where each step's text comes from and goes to in the current mode (the lesson panel's hook). */
+export function exerciseTexts(mode: ModeHolder): StepTexts {
+  return {
+    original: (step) => originalText(step, mode.current),
+    load: (step) => loadStepText(storageKey(step, mode.current)),
+    save: (step, text) => saveStepText(storageKey(step, mode.current), text),
+    // "Show me the mistake" switches the step's own shader's SHOW_MISTAKE blocks: the starter has none.
+    showsMistake: (step) => !(mode.current === 'exercise' && exerciseFor(step)),
+  };
+}
+
+export interface ExercisePanelOptions {
+  lesson: LessonPanel;
+  mode: ModeHolder;
+  /** After a switch of mode (the URL writes it). */
+  onMode(mode: ExerciseMode): void;
+}
+
+interface Shown {
+  stepId: string;
+  result: CheckResult | { kind: 'error'; message: string } | { kind: 'no-webgl2' };
+}
+
+const stepIds = EXERCISES.map((exercise) => exercise.step.id);
+
+export class ExercisePanel {
+  private renderer: Renderer | 'none' | null = null;
+  private requestMap: (format: NormalFormat) => void = () => {};
+  private runner: CheckRunner | null = null;
+  private running: Promise<CheckResult | null> | null = null;
+  private progress: Progress;
+  private progressProblem: string | null = null;
+  private shown: Shown | null = null;
+  /** The check runner's pose budget, for the tests that need the "too slow" answer (null: its own). */
+  poseBudgetMs: number | null = null;
+  /** The float targets' size (null: the check's own, src/exercise/poses.ts). */
+  targetSize: number | null = null;
+  private readonly root: HTMLElement;
+  private readonly modeRoot: HTMLElement;
+  private readonly elements: {
+    legend: HTMLLegendElement;
+    radios: Record<ExerciseMode, HTMLInputElement>;
+    labels: Record<ExerciseMode, HTMLSpanElement>;
+    hint: HTMLParagraphElement;
+    check: HTMLButtonElement;
+    report: HTMLButtonElement;
+    links: Record<ExerciseMode, HTMLAnchorElement>;
+    status: HTMLParagraphElement;
+    result: HTMLDivElement;
+  };
+  private readonly dialog: HTMLDialogElement;
+
+  constructor(private readonly options: ExercisePanelOptions) {
+    this.root = byId('exercise', HTMLDivElement);
+    this.modeRoot = byId('exercise-mode', HTMLDivElement);
+    const read = loadProgress(stepIds);
+    this.progress = read.progress;
+    if (read.problem) this.progressProblem = t('exercise.problem.progress');
+    this.elements = this.build();
+    this.dialog = document.createElement('dialog');
+    this.dialog.className = 'progress-report';
+    this.dialog.id = 'progress-report';
+    document.body.append(this.dialog);
+    onLanguage(() => this.render());
+    this.render();
+  }
+
+  /** The renderer to check with, once it exists ('none' without WebGL2), and how to ask for a map. */
+  attach(renderer: Renderer | 'none', requestMap: (format: NormalFormat) => void = () => {}): void {
+    this.renderer = renderer;
+    this.requestMap = requestMap;
+  }
+
+  get mode(): ExerciseMode {
+    return this.options.mode.current;
+  }
+
+  /** The last answer shown, for the tests and the devtools. */
+  get lastResult(): CheckResult | null {
+    const result = this.shown?.result;
+    return result && result.kind !== 'error' && result.kind !== 'no-webgl2' ? result : null;
+  }
+
+  currentProgress(): Progress {
+    return this.progress;
+  }
+
+  /** A new step is shown: its answer, links and switch. */
+  showStep(_step: Step): void {
+    if (this.shown && this.shown.stepId !== this.options.lesson.currentStep().id) this.shown = null;
+    this.render();
+  }
+
+  setMode(mode: ExerciseMode): void {
+    if (mode === this.options.mode.current) return;
+    this.options.mode.current = mode;
+    this.shown = null;
+    // The same step again, with the mode's text (saved per step and mode).
+    this.options.lesson.setStep(this.options.lesson.currentStep());
+    this.options.onMode(mode);
+    this.render();
+  }
+
+  /** Checks the editor's text; resolves with the answer shown (null when there is nothing to check). */
+  check(): Promise<CheckResult | null> {
+    return this.checkText(this.options.lesson.currentText());
+  }
+
+  /** Checks `text` as the current step's answer, as if it were in the editor (the benchmark uses it). */
+  checkText(text: string): Promise<CheckResult | null> {
+    this.running ??= this.runCheck(text).finally(() => {
+      this.running = null;
+      this.render();
+    });
+    return this.running;
+  }
+
+  private async runCheck(text: string): Promise<CheckResult | null> {
+    const step = this.options.lesson.currentStep();
+    const exercise = exerciseFor(step);
+    if (!exercise || this.mode !== 'exercise') return null;
+    if (this.renderer === 'none') {
+      this.shown = { stepId: step.id, result: { kind: 'no-webgl2' } };
+      return null;
+    }
+    this.elements.check.disabled = true;
+    this.elements.status.textContent = t('exercise.checking');
+    try {
+      // Not before the renderer exists: the first frame comes first anyway.
+      const renderer = this.renderer;
+      if (!renderer) {
+        this.shown = { stepId: step.id, result: { kind: 'context-lost' } };
+        return this.lastResult;
+      }
+      const { CheckRunner } = await import('../exercise/check-runner');
+      this.runner ??= new CheckRunner({ renderer, requestMap: (format) => this.requestMap(format), size: this.targetSize ?? undefined });
+      if (this.poseBudgetMs !== null) this.runner.poseBudgetMs = this.poseBudgetMs;
+      const result = await this.runner.check(exercise, text);
+      if (result.kind === 'compared') {
+        this.progress = recordCheck(this.progress, step.id, result.passed, Date.now());
+        if (!saveProgress(this.progress)) this.progressProblem = t('exercise.problem.progressSave');
+      }
+      this.shown = { stepId: step.id, result };
+      return result;
+    } catch (error) {
+      this.shown = { stepId: step.id, result: { kind: 'error', message: error instanceof Error ? error.message : String(error) } };
+      return null;
+    } finally {
+      this.elements.check.disabled = false;
+    }
+  }
+
+  private build(): ExercisePanel['elements'] {
+    const el = <K extends keyof HTMLElementTagNameMap>(tag: K, className?: string) => {
+      const element = document.createElement(tag);
+      if (className) element.className = className;
+      return element;
+    };
+    const fieldset = el('fieldset');
+    const legend = el('legend');
+    fieldset.append(legend);
+    const radios = {} as Record<ExerciseMode, HTMLInputElement>;
+    const labels = {} as Record<ExerciseMode, HTMLSpanElement>;
+    for (const mode of ['exercise', 'solution'] as const) {
+      const label = el('label', 'inline');
+      const radio = el('input');
+      radio.type = 'radio';
+      radio.name = 'exercise-mode';
+      radio.value = mode;
+      radio.id = `exercise-mode-${mode}`;
+      radio.addEventListener('change', () => {
+        if (radio.checked) this.setMode(mode);
+      });
+      const text = el('span');
+      label.append(radio, ' ', text);
+      fieldset.append(label);
+      radios[mode] = radio;
+      labels[mode] = text;
+    }
+    const hint = el('p', 'exercise-hint');
+    const bar = el('div', 'exercise-bar');
+    const check = el('button');
+    check.type = 'button';
+    check.id = 'check-shader';
+    check.addEventListener('click', () => void this.check());
+    const report = el('button');
+    report.type = 'button';
+    report.id = 'progress-open';
+    report.addEventListener('click', () => this.openReport());
+    const links = { exercise: el('a'), solution: el('a') };
+    links.exercise.id = 'exercise-link';
+    links.solution.id = 'solution-link';
+    bar.append(check, report, links.exercise, links.solution);
+    const status = el('p', 'exercise-status');
+    status.setAttribute('role', 'status');
+    status.id = 'check-status';
+    const result = el('div', 'check-result');
+    result.id = 'check-result';
+    this.modeRoot.replaceChildren(fieldset, hint);
+    this.root.replaceChildren(bar, status, result);
+    return { legend, radios, labels, hint, check, report, links, status, result };
+  }
+
+  private render(): void {
+    const step = this.options.lesson.currentStep();
+    const exercise = exerciseFor(step);
+    const { elements } = this;
+    this.root.hidden = exercise === null;
+    this.modeRoot.hidden = exercise === null;
+    this.renderBadges();
+    if (!exercise) return;
+    elements.legend.textContent = t('exercise.mode.legend');
+    for (const mode of ['exercise', 'solution'] as const) {
+      elements.labels[mode].textContent = t(`exercise.mode.${mode}`);
+      elements.radios[mode].checked = this.mode === mode;
+      const params = new URLSearchParams({ step: step.id, mode, lang: language() });
+      elements.links[mode].href = `?${params.toString()}`;
+      elements.links[mode].textContent = t(`exercise.link.${mode}`);
+    }
+    elements.hint.textContent = t(this.mode === 'exercise' ? 'exercise.hint.exercise' : 'exercise.hint.solution');
+    elements.check.textContent = t('exercise.check');
+    elements.check.hidden = this.mode !== 'exercise';
+    elements.report.textContent = t('exercise.progress.open');
+    if (!this.running) elements.status.textContent = this.progressProblem ?? '';
+    this.renderResult();
+  }
+
+  private renderBadges(): void {
+    for (const item of byId('steps', HTMLOListElement).querySelectorAll('li')) {
+      const id = item.querySelector('button')?.dataset.step;
+      if (!id || !stepIds.includes(id)) continue;
+      const state = stateOf(this.progress, id);
+      let badge = item.querySelector<HTMLSpanElement>('.step-progress');
+      if (state === 'untried') {
+        badge?.remove();
+        continue;
+      }
+      if (!badge) {
+        badge = document.createElement('span');
+        item.append(badge);
+      }
+      badge.className = `step-progress ${state}`;
+      badge.dataset.state = state;
+      const mark = document.createElement('span');
+      mark.setAttribute('aria-hidden', 'true');
+      mark.textContent = state === 'passed' ? '✓' : '·';
+      const words = document.createElement('span');
+      words.className = 'visually-hidden';
+      words.textContent = t(state === 'passed' ? 'exercise.progress.passed' : 'exercise.progress.tried');
+      badge.replaceChildren(mark, words);
+    }
+  }
+
+  private renderResult(): void {
+    const box = this.elements.result;
+    const shown = this.shown;
+    if (!shown || shown.stepId !== this.options.lesson.currentStep().id) {
+      box.replaceChildren();
+      return;
+    }
+    const para = (text: string, className = '') => {
+      const p = document.createElement('p');
+      p.className = className;
+      p.textContent = text;
+      return p;
+    };
+    const result = shown.result;
+    switch (result.kind) {
+      case 'compared':
+        box.replaceChildren(...this.comparedNodes(result, para));
+        return;
+      case 'refused':
+        box.replaceChildren(para(t('exercise.problem.refused', { length: result.length, limit: result.limit }), 'check-problem'));
+        return;
+      case 'compile-error': {
+        const first = result.error.diagnostics.find((d) => d.severity === 'error') ?? result.error.diagnostics[0];
+        const message = first?.message ?? result.error.message;
+        const text = first?.at ? t('exercise.problem.compileAt', { line: first.at.line, message }) : t('exercise.problem.compile', { message });
+        box.replaceChildren(para(text, 'check-problem'));
+        return;
+      }
+      case 'context-lost':
+        box.replaceChildren(para(t('exercise.problem.contextLost'), 'check-problem'));
+        return;
+      case 'too-slow':
+        box.replaceChildren(para(t('exercise.problem.tooSlow', { ms: Math.round(result.ms), limit: result.limitMs }), 'check-problem'));
+        return;
+      case 'unavailable':
+        box.replaceChildren(para(t(result.reason === 'no-float-target' ? 'exercise.problem.noFloat' : 'exercise.problem.maps'), 'check-problem'));
+        return;
+      case 'no-webgl2':
+        box.replaceChildren(para(t('exercise.problem.noGL'), 'check-problem'));
+        return;
+      case 'error':
+        box.replaceChildren(para(t('exercise.problem.failed', { message: result.message }), 'check-problem'));
+        return;
+    }
+  }
+
+  private comparedNodes(result: Extract<CheckResult, { kind: 'compared' }>, para: (text: string, className?: string) => HTMLParagraphElement): HTMLElement[] {
+    const c = result.comparison;
+    const percent = (share: number) => `${num(share * 100, share < 0.01 ? 2 : 1)} %`;
+    const poses = result.plan.poses.length;
+    const limit = percent(TOLERANCE.share);
+    const worst = percent(Math.max(c.worstShare, c.normal?.worstShare ?? 0));
+    const nodes: HTMLElement[] = [];
+    if (result.passed) {
+      nodes.push(para(t('exercise.result.passed', { poses, worst, limit }), 'check-verdict passed'));
+    } else if (agrees(c)) {
+      nodes.push(para(t('exercise.result.failedInterface'), 'check-verdict failed'));
+    } else {
+      nodes.push(para(t('exercise.result.failed', { poses, share: percent(c.share), worst, limit, steps: Math.round(c.maxDifference * 255) }), 'check-verdict failed'));
+    }
+    const details = document.createElement('ul');
+    details.className = 'check-details';
+    const item = (text: string) => {
+      const li = document.createElement('li');
+      li.textContent = text;
+      details.append(li);
+    };
+    if (c.normal && (c.normal.differing > 0 || !result.passed)) item(t('exercise.result.normal', { share: percent(c.normal.share), degrees: num(c.normal.maxDegrees, 1) }));
+    if (c.nonFinite > 0) item(t('exercise.result.nan', { count: c.nonFinite }));
+    if (result.missing.length) item(t('exercise.result.missing', { names: result.missing.join(', ') }));
+    item(t('exercise.result.time', { seconds: num(result.ms / 1000, 1) }));
+    nodes.push(details);
+    if (!result.passed) {
+      const box = document.createElement('div');
+      box.className = 'check-mistake';
+      if (result.mistake) {
+        box.dataset.mistake = result.mistake.id;
+        const name = t(`exercise.mistake.${result.mistake.id}.name`);
+        box.append(para(t(result.mistake.exact ? 'exercise.result.mistakeExact' : 'exercise.result.mistakeClose', { name }), 'mistake-name'), para(t(`exercise.mistake.${result.mistake.id}.why`)));
+      } else {
+        box.append(para(t('exercise.result.noMistake')));
+      }
+      nodes.push(box);
+    }
+    nodes.push(this.heatFigure(result));
+    return nodes;
+  }
+
+  private heatFigure(result: Extract<CheckResult, { kind: 'compared' }>): HTMLElement {
+    const figure = document.createElement('figure');
+    figure.className = 'check-heat';
+    const canvas = document.createElement('canvas');
+    canvas.id = 'check-heat';
+    canvas.width = result.heat.width;
+    canvas.height = result.heat.height;
+    canvas.setAttribute('role', 'img');
+    canvas.setAttribute('aria-label', t('exercise.heat.label'));
+    canvas.getContext('2d')?.putImageData(new ImageData(new Uint8ClampedArray(result.heat.rgba), result.heat.width, result.heat.height), 0, 0);
+    const caption = document.createElement('figcaption');
+    const meshes = new Set(result.plan.views.map((view) => view.mesh));
+    const more = `${meshes.has('scaled-cube') ? t('exercise.heat.scaled') : ''}${meshes.has('mirrored') ? t('exercise.heat.mirrored') : ''}`;
+    const maps = new Set(result.plan.views.map((view) => view.map)).size;
+    const rows = maps > 1 ? t('exercise.heat.rowsMaps') : t(result.comparison.normal ? 'exercise.heat.rowsNormal' : 'exercise.heat.rowsColour');
+    caption.textContent = t('exercise.heat.caption', { more, rows });
+    figure.append(canvas, caption);
+    return figure;
+  }
+
+  private openReport(): void {
+    const lang = language();
+    const date = (at: number) => new Date(at).toLocaleString(lang === 'es' ? 'es-ES' : 'en-GB', { dateStyle: 'medium', timeStyle: 'short' });
+    const title = document.createElement('h2');
+    title.textContent = t('exercise.report.title');
+    const table = document.createElement('table');
+    table.className = 'numbers';
+    const head = table.createTHead().insertRow();
+    for (const key of ['step', 'state', 'passedAt', 'checks']) {
+      const th = document.createElement('th');
+      th.scope = 'col';
+      th.textContent = t(`exercise.report.${key}`);
+      head.append(th);
+    }
+    const body = table.createTBody();
+    let passed = 0;
+    for (const step of STEPS) {
+      if (!stepIds.includes(step.id)) continue;
+      const record = this.progress[step.id];
+      const state = stateOf(this.progress, step.id);
+      if (state === 'passed') passed++;
+      const row = body.insertRow();
+      row.dataset.step = step.id;
+      for (const text of [step.text[lang].title, t(`exercise.report.state.${state}`), record?.passedAt ? date(record.passedAt) : '—', String(record?.checks ?? 0)]) row.insertCell().textContent = text;
+    }
+    const summary = document.createElement('p');
+    summary.textContent = t('exercise.report.summary', { passed, total: stepIds.length });
+    const note = document.createElement('p');
+    note.className = 'hint';
+    note.textContent = t('exercise.report.note', { date: date(Date.now()) });
+    const buttons = document.createElement('div');
+    buttons.className = 'report-buttons';
+    const print = document.createElement('button');
+    print.type = 'button';
+    print.textContent = t('exercise.report.print');
+    print.addEventListener('click', () => {
+      document.body.classList.add('printing-report');
+      window.addEventListener('afterprint', () => document.body.classList.remove('printing-report'), { once: true });
+      window.print();
+    });
+    const close = document.createElement('button');
+    close.type = 'button';
+    close.textContent = t('exercise.report.close');
+    close.addEventListener('click', () => this.dialog.close());
+    buttons.append(print, close);
+    this.dialog.setAttribute('aria-label', t('exercise.report.title'));
+    this.dialog.replaceChildren(title, summary, table, note, buttons);
+    if (!this.dialog.open) this.dialog.showModal();
+  }
+}
