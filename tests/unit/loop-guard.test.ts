@@ -3,6 +3,9 @@ import { STEPS } from '../../src/lesson/steps';
 import { CHUNKS, CUBE_FRAGMENT } from '../../src/shader/lesson-shaders';
 import { composeShader } from '../../src/shader/compose';
 import { findLoopProblems, loopTurns, MAX_LOOP_TURNS } from '../../src/shader/loop-guard';
+import '../../src/i18n/table'; // the page installs the table of texts at start
+import { ProgramCache } from '../../src/scene/program-cache';
+import { asWebGL2, FakeGL } from './fakes/fake-gl';
 
 const main = (body: string, before = '') => `precision highp float;\n${before}\nout vec4 fragColor;\nvoid main() {\n${body}\n  fragColor = vec4(1.0);\n}\n`;
 const kinds = (code: string) => findLoopProblems(code).map((p) => p.kind);
@@ -84,5 +87,24 @@ describe('the loop guard', () => {
     // Float loops get one turn of slack for rounding.
     expect(loopTurns(0, '<', 1, 0.1)).toBe(11);
     expect(MAX_LOOP_TURNS).toBe(1024);
+  });
+});
+
+describe('the program cache with the loop guard', () => {
+  const pass = { from: 0, to: 1, format: 'bc1' as const, reads: { colour: true, normalMap: false, errorImage: false }, defines: { DIFFUSE: true }, uniforms: [], key: '#define DIFFUSE' };
+  const samplers = [['tex_diffuse', 0]] as const;
+
+  it('sends no text with an endless loop to the GPU and reports it on the student’s own line, in words', () => {
+    const gl = new FakeGL();
+    const cache = new ProgramCache(asWebGL2(gl), samplers);
+    const source = main('  for (int i = 0; i < 4; i++) {\n    i = 0;\n  }');
+    const lookup = cache.forCheck(pass, { name: 'student.frag', source });
+    expect(lookup.entry).toBeNull();
+    expect(lookup.error?.diagnostics).toEqual([{ severity: 'error', at: { file: 'student.frag', line: 6 }, message: expect.stringContaining('changes its index i') }]);
+    expect(gl.compiledSources()).toEqual([]);
+    // The same loop, bounded, builds.
+    const fine = cache.forCheck(pass, { name: 'student.frag', source: main('  for (int i = 0; i < 4; i++) {\n    fragColor.x += 0.1;\n  }') });
+    expect(fine.error).toBeNull();
+    expect(gl.compiledSources().length).toBe(2);
   });
 });
