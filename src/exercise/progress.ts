@@ -103,11 +103,11 @@ function storage(): Storage | null {
 }
 
 export function loadProgress(stepIds: readonly string[]): ReadProgress {
-  let raw: string | null = null;
+  let raw: string | null;
   try {
     raw = storage()?.getItem(PROGRESS_KEY) ?? null;
   } catch {
-    raw = null;
+    raw = null; // a storage that refuses to be read holds nothing we can use
   }
   return parseProgress(raw, stepIds);
 }

@@ -107,15 +107,17 @@ test.describe('exercise mode: hostile and broken shaders', () => {
       const gl = window.normalMapLab!.renderer.gl;
       const lose = gl.getExtension('WEBGL_lose_context')!;
       (window as unknown as { lose: WEBGL_lose_context }).lose = lose;
-      const readPixels = gl.readPixels.bind(gl) as (...args: unknown[]) => void;
+      const readPixels = gl.readPixels;
       let fired = false;
-      gl.readPixels = ((...args: unknown[]) => {
-        if (!fired && args[5] === gl.FLOAT) {
-          fired = true;
-          lose.loseContext();
-        }
-        readPixels(...args);
-      }) as typeof gl.readPixels;
+      Object.defineProperty(gl, 'readPixels', {
+        value: (...args: unknown[]) => {
+          if (!fired && args[5] === gl.FLOAT) {
+            fired = true;
+            lose.loseContext();
+          }
+          Reflect.apply(readPixels, gl, args);
+        },
+      });
     });
     expect(await check(page)).toMatchObject({ kind: 'context-lost' });
     await expect(page.locator('.check-problem')).toContainText('The GPU context was lost during the check');

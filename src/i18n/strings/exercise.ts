@@ -237,8 +237,8 @@ export const exercise: Section = {
   },
   'exercise.mistake.tangent-not-normalised.name': { es: 'la tangente no se renormaliza', en: 'the tangent is not renormalised' },
   'exercise.mistake.tangent-not-normalised.why': {
-    es: 'Con una escala no uniforme, mat3(model) cambia la longitud de T; sin normalize() TBN deja de ser ortonormal y la normal se deforma. Se ve en el cubo escalado.',
-    en: 'Under a non-uniform scale, mat3(model) changes the length of T; without normalize() TBN is no longer orthonormal and the normal is distorted. It shows on the scaled cube.',
+    es: 'Si el modelo tiene escala, mat3(model) cambia la longitud de T; sin normalize() TBN deja de ser ortonormal y la normal se deforma. Se ve en el cubo escalado y en los cuadrados, no en el cubo de la lección.',
+    en: 'When the model is scaled, mat3(model) changes the length of T; without normalize() TBN is no longer orthonormal and the normal is distorted. It shows on the scaled cube and the quads, not on the lesson’s cube.',
   },
   'exercise.mistake.no-normalise.name': { es: 'falta normalize() tras desempaquetar', en: 'normalize() is missing after unpacking' },
   'exercise.mistake.no-normalise.why': {
