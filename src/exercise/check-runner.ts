@@ -31,7 +31,7 @@ import { DEFAULT_EFFECTS, DEFAULT_SHININESS, planPasses } from '../scene/scene';
 import type { PassTextures } from '../scene/texture-cache';
 import { defineLines } from '../shader/compose';
 import type { NormalFormat } from '../texture/normal-formats';
-import { agrees, compareRenders, distance, heatMap, pixelDifference, TOLERANCE, type Comparison, type HeatImage } from './compare';
+import { agrees, compareRenders, distance, heatMap, pixelDifference, TOLERANCE, type Comparison, type HeatImage, type Tolerance } from './compare';
 import { mistakesOf, mistakeText } from './mistakes';
 import { planPoses, PROBE_SIZE, probeNormalMap, type CheckMesh, type PosePlan } from './poses';
 import type { Exercise } from './starters';
@@ -74,6 +74,10 @@ export type CheckResult =
       missing: string[];
       /** How far the student's pictures are from the solution's (with 1 added when the uniforms differ). */
       distance: number;
+      /** Whether the pictures alone agree (a shader can draw the right picture and still fail: `tex_image`). */
+      picturesAgree: boolean;
+      /** The tolerance the verdict used. */
+      tolerance: Tolerance;
       mistake: MistakeMatch | null;
       heat: HeatImage;
       plan: PosePlan;
@@ -177,7 +181,7 @@ export class CheckRunner {
         }
         if (best && (best.exact ? best.distance < own : best.distance <= NEARER * own)) mistake = best;
       }
-      return { kind: 'compared', passed, comparison, missing: student.missing, distance: passed ? 0 : distance(comparison) + (interfaceDiffers ? 1 : 0), mistake, heat: heatMap(comparison, plan), plan, ms: performance.now() - started, sidesDrawn };
+      return { kind: 'compared', passed, picturesAgree: agrees(comparison), tolerance: TOLERANCE, comparison, missing: student.missing, distance: passed ? 0 : distance(comparison) + (interfaceDiffers ? 1 : 0), mistake, heat: heatMap(comparison, plan), plan, ms: performance.now() - started, sidesDrawn };
     } catch (error) {
       if (error instanceof Stop) return error.result;
       throw error;

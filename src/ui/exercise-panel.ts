@@ -11,7 +11,6 @@ import { loadStepText, saveStepText } from '../editor/storage';
 import { language, onLanguage, t, num } from '../i18n/i18n';
 import { STEPS, type Step } from '../lesson/steps';
 import type { CheckResult, CheckRunner } from '../exercise/check-runner';
-import { agrees, TOLERANCE } from '../exercise/compare';
 import { loadProgress, recordCheck, saveProgress, stateOf, type Progress } from '../exercise/progress';
 import { EXERCISES, exerciseFor, originalText, storageKey, type ExerciseMode } from '../exercise/starters';
 import type { Renderer } from '../scene/renderer';
@@ -222,6 +221,7 @@ export class ExercisePanel {
     status.id = 'check-status';
     const result = el('div', 'check-result');
     result.id = 'check-result';
+    result.setAttribute('aria-live', 'polite'); // the verdict and the mistake are read out when they come
     this.modeRoot.replaceChildren(fieldset, hint);
     this.root.replaceChildren(bar, status, result);
     return { legend, radios, labels, hint, check, report, links, status, result };
@@ -280,7 +280,7 @@ export class ExercisePanel {
   private renderResult(): void {
     const box = this.elements.result;
     const shown = this.shown;
-    if (!shown || shown.stepId !== this.options.lesson.currentStep().id) {
+    if (!shown || shown.stepId !== this.options.lesson.currentStep().id || this.mode !== 'exercise') {
       box.replaceChildren();
       return;
     }
@@ -327,12 +327,12 @@ export class ExercisePanel {
     const c = result.comparison;
     const percent = (share: number) => `${num(share * 100, share < 0.01 ? 2 : 1)} %`;
     const poses = result.plan.poses.length;
-    const limit = percent(TOLERANCE.share);
+    const limit = percent(result.tolerance.share);
     const worst = percent(Math.max(c.worstShare, c.normal?.worstShare ?? 0));
     const nodes: HTMLElement[] = [];
     if (result.passed) {
       nodes.push(para(t('exercise.result.passed', { poses, worst, limit }), 'check-verdict passed'));
-    } else if (agrees(c)) {
+    } else if (result.picturesAgree) {
       nodes.push(para(t('exercise.result.failedInterface'), 'check-verdict failed'));
     } else {
       nodes.push(para(t('exercise.result.failed', { poses, share: percent(c.share), worst, limit, steps: Math.round(c.maxDifference * 255) }), 'check-verdict failed'));

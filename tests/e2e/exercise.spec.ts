@@ -25,6 +25,8 @@ interface Answer {
   passed: boolean | null;
   mistake: string | null;
   exact: boolean | null;
+  /** The largest share of a view's pixels whose read-back normal differs (null: unlit, or no comparison). */
+  normalWorst: number | null;
 }
 
 /** Presses "Check my shader" and waits for its answer on the page. */
@@ -38,8 +40,8 @@ async function check(page: Page, name = 'Check my shader'): Promise<Answer> {
   return page.evaluate(() => {
     const r = window.normalMapLab!.exercise!.lastResult!;
     return r.kind === 'compared'
-      ? { kind: r.kind, passed: r.passed, mistake: r.mistake?.id ?? null, exact: r.mistake?.exact ?? null }
-      : { kind: r.kind, passed: null, mistake: null, exact: null };
+      ? { kind: r.kind, passed: r.passed, mistake: r.mistake?.id ?? null, exact: r.mistake?.exact ?? null, normalWorst: r.comparison.normal?.worstShare ?? null }
+      : { kind: r.kind, passed: null, mistake: null, exact: null, normalWorst: null };
   });
 }
 
@@ -61,14 +63,16 @@ test.describe('exercise mode: the check', () => {
       for (const mistake of mistakesOf(step)) {
         await setEditorText(page, mistakeText(solutionOf(step), mistake));
         const answer = await check(page);
-        expect(answer, mistake.id).toEqual({ kind: 'compared', passed: false, mistake: mistake.id, exact: true });
+        expect(answer, mistake.id).toMatchObject({ kind: 'compared', passed: false, mistake: mistake.id, exact: true });
         await expect(page.locator('.check-verdict')).toHaveText(/^✗ Not yet/);
         await expect(page.locator(`.check-mistake[data-mistake="${mistake.id}"] .mistake-name`)).toContainText('It behaves exactly like a known mistake');
         await expect(page.locator('#check-heat')).toBeVisible();
       }
 
       await setEditorText(page, solutionOf(step));
-      expect(await check(page)).toMatchObject({ kind: 'compared', passed: true, mistake: null });
+      const solved = await check(page);
+      expect(solved).toMatchObject({ kind: 'compared', passed: true, mistake: null });
+      expect(solved.normalWorst).toBe(step === 'colour' ? null : 0);
       await expect(page.locator('.check-verdict')).toHaveText(/^✓ Correct/);
       await expect(page.locator(`#steps button[data-step="${step}"] + .step-progress`)).toHaveAttribute('data-state', 'passed');
       expect(await glError(page)).toBe(0);
@@ -88,7 +92,10 @@ test.describe('exercise mode: the check', () => {
     expect(await check(page, 'Comprobar mi shader')).toMatchObject({ passed: true });
     await expect(page.locator('.check-verdict')).toHaveText(/^✓ Correcto/);
     await setEditorText(page, mistakeText(solution, mistakesOf('tbn').find((m) => m.id === 'cross-t-n')!));
-    expect(await check(page, 'Comprobar mi shader')).toMatchObject({ passed: false, mistake: 'cross-t-n' });
+    const crossed = await check(page, 'Comprobar mi shader');
+    expect(crossed).toMatchObject({ passed: false, mistake: 'cross-t-n' });
+    // The normal read back from the axis lights sees it too: B reversed tilts most bumps the other way.
+    expect(crossed.normalWorst).toBeGreaterThan(0.5);
     await expect(page.locator('.check-mistake')).toContainText('Se comporta exactamente como un error conocido: cross(T, N) en lugar de cross(N, T)');
     await expect(page.locator('.check-mistake')).toContainText('El producto vectorial cambia de signo');
     expect(await seriousViolations(page)).toEqual([]);
