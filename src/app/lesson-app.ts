@@ -68,12 +68,13 @@ export function startLesson(): void {
   let renderer: Renderer | 'none' | null = null;
   // The exercise or the worked example (?mode=…): the lesson panel's texts follow it.
   const mode: ModeHolder = { current: modeFromQuery(location.search) ?? 'solution' };
+  const texts = exerciseTexts(mode);
   setLanguage(link.language);
   const lesson = new LessonPanel({
     step: link.step,
     language: link.language,
     sharedText: link.sharedText,
-    texts: exerciseTexts(mode),
+    texts,
     onStep: (step) => {
       store.update((scene) => ({ ...scene, effects: { ...scene.effects, ...step.effects, mistake: false }, maps: { ...step.maps }, variant: undefined }));
       exercise.showStep(step);
@@ -85,7 +86,7 @@ export function startLesson(): void {
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
         // What draws while the text does not build: the mode's own text (the starter, or the step's shader).
-      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: exerciseTexts(mode).original(step) }) ?? 'context-lost';
+      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: texts.original(step) }) ?? 'context-lost';
     },
   });
   if (link.shareProblem) lesson.addNote({ kind: 'warning', text: `${link.shareProblem} The step’s own shader is shown.` });

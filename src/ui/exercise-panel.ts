@@ -58,8 +58,6 @@ export class ExercisePanel {
   private shown: Shown | null = null;
   /** The check runner's pose budget, for the tests that need the "too slow" answer (null: its own). */
   poseBudgetMs: number | null = null;
-  /** The float targets' size (null: the check's own, src/exercise/poses.ts). */
-  targetSize: number | null = null;
   private readonly root: HTMLElement;
   private readonly modeRoot: HTMLElement;
   private readonly elements: {
@@ -111,8 +109,8 @@ export class ExercisePanel {
   }
 
   /** A new step is shown: its answer, links and switch. */
-  showStep(_step: Step): void {
-    if (this.shown && this.shown.stepId !== this.options.lesson.currentStep().id) this.shown = null;
+  showStep(step: Step): void {
+    if (this.shown && this.shown.stepId !== step.id) this.shown = null;
     this.render();
   }
 
@@ -158,7 +156,7 @@ export class ExercisePanel {
         return this.lastResult;
       }
       const { CheckRunner } = await import('../exercise/check-runner');
-      this.runner ??= new CheckRunner({ renderer, requestMap: (format) => this.requestMap(format), size: this.targetSize ?? undefined });
+      this.runner ??= new CheckRunner({ renderer, requestMap: (format) => this.requestMap(format) });
       if (this.poseBudgetMs !== null) this.runner.poseBudgetMs = this.poseBudgetMs;
       const result = await this.runner.check(exercise, text);
       if (result.kind === 'compared') {
