@@ -85,7 +85,7 @@ export function startLesson(): void {
     },
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
-        // What draws while the text does not build: the mode's own text (the starter, or the step's shader).
+      // What draws while the text does not build: the mode's own text (the starter, or the step's shader).
       return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: texts.original(step) }) ?? 'context-lost';
     },
   });
@@ -172,7 +172,6 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
   };
   editor.onReady(() => (lab.editorReady = true));
   window.normalMapLab = lab;
-  exercise.attach(renderer, (format) => workbench.maps.request(format));
   const workbench = new Workbench({
     client,
     builtIn,
@@ -185,6 +184,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
       if (drawn === 'effort' || drawn === 'normal-map' || (drawn === 'error-image' && errorShown) || (drawn !== null && renderer.isWaiting)) renderer.requestFrame();
     },
   });
+  exercise.attach(renderer, (format) => workbench.maps.request(format));
   store.subscribe(({ scene }, previous) => {
     renderer.setScene(scene);
     if (scene.map === previous.scene.map) return;
