@@ -10,11 +10,13 @@ import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
 import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
 import { phraseOf, type Phrase } from '../i18n/phrase';
 import { DEFAULT_STEP, languageFrom, openingOf, stepById } from '../lesson/steps';
+import { modeFromQuery } from '../exercise/starters';
 import { MeshLibrary } from '../scene/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
 import { defaultScene, planDifference, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
+import { ExercisePanel, exerciseTexts, type ModeHolder } from '../ui/exercise-panel';
 import { LessonPanel } from '../ui/lesson-panel';
 import { Loupe } from '../ui/loupe';
 import type { NormalFormat } from '../texture/normal-formats';
@@ -93,27 +95,37 @@ function startWith(share: ShareModule | 'unavailable' | null): void {
   const first = openFirstMap(store);
   /** The renderer once it exists; 'none' when this browser has no WebGL2. */
   let renderer: Renderer | 'none' | null = null;
+  // The exercise or the worked example (?mode=…): the lesson panel's texts follow it.
+  const mode: ModeHolder = { current: modeFromQuery(location.search) ?? 'solution' };
+  const texts = exerciseTexts(mode);
   const lesson = new LessonPanel({
     step: link.step,
     sharedText: link.sharedText,
+    texts,
     // The step's opening view; the overlay and the normal transform stay as the student left them.
-    onStep: (step) => store.update((scene) => ({ ...scene, ...openingOf(step), effects: { ...scene.effects, ...step.effects, mistake: false }, variant: undefined })),
+    onStep: (step) => {
+      store.update((scene) => ({ ...scene, ...openingOf(step), effects: { ...scene.effects, ...step.effects, mistake: false }, variant: undefined }));
+      exercise.showStep(step);
+    },
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
-      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: step.shader }) ?? 'context-lost';
+      // What draws while the text does not build: the mode's own text (the starter, or the step's shader).
+      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: texts.original(step) }) ?? 'context-lost';
     },
   });
   if (link.shareProblem) lesson.addNote({ kind: 'warning', phrase: { key: 'lesson.sharedProblem', vars: { problem: link.shareProblem } } });
-  const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: language() }));
+  const exercise = new ExercisePanel({ lesson, mode, onMode: () => url.now() });
+  const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: language(), mode: mode.current }));
   onLanguage(() => url.now()); // the link keeps the language
   const editor = new EditorLoader(lesson);
   renderLegend(byId('legend-bar', HTMLDivElement), byId('legend-ticks', HTMLDivElement));
   status.setWorking({ key: 'page.loading' });
 
-  startRenderer(store, status, lesson, editor, first, (made) => (renderer = made)).catch((error: unknown) => {
+  startRenderer(store, status, lesson, editor, first, exercise, (made) => (renderer = made)).catch((error: unknown) => {
     status.setWorking(null);
     if (error instanceof ContextUnavailableError) {
       renderer = 'none';
+      exercise.attach('none');
       status.add({ kind: 'error', phrase: { key: 'page.noWebGL2' } });
       // The debugging handle still answers what there is (the lesson, no frame); the rest says why it is missing.
       const present = { firstFrameAt: null, editorReady: editor.ready, lesson };
@@ -166,7 +178,7 @@ function openFirstMap(store: Store): FirstMap {
 }
 
 /** Makes the renderer (handed to `made` at once, before the first compile), waits for the first map and wires the page to it. */
-async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, firstMap: FirstMap, made: (renderer: Renderer) => void): Promise<void> {
+async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, firstMap: FirstMap, exercise: ExercisePanel, made: (renderer: Renderer) => void): Promise<void> {
   const canvas = byId('view', HTMLCanvasElement);
   const { client, builtIns, opening, drawn, firstFrame } = firstMap;
   const meshes = new MeshLibrary((name, error) => {
@@ -214,6 +226,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     firstFrameAt: null,
     editorReady: editor.ready,
     lesson,
+    exercise,
     measure: async (options) => (await import('../measure/run')).measureCosts(lab, options),
     compareWithThree: async () => (await import('../measure/run')).measureAgainstThree(lab),
   };
@@ -232,6 +245,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
       if (drawn === 'effort' || drawn === 'normal-map' || (drawn === 'error-image' && errorShown) || (drawn !== null && renderer.isWaiting)) renderer.requestFrame();
     },
   });
+  exercise.attach(renderer, (format) => workbench.maps.request(format));
   store.subscribe(({ scene }, previous) => {
     renderer.setScene(scene);
     if (scene.map === previous.scene.map) return;

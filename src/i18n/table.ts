@@ -4,6 +4,7 @@
  */
 import { installTable, type Entry, type Section } from './i18n';
 import { common } from './strings/common';
+import { exercise } from './strings/exercise';
 import { controls } from './strings/controls';
 import { files } from './strings/files';
 import { formats } from './strings/formats';
@@ -23,6 +24,7 @@ export const SECTIONS: Readonly<Record<string, Section>> = {
   workbench,
   files,
   views,
+  exercise,
 };
 
 function join(sections: Readonly<Record<string, Section>>): Record<string, Entry> {

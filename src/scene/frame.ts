@@ -15,7 +15,7 @@ import { planDifference, planPasses, type Pass, type Scene, type View } from './
 import type { PassTextures } from './texture-cache';
 
 /** The light the lesson adds everywhere, so faces turned away from the light are not black. */
-const AMBIENT = 0.12;
+export const AMBIENT = 0.12;
 
 export interface PlannedPass extends Pass {
   /** The #define text: the program cache's key for the defines. */

@@ -186,6 +186,8 @@ export interface LinkState extends ViewState {
   differenceScale: DifferenceScale;
   /** The step's opening view: what equals it is left out of the link (default: the defaults). */
   opening?: Opening;
+  /** The exercise or the worked example (?mode=exercise); the worked example, the default, is left out. */
+  mode?: string;
 }
 
 /** The whole query for the page's state: the one place the URL is written from. */
@@ -196,5 +198,6 @@ export function formatLink(state: LinkState): string {
   if (Math.round(state.shininess) !== Math.round(state.opening?.shininess ?? DEFAULT_SHININESS)) extra.shin = String(Math.round(state.shininess));
   if (state.differenceScale !== DEFAULT_DIFFERENCE_SCALE) extra.dk = String(state.differenceScale);
   extra.lang = state.language;
+  if (state.mode && state.mode !== 'solution') extra.mode = state.mode;
   return formatViewQuery(state, extra, state.opening);
 }
