@@ -2,16 +2,19 @@
  * `npm run bench`: what accuracy costs in time, measured headless (Playwright + Chromium on
  * SwiftShader) and in Node, written to bench/results.json, bench/results.md and bench/plot.svg.
  *
- * - Shader and texture choices: error against the double-precision reference and GPU time per
- *   frame (src/measure/run.ts), medians of REPEATS with min–max.
+ * - Shader and texture choices: error against the double-precision reference, and time per
+ *   fragment from the timing harness (src/measure/timing.ts: a large off-screen target, the fixed
+ *   costs measured and subtracted, every choice interleaved with the reference in random order,
+ *   ratios with 95 % bootstrap intervals, the synthetic loop that proves a difference shows).
  * - Tangents on the CPU: the lesson's per-face formula, generateTangents, and MikkTSpace
  *   (three.js's port) on meshes from 12 to 1 000 000 triangles (to 10 000 with --small).
- * Timings from software rendering: compare them as ratios within one run.
- *   npm run bench                 full run
- *   npm run bench -- --small      a quick run (fewer repeats, smaller meshes)
+ * Every result is labelled with the renderer it ran on; compare times as ratios within one run.
+ *   npm run bench                 full run (the `full` timing preset)
+ *   npm run bench -- --small      a quick run (the `quick` preset, smaller meshes)
  *   npm run bench -- --out DIR    write somewhere else
+ *   npm run bench -- --readme     also put the tables into README.md (between its bench:cost markers)
  */
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { chromium } from '@playwright/test';
@@ -20,15 +23,18 @@ import * as MikkTSpace from 'three/examples/jsm/libs/mikktspace.module.js';
 import { computeMikkTSpaceTangents } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { computeFaceFrames } from '../src/mesh/face-tangents';
 import { generateTangents } from '../src/mesh/tangents';
-import { costPlotSVG, paretoFront } from '../src/measure/plot';
+import { costText, harnessLines, plotText, pointOf } from '../src/measure/cost-text';
+import { costPlotSVG, paretoFront, type CostPoint } from '../src/measure/plot';
 import type { CostResult } from '../src/measure/run';
 import type { ThreeComparison } from '../src/measure/three-compare';
+import type { TimingPreset, TimingRun } from '../src/measure/timing';
 import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
 import { CHROMIUM_ARGS, startPreview } from './preview-server.mjs';
 
-const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench' } } });
+const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench' }, readme: { type: 'boolean', default: false } } });
 const small = values.small;
 const out = values.out;
+const PRESET: TimingPreset = small ? 'quick' : 'full';
 const REPEATS = small ? 3 : 7;
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
@@ -103,7 +109,7 @@ async function gpuCosts(): Promise<{ shader: CostResult[]; three: ThreeCompariso
     const page = await browser.newPage({ viewport: { width: 1100, height: 800 }, deviceScaleFactor: 1 });
     await page.goto(server.url);
     await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
-    const shader = await page.evaluate((repeats) => window.normalMapLab!.measure({ repeats, drawsPerSample: 20 }), REPEATS);
+    const shader = await page.evaluate((timing) => window.normalMapLab!.measure({ timing }), PRESET);
     const three = await page.evaluate(() => window.normalMapLab!.compareWithThree());
     await browser.close();
     return { shader, three };
@@ -115,42 +121,61 @@ async function gpuCosts(): Promise<{ shader: CostResult[]; three: ThreeCompariso
 const f = (x: number, digits = 3) => x.toFixed(digits);
 const { shader, three } = await gpuCosts();
 const cpu = await cpuTangents();
-const reference = shader.find((r) => r.id === 'reference');
+const timing: TimingRun = shader[0].timing!;
 mkdirSync(out, { recursive: true });
-const meta = { date: new Date().toISOString(), node: process.version, small, repeats: REPEATS, renderer: shader[0]?.renderer, browser: shader[0]?.browser };
-writeFileSync(join(out, 'results.json'), JSON.stringify({ meta, shader, three, cpu }, null, 2));
+const meta = { date: new Date().toISOString(), node: process.version, small, preset: PRESET, renderer: shader[0]?.renderer, browser: shader[0]?.browser };
+// The timing run once at the top; each row keeps only its own figures.
+const rows = shader.map(({ timing: _, ...row }) => row);
+writeFileSync(join(out, 'results.json'), JSON.stringify({ meta, timing, shader: rows, three, cpu }, null, 2));
 
-/** The headline comparisons, as ratios within this run. */
-function ratios(): string[] {
-  const get = (id: string) => shader.find((r) => r.id === id);
-  const line = (text: string, a: string, b: string) => {
-    const x = get(a), y = get(b);
-    if (!x || !y) return [];
-    const error = y.accuracy.meanAngle > 1e-3 ? ` (× ${f(x.accuracy.meanAngle / y.accuracy.meanAngle, 2)})` : '';
-    return [`- ${text}: mean error ${f(x.accuracy.meanAngle, 4)}° against ${f(y.accuracy.meanAngle, 4)}°${error}, GPU time × ${f(x.gpu.medianMs / y.gpu.medianMs, 2)}.`];
-  };
-  return [
-    '**Ratios** (first choice against the second, this run):',
-    '',
-    ...line('Z-stripped DXT1 against DXT1 (high encoder)', 'bc1-xy-high', 'bc1-high'),
-    ...line('DXT1 fast encoder against high', 'bc1-fast', 'bc1-high'),
-    ...line('BC5 against DXT1 (high encoder)', 'bc5-high', 'bc1-high'),
-    ...line('sphere, T as interpolated against re-orthogonalised', 'sphere-no-reorthogonalize', 'sphere'),
-    ...line('non-uniform scale, the lesson’s mat3(model) against the normal matrix', 'scaled-model-matrix', 'scaled-normal-matrix'),
-  ];
+const text = costText('en');
+const points = shader.map((r) => pointOf(r, 'en')).filter((p): p is CostPoint => p !== null);
+const front = paretoFront(points);
+const probe = (id: string) => timing.probes.find((p) => p.id === id)!;
+
+/** Which choices cost measurably more or less than the reference here, and which do not. */
+function measurable(): string[] {
+  const said = new Set<string>();
+  const lines: string[] = [];
+  for (const r of shader) {
+    for (const [sampling, time] of [['magnified', r.time?.magnified], ['minified', r.time?.minified]] as const) {
+      if (!time || time.verdict === 'reference' || said.has(`${time.probe}`)) continue;
+      said.add(time.probe);
+      const what = r.kind === 'texture' ? `${r.label.replace(/, \w+ encoder$/, '')} (${sampling})` : r.label;
+      lines.push(`- ${what}: ${time.verdict === 'same' ? 'no measurable difference' : `${time.verdict}, ${text.interval(time.ratio)}`}.`);
+    }
+  }
+  return lines;
 }
 
-const front = paretoFront(shader.map((r) => ({ id: r.id, label: r.label, ms: r.gpu.medianMs, error: r.accuracy.meanAngle })));
+const cell = (value: string) => value.replace(/\|/g, '\\|');
+const costTable = [
+  `${meta.date} · ${meta.renderer} · \`${PRESET}\` timing preset${small ? ' (small run)' : ''}.`,
+  '',
+  '| choice | kind | mean error ° | max error ° | mean N·L error | shading ns / fragment (95 % CI) | × reference, magnified (95 % CI) | × reference, minified (95 % CI) | map error mean / max ° | encode ms (MPix/s) | Pareto |',
+  '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|:-:|',
+  ...shader.map((r) => `| ${cell(r.label)} | ${r.kind} | ${f(r.accuracy.meanAngle, 4)} | ${f(r.accuracy.maxAngle)} | ${f(r.accuracy.meanDiffuseError, 5)} | ${text.ns(r.time?.magnified.nsPerFragment ?? null)} | ${text.ratio(r.time?.magnified ?? null, r.id === 'reference')} | ${r.time?.minified ? text.ratio(r.time.minified, r.id === 'reference') : '—'} | ${r.texture ? `${f(r.texture.meanAngle)} / ${f(r.texture.maxAngle, 2)}` : '—'} | ${r.texture?.encodeMs ? `${f(r.texture.encodeMs, 0)} (${f(r.texture.megapixelsPerSecond ?? 0, 2)})` : '—'} | ${front.has(r.id) ? '★' : ''} |`),
+  '',
+  '**How it was timed**, and the harness\'s own checks:',
+  '',
+  ...harnessLines(timing, meta.renderer ?? '', 'en').map((line) => `- ${line}`),
+  '',
+  '| harness probe | ns / fragment, nothing subtracted | shading ns / fragment (95 % CI) | × reference (95 % CI) |',
+  '|---|---:|---:|---:|',
+  ...['empty', 'constant', 'reference', 'reference-again', ...timing.probes.filter((p) => p.kind === 'synthetic').map((p) => p.id)].map((id) => {
+    const p = probe(id);
+    return `| ${id} | ${Number.isFinite(p.grossNsPerFragment) ? f(p.grossNsPerFragment, 1) : '— (no fragments)'} | ${text.ns(p.nsPerFragment)} | ${p.reference ? text.interval(p.ratio) : '—'} |`;
+  }),
+  '',
+  '**Measurable on this renderer** (each probe once, against the reference sampled the same way):',
+  '',
+  ...measurable(),
+];
+
 const lines = [
   `# What accuracy costs in time`,
   '',
-  `${meta.date} · ${meta.renderer} · ${REPEATS} repeats${small ? ' (small run)' : ''}. Software rendering: read times as ratios.`,
-  '',
-  '| choice | kind | mean error ° | max error ° | mean N·L error | GPU ms / frame, median (min–max) | × reference time | timing | map error mean / max ° | encode ms (MPix/s) | Pareto |',
-  '|---|---|---:|---:|---:|---:|---:|---|---:|---:|:-:|',
-  ...shader.map((r) => `| ${r.label} | ${r.kind} | ${f(r.accuracy.meanAngle, 4)} | ${f(r.accuracy.maxAngle)} | ${f(r.accuracy.meanDiffuseError, 5)} | ${f(r.gpu.medianMs)} (${f(r.gpu.minMs)}–${f(r.gpu.maxMs)}) | ${reference ? f(r.gpu.medianMs / reference.gpu.medianMs, 2) : '—'} | ${r.gpu.method} | ${r.texture ? `${f(r.texture.meanAngle)} / ${f(r.texture.maxAngle, 2)}` : '—'} | ${r.texture?.encodeMs ? `${f(r.texture.encodeMs, 0)} (${f(r.texture.megapixelsPerSecond ?? 0, 2)})` : '—'} | ${front.has(r.id) ? '★' : ''} |`),
-  '',
-  ...ratios(),
+  ...costTable,
   '',
   '## Against three.js',
   '',
@@ -166,10 +191,13 @@ const lines = [
   '',
 ];
 writeFileSync(join(out, 'results.md'), lines.join('\n'));
-writeFileSync(join(out, 'plot.svg'), costPlotSVG(shader.map((r) => ({ id: r.id, label: r.label, ms: r.gpu.medianMs, error: r.accuracy.meanAngle })), {
-  title: 'Error against GPU time per frame (★ the Pareto front, dashed)',
-  xLabel: `GPU ms per frame (${shader[0]?.gpu.method ?? ''}, median)`,
-  yLabel: 'mean angular error, degrees',
-}));
+writeFileSync(join(out, 'plot.svg'), costPlotSVG(points, { text: plotText('en') }));
+if (values.readme) {
+  const readme = readFileSync('README.md', 'utf8');
+  const start = '<!-- bench:cost:start -->', end = '<!-- bench:cost:end -->';
+  const from = readme.indexOf(start), to = readme.indexOf(end);
+  if (from < 0 || to < from) throw new Error(`README.md has no ${start} … ${end} section.`);
+  writeFileSync('README.md', `${readme.slice(0, from + start.length)}\n${costTable.join('\n')}\n${readme.slice(to)}`);
+}
 console.log(lines.join('\n'));
-console.log(`wrote ${join(out, 'results.json')}, ${join(out, 'results.md')}, ${join(out, 'plot.svg')}`);
+console.log(`wrote ${join(out, 'results.json')}, ${join(out, 'results.md')}, ${join(out, 'plot.svg')}${values.readme ? ', README.md' : ''}`);

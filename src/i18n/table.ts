@@ -4,8 +4,9 @@
  */
 import { installTable, type Entry, type Section } from './i18n';
 import { common } from './strings/common';
+import { cost } from './strings/cost';
 
-export const SECTIONS: Readonly<Record<string, Section>> = { common };
+export const SECTIONS: Readonly<Record<string, Section>> = { common, cost };
 
 function join(sections: Readonly<Record<string, Section>>): Record<string, Entry> {
   const joined: Record<string, Entry> = {};

@@ -1,20 +1,36 @@
 /**
  * Measures every accuracy choice in this browser: its error against the double-precision
- * reference (src/measure/accuracy.ts) and its GPU time per frame, medians of several repeats
- * with their spread, the method of timing and the renderer recorded with every result.
- * Loaded on demand (it is not part of the lesson's first load); it borrows the page's renderer
- * and puts the scene back when it is done.
+ * reference (src/measure/accuracy.ts) and what it costs per fragment, timed by the harness of
+ * src/measure/timing.ts (large off-screen target, fixed costs measured and subtracted, variants
+ * interleaved, 95 % intervals), with the method of timing and the renderer recorded with every
+ * result. Loaded on demand (it is not part of the lesson's first load); it borrows the page's
+ * renderer and puts the scene back when it is done.
  */
 import { lightDirection } from '../scene/camera';
 import type { Renderer } from '../scene/renderer';
 import { cubeModel } from '../scene/meshes';
 import { DEFAULT_EFFECTS, type Scene } from '../scene/scene';
-import type { TimingMethod } from '../gl/gpu-timer';
 import type { MapSet, Variant } from '../workbench/map-set';
 import { cubeSurface, measureAccuracy, sphereSurface, type AccuracyResult, type ReferenceSurface, type SourceMap } from './accuracy';
-import { timeVariant } from './frames';
+import { planTiming, type RowProbes } from './probes';
+import type { Interval } from './stats';
+import { MeasureStopped } from './stopped';
 import { compareWithThree, type ThreeComparison } from './three-compare';
+import { runTiming, TIMING_PRESETS, verdict, type TimingConfig, type TimingPreset, type TimingRun } from './timing';
 import { COST_VARIANTS, type CostVariant } from './variants';
+
+export { MeasureStopped } from './stopped';
+
+/** A row's time at one sampling: the probe that timed it and what that says against the reference. */
+export interface RowTime {
+  probe: string;
+  /** Shading ns per fragment (the constant shader's subtracted), with its 95 % interval. */
+  nsPerFragment: Interval | null;
+  /** Against the reference sampled the same way, with its 95 % interval; null for the reference's own program. */
+  ratio: Interval | null;
+  /** 'reference': the row is drawn by the reference's very program (per fragment it costs the same). */
+  verdict: 'slower' | 'faster' | 'same' | 'unknown' | 'reference';
+}
 
 export interface CostResult extends Omit<CostVariant, 'defines' | 'effects'> {
   defines: Record<string, boolean>;
@@ -22,22 +38,31 @@ export interface CostResult extends Omit<CostVariant, 'defines' | 'effects'> {
   accuracy: AccuracyResult;
   /** Texture variants: the decoded map's own error against the source, and what encoding it cost. */
   texture: { meanAngle: number; maxAngle: number; encodeMs: number | null; megapixelsPerSecond: number | null; bytes: number } | null;
-  gpu: { medianMs: number; minMs: number; maxMs: number; samplesMs: number[]; drawsPerSample: number; method: TimingMethod };
+  /** Magnified, and for texture rows minified too; null when the measurement was asked not to time. */
+  time: { magnified: RowTime; minified: RowTime | null } | null;
+  /** How every row of this measurement was timed (the same run for all of them); null when not timed. */
+  timing: TimingRun | null;
   renderer: string;
   browser: string;
   canvas: { width: number; height: number };
 }
 
+export interface MeasureProgress {
+  stage: 'maps' | 'accuracy' | 'timing';
+  done: number;
+  total: number;
+}
+
 export interface MeasureOptions {
   ids?: readonly string[];
+  /** How hard to time (a preset of src/measure/timing.ts, or its fields); false: measure the error only. */
+  timing?: TimingPreset | Partial<TimingConfig> | false;
+  /** Shorthands over `timing`: its repeats, and its quads per sample. */
   repeats?: number;
   drawsPerSample?: number;
   /** Stops the measurement between steps: it then rejects with MeasureStopped and puts the scene back. */
   signal?: AbortSignal;
-}
-
-export class MeasureStopped extends Error {
-  override readonly name = 'MeasureStopped';
+  onProgress?: (progress: MeasureProgress) => void;
 }
 
 function checkStopped(signal: AbortSignal | undefined): void {
@@ -144,43 +169,51 @@ export async function measureAgainstThree(lab: Lab): Promise<ThreeComparison> {
   }
 }
 
+/** The timing settings an option asks for: a preset by name, or fields over the quick preset. */
+export function timingConfig(options: Pick<MeasureOptions, 'timing' | 'repeats' | 'drawsPerSample'>): TimingConfig | null {
+  const { timing } = options;
+  if (timing === false) return null;
+  const chosen: TimingConfig = timing === undefined || typeof timing === 'string' ? TIMING_PRESETS[timing ?? 'quick'] : { ...TIMING_PRESETS.quick, ...timing };
+  return { ...chosen, repeats: options.repeats ?? chosen.repeats, draws: options.drawsPerSample ?? chosen.draws };
+}
+
+function rowTime(run: TimingRun, probes: RowProbes): NonNullable<CostResult['time']> {
+  const at = (id: string): RowTime => {
+    const probe = run.probes.find((p) => p.id === id)!;
+    return { probe: id, nsPerFragment: probe.nsPerFragment, ratio: probe.ratio, verdict: probe.reference ? verdict(probe.ratio) : 'reference' };
+  };
+  return { magnified: at(probes.magnified), minified: probes.minified ? at(probes.minified) : null };
+}
+
 export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Promise<CostResult[]> {
-  const repeats = options.repeats ?? 5;
-  const draws = options.drawsPerSample ?? 20;
   const variants = COST_VARIANTS.filter((v) => !options.ids || options.ids.includes(v.id));
+  const config = timingConfig(options);
   const original = lab.scene();
   const quality = lab.maps().quality;
   const gl = lab.renderer.gl;
-  const results: CostResult[] = [];
-  const { signal } = options;
+  const { signal, onProgress } = options;
+  const measured: Array<Omit<CostResult, 'time' | 'timing'>> = [];
   try {
     const source = sourceMap(await mapFor(lab, 'rgba8', 'high', signal));
     // Every map first, so that no encode runs while anything is timed.
-    for (const variant of variants) await mapFor(lab, variant.format, variant.quality, signal);
-    for (const variant of variants) {
+    for (const [i, variant] of variants.entries()) {
+      onProgress?.({ stage: 'maps', done: i, total: variants.length });
+      await mapFor(lab, variant.format, variant.quality, signal);
+    }
+    for (const [i, variant] of variants.entries()) {
       checkStopped(signal);
+      onProgress?.({ stage: 'accuracy', done: i, total: variants.length });
       const scene = await showVariant(lab, original, variant, signal);
       const level0 = { SAMPLE_LEVEL0: true, ...variant.defines };
       const gbuffer = lab.renderer.readFloatFrame({ GBUFFER: true, ...level0 });
       const shaded = lab.renderer.readFloatFrame(level0);
       const light = lightDirection([0, 0, 0], scene.view) as unknown as [number, number, number];
-      const accuracy = measureAccuracy(gbuffer, shaded, source, light, surfaceOf(variant.mesh));
-      const samples: number[] = [];
-      let method: TimingMethod = 'timer-query';
-      for (let r = 0; r < repeats; r++) {
-        checkStopped(signal);
-        const timing = await timeVariant(lab.renderer, variant.defines, draws);
-        samples.push(timing.ms / draws);
-        if (timing.method === 'cpu-finish') method = 'cpu-finish';
-      }
-      const sorted = [...samples].sort((a, b) => a - b);
-      results.push({
+      measured.push({
         ...variant,
         defines: { ...variant.defines },
         effects: { ...variant.effects },
-        accuracy,
+        accuracy: measureAccuracy(gbuffer, shaded, source, light, surfaceOf(variant.mesh)),
         texture: variant.kind === 'texture' ? textureCost(lab.maps().variant(variant.format, variant.quality)!) : null,
-        gpu: { medianMs: sorted[Math.floor(sorted.length / 2)], minMs: sorted[0], maxMs: sorted[sorted.length - 1], samplesMs: samples, drawsPerSample: draws, method },
         renderer: rendererName(gl),
         browser: navigator.userAgent,
         canvas: { width: gbuffer.width, height: gbuffer.height },
@@ -190,5 +223,14 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
     lab.maps().setQuality(quality);
     lab.setScene(original);
   }
-  return results;
+  if (!config) return measured.map((row) => ({ ...row, time: null, timing: null }));
+  checkStopped(signal);
+  // The page's own scene is back; whatever it asks the encoder for is done before the GPU is timed.
+  await until(() => !lab.maps().busy, 'the encoder to finish', [lab.maps()], signal);
+  const plan = planTiming(variants, config.synthetic);
+  // Each format is timed with the lab's `high` map (the harness times the format, not the encoder).
+  const mapOf = (format: CostVariant['format']) => (lab.maps().variant(format, 'high') ?? lab.maps().variant(format, 'fast'))!.image;
+  onProgress?.({ stage: 'timing', done: 0, total: config.repeats });
+  const run = await runTiming(gl, plan, mapOf, config, { signal, onRepeat: (done, total) => onProgress?.({ stage: 'timing', done, total }) });
+  return measured.map((row) => ({ ...row, time: rowTime(run, plan.rows.get(row.id)!), timing: run }));
 }

@@ -1,7 +1,11 @@
 /**
- * Whether an error is a measurement stopped on request. Kept apart from run.ts, which is loaded
- * only when a measurement starts, so the panel can tell without loading it.
+ * A measurement stopped on request, and how to tell one. Kept apart from run.ts, which is
+ * loaded only when a measurement starts, so the panel can tell without loading it.
  */
+export class MeasureStopped extends Error {
+  override readonly name = 'MeasureStopped';
+}
+
 export function isStopped(error: unknown): boolean {
   return error instanceof Error && error.name === 'MeasureStopped';
 }

@@ -3,11 +3,14 @@
  * normal map it draws with. Shader variants read the uncompressed map, so only the shader's own
  * error shows; texture variants use the lab's full shader, so only the format's error shows.
  */
+import { t, type Language } from '../i18n/i18n';
+import '../i18n/table';
 import type { Effects } from '../scene/scene';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 
 export interface CostVariant {
   id: string;
+  /** In English, as the results files record it; the page shows `variantLabel` in its language. */
   label: string;
   kind: 'shader' | 'texture';
   format: NormalFormat;
@@ -22,32 +25,41 @@ export interface CostVariant {
   defines: Readonly<Record<string, boolean>>;
 }
 
-const shader = (id: string, label: string, defines: Record<string, boolean> = {}, mesh: CostVariant['mesh'] = 'cube', effects: Partial<Effects> = {}): CostVariant =>
-  ({ id, label, kind: 'shader', format: 'rgba8', quality: 'high', mesh, effects, defines });
+/** A choice's name in a language, from the table of texts (src/i18n/strings/cost.ts). */
+export function variantLabel(variant: Pick<CostVariant, 'id' | 'kind' | 'format' | 'quality'>, lang?: Language): string {
+  if (variant.kind === 'shader') return t(`cost.variant.${variant.id}`, undefined, lang);
+  return t('cost.variant.texture', { format: t(`cost.format.${variant.format}`, undefined, lang), effort: t(`cost.effort.${variant.quality}`, undefined, lang) }, lang);
+}
 
-const FORMAT_LABELS: ReadonlyArray<[NormalFormat, string]> = [
-  ['bc1', 'DXT1 (BC1), z stored'],
-  ['bc1-xy', 'Z-stripped DXT1, z rebuilt'],
-  ['bc3n', 'DXT5nm (BC3)'],
-  ['bc5', 'BC5 (RGTC2)'],
-];
+/** The few words beside a choice's point on the plot. */
+export function variantShortLabel(variant: Pick<CostVariant, 'id' | 'kind' | 'format' | 'quality'>, lang?: Language): string {
+  if (variant.kind === 'shader') return t(`cost.short.${variant.id}`, undefined, lang);
+  return t('cost.short.texture', { format: t(`cost.format.short.${variant.format}`, undefined, lang), effort: t(`cost.effort.short.${variant.quality}`, undefined, lang) }, lang);
+}
 
-const texture = (format: NormalFormat, label: string, quality: EncodeQuality): CostVariant =>
-  ({ id: `${format}-${quality}`, label: `${label}, ${quality} encoder`, kind: 'texture', format, quality, mesh: 'cube', effects: {}, defines: {} });
+const shader = (id: string, defines: Record<string, boolean> = {}, mesh: CostVariant['mesh'] = 'cube', effects: Partial<Effects> = {}): CostVariant =>
+  ({ id, label: t(`cost.variant.${id}`, undefined, 'en'), kind: 'shader', format: 'rgba8', quality: 'high', mesh, effects, defines });
+
+const TEXTURE_FORMATS: readonly NormalFormat[] = ['bc1', 'bc1-xy', 'bc3n', 'bc5'];
+
+const texture = (format: NormalFormat, quality: EncodeQuality): CostVariant => {
+  const variant = { id: `${format}-${quality}`, kind: 'texture', format, quality, mesh: 'cube', effects: {}, defines: {} } as const;
+  return { ...variant, label: variantLabel(variant, 'en') };
+};
 
 /** On the scaled cube the normal goes through the inverse transpose (the `normalMatrix` effect). */
 const scaled = { normalMatrix: true } as const;
 
 export const COST_VARIANTS: readonly CostVariant[] = [
-  shader('reference', 'reference: highp, normalise, precomputed tangents, RGBA8'),
-  shader('no-normalize', 'no normalise after unpacking', { NO_NORMALIZE: true }),
-  shader('derivative-tbn', 'tangent frame from screen-space derivatives (no tangent attribute)', { DERIVATIVE_TBN: true }),
-  shader('mediump', 'mediump instead of highp', { MEDIUMP: true }),
-  shader('sphere', 'sphere: per-vertex tangents, T re-orthogonalised per fragment', {}, 'sphere'),
-  shader('sphere-no-reorthogonalize', 'sphere: per-vertex tangents, T as interpolated', { NO_REORTHOGONALIZE: true }, 'sphere'),
-  shader('sphere-derivative-tbn', 'sphere: tangent frame from screen-space derivatives', { DERIVATIVE_TBN: true }, 'sphere'),
-  shader('scaled-normal-matrix', 'non-uniform scale: N through the inverse transpose', {}, 'scaled-cube', scaled),
-  shader('scaled-derivative-tbn', 'non-uniform scale: tangent frame from screen-space derivatives', { DERIVATIVE_TBN: true }, 'scaled-cube', scaled),
-  shader('scaled-model-matrix', 'non-uniform scale: the lesson’s mat3(model) for N', {}, 'scaled-cube', { normalMatrix: false }),
-  ...FORMAT_LABELS.flatMap(([format, label]) => [texture(format, label, 'fast'), texture(format, label, 'high')]),
+  shader('reference'),
+  shader('no-normalize', { NO_NORMALIZE: true }),
+  shader('derivative-tbn', { DERIVATIVE_TBN: true }),
+  shader('mediump', { MEDIUMP: true }),
+  shader('sphere', {}, 'sphere'),
+  shader('sphere-no-reorthogonalize', { NO_REORTHOGONALIZE: true }, 'sphere'),
+  shader('sphere-derivative-tbn', { DERIVATIVE_TBN: true }, 'sphere'),
+  shader('scaled-normal-matrix', {}, 'scaled-cube', scaled),
+  shader('scaled-derivative-tbn', { DERIVATIVE_TBN: true }, 'scaled-cube', scaled),
+  shader('scaled-model-matrix', {}, 'scaled-cube', { normalMatrix: false }),
+  ...TEXTURE_FORMATS.flatMap((format) => [texture(format, 'fast'), texture(format, 'high')]),
 ];

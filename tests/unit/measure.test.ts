@@ -1,7 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import { cubeSurface, inverseTranspose3, measureAccuracy, sphereSurface, sampleBilinear, type SourceMap } from '../../src/measure/accuracy';
-import { costPlotSVG, paretoFront } from '../../src/measure/plot';
+import { overlaps, placeLabels, type Box } from '../../src/measure/label-placement';
+import { costPlot, costPlotSVG, niceTicks, paretoFront, type CostPoint, type PlotText, type SvgNode } from '../../src/measure/plot';
+import { seededRandom } from '../../src/measure/stats';
 
 /** A 4×4 map of one normal everywhere. */
 function flatMap(r: number, g: number, b: number): SourceMap {
@@ -120,23 +122,152 @@ describe('the accuracy measurement', () => {
   });
 });
 
+const box = (l: { box: Box }) => l.box;
+
+describe('the label placement', () => {
+  const bounds: Box = { x: 0, y: 0, width: 400, height: 300 };
+
+  /** Points from a seeded generator, some in tight clusters (as shader choices at one error are). */
+  function cloud(seed: number, count: number) {
+    const random = seededRandom(seed);
+    return Array.from({ length: count }, (_, i) => {
+      const cluster = i % 3 === 0;
+      const x = cluster ? 200 + random() * 6 : 20 + random() * 360;
+      const y = cluster ? 150 + random() * 6 : 20 + random() * 260;
+      return { id: `p${i}`, anchor: { x, y }, width: 40 + Math.floor(random() * 80), height: 14 };
+    });
+  }
+
+  const markers = (requests: ReturnType<typeof cloud>) => requests.map((r) => ({ x: r.anchor.x - 5, y: r.anchor.y - 5, width: 10, height: 10 }));
+
+  it('never lets two labels overlap, nor a label cover a marker, nor leave the plot (unless sent to the overflow strip)', () => {
+    for (let seed = 1; seed <= 25; seed++) {
+      const requests = cloud(seed, 6 + (seed % 20));
+      const obstacles = markers(requests);
+      const placed = placeLabels(requests, { bounds, obstacles });
+      expect(placed.map((l) => l.id)).toEqual(requests.map((r) => r.id));
+      for (const [i, a] of placed.entries()) {
+        expect(a.box.width).toBe(requests[i].width);
+        for (const b of placed.slice(i + 1)) expect(overlaps(box(a), box(b))).toBe(false);
+        for (const o of obstacles) expect(overlaps(box(a), o)).toBe(false);
+        if (!a.overflow) {
+          expect(a.box.x).toBeGreaterThanOrEqual(bounds.x);
+          expect(a.box.y).toBeGreaterThanOrEqual(bounds.y);
+          expect(a.box.x + a.box.width).toBeLessThanOrEqual(bounds.x + bounds.width);
+          expect(a.box.y + a.box.height).toBeLessThanOrEqual(bounds.y + bounds.height);
+        } else expect(a.box.y).toBeGreaterThanOrEqual(bounds.y + bounds.height);
+      }
+    }
+  });
+
+  it('puts a lone label right beside its point, and says when one had to go further', () => {
+    const [alone] = placeLabels([{ id: 'a', anchor: { x: 100, y: 100 }, width: 50, height: 14 }], { bounds, obstacles: [], near: 7 });
+    expect(alone.box).toEqual({ x: 107, y: 93, width: 50, height: 14 });
+    expect(alone.leader).toBe(false);
+    // Ten labels for one spot: none overlaps, the later ones lie further off with leader lines.
+    const crowd = Array.from({ length: 10 }, (_, i) => ({ id: `c${i}`, anchor: { x: 200, y: 150 }, width: 90, height: 14 }));
+    const placed = placeLabels(crowd, { bounds, obstacles: [] });
+    for (const [i, a] of placed.entries()) for (const b of placed.slice(i + 1)) expect(overlaps(box(a), box(b))).toBe(false);
+    expect(placed.some((l) => l.leader)).toBe(true);
+  });
+
+  it('sends what cannot fit to the overflow strip, in rows that do not overlap either', () => {
+    const tiny: Box = { x: 0, y: 0, width: 100, height: 20 };
+    const requests = Array.from({ length: 6 }, (_, i) => ({ id: `o${i}`, anchor: { x: 50, y: 10 }, width: 60, height: 14 }));
+    const placed = placeLabels(requests, { bounds: tiny, obstacles: [] });
+    expect(placed.filter((l) => l.overflow).length).toBeGreaterThanOrEqual(4);
+    for (const [i, a] of placed.entries()) for (const b of placed.slice(i + 1)) expect(overlaps(box(a), box(b))).toBe(false);
+  });
+
+  it('gives the same answer for the same input', () => {
+    const requests = cloud(7, 18);
+    expect(placeLabels(requests, { bounds, obstacles: markers(requests) })).toEqual(placeLabels(requests, { bounds, obstacles: markers(requests) }));
+  });
+});
+
 describe('the cost plot', () => {
+  const point = (id: string, time: number, error: number, extra: Partial<CostPoint> = {}): CostPoint =>
+    ({ id, label: id, title: `${id}: ${error}°`, kind: 'shader', time, interval: { low: time - 0.05, high: time + 0.05 }, hollow: false, error, ...extra });
+  const text: PlotText = {
+    title: 't', xLabel: 'x', yLabel: 'y', shader: 'shader', texture: 'texture', same: 'same', front: 'front', zero: '0', reference: 'ref',
+    errorTick: (v) => `1e${Math.round(Math.log10(v))}°`, timeTick: (v) => v.toFixed(2),
+  };
   const points = [
-    { id: 'fast-bad', label: 'fast but wrong', ms: 1, error: 2 },
-    { id: 'slow-good', label: 'slow but right', ms: 3, error: 0.1 },
-    { id: 'dominated', label: 'slow and wrong', ms: 3, error: 2 },
-    { id: 'middle', label: 'in between', ms: 2, error: 1 },
+    point('fast-bad', 0.9, 2),
+    point('slow-good', 1.3, 0.1),
+    point('dominated', 1.3, 2),
+    point('middle', 1.1, 1),
   ];
+
+  /** Every element of a tree, depth first. */
+  const all = (tree: SvgNode): SvgNode[] => [tree, ...(tree.children ?? []).flatMap(all)];
+  const groups = (tree: SvgNode) => all(tree).filter((n) => n.point);
+  const markerOf = (group: SvgNode) => group.children!.find((c) => c.tag === 'circle' || c.tag === 'rect')!;
+  const yOf = (group: SvgNode) => Number(markerOf(group).attributes.cy ?? Number(markerOf(group).attributes.y) + 5);
 
   it('marks the Pareto front: nothing else is both faster and more accurate', () => {
     expect([...paretoFront(points)].sort()).toEqual(['fast-bad', 'middle', 'slow-good']);
   });
 
+  it('puts the error on a log scale: each tenfold error one decade higher, however small', () => {
+    const { tree } = costPlot([point('a', 1, 1e-5), point('b', 1, 1e-4), point('c', 1, 1e-2), point('d', 1, 10)], { text });
+    const [a, b, c, d] = groups(tree).map(yOf);
+    const decade = a - b;
+    expect(decade).toBeGreaterThan(20); // ten-thousandths of a degree are as far apart as degrees
+    expect(b - c).toBeCloseTo(2 * decade, 0);
+    expect(c - d).toBeCloseTo(3 * decade, 0);
+    // One gridline and tick per decade, 10⁻⁵ to 10¹.
+    expect(all(tree).filter((n) => n.tag === 'text' && /°$/.test(n.text ?? '')).map((n) => n.text)).toEqual(['1e-5°', '1e-4°', '1e-3°', '1e-2°', '1e-1°', '1e0°', '1e1°']);
+  });
+
+  it('gives an error of exactly 0 a place of its own, under the lowest decade, labelled', () => {
+    const { tree } = costPlot([point('zero', 1, 0), point('small', 1, 1e-3), point('big', 1, 1)], { text });
+    const [zero, small] = groups(tree).map(yOf);
+    expect(zero).toBeGreaterThan(small + 10);
+    expect(all(tree).some((n) => n.tag === 'text' && n.text === '0')).toBe(true);
+  });
+
+  it('tells the kinds apart by shape, draws each interval as an error bar, and hollows what is not measurable', () => {
+    const { tree } = costPlot([point('s', 1.2, 1), point('t', 0.8, 0.5, { kind: 'texture', hollow: true }), point('r', 1, 0.01, { interval: null })], { text });
+    const [s, tex, r] = groups(tree);
+    expect(markerOf(s).tag).toBe('circle');
+    expect(markerOf(tex).tag).toBe('rect');
+    expect(markerOf(tex).attributes.fill).not.toBe(markerOf(s).attributes.fill); // hollow: the background's colour
+    expect(s.children!.filter((c) => c.attributes.class === 'interval')).toHaveLength(1);
+    expect(r.children!.filter((c) => c.attributes.class === 'interval')).toHaveLength(0);
+    // The bar spans the interval: from x(1.15) to x(1.25).
+    const bar = s.children!.find((c) => c.attributes.class === 'interval')!.attributes.d;
+    const x0 = Number(/^M([\d.]+),/.exec(bar)![1]), x1 = Number(/H([\d.]+)/.exec(bar)![1]);
+    const m = markerOf(s);
+    expect((x0 + x1) / 2).toBeCloseTo(Number(m.attributes.cx), 0); // centred on the point: 1.2 ± 0.05
+    expect(x1 - x0).toBeGreaterThan(5);
+  });
+
+  it('places every label clear of the others and of every marker', () => {
+    // Eighteen choices as a measurement gives them: several at one error, several at one time.
+    const many = Array.from({ length: 18 }, (_, i) => point(`choice number ${i}`, 1 + 0.01 * (i % 4), i < 6 ? 1e-5 * (1 + i) : 0.5 + 0.01 * i));
+    const plot = costPlot(many, { text });
+    for (const [i, a] of plot.labels.entries()) for (const b of plot.labels.slice(i + 1)) expect(overlaps(a.box, b.box)).toBe(false);
+    const markers = groups(plot.tree).map(markerOf).map((m) => m.tag === 'circle'
+      ? { x: Number(m.attributes.cx) - 5, y: Number(m.attributes.cy) - 5, width: 10, height: 10 }
+      : { x: Number(m.attributes.x), y: Number(m.attributes.y), width: 10, height: 10 });
+    for (const label of plot.labels) for (const m of markers) expect(overlaps(label.box, m)).toBe(false);
+    expect(plot.height).toBeGreaterThanOrEqual(Math.max(...plot.labels.map((l) => l.box.y + l.box.height)));
+  });
+
   it('draws every point, labels as text, and escapes them', () => {
-    const svg = costPlotSVG([...points, { id: '<x>', label: '<script>', ms: 1.5, error: 1.5 }], { title: 't', xLabel: 'x', yLabel: 'y' });
+    const svg = costPlotSVG([...points, point('<x>', 1.5, 1.5, { label: '<script>' })], { text });
     expect(svg.startsWith('<svg')).toBe(true);
-    expect(svg.match(/<circle/g)).toHaveLength(5);
+    expect(svg.match(/<circle/g)!.length).toBeGreaterThanOrEqual(5);
     expect(svg).not.toContain('<script>');
     expect(svg).toContain('&#60;script&#62;');
+  });
+});
+
+describe('nice ticks', () => {
+  it('steps by 1, 2 or 5 times a power of ten and covers the range', () => {
+    expect(niceTicks(0.83, 1.42)).toEqual([1, 1.2, 1.4]);
+    expect(niceTicks(0.91, 1.12)).toEqual([0.95, 1, 1.05, 1.1]);
+    expect(niceTicks(0.5, 5.2)).toEqual([1, 2, 3, 4, 5]);
   });
 });
