@@ -87,6 +87,7 @@ export function harnessLines(run: TimingRun, renderer: string, lang?: Language):
   const reference = probe('reference');
   const lines = [
     t('cost.harness.setup', { method: t(`cost.method.${run.method}`, undefined, lang), renderer, draws: run.draws, size: run.size, repeats: run.repeats }, lang),
+    ...(run.draws !== run.drawsAsked ? [t('cost.harness.raised', { asked: run.drawsAsked, draws: run.draws }, lang)] : []),
     t('cost.harness.fixed', { share: text.percent(run.fixedShare) }, lang),
   ];
   if (constant) lines.push(t('cost.harness.constant', { ns: num(constant.grossNsPerFragment, 1, lang), share: text.percent(run.constantShare) }, lang));

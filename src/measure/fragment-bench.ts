@@ -14,6 +14,7 @@
  *   per probe's `texture` key; the colour texture, which every lab probe samples alike, is the
  *   RGBA8 map itself as sRGB.
  */
+import { readOnePixel } from '../gl/gpu-timer';
 import { buildProgram, type BuiltProgram } from '../gl/program';
 import { GpuMesh } from '../gl/mesh';
 import { queryCompressionSupport, uploadColourImage, uploadDDS, type UploadedTexture } from '../gl/texture';
@@ -35,6 +36,9 @@ export interface BenchTarget {
   /** Quads per sample, each covering the whole target. */
   draws: number;
 }
+
+/** Different uv origins a probe's quads take in turn (draw k uses quad k mod this). */
+const QUAD_ORIGINS = 16;
 
 /** How a format's big texture reached the GPU (compressed, or decoded on the CPU where the GPU cannot sample it). */
 export interface BenchTexture {
@@ -76,6 +80,8 @@ export class FragmentBench {
   private readonly target: WebGLTexture | null;
   readonly textures = new Map<NormalFormat, BenchTexture>();
   private disposed = false;
+  /** Quads per sample (the harness may raise it so that the fixed cost stays small). */
+  draws: number;
 
   constructor(
     private readonly gl: WebGL2RenderingContext,
@@ -85,6 +91,7 @@ export class FragmentBench {
     mapOf: (format: NormalFormat) => DDSImage,
   ) {
     const { size } = options;
+    this.draws = options.draws;
     this.target = gl.createTexture();
     this.framebuffer = gl.createFramebuffer();
     try {
@@ -110,7 +117,7 @@ export class FragmentBench {
         const span = (TEXELS_PER_PIXEL[sampling] * size) / side;
         // Draw k starts where draw k − 1's uv ended, across then down, wrapping (REPEAT).
         const tilesAcross = Math.max(1, Math.round(1 / span));
-        this.quads.set(sampling, Array.from({ length: options.draws }, (_, k) => {
+        this.quads.set(sampling, Array.from({ length: Math.min(QUAD_ORIGINS, tilesAcross * tilesAcross) }, (_, k) => {
           const origin: [number, number] = [(k % tilesAcross) * span, (Math.floor(k / tilesAcross) % tilesAcross) * span];
           return new GpuMesh(gl, quad(origin, span), QUAD_INDICES, LESSON_LAYOUT);
         }));
@@ -124,7 +131,7 @@ export class FragmentBench {
 
   /** Fragments one sample of a probe shades (none for the empty probe). */
   fragments(probe: Probe): number {
-    return probe.kind === 'empty' ? 0 : this.options.draws * this.options.size * this.options.size;
+    return probe.kind === 'empty' ? 0 : this.draws * this.options.size * this.options.size;
   }
 
   /** The probe's draws for one sample, as one call (what a timing query wraps). */
@@ -147,12 +154,21 @@ export class FragmentBench {
     gl.bindTexture(gl.TEXTURE_2D, this.colour.texture);
     gl.activeTexture(gl.TEXTURE1);
     gl.bindTexture(gl.TEXTURE_2D, this.maps.get(probe.texture)?.texture ?? null);
-    for (const mesh of this.quads.get(probe.sampling) ?? []) mesh.draw();
+    const quads = this.quads.get(probe.sampling) ?? [];
+    for (let k = 0; k < this.draws; k++) quads[k % quads.length].draw();
     gl.disable(gl.SCISSOR_TEST);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     if (depth) gl.enable(gl.DEPTH_TEST);
     if (cull) gl.enable(gl.CULL_FACE);
     if (blend) gl.enable(gl.BLEND);
+  }
+
+  /** Reads one pixel of the target: returns once every draw into it is done (the fallback timer's end point). */
+  readBack(): void {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
+    readOnePixel(gl);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 
   /** Safe to call twice. */

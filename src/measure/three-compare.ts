@@ -141,7 +141,7 @@ export async function compareWithThree(ours: Renderer, scene: Scene, options: { 
     oursMs: oursTime.ms,
     threeMs: threeTime.ms,
     frameTimeRatio: threeTime.ms / oursTime.ms,
-    method: oursTime.method === threeTime.method ? oursTime.method : 'cpu-finish',
+    method: oursTime.method === threeTime.method ? oursTime.method : 'cpu-readback',
     frames,
   };
 }

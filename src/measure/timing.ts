@@ -25,7 +25,7 @@ export interface TimingConfig extends BenchTarget {
  * full: `npm run bench` and the page's careful measurement.
  */
 export const TIMING_PRESETS = {
-  test: { size: 128, draws: 2, repeats: 15, synthetic: [32, 128], seed: 1 },
+  test: { size: 128, draws: 2, repeats: 21, synthetic: [64, 256], seed: 1 },
   quick: { size: 128, draws: 2, repeats: 21, synthetic: [16, 64, 256], seed: 1 },
   full: { size: 256, draws: 1, repeats: 61, synthetic: [16, 64, 256], seed: 1 },
 } as const satisfies Record<string, TimingConfig>;
@@ -47,7 +47,9 @@ export interface ProbeResult extends Probe {
 export interface TimingRun {
   method: TimingMethod;
   size: number;
+  /** Quads per sample: as asked, or raised until the fixed cost was under FIXED_SHARE_TARGET. */
   draws: number;
+  drawsAsked: number;
   repeats: number;
   seed: number;
   fragmentsPerSample: number;
@@ -61,6 +63,11 @@ export interface TimingRun {
   /** Wall time of the timing, ms. */
   wallMs: number;
 }
+
+/** The share of a sample's time that may go to what does not grow with fragments. */
+export const FIXED_SHARE_TARGET = 0.05;
+/** The most quads per sample the harness raises to. */
+const MAX_DRAWS = 64;
 
 function checkStopped(signal?: AbortSignal): void {
   if (signal?.aborted) throw new MeasureStopped('The measurement was stopped.');
@@ -97,15 +104,26 @@ export async function runTiming(gl: WebGL2RenderingContext, plan: TimingPlan, ma
     const others = plan.probes.filter((p) => p !== reference);
     const ms = new Map<string, number[]>(plan.probes.map((p) => [p.id, []]));
     const anchors = new Map<string, number[]>(plan.probes.map((p) => [p.id, []]));
+    const timeOptions = { sync: () => bench.readBack() };
+    const time = (probes: readonly Probe[]) => timeEach(gl, probes.map((probe) => () => bench.draw(probe)), timeOptions);
     // Warm-up: every program compiled and every texture resident before anything counts.
-    await timeEach(gl, plan.probes.map((probe) => () => bench.draw(probe)));
+    await time(plan.probes);
+    // Enough fragments that what does not grow with them stays under the target share: more
+    // quads per sample while the empty draws take more than that of the reference's time.
+    const empty = plan.probes.find((p) => p.kind === 'empty');
+    while (empty && bench.draws < MAX_DRAWS) {
+      const trial = await time([empty, reference, empty, reference, empty, reference]);
+      const share = median([0, 2, 4].map((i) => trial[i].ms / trial[i + 1].ms));
+      if (share < FIXED_SHARE_TARGET * 0.8) break;
+      bench.draws *= 2;
+    }
     let done = 0;
     for (let attempt = 0; done < config.repeats; attempt++) {
       checkStopped(options.signal);
       if (attempt >= 2 * config.repeats) throw new Error(`The ${method} timings kept failing: ${done} of ${config.repeats} repeats complete.`);
       const order = shuffled(others, random);
       const sequence = [reference, ...order.flatMap((probe) => [probe, reference])];
-      const timings = await timeEach(gl, sequence.map((probe) => () => bench.draw(probe)));
+      const timings = await time(sequence);
       // A repeat whose queries failed and fell back to the CPU would mix two methods: timed again.
       if (timings.some((t) => t.method !== method)) continue;
       const around = (i: number) => (timings[i - 1].ms + timings[i + 1].ms) / 2;
@@ -118,7 +136,8 @@ export async function runTiming(gl: WebGL2RenderingContext, plan: TimingPlan, ma
       anchors.get(reference.id)!.push(median(ownTimes));
       options.onRepeat?.(++done, config.repeats);
     }
-    return summarise(plan, { ms, anchors }, (probe) => bench.fragments(probe), { ...config, method, textures: Object.fromEntries(bench.textures), wallMs: performance.now() - started });
+    const { size, repeats, seed } = config;
+    return summarise(plan, { ms, anchors }, (probe) => bench.fragments(probe), { method, size, draws: bench.draws, drawsAsked: config.draws, repeats, seed, textures: Object.fromEntries(bench.textures), wallMs: performance.now() - started });
   } finally {
     bench.dispose();
   }

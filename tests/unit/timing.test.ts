@@ -78,7 +78,7 @@ describe('what the samples of a run say', () => {
     probes: [probe('empty', 'empty', null), probe('constant', 'constant', null), probe(REFERENCE_PROBE, 'lab', null), probe('double', 'lab', REFERENCE_PROBE), probe('other-ref', 'lab', null), probe('vs-other', 'lab', 'other-ref')],
     rows: new Map(),
   };
-  const run = { method: 'timer-query', size: 100, draws: 1, repeats: 9, seed: 1, textures: {}, wallMs: 0 } as const;
+  const run = { method: 'timer-query', size: 100, draws: 1, drawsAsked: 1, repeats: 9, seed: 1, textures: {}, wallMs: 0 } as const;
 
   /**
    * Shading 10 ms for the reference, 20 for "double", 15 for "other-ref" and 30 for "vs-other";
@@ -229,13 +229,14 @@ describe('the figures in words', () => {
 
   it('says how the times were taken, and that a fallback timer is one', () => {
     const timing: TimingRun = {
-      method: 'cpu-finish', size: 128, draws: 2, repeats: 15, seed: 1, fragmentsPerSample: 32768, textures: {}, fixedShare: 0.012, constantShare: 0.05, wallMs: 1,
+      method: 'cpu-readback', size: 128, draws: 8, drawsAsked: 2, repeats: 15, seed: 1, fragmentsPerSample: 131072, textures: {}, fixedShare: 0.012, constantShare: 0.05, wallMs: 1,
       probes: [],
     };
     const lines = harnessLines(timing, 'SwiftShader', 'en');
-    expect(lines[0]).toMatch(/CPU’s clock until gl\.finish\(\), as this browser offers no GPU timer/);
-    expect(lines[0]).toContain('2 × 128² fragments per sample, 15 repeats');
-    expect(lines[1]).toContain('1.2 %');
-    expect(harnessLines(timing, 'SwiftShader', 'es')[1]).toContain('1,2 %');
+    expect(lines[0]).toMatch(/CPU’s clock until a one-pixel readPixels returns, as this browser offers no GPU timer/);
+    expect(lines[0]).toContain('8 × 128² fragments per sample, 15 repeats');
+    expect(lines[1]).toBe('The quads per sample were raised from 2 to 8 so that the fixed cost stays under 5 %.');
+    expect(lines[2]).toContain('1.2 %');
+    expect(harnessLines(timing, 'SwiftShader', 'es')[2]).toContain('1,2 %');
   });
 });

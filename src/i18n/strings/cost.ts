@@ -48,14 +48,18 @@ export const cost: Section = {
   'cost.encode': { es: '{ms} ({rate})', en: '{ms} ({rate})' },
 
   'cost.method.timer-query': { es: 'el temporizador de la GPU (EXT_disjoint_timer_query_webgl2)', en: 'the GPU’s timer (EXT_disjoint_timer_query_webgl2)' },
-  'cost.method.cpu-finish': {
-    es: 'el reloj de la CPU hasta gl.finish(), porque este navegador no ofrece temporizador de GPU: incluye el trabajo del propio controlador y el viaje de ida y vuelta al proceso de la GPU (el coste fijo de abajo dice cuánto)',
-    en: 'the CPU’s clock until gl.finish(), as this browser offers no GPU timer: it includes the driver’s own work and the round trip to the GPU process (the fixed cost below says how much)',
+  'cost.method.cpu-readback': {
+    es: 'el reloj de la CPU hasta que vuelve la lectura de un píxel (readPixels), porque este navegador no ofrece temporizador de GPU (gl.finish() no sirve: en Chromium solo vacía la cola, no espera): incluye el viaje de ida y vuelta al proceso de la GPU, y el coste fijo de abajo dice cuánto',
+    en: 'the CPU’s clock until a one-pixel readPixels returns, as this browser offers no GPU timer (gl.finish() will not do: Chromium only flushes there, it does not wait): it includes the round trip to the GPU process, and the fixed cost below says how much',
   },
   'cost.harness.heading': { es: 'Cómo se ha cronometrado', en: 'How it was timed' },
   'cost.harness.setup': {
     es: 'Con {method}, en {renderer}: {draws} × {size}² fragmentos por muestra, {repeats} repeticiones, cada una en orden aleatorio y con la referencia cronometrada antes y después de cada decisión.',
     en: 'With {method}, on {renderer}: {draws} × {size}² fragments per sample, {repeats} repeats, each in random order with the reference timed before and after every choice.',
+  },
+  'cost.harness.raised': {
+    es: 'Se han pasado de {asked} a {draws} cuadriláteros por muestra para que el coste fijo quede por debajo del 5 %.',
+    en: 'The quads per sample were raised from {asked} to {draws} so that the fixed cost stays under 5 %.',
   },
   'cost.harness.fixed': {
     es: 'Coste fijo (los mismos dibujos sin ningún fragmento): {share} del tiempo de la referencia.',
