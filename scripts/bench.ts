@@ -172,6 +172,17 @@ const costTable = [
   ...measurable(),
 ];
 
+const threeLines = [
+  `The same scene in three.js (the lesson's cube, MikkTSpace tangents, the same textures, MeshLambertMaterial, the same lights and camera), ${three.width}×${three.height}:`,
+  `mean difference ${f(three.meanLevelDifference, 3)} of 255 levels per channel; ${f(100 * three.differingPixels, 2)} % of pixels differ by more than 8 levels;`,
+  `frame time (${three.method}, ${three.frames} frames) ours ${f(three.oursMs)} ms, three.js ${f(three.threeMs)} ms: three.js / ours = ${f(three.frameTimeRatio, 2)}.`,
+];
+const tangentTable = [
+  '| method | triangles | ms, median (min–max) | repeats |',
+  '|---|---:|---:|---:|',
+  ...cpu.map((r) => `| ${r.method} | ${r.triangles} | ${f(r.medianMs, 2)} (${f(r.minMs, 2)}–${f(r.maxMs, 2)}) | ${r.repeats} |`),
+];
+
 const lines = [
   `# What accuracy costs in time`,
   '',
@@ -179,25 +190,28 @@ const lines = [
   '',
   '## Against three.js',
   '',
-  `The same scene in three.js (the lesson's cube, MikkTSpace tangents, the same textures, MeshLambertMaterial, the same lights and camera), ${three.width}×${three.height}:`,
-  `mean difference ${f(three.meanLevelDifference, 3)} of 255 levels per channel; ${f(100 * three.differingPixels, 2)} % of pixels differ by more than 8 levels;`,
-  `frame time (${three.method}, ${three.frames} frames) ours ${f(three.oursMs)} ms, three.js ${f(three.threeMs)} ms: three.js / ours = ${f(three.frameTimeRatio, 2)}.`,
+  ...threeLines,
   '',
   '## Tangents on the CPU',
   '',
-  '| method | triangles | ms, median (min–max) | repeats |',
-  '|---|---:|---:|---:|',
-  ...cpu.map((r) => `| ${r.method} | ${r.triangles} | ${f(r.medianMs, 2)} (${f(r.minMs, 2)}–${f(r.maxMs, 2)}) | ${r.repeats} |`),
+  ...tangentTable,
   '',
 ];
 writeFileSync(join(out, 'results.md'), lines.join('\n'));
 writeFileSync(join(out, 'plot.svg'), costPlotSVG(points, { text: plotText('en') }));
-if (values.readme) {
-  const readme = readFileSync('README.md', 'utf8');
-  const start = '<!-- bench:cost:start -->', end = '<!-- bench:cost:end -->';
+/** Replaces what lies between the README's `<!-- bench:NAME:start -->` and `<!-- bench:NAME:end -->`. */
+function intoReadme(readme: string, name: string, body: readonly string[]): string {
+  const start = `<!-- bench:${name}:start -->`, end = `<!-- bench:${name}:end -->`;
   const from = readme.indexOf(start), to = readme.indexOf(end);
   if (from < 0 || to < from) throw new Error(`README.md has no ${start} … ${end} section.`);
-  writeFileSync('README.md', `${readme.slice(0, from + start.length)}\n${costTable.join('\n')}\n${readme.slice(to)}`);
+  return `${readme.slice(0, from + start.length)}\n${body.join('\n')}\n${readme.slice(to)}`;
+}
+if (values.readme) {
+  let readme = readFileSync('README.md', 'utf8');
+  readme = intoReadme(readme, 'cost', costTable);
+  readme = intoReadme(readme, 'three', [`**Against three.js**, as an independent production engine: ${threeLines.join('\n')}`]);
+  readme = intoReadme(readme, 'tangents', tangentTable);
+  writeFileSync('README.md', readme);
 }
 console.log(lines.join('\n'));
 console.log(`wrote ${join(out, 'results.json')}, ${join(out, 'results.md')}, ${join(out, 'plot.svg')}${values.readme ? ', README.md' : ''}`);

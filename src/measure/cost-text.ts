@@ -27,7 +27,9 @@ export function costText(lang?: Language): CostText {
     percent: (share: number, digits = 1) => t('cost.percent', { value: num(100 * share, digits, lang) }, lang),
     interval: (ratio: Interval | null) => {
       if (!ratio) return t('cost.time.unknown', undefined, lang);
-      const vars = { value: num(ratio.value, 2, lang), low: num(ratio.low, 2, lang), high: num(ratio.high, 2, lang) };
+      // Two decimals, or three where a bound would round to 1.00 and hide which side of 1 it lies.
+      const digits = [ratio.low, ratio.high].some((v) => v !== 1 && Math.abs(v - 1) < 0.005) ? 3 : 2;
+      const vars = { value: num(ratio.value, digits, lang), low: num(ratio.low, digits, lang), high: num(ratio.high, digits, lang) };
       return t(ratio.low <= 1 && ratio.high >= 1 ? 'cost.time.same' : 'cost.time.ratio', vars, lang);
     },
     ratio: (time: RowTime | null, isReference: boolean) => {
@@ -92,7 +94,10 @@ export function harnessLines(run: TimingRun, renderer: string, lang?: Language):
   ];
   if (constant) lines.push(t('cost.harness.constant', { ns: num(constant.grossNsPerFragment, 1, lang), share: text.percent(run.constantShare) }, lang));
   const again = probe('reference-again');
-  if (again) lines.push(t('cost.harness.again', { ratio: text.interval(again.ratio) }, lang));
+  if (again) {
+    lines.push(t('cost.harness.again', { ratio: text.interval(again.ratio) }, lang));
+    if (again.ratio && !(again.ratio.low <= 1 && again.ratio.high >= 1)) lines.push(t('cost.harness.noisy', undefined, lang));
+  }
   for (const loop of run.probes.filter((p): p is ProbeResult & { iterations: number } => p.kind === 'synthetic' && p.iterations !== undefined)) {
     const extra = loop.nsPerFragment && reference?.nsPerFragment ? loop.nsPerFragment.value - reference.nsPerFragment.value : NaN;
     lines.push(t('cost.harness.loop', { n: loop.iterations, ratio: text.interval(loop.ratio), ns: num(extra, 1, lang) }, lang));

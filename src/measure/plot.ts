@@ -165,7 +165,8 @@ export function costPlot(points: readonly CostPoint[], options: PlotOptions): Pl
   const labelHeight = Math.ceil(LABEL_SIZE * 1.3);
   const labels = placeLabels(
     plotted.map((p) => ({ id: p.id, anchor: { x: x(p.time), y: y(p.error) }, width: Math.ceil(measure(p.label, LABEL_SIZE)) + 2, height: labelHeight })),
-    { bounds: { x: left + 2, y: plotTop - 2, width: width - left - right - 2, height: plotBottom - plotTop + 2 }, obstacles, overflow: { x: left, y: plotBottom + 62, width: width - left - right } },
+    // The first ring just clears the point's own mark (its half-size, a pixel, the gap).
+    { bounds: { x: left + 2, y: plotTop - 2, width: width - left - right - 2, height: plotBottom - plotTop + 2 }, obstacles, near: MARKER + 4, overflow: { x: left, y: plotBottom + 62, width: width - left - right } },
   );
   const labelOf = new Map(labels.map((l) => [l.id, l]));
   const overflowBottom = Math.max(0, ...labels.filter((l) => l.overflow).map((l) => l.box.y + l.box.height));

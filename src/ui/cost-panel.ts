@@ -5,6 +5,7 @@
  * is). Every text comes from the table of texts and follows the page's language.
  */
 import { onLanguage, t, type Vars } from '../i18n/i18n';
+import '../i18n/table'; // the texts must be there before the first status line
 import type { CostResult, MeasureOptions, MeasureProgress } from '../measure/run';
 import { isStopped } from '../measure/stopped';
 import { byId } from './dom';

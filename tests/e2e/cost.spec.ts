@@ -159,7 +159,7 @@ test.describe('what accuracy costs in time', () => {
     // The table and the panel carry the intervals, and say how the times were taken.
     const ratios = await page.locator('#cost-table tbody tr td:nth-child(6)').allTextContents();
     expect(ratios[0]).toBe('the reference');
-    for (const text of ratios.slice(1)) expect(text).toMatch(/^(× \d+\.\d\d \(\d+\.\d\d–\d+\.\d\d\)|no measurable difference \(\d+\.\d\d–\d+\.\d\d\)|the reference’s own program)$/);
+    for (const text of ratios.slice(1)) expect(text).toMatch(/^(× \d+\.\d{2,3} \(\d+\.\d{2,3}–\d+\.\d{2,3}\)|no measurable difference \(\d+\.\d{2,3}–\d+\.\d{2,3}\)|the reference’s own program)$/);
     await expect(page.locator('#cost-harness')).toContainText('fragments per sample');
     await expect(page.locator('#cost-harness')).toContainText('-step loop');
 

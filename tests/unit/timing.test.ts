@@ -6,7 +6,7 @@ import { costText, harnessLines } from '../../src/measure/cost-text';
 import { FORMAT_REFERENCES, planTiming, programDefines, REFERENCE_PROBE, type Probe, type TimingPlan } from '../../src/measure/probes';
 import { syntheticFragment } from '../../src/measure/shaders';
 import { bootstrapMedian, containsOne, median, pairedRatio, quantile, seededRandom, shuffled } from '../../src/measure/stats';
-import { summarise, verdict, type TimingRun } from '../../src/measure/timing';
+import { summarise, verdict, type ProbeResult, type TimingRun } from '../../src/measure/timing';
 import { COST_VARIANTS } from '../../src/measure/variants';
 import type { DDSImage } from '../../src/texture/dds';
 
@@ -224,6 +224,9 @@ describe('the figures in words', () => {
     expect(costText('es').interval({ value: 1.234, low: 1.18, high: 1.29 })).toBe('× 1,23 (1,18–1,29)');
     expect(costText('en').interval({ value: 1.01, low: 0.97, high: 1.04 })).toBe('no measurable difference (0.97–1.04)');
     expect(costText('es').interval({ value: 1.01, low: 0.97, high: 1.04 })).toBe('sin diferencia medible (0,97–1,04)');
+    // A bound that would read 1.00 gets a third decimal, so the side of 1 it lies on shows.
+    expect(costText('en').interval({ value: 1.1, low: 1.0004, high: 1.11 })).toBe('× 1.100 (1.000–1.110)');
+    expect(costText('en').interval({ value: 1.1, low: 1.004, high: 1.11 })).toBe('× 1.100 (1.004–1.110)');
     expect(costText('en').ratio({ probe: REFERENCE_PROBE, nsPerFragment: null, ratio: null, verdict: 'reference' }, false)).toBe('the reference’s own program');
   });
 
@@ -238,5 +241,16 @@ describe('the figures in words', () => {
     expect(lines[1]).toBe('The quads per sample were raised from 2 to 8 so that the fixed cost stays under 5 %.');
     expect(lines[2]).toContain('1.2 %');
     expect(harnessLines(timing, 'SwiftShader', 'es')[2]).toContain('1,2 %');
+  });
+
+  it('warns when the reference, timed again, came out different from itself', () => {
+    const again = (low: number, high: number): ProbeResult => ({
+      id: 'reference-again', kind: 'lab', format: 'rgba8', texture: 'rgba8', sampling: 'magnified', defines: {}, reference: REFERENCE_PROBE,
+      samplesMs: [], fragments: 1, grossNsPerFragment: 1, nsPerFragment: null, ratio: { value: (low + high) / 2, low, high },
+    });
+    const timing = (probe: ProbeResult): TimingRun => ({ method: 'timer-query', size: 1, draws: 1, drawsAsked: 1, repeats: 1, seed: 1, fragmentsPerSample: 1, textures: {}, fixedShare: 0, constantShare: 0, wallMs: 0, probes: [probe] });
+    const warning = /came out different from itself/;
+    expect(harnessLines(timing(again(0.97, 1.04)), 'x', 'en').some((line) => warning.test(line))).toBe(false);
+    expect(harnessLines(timing(again(0.82, 0.99)), 'x', 'en').some((line) => warning.test(line))).toBe(true);
   });
 });

@@ -4,12 +4,12 @@ import type { Section } from '../i18n';
 export const cost: Section = {
   'cost.title': { es: 'El coste de la precisión', en: 'Cost of accuracy' },
   'cost.explain': {
-    es: 'Cada decisión de precisión, medida en este navegador: cuánto se apartan sus normales sombreadas de una referencia calculada en doble precisión a partir del mapa sin comprimir (en grados, y cuánto se aparta su luz N·L), y cuánto tarda la GPU en sombrear cada fragmento. Para que se vea el trabajo y no el ruido, cada variante se dibuja sobre un objetivo fuera de pantalla que se llena entero varias veces; el coste fijo (los mismos dibujos con un shader de un solo color) se mide aparte y se resta, y las variantes se alternan en orden aleatorio con la referencia antes y después de cada una. Cada cociente lleva su intervalo de confianza del 95 %; si el intervalo contiene el 1, no hay diferencia medible. Mientras este panel está cerrado no se mide nada.',
-    en: 'Every accuracy choice, measured in this browser: how far its shaded normals are from a reference computed in double precision from the uncompressed map (degrees; and how far its light N·L is), and how long the GPU takes to shade each fragment. So that the work shows rather than the noise, each variant fills an off-screen target several times over; the fixed cost (the same draws with a one-colour shader) is measured on its own and subtracted, and the variants take turns in random order with the reference timed before and after each. Every ratio comes with its 95 % confidence interval; where the interval contains 1 there is no measurable difference. Nothing is measured while this panel is closed.',
+    es: 'Cada decisión de precisión, medida en este navegador: cuánto se apartan sus normales sombreadas de una referencia calculada en doble precisión a partir del mapa sin comprimir (en grados, y cuánto se aparta su luz N·L), y cuánto tarda la GPU en sombrear cada fragmento. Para que se vea el trabajo y no el ruido, cada variante se dibuja sobre todo un objetivo fuera de pantalla, tantas veces como haga falta para que lo que cuesta cada dibujo sin contar sus fragmentos no pase del 5 %; lo que cuesta tener los fragmentos (los mismos dibujos con un shader de un solo color) se mide aparte y se resta, y las variantes se alternan en orden aleatorio con la referencia antes y después de cada una. Cada cociente lleva su intervalo de confianza del 95 %; si el intervalo contiene el 1, no hay diferencia medible. Mientras este panel está cerrado no se mide nada.',
+    en: 'Every accuracy choice, measured in this browser: how far its shaded normals are from a reference computed in double precision from the uncompressed map (degrees; and how far its light N·L is), and how long the GPU takes to shade each fragment. So that the work shows rather than the noise, each variant is drawn over a whole off-screen target, as many times as it takes for what a draw costs apart from its fragments to stay under 5 %; what having the fragments costs (the same draws with a one-colour shader) is measured on its own and subtracted, and the variants take turns in random order with the reference timed before and after each. Every ratio comes with its 95 % confidence interval; where the interval contains 1 there is no measurable difference. Nothing is measured while this panel is closed.',
   },
   'cost.precision.label': { es: 'Cronometraje', en: 'Timing' },
-  'cost.precision.quick': { es: 'rápido (unos 20 s además de los mapas)', en: 'quick (about 20 s besides the maps)' },
-  'cost.precision.full': { es: 'cuidadoso (unos 2 min además de los mapas)', en: 'careful (about 2 min besides the maps)' },
+  'cost.precision.quick': { es: 'rápido: unos 15 s de cronometraje', en: 'quick: about 15 s of timing' },
+  'cost.precision.full': { es: 'cuidadoso: alrededor de un minuto de cronometraje', en: 'careful: about a minute of timing' },
   'cost.measure': { es: 'Medir', en: 'Measure' },
   'cost.stop': { es: 'Parar', en: 'Stop' },
   'cost.caption': {
@@ -72,6 +72,10 @@ export const cost: Section = {
   'cost.harness.again': {
     es: 'La referencia cronometrada otra vez como si fuera una decisión más (comprueba el ruido): {ratio}.',
     en: 'The reference timed again as if it were one more choice (a check of the noise): {ratio}.',
+  },
+  'cost.harness.noisy': {
+    es: 'Esta vez la referencia ha salido distinta de sí misma: el ruido de esta máquina es mayor de lo que dicen los intervalos, así que conviene no fiarse de diferencias de pocos puntos porcentuales y repetir la medición.',
+    en: 'This time the reference came out different from itself: the noise on this machine is larger than the intervals say, so differences of a few per cent are not to be trusted; measure again.',
   },
   'cost.harness.loop': {
     es: 'La referencia más un bucle de {n} pasos (comprueba que la medida ve una diferencia): {ratio}, {ns} ns más por fragmento.',
