@@ -2,9 +2,10 @@
  * A measurement's results on the page: the table (one row per choice, with the time's 95 %
  * interval, or "no measurable difference"), how the times were taken (the harness's own checks),
  * and the plot, SVG built element by element from the data tree of src/measure/plot.ts (text
- * only as text nodes). Each point is a button: focus or hover marks its row of the table
- * (and scrolls it into view on focus), Enter or a click shows the choice on the cube; its
- * accessible name and tooltip carry the row's figures. Loaded with the first results.
+ * only as text nodes). Each point is a button: focus or hover marks its row of the table and
+ * writes that row under the plot (the table lies above, often out of view: the page is not
+ * scrolled away from the plot under a keyboard user's focus); Enter or a click shows the choice
+ * on the cube; its accessible name and tooltip carry the row's figures. Loaded with the first results.
  */
 import { num, t } from '../i18n/i18n';
 import { costText, harnessLines, plotText, pointOf } from '../measure/cost-text';
@@ -108,10 +109,17 @@ export function renderResults(results: readonly CostResult[], views: ResultViews
   }
   const byId = new Map(results.map((r) => [r.id, r]));
   const pointElements = new Map<string, SVGElement>();
-  const mark = (id: string, on: boolean, scroll = false) => {
-    rows.get(id)?.classList.toggle(CURRENT, on);
+  // The marked row, written out under the plot: each figure after its column's heading.
+  const headings = [...(views.body.parentElement as HTMLTableElement).tHead!.rows[0].cells].map((cell) => cell.textContent?.trim() ?? '');
+  const rowText = document.createElement('p');
+  rowText.className = 'cost-point-row';
+  const mark = (id: string, on: boolean) => {
+    const row = rows.get(id);
+    row?.classList.toggle(CURRENT, on);
     pointElements.get(id)?.classList.toggle(CURRENT, on);
-    if (on && scroll) rows.get(id)?.scrollIntoView({ block: 'nearest' });
+    if (!on || !row) return;
+    const cells = [...row.cells].slice(0, -1).map((cell) => cell.textContent ?? '');
+    rowText.textContent = [cells[0], ...cells.slice(1).map((text, i) => `${headings[i + 1]}: ${text}`).filter((line) => !line.endsWith(': —') && !line.endsWith(': '))].join(' · ');
   };
   const { tree } = costPlot(points, { text: plotText(), textWidth: textWidth() });
   const svg = svgElement(tree, (element, point) => {
@@ -126,7 +134,7 @@ export function renderResults(results: readonly CostResult[], views: ResultViews
       event.preventDefault();
       show(result);
     });
-    element.addEventListener('focus', () => mark(point.id, true, true));
+    element.addEventListener('focus', () => mark(point.id, true));
     element.addEventListener('blur', () => mark(point.id, false));
     element.addEventListener('mouseenter', () => mark(point.id, true));
     element.addEventListener('mouseleave', () => mark(point.id, false));
@@ -140,6 +148,6 @@ export function renderResults(results: readonly CostResult[], views: ResultViews
   }
   svg.setAttribute('role', 'group');
   svg.setAttribute('aria-label', t('cost.plot.group'));
-  views.plot.replaceChildren(svg);
+  views.plot.replaceChildren(svg, rowText);
   views.plot.hidden = false;
 }

@@ -188,11 +188,14 @@ test.describe('what accuracy costs in time', () => {
       expect(a.y + a.height).toBeLessThanOrEqual(boxes.view.height);
     }
 
-    // Each point by keyboard: focus marks its row (in view) and its name carries the row's figures.
+    // Each point by keyboard: focus marks its row, writes it out under the plot, and its name carries the row's figures.
     const first = page.locator('#cost-plot [data-id="no-normalize"]');
     await first.focus();
     await expect(page.locator('#cost-table tr[data-variant="no-normalize"]')).toHaveClass(/cost-current/);
-    await expect(page.locator('#cost-table tr[data-variant="no-normalize"]')).toBeInViewport();
+    const row = await page.locator('#cost-table tr[data-variant="no-normalize"] > *').allTextContents();
+    const expected = [row[0], `mean error: ${row[1]}`, `max error: ${row[2]}`, `N·L error: ${row[3]}`, `ns per fragment: ${row[4]}`, `× reference, magnified: ${row[5]}`, ...(row[9] ? [`Pareto: ${row[9]}`] : [])];
+    await expect(page.locator('#cost-plot .cost-point-row')).toHaveText(expected.join(' · '));
+    await expect(page.locator('#cost-plot .cost-point-row')).toBeInViewport(); // beside the plot, where the focus is
     await expect(first).toHaveAttribute('aria-label', /^no normalise: no normalise after unpacking; mean error 0\.\d{4}°; time (× |no measurable difference )/);
     await page.mouse.move(0, 0); // nothing under the pointer: only the focus marks a row
     await page.keyboard.press('Tab');
@@ -205,7 +208,7 @@ test.describe('what accuracy costs in time', () => {
     await page.waitForFunction((n) => window.normalMapLab!.renderer.stats.frames > n, frame);
     expect(await page.evaluate(() => window.normalMapLab!.scene())).toMatchObject({ maps: { left: 'rgba8', right: null }, variant: { DERIVATIVE_TBN: true } });
     expect(await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.error)).toBeNull();
-    await page.locator('#cost-plot [data-id="scaled-model-matrix"]').click();
+    await page.locator('#cost-plot [data-id="scaled-model-matrix"] > circle').click(); // its mark, as a user aims
     await expect.poll(() => page.evaluate(() => window.normalMapLab!.scene())).toMatchObject({ mesh: 'scaled-cube', effects: { normalMatrix: false }, maps: { left: 'rgba8' } });
     await page.locator('#cost-plot [data-id="bc1-fast"]').focus();
     await page.keyboard.press('Enter');
