@@ -4,6 +4,7 @@
  */
 import { installTable, type Entry, type Section } from './i18n';
 import { common } from './strings/common';
+import { cost } from './strings/cost';
 import { exercise } from './strings/exercise';
 import { controls } from './strings/controls';
 import { files } from './strings/files';
@@ -25,6 +26,7 @@ export const SECTIONS: Readonly<Record<string, Section>> = {
   files,
   views,
   exercise,
+  cost,
 };
 
 function join(sections: Readonly<Record<string, Section>>): Record<string, Entry> {

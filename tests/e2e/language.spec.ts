@@ -6,8 +6,8 @@
  * What is read: the visible text of every element (the editor's shadow root included) and every
  * accessible name or hint (aria-label, aria-valuetext, title, placeholder, alt), every option of
  * every select, the page's title and description. Left aside: the shader source in the editor,
- * <code>, the compiler's own log, and proper names (format names, "Normal Map Lab"). Also left
- * aside for now: the cost panel (#cost-panel), which its own room translates.
+ * <code>, the compiler's own log, and proper names (format names, "Normal Map Lab"). The cost
+ * panel is opened, so its texts are read too.
  *
  * Two checks, so that an untranslated string is caught whatever it is:
  * - every text of the table whose two languages differ must not show in the other language
@@ -20,7 +20,7 @@ import { TABLE } from '../../src/i18n/table';
 import { normalMapPng, openLesson, settle } from './helpers';
 
 /** Where the page is not the page's own words, or is another room's for now. */
-const ASIDE = '#cost-panel, code, .cm-content, .cm-gutters, script, style, noscript';
+const ASIDE = 'code, .cm-content, .cm-gutters, script, style, noscript';
 
 /** Names that are the same in every language. */
 const PROPER_NAMES = ['Normal Map Lab', 'Blinn–Phong', 'Español', 'English'];
@@ -57,7 +57,7 @@ async function pageTexts(page: Page): Promise<Found[]> {
       for (const element of roots[i].querySelectorAll('*')) {
         if (element.shadowRoot) roots.push(element.shadowRoot);
         // The element's own names and hints (an editor's content keeps its label, not its text).
-        if (!element.parentElement?.closest(aside) && !element.matches('#cost-panel')) {
+        if (!element.parentElement?.closest(aside)) {
           for (const attribute of ['aria-label', 'aria-valuetext', 'aria-description', 'title', 'placeholder', 'alt']) {
             const value = element.getAttribute(attribute);
             if (value && clean(value)) found.push({ where: `${name(element)}[${attribute}]`, text: clean(value) });
@@ -119,6 +119,8 @@ function otherLanguage(found: readonly Found[], lang: Language): string[] {
 
 /** Brings a few of the page's messages on screen: a link's slip, bad files, the loupe, a share, a lost context. */
 async function showMessages(page: Page): Promise<void> {
+  await page.locator('#cost-panel summary').click();
+  await expect(page.locator('#cost-measure')).toBeVisible();
   await page.locator('#loupe-on').check();
   await expect(page.locator('#loupe-status')).not.toBeEmpty();
   await bringBrokenDDS(page);

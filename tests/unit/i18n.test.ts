@@ -17,11 +17,12 @@ const SAME_IN_BOTH = new Set([
   'format.bc1', 'format.bc5', 'format.etc2', 'format.eac-rg',
   'workbench.col.bits', 'workbench.col.rms', 'workbench.tilt.band', 'workbench.legend.top', 'workbench.side.bits', 'workbench.encodeTime',
   'lesson.errors.one', 'status.compileError', 'file.dds.fourCCHint', 'views.difference.times', 'views.difference.tick.zero',
+  'cost.col.pareto', 'cost.percent', 'cost.time.ratio', 'cost.ns', 'cost.encode', 'cost.format.bc3n', 'cost.format.bc5',
+  'cost.format.short.bc1', 'cost.format.short.bc3n', 'cost.format.short.bc5', 'cost.variant.texture', 'cost.short.texture', 'cost.short.mediump',
 ]);
 
 const html = readFileSync('index.html', 'utf8');
-/** The cost panel is translated by its own room (src/i18n/strings/cost.ts); its markup is checked with it. */
-const pageHtml = html.replace(/<details class="workbench cost" id="cost-panel">[\s\S]*?<\/details>/, '');
+const pageHtml = html;
 
 function sourceFiles(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {
@@ -70,10 +71,12 @@ describe('the keys the code and the markup use', () => {
     const used = [...pageHtml.matchAll(/data-i18n(?:-[\w-]+)?="([^"]+)"/g)].map((m) => m[1]);
     expect(used.length).toBeGreaterThan(60);
     expect(used.filter((key) => !(key in TABLE))).toEqual([]);
-    // The markup keeps the English text (what shows before the script runs): the table's, word for word.
+    // The markup keeps the English text (what shows before the script runs): the table's, word for
+    // word (white space collapsed, as HTML shows it).
     const drift: string[] = [];
+    const collapsed = (text: string) => text.replace(/\s+/g, ' ').trim();
     for (const m of pageHtml.matchAll(/<(\w+)[^>]*\sdata-i18n="([^"]+)"[^>]*>([^<]*)</g)) {
-      if (m[3] !== TABLE[m[2]].en) drift.push(`${m[2]}: "${m[3]}"`);
+      if (collapsed(m[3]) !== collapsed(TABLE[m[2]].en)) drift.push(`${m[2]}: "${m[3]}"`);
     }
     for (const tag of pageHtml.matchAll(/<\w+\s[^>]*>/g)) {
       const attributes = new Map([...tag[0].matchAll(/\s([\w-]+)="([^"]*)"/g)].map((m) => [m[1], m[2]]));
