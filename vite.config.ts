@@ -53,6 +53,8 @@ export default defineConfig({
   server: { port: 5173 },
   test: {
     include: ['tests/unit/**/*.test.ts'],
+    // Every section of the page's texts (the page loads some of them later; Node has them all).
+    setupFiles: ['tests/unit/setup.ts'],
     environment: 'node',
     // Encoding whole maps and 10 000-case property tests take seconds on a 2-core machine.
     testTimeout: 60_000,

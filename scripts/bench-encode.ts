@@ -31,6 +31,7 @@ import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, 
 import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normal-map';
 import { EncodePool, encodeOnThreads } from './encode-pool';
 import { loadRealMaps, REAL_MAP_PACKAGE, REAL_MAPS } from './encode-real-maps';
+import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 const RUNS = Number(process.env.RUNS ?? 3);
 const SIZE = Number(process.env.SIZE ?? 256);

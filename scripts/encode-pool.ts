@@ -11,6 +11,7 @@ import type { DDSImage } from '../src/texture/dds';
 import { finishBands, planBands, type BandResult } from '../src/texture/encode-rows';
 import type { EncodeQuality, NormalFormat } from '../src/texture/normal-formats';
 import type { NormalField } from '../src/texture/normal-map';
+import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 export interface PoolEncodeOptions {
   format: NormalFormat;

@@ -19,6 +19,7 @@ import { encodeNormalMap, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/
 import { encodeNormalsRGBA8 } from '../src/texture/normal-map';
 import { writeTextureFile } from '../src/texture/texture-file';
 import { analyseVariant } from '../src/workbench/analyse';
+import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 export const ASSET_DIR = join(dirname(fileURLToPath(import.meta.url)), '..', 'public', 'assets');
 

@@ -1,10 +1,12 @@
 // Step 6 — the extra objective: DXT1 on the left, Z-stripped DXT1 on the right.
 // The right half is compiled with Z_FROM_XY: its map has no blue. Your exercise: rebuild z there.
+// With SPECULAR (on when the step opens) a Blinn–Phong highlight is added: DXT1's blocks show in it.
 precision highp float;
 
 in vec2 v_uv;
 in vec3 v_normal;
 in vec3 v_tangent;
+in vec3 v_worldPosition;
 
 out vec4 fragColor;
 
@@ -12,6 +14,10 @@ uniform sampler2D tex_diffuse;  // unit 0
 uniform sampler2D tex_normals;  // unit 1
 uniform vec3 u_lightDirection;
 uniform float u_ambient;
+#ifdef SPECULAR
+uniform vec3 u_cameraPosition;  // world space
+uniform float u_shininess;      // the highlight's exponent
+#endif
 
 #include <srgb>
 
@@ -32,5 +38,12 @@ void main() {
   N = normalize(TBN * n);
   float diffuse = max(dot(N, u_lightDirection), 0.0);
   vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
+#ifdef SPECULAR
+  // The half vector between the light and the eye: every error of the map shows in the highlight.
+  vec3 V = normalize(u_cameraPosition - v_worldPosition);
+  vec3 H = normalize(u_lightDirection + V);
+  float highlight = diffuse > 0.0 ? pow(max(dot(N, H), 0.0), u_shininess) * (u_shininess + 8.0) / 8.0 : 0.0;
+  colour += vec3(0.35 * highlight);
+#endif
   fragColor = vec4(linearToSrgb(colour), 1.0);
 }

@@ -9,6 +9,7 @@ import { ContextUnavailableError } from '../gl/context';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
 import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
 import { phraseOf, type Phrase } from '../i18n/phrase';
+import { loadTexts } from '../i18n/table';
 import { DEFAULT_STEP, languageFrom, openingOf, stepById } from '../lesson/steps';
 import { modeFromQuery } from '../exercise/starters';
 import { MeshLibrary } from '../scene/mesh-library';
@@ -227,7 +228,10 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     editorReady: editor.ready,
     lesson,
     exercise,
-    measure: async (options) => (await import('../measure/run')).measureCosts(lab, options),
+    measure: async (options) => {
+      const [run] = await Promise.all([import('../measure/run'), loadTexts('cost')]);
+      return run.measureCosts(lab, options);
+    },
     compareWithThree: async () => (await import('../measure/run')).measureAgainstThree(lab),
   };
   editor.onReady(() => (lab.editorReady = true));

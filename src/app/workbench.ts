@@ -7,6 +7,7 @@
  */
 import { onLanguage, t } from '../i18n/i18n';
 import { phraseOf, say } from '../i18n/phrase';
+import { loadTexts } from '../i18n/table';
 import { planDifference, REFERENCE_FORMAT, type Pass } from '../scene/scene';
 import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
 import { byId, showMessages } from '../ui/dom';
@@ -92,6 +93,7 @@ export class Workbench {
 
   /** Reads, encodes and then shows a map someone brought; the maps on screen stay until it is ready. */
   async bring(file: File): Promise<void> {
+    void loadTexts('files'); // what the readers may have to say about this file
     this.notes = [];
     this.incoming?.cancel();
     this.incoming = null;
@@ -143,6 +145,8 @@ export class Workbench {
   }
 
   private note(note: Note): void {
+    // A refusal is worded by the file readers' texts, loaded with the first one (then said again).
+    if (note.kind === 'error') void loadTexts('files');
     if (!this.notes.some((known) => say(known.phrase) === say(note.phrase))) this.notes = [...this.notes, note];
   }
 

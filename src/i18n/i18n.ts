@@ -23,9 +23,27 @@ let current: Language = 'en';
 let table: Readonly<Record<string, Entry>> = {};
 const listeners = new Set<(language: Language) => void>();
 
-/** Installs the joined table (`table.ts` does this once, at import). */
-export function installTable(joined: Readonly<Record<string, Entry>>): void {
-  table = joined;
+/**
+ * Adds a section's texts to the table: `table.ts` adds the first load's sections at import and
+ * the others when a room first needs them (`loadTexts`). A key may be defined once only.
+ */
+export function addTexts(name: string, section: Section): void {
+  const next: Record<string, Entry> = { ...table };
+  for (const [key, text] of Object.entries(section)) {
+    if (key in next && next[key] !== text) throw new Error(`The text key "${key}" of section "${name}" is defined twice.`);
+    next[key] = text;
+  }
+  table = next;
+}
+
+/** Whether the table has the key yet (a section loaded later may bring it). */
+export function has(key: string): boolean {
+  return key in table;
+}
+
+/** Every language listener is told again, as after a change of language: texts have arrived, panels say theirs again. */
+export function retell(): void {
+  for (const listener of listeners) listener(current);
 }
 
 export function language(): Language {

@@ -2,10 +2,11 @@
  * The "cost of accuracy" panel: measures only on request, and only while it is open; says what
  * it is doing while it runs; shows the table, how the times were taken, and the error-against-
  * time plot (src/ui/cost-results.ts, loaded with the first results, as the measurement itself
- * is). Every text comes from the table of texts and follows the page's language.
+ * is). Every text comes from the table of texts and follows the page's language; the panel's
+ * own section of it is loaded when the panel is first opened (i18n/table.ts).
  */
 import { onLanguage, t, type Vars } from '../i18n/i18n';
-import '../i18n/table'; // the texts must be there before the first status line
+import { loadTexts } from '../i18n/table';
 import type { CostResult, MeasureOptions, MeasureProgress } from '../measure/run';
 import { isStopped } from '../measure/stopped';
 import { byId } from './dom';
@@ -42,6 +43,10 @@ export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<C
     if (shown === results) renderResults(shown, views, show);
   };
   stop.addEventListener('click', () => running?.abort());
+  // The panel's texts come when it is first opened (its summary's is in the first load).
+  panel.addEventListener('toggle', () => {
+    if (panel.open) void loadTexts('cost');
+  });
   onLanguage(() => {
     translateDom(panel);
     if (said) status.textContent = t(said.key, said.vars);
@@ -50,6 +55,7 @@ export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<C
 
   const run = async () => {
     if (!panel.open) return;
+    await loadTexts('cost');
     button.disabled = true;
     running = new AbortController();
     stop.hidden = false;

@@ -9,6 +9,7 @@
  */
 import { loadStepText, saveStepText } from '../editor/storage';
 import { language, onLanguage, t, num } from '../i18n/i18n';
+import { loadTexts } from '../i18n/table';
 import { STEPS, type Step } from '../lesson/steps';
 import type { CheckResult, CheckRunner } from '../exercise/check-runner';
 import { loadProgress, recordCheck, saveProgress, stateOf, type Progress } from '../exercise/progress';
@@ -131,7 +132,8 @@ export class ExercisePanel {
 
   /** Checks `text` as the current step's answer, as if it were in the editor (the benchmark uses it). */
   checkText(text: string): Promise<CheckResult | null> {
-    this.running ??= this.runCheck(text).finally(() => {
+    // The outcome's texts (verdicts, problems, mistakes) come with the first check.
+    this.running ??= loadTexts('exerciseResults').then(() => this.runCheck(text)).finally(() => {
       this.running = null;
       this.render();
     });
@@ -209,7 +211,7 @@ export class ExercisePanel {
     const report = el('button');
     report.type = 'button';
     report.id = 'progress-open';
-    report.addEventListener('click', () => this.openReport());
+    report.addEventListener('click', () => void loadTexts('exerciseResults').then(() => this.openReport()));
     const links = { exercise: el('a'), solution: el('a') };
     links.exercise.id = 'exercise-link';
     links.solution.id = 'solution-link';

@@ -3,7 +3,7 @@
  * text content; `data-i18n-aria-label`, `data-i18n-title`, `data-i18n-placeholder` and `data-i18n-content`
  * (the page's description) set those attributes. Text only, never markup.
  */
-import { t } from '../i18n/i18n';
+import { has, t } from '../i18n/i18n';
 
 const ATTRIBUTES = [
   ['data-i18n-aria-label', 'aria-label'],
@@ -14,11 +14,13 @@ const ATTRIBUTES = [
 
 export function translateDom(root: ParentNode = document): void {
   for (const element of root.querySelectorAll<HTMLElement>('[data-i18n]')) {
-    element.textContent = t(element.dataset.i18n ?? '');
+    const key = element.dataset.i18n ?? '';
+    if (has(key)) element.textContent = t(key);
   }
   for (const [data, attribute] of ATTRIBUTES) {
     for (const element of root.querySelectorAll<HTMLElement>(`[${data}]`)) {
-      element.setAttribute(attribute, t(element.getAttribute(data) ?? ''));
+      const key = element.getAttribute(data) ?? '';
+      if (has(key)) element.setAttribute(attribute, t(key));
     }
   }
 }

@@ -6,6 +6,7 @@
 /// <reference lib="webworker" />
 import { builtInNormals } from '../assets/built-in';
 import { PhrasedError } from '../i18n/phrase';
+import '../i18n/sections'; // every text: the readers' refusals are worded here
 import { decodeNormalsRGBA8, type NormalField } from '../texture/normal-map';
 import { analyseVariant, normalsFromDDS } from './analyse';
 import type { SourceFile, WorkerReply, WorkerRequest } from './protocol';

@@ -16,10 +16,10 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import type { Language } from '../../src/i18n/i18n';
-import { TABLE } from '../../src/i18n/table';
+import { TABLE } from '../../src/i18n/sections';
 import { normalMapPng, openLesson, settle } from './helpers';
 
-/** Where the page is not the page's own words, or is another room's for now. */
+/** Where the page is not the page's own words (code, the editor's text). */
 const ASIDE = 'code, .cm-content, .cm-gutters, script, style, noscript';
 
 /** Names that are the same in every language. */

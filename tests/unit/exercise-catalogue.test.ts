@@ -4,7 +4,7 @@
  * an edit the solution really allows, and every mistake has its words in both languages.
  */
 import { describe, expect, it } from 'vitest';
-import { TABLE } from '../../src/i18n/table';
+import { TABLE } from '../../src/i18n/sections';
 import { STEPS } from '../../src/lesson/steps';
 import { mistakesOf, mistakeText, MistakeEditError, stepsWithMistakes } from '../../src/exercise/mistakes';
 import { EXERCISES, exerciseFor, modeFromQuery, originalText, storageKey } from '../../src/exercise/starters';

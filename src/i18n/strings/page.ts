@@ -55,4 +55,6 @@ export const page: Section = {
   'link.notMesh': { es: 'Se ha ignorado mesh: no es una malla del laboratorio.', en: 'Ignored mesh: not a mesh of the lab.' },
   'link.notMap': { es: 'Se ha ignorado map: no es uno de los mapas de normales incluidos.', en: 'Ignored map: not a built-in normal map.' },
   'link.notStep': { es: 'Se ha ignorado step: no es un paso de la lección.', en: 'Ignored step: not a step of the lesson.' },
+  // The cost panel's summary: on screen before the panel is opened and its texts are loaded.
+  'page.costTitle': { es: 'El coste de la precisión', en: 'Cost of accuracy' },
 };
