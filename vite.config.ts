@@ -1,3 +1,5 @@
+import { fileURLToPath } from 'node:url';
+import { tsImport } from 'tsx/esm/api';
 import type { Plugin } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { defineConfig } from 'vitest/config';
@@ -12,11 +14,40 @@ function contentSecurityPolicy(): Plugin {
   };
 }
 
+/**
+ * The first load's texts in one language each: `virtual:page-texts/es` and `…/en` hold, for
+ * every key of src/i18n/first-sections.ts, that language's text. The page loads the one it
+ * speaks (src/i18n/table.ts), so it never carries the other half of the table. The sections
+ * stay written side by side in both languages; only what the browser fetches is split.
+ */
+function pageTexts(): Plugin {
+  const prefix = 'virtual:page-texts/';
+  const sections = fileURLToPath(new URL('./src/i18n/first-sections.ts', import.meta.url));
+  return {
+    name: 'normal-map-lab:page-texts',
+    resolveId: (id) => (id.startsWith(prefix) ? `\0${id}` : null),
+    async load(id) {
+      if (!id.startsWith(`\0${prefix}`)) return null;
+      const lang = id.slice(prefix.length + 1);
+      if (lang !== 'es' && lang !== 'en') throw new Error(`No texts in "${lang}".`);
+      // A fresh read each time (tsImport does not cache): the dev server picks up an edited text.
+      const { FIRST_SECTIONS } = (await tsImport(`${sections}?t=${Date.now()}`, import.meta.url)) as typeof import('./src/i18n/first-sections');
+      const texts: Record<string, { es?: string; en?: string }> = {};
+      for (const section of Object.values(FIRST_SECTIONS)) {
+        for (const [key, entry] of Object.entries(section)) texts[key] = { [lang]: entry[lang] };
+      }
+      this.addWatchFile(fileURLToPath(new URL('./src/i18n/strings/', import.meta.url)));
+      return `export default ${JSON.stringify(texts)};`;
+    },
+  };
+}
+
 export default defineConfig({
   // Relative base: dist/ works from any sub-path or static file host.
   base: './',
   plugins: [
     contentSecurityPolicy(),
+    pageTexts(),
     // Offline after the first visit (classrooms have bad Wi-Fi): a Workbox service worker that
     // precaches the whole built site, maps and lazy chunks included. Registered from src/main.ts.
     VitePWA({
@@ -47,6 +78,8 @@ export default defineConfig({
       },
     }),
   ],
+  // The encoder's Worker imports the texts' loader too (it then holds every section: i18n/sections.ts).
+  worker: { format: 'es', plugins: () => [pageTexts()] },
   // three.js (about 700 kB) is a chunk of its own, loaded only when a sphere or a knot is shown.
   build: { target: 'es2022', sourcemap: true, chunkSizeWarningLimit: 800 },
   preview: { port: 4173, strictPort: true, headers: { 'Content-Security-Policy': CSP_HEADER } },

@@ -2,7 +2,6 @@
  * The lesson page's entry: everything is assembled in src/app/ (docs/architecture.md shows the
  * rooms); this file only starts it.
  */
-import './i18n/table'; // installs the table of texts for t()
 import { startLesson } from './app/lesson-app';
 
 startLesson();

@@ -9,7 +9,7 @@ import { ContextUnavailableError } from '../gl/context';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
 import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
 import { phraseOf, type Phrase } from '../i18n/phrase';
-import { loadTexts } from '../i18n/table';
+import { loadLanguage, loadTexts } from '../i18n/table';
 import { DEFAULT_STEP, languageFrom, openingOf, stepById } from '../lesson/steps';
 import { modeFromQuery } from '../exercise/starters';
 import { MeshLibrary } from '../scene/mesh-library';
@@ -56,17 +56,22 @@ function startLanguage(): void {
   onLanguage(follow);
 }
 
-/** The state a link asks for, with what it asked for that could not be had. */
 /** src/editor/share.ts, loaded only for a link that carries a shader (it brings fflate). */
 type ShareModule = typeof import('../editor/share');
 
-function fromLink(status: PageStatus, share: ShareModule | 'unavailable' | null): { scene: Scene; step: ReturnType<typeof stepById> & object; sharedText: string | null; shareProblem: Phrase | null } {
+/** The state a link asks for, with what it asked for that could not be had (said once the page's texts are in). */
+function fromLink(): { scene: Scene; step: ReturnType<typeof stepById> & object; problems: Phrase[] } {
   const parsed = parseViewQuery(location.search);
-  for (const phrase of parsed.problems) status.add({ kind: 'warning', phrase });
+  const problems = [...parsed.problems];
   const step = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
-  if (parsed.step !== null && !stepById(parsed.step)) status.add({ kind: 'warning', phrase: { key: 'link.notStep' } });
+  if (parsed.step !== null && !stepById(parsed.step)) problems.push({ key: 'link.notStep' });
   // A step opens on its own view (camera, light, map, effects, maps) except what the link names.
   const scene: Scene = { ...defaultScene(), mesh: parsed.mesh, differenceScale: parsed.differenceScale, ...openedBy(parsed, openingOf(step)) };
+  return { scene, step, problems };
+}
+
+/** The shader a link's hash carries, or why it cannot be read. */
+function sharedFromLink(share: ShareModule | 'unavailable' | null): { sharedText: string | null; shareProblem: Phrase | null } {
   let sharedText: string | null = null;
   let shareProblem: Phrase | null = null;
   if (share === 'unavailable') shareProblem = { key: 'editor.share.unreadable' };
@@ -77,23 +82,27 @@ function fromLink(status: PageStatus, share: ShareModule | 'unavailable' | null)
       shareProblem = error instanceof share.ShareError ? error.phrase : { key: 'editor.share.unreadable' };
     }
   }
-  return { scene, step, sharedText, shareProblem };
+  return { sharedText, shareProblem };
 }
 
-/** Starts the page; a link with a hash waits for the module that reads shared shaders (fflate's inflate) first. */
+/**
+ * Starts the page: the first picture's files are asked for at once; the page's texts in its
+ * language (and, for a link with a hash, the module that reads shared shaders: fflate's
+ * inflate) travel meanwhile, and the page is built when they are in.
+ */
 export function startLesson(): void {
-  if (!location.hash.replace(/^#/, '')) return startWith(null);
-  import('../editor/share').then(startWith, () => startWith('unavailable'));
+  const store = new Store(defaultScene());
+  const link = fromLink();
+  store.setScene(link.scene);
+  const first = openFirstMap(store);
+  const share = location.hash.replace(/^#/, '') ? import('../editor/share').catch(() => 'unavailable' as const) : Promise.resolve(null);
+  void Promise.all([share, loadLanguage(languageOfLink())]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module) }, first));
 }
 
-function startWith(share: ShareModule | 'unavailable' | null): void {
+function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<typeof sharedFromLink>, first: FirstMap): void {
   startLanguage();
-  const store = new Store(defaultScene());
   const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
-  const link = fromLink(status, share);
-  store.setScene(link.scene);
-  // The first picture's files are asked for before anything else is built.
-  const first = openFirstMap(store);
+  for (const phrase of link.problems) status.add({ kind: 'warning', phrase });
   /** The renderer once it exists; 'none' when this browser has no WebGL2. */
   let renderer: Renderer | 'none' | null = null;
   // The exercise or the worked example (?mode=…): the lesson panel's texts follow it.

@@ -20,18 +20,23 @@ export type Section = Readonly<Record<string, Entry>>;
 export type Vars = Readonly<Record<string, string | number>>;
 
 let current: Language = 'en';
-let table: Readonly<Record<string, Entry>> = {};
+/** What is loaded so far: the page loads its first texts in one language (i18n/table.ts). */
+let table: Readonly<Record<string, Partial<Entry>>> = {};
 const listeners = new Set<(language: Language) => void>();
 
 /**
- * Adds a section's texts to the table: `table.ts` adds the first load's sections at import and
- * the others when a room first needs them (`loadTexts`). A key may be defined once only.
+ * Adds texts to the table: a section in both languages, or the first load's in one
+ * (i18n/table.ts). A key's text in a language may be given once only (the same text again is
+ * no change).
  */
-export function addTexts(name: string, section: Section): void {
-  const next: Record<string, Entry> = { ...table };
+export function addTexts(name: string, section: Readonly<Record<string, Partial<Entry>>>): void {
+  const next: Record<string, Partial<Entry>> = { ...table };
   for (const [key, text] of Object.entries(section)) {
-    if (key in next && next[key] !== text) throw new Error(`The text key "${key}" of section "${name}" is defined twice.`);
-    next[key] = text;
+    const had = next[key];
+    for (const lang of LANGUAGES) {
+      if (had?.[lang] !== undefined && text[lang] !== undefined && had[lang] !== text[lang]) throw new Error(`The text key "${key}" of section "${name}" is defined twice.`);
+    }
+    next[key] = { ...had, ...text };
   }
   table = next;
 }
@@ -68,15 +73,15 @@ export function fill(text: string, vars?: Vars): string {
   return text.replace(/\{(\w+)\}/g, (whole, name: string) => (name in vars ? String(vars[name]) : whole));
 }
 
-/** The text of `key` in the current language (or in `lang`). An unknown key shows as itself. */
+/**
+ * The text of `key` in the current language (or in `lang`; where only the other language is
+ * loaded, as for an error's English message on a Spanish page, that one). An unknown key shows
+ * as itself.
+ */
 export function t(key: string, vars?: Vars, lang: Language = current): string {
   const entry = table[key];
-  return entry ? fill(entry[lang], vars) : key;
-}
-
-/** Both texts of a key, for a caller that must show or compare both. */
-export function entry(key: string): Entry | undefined {
-  return table[key];
+  const text = entry?.[lang] ?? entry?.en ?? entry?.es;
+  return text === undefined ? key : fill(text, vars);
 }
 
 /** The placeholders a text uses, sorted (for the table's test). */

@@ -7,7 +7,8 @@ import { addTexts, type Entry, type Section } from './i18n';
 import { cost } from './strings/cost';
 import { exerciseResults } from './strings/exercise-results';
 import { files } from './strings/files';
-import { FIRST_SECTIONS, type LaterSection } from './table';
+import { FIRST_SECTIONS } from './first-sections';
+import type { LaterSection } from './table';
 
 const LATER: Readonly<Record<LaterSection, Section>> = { cost, exerciseResults, files };
 
@@ -25,4 +26,4 @@ function join(sections: Readonly<Record<string, Section>>): Record<string, Entry
 }
 
 export const TABLE: Readonly<Record<string, Entry>> = join(SECTIONS);
-for (const [name, section] of Object.entries(LATER)) addTexts(name, section);
+for (const [name, section] of Object.entries(SECTIONS)) addTexts(name, section);

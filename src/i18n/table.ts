@@ -1,25 +1,36 @@
 /**
- * The page's texts: the sections the first load needs, added to the table at import, and the
- * ones a room needs only later, each loaded the first time (`loadTexts`): the cost panel's (when
- * it opens or measures), a check's outcome (with the first check or report) and the file
- * readers' refusals (when a map is brought). Every section, joined, is `sections.ts`: the one
+ * The page's texts, loaded by need: the first load's in the page's language only (one module per
+ * language, made from `first-sections.ts` by the build: `loadLanguage`), and the sections a room
+ * needs only later, in both languages, the first time they are needed (`loadTexts`): the cost
+ * panel's (when it opens or measures), a check's outcome (with the first check or report) and the
+ * file readers' refusals (when a map is brought). Every section, joined, is `sections.ts`: the one
  * table the tests hold to both languages, which the Worker and Node use whole.
  */
-import { addTexts, retell, type Section } from './i18n';
-import { common } from './strings/common';
-import { controls } from './strings/controls';
-import { exercise } from './strings/exercise';
-import { formats } from './strings/formats';
-import { lesson } from './strings/lesson';
-import { page } from './strings/page';
-import { status } from './strings/status';
-import { views } from './strings/views';
-import { workbench } from './strings/workbench';
+import { addTexts, retell, type Entry, type Language, type Section } from './i18n';
 
-/** The sections of the first load. */
-export const FIRST_SECTIONS: Readonly<Record<string, Section>> = { common, page, controls, formats, lesson, status, workbench, views, exercise };
+const LANGUAGE_TEXTS: Readonly<Record<Language, () => Promise<{ default: Readonly<Record<string, Partial<Entry>>> }>>> = {
+  es: () => import('virtual:page-texts/es'),
+  en: () => import('virtual:page-texts/en'),
+};
 
-for (const [name, section] of Object.entries(FIRST_SECTIONS)) addTexts(name, section);
+const languages = new Map<Language, Promise<void>>();
+
+/**
+ * Adds the first load's texts in `lang` (once). Resolves also when they cannot be fetched: the
+ * markup keeps its English and the rest shows keys, which says what is missing, rather than
+ * the page stopping.
+ */
+export function loadLanguage(lang: Language): Promise<void> {
+  let load = languages.get(lang);
+  if (!load) {
+    load = LANGUAGE_TEXTS[lang]().then((module) => addTexts(`first load (${lang})`, module.default), (error: unknown) => {
+      languages.delete(lang);
+      console.warn(`The page's texts in ${lang} could not be loaded: ${error instanceof Error ? error.message : String(error)}`);
+    });
+    languages.set(lang, load);
+  }
+  return load;
+}
 
 /** The sections loaded when first needed, by name. */
 export const LATER_SECTIONS = {

@@ -4,7 +4,6 @@
  * through `num`, so Spanish gets its decimal comma.
  */
 import { num, t, type Language } from '../i18n/i18n';
-import '../i18n/table';
 import type { CostPoint, PlotText } from './plot';
 import type { CostResult, RowTime } from './run';
 import type { Interval } from './stats';

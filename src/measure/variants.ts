@@ -4,7 +4,6 @@
  * error shows; texture variants use the lab's full shader, so only the format's error shows.
  */
 import { t, type Language } from '../i18n/i18n';
-import '../i18n/table';
 import type { Effects } from '../scene/scene';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 

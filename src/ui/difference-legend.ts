@@ -4,7 +4,6 @@
  * d levels (of a channel's 255) shows as min(255, k·d), so white means ⌈255 / k⌉ levels or more.
  */
 import { onLanguage, t } from '../i18n/i18n';
-import '../i18n/table'; // installs the table t() reads
 import { DIFFERENCE_SCALES, type DifferenceScale } from '../scene/scene';
 import { byId } from './dom';
 import { translateDom } from './translate-dom';

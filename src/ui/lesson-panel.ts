@@ -11,6 +11,7 @@ import { say, type Phrase } from '../i18n/phrase';
 import { STEPS, type Step } from '../lesson/steps';
 import type { CompileAnswer, RendererStatus } from '../scene/renderer';
 import type { Diagnostic } from '../shader/info-log';
+import { loadLanguage } from '../i18n/table';
 import { byId, showMessages } from './dom';
 import { downloadFile } from './download';
 import { missingUniformMessage, said, type Message, type Note } from './messages';
@@ -83,7 +84,10 @@ export class LessonPanel {
     const select = byId('language', HTMLSelectElement);
     select.value = language();
     select.addEventListener('change', () => {
-      if ((LANGUAGES as readonly string[]).includes(select.value)) setLanguage(select.value as Language);
+      if (!(LANGUAGES as readonly string[]).includes(select.value)) return;
+      const next = select.value as Language;
+      // The first load carries one language's texts: the other's come first, then the page switches.
+      void loadLanguage(next).then(() => setLanguage(next));
     });
     onLanguage(() => {
       select.value = language();

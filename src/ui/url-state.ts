@@ -8,7 +8,6 @@
  */
 import { clampShininess, clampView, DEFAULT_DIFFERENCE_SCALE, DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_MAPS, DEFAULT_VIEW, DIFFERENCE_SCALES, differenceScaleOf, DIVIDER_LIMITS, EFFECT_NAMES, type DifferenceScale, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
 import type { Opening } from '../lesson/steps';
-import '../i18n/table'; // installs the table t() reads
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';

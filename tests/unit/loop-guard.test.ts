@@ -3,7 +3,6 @@ import { STEPS } from '../../src/lesson/steps';
 import { CHUNKS, CUBE_FRAGMENT } from '../../src/shader/lesson-shaders';
 import { composeShader } from '../../src/shader/compose';
 import { findLoopProblems, loopTurns, MAX_LOOP_TURNS } from '../../src/shader/loop-guard';
-import '../../src/i18n/table'; // the page installs the table of texts at start
 import { ProgramCache } from '../../src/scene/program-cache';
 import { asWebGL2, FakeGL } from './fakes/fake-gl';
 
