@@ -30,6 +30,7 @@ import type { ThreeComparison } from '../src/measure/three-compare';
 import type { TimingPreset, TimingRun } from '../src/measure/timing';
 import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
 import { CHROMIUM_ARGS, startPreview } from './preview-server.mjs';
+import '../src/i18n/sections'; // every text, for the tables this script writes
 
 const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench' }, readme: { type: 'boolean', default: false } } });
 const small = values.small;

@@ -65,7 +65,9 @@ async function pageTexts(page: Page): Promise<Found[]> {
         }
         if (element.closest(aside) || element.matches('head, head *')) continue;
         const option = element instanceof HTMLOptionElement;
-        if (!option && !(element as HTMLElement).checkVisibility?.()) continue;
+        // An option shows when its select does (a select inside a closed panel does not).
+        const shown = option ? element.closest('select')?.checkVisibility?.() : (element as HTMLElement).checkVisibility?.();
+        if (!shown) continue;
         const own = [...element.childNodes].filter((node) => node.nodeType === Node.TEXT_NODE).map((node) => node.textContent ?? '').join(' ');
         if (clean(own)) found.push({ where: name(element), text: clean(own) });
       }
