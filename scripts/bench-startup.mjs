@@ -35,16 +35,19 @@ async function firstFrame(browser, url, read) {
   await page.goto(url);
   await page.waitForFunction(read, undefined, { timeout: 60_000 });
   const at = await page.evaluate(read);
+  // The lab's milestones (src/app/lesson-app.ts), where it has them.
+  const marks = await page.evaluate(() => Object.fromEntries(performance.getEntriesByType('mark').map((m) => [m.name, m.startTime])));
   // The files asked for before the first frame: what the first picture may have waited for.
   const urls = await page.evaluate((at) => [location.pathname, ...performance.getEntriesByType('resource').filter((r) => r.startTime < at).map((r) => new URL(r.name).pathname)], at);
   await context.close();
-  return { at, urls };
+  return { at, urls, marks };
 }
 const spreadOf = (xs) => `${Math.min(...xs).toFixed(0)}–${Math.max(...xs).toFixed(0)}`;
 try {
   const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
   const times = [];
   const threeTimes = [];
+  const milestones = [];
   let loaded = [];
   let threeLoaded = [];
   await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt); // warm the disk cache for both
@@ -53,6 +56,7 @@ try {
     const ours = await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt);
     const three = await firstFrame(browser, `${server.url}three-startup/`, () => window.firstFrameAt);
     times.push(ours.at);
+    milestones.push(ours.marks);
     threeTimes.push(three.at);
     loaded = ours.urls;
     threeLoaded = three.urls;
@@ -77,6 +81,12 @@ try {
   console.log(`| Normal Map Lab | ${sum(code, 'gzip')} | ${median(times).toFixed(0)} | ${spreadOf(times)} |`);
   console.log(`| three.js cube (bench/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`);
   console.log(`\nRatio of medians, lab / three.js: ${(median(times) / median(threeTimes)).toFixed(2)}×`);
+  const js = rows.filter((r) => r.path.endsWith('.js'));
+  console.log(`First-load JavaScript (the lab's, before its first frame): ${sum(js, 'gzip')} bytes gzip (${(sum(js, 'gzip') / 1024).toFixed(1)} KiB)`);
+  const names = ['lab:start', 'lab:context', 'lab:texts', 'lab:programs', 'lab:map', 'first-lit-frame'];
+  console.log('\nThe lab\'s milestones, median ms from navigation\n');
+  console.log(`| ${names.join(' | ')} |\n|${names.map(() => '---:').join('|')}|`);
+  console.log(`| ${names.map((n) => { const xs = milestones.map((m) => m[n]).filter((x) => x != null); return xs.length ? median(xs).toFixed(0) : '—'; }).join(' | ')} |`);
 } finally {
   server.stop();
 }

@@ -18,6 +18,7 @@ declare global {
 const canvas = document.getElementById('view') as HTMLCanvasElement;
 // The lab's canvas: the same size, multisampled as the lab's is.
 const renderer = new WebGLRenderer({ canvas, antialias: true });
+performance.mark('three:context');
 const scene = new Scene();
 const camera = new PerspectiveCamera(45, canvas.width / canvas.height, 0.1, 100);
 camera.position.set(2.2, 1.6, 3);
@@ -35,5 +36,6 @@ const [colour, normals] = await Promise.all([
 colour.colorSpace = SRGBColorSpace;
 const material = new MeshLambertMaterial({ map: colour, normalMap: normals, normalScale: new Vector2(1, 1) });
 scene.add(new Mesh(new BoxGeometry(1.4, 1.4, 1.4), material));
+performance.mark('three:textures');
 renderer.render(scene, camera);
 window.firstFrameAt = performance.now();

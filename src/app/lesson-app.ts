@@ -13,7 +13,7 @@ import { loadLanguage, loadTexts } from '../i18n/table';
 import { DEFAULT_STEP, languageFrom, openingOf, stepById } from '../lesson/steps';
 import { modeFromQuery } from '../exercise/starters';
 import { MeshLibrary } from '../scene/mesh-library';
-import { Renderer, type TextureSource } from '../scene/renderer';
+import { Renderer, type RendererStatus, type TextureSource } from '../scene/renderer';
 import { defaultScene, planDifference, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
@@ -91,6 +91,8 @@ function sharedFromLink(share: ShareModule | 'unavailable' | null): { sharedText
  * inflate) travel meanwhile, and the page is built when they are in.
  */
 export function startLesson(): void {
+  // The start's milestones, read by `npm run bench:startup` (performance marks, nothing else).
+  performance.mark('lab:start');
   const store = new Store(defaultScene());
   const link = fromLink();
   store.setScene(link.scene);
@@ -100,6 +102,7 @@ export function startLesson(): void {
 }
 
 function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<typeof sharedFromLink>, first: FirstMap): void {
+  performance.mark('lab:texts');
   startLanguage();
   const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
   for (const phrase of link.problems) status.add({ kind: 'warning', phrase });
@@ -163,12 +166,17 @@ interface FirstMap {
   drawn: Promise<void>;
   /** Called by the first frame. */
   firstFrame: () => void;
+  /** The renderer, made at once (its GL context takes a while to make), or why it could not be. */
+  renderer: Renderer | Error;
+  /** Where the renderer's callbacks go once the page is built (until then they are kept). */
+  hooks: { onStatus: (status: RendererStatus) => void; onFrame: () => void };
 }
 
 /**
  * What the first picture needs is asked for at once — the map's colour, its figures and the
- * textures on screen — before the page builds anything else; the programs build while they
- * travel (the renderer waits for them).
+ * textures on screen — and the renderer and its GL context are made, all before the page builds
+ * anything else (its texts may still be on their way); the programs build once the lesson panel
+ * has its text, while the textures travel (the renderer waits for them).
  */
 function openFirstMap(store: Store): FirstMap {
   const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
@@ -184,41 +192,50 @@ function openFirstMap(store: Store): FirstMap {
   const shownFormats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
   const opening = builtIns.open(store.scene.map, shownFormats);
   opening.catch(() => {}); // awaited by startRenderer; this only keeps an early failure from being reported twice
-  return { client, builtIns, opening, drawn, firstFrame: () => firstFrame() };
+  const hooks: FirstMap['hooks'] = { onStatus: () => {}, onFrame: () => {} };
+  /** Until the map is in: nothing to draw with, so no frame (and no callback before the page is built). */
+  const nothingYet: TextureSource = { colour: null, normalMap: () => null, errorImage: () => null, items: () => null };
+  let renderer: Renderer | Error;
+  try {
+    renderer = new Renderer({ canvas: byId('view', HTMLCanvasElement), source: nothingYet, scene: store.scene, onStatus: (next) => hooks.onStatus(next), onFrame: () => hooks.onFrame() });
+  } catch (error) {
+    renderer = error instanceof Error ? error : new Error(String(error)); // said once the page can say it
+  }
+  performance.mark('lab:context');
+  return { client, builtIns, opening, drawn, firstFrame: () => firstFrame(), renderer, hooks };
 }
 
 /** Makes the renderer (handed to `made` at once, before the first compile), waits for the first map and wires the page to it. */
 async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, firstMap: FirstMap, exercise: ExercisePanel, made: (renderer: Renderer) => void): Promise<void> {
   const canvas = byId('view', HTMLCanvasElement);
-  const { client, builtIns, opening, drawn, firstFrame } = firstMap;
+  const { client, builtIns, opening, drawn, firstFrame, hooks } = firstMap;
+  if (firstMap.renderer instanceof Error) throw firstMap.renderer;
+  const renderer = firstMap.renderer;
   const meshes = new MeshLibrary((name, error) => {
     if (error) status.add({ kind: 'error', phrase: { key: 'page.meshFailed', vars: { mesh: { key: `controls.mesh.${name}` }, reason: phraseOf(error) } } });
     else renderer.requestFrame();
   });
-  /** Until the map is in: nothing to draw with, so no frame (and no callback before `lab` exists). */
-  const nothingYet: TextureSource = { colour: null, normalMap: () => null, errorImage: () => null, items: () => null };
-  const renderer: Renderer = new Renderer({
-    canvas,
-    source: nothingYet,
-    scene: store.scene,
-    onStatus: (next) => {
-      status.setRenderer(next);
-      lesson.showStatus(next);
-      // No frame is coming for now: the student needs the editor to see why and to fix it.
-      if (next.contextLost || (next.error && !next.fallback)) editor.load();
-    },
-    onFrame: () => {
-      if (lab.firstFrameAt !== null) return;
-      lab.firstFrameAt = performance.now();
-      performance.mark('first-lit-frame');
-      firstFrame();
-      editor.load(); // the editor is not needed for the first picture: it loads once the cube is on screen
-      registerOffline(status);
-    },
-  });
+  hooks.onStatus = (next) => {
+    status.setRenderer(next);
+    lesson.showStatus(next);
+    // No frame is coming for now: the student needs the editor to see why and to fix it.
+    if (next.contextLost || (next.error && !next.fallback)) editor.load();
+  };
+  hooks.onFrame = () => {
+    if (lab.firstFrameAt !== null) return;
+    lab.firstFrameAt = performance.now();
+    performance.mark('first-lit-frame');
+    firstFrame();
+    editor.load(); // the editor is not needed for the first picture: it loads once the cube is on screen
+    registerOffline(status);
+  };
+  // What happened to the context while the page was being built (a loss, say) is said now.
+  if (renderer.currentStatus.contextLost) hooks.onStatus(renderer.currentStatus);
   made(renderer);
   lesson.compileNow();
+  performance.mark('lab:programs');
   const first = await opening;
+  performance.mark('lab:map');
   const builtIn = first.set;
   const colourOf = new Map<MapSet, ImageBitmap>([[builtIn, first.colour]]);
   const source = (set: MapSet): TextureSource => ({
