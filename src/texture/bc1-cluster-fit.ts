@@ -93,6 +93,12 @@ export function clusterFit(
   const table = fourColour ? FOUR : THREE;
   const a1 = fourColour ? 2 / 3 : 1 / 2, a2 = fourColour ? 1 / 3 : 1 / 2;
   const Tr = P[48], Tg = P[49], Tb = P[50];
+  // The normal metrics weigh the channels 1, 1, 1 or 1, 1, 0: a product by 1 is exact and a
+  // channel of weight 0 adds ±0, so leaving them out gives the same scores to the last bit.
+  const unitWeights = w0 === 1 && w1 === 1 && (w2 === 1 || w2 === 0);
+  const blue = w2 !== 0;
+  /** The lowest score kept, which a split must beat. */
+  let threshold = -Infinity;
   let o = 0;
   for (let i = 0; i <= 16; i++) {
     const ir = 3 * i;
@@ -106,15 +112,26 @@ export function clusterFit(
       const kEnd = fourColour ? 16 : j;
       for (let k = j; k <= kEnd; k++, o += 4) {
         const kr = 3 * k;
-        const x0r = ur + a2 * P[kr], x0g = ug + a2 * P[kr + 1], x0b = ub + a2 * P[kr + 2];
-        const x1r = Tr - x0r, x1g = Tg - x0g, x1b = Tb - x0b;
         const A = table[o], B = table[o + 1], C2 = table[o + 2];
+        const x0r = ur + a2 * P[kr], x0g = ug + a2 * P[kr + 1];
+        const x1r = Tr - x0r, x1g = Tg - x0g;
         // At the least-squares optimum the error is Σx² − e0·x0 − e1·x1: maximise
         // e0·x0 + e1·x1 = (B·x0² − 2C·x0·x1 + A·x1²) / det.
-        const score = (w0 * (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r)
-          + w1 * (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
-          + w2 * (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * table[o + 3];
-        if (score > scores[capacity - 1]) {
+        let score: number;
+        if (unitWeights) {
+          score = (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r) + (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g);
+          if (blue) {
+            const x0b = ub + a2 * P[kr + 2], x1b = Tb - x0b;
+            score += B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b;
+          }
+          score *= table[o + 3];
+        } else {
+          const x0b = ub + a2 * P[kr + 2], x1b = Tb - x0b;
+          score = (w0 * (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r)
+            + w1 * (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
+            + w2 * (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * table[o + 3];
+        }
+        if (score > threshold) {
           let t = capacity - 1;
           while (t > 0 && scores[t - 1] < score) {
             scores[t] = scores[t - 1];
@@ -123,6 +140,7 @@ export function clusterFit(
           }
           scores[t] = score;
           splits[3 * t] = i; splits[3 * t + 1] = j; splits[3 * t + 2] = k;
+          threshold = scores[capacity - 1];
         }
       }
     }

@@ -413,9 +413,10 @@ export class BC1BlockEncoder {
     const r1 = EXPAND5[colour1 >> 11], g1 = EXPAND6[(colour1 >> 5) & 63], b1 = EXPAND5[colour1 & 31];
     p[0] = r0; p[1] = g0; p[2] = b0; p[3] = r1; p[4] = g1; p[5] = b1;
     if (colour0 > colour1 || this.fourColourOnly) {
-      // Truncating divisions, as bc1Palette (and SwiftShader) decode.
-      p[6] = ((2 * r0 + r1) / 3) | 0; p[7] = ((2 * g0 + g1) / 3) | 0; p[8] = ((2 * b0 + b1) / 3) | 0;
-      p[9] = ((r0 + 2 * r1) / 3) | 0; p[10] = ((g0 + 2 * g1) / 3) | 0; p[11] = ((b0 + 2 * b1) / 3) | 0;
+      // Truncating divisions, as bc1Palette (and SwiftShader) decode: ⌊n / 3⌋ is
+      // (n · 43691) >> 17 for every n below 98 304, and these are at most 765.
+      p[6] = ((2 * r0 + r1) * 43691) >> 17; p[7] = ((2 * g0 + g1) * 43691) >> 17; p[8] = ((2 * b0 + b1) * 43691) >> 17;
+      p[9] = ((r0 + 2 * r1) * 43691) >> 17; p[10] = ((g0 + 2 * g1) * 43691) >> 17; p[11] = ((b0 + 2 * b1) * 43691) >> 17;
     } else {
       p[6] = (r0 + r1) >> 1; p[7] = (g0 + g1) >> 1; p[8] = (b0 + b1) >> 1;
       p[9] = 0; p[10] = 0; p[11] = 0;
@@ -461,11 +462,36 @@ export class BC1BlockEncoder {
     }
   }
 
-  /** Entry whose decoded normal is closest in angle; returns the block's objective. */
+  /**
+   * Entry whose decoded normal is closest in angle; returns the block's objective. The hot loop
+   * of the encoder: the four entries sit in locals, and the arithmetic is that of one entry at a
+   * time in the same order, so the choice and the sum are the same to the last bit.
+   */
   private assignNormals(entries: number, limit: number): number {
     this.unpackEntries(entries);
     const e = this.entryNormals;
     const t = this.targets;
+    const indices = this.indices;
+    if (entries === 4 && this.worstWeight === 0) {
+      const e0x = e[0], e0y = e[1], e0z = e[2], e1x = e[3], e1y = e[4], e1z = e[5];
+      const e2x = e[6], e2y = e[7], e2z = e[8], e3x = e[9], e3y = e[10], e3z = e[11];
+      let total = 0;
+      for (let i = 0, o = 0; i < 16; i++, o += 3) {
+        const x = t[o], y = t[o + 1], z = t[o + 2];
+        let best = 0, bestDot = x * e0x + y * e0y + z * e0z;
+        const d1 = x * e1x + y * e1y + z * e1z;
+        if (d1 > bestDot) { bestDot = d1; best = 1; }
+        const d2 = x * e2x + y * e2y + z * e2z;
+        if (d2 > bestDot) { bestDot = d2; best = 2; }
+        const d3 = x * e3x + y * e3y + z * e3z;
+        if (d3 > bestDot) { bestDot = d3; best = 3; }
+        indices[i] = best;
+        const chord = 2 - 2 * bestDot;
+        total += Math.sqrt(chord > 0 ? chord : 0);
+        if (total >= limit) return total;
+      }
+      return total;
+    }
     const mean = this.worstWeight === 0;
     let total = 0;
     let worst = 0;
@@ -476,7 +502,7 @@ export class BC1BlockEncoder {
         const d = x * e[3 * k] + y * e[3 * k + 1] + z * e[3 * k + 2];
         if (d > bestDot) { bestDot = d; best = k; }
       }
-      this.indices[i] = best;
+      indices[i] = best;
       if (mean) {
         total += Math.sqrt(Math.max(0, 2 - 2 * bestDot));
         if (total >= limit) return total;
