@@ -62,7 +62,8 @@ for (const { name, field } of maps.filter((m) => !only || m.name.startsWith(only
     const ratio = (ours: string, theirs: string) => median(seconds[ours].map((s, r) => seconds[theirs][r] / s));
     const fast = ratio('fast', 'range'), high = ratio('high', 'cluster');
     ratios.push({ fast, high });
-    console.log(`${name.padEnd(24)} ${format.padEnd(7)} fast ${m('fast').toFixed(2)} / range ${m('range').toFixed(2)} = ${fast.toFixed(2)}×   high ${m('high').toFixed(3)} / cluster ${m('cluster').toFixed(3)} = ${high.toFixed(2)}×`);
+    const best = (ours: string, theirs: string) => Math.min(...seconds[theirs]) / Math.min(...seconds[ours]);
+    console.log(`${name.padEnd(24)} ${format.padEnd(7)} (fastest runs: ${best('fast', 'range').toFixed(2)}×, ${best('high', 'cluster').toFixed(2)}×) fast ${m('fast').toFixed(2)} / range ${m('range').toFixed(2)} = ${fast.toFixed(2)}×   high ${m('high').toFixed(3)} / cluster ${m('cluster').toFixed(3)} = ${high.toFixed(2)}×`);
   }
 }
 const geo = (xs: number[]) => Math.exp(xs.reduce((s, x) => s + Math.log(x), 0) / xs.length);

@@ -118,6 +118,37 @@ const CLUSTER_CANDIDATES = 4;
 /** 8-bit channel value → component of the unpacked normal, c / 255 · 2 − 1. */
 const UNPACK = Float64Array.from({ length: 256 }, (_, c) => (c / 255) * 2 - 1);
 
+/**
+ * The endpoint pairs tried in one block, as colour0 << 16 | colour1. A pair tried before cannot
+ * win again: its error is what it was (or, stopped early, at least what was then the best), and
+ * the best only falls. `high` reaches about a fifth of its pairs twice (the refits, the cluster
+ * fit's splits and the 565 search land on the same pairs), so it skips them, with the same
+ * bytes. An open-addressing set of 512 slots, cleared in O(1) by a new generation per block.
+ */
+class TriedPairs {
+  private readonly keys = new Int32Array(512);
+  private readonly stamps = new Int32Array(512);
+  private stamp = 0;
+  private count = 0;
+
+  clear(): void {
+    this.stamp++;
+    this.count = 0;
+  }
+
+  /** Whether `key` was added since the last clear; adds it if not (until the set is 3/4 full). */
+  has(key: number): boolean {
+    const keys = this.keys, stamps = this.stamps, stamp = this.stamp;
+    for (let slot = Math.imul(key, 0x9e3779b1) >>> 23; ; slot = (slot + 1) & 511) {
+      if (stamps[slot] !== stamp) {
+        if (this.count < 384) { stamps[slot] = stamp; keys[slot] = key; this.count++; }
+        return false;
+      }
+      if (keys[slot] === key) return true;
+    }
+  }
+}
+
 export class BC1BlockEncoder {
   private readonly weights: Float64Array;
   private readonly quality: BC1Quality;
@@ -127,6 +158,9 @@ export class BC1BlockEncoder {
   private readonly worstWeight: number;
   /** Unit source normals of the block, for the normal metrics. */
   private readonly targets = new Float64Array(48);
+  /** The block's texels, for encodeImageBlock, and its normals when it hangs over an edge. */
+  private readonly texels = new Float32Array(48);
+  private readonly edgeNormals = new Float32Array(48);
   /** Unit normals of the four palette entries, for the normal metrics. */
   private readonly entryNormals = new Float64Array(12);
   private readonly palette = new Int32Array(12);
@@ -139,7 +173,13 @@ export class BC1BlockEncoder {
   private readonly e1 = new Float64Array(3);
   /** Texels' positions along the principal axis (for cluster fit). */
   private readonly projections = new Float64Array(16);
+  /** The block's mean (3), covariance (6) and power-iteration vector (3), see startAxis. */
+  private readonly axis = new Float64Array(12);
+  private axisSteps = 0;
+  private axisStopped = false;
   private readonly scratch = createClusterScratch(CLUSTER_CANDIDATES);
+  /** The pairs `high` has tried in this block (see TriedPairs). */
+  private readonly tried = new TriedPairs();
   private bestError = Infinity;
   private worstAngle = 0;
   private bestColour0 = 0;
@@ -161,7 +201,6 @@ export class BC1BlockEncoder {
    * them the texels are unpacked as the shader would.
    */
   encode(texels: Float32Array, out: Uint8Array, offset: number, normals?: Float32Array): void {
-    this.bestError = Infinity;
     if (this.metric !== 'rgb') {
       const t = this.targets;
       if (normals) {
@@ -170,11 +209,46 @@ export class BC1BlockEncoder {
         for (let i = 0; i < 16; i++) unpackNormal(texels[3 * i], texels[3 * i + 1], texels[3 * i + 2], this.metric === 'normal-xy', t, 3 * i);
       }
     }
+    this.encodeTargets(texels, out, offset);
+  }
+
+  /**
+   * Encodes block (bx, by) of an RGBA8 image (and of its unit normals, width × height × 3, for
+   * the normal metrics) into out[offset..offset+7]: encode() with the block read straight into
+   * the encoder's own arrays.
+   */
+  encodeImageBlock(rgba: Uint8Array, normals: Float32Array | undefined, width: number, height: number, bx: number, by: number, out: Uint8Array, offset: number): void {
+    const texels = this.texels;
+    if (bx * 4 + 3 >= width || by * 4 + 3 >= height) {
+      // A block over the edge (rare): clamped reads.
+      readBlock(rgba, width, height, bx, by, texels);
+      if (!normals) return this.encode(texels, out, offset);
+      readNormalBlock(normals, width, height, bx, by, this.edgeNormals);
+      return this.encode(texels, out, offset, this.edgeNormals);
+    }
+    const t = this.targets;
+    const aim = normals !== undefined && this.metric !== 'rgb';
+    for (let y = 0; y < 4; y++) {
+      const row = (by * 4 + y) * width + bx * 4;
+      for (let x = 0, s = 4 * row, n = 3 * row, o = 12 * y; x < 4; x++, s += 4, n += 3, o += 3) {
+        texels[o] = rgba[s]; texels[o + 1] = rgba[s + 1]; texels[o + 2] = rgba[s + 2];
+        if (aim) { t[o] = normals[n]; t[o + 1] = normals[n + 1]; t[o + 2] = normals[n + 2]; }
+      }
+    }
+    if (aim) return this.encodeTargets(texels, out, offset);
+    this.encode(texels, out, offset);
+  }
+
+  /** Encodes the texels, with `targets` already holding their normals for the normal metrics. */
+  private encodeTargets(texels: Float32Array, out: Uint8Array, offset: number): void {
+    this.bestError = Infinity;
+    this.tried.clear();
     if (this.isSolid(texels)) {
       this.encodeSolid(texels);
     } else {
       // `fast`: the inset axis and one refit, in four-colour mode (normal maps almost never gain
       // from three colours). `high` starts with exactly these, so it has `fast`'s block to beat.
+      this.startAxis(texels);
       this.principalAxisEndpoints(texels, 1 / 16, 3);
       this.fitMode(texels, true, 1);
       if (this.quality === 'high') this.encodeHigh(texels);
@@ -255,11 +329,11 @@ export class BC1BlockEncoder {
   }
 
   /**
-   * Ends of the principal axis of the texels, pulled in by `inset` of the range at each end,
-   * after `steps` of power iteration (from the start chosen below, three already give the axis
-   * within a degree or two; `high` refines it for its cluster fit).
+   * The block's mean and weighted covariance, and the start of the power iteration: the
+   * covariance row of largest norm (never orthogonal to the dominant axis unless the texels are
+   * all equal). Kept, so that `high` goes on iterating from `fast`'s axis instead of anew.
    */
-  private principalAxisEndpoints(texels: Float32Array, inset: number, steps: number): void {
+  private startAxis(texels: Float32Array): void {
     const w = this.weights;
     let mr = 0, mg = 0, mb = 0;
     for (let i = 0; i < 48; i += 3) {
@@ -273,26 +347,45 @@ export class BC1BlockEncoder {
       const r = (texels[i] - mr) * sr, g = (texels[i + 1] - mg) * sg, b = (texels[i + 2] - mb) * sb;
       rr += r * r; rg += r * g; rb += r * b; gg += g * g; gb += g * b; bb += b * b;
     }
-    // Power iteration, started from the covariance row of largest norm (never orthogonal
-    // to the dominant axis unless the texels are all equal).
     let ar = rr, ag = rg, ab = rb;
     if (rg * rg + gg * gg + gb * gb > ar * ar + ag * ag + ab * ab) { ar = rg; ag = gg; ab = gb; }
     if (rb * rb + gb * gb + bb * bb > ar * ar + ag * ag + ab * ab) { ar = rb; ag = gb; ab = bb; }
-    for (let k = 0; k < steps; k++) {
+    const a = this.axis;
+    a[0] = mr; a[1] = mg; a[2] = mb;
+    a[3] = rr; a[4] = rg; a[5] = rb; a[6] = gg; a[7] = gb; a[8] = bb;
+    a[9] = ar; a[10] = ag; a[11] = ab;
+    this.axisSteps = 0;
+    this.axisStopped = false;
+  }
+
+  /**
+   * Ends of the principal axis of the texels, pulled in by `inset` of the range at each end,
+   * after `steps` of power iteration in all (three already give the axis within a degree or
+   * two; `high` refines it for its cluster fit). Needs startAxis for this block first.
+   */
+  private principalAxisEndpoints(texels: Float32Array, inset: number, steps: number): void {
+    const w = this.weights, a = this.axis;
+    const mr = a[0], mg = a[1], mb = a[2];
+    const rr = a[3], rg = a[4], rb = a[5], gg = a[6], gb = a[7], bb = a[8];
+    let ar = a[9], ag = a[10], ab = a[11];
+    for (; this.axisSteps < steps && !this.axisStopped; this.axisSteps++) {
       const nr = rr * ar + rg * ag + rb * ab;
       const ng = rg * ar + gg * ag + gb * ab;
       const nb = rb * ar + gb * ag + bb * ab;
       const len = Math.sqrt(nr * nr + ng * ng + nb * nb);
-      if (!(len > 1e-12)) break;
+      if (!(len > 1e-12)) { this.axisStopped = true; break; }
       ar = nr / len; ag = ng / len; ab = nb / len;
     }
+    a[9] = ar; a[10] = ag; a[11] = ab;
+    const sr = Math.sqrt(w[0]), sg = Math.sqrt(w[1]), sb = Math.sqrt(w[2]);
     const len = Math.sqrt(ar * ar + ag * ag + ab * ab);
     if (len > 1e-12) { ar /= len; ag /= len; ab /= len; } else { ar = sr; ag = sg; ab = sb; }
     let tMin = Infinity, tMax = -Infinity;
     const ur = sr * ar, ug = sg * ag, ub = sb * ab;
-    for (let i = 0; i < 48; i += 3) {
+    const projections = this.projections;
+    for (let i = 0, n = 0; i < 48; i += 3, n++) {
       const t = (texels[i] - mr) * ur + (texels[i + 1] - mg) * ug + (texels[i + 2] - mb) * ub;
-      this.projections[i / 3] = t;
+      projections[n] = t;
       if (t < tMin) tMin = t;
       if (t > tMax) tMax = t;
     }
@@ -393,6 +486,7 @@ export class BC1BlockEncoder {
    */
   private consider(texels: Float32Array, colour0: number, colour1: number, earlyOut: boolean): number {
     if (this.fourColourOnly && colour0 < colour1) { const c = colour0; colour0 = colour1; colour1 = c; }
+    if (this.quality === 'high' && this.tried.has((colour0 << 16) | colour1)) return this.bestError;
     this.fillPalette(colour0, colour1);
     const entries = colour0 === colour1 ? 1 : 4;
     const limit = earlyOut ? this.bestError : Infinity;
@@ -557,30 +651,11 @@ export function encodeBC1(
   const bh = blocksAcross(height);
   const out = new Uint8Array(bw * bh * BC1_BLOCK_BYTES);
   const encoder = new BC1BlockEncoder(options);
-  const texels = new Float32Array(48);
-  const normals = options.normals ? new Float32Array(48) : undefined;
   if (options.normals && options.normals.length !== width * height * 3) {
     throw new RangeError(`encodeBC1: ${options.normals.length / 3} normals for a ${width}×${height} image.`);
   }
   for (let by = 0; by < bh; by++) {
-    for (let bx = 0; bx < bw; bx++) {
-      if (bx * 4 + 3 < width && by * 4 + 3 < height) {
-        // Inside the image (nearly every block): copy rows directly, no clamping.
-        const source = options.normals;
-        for (let y = 0; y < 4; y++) {
-          const row = (by * 4 + y) * width + bx * 4;
-          for (let x = 0; x < 4; x++) {
-            const s = 4 * (row + x), t = 12 * y + 3 * x;
-            texels[t] = rgba[s]; texels[t + 1] = rgba[s + 1]; texels[t + 2] = rgba[s + 2];
-            if (normals && source) { const n = 3 * (row + x); normals[t] = source[n]; normals[t + 1] = source[n + 1]; normals[t + 2] = source[n + 2]; }
-          }
-        }
-      } else {
-        readBlock(rgba, width, height, bx, by, texels);
-        if (normals && options.normals) readNormalBlock(options.normals, width, height, bx, by, normals);
-      }
-      encoder.encode(texels, out, (by * bw + bx) * BC1_BLOCK_BYTES, normals);
-    }
+    for (let bx = 0; bx < bw; bx++) encoder.encodeImageBlock(rgba, options.normals, width, height, bx, by, out, (by * bw + bx) * BC1_BLOCK_BYTES);
     if (options.onProgress && (by % 8 === 7 || by === bh - 1)) options.onProgress((by + 1) / bh);
   }
   return out;
