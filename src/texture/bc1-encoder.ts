@@ -151,6 +151,10 @@ class TriedPairs {
 
 export class BC1BlockEncoder {
   private readonly weights: Float64Array;
+  /** Square roots of the weights: the weighted space's scale per channel. */
+  private readonly sr: number;
+  private readonly sg: number;
+  private readonly sb: number;
   private readonly quality: BC1Quality;
   private readonly metric: BC1Metric;
   private readonly objective: BC1Objective;
@@ -188,6 +192,7 @@ export class BC1BlockEncoder {
   constructor(options: BC1EncodeOptions = {}) {
     const [r, g, b] = options.weights ?? [1, 1, 1];
     this.weights = new Float64Array([r, g, b]);
+    this.sr = Math.sqrt(r); this.sg = Math.sqrt(g); this.sb = Math.sqrt(b);
     this.quality = options.quality ?? 'fast';
     this.metric = options.metric ?? 'rgb';
     this.objective = options.objective ?? 'mean';
@@ -334,14 +339,13 @@ export class BC1BlockEncoder {
    * all equal). Kept, so that `high` goes on iterating from `fast`'s axis instead of anew.
    */
   private startAxis(texels: Float32Array): void {
-    const w = this.weights;
     let mr = 0, mg = 0, mb = 0;
     for (let i = 0; i < 48; i += 3) {
       mr += texels[i]; mg += texels[i + 1]; mb += texels[i + 2];
     }
     mr /= 16; mg /= 16; mb /= 16;
     // Covariance in the weighted space, where distance is the error the encoder minimises.
-    const sr = Math.sqrt(w[0]), sg = Math.sqrt(w[1]), sb = Math.sqrt(w[2]);
+    const sr = this.sr, sg = this.sg, sb = this.sb;
     let rr = 0, rg = 0, rb = 0, gg = 0, gb = 0, bb = 0;
     for (let i = 0; i < 48; i += 3) {
       const r = (texels[i] - mr) * sr, g = (texels[i + 1] - mg) * sg, b = (texels[i + 2] - mb) * sb;
@@ -364,20 +368,24 @@ export class BC1BlockEncoder {
    * two; `high` refines it for its cluster fit). Needs startAxis for this block first.
    */
   private principalAxisEndpoints(texels: Float32Array, inset: number, steps: number): void {
-    const w = this.weights, a = this.axis;
+    const a = this.axis;
     const mr = a[0], mg = a[1], mb = a[2];
-    const rr = a[3], rg = a[4], rb = a[5], gg = a[6], gb = a[7], bb = a[8];
     let ar = a[9], ag = a[10], ab = a[11];
-    for (; this.axisSteps < steps && !this.axisStopped; this.axisSteps++) {
-      const nr = rr * ar + rg * ag + rb * ab;
-      const ng = rg * ar + gg * ag + gb * ab;
-      const nb = rb * ar + gb * ag + bb * ab;
-      const len = Math.sqrt(nr * nr + ng * ng + nb * nb);
-      if (!(len > 1e-12)) { this.axisStopped = true; break; }
-      ar = nr / len; ag = ng / len; ab = nb / len;
+    if (this.axisSteps < steps && !this.axisStopped) {
+      const rr = a[3], rg = a[4], rb = a[5], gg = a[6], gb = a[7], bb = a[8];
+      let k = this.axisSteps;
+      for (; k < steps; k++) {
+        const nr = rr * ar + rg * ag + rb * ab;
+        const ng = rg * ar + gg * ag + gb * ab;
+        const nb = rb * ar + gb * ag + bb * ab;
+        const len = Math.sqrt(nr * nr + ng * ng + nb * nb);
+        if (!(len > 1e-12)) { this.axisStopped = true; break; }
+        ar = nr / len; ag = ng / len; ab = nb / len;
+      }
+      this.axisSteps = k;
+      a[9] = ar; a[10] = ag; a[11] = ab;
     }
-    a[9] = ar; a[10] = ag; a[11] = ab;
-    const sr = Math.sqrt(w[0]), sg = Math.sqrt(w[1]), sb = Math.sqrt(w[2]);
+    const sr = this.sr, sg = this.sg, sb = this.sb;
     const len = Math.sqrt(ar * ar + ag * ag + ab * ab);
     if (len > 1e-12) { ar /= len; ag /= len; ab /= len; } else { ar = sr; ag = sg; ab = sb; }
     let tMin = Infinity, tMax = -Infinity;
