@@ -244,6 +244,38 @@ export class BC1BlockEncoder {
     this.encode(texels, out, offset);
   }
 
+  /**
+   * Encodes block (bx, by) of a field of unit normals (width × height × 3) for a normal metric:
+   * the texels are the normals' bytes, made as encodeNormalsRGBA8 makes them (blue 0 for
+   * `normal-xy`), so the block is the one encodeImageBlock makes from that image, without the
+   * image. Blocks over the edge repeat the last row and column, as readBlock does.
+   */
+  encodeNormalBlock(normals: Float32Array, width: number, height: number, bx: number, by: number, out: Uint8Array, offset: number): void {
+    const texels = this.texels, t = this.targets;
+    const blue = this.metric === 'normal';
+    const inside = bx * 4 + 3 < width && by * 4 + 3 < height;
+    for (let y = 0, o = 0; y < 4; y++) {
+      const sy = inside ? by * 4 + y : Math.min(by * 4 + y, height - 1);
+      for (let x = 0; x < 4; x++, o += 3) {
+        const n = 3 * (sy * width + (inside ? bx * 4 + x : Math.min(bx * 4 + x, width - 1)));
+        const nx = normals[n], ny = normals[n + 1], nz = normals[n + 2];
+        t[o] = nx; t[o + 1] = ny; t[o + 2] = nz;
+        // toByte as encodeNormalsRGBA8 has it: (v + 0.5) | 0 is Math.round(v) on [0, 255].
+        let r = (nx * 0.5 + 0.5) * 255, g = (ny * 0.5 + 0.5) * 255;
+        r = r > 0 ? (r < 255 ? r : 255) : 0; g = g > 0 ? (g < 255 ? g : 255) : 0;
+        texels[o] = (r + 0.5) | 0; texels[o + 1] = (g + 0.5) | 0;
+        if (blue) {
+          let b = (nz * 0.5 + 0.5) * 255;
+          b = b > 0 ? (b < 255 ? b : 255) : 0;
+          texels[o + 2] = (b + 0.5) | 0;
+        } else {
+          texels[o + 2] = 0;
+        }
+      }
+    }
+    this.encodeTargets(texels, out, offset);
+  }
+
   /** Encodes the texels, with `targets` already holding their normals for the normal metrics. */
   private encodeTargets(texels: Float32Array, out: Uint8Array, offset: number): void {
     this.bestError = Infinity;
@@ -664,6 +696,30 @@ export function encodeBC1(
   }
   for (let by = 0; by < bh; by++) {
     for (let bx = 0; bx < bw; bx++) encoder.encodeImageBlock(rgba, options.normals, width, height, bx, by, out, (by * bw + bx) * BC1_BLOCK_BYTES);
+    if (options.onProgress && (by % 8 === 7 || by === bh - 1)) options.onProgress((by + 1) / bh);
+  }
+  return out;
+}
+
+/**
+ * Encodes a field of unit normals to BC1 for a normal metric (`normal`, or `normal-xy` for the
+ * Z-stripped map): the bytes encodeBC1 makes from encodeNormalsRGBA8's image of the field (blue
+ * zeroed for `normal-xy`), aiming at the normals themselves, without making that image.
+ */
+export function encodeBC1Normals(
+  field: { width: number; height: number; normals: Float32Array },
+  options: Omit<BC1EncodeOptions, 'normals' | 'weights' | 'fourColourOnly'> & { metric: Exclude<BC1Metric, 'rgb'> },
+): Uint8Array {
+  const { width, height, normals } = field;
+  if (normals.length !== width * height * 3) {
+    throw new RangeError(`encodeBC1Normals: ${normals.length / 3} normals for a ${width}×${height} image.`);
+  }
+  const bw = blocksAcross(width);
+  const bh = blocksAcross(height);
+  const out = new Uint8Array(bw * bh * BC1_BLOCK_BYTES);
+  const encoder = new BC1BlockEncoder({ ...options, weights: options.metric === 'normal' ? [1, 1, 1] : [1, 1, 0] });
+  for (let by = 0; by < bh; by++) {
+    for (let bx = 0; bx < bw; bx++) encoder.encodeNormalBlock(normals, width, height, bx, by, out, (by * bw + bx) * BC1_BLOCK_BYTES);
     if (options.onProgress && (by % 8 === 7 || by === bh - 1)) options.onProgress((by + 1) / bh);
   }
   return out;

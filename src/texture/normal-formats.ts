@@ -19,7 +19,7 @@
  */
 import { decodeBC1 } from './bc1';
 import { EncodeCancelled } from './encode-cancelled';
-import { encodeBC1, type BC1Objective, type BC1Quality } from './bc1-encoder';
+import { encodeBC1, encodeBC1Normals, type BC1Objective, type BC1Quality } from './bc1-encoder';
 import { decodeBC3, decodeBC5 } from './bc4';
 import { decodeEAC11 } from './eac';
 import { encodeEACChannel } from './eac-encoder';
@@ -88,7 +88,8 @@ export function encodeNormalLevel(
   objective: BC1Objective = 'mean',
 ): Uint8Array {
   const { width, height } = field;
-  const texels = packForFormat(field, format);
+  // BC1 makes its texels from the normals block by block (the same bytes), without this image.
+  const texels = format === 'bc1' || format === 'bc1-xy' ? new Uint8Array(0) : packForFormat(field, format);
   const firstHalf = (f: number) => onProgress(f / 2);
   const secondHalf = (f: number) => onProgress(0.5 + f / 2);
   switch (format) {
@@ -96,9 +97,9 @@ export function encodeNormalLevel(
       onProgress(1);
       return texels;
     case 'bc1':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 1], metric: 'normal', objective, normals: field.normals, onProgress });
+      return encodeBC1Normals(field, { quality, metric: 'normal', objective, onProgress });
     case 'bc1-xy':
-      return encodeBC1(texels, width, height, { quality, weights: [1, 1, 0], metric: 'normal-xy', objective, normals: field.normals, onProgress });
+      return encodeBC1Normals(field, { quality, metric: 'normal-xy', objective, onProgress });
     case 'bc3n': {
       const alpha = encodeBC4Channel(texels, width, height, 3, quality, firstHalf);
       const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true, onProgress: secondHalf });
