@@ -17,6 +17,11 @@ export interface ClusterScratch {
   splits: Int32Array;
   /** The endpoints of the splits found: 6 floats each (e0 rgb, e1 rgb). */
   endpoints: Float64Array;
+  /** a2 times the prefix sums, for the search. */
+  scaled: Float64Array;
+  /** Splits of one run of k that beat the lowest kept score, for keepPending. */
+  pendingScores: Float64Array;
+  pendingK: Int32Array;
 }
 
 export function createClusterScratch(candidates = 1): ClusterScratch {
@@ -26,6 +31,9 @@ export function createClusterScratch(candidates = 1): ClusterScratch {
     scores: new Float64Array(candidates),
     splits: new Int32Array(3 * candidates),
     endpoints: new Float64Array(6 * candidates),
+    scaled: new Float64Array(17 * 3),
+    pendingScores: new Float64Array(17),
+    pendingK: new Int32Array(17),
   };
 }
 
@@ -59,6 +67,128 @@ const FOUR = splitTable(true);
 const THREE = splitTable(false);
 
 /**
+ * Keeps the splits (i, j, k) of the search's pending list that are among the best, in the order
+ * they were scored, as if each had been kept the moment it was scored: the search only notes a
+ * split that beats the lowest kept score, and comes here after each run of k, which keeps its
+ * innermost loop short of registers. Returns the lowest score now kept.
+ */
+function keepPending(scratch: ClusterScratch, pending: number, i: number, j: number): number {
+  const scores = scratch.scores, splits = scratch.splits, last = scores.length - 1;
+  for (let n = 0; n < pending; n++) {
+    const score = scratch.pendingScores[n];
+    if (!(score > scores[last])) continue;
+    let t = last;
+    while (t > 0 && scores[t - 1] < score) {
+      scores[t] = scores[t - 1];
+      splits[3 * t] = splits[3 * t - 3]; splits[3 * t + 1] = splits[3 * t - 2]; splits[3 * t + 2] = splits[3 * t - 1];
+      t--;
+    }
+    scores[t] = score;
+    splits[3 * t] = i; splits[3 * t + 1] = j; splits[3 * t + 2] = scratch.pendingK[n];
+  }
+  return scores[last];
+}
+
+/**
+ * Scores every split with unit weights (a plain normal map), from the prefix sums P and
+ * Q = a2·P in the scratch.
+ *
+ * x0 = Σ α x = P[i] + a1·(P[j] − P[i]) + a2·(P[k] − P[j]) = u + a2·P[k], per channel, and
+ * x1 = Σ (1 − α) x = Σx − x0. At the least-squares optimum the error is Σx² − e0·x0 − e1·x1,
+ * so the split to keep maximises e0·x0 + e1·x1 = (B·x0² − 2C·x0·x1 + A·x1²) / det.
+ */
+function searchSplitsRGB(scratch: ClusterScratch, fourColour: boolean): void {
+  const P = scratch.prefix, Q = scratch.scaled;
+  const table = fourColour ? FOUR : THREE;
+  const a1 = fourColour ? 2 / 3 : 1 / 2;
+  const Tr = P[48], Tg = P[49], Tb = P[50];
+  const pendingScores = scratch.pendingScores, pendingK = scratch.pendingK;
+  let threshold = scratch.scores[scratch.scores.length - 1];
+  let o = 0;
+  for (let i = 0; i <= 16; i++) {
+    const ir = 3 * i;
+    for (let j = i; j <= 16; j++) {
+      const jr = 3 * j;
+      const ur = P[ir] + a1 * (P[jr] - P[ir]) - Q[jr];
+      const ug = P[ir + 1] + a1 * (P[jr + 1] - P[ir + 1]) - Q[jr + 1];
+      const ub = P[ir + 2] + a1 * (P[jr + 2] - P[ir + 2]) - Q[jr + 2];
+      const kEnd = fourColour ? 16 : j;
+      let pending = 0;
+      for (let k = j, kr = jr; k <= kEnd; k++, kr += 3, o += 4) {
+        const A = table[o], B = table[o + 1], C2 = table[o + 2];
+        const x0r = ur + Q[kr], x0g = ug + Q[kr + 1], x0b = ub + Q[kr + 2];
+        const x1r = Tr - x0r, x1g = Tg - x0g, x1b = Tb - x0b;
+        const score = ((B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r) + (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
+          + (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * table[o + 3];
+        if (score > threshold) { pendingScores[pending] = score; pendingK[pending] = k; pending++; }
+      }
+      if (pending > 0) threshold = keepPending(scratch, pending, i, j);
+    }
+  }
+}
+
+/** searchSplitsRGB without blue, for the Z-stripped map (weights 1, 1, 0). */
+function searchSplitsRG(scratch: ClusterScratch, fourColour: boolean): void {
+  const P = scratch.prefix, Q = scratch.scaled;
+  const table = fourColour ? FOUR : THREE;
+  const a1 = fourColour ? 2 / 3 : 1 / 2;
+  const Tr = P[48], Tg = P[49];
+  const pendingScores = scratch.pendingScores, pendingK = scratch.pendingK;
+  let threshold = scratch.scores[scratch.scores.length - 1];
+  let o = 0;
+  for (let i = 0; i <= 16; i++) {
+    const ir = 3 * i;
+    for (let j = i; j <= 16; j++) {
+      const jr = 3 * j;
+      const ur = P[ir] + a1 * (P[jr] - P[ir]) - Q[jr];
+      const ug = P[ir + 1] + a1 * (P[jr + 1] - P[ir + 1]) - Q[jr + 1];
+      const kEnd = fourColour ? 16 : j;
+      let pending = 0;
+      for (let k = j, kr = jr; k <= kEnd; k++, kr += 3, o += 4) {
+        const A = table[o], B = table[o + 1], C2 = table[o + 2];
+        const x0r = ur + Q[kr], x0g = ug + Q[kr + 1];
+        const x1r = Tr - x0r, x1g = Tg - x0g;
+        const score = ((B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r) + (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)) * table[o + 3];
+        if (score > threshold) { pendingScores[pending] = score; pendingK[pending] = k; pending++; }
+      }
+      if (pending > 0) threshold = keepPending(scratch, pending, i, j);
+    }
+  }
+}
+
+/** searchSplitsRGB for any weights (BC3's colour half weighs green alone). */
+function searchWeightedSplits(scratch: ClusterScratch, fourColour: boolean, w0: number, w1: number, w2: number): void {
+  const P = scratch.prefix, Q = scratch.scaled;
+  const table = fourColour ? FOUR : THREE;
+  const a1 = fourColour ? 2 / 3 : 1 / 2;
+  const Tr = P[48], Tg = P[49], Tb = P[50];
+  const pendingScores = scratch.pendingScores, pendingK = scratch.pendingK;
+  let threshold = scratch.scores[scratch.scores.length - 1];
+  let o = 0;
+  for (let i = 0; i <= 16; i++) {
+    const ir = 3 * i;
+    for (let j = i; j <= 16; j++) {
+      const jr = 3 * j;
+      const ur = P[ir] + a1 * (P[jr] - P[ir]) - Q[jr];
+      const ug = P[ir + 1] + a1 * (P[jr + 1] - P[ir + 1]) - Q[jr + 1];
+      const ub = P[ir + 2] + a1 * (P[jr + 2] - P[ir + 2]) - Q[jr + 2];
+      const kEnd = fourColour ? 16 : j;
+      let pending = 0;
+      for (let k = j, kr = jr; k <= kEnd; k++, kr += 3, o += 4) {
+        const A = table[o], B = table[o + 1], C2 = table[o + 2];
+        const x0r = ur + Q[kr], x0g = ug + Q[kr + 1], x0b = ub + Q[kr + 2];
+        const x1r = Tr - x0r, x1g = Tg - x0g, x1b = Tb - x0b;
+        const score = (w0 * (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r)
+          + w1 * (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
+          + w2 * (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * table[o + 3];
+        if (score > threshold) { pendingScores[pending] = score; pendingK[pending] = k; pending++; }
+      }
+      if (pending > 0) threshold = keepPending(scratch, pending, i, j);
+    }
+  }
+}
+
+/**
  * The best splits' real-valued endpoints into `scratch.endpoints`, best first; returns how many
  * (at most the scratch's capacity; 0 if no split has a solvable fit, as when all texels are
  * equal). `projections` are the texels' positions along the principal axis; `weights` the
@@ -87,64 +217,16 @@ export function clusterFit(
     for (let c = 0; c < 3; c++) P[3 * (i + 1) + c] = P[3 * i + c] + texels[3 * order[i] + c];
   }
   const w0 = weights[0], w1 = weights[1], w2 = weights[2];
-  const capacity = scratch.scores.length;
-  const scores = scratch.scores, splits = scratch.splits;
+  const scores = scratch.scores, splits = scratch.splits, capacity = scores.length;
   scores.fill(-Infinity);
-  const table = fourColour ? FOUR : THREE;
   const a1 = fourColour ? 2 / 3 : 1 / 2, a2 = fourColour ? 1 / 3 : 1 / 2;
-  const Tr = P[48], Tg = P[49], Tb = P[50];
+  const Q = scratch.scaled;
+  for (let n = 0; n < 51; n++) Q[n] = a2 * P[n];
   // The normal metrics weigh the channels 1, 1, 1 or 1, 1, 0: a product by 1 is exact and a
   // channel of weight 0 adds ±0, so leaving them out gives the same scores to the last bit.
-  const unitWeights = w0 === 1 && w1 === 1 && (w2 === 1 || w2 === 0);
-  const blue = w2 !== 0;
-  /** The lowest score kept, which a split must beat. */
-  let threshold = -Infinity;
-  let o = 0;
-  for (let i = 0; i <= 16; i++) {
-    const ir = 3 * i;
-    for (let j = i; j <= 16; j++) {
-      const jr = 3 * j;
-      // x0 = Σ α x = P[i] + a1·(P[j] − P[i]) + a2·(P[k] − P[j]) = u + a2·P[k], per channel;
-      // x1 = Σ (1 − α) x = Σx − x0.
-      const ur = P[ir] + a1 * (P[jr] - P[ir]) - a2 * P[jr];
-      const ug = P[ir + 1] + a1 * (P[jr + 1] - P[ir + 1]) - a2 * P[jr + 1];
-      const ub = P[ir + 2] + a1 * (P[jr + 2] - P[ir + 2]) - a2 * P[jr + 2];
-      const kEnd = fourColour ? 16 : j;
-      for (let k = j; k <= kEnd; k++, o += 4) {
-        const kr = 3 * k;
-        const A = table[o], B = table[o + 1], C2 = table[o + 2];
-        const x0r = ur + a2 * P[kr], x0g = ug + a2 * P[kr + 1];
-        const x1r = Tr - x0r, x1g = Tg - x0g;
-        // At the least-squares optimum the error is Σx² − e0·x0 − e1·x1: maximise
-        // e0·x0 + e1·x1 = (B·x0² − 2C·x0·x1 + A·x1²) / det.
-        let score: number;
-        if (unitWeights) {
-          score = (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r) + (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g);
-          if (blue) {
-            const x0b = ub + a2 * P[kr + 2], x1b = Tb - x0b;
-            score += B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b;
-          }
-          score *= table[o + 3];
-        } else {
-          const x0b = ub + a2 * P[kr + 2], x1b = Tb - x0b;
-          score = (w0 * (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r)
-            + w1 * (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
-            + w2 * (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * table[o + 3];
-        }
-        if (score > threshold) {
-          let t = capacity - 1;
-          while (t > 0 && scores[t - 1] < score) {
-            scores[t] = scores[t - 1];
-            splits[3 * t] = splits[3 * t - 3]; splits[3 * t + 1] = splits[3 * t - 2]; splits[3 * t + 2] = splits[3 * t - 1];
-            t--;
-          }
-          scores[t] = score;
-          splits[3 * t] = i; splits[3 * t + 1] = j; splits[3 * t + 2] = k;
-          threshold = scores[capacity - 1];
-        }
-      }
-    }
-  }
+  if (w0 === 1 && w1 === 1 && w2 === 1) searchSplitsRGB(scratch, fourColour);
+  else if (w0 === 1 && w1 === 1 && w2 === 0) searchSplitsRG(scratch, fourColour);
+  else searchWeightedSplits(scratch, fourColour, w0, w1, w2);
   const b1 = 1 - a1, b2 = 1 - a2;
   let found = 0;
   const E = scratch.endpoints;
