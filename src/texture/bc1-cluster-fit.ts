@@ -192,7 +192,8 @@ function searchWeightedSplits(scratch: ClusterScratch, fourColour: boolean, w0: 
  * The best splits' real-valued endpoints into `scratch.endpoints`, best first; returns how many
  * (at most the scratch's capacity; 0 if no split has a solvable fit, as when all texels are
  * equal). `projections` are the texels' positions along the principal axis; `weights` the
- * channels' weights.
+ * channels' weights. `sameBlock` skips the sort when the texels and projections are those of the
+ * last call (`high` fits the same order in both modes).
  */
 export function clusterFit(
   texels: Float32Array,
@@ -200,21 +201,25 @@ export function clusterFit(
   weights: Float64Array,
   fourColour: boolean,
   scratch: ClusterScratch,
+  /** The texels and projections of the last call: its order and prefix sums still hold. */
+  sameBlock = false,
 ): number {
-  const order = scratch.order;
-  for (let i = 0; i < 16; i++) order[i] = i;
-  const t = projections;
-  // Insertion sort, largest projection first: the e0 end comes first.
-  for (let i = 1; i < 16; i++) {
-    const v = order[i];
-    let j = i - 1;
-    while (j >= 0 && t[order[j]] < t[v]) { order[j + 1] = order[j]; j--; }
-    order[j + 1] = v;
-  }
   const P = scratch.prefix;
-  for (let c = 0; c < 3; c++) P[c] = 0;
-  for (let i = 0; i < 16; i++) {
-    for (let c = 0; c < 3; c++) P[3 * (i + 1) + c] = P[3 * i + c] + texels[3 * order[i] + c];
+  if (!sameBlock) {
+    const order = scratch.order;
+    for (let i = 0; i < 16; i++) order[i] = i;
+    const t = projections;
+    // Insertion sort, largest projection first: the e0 end comes first.
+    for (let i = 1; i < 16; i++) {
+      const v = order[i];
+      let j = i - 1;
+      while (j >= 0 && t[order[j]] < t[v]) { order[j + 1] = order[j]; j--; }
+      order[j + 1] = v;
+    }
+    for (let c = 0; c < 3; c++) P[c] = 0;
+    for (let i = 0; i < 16; i++) {
+      for (let c = 0; c < 3; c++) P[3 * (i + 1) + c] = P[3 * i + c] + texels[3 * order[i] + c];
+    }
   }
   const w0 = weights[0], w1 = weights[1], w2 = weights[2];
   const scores = scratch.scores, splits = scratch.splits, capacity = scores.length;

@@ -299,11 +299,12 @@ export class BC1BlockEncoder {
     this.leastSquaresFrom(this.bestIndices, texels, true);
     this.fitMode(texels, true, 5);
     this.principalAxisEndpoints(texels, 1 / 16, 8);
-    this.clusterCandidates(texels, true);
+    this.clusterCandidates(texels, true, false);
     if (!this.fourColourOnly) {
+      // The same axis (8 steps), so the same projections and order for the cluster fit.
       this.principalAxisEndpoints(texels, 0, 8);
       this.fitMode(texels, false, 6);
-      this.clusterCandidates(texels, false);
+      this.clusterCandidates(texels, false, true);
     }
     this.searchNeighbours(texels);
     // The chord is not quite the angle: compare with `fast`'s block in exact angles, so that
@@ -473,8 +474,8 @@ export class BC1BlockEncoder {
    * splits with the least RGB error are each quantised, measured and refitted, since the
    * split best in RGB is not always the one best in angle.
    */
-  private clusterCandidates(texels: Float32Array, fourColour: boolean): void {
-    const found = clusterFit(texels, this.projections, this.weights, fourColour, this.scratch);
+  private clusterCandidates(texels: Float32Array, fourColour: boolean, sameBlock: boolean): void {
+    const found = clusterFit(texels, this.projections, this.weights, fourColour, this.scratch, sameBlock);
     const ends = this.scratch.endpoints;
     for (let n = 0; n < found; n++) {
       for (let c = 0; c < 3; c++) { this.e0[c] = ends[6 * n + c]; this.e1[c] = ends[6 * n + 3 + c]; }
