@@ -19,7 +19,7 @@ import { Loupe } from '../ui/loupe';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 import { parseViewQuery } from '../ui/url-state';
 import { renderLegend } from '../ui/workbench-panel';
-import { EncoderClient } from '../workbench/encoder-client';
+import { EncoderClient, helperCount } from '../workbench/encoder-client';
 import { MapSet } from '../workbench/map-set';
 import { bindControls } from './controls';
 import { EditorLoader } from './editor-loader';
@@ -121,7 +121,8 @@ interface FirstMap {
  * travel (the renderer waits for them).
  */
 function openFirstMap(store: Store): FirstMap {
-  const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
+  // The map's Worker and one helper per core (capped), which share out each encode.
+  const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }), { helpers: helperCount(navigator.hardwareConcurrency) });
   let firstFrame: () => void = () => {};
   // The first frame, or a few seconds at the latest: a frame that never comes holds nothing back.
   const drawn = new Promise<void>((resolve) => {

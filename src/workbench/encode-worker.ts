@@ -1,31 +1,22 @@
 /**
- * The encoder's Worker: decodes the map someone brought, encodes and measures one format at a
- * time, and reports progress, so even a 4096×4096 map never blocks the page. Cancelling is
- * terminating this Worker; the page starts a fresh one.
+ * The encoder's Worker (src/workbench/worker-core.ts has its logic): the map's Worker, which
+ * decodes the map someone brought and makes each format from it in bands of rows, or a helper
+ * that encodes the bands it is sent, so even a 4096×4096 map never blocks the page. Cancelling
+ * is terminating the Workers; the page starts fresh ones.
  */
 /// <reference lib="webworker" />
-import { builtInNormals } from '../assets/built-in';
-import { decodeNormalsRGBA8, type NormalField } from '../texture/normal-map';
-import { analyseVariant, normalsFromDDS } from './analyse';
-import type { SourceFile, WorkerReply, WorkerRequest } from './protocol';
+import { createEncoderWorker } from './worker-core';
+import type { WorkerRequest, WorkerSetup } from './protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
 
 /** Largest side accepted from an image file. */
 const MAX_SIDE = 8192;
 
-let source: NormalField | null = null;
-
-function reply(message: WorkerReply, transfer: Transferable[] = []): void {
-  self.postMessage(message, transfer);
-}
-
-async function decode(file: SourceFile): Promise<NormalField> {
-  if (file.kind === 'built-in') return builtInNormals(file.id, file.width);
-  if (file.kind === 'dds') return normalsFromDDS(new Uint8Array(file.bytes));
+async function decodeImage(bytes: ArrayBuffer): Promise<{ width: number; height: number; rgba: Uint8Array }> {
   let bitmap: ImageBitmap;
   try {
-    bitmap = await createImageBitmap(new Blob([file.bytes]), { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+    bitmap = await createImageBitmap(new Blob([bytes]), { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
   } catch {
     throw new Error('This file is not an image the browser can decode (PNG or JPEG expected).');
   }
@@ -39,43 +30,8 @@ async function decode(file: SourceFile): Promise<NormalField> {
   if (!context) throw new Error('This browser cannot read image pixels in a Worker.');
   context.drawImage(bitmap, 0, 0);
   bitmap.close();
-  const rgba = new Uint8Array(context.getImageData(0, 0, width, height).data.buffer);
-  return decodeNormalsRGBA8(rgba, width, height, 'rgb');
+  return { width, height, rgba: new Uint8Array(context.getImageData(0, 0, width, height).data.buffer) };
 }
 
-async function handle(request: WorkerRequest): Promise<void> {
-  try {
-    if (request.type === 'load') {
-      source = await decode(request.source);
-      reply({ type: 'loaded', id: request.id, width: source.width, height: source.height });
-      return;
-    }
-    if (!source) throw new Error('No map is loaded.');
-    let lastReport = 0;
-    const result = analyseVariant(source, request.format, {
-      quality: request.quality,
-      given: request.given ? new Uint8Array(request.given) : undefined,
-      onProgress: (fraction) => {
-        const now = performance.now();
-        if (now - lastReport > 50 || fraction === 1) {
-          lastReport = now;
-          reply({ type: 'progress', id: request.id, fraction });
-        }
-      },
-    });
-    const dds = result.dds.slice().buffer;
-    const errorImage = result.errorImage.buffer as ArrayBuffer;
-    reply(
-      { type: 'variant', id: request.id, format: result.format, dds, stats: result.stats, byTilt: result.byTilt, errorImage, encodeMs: result.encodeMs, quality: result.quality },
-      [dds, errorImage],
-    );
-  } catch (error) {
-    reply({ type: 'failed', id: request.id, message: error instanceof Error ? error.message : String(error) });
-  }
-}
-
-// One request at a time, in the order sent: a load must finish before the analyses after it.
-let queue = Promise.resolve();
-self.onmessage = (event: MessageEvent<WorkerRequest>) => {
-  queue = queue.then(() => handle(event.data));
-};
+const handle = createEncoderWorker({ post: (message, transfer = []) => self.postMessage(message, transfer), decodeImage });
+self.onmessage = (event: MessageEvent<WorkerRequest | WorkerSetup>) => handle(event.data);

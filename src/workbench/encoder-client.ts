@@ -1,12 +1,14 @@
 /**
- * The page's side of the encoder Worker: one request at a time, progress as it comes, and
- * cancel by terminating the Worker (a fresh one starts for the next request). A Worker that
- * dies turns every pending request into an error the page can show.
+ * The page's side of the encoder Workers: the map's Worker, which holds the map and answers
+ * requests one at a time, and its helpers, over which it spreads each encode (a port to each,
+ * see worker-core.ts; the bytes are those of one thread). Progress comes as it goes; cancel
+ * terminates them all (fresh ones start for the next request). A Worker that dies turns every
+ * pending request into an error the page can show.
  */
 import { EncodeCancelled } from '../texture/encode-cancelled';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { VariantResult } from './analyse';
-import type { SourceFile, WorkerReply, WorkerRequest } from './protocol';
+import type { SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
 
 export { EncodeCancelled } from '../texture/encode-cancelled';
 
@@ -19,8 +21,28 @@ export interface WorkerSource {
   file(): Promise<SourceFile>;
 }
 
+/** The most helpers a page starts: past this, bands of a 4096² map get too few to share. */
+export const MAX_HELPERS = 8;
+
+/**
+ * How many helpers to start for `cores` logical processors (navigator.hardwareConcurrency):
+ * one each, at most MAX_HELPERS; none on one core, where the map's Worker encodes alone. The
+ * map's Worker itself only hands out rows and joins the bands, so it needs no core of its own.
+ */
+export function helperCount(cores: number | undefined): number {
+  const n = Math.floor(cores ?? 1);
+  return n >= 2 ? Math.min(MAX_HELPERS, n) : 0;
+}
+
+export interface EncoderClientOptions {
+  /** Helper Workers to spread each encode over (default none: the map's Worker encodes alone). */
+  helpers?: number;
+}
+
 export class EncoderClient {
   private worker: Worker | null = null;
+  private helpers: Worker[] = [];
+  private readonly helperCount: number;
   /**
    * Which source the Worker will hold once it has handled everything sent so far (none after a
    * cancel or a crash). Set when a load is sent, not when it is answered: the Worker handles
@@ -34,7 +56,14 @@ export class EncoderClient {
   /** Bumped by cancel: jobs queued before it do not start. */
   private generation = 0;
 
-  constructor(private readonly createWorker: () => Worker) {}
+  constructor(private readonly createWorker: () => Worker, options: EncoderClientOptions = {}) {
+    this.helperCount = Math.max(0, Math.floor(options.helpers ?? 0));
+  }
+
+  /** The Workers running now: the map's Worker, then its helpers (none before the first request). */
+  get workers(): number {
+    return this.worker ? 1 + this.helpers.length : 0;
+  }
 
   /** Runs `job` after every job queued before it; a cancel in between rejects it unstarted. */
   private exclusive<T>(job: () => Promise<T>): Promise<T> {
@@ -113,6 +142,8 @@ export class EncoderClient {
     this.generation++;
     this.worker?.terminate();
     this.worker = null;
+    for (const helper of this.helpers) helper.terminate();
+    this.helpers = [];
     this.loaded = null;
     for (const pending of this.pending.values()) pending.reject(reason);
     this.pending.clear();
@@ -133,11 +164,24 @@ export class EncoderClient {
       if (reply.type === 'failed') pending.reject(new Error(reply.message));
       else pending.resolve(reply);
     };
-    worker.onerror = (event) => {
+    const died = (event: ErrorEvent) => {
       event.preventDefault();
       this.stop(new Error('The encoder stopped unexpectedly; nothing was lost, and it will restart for the next map.'));
     };
+    worker.onerror = died;
     this.worker = worker;
+    if (this.helperCount > 0) {
+      const ports: MessagePort[] = [];
+      for (let i = 0; i < this.helperCount; i++) {
+        const helper = this.createWorker();
+        helper.onerror = died;
+        const channel = new MessageChannel();
+        helper.postMessage({ type: 'serve', port: channel.port2 } satisfies WorkerSetup, [channel.port2]);
+        ports.push(channel.port1);
+        this.helpers.push(helper);
+      }
+      worker.postMessage({ type: 'helpers', ports } satisfies WorkerSetup, ports);
+    }
     return worker;
   }
 

@@ -1,6 +1,6 @@
-/** Messages between the page and the encoder Worker. Buffers move (transfer), never copy. */
+/** Messages between the page and the encoder Workers. Buffers move (transfer), never copy. */
 import type { BuiltInMapId } from '../assets/manifest';
-import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
+import type { EncodeQuality, NormalFormat, NormalLayout } from '../texture/normal-formats';
 import type { ErrorStats, TiltBand } from '../texture/normal-error';
 
 /**
@@ -11,9 +11,19 @@ export type SourceFile =
   | { kind: 'image' | 'dds'; name: string; bytes: ArrayBuffer }
   | { kind: 'built-in'; id: BuiltInMapId; name: string; width: number; height: number };
 
+/** From the page: each is answered (progress, then one reply with its id). */
 export type WorkerRequest =
   | { type: 'load'; id: number; source: SourceFile }
   | { type: 'analyse'; id: number; format: NormalFormat; quality: EncodeQuality; given?: ArrayBuffer };
+
+/**
+ * From the page, unanswered, first and once per Worker: `helpers` gives the map's Worker a port
+ * to each helper Worker it spreads an encode over; `serve` makes a Worker a helper, with its
+ * port to the map's Worker.
+ */
+export type WorkerSetup =
+  | { type: 'helpers'; ports: MessagePort[] }
+  | { type: 'serve'; port: MessagePort };
 
 export type WorkerReply =
   | { type: 'loaded'; id: number; width: number; height: number }
@@ -30,3 +40,37 @@ export type WorkerReply =
       quality: EncodeQuality | null;
     }
   | { type: 'failed'; id: number; message: string };
+
+/** A band's rows as they travel (see BandRows in analyse.ts). */
+export type BandRowsMessage =
+  | { kind: 'rgba'; layout: 'rgb' | NormalLayout; bytes: ArrayBuffer }
+  | { kind: 'normals'; normals: ArrayBuffer };
+
+/** From the map's Worker to a helper, on its port: one band of one encode (`job`). */
+export interface BandTask {
+  type: 'band';
+  job: number;
+  band: number;
+  width: number;
+  height: number;
+  bandRows: number;
+  format: NormalFormat;
+  quality: EncodeQuality;
+  rows: BandRowsMessage;
+}
+
+/** From a helper, on its port. */
+export type BandReply =
+  | { type: 'band-progress'; job: number; band: number; fraction: number }
+  | {
+      type: 'band-done';
+      job: number;
+      band: number;
+      levels: ArrayBuffer[];
+      next: ArrayBuffer;
+      perTexel: ArrayBuffer;
+      errorImage: ArrayBuffer;
+      tiltSums: number[];
+      tiltCounts: number[];
+    }
+  | { type: 'band-failed'; job: number; band: number; message: string };
