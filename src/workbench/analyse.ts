@@ -188,9 +188,11 @@ export function finishBandAnalysis(
   plan: BandPlan,
   results: readonly BandResult[],
   measures: readonly BandMeasure[],
-  options: { format: NormalFormat; quality: EncodeQuality; encodeMs: number | null },
+  options: { format: NormalFormat; quality: EncodeQuality; encodeMs: number | null; probe?: () => void },
 ): VariantResult {
   const image = finishBands(plan, results, { format: options.format, quality: options.quality });
+  const dds = writeTextureFile(image);
+  options.probe?.(); // the bands' bytes, the levels joined and the file: the peak of the join
   const perTexel = new Float32Array(plan.width * plan.height);
   const picture = new Uint8Array(plan.width * plan.height * 4);
   const sums = TILT_BANDS.map(() => 0), counts = TILT_BANDS.map(() => 0);
@@ -200,9 +202,10 @@ export function finishBandAnalysis(
     picture.set(m.errorImage ?? errorImage(m.perTexel), 4 * offset);
     m.tiltSums.forEach((s, i) => { sums[i] += s; counts[i] += m.tiltCounts[i]; });
   }
+  options.probe?.();
   return {
     format: options.format,
-    dds: writeTextureFile(image),
+    dds,
     stats: statsInPlace(perTexel),
     byTilt: TILT_BANDS.map(([from, to], i) => ({ from, to: Math.min(90, to), texels: counts[i], mean: sums[i] / counts[i] })),
     errorImage: picture,

@@ -25,7 +25,7 @@ export interface WorkerHost {
   post(message: WorkerReply, transfer?: Transferable[]): void;
   /** An image file's pixels, RGBA8 rows top first; throws a message for the user if it cannot. */
   decodeImage(bytes: ArrayBuffer): Promise<{ width: number; height: number; rgba: Uint8Array }>;
-  /** Called where memory peaks (after each band, after the join), for a memory measurement. */
+  /** Called where memory may peak (while a band encodes, as bands arrive, in the join), for scripts/encode-memory.ts. */
   probe?: () => void;
 }
 
@@ -92,6 +92,7 @@ function serve(port: MessagePort, host: WorkerHost): void {
         format: task.format,
         quality: task.quality,
         onProgress: (fraction) => {
+          host.probe?.();
           if (fraction - last >= 0.1) { last = fraction; reply({ type: 'band-progress', job: task.job, band: task.band, fraction }); }
         },
       });
@@ -189,6 +190,7 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
     const keep = (result: BandResult, measure: BandMeasure) => {
       results.push(result);
       measures.push(measure);
+      host.probe?.();
       progress(result.band, 1);
     };
     const started = performance.now();
@@ -197,14 +199,13 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
     } else {
       for (let b = 0; b < plan.bands.length; b++) {
         const [y0, y1] = plan.bands[b];
-        const band = analyseBand(plan, b, rowsOf(map, y0, y1), { format, quality, onProgress: (f) => progress(b, f) });
+        const band = analyseBand(plan, b, rowsOf(map, y0, y1), { format, quality, onProgress: (f) => { host.probe?.(); progress(b, f); } });
         keep(band.result, band.measure);
-        host.probe?.();
       }
     }
     // The wall time of the encode over the pool, each band's measuring included (it overlaps).
     const encodeMs = performance.now() - started;
-    const result = finishBandAnalysis(plan, results, measures, { format, quality, encodeMs });
+    const result = finishBandAnalysis(plan, results, measures, { format, quality, encodeMs, probe: host.probe });
     results.length = 0; measures.length = 0;
     host.probe?.();
     report(1);
