@@ -4,8 +4,8 @@
  * - **the map's Worker** decodes the map someone brought and keeps it as it came (RGBA8, or the
  *   normals of a built-in map or an EAC file), never as float normals of the whole level. It
  *   makes a variant band by band (src/texture/encode-rows.ts): it sends each band's rows to a
- *   helper, or encodes the band itself when it has none, and joins the bands' bytes, error
- *   pictures and errors into the variant (finishBandAnalysis);
+ *   helper, or encodes the band itself when it has none, and folds each band into the variant
+ *   as it arrives (BandJoin: the bytes, the error picture, the errors' sums and largest values);
  * - **a helper** encodes and measures the bands it is sent on its port, one at a time, and
  *   holds nothing between them.
  * The bands' bytes laid end to end are those of one thread, bit for bit, however many helpers
@@ -17,7 +17,8 @@ import { planBands, type BandPlan, type BandResult } from '../texture/encode-row
 import { decodeNormalLevel, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
 import type { NormalField } from '../texture/normal-map';
 import { readTextureFile } from '../texture/texture-file';
-import { analyseBand, analyseVariant, finishBandAnalysis, layoutOfDDSFormat, normalsOfRows, type BandMeasure, type BandRows } from './analyse';
+import { analyseVariant, layoutOfDDSFormat, type VariantResult } from './analyse';
+import { analyseBand, BandJoin, normalsOfRows, type BandMeasure, type BandRows } from './bands';
 import type { BandReply, BandRowsMessage, BandTask, SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
 
 /** What the Worker global gives the logic. */
@@ -179,7 +180,7 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
     }
     const { format, quality } = request;
     const plan = planFor(map.width, map.height, Math.max(1, helpers.count));
-    const results: BandResult[] = [], measures: BandMeasure[] = [];
+    const join = new BandJoin(plan, { format, quality });
     const done = new Float64Array(plan.bands.length);
     const progress = (band: number, fraction: number) => {
       done[band] = fraction;
@@ -188,8 +189,7 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
       report(Math.min(0.999, rows / plan.height)); // 1 once the variant is joined
     };
     const keep = (result: BandResult, measure: BandMeasure) => {
-      results.push(result);
-      measures.push(measure);
+      join.add(result, measure);
       host.probe?.();
       progress(result.band, 1);
     };
@@ -204,15 +204,13 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
       }
     }
     // The wall time of the encode over the pool, each band's measuring included (it overlaps).
-    const encodeMs = performance.now() - started;
-    const result = finishBandAnalysis(plan, results, measures, { format, quality, encodeMs, probe: host.probe });
-    results.length = 0; measures.length = 0;
+    const result = join.finish(performance.now() - started, host.probe);
     host.probe?.();
     report(1);
     send(request.id, result);
   }
 
-  function send(id: number, result: ReturnType<typeof analyseVariant>): void {
+  function send(id: number, result: VariantResult): void {
     const dds = result.dds.byteOffset === 0 && result.dds.byteLength === result.dds.buffer.byteLength ? result.dds.buffer as ArrayBuffer : result.dds.slice().buffer;
     const errorImage = result.errorImage.buffer as ArrayBuffer;
     host.post(

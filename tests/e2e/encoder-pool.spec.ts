@@ -33,7 +33,7 @@ test.describe('the encoder’s pool of Workers', () => {
       const one = analyseVariant(source, format, { quality: 'high' });
       expect(Buffer.from(made.dds).equals(Buffer.from(one.dds)), `${format}: the DDS file`).toBe(true);
       expect(Buffer.from(made.picture).equals(Buffer.from(one.errorImage)), `${format}: the error picture`).toBe(true);
-      expect(made.mean).toBe(one.stats.mean);
+      expect(made.mean).toBeCloseTo(one.stats.mean, 9); // summed by band, then added
     }
   });
 

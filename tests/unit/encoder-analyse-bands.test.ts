@@ -2,7 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { encodeBand, planBands } from '../../src/texture/encode-rows';
 import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normal-map';
-import { analyseVariant, bandNormals, finishBandAnalysis, measureBand } from '../../src/workbench/analyse';
+import { analyseVariant } from '../../src/workbench/analyse';
+import { bandNormals, finishBandAnalysis, measureBand } from '../../src/workbench/bands';
 
 describe('the workbench analysis in bands of RGBA8 rows, as a Worker pool would run it', () => {
   it('gives analyseVariant’s file, error picture and statistics', () => {
@@ -24,7 +25,10 @@ describe('the workbench analysis in bands of RGBA8 rows, as a Worker pool would 
       const banded = finishBandAnalysis(plan, results, measures, { format, quality: 'fast', encodeMs: null });
       expect(Buffer.from(banded.dds).equals(Buffer.from(whole.dds)), format).toBe(true);
       expect(Buffer.from(banded.errorImage).equals(Buffer.from(whole.errorImage))).toBe(true);
-      expect(banded.stats).toEqual(whole.stats);
+      // Sums by band, then added: the mean and RMS to within rounding; the order statistics exact.
+      expect({ ...banded.stats, mean: 0, rms: 0 }).toEqual({ ...whole.stats, mean: 0, rms: 0 });
+      expect(banded.stats.mean).toBeCloseTo(whole.stats.mean, 9);
+      expect(banded.stats.rms).toBeCloseTo(whole.stats.rms, 9);
       banded.byTilt.forEach((t, i) => {
         expect(t.texels).toBe(whole.byTilt[i].texels);
         if (t.texels > 0) expect(t.mean).toBeCloseTo(whole.byTilt[i].mean, 9);

@@ -6,7 +6,8 @@ import { writeDDS } from '../../src/texture/dds';
 import { statsOf } from '../../src/texture/normal-error';
 import { encodeNormalMap, type EncodeQuality, type NormalFormat } from '../../src/texture/normal-formats';
 import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normal-map';
-import { analyseVariant, normalsFromDDS, statsInPlace, type VariantResult } from '../../src/workbench/analyse';
+import { analyseVariant, normalsFromDDS, type VariantResult } from '../../src/workbench/analyse';
+import { ErrorTally } from '../../src/workbench/bands';
 import { EncodeCancelled, EncoderClient, helperCount, type WorkerSource } from '../../src/workbench/encoder-client';
 import type { SourceFile, WorkerRequest, WorkerSetup } from '../../src/workbench/protocol';
 import { planFor } from '../../src/workbench/worker-core';
@@ -34,7 +35,10 @@ const oneThread = (normals: ReturnType<typeof decodeNormalsRGBA8>, format: Norma
 function expectSameVariant(pooled: VariantResult, single: VariantResult, what: string): void {
   expect(Buffer.from(pooled.dds).equals(Buffer.from(single.dds)), `${what}: the file`).toBe(true);
   expect(Buffer.from(pooled.errorImage).equals(Buffer.from(single.errorImage)), `${what}: the error picture`).toBe(true);
-  expect(pooled.stats, what).toEqual(single.stats);
+  // Sums by band, then added: the mean and RMS to within rounding; the order statistics exact.
+  expect({ ...pooled.stats, mean: 0, rms: 0 }, what).toEqual({ ...single.stats, mean: 0, rms: 0 });
+  expect(pooled.stats.mean).toBeCloseTo(single.stats.mean, 9);
+  expect(pooled.stats.rms).toBeCloseTo(single.stats.rms, 9);
   pooled.byTilt.forEach((t, i) => {
     expect(t.texels).toBe(single.byTilt[i].texels);
     if (t.texels > 0) expect(t.mean).toBeCloseTo(single.byTilt[i].mean, 9); // summed by band, then added
@@ -147,15 +151,31 @@ describe('the client starts the helpers with the map’s Worker', () => {
   });
 });
 
-describe('statsInPlace', () => {
-  it('gives statsOf’s numbers, NaN and ties included', () => {
+describe('ErrorTally', () => {
+  it('gives statsOf’s numbers from bands in any order, holding about 2 % of the values: ties, NaN and one band included', () => {
     let seed = 7;
     const random = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
-    for (const n of [1, 2, 99, 100, 101, 1000, 4097]) {
+    for (const [n, bands] of [[1, 1], [2, 2], [99, 3], [100, 1], [101, 4], [1000, 7], [40_000, 13]] as const) {
       const values = Float32Array.from({ length: n }, () => Math.round(random() * 50) / 4);
       if (n > 100) values[3] = NaN;
       const expected = statsOf(values);
-      expect(statsInPlace(Float32Array.from(values)), `${n} values`).toEqual(expected);
+      const tally = new ErrorTally(n, bands);
+      const cuts = Array.from({ length: bands + 1 }, (_, b) => Math.round((b * n) / bands));
+      for (let b = bands - 1; b >= 0; b--) tally.add(b, values.subarray(cuts[b], cuts[b + 1]));
+      const stats = tally.stats();
+      expect({ ...stats, mean: 0, rms: 0 }, `${n} values`).toEqual({ ...expected, mean: 0, rms: 0 });
+      if (Number.isNaN(expected.mean)) expect(stats.mean).toBeNaN();
+      else expect(stats.mean).toBeCloseTo(expected.mean, 9);
     }
+  });
+
+  it('the 99th percentile of texels that all err alike, and of one texel', () => {
+    const tally = new ErrorTally(500, 2);
+    tally.add(0, new Float32Array(250).fill(1.5));
+    tally.add(1, new Float32Array(250).fill(1.5));
+    expect(tally.stats().p99).toBe(1.5);
+    const one = new ErrorTally(1, 1);
+    one.add(0, Float32Array.of(4));
+    expect(one.stats()).toEqual({ mean: 4, rms: 4, p99: 4, max: 4, texels: 1 });
   });
 });
