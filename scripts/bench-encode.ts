@@ -8,10 +8,13 @@
  * Error: angular error in degrees of level 0 against the float source normals (the shader's
  * decode: ×2−1 and normalise, or z rebuilt). Speed: MPix per CPU-second of one encode of level
  * 0 (process.cpuUsage; for ImageMagick its process's user + system time, start-up included),
- * so that other load on the machine does not count; median of RUNS (default 3) after one
- * warm-up, with min–max. Every target of the encoder issue is checked per map. Also: the
- * encode over worker_threads against one thread (wall time, bytes compared), and the memory
- * of a 4096² encode streamed in bands against one made from whole-level float normals.
+ * so that other load on the machine counts less; RUNS (default 3) after one warm-up. For DXT1,
+ * ours and libsquish run in rounds, one run of each per round, and a speed ratio is the median
+ * of the rounds' ratios. Every target of the encoder issue is checked per map. Also: the CLI's
+ * encode over worker_threads against one thread (wall time, bytes compared, and a control of
+ * plain arithmetic that shows how much of the other cores the machine's load left), and the
+ * page's encode of a 4096² map with its own Worker code (scripts/encode-memory.ts): each
+ * Worker's peak memory, against the page's way before the pool, and its helpers' speed-up.
  * Writes bench/encode-results.json; `npx tsx scripts/encode-readme.ts` puts its tables in the
  * README.
  *   RUNS=3 SIZE=256 npm run bench:encode        SKIP_MEMORY=1 SKIP_THREADS=1 to leave those out
@@ -21,15 +24,16 @@ import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { availableParallelism, cpus, loadavg, tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
+import { Worker } from 'node:worker_threads';
 import { fileURLToPath } from 'node:url';
 import { PNG } from 'pngjs';
 import { testMap, type TestMapName } from '../src/assets/test-maps';
 import { readDDS } from '../src/texture/dds';
-import { encodeBands, type NormalRows } from '../src/texture/encode-rows';
 import { compareNormals, type ErrorStats } from '../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
 import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normal-map';
 import { EncodePool, encodeOnThreads } from './encode-pool';
+import { measurePageMemory, type PageMemoryResult } from './encode-memory';
 import { loadRealMaps, REAL_MAP_PACKAGE, REAL_MAPS } from './encode-real-maps';
 
 const RUNS = Number(process.env.RUNS ?? 3);
@@ -70,6 +74,25 @@ function time(encode: () => Uint8Array, texels: number, runs = RUNS, child = fal
   }
   return { data, mpix };
 }
+
+/**
+ * Times the encoders in RUNS rounds after one warm-up each (whose result is measured), one run
+ * of every encoder per round, in order: run r of each is comparable with run r of the others.
+ */
+function rounds(encoders: Array<[string, () => Uint8Array]>, texels: number): Array<[string, { data: Uint8Array; mpix: number[] }]> {
+  const results = encoders.map(([name, encode]) => [name, { data: encode(), mpix: [] as number[] }] as [string, { data: Uint8Array; mpix: number[] }]);
+  for (let r = 0; r < RUNS; r++) {
+    encoders.forEach(([, encode], e) => {
+      const before = cpuSeconds().self;
+      encode();
+      results[e][1].mpix.push(texels / ((cpuSeconds().self - before) * 1e6));
+    });
+  }
+  return results;
+}
+
+/** The median over rounds of one encoder's speed over another's (run r against run r). */
+const ratio = (ours: number[], theirs: number[]) => median(ours.map((x, r) => x / theirs[r]));
 
 const require = createRequire(import.meta.url);
 const dxt = require('dxt-js') as {
@@ -123,20 +146,27 @@ for (const { name, kind, field } of maps) {
   const measure = (encoder: string, format: NormalFormat, result: { data: Uint8Array; mpix: number[] }) => {
     rows.push({ map: name, kind, encoder, format, mpix: result.mpix, stats: compareNormals(field, decodeNormalLevel(result.data, size, size, format)).stats });
   };
-  const formats: NormalFormat[] = kind === 'real' ? ['bc1', 'bc1-xy'] : ['bc1', 'bc1-xy', 'bc3n', 'bc5', 'rgba8'];
-  for (const format of formats) {
-    for (const quality of format === 'rgba8' ? (['high'] as const) : (['fast', 'high'] as const)) {
-      measure(`ours ${quality}`, format, time(() => encodeNormalLevel(field, format, quality), texels));
-    }
-    if (format === 'bc1' || format === 'bc1-xy') {
-      // The worst-texel trade, timed once: its speed is `high`'s.
-      measure('ours high --metric worst', format, time(() => encodeNormalLevel(field, format, 'high', undefined, 'worst'), texels, 1));
-    }
-  }
+  // DXT1, plain and Z-stripped: ours and libsquish timed in rounds, one run of each per round,
+  // so that the ratios the targets ask for compare runs made under the same load.
   for (const format of ['bc1', 'bc1-xy'] as const) {
     const rgba = encodeNormalsRGBA8(field, { zeroBlue: format === 'bc1-xy' });
-    for (const fit of ['range', 'cluster'] as const) measure(`libsquish ${fit} fit`, format, time(() => libsquish(rgba, size, fit), texels));
+    const encoders: Array<[string, () => Uint8Array]> = [
+      ['ours fast', () => encodeNormalLevel(field, format, 'fast')],
+      ['ours high', () => encodeNormalLevel(field, format, 'high')],
+      ['libsquish range fit', () => libsquish(rgba, size, 'range')],
+      ['libsquish cluster fit', () => libsquish(rgba, size, 'cluster')],
+    ];
+    for (const [encoder, result] of rounds(encoders, texels)) measure(encoder, format, result);
+    // The worst-texel trade, timed once: its speed is `high`'s.
+    measure('ours high --metric worst', format, time(() => encodeNormalLevel(field, format, 'high', undefined, 'worst'), texels, 1));
     if (magick) measure('ImageMagick cluster fit', format, imageMagick(rgba, size, dir));
+  }
+  if (kind === 'synthetic') {
+    for (const format of ['bc3n', 'bc5', 'rgba8'] as const) {
+      for (const quality of format === 'rgba8' ? (['high'] as const) : (['fast', 'high'] as const)) {
+        measure(`ours ${quality}`, format, time(() => encodeNormalLevel(field, format, quality), texels));
+      }
+    }
   }
 }
 
@@ -161,8 +191,8 @@ for (const { name } of maps) {
       ...(im ? [{ target: 'high mean ≤ ImageMagick', value: pct(high.stats.mean, im.stats.mean), met: high.stats.mean <= im.stats.mean }] : []),
       { target: 'high max ≤ libsquish cluster fit max', value: `${high.stats.max.toFixed(1)}° / ${cluster.stats.max.toFixed(1)}°`, met: high.stats.max <= cluster.stats.max },
       { target: 'fast mean < libsquish range fit', value: pct(fast.stats.mean, range.stats.mean), met: fast.stats.mean < range.stats.mean },
-      { target: 'fast ≥ 1.5 × range fit speed', value: `${(median(fast.mpix) / median(range.mpix)).toFixed(2)}×`, met: median(fast.mpix) >= 1.5 * median(range.mpix) },
-      { target: 'high ≥ 1 × cluster fit speed', value: `${(median(high.mpix) / median(cluster.mpix)).toFixed(2)}×`, met: median(high.mpix) >= median(cluster.mpix) },
+      { target: 'fast ≥ 1.5 × range fit speed', value: `${ratio(fast.mpix, range.mpix).toFixed(2)}×`, met: ratio(fast.mpix, range.mpix) >= 1.5 },
+      { target: 'high ≥ 1 × cluster fit speed', value: `${ratio(high.mpix, cluster.mpix).toFixed(2)}×`, met: ratio(high.mpix, cluster.mpix) >= 1 },
     ];
     targets.push({ map: name, format, highMean: high.stats.mean, checks });
   }
@@ -180,7 +210,12 @@ function tiled(side: number): { rgba: Uint8Array; name: string } {
   return { rgba, name: tile.name };
 }
 
-/** worker_threads against one thread, wall time (thread start-up included), bytes compared. */
+/**
+ * worker_threads against one thread, wall time, bytes compared: the CLI's pool (encode-pool.ts),
+ * cold (thread start-up included) once, then started threads against one thread in RUNS
+ * alternations; and, as a control, the same split of plain arithmetic, which shows how much of
+ * a second core the machine's other work left free while measured.
+ */
 let threads: Record<string, unknown> | null = null;
 if (!process.env.SKIP_THREADS) {
   const side = 1024;
@@ -189,43 +224,50 @@ if (!process.env.SKIP_THREADS) {
   const count = Math.min(16, availableParallelism());
   log(`threads: ${name} tiled to ${side}², DXT1 high with mips, 1 thread against ${count} …`);
   let started = performance.now();
-  const one = encodeNormalMap(field, { format: 'bc1', quality: 'high' });
-  const oneSeconds = (performance.now() - started) / 1000;
-  started = performance.now();
   const many = await encodeOnThreads(field, { format: 'bc1', quality: 'high', threads: count });
-  const manySeconds = (performance.now() - started) / 1000;
-  // Again on threads already started, as a second encode in one process would run.
+  const coldSeconds = (performance.now() - started) / 1000;
   const pool = new EncodePool(count);
   await encodeOnThreads(decodeNormalsRGBA8(rgba.subarray(0, 4 * side * 64), side, 64, 'rgb'), { format: 'bc1', quality: 'fast', pool });
-  started = performance.now();
-  const warm = await encodeOnThreads(field, { format: 'bc1', quality: 'high', pool });
-  const warmSeconds = (performance.now() - started) / 1000;
+  const one: number[] = [], warm: number[] = [];
+  const oneImage = encodeNormalMap(field, { format: 'bc1', quality: 'high' });
+  const images = [many];
+  for (let r = 0; r < Math.max(1, RUNS); r++) {
+    started = performance.now();
+    encodeNormalMap(field, { format: 'bc1', quality: 'high' });
+    one.push((performance.now() - started) / 1000);
+    started = performance.now();
+    images.push(await encodeOnThreads(field, { format: 'bc1', quality: 'high', pool }));
+    warm.push((performance.now() - started) / 1000);
+  }
   await pool.close();
-  const identical = [many, warm].every((image) => one.levels.every((l, k) => Buffer.from(l.data).equals(Buffer.from(image.levels[k].data))));
-  threads = { map: `${name}, tiled`, size: side, format: 'bc1', quality: 'high', threads: count, oneThreadSeconds: oneSeconds, poolSeconds: manySeconds, speedUp: oneSeconds / manySeconds, warmPoolSeconds: warmSeconds, warmSpeedUp: oneSeconds / warmSeconds, identical, loadAverage: loadavg()[0] };
+  const identical = images.every((image) => oneImage.levels.every((l, k) => Buffer.from(l.data).equals(Buffer.from(image.levels[k].data))));
+  const control = await parallelControl(count);
+  threads = { map: `${name}, tiled`, size: side, format: 'bc1', quality: 'high', threads: count, oneThreadSeconds: one, coldPoolSeconds: coldSeconds, warmPoolSeconds: warm, warmSpeedUp: median(one) / median(warm), controlSpeedUp: control, identical, loadAverage: loadavg()[0] };
 }
 
-/** A 4096² map (a real map tiled 8 × 8, or the noise map): peak memory of the two ways. */
-let memory: Record<string, unknown> | null = null;
-if (!process.env.SKIP_MEMORY) {
-  const side = 4096;
-  const { rgba } = tiled(side);
-  const rows: NormalRows = { width: side, height: side, read: (first, end) => decodeNormalsRGBA8(rgba.subarray(4 * side * first, 4 * side * end), side, end - first, 'rgb').normals };
-  const sample = () => { const m = process.memoryUsage(); return m.arrayBuffers + m.heapUsed; };
-  const peakOf = (run: (probe: () => void) => unknown) => {
-    (globalThis as { gc?: () => void }).gc?.();
-    const base = sample();
-    let peak = base;
-    const probe = () => { peak = Math.max(peak, sample()); };
-    run(probe);
-    probe();
-    return (peak - base) / 2 ** 20;
+/** Plain arithmetic on 1 thread, then split over `count`: the wall-time ratio, median of RUNS. */
+async function parallelControl(count: number): Promise<number> {
+  const source = `const { parentPort } = require('node:worker_threads'); parentPort.on('message', (n) => { let s = 0; for (let i = 0; i < n; i++) s += Math.sqrt(i); parentPort.postMessage(s); });`;
+  const workers = Array.from({ length: count }, () => new Worker(source, { eval: true }));
+  const run = async (threads: number) => {
+    const t = performance.now();
+    await Promise.all(workers.slice(0, threads).map((w) => new Promise((resolve) => { w.once('message', resolve); w.postMessage(3e8 / threads); })));
+    return performance.now() - t;
   };
-  log('memory: a 4096² map, DXT1 fast with mips, streamed in bands and from whole-level floats …');
-  let bytesOut = 0;
-  const streamed = peakOf((probe) => { bytesOut = encodeBands(rows, { format: 'bc1', quality: 'fast', onProgress: probe }).levels.reduce((s, l) => s + l.data.length, 0); });
-  const whole = peakOf((probe) => encodeNormalMap(decodeNormalsRGBA8(rgba, side, side, 'rgb'), { format: 'bc1', quality: 'fast', onProgress: probe }));
-  memory = { side, inputMB: rgba.byteLength / 2 ** 20, outputMB: bytesOut / 2 ** 20, streamedPeakMB: streamed, wholeLevelPeakMB: whole, note: 'growth of ArrayBuffers + JS heap over the input already held, sampled at every progress report (about every 8 block rows)' };
+  const ratios: number[] = [];
+  for (let r = 0; r < RUNS; r++) ratios.push((await run(1)) / (await run(count)));
+  await Promise.all(workers.map((w) => w.terminate()));
+  return median(ratios);
+}
+
+/**
+ * The page's encode of a 4096² map (scripts/encode-memory.ts: its own Worker code on
+ * worker_threads): each Worker's peak memory against the page's way before the pool, and the
+ * wall time with one helper per core against none.
+ */
+let memory: PageMemoryResult | null = null;
+if (!process.env.SKIP_MEMORY) {
+  memory = await measurePageMemory({ side: 4096, quality: 'fast', runs: RUNS, log });
 }
 
 const result = {

@@ -5,6 +5,8 @@
  * or as allocated; or, as `whole`, the page's way before the pool: the whole level as float
  * normals and analyseVariant on it.
  */
+import { setFlagsFromString } from 'node:v8';
+import { runInNewContext } from 'node:vm';
 import { parentPort, workerData } from 'node:worker_threads';
 import { PNG } from 'pngjs';
 import { decodeNormalsRGBA8 } from '../src/texture/normal-map';
@@ -14,13 +16,16 @@ import type { WorkerRequest, WorkerSetup } from '../src/workbench/protocol';
 
 if (!parentPort) throw new Error('encode-memory-worker runs as a worker thread.');
 const port = parentPort;
-const gc = (globalThis as { gc?: () => void }).gc;
+// A full collection on demand, without --expose-gc on the command line: the flag set now, and a
+// fresh context made after it has `gc`.
+setFlagsFromString('--expose-gc');
+const gc = (globalThis as { gc?: () => void }).gc ?? (runInNewContext('gc') as () => void);
 const sample = () => { const m = process.memoryUsage(); return m.heapUsed + m.arrayBuffers; };
 let peak = 0;
 const { mode, probing } = workerData as { mode: 'page' | 'whole'; probing: 'live' | 'allocated' | 'none' };
 /** `live` collects before each sample (what is held), `allocated` does not (garbage included). */
 const probe = probing === 'none' ? undefined : () => {
-  if (probing === 'live') gc?.();
+  if (probing === 'live') gc();
   const now = sample();
   if (now > peak) peak = now;
 };
@@ -44,9 +49,9 @@ const handle = mode === 'whole' ? null : createEncoderWorker({
 port.on('message', (message: WorkerRequest | WorkerSetup | MemoryQuery | WholeRequest) => {
   if (message.type === 'memory') {
     // Collect first (twice, a task apart), so that "now" is what is held, not what awaits collection.
-    gc?.();
+    gc();
     setTimeout(() => {
-      gc?.();
+      gc();
       const now = sample();
       port.postMessage({ type: 'memory', now, peak: Math.max(peak, now) });
       if (message.reset) peak = now;

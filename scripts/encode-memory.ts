@@ -1,5 +1,5 @@
 /**
- * `npx tsx --expose-gc scripts/encode-memory.ts`: the workbench's encode of a large map with the
+ * `npx tsx scripts/encode-memory.ts`: the workbench's encode of a large map with the
  * page's own code (EncoderClient, worker-core.ts) on worker_threads in place of Workers: how
  * much memory each Worker holds at most, against the page's way before the pool (the whole
  * level as float normals, analyseVariant), and the wall time with and without helpers.
@@ -9,7 +9,7 @@
  * block rows of a band, as bands arrive, in the join): allocated, so garbage not yet collected
  * counts too. A browser's Worker holds the same arrays (performance.measureUserAgentSpecificMemory
  * is not available headless).
- *   SIDE=4096 HELPERS=2 FORMAT=bc1 QUALITY=fast npx tsx --expose-gc scripts/encode-memory.ts
+ *   SIDE=4096 HELPERS=2 QUALITY=fast RUNS=3 npx tsx scripts/encode-memory.ts
  */
 import { availableParallelism, loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
@@ -192,5 +192,4 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
     log: console.log,
   });
   console.log(JSON.stringify(result, null, 1));
-  if (!(globalThis as { gc?: unknown }).gc) console.log('(run with --expose-gc for what is held after a collection)');
 }
