@@ -24,7 +24,6 @@ import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { availableParallelism, cpus, loadavg, tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
-import { Worker } from 'node:worker_threads';
 import { fileURLToPath } from 'node:url';
 import { PNG } from 'pngjs';
 import { testMap, type TestMapName } from '../src/assets/test-maps';
@@ -33,7 +32,7 @@ import { compareNormals, type ErrorStats } from '../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
 import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normal-map';
 import { EncodePool, encodeOnThreads } from './encode-pool';
-import { measurePageMemory, type PageMemoryResult } from './encode-memory';
+import { measurePageMemory, parallelControl, type PageMemoryResult } from './encode-memory';
 import { loadRealMaps, REAL_MAP_PACKAGE, REAL_MAPS } from './encode-real-maps';
 
 const RUNS = Number(process.env.RUNS ?? 3);
@@ -241,23 +240,8 @@ if (!process.env.SKIP_THREADS) {
   }
   await pool.close();
   const identical = images.every((image) => oneImage.levels.every((l, k) => Buffer.from(l.data).equals(Buffer.from(image.levels[k].data))));
-  const control = await parallelControl(count);
+  const control = median(await parallelControl(count, Math.max(1, RUNS)));
   threads = { map: `${name}, tiled`, size: side, format: 'bc1', quality: 'high', threads: count, oneThreadSeconds: one, coldPoolSeconds: coldSeconds, warmPoolSeconds: warm, warmSpeedUp: median(one) / median(warm), controlSpeedUp: control, identical, loadAverage: loadavg()[0] };
-}
-
-/** Plain arithmetic on 1 thread, then split over `count`: the wall-time ratio, median of RUNS. */
-async function parallelControl(count: number): Promise<number> {
-  const source = `const { parentPort } = require('node:worker_threads'); parentPort.on('message', (n) => { let s = 0; for (let i = 0; i < n; i++) s += Math.sqrt(i); parentPort.postMessage(s); });`;
-  const workers = Array.from({ length: count }, () => new Worker(source, { eval: true }));
-  const run = async (threads: number) => {
-    const t = performance.now();
-    await Promise.all(workers.slice(0, threads).map((w) => new Promise((resolve) => { w.once('message', resolve); w.postMessage(3e8 / threads); })));
-    return performance.now() - t;
-  };
-  const ratios: number[] = [];
-  for (let r = 0; r < RUNS; r++) ratios.push((await run(1)) / (await run(count)));
-  await Promise.all(workers.map((w) => w.terminate()));
-  return median(ratios);
 }
 
 /**

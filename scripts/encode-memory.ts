@@ -102,14 +102,36 @@ export interface PageMemoryResult {
   /** After a full collection at every sample (what is held), and as allocated (garbage not yet collected included). */
   liveMB: MemoryPeaks;
   allocatedMB: MemoryPeaks;
-  /** Wall seconds of the encode (map loaded, threads started), median of the runs, alternating. */
+  /** Wall seconds of the encode (map loaded, threads started), each run, alternating. */
   seconds: { pool: number[]; oneWorker: number[]; wholeLevel: number[] };
+  /** One Worker's time over the pool's, per run, and the control's ratio measured beside it. */
+  speedUps: number[];
+  controls: number[];
   speedUp: number;
   loadAverage: number[];
   how: string;
 }
 
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+/**
+ * A control for any speed-up on this machine: plain arithmetic on one worker_thread, then split
+ * over `count`, wall-time ratio. It shows how much of the other cores the machine's other work
+ * leaves free at that moment (2.0 on an idle 2-core machine).
+ */
+export async function parallelControl(count: number, runs = 1): Promise<number[]> {
+  const source = `const { parentPort } = require('node:worker_threads'); parentPort.on('message', (n) => { let s = 0; for (let i = 0; i < n; i++) s += Math.sqrt(i); parentPort.postMessage(s); });`;
+  const workers = Array.from({ length: count }, () => new Worker(source, { eval: true }));
+  const run = async (threads: number) => {
+    const t = performance.now();
+    await Promise.all(workers.slice(0, threads).map((w) => new Promise((resolve) => { w.once('message', resolve); w.postMessage(3e8 / threads); })));
+    return performance.now() - t;
+  };
+  const ratios: number[] = [];
+  for (let r = 0; r < runs; r++) ratios.push((await run(1)) / (await run(count)));
+  await Promise.all(workers.map((w) => w.terminate()));
+  return ratios;
+}
 
 /** Encodes the map with `helpers` helpers; returns what each thread held and its time. */
 async function pooled(file: SourceFile, helpers: number, quality: 'fast' | 'high', probing: Probing) {
@@ -159,13 +181,16 @@ export async function measurePageMemory(options: { side?: number; helpers?: numb
   const live = await peaks('live');
   const allocated = await peaks('allocated');
   const seconds = { pool: [] as number[], oneWorker: [] as number[], wholeLevel: [] as number[] };
+  const controls: number[] = [];
   for (let r = 0; r < runs; r++) {
-    log(`time ${r + 1}/${runs}: ${helpers} helpers, none, the whole level …`);
+    log(`time ${r + 1}/${runs}: ${helpers} helpers, none, the whole level, the control …`);
     seconds.pool.push((await pooled(file, helpers, quality, 'none')).seconds);
     seconds.oneWorker.push((await pooled(file, 0, quality, 'none')).seconds);
     seconds.wholeLevel.push((await wholeLevel(rgba, side, quality, 'none')).seconds);
+    controls.push(...(await parallelControl(Math.max(1, helpers))));
     loads.push(loadavg()[0]);
   }
+  const speedUps = seconds.oneWorker.map((s, r) => s / seconds.pool[r]);
   return {
     map: `${name}, tiled`,
     side,
@@ -177,7 +202,9 @@ export async function measurePageMemory(options: { side?: number; helpers?: numb
     liveMB: live.peaks,
     allocatedMB: allocated.peaks,
     seconds,
-    speedUp: median(seconds.oneWorker) / median(seconds.pool),
+    speedUps,
+    controls,
+    speedUp: median(speedUps),
     loadAverage: loads,
     how: 'process.memoryUsage() heapUsed + arrayBuffers of each worker_thread running the page’s Worker code, sampled at every message and while bands encode, arrive and join; live: after a full collection at each sample',
   };

@@ -74,7 +74,8 @@ if (results.threads) {
 if (results.memory) {
   const m = results.memory;
   const range = (xs: number[]) => `${Math.min(...xs).toFixed(0)}–${Math.max(...xs).toFixed(0)}`;
-  lines.push('', `The page: ${m.map} at ${m.side}², DXT1 \`${m.quality}\` with mips, made and measured by the page's own Worker code (\`scripts/encode-memory.ts\`, on worker_threads): ${f2(median(m.seconds.pool))} s with ${m.helpers} helpers against ${f2(median(m.seconds.oneWorker))} s with the map's Worker alone (${f2(m.speedUp)}×; the way before the pool, ${f2(median(m.seconds.wholeLevel))} s), medians of ${m.seconds.pool.length}.`);
+  const runs = m.speedUps.map((x, r) => `${f2(x)}× (${f2(m.controls[r])}×)`).join(', ');
+  lines.push('', `The page: ${m.map} at ${m.side}², DXT1 \`${m.quality}\` with mips, made and measured by the page's own Worker code (\`scripts/encode-memory.ts\`, on worker_threads): ${f2(median(m.seconds.pool))} s with ${m.helpers} helpers against ${f2(median(m.seconds.oneWorker))} s with the map's Worker alone (the way before the pool: ${f2(median(m.seconds.wholeLevel))} s), medians of ${m.seconds.pool.length} alternations. The speed-up of each alternation, with the control measured right after it in brackets: ${runs}; load average ${m.loadAverage.map((l) => l.toFixed(1)).join(', ')} along the way.`);
   lines.push('', `Memory of that encode, each Worker's peak (JS heap in use and ArrayBuffers, after a full collection at every sample; as allocated, garbage not yet collected included, in brackets). Input ${m.inputMB.toFixed(0)} MB of RGBA8; output ${m.outputMB.dds.toFixed(1)} MB of DXT1 and a ${m.outputMB.errorPicture.toFixed(0)} MB error picture.`, '');
   lines.push('| Worker | peak MB |');
   lines.push('|---|---:|');
