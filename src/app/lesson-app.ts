@@ -25,7 +25,7 @@ import { formatLabel, onSide } from '../ui/messages';
 import { translateDom } from '../ui/translate-dom';
 import { openedBy, parseViewQuery } from '../ui/url-state';
 import { renderLegend } from '../ui/workbench-panel';
-import { EncoderClient } from '../workbench/encoder-client';
+import { EncoderClient, helperCount } from '../workbench/encoder-client';
 import { MapSet } from '../workbench/map-set';
 import { bindControls } from './controls';
 import { EditorLoader } from './editor-loader';
@@ -179,7 +179,8 @@ interface FirstMap {
  * has its text, while the textures travel (the renderer waits for them).
  */
 function openFirstMap(store: Store): FirstMap {
-  const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }));
+  // The map's Worker and one helper per core (capped), which share out each encode.
+  const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }), { helpers: helperCount(navigator.hardwareConcurrency) });
   let firstFrame: () => void = () => {};
   // The first frame, or a few seconds at the latest: a frame that never comes holds nothing back.
   const drawn = new Promise<void>((resolve) => {
