@@ -190,6 +190,7 @@ test.describe('what accuracy costs in time', () => {
 
     // Each point by keyboard: focus marks its row, writes it out under the plot, and its name carries the row's figures.
     const first = page.locator('#cost-plot [data-id="no-normalize"]');
+    await page.mouse.move(0, 0); // the pointer may rest where a point was drawn: hovering marks a row too
     await first.focus();
     await expect(page.locator('#cost-table tr[data-variant="no-normalize"]')).toHaveClass(/cost-current/);
     const row = await page.locator('#cost-table tr[data-variant="no-normalize"] > *').allTextContents();
