@@ -13,6 +13,8 @@ import { loadLanguage, loadTexts } from '../i18n/table';
 import { DEFAULT_STEP, languageFrom, openingOf, stepById } from '../lesson/steps';
 import { modeFromQuery } from '../exercise/starters';
 import { MeshLibrary } from '../scene/mesh-library';
+import type { MeshName } from '../scene/meshes';
+import type { ShaderFile } from '../shader/lesson-shaders';
 import { Renderer, type RendererStatus, type TextureSource } from '../scene/renderer';
 import { defaultScene, planDifference, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
@@ -93,24 +95,40 @@ function sharedFromLink(share: ShareModule | 'unavailable' | null): { sharedText
 export function startLesson(): void {
   // The start's milestones, read by `npm run bench:startup` (performance marks, nothing else).
   performance.mark('lab:start');
+  // The texts (and, for a link with a hash, the share reader) are asked for first; the page is
+  // built with them, after the first picture. The GL context is made next, before the browser's
+  // first paint of the page: the GPU process does both, and the context would wait behind it.
+  const hashed = location.hash.replace(/^#/, '') !== '';
+  const share = hashed ? import('../editor/share').catch(() => 'unavailable' as const) : Promise.resolve(null);
+  const texts = loadLanguage(languageOfLink());
+  startScene(hashed, share, texts);
+}
+
+function startScene(hashed: boolean, share: Promise<ShareModule | 'unavailable' | null>, texts: Promise<void>): void {
   const store = new Store(defaultScene());
   const link = fromLink();
   store.setScene(link.scene);
-  const first = openFirstMap(store);
-  const share = location.hash.replace(/^#/, '') ? import('../editor/share').catch(() => 'unavailable' as const) : Promise.resolve(null);
-  void Promise.all([share, loadLanguage(languageOfLink())]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module) }, first));
+  // The exercise or the worked example (?mode=…): the lesson panel's texts follow it.
+  const mode: ModeHolder = { current: modeFromQuery(location.search) ?? 'solution' };
+  const stepTexts = exerciseTexts(mode);
+  // The step's text, as saved or its own, draws the first picture; a shared text is read with the page.
+  const step = link.step;
+  const early = hashed ? null : { fragment: { name: step.file, source: stepTexts.load(step) ?? stepTexts.original(step) }, fallback: { name: step.file, source: stepTexts.original(step) } };
+  const first = openFirstMap(store, early);
+  // The page is built after the first picture (its panels would hold the thread the picture needs),
+  // or at once when the map cannot come, and a second at the latest.
+  const pictureFirst = first.drawsEarly ? Promise.race([first.drawnOnly, first.opening.then(() => new Promise<void>(() => {}), () => undefined), new Promise<void>((resolve) => setTimeout(resolve, 1000))]) : null;
+  void Promise.all([share, texts, pictureFirst]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module), mode, texts: stepTexts }, first));
 }
 
-function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<typeof sharedFromLink>, first: FirstMap): void {
+function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<typeof sharedFromLink> & { mode: ModeHolder; texts: ReturnType<typeof exerciseTexts> }, first: FirstMap): void {
   performance.mark('lab:texts');
   startLanguage();
   const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
   for (const phrase of link.problems) status.add({ kind: 'warning', phrase });
   /** The renderer once it exists; 'none' when this browser has no WebGL2. */
   let renderer: Renderer | 'none' | null = null;
-  // The exercise or the worked example (?mode=…): the lesson panel's texts follow it.
-  const mode: ModeHolder = { current: modeFromQuery(location.search) ?? 'solution' };
-  const texts = exerciseTexts(mode);
+  const { mode, texts } = link;
   const lesson = new LessonPanel({
     step: link.step,
     sharedText: link.sharedText,
@@ -168,17 +186,32 @@ interface FirstMap {
   firstFrame: () => void;
   /** The renderer, made at once (its GL context takes a while to make), or why it could not be. */
   renderer: Renderer | Error;
-  /** Where the renderer's callbacks go once the page is built (until then they are kept). */
-  hooks: { onStatus: (status: RendererStatus) => void; onFrame: () => void };
+  /** Where the renderer's callbacks go once the page is built (until then the status is kept by the renderer). */
+  hooks: { onStatus: (status: RendererStatus) => void; onFrame: () => void; onMesh: (name: MeshName, error: Error | null) => void };
+  /** Settles with the first frame only. */
+  drawnOnly: Promise<void>;
+  /** When the first frame was drawn (ms from navigation), or null until it is. */
+  firstFrameAt: () => number | null;
+  meshes: MeshLibrary;
+  /** Each map's colour texture: the built-in ones' own. */
+  colourOf: Map<MapSet, ImageBitmap>;
+  /** What the renderer draws a map set with, once the first map is in. */
+  sourceOf: (set: MapSet) => TextureSource;
+  /** Whether the first map was handed to the renderer before the page was built. */
+  drawsEarly: boolean;
+  /** Says again, through `hooks.onMesh`, what the meshes reported before the page was built. */
+  replayMeshes: () => void;
 }
 
 /**
  * What the first picture needs is asked for at once — the map's colour, its figures and the
  * textures on screen — and the renderer and its GL context are made, all before the page builds
- * anything else (its texts may still be on their way); the programs build once the lesson panel
- * has its text, while the textures travel (the renderer waits for them).
+ * anything else (its texts may still be on their way). With `early` (the step's text, known
+ * without the page: every link but a shared shader's) its programs start compiling at once and
+ * the first map goes to the renderer as soon as it is in, so the first picture waits for
+ * nothing but the context, its files and its programs; the panels are built meanwhile.
  */
-function openFirstMap(store: Store): FirstMap {
+function openFirstMap(store: Store, early: { fragment: ShaderFile; fallback: ShaderFile } | null): FirstMap {
   // The map's Worker and one helper per core (capped), which share out each encode.
   const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }), { helpers: helperCount(navigator.hardwareConcurrency) });
   let firstFrame: () => void = () => {};
@@ -193,58 +226,111 @@ function openFirstMap(store: Store): FirstMap {
   const shownFormats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
   const opening = builtIns.open(store.scene.map, shownFormats);
   opening.catch(() => {}); // awaited by startRenderer; this only keeps an early failure from being reported twice
-  const hooks: FirstMap['hooks'] = { onStatus: () => {}, onFrame: () => {} };
+  let firstFrameAt: number | null = null;
+  let drawnNow: () => void = () => {};
+  const drawnOnly = new Promise<void>((resolve) => (drawnNow = resolve));
+  const meshErrors: Array<[MeshName, Error | null]> = [];
+  let renderer: Renderer | Error;
+  const hooks: FirstMap['hooks'] = {
+    onStatus: () => {},
+    onFrame: () => {
+      if (firstFrameAt !== null) return;
+      firstFrameAt = performance.now();
+      performance.mark('first-lit-frame');
+      firstFrame();
+      drawnNow();
+    },
+    // Until the page is built: a mesh that came asks for a frame, one that failed is said once the page can.
+    onMesh: (name, error) => {
+      if (error) meshErrors.push([name, error]);
+      else if (!(renderer instanceof Error)) renderer.requestFrame();
+    },
+  };
+  const meshes = new MeshLibrary((name, error) => hooks.onMesh(name, error));
+  const colourOf = new Map<MapSet, ImageBitmap>();
+  let firstColour: ImageBitmap | null = null;
+  const sourceOf = (set: MapSet): TextureSource => ({
+    colour: colourOf.get(set) ?? firstColour, // a map someone brought is shown on the current colour
+    normalMap: (format) => set.normalMap(format),
+    errorImage: (format) => set.errorImage(format),
+    items: (mesh) => meshes.items(mesh),
+  });
   /** Until the map is in: nothing to draw with, so no frame (and no callback before the page is built). */
   const nothingYet: TextureSource = { colour: null, normalMap: () => null, errorImage: () => null, items: () => null };
-  let renderer: Renderer | Error;
   try {
     renderer = new Renderer({ canvas: byId('view', HTMLCanvasElement), source: nothingYet, scene: store.scene, onStatus: (next) => hooks.onStatus(next), onFrame: () => hooks.onFrame() });
   } catch (error) {
     renderer = error instanceof Error ? error : new Error(String(error)); // said once the page can say it
   }
   performance.mark('lab:context');
-  return { client, builtIns, opening, drawn, firstFrame: () => firstFrame(), renderer, hooks };
+  opening.then(({ set, colour }) => {
+    colourOf.set(set, colour);
+    firstColour = colour;
+  }, () => {});
+  const drawsEarly = early !== null && !(renderer instanceof Error);
+  if (early && !(renderer instanceof Error)) {
+    const made = renderer;
+    made.useFragment(early.fragment, early.fallback);
+    meshes.items(store.scene.mesh); // its vertices are made (or fetched) meanwhile
+    opening.then(({ set }) => {
+      // What is on screen is asked for now (the workbench asks again once it is built: a no-op),
+      // and each piece that comes asks for the frame while that frame still waits for one.
+      for (const format of shownFormats) set.request(format);
+      const untilDrawn = () => {
+        if (made.isWaiting) made.requestFrame();
+      };
+      set.addEventListener('change', untilDrawn);
+      void drawnOnly.then(() => set.removeEventListener('change', untilDrawn));
+      made.setSource(sourceOf(set));
+    }, () => {});
+  }
+  return {
+    client, builtIns, opening, drawn, drawnOnly, firstFrame: () => firstFrame(), renderer, hooks, meshes, colourOf, sourceOf, drawsEarly,
+    firstFrameAt: () => firstFrameAt,
+    replayMeshes: () => meshErrors.splice(0).forEach(([name, error]) => hooks.onMesh(name, error)),
+  };
 }
 
 /** Makes the renderer (handed to `made` at once, before the first compile), waits for the first map and wires the page to it. */
 async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, firstMap: FirstMap, exercise: ExercisePanel, made: (renderer: Renderer) => void): Promise<void> {
   const canvas = byId('view', HTMLCanvasElement);
-  const { client, builtIns, opening, drawn, firstFrame, hooks } = firstMap;
+  const { client, builtIns, opening, drawn, hooks, colourOf, sourceOf: source } = firstMap;
   if (firstMap.renderer instanceof Error) throw firstMap.renderer;
   const renderer = firstMap.renderer;
-  const meshes = new MeshLibrary((name, error) => {
+  hooks.onMesh = (name, error) => {
     if (error) status.add({ kind: 'error', phrase: { key: 'page.meshFailed', vars: { mesh: { key: `controls.mesh.${name}` }, reason: phraseOf(error) } } });
     else renderer.requestFrame();
-  });
+  };
+  firstMap.replayMeshes();
   hooks.onStatus = (next) => {
     status.setRenderer(next);
     lesson.showStatus(next);
     // No frame is coming for now: the student needs the editor to see why and to fix it.
     if (next.contextLost || (next.error && !next.fallback)) editor.load();
   };
-  hooks.onFrame = () => {
-    if (lab.firstFrameAt !== null) return;
-    lab.firstFrameAt = performance.now();
-    performance.mark('first-lit-frame');
-    firstFrame();
+  // The page's part of the first frame: whenever it came, before the page was built or after.
+  let pageSawFirstFrame = false;
+  const afterFirstFrame = () => {
+    if (pageSawFirstFrame) return;
+    pageSawFirstFrame = true;
+    lab.firstFrameAt = firstMap.firstFrameAt();
     editor.load(); // the editor is not needed for the first picture: it loads once the cube is on screen
     registerOffline(status);
   };
-  // What happened to the context while the page was being built (a loss, say) is said now.
-  if (renderer.currentStatus.contextLost) hooks.onStatus(renderer.currentStatus);
+  const recordFrame = hooks.onFrame;
+  let labMade = false;
+  hooks.onFrame = () => {
+    recordFrame();
+    if (labMade) afterFirstFrame();
+  };
+  // What the renderer said while the page was being built (a lost context, a first frame's warnings) is said now.
+  if (renderer.currentStatus.contextLost || firstMap.firstFrameAt() !== null) hooks.onStatus(renderer.currentStatus);
   made(renderer);
   lesson.compileNow();
   performance.mark('lab:programs');
   const first = await opening;
   performance.mark('lab:map');
   const builtIn = first.set;
-  const colourOf = new Map<MapSet, ImageBitmap>([[builtIn, first.colour]]);
-  const source = (set: MapSet): TextureSource => ({
-    colour: colourOf.get(set) ?? first.colour, // a map someone brought is shown on the current colour
-    normalMap: (format) => set.normalMap(format),
-    errorImage: (format) => set.errorImage(format),
-    items: (mesh) => meshes.items(mesh),
-  });
   status.setWorking(null);
   const lab: Lab = {
     renderer,
@@ -263,6 +349,8 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
   };
   editor.onReady(() => (lab.editorReady = true));
   window.normalMapLab = lab;
+  labMade = true;
+  if (firstMap.firstFrameAt() !== null) afterFirstFrame();
   const workbench = new Workbench({
     client,
     builtIn,
@@ -288,7 +376,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
       workbench.adopt(set);
     }).catch((error: unknown) => status.add({ kind: 'error', phrase: { key: 'page.mapFailed', vars: { map: builtInMapById(wanted).label, reason: phraseOf(error) } } }));
   });
-  renderer.setSource(source(builtIn));
+  if (!firstMap.drawsEarly) renderer.setSource(source(builtIn));
   bindControls(store, canvas);
   attachCostPanel((options) => lab.measure(options), (result) => {
     if (!result) return store.update((scene) => ({ ...scene, variant: undefined }));

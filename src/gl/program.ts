@@ -1,8 +1,9 @@
 /**
  * A linked GL program built from composed shaders, with errors that say where.
  *
- * Compile both stages, check each status, link, check again. On any failure every GL object
- * made so far is deleted and a typed error is thrown carrying the stage, the raw log, the
+ * Compile both stages and link (`startProgram`), then check each stage's status and the link's
+ * (`finishProgram`); `buildProgram` does both at once. On any failure every GL object made so
+ * far is deleted and a typed error is thrown carrying the stage, the raw log, the
  * source and the diagnostics mapped back to the user's files — nothing is logged and left
  * half-built.
  */
@@ -39,48 +40,79 @@ export interface BuiltProgram {
   samplers: Set<string>;
 }
 
-function compile(gl: WebGL2RenderingContext, stage: ShaderStage, composed: ComposedShader): { shader: WebGLShader; warnings: Diagnostic[] } {
+/** A program whose compile and link were asked for and not yet waited on (see `startProgram`). */
+export interface StartedProgram {
+  readonly program: WebGLProgram;
+  readonly vertex: WebGLShader;
+  readonly fragment: WebGLShader;
+  readonly sources: ProgramSources;
+}
+
+function shaderOf(gl: WebGL2RenderingContext, stage: ShaderStage, composed: ComposedShader): WebGLShader {
   const shader = gl.createShader(stage === 'vertex' ? gl.VERTEX_SHADER : gl.FRAGMENT_SHADER);
   if (!shader) throw new ShaderCompileError(stage, 'createShader returned null (is the context lost?)', composed.code, []);
   gl.shaderSource(shader, composed.code);
   gl.compileShader(shader);
-  const log = gl.getShaderInfoLog(shader) ?? '';
-  const diagnostics = parseInfoLog(log, composed.lineMap);
-  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
-    gl.deleteShader(shader);
-    throw new ShaderCompileError(stage, log, composed.code, diagnostics);
-  }
-  return { shader, warnings: diagnostics.filter((d) => d.severity === 'warning') };
+  return shader;
 }
 
-export function buildProgram(gl: WebGL2RenderingContext, sources: ProgramSources): BuiltProgram {
-  const vertex = compile(gl, 'vertex', sources.vertex);
-  let fragment: ReturnType<typeof compile>;
+/**
+ * Asks GL to compile both stages and link them, without asking how it went. GL runs commands
+ * in order but need not finish them before returning: the browser's GPU process compiles while
+ * the page goes on, until a query (a status, a log, a uniform's location) makes the page wait
+ * for the answer. So a program started early and finished later costs the page only what is
+ * left of its compile by then (KHR_parallel_shader_compile lets one ask whether it is done; the
+ * order alone already gives the overlap).
+ */
+export function startProgram(gl: WebGL2RenderingContext, sources: ProgramSources): StartedProgram {
+  const vertex = shaderOf(gl, 'vertex', sources.vertex);
+  let fragment: WebGLShader;
   try {
-    fragment = compile(gl, 'fragment', sources.fragment);
+    fragment = shaderOf(gl, 'fragment', sources.fragment);
   } catch (error) {
-    gl.deleteShader(vertex.shader);
+    gl.deleteShader(vertex);
     throw error;
   }
   const program = gl.createProgram();
-  const cleanUp = () => {
-    gl.deleteShader(vertex.shader);
-    gl.deleteShader(fragment.shader);
-  };
   if (!program) {
-    cleanUp();
+    gl.deleteShader(vertex);
+    gl.deleteShader(fragment);
     throw new ShaderCompileError('link', 'createProgram returned null (is the context lost?)', '', []);
   }
-  gl.attachShader(program, vertex.shader);
-  gl.attachShader(program, fragment.shader);
+  gl.attachShader(program, vertex);
+  gl.attachShader(program, fragment);
   for (const [name, location] of Object.entries(sources.attributeLocations)) {
     gl.bindAttribLocation(program, location, name);
   }
   gl.linkProgram(program);
+  return { program, vertex, fragment, sources };
+}
+
+/** Lets go of a started program that will never be finished (its GL objects are deleted). */
+export function abandonProgram(gl: WebGL2RenderingContext, started: StartedProgram): void {
+  gl.deleteShader(started.vertex);
+  gl.deleteShader(started.fragment);
+  gl.deleteProgram(started.program);
+}
+
+/** Waits for a started program: each stage's status and log, then the link's, then its uniforms. */
+export function finishProgram(gl: WebGL2RenderingContext, started: StartedProgram): BuiltProgram {
+  const { program, sources } = started;
+  const warnings: Diagnostic[] = [];
+  for (const [stage, shader, composed] of [['vertex', started.vertex, sources.vertex], ['fragment', started.fragment, sources.fragment]] as const) {
+    const log = gl.getShaderInfoLog(shader) ?? '';
+    const diagnostics = parseInfoLog(log, composed.lineMap);
+    if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
+      abandonProgram(gl, started);
+      throw new ShaderCompileError(stage, log, composed.code, diagnostics);
+    }
+    warnings.push(...diagnostics.filter((d) => d.severity === 'warning'));
+  }
   // Once linked the shaders can go; the program keeps what it needs.
-  gl.detachShader(program, vertex.shader);
-  gl.detachShader(program, fragment.shader);
-  cleanUp();
+  gl.detachShader(program, started.vertex);
+  gl.detachShader(program, started.fragment);
+  gl.deleteShader(started.vertex);
+  gl.deleteShader(started.fragment);
   if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
     const log = gl.getProgramInfoLog(program) ?? '';
     gl.deleteProgram(program);
@@ -99,7 +131,11 @@ export function buildProgram(gl: WebGL2RenderingContext, sources: ProgramSources
     uniforms.set(name, location);
     if (samplerTypes.has(info.type)) samplers.add(name);
   }
-  return { program, warnings: [...vertex.warnings, ...fragment.warnings], uniforms, samplers };
+  return { program, warnings, uniforms, samplers };
+}
+
+export function buildProgram(gl: WebGL2RenderingContext, sources: ProgramSources): BuiltProgram {
+  return finishProgram(gl, startProgram(gl, sources));
 }
 
 /**

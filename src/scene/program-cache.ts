@@ -10,11 +10,14 @@
  *   *declares* (a declared-but-unused uniform is fine; an undeclared one is the lesson's
  *   tex_image slip), and which texture unit each active sampler reads.
  * - It holds at most MAX_PROGRAMS programs; the oldest unused ones are deleted.
+ * - `prepare` starts a program's compile and link without waiting for them (the page's first
+ *   picture: its programs compile in the GPU process while the page builds its panels); the
+ *   lookup that needs it then waits only for what is left (src/gl/program.ts, `startProgram`).
  * - A text with a loop that might never end is refused before it reaches the GPU, like a
  *   compile error on the loop's line (src/shader/loop-guard.ts): on a software GPU such a draw
  *   would freeze the page, and nothing can stop a draw call once it runs.
  */
-import { buildProgram, ShaderCompileError, type BuiltProgram } from '../gl/program';
+import { abandonProgram, finishProgram, ShaderCompileError, startProgram, type BuiltProgram, type StartedProgram } from '../gl/program';
 import { VERTEX_ATTRIBUTES } from '../mesh/vertex-layout';
 import { t } from '../i18n/i18n';
 import { composeShader, type ComposedShader } from '../shader/compose';
@@ -50,6 +53,8 @@ export class ProgramCache {
   private readonly programs = new Map<string, ProgramEntry>();
   private readonly failures = new Map<string, ShaderCompileError>();
   private readonly lastGood = new Map<string, ProgramEntry>();
+  /** Programs asked for by `prepare`, compiling, not yet waited on; with the main thread's ms spent so far. */
+  private readonly started = new Map<string, { started: StartedProgram; vertex: ComposedShader; fragment: ComposedShader; ms: number }>();
   builds = 0;
 
   constructor(
@@ -83,6 +88,25 @@ export class ProgramCache {
     return this.lookup(pass, fragment, ProgramCache.keyOf(pass, fragment), false);
   }
 
+  /**
+   * Starts building the program for a pass drawn with `fragment`, and returns before it is
+   * built; a later `get` for it finishes it. Nothing is started for a text the composer or the
+   * loop guard refuses: the lookup will say why.
+   */
+  prepare(pass: Pass & { key: string }, fragment: ShaderFile, key = ProgramCache.keyOf(pass, fragment)): void {
+    if (this.programs.has(key) || this.failures.has(key) || this.started.has(key)) return;
+    const began = performance.now();
+    try {
+      const vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
+      const composed = composeShader({ name: fragment.name, source: fragment.source, chunks: CHUNKS, defines: pass.defines });
+      if (findLoopProblems(composed.code).length) return;
+      const started = startProgram(this.gl, { vertex, fragment: composed, attributeLocations: ATTRIBUTES });
+      this.started.set(key, { started, vertex, fragment: composed, ms: performance.now() - began });
+    } catch {
+      // Said by the lookup, which composes and builds it again.
+    }
+  }
+
   private lookup(pass: Pass & { key: string }, fragment: ShaderFile, key: string, remember = true): ProgramLookup {
     const cached = this.programs.get(key);
     if (cached) {
@@ -95,16 +119,30 @@ export class ProgramCache {
     const failed = this.failures.get(key);
     if (failed) return { entry: this.lastGood.get(pass.key) ?? null, error: failed, fresh: false, fallback: false };
 
-    const vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
+    const prepared = this.started.get(key);
+    this.started.delete(key);
     let entry: ProgramEntry;
     try {
-      const composed = composeShader({ name: fragment.name, source: fragment.source, chunks: CHUNKS, defines: pass.defines });
-      // A loop that might never end never reaches the GPU (src/shader/loop-guard.ts).
-      const loops = findLoopProblems(composed.code);
-      if (loops.length) throw loopFailure(loops, composed);
-      const started = performance.now();
-      const built = buildProgram(this.gl, { vertex, fragment: composed, attributeLocations: ATTRIBUTES });
-      const buildMs = performance.now() - started;
+      let vertex: ComposedShader;
+      let composed: ComposedShader;
+      let built: BuiltProgram;
+      // The main thread's time for it: what the page waited (for a prepared one, what was left).
+      let buildMs: number;
+      const began = performance.now();
+      if (prepared) {
+        ({ vertex, fragment: composed } = prepared);
+        built = finishProgram(this.gl, prepared.started);
+        buildMs = prepared.ms + performance.now() - began;
+      } else {
+        vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
+        composed = composeShader({ name: fragment.name, source: fragment.source, chunks: CHUNKS, defines: pass.defines });
+        // A loop that might never end never reaches the GPU (src/shader/loop-guard.ts).
+        const loops = findLoopProblems(composed.code);
+        if (loops.length) throw loopFailure(loops, composed);
+        const started = performance.now();
+        built = finishProgram(this.gl, startProgram(this.gl, { vertex, fragment: composed, attributeLocations: ATTRIBUTES }));
+        buildMs = performance.now() - started;
+      }
       const declared = new Set([...declaredUniforms(vertex.code), ...declaredUniforms(composed.code)]);
       entry = { ...built, declared, samplerUnits: this.setSamplers(built), buildMs };
     } catch (error) {
@@ -123,6 +161,8 @@ export class ProgramCache {
 
   dispose(): void {
     for (const entry of this.programs.values()) this.gl.deleteProgram(entry.program);
+    for (const { started } of this.started.values()) abandonProgram(this.gl, started);
+    this.started.clear();
     this.programs.clear();
     this.failures.clear();
     this.lastGood.clear();

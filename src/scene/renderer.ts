@@ -139,6 +139,30 @@ export class Renderer extends EventTarget {
     };
   }
 
+  /**
+   * As `setFragment`, without waiting for the programs: they start compiling now and the frame
+   * that needs them finishes them (the first picture, drawn before the page has its panels).
+   */
+  useFragment(fragment: ShaderFile, fallback?: ShaderFile): void {
+    this.fragment = fragment;
+    this.fallback = fallback;
+    this.plan = this.planFor(null);
+    this.prepare(fragment); // the fallback is built only if this does not build
+    this.requestFrame();
+  }
+
+  /**
+   * Starts compiling the programs the current passes need with `fragment`, and returns at once:
+   * they build in the GPU process while the page goes on, and the lookup that needs them then
+   * waits only for what is left.
+   */
+  private prepare(fragment: ShaderFile): void {
+    const gpu = this.gpu;
+    if (!gpu || gpu.gl.isContextLost()) return;
+    for (const pass of [...this.plan.passes, ...(this.plan.reference?.passes ?? [])]) gpu.programs.prepare(pass, fragment);
+    gpu.gl.flush(); // hands the commands to the GPU process now, not at the next query
+  }
+
   /** Switches to other textures (a map the user brought): the old ones leave the GPU. */
   setSource(source: TextureSource): void {
     this.source = source;

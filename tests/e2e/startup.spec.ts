@@ -1,7 +1,8 @@
 /**
  * What the first frame waits for (issue 13, item 8): only what it draws. The textures on screen are
  * asked for at once, beside the colour texture and the figures, not after them; the programs are
- * built while they travel; the error pictures (the workbench's panel) wait for the first frame.
+ * built while they travel; the error pictures (the workbench's panel) wait for the first frame;
+ * and the first frame waits neither for the page's texts nor for its panels.
  * Orders of events, read from the browser's resource timing: no durations are asserted.
  */
 import { expect, test } from '@playwright/test';
@@ -70,5 +71,33 @@ test.describe('the first frame waits only for what it draws', () => {
     release();
     await page.waitForFunction(() => window.normalMapLab!.firstFrameAt != null);
     expect(await page.evaluate(() => window.normalMapLab!.renderer.stats.programBuilds)).toBe(builds);
+  });
+
+  test('the first picture does not wait for the page’s texts or its panels; the page is built after it', async ({ page }) => {
+    // Hold the page's texts back: the panels cannot be built without them.
+    let release: () => void = () => {};
+    const held = new Promise<void>((resolve) => (release = resolve));
+    let asked = false;
+    await page.route(/\/assets\/(en|es)-[\w-]+\.js$/, async (route) => {
+      asked = true;
+      await held;
+      await route.continue();
+    });
+    await page.goto('./?lang=en');
+    await page.waitForFunction(() => performance.getEntriesByName('first-lit-frame').length > 0);
+    expect(asked, 'the texts were asked for (and are held)').toBe(true);
+    // Drawn, yet the page is not built: no debugging handle, no lesson text.
+    expect(await page.evaluate(() => window.normalMapLab === undefined)).toBe(true);
+    await expect(page.locator('#step-title')).toHaveText('');
+    release();
+    await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
+    const { firstFrameAt, mark, frames } = await page.evaluate(() => ({
+      firstFrameAt: window.normalMapLab!.firstFrameAt!,
+      mark: performance.getEntriesByName('first-lit-frame')[0].startTime,
+      frames: window.normalMapLab!.renderer.stats.frames,
+    }));
+    expect(firstFrameAt, 'the handle gives the time the picture was drawn').toBe(mark);
+    expect(frames).toBeGreaterThanOrEqual(1);
+    await expect(page.locator('#compile-status')).toHaveText(/compiled in \d+ ms/);
   });
 });
