@@ -132,6 +132,70 @@ describe('ProgramCache builds one program per (#defines, fragment source)', () =
   });
 });
 
+describe('prepare: a program started early and finished by the lookup that needs it', () => {
+  const QUERIES = ['getShaderParameter', 'getShaderInfoLog', 'getProgramParameter', 'getProgramInfoLog', 'getActiveUniform', 'getUniformLocation', 'getUniform'];
+  const queries = (gl: FakeGL) => QUERIES.reduce((sum, name) => sum + gl.count(name), 0);
+
+  it('compiles and links without asking anything; the lookup finishes it without compiling again', () => {
+    const { gl, cache, compilesOf } = setUp();
+    cache.prepare(LIT, good(1));
+    expect(gl.count('linkProgram')).toBe(1);
+    expect(compilesOf(good(1))).toBe(1);
+    expect(queries(gl), 'no status, log or uniform asked: nothing waits for the compile').toBe(0);
+    expect(cache.builds).toBe(0);
+    const lookup = cache.get(LIT, good(1));
+    expect(lookup).toMatchObject({ error: null, fresh: true, fallback: false });
+    expect(compilesOf(good(1))).toBe(1);
+    expect(gl.count('linkProgram')).toBe(1);
+    expect(cache.builds).toBe(1);
+    // The same program a direct build gives: its samplers set and read back, no shader object kept.
+    expect(lookup.entry?.samplerUnits).toEqual(new Map([['tex_diffuse', 0], ['tex_normals', 1]]));
+    expect(gl.live()).toEqual({ shaders: 0, programs: 1, textures: 0 });
+    expect(gl.errors).toEqual([]);
+  });
+
+  it('preparing twice, or what is built already, starts nothing more', () => {
+    const { gl, cache } = setUp();
+    cache.prepare(LIT, good(1));
+    cache.prepare(LIT, good(1));
+    expect(gl.count('linkProgram')).toBe(1);
+    cache.get(LIT, good(1));
+    cache.prepare(LIT, good(1));
+    expect(gl.count('linkProgram')).toBe(1);
+  });
+
+  it('a prepared text that does not compile gives the lookup its error on its line, once, and leaks nothing', () => {
+    const { gl, cache, compilesOf } = setUp();
+    cache.prepare(LIT, typo(1));
+    const lookup = cache.get(LIT, typo(1), undefined, STEP_SHADER);
+    expect(lookup.error).toBeInstanceOf(ShaderCompileError);
+    expect(lookup.error?.diagnostics[0]?.at).toEqual({ file: 'student.frag', line: 4 });
+    expect(lookup.fallback).toBe(true);
+    cache.get(LIT, typo(1), undefined, STEP_SHADER);
+    expect(compilesOf(typo(1))).toBe(1);
+    expect(gl.live()).toEqual({ shaders: 0, programs: 1, textures: 0 }); // the step's shader's
+  });
+
+  it('a text with an endless loop is not prepared: it never reaches the compiler, and the lookup says why', () => {
+    const { gl, cache } = setUp();
+    const endless: ShaderFile = { name: 'student.frag', source: ['precision highp float;', 'out vec4 fragColor;', 'void main() { float x = 0.0; while (true) { x += 1.0; } fragColor = vec4(x); }'].join('\n') };
+    cache.prepare(LIT, endless);
+    expect(gl.count('compileShader')).toBe(0);
+    const lookup = cache.get(LIT, endless);
+    expect(lookup.error?.diagnostics[0]?.at?.line).toBe(3);
+    expect(gl.count('compileShader')).toBe(0);
+  });
+
+  it('dispose deletes what was prepared and never finished', () => {
+    const { gl, cache } = setUp();
+    cache.prepare(LIT, good(1));
+    cache.prepare(FLAT, good(2));
+    cache.dispose();
+    expect(gl.live()).toEqual({ shaders: 0, programs: 0, textures: 0 });
+    expect(gl.repeatedDeletes).toEqual([]);
+  });
+});
+
 describe('a variant that fails is remembered with its error and tried once', () => {
   it('reports the compiler’s error on the student’s own line', () => {
     const { gl, cache } = setUp();
