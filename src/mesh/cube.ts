@@ -5,6 +5,7 @@
  * (0,1), so u runs along the first edge and v along the last: right-handed UVs on every face,
  * which is what the lesson's B = cross(N, T) assumes.
  */
+import { mat4 } from 'gl-matrix';
 
 export interface Cube {
   /** 24 × vec3. */
@@ -41,4 +42,17 @@ export function createCube(halfSize = 1): Cube {
     indices.set([first, first + 1, first + 2, first, first + 2, first + 3], face * 6);
   });
   return { positions, uvs, indices };
+}
+
+/**
+ * A non-uniform scale after a rotation: the faces become parallelograms, so a tangent carried by
+ * the model matrix is no longer perpendicular to a normal carried by its inverse transpose.
+ * (A scale along the cube's own axes would keep them perpendicular and teach nothing.)
+ */
+export function scaledCubeModel(out: mat4, at: [number, number, number], size = 0.5): mat4 {
+  mat4.fromTranslation(out, at);
+  mat4.scale(out, out, [1.1, 0.35, 0.55]);
+  mat4.rotateY(out, out, Math.PI / 5);
+  mat4.rotateX(out, out, -Math.PI / 7);
+  return mat4.scale(out, out, [size, size, size]);
 }

@@ -2,7 +2,8 @@ import { mat3, mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { OVERLAY_COLOURS, overlayLines } from '../../src/gl/overlay';
 import { DEFAULT_EFFECTS, DEFAULT_MAPS, planPasses } from '../../src/scene/scene';
-import { hardCases, lessonCube, normalMatrixOf } from '../../src/scene/meshes';
+import { hardCases } from '../../src/scene/general-meshes';
+import { lessonCube, normalMatrixOf } from '../../src/scene/meshes';
 
 describe('the hard cases', () => {
   const items = hardCases();
