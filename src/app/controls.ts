@@ -7,7 +7,9 @@ import { BUILT_IN_MAPS, type BuiltInMapId } from '../assets/manifest';
 import { language, onLanguage, t } from '../i18n/i18n';
 import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, planDifference, type EffectName, type View } from '../scene/scene';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
-import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
+import { DEVICE_PROFILES, extensionOf, samples, type DeviceProfile } from '../texture/device-profiles';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { loadTexts } from '../i18n/table';
 import { byId } from '../ui/dom';
 import { formatLabel } from '../ui/messages';
 import { attachDifferenceControls } from '../ui/difference-legend';
@@ -15,7 +17,11 @@ import { attachOrbit } from '../ui/orbit';
 import { attachDivider } from '../ui/split-view';
 import type { Store } from './store';
 
-export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
+/**
+ * `browserHas`: whether this browser's context has an extension, none hidden (a device profile
+ * can only take extensions away: a format this browser cannot sample is decoded on the CPU for every device).
+ */
+export function bindControls(store: Store, canvas: HTMLCanvasElement, browserHas: (extension: string) => boolean): void {
   const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
   const meshSelect = byId('mesh', HTMLSelectElement);
   const overlayAt = byId('overlay-at', HTMLSelectElement);
@@ -24,6 +30,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   const mapSelect = byId('map-builtin', HTMLSelectElement);
   const leftSelect = byId('map-left', HTMLSelectElement);
   const rightSelect = byId('map-right', HTMLSelectElement);
+  const deviceSelect = byId('device', HTMLSelectElement);
   const shininess = byId('shininess', HTMLInputElement); // log2 of the exponent: even steps across 4…512
   const shininessValue = byId('shininess-value', HTMLOutputElement);
   const azimuth = byId('light-azimuth', HTMLInputElement);
@@ -33,17 +40,39 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
 
   meshSelect.replaceChildren(...MESH_NAMES.map((name) => new Option('', name)));
   mapSelect.replaceChildren(...BUILT_IN_MAPS.map((map) => new Option('', map.id)));
+  deviceSelect.replaceChildren(new Option('', ''), ...DEVICE_PROFILES.map((profile) => new Option('', profile)));
   for (const select of [leftSelect, rightSelect]) {
     const options = NORMAL_FORMAT_NAMES.map((format) => new Option('', format));
     if (select === rightSelect) options.push(new Option('', 'none'));
     select.replaceChildren(...options);
   }
+  /** Whether the chosen device (or this browser) samples a format as it is; null for RGBA8, which every device does. */
+  const native = (format: NormalFormat, device: DeviceProfile | undefined): boolean | null => {
+    const texture = NORMAL_FORMATS[format].texture;
+    const extension = extensionOf(texture);
+    if (extension === null) return null;
+    return browserHas(extension) && (!device || samples(device, texture));
+  };
   // The options' words, in the page's language: written now and again on every change of language.
+  // With a device chosen, the formats menus say which formats it samples natively (the words come with its texts).
+  let namedFor: DeviceProfile | undefined;
   const nameOptions = () => {
+    const { device } = store.scene;
+    namedFor = device;
     for (const option of meshSelect.options) option.text = t(`controls.mesh.${option.value}`);
     for (const option of mapSelect.options) option.text = BUILT_IN_MAPS.find((map) => map.id === option.value)!.label[language()];
+    for (const option of deviceSelect.options) option.text = t(`controls.device.${option.value || 'browser'}`);
     for (const select of [leftSelect, rightSelect]) {
-      for (const option of select.options) option.text = option.value === 'none' ? t('controls.right.none') : formatLabel(option.value as NormalFormat);
+      for (const option of select.options) {
+        if (option.value === 'none') {
+          option.text = t('controls.right.none');
+          continue;
+        }
+        const format = option.value as NormalFormat;
+        const isNative = native(format, device);
+        option.dataset.native = String(isNative ?? true);
+        option.text = device && isNative !== null ? t(isNative ? 'profiles.menu.native' : 'profiles.menu.cpu', { format: formatLabel(format) }) : formatLabel(format);
+      }
     }
   };
   nameOptions();
@@ -59,6 +88,8 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
 
   const show = () => {
     const { scene, passes } = store.state;
+    deviceSelect.value = scene.device ?? '';
+    if (scene.device !== namedFor) nameOptions();
     for (const [name, box] of effectBoxes) box.checked = scene.effects[name];
     effectBoxes.get('errorView')!.disabled = !scene.effects.normalMap;
     mapSelect.value = scene.map;
@@ -93,6 +124,11 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   overlayLength.addEventListener('input', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, length: Number(overlayLength.value) } })));
   overlayOnTop.addEventListener('change', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, onTop: overlayOnTop.checked } })));
   mapSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, map: mapSelect.value as BuiltInMapId })));
+  // The device's sentences come with its texts: the scene changes once they are in (or could not be had).
+  deviceSelect.addEventListener('change', () => {
+    const device = (deviceSelect.value || undefined) as DeviceProfile | undefined;
+    void loadTexts('profiles').then(() => store.update((scene) => ({ ...scene, device })));
+  });
   leftSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: leftSelect.value as NormalFormat } })));
   rightSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, right: rightSelect.value === 'none' ? null : (rightSelect.value as NormalFormat) } })));
   shininess.addEventListener('input', () => store.update((scene) => ({ ...scene, shininess: clampShininess(2 ** Number(shininess.value)) })));

@@ -66,7 +66,7 @@ function fromLink(): { scene: Scene; step: ReturnType<typeof stepById> & object;
   const step = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
   if (parsed.step !== null && !stepById(parsed.step)) problems.push({ key: 'link.notStep' });
   // A step opens on its own view (camera, light, map, effects, maps) except what the link names.
-  const scene: Scene = { ...defaultScene(), mesh: parsed.mesh, differenceScale: parsed.differenceScale, ...openedBy(parsed, openingOf(step)) };
+  const scene: Scene = { ...defaultScene(), mesh: parsed.mesh, differenceScale: parsed.differenceScale, device: parsed.device, ...openedBy(parsed, openingOf(step)) };
   return { scene, step, problems };
 }
 
@@ -98,7 +98,9 @@ export function startLesson(): void {
   store.setScene(link.scene);
   const first = openFirstMap(store);
   const share = location.hash.replace(/^#/, '') ? import('../editor/share').catch(() => 'unavailable' as const) : Promise.resolve(null);
-  void Promise.all([share, loadLanguage(languageOfLink())]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module) }, first));
+  // A link that names a device (dev=) brings the device's sentences with the page's texts.
+  const deviceTexts = link.scene.device ? loadTexts('profiles') : null;
+  void Promise.all([share, loadLanguage(languageOfLink()), deviceTexts]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module) }, first));
 }
 
 function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<typeof sharedFromLink>, first: FirstMap): void {
@@ -289,7 +291,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     }).catch((error: unknown) => status.add({ kind: 'error', phrase: { key: 'page.mapFailed', vars: { map: builtInMapById(wanted).label, reason: phraseOf(error) } } }));
   });
   renderer.setSource(source(builtIn));
-  bindControls(store, canvas);
+  bindControls(store, canvas, (extension) => renderer.browserExtensions.has(extension));
   attachCostPanel((options) => lab.measure(options), (result) => {
     if (!result) return store.update((scene) => ({ ...scene, variant: undefined }));
     if (result.kind === 'texture' && workbench.maps.quality !== result.quality) workbench.setEffort(result.quality);

@@ -18,7 +18,8 @@ import type { ColourImage } from './texture-source';
 export const UNITS = { colour: 0, normals: 1, error: 2, shown: 3, reference: 4 } as const;
 
 export class GpuResources {
-  readonly support: CompressionSupport;
+  /** What the context samples compressed, as its extensions answer now (a device profile may hide some). */
+  support: CompressionSupport;
   readonly geometries: GeometryCache;
   readonly overlay: OverlayRenderer;
   readonly programs: ProgramCache;
@@ -38,6 +39,15 @@ export class GpuResources {
     this.programs = new ProgramCache(gl, [['tex_diffuse', UNITS.colour], ['tex_normals', UNITS.normals], ['tex_error', UNITS.error]]);
     this.textures = new TextureCache(gl, this.support, onUpload);
     this.setColour(colour);
+  }
+
+  /**
+   * Asks the context again which compression extensions it has (after a change of device
+   * profile); the normal maps are uploaded again, the way that support allows, when next drawn.
+   */
+  querySupport(): void {
+    this.support = queryCompressionSupport(this.gl);
+    this.textures.setSupport(this.support);
   }
 
   /** The colour texture on the GPU; null until the source has one. */

@@ -5,6 +5,7 @@
 import { missingUniforms, type ShaderCompileError } from '../gl/program';
 import type { UploadedTexture } from '../gl/texture';
 import type { Diagnostic } from '../shader/info-log';
+import type { DeviceProfile } from '../texture/device-profiles';
 import { samplerClashes } from '../shader/uniforms';
 import type { ProgramLookup } from './program-cache';
 import type { Pass } from './scene';
@@ -26,6 +27,8 @@ export interface RendererStatus {
   /** Compile + link time of the last program built, ms. */
   lastBuildMs: number | null;
   contextLost: boolean;
+  /** The device the context stands in for (its missing extensions hidden); none: this browser as it is. */
+  device?: DeviceProfile;
 }
 
 /** The answer to one compile request, for that very text. */
@@ -51,6 +54,7 @@ export function statusOf(passes: readonly Pass[], lookups: readonly ProgramLooku
     samplerClashes: programs.flatMap((entry) => samplerClashes(entry.samplerUnits)),
     lastBuildMs: fresh ? fresh.buildMs : previous.lastBuildMs,
     contextLost: false,
+    device: previous.device,
   };
 }
 
@@ -58,7 +62,7 @@ export function statusOf(passes: readonly Pass[], lookups: readonly ProgramLooku
 const warningText = (warnings: readonly Diagnostic[]) => warnings.map((w) => `${w.at?.file ?? ''}:${w.at?.line ?? ''}:${w.message}`).join('\n');
 
 export function sameStatus(a: RendererStatus, b: RendererStatus): boolean {
-  return a.error === b.error && a.fallback === b.fallback && a.contextLost === b.contextLost && a.lastBuildMs === b.lastBuildMs &&
+  return a.error === b.error && a.device === b.device && a.fallback === b.fallback && a.contextLost === b.contextLost && a.lastBuildMs === b.lastBuildMs &&
     warningText(a.warnings) === warningText(b.warnings) && a.samplerClashes.join('|') === b.samplerClashes.join('|') &&
     a.normalMaps.length === b.normalMaps.length && a.normalMaps.every((t, i) => t === b.normalMaps[i]) &&
     a.missingUniforms.join('\n') === b.missingUniforms.join('\n');

@@ -12,11 +12,15 @@
  *   on its way: the canvas keeps its last frame. Programs build before then: the first frame
  *   does not wait for the textures to be compiled for.
  * - Survives context loss: all GL objects are rebuilt from the CPU-side source and scene.
+ * - Stands in for the scene's device (`scene.device`): its context hides the compression
+ *   extensions that device lacks (`maskExtensions`, from before the first query, so also after a
+ *   restore), and a change of device queries the support again and uploads the maps anew.
  * - Draws, and only draws: a measurement asks for a frame of its own with `frame({ defines })`
  *   (src/measure/), which never changes what the next ordinary frame draws.
  */
 import { fitCanvas } from '../gl/canvas';
-import { createContext } from '../gl/context';
+import { createContext, maskExtensions } from '../gl/context';
+import { hiddenExtensions, type DeviceProfile } from '../texture/device-profiles';
 import { readColourRegion, readFloatTarget } from '../gl/float-target';
 import { CUBE_FRAGMENT, type ShaderFile } from '../shader/lesson-shaders';
 import { createDrawScratch, drawFrame, planFrame, type Frame, type FrameOptions, type FramePlan, type Ready } from './frame';
@@ -58,6 +62,11 @@ export class Renderer extends EventTarget {
   private pending = 0;
   private waiting = false;
   private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, fallback: false, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
+  /** The device the context stands in for, and the extensions it hides for it. */
+  private device: DeviceProfile | undefined;
+  private hidden: ReadonlySet<string>;
+  /** The extensions this browser's context has, none hidden: what a profile can be shown with at most. */
+  readonly browserExtensions: ReadonlySet<string>;
   private fragment: ShaderFile = CUBE_FRAGMENT;
   /** What draws while `fragment` does not build and nothing of it built before: the step's own shader. */
   private fallback: ShaderFile | undefined = undefined;
@@ -74,6 +83,9 @@ export class Renderer extends EventTarget {
     this.onStatus = options.onStatus ?? (() => {});
     this.onFrame = options.onFrame ?? (() => {});
     this.scene = options.scene;
+    this.device = options.scene.device;
+    this.hidden = hiddenExtensions(this.device);
+    this.status = { ...this.status, device: this.device };
     this.plan = this.planFor(null);
     // The drawing buffer at its final size before the context exists: resizing it later makes
     // the browser allocate every buffer (multisampled ones included) a second time.
@@ -92,6 +104,9 @@ export class Renderer extends EventTarget {
         this.requestFrame();
       },
     });
+    this.browserExtensions = new Set(this.context.gl.getSupportedExtensions() ?? []);
+    // Before anything asks: the support queried at start and after every restore goes through the mask.
+    maskExtensions(this.context.gl, () => this.hidden);
     this.init(this.context.gl);
     this.requestFrame();
   }
@@ -111,6 +126,13 @@ export class Renderer extends EventTarget {
 
   setScene(scene: Scene): void {
     this.scene = scene;
+    if (scene.device !== this.device) {
+      this.device = scene.device;
+      this.hidden = hiddenExtensions(this.device);
+      this.gpu?.querySupport();
+      // Said with the next frame's textures, which are uploaded anew for this device.
+      this.status = { ...this.status, device: this.device };
+    }
     this.plan = this.planFor(null);
     this.requestFrame();
   }

@@ -5,6 +5,7 @@
  */
 
 import type { BuiltInMapId } from '../assets/manifest';
+import type { DeviceProfile } from '../texture/device-profiles';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 import type { MeshName } from './meshes';
 
@@ -80,6 +81,11 @@ export interface Scene {
   differenceScale: DifferenceScale;
   /** An accuracy variant's defines (src/measure/variants.ts), to show it on the cube; usually none. */
   variant?: Readonly<Record<string, boolean>>;
+  /**
+   * The device the lesson's GL context stands in for (src/texture/device-profiles.ts): the
+   * compression extensions it lacks are hidden, so its maps are sampled as there. None: this browser.
+   */
+  device?: DeviceProfile;
 }
 
 export const DEFAULT_OVERLAY: Readonly<OverlayOptions> = { at: 'vertices', length: 0.35, onTop: false };

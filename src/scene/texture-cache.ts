@@ -3,6 +3,10 @@
  * the CPU image it came from: when the source hands over a new image for a format (a map
  * measured at another effort, a map the user brought), the old texture is deleted and the new
  * one uploaded. Nothing is uploaded that no pass reads.
+ *
+ * A normal map is also remembered with the compression support it was uploaded under: when that
+ * changes (another device profile hides other extensions), the same image is uploaded again, as
+ * compressed blocks or decoded on the CPU, whichever the support now allows.
  */
 import { uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
 import type { DDSImage } from '../texture/dds';
@@ -16,13 +20,18 @@ export interface PassTextures {
 }
 
 export class TextureCache {
-  private readonly normalMaps = new Map<NormalFormat, { image: DDSImage; texture: UploadedTexture }>();
-  private readonly errorImages = new Map<NormalFormat, { image: Uint8Array; texture: UploadedTexture }>();
+  private readonly normalMaps = new Map<NormalFormat, { image: DDSImage; how: CompressionSupport | null; texture: UploadedTexture }>();
+  private readonly errorImages = new Map<NormalFormat, { image: Uint8Array; how: CompressionSupport | null; texture: UploadedTexture }>();
   constructor(
     private readonly gl: WebGL2RenderingContext,
-    private readonly support: CompressionSupport,
+    private support: CompressionSupport,
     private readonly onUpload: () => void = () => {},
   ) {}
+
+  /** The support from now on (queried again after a change of device profile): normal maps uploaded under another are uploaded anew when next read. */
+  setSupport(support: CompressionSupport): void {
+    this.support = support;
+  }
 
   /** Every texture the passes read, uploading what is new; null while one is still on its way. */
   forPasses(passes: readonly Pass[], source: TextureSource): PassTextures[] | null {
@@ -33,12 +42,14 @@ export class TextureCache {
       if (pass.format && pass.reads.normalMap) {
         const image = source.normalMap(pass.format);
         if (!image) return null;
-        normalMap = this.cached(this.normalMaps, pass.format, image, () => uploadDDS(this.gl, image, this.support));
+        const support = this.support;
+        normalMap = this.cached(this.normalMaps, pass.format, image, support, () => uploadDDS(this.gl, image, support));
       }
       if (pass.format && pass.reads.errorImage) {
         const image = source.errorImage(pass.format);
         if (!image) return null;
-        errorImage = this.cached(this.errorImages, pass.format, image.rgba, () => uploadRGBA(this.gl, image, { nearest: true }));
+        // RGBA8 whatever the support: no need to upload it again when that changes.
+        errorImage = this.cached(this.errorImages, pass.format, image.rgba, null, () => uploadRGBA(this.gl, image, { nearest: true }));
       }
       out.push({ normalMap, errorImage });
     }
@@ -52,14 +63,14 @@ export class TextureCache {
     this.errorImages.clear();
   }
 
-  /** The texture made from `image`, uploading it (and dropping the one it replaces) if it is new. */
-  private cached<T>(cache: Map<NormalFormat, { image: T; texture: UploadedTexture }>, format: NormalFormat, image: T, upload: () => UploadedTexture): UploadedTexture {
+  /** The texture made from `image` under `how`, uploading it (and dropping the one it replaces) if either is new. */
+  private cached<T>(cache: Map<NormalFormat, { image: T; how: CompressionSupport | null; texture: UploadedTexture }>, format: NormalFormat, image: T, how: CompressionSupport | null, upload: () => UploadedTexture): UploadedTexture {
     const entry = cache.get(format);
-    if (entry?.image === image) return entry.texture;
+    if (entry?.image === image && entry.how === how) return entry.texture;
     // Upload first: if it throws, the cache still holds a live texture, never a deleted one.
     const texture = upload();
     if (entry) this.gl.deleteTexture(entry.texture.texture);
-    cache.set(format, { image, texture });
+    cache.set(format, { image, how, texture });
     this.onUpload();
     return texture;
   }

@@ -118,3 +118,13 @@ export function ktx2LoaderTarget(profile: DeviceProfile, codec: BasisCodec, opti
   }
   return 'rgba32';
 }
+
+/** Whether a text (a link's `dev=`) names a profile. */
+export function isDeviceProfile(value: unknown): value is DeviceProfile {
+  return (DEVICE_PROFILES as readonly unknown[]).includes(value);
+}
+
+/** The compression extensions a device of the profile lacks: what the lab hides to stand in for it (none for this browser). */
+export function hiddenExtensions(profile: DeviceProfile | undefined): ReadonlySet<string> {
+  return new Set(profile ? COMPRESSION_EXTENSIONS.filter((name) => !PROFILE_EXTENSIONS[profile].includes(name)) : []);
+}

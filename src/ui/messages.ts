@@ -7,7 +7,8 @@
 import { num, t } from '../i18n/i18n';
 import { say, type Phrase } from '../i18n/phrase';
 import type { RendererStatus } from '../scene/renderer';
-import type { NormalFormat } from '../texture/normal-formats';
+import { extensionOf, samples } from '../texture/device-profiles';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 
 export interface Message {
   kind: 'info' | 'warning' | 'error';
@@ -52,7 +53,13 @@ export function statusMessages(status: Readonly<RendererStatus>, formats: Readon
     const format = formats[i];
     if (!map || !format) return;
     const vars = { format: formatLabel(format), internal: map.internalFormat, size: kib(map.gpuBytes) };
-    if (map.path === 'compressed') {
+    const { device } = status;
+    const texture = NORMAL_FORMATS[format].texture;
+    // Standing in for a device: its name, and, where it lacks the format, the extension it lacks.
+    if (device && (map.path === 'compressed' || !samples(device, texture))) {
+      const key = map.path === 'compressed' ? 'profiles.status.compressed' : 'profiles.status.noExtension';
+      messages.push({ kind: 'info', text: onSide(t(key, { ...vars, device: t(`profiles.device.${device}`), extension: extensionOf(texture) ?? '' }), i, sides) });
+    } else if (map.path === 'compressed') {
       messages.push({ kind: 'info', text: onSide(t('status.compressed', vars), i, sides) });
     } else if (map.internalFormat === 'RGBA8' && format === 'rgba8') {
       messages.push({ kind: 'info', text: onSide(t('status.rgba8', vars), i, sides) });

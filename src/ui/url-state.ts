@@ -1,6 +1,6 @@
 /**
  * The view's state in the URL query, so a teacher can link to exactly what the class should see:
- *   ?yaw=-35&pitch=25&dist=6&laz=-50&lel=35&fx=diffuse,normalMap&left=bc1&right=bc1-xy&split=0.5
+ *   ?yaw=-35&pitch=25&dist=6&laz=-50&lel=35&fx=diffuse,normalMap&left=bc1&right=bc1-xy&split=0.5&dev=android
  * Only values that differ from the step's opening view (src/lesson/steps.ts, `openingOf`; for
  * the free lab, the defaults) are written, and what a link names wins over that opening, field
  * by field. The query is untrusted: every value is
@@ -11,6 +11,7 @@ import type { Opening } from '../lesson/steps';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
+import { isDeviceProfile, type DeviceProfile } from '../texture/device-profiles';
 import type { Phrase } from '../i18n/phrase';
 
 const VIEW_PARAMS: ReadonlyArray<readonly [keyof View, string]> = [
@@ -42,6 +43,8 @@ export interface ParsedViewState extends ViewState {
   language: string | null;
   /** The difference view's k the link names (default DEFAULT_DIFFERENCE_SCALE). */
   differenceScale: DifferenceScale;
+  /** The device the lab stands in for (`dev=`; none: this browser). */
+  device: DeviceProfile | undefined;
   /** What the link names, field by field (valid values only): each wins over the step's opening view (`openedBy`). */
   named: { view: Partial<View>; maps: Partial<MapChoice>; map: boolean; shininess: boolean };
 }
@@ -56,7 +59,7 @@ export function parseViewQuery(search: string): ParsedViewState {
   if (search.length > MAX_QUERY_LENGTH) {
     return {
       view, effects, maps, mesh: 'cube', map: 'wavy', shininess: DEFAULT_SHININESS, step: null, language: null, given: { effects: false, maps: false },
-      differenceScale: DEFAULT_DIFFERENCE_SCALE, named: { view: {}, maps: {}, map: false, shininess: false },
+      differenceScale: DEFAULT_DIFFERENCE_SCALE, device: undefined, named: { view: {}, maps: {}, map: false, shininess: false },
       problems: [{ key: 'link.tooLong' }],
     };
   }
@@ -123,6 +126,9 @@ export function parseViewQuery(search: string): ParsedViewState {
     if (value !== null) differenceScale = value;
     else problems.push({ key: 'views.link.badScale', vars: { scales: DIFFERENCE_SCALES.join(', ') } });
   }
+  const dev = params.get('dev');
+  const device = isDeviceProfile(dev) ? dev : undefined;
+  if (dev !== null && !device) problems.push({ key: 'link.notDevice' });
   const clamped = clampView(view);
   const named = {
     view: Object.fromEntries(namedView.map((key) => [key, clamped[key]])) as Partial<View>,
@@ -134,7 +140,7 @@ export function parseViewQuery(search: string): ParsedViewState {
     map: mapParam !== null && map === mapParam,
     shininess: shinParam !== null && shinParam.trim() !== '' && Number.isFinite(Number(shinParam)),
   };
-  return { view: clamped, effects, maps, mesh, map, shininess, problems, given, step: params.get('step'), language: params.get('lang'), differenceScale, named };
+  return { view: clamped, effects, maps, mesh, map, shininess, problems, given, step: params.get('step'), language: params.get('lang'), differenceScale, device, named };
 }
 
 /**
@@ -183,6 +189,7 @@ export interface LinkState extends ViewState {
   defaultStep: string;
   language: string;
   differenceScale: DifferenceScale;
+  device?: DeviceProfile;
   /** The step's opening view: what equals it is left out of the link (default: the defaults). */
   opening?: Opening;
   /** The exercise or the worked example (?mode=exercise); the worked example, the default, is left out. */
@@ -196,6 +203,7 @@ export function formatLink(state: LinkState): string {
   if (state.map !== (state.opening?.map ?? 'wavy')) extra.map = state.map;
   if (Math.round(state.shininess) !== Math.round(state.opening?.shininess ?? DEFAULT_SHININESS)) extra.shin = String(Math.round(state.shininess));
   if (state.differenceScale !== DEFAULT_DIFFERENCE_SCALE) extra.dk = String(state.differenceScale);
+  if (state.device) extra.dev = state.device;
   extra.lang = state.language;
   if (state.mode && state.mode !== 'solution') extra.mode = state.mode;
   return formatViewQuery(state, extra, state.opening);

@@ -54,6 +54,7 @@ export const page: Section = {
   'link.notFormat': { es: 'Se ha ignorado {param}: no es un formato de mapa de normales.', en: 'Ignored {param}: not a normal-map format.' },
   'link.notMesh': { es: 'Se ha ignorado mesh: no es una malla del laboratorio.', en: 'Ignored mesh: not a mesh of the lab.' },
   'link.notMap': { es: 'Se ha ignorado map: no es uno de los mapas de normales incluidos.', en: 'Ignored map: not a built-in normal map.' },
+  'link.notDevice': { es: 'Se ha ignorado dev: no es un dispositivo del laboratorio.', en: 'Ignored dev: not a device of the lab.' },
   'link.notStep': { es: 'Se ha ignorado step: no es un paso de la lección.', en: 'Ignored step: not a step of the lesson.' },
   // The cost panel's summary: on screen before the panel is opened and its texts are loaded.
   'page.costTitle': { es: 'El coste de la precisión', en: 'Cost of accuracy' },

@@ -2,6 +2,7 @@
 import type { Section } from '../i18n';
 
 export const workbench: Section = {
+  'workbench.profiles': { es: 'En cada dispositivo', en: 'On each device' },
   'workbench.title': { es: 'Banco de compresión', en: 'Compression workbench' },
   'workbench.explain': {
     es: 'DXT1 (BC1) guarda cada bloque de 4×4 como dos colores de 16 bits y dieciséis índices de 2 bits: cuatro direcciones por bloque, y por eso un mapa de normales en DXT1 sale a bloques («blocky»). El objetivo extra del enunciado quita el azul (z) antes de comprimir y lo reconstruye en el shader a partir de x² + y² + z² = 1. Mídelo: las cifras de abajo son el ángulo, en grados, entre cada normal decodificada y la original. Reconstruir z multiplica el error de x e y por 1 / z, más o menos, así que quitar la Z ayuda en las pendientes suaves y perjudica en las pronunciadas; lo que de verdad elimina los bloques es un formato que codifique x e y por separado (BC5, o DXT5nm con x en alfa).',

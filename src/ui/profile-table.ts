@@ -1,0 +1,100 @@
+/**
+ * The workbench's profile table, as DOM (loaded when its panel is first opened, with its texts):
+ * per device, the formats it samples natively with their size and error on the map on screen,
+ * what the numbers favour, and KTX2Loader's picks for a Basis file (src/workbench/profiles.ts
+ * has the numbers and the rule). Text only, through textContent: a brought map's name is the user's.
+ */
+import { t } from '../i18n/i18n';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import type { MapSet } from '../workbench/map-set';
+import { profileRows, type BasisPick, type ProfileRow } from '../workbench/profiles';
+import { degrees, formatLabel, kib } from './messages';
+
+/** KTX2Loader's targets by name: format names, the same in every language (but RGBA32's note). */
+const TARGET_NAMES: Readonly<Record<BasisPick['target'], string>> = {
+  'astc-4x4': 'ASTC 4×4', bc7: 'BC7', bc1: 'BC1 (DXT1)', bc3: 'BC3 (DXT5)', etc1: 'ETC1', etc2: 'ETC2 RGBA', pvrtc: 'PVRTC', rgba32: '',
+};
+
+const targetName = (target: BasisPick['target']) => (target === 'rgba32' ? t('profiles.target.rgba32') : TARGET_NAMES[target]);
+
+function element<K extends keyof HTMLElementTagNameMap>(tag: K, text = '', className = ''): HTMLElementTagNameMap[K] {
+  const made = document.createElement(tag);
+  if (text) made.textContent = text;
+  if (className) made.className = className;
+  return made;
+}
+
+/** Formats no figure is had for yet, that measuring could bring (those that failed are left out). */
+export function missingFormats(set: MapSet): NormalFormat[] {
+  return NORMAL_FORMAT_NAMES.filter((format) => !set.figures(format) && !set.failure(format));
+}
+
+function rowOf(row: ProfileRow): HTMLTableRowElement {
+  const tr = element('tr');
+  tr.dataset.profile = row.profile;
+  const head = element('th', t(`controls.device.${row.profile}`));
+  head.scope = 'row';
+  const list = element('ul', '', 'profile-formats');
+  for (const entry of row.formats) {
+    const vars = { format: formatLabel(entry.format), size: kib(entry.gpuBytes) };
+    const text = entry.figures ? t('profiles.entry', { ...vars, mean: degrees(entry.figures.mean), max: degrees(entry.figures.max) }) : t('profiles.entry.missing', vars);
+    const marks = [entry.format === row.smallest ? '★' : '', entry.format === row.best ? '◆' : ''].join('');
+    const item = element('li', marks ? `${text} ${marks}` : text);
+    item.dataset.format = entry.format;
+    list.append(item);
+  }
+  const favoured = element('td');
+  favoured.dataset.smallest = row.smallest ?? '';
+  favoured.dataset.best = row.best ?? '';
+  const bits = row.smallest ? NORMAL_FORMATS[row.smallest].bitsPerTexel : 0;
+  const lines = [
+    row.smallest ? t('profiles.smallest', { format: formatLabel(row.smallest), bits }) : '',
+    row.best ? t('profiles.best', { format: formatLabel(row.best) }) : '',
+  ].filter(Boolean);
+  favoured.append(...(lines.length ? lines : [t('profiles.none')]).map((line) => element('div', line)));
+  const pick = (basis: BasisPick) => {
+    const cell = element('td', '', basis.agrees ? 'agrees' : 'differs');
+    cell.dataset.target = basis.target;
+    cell.textContent = basis.against ? t(basis.agrees ? 'profiles.basis.same' : 'profiles.basis.differs', { target: targetName(basis.target) }) : targetName(basis.target);
+    return cell;
+  };
+  const formats = element('td');
+  formats.append(list);
+  tr.append(head, formats, favoured, pick(row.basis.uastc), pick(row.basis.etc1s));
+  return tr;
+}
+
+/**
+ * Renders the table for the set on screen into `body`. `measure` asks for the formats still
+ * without figures (a brought map's, or any the lesson does not ship).
+ */
+export function renderProfiles(body: HTMLElement, set: MapSet, measure: (formats: NormalFormat[]) => void): void {
+  const rows = profileRows({ width: set.width, height: set.height, figuresOf: (format) => set.figures(format) });
+  const missing = missingFormats(set);
+  const explain = element('p', t('profiles.explain'), 'explain');
+  const source = element('p', t(set.shipsFigures ? 'profiles.source.shipped' : 'profiles.source.measured', { name: set.name, effort: t(`effort.${set.quality}`) }));
+  source.id = 'profiles-source';
+  const parts: HTMLElement[] = [explain, source];
+  if (missing.length) {
+    const button = element('button', t('profiles.measureMissing', { count: missing.length }));
+    button.type = 'button';
+    button.id = 'profiles-measure';
+    button.disabled = missing.every((format) => set.isPending(format));
+    button.addEventListener('click', () => measure(missing));
+    parts.push(button);
+  }
+  const table = element('table', '', 'numbers');
+  table.id = 'profiles-table';
+  table.append(element('caption', t('profiles.caption')));
+  const head = element('tr');
+  for (const key of ['profiles.col.device', 'profiles.col.formats', 'profiles.col.favoured', 'profiles.col.uastc', 'profiles.col.etc1s']) {
+    const th = element('th', t(key));
+    th.scope = 'col';
+    head.append(th);
+  }
+  table.append(element('thead'), element('tbody'));
+  table.tHead!.append(head);
+  table.tBodies[0].append(...rows.map(rowOf));
+  parts.push(table);
+  body.replaceChildren(...parts);
+}

@@ -1,0 +1,110 @@
+/**
+ * The profile table's numbers, pure: for a map, per device profile, the lesson's formats that
+ * device samples natively (src/texture/device-profiles.ts), each with its size on the GPU and
+ * its error; the one the numbers favour; and what three.js's KTX2Loader would transcode a Basis
+ * file to there, and whether that is the same GPU format.
+ *
+ * The rule the numbers follow (the table's caption says it):
+ * - **smallest** (★): among the compressed formats the device samples, those with the fewest
+ *   bits per texel; of them, the lowest mean angular error. Null while none of that class is measured.
+ * - **best** (◆): the lowest mean angular error among all compressed formats it samples.
+ * RGBA8 is listed (every device samples it) but never favoured: it is the reference the errors
+ * are measured against. Ties go to the first in NORMAL_FORMAT_NAMES.
+ * KTX2Loader's UASTC pick is set against ◆ (UASTC is Basis's high-quality codec), its ETC1S pick
+ * against ★ (ETC1S is its small one).
+ *
+ * The formats come from the data (NORMAL_FORMAT_NAMES through `normalFormatsOn`): a format added
+ * there appears here without a change.
+ */
+import { DEVICE_PROFILES, ktx2LoaderTarget, normalFormatsOn, type BasisCodec, type BasisTarget, type DeviceProfile } from '../texture/device-profiles';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/formats';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+
+/** A format's angular error on the map, degrees. */
+export interface FormatFigures {
+  mean: number;
+  max: number;
+}
+
+export interface ProfileFormat {
+  format: NormalFormat;
+  /** Bytes on the GPU with the whole mip chain. */
+  gpuBytes: number;
+  bitsPerTexel: number;
+  /** Null while not measured. */
+  figures: FormatFigures | null;
+}
+
+export interface BasisPick {
+  target: BasisTarget;
+  /** The format the pick is set against (★ for ETC1S, ◆ for UASTC), or null while there is none. */
+  against: NormalFormat | null;
+  /** Whether the pick is the same GPU format as `against`. */
+  agrees: boolean;
+}
+
+export interface ProfileRow {
+  profile: DeviceProfile;
+  formats: ProfileFormat[];
+  smallest: NormalFormat | null;
+  best: NormalFormat | null;
+  basis: Record<BasisCodec, BasisPick>;
+}
+
+/** The GPU format each KTX2Loader target is, where the lesson has it (ETC1 blocks are ETC2 RGB blocks; ETC2 RGBA and PVRTC it has not). */
+export const TARGET_TEXTURE: Readonly<Record<BasisTarget, TextureFormat | null>> = {
+  'astc-4x4': 'astc-4x4',
+  bc7: 'bc7',
+  bc1: 'bc1',
+  bc3: 'bc3',
+  etc1: 'etc2-rgb',
+  etc2: null,
+  pvrtc: null,
+  rgba32: 'rgba8',
+};
+
+/** Bytes a format takes on the GPU for a map of this size, every mip level down to 1×1. */
+export function gpuBytesOf(format: NormalFormat, width: number, height: number): number {
+  const texture = NORMAL_FORMATS[format].texture;
+  return mipChainSizes(width, height).reduce((sum, [w, h]) => sum + levelByteLength(texture, w, h), 0);
+}
+
+const isCompressed = (format: NormalFormat) => NORMAL_FORMATS[format].texture !== 'rgba8';
+
+/** The lowest mean among `formats` that are measured (the first on a tie), or null. */
+function lowestMean(formats: readonly ProfileFormat[]): NormalFormat | null {
+  let chosen: ProfileFormat | null = null;
+  for (const entry of formats) if (entry.figures && (!chosen || entry.figures.mean < chosen.figures!.mean)) chosen = entry;
+  return chosen?.format ?? null;
+}
+
+/** What the numbers favour among a device's formats (the rule in this module's comment). */
+export function favoured(formats: readonly ProfileFormat[]): { smallest: NormalFormat | null; best: NormalFormat | null } {
+  const compressed = formats.filter((entry) => isCompressed(entry.format));
+  if (compressed.length === 0) return { smallest: null, best: null };
+  const fewest = Math.min(...compressed.map((entry) => entry.bitsPerTexel));
+  return { smallest: lowestMean(compressed.filter((entry) => entry.bitsPerTexel === fewest)), best: lowestMean(compressed) };
+}
+
+/** Whether a KTX2Loader target is the same GPU format as a lesson's format. */
+export function sameGpuFormat(target: BasisTarget, format: NormalFormat | null): boolean {
+  return format !== null && TARGET_TEXTURE[target] === NORMAL_FORMATS[format].texture;
+}
+
+/** One row per profile for a map of `width` × `height` whose figures `figuresOf` reads (null: not measured). */
+export function profileRows(map: { width: number; height: number; figuresOf: (format: NormalFormat) => FormatFigures | null }): ProfileRow[] {
+  return DEVICE_PROFILES.map((profile) => {
+    const formats = normalFormatsOn(profile).map((format): ProfileFormat => ({
+      format,
+      gpuBytes: gpuBytesOf(format, map.width, map.height),
+      bitsPerTexel: NORMAL_FORMATS[format].bitsPerTexel,
+      figures: map.figuresOf(format),
+    }));
+    const { smallest, best } = favoured(formats);
+    const pick = (codec: BasisCodec, against: NormalFormat | null): BasisPick => {
+      const target = ktx2LoaderTarget(profile, codec, { width: map.width, height: map.height });
+      return { target, against, agrees: sameGpuFormat(target, against) };
+    };
+    return { profile, formats, smallest, best, basis: { uastc: pick('uastc', best), etc1s: pick('etc1s', smallest) } };
+  });
+}
