@@ -2,7 +2,8 @@
  * The workbench controller: which map set is drawn (the built-in one, or one the user brought
  * and that has been adopted), bringing a map (read, encoded, adopted), the effort, "measure
  * every format", Cancel, and the workbench's part of the page (numbers, tilt table, error
- * pictures, the work line and its messages). A working state shows only while its work runs;
+ * pictures, the work line and its messages, the profile table once its panel is opened, and
+ * for a brought map the guess of its green convention with the switch that turns it over). A working state shows only while its work runs;
  * when it ends, is cancelled or fails, the messages say so once.
  */
 import { onLanguage, t } from '../i18n/i18n';
@@ -44,6 +45,14 @@ export class Workbench {
   private readonly workLabel = byId('work-label', HTMLSpanElement);
   private readonly effort = byId('quality', HTMLSelectElement);
 
+  /** The profile table's module, loaded when its panel is first opened (src/ui/profile-table.ts). */
+  private profileTable: typeof import('../ui/profile-table') | null = null;
+  private readonly profilesPanel = byId('profiles-panel', HTMLDetailsElement);
+  /** The map brought last, with its guess, while it is the one read or shown; its green switch is kept per file. */
+  private brought: { file: File; green: MapSet['green'] } | null = null;
+  private readonly flipGreen = new Map<string, boolean>();
+  private readonly greenSwitch = byId('green-flip', HTMLInputElement);
+
   /** Whether render() waits for the first frame, and whether a render was asked for meanwhile. */
   private held: boolean;
   private renderWanted = false;
@@ -64,6 +73,19 @@ export class Workbench {
     // Measuring is encoding here, timed: even the shipped variants are made again.
     byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => this.current.measure(format)));
     byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
+    this.profilesPanel.addEventListener('toggle', () => {
+      if (!this.profilesPanel.open || this.profileTable) return;
+      void Promise.all([import('../ui/profile-table'), loadTexts('profiles')]).then(([module]) => {
+        this.profileTable = module;
+        this.render();
+      });
+    });
+    // The same map again, its green turned over (or back) before it is encoded; the maps on screen stay meanwhile.
+    this.greenSwitch.addEventListener('change', () => {
+      if (!this.brought) return;
+      this.flipGreen.set(fileKey(this.brought.file), this.greenSwitch.checked);
+      void this.bring(this.brought.file);
+    });
     onLanguage(() => this.render());
   }
 
@@ -94,6 +116,8 @@ export class Workbench {
   /** Reads, encodes and then shows a map someone brought; the maps on screen stay until it is ready. */
   async bring(file: File): Promise<void> {
     void loadTexts('files'); // what the readers may have to say about this file
+    void loadTexts('profiles'); // and the guess of its green convention
+    if (this.brought?.file !== file) this.brought = null; // another file: its own guess, once read
     this.notes = [];
     this.incoming?.cancel();
     this.incoming = null;
@@ -101,9 +125,11 @@ export class Workbench {
     this.render();
     const isDDS = /\.dds$/i.test(file.name);
     try {
-      const source: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer() };
+      const flipGreen = this.flipGreen.get(fileKey(file)) ?? false;
+      const source: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer(), flipGreen };
       const set = await MapSet.open(this.options.client, { name: file.name, file: source, quality: this.quality });
       if (this.opening !== file.name) return; // cancelled, or another file came since
+      this.brought = { file, green: set.green };
       this.incoming = set;
       this.watch(set);
       this.requestShown(set);
@@ -123,6 +149,7 @@ export class Workbench {
     this.incoming?.cancel();
     this.incoming = null;
     this.opening = null;
+    this.brought = null; // a built-in map: OpenGL-style, nothing to guess
     if (!this.watched.has(set)) this.watch(set);
     set.setQuality(this.quality);
     this.current = set;
@@ -211,5 +238,23 @@ export class Workbench {
       this.workLabel.textContent = this.incoming ? t('workbench.encodingFile', { ...vars, name: this.incoming.name }) : t('workbench.encoding', vars);
     }
     showMessages(byId('work-messages', HTMLUListElement), this.notes.map(said));
+    this.renderGreen();
+    if (this.profileTable && this.profilesPanel.open) {
+      this.profileTable.renderProfiles(byId('profiles-body', HTMLDivElement), maps, (formats) => formats.forEach((format) => maps.request(format)));
+    }
+  }
+
+  /** The guess of the brought map's green convention, as the guess it is, and its switch. */
+  private renderGreen(): void {
+    const guess = byId('green-guess', HTMLParagraphElement);
+    const label = byId('green-switch', HTMLLabelElement);
+    const green = this.brought?.green ?? null;
+    guess.hidden = label.hidden = green === null;
+    if (!green || !this.brought) return;
+    guess.textContent = t(`profiles.green.${green.convention ?? 'unsure'}`, { percent: Math.round(green.confidence * 100) });
+    this.greenSwitch.checked = this.flipGreen.get(fileKey(this.brought.file)) ?? false;
   }
 }
+
+/** A brought file's identity for its green switch: the same file brought again keeps its choice. */
+const fileKey = (file: File) => `${file.name}:${file.size}:${file.lastModified}`;

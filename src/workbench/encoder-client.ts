@@ -9,7 +9,7 @@ import { PhrasedError } from '../i18n/phrase';
 import { EncodeCancelled } from '../texture/encode-cancelled';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { VariantResult } from './analyse';
-import type { SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
+import type { GreenReading, SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
 
 export { EncodeCancelled } from '../texture/encode-cancelled';
 
@@ -77,12 +77,12 @@ export class EncoderClient {
     return run;
   }
 
-  /** Decodes a map in the Worker (a copy of its bytes); it stays there for the analyses that follow. */
-  load(source: WorkerSource): Promise<{ width: number; height: number }> {
+  /** Decodes a map in the Worker (a copy of its bytes); it stays there for the analyses that follow. With the guess of its green convention. */
+  load(source: WorkerSource): Promise<{ width: number; height: number; green: GreenReading | null }> {
     return this.exclusive(() => this.loadNow(source));
   }
 
-  private async loadNow(source: WorkerSource): Promise<{ width: number; height: number }> {
+  private async loadNow(source: WorkerSource): Promise<{ width: number; height: number; green: GreenReading | null }> {
     this.loaded = source.key;
     let reply: WorkerReply;
     try {
@@ -99,7 +99,7 @@ export class EncoderClient {
       throw error;
     }
     if (reply.type !== 'loaded') throw new PhrasedError({ key: 'workbench.outOfTurn' });
-    return { width: reply.width, height: reply.height };
+    return { width: reply.width, height: reply.height, green: reply.green };
   }
 
   analyse(

@@ -19,7 +19,7 @@ import { readDDS } from '../texture/dds';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
 import type { VariantResult } from './analyse';
 import { EncodeCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
-import type { SourceFile } from './protocol';
+import type { GreenReading, SourceFile } from './protocol';
 
 export interface Variant extends VariantResult {
   image: DDSImage;
@@ -84,6 +84,8 @@ export class MapSet extends EventTarget {
   private cancelled = false;
   /** Why a variant could not be made, as a phrase (said in the page's language when shown). */
   private readonly failures = new Map<string, Phrase>();
+  /** A brought map's green convention as guessed when it was read (null: a built-in map, or not read yet). */
+  green: GreenReading | null = null;
   /** The variant being made and how far along, for the progress bar. */
   progress: { format: NormalFormat; quality: EncodeQuality; fraction: number } | null = null;
 
@@ -94,6 +96,7 @@ export class MapSet extends EventTarget {
     const size = await client.load(set.source);
     set.width = size.width;
     set.height = size.height;
+    set.green = size.green;
     return set;
   }
 

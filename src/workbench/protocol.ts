@@ -9,7 +9,8 @@ import type { ErrorStats, TiltBand } from '../texture/normal-error';
  * built-in maps, made exactly from its generator (the same input `npm run assets` encodes).
  */
 export type SourceFile =
-  | { kind: 'image' | 'dds'; name: string; bytes: ArrayBuffer }
+  /** `flipGreen`: a DirectX-style map, its green (y) turned over before anything is made from it. */
+  | { kind: 'image' | 'dds'; name: string; bytes: ArrayBuffer; flipGreen?: boolean }
   | { kind: 'built-in'; id: BuiltInMapId; name: string; width: number; height: number };
 
 /** From the page: each is answered (progress, then one reply with its id). */
@@ -26,8 +27,17 @@ export type WorkerSetup =
   | { type: 'helpers'; ports: MessagePort[] }
   | { type: 'serve'; port: MessagePort };
 
+/** The guess of which way a brought map's green points, as the file came (src/texture/green-convention.ts). */
+export interface GreenReading {
+  /** Null when the slopes do not decide it. */
+  convention: 'opengl' | 'directx' | null;
+  /** 0 to 1. */
+  confidence: number;
+}
+
 export type WorkerReply =
-  | { type: 'loaded'; id: number; width: number; height: number }
+  /** `green`: null for a built-in map (OpenGL-style by construction). */
+  | { type: 'loaded'; id: number; width: number; height: number; green: GreenReading | null }
   | { type: 'progress'; id: number; fraction: number }
   | {
       type: 'variant';

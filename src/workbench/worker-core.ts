@@ -18,9 +18,10 @@ import { planBands, type BandPlan, type BandResult } from '../texture/encode-row
 import { decodeNormalLevel, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
 import type { NormalField } from '../texture/normal-map';
 import { readTextureFile } from '../texture/texture-file';
+import { detectGreenConvention } from '../texture/green-convention';
 import { analyseVariant, layoutOfDDSFormat, type VariantResult } from './analyse';
 import { analyseBand, BandJoin, normalsOfRows, type BandMeasure, type BandRows } from './bands';
-import type { BandReply, BandRowsMessage, BandTask, SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
+import type { BandReply, BandRowsMessage, BandTask, GreenReading, SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
 
 /** What the Worker global gives the logic. */
 export interface WorkerHost {
@@ -32,7 +33,7 @@ export interface WorkerHost {
 }
 
 /** The map as the map's Worker keeps it. */
-type HeldMap = { width: number; height: number } & (
+export type HeldMap = { width: number; height: number } & (
   | { kind: 'rgba'; layout: 'rgb' | 'xyz' | 'xy-rg' | 'xy-ag' | 'xy-ra'; rgba: Uint8Array }
   | { kind: 'normals'; normals: Float32Array });
 
@@ -55,6 +56,40 @@ async function hold(file: SourceFile, host: WorkerHost): Promise<HeldMap> {
     return { kind: 'normals', width: level.width, height: level.height, normals: decodeNormalLevel(level.data, level.width, level.height, 'eac-rg').normals };
   }
   return { kind: 'rgba', width: level.width, height: level.height, layout: layoutOfDDSFormat(image.format), rgba: decodeToRGBA8(image.format, level.width, level.height, level.data) };
+}
+
+/** The largest side the green guess reads: a bigger map is read every k-th texel (the guess needs slopes, not every texel). */
+const GUESS_SIDE = 1024;
+
+/**
+ * Which way the map's green points, guessed from its slopes (src/texture/green-convention.ts),
+ * as the file came: on every k-th texel of every k-th row when a side exceeds GUESS_SIDE.
+ */
+export function guessGreen(map: HeldMap): GreenReading {
+  const step = Math.max(1, Math.ceil(Math.max(map.width, map.height) / GUESS_SIDE));
+  const width = Math.ceil(map.width / step), height = Math.ceil(map.height / step);
+  const size = map.kind === 'normals' ? 3 : 4;
+  const source = map.kind === 'normals' ? map.normals : map.rgba;
+  const picked = map.kind === 'normals' ? new Float32Array(width * height * 3) : new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const from = ((y * step) * map.width + x * step) * size;
+      for (let c = 0; c < size; c++) picked[(y * width + x) * size + c] = source[from + c];
+    }
+  }
+  const rows: BandRows = picked instanceof Float32Array ? { kind: 'normals', normals: picked } : { kind: 'rgba', layout: map.kind === 'rgba' ? map.layout : 'rgb', bytes: picked };
+  const guess = detectGreenConvention({ width, height, normals: normalsOfRows(rows, width) });
+  return { convention: guess.convention, confidence: guess.confidence };
+}
+
+/** Turns the map's green over where it is held (y → −y; 255 − g is the exact negation of an 8-bit channel). */
+export function flipHeldGreen(map: HeldMap): void {
+  if (map.kind === 'normals') {
+    for (let i = 1; i < map.normals.length; i += 3) map.normals[i] = -map.normals[i];
+    return;
+  }
+  const y = map.layout === 'xy-ra' ? 3 : 1; // ARM's ASTC layout keeps y in alpha; every other, in green
+  for (let i = y; i < map.rgba.length; i += 4) map.rgba[i] = 255 - map.rgba[i];
 }
 
 /** Rows [y0, y1) of the map, copied (the map stays whole for the next variant). */
@@ -223,11 +258,16 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
   async function handle(request: WorkerRequest): Promise<void> {
     try {
       switch (request.type) {
-        case 'load':
+        case 'load': {
           map = null; // the old map goes before the new one is decoded
-          map = await hold(request.source, host);
-          host.post({ type: 'loaded', id: request.id, width: map.width, height: map.height });
+          const held = await hold(request.source, host);
+          // The built-in maps are OpenGL-style by construction; a brought one is guessed as it came, then turned if asked.
+          const green = request.source.kind === 'built-in' ? null : guessGreen(held);
+          if (request.source.kind !== 'built-in' && request.source.flipGreen) flipHeldGreen(held);
+          map = held;
+          host.post({ type: 'loaded', id: request.id, width: map.width, height: map.height, green });
           return;
+        }
         case 'analyse':
           return await analyse(request);
       }

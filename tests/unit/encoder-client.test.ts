@@ -46,7 +46,7 @@ function setUp() {
   const answerLoad = (worker: FakeWorker = workers.current) => {
     const load = request(worker);
     if (load.type !== 'load') throw new Error(`The Worker holds a ${load.type}, not a load.`);
-    worker.reply({ type: 'loaded', id: load.id, width: 8, height: 8 } satisfies WorkerReply);
+    worker.reply({ type: 'loaded', id: load.id, width: 8, height: 8, green: null } satisfies WorkerReply);
   };
   const answerAnalyse = (worker: FakeWorker = workers.current) => {
     const analyse = request(worker);

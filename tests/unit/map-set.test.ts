@@ -28,7 +28,7 @@ function setUp(given?: Partial<Record<NormalFormat, Uint8Array>>) {
   /** Answers what the current Worker holds: a load, then analyses with `marker`. */
   const answer = (marker = 7) => {
     const request = workers.current.last<WorkerRequest>();
-    if (request.type === 'load') workers.current.reply({ type: 'loaded', id: request.id, width: 4, height: 4 } satisfies WorkerReply);
+    if (request.type === 'load') workers.current.reply({ type: 'loaded', id: request.id, width: 4, height: 4, green: null } satisfies WorkerReply);
     else workers.current.reply(variantReply(request.id, request.format, request.quality, marker));
   };
   return { workers, client, set, answer, changes: () => changes };
