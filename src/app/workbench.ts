@@ -257,4 +257,4 @@ export class Workbench {
 }
 
 /** A brought file's identity for its green switch: the same file brought again keeps its choice. */
-const fileKey = (file: File) => `${file.name}:${file.size}:${file.lastModified}`;
+const fileKey = (file: File) => `${file.name}:${file.size}`;

@@ -51,9 +51,11 @@ function rowOf(row: ProfileRow): HTMLTableRowElement {
     row.smallest ? t('profiles.smallest', { format: formatLabel(row.smallest), bits }) : '',
     row.best ? t('profiles.best', { format: formatLabel(row.best) }) : '',
   ].filter(Boolean);
-  favoured.append(...(lines.length ? lines : [t('profiles.none')]).map((line) => element('div', line)));
+  const compressed = row.formats.some((entry) => NORMAL_FORMATS[entry.format].texture !== 'rgba8');
+  const nothing = t(compressed ? 'profiles.none' : 'profiles.onlyRgba8');
+  favoured.append(...(lines.length ? lines : [nothing]).map((line) => element('div', line)));
   const pick = (basis: BasisPick) => {
-    const cell = element('td', '', basis.agrees ? 'agrees' : 'differs');
+    const cell = element('td', '', basis.against === null ? '' : basis.agrees ? 'agrees' : 'differs');
     cell.dataset.target = basis.target;
     cell.textContent = basis.against ? t(basis.agrees ? 'profiles.basis.same' : 'profiles.basis.differs', { target: targetName(basis.target) }) : targetName(basis.target);
     return cell;

@@ -123,6 +123,8 @@ function otherLanguage(found: readonly Found[], lang: Language): string[] {
 async function showMessages(page: Page): Promise<void> {
   await page.locator('#cost-panel summary').click();
   await expect(page.locator('#cost-measure')).toBeVisible();
+  await page.locator('#profiles-panel summary').click();
+  await expect(page.locator('#profiles-table tbody tr')).toHaveCount(4);
   await page.locator('#loupe-on').check();
   await expect(page.locator('#loupe-status')).not.toBeEmpty();
   await bringBrokenDDS(page);
@@ -237,8 +239,12 @@ test.describe('the page in the lesson’s language', () => {
 });
 
 test('a map someone brings is read, encoded and shown with Spanish messages', async ({ page }) => {
-  await openLesson(page, '?lang=es');
+  // On a phone, as the Device select has it: the status line and the formats menus say it in Spanish too.
+  await openLesson(page, '?lang=es&dev=android');
+  await expect(page.locator('#status')).toContainText('Un móvil Android no puede muestrear DXT1 (BC1)');
   await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(64) });
   await expect(page.locator('#work-messages')).toContainText('Ahora se muestra bumps.png (64×64).', { timeout: 60_000 });
+  await expect(page.locator('#green-guess')).toContainText('Parece de la convención OpenGL (verde hacia arriba)');
+  await expect(page.locator('#green-switch')).toBeVisible();
   expect(otherLanguage(await pageTexts(page), 'es')).toEqual([]);
 });

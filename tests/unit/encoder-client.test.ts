@@ -120,7 +120,7 @@ describe('EncoderClient runs requests one at a time, in order', () => {
     await settle();
     const load = request();
     answerLoad();
-    expect(await size).toEqual({ width: 8, height: 8 });
+    expect(await size).toEqual({ width: 8, height: 8, green: null });
     expect(load.type === 'load' && load.source.kind === 'image' && Array.from(new Uint8Array(load.source.bytes))).toEqual([7, 8, 9]);
     // postMessage transferred (detached) what it sent; the source's own buffer is whole.
     expect(source.buffer.byteLength).toBe(3);

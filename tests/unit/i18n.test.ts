@@ -19,6 +19,7 @@ const SAME_IN_BOTH = new Set([
   'lesson.errors.one', 'status.compileError', 'file.dds.fourCCHint', 'views.difference.times', 'views.difference.tick.zero',
   'cost.col.pareto', 'cost.percent', 'cost.time.ratio', 'cost.ns', 'cost.encode', 'cost.format.bc3n', 'cost.format.bc5',
   'cost.format.short.bc1', 'cost.format.short.bc3n', 'cost.format.short.bc5', 'cost.variant.texture', 'cost.short.texture', 'cost.short.mediump',
+  'controls.device.android', 'controls.device.iphone', 'profiles.entry',
 ]);
 
 const html = readFileSync('index.html', 'utf8');

@@ -21,7 +21,7 @@ export const profiles: Section = {
     en: '{device} samples {format} as it is: uploaded compressed as {internal}, {size} on the GPU.',
   },
   'profiles.menu.native': { es: '{format} — nativo', en: '{format} — native' },
-  'profiles.menu.cpu': { es: '{format} — decodificado en la CPU', en: '{format} — decoded on the CPU' },
+  'profiles.menu.cpu': { es: '{format} — vía CPU', en: '{format} — via the CPU' },
 
   'profiles.explain': {
     es: 'Qué formatos muestrea tal cual cada dispositivo, cuánto ocupan y cuánto se desvían en este mapa, y a qué formato transcodificaría el KTX2Loader de three.js un archivo Basis. El selector «Dispositivo», junto al cubo, hace que el laboratorio muestree como ese dispositivo.',
@@ -40,6 +40,7 @@ export const profiles: Section = {
   'profiles.entry.missing': { es: '{format}: {size}, sin medir', en: '{format}: {size}, not measured' },
   'profiles.smallest': { es: '★ {format} (el mejor con {bits} bits/texel)', en: '★ {format} (the best at {bits} bits/texel)' },
   'profiles.best': { es: '◆ {format} (el menor error medio)', en: '◆ {format} (the lowest mean error)' },
+  'profiles.onlyRgba8': { es: 'solo RGBA8: no hay formato comprimido entre el que elegir', en: 'RGBA8 only: no compressed format to choose from' },
   'profiles.none': { es: 'aún no hay nada medido', en: 'nothing measured yet' },
   'profiles.basis.differs': { es: '{target} ≠ no es lo que prefieren las cifras', en: '{target} ≠ not what the numbers favour' },
   'profiles.basis.same': { es: '{target} = lo que prefieren las cifras', en: '{target} = what the numbers favour' },
