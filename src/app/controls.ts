@@ -70,7 +70,6 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement, browserHas
         }
         const format = option.value as NormalFormat;
         const isNative = native(format, device);
-        option.dataset.native = String(isNative ?? true);
         option.text = device && isNative !== null ? t(isNative ? 'profiles.menu.native' : 'profiles.menu.cpu', { format: formatLabel(format) }) : formatLabel(format);
       }
     }

@@ -17,6 +17,7 @@ import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } 
 import { EncodeCancelled, type EncoderClient } from '../workbench/encoder-client';
 import { MapSet, type MapSetChange } from '../workbench/map-set';
 import type { SourceFile } from '../workbench/protocol';
+import type { GreenSwitch } from '../ui/green-switch';
 import type { Store } from './store';
 
 export interface WorkbenchOptions {
@@ -48,10 +49,8 @@ export class Workbench {
   /** The profile table's module, loaded when its panel is first opened (src/ui/profile-table.ts). */
   private profileTable: typeof import('../ui/profile-table') | null = null;
   private readonly profilesPanel = byId('profiles-panel', HTMLDetailsElement);
-  /** The map brought last, with its guess, while it is the one read or shown; its green switch is kept per file. */
-  private brought: { file: File; green: MapSet['green'] } | null = null;
-  private readonly flipGreen = new Map<string, boolean>();
-  private readonly greenSwitch = byId('green-flip', HTMLInputElement);
+  /** The guess of a brought map's green convention and its switch, loaded with the first map brought. */
+  private green: Promise<GreenSwitch> | null = null;
 
   /** Whether render() waits for the first frame, and whether a render was asked for meanwhile. */
   private held: boolean;
@@ -79,12 +78,6 @@ export class Workbench {
         this.profileTable = module;
         this.render();
       });
-    });
-    // The same map again, its green turned over (or back) before it is encoded; the maps on screen stay meanwhile.
-    this.greenSwitch.addEventListener('change', () => {
-      if (!this.brought) return;
-      this.flipGreen.set(fileKey(this.brought.file), this.greenSwitch.checked);
-      void this.bring(this.brought.file);
     });
     onLanguage(() => this.render());
   }
@@ -117,7 +110,8 @@ export class Workbench {
   async bring(file: File): Promise<void> {
     void loadTexts('files'); // what the readers may have to say about this file
     void loadTexts('profiles'); // and the guess of its green convention
-    if (this.brought?.file !== file) this.brought = null; // another file: its own guess, once read
+    // The switch brings the same map again, its green turned over (or back); the maps on screen stay meanwhile.
+    this.green ??= import('../ui/green-switch').then((module) => new module.GreenSwitch((again) => void this.bring(again)));
     this.notes = [];
     this.incoming?.cancel();
     this.incoming = null;
@@ -125,11 +119,12 @@ export class Workbench {
     this.render();
     const isDDS = /\.dds$/i.test(file.name);
     try {
-      const flipGreen = this.flipGreen.get(fileKey(file)) ?? false;
-      const source: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer(), flipGreen };
+      const green = await this.green;
+      green.show(file); // another file: its own guess, once read
+      const source: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer(), flipGreen: green.flipFor(file) };
       const set = await MapSet.open(this.options.client, { name: file.name, file: source, quality: this.quality });
       if (this.opening !== file.name) return; // cancelled, or another file came since
-      this.brought = { file, green: set.green };
+      green.show(file, set.green);
       this.incoming = set;
       this.watch(set);
       this.requestShown(set);
@@ -149,7 +144,7 @@ export class Workbench {
     this.incoming?.cancel();
     this.incoming = null;
     this.opening = null;
-    this.brought = null; // a built-in map: OpenGL-style, nothing to guess
+    void this.green?.then((green) => green.show(null)); // a built-in map: OpenGL-style, nothing to guess
     if (!this.watched.has(set)) this.watch(set);
     set.setQuality(this.quality);
     this.current = set;
@@ -238,23 +233,9 @@ export class Workbench {
       this.workLabel.textContent = this.incoming ? t('workbench.encodingFile', { ...vars, name: this.incoming.name }) : t('workbench.encoding', vars);
     }
     showMessages(byId('work-messages', HTMLUListElement), this.notes.map(said));
-    this.renderGreen();
     if (this.profileTable && this.profilesPanel.open) {
       this.profileTable.renderProfiles(byId('profiles-body', HTMLDivElement), maps, (formats) => formats.forEach((format) => maps.request(format)));
     }
   }
-
-  /** The guess of the brought map's green convention, as the guess it is, and its switch. */
-  private renderGreen(): void {
-    const guess = byId('green-guess', HTMLParagraphElement);
-    const label = byId('green-switch', HTMLLabelElement);
-    const green = this.brought?.green ?? null;
-    guess.hidden = label.hidden = green === null;
-    if (!green || !this.brought) return;
-    guess.textContent = t(`profiles.green.${green.convention ?? 'unsure'}`, { percent: Math.round(green.confidence * 100) });
-    this.greenSwitch.checked = this.flipGreen.get(fileKey(this.brought.file)) ?? false;
-  }
 }
 
-/** A brought file's identity for its green switch: the same file brought again keeps its choice. */
-const fileKey = (file: File) => `${file.name}:${file.size}`;

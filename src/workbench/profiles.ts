@@ -16,7 +16,8 @@
  * The formats come from the data (NORMAL_FORMAT_NAMES through `normalFormatsOn`): a format added
  * there appears here without a change.
  */
-import { DEVICE_PROFILES, ktx2LoaderTarget, normalFormatsOn, type BasisCodec, type BasisTarget, type DeviceProfile } from '../texture/device-profiles';
+import { ktx2LoaderTarget, type BasisCodec, type BasisTarget } from '../texture/basis-targets';
+import { DEVICE_PROFILES, normalFormatsOn, type DeviceProfile } from '../texture/device-profiles';
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/formats';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
 

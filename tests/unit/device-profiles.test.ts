@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { maskExtensions } from '../../src/gl/context';
-import { extensionOf, ktx2LoaderTarget, normalFormatsOn, profileExtensions, samples } from '../../src/texture/device-profiles';
+import { ktx2LoaderTarget } from '../../src/texture/basis-targets';
+import { extensionOf, normalFormatsOn, profileExtensions, samples } from '../../src/texture/device-profiles';
 
 describe('device profiles', () => {
   it('desktop samples the BC formats, phones ETC2/EAC, WebGL2 core only RGBA8', () => {
