@@ -86,7 +86,7 @@ describe('the texture cache under a change of device', () => {
 
 describe('the status line names the device', () => {
   const status = (device: RendererStatus['device'], map: Partial<UploadedTexture>): RendererStatus => ({
-    normalMaps: [{ texture: {} as WebGLTexture, path: 'cpu-decoded', internalFormat: 'RGBA8', gpuBytes: 1024 * 1365.3, ...map }],
+    normalMaps: [{ texture: {}, path: 'cpu-decoded', internalFormat: 'RGBA8', gpuBytes: 1024 * 1365.3, ...map }],
     missingUniforms: [], error: null, fallback: false, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false, device,
   });
 
