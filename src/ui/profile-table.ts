@@ -10,12 +10,8 @@ import type { MapSet } from '../workbench/map-set';
 import { profileRows, type BasisPick, type ProfileRow } from '../workbench/profiles';
 import { degrees, formatLabel, kib } from './messages';
 
-/** KTX2Loader's targets by name: format names, the same in every language (but RGBA32's note). */
-const TARGET_NAMES: Readonly<Record<BasisPick['target'], string>> = {
-  'astc-4x4': 'ASTC 4×4', bc7: 'BC7', bc1: 'BC1 (DXT1)', bc3: 'BC3 (DXT5)', etc1: 'ETC1', etc2: 'ETC2 RGBA', pvrtc: 'PVRTC', rgba32: '',
-};
-
-const targetName = (target: BasisPick['target']) => (target === 'rgba32' ? t('profiles.target.rgba32') : TARGET_NAMES[target]);
+/** A KTX2Loader target by name (format names, the same in both languages but RGBA32's note). */
+const targetName = (target: BasisPick['target']) => t(`profiles.target.${target}`);
 
 function element<K extends keyof HTMLElementTagNameMap>(tag: K, text = '', className = ''): HTMLElementTagNameMap[K] {
   const made = document.createElement(tag);

@@ -19,7 +19,8 @@ const SAME_IN_BOTH = new Set([
   'lesson.errors.one', 'status.compileError', 'file.dds.fourCCHint', 'views.difference.times', 'views.difference.tick.zero',
   'cost.col.pareto', 'cost.percent', 'cost.time.ratio', 'cost.ns', 'cost.encode', 'cost.format.bc3n', 'cost.format.bc5',
   'cost.format.short.bc1', 'cost.format.short.bc3n', 'cost.format.short.bc5', 'cost.variant.texture', 'cost.short.texture', 'cost.short.mediump',
-  'controls.device.android', 'controls.device.iphone', 'profiles.entry',
+  'controls.device.android', 'controls.device.iphone', 'profiles.entry', 'profiles.target.astc-4x4', 'profiles.target.bc7', 'profiles.target.bc1',
+  'profiles.target.bc3', 'profiles.target.etc1', 'profiles.target.etc2', 'profiles.target.pvrtc',
 ]);
 
 const html = readFileSync('index.html', 'utf8');
