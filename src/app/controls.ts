@@ -17,11 +17,7 @@ import { attachOrbit } from '../ui/orbit';
 import { attachDivider } from '../ui/split-view';
 import type { Store } from './store';
 
-/**
- * `browserHas`: whether this browser's context has an extension, none hidden (a device profile
- * can only take extensions away: a format this browser cannot sample is decoded on the CPU for every device).
- */
-export function bindControls(store: Store, canvas: HTMLCanvasElement, browserHas: (extension: string) => boolean): void {
+export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
   const meshSelect = byId('mesh', HTMLSelectElement);
   const overlayAt = byId('overlay-at', HTMLSelectElement);
@@ -46,15 +42,9 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement, browserHas
     if (select === rightSelect) options.push(new Option('', 'none'));
     select.replaceChildren(...options);
   }
-  /** Whether the chosen device (or this browser) samples a format as it is; null for RGBA8, which every device does. */
-  const native = (format: NormalFormat, device: DeviceProfile | undefined): boolean | null => {
-    const texture = NORMAL_FORMATS[format].texture;
-    const extension = extensionOf(texture);
-    if (extension === null) return null;
-    return browserHas(extension) && (!device || samples(device, texture));
-  };
   // The options' words, in the page's language: written now and again on every change of language.
-  // With a device chosen, the formats menus say which formats it samples natively (the words come with its texts).
+  // With a device chosen, the formats menus say which compressed formats it samples natively (the words come
+  // with its texts); where this browser lacks one the device has, the status line says so.
   let namedFor: DeviceProfile | undefined;
   const nameOptions = () => {
     const { device } = store.scene;
@@ -69,8 +59,8 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement, browserHas
           continue;
         }
         const format = option.value as NormalFormat;
-        const isNative = native(format, device);
-        option.text = device && isNative !== null ? t(isNative ? 'profiles.menu.native' : 'profiles.menu.cpu', { format: formatLabel(format) }) : formatLabel(format);
+        const texture = NORMAL_FORMATS[format].texture;
+        option.text = device && extensionOf(texture) ? t(samples(device, texture) ? 'profiles.menu.native' : 'profiles.menu.cpu', { format: formatLabel(format) }) : formatLabel(format);
       }
     }
   };

@@ -291,7 +291,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     }).catch((error: unknown) => status.add({ kind: 'error', phrase: { key: 'page.mapFailed', vars: { map: builtInMapById(wanted).label, reason: phraseOf(error) } } }));
   });
   renderer.setSource(source(builtIn));
-  bindControls(store, canvas, (extension) => renderer.browserExtensions.has(extension));
+  bindControls(store, canvas);
   attachCostPanel((options) => lab.measure(options), (result) => {
     if (!result) return store.update((scene) => ({ ...scene, variant: undefined }));
     if (result.kind === 'texture' && workbench.maps.quality !== result.quality) workbench.setEffort(result.quality);

@@ -65,8 +65,6 @@ export class Renderer extends EventTarget {
   /** The device the context stands in for, and the extensions it hides for it. */
   private device: DeviceProfile | undefined;
   private hidden: ReadonlySet<string>;
-  /** The extensions this browser's context has, none hidden: what a profile can be shown with at most. */
-  readonly browserExtensions: ReadonlySet<string>;
   private fragment: ShaderFile = CUBE_FRAGMENT;
   /** What draws while `fragment` does not build and nothing of it built before: the step's own shader. */
   private fallback: ShaderFile | undefined = undefined;
@@ -104,7 +102,6 @@ export class Renderer extends EventTarget {
         this.requestFrame();
       },
     });
-    this.browserExtensions = new Set(this.context.gl.getSupportedExtensions() ?? []);
     // Before anything asks: the support queried at start and after every restore goes through the mask.
     maskExtensions(this.context.gl, () => this.hidden);
     this.init(this.context.gl);

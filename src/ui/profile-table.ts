@@ -6,6 +6,7 @@
  */
 import { t } from '../i18n/i18n';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import type { ErrorStats } from '../texture/normal-error';
 import type { MapSet } from '../workbench/map-set';
 import { profileRows, type BasisPick, type ProfileRow } from '../workbench/profiles';
 import { degrees, formatLabel, kib } from './messages';
@@ -20,9 +21,20 @@ function element<K extends keyof HTMLElementTagNameMap>(tag: K, text = '', class
   return made;
 }
 
+/**
+ * A format's error figures at the set's effort, without making anything: its variant's once
+ * made, else a built-in map's shipped figures; null otherwise.
+ */
+export function figuresOf(set: MapSet, format: NormalFormat): ErrorStats | null {
+  const variant = set.variant(format);
+  if (variant) return variant.stats;
+  const shipped = set.shipped?.figures;
+  return shipped?.quality === set.quality ? shipped.variants[format]?.stats ?? null : null;
+}
+
 /** Formats no figure is had for yet, that measuring could bring (those that failed are left out). */
 export function missingFormats(set: MapSet): NormalFormat[] {
-  return NORMAL_FORMAT_NAMES.filter((format) => !set.figures(format) && !set.failure(format));
+  return NORMAL_FORMAT_NAMES.filter((format) => !figuresOf(set, format) && !set.failure(format));
 }
 
 function rowOf(row: ProfileRow): HTMLTableRowElement {
@@ -67,10 +79,10 @@ function rowOf(row: ProfileRow): HTMLTableRowElement {
  * without figures (a brought map's, or any the lesson does not ship).
  */
 export function renderProfiles(body: HTMLElement, set: MapSet, measure: (formats: NormalFormat[]) => void): void {
-  const rows = profileRows({ width: set.width, height: set.height, figuresOf: (format) => set.figures(format) });
+  const rows = profileRows({ width: set.width, height: set.height, figuresOf: (format) => figuresOf(set, format) });
   const missing = missingFormats(set);
   const explain = element('p', t('profiles.explain'), 'explain');
-  const source = element('p', t(set.shipsFigures ? 'profiles.source.shipped' : 'profiles.source.measured', { name: set.name, effort: t(`effort.${set.quality}`) }));
+  const source = element('p', t(set.shipped ? 'profiles.source.shipped' : 'profiles.source.measured', { name: set.name, effort: t(`effort.${set.quality}`) }));
   source.id = 'profiles-source';
   const parts: HTMLElement[] = [explain, source];
   if (missing.length) {

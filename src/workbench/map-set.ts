@@ -12,7 +12,6 @@
 import type { MapFigures } from '../assets/figures';
 import { phraseOf, say, type Phrase } from '../i18n/phrase';
 import type { DDSImage } from '../texture/dds';
-import type { ErrorStats } from '../texture/normal-error';
 import type { RGBAImage } from '../texture/rgba-image';
 import { sniffContainer } from '../texture/containers';
 import { readDDS } from '../texture/dds';
@@ -76,7 +75,8 @@ export class MapSet extends EventTarget {
   private readonly variants = new Map<string, Variant>();
   private readonly given: Map<NormalFormat, DDSImage>;
   private readonly queue: Array<{ format: NormalFormat; quality: EncodeQuality }> = [];
-  private readonly shipped: ShippedVariants | null;
+  /** A built-in map's variants as shipped (their figures read by the profile table too); null for a brought map. */
+  readonly shipped: ShippedVariants | null;
   /** Shipped variants being fetched, by key. */
   private readonly fetching = new Set<string>();
   private working: string | null = null;
@@ -158,22 +158,6 @@ export class MapSet extends EventTarget {
 
   failurePhrase(format: NormalFormat, quality: EncodeQuality = this.effort): Phrase | null {
     return this.failures.get(keyOf(format, quality)) ?? null;
-  }
-
-  /**
-   * A format's error figures at the current effort without making anything: its variant's once
-   * made, else a built-in map's shipped figures; null otherwise. A pure read.
-   */
-  figures(format: NormalFormat): ErrorStats | null {
-    const variant = this.variant(format);
-    if (variant) return variant.stats;
-    const shipped = this.shipped?.figures;
-    return shipped && shipped.quality === this.effort ? shipped.variants[format]?.stats ?? null : null;
-  }
-
-  /** Whether the figures come with the lesson (a built-in map) rather than from measuring here. */
-  get shipsFigures(): boolean {
-    return this.shipped !== null;
   }
 
   /** Every variant made so far. */
