@@ -69,7 +69,7 @@ export const profiles: Section = {
     en: 'Cannot tell which way green points (confidence {percent} %): the map’s slopes do not decide it.',
   },
   'profiles.green.flip': {
-    es: 'El verde apunta hacia abajo (DirectX): invertir y antes de codificar',
+    es: 'El verde apunta hacia abajo (DirectX): invertir la componente y antes de codificar',
     en: 'Green points down (DirectX): flip y before encoding',
   },
 };
