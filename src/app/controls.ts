@@ -7,7 +7,9 @@ import { BUILT_IN_MAPS, type BuiltInMapId } from '../assets/manifest';
 import { language, onLanguage, t } from '../i18n/i18n';
 import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, planDifference, type EffectName, type View } from '../scene/scene';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
-import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
+import { DEVICE_PROFILES, extensionOf, samples, type DeviceProfile } from '../texture/device-profiles';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { loadTexts } from '../i18n/table';
 import { byId } from '../ui/dom';
 import { formatLabel } from '../ui/messages';
 import { attachDifferenceControls } from '../ui/difference-legend';
@@ -24,6 +26,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   const mapSelect = byId('map-builtin', HTMLSelectElement);
   const leftSelect = byId('map-left', HTMLSelectElement);
   const rightSelect = byId('map-right', HTMLSelectElement);
+  const deviceSelect = byId('device', HTMLSelectElement);
   const shininess = byId('shininess', HTMLInputElement); // log2 of the exponent: even steps across 4…512
   const shininessValue = byId('shininess-value', HTMLOutputElement);
   const azimuth = byId('light-azimuth', HTMLInputElement);
@@ -33,17 +36,32 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
 
   meshSelect.replaceChildren(...MESH_NAMES.map((name) => new Option('', name)));
   mapSelect.replaceChildren(...BUILT_IN_MAPS.map((map) => new Option('', map.id)));
+  deviceSelect.replaceChildren(new Option('', ''), ...DEVICE_PROFILES.map((profile) => new Option('', profile)));
   for (const select of [leftSelect, rightSelect]) {
     const options = NORMAL_FORMAT_NAMES.map((format) => new Option('', format));
     if (select === rightSelect) options.push(new Option('', 'none'));
     select.replaceChildren(...options);
   }
   // The options' words, in the page's language: written now and again on every change of language.
+  // With a device chosen, the formats menus say which compressed formats it samples natively (the words come
+  // with its texts); where this browser lacks one the device has, the status line says so.
+  let namedFor: DeviceProfile | undefined;
   const nameOptions = () => {
+    const { device } = store.scene;
+    namedFor = device;
     for (const option of meshSelect.options) option.text = t(`controls.mesh.${option.value}`);
     for (const option of mapSelect.options) option.text = BUILT_IN_MAPS.find((map) => map.id === option.value)!.label[language()];
+    for (const option of deviceSelect.options) option.text = t(`controls.device.${option.value || 'browser'}`);
     for (const select of [leftSelect, rightSelect]) {
-      for (const option of select.options) option.text = option.value === 'none' ? t('controls.right.none') : formatLabel(option.value as NormalFormat);
+      for (const option of select.options) {
+        if (option.value === 'none') {
+          option.text = t('controls.right.none');
+          continue;
+        }
+        const format = option.value as NormalFormat;
+        const texture = NORMAL_FORMATS[format].texture;
+        option.text = device && extensionOf(texture) ? t(samples(device, texture) ? 'profiles.menu.native' : 'profiles.menu.cpu', { format: formatLabel(format) }) : formatLabel(format);
+      }
     }
   };
   nameOptions();
@@ -59,6 +77,8 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
 
   const show = () => {
     const { scene, passes } = store.state;
+    deviceSelect.value = scene.device ?? '';
+    if (scene.device !== namedFor) nameOptions();
     for (const [name, box] of effectBoxes) box.checked = scene.effects[name];
     effectBoxes.get('errorView')!.disabled = !scene.effects.normalMap;
     mapSelect.value = scene.map;
@@ -93,6 +113,11 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   overlayLength.addEventListener('input', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, length: Number(overlayLength.value) } })));
   overlayOnTop.addEventListener('change', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, onTop: overlayOnTop.checked } })));
   mapSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, map: mapSelect.value as BuiltInMapId })));
+  // The device's sentences come with its texts: the scene changes once they are in (or could not be had).
+  deviceSelect.addEventListener('change', () => {
+    const device = (deviceSelect.value || undefined) as DeviceProfile | undefined;
+    void loadTexts('profiles').then(() => store.update((scene) => ({ ...scene, device })));
+  });
   leftSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: leftSelect.value as NormalFormat } })));
   rightSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, right: rightSelect.value === 'none' ? null : (rightSelect.value as NormalFormat) } })));
   shininess.addEventListener('input', () => store.update((scene) => ({ ...scene, shininess: clampShininess(2 ** Number(shininess.value)) })));

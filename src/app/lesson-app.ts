@@ -68,7 +68,7 @@ function fromLink(): { scene: Scene; step: ReturnType<typeof stepById> & object;
   const step = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
   if (parsed.step !== null && !stepById(parsed.step)) problems.push({ key: 'link.notStep' });
   // A step opens on its own view (camera, light, map, effects, maps) except what the link names.
-  const scene: Scene = { ...defaultScene(), mesh: parsed.mesh, differenceScale: parsed.differenceScale, ...openedBy(parsed, openingOf(step)) };
+  const scene: Scene = { ...defaultScene(), mesh: parsed.mesh, differenceScale: parsed.differenceScale, device: parsed.device, ...openedBy(parsed, openingOf(step)) };
   return { scene, step, problems };
 }
 
@@ -118,7 +118,9 @@ function startScene(hashed: boolean, share: Promise<ShareModule | 'unavailable' 
   // The page is built after the first picture (its panels would hold the thread the picture needs),
   // or at once when the map cannot come, and a second at the latest.
   const pictureFirst = first.drawsEarly ? Promise.race([first.drawnOnly, first.opening.then(() => new Promise<void>(() => {}), () => undefined), new Promise<void>((resolve) => setTimeout(resolve, 1000))]) : null;
-  void Promise.all([share, texts, pictureFirst]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module), mode, texts: stepTexts }, first));
+  // A link that names a device (dev=) brings the device's sentences with the page's texts.
+  const deviceTexts = link.scene.device ? loadTexts('profiles') : null;
+  void Promise.all([share, texts, pictureFirst, deviceTexts]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module), mode, texts: stepTexts }, first));
 }
 
 function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<typeof sharedFromLink> & { mode: ModeHolder; texts: ReturnType<typeof exerciseTexts> }, first: FirstMap): void {

@@ -2,7 +2,8 @@
  * The workbench controller: which map set is drawn (the built-in one, or one the user brought
  * and that has been adopted), bringing a map (read, encoded, adopted), the effort, "measure
  * every format", Cancel, and the workbench's part of the page (numbers, tilt table, error
- * pictures, the work line and its messages). A working state shows only while its work runs;
+ * pictures, the work line and its messages, the profile table once its panel is opened, and
+ * for a brought map the guess of its green convention with the switch that turns it over). A working state shows only while its work runs;
  * when it ends, is cancelled or fails, the messages say so once.
  */
 import { onLanguage, t } from '../i18n/i18n';
@@ -16,6 +17,7 @@ import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } 
 import { EncodeCancelled, type EncoderClient } from '../workbench/encoder-client';
 import { MapSet, type MapSetChange } from '../workbench/map-set';
 import type { SourceFile } from '../workbench/protocol';
+import type { GreenSwitch } from '../ui/green-switch';
 import type { Store } from './store';
 
 export interface WorkbenchOptions {
@@ -44,6 +46,12 @@ export class Workbench {
   private readonly workLabel = byId('work-label', HTMLSpanElement);
   private readonly effort = byId('quality', HTMLSelectElement);
 
+  /** The profile table's module, loaded when its panel is first opened (src/ui/profile-table.ts). */
+  private profileTable: typeof import('../ui/profile-table') | null = null;
+  private readonly profilesPanel = byId('profiles-panel', HTMLDetailsElement);
+  /** The guess of a brought map's green convention and its switch, loaded with the first map brought. */
+  private green: Promise<GreenSwitch> | null = null;
+
   /** Whether render() waits for the first frame, and whether a render was asked for meanwhile. */
   private held: boolean;
   private renderWanted = false;
@@ -64,6 +72,13 @@ export class Workbench {
     // Measuring is encoding here, timed: even the shipped variants are made again.
     byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => this.current.measure(format)));
     byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
+    this.profilesPanel.addEventListener('toggle', () => {
+      if (!this.profilesPanel.open || this.profileTable) return;
+      void Promise.all([import('../ui/profile-table'), loadTexts('profiles')]).then(([module]) => {
+        this.profileTable = module;
+        this.render();
+      });
+    });
     onLanguage(() => this.render());
   }
 
@@ -94,6 +109,9 @@ export class Workbench {
   /** Reads, encodes and then shows a map someone brought; the maps on screen stay until it is ready. */
   async bring(file: File): Promise<void> {
     void loadTexts('files'); // what the readers may have to say about this file
+    void loadTexts('profiles'); // and the guess of its green convention
+    // The switch brings the same map again, its green turned over (or back); the maps on screen stay meanwhile.
+    this.green ??= import('../ui/green-switch').then((module) => new module.GreenSwitch((again) => void this.bring(again)));
     this.notes = [];
     this.incoming?.cancel();
     this.incoming = null;
@@ -101,9 +119,12 @@ export class Workbench {
     this.render();
     const isDDS = /\.dds$/i.test(file.name);
     try {
-      const source: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer() };
+      const green = await this.green;
+      green.show(file); // another file: its own guess, once read
+      const source: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer(), flipGreen: green.flipFor(file) };
       const set = await MapSet.open(this.options.client, { name: file.name, file: source, quality: this.quality });
       if (this.opening !== file.name) return; // cancelled, or another file came since
+      green.show(file, set.green);
       this.incoming = set;
       this.watch(set);
       this.requestShown(set);
@@ -123,6 +144,7 @@ export class Workbench {
     this.incoming?.cancel();
     this.incoming = null;
     this.opening = null;
+    void this.green?.then((green) => green.show(null)); // a built-in map: OpenGL-style, nothing to guess
     if (!this.watched.has(set)) this.watch(set);
     set.setQuality(this.quality);
     this.current = set;
@@ -211,5 +233,9 @@ export class Workbench {
       this.workLabel.textContent = this.incoming ? t('workbench.encodingFile', { ...vars, name: this.incoming.name }) : t('workbench.encoding', vars);
     }
     showMessages(byId('work-messages', HTMLUListElement), this.notes.map(said));
+    if (this.profileTable && this.profilesPanel.open) {
+      this.profileTable.renderProfiles(byId('profiles-body', HTMLDivElement), maps, (formats) => formats.forEach((format) => maps.request(format)));
+    }
   }
 }
+
