@@ -2,8 +2,10 @@
  * `npm run assets`: makes every file the lesson loads, into public/assets/ (src/assets/manifest.ts
  * names them). Deterministic: running it again gives the same bytes (tests/unit/assets.test.ts
  * checks). Per built-in map: the colour texture, the lossless normal map, each format's texture
- * (DDS, or KTX2 for ETC2/EAC) at the shipped effort, and the figures — measured by the
- * workbench's own analyseVariant on the file just made, as the page would measure it.
+ * (DDS, or KTX2 for ETC2/EAC/ASTC) at the shipped effort, and the figures — measured by the
+ * workbench's own analyseVariant on the file just made, as the page would measure it. ASTC is
+ * made and decoded by ARM's astcenc (scripts/astcenc.ts), which must be installed; without it
+ * the script stops and says so.
  *
  * `npm run assets -- --maps tiles,rock` remakes only those maps' files.
  */
@@ -19,6 +21,7 @@ import { encodeNormalMap, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/
 import { encodeNormalsRGBA8 } from '../src/texture/normal-map';
 import { writeTextureFile } from '../src/texture/texture-file';
 import { analyseVariant } from '../src/workbench/analyse';
+import { AstcencMissing, decodeASTCLevel0, encodeASTCNormalMap } from './astcenc';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 export const ASSET_DIR = join(dirname(fileURLToPath(import.meta.url)), '..', 'public', 'assets');
@@ -69,11 +72,15 @@ export function buildAssetFiles(options: BuildOptions = {}): Map<string, Uint8Ar
     const variants: MapFigures['variants'] = {};
     for (const format of options.formats ?? NORMAL_FORMAT_NAMES) {
       options.onStep?.(`${map.id}: ${format}`);
-      const file = writeTextureFile(encodeNormalMap(normals, { format, quality: SHIPPED_QUALITY }), containerOf(format));
+      // ASTC is astcenc's (scripts/astcenc.ts), measured on astcenc's own decode: the lesson has
+      // no ASTC encoder or CPU decoder. Every other format is ours, decoded by our decoders.
+      const image = format === 'astc' ? encodeASTCNormalMap(normals) : encodeNormalMap(normals, { format, quality: SHIPPED_QUALITY });
+      const file = writeTextureFile(image, containerOf(format));
       const textureName = map.textures[format];
       if (textureName) files.set(textureName, file);
       // Measured on the file just made, as the page measures a file it is given.
-      const result = analyseVariant(normals, format, { quality: SHIPPED_QUALITY, given: file });
+      const decoded = format === 'astc' ? decodeASTCLevel0(image) : undefined;
+      const result = analyseVariant(normals, format, { quality: SHIPPED_QUALITY, given: file, decoded });
       files.set(map.errorImage[format], errorPng(result.errorImage, map.width, map.height));
       const variant: ShippedVariant = {
         format, quality: SHIPPED_QUALITY, stats: result.stats, byTilt: result.byTilt, errorImage: map.errorImage[format], encodeMs: null,
@@ -100,7 +107,14 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
     console.error(`--maps takes a comma-separated list of ${BUILT_IN_MAPS.map((m) => m.id).join(', ')}.`);
     process.exit(1);
   }
-  const files = buildAssetFiles({ maps, onStep: (what) => console.log(`… ${what} (${((performance.now() - started) / 1000).toFixed(1)} s)`) });
+  let files: Map<string, Uint8Array>;
+  try {
+    files = buildAssetFiles({ maps, onStep: (what) => console.log(`… ${what} (${((performance.now() - started) / 1000).toFixed(1)} s)`) });
+  } catch (error) {
+    if (!(error instanceof AstcencMissing)) throw error;
+    console.error(error.message);
+    process.exit(1);
+  }
   for (const [name, bytes] of files) {
     writeFileSync(join(ASSET_DIR, name), bytes);
     total += bytes.byteLength;

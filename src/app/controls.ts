@@ -7,7 +7,7 @@ import { BUILT_IN_MAPS, type BuiltInMapId } from '../assets/manifest';
 import { language, onLanguage, t } from '../i18n/i18n';
 import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, planDifference, type EffectName, type View } from '../scene/scene';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
-import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-format-table';
 import { byId } from '../ui/dom';
 import { formatLabel } from '../ui/messages';
 import { attachDifferenceControls } from '../ui/difference-legend';

@@ -269,6 +269,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     store,
     firstFrame: drawn,
     onAdopt: (set) => renderer.setSource(source(set)),
+    lendGPU: (use) => renderer.lend((gpu) => use(gpu)),
     // A frame only when something new is to be drawn: idle stays idle.
     onVariant: (_set, drawn) => {
       const { effects } = store.scene;

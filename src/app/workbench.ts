@@ -9,13 +9,14 @@ import { onLanguage, t } from '../i18n/i18n';
 import { phraseOf, say } from '../i18n/phrase';
 import { loadTexts } from '../i18n/table';
 import { planDifference, REFERENCE_FORMAT, type Pass } from '../scene/scene';
-import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-format-table';
 import { byId, showMessages } from '../ui/dom';
 import { formatLabel, said, type Note } from '../ui/messages';
 import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } from '../ui/workbench-panel';
 import { EncodeCancelled, type EncoderClient } from '../workbench/encoder-client';
 import { MapSet, type MapSetChange } from '../workbench/map-set';
 import type { SourceFile } from '../workbench/protocol';
+import type { LendGPU } from './gpu-file';
 import type { Store } from './store';
 
 export interface WorkbenchOptions {
@@ -26,6 +27,8 @@ export interface WorkbenchOptions {
   onAdopt(set: MapSet): void;
   /** Something of the current set changed: `drawn` says what a frame would draw differently ('effort': the effort changed). */
   onVariant(set: MapSet, drawn: MapSetChange['drawn'] | 'effort'): void;
+  /** The renderer's GL objects, to decode an ASTC or BC7 file someone brings (src/app/gpu-file.ts). */
+  lendGPU?: LendGPU;
   /**
    * Settles with the page's first frame: until then the panel (tables, pictures, tens of
    * milliseconds of DOM work below the cube) is rendered once, right after it, not before it.
@@ -99,9 +102,11 @@ export class Workbench {
     this.incoming = null;
     this.opening = file.name;
     this.render();
-    const isDDS = /\.dds$/i.test(file.name);
+    const isTexture = /\.(dds|ktx2|astc)$/i.test(file.name);
     try {
-      const source: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer() };
+      const bytes = await file.arrayBuffer();
+      if (isTexture && await this.bringGPUFile(file.name, new Uint8Array(bytes))) return;
+      const source: SourceFile = { kind: isTexture ? 'dds' : 'image', name: file.name, bytes };
       const set = await MapSet.open(this.options.client, { name: file.name, file: source, quality: this.quality });
       if (this.opening !== file.name) return; // cancelled, or another file came since
       this.incoming = set;
@@ -115,6 +120,26 @@ export class Workbench {
       if (this.opening === file.name) this.opening = null;
       this.render();
     }
+  }
+
+  /**
+   * An ASTC or BC7 file: read here, decoded by the GPU and measured as the current map's variant
+   * of its format, which then shows on the right (src/app/gpu-file.ts, loaded now). False for
+   * any other texture file: the Worker reads those.
+   */
+  private async bringGPUFile(name: string, bytes: Uint8Array): Promise<boolean> {
+    const [{ bringGPUFile }] = await Promise.all([import('./gpu-file'), loadTexts('files')]);
+    const lend = this.options.lendGPU ?? (() => null);
+    const set = this.current;
+    const brought = await bringGPUFile(bytes, name, set, lend);
+    if (!brought) return false;
+    if (this.opening !== name || this.current !== set) return true; // cancelled, or another map came since
+    const { maps } = this.options.store.scene;
+    if (maps.left !== brought.format && maps.right !== brought.format) {
+      this.options.store.update((scene) => ({ ...scene, maps: { ...scene.maps, right: brought.format } }));
+    }
+    this.note({ kind: 'info', phrase: brought.note });
+    return true;
   }
 
   /** Shows another built-in map's set (a choice in the map list): at once, as it has its figures. */

@@ -12,7 +12,7 @@
  */
 import type { ErrorStats, TiltBand } from '../texture/normal-error';
 import { TILT_BANDS } from '../texture/normal-error';
-import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-format-table';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from './manifest';
 
 export const FIGURES_KIND = 'normal-map-lab/figures';

@@ -18,7 +18,7 @@
  * Its figures and error picture are shipped like every other format's.
  */
 import type { Language } from '../i18n/i18n';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-format-table';
 import { defaultContainer, type TextureContainer } from '../texture/containers';
 
 export type BuiltInMapId = 'wavy' | 'tiles' | 'rock';

@@ -1,13 +1,17 @@
 /**
- * Textures on the GPU: the DDS and KTX2 normal maps (compressed when the GPU can sample them and
- * the lab can flip their blocks, decoded on the CPU otherwise) and the sRGB colour texture.
+ * Textures on the GPU: the DDS, KTX2 and .astc normal maps (compressed when the GPU can sample
+ * them and their rows are, or can be put, in GL's order; decoded on the CPU otherwise, where the
+ * lesson has a decoder) and the sRGB colour texture.
  *
  * Both are flipped vertically on the way (see src/texture/flip.ts): files store the top row
- * first, GL puts the first row at v = 0.
+ * first, GL puts the first row at v = 0. An image whose rows already run bottom first (the
+ * lesson's ASTC files, encoded from the picture turned over, KTXorientation "ru") goes as it is;
+ * so does one whose blocks cannot be turned over (ETC2, ASTC, BC7 of other modes than 6) when the
+ * GPU samples it: then its rows stay top first and `rowsTopDown` says so, for a lookup at 1 − v.
  */
 import type { DDSImage } from '../texture/dds';
-import { decodeToRGBA8 } from '../texture/decode';
-import { canFlipBlocks, flipLevelVertically } from '../texture/flip';
+import { isBC7Mode6Only } from '../texture/bc7-mode6';
+import { canFlipLevel, flipLevelVertically } from '../texture/flip';
 import type { TextureFormat } from '../texture/formats';
 
 export interface CompressionSupport {
@@ -16,6 +20,10 @@ export interface CompressionSupport {
   rgtc: EXT_texture_compression_rgtc | null;
   /** ETC2 and EAC (the phones' formats): sampled compressed only where the lab can flip them, EAC. */
   etc: WEBGL_compressed_texture_etc | null;
+  /** BC7 (BPTC): desktop GPUs. */
+  bptc: EXT_texture_compression_bptc | null;
+  /** ASTC LDR: phones (ASTC 4×4 is what the lesson reads). */
+  astc: WEBGL_compressed_texture_astc | null;
 }
 
 export function queryCompressionSupport(gl: WebGL2RenderingContext): CompressionSupport {
@@ -24,13 +32,27 @@ export function queryCompressionSupport(gl: WebGL2RenderingContext): Compression
     s3tcSrgb: gl.getExtension('WEBGL_compressed_texture_s3tc_srgb'),
     rgtc: gl.getExtension('EXT_texture_compression_rgtc'),
     etc: gl.getExtension('WEBGL_compressed_texture_etc'),
+    // Asked for here, before any upload: a context answers INVALID_ENUM for their formats until then.
+    bptc: gl.getExtension('EXT_texture_compression_bptc'),
+    astc: gl.getExtension('WEBGL_compressed_texture_astc'),
   };
 }
 
 export interface UploadedTexture {
   texture: WebGLTexture;
-  /** How the texels reached the GPU, for the page to say. */
-  path: 'compressed' | 'cpu-decoded' | 'uncompressed';
+  /**
+   * How the texels reached the GPU, for the page to say; `unavailable`: this GPU cannot sample
+   * the format and the lesson has no CPU decoder for it (ASTC, BC7 of other modes than 6), so the
+   * texture is one flat normal (0, 0, 1) and the page says why.
+   */
+  path: 'compressed' | 'cpu-decoded' | 'uncompressed' | 'unavailable';
+  /**
+   * The texture's rows run top first (row 0 at v = 0): a compressed image whose blocks cannot be
+   * turned over, uploaded as the file holds it. A lookup must read it at (u, 1 − v).
+   */
+  rowsTopDown?: boolean;
+  /** For `unavailable`: the extension this GPU lacks. */
+  missingExtension?: string;
   /**
    * Why a compressed image was decoded on the CPU: this GPU lacks its extension, or its blocks
    * cannot be turned upside down without decoding (the lab flips every texture to GL's
@@ -43,12 +65,9 @@ export interface UploadedTexture {
   gpuBytes: number;
 }
 
-/** Formats whose blocks the lab cannot flip for GL without decoding them (src/texture/flip.ts). */
-const NOT_FLIPPABLE: ReadonlySet<TextureFormat> = new Set<TextureFormat>(['etc2-rgb', 'bc7', 'astc-4x4']);
-
 /** The compressed internal format for a DDS image, or null when this GPU cannot sample it. */
 function compressedFormat(format: TextureFormat, srgb: boolean, support: CompressionSupport): [number, string] | null {
-  const { s3tc, s3tcSrgb, rgtc, etc } = support;
+  const { s3tc, s3tcSrgb, rgtc, etc, bptc, astc } = support;
   switch (format) {
     case 'bc1':
       if (srgb) return s3tcSrgb && [s3tcSrgb.COMPRESSED_SRGB_S3TC_DXT1_EXT, 'COMPRESSED_SRGB_S3TC_DXT1_EXT'];
@@ -66,12 +85,15 @@ function compressedFormat(format: TextureFormat, srgb: boolean, support: Compres
       return etc && [etc.COMPRESSED_R11_EAC, 'COMPRESSED_R11_EAC'];
     case 'eac-rg11':
       return etc && [etc.COMPRESSED_RG11_EAC, 'COMPRESSED_RG11_EAC'];
-    // Their blocks cannot be flipped without decoding (see NOT_FLIPPABLE): ETC2 goes through the
-    // CPU decoder; BC7 and ASTC have none, so decodeToRGBA8 throws NoCPUDecoderError for them.
-    case 'etc2-rgb':
     case 'bc7':
+      if (srgb) return bptc && [bptc.COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT, 'COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT'];
+      return bptc && [bptc.COMPRESSED_RGBA_BPTC_UNORM_EXT, 'COMPRESSED_RGBA_BPTC_UNORM_EXT'];
     case 'astc-4x4':
-      return null;
+      if (srgb) return astc && [astc.COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR, 'COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR'];
+      return astc && [astc.COMPRESSED_RGBA_ASTC_4x4_KHR, 'COMPRESSED_RGBA_ASTC_4x4_KHR'];
+    // Its blocks cannot be flipped without decoding (src/texture/flip.ts): fillDDS decodes it.
+    case 'etc2-rgb':
+      return etc && [etc.COMPRESSED_RGB8_ETC2, 'COMPRESSED_RGB8_ETC2'];
   }
 }
 
@@ -89,44 +111,86 @@ function createTexture(gl: WebGL2RenderingContext): WebGLTexture {
   return texture;
 }
 
-/** Uploads every mip level of a DDS image to a new texture bound on TEXTURE_2D. */
-export function uploadDDS(gl: WebGL2RenderingContext, image: DDSImage, support: CompressionSupport): UploadedTexture {
+/** The CPU decoders and BC7's flip, not part of the page's first load (src/texture/cpu-decoders.ts). */
+export type CPUDecoders = typeof import('../texture/cpu-decoders');
+
+/** Whether the lesson decodes the level on the CPU: every format but ASTC, and BC7 when all mode 6 (src/texture/decode.ts). */
+const decodableOnCPU = (format: TextureFormat, data: Uint8Array) => format !== 'astc-4x4' && (format !== 'bc7' || isBC7Mode6Only(data));
+
+/** How an image reaches the GPU: as it is, turned over block by block, decoded, or not at all. */
+function planUpload(image: DDSImage, support: CompressionSupport) {
+  const compressed = compressedFormat(image.format, image.srgb, support);
+  const bottomUp = image.rowsBottomUp === true;
+  const flippable = bottomUp || image.levels.every((level) => canFlipLevel(image.format, level.height, level.data));
+  const decodable = image.levels.every((level) => decodableOnCPU(image.format, level.data));
+  // ETC2 is decoded rather than read upside down: the CPU decoder is exact, and every shader then
+  // reads it as it reads the rest. ASTC, and BC7 unless all mode 6, have no such way round.
+  const topDown = compressed !== null && !flippable && !decodable;
+  const path = compressed && (flippable || topDown) ? 'compressed' : decodable ? 'cpu-decoded' : 'unavailable';
+  return { compressed, bottomUp, flippable, topDown, path } as const;
+}
+
+/** Whether uploading `image` needs the CPU decoders' module: to decode it, or to turn BC7 blocks over. */
+export function needsCPUDecoders(image: DDSImage, support: CompressionSupport): boolean {
+  const plan = planUpload(image, support);
+  return plan.path === 'cpu-decoded' || (plan.path === 'compressed' && image.format === 'bc7' && !plan.bottomUp && !plan.topDown);
+}
+
+/**
+ * Uploads every mip level of a DDS image to a new texture bound on TEXTURE_2D. `decoders` must be
+ * given where needsCPUDecoders says so.
+ */
+export function uploadDDS(gl: WebGL2RenderingContext, image: DDSImage, support: CompressionSupport, decoders: CPUDecoders | null = null): UploadedTexture {
+  if (!decoders && needsCPUDecoders(image, support)) throw new Error(`Uploading this ${image.format} image needs the CPU decoders (src/texture/cpu-decoders.ts).`);
   const texture = createTexture(gl);
   try {
-    return fillDDS(gl, texture, image, support);
+    return fillDDS(gl, texture, image, support, decoders);
   } catch (error) {
     gl.deleteTexture(texture); // nothing half-made stays on the GPU
     throw error;
   }
 }
 
-function fillDDS(gl: WebGL2RenderingContext, texture: WebGLTexture, image: DDSImage, support: CompressionSupport): UploadedTexture {
+function fillDDS(gl: WebGL2RenderingContext, texture: WebGLTexture, image: DDSImage, support: CompressionSupport, decoders: CPUDecoders | null): UploadedTexture {
   gl.bindTexture(gl.TEXTURE_2D, texture);
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
-  const compressed = compressedFormat(image.format, image.srgb, support);
-  const flippable = image.levels.every((level) => canFlipBlocks(level.height));
+  const { compressed, bottomUp, flippable, topDown, path } = planUpload(image, support);
   let gpuBytes = 0;
-  if (compressed && flippable) {
+  if (path === 'compressed' && compressed) {
     const [internalFormat, name] = compressed;
     image.levels.forEach((level, i) => {
-      const data = flipLevelVertically(image.format, level.width, level.height, level.data);
+      const data = bottomUp || topDown ? level.data
+        : image.format === 'bc7' ? decoders!.flipBC7Level(level.width, level.height, level.data)
+        : flipLevelVertically(image.format, level.width, level.height, level.data);
       gl.compressedTexImage2D(gl.TEXTURE_2D, i, internalFormat, level.width, level.height, 0, data);
       gpuBytes += data.byteLength;
     });
     setSampling(gl, image.levels.length);
-    return { texture, path: 'compressed', internalFormat: name, gpuBytes };
+    return { texture, path: 'compressed', internalFormat: name, gpuBytes, ...(topDown ? { rowsTopDown: true } : {}) };
+  }
+  if (path === 'unavailable') {
+    // No extension, no CPU decoder: one flat normal, and the page says the format is not available here.
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE, FLAT_NORMAL);
+    setSampling(gl, 1);
+    return { texture, path: 'unavailable', internalFormat: 'RGBA8', gpuBytes: 4, decodedBecause: 'no-extension', missingExtension: GPU_ONLY_EXTENSIONS[image.format] };
   }
   const internalFormat = image.srgb ? gl.SRGB8_ALPHA8 : gl.RGBA8;
   image.levels.forEach((level, i) => {
-    const rgba = decodeToRGBA8(image.format, level.width, level.height, level.data);
-    const data = flipLevelVertically('rgba8', level.width, level.height, rgba);
+    const rgba = decoders!.decodeToRGBA8(image.format, level.width, level.height, level.data);
+    const data = bottomUp ? rgba : flipLevelVertically('rgba8', level.width, level.height, rgba);
     gl.texImage2D(gl.TEXTURE_2D, i, internalFormat, level.width, level.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, data);
     gpuBytes += data.byteLength;
   });
   setSampling(gl, image.levels.length);
-  const decodedBecause = NOT_FLIPPABLE.has(image.format) || (compressed && !flippable) ? 'not-flippable' : 'no-extension';
+  const decodedBecause = compressed && !flippable ? 'not-flippable' : 'no-extension';
   return { texture, path: 'cpu-decoded', internalFormat: image.srgb ? 'SRGB8_ALPHA8' : 'RGBA8', gpuBytes, decodedBecause };
 }
+
+/** The extensions of the formats the lesson cannot decode on the CPU (src/texture/decode.ts). */
+const GPU_ONLY_EXTENSIONS: Partial<Record<TextureFormat, string>> = { bc7: 'EXT_texture_compression_bptc', 'astc-4x4': 'WEBGL_compressed_texture_astc' };
+
+/** The normal (0, 0, 1) in every layout the lab reads: 128 where x or y may sit (red, green, alpha), 255 in blue for z. */
+const FLAT_NORMAL = Uint8Array.of(128, 128, 255, 128);
 
 /**
  * Uploads an RGBA8 image given top row first (flipped on the way). `nearest` samples without

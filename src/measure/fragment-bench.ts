@@ -18,6 +18,7 @@ import { readOnePixel } from '../gl/gpu-timer';
 import { buildProgram, type BuiltProgram } from '../gl/program';
 import { GpuMesh } from '../gl/mesh';
 import { queryCompressionSupport, uploadColourImage, uploadDDS, type UploadedTexture } from '../gl/texture';
+import * as decoders from '../texture/cpu-decoders';
 import { LESSON_LAYOUT, VERTEX_ATTRIBUTES } from '../mesh/vertex-layout';
 import { composeShader } from '../shader/compose';
 import { CHUNKS, CUBE_FRAGMENT, CUBE_VERTEX, type ShaderFile } from '../shader/lesson-shaders';
@@ -106,7 +107,7 @@ export class FragmentBench {
       const copies = new Map(probes.map((p) => [p.texture, p.format]));
       for (const [key, format] of copies) {
         const image = big(mapOf(format));
-        const uploaded = uploadDDS(gl, image, support);
+        const uploaded = uploadDDS(gl, image, support, decoders);
         this.maps.set(key, uploaded);
         this.textures.set(format, { width: image.width, height: image.height, levels: image.levels.length, path: image.format === 'rgba8' ? 'uncompressed' : uploaded.path, internalFormat: uploaded.internalFormat, gpuBytes: uploaded.gpuBytes });
       }

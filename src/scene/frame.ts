@@ -149,7 +149,12 @@ export function drawPasses(
     gl.uniform3fv(u.get('u_cameraPosition') ?? null, scratch.eye);
     gl.uniform1f(u.get('u_shininess') ?? null, target.shininess);
     if (pass.reads.colour) gpu.bind('colour', gpu.colour?.texture ?? null);
-    if (pass.reads.normalMap) gpu.bind('normals', ready.textures[i].normalMap?.texture ?? null);
+    if (pass.reads.normalMap) {
+      const normalMap = ready.textures[i].normalMap;
+      gpu.bind('normals', normalMap?.texture ?? null);
+      // Not in pass.uniforms: only the lab's shader honours a map kept top row first (src/gl/texture.ts).
+      gl.uniform1i(u.get('u_normalRowsTopDown') ?? null, normalMap?.rowsTopDown ? 1 : 0);
+    }
     if (pass.reads.errorImage) gpu.bind('error', ready.textures[i].errorImage?.texture ?? null);
     for (const item of ready.items) {
       gl.uniformMatrix4fv(u.get('u_model') ?? null, false, item.model);

@@ -31,12 +31,13 @@ export class GpuResources {
   private differenceLoad: Promise<void> | null = null;
   private disposed = false;
 
-  constructor(readonly gl: WebGL2RenderingContext, colour: ColourImage | null, private readonly onUpload: () => void) {
+  /** `onLoaded`: code a frame waited for has come (the CPU decoders): draw again. */
+  constructor(readonly gl: WebGL2RenderingContext, colour: ColourImage | null, private readonly onUpload: () => void, onLoaded: () => void = () => {}) {
     this.support = queryCompressionSupport(gl);
     this.geometries = new GeometryCache(gl);
     this.overlay = new OverlayRenderer(gl, this.geometries);
     this.programs = new ProgramCache(gl, [['tex_diffuse', UNITS.colour], ['tex_normals', UNITS.normals], ['tex_error', UNITS.error]]);
-    this.textures = new TextureCache(gl, this.support, onUpload);
+    this.textures = new TextureCache(gl, this.support, onUpload, () => { if (!this.disposed) onLoaded(); });
     this.setColour(colour);
   }
 

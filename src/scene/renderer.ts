@@ -222,7 +222,7 @@ export class Renderer extends EventTarget {
   }
 
   private init(gl: WebGL2RenderingContext): void {
-    this.gpu = new GpuResources(gl, this.source.colour, () => this.stats.textureUploads++);
+    this.gpu = new GpuResources(gl, this.source.colour, () => this.stats.textureUploads++, () => this.requestFrame());
   }
 
   private report(change: Partial<RendererStatus>): void {

@@ -5,7 +5,7 @@
  */
 
 import type { BuiltInMapId } from '../assets/manifest';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 import type { MeshName } from './meshes';
 
 export interface Effects {
@@ -168,6 +168,7 @@ function passFor(effects: Effects, format: NormalFormat, from: number, to: numbe
       defines.NORMAL_MAP = true;
       if (layout === 'xy-rg') defines.Z_FROM_XY = true;
       if (layout === 'xy-ag') defines.NORMAL_XY_AG = true;
+      if (layout === 'xy-ra') defines.NORMAL_XY_RA = true;
       uniforms.push('tex_normals');
     }
     if (effects.courseSamplerName) defines.COURSE_SAMPLER_NAME = true;

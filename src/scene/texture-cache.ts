@@ -3,8 +3,12 @@
  * the CPU image it came from: when the source hands over a new image for a format (a map
  * measured at another effort, a map the user brought), the old texture is deleted and the new
  * one uploaded. Nothing is uploaded that no pass reads.
+ *
+ * The CPU decoders (a GPU without a format's extension, ETC2 RGB always) and BC7's flip are not
+ * part of the first load: the first upload that needs them loads src/texture/cpu-decoders.ts and
+ * waits for it as for a map on its way (forPasses gives null, `onLoaded` asks for a frame).
  */
-import { uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
+import { needsCPUDecoders, uploadDDS, uploadRGBA, type CompressionSupport, type CPUDecoders, type UploadedTexture } from '../gl/texture';
 import type { DDSImage } from '../texture/dds';
 import type { NormalFormat } from '../texture/normal-formats';
 import type { Pass } from './scene';
@@ -18,11 +22,26 @@ export interface PassTextures {
 export class TextureCache {
   private readonly normalMaps = new Map<NormalFormat, { image: DDSImage; texture: UploadedTexture }>();
   private readonly errorImages = new Map<NormalFormat, { image: Uint8Array; texture: UploadedTexture }>();
+  private decoders: CPUDecoders | null = null;
+  private decodersLoad: Promise<void> | null = null;
+  /** Why the decoders' module could not be loaded; the next upload that needs them throws it. */
+  private decodersFailed: Error | null = null;
   constructor(
     private readonly gl: WebGL2RenderingContext,
     private readonly support: CompressionSupport,
     private readonly onUpload: () => void = () => {},
+    /** The CPU decoders have come (or failed to): draw again. */
+    private readonly onLoaded: () => void = () => {},
   ) {}
+
+  /** Settles once the CPU decoders are loaded, for whoever waits on them (the tests); starts the load. */
+  loadDecoders(): Promise<void> {
+    this.decodersLoad ??= import('../texture/cpu-decoders').then(
+      (module) => { this.decoders = module; this.onLoaded(); },
+      (error: unknown) => { this.decodersFailed = error instanceof Error ? error : new Error(String(error)); this.onLoaded(); },
+    );
+    return this.decodersLoad;
+  }
 
   /** Every texture the passes read, uploading what is new; null while one is still on its way. */
   forPasses(passes: readonly Pass[], source: TextureSource): PassTextures[] | null {
@@ -33,7 +52,12 @@ export class TextureCache {
       if (pass.format && pass.reads.normalMap) {
         const image = source.normalMap(pass.format);
         if (!image) return null;
-        normalMap = this.cached(this.normalMaps, pass.format, image, () => uploadDDS(this.gl, image, this.support));
+        if (this.normalMaps.get(pass.format)?.image !== image && !this.decoders && needsCPUDecoders(image, this.support)) {
+          if (this.decodersFailed) throw this.decodersFailed;
+          void this.loadDecoders();
+          return null;
+        }
+        normalMap = this.cached(this.normalMaps, pass.format, image, () => uploadDDS(this.gl, image, this.support, this.decoders));
       }
       if (pass.format && pass.reads.errorImage) {
         const image = source.errorImage(pass.format);

@@ -12,6 +12,13 @@
  *
  * There is no CPU decoder of all eight BC7 modes here: the GPU decodes BC7
  * (EXT_texture_compression_bptc). `decodeBC7Mode6Block` decodes only what this encoder writes.
+ *
+ * A mode-6 block can be turned upside down without decoding (`flipBC7Mode6Block`), which GL's
+ * bottom-row-first order needs (src/texture/flip.ts): its two ends hold for the whole block, so
+ * reversing the rows of indices is exact, but the texel that lands on the anchor (texel 0) must
+ * have an index below 8; when it does not, swapping the ends and turning every index k into
+ * 15 − k gives the same texels, since BC7_WEIGHTS4[15 − k] = 64 − BC7_WEIGHTS4[k]. Blocks of the
+ * other modes (partitions, rotations, two index sets) are not turned here.
  */
 import { blocksAcross, readBlock } from './blocks';
 
@@ -33,6 +40,69 @@ function getBits(data: Uint8Array, offset: number, bit: number, count: number): 
   let value = 0;
   for (let i = 0; i < count; i++) value |= ((data[offset + ((bit + i) >> 3)] >> ((bit + i) & 7)) & 1) << i;
   return value;
+}
+
+/** Whether a block at data[offset] is mode 6 (its first set bit is bit 6). */
+export function isBC7Mode6Block(data: Uint8Array, offset: number): boolean {
+  return (data[offset] & 0x7f) === 0x40;
+}
+
+/** Whether every block of a level is mode 6: what this file's CPU decoder and flip handle. */
+export function isBC7Mode6Only(data: Uint8Array): boolean {
+  for (let offset = 0; offset + 16 <= data.byteLength; offset += 16) if (!isBC7Mode6Block(data, offset)) return false;
+  return true;
+}
+
+/**
+ * Writes at out[d] the block at src[s] with rows 0..rows−1 in reverse order (the others stay):
+ * the same ends and p-bits, each texel's index moved, ends swapped when the anchor would need a
+ * top bit. Throws for any mode but 6.
+ */
+export function flipBC7Mode6Block(src: Uint8Array, s: number, out: Uint8Array, d: number, rows: number): void {
+  if (!isBC7Mode6Block(src, s)) throw new RangeError('Only BC7 mode 6 blocks are turned over here.');
+  const indices = new Uint8Array(16);
+  let bit = 65;
+  for (let i = 0; i < 16; i++) {
+    const count = i === 0 ? 3 : 4;
+    const y = i >> 2, x = i & 3;
+    indices[4 * (y < rows ? rows - 1 - y : y) + x] = getBits(src, s, bit, count);
+    bit += count;
+  }
+  const swap = indices[0] >= 8;
+  const e = [0, 1].map((end) => [0, 1, 2, 3].map((c) => getBits(src, s, 7 + 14 * c + 7 * end, 7)));
+  const p = [getBits(src, s, 63, 1), getBits(src, s, 64, 1)];
+  const [a, b] = swap ? [1, 0] : [0, 1];
+  out.fill(0, d, d + 16);
+  putBits(out, d, 0, 7, 0x40);
+  for (let c = 0; c < 4; c++) {
+    putBits(out, d, 7 + 14 * c, 7, e[a][c]);
+    putBits(out, d, 14 + 14 * c, 7, e[b][c]);
+  }
+  putBits(out, d, 63, 1, p[a]);
+  putBits(out, d, 64, 1, p[b]);
+  bit = 65;
+  for (let i = 0; i < 16; i++) {
+    const count = i === 0 ? 3 : 4;
+    putBits(out, d, bit, count, swap ? 15 - indices[i] : indices[i]);
+    bit += count;
+  }
+}
+
+/** Decodes a level of mode-6 blocks to RGBA8, rows top first. Throws for any other mode. */
+export function decodeBC7Mode6(data: Uint8Array, width: number, height: number): Uint8Array {
+  const bw = blocksAcross(width), bh = blocksAcross(height);
+  const rgba = new Uint8Array(width * height * 4);
+  const texels = new Uint8Array(64);
+  for (let by = 0; by < bh; by++) {
+    for (let bx = 0; bx < bw; bx++) {
+      decodeBC7Mode6Block(data, (by * bw + bx) * 16, texels);
+      for (let i = 0; i < 16; i++) {
+        const x = 4 * bx + (i & 3), y = 4 * by + (i >> 2);
+        if (x < width && y < height) rgba.set(texels.subarray(4 * i, 4 * i + 4), 4 * (y * width + x));
+      }
+    }
+  }
+  return rgba;
 }
 
 /** Decodes a mode-6 block into 16 RGBA texels (64 bytes). Throws for any other mode. */

@@ -36,6 +36,11 @@ export interface DDSImage {
   levels: DDSLevel[];
   /** The texels are sRGB-encoded colours (only DX10 headers can say so). */
   srgb: boolean;
+  /**
+   * The levels' rows run bottom first, GL's order (a KTX2 file's KTXorientation "ru"): uploaded as
+   * they are. Absent: top first, as image files store them, and the upload turns them over.
+   */
+  rowsBottomUp?: boolean;
 }
 
 /** Largest side the lesson accepts; WebGL2 guarantees only 2048, most GPUs take 16384. */

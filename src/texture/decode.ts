@@ -2,6 +2,7 @@
 import { decodeBC1 } from './bc1';
 import { decodeBC3, decodeBC4, decodeBC5 } from './bc4';
 import { decodeEACR11, decodeEACRG11 } from './eac';
+import { decodeBC7Mode6, isBC7Mode6Only } from './bc7-mode6';
 import { decodeETC2 } from './etc2';
 import { PhrasedError } from '../i18n/phrase';
 import type { TextureFormat } from './formats';
@@ -16,14 +17,19 @@ const GPU_ONLY: Partial<Record<TextureFormat, string>> = {
   'astc-4x4': 'ASTC 4×4 (WEBGL_compressed_texture_astc)',
 };
 
-/** True when decodeToRGBA8 can decode the format; BC7 and ASTC need the GPU. */
-export function canDecodeOnCPU(format: TextureFormat): boolean {
+/**
+ * True when decodeToRGBA8 can decode the format; ASTC needs the GPU, and BC7 too but for levels
+ * made of mode-6 blocks only (our encoder's: pass the level's bytes to ask about those).
+ */
+export function canDecodeOnCPU(format: TextureFormat, data?: Uint8Array): boolean {
+  if (format === 'bc7') return data !== undefined && isBC7Mode6Only(data);
   return GPU_ONLY[format] === undefined;
 }
 
 /**
  * Decodes one level. EAC comes back rounded to 8 bits per channel (see eac.ts's decodeEAC11
- * for the 11 bits the GPU samples). Throws NoCPUDecoderError for BC7 and ASTC.
+ * for the 11 bits the GPU samples). Throws NoCPUDecoderError for ASTC, and for BC7 with
+ * blocks of other modes than 6.
  */
 export function decodeToRGBA8(format: TextureFormat, width: number, height: number, data: Uint8Array): Uint8Array {
   switch (format) {
@@ -36,6 +42,8 @@ export function decodeToRGBA8(format: TextureFormat, width: number, height: numb
     case 'eac-rg11': return decodeEACRG11(data, width, height);
     case 'rgba8': return data;
     case 'bc7':
+      if (isBC7Mode6Only(data)) return decodeBC7Mode6(data, width, height);
+      throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: GPU_ONLY[format]! } });
     case 'astc-4x4':
       throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: GPU_ONLY[format]! } });
   }

@@ -12,14 +12,29 @@
  * That is exact only when the level's height is a multiple of 4 or below 4 (one block row);
  * `canFlipBlocks` says when. EAC (R11, RG11) flips the same way: its base, multiplier and table
  * hold for the whole block, and each texel has its own 3-bit index, stored column by column.
- * ETC2 RGB, BC7 and ASTC do not: their sub-blocks, partitions and planar gradients are shapes
- * of the block that turning it over would change (src/gl/texture.ts decodes those instead).
+ * BC7 mode 6 (one subset, the only mode our encoder writes) flips too, with its ends swapped
+ * when the anchor texel needs it (src/texture/bc7-mode6.ts, flipBC7Mode6Block; the page loads
+ * that with its CPU decoders, src/texture/cpu-decoders.ts); `canFlipLevel` says whether a BC7
+ * level is all mode 6.
+ * ETC2 RGB, BC7's other modes and ASTC do not: their sub-blocks, partitions and planar gradients
+ * are shapes of the block that turning it over would change. The lesson's ASTC files are encoded
+ * from the picture turned over instead (bottom row first, KTXorientation "ru"), so they need no
+ * flip (src/gl/texture.ts).
  */
+import { isBC7Mode6Only } from './bc7-mode6';
 import { blocksAcross } from './blocks';
 import { BYTES_PER_BLOCK, type TextureFormat } from './formats';
 
 export function canFlipBlocks(height: number): boolean {
   return height < 4 || height % 4 === 0;
+}
+
+/** Whether this level can be turned over exactly: by flipLevelVertically, or for BC7 by cpu-decoders.ts's flipBC7Level. */
+export function canFlipLevel(format: TextureFormat, height: number, data: Uint8Array): boolean {
+  if (format === 'rgba8') return true;
+  if (format === 'etc2-rgb' || format === 'astc-4x4') return false;
+  if (format === 'bc7' && !isBC7Mode6Only(data)) return false;
+  return canFlipBlocks(height);
 }
 
 /** Reverses rows 0..rows-1 of a BC1 colour block's indices (bytes 4–7, one byte per row). */

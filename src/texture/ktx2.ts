@@ -143,19 +143,23 @@ export function readKTX2(bytes: Uint8Array): DDSImage {
   } catch (error) {
     throw new KTX2Error({ key: 'file.ktx2.parse', vars: { reason: error instanceof Error ? error.message : String(error) } });
   }
-  const orientation = container.keyValue.KTXorientation;
-  if (typeof orientation === 'string' && orientation.length >= 2 && orientation[1] !== 'd') {
+  // KTXorientation: "rd" (rows down, the default) or "ru" (rows up: GL's order, as the lesson's
+  // ASTC files are written); a file turned left to right is not read.
+  const raw = container.keyValue.KTXorientation;
+  const orientation = typeof raw === 'string' ? raw.replace(/\0+$/, '') : raw instanceof Uint8Array ? new TextDecoder().decode(raw).replace(/\0+$/, '') : '';
+  if ((orientation.length >= 1 && orientation[0] !== 'r') || (orientation.length >= 2 && orientation[1] !== 'd' && orientation[1] !== 'u')) {
     throw new KTX2Error({ key: 'file.ktx2.orientation', vars: { orientation } });
   }
+  const rowsBottomUp = orientation[1] === 'u';
   const dfd = container.dataFormatDescriptor[0];
   if (dfd && dfd.descriptorType === KHR_DF_KHR_DESCRIPTORTYPE_BASICFORMAT && dfd.colorModel !== 0 && dfd.colorModel !== expectedModel(vkFormat)) {
     throw new KTX2Error({ key: 'file.ktx2.model', vars: { model: dfd.colorModel, format: vkFormat, expected: expectedModel(vkFormat) } });
   }
 
   if (converted) {
-    return { format: 'rgba8', width, height, srgb: converted.srgb, levels: levels.map((level) => ({ ...level, data: toRGBA8(level.data, converted.size, converted.channels) })) };
+    return { format: 'rgba8', width, height, srgb: converted.srgb, levels: levels.map((level) => ({ ...level, data: toRGBA8(level.data, converted.size, converted.channels) })), ...(rowsBottomUp ? { rowsBottomUp } : {}) };
   }
-  return { format: known[0], width, height, levels, srgb: known[1] };
+  return { format: known[0], width, height, levels, srgb: known[1], ...(rowsBottomUp ? { rowsBottomUp } : {}) };
 }
 
 function toRGBA8(source: Uint8Array, size: number, channels: readonly number[]): Uint8Array {
@@ -245,6 +249,6 @@ export function writeKTX2(image: DDSImage): Uint8Array {
   container.supercompressionScheme = KHR_SUPERCOMPRESSION_NONE;
   container.levels = levels.map((level) => ({ levelData: new Uint8Array(level.data), uncompressedByteLength: level.data.byteLength }));
   container.dataFormatDescriptor = [descriptorFor(format, srgb)];
-  container.keyValue = { KTXorientation: 'rd' };
+  container.keyValue = { KTXorientation: image.rowsBottomUp ? 'ru' : 'rd' };
   return write(container);
 }

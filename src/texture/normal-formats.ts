@@ -12,6 +12,14 @@
  * | `etc2`   | ETC2 RGB             |          4 | x y z           | normalize(rgb × 2 − 1) |
  * | `etc2-xy`| ETC2 RGB, blue free  |          4 | x y             | z from x and y         |
  * | `eac-rg` | EAC RG11             |          8 | x in r, y in g  | z from x and y (11 bit) |
+ * | `astc`   | ASTC 4×4 LDR         |          8 | x in rgb, y in a | z from x and y        |
+ * | `bc7`    | BC7 (BPTC), mode 6   |          8 | x y z           | normalize(rgb × 2 − 1) |
+ *
+ * ASTC is made by ARM's astcenc (`npm run assets`: `-cl … 4x4 -medium -normal`): the page has no
+ * ASTC encoder nor CPU decoder, so `encodeNormalLevel` refuses it (NoEncoderError) and its figures
+ * come from astcenc's own decoder (`-dl`), or, for a file someone brings, from the GPU's.
+ * BC7 comes from our mode-6 encoder (src/texture/bc7-mode6.ts), whose blocks, having one subset,
+ * the lab can turn over for GL (src/texture/flip.ts) and decode on the CPU.
  *
  * The encoders minimise what matters for a normal: BC1 compares the angle between the source
  * normal and each candidate's decoded (for `bc1-xy`, rebuilt) normal; the BC4-style channels of
@@ -19,53 +27,33 @@
  */
 import { decodeBC1 } from './bc1';
 import { EncodeCancelled } from './encode-cancelled';
-import { encodeBC1, encodeBC1Normals, type BC1Objective, type BC1Quality } from './bc1-encoder';
+import { encodeBC1, encodeBC1Normals, type BC1Objective } from './bc1-encoder';
 import { decodeBC3, decodeBC5 } from './bc4';
 import { decodeEAC11 } from './eac';
 import { encodeEACChannel } from './eac-encoder';
+import { NoCPUDecoderError } from './decode';
 import { decodeETC2 } from './etc2';
 import { encodeETC2 } from './etc2-encoder';
 import { encodeBC4Channel, interleaveBlocks } from './bc4-encoder';
+import { decodeBC7Mode6, encodeBC7Mode6 } from './bc7-mode6';
+import { PhrasedError } from '../i18n/phrase';
 import type { DDSImage } from './dds';
-import type { TextureFormat } from './formats';
 import { encodeNormalsRGBA8, normalMipChain, type NormalField } from './normal-map';
+import { NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalLayout } from './normal-format-table';
 
-export type NormalFormat = 'rgba8' | 'bc1' | 'bc1-xy' | 'bc3n' | 'bc5' | 'etc2' | 'etc2-xy' | 'eac-rg';
-export type EncodeQuality = BC1Quality;
+export { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalFormatInfo, type NormalLayout } from './normal-format-table';
 
-/** Where x and y (and z) sit in the decoded texel, i.e. what the shader does with it. */
-/**
- * `xy-ra` is ARM's layout for ASTC normal maps (astcenc -normal, swizzle rrrg): x in red (and
- * green and blue), y in alpha, z rebuilt; ASTC's endpoint modes then code one luminance and
- * one alpha channel, the two it codes best.
- */
-export type NormalLayout = 'xyz' | 'xy-rg' | 'xy-ag' | 'xy-ra';
-
-export interface NormalFormatInfo {
-  label: string;
-  texture: TextureFormat;
-  bitsPerTexel: number;
-  layout: NormalLayout;
+/** A format the page reads from other tools' files but cannot encode itself (ASTC: astcenc makes it). */
+export class NoEncoderError extends PhrasedError {
+  override readonly name = 'NoEncoderError';
 }
 
-export const NORMAL_FORMATS: Readonly<Record<NormalFormat, NormalFormatInfo>> = {
-  rgba8: { label: 'RGBA8 (uncompressed)', texture: 'rgba8', bitsPerTexel: 32, layout: 'xyz' },
-  bc1: { label: 'DXT1 (BC1)', texture: 'bc1', bitsPerTexel: 4, layout: 'xyz' },
-  'bc1-xy': { label: 'Z-stripped DXT1', texture: 'bc1', bitsPerTexel: 4, layout: 'xy-rg' },
-  bc3n: { label: 'DXT5nm (BC3, x in alpha)', texture: 'bc3', bitsPerTexel: 8, layout: 'xy-ag' },
-  bc5: { label: 'BC5 (RGTC2)', texture: 'bc5', bitsPerTexel: 8, layout: 'xy-rg' },
-  etc2: { label: 'ETC2 RGB', texture: 'etc2-rgb', bitsPerTexel: 4, layout: 'xyz' },
-  'etc2-xy': { label: 'Z-stripped ETC2 RGB', texture: 'etc2-rgb', bitsPerTexel: 4, layout: 'xy-rg' },
-  'eac-rg': { label: 'EAC RG11', texture: 'eac-rg11', bitsPerTexel: 8, layout: 'xy-rg' },
-};
-
-export const NORMAL_FORMAT_NAMES = Object.keys(NORMAL_FORMATS) as NormalFormat[];
 
 const byte = (c: number) => Math.min(255, Math.max(0, Math.round((c * 0.5 + 0.5) * 255)));
 
 /** The texels each format's encoder starts from: x, y, z as bytes, moved where the format wants them. */
 function packForFormat(field: NormalField, format: NormalFormat): Uint8Array {
-  if (format !== 'bc3n') return encodeNormalsRGBA8(field, { zeroBlue: format !== 'rgba8' && format !== 'bc1' && format !== 'etc2' });
+  if (format !== 'bc3n') return encodeNormalsRGBA8(field, { zeroBlue: NORMAL_FORMATS[format].layout !== 'xyz' });
   const { width, height, normals } = field;
   const rgba = new Uint8Array(width * height * 4);
   for (let i = 0; i < width * height; i++) {
@@ -96,6 +84,13 @@ export function encodeNormalLevel(
     case 'rgba8':
       onProgress(1);
       return texels;
+    case 'bc7': {
+      const blocks = encodeBC7Mode6(texels, width, height);
+      onProgress(1);
+      return blocks;
+    }
+    case 'astc':
+      throw new NoEncoderError({ key: 'format.noEncoder.astc' });
     case 'bc1':
       return encodeBC1Normals(field, { quality, metric: 'normal', objective, onProgress });
     case 'bc1-xy':
@@ -154,8 +149,14 @@ export function decodeNormalLevel(data: Uint8Array, width: number, height: numbe
     : info.texture === 'bc3' ? decodeBC3(data, width, height)
     : info.texture === 'bc5' ? decodeBC5(data, width, height)
     : info.texture === 'etc2-rgb' ? decodeETC2(data, width, height)
+    : info.texture === 'bc7' ? decodeBC7Mode6(data, width, height)
+    : info.texture === 'astc-4x4' ? noCPUDecoder()
     : data;
   return unpackNormals(rgba, width, height, info.layout);
+}
+
+function noCPUDecoder(): never {
+  throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: 'ASTC 4×4 (WEBGL_compressed_texture_astc)' } });
 }
 
 /** RGBA8 texels to unit normals, for a layout: what the fragment shader does per texel. */

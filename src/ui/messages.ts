@@ -52,8 +52,13 @@ export function statusMessages(status: Readonly<RendererStatus>, formats: Readon
     const format = formats[i];
     if (!map || !format) return;
     const vars = { format: formatLabel(format), internal: map.internalFormat, size: kib(map.gpuBytes) };
-    if (map.path === 'compressed') {
+    if (map.path === 'compressed' && map.rowsTopDown) {
+      messages.push({ kind: 'info', text: onSide(t('status.rowsTopDown', vars), i, sides) });
+    } else if (map.path === 'compressed') {
       messages.push({ kind: 'info', text: onSide(t('status.compressed', vars), i, sides) });
+    } else if (map.path === 'unavailable') {
+      const text = t('status.unavailable', { ...vars, extension: map.missingExtension ?? '' });
+      messages.push({ kind: 'warning', text: onSide(text, i, sides) });
     } else if (map.internalFormat === 'RGBA8' && format === 'rgba8') {
       messages.push({ kind: 'info', text: onSide(t('status.rgba8', vars), i, sides) });
     } else if (map.decodedBecause === 'not-flippable') {

@@ -5,7 +5,7 @@
  */
 import { num, t } from '../i18n/i18n';
 import { ERROR_RAMP_TOP_DEGREES, rampGradientCSS } from '../texture/error-ramp';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 import { TILT_BANDS } from '../texture/normal-error';
 import type { MapSet, Variant } from '../workbench/map-set';
 import { downloadFile } from './download';

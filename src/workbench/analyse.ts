@@ -7,7 +7,7 @@ import { readTextureFile, writeTextureFile } from '../texture/texture-file';
 import { decodeToRGBA8 } from '../texture/decode';
 import { errorImage } from '../texture/error-ramp';
 import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normal-error';
-import { decodeNormalLevel, encodeNormalMap, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-formats';
+import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-formats';
 import type { NormalField } from '../texture/normal-map';
 
 export interface VariantResult {
@@ -27,6 +27,12 @@ export interface AnalyseOptions {
   quality: EncodeQuality;
   /** A DDS file to measure instead of encoding (the lesson's own DXT1 maps). */
   given?: Uint8Array;
+  /**
+   * Level 0 of `given` as some decoder other than ours made it, RGBA8, rows top first: for
+   * formats the lesson cannot decode on the CPU (ASTC: astcenc's `-dl` in `npm run assets`, the
+   * GPU's for a file someone brings). Measured in the format's layout, as the shader reads it.
+   */
+  decoded?: Uint8Array;
   onProgress?: (fraction: number) => boolean | void;
 }
 
@@ -46,7 +52,13 @@ export function analyseVariant(source: NormalField, format: NormalFormat, option
   if (level.width !== source.width || level.height !== source.height) {
     throw new RangeError(`The ${format} map is ${level.width}×${level.height}, the source ${source.width}×${source.height}.`);
   }
-  const report = compareNormals(source, decodeNormalLevel(level.data, level.width, level.height, format));
+  if (options.decoded && options.decoded.byteLength !== level.width * level.height * 4) {
+    throw new RangeError(`The decoded ${format} level holds ${options.decoded.byteLength} bytes, not ${level.width}×${level.height} RGBA8.`);
+  }
+  const decoded = options.decoded
+    ? unpackNormals(options.decoded, level.width, level.height, NORMAL_FORMATS[format].layout)
+    : decodeNormalLevel(level.data, level.width, level.height, format);
+  const report = compareNormals(source, decoded);
   return {
     format,
     dds,
@@ -60,7 +72,7 @@ export function analyseVariant(source: NormalField, format: NormalFormat, option
 
 /** How a DDS someone brings holds its normals, by its format: the usual convention of each. */
 export function layoutOfDDSFormat(format: string): NormalLayout {
-  return format === 'bc5' || format === 'eac-rg11' ? 'xy-rg' : format === 'bc3' ? 'xy-ag' : 'xyz';
+  return format === 'bc5' || format === 'eac-rg11' ? 'xy-rg' : format === 'bc3' ? 'xy-ag' : format === 'astc-4x4' ? 'xy-ra' : 'xyz';
 }
 
 /** The source normals of a DDS file someone brings: level 0, decoded, in its format's convention. */

@@ -106,7 +106,7 @@ export class EncoderClient {
     source: WorkerSource,
     format: NormalFormat,
     quality: EncodeQuality,
-    options: { given?: Uint8Array; onProgress?: (fraction: number) => void } = {},
+    options: { given?: Uint8Array; decoded?: Uint8Array; onProgress?: (fraction: number) => void } = {},
   ): Promise<VariantResult> {
     return this.exclusive(() => this.analyseNow(source, format, quality, options));
   }
@@ -115,13 +115,15 @@ export class EncoderClient {
     source: WorkerSource,
     format: NormalFormat,
     quality: EncodeQuality,
-    options: { given?: Uint8Array; onProgress?: (fraction: number) => void },
+    options: { given?: Uint8Array; decoded?: Uint8Array; onProgress?: (fraction: number) => void },
   ): Promise<VariantResult> {
     if (this.loaded !== source.key) await this.loadNow(source);
     // Another map may have been sent to the Worker while this one loaded: then try again later.
     if (this.loaded !== source.key) throw new EncodeCancelled('Another map was loaded meanwhile.');
     const given = options.given ? options.given.slice().buffer : undefined;
-    const reply = await this.send({ type: 'analyse', id: 0, format, quality, given }, given ? [given] : [], options.onProgress);
+    const decoded = options.decoded ? options.decoded.slice().buffer : undefined;
+    const transfer = [given, decoded].filter((buffer): buffer is ArrayBuffer => buffer !== undefined);
+    const reply = await this.send({ type: 'analyse', id: 0, format, quality, given, decoded }, transfer, options.onProgress);
     if (reply.type !== 'variant') throw new PhrasedError({ key: 'workbench.outOfTurn' });
     return {
       format: reply.format,

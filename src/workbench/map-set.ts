@@ -198,6 +198,22 @@ export class MapSet extends EventTarget {
     void this.pump();
   }
 
+  /**
+   * A file someone brought as this map's `format` (an ASTC or BC7 file made from this very map by
+   * another tool), measured against the map's source in the Worker on `decoded`, its level 0 as
+   * the GPU decoded it (RGBA8, rows top first). It stands for that format at every effort, in
+   * place of what was shipped or encoded, until another map is chosen.
+   */
+  async addFile(format: NormalFormat, bytes: Uint8Array, image: DDSImage, decoded: Uint8Array): Promise<void> {
+    const result = await this.client.analyse(this.source, format, this.effort, { given: bytes, decoded });
+    for (const quality of ['fast', 'high'] as const) {
+      const key = keyOf(format, quality);
+      this.failures.delete(key);
+      this.variants.set(key, { ...result, quality, image });
+    }
+    this.changed('normal-map');
+  }
+
   /** Encodes a variant in the Worker even if it was shipped, to measure what the encoder costs here. */
   measure(format: NormalFormat, quality: EncodeQuality = this.effort): void {
     const key = keyOf(format, quality);

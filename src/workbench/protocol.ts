@@ -15,7 +15,11 @@ export type SourceFile =
 /** From the page: each is answered (progress, then one reply with its id). */
 export type WorkerRequest =
   | { type: 'load'; id: number; source: SourceFile }
-  | { type: 'analyse'; id: number; format: NormalFormat; quality: EncodeQuality; given?: ArrayBuffer };
+  | {
+      type: 'analyse'; id: number; format: NormalFormat; quality: EncodeQuality; given?: ArrayBuffer;
+      /** Level 0 of `given` as the GPU decoded it (RGBA8, rows top first): ASTC and BC7 files, which the Worker cannot decode. */
+      decoded?: ArrayBuffer;
+    };
 
 /**
  * From the page, unanswered, first and once per Worker: `helpers` gives the map's Worker a port

@@ -176,7 +176,8 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
       }
     };
     if (request.given) {
-      const result = analyseVariant(fieldOf(map), request.format, { quality: request.quality, given: new Uint8Array(request.given), onProgress: report });
+      const decoded = request.decoded ? new Uint8Array(request.decoded) : undefined;
+      const result = analyseVariant(fieldOf(map), request.format, { quality: request.quality, given: new Uint8Array(request.given), decoded, onProgress: report });
       return send(request.id, result);
     }
     const { format, quality } = request;

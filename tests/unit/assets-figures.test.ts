@@ -14,7 +14,9 @@ import { BUILT_IN_MAPS, SHIPPED_QUALITY } from '../../src/assets/manifest';
 import { ERROR_RAMP_TOP_DEGREES } from '../../src/texture/error-ramp';
 import type { ErrorStats, TiltBand } from '../../src/texture/normal-error';
 import { NORMAL_FORMAT_NAMES } from '../../src/texture/normal-formats';
+import { readTextureFile } from '../../src/texture/texture-file';
 import { analyseVariant } from '../../src/workbench/analyse';
+import { astcencPath, decodeASTCLevel0 } from '../../scripts/astcenc';
 
 const committed = (name: string) => new Uint8Array(readFileSync(join(ASSET_DIR, name)));
 const TOLERANCE = 1e-9;
@@ -44,10 +46,14 @@ describe.each(BUILT_IN_MAPS.map((map) => [map.id, map] as const))('the %s map’
   });
 
   it.each(NORMAL_FORMAT_NAMES)('%s: the statistics, the tilt table and the error picture equal a fresh measurement', (format) => {
+    // ASTC is measured on astcenc's own decode (the lesson has no CPU decoder for it): that needs astcenc here.
+    if (format === 'astc' && !astcencPath()) return void console.warn('astcenc is not installed: the ASTC figures are not measured again (apt-get install astcenc).');
     const variant = figures.variants[format]!;
     expect(variant).toMatchObject({ format, quality: SHIPPED_QUALITY, encodeMs: null, errorImage: map.errorImage[format] });
     const name = map.textures[format];
-    const fresh = analyseVariant(source, format, { quality: SHIPPED_QUALITY, given: name ? committed(name) : undefined });
+    const given = name ? committed(name) : undefined;
+    const decoded = format === 'astc' ? decodeASTCLevel0(readTextureFile(given!)) : undefined;
+    const fresh = analyseVariant(source, format, { quality: SHIPPED_QUALITY, given, decoded });
     expectStatsClose(variant.stats, fresh.stats);
     expectBandsClose(variant.byTilt, fresh.byTilt);
     const picture = PNG.sync.read(Buffer.from(committed(variant.errorImage)));

@@ -2,6 +2,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
+import { astcencPath } from '../../scripts/astcenc';
 import { ASSET_DIR, buildAssetFiles } from '../../scripts/make-assets';
 import { builtInMapImages, builtInNormals } from '../../src/assets/built-in';
 import { ASSETS, BUILT_IN_MAPS, containerOf, manifestFiles, TEXTURE_NOT_SHIPPED } from '../../src/assets/manifest';
@@ -18,7 +19,9 @@ const committed = (name: string) => new Uint8Array(readFileSync(join(ASSET_DIR, 
  * test together), so its files are not re-encoded here; tests/unit/assets-figures.test.ts still
  * measures them again, and `npm run assets` remakes them.
  */
-const REBUILT = NORMAL_FORMAT_NAMES.filter((format) => NORMAL_FORMATS[format].texture !== 'etc2-rgb');
+const REBUILT = NORMAL_FORMAT_NAMES.filter((format) => NORMAL_FORMATS[format].texture !== 'etc2-rgb' && (format !== 'astc' || astcencPath() !== null));
+/** ASTC's files are astcenc's (scripts/astcenc.ts): without astcenc they are not made again here, and the test says so. */
+if (!astcencPath()) console.warn('astcenc is not installed: the ASTC files are not made again (apt-get install astcenc, as .ci/run does).');
 
 describe('the manifest', () => {
   it('names files that are all committed, and nothing else is in public/assets', () => {
@@ -55,7 +58,7 @@ describe('the committed assets', () => {
       expect(names).toContain(map.colour);
       for (const format of REBUILT) expect(names).toContain(map.errorImage[format]);
     }
-    expect(REBUILT.length).toBeGreaterThanOrEqual(NORMAL_FORMAT_NAMES.length - 2);
+    expect(REBUILT.length).toBeGreaterThanOrEqual(NORMAL_FORMAT_NAMES.length - 3);
   });
 
   it.each(names)('%s is reproduced byte for byte by `npm run assets`', (name) => {

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { wavyNormals } from '../../src/assets/wavy';
-import { BC7_WEIGHTS4, decodeBC7Mode6Block, encodeBC7Mode6, encodeBC7Mode6Block } from '../../src/texture/bc7-mode6';
+import { BC7_WEIGHTS4, decodeBC7Mode6, decodeBC7Mode6Block, encodeBC7Mode6, encodeBC7Mode6Block, isBC7Mode6Only } from '../../src/texture/bc7-mode6';
+import { flipBC7Level } from '../../src/texture/cpu-decoders';
+import { flipLevelVertically } from '../../src/texture/flip';
 import { forEachTexelInBlock } from '../../src/texture/blocks';
 import { readKTX2, writeKTX2 } from '../../src/texture/ktx2';
 import { compareNormals } from '../../src/texture/normal-error';
@@ -50,5 +52,30 @@ describe('BC7 mode 6 (our own encoder, for BC7 test files)', () => {
     }
     const bc1 = compareNormals(field, decodeNormalLevel(encodeNormalLevel(field, 'bc1', 'fast'), 64, 64, 'bc1')).stats.mean;
     expect(compareNormals(field, unpackNormals(rgba, 64, 64, 'xyz')).stats.mean).toBeLessThan(bc1);
+  });
+
+  it('turns mode-6 blocks upside down exactly: the decode of the flipped blocks is the decode flipped, anchors swapped where needed', () => {
+    // Seeded noise in every channel: indices of all values, so texel 12 (the new anchor) often needs ≥ 8.
+    let seed = 7;
+    const random = () => ((seed = (seed * 1103515245 + 12345) >>> 0) >>> 8) & 255;
+    const rgba = Uint8Array.from({ length: 16 * 16 * 4 }, random);
+    const blocks = encodeBC7Mode6(rgba, 16, 16);
+    // Texel 12 (bottom-left) becomes the anchor: where its index is 8 or more, the ends must swap.
+    const bits = (data: Uint8Array, o: number, bit: number, count: number) => { let v = 0; for (let i = 0; i < count; i++) v |= ((data[o + ((bit + i) >> 3)] >> ((bit + i) & 7)) & 1) << i; return v; };
+    let swapped = 0;
+    for (let b = 0; b < 16; b++) if (bits(blocks, 16 * b, 65 + 3 + 4 * 11, 4) >= 8) swapped++;
+    expect(swapped).toBeGreaterThan(0); // the test reaches the swap
+    const flipped = flipBC7Level(16, 16, blocks);
+    expect(isBC7Mode6Only(flipped)).toBe(true);
+    expect(Array.from(decodeBC7Mode6(flipped, 16, 16))).toEqual(Array.from(flipLevelVertically('rgba8', 16, 16, decodeBC7Mode6(blocks, 16, 16))));
+  });
+
+  it('turns over levels of 2 and 1 rows (one partial block row) as the other formats do', () => {
+    for (const height of [1, 2]) {
+      const rgba = Uint8Array.from({ length: 8 * height * 4 }, (_, i) => (i * 37) & 255);
+      const blocks = encodeBC7Mode6(rgba, 8, height);
+      expect(Array.from(decodeBC7Mode6(flipBC7Level(8, height, blocks), 8, height))).toEqual(Array.from(flipLevelVertically('rgba8', 8, height, decodeBC7Mode6(blocks, 8, height))));
+    }
+    expect(() => flipBC7Level(8, 6, new Uint8Array(2 * 2 * 16).fill(0x40))).toThrow(/cannot be flipped/);
   });
 });

@@ -3,10 +3,10 @@ import { maskExtensions } from '../../src/gl/context';
 import { extensionOf, ktx2LoaderTarget, normalFormatsOn, profileExtensions, samples } from '../../src/texture/device-profiles';
 
 describe('device profiles', () => {
-  it('desktop samples the BC formats, phones ETC2/EAC, WebGL2 core only RGBA8', () => {
-    expect(normalFormatsOn('desktop')).toEqual(['rgba8', 'bc1', 'bc1-xy', 'bc3n', 'bc5']);
-    expect(normalFormatsOn('android')).toEqual(['rgba8', 'etc2', 'etc2-xy', 'eac-rg']);
-    expect(normalFormatsOn('iphone')).toEqual(['rgba8', 'etc2', 'etc2-xy', 'eac-rg']);
+  it('desktop samples the BC formats and BC7, phones ETC2/EAC and ASTC, WebGL2 core only RGBA8', () => {
+    expect(normalFormatsOn('desktop')).toEqual(['rgba8', 'bc1', 'bc1-xy', 'bc3n', 'bc5', 'bc7']);
+    expect(normalFormatsOn('android')).toEqual(['rgba8', 'etc2', 'etc2-xy', 'eac-rg', 'astc']);
+    expect(normalFormatsOn('iphone')).toEqual(['rgba8', 'etc2', 'etc2-xy', 'eac-rg', 'astc']);
     expect(normalFormatsOn('core')).toEqual(['rgba8']);
     expect(samples('android', 'astc-4x4')).toBe(true);
     expect(samples('desktop', 'astc-4x4')).toBe(false);

@@ -100,6 +100,14 @@ describe('writeKTX2 → readKTX2', () => {
     expect(() => writeKTX2(sampleImage('bc5', 8, 8, { srgb: true }))).toThrow(/no sRGB variant/);
   });
 
+  it('keeps which way the rows run: KTXorientation "ru" written and read back as rowsBottomUp, "rd" files without it', () => {
+    const bytes = writeKTX2({ ...sampleImage('astc-4x4', 8, 8), rowsBottomUp: true });
+    expect(read(bytes).keyValue.KTXorientation).toBe('ru');
+    expect(readKTX2(bytes).rowsBottomUp).toBe(true);
+    expect(readKTX2(handMade({ vkFormat: 147, width: 4, height: 4, levels: [new Uint8Array(8)], model: 161, blockBytes: 8, orientation: 'ru' })).rowsBottomUp).toBe(true);
+    expect(readKTX2(handMade({ vkFormat: 147, width: 4, height: 4, levels: [new Uint8Array(8)], model: 161, blockBytes: 8, orientation: 'rd' })).rowsBottomUp).toBeUndefined();
+  });
+
   it('reads hand-made files of the uncompressed layouts other tools write: RGB8, RG8, R8, BGRA8', () => {
     const texel = (vkFormat: number, bytes: number[]) => Array.from(readKTX2(handMade({ vkFormat, width: 1, height: 1, levels: [Uint8Array.from(bytes)], blockBytes: bytes.length })).levels[0].data);
     expect(texel(23, [10, 20, 30])).toEqual([10, 20, 30, 255]);
@@ -131,7 +139,7 @@ describe('readKTX2 rejects what it cannot read with KTX2Error, naming it', () =>
     ['an array', () => etc({ layers: 7 }), /texture array of 7 layers/],
     ['a 3D texture', () => etc({ depth: 4 }), /3D texture/],
     ['a level of the wrong size', () => etc({ levels: [new Uint8Array(16)] }), /holds 16 bytes, its format needs 8/],
-    ['bottom row first', () => etc({ orientation: 'ru' }), /KTXorientation "ru"/],
+    ['rows right to left', () => etc({ orientation: 'lu' }), /KTXorientation "lu" does not store rows left to right/],
     ['a DFD that contradicts vkFormat', () => etc({ model: 128 }), /colour model 128, vkFormat 147 means 161/],
     ['too many levels', () => etc({ levels: [new Uint8Array(8), new Uint8Array(8), new Uint8Array(8), new Uint8Array(8)] }), /4 mip levels declared/],
     ['truncated data', () => etc({}).subarray(0, 140), /past the end/],

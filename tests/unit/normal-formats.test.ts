@@ -10,7 +10,7 @@ import { readDDS } from '../../src/texture/dds';
 import { readKTX2 } from '../../src/texture/ktx2';
 import { errorImage, rampColour } from '../../src/texture/error-ramp';
 import { angleBetween, compareNormals, statsOf } from '../../src/texture/normal-error';
-import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-formats';
+import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NoEncoderError, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-formats';
 import { analyseVariant, normalsFromDDS } from '../../src/workbench/analyse';
 import { safeFileName } from '../../src/ui/workbench-panel';
 
@@ -51,7 +51,7 @@ describe('the BC4 channel block', () => {
 describe('every normal format, encoded and decoded as the shader reads it', () => {
   const field = wavyNormals(256, 256);
   // Bounds on the 256² wavy map, level 0 (high effort); measured values in the comments.
-  const bounds: Record<NormalFormat, { mean: number; max: number }> = {
+  const bounds: Record<Exclude<NormalFormat, 'astc'>, { mean: number; max: number }> = {
     rgba8: { mean: 0.25, max: 0.5 }, //   0.17 / 0.38
     // The BC1 encoder minimises the mean angle (issue 15): its worst texel here is 5.05° / 5.08°,
     // libsquish's cluster fit 5.6° on the same map.
@@ -62,13 +62,23 @@ describe('every normal format, encoded and decoded as the shader reads it', () =
     etc2: { mean: 0.55, max: 3 }, //      0.38 / 1.7 (planar mode carries smooth normals)
     'etc2-xy': { mean: 0.7, max: 3.5 }, // 0.50 / 1.9
     'eac-rg': { mean: 0.5, max: 3.2 }, // 0.35 / 2.3
+    // Our mode-6 encoder: one line through each block's RGBA, 16 steps, 7-bit ends + p-bit.
+    bc7: { mean: 1.0, max: 5 }, //        0.76 / 3.8
   };
-  it.each(NORMAL_FORMAT_NAMES)('%s: angular error within its bound', (format) => {
+  /** Every format the page encodes: all but ASTC, which astcenc makes (scripts/astcenc.ts). */
+  const ENCODED = NORMAL_FORMAT_NAMES.filter((format): format is Exclude<NormalFormat, 'astc'> => format !== 'astc');
+  it.each(ENCODED)('%s: angular error within its bound', (format) => {
     const decoded = decodeNormalLevel(encodeNormalLevel(field, format, 'high'), 256, 256, format);
     const { stats } = compareNormals(field, decoded);
     expect(stats.mean).toBeLessThan(bounds[format].mean);
     expect(stats.max).toBeLessThan(bounds[format].max);
     expect(Number.isFinite(stats.p99)).toBe(true);
+  });
+
+  it('ASTC is refused by the encoder with a message naming astcenc, and by the CPU decoder', () => {
+    expect(() => encodeNormalLevel(field, 'astc', 'high')).toThrow(NoEncoderError);
+    expect(() => encodeNormalLevel(field, 'astc', 'high')).toThrow(/astcenc/);
+    expect(() => decodeNormalLevel(new Uint8Array(256 * 256), 256, 256, 'astc')).toThrow(/no decoder on the CPU/);
   });
 
   it('orders the formats as their bits promise: BC5 < DXT5nm < DXT1 in mean error', () => {
@@ -105,7 +115,7 @@ describe('every normal format, encoded and decoded as the shader reads it', () =
   });
 
   it('writes DDS files with the format’s own container format and a full mip chain', () => {
-    for (const format of NORMAL_FORMAT_NAMES) {
+    for (const format of NORMAL_FORMAT_NAMES.filter((f) => f !== 'astc')) {
       const image = encodeNormalMap(wavyNormals(32, 32), { format, quality: 'fast' });
       expect(image.format).toBe(NORMAL_FORMATS[format].texture);
       expect(image.levels.map((l) => l.width)).toEqual([32, 16, 8, 4, 2, 1]);

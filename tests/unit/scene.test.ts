@@ -20,6 +20,8 @@ describe('a scene simulates only the effects it declares', () => {
     const define = (format: NormalFormat) => planPasses(scene({}, { left: format, right: null }))[0].defines;
     expect(define('bc3n')).toMatchObject({ NORMAL_XY_AG: true });
     expect(define('bc5')).toMatchObject({ Z_FROM_XY: true });
+    expect(define('astc')).toEqual({ DIFFUSE: true, NORMAL_MAP: true, NORMAL_XY_RA: true });
+    expect(define('bc7')).toEqual({ DIFFUSE: true, NORMAL_MAP: true });
     expect(define('rgba8')).toEqual({ DIFFUSE: true, NORMAL_MAP: true });
   });
 
@@ -77,7 +79,7 @@ describe('the view in the URL', () => {
   });
 
   it('ignores garbage with a note, and clamps what is out of range', () => {
-    const parsed = parseViewQuery('?yaw=abc&pitch=1e9&dist=-5&fx=normalMap,<script>&laz=540&left=bc7&split=x');
+    const parsed = parseViewQuery('?yaw=abc&pitch=1e9&dist=-5&fx=normalMap,<script>&laz=540&left=bc9&split=x');
     expect(parsed.view.yaw).toBe(DEFAULT_VIEW.yaw);
     expect(parsed.view.pitch).toBe(89);
     expect(parsed.view.distance).toBe(2.5);

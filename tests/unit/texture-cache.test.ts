@@ -117,9 +117,13 @@ describe('TextureCache uploads only what a pass reads', () => {
     expect(gl.count('createTexture')).toBe(2);
   });
 
-  it('where the GPU cannot sample DXT1, the map is decoded on the CPU and uploaded as RGBA8', () => {
+  it('where the GPU cannot sample DXT1, the map is decoded on the CPU and uploaded as RGBA8, once the decoders have loaded', async () => {
     const { gl, cache, maps, source } = setUp({ extensions: [] });
     maps.normalMaps.set('bc1', dds(8, 0x33));
+    // The CPU decoders are not part of the first load: the first frame waits for them, as for a map.
+    expect(cache.forPasses([reading('bc1')], source)).toBeNull();
+    expect(gl.count('texImage2D')).toBe(0);
+    await cache.loadDecoders();
     const texture = cache.forPasses([reading('bc1')], source)?.[0].normalMap;
     expect(texture?.path).toBe('cpu-decoded');
     expect(fake(texture).levels.map((l) => [l.internalFormat, l.byteLength])).toEqual([
@@ -225,30 +229,30 @@ describe('clear', () => {
   });
 });
 
-describe('a map that cannot be uploaded', () => {
-  // BC7 has no CPU decoder here (src/texture/decode.ts): on a GPU without BPTC, uploadDDS throws
-  // (the lead's note in src/gl/texture.ts plans for it). The error should reach the caller, and
-  // the cache should stay able to draw what it drew.
-  function failedReplacement() {
-    const setup = setUp();
-    const working = dds(8, 1);
-    setup.maps.normalMaps.set('bc1', working);
-    expect(setup.cache.forPasses([reading('bc1')], setup.source)?.[0].normalMap?.path).toBe('compressed');
-    setup.maps.normalMaps.set('bc1', dds(8, 2, 'bc7'));
-    expect(() => setup.cache.forPasses([reading('bc1')], setup.source)).toThrow(/no decoder on the CPU/);
-    return { ...setup, working };
-  }
+describe('a map this GPU cannot sample and the lesson cannot decode', () => {
+  /** 8×8 of BC7 blocks that are not mode 6 (first byte 0x02: mode 1), which only a GPU decodes here. */
+  const bc7 = (): DDSImage => {
+    const image = dds(8, 2, 'bc7');
+    return { ...image, levels: image.levels.map((level) => ({ ...level, data: new Uint8Array(level.data.byteLength * 2).fill(2) })) };
+  };
 
-  it('going back to the map that worked hands out a live texture, not the one deleted before the failed upload', () => {
-    const { cache, maps, source, working } = failedReplacement();
-    maps.normalMaps.set('bc1', working);
-    expect(fake(cache.forPasses([reading('bc1')], source)?.[0].normalMap).deleted).toBe(false);
+  it('is a flat normal (1×1 RGBA8) that says which extension is missing, and the other side keeps its map', async () => {
+    const { gl, cache, maps, source } = setUp();
+    maps.normalMaps.set('bc1', dds(8, 1));
+    maps.normalMaps.set('bc7', bc7());
+    await cache.loadDecoders();
+    const [left, right] = cache.forPasses([reading('bc1'), reading('bc7')], source) ?? [];
+    expect(left.normalMap?.path).toBe('compressed');
+    expect(right.normalMap).toMatchObject({ path: 'unavailable', missingExtension: 'EXT_texture_compression_bptc', gpuBytes: 4 });
+    expect(fake(right.normalMap).levels.map((l) => [l.internalFormat, l.byteLength])).toEqual([[gl.RGBA8, 4]]);
+    expect(gl.errors).toEqual([]);
   });
 
-  it('leaves no texture behind: after clear nothing is alive and nothing was deleted twice', () => {
-    const { gl, cache } = failedReplacement();
-    cache.clear();
-    expect(gl.live().textures).toBe(0);
-    expect(gl.repeatedDeletes).toEqual([]);
+  it('with the extension, BC7 of any mode goes up compressed as the file holds it, its rows top first, and says so', () => {
+    const { gl, cache, maps, source } = setUp({ extensions: ['EXT_texture_compression_bptc'] });
+    maps.normalMaps.set('bc7', bc7());
+    const texture = cache.forPasses([reading('bc7')], source)?.[0].normalMap;
+    expect(texture).toMatchObject({ path: 'compressed', rowsTopDown: true, internalFormat: 'COMPRESSED_RGBA_BPTC_UNORM_EXT' });
+    expect(gl.count('compressedTexImage2D')).toBe(4);
   });
 });

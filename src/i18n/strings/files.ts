@@ -6,6 +6,30 @@
 import type { Section } from '../i18n';
 
 export const files: Section = {
+  'file.gpu.measured': {
+    es: '{name} es ahora el lado {format} de {map}: subido comprimido, decodificado por la GPU y medido contra {map}.',
+    en: '{name} is now the {format} side of {map}: uploaded compressed, decoded by the GPU and measured against {map}.',
+  },
+  'file.gpu.size': {
+    es: 'Es un archivo {format} de {width}×{height}, y el mapa en pantalla, {map}, mide {mapWidth}×{mapHeight}. Un archivo {format} se mide contra el mapa del que se hizo: trae antes ese mapa (PNG).',
+    en: 'It is a {width}×{height} {format} file, and the map on screen, {map}, is {mapWidth}×{mapHeight}. A {format} file is measured against the map it was made from: bring that map (PNG) first.',
+  },
+  'file.gpu.unavailable': {
+    es: 'Es un archivo {format}, y este dispositivo no lo puede mostrar: a su GPU le falta {extension} y la lección no tiene decodificador en la CPU para él.',
+    en: 'It is a {format} file, and this device cannot show it: its GPU lacks {extension} and the lesson has no CPU decoder for it.',
+  },
+  'file.gpu.srgb': {
+    es: 'Es un archivo {format} sRGB: guarda colores, y un mapa de normales son datos lineales (en astcenc, -cl y no -cs).',
+    en: 'It is an sRGB {format} file: it holds colours, and a normal map is linear data (with astcenc, -cl rather than -cs).',
+  },
+  'file.gpu.astcColour': {
+    es: 'Es un archivo ASTC 4×4 que guarda x, y, z en RGB (hecho sin -normal); la lección lee mapas ASTC como los hace astcenc -normal: x en RGB, y en alfa.',
+    en: 'It is an ASTC 4×4 file that stores x, y, z in RGB (made without -normal); the lesson reads ASTC normal maps as astcenc -normal makes them: x in RGB, y in alpha.',
+  },
+  'file.gpu.noContext': {
+    es: 'La GPU no está disponible ahora (el contexto WebGL se ha perdido), y solo ella decodifica este archivo. Vuelve a traerlo cuando regrese.',
+    en: 'The GPU is not available just now (the WebGL context is lost), and only it decodes this file. Bring it again once it is back.',
+  },
   'file.notImage': {
     es: 'Este archivo no es una imagen que el navegador sepa decodificar (se espera PNG o JPEG).',
     en: 'This file is not an image the browser can decode (PNG or JPEG expected).',
@@ -113,8 +137,8 @@ export const files: Section = {
   },
   'file.ktx2.parse': { es: 'KTX2 roto: {reason}', en: 'Broken KTX2: {reason}' },
   'file.ktx2.orientation': {
-    es: 'KTX2 no admitido: KTXorientation "{orientation}" guarda primero la fila de abajo; la lección lee archivos que guardan primero la fila de arriba ("rd").',
-    en: 'Unsupported KTX2: KTXorientation "{orientation}" stores the bottom row first; the lesson reads files stored top row first ("rd").',
+    es: 'KTX2 no admitido: KTXorientation "{orientation}" no guarda las filas de izquierda a derecha; la lección lee "rd" (la fila de arriba primero) y "ru" (la de abajo primero).',
+    en: 'Unsupported KTX2: KTXorientation "{orientation}" does not store rows left to right; the lesson reads "rd" (top row first) and "ru" (bottom row first).',
   },
   'file.ktx2.model': {
     es: 'KTX2 roto: su Data Format Descriptor dice modelo de color {model}, y vkFormat {format} significa {expected}.',

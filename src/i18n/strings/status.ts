@@ -15,6 +15,14 @@ export const status: Section = {
     es: '{format} se ha decodificado en la CPU y se ha subido como {internal} ({size} en la GPU): el laboratorio da la vuelta a cada textura para GL, y estos bloques no se pueden voltear sin decodificarlos. Los texels son los del propio formato.',
     en: '{format} was decoded on the CPU and uploaded as {internal} ({size} on the GPU): the lab turns every texture upside down for GL, and these blocks cannot be turned without decoding them. The texels are the format\'s own.',
   },
+  'status.unavailable': {
+    es: '{format} no está disponible en este dispositivo: su GPU no lo muestrea (le falta {extension}) y la lección no tiene decodificador en la CPU para él. Este lado muestra una normal plana (0, 0, 1); los demás mapas siguen en pantalla.',
+    en: '{format} is not available on this device: its GPU does not sample it ({extension} is missing) and the lesson has no CPU decoder for it. This side shows a flat normal (0, 0, 1); the other maps stay on screen.',
+  },
+  'status.rowsTopDown': {
+    es: '{format} subido comprimido como {internal} ({size} en la GPU) tal como viene en el archivo, con la fila de arriba primero: sus bloques no se pueden voltear sin decodificarlos, así que el sombreador del laboratorio lo lee en (u, 1 − v) (NORMAL_ROWS_TOP_DOWN). Un sombreador tuyo que lea tex_normals en v_uv lo verá al revés.',
+    en: '{format} uploaded compressed as {internal} ({size} on the GPU) as the file holds it, top row first: its blocks cannot be turned over without decoding them, so the lab’s shader reads it at (u, 1 − v) (NORMAL_ROWS_TOP_DOWN). A shader of yours that reads tex_normals at v_uv sees it upside down.',
+  },
   'status.noExtension': {
     es: 'esta GPU no puede muestrear {format} (le falta su extensión de texturas comprimidas, como a muchos móviles). El mapa se ha decodificado en la CPU y se ha subido como {internal}: los mismos texels, {size} en la GPU.',
     en: 'this GPU cannot sample {format} (its compressed-texture extension is missing, as on many phones). The map was decoded on the CPU and uploaded as {internal}: the same texels, {size} on the GPU.',

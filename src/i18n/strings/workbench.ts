@@ -8,8 +8,8 @@ export const workbench: Section = {
     en: 'DXT1 (BC1) stores each 4×4 block as two 16-bit colours and sixteen 2-bit indices: four directions per block, which is why a DXT1 normal map looks blocky. The course’s extra objective removes blue (z) before compressing and rebuilds it in the shader from x² + y² + z² = 1. Measure it: the numbers below are the angle, in degrees, between each decoded normal and the source. Rebuilding z magnifies the error of x and y by about 1 / z, so Z-stripping helps gentle slopes and hurts steep ones; what truly removes the blocks is a format that codes x and y separately (BC5, or DXT5nm with x in alpha).',
   },
   'workbench.bring': {
-    es: 'Trae tu propio mapa de normales (PNG, JPEG o DDS; convención de OpenGL, verde hacia arriba), o suéltalo sobre el cubo:',
-    en: 'Bring your own normal map (PNG, JPEG or DDS; OpenGL convention, green up), or drop it on the cube:',
+    es: 'Trae tu propio mapa de normales (PNG, JPEG, DDS, KTX2 o .astc; convención de OpenGL, verde hacia arriba), o suéltalo sobre el cubo:',
+    en: 'Bring your own normal map (PNG, JPEG, DDS, KTX2 or .astc; OpenGL convention, green up), or drop it on the cube:',
   },
   'workbench.choose': { es: 'Elegir un archivo…', en: 'Choose a file…' },
   'workbench.effort': { es: 'Esfuerzo del codificador', en: 'Encoder effort' },

@@ -112,6 +112,14 @@ const EXTENSIONS = {
     COMPRESSED_RED_GREEN_RGTC2_EXT: 0x8dbd,
     COMPRESSED_SIGNED_RED_GREEN_RGTC2_EXT: 0x8dbe,
   },
+  EXT_texture_compression_bptc: {
+    COMPRESSED_RGBA_BPTC_UNORM_EXT: 0x8e8c,
+    COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT: 0x8e8d,
+  },
+  WEBGL_compressed_texture_astc: {
+    COMPRESSED_RGBA_ASTC_4x4_KHR: 0x93b0,
+    COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR: 0x93d0,
+  },
 } as const;
 
 const UNIFORM_TYPES: Readonly<Record<string, number>> = {

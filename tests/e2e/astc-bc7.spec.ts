@@ -1,0 +1,175 @@
+/**
+ * ASTC 4×4 and BC7 in the page (issue 17): the built-in maps' files (astcenc's ASTC, encoded from
+ * the picture turned over so that its blocks are in GL's order; our mode-6 BC7, whose blocks the
+ * lab turns over) go to the GPU compressed; the GPU's decode of what the page uploaded is
+ * astcenc's own decode of the committed file, and the bytes our mode-6 decoder gives; the lab's
+ * shader rebuilds z from x in RGB and y in alpha; an ASTC file someone brings is decoded by the
+ * GPU and measured; a file of 6×6 blocks is refused by name and the maps stay.
+ */
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { delimiter, join } from 'node:path';
+import { expect, test, type Page } from '@playwright/test';
+import { PNG } from 'pngjs';
+import { decodeBC7Mode6 } from '../../src/texture/bc7-mode6';
+import { flipLevelVertically } from '../../src/texture/flip';
+import { readTextureFile } from '../../src/texture/texture-file';
+import { canvasShot, differingFraction, openLesson, settle } from './helpers';
+
+const ASSETS = join(__dirname, '..', '..', 'public', 'assets');
+const view = '?yaw=-30&pitch=20&dist=5&laz=-40&lel=35&fx=diffuse,normalMap,specular&lang=en&map=tiles';
+const hasAstcenc = (process.env.PATH ?? '').split(delimiter).some((dir) => dir && existsSync(join(dir, 'astcenc')));
+
+/**
+ * Level 0 of the texture the page uploaded for `format`, drawn texel for texel (texelFetch) into
+ * an RGBA8 framebuffer on the page's own context and read back: rows in the order the texture
+ * holds them (row 0 first).
+ */
+async function uploadedTexels(page: Page, format: string): Promise<{ width: number; height: number; rgba: number[]; path: string; internalFormat: string }> {
+  return page.evaluate((format) => {
+    const lab = window.normalMapLab!;
+    const answer = lab.renderer.lend((gpu, source) => {
+      const pass = { from: 0, to: 1, format: format as 'astc', reads: { colour: false, normalMap: true, errorImage: false }, defines: {}, uniforms: [] };
+      const texture = gpu.textures.forPasses([pass], source)?.[0].normalMap;
+      const image = source.normalMap(format as 'astc');
+      if (!texture || !image) throw new Error(`No ${format} texture on the GPU.`);
+      const { width, height } = image;
+      const gl = gpu.gl;
+      const shader = (type: number, text: string) => { const s = gl.createShader(type)!; gl.shaderSource(s, text); gl.compileShader(s); return s; };
+      const program = gl.createProgram();
+      gl.attachShader(program, shader(gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }'));
+      gl.attachShader(program, shader(gl.FRAGMENT_SHADER, '#version 300 es\nprecision highp float; uniform highp sampler2D map; out vec4 colour; void main() { colour = texelFetch(map, ivec2(gl_FragCoord.xy), 0); }'));
+      gl.linkProgram(program);
+      const target = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_2D, target);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, width, height);
+      const framebuffer = gl.createFramebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
+      gl.viewport(0, 0, width, height);
+      gl.disable(gl.SCISSOR_TEST);
+      gl.disable(gl.DEPTH_TEST);
+      gl.useProgram(program);
+      gl.activeTexture(gl.TEXTURE0);
+      gl.bindTexture(gl.TEXTURE_2D, texture.texture);
+      gl.uniform1i(gl.getUniformLocation(program, 'map'), 0);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      const rgba = new Uint8Array(width * height * 4);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, rgba);
+      const error = gl.getError();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.deleteFramebuffer(framebuffer);
+      gl.deleteTexture(target);
+      gl.deleteProgram(program);
+      if (error !== gl.NO_ERROR) throw new Error(`GL error ${error}`);
+      return { width, height, rgba: Array.from(rgba), path: texture.path, internalFormat: texture.internalFormat };
+    });
+    lab.renderer.requestFrame(); // the borrowed state is the renderer's to set again
+    if (!answer) throw new Error('No context.');
+    return answer;
+  }, format);
+}
+
+function largestDifference(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  expect(a.length).toBe(b.length);
+  let most = 0;
+  for (let i = 0; i < a.length; i++) most = Math.max(most, Math.abs(a[i] - b[i]));
+  return most;
+}
+
+/** astcenc's own decode (`-dl`, no swizzle) of level 0 of an ASTC image, rows as the file stores them. */
+function astcencDecode(data: Uint8Array, width: number, height: number, dir: string): Uint8Array {
+  const header = Uint8Array.of(0x13, 0xab, 0xa1, 0x5c, 4, 4, 1, width & 255, width >> 8, 0, height & 255, height >> 8, 0, 1, 0, 0);
+  writeFileSync(join(dir, 'level.astc'), Buffer.concat([header, data]));
+  execFileSync('astcenc', ['-dl', join(dir, 'level.astc'), join(dir, 'level.png'), '-silent']);
+  return new Uint8Array(PNG.sync.read(readFileSync(join(dir, 'level.png'))).data);
+}
+
+test.describe('ASTC 4×4 and BC7 on the cube', () => {
+  test('the built-in map’s ASTC and BC7 sides go to the GPU compressed, and the page says so', async ({ page }) => {
+    await openLesson(page, `${view}&left=astc&right=bc7`);
+    const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
+    expect(status[0]).toMatchObject({ path: 'compressed', internalFormat: 'COMPRESSED_RGBA_ASTC_4x4_KHR' });
+    expect(status[1]).toMatchObject({ path: 'compressed', internalFormat: 'COMPRESSED_RGBA_BPTC_UNORM_EXT' });
+    // In GL's order already (ASTC) or turned over block by block (BC7): neither is left top row first.
+    expect(status.map((s) => s?.rowsTopDown ?? false)).toEqual([false, false]);
+    await expect(page.locator('#status')).toContainText('Left: ASTC 4×4 (x in RGB, y in alpha) uploaded compressed with compressedTexImage2D as COMPRESSED_RGBA_ASTC_4x4_KHR');
+    await expect(page.locator('#status')).toContainText('Right: BC7 (BPTC) uploaded compressed with compressedTexImage2D as COMPRESSED_RGBA_BPTC_UNORM_EXT');
+    expect(await page.evaluate(() => window.normalMapLab!.renderer.gl.getError())).toBe(0);
+  });
+
+  test('the GPU’s decode of the uploaded ASTC is astcenc’s decode of the committed file; BC7’s is our mode-6 decode, turned over', async ({ page }) => {
+    test.skip(!hasAstcenc, 'astcenc is not installed (apt-get install astcenc)');
+    await openLesson(page, `${view}&left=astc&right=bc7`);
+    const astc = await uploadedTexels(page, 'astc');
+    const file = readTextureFile(new Uint8Array(readFileSync(join(ASSETS, 'tiles-astc.ktx2'))));
+    expect(file.rowsBottomUp).toBe(true); // row 0 of the file is the picture's bottom row: GL's row 0
+    const expected = astcencDecode(file.levels[0].data, 512, 512, mkdtempSync(join(tmpdir(), 'nml-astc-e2e-')));
+    // Both decode ASTC LDR to 8 bits exactly as the specification says (tests/e2e/gpu-decoders.spec.ts: 0 apart).
+    expect(largestDifference(astc.rgba, expected)).toBeLessThanOrEqual(0);
+
+    const bc7 = await uploadedTexels(page, 'bc7');
+    const dds = readTextureFile(new Uint8Array(readFileSync(join(ASSETS, 'tiles-bc7.dds'))));
+    const ours = flipLevelVertically('rgba8', 512, 512, decodeBC7Mode6(dds.levels[0].data, 512, 512));
+    expect(largestDifference(bc7.rgba, ours)).toBe(0);
+  });
+
+  test('x in RGB and y in alpha, z rebuilt: the ASTC cube is the RGBA8 cube within what ASTC loses', async ({ page }) => {
+    await openLesson(page, `${view}&left=rgba8`);
+    const reference = await canvasShot(page);
+    await openLesson(page, `${view}&left=astc`);
+    const astc = await canvasShot(page);
+    await openLesson(page, `${view}&left=bc7`);
+    const bc7 = await canvasShot(page);
+    await openLesson(page, `${view}&left=bc1`);
+    const bc1 = await canvasShot(page);
+    // Measured here: ASTC 0.3 %, BC7 1.0 %, DXT1 2.3 % of pixels beyond pixelmatch's 0.1.
+    // Read as xyz (the define missing), ASTC's x, x, x would light a different surface (~40 %).
+    expect(differingFraction(reference, astc)).toBeLessThan(0.01);
+    expect(differingFraction(reference, bc7)).toBeLessThan(0.02);
+    expect(differingFraction(reference, astc)).toBeLessThan(differingFraction(reference, bc1));
+  });
+
+  test('an .astc file of 6×6 blocks is refused by name, and the maps on screen stay', async ({ page }) => {
+    await openLesson(page, `${view}&left=astc&right=bc7`);
+    const before = await canvasShot(page);
+    let bytes: Buffer;
+    if (hasAstcenc) {
+      const dir = mkdtempSync(join(tmpdir(), 'nml-astc6-'));
+      execFileSync('astcenc', ['-cl', join(ASSETS, 'tiles-normal.png'), join(dir, 'six.astc'), '6x6', '-fast', '-normal', '-silent']);
+      bytes = readFileSync(join(dir, 'six.astc'));
+    } else {
+      bytes = Buffer.from(Uint8Array.of(0x13, 0xab, 0xa1, 0x5c, 6, 6, 1, 0, 2, 0, 0, 2, 0, 1, 0, 0, ...new Uint8Array(86 * 86 * 16)));
+    }
+    expect(bytes[4]).toBe(6);
+    await page.setInputFiles('#map-file', { name: 'six.astc', mimeType: 'application/octet-stream', buffer: bytes });
+    await expect(page.locator('#work-messages li.error')).toContainText('six.astc could not be used: Unsupported .astc file: 6×6 blocks; the lesson reads ASTC 4×4. The previous maps stay.');
+    expect(await page.evaluate(() => window.normalMapLab!.maps().name)).toBe('tiles');
+    await settle(page);
+    expect(differingFraction(before, await canvasShot(page))).toBe(0);
+  });
+
+  test('an ASTC file astcenc made of the map on screen: uploaded compressed as it is, decoded by the GPU, measured', async ({ page }) => {
+    test.skip(!hasAstcenc, 'astcenc is not installed (apt-get install astcenc)');
+    const dir = mkdtempSync(join(tmpdir(), 'nml-astc-bring-'));
+    execFileSync('astcenc', ['-cl', join(ASSETS, 'tiles-normal.png'), join(dir, 'tiles.astc'), '4x4', '-medium', '-normal', '-silent']);
+    await openLesson(page, `${view}&left=bc1&right=astc`);
+    const shippedSide = await canvasShot(page);
+    await page.setInputFiles('#map-file', { name: 'tiles.astc', mimeType: 'application/octet-stream', buffer: readFileSync(join(dir, 'tiles.astc')) });
+    await expect(page.locator('#work-messages')).toContainText('tiles.astc is now the ASTC 4×4 (x in RGB, y in alpha) side of tiles', { timeout: 60_000 });
+    await settle(page);
+    const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
+    // astcenc's .astc holds the top row first and its blocks cannot be turned over: it stays so, read at 1 − v.
+    expect(status[1]).toMatchObject({ path: 'compressed', internalFormat: 'COMPRESSED_RGBA_ASTC_4x4_KHR', rowsTopDown: true });
+    await expect(page.locator('#status')).toContainText('the lab’s shader reads it at (u, 1 − v)');
+    // Drawn the right way up: the same surface as the shipped ASTC (the same encoder on the same
+    // texels, turned over). Read at v instead, every bump would be lit from the wrong side.
+    expect(differingFraction(shippedSide, await canvasShot(page))).toBeLessThan(0.01);
+    // Its figures, from the GPU's decode, beside the shipped ones from astcenc's own decode.
+    const figures = await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.stats);
+    const shipped = JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')).variants.astc.stats;
+    expect(figures.texels).toBe(512 * 512);
+    expect(Math.abs(figures.mean - shipped.mean)).toBeLessThan(0.05);
+  });
+});
