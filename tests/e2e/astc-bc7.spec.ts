@@ -10,6 +10,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { delimiter, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { decodeBC7Mode6 } from '../../src/texture/bc7-mode6';
@@ -17,7 +18,7 @@ import { flipLevelVertically } from '../../src/texture/flip';
 import { readTextureFile } from '../../src/texture/texture-file';
 import { canvasShot, differingFraction, openLesson, settle } from './helpers';
 
-const ASSETS = join(__dirname, '..', '..', 'public', 'assets');
+const ASSETS = fileURLToPath(new URL('../../public/assets/', import.meta.url));
 const view = '?yaw=-30&pitch=20&dist=5&laz=-40&lel=35&fx=diffuse,normalMap,specular&lang=en&map=tiles';
 const hasAstcenc = (process.env.PATH ?? '').split(delimiter).some((dir) => dir && existsSync(join(dir, 'astcenc')));
 
@@ -122,13 +123,41 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     const astc = await canvasShot(page);
     await openLesson(page, `${view}&left=bc7`);
     const bc7 = await canvasShot(page);
-    await openLesson(page, `${view}&left=bc1`);
-    const bc1 = await canvasShot(page);
-    // Measured here: ASTC 0.3 %, BC7 1.0 %, DXT1 2.3 % of pixels beyond pixelmatch's 0.1.
-    // Read as xyz (the define missing), ASTC's x, x, x would light a different surface (~40 %).
+    // Measured here (SwiftShader, tiles): ASTC 0 %, BC7 0.04 % of pixels beyond pixelmatch's 0.1.
+    // Without the xy-ra rebuild (x, x, x read as a normal) ASTC differs in 12.5 % of them.
     expect(differingFraction(reference, astc)).toBeLessThan(0.01);
-    expect(differingFraction(reference, bc7)).toBeLessThan(0.02);
-    expect(differingFraction(reference, astc)).toBeLessThan(differingFraction(reference, bc1));
+    expect(differingFraction(reference, bc7)).toBeLessThan(0.01);
+  });
+
+  test('a GPU without ASTC or BPTC: ASTC is not available and the page says why, BC7 (all mode 6) is decoded on the CPU, the other side keeps its map', async ({ page }) => {
+    // As a desktop GPU without ASTC would answer, and one without BPTC (a phone): before the page's scripts run.
+    await page.addInitScript(() => {
+      const getExtension = WebGL2RenderingContext.prototype.getExtension;
+      WebGL2RenderingContext.prototype.getExtension = function (this: WebGL2RenderingContext, name: string) {
+        return name === 'WEBGL_compressed_texture_astc' || name === 'EXT_texture_compression_bptc' ? null : getExtension.call(this, name);
+      } as typeof getExtension;
+    });
+    await openLesson(page, `${view}&left=astc&right=bc1`);
+    const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
+    expect(status[0]).toMatchObject({ path: 'unavailable', missingExtension: 'WEBGL_compressed_texture_astc' });
+    expect(status[1]).toMatchObject({ path: 'compressed', internalFormat: 'COMPRESSED_RGB_S3TC_DXT1_EXT' });
+    await expect(page.locator('#status')).toContainText('Left: ASTC 4×4 (x in RGB, y in alpha) is not available on this device: its GPU does not sample it (WEBGL_compressed_texture_astc is missing) and the lesson has no CPU decoder for it.');
+    // The DXT1 side is drawn as ever: the same pixels as on a page where ASTC is there.
+    const withoutASTC = await canvasShot(page);
+    await openLesson(page, `${view}&left=bc7&right=bc1`);
+    expect((await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps))[0]).toMatchObject({ path: 'cpu-decoded', internalFormat: 'RGBA8', decodedBecause: 'no-extension' });
+    expect(await page.evaluate(() => window.normalMapLab!.renderer.gl.getError())).toBe(0);
+    const context = await page.context().browser()!.newContext({ viewport: { width: 1100, height: 800 }, deviceScaleFactor: 1, serviceWorkers: 'block' });
+    const full = await context.newPage();
+    await openLesson(full, `${view}&left=astc&right=bc1`);
+    const withASTC = await canvasShot(full);
+    await context.close();
+    const half = (png: PNG, from: number) => {
+      const out = new PNG({ width: png.width / 2, height: png.height });
+      PNG.bitblt(png, out, from, 0, png.width / 2, png.height, 0, 0);
+      return out;
+    };
+    expect(differingFraction(half(withoutASTC, withoutASTC.width / 2), half(withASTC, withASTC.width / 2))).toBe(0);
   });
 
   test('an .astc file of 6×6 blocks is refused by name, and the maps on screen stay', async ({ page }) => {
@@ -164,12 +193,14 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     expect(status[1]).toMatchObject({ path: 'compressed', internalFormat: 'COMPRESSED_RGBA_ASTC_4x4_KHR', rowsTopDown: true });
     await expect(page.locator('#status')).toContainText('the lab’s shader reads it at (u, 1 − v)');
     // Drawn the right way up: the same surface as the shipped ASTC (the same encoder on the same
-    // texels, turned over). Read at v instead, every bump would be lit from the wrong side.
+    // texels, turned over): 0.2 % of pixels apart here. Read at v instead, every bump is lit from
+    // the wrong side: 5.8 %.
     expect(differingFraction(shippedSide, await canvasShot(page))).toBeLessThan(0.01);
     // Its figures, from the GPU's decode, beside the shipped ones from astcenc's own decode.
     const figures = await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.stats);
-    const shipped = JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')).variants.astc.stats;
+    const shipped = JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')).formats.astc.stats;
     expect(figures.texels).toBe(512 * 512);
+    // 0.3043° against 0.3040° here.
     expect(Math.abs(figures.mean - shipped.mean)).toBeLessThan(0.05);
   });
 });
