@@ -73,6 +73,7 @@ async function main(argv: string[]): Promise<void> {
   if (positionals.length !== 1) throw new UsageError(`Give exactly one input image.\n${USAGE}`);
   const format = values.format as NormalFormat | undefined;
   if (!format || !NORMAL_FORMAT_NAMES.includes(format)) throw new UsageError(`--format must be one of ${NORMAL_FORMAT_NAMES.join(', ')}.\n${USAGE}`);
+  if (format === 'astc') throw new UsageError('The lesson has no ASTC encoder: ASTC maps are made by ARM’s astcenc, as npm run assets does (astcenc -cl map.png map.astc 4x4 -medium -normal).');
   const quality = values.quality;
   if (quality !== 'fast' && quality !== 'high') throw new UsageError('--quality must be fast or high.');
   if (!values.output) throw new UsageError(`Name the output with -o out.dds.\n${USAGE}`);

@@ -1,9 +1,9 @@
 // The lesson's fragment shader: diffuse light times the colour texel, normal-mapped.
 // Effects arrive as #defines from the scene: DIFFUSE, SPECULAR, LIGHTING_ONLY, NORMAL_MAP,
-// Z_FROM_XY, NORMAL_XY_AG, ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX (read by the vertex
-// shader), and from the
-// measurements FLOAT_TARGET, GBUFFER, SAMPLE_LEVEL0 and the accuracy variants NO_NORMALIZE,
-// NO_REORTHOGONALIZE, DERIVATIVE_TBN, MEDIUMP. Only what a scene declares is compiled in.
+// Z_FROM_XY, NORMAL_XY_AG, NORMAL_XY_RA, ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX (read
+// by the vertex shader), and from the measurements FLOAT_TARGET, GBUFFER, SAMPLE_LEVEL0 and the
+// accuracy variants NO_NORMALIZE, NO_REORTHOGONALIZE, DERIVATIVE_TBN, MEDIUMP. Only what a
+// scene declares is compiled in.
 #ifdef MEDIUMP
 precision mediump float; // half the bits on many phones; SwiftShader computes in 32 bits anyway
 #else
@@ -51,6 +51,10 @@ uniform sampler2D tex_diffuse; // unit 0: the colour texture, sRGB, decoded to l
 
 #ifdef NORMAL_MAP
 uniform sampler2D tex_normals; // unit 1: the normal map, linear data
+// True for a map whose rows run top first on the GPU (an ASTC or BC7 file someone brought, whose
+// blocks cannot be turned over without decoding them): it is read at (u, 1 − v), as glTF and
+// three.js read compressed textures. The lesson's own maps are in GL's order and leave it false.
+uniform bool u_normalRowsTopDown;
 #endif
 
 #ifdef DIFFUSE
@@ -107,13 +111,17 @@ void main() {
   vec3 B = v_bitangentSign * cross(N, T);
 #endif
   mat3 TBN = mat3(T, B, N);      // columns: tangent space → world space
+  vec2 normalUV = u_normalRowsTopDown ? vec2(v_uv.x, 1.0 - v_uv.y) : v_uv;
 #ifdef SAMPLE_LEVEL0
-  vec4 texel = textureLod(tex_normals, v_uv, 0.0); // the accuracy measurement: level 0, as its CPU reference
+  vec4 texel = textureLod(tex_normals, normalUV, 0.0); // the accuracy measurement: level 0, as its CPU reference
 #else
-  vec4 texel = texture(tex_normals, v_uv);
+  vec4 texel = texture(tex_normals, normalUV);
 #endif
 #if defined(NORMAL_XY_AG)
   vec3 n = normalFromXY(texel.ag);            // DXT5nm: x in alpha, y in green; z rebuilt
+#elif defined(NORMAL_XY_RA)
+  // ASTC as ARM's astcenc -normal stores it: x in red (and green and blue), y in alpha; z rebuilt.
+  vec3 n = normalFromXY(texel.ra);
 #elif defined(Z_FROM_XY)
   vec3 n = normalFromXY(texel.rg);            // z rebuilt from x² + y² + z² = 1
 #else

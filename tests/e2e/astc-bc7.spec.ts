@@ -132,10 +132,11 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
   test('a GPU without ASTC or BPTC: ASTC is not available and the page says why, BC7 (all mode 6) is decoded on the CPU, the other side keeps its map', async ({ page }) => {
     // As a desktop GPU without ASTC would answer, and one without BPTC (a phone): before the page's scripts run.
     await page.addInitScript(() => {
-      const getExtension = WebGL2RenderingContext.prototype.getExtension;
-      WebGL2RenderingContext.prototype.getExtension = function (this: WebGL2RenderingContext, name: string) {
+      const prototype = WebGL2RenderingContext.prototype as unknown as { getExtension(name: string): unknown };
+      const getExtension = prototype.getExtension;
+      prototype.getExtension = function (this: WebGL2RenderingContext, name: string) {
         return name === 'WEBGL_compressed_texture_astc' || name === 'EXT_texture_compression_bptc' ? null : getExtension.call(this, name);
-      } as typeof getExtension;
+      };
     });
     await openLesson(page, `${view}&left=astc&right=bc1`);
     const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
@@ -198,7 +199,7 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     expect(differingFraction(shippedSide, await canvasShot(page))).toBeLessThan(0.01);
     // Its figures, from the GPU's decode, beside the shipped ones from astcenc's own decode.
     const figures = await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.stats);
-    const shipped = JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')).formats.astc.stats;
+    const shipped = (JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')) as { formats: { astc: { stats: { mean: number } } } }).formats.astc.stats;
     expect(figures.texels).toBe(512 * 512);
     // 0.3043° against 0.3040° here.
     expect(Math.abs(figures.mean - shipped.mean)).toBeLessThan(0.05);
