@@ -192,6 +192,14 @@ export class Workbench {
 
   /** A map someone brought replaces the current one once both sides' formats are made. */
   private adoptIfReady(set: MapSet): void {
+    // ASTC is astcenc's (the page has no ASTC encoder): a map brought without it shows RGBA8 on
+    // that side until its .astc file is brought too; the failure note says why.
+    const { maps } = this.options.store.scene;
+    if ((maps.left === 'astc' || maps.right === 'astc') && set.failure('astc')) {
+      const other = (format: NormalFormat | null) => (format === 'astc' ? REFERENCE_FORMAT : format);
+      this.options.store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: other(scene.maps.left)!, right: other(scene.maps.right) } }));
+      return this.adoptIfReady(set); // the store has asked for what is now on screen
+    }
     const wanted = this.options.store.state.passes.map((pass) => pass.format).filter((f): f is NormalFormat => f !== null);
     if (planDifference(this.options.store.scene)) wanted.push(REFERENCE_FORMAT);
     if (wanted.some((format) => set.failure(format))) {

@@ -16,7 +16,7 @@ import { PNG } from 'pngjs';
 import { decodeBC7Mode6 } from '../../src/texture/bc7-mode6';
 import { flipLevelVertically } from '../../src/texture/flip';
 import { readTextureFile } from '../../src/texture/texture-file';
-import { canvasShot, differingFraction, openLesson, settle } from './helpers';
+import { canvasShot, differingFraction, normalMapPng, openLesson, settle } from './helpers';
 
 const ASSETS = fileURLToPath(new URL('../../public/assets/', import.meta.url));
 const view = '?yaw=-30&pitch=20&dist=5&laz=-40&lel=35&fx=diffuse,normalMap,specular&lang=en&map=tiles';
@@ -159,6 +159,14 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
       return out;
     };
     expect(differingFraction(half(withoutASTC, withoutASTC.width / 2), half(withASTC, withASTC.width / 2))).toBe(0);
+  });
+
+  test('a PNG brought while a side shows ASTC is adopted; that side shows RGBA8, and the page says it has no ASTC encoder', async ({ page }) => {
+    await openLesson(page, `${view}&left=bc1&right=astc`);
+    await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(128) });
+    await expect(page.locator('#work-messages')).toContainText('Now showing bumps.png (128×128)', { timeout: 60_000 });
+    await expect(page.locator('#work-messages')).toContainText('the page has no ASTC encoder');
+    expect(await page.evaluate(() => window.normalMapLab!.scene().maps)).toMatchObject({ left: 'bc1', right: 'rgba8' });
   });
 
   test('an .astc file of 6×6 blocks is refused by name, and the maps on screen stay', async ({ page }) => {
