@@ -185,7 +185,7 @@ export function readDDS(bytes: Uint8Array): DDSImage {
     } else {
       const known = LEGACY_FOURCC[pfFourCC];
       if (!known) {
-        const hint = FOURCC_HINTS[fourCCText(pfFourCC)];
+        const hint = FOURCC_HINTS[fourCCText(pfFourCC).trim()];
         const said: Phrase | string = hint ? { key: 'file.dds.fourCCHint', vars: { hint } } : '';
         throw new DDSError({ key: 'file.dds.fourCC', vars: { fourCC: fourCCText(pfFourCC), hint: said } });
       }
@@ -232,6 +232,9 @@ const FOURCC_HINTS: Record<string, Entry> = {
   ATC: { es: 'Qualcomm ATC', en: 'Qualcomm ATC' },
   ETC: { es: 'ETC1; para ETC usa KTX2', en: 'ETC1; use KTX2 for ETC' },
   ETC2: { es: 'ETC2; para ETC usa KTX2', en: 'ETC2; use KTX2 for ETC' },
+  // BC7 has no FourCC of its own: DDS says it only in a DX10 header (DXGI_FORMAT_BC7_UNORM, 98).
+  BC7: { es: 'BC7 sin cabecera DX10, que es lo único que lo nombra (DXGI_FORMAT_BC7_UNORM); guárdalo con cabecera DX10 o en KTX2', en: 'BC7 without a DX10 header, the only thing that names it (DXGI_FORMAT_BC7_UNORM); save it with a DX10 header or as KTX2' },
+  BC7L: { es: 'BC7 sin cabecera DX10, que es lo único que lo nombra (DXGI_FORMAT_BC7_UNORM); guárdalo con cabecera DX10 o en KTX2', en: 'BC7 without a DX10 header, the only thing that names it (DXGI_FORMAT_BC7_UNORM); save it with a DX10 header or as KTX2' },
   UYVY: { es: 'vídeo YUV', en: 'YUV video' },
   YUY2: { es: 'vídeo YUV', en: 'YUV video' },
 };

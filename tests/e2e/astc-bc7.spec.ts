@@ -161,6 +161,22 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     expect(differingFraction(half(withoutASTC, withoutASTC.width / 2), half(withASTC, withASTC.width / 2))).toBe(0);
   });
 
+  test('the lesson’s own ASTC (KTX2) and BC7 (DDS) files, brought back: the GPU’s decode gives the shipped figures', async ({ page }) => {
+    await openLesson(page, `${view}&left=bc1&right=rgba8`);
+    const shipped = (JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')) as { formats: Record<string, { stats: Record<string, number> }> }).formats;
+    for (const [name, format, label] of [['tiles-astc.ktx2', 'astc', 'ASTC 4×4 (x in RGB, y in alpha)'], ['tiles-bc7.dds', 'bc7', 'BC7 (BPTC)']] as const) {
+      await page.setInputFiles('#map-file', { name, mimeType: 'application/octet-stream', buffer: readFileSync(join(ASSETS, name)) });
+      await expect(page.locator('#work-messages')).toContainText(`${name} is now the ${label} side of tiles`, { timeout: 60_000 });
+      const stats = await page.evaluate((format) => window.normalMapLab!.maps().variant(format)!.stats, format);
+      // The shipped figures came from astcenc's decode (ASTC) and our mode-6 decoder (BC7); the
+      // GPU decodes both to the same bytes, so the figures are the same to rounding.
+      for (const key of ['mean', 'rms', 'p99', 'max'] as const) expect(Math.abs(stats[key] - shipped[format].stats[key]), `${format} ${key}`).toBeLessThan(1e-9);
+      const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
+      expect(status[1]).toMatchObject({ path: 'compressed' });
+      expect(status[1]?.rowsTopDown ?? false).toBe(false); // in GL's order (ASTC) or turned over (BC7 mode 6)
+    }
+  });
+
   test('a PNG brought while a side shows ASTC is adopted; that side shows RGBA8, and the page says it has no ASTC encoder', async ({ page }) => {
     await openLesson(page, `${view}&left=bc1&right=astc`);
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(128) });

@@ -119,6 +119,7 @@ describe('readDDS rejects malformed files with DDSError', () => {
     ['no FourCC and no masks', () => mutate((v) => v.setUint32(80, 0, true)), /neither compressed \(FourCC\) nor described by RGB, luminance or alpha bit masks/],
     ['BC6H (a DXGI format that exists but is not read)', () => { const b = writeDDS(sampleImage('bc5', 8, 8), { dx10: true }); header(b).setUint32(128, 95, true); return b; }, /DXGI format 95 \(BC6H_UF16\)/],
     ['DXT3, named', () => mutate((v) => v.setUint32(84, 0x33545844, true)), /"DXT3" \(BC2, explicit 4-bit alpha\)/],
+    ['BC7 without a DX10 header, named', () => mutate((v) => v.setUint32(84, 0x20374342, true)), /"BC7 " \(BC7 without a DX10 header, the only thing that names it \(DXGI_FORMAT_BC7_UNORM\); save it with a DX10 header or as KTX2\)/],
   ];
 
   it.each(cases)('%s', (_, make, message) => {
