@@ -4,6 +4,7 @@
  * All text goes in with textContent: map names come from the user's files.
  */
 import { num, t } from '../i18n/i18n';
+import { sniffContainer } from '../texture/containers';
 import { ERROR_RAMP_TOP_DEGREES, rampGradientCSS } from '../texture/error-ramp';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 import { TILT_BANDS } from '../texture/normal-error';
@@ -27,7 +28,10 @@ export function safeFileName(name: string): string {
 }
 
 function download(variant: Variant, set: MapSet): void {
-  downloadFile(`${safeFileName(set.name)}-${variant.format}-${variant.quality}.dds`, variant.dds as BlobPart, 'image/vnd-ms.dds');
+  // Named by what the bytes are: DDS, KTX2 (ETC2, EAC, the lesson's ASTC) or astcenc's .astc (a brought file).
+  const container = sniffContainer(variant.dds) ?? 'astc';
+  const type = container === 'dds' ? 'image/vnd-ms.dds' : container === 'ktx2' ? 'image/ktx2' : 'application/octet-stream';
+  downloadFile(`${safeFileName(set.name)}-${variant.format}-${variant.quality}.${container}`, variant.dds as BlobPart, type);
 }
 
 export function gpuBytes(variant: Variant): number {
@@ -61,7 +65,9 @@ export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
     const button = document.createElement('button');
     button.type = 'button';
     button.textContent = t('workbench.download');
-    button.setAttribute('aria-label', t('workbench.download.label', { format: formatLabel(format), effort: t(`effort.${variant.quality}`) }));
+    const kind = sniffContainer(variant.dds);
+    const container = kind === 'dds' ? 'DDS' : kind === 'ktx2' ? 'KTX2' : '.astc';
+    button.setAttribute('aria-label', t('workbench.download.label', { format: formatLabel(format), effort: t(`effort.${variant.quality}`), container }));
     button.addEventListener('click', () => download(variant, set));
     cell(row, '').append(button);
     return row;

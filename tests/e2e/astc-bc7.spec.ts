@@ -181,7 +181,7 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     await openLesson(page, `${view}&left=bc1&right=astc`);
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(128) });
     await expect(page.locator('#work-messages')).toContainText('Now showing bumps.png (128×128)', { timeout: 60_000 });
-    await expect(page.locator('#work-messages')).toContainText('the page has no ASTC encoder');
+    await expect(page.locator('#work-messages')).toContainText('of bumps.png: The page has no ASTC encoder; ASTC maps are made by ARM’s astcenc');
     expect(await page.evaluate(() => window.normalMapLab!.scene().maps)).toMatchObject({ left: 'bc1', right: 'rgba8' });
   });
 

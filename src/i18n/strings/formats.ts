@@ -16,8 +16,8 @@ export const formats: Section = {
   'format.astc': { es: 'ASTC 4×4 (x en RGB, y en alfa)', en: 'ASTC 4×4 (x in RGB, y in alpha)' },
   'format.bc7': { es: 'BC7 (BPTC)', en: 'BC7 (BPTC)' },
   'format.noEncoder.astc': {
-    es: 'la página no tiene codificador ASTC: los mapas ASTC los hace astcenc de ARM (astcenc -cl mapa.png mapa.astc 4x4 -medium -normal); trae el archivo .astc que haga.',
-    en: 'the page has no ASTC encoder: ASTC maps are made by ARM’s astcenc (astcenc -cl map.png map.astc 4x4 -medium -normal); bring the .astc file it makes.',
+    es: 'La página no tiene codificador ASTC; los mapas ASTC los hace astcenc de ARM (astcenc -cl mapa.png mapa.astc 4x4 -medium -normal): trae el archivo .astc que haga.',
+    en: 'The page has no ASTC encoder; ASTC maps are made by ARM’s astcenc (astcenc -cl map.png map.astc 4x4 -medium -normal): bring the .astc file it makes.',
   },
   'effort.fast': { es: 'rápido', en: 'fast' },
   'effort.high': { es: 'alto', en: 'high' },

@@ -54,7 +54,7 @@ export const workbench: Section = {
   'workbench.caption.measuring': { es: '{format}: midiendo…', en: '{format}: measuring…' },
   'workbench.encodeTime': { es: '{ms} ms ({rate} MPix/s)', en: '{ms} ms ({rate} MPix/s)' },
   'workbench.download': { es: 'Descargar', en: 'Download' },
-  'workbench.download.label': { es: 'Descargar {format}, esfuerzo {effort}, como DDS', en: 'Download {format}, {effort} effort, as DDS' },
+  'workbench.download.label': { es: 'Descargar {format}, esfuerzo {effort}, como {container}', en: 'Download {format}, {effort} effort, as {container}' },
   'workbench.gain.lower': {
     es: 'En este mapa, quitar la Z reduce el error angular medio de DXT1 un {percent} % ({from} → {to}) y lleva el peor texel de {maxFrom} a {maxTo}, con los mismos 4 bits por texel.',
     en: 'On this map, Z-stripping lowers DXT1\'s mean angular error by {percent} % ({from} → {to}) and changes the worst texel from {maxFrom} to {maxTo}, at the same 4 bits per texel.',
