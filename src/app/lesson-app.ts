@@ -22,7 +22,7 @@ import { byId } from '../ui/dom';
 import { ExercisePanel, exerciseTexts, type ModeHolder } from '../ui/exercise-panel';
 import { LessonPanel } from '../ui/lesson-panel';
 import { Loupe } from '../ui/loupe';
-import type { NormalFormat } from '../texture/normal-formats';
+import type { NormalFormat } from '../texture/normal-format-table';
 import { formatLabel, onSide } from '../ui/messages';
 import { translateDom } from '../ui/translate-dom';
 import { openedBy, parseViewQuery } from '../ui/url-state';
@@ -359,6 +359,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     store,
     firstFrame: drawn,
     onAdopt: (set) => renderer.setSource(source(set)),
+    lendGPU: (use) => renderer.lend((gpu) => use(gpu)),
     // A frame only when something new is to be drawn: idle stays idle.
     onVariant: (_set, drawn) => {
       const { effects } = store.scene;

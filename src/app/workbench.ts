@@ -10,7 +10,7 @@ import { onLanguage, t } from '../i18n/i18n';
 import { phraseOf, say } from '../i18n/phrase';
 import { loadTexts } from '../i18n/table';
 import { planDifference, REFERENCE_FORMAT, type Pass } from '../scene/scene';
-import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-format-table';
 import { byId, showMessages } from '../ui/dom';
 import { formatLabel, said, type Note } from '../ui/messages';
 import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } from '../ui/workbench-panel';
@@ -18,6 +18,7 @@ import { EncodeCancelled, type EncoderClient } from '../workbench/encoder-client
 import { MapSet, type MapSetChange } from '../workbench/map-set';
 import type { SourceFile } from '../workbench/protocol';
 import type { GreenSwitch } from '../ui/green-switch';
+import type { LendGPU } from './gpu-file';
 import type { Store } from './store';
 
 export interface WorkbenchOptions {
@@ -28,6 +29,8 @@ export interface WorkbenchOptions {
   onAdopt(set: MapSet): void;
   /** Something of the current set changed: `drawn` says what a frame would draw differently ('effort': the effort changed). */
   onVariant(set: MapSet, drawn: MapSetChange['drawn'] | 'effort'): void;
+  /** The renderer's GL objects, to decode an ASTC or BC7 file someone brings (src/app/gpu-file.ts). */
+  lendGPU?: LendGPU;
   /**
    * Settles with the page's first frame: until then the panel (tables, pictures, tens of
    * milliseconds of DOM work below the cube) is rendered once, right after it, not before it.
@@ -117,11 +120,13 @@ export class Workbench {
     this.incoming = null;
     this.opening = file.name;
     this.render();
-    const isDDS = /\.dds$/i.test(file.name);
+    const isTexture = /\.(dds|ktx2|astc)$/i.test(file.name);
     try {
+      const bytes = await file.arrayBuffer();
+      if (isTexture && await this.bringGPUFile(file.name, new Uint8Array(bytes))) return;
       const green = await this.green;
       green.show(file); // another file: its own guess, once read
-      const source: SourceFile = { kind: isDDS ? 'dds' : 'image', name: file.name, bytes: await file.arrayBuffer(), flipGreen: green.flipFor(file) };
+      const source: SourceFile = { kind: isTexture ? 'dds' : 'image', name: file.name, bytes, flipGreen: green.flipFor(file) };
       const set = await MapSet.open(this.options.client, { name: file.name, file: source, quality: this.quality });
       if (this.opening !== file.name) return; // cancelled, or another file came since
       green.show(file, set.green);
@@ -136,6 +141,26 @@ export class Workbench {
       if (this.opening === file.name) this.opening = null;
       this.render();
     }
+  }
+
+  /**
+   * An ASTC or BC7 file: read here, decoded by the GPU and measured as the current map's variant
+   * of its format, which then shows on the right (src/app/gpu-file.ts, loaded now). False for
+   * any other texture file: the Worker reads those.
+   */
+  private async bringGPUFile(name: string, bytes: Uint8Array): Promise<boolean> {
+    const [{ bringGPUFile }] = await Promise.all([import('./gpu-file'), loadTexts('files')]);
+    const lend = this.options.lendGPU ?? (() => null);
+    const set = this.current;
+    const brought = await bringGPUFile(bytes, name, set, lend);
+    if (!brought) return false;
+    if (this.opening !== name || this.current !== set) return true; // cancelled, or another map came since
+    const { maps } = this.options.store.scene;
+    if (maps.left !== brought.format && maps.right !== brought.format) {
+      this.options.store.update((scene) => ({ ...scene, maps: { ...scene.maps, right: brought.format } }));
+    }
+    this.note({ kind: 'info', phrase: brought.note });
+    return true;
   }
 
   /** Shows another built-in map's set (a choice in the map list): at once, as it has its figures. */
@@ -189,6 +214,14 @@ export class Workbench {
 
   /** A map someone brought replaces the current one once both sides' formats are made. */
   private adoptIfReady(set: MapSet): void {
+    // ASTC is astcenc's (the page has no ASTC encoder): a map brought without it shows RGBA8 on
+    // that side until its .astc file is brought too; the failure note says why.
+    const { maps } = this.options.store.scene;
+    if ((maps.left === 'astc' || maps.right === 'astc') && set.failure('astc')) {
+      const other = (format: NormalFormat | null) => (format === 'astc' ? REFERENCE_FORMAT : format);
+      this.options.store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: other(scene.maps.left)!, right: other(scene.maps.right) } }));
+      return this.adoptIfReady(set); // the store has asked for what is now on screen
+    }
     const wanted = this.options.store.state.passes.map((pass) => pass.format).filter((f): f is NormalFormat => f !== null);
     if (planDifference(this.options.store.scene)) wanted.push(REFERENCE_FORMAT);
     if (wanted.some((format) => set.failure(format))) {

@@ -7,10 +7,13 @@
  * A normal map is also remembered with the compression support it was uploaded under: when that
  * changes (another device profile hides other extensions), the same image is uploaded again, as
  * compressed blocks or decoded on the CPU, whichever the support now allows.
+ * The CPU decoders (a GPU without a format's extension, ETC2 RGB always) and BC7's flip are not
+ * part of the first load: the first upload that needs them loads src/texture/cpu-decoders.ts and
+ * waits for it as for a map on its way (forPasses gives null, `onLoaded` asks for a frame).
  */
-import { uploadDDS, uploadRGBA, type CompressionSupport, type UploadedTexture } from '../gl/texture';
+import { needsCPUDecoders, uploadDDS, uploadRGBA, type CompressionSupport, type CPUDecoders, type UploadedTexture } from '../gl/texture';
 import type { DDSImage } from '../texture/dds';
-import type { NormalFormat } from '../texture/normal-formats';
+import type { NormalFormat } from '../texture/normal-format-table';
 import type { Pass } from './scene';
 import type { TextureSource } from './texture-source';
 
@@ -22,15 +25,31 @@ export interface PassTextures {
 export class TextureCache {
   private readonly normalMaps = new Map<NormalFormat, { image: DDSImage; how: CompressionSupport | null; texture: UploadedTexture }>();
   private readonly errorImages = new Map<NormalFormat, { image: Uint8Array; how: CompressionSupport | null; texture: UploadedTexture }>();
+  private decoders: CPUDecoders | null = null;
+  private decodersLoad: Promise<void> | null = null;
+  /** Why the decoders' module could not be loaded; the next upload that needs them throws it. */
+  private decodersFailed: Error | null = null;
+
   constructor(
     private readonly gl: WebGL2RenderingContext,
     private support: CompressionSupport,
     private readonly onUpload: () => void = () => {},
+    /** The CPU decoders have come (or failed to): draw again. */
+    private readonly onLoaded: () => void = () => {},
   ) {}
 
   /** The support from now on (queried again after a change of device profile): normal maps uploaded under another are uploaded anew when next read. */
   setSupport(support: CompressionSupport): void {
     this.support = support;
+  }
+
+  /** Settles once the CPU decoders are loaded, for whoever waits on them (the tests); starts the load. */
+  loadDecoders(): Promise<void> {
+    this.decodersLoad ??= import('../texture/cpu-decoders').then(
+      (module) => { this.decoders = module; this.onLoaded(); },
+      (error: unknown) => { this.decodersFailed = error instanceof Error ? error : new Error(String(error)); this.onLoaded(); },
+    );
+    return this.decodersLoad;
   }
 
   /** Every texture the passes read, uploading what is new; null while one is still on its way. */
@@ -43,7 +62,13 @@ export class TextureCache {
         const image = source.normalMap(pass.format);
         if (!image) return null;
         const support = this.support;
-        normalMap = this.cached(this.normalMaps, pass.format, image, support, () => uploadDDS(this.gl, image, support));
+        const entry = this.normalMaps.get(pass.format);
+        if ((entry?.image !== image || entry.how !== support) && !this.decoders && needsCPUDecoders(image, support)) {
+          if (this.decodersFailed) throw this.decodersFailed;
+          void this.loadDecoders();
+          return null;
+        }
+        normalMap = this.cached(this.normalMaps, pass.format, image, support, () => uploadDDS(this.gl, image, support, this.decoders));
       }
       if (pass.format && pass.reads.errorImage) {
         const image = source.errorImage(pass.format);

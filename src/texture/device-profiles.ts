@@ -14,7 +14,7 @@
  *   is an extension in WebGL2 (WEBGL_compressed_texture_etc).
  */
 import type { TextureFormat } from './formats';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from './normal-formats';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from './normal-format-table';
 
 export type DeviceProfile = 'desktop' | 'android' | 'iphone' | 'core';
 export const DEVICE_PROFILES: readonly DeviceProfile[] = ['desktop', 'android', 'iphone', 'core'];

@@ -8,7 +8,7 @@ import { num, t } from '../i18n/i18n';
 import { say, type Phrase } from '../i18n/phrase';
 import type { RendererStatus } from '../scene/renderer';
 import { extensionOf, samples } from '../texture/device-profiles';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 
 export interface Message {
   kind: 'info' | 'warning' | 'error';
@@ -59,8 +59,13 @@ export function statusMessages(status: Readonly<RendererStatus>, formats: Readon
     if (device && (map.path === 'compressed' || !samples(device, texture))) {
       const key = map.path === 'compressed' ? 'profiles.status.compressed' : 'profiles.status.noExtension';
       messages.push({ kind: 'info', text: onSide(t(key, { ...vars, device: t(`profiles.device.${device}`), extension: extensionOf(texture) ?? '' }), i, sides) });
+    } else if (map.path === 'compressed' && map.rowsTopDown) {
+      messages.push({ kind: 'info', text: onSide(t('status.rowsTopDown', vars), i, sides) });
     } else if (map.path === 'compressed') {
       messages.push({ kind: 'info', text: onSide(t('status.compressed', vars), i, sides) });
+    } else if (map.path === 'unavailable') {
+      const text = t('status.unavailable', { ...vars, extension: map.missingExtension ?? '' });
+      messages.push({ kind: 'warning', text: onSide(text, i, sides) });
     } else if (map.internalFormat === 'RGBA8' && format === 'rgba8') {
       messages.push({ kind: 'info', text: onSide(t('status.rgba8', vars), i, sides) });
     } else if (map.decodedBecause === 'not-flippable') {

@@ -5,7 +5,7 @@
  * has the numbers and the rule). Text only, through textContent: a brought map's name is the user's.
  */
 import { t } from '../i18n/i18n';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 import type { ErrorStats } from '../texture/normal-error';
 import type { MapSet } from '../workbench/map-set';
 import { profileRows, type BasisPick, type ProfileRow } from '../workbench/profiles';

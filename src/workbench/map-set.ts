@@ -15,7 +15,7 @@ import type { DDSImage } from '../texture/dds';
 import type { RGBAImage } from '../texture/rgba-image';
 import { sniffContainer } from '../texture/containers';
 import { readDDS } from '../texture/dds';
-import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
+import type { EncodeQuality, NormalFormat } from '../texture/normal-format-table';
 import type { VariantResult } from './analyse';
 import { EncodeCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
 import type { GreenReading, SourceFile } from './protocol';
@@ -200,6 +200,22 @@ export class MapSet extends EventTarget {
     }
     this.queue.push({ format, quality });
     void this.pump();
+  }
+
+  /**
+   * A file someone brought as this map's `format` (an ASTC or BC7 file made from this very map by
+   * another tool), measured against the map's source in the Worker on `decoded`, its level 0 as
+   * the GPU decoded it (RGBA8, rows top first). It stands for that format at every effort, in
+   * place of what was shipped or encoded, until another map is chosen.
+   */
+  async addFile(format: NormalFormat, bytes: Uint8Array, image: DDSImage, decoded: Uint8Array): Promise<void> {
+    const result = await this.client.analyse(this.source, format, this.effort, { given: bytes, decoded });
+    for (const quality of ['fast', 'high'] as const) {
+      const key = keyOf(format, quality);
+      this.failures.delete(key);
+      this.variants.set(key, { ...result, quality, image });
+    }
+    this.changed('normal-map');
   }
 
   /** Encodes a variant in the Worker even if it was shipped, to measure what the encoder costs here. */

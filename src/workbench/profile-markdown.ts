@@ -4,7 +4,7 @@
  * shipped figures give). The numbers are the page's own (src/workbench/profiles.ts).
  */
 import type { MapFigures } from '../assets/figures';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 import type { DeviceProfile } from '../texture/device-profiles';
 import type { BasisTarget } from '../texture/basis-targets';
 import { profileRows, type ProfileRow } from './profiles';

@@ -19,7 +19,7 @@
 import { ktx2LoaderTarget, type BasisCodec, type BasisTarget } from '../texture/basis-targets';
 import { DEVICE_PROFILES, normalFormatsOn, type DeviceProfile } from '../texture/device-profiles';
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/formats';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 
 /** A format's angular error on the map, degrees. */
 export interface FormatFigures {

@@ -1,7 +1,7 @@
 /** Messages between the page and the encoder Workers. Buffers move (transfer), never copy. */
 import type { BuiltInMapId } from '../assets/manifest';
 import type { Phrase } from '../i18n/phrase';
-import type { EncodeQuality, NormalFormat, NormalLayout } from '../texture/normal-formats';
+import type { EncodeQuality, NormalFormat, NormalLayout } from '../texture/normal-format-table';
 import type { ErrorStats, TiltBand } from '../texture/normal-error';
 
 /**
@@ -16,7 +16,11 @@ export type SourceFile =
 /** From the page: each is answered (progress, then one reply with its id). */
 export type WorkerRequest =
   | { type: 'load'; id: number; source: SourceFile }
-  | { type: 'analyse'; id: number; format: NormalFormat; quality: EncodeQuality; given?: ArrayBuffer };
+  | {
+      type: 'analyse'; id: number; format: NormalFormat; quality: EncodeQuality; given?: ArrayBuffer;
+      /** Level 0 of `given` as the GPU decoded it (RGBA8, rows top first): ASTC and BC7 files, which the Worker cannot decode. */
+      decoded?: ArrayBuffer;
+    };
 
 /**
  * From the page, unanswered, first and once per Worker: `helpers` gives the map's Worker a port
