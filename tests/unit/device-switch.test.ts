@@ -45,7 +45,7 @@ function dxt1(side: number): DDSImage {
 }
 
 describe('the texture cache under a change of device', () => {
-  it('uploads the same image again when the support changes (compressed ↔ decoded), and not otherwise', () => {
+  it('uploads the same image again when the support changes (compressed ↔ decoded), and not otherwise', async () => {
     const fake = new FakeGL({ extensions: ['WEBGL_compressed_texture_s3tc', 'EXT_texture_compression_rgtc'] });
     const gl = asWebGL2(fake);
     // The fake has no extension list of its own; the mask needs one to filter.
@@ -69,6 +69,9 @@ describe('the texture cache under a change of device', () => {
     expect(gl.getSupportedExtensions()).toEqual([]);
     expect(draw()).toBe(desktop); // the cache has not been told yet
     cache.setSupport(queryCompressionSupport(gl));
+    // The CPU decoders load with the first upload that needs them: until then the frame waits.
+    expect(cache.forPasses([pass], source)).toBeNull();
+    await cache.loadDecoders();
     const android = draw();
     expect(android.path).toBe('cpu-decoded');
     expect(android.decodedBecause).toBe('no-extension');
