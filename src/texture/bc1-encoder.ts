@@ -10,7 +10,10 @@
  * 3. the same refit in three-colour mode (palette e0, e1, midpoint), kept only when it is better;
  * 4. `high` only: a cluster fit in both modes (bc1-cluster-fit.ts), whose few best splits are
  *    all tried, then a local search that moves endpoint channels one 565 step at a time, since
- *    rounding the real-valued optimum to 565 is not the best 565 pair.
+ *    rounding the real-valued optimum to 565 is not the best 565 pair;
+ * 5. `high` only, for normals: the worst texel kept in check (WORST_LEVEL, polishWorst), since
+ *    a sum of angles will let one texel at a sharp rim go 59° off to serve its fifteen
+ *    neighbours a little better, where a squared RGB error (libsquish's) would not.
  * A block of one colour gets the exact optimum from per-channel tables instead.
  *
  * For normal maps the error of a candidate is angular (see BC1Metric and BC1Objective). `high`
@@ -21,7 +24,7 @@
  */
 import { blocksAcross, readBlock, readNormalBlock, unpackNormal } from './blocks';
 import { BC1_BLOCK_BYTES } from './bc1';
-import { clusterFit, createClusterScratch } from './bc1-cluster-fit';
+import { clusterFit, createClusterScratch, createQuantisedFitScratch, quantisedClusterFit } from './bc1-cluster-fit';
 import { bracket565, EXPAND5 as EXPAND5_, EXPAND6 as EXPAND6_, NEAREST5 as NEAREST5_, NEAREST6 as NEAREST6_ } from './rgb565';
 
 // Module-local handles on the 565 tables: a bundler's (or tsx's) live import bindings can cost a
@@ -108,11 +111,24 @@ const WORST_WEIGHT: Readonly<Record<Exclude<BC1Metric, 'rgb'>, number>> = { norm
 const FIELD_MASKS = [0xf800, 0x07e0, 0x001f];
 const FIELD_UNITS = [0x0800, 0x0020, 0x0001];
 /**
- * `high` with the mean objective gives a block back to `fast`'s when its worst texel is beyond
- * this (radians) and beyond `fast`'s worst: measured on the real maps of bench:encode, this
- * keeps the worst texel near libsquish's for a mean that moves in the fourth digit.
+ * `high` with the mean objective keeps the worst texel in check (measured on the maps of
+ * bench:encode, where these keep it no worse than libsquish's cluster fit for a mean that moves
+ * in the third or fourth digit):
+ * - a block goes back to `fast`'s when its worst texel is beyond WORST_LEVEL (radians) and beyond
+ *   `fast`'s: one texel that far off shows;
+ * - it also goes back when `fast`'s worst texel is smaller and `fast`'s sum of angles is at most
+ *   FAST_TRADE times that difference larger (on the noise map the search's last hundredths of a
+ *   degree of mean pushed single texels to 13.5° where `fast` had 7.5°);
+ * - a block whose worst texel is still beyond WORST_LEVEL is polished (see polishWorst): a
+ *   wider search for the least sum of angles with no texel beyond the level, kept when its sum
+ *   grew by at most POLISH_TRADE times the fall of the worst texel's excess over the level.
  */
-const WORST_GUARD = (45 * Math.PI) / 180;
+const WORST_LEVEL = (45 * Math.PI) / 180;
+const FAST_TRADE = 1.5;
+const POLISH_TRADE = 32;
+/** The polishing search's weight of the worst chord's excess over WORST_LEVEL's chord. */
+const POLISH_WEIGHT = 64;
+const WORST_LEVEL_CHORD = 2 * Math.sin(WORST_LEVEL / 2);
 /** How many of the cluster fit's best splits `high` quantises and measures, per mode. */
 const CLUSTER_CANDIDATES = 4;
 /** 8-bit channel value → component of the unpacked normal, c / 255 · 2 − 1. */
@@ -160,6 +176,11 @@ export class BC1BlockEncoder {
   private readonly objective: BC1Objective;
   private readonly fourColourOnly: boolean;
   private readonly worstWeight: number;
+  /**
+   * While a block is polished (see polishWorst), POLISH_WEIGHT: the objective is then the sum of
+   * chords plus this times the worst chord's excess over WORST_LEVEL_CHORD.
+   */
+  private polishWeight = 0;
   /** Unit source normals of the block, for the normal metrics. */
   private readonly targets = new Float64Array(48);
   /** The block's texels, for encodeImageBlock, and its normals when it hangs over an edge. */
@@ -171,6 +192,8 @@ export class BC1BlockEncoder {
   private readonly indices = new Uint8Array(16);
   private readonly bestIndices = new Uint8Array(16);
   private readonly fastIndices = new Uint8Array(16);
+  /** The mean's block while polishWorst searches, to go back to. */
+  private readonly savedIndices = new Uint8Array(16);
   /** Per index: Σr, Σg, Σb and the count, for the least-squares refit. */
   private readonly indexSums = new Float64Array(16);
   private readonly e0 = new Float64Array(3);
@@ -182,6 +205,8 @@ export class BC1BlockEncoder {
   private axisSteps = 0;
   private axisStopped = false;
   private readonly scratch = createClusterScratch(CLUSTER_CANDIDATES);
+  private readonly quantisedScratch = createQuantisedFitScratch();
+  private readonly quantisedEnds = new Float64Array(6);
   /** The pairs `high` has tried in this block (see TriedPairs). */
   private readonly tried = new TriedPairs();
   private bestError = Infinity;
@@ -308,19 +333,67 @@ export class BC1BlockEncoder {
     }
     this.searchNeighbours(texels);
     // The chord is not quite the angle: compare with `fast`'s block in exact angles, so that
-    // `high`'s sum of angles is never the larger one. And a block whose worst texel goes past
-    // WORST_GUARD and past `fast`'s worst is not worth its mean: one texel that far off shows.
+    // `high`'s sum of angles is never the larger one; and `fast`'s block comes back where its
+    // worst texel is worth it (see WORST_LEVEL).
     if (this.metric !== 'rgb' && this.objective === 'mean' && (fast0 !== this.bestColour0 || fast1 !== this.bestColour1)) {
       const high = this.exactAngles(this.bestColour0, this.bestColour1, this.bestIndices);
       const highWorst = this.worstAngle;
       const fast = this.exactAngles(fast0, fast1, this.fastIndices);
-      if (fast < high || highWorst > Math.max(WORST_GUARD, this.worstAngle)) {
+      const fastWorst = this.worstAngle;
+      if (fast < high || highWorst > Math.max(WORST_LEVEL, fastWorst) || (highWorst > fastWorst && fast - high <= FAST_TRADE * (highWorst - fastWorst))) {
         this.bestColour0 = fast0;
         this.bestColour1 = fast1;
         this.bestError = fastError;
         this.bestIndices.set(this.fastIndices);
       }
     }
+    if (this.metric !== 'rgb' && this.objective === 'mean') this.polishWorst(texels);
+  }
+
+  /**
+   * `high`, mean objective: a block whose worst texel is beyond WORST_LEVEL is searched again for
+   * the pair with the least sum of angles that keeps every texel within the level (the search's
+   * objective: Σ chord + POLISH_WEIGHT × the worst chord's excess over the level's), from wider
+   * starts than the mean's search, which only ever moves towards the texels it already serves:
+   * the cluster fit as libsquish chooses, on quantised pairs (quantisedClusterFit), the two
+   * texels farthest apart, and moves of 8, 4, 2 and 1 codes. On the bumps map, a rim texel 59°
+   * off next to eleven flat ones is libsquish's 47° there only because its squared RGB error
+   * gives the flat texels 14° each; this search finds 45° for less. The new pair is kept when
+   * its sum of angles grew by at most POLISH_TRADE times the fall of the worst texel's excess.
+   */
+  private polishWorst(texels: Float32Array): void {
+    const sum = this.exactAngles(this.bestColour0, this.bestColour1, this.bestIndices);
+    const worst = this.worstAngle;
+    if (!(worst > WORST_LEVEL)) return;
+    const c0 = this.bestColour0, c1 = this.bestColour1, error = this.bestError;
+    this.savedIndices.set(this.bestIndices);
+    this.polishWeight = POLISH_WEIGHT;
+    this.bestError = Infinity;
+    this.tried.clear();
+    this.consider(texels, c0, c1, false);
+    this.principalAxisEndpoints(texels, 1 / 16, 8);
+    this.fitMode(texels, true, 5);
+    this.clusterCandidates(texels, true, false);
+    this.quantisedClusterCandidate(texels, true);
+    if (!this.fourColourOnly) {
+      this.principalAxisEndpoints(texels, 0, 8);
+      this.fitMode(texels, false, 6);
+      this.clusterCandidates(texels, false, true);
+      this.quantisedClusterCandidate(texels, false);
+    }
+    this.farthestPair(texels);
+    this.patternSearch(texels);
+    this.polishWeight = 0;
+    const polished = this.exactAngles(this.bestColour0, this.bestColour1, this.bestIndices);
+    const excess = Math.max(0, this.worstAngle - WORST_LEVEL);
+    if (this.worstAngle < worst && polished - sum <= POLISH_TRADE * (worst - WORST_LEVEL - excess)) {
+      // The objective of the mean again, for lastError.
+      this.fillPalette(this.bestColour0, this.bestColour1);
+      this.bestError = this.assignNormals(this.bestColour0 === this.bestColour1 ? 1 : 4, Infinity);
+      return;
+    }
+    this.bestColour0 = c0; this.bestColour1 = c1; this.bestError = error;
+    this.bestIndices.set(this.savedIndices);
   }
 
   /** The objective of the block last encoded (weighted squared error for `rgb`). */
@@ -483,6 +556,59 @@ export class BC1BlockEncoder {
     }
   }
 
+  /** The pair libsquish's cluster fit would choose (see quantisedClusterFit), refitted if it wins. */
+  private quantisedClusterCandidate(texels: Float32Array, fourColour: boolean): void {
+    const ends = this.quantisedEnds;
+    if (quantisedClusterFit(texels, this.projections, this.weights, fourColour, this.quantisedScratch, ends) === Infinity) return;
+    for (let c = 0; c < 3; c++) { this.e0[c] = ends[c]; this.e1[c] = ends[3 + c]; }
+    this.fitMode(texels, fourColour, 2);
+  }
+
+  /** The two texels farthest apart (weighted RGB) as the endpoints, in both modes. */
+  private farthestPair(texels: Float32Array): void {
+    const w = this.weights;
+    let far = -1, a = 0, b = 0;
+    for (let i = 0; i < 16; i++) {
+      for (let j = i + 1; j < 16; j++) {
+        const dr = texels[3 * i] - texels[3 * j], dg = texels[3 * i + 1] - texels[3 * j + 1], db = texels[3 * i + 2] - texels[3 * j + 2];
+        const d = w[0] * dr * dr + w[1] * dg * dg + w[2] * db * db;
+        if (d > far) { far = d; a = i; b = j; }
+      }
+    }
+    for (let c = 0; c < 3; c++) { this.e0[c] = texels[3 * a + c]; this.e1[c] = texels[3 * b + c]; }
+    this.considerEndpoints(texels, true, true);
+    if (!this.fourColourOnly) this.considerEndpoints(texels, false, true);
+  }
+
+  /**
+   * searchNeighbours with steps of 8, 4, 2 and 1 codes, and the two ends' channels also moved
+   * apart and together: the polishing search's objective has kinks (its worst texel changes) that
+   * one-code moves stall at.
+   */
+  private patternSearch(texels: Float32Array): void {
+    for (let step = 8; step >= 1; step >>= 1) {
+      for (let round = 0; round < 16; round++) {
+        const before = this.bestError;
+        for (let f = 0; f < 3; f++) {
+          const mask = FIELD_MASKS[f];
+          const unit = FIELD_UNITS[f] * step;
+          for (let direction = -1; direction <= 1; direction += 2) {
+            const c0 = this.bestColour0, c1 = this.bestColour1;
+            const up0 = (c0 & mask) + direction * unit, up1 = (c1 & mask) + direction * unit;
+            const down0 = (c0 & mask) - direction * unit, down1 = (c1 & mask) - direction * unit;
+            const in0 = up0 >= 0 && up0 <= mask, in1 = up1 >= 0 && up1 <= mask;
+            if (in0) this.consider(texels, (c0 & ~mask) | up0, c1, true);
+            if (in1) this.consider(texels, c0, (c1 & ~mask) | up1, true);
+            if (in0 && in1) this.consider(texels, (c0 & ~mask) | up0, (c1 & ~mask) | up1, true);
+            if (in0 && down1 >= 0 && down1 <= mask) this.consider(texels, (c0 & ~mask) | up0, (c1 & ~mask) | down1, true);
+            if (in1 && down0 >= 0 && down0 <= mask) this.consider(texels, (c0 & ~mask) | down0, (c1 & ~mask) | up1, true);
+          }
+        }
+        if (!(this.bestError < before)) break;
+      }
+    }
+  }
+
   /** Quantises e0/e1 to 565 in the order the mode needs and tries the pair. */
   private considerEndpoints(texels: Float32Array, fourColour: boolean, earlyOut: boolean): number {
     let a = pack565(this.e0[0], this.e0[1], this.e0[2]);
@@ -607,7 +733,7 @@ export class BC1BlockEncoder {
     const e = this.entryNormals;
     const t = this.targets;
     const indices = this.indices;
-    if (entries === 4 && this.worstWeight === 0) {
+    if (entries === 4 && this.worstWeight === 0 && this.polishWeight === 0) {
       const e0x = e[0], e0y = e[1], e0z = e[2], e1x = e[3], e1y = e[4], e1z = e[5];
       const e2x = e[6], e2y = e[7], e2z = e[8], e3x = e[9], e3y = e[10], e3z = e[11];
       let total = 0;
@@ -628,6 +754,7 @@ export class BC1BlockEncoder {
       return total;
     }
     const mean = this.worstWeight === 0;
+    const polish = this.polishWeight;
     let total = 0;
     let worst = 0;
     for (let i = 0; i < 16; i++) {
@@ -638,7 +765,13 @@ export class BC1BlockEncoder {
         if (d > bestDot) { bestDot = d; best = k; }
       }
       indices[i] = best;
-      if (mean) {
+      if (polish > 0) {
+        const chord = Math.sqrt(Math.max(0, 2 - 2 * bestDot));
+        total += chord;
+        if (chord > worst) worst = chord;
+        const excess = worst > WORST_LEVEL_CHORD ? worst - WORST_LEVEL_CHORD : 0;
+        if (total + polish * excess >= limit) return total + polish * excess;
+      } else if (mean) {
         total += Math.sqrt(Math.max(0, 2 - 2 * bestDot));
         if (total >= limit) return total;
       } else {
@@ -646,6 +779,7 @@ export class BC1BlockEncoder {
         if (1 - bestDot > worst) worst = 1 - bestDot;
       }
     }
+    if (polish > 0) return total + polish * (worst > WORST_LEVEL_CHORD ? worst - WORST_LEVEL_CHORD : 0);
     return total + this.worstWeight * worst;
   }
 
