@@ -119,12 +119,22 @@ const FIELD_UNITS = [0x0800, 0x0020, 0x0001];
  * - it also goes back when `fast`'s worst texel is smaller and `fast`'s sum of angles is at most
  *   FAST_TRADE times that difference larger (on the noise map the search's last hundredths of a
  *   degree of mean pushed single texels to 13.5° where `fast` had 7.5°);
- * - a block whose worst texel is still beyond WORST_LEVEL is polished (see polishWorst): a
- *   wider search for the least sum of angles with no texel beyond the level, kept when its sum
- *   grew by at most POLISH_TRADE times the fall of the worst texel's excess over the level.
+ * - a block whose worst texel is still beyond WORST_LEVEL, alone, is polished (see polishWorst
+ *   and OUTLIER): a wider search for the least sum of angles with no texel beyond the level.
  */
 const WORST_LEVEL = (45 * Math.PI) / 180;
 const FAST_TRADE = 1.5;
+/**
+ * polishWorst takes only a lone texel far off: the block's worst beyond OUTLIER times the mean of
+ * its other fifteen. It keeps the new pair when its sum of angles grew by at most `trade` times
+ * the fall of the worst texel's excess over WORST_LEVEL, where `trade` is POLISH_TRADE_SLOPE per
+ * unit of that ratio above OUTLIER, at most POLISH_TRADE: a rim texel 59° off beside fifteen at
+ * 4° (the bumps map) is worth a lot; a block of steep, unrelated normals, far off everywhere (the
+ * rough map of the unit tests), little, or polishing would cost more mean than `high` gains over
+ * `fast` there.
+ */
+const OUTLIER = 3;
+const POLISH_TRADE_SLOPE = 8;
 const POLISH_TRADE = 32;
 /** The polishing search's weight of the worst chord's excess over WORST_LEVEL's chord. */
 const POLISH_WEIGHT = 64;
@@ -347,7 +357,14 @@ export class BC1BlockEncoder {
         this.bestIndices.set(this.fastIndices);
       }
     }
-    if (this.metric !== 'rgb' && this.objective === 'mean') this.polishWorst(texels);
+    if (this.metric === 'rgb') return;
+    if (this.objective === 'mean') {
+      this.polishWorst(texels);
+    } else if (this.exactAngles(this.bestColour0, this.bestColour1, this.bestIndices) >= 0 && this.worstAngle > WORST_LEVEL) {
+      // The worst-texel objective, where a texel is still beyond the level: the same wider
+      // search, on that objective (it can only fall).
+      this.widerSearch(texels);
+    }
   }
 
   /**
@@ -358,13 +375,13 @@ export class BC1BlockEncoder {
    * the cluster fit as libsquish chooses, on quantised pairs (quantisedClusterFit), the two
    * texels farthest apart, and moves of 8, 4, 2 and 1 codes. On the bumps map, a rim texel 59°
    * off next to eleven flat ones is libsquish's 47° there only because its squared RGB error
-   * gives the flat texels 14° each; this search finds 45° for less. The new pair is kept when
-   * its sum of angles grew by at most POLISH_TRADE times the fall of the worst texel's excess.
+   * gives the flat texels 14° each; this search finds 45° for less. Whether the new pair is kept:
+   * see OUTLIER.
    */
   private polishWorst(texels: Float32Array): void {
     const sum = this.exactAngles(this.bestColour0, this.bestColour1, this.bestIndices);
     const worst = this.worstAngle;
-    if (!(worst > WORST_LEVEL)) return;
+    if (!(worst > WORST_LEVEL && worst > OUTLIER * (sum - worst) / 15)) return;
     const c0 = this.bestColour0, c1 = this.bestColour1, error = this.bestError;
     this.savedIndices.set(this.bestIndices);
     this.polishWeight = POLISH_WEIGHT;
@@ -374,19 +391,18 @@ export class BC1BlockEncoder {
     this.principalAxisEndpoints(texels, 1 / 16, 8);
     this.fitMode(texels, true, 5);
     this.clusterCandidates(texels, true, false);
-    this.quantisedClusterCandidate(texels, true);
     if (!this.fourColourOnly) {
       this.principalAxisEndpoints(texels, 0, 8);
       this.fitMode(texels, false, 6);
       this.clusterCandidates(texels, false, true);
-      this.quantisedClusterCandidate(texels, false);
     }
-    this.farthestPair(texels);
-    this.patternSearch(texels);
+    this.widerSearch(texels);
     this.polishWeight = 0;
     const polished = this.exactAngles(this.bestColour0, this.bestColour1, this.bestIndices);
     const excess = Math.max(0, this.worstAngle - WORST_LEVEL);
-    if (this.worstAngle < worst && polished - sum <= POLISH_TRADE * (worst - WORST_LEVEL - excess)) {
+    // The lonelier the texel, the more the block may pay for it (see POLISH_TRADE).
+    const trade = Math.min(POLISH_TRADE, POLISH_TRADE_SLOPE * (worst / ((sum - worst) / 15) - OUTLIER));
+    if (this.worstAngle < worst && polished - sum <= trade * (worst - WORST_LEVEL - excess)) {
       // The objective of the mean again, for lastError.
       this.fillPalette(this.bestColour0, this.bestColour1);
       this.bestError = this.assignNormals(this.bestColour0 === this.bestColour1 ? 1 : 4, Infinity);
@@ -554,6 +570,18 @@ export class BC1BlockEncoder {
       for (let c = 0; c < 3; c++) { this.e0[c] = ends[6 * n + c]; this.e1[c] = ends[6 * n + 3 + c]; }
       this.fitMode(texels, fourColour, 2);
     }
+  }
+
+  /**
+   * More starts, for an objective that weighs the worst texel: the cluster fit as libsquish
+   * chooses, on quantised pairs, the two texels farthest apart, then moves of 8, 4, 2 and 1
+   * codes. Needs the projections of the block's principal axis (principalAxisEndpoints).
+   */
+  private widerSearch(texels: Float32Array): void {
+    this.quantisedClusterCandidate(texels, true);
+    if (!this.fourColourOnly) this.quantisedClusterCandidate(texels, false);
+    this.farthestPair(texels);
+    this.patternSearch(texels);
   }
 
   /** The pair libsquish's cluster fit would choose (see quantisedClusterFit), refitted if it wins. */
