@@ -61,8 +61,8 @@ const HIGH_LIGHT = { lightAzimuth: -20, lightElevation: 60 };
  */
 export const Z_STRIPPING_FIGURES = {
   map: 'tiles',
-  wins: [{ from: 0, to: 15, bc1: 0.84, stripped: 0.83 }, { from: 15, to: 30, bc1: 6.61, stripped: 6.32 }],
-  loses: [{ from: 30, to: 45, bc1: 3.73, stripped: 4.0 }, { from: 45, to: 60, bc1: 1.82, stripped: 2.14 }],
+  wins: [{ from: 0, to: 15, bc1: 0.84, stripped: 0.83 }, { from: 15, to: 30, bc1: 6.6, stripped: 6.32 }],
+  loses: [{ from: 30, to: 45, bc1: 3.72, stripped: 4.0 }, { from: 45, to: 60, bc1: 1.83, stripped: 2.15 }],
   mean: { bc1: 1.16, stripped: 1.18 },
   max: { bc1: 43.0, stripped: 34.1 },
 } as const satisfies { map: BuiltInMapId } & Record<string, unknown>;
