@@ -18,26 +18,25 @@
  *
  * For normal maps the error of a candidate is angular (see BC1Metric and BC1Objective). `high`
  * tries every pair `fast` tries, and keeps `fast`'s block whenever it has the smaller sum of
- * angles, so `high` is never worse than `fast` block by block in the objective.
+ * angles, so `high` is never worse than `fast` block by block in the objective but where step 5
+ * pays for a lone texel.
  *
- * The encoder holds its scratch memory, so encoding a block allocates nothing.
+ * This file is the search; the real-valued endpoint fits (principal axis, least-squares refit)
+ * are in bc1-endpoints.ts, the cluster fits in bc1-cluster-fit.ts, the block's bytes in
+ * bc1-pack.ts. The encoder holds its scratch memory, so encoding a block allocates nothing.
  */
 import { blocksAcross, readBlock, readNormalBlock, unpackNormal } from './blocks';
 import { BC1_BLOCK_BYTES } from './bc1';
 import { clusterFit, createClusterScratch, createQuantisedFitScratch, quantisedClusterFit } from './bc1-cluster-fit';
-import { bracket565, EXPAND5 as EXPAND5_, EXPAND6 as EXPAND6_, NEAREST5 as NEAREST5_, NEAREST6 as NEAREST6_ } from './rgb565';
+import { BlockAxis, leastSquaresEndpoints as leastSquaresEndpoints_ } from './bc1-endpoints';
+import { nearest565 as nearest565_, solidColourPair, writeBC1Block } from './bc1-pack';
+import { TriedPairs } from './bc1-tried-pairs';
+import { bracket565, EXPAND5 as EXPAND5_, EXPAND6 as EXPAND6_ } from './rgb565';
 
-// Module-local handles on the 565 tables: a bundler's (or tsx's) live import bindings can cost a
-// property read per use, and these are read on every candidate.
-const EXPAND5 = EXPAND5_, EXPAND6 = EXPAND6_, NEAREST5 = NEAREST5_, NEAREST6 = NEAREST6_;
-
-/** The nearest 565 code to a colour (0..255, any reals): pack565 from rgb565.ts, inlined. */
-function pack565(r: number, g: number, b: number): number {
-  const rr = r <= 0 ? 0 : r >= 255 ? 255 : Math.round(r);
-  const gg = g <= 0 ? 0 : g >= 255 ? 255 : Math.round(g);
-  const bb = b <= 0 ? 0 : b >= 255 ? 255 : Math.round(b);
-  return (NEAREST5[rr] << 11) | (NEAREST6[gg] << 5) | NEAREST5[bb];
-}
+// Module-local handles on the 565 tables and the functions called per candidate: a bundler's
+// (or tsx's) live import bindings can cost a property read per use.
+const EXPAND5 = EXPAND5_, EXPAND6 = EXPAND6_;
+const nearest565 = nearest565_, leastSquaresEndpoints = leastSquaresEndpoints_;
 
 export type BC1Quality = 'fast' | 'high';
 
@@ -78,28 +77,6 @@ export interface BC1EncodeOptions {
    */
   normals?: Float32Array;
 }
-
-/** For each 8-bit target, the endpoint codes (e0, e1) whose 1/3 point decodes nearest to it. */
-function singleColourTable(expand: Uint8Array): Uint8Array {
-  const table = new Uint8Array(512);
-  for (let v = 0; v < 256; v++) {
-    let bestError = Infinity;
-    for (let e0 = 0; e0 < expand.length; e0++) {
-      for (let e1 = 0; e1 < expand.length; e1++) {
-        const error = Math.abs(Math.trunc((2 * expand[e0] + expand[e1]) / 3) - v);
-        if (error < bestError) {
-          bestError = error;
-          table[2 * v] = e0;
-          table[2 * v + 1] = e1;
-        }
-      }
-    }
-  }
-  return table;
-}
-
-let single5: Uint8Array | undefined;
-let single6: Uint8Array | undefined;
 
 /**
  * The `worst` objective adds the block's worst texel this many more times: minimising the plain
@@ -144,37 +121,6 @@ const CLUSTER_CANDIDATES = 4;
 /** 8-bit channel value → component of the unpacked normal, c / 255 · 2 − 1. */
 const UNPACK = Float64Array.from({ length: 256 }, (_, c) => (c / 255) * 2 - 1);
 
-/**
- * The endpoint pairs tried in one block, as colour0 << 16 | colour1. A pair tried before cannot
- * win again: its error is what it was (or, stopped early, at least what was then the best), and
- * the best only falls. `high` reaches about a fifth of its pairs twice (the refits, the cluster
- * fit's splits and the 565 search land on the same pairs), so it skips them, with the same
- * bytes. An open-addressing set of 512 slots, cleared in O(1) by a new generation per block.
- */
-class TriedPairs {
-  private readonly keys = new Int32Array(512);
-  private readonly stamps = new Int32Array(512);
-  private stamp = 0;
-  private count = 0;
-
-  clear(): void {
-    this.stamp++;
-    this.count = 0;
-  }
-
-  /** Whether `key` was added since the last clear; adds it if not (until the set is 3/4 full). */
-  has(key: number): boolean {
-    const keys = this.keys, stamps = this.stamps, stamp = this.stamp;
-    for (let slot = Math.imul(key, 0x9e3779b1) >>> 23; ; slot = (slot + 1) & 511) {
-      if (stamps[slot] !== stamp) {
-        if (this.count < 384) { stamps[slot] = stamp; keys[slot] = key; this.count++; }
-        return false;
-      }
-      if (keys[slot] === key) return true;
-    }
-  }
-}
-
 export class BC1BlockEncoder {
   private readonly weights: Float64Array;
   /** Square roots of the weights: the weighted space's scale per channel. */
@@ -210,10 +156,7 @@ export class BC1BlockEncoder {
   private readonly e1 = new Float64Array(3);
   /** Texels' positions along the principal axis (for cluster fit). */
   private readonly projections = new Float64Array(16);
-  /** The block's mean (3), covariance (6) and power-iteration vector (3), see startAxis. */
-  private readonly axis = new Float64Array(12);
-  private axisSteps = 0;
-  private axisStopped = false;
+  private readonly axis: BlockAxis;
   private readonly scratch = createClusterScratch(CLUSTER_CANDIDATES);
   private readonly quantisedScratch = createQuantisedFitScratch();
   private readonly quantisedEnds = new Float64Array(6);
@@ -228,6 +171,7 @@ export class BC1BlockEncoder {
     const [r, g, b] = options.weights ?? [1, 1, 1];
     this.weights = new Float64Array([r, g, b]);
     this.sr = Math.sqrt(r); this.sg = Math.sqrt(g); this.sb = Math.sqrt(b);
+    this.axis = new BlockAxis(this.sr, this.sg, this.sb);
     this.quality = options.quality ?? 'fast';
     this.metric = options.metric ?? 'rgb';
     this.objective = options.objective ?? 'mean';
@@ -320,24 +264,24 @@ export class BC1BlockEncoder {
     } else {
       // `fast`: the inset axis and one refit, in four-colour mode (normal maps almost never gain
       // from three colours). `high` starts with exactly these, so it has `fast`'s block to beat.
-      this.startAxis(texels);
-      this.principalAxisEndpoints(texels, 1 / 16, 3);
+      this.axis.start(texels);
+      this.axis.endpoints(texels, 1 / 16, 3, this.e0, this.e1, this.projections);
       this.fitMode(texels, true, 1);
       if (this.quality === 'high') this.encodeHigh(texels);
     }
-    this.write(out, offset);
+    writeBC1Block(out, offset, this.bestColour0, this.bestColour1, this.bestIndices);
   }
 
   private encodeHigh(texels: Float32Array): void {
     const fast0 = this.bestColour0, fast1 = this.bestColour1, fastError = this.bestError;
     this.fastIndices.set(this.bestIndices);
-    this.leastSquaresFrom(this.bestIndices, texels, true);
+    leastSquaresEndpoints(this.bestIndices, texels, true, this.indexSums, this.e0, this.e1);
     this.fitMode(texels, true, 5);
-    this.principalAxisEndpoints(texels, 1 / 16, 8);
+    this.axis.endpoints(texels, 1 / 16, 8, this.e0, this.e1, this.projections);
     this.clusterCandidates(texels, true, false);
     if (!this.fourColourOnly) {
       // The same axis (8 steps), so the same projections and order for the cluster fit.
-      this.principalAxisEndpoints(texels, 0, 8);
+      this.axis.endpoints(texels, 0, 8, this.e0, this.e1, this.projections);
       this.fitMode(texels, false, 6);
       this.clusterCandidates(texels, false, true);
     }
@@ -388,11 +332,11 @@ export class BC1BlockEncoder {
     this.bestError = Infinity;
     this.tried.clear();
     this.consider(texels, c0, c1, false);
-    this.principalAxisEndpoints(texels, 1 / 16, 8);
+    this.axis.endpoints(texels, 1 / 16, 8, this.e0, this.e1, this.projections);
     this.fitMode(texels, true, 5);
     this.clusterCandidates(texels, true, false);
     if (!this.fourColourOnly) {
-      this.principalAxisEndpoints(texels, 0, 8);
+      this.axis.endpoints(texels, 0, 8, this.e0, this.e1, this.projections);
       this.fitMode(texels, false, 6);
       this.clusterCandidates(texels, false, true);
     }
@@ -428,13 +372,8 @@ export class BC1BlockEncoder {
   }
 
   private encodeSolid(texels: Float32Array): void {
-    single5 ??= singleColourTable(EXPAND5);
-    single6 ??= singleColourTable(EXPAND6);
-    const r = Math.round(texels[0]);
-    const g = Math.round(texels[1]);
-    const b = Math.round(texels[2]);
-    const c0 = (single5[2 * r] << 11) | (single6[2 * g] << 5) | single5[2 * b];
-    const c1 = (single5[2 * r + 1] << 11) | (single6[2 * g + 1] << 5) | single5[2 * b + 1];
+    const pair = solidColourPair(Math.round(texels[0]), Math.round(texels[1]), Math.round(texels[2]));
+    const c0 = pair >>> 16, c1 = pair & 0xffff;
     // The colour is the 1/3 point of (c0, c1): index 2 in four-colour mode, or index 3 of the
     // swapped pair; equal codes mean every channel is exact and the mode does not matter.
     this.consider(texels, Math.max(c0, c1), Math.min(c0, c1), false);
@@ -449,113 +388,10 @@ export class BC1BlockEncoder {
     let before = this.bestError;
     this.considerEndpoints(texels, fourColour, true);
     for (let k = 0; k < refits && this.bestError < before; k++) {
-      if (!this.leastSquaresFrom(this.bestIndices, texels, fourColour)) return;
+      if (!leastSquaresEndpoints(this.bestIndices, texels, fourColour, this.indexSums, this.e0, this.e1)) return;
       before = this.bestError;
       this.considerEndpoints(texels, fourColour, true);
     }
-  }
-
-  /**
-   * The block's mean and weighted covariance, and the start of the power iteration: the
-   * covariance row of largest norm (never orthogonal to the dominant axis unless the texels are
-   * all equal). Kept, so that `high` goes on iterating from `fast`'s axis instead of anew.
-   */
-  private startAxis(texels: Float32Array): void {
-    let mr = 0, mg = 0, mb = 0;
-    for (let i = 0; i < 48; i += 3) {
-      mr += texels[i]; mg += texels[i + 1]; mb += texels[i + 2];
-    }
-    mr /= 16; mg /= 16; mb /= 16;
-    // Covariance in the weighted space, where distance is the error the encoder minimises.
-    const sr = this.sr, sg = this.sg, sb = this.sb;
-    let rr = 0, rg = 0, rb = 0, gg = 0, gb = 0, bb = 0;
-    for (let i = 0; i < 48; i += 3) {
-      const r = (texels[i] - mr) * sr, g = (texels[i + 1] - mg) * sg, b = (texels[i + 2] - mb) * sb;
-      rr += r * r; rg += r * g; rb += r * b; gg += g * g; gb += g * b; bb += b * b;
-    }
-    let ar = rr, ag = rg, ab = rb;
-    if (rg * rg + gg * gg + gb * gb > ar * ar + ag * ag + ab * ab) { ar = rg; ag = gg; ab = gb; }
-    if (rb * rb + gb * gb + bb * bb > ar * ar + ag * ag + ab * ab) { ar = rb; ag = gb; ab = bb; }
-    const a = this.axis;
-    a[0] = mr; a[1] = mg; a[2] = mb;
-    a[3] = rr; a[4] = rg; a[5] = rb; a[6] = gg; a[7] = gb; a[8] = bb;
-    a[9] = ar; a[10] = ag; a[11] = ab;
-    this.axisSteps = 0;
-    this.axisStopped = false;
-  }
-
-  /**
-   * Ends of the principal axis of the texels, pulled in by `inset` of the range at each end,
-   * after `steps` of power iteration in all (three already give the axis within a degree or
-   * two; `high` refines it for its cluster fit). Needs startAxis for this block first.
-   */
-  private principalAxisEndpoints(texels: Float32Array, inset: number, steps: number): void {
-    const a = this.axis;
-    const mr = a[0], mg = a[1], mb = a[2];
-    let ar = a[9], ag = a[10], ab = a[11];
-    if (this.axisSteps < steps && !this.axisStopped) {
-      const rr = a[3], rg = a[4], rb = a[5], gg = a[6], gb = a[7], bb = a[8];
-      let k = this.axisSteps;
-      for (; k < steps; k++) {
-        const nr = rr * ar + rg * ag + rb * ab;
-        const ng = rg * ar + gg * ag + gb * ab;
-        const nb = rb * ar + gb * ag + bb * ab;
-        const len = Math.sqrt(nr * nr + ng * ng + nb * nb);
-        if (!(len > 1e-12)) { this.axisStopped = true; break; }
-        ar = nr / len; ag = ng / len; ab = nb / len;
-      }
-      this.axisSteps = k;
-      a[9] = ar; a[10] = ag; a[11] = ab;
-    }
-    const sr = this.sr, sg = this.sg, sb = this.sb;
-    const len = Math.sqrt(ar * ar + ag * ag + ab * ab);
-    if (len > 1e-12) { ar /= len; ag /= len; ab /= len; } else { ar = sr; ag = sg; ab = sb; }
-    let tMin = Infinity, tMax = -Infinity;
-    const ur = sr * ar, ug = sg * ag, ub = sb * ab;
-    const projections = this.projections;
-    for (let i = 0, n = 0; i < 48; i += 3, n++) {
-      const t = (texels[i] - mr) * ur + (texels[i + 1] - mg) * ug + (texels[i + 2] - mb) * ub;
-      projections[n] = t;
-      if (t < tMin) tMin = t;
-      if (t > tMax) tMax = t;
-    }
-    const pull = (tMax - tMin) * inset;
-    tMin += pull; tMax -= pull;
-    // Back from the weighted space; a channel of weight 0 stays at its mean.
-    const dr = sr > 0 ? ar / sr : 0, dg = sg > 0 ? ag / sg : 0, db = sb > 0 ? ab / sb : 0;
-    this.e0[0] = mr + tMax * dr; this.e0[1] = mg + tMax * dg; this.e0[2] = mb + tMax * db;
-    this.e1[0] = mr + tMin * dr; this.e1[1] = mg + tMin * dg; this.e1[2] = mb + tMin * db;
-  }
-
-  /**
-   * Least-squares endpoints into e0/e1 for the given indices: the 2×2 normal equations of
-   * Σ‖αᵢ·e0 + (1−αᵢ)·e1 − xᵢ‖², solved per channel. False when the indices leave it singular.
-   */
-  private leastSquaresFrom(indices: Uint8Array, texels: Float32Array, fourColour: boolean): boolean {
-    // Sums and counts per index first; the normal equations are then a few products of them.
-    const sums = this.indexSums;
-    sums.fill(0);
-    for (let i = 0; i < 16; i++) {
-      const o = 4 * indices[i];
-      sums[o] += texels[3 * i]; sums[o + 1] += texels[3 * i + 1]; sums[o + 2] += texels[3 * i + 2]; sums[o + 3]++;
-    }
-    // α per index: 1, 0, 2/3, 1/3 (four colours) or 1, 0, 1/2 and black, which is fixed (three).
-    const a2 = fourColour ? 2 / 3 : 1 / 2, a3 = fourColour ? 1 / 3 : 0;
-    const n0 = sums[3], n1 = sums[7], n2 = sums[11], n3 = fourColour ? sums[15] : 0;
-    const aa = n0 + n2 * a2 * a2 + n3 * a3 * a3;
-    const bb = n1 + n2 * (1 - a2) * (1 - a2) + n3 * (1 - a3) * (1 - a3);
-    const ab = n2 * a2 * (1 - a2) + n3 * a3 * (1 - a3);
-    const det = aa * bb - ab * ab;
-    if (!(Math.abs(det) > 1e-9)) return false;
-    const x0 = this.e0, x1 = this.e1;
-    for (let c = 0; c < 3; c++) {
-      const s3 = fourColour ? sums[12 + c] : 0;
-      const p = sums[c] + a2 * sums[8 + c] + a3 * s3;
-      const q = sums[4 + c] + (1 - a2) * sums[8 + c] + (1 - a3) * s3;
-      x0[c] = (bb * p - ab * q) / det;
-      x1[c] = (aa * q - ab * p) / det;
-    }
-    return true;
   }
 
   /**
@@ -575,7 +411,7 @@ export class BC1BlockEncoder {
   /**
    * More starts, for an objective that weighs the worst texel: the cluster fit as libsquish
    * chooses, on quantised pairs, the two texels farthest apart, then moves of 8, 4, 2 and 1
-   * codes. Needs the projections of the block's principal axis (principalAxisEndpoints).
+   * codes. Needs the projections of the block's principal axis (BlockAxis.endpoints).
    */
   private widerSearch(texels: Float32Array): void {
     this.quantisedClusterCandidate(texels, true);
@@ -639,8 +475,8 @@ export class BC1BlockEncoder {
 
   /** Quantises e0/e1 to 565 in the order the mode needs and tries the pair. */
   private considerEndpoints(texels: Float32Array, fourColour: boolean, earlyOut: boolean): number {
-    let a = pack565(this.e0[0], this.e0[1], this.e0[2]);
-    let b = pack565(this.e1[0], this.e1[1], this.e1[2]);
+    let a = nearest565(this.e0[0], this.e0[1], this.e0[2]);
+    let b = nearest565(this.e1[0], this.e1[1], this.e1[2]);
     if (a === b) {
       // Both ends rounded to one code, so the block would be one colour. Bracket the texels'
       // mean with the codes just below and above it instead, which keeps a palette between.
@@ -828,16 +664,6 @@ export class BC1BlockEncoder {
     return total;
   }
 
-  private write(out: Uint8Array, offset: number): void {
-    const c0 = this.bestColour0;
-    const c1 = this.bestColour1;
-    out[offset] = c0 & 255; out[offset + 1] = c0 >> 8;
-    out[offset + 2] = c1 & 255; out[offset + 3] = c1 >> 8;
-    let bits = 0;
-    for (let i = 15; i >= 0; i--) bits = (bits << 2) | this.bestIndices[i];
-    out[offset + 4] = bits & 255; out[offset + 5] = (bits >>> 8) & 255;
-    out[offset + 6] = (bits >>> 16) & 255; out[offset + 7] = (bits >>> 24) & 255;
-  }
 }
 
 /**
