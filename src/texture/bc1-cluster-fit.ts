@@ -7,6 +7,10 @@
  * The least-squares error is in RGB, while a normal map is judged by angle, so the fit hands
  * back its few best splits rather than one (rgbcx in bc7enc_rdo likewise measures several
  * candidate index sets exactly rather than trusting the first).
+ *
+ * quantisedClusterFit is the fit as libsquish chooses, each split judged by its clamped, 565
+ * pair, re-ordered along that pair: slower, and only a start for `high`'s polish of a block
+ * whose worst texel is far off (bc1-encoder.ts, polishWorst).
  */
 
 import { EXPAND5, EXPAND6, NEAREST5, NEAREST6 } from './rgb565';
