@@ -95,14 +95,21 @@ export function abandonProgram(gl: WebGL2RenderingContext, started: StartedProgr
   gl.deleteProgram(started.program);
 }
 
-/** Waits for a started program: each stage's status and log, then the link's, then its uniforms. */
+/**
+ * Waits for a started program: the link's status first (a program links only if both stages
+ * compiled), each stage's status only when it did not link, then the stages' logs (warnings)
+ * and the uniforms. Every question here makes the page wait for the GPU process, which on a
+ * software GPU is often busy drawing the page: so as few as the answers need.
+ */
 export function finishProgram(gl: WebGL2RenderingContext, started: StartedProgram): BuiltProgram {
   const { program, sources } = started;
+  const stages = [['vertex', started.vertex, sources.vertex], ['fragment', started.fragment, sources.fragment]] as const;
+  const linked = gl.getProgramParameter(program, gl.LINK_STATUS) as boolean;
   const warnings: Diagnostic[] = [];
-  for (const [stage, shader, composed] of [['vertex', started.vertex, sources.vertex], ['fragment', started.fragment, sources.fragment]] as const) {
+  for (const [stage, shader, composed] of stages) {
     const log = gl.getShaderInfoLog(shader) ?? '';
     const diagnostics = parseInfoLog(log, composed.lineMap);
-    if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
+    if (!linked && !gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
       abandonProgram(gl, started);
       throw new ShaderCompileError(stage, log, composed.code, diagnostics);
     }
@@ -113,7 +120,7 @@ export function finishProgram(gl: WebGL2RenderingContext, started: StartedProgra
   gl.detachShader(program, started.fragment);
   gl.deleteShader(started.vertex);
   gl.deleteShader(started.fragment);
-  if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
+  if (!linked) {
     const log = gl.getProgramInfoLog(program) ?? '';
     gl.deleteProgram(program);
     throw new ShaderCompileError('link', log, '', parseInfoLog(log, []));

@@ -168,17 +168,22 @@ export class ProgramCache {
     this.lastGood.clear();
   }
 
-  /** Sets each sampler's unit once, when the variant starts, and reads back every active one's. */
+  /**
+   * Sets each sampler's unit once, when the variant starts, and says which unit every active
+   * sampler reads: the one set, else 0, the value GL gives every sampler uniform at link time
+   * (the lesson's `tex_image` slip). Known without asking GL (`getUniform` would make the page
+   * wait for the GPU process, once per sampler, in the first frame).
+   */
   private setSamplers(built: BuiltProgram): Map<string, number> {
     const gl = this.gl;
     gl.useProgram(built.program);
-    for (const [name, unit] of this.samplerUnits) {
-      const location = built.uniforms.get(name);
-      if (location) gl.uniform1i(location, unit);
-    }
+    const set = new Map(this.samplerUnits);
     const units = new Map<string, number>();
     for (const [name, location] of built.uniforms) {
-      if (built.samplers.has(name)) units.set(name, gl.getUniform(built.program, location) as number);
+      if (!built.samplers.has(name)) continue;
+      const unit = set.get(name);
+      if (unit !== undefined) gl.uniform1i(location, unit);
+      units.set(name, unit ?? 0);
     }
     return units;
   }

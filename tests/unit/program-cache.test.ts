@@ -110,7 +110,7 @@ describe('ProgramCache builds one program per (#defines, fragment source)', () =
     expect(gl.errors).toEqual([]);
   });
 
-  it('sets each sampler once per program, when it is built, and reads the units back', () => {
+  it('sets each sampler once per program, when it is built, and knows the unit of each (0 where it sets none), asking GL nothing', () => {
     const { gl, cache } = setUp();
     const lit = cache.get(LIT, CUBE_FRAGMENT).entry;
     expect(lit?.samplerUnits).toEqual(new Map([['tex_diffuse', 0], ['tex_normals', 1]]));
@@ -120,6 +120,7 @@ describe('ProgramCache builds one program per (#defines, fragment source)', () =
     const errorView = cache.get(pass({ ERROR_VIEW: true }), CUBE_FRAGMENT).entry;
     expect(errorView?.samplerUnits).toEqual(new Map([['tex_error', 2]]));
     expect(gl.count('uniform1i')).toBe(3);
+    expect(gl.count('getUniform')).toBe(0);
     expect(gl.errors).toEqual([]); // every uniform1i went to the program in use
   });
 
