@@ -38,3 +38,6 @@ export const NORMAL_FORMATS: Readonly<Record<NormalFormat, NormalFormatInfo>> = 
 };
 
 export const NORMAL_FORMAT_NAMES = Object.keys(NORMAL_FORMATS) as NormalFormat[];
+
+/** Formats the page reads from other tools' files but does not make itself (ASTC: ARM's astcenc). */
+export const MADE_ELSEWHERE: ReadonlySet<NormalFormat> = new Set<NormalFormat>(['astc']);

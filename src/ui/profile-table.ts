@@ -5,7 +5,7 @@
  * has the numbers and the rule). Text only, through textContent: a brought map's name is the user's.
  */
 import { t } from '../i18n/i18n';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import { MADE_ELSEWHERE, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 import type { ErrorStats } from '../texture/normal-error';
 import type { MapSet } from '../workbench/map-set';
 import { profileRows, type BasisPick, type ProfileRow } from '../workbench/profiles';
@@ -32,9 +32,9 @@ export function figuresOf(set: MapSet, format: NormalFormat): ErrorStats | null 
   return shipped?.quality === set.quality ? shipped.variants[format]?.stats ?? null : null;
 }
 
-/** Formats no figure is had for yet, that measuring could bring (those that failed are left out). */
+/** Formats no figure is had for yet, that measuring could bring (those that failed, and those the page does not make, left out). */
 export function missingFormats(set: MapSet): NormalFormat[] {
-  return NORMAL_FORMAT_NAMES.filter((format) => !figuresOf(set, format) && !set.failure(format));
+  return NORMAL_FORMAT_NAMES.filter((format) => !figuresOf(set, format) && !set.failure(format) && !MADE_ELSEWHERE.has(format));
 }
 
 function rowOf(row: ProfileRow): HTMLTableRowElement {
@@ -45,7 +45,9 @@ function rowOf(row: ProfileRow): HTMLTableRowElement {
   const list = element('ul', '', 'profile-formats');
   for (const entry of row.formats) {
     const vars = { format: formatLabel(entry.format), size: kib(entry.gpuBytes) };
-    const text = entry.figures ? t('profiles.entry', { ...vars, mean: degrees(entry.figures.mean), max: degrees(entry.figures.max) }) : t('profiles.entry.missing', vars);
+    const text = entry.figures
+      ? t('profiles.entry', { ...vars, mean: degrees(entry.figures.mean), max: degrees(entry.figures.max) })
+      : t(MADE_ELSEWHERE.has(entry.format) ? 'profiles.entry.elsewhere' : 'profiles.entry.missing', vars);
     const marks = [entry.format === row.smallest ? '★' : '', entry.format === row.best ? '◆' : ''].join('');
     const item = element('li', marks ? `${text} ${marks}` : text);
     item.dataset.format = entry.format;

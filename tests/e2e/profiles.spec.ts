@@ -183,6 +183,8 @@ test.describe('the profile table', () => {
     await expect(button).toHaveCount(0, { timeout: 90_000 });
     const after = await profileRow(page, 'android');
     expect(after.texts.join('\n')).not.toContain('not measured');
+    // ASTC is astcenc's: the page does not make it, and says how to bring it instead.
+    expect(after.texts.find((text) => text.startsWith('ASTC 4×4'))).toContain('made by astcenc, not by the page');
     // The figures are the workbench's own: the same as its numbers table.
     const eacMean = await page.locator('#numbers tr[data-format="eac-rg"] td').nth(3).textContent();
     expect(after.texts.find((text) => text.startsWith('EAC RG11'))).toContain(`${eacMean} /`);

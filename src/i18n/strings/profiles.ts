@@ -38,6 +38,7 @@ export const profiles: Section = {
   'profiles.col.etc1s': { es: 'KTX2Loader con ETC1S', en: 'KTX2Loader with ETC1S' },
   'profiles.entry': { es: '{format}: {size}, {mean} / {max}', en: '{format}: {size}, {mean} / {max}' },
   'profiles.entry.missing': { es: '{format}: {size}, sin medir', en: '{format}: {size}, not measured' },
+  'profiles.entry.elsewhere': { es: '{format}: {size}, lo hace astcenc, no la página: trae su archivo .astc para medirlo', en: '{format}: {size}, made by astcenc, not by the page: bring its .astc file to measure it' },
   'profiles.smallest': { es: '★ {format} (el mejor con {bits} bits/texel)', en: '★ {format} (the best at {bits} bits/texel)' },
   'profiles.best': { es: '◆ {format} (el menor error medio)', en: '◆ {format} (the lowest mean error)' },
   'profiles.onlyRgba8': { es: 'solo RGBA8: no hay formato comprimido entre el que elegir', en: 'RGBA8 only: no compressed format to choose from' },
