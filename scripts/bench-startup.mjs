@@ -8,6 +8,9 @@
  *   are served by one plain static server and loaded alternately, each in a fresh browser
  *   context, RUNS times (default 9); the table gives medians, ranges and the ratio of medians.
  * Software rendering: read the times as a baseline to compare against, not as a phone's.
+ * BASELINE=<a built dist folder> (another version of the lab, e.g. an older commit's
+ * `npx vite build` output) adds that page to each round, so a change is measured against what
+ * came before in the same run.
  */
 import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -28,6 +31,9 @@ for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '
   if (spawnSync('npx', args, { stdio: 'inherit' }).status !== 0) throw new Error(`npx ${args.join(' ')} failed`);
 }
 const server = await serveStatic({ '/': 'dist', '/three-startup/': 'dist-bench/three-startup' });
+const BASELINE = process.env.BASELINE ?? null;
+// Served alone at its root, as the lab is (its assets sit under its own folder).
+const baselineServer = BASELINE ? await serveStatic({ '/': BASELINE }) : null;
 /** Milliseconds from navigation to the first lit frame of one fresh load, and the paths it fetched. */
 async function firstFrame(browser, url, read) {
   const context = await browser.newContext({ serviceWorkers: 'block' });
@@ -47,6 +53,7 @@ try {
   const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
   const times = [];
   const threeTimes = [];
+  const baselineTimes = [];
   const milestones = [];
   let loaded = [];
   let threeLoaded = [];
@@ -58,6 +65,7 @@ try {
     times.push(ours.at);
     milestones.push(ours.marks);
     threeTimes.push(three.at);
+    if (baselineServer) baselineTimes.push((await firstFrame(browser, baselineServer.url, () => window.normalMapLab?.firstFrameAt)).at);
     loaded = ours.urls;
     threeLoaded = three.urls;
   }
@@ -80,7 +88,9 @@ try {
   console.log('| page | JS + HTML gzip | median ms | range ms |\n|---|---:|---:|---:|');
   console.log(`| Normal Map Lab | ${sum(code, 'gzip')} | ${median(times).toFixed(0)} | ${spreadOf(times)} |`);
   console.log(`| three.js cube (bench/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`);
+  if (baselineServer) console.log(`| the lab of BASELINE=${BASELINE} | — | ${median(baselineTimes).toFixed(0)} | ${spreadOf(baselineTimes)} |`);
   console.log(`\nRatio of medians, lab / three.js: ${(median(times) / median(threeTimes)).toFixed(2)}×`);
+  if (baselineServer) console.log(`Ratio of medians, lab / BASELINE: ${(median(times) / median(baselineTimes)).toFixed(2)}×`);
   const js = rows.filter((r) => r.path.endsWith('.js'));
   console.log(`First-load JavaScript (the lab's, before its first frame): ${sum(js, 'gzip')} bytes gzip (${(sum(js, 'gzip') / 1024).toFixed(1)} KiB)`);
   const names = ['lab:start', 'lab:context', 'lab:texts', 'lab:programs', 'lab:map', 'first-lit-frame'];
@@ -89,4 +99,5 @@ try {
   console.log(`| ${names.map((n) => { const xs = milestones.map((m) => m[n]).filter((x) => x != null); return xs.length ? median(xs).toFixed(0) : '—'; }).join(' | ')} |`);
 } finally {
   server.stop();
+  baselineServer?.stop();
 }
