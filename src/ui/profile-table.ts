@@ -4,7 +4,8 @@
  * what the numbers favour, and KTX2Loader's picks for a Basis file (src/workbench/profiles.ts
  * has the numbers and the rule). Text only, through textContent: a brought map's name is the user's.
  */
-import { t } from '../i18n/i18n';
+import { language, t } from '../i18n/i18n';
+import { builtInMapById } from '../assets/manifest';
 import { MADE_ELSEWHERE, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 import type { ErrorStats } from '../texture/normal-error';
 import type { MapSet } from '../workbench/map-set';
@@ -84,7 +85,9 @@ export function renderProfiles(body: HTMLElement, set: MapSet, measure: (formats
   const rows = profileRows({ width: set.width, height: set.height, figuresOf: (format) => figuresOf(set, format) });
   const missing = missingFormats(set);
   const explain = element('p', t('profiles.explain'), 'explain');
-  const source = element('p', t(set.shipped ? 'profiles.source.shipped' : 'profiles.source.measured', { name: set.name, effort: t(`effort.${set.quality}`) }));
+  // A built-in map by its title in the page's language («Paneles y remaches»), a brought one by its file name.
+  const name = set.shipped ? builtInMapById(set.shipped.figures.map).label[language()] : set.name;
+  const source = element('p', t(set.shipped ? 'profiles.source.shipped' : 'profiles.source.measured', { name, effort: t(`effort.${set.quality}`) }));
   source.id = 'profiles-source';
   const parts: HTMLElement[] = [explain, source];
   if (missing.length) {

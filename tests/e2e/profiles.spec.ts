@@ -165,7 +165,7 @@ test.describe('the profile table', () => {
     expect(android.best).toBe(lowest(['etc2', 'etc2-xy', 'eac-rg']));
     // Every format the lesson ships figures for is measured: nothing to measure.
     await expect(page.locator('#profiles-measure')).toHaveCount(0);
-    await expect(page.locator('#profiles-source')).toHaveText('The figures of wavy that the lesson ships (high effort).');
+    await expect(page.locator('#profiles-source')).toHaveText('The figures of Waves that the lesson ships (high effort).');
   });
 
   test('for a map someone brings, from the Worker’s measurements, with a button that measures what is missing', async ({ page }) => {
