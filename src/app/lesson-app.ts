@@ -237,8 +237,8 @@ function openFirstMap(store: Store, early: { fragment: ShaderFile; fallback: Sha
     onStatus: () => {},
     onFrame: () => {
       if (firstFrameAt !== null) return;
-      firstFrameAt = performance.now();
-      performance.mark('first-lit-frame');
+      // The handle's time is the mark's, so that both say the same instant.
+      firstFrameAt = performance.mark('first-lit-frame').startTime;
       firstFrame();
       drawnNow();
     },
