@@ -3,19 +3,14 @@
  * renderer, the controls, the workbench, the cost panel, the URL and the debugging handle.
  * Every change goes through the store; the renderer draws one frame per change.
  */
-import { readFigures } from '../assets/figures';
-import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
+import { builtInMapById } from '../assets/manifest';
 import { ContextUnavailableError } from '../gl/context';
-import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
 import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
 import { phraseOf, type Phrase } from '../i18n/phrase';
 import { loadLanguage, loadTexts } from '../i18n/table';
 import { DEFAULT_STEP, languageFrom, openingOf, stepById } from '../lesson/steps';
 import { modeFromQuery } from '../exercise/starters';
-import { MeshLibrary } from '../scene/mesh-library';
-import type { MeshName } from '../scene/meshes';
-import type { ShaderFile } from '../shader/lesson-shaders';
-import { Renderer, type RendererStatus, type TextureSource } from '../scene/renderer';
+import type { Renderer } from '../scene/renderer';
 import { defaultScene, planDifference, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
@@ -27,10 +22,9 @@ import { formatLabel, onSide } from '../ui/messages';
 import { translateDom } from '../ui/translate-dom';
 import { openedBy, parseViewQuery } from '../ui/url-state';
 import { renderLegend } from '../ui/workbench-panel';
-import { EncoderClient, helperCount } from '../workbench/encoder-client';
-import { MapSet } from '../workbench/map-set';
 import { bindControls } from './controls';
 import { EditorLoader } from './editor-loader';
+import { openFirstMap, type FirstMap } from './first-picture';
 import type { Lab } from './lab';
 import { PageStatus } from './page-status';
 import { Store } from './store';
@@ -88,9 +82,9 @@ function sharedFromLink(share: ShareModule | 'unavailable' | null): { sharedText
 }
 
 /**
- * Starts the page: the first picture's files are asked for at once; the page's texts in its
- * language (and, for a link with a hash, the module that reads shared shaders: fflate's
- * inflate) travel meanwhile, and the page is built when they are in.
+ * Starts the page: the first picture is made at once (./first-picture.ts); the page's texts in
+ * its language (and, for a link with a hash, the module that reads shared shaders: fflate's
+ * inflate) travel meanwhile, and the page is built when they are in and the picture is drawn.
  */
 export function startLesson(): void {
   // The start's milestones, read by `npm run bench:startup` (performance marks, nothing else).
@@ -101,10 +95,6 @@ export function startLesson(): void {
   const hashed = location.hash.replace(/^#/, '') !== '';
   const share = hashed ? import('../editor/share').catch(() => 'unavailable' as const) : Promise.resolve(null);
   const texts = loadLanguage(languageOfLink());
-  startScene(hashed, share, texts);
-}
-
-function startScene(hashed: boolean, share: Promise<ShareModule | 'unavailable' | null>, texts: Promise<void>): void {
   const store = new Store(defaultScene());
   const link = fromLink();
   store.setScene(link.scene);
@@ -175,122 +165,6 @@ function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<
     lesson.compileNow();
     editor.load();
   });
-}
-
-/** The first map, being opened, and what settles with the first frame. */
-interface FirstMap {
-  client: EncoderClient;
-  builtIns: BuiltInMaps;
-  opening: Promise<{ set: MapSet; colour: ImageBitmap }>;
-  /** Settles with the first frame (or a few seconds after the start at the latest). */
-  drawn: Promise<void>;
-  /** Called by the first frame. */
-  firstFrame: () => void;
-  /** The renderer, made at once (its GL context takes a while to make), or why it could not be. */
-  renderer: Renderer | Error;
-  /** Where the renderer's callbacks go once the page is built (until then the status is kept by the renderer). */
-  hooks: { onStatus: (status: RendererStatus) => void; onFrame: () => void; onMesh: (name: MeshName, error: Error | null) => void };
-  /** Settles with the first frame only. */
-  drawnOnly: Promise<void>;
-  /** When the first frame was drawn (ms from navigation), or null until it is. */
-  firstFrameAt: () => number | null;
-  meshes: MeshLibrary;
-  /** Each map's colour texture: the built-in ones' own. */
-  colourOf: Map<MapSet, ImageBitmap>;
-  /** What the renderer draws a map set with, once the first map is in. */
-  sourceOf: (set: MapSet) => TextureSource;
-  /** Whether the first map was handed to the renderer before the page was built. */
-  drawsEarly: boolean;
-  /** Says again, through `hooks.onMesh`, what the meshes reported before the page was built. */
-  replayMeshes: () => void;
-}
-
-/**
- * What the first picture needs is asked for at once — the map's colour, its figures and the
- * textures on screen — and the renderer and its GL context are made, all before the page builds
- * anything else (its texts may still be on their way). With `early` (the step's text, known
- * without the page: every link but a shared shader's) its programs start compiling at once and
- * the first map goes to the renderer as soon as it is in, so the first picture waits for
- * nothing but the context, its files and its programs; the panels are built meanwhile.
- */
-function openFirstMap(store: Store, early: { fragment: ShaderFile; fallback: ShaderFile } | null): FirstMap {
-  // The map's Worker and one helper per core (capped), which share out each encode.
-  const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }), { helpers: helperCount(navigator.hardwareConcurrency) });
-  let firstFrame: () => void = () => {};
-  // The first frame, or a few seconds at the latest: a frame that never comes holds nothing back.
-  const drawn = new Promise<void>((resolve) => {
-    firstFrame = resolve;
-    setTimeout(resolve, 5000);
-  });
-  // The error pictures wait for the first frame, unless that frame shows them (the error view).
-  const errorPictures = () => (store.state.passes.some((pass) => pass.reads.errorImage) ? Promise.resolve() : drawn);
-  const builtIns = new BuiltInMaps(client, () => byId('quality', HTMLSelectElement).value as 'fast' | 'high', errorPictures);
-  const shownFormats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
-  const opening = builtIns.open(store.scene.map, shownFormats);
-  opening.catch(() => {}); // awaited by startRenderer; this only keeps an early failure from being reported twice
-  let firstFrameAt: number | null = null;
-  let drawnNow: () => void = () => {};
-  const drawnOnly = new Promise<void>((resolve) => (drawnNow = resolve));
-  const meshErrors: Array<[MeshName, Error | null]> = [];
-  let renderer: Renderer | Error;
-  const hooks: FirstMap['hooks'] = {
-    onStatus: () => {},
-    onFrame: () => {
-      if (firstFrameAt !== null) return;
-      // The handle's time is the mark's, so that both say the same instant.
-      firstFrameAt = performance.mark('first-lit-frame').startTime;
-      firstFrame();
-      drawnNow();
-    },
-    // Until the page is built: a mesh that came asks for a frame, one that failed is said once the page can.
-    onMesh: (name, error) => {
-      if (error) meshErrors.push([name, error]);
-      else if (!(renderer instanceof Error)) renderer.requestFrame();
-    },
-  };
-  const meshes = new MeshLibrary((name, error) => hooks.onMesh(name, error));
-  const colourOf = new Map<MapSet, ImageBitmap>();
-  let firstColour: ImageBitmap | null = null;
-  const sourceOf = (set: MapSet): TextureSource => ({
-    colour: colourOf.get(set) ?? firstColour, // a map someone brought is shown on the current colour
-    normalMap: (format) => set.normalMap(format),
-    errorImage: (format) => set.errorImage(format),
-    items: (mesh) => meshes.items(mesh),
-  });
-  /** Until the map is in: nothing to draw with, so no frame (and no callback before the page is built). */
-  const nothingYet: TextureSource = { colour: null, normalMap: () => null, errorImage: () => null, items: () => null };
-  try {
-    renderer = new Renderer({ canvas: byId('view', HTMLCanvasElement), source: nothingYet, scene: store.scene, onStatus: (next) => hooks.onStatus(next), onFrame: () => hooks.onFrame() });
-  } catch (error) {
-    renderer = error instanceof Error ? error : new Error(String(error)); // said once the page can say it
-  }
-  performance.mark('lab:context');
-  opening.then(({ set, colour }) => {
-    colourOf.set(set, colour);
-    firstColour = colour;
-  }, () => {});
-  const drawsEarly = early !== null && !(renderer instanceof Error);
-  if (early && !(renderer instanceof Error)) {
-    const made = renderer;
-    made.useFragment(early.fragment, early.fallback);
-    meshes.items(store.scene.mesh); // its vertices are made (or fetched) meanwhile
-    opening.then(({ set }) => {
-      // What is on screen is asked for now (the workbench asks again once it is built: a no-op),
-      // and each piece that comes asks for the frame while that frame still waits for one.
-      for (const format of shownFormats) set.request(format);
-      const untilDrawn = () => {
-        if (made.isWaiting) made.requestFrame();
-      };
-      set.addEventListener('change', untilDrawn);
-      void drawnOnly.then(() => set.removeEventListener('change', untilDrawn));
-      made.setSource(sourceOf(set));
-    }, () => {});
-  }
-  return {
-    client, builtIns, opening, drawn, drawnOnly, firstFrame: () => firstFrame(), renderer, hooks, meshes, colourOf, sourceOf, drawsEarly,
-    firstFrameAt: () => firstFrameAt,
-    replayMeshes: () => meshErrors.splice(0).forEach(([name, error]) => hooks.onMesh(name, error)),
-  };
 }
 
 /** Makes the renderer (handed to `made` at once, before the first compile), waits for the first map and wires the page to it. */
@@ -445,65 +319,4 @@ function registerOffline(status: PageStatus): void {
     // Offline use is an extra (private windows and some browsers refuse service workers): say so quietly.
     onRegisterError: (error: unknown) => console.info(`The lesson will not work offline: ${error instanceof Error ? error.message : String(error)}`),
   }));
-}
-
-/**
- * The built-in maps, each opened once: its colour texture and its shipped figures fetched; its
- * textures and error pictures fetched when a view asks for them, never encoded
- * (src/workbench/map-set.ts). The encoder Worker is only for the other effort, RGBA8 (made from
- * the map's own generator) and "Measure every format".
- */
-class BuiltInMaps {
-  private readonly opened = new Map<BuiltInMapId, Promise<{ set: MapSet; colour: ImageBitmap }>>();
-
-  /**
-   * `errorPictures` says when the error pictures may be fetched: they are decoded on the main
-   * thread and shown by the workbench's panel, so unless the view itself shows them they wait for
-   * the first frame, which then does not wait for them.
-   */
-  constructor(private readonly client: EncoderClient, private readonly quality: () => 'fast' | 'high', private readonly errorPictures: () => Promise<void>) {}
-
-  /** Opens a map; `formats` are fetched at once, beside the colour and the figures (the view needs them). */
-  open(id: BuiltInMapId, formats: readonly NormalFormat[] = []): Promise<{ set: MapSet; colour: ImageBitmap }> {
-    let opening = this.opened.get(id);
-    if (!opening) {
-      opening = this.load(id, formats);
-      opening.catch(() => this.opened.delete(id)); // a failed fetch may be tried again
-      this.opened.set(id, opening);
-    }
-    return opening;
-  }
-
-  private async load(id: BuiltInMapId, formats: readonly NormalFormat[]): Promise<{ set: MapSet; colour: ImageBitmap }> {
-    const map = builtInMapById(id);
-    const early = new Map<NormalFormat, Promise<Uint8Array>>();
-    for (const format of formats) {
-      const file = map.textures[format];
-      if (!file) continue;
-      const fetching = fetchAsset(file);
-      fetching.catch(() => {}); // the map set reports it when it asks for this texture
-      early.set(format, fetching);
-    }
-    const [colour, figuresBytes] = await Promise.all([loadColourTexture(map.colour), fetchAsset(map.figures)]);
-    const figures = readFigures(JSON.parse(new TextDecoder().decode(figuresBytes)), { map: id });
-    const set = new MapSet(this.client, {
-      name: id,
-      width: map.width,
-      height: map.height,
-      quality: this.quality(),
-      // The exact surface, as `npm run assets` encodes it, for what is not shipped.
-      file: () => Promise.resolve({ kind: 'built-in', id, name: id, width: map.width, height: map.height }),
-      shipped: {
-        figures,
-        texture: (format) => {
-          const fetched = early.get(format);
-          early.delete(format); // once: a later request (after a failure) fetches again
-          const file = map.textures[format];
-          return fetched ?? (file ? fetchAsset(file) : null);
-        },
-        errorImage: (format) => this.errorPictures().then(() => fetchPixels(map.errorImage[format])),
-      },
-    });
-    return { set, colour };
-  }
 }
