@@ -46,6 +46,14 @@ export interface ProgramLookup {
   fallback: boolean;
 }
 
+/** A program whose build has begun: its composed stages and the main thread's ms spent so far. */
+interface Started {
+  started: StartedProgram;
+  vertex: ComposedShader;
+  fragment: ComposedShader;
+  ms: number;
+}
+
 const MAX_PROGRAMS = 24;
 const ATTRIBUTES = Object.fromEntries(VERTEX_ATTRIBUTES.map((a) => [a.name, a.location]));
 
@@ -53,8 +61,8 @@ export class ProgramCache {
   private readonly programs = new Map<string, ProgramEntry>();
   private readonly failures = new Map<string, ShaderCompileError>();
   private readonly lastGood = new Map<string, ProgramEntry>();
-  /** Programs asked for by `prepare`, compiling, not yet waited on; with the main thread's ms spent so far. */
-  private readonly started = new Map<string, { started: StartedProgram; vertex: ComposedShader; fragment: ComposedShader; ms: number }>();
+  /** Programs asked for by `prepare`, compiling, not yet waited on. */
+  private readonly started = new Map<string, Started>();
   builds = 0;
 
   constructor(
@@ -95,16 +103,23 @@ export class ProgramCache {
    */
   prepare(pass: Pass & { key: string }, fragment: ShaderFile, key = ProgramCache.keyOf(pass, fragment)): void {
     if (this.programs.has(key) || this.failures.has(key) || this.started.has(key)) return;
-    const began = performance.now();
     try {
-      const vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
-      const composed = composeShader({ name: fragment.name, source: fragment.source, chunks: CHUNKS, defines: pass.defines });
-      if (findLoopProblems(composed.code).length) return;
-      const started = startProgram(this.gl, { vertex, fragment: composed, attributeLocations: ATTRIBUTES });
-      this.started.set(key, { started, vertex, fragment: composed, ms: performance.now() - began });
+      this.started.set(key, this.start(pass, fragment));
     } catch {
       // Said by the lookup, which composes and builds it again.
     }
+  }
+
+  /** Composes both stages under the pass's defines, refuses a loop that might never end, and starts the build. */
+  private start(pass: Pass, fragment: ShaderFile): Started {
+    const vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
+    const composed = composeShader({ name: fragment.name, source: fragment.source, chunks: CHUNKS, defines: pass.defines });
+    // A loop that might never end never reaches the GPU (src/shader/loop-guard.ts).
+    const loops = findLoopProblems(composed.code);
+    if (loops.length) throw loopFailure(loops, composed);
+    const began = performance.now();
+    const started = startProgram(this.gl, { vertex, fragment: composed, attributeLocations: ATTRIBUTES });
+    return { started, vertex, fragment: composed, ms: performance.now() - began };
   }
 
   private lookup(pass: Pass & { key: string }, fragment: ShaderFile, key: string, remember = true): ProgramLookup {
@@ -123,26 +138,12 @@ export class ProgramCache {
     this.started.delete(key);
     let entry: ProgramEntry;
     try {
-      let vertex: ComposedShader;
-      let composed: ComposedShader;
-      let built: BuiltProgram;
-      // The main thread's time for it: what the page waited (for a prepared one, what was left).
-      let buildMs: number;
+      const begun = prepared ?? this.start(pass, fragment);
       const began = performance.now();
-      if (prepared) {
-        ({ vertex, fragment: composed } = prepared);
-        built = finishProgram(this.gl, prepared.started);
-        buildMs = prepared.ms + performance.now() - began;
-      } else {
-        vertex = composeShader({ name: CUBE_VERTEX.name, source: CUBE_VERTEX.source, chunks: CHUNKS, defines: pass.defines });
-        composed = composeShader({ name: fragment.name, source: fragment.source, chunks: CHUNKS, defines: pass.defines });
-        // A loop that might never end never reaches the GPU (src/shader/loop-guard.ts).
-        const loops = findLoopProblems(composed.code);
-        if (loops.length) throw loopFailure(loops, composed);
-        const started = performance.now();
-        built = finishProgram(this.gl, startProgram(this.gl, { vertex, fragment: composed, attributeLocations: ATTRIBUTES }));
-        buildMs = performance.now() - started;
-      }
+      const built = finishProgram(this.gl, begun.started);
+      // The main thread's time for it: what the page waited (for a prepared one, what was left).
+      const buildMs = begun.ms + performance.now() - began;
+      const { vertex, fragment: composed } = begun;
       const declared = new Set([...declaredUniforms(vertex.code), ...declaredUniforms(composed.code)]);
       entry = { ...built, declared, samplerUnits: this.setSamplers(built), buildMs };
     } catch (error) {
