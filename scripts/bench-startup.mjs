@@ -6,14 +6,17 @@
  *   same cube built with three.js (bench/three-startup/: a box, the same colour PNG and DXT1 map
  *   through DDSLoader, MeshLambertMaterial, rendered once when both textures are in). Both pages
  *   are served by one plain static server and loaded alternately, each in a fresh browser
- *   context, RUNS times (default 9); the table gives medians, ranges and the ratio of medians.
+ *   context, RUNS times (default 9); the table gives medians, ranges and the ratio of medians;
+ * - the same three.js cube on the lab's own page (its built HTML and CSS, the three.js script in
+ *   place of the lab's; written to dist-bench/three-in-lab/ by this script): what the page alone
+ *   costs the first picture, which the bare three.js page does not pay.
  * Software rendering: read the times as a baseline to compare against, not as a phone's.
  * BASELINE=<a built dist folder> (another version of the lab, e.g. an older commit's
  * `npx vite build` output) adds that page to each round, so a change is measured against what
  * came before in the same run.
  */
 import { spawnSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
 import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
@@ -30,7 +33,24 @@ const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '--config', 'bench/three-startup/vite.config.ts']]) {
   if (spawnSync('npx', args, { stdio: 'inherit' }).status !== 0) throw new Error(`npx ${args.join(' ')} failed`);
 }
-const server = await serveStatic({ '/': 'dist', '/three-startup/': 'dist-bench/three-startup' });
+/**
+ * The lab's built page with the three.js cube's script in place of its own, the canvas given the
+ * size the bare page gives it; its links point back at the lab's files (one folder up).
+ */
+function writeThreeInLabPage() {
+  const three = /<script type="module" crossorigin src="\.\/(assets\/[^"]+\.js)"><\/script>/.exec(readFileSync('dist-bench/three-startup/index.html', 'utf8'));
+  const lab = readFileSync('dist/index.html', 'utf8');
+  const entry = /<script type="module" crossorigin src="\.\/assets\/[^"]+\.js"><\/script>/;
+  if (!three || !entry.test(lab) || !lab.includes('<canvas id="view" ')) throw new Error('bench:startup: the built pages are not as this script expects (their entry <script> or the canvas).');
+  const page = lab
+    .replace(entry, `<script type="module" crossorigin src="../three-startup/${three[1]}"></script>`)
+    .replaceAll('href="./', 'href="../')
+    .replace('<canvas id="view" ', '<canvas id="view" width="608" height="456" ');
+  mkdirSync('dist-bench/three-in-lab', { recursive: true });
+  writeFileSync('dist-bench/three-in-lab/index.html', page);
+}
+writeThreeInLabPage();
+const server = await serveStatic({ '/': 'dist', '/three-startup/': 'dist-bench/three-startup', '/three-in-lab/': 'dist-bench/three-in-lab' });
 const BASELINE = process.env.BASELINE ?? null;
 // Served alone at its root, as the lab is (its assets sit under its own folder).
 const baselineServer = BASELINE ? await serveStatic({ '/': BASELINE }) : null;
@@ -53,11 +73,13 @@ try {
   const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
   const times = [];
   const threeTimes = [];
+  const threeInLabTimes = [];
   const baselineTimes = [];
   const milestones = [];
   let loaded = [];
   let threeLoaded = [];
-  await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt); // warm the disk cache for both
+  await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt); // warm the disk cache for every page
+  await firstFrame(browser, `${server.url}three-in-lab/`, () => window.firstFrameAt);
   await firstFrame(browser, `${server.url}three-startup/`, () => window.firstFrameAt);
   for (let run = 0; run < RUNS; run++) {
     const ours = await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt);
@@ -65,6 +87,7 @@ try {
     times.push(ours.at);
     milestones.push(ours.marks);
     threeTimes.push(three.at);
+    threeInLabTimes.push((await firstFrame(browser, `${server.url}three-in-lab/`, () => window.firstFrameAt)).at);
     if (baselineServer) baselineTimes.push((await firstFrame(browser, baselineServer.url, () => window.normalMapLab?.firstFrameAt)).at);
     loaded = ours.urls;
     threeLoaded = three.urls;
@@ -88,8 +111,10 @@ try {
   console.log('| page | JS + HTML gzip | median ms | range ms |\n|---|---:|---:|---:|');
   console.log(`| Normal Map Lab | ${sum(code, 'gzip')} | ${median(times).toFixed(0)} | ${spreadOf(times)} |`);
   console.log(`| three.js cube (bench/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`);
+  console.log(`| three.js cube on the lab's page (its HTML and CSS) | — | ${median(threeInLabTimes).toFixed(0)} | ${spreadOf(threeInLabTimes)} |`);
   if (baselineServer) console.log(`| the lab of BASELINE=${BASELINE} | — | ${median(baselineTimes).toFixed(0)} | ${spreadOf(baselineTimes)} |`);
   console.log(`\nRatio of medians, lab / three.js: ${(median(times) / median(threeTimes)).toFixed(2)}×`);
+  console.log(`Ratio of medians, lab / three.js on the lab's page: ${(median(times) / median(threeInLabTimes)).toFixed(2)}×`);
   if (baselineServer) console.log(`Ratio of medians, lab / BASELINE: ${(median(times) / median(baselineTimes)).toFixed(2)}×`);
   const js = rows.filter((r) => r.path.endsWith('.js'));
   console.log(`First-load JavaScript (the lab's, before its first frame): ${sum(js, 'gzip')} bytes gzip (${(sum(js, 'gzip') / 1024).toFixed(1)} KiB)`);

@@ -1,8 +1,8 @@
 /**
  * A linked GL program built from composed shaders, with errors that say where.
  *
- * Compile both stages and link (`startProgram`), then check each stage's status and the link's
- * (`finishProgram`); `buildProgram` does both at once. On any failure every GL object made so
+ * Compile both stages and link (`startProgram`), then check the link's status, and each stage's
+ * when it failed (`finishProgram`); `buildProgram` does both at once. On any failure every GL object made so
  * far is deleted and a typed error is thrown carrying the stage, the raw log, the
  * source and the diagnostics mapped back to the user's files — nothing is logged and left
  * half-built.
@@ -33,8 +33,8 @@ export interface ProgramSources {
 
 export interface BuiltProgram {
   program: WebGLProgram;
-  /** Info-log warnings of both stages (a program can compile with warnings). */
-  warnings: Diagnostic[];
+  /** The stages' info logs: the warnings a program can link with, read when first asked for. */
+  logs: StageLogs;
   uniforms: Map<string, WebGLUniformLocation>;
   /** The active uniforms that are samplers. */
   samplers: Set<string>;
@@ -96,33 +96,68 @@ export function abandonProgram(gl: WebGL2RenderingContext, started: StartedProgr
 }
 
 /**
+ * The warnings in a linked program's stage logs. Reading a log makes the page wait for the GPU
+ * process, as every question does, and a frame does not need the answer: so the logs are read
+ * when first asked for (`warnings`), and until then the shaders stay attached to the program
+ * (a deleted shader's log can no longer be read). `release` lets them go unread.
+ * (Chrome keeps the shaders it compiled: a text compiled again in the same browser, by this page
+ * or another, is not compiled again, and its log is then empty.)
+ */
+export class StageLogs {
+  private read: readonly Diagnostic[] | null = null;
+
+  constructor(private readonly gl: WebGL2RenderingContext, private started: StartedProgram | null) {
+    if (!started) this.read = [];
+  }
+
+  /** The warnings if they were read already (asking costs nothing then), else null. */
+  get known(): readonly Diagnostic[] | null {
+    return this.read;
+  }
+
+  /** Reads both stages' logs, once, and lets go of the shaders. */
+  warnings(): readonly Diagnostic[] {
+    if (this.read) return this.read;
+    const { vertex, fragment, sources } = this.started!;
+    const stages = [[vertex, sources.vertex], [fragment, sources.fragment]] as const;
+    this.read = stages.flatMap(([shader, composed]) => parseInfoLog(this.gl.getShaderInfoLog(shader) ?? '', composed.lineMap).filter((d) => d.severity === 'warning'));
+    this.release();
+    return this.read;
+  }
+
+  /** Lets go of the shaders (the program keeps what it needs); unread warnings are then none. */
+  release(): void {
+    const started = this.started;
+    if (!started) return;
+    this.started = null;
+    this.read ??= [];
+    const gl = this.gl;
+    gl.detachShader(started.program, started.vertex);
+    gl.detachShader(started.program, started.fragment);
+    gl.deleteShader(started.vertex);
+    gl.deleteShader(started.fragment);
+  }
+}
+
+/**
  * Waits for a started program: the link's status first (a program links only if both stages
- * compiled), each stage's status only when it did not link, then the stages' logs (warnings)
- * and the uniforms. Every question here makes the page wait for the GPU process, which on a
- * software GPU is often busy drawing the page: so as few as the answers need.
+ * compiled); when it did not link, each stage's status and log, to say which failed and where.
+ * A linked program's logs (its warnings) are read later, when asked for (`StageLogs`). Every
+ * question here makes the page wait for the GPU process, which on a software GPU is often busy
+ * drawing the page: so as few as the answers need.
  */
 export function finishProgram(gl: WebGL2RenderingContext, started: StartedProgram): BuiltProgram {
   const { program, sources } = started;
-  const stages = [['vertex', started.vertex, sources.vertex], ['fragment', started.fragment, sources.fragment]] as const;
-  const linked = gl.getProgramParameter(program, gl.LINK_STATUS) as boolean;
-  const warnings: Diagnostic[] = [];
-  for (const [stage, shader, composed] of stages) {
-    const log = gl.getShaderInfoLog(shader) ?? '';
-    const diagnostics = parseInfoLog(log, composed.lineMap);
-    if (!linked && !gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
+  if (!(gl.getProgramParameter(program, gl.LINK_STATUS) as boolean)) {
+    const stages = [['vertex', started.vertex, sources.vertex], ['fragment', started.fragment, sources.fragment]] as const;
+    for (const [stage, shader, composed] of stages) {
+      if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) continue;
+      const log = gl.getShaderInfoLog(shader) ?? '';
       abandonProgram(gl, started);
-      throw new ShaderCompileError(stage, log, composed.code, diagnostics);
+      throw new ShaderCompileError(stage, log, composed.code, parseInfoLog(log, composed.lineMap));
     }
-    warnings.push(...diagnostics.filter((d) => d.severity === 'warning'));
-  }
-  // Once linked the shaders can go; the program keeps what it needs.
-  gl.detachShader(program, started.vertex);
-  gl.detachShader(program, started.fragment);
-  gl.deleteShader(started.vertex);
-  gl.deleteShader(started.fragment);
-  if (!linked) {
     const log = gl.getProgramInfoLog(program) ?? '';
-    gl.deleteProgram(program);
+    abandonProgram(gl, started);
     throw new ShaderCompileError('link', log, '', parseInfoLog(log, []));
   }
   const uniforms = new Map<string, WebGLUniformLocation>();
@@ -138,11 +173,14 @@ export function finishProgram(gl: WebGL2RenderingContext, started: StartedProgra
     uniforms.set(name, location);
     if (samplerTypes.has(info.type)) samplers.add(name);
   }
-  return { program, warnings, uniforms, samplers };
+  return { program, logs: new StageLogs(gl, started), uniforms, samplers };
 }
 
+/** Builds a program whose warnings no one reads (the lab's own tools): its shaders go at once. */
 export function buildProgram(gl: WebGL2RenderingContext, sources: ProgramSources): BuiltProgram {
-  return finishProgram(gl, startProgram(gl, sources));
+  const built = finishProgram(gl, startProgram(gl, sources));
+  built.logs.release();
+  return built;
 }
 
 /**

@@ -161,7 +161,7 @@ export class ProgramCache {
   }
 
   dispose(): void {
-    for (const entry of this.programs.values()) this.gl.deleteProgram(entry.program);
+    for (const entry of this.programs.values()) deleteEntry(this.gl, entry);
     for (const { started } of this.started.values()) abandonProgram(this.gl, started);
     this.started.clear();
     this.programs.clear();
@@ -195,10 +195,15 @@ export class ProgramCache {
     for (const [key, entry] of this.programs) {
       if (this.programs.size <= MAX_PROGRAMS) break;
       if (inUse.has(entry)) continue;
-      this.gl.deleteProgram(entry.program);
+      deleteEntry(this.gl, entry);
       this.programs.delete(key);
     }
   }
+}
+
+function deleteEntry(gl: WebGL2RenderingContext, entry: ProgramEntry): void {
+  entry.logs.release();
+  gl.deleteProgram(entry.program);
 }
 
 /** A composer error (unknown chunk, a #version line) reported like a compile error on its line. */

@@ -50,7 +50,8 @@ export function statusOf(passes: readonly Pass[], lookups: readonly ProgramLooku
     missingUniforms: [...new Set(passes.flatMap((pass, i) => { const entry = lookups[i].entry; return entry ? missingUniforms(entry, pass.uniforms) : []; }))],
     error: lookups.find((lookup) => lookup.error)?.error ?? null,
     fallback: lookups.some((lookup) => lookup.fallback),
-    warnings: programs.flatMap((entry) => entry.warnings),
+    // Only what was read: a frame does not wait for the logs (Renderer reads them after it).
+    warnings: programs.flatMap((entry) => entry.logs.known ?? []),
     samplerClashes: programs.flatMap((entry) => samplerClashes(entry.samplerUnits)),
     lastBuildMs: fresh ? fresh.buildMs : previous.lastBuildMs,
     contextLost: false,

@@ -60,6 +60,8 @@ export class Renderer extends EventTarget {
   private plan: FramePlan = { passes: [], keys: [], reference: null };
   private source: TextureSource;
   private pending = 0;
+  /** The task that reads the warnings of the programs a frame drew with, once it is drawn. */
+  private logsTimer = 0;
   private waiting = false;
   private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, fallback: false, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
   /** The device the context stands in for, and the extensions it hides for it. */
@@ -152,7 +154,7 @@ export class Renderer extends EventTarget {
     const error = lookups.find((lookup) => lookup.error)?.error ?? null;
     return {
       error,
-      warnings: error ? [] : built.flatMap((entry) => entry.warnings),
+      warnings: error ? [] : built.flatMap((entry) => entry.logs.warnings()),
       buildMs: built.reduce((sum, entry) => sum + entry.buildMs, 0),
       fallback: lookups.some((lookup) => lookup.fallback),
     };
@@ -245,6 +247,7 @@ export class Renderer extends EventTarget {
   dispose(): void {
     cancelAnimationFrame(this.pending);
     this.pending = 0;
+    clearTimeout(this.logsTimer);
     this.gpu?.dispose();
     this.gpu = null;
     this.context.dispose();
@@ -318,6 +321,22 @@ export class Renderer extends EventTarget {
     this.stats.frames++;
     this.onFrame();
     this.dispatchEvent(new Event('frame'));
+    this.readLogsAfter(ready);
+  }
+
+  /**
+   * The warnings of the programs a frame drew with, read in a task after it (the frame did not
+   * wait for them: each log is a question to the GPU process) and said with the status. A frame
+   * already asked for says them itself.
+   */
+  private readLogsAfter(ready: Ready): void {
+    if (this.logsTimer || ready.programs.every((entry) => entry.logs.known !== null)) return;
+    this.logsTimer = window.setTimeout(() => {
+      this.logsTimer = 0;
+      if (!this.gpu || this.gpu.gl.isContextLost()) return;
+      const warnings = ready.lookups.flatMap((lookup) => lookup.entry?.logs.warnings() ?? []);
+      if (!this.pending && warnings.length) this.report({ warnings });
+    });
   }
 }
 

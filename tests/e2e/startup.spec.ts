@@ -6,7 +6,7 @@
  * Orders of events, read from the browser's resource timing: no durations are asserted.
  */
 import { expect, test } from '@playwright/test';
-import { openLesson } from './helpers';
+import { currentShader, openEditor, openLesson } from './helpers';
 
 interface Fetch {
   name: string;
@@ -100,4 +100,29 @@ test.describe('the first frame waits only for what it draws', () => {
     expect(frames).toBeGreaterThanOrEqual(1);
     await expect(page.locator('#compile-status')).toHaveText(/compiled in \d+ ms/);
   });
+});
+
+test('the first frame asks the GPU process for no shader log; a warning the compiler gives still reaches the page', async ({ page }) => {
+  // A saved text that links with a warning (an extension no GPU has, asked for with `enable`).
+  // It is new to this browser: Chrome does not compile a text again, and gives an empty log then.
+  await openEditor(page);
+  const warned = `#extension GL_LAB_no_such_extension : enable\n// ${test.info().testId} ${Date.now()}\n${await currentShader(page)}`;
+  await page.evaluate((text) => localStorage.setItem('normal-map-lab:step:tbn', JSON.stringify({ version: 1, text })), warned);
+  await page.addInitScript(() => {
+    const read = WebGL2RenderingContext.prototype.getShaderInfoLog;
+    const counts = { beforeFirstFrame: 0, all: 0 };
+    (window as unknown as { logReads: typeof counts }).logReads = counts;
+    WebGL2RenderingContext.prototype.getShaderInfoLog = function (shader) {
+      counts.all++;
+      if (performance.getEntriesByName('first-lit-frame').length === 0) counts.beforeFirstFrame++;
+      return read.call(this, shader);
+    };
+  });
+  await page.reload();
+  await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
+  expect(await currentShader(page)).toBe(warned);
+  await expect(page.locator('#compile-status')).toHaveText(/1 warning/);
+  const reads = await page.evaluate(() => (window as unknown as { logReads: { beforeFirstFrame: number; all: number } }).logReads);
+  expect(reads.beforeFirstFrame, 'no log was read before the first frame').toBe(0);
+  expect(reads.all, 'the logs were read after it').toBeGreaterThan(0);
 });

@@ -100,9 +100,11 @@ describe('ProgramCache builds one program per (#defines, fragment source)', () =
     expect(gl.compiledSources()[1]).toMatch(/^#version 300 es\n#define DIFFUSE\n#define NORMAL_MAP\n\/\/ variant 1/);
   });
 
-  it('keeps no shader objects once a program is linked, and binds the vertex attributes', () => {
+  it('binds the vertex attributes, and keeps no shader object once the warnings are read', () => {
     const { gl, cache, program } = setUp();
-    const built = program(cache.get(LIT, CUBE_FRAGMENT));
+    const lookup = cache.get(LIT, CUBE_FRAGMENT);
+    const built = program(lookup);
+    lookup.entry?.logs.warnings();
     expect(gl.live()).toEqual({ shaders: 0, programs: 1, textures: 0 });
     expect(built.attached.size).toBe(0);
     // The locations the mesh's VAO uses (src/mesh/vertex-layout.ts), bound before linking.
@@ -133,6 +135,44 @@ describe('ProgramCache builds one program per (#defines, fragment source)', () =
   });
 });
 
+describe('a linked program’s warnings are read when asked for, not by the frame that draws with it', () => {
+  /** A compiler that warns on every line that uses `pow` (and fails on `colr`, as the others). */
+  const warnsOnPow = (source: string) => {
+    const lines = source.split('\n');
+    const warnings = lines.flatMap((text, i) => (/\bpow\b/.test(text) ? [`WARNING: 0:${i + 1}: 'pow' : undefined for x < 0\n`] : []));
+    return warnings.join('') + undeclaredIdentifier('colr')(source);
+  };
+  const warned: ShaderFile = { name: 'student.frag', source: ['precision highp float;', 'in vec2 v_uv;', 'uniform sampler2D tex_diffuse;', 'out vec4 fragColor;', 'void main() { fragColor = pow(texture(tex_diffuse, v_uv), vec4(2.2)); }'].join('\n') };
+
+  it('the lookup asks for no log; the first read asks each stage once, on the student’s own line, and lets the shaders go', () => {
+    const { gl, cache } = setUp({ compileLog: warnsOnPow });
+    const entry = cache.get(LIT, warned).entry;
+    expect(gl.count('getShaderInfoLog'), 'a linked program’s logs are not read to draw with it').toBe(0);
+    expect(entry?.logs.known).toBeNull();
+    expect(gl.live().shaders, 'the stages stay until their logs are read').toBe(2);
+    const warnings = entry?.logs.warnings();
+    expect(warnings?.map((w) => [w.severity, w.at])).toEqual([['warning', { file: 'student.frag', line: 5 }]]);
+    expect(gl.count('getShaderInfoLog')).toBe(2);
+    expect(entry?.logs.known).toBe(warnings);
+    entry?.logs.warnings();
+    cache.get(LIT, warned);
+    expect(gl.count('getShaderInfoLog'), 'read once').toBe(2);
+    expect(gl.live()).toEqual({ shaders: 0, programs: 1, textures: 0 });
+    expect(gl.errors).toEqual([]);
+  });
+
+  it('a program deleted before its logs were read takes its shaders with it: evicted or disposed, nothing stays', () => {
+    const { gl, cache } = setUp();
+    for (let i = 0; i < MAX_PROGRAMS + 4; i++) cache.get(LIT, good(i));
+    expect(gl.live()).toEqual({ shaders: 2 * MAX_PROGRAMS, programs: MAX_PROGRAMS, textures: 0 });
+    cache.dispose();
+    expect(gl.live()).toEqual({ shaders: 0, programs: 0, textures: 0 });
+    expect(gl.count('getShaderInfoLog')).toBe(0);
+    expect(gl.repeatedDeletes).toEqual([]);
+    expect(gl.errors).toEqual([]);
+  });
+});
+
 describe('prepare: a program started early and finished by the lookup that needs it', () => {
   const QUERIES = ['getShaderParameter', 'getShaderInfoLog', 'getProgramParameter', 'getProgramInfoLog', 'getActiveUniform', 'getUniformLocation', 'getUniform'];
   const queries = (gl: FakeGL) => QUERIES.reduce((sum, name) => sum + gl.count(name), 0);
@@ -149,9 +189,10 @@ describe('prepare: a program started early and finished by the lookup that needs
     expect(compilesOf(good(1))).toBe(1);
     expect(gl.count('linkProgram')).toBe(1);
     expect(cache.builds).toBe(1);
-    // The same program a direct build gives: its samplers set and read back, no shader object kept.
+    // The same program a direct build gives: its samplers set, its logs left for later.
     expect(lookup.entry?.samplerUnits).toEqual(new Map([['tex_diffuse', 0], ['tex_normals', 1]]));
-    expect(gl.live()).toEqual({ shaders: 0, programs: 1, textures: 0 });
+    expect(gl.count('getShaderParameter') + gl.count('getShaderInfoLog') + gl.count('getProgramInfoLog'), 'linked: no stage status, no log').toBe(0);
+    expect(gl.live()).toEqual({ shaders: 2, programs: 1, textures: 0 });
     expect(gl.errors).toEqual([]);
   });
 
@@ -174,7 +215,10 @@ describe('prepare: a program started early and finished by the lookup that needs
     expect(lookup.fallback).toBe(true);
     cache.get(LIT, typo(1), undefined, STEP_SHADER);
     expect(compilesOf(typo(1))).toBe(1);
-    expect(gl.live()).toEqual({ shaders: 0, programs: 1, textures: 0 }); // the step's shader's
+    // The step's shader's program, its two stages kept until its warnings are read.
+    expect(gl.live()).toEqual({ shaders: 2, programs: 1, textures: 0 });
+    lookup.entry?.logs.warnings();
+    expect(gl.live()).toEqual({ shaders: 0, programs: 1, textures: 0 });
   });
 
   it('a text with an endless loop is not prepared: it never reaches the compiler, and the lookup says why', () => {
