@@ -11,7 +11,11 @@
  */
 import type { ETC2Candidates } from './etc2-candidates';
 import { PLANAR_FREE, planarHighWord, planarLowWord } from './etc2-pack';
-import { clamp255, extend6, extend7, NEAREST6, NEAREST7, quantise } from './etc2-quantise';
+import { clamp255 as clamp255_, extend6 as extend6_, extend7 as extend7_, NEAREST6, NEAREST7, quantise } from './etc2-quantise';
+
+// Module-local handles on what planarScore calls: a bundler's (or tsx's) live import bindings can
+// cost a property read per use (as in bc1-encoder.ts).
+const clamp255 = clamp255_, extend6 = extend6_, extend7 = extend7_;
 
 /** Proposes the planar block. */
 export function tryPlanar(c: ETC2Candidates): void {

@@ -15,7 +15,11 @@
 import { ETC_INTENSITY } from './etc2';
 import type { ETC2Candidates } from './etc2-candidates';
 import { etc1HighWord, indexWord } from './etc2-pack';
-import { clamp255, extend4, extend5, NEAREST4, NEAREST5, quantise } from './etc2-quantise';
+import { clamp255 as clamp255_, extend4 as extend4_, extend5 as extend5_, NEAREST4, NEAREST5, quantise } from './etc2-quantise';
+
+// Module-local handles on what the score loops call: a bundler's (or tsx's) live import bindings
+// can cost a property read per use (as in bc1-encoder.ts).
+const clamp255 = clamp255_, extend4 = extend4_, extend5 = extend5_;
 
 /** Sub-block texels (row-major indices y·4 + x): [flip][sub-block] → 8 texels. */
 const SUB_BLOCKS: number[][][] = [0, 1].map((flip) => [0, 1].map((sub) => {

@@ -17,7 +17,11 @@
 import { ETC_DISTANCE } from './etc2';
 import type { ETC2Candidates } from './etc2-candidates';
 import { H_FREE, hHighWord, indexWord, T_FREE, tHighWord } from './etc2-pack';
-import { clamp255, extend4, NEAREST4, quantise } from './etc2-quantise';
+import { clamp255 as clamp255_, extend4 as extend4_, NEAREST4, quantise } from './etc2-quantise';
+
+// Module-local handles on what the paint loops call: a bundler's (or tsx's) live import bindings
+// can cost a property read per use (as in bc1-encoder.ts).
+const clamp255 = clamp255_, extend4 = extend4_;
 
 /** A T or H candidate: two 444 colours, a distance index, and its score. */
 interface PairFit {
