@@ -5,19 +5,22 @@
  * the progress marks in the step list and the printable progress report. Every text through
  * the table of texts (src/i18n/strings/exercise.ts), and into the page as text only.
  *
- * The check itself (src/exercise/check-runner.ts) is loaded on the first press.
+ * The check itself (src/exercise/check-runner.ts) is loaded on the first press; what it answers
+ * is shown by ./check-result.ts, the report made by ./progress-report.ts.
  */
 import { loadStepText, saveStepText } from '../editor/storage';
-import { language, onLanguage, t, num } from '../i18n/i18n';
+import { language, onLanguage, t } from '../i18n/i18n';
 import { loadTexts } from '../i18n/table';
-import { STEPS, type Step } from '../lesson/steps';
+import type { Step } from '../lesson/steps';
 import type { CheckResult, CheckRunner } from '../exercise/check-runner';
 import { loadProgress, recordCheck, saveProgress, stateOf, type Progress } from '../exercise/progress';
 import { EXERCISES, exerciseFor, originalText, storageKey, type ExerciseMode } from '../exercise/starters';
 import type { Renderer } from '../scene/renderer';
 import type { NormalFormat } from '../texture/normal-format-table';
+import { checkResultNodes, type ShownResult } from './check-result';
 import { byId } from './dom';
 import type { LessonPanel, StepTexts } from './lesson-panel';
+import { showProgressReport } from './progress-report';
 
 /** The mode the page is in, read by the lesson panel's texts and written by this panel. */
 export interface ModeHolder {
@@ -44,7 +47,7 @@ export interface ExercisePanelOptions {
 
 interface Shown {
   stepId: string;
-  result: CheckResult | { kind: 'error'; message: string } | { kind: 'no-webgl2' };
+  result: ShownResult;
 }
 
 const stepIds = EXERCISES.map((exercise) => exercise.step.id);
@@ -211,7 +214,7 @@ export class ExercisePanel {
     const report = el('button');
     report.type = 'button';
     report.id = 'progress-open';
-    report.addEventListener('click', () => void loadTexts('exerciseResults').then(() => this.openReport()));
+    report.addEventListener('click', () => void loadTexts('exerciseResults').then(() => showProgressReport(this.dialog, this.progress)));
     const links = { exercise: el('a'), solution: el('a') };
     links.exercise.id = 'exercise-link';
     links.solution.id = 'solution-link';
@@ -278,160 +281,8 @@ export class ExercisePanel {
   }
 
   private renderResult(): void {
-    const box = this.elements.result;
     const shown = this.shown;
-    if (!shown || shown.stepId !== this.options.lesson.currentStep().id || this.mode !== 'exercise') {
-      box.replaceChildren();
-      return;
-    }
-    const para = (text: string, className = '') => {
-      const p = document.createElement('p');
-      p.className = className;
-      p.textContent = text;
-      return p;
-    };
-    const result = shown.result;
-    switch (result.kind) {
-      case 'compared':
-        box.replaceChildren(...this.comparedNodes(result, para));
-        return;
-      case 'refused':
-        box.replaceChildren(para(t('exercise.problem.refused', { length: result.length, limit: result.limit }), 'check-problem'));
-        return;
-      case 'compile-error': {
-        const first = result.error.diagnostics.find((d) => d.severity === 'error') ?? result.error.diagnostics[0];
-        const message = first?.message ?? result.error.message;
-        const text = first?.at ? t('exercise.problem.compileAt', { line: first.at.line, message }) : t('exercise.problem.compile', { message });
-        box.replaceChildren(para(text, 'check-problem'));
-        return;
-      }
-      case 'context-lost':
-        box.replaceChildren(para(t('exercise.problem.contextLost'), 'check-problem'));
-        return;
-      case 'too-slow':
-        box.replaceChildren(para(t('exercise.problem.tooSlow', { ms: Math.round(result.ms), limit: result.limitMs }), 'check-problem'));
-        return;
-      case 'unavailable':
-        box.replaceChildren(para(t(result.reason === 'no-float-target' ? 'exercise.problem.noFloat' : 'exercise.problem.maps'), 'check-problem'));
-        return;
-      case 'no-webgl2':
-        box.replaceChildren(para(t('exercise.problem.noGL'), 'check-problem'));
-        return;
-      case 'error':
-        box.replaceChildren(para(t('exercise.problem.failed', { message: result.message }), 'check-problem'));
-        return;
-    }
-  }
-
-  private comparedNodes(result: Extract<CheckResult, { kind: 'compared' }>, para: (text: string, className?: string) => HTMLParagraphElement): HTMLElement[] {
-    const c = result.comparison;
-    const percent = (share: number) => `${num(share * 100, share < 0.01 ? 2 : 1)} %`;
-    const poses = result.plan.poses.length;
-    const limit = percent(result.tolerance.share);
-    const worst = percent(Math.max(c.worstShare, c.normal?.worstShare ?? 0));
-    const nodes: HTMLElement[] = [];
-    if (result.passed) {
-      nodes.push(para(t('exercise.result.passed', { poses, worst, limit }), 'check-verdict passed'));
-    } else if (result.picturesAgree) {
-      nodes.push(para(t('exercise.result.failedInterface'), 'check-verdict failed'));
-    } else {
-      nodes.push(para(t('exercise.result.failed', { poses, share: percent(c.share), worst, limit, steps: Math.round(c.maxDifference * 255) }), 'check-verdict failed'));
-    }
-    const details = document.createElement('ul');
-    details.className = 'check-details';
-    const item = (text: string) => {
-      const li = document.createElement('li');
-      li.textContent = text;
-      details.append(li);
-    };
-    if (c.normal && (c.normal.differing > 0 || !result.passed)) item(t('exercise.result.normal', { share: percent(c.normal.share), degrees: num(c.normal.maxDegrees, 1) }));
-    if (c.nonFinite > 0) item(t('exercise.result.nan', { count: c.nonFinite }));
-    if (result.missing.length) item(t('exercise.result.missing', { names: result.missing.join(', ') }));
-    item(t('exercise.result.time', { seconds: num(result.ms / 1000, 1) }));
-    nodes.push(details);
-    if (!result.passed) {
-      const box = document.createElement('div');
-      box.className = 'check-mistake';
-      if (result.mistake) {
-        box.dataset.mistake = result.mistake.id;
-        const name = t(`exercise.mistake.${result.mistake.id}.name`);
-        box.append(para(t(result.mistake.exact ? 'exercise.result.mistakeExact' : 'exercise.result.mistakeClose', { name }), 'mistake-name'), para(t(`exercise.mistake.${result.mistake.id}.why`)));
-      } else {
-        box.append(para(t('exercise.result.noMistake')));
-      }
-      nodes.push(box);
-    }
-    nodes.push(this.heatFigure(result));
-    return nodes;
-  }
-
-  private heatFigure(result: Extract<CheckResult, { kind: 'compared' }>): HTMLElement {
-    const figure = document.createElement('figure');
-    figure.className = 'check-heat';
-    const canvas = document.createElement('canvas');
-    canvas.id = 'check-heat';
-    canvas.width = result.heat.width;
-    canvas.height = result.heat.height;
-    canvas.setAttribute('role', 'img');
-    canvas.setAttribute('aria-label', t('exercise.heat.label'));
-    canvas.getContext('2d')?.putImageData(new ImageData(new Uint8ClampedArray(result.heat.rgba), result.heat.width, result.heat.height), 0, 0);
-    const caption = document.createElement('figcaption');
-    const meshes = new Set(result.plan.views.map((view) => view.mesh));
-    const more = `${meshes.has('scaled-cube') ? t('exercise.heat.scaled') : ''}${meshes.has('mirrored') ? t('exercise.heat.mirrored') : ''}`;
-    const maps = new Set(result.plan.views.map((view) => view.map)).size;
-    const rows = maps > 1 ? t('exercise.heat.rowsMaps') : t(result.comparison.normal ? 'exercise.heat.rowsNormal' : 'exercise.heat.rowsColour');
-    caption.textContent = t('exercise.heat.caption', { more, rows });
-    figure.append(canvas, caption);
-    return figure;
-  }
-
-  private openReport(): void {
-    const lang = language();
-    const date = (at: number) => new Date(at).toLocaleString(lang === 'es' ? 'es-ES' : 'en-GB', { dateStyle: 'medium', timeStyle: 'short' });
-    const title = document.createElement('h2');
-    title.textContent = t('exercise.report.title');
-    const table = document.createElement('table');
-    table.className = 'numbers';
-    const head = table.createTHead().insertRow();
-    for (const key of ['step', 'state', 'passedAt', 'checks']) {
-      const th = document.createElement('th');
-      th.scope = 'col';
-      th.textContent = t(`exercise.report.${key}`);
-      head.append(th);
-    }
-    const body = table.createTBody();
-    let passed = 0;
-    for (const step of STEPS) {
-      if (!stepIds.includes(step.id)) continue;
-      const record = this.progress[step.id];
-      const state = stateOf(this.progress, step.id);
-      if (state === 'passed') passed++;
-      const row = body.insertRow();
-      row.dataset.step = step.id;
-      for (const text of [step.text[lang].title, t(`exercise.report.state.${state}`), record?.passedAt ? date(record.passedAt) : '—', String(record?.checks ?? 0)]) row.insertCell().textContent = text;
-    }
-    const summary = document.createElement('p');
-    summary.textContent = t('exercise.report.summary', { passed, total: stepIds.length });
-    const note = document.createElement('p');
-    note.className = 'hint';
-    note.textContent = t('exercise.report.note', { date: date(Date.now()) });
-    const buttons = document.createElement('div');
-    buttons.className = 'report-buttons';
-    const print = document.createElement('button');
-    print.type = 'button';
-    print.textContent = t('exercise.report.print');
-    print.addEventListener('click', () => {
-      document.body.classList.add('printing-report');
-      window.addEventListener('afterprint', () => document.body.classList.remove('printing-report'), { once: true });
-      window.print();
-    });
-    const close = document.createElement('button');
-    close.type = 'button';
-    close.textContent = t('exercise.report.close');
-    close.addEventListener('click', () => this.dialog.close());
-    buttons.append(print, close);
-    this.dialog.setAttribute('aria-label', t('exercise.report.title'));
-    this.dialog.replaceChildren(title, summary, table, note, buttons);
-    if (!this.dialog.open) this.dialog.showModal();
+    const current = shown !== null && shown.stepId === this.options.lesson.currentStep().id && this.mode === 'exercise';
+    this.elements.result.replaceChildren(...(current ? checkResultNodes(shown.result) : []));
   }
 }
