@@ -10,7 +10,7 @@
  *
  * quantisedClusterFit is the fit as libsquish chooses, each split judged by its clamped, 565
  * pair, re-ordered along that pair: slower, and only a start for `high`'s polish of a block
- * whose worst texel is far off (bc1-encoder.ts, polishWorst).
+ * whose worst texel is far off (bc1-worst-texel.ts, polishWorst).
  */
 
 import { EXPAND5, EXPAND6, NEAREST5, NEAREST6 } from './rgb565';

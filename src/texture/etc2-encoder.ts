@@ -13,7 +13,7 @@
  *   every distance (`high` also a 2-means split, then a one-step search on both colours of the
  *   best T and the best H, with the neighbouring distances).
  *
- * What "error" means follows the BC1 encoder (bc1-encoder.ts): `rgb` is the weighted squared
+ * What "error" means follows the BC1 encoder (bc1-block-error.ts): `rgb` is the weighted squared
  * colour error; `normal` is 1 − cos of the angle between the source normal and the decoded
  * texel after ×2−1 and normalising; `normal-xy` rebuilds z from x and y first, as the Z-stripped
  * shader does, so blue is free. The normal metrics add the block's worst texel again
@@ -40,7 +40,7 @@ export interface ETC2EncodeOptions {
   onProgress?: (fraction: number) => void;
 }
 
-/** As in bc1-encoder.ts: the worst texel counts this many more times under the normal metrics. */
+/** As in bc1-block-error.ts: the worst texel counts this many more times under the normal metrics. */
 const WORST_WEIGHT: Readonly<Record<ETC2Metric, number>> = { rgb: 0, normal: 4, 'normal-xy': 6 };
 const ALL_MODES: readonly ETC2Mode[] = ['individual', 'differential', 'T', 'H', 'planar'];
 
