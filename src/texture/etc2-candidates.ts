@@ -8,7 +8,7 @@
  * choices (a table, a distance, a step of a code) without decoding, from the same texelError
  * and entryError.
  *
- * What "error" means follows the BC1 encoder (bc1-encoder.ts): `rgb` is the weighted squared
+ * What "error" means follows the BC1 encoder (bc1-block-error.ts): `rgb` is the weighted squared
  * colour error; `normal` is 1 − cos of the angle between the source normal and the decoded
  * texel after ×2−1 and normalising; `normal-xy` rebuilds z from x and y first, as the Z-stripped
  * shader does, so blue is free. The normal metrics add the block's worst texel again
@@ -21,7 +21,7 @@ import { stuffedWord, writeBlockWords } from './etc2-pack';
 export type ETC2Quality = 'fast' | 'high';
 export type ETC2Metric = 'rgb' | 'normal' | 'normal-xy';
 
-/** As in bc1-encoder.ts: the worst texel counts this many more times under the normal metrics. */
+/** As in bc1-block-error.ts: the worst texel counts this many more times under the normal metrics. */
 const WORST_WEIGHT: Readonly<Record<ETC2Metric, number>> = { rgb: 0, normal: 4, 'normal-xy': 6 };
 
 /** One block's texels and targets, the candidate being judged, and the best block so far. */
