@@ -60,8 +60,9 @@ export class Renderer extends EventTarget {
   private plan: FramePlan = { passes: [], keys: [], reference: null };
   private source: TextureSource;
   private pending = 0;
-  /** The task that reads the warnings of the programs a frame drew with, once it is drawn. */
+  /** The task that reads the warnings of the programs a frame drew with, once it is drawn, and that frame's programs. */
   private logsTimer = 0;
+  private logsOf: Ready | null = null;
   private waiting = false;
   private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, fallback: false, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
   /** The device the context stands in for, and the extensions it hides for it. */
@@ -330,12 +331,17 @@ export class Renderer extends EventTarget {
    * already asked for says them itself.
    */
   private readLogsAfter(ready: Ready): void {
-    if (this.logsTimer || ready.programs.every((entry) => entry.logs.known !== null)) return;
+    this.logsOf = ready; // the last frame's programs, whichever frame the task follows
+    const gpu = this.gpu;
+    if (!gpu || this.logsTimer || ready.programs.every((entry) => entry.logs.known !== null)) return;
     this.logsTimer = window.setTimeout(() => {
       this.logsTimer = 0;
-      if (!this.gpu || this.gpu.gl.isContextLost()) return;
-      const warnings = ready.lookups.flatMap((lookup) => lookup.entry?.logs.warnings() ?? []);
-      if (!this.pending && warnings.length) this.report({ warnings });
+      const last = this.logsOf;
+      this.logsOf = null;
+      // A context lost (or lost and given back) since: those programs and their shaders are gone.
+      if (!last || this.gpu !== gpu || gpu.gl.isContextLost()) return;
+      const warnings = last.lookups.flatMap((lookup) => lookup.entry?.logs.warnings() ?? []);
+      if (!this.pending && !sameStatus({ ...this.status, warnings }, this.status)) this.report({ warnings });
     });
   }
 }
