@@ -60,8 +60,9 @@ export class Renderer extends EventTarget {
   private plan: FramePlan = { passes: [], keys: [], reference: null };
   private source: TextureSource;
   private pending = 0;
-  /** The task that reads the warnings of the programs a frame drew with, once it is drawn, and that frame's programs. */
+  /** The task that reads, once a frame is drawn, the warnings of the programs it drew with. */
   private logsTimer = 0;
+  /** The last drawn frame's programs and textures, for that task. */
   private logsOf: Ready | null = null;
   private waiting = false;
   private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, fallback: false, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
