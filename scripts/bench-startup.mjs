@@ -9,7 +9,9 @@
  *   context, RUNS times (default 9); the table gives medians, ranges and the ratio of medians;
  * - the same three.js cube on the lab's own page (its built HTML and CSS, the three.js script in
  *   place of the lab's; written to dist-bench/three-in-lab/ by this script): what the page alone
- *   costs the first picture, which the bare three.js page does not pay.
+ *   costs the first picture, which the bare three.js page does not pay;
+ * - that cube drawn by three.js in a module Worker on an OffscreenCanvas (bench/three-worker/),
+ *   on a page of its own and on the lab's page: whether drawing off the main thread helps.
  * Software rendering: read the times as a baseline to compare against, not as a phone's.
  * BASELINE=<a built dist folder> (another version of the lab, e.g. an older commit's
  * `npx vite build` output) adds that page to each round, so a change is measured against what
@@ -30,27 +32,30 @@ if (!executablePath) {
   process.exit(1);
 }
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '--config', 'bench/three-startup/vite.config.ts']]) {
+for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '--config', 'bench/three-startup/vite.config.ts'], ['vite', 'build', '--config', 'bench/three-worker/vite.config.ts']]) {
   if (spawnSync('npx', args, { stdio: 'inherit' }).status !== 0) throw new Error(`npx ${args.join(' ')} failed`);
 }
 /**
- * The lab's built page with the three.js cube's script in place of its own, the canvas given the
- * size the bare page gives it; its links point back at the lab's files (one folder up).
+ * The lab's built page with a yardstick's script (dist-bench/<from>/) in place of its own, the
+ * canvas given the size the yardstick's page gives it; its links point back at the lab's files
+ * (one folder up). Written to dist-bench/<to>/.
  */
-function writeThreeInLabPage() {
-  const three = /<script type="module" crossorigin src="\.\/(assets\/[^"]+\.js)"><\/script>/.exec(readFileSync('dist-bench/three-startup/index.html', 'utf8'));
+function writeOnLabPage(from, to) {
+  const yardstick = /<script type="module" crossorigin src="\.\/(assets\/[^"]+\.js)"><\/script>/.exec(readFileSync(`dist-bench/${from}/index.html`, 'utf8'));
   const lab = readFileSync('dist/index.html', 'utf8');
   const entry = /<script type="module" crossorigin src="\.\/assets\/[^"]+\.js"><\/script>/;
-  if (!three || !entry.test(lab) || !lab.includes('<canvas id="view" ')) throw new Error('bench:startup: the built pages are not as this script expects (their entry <script> or the canvas).');
+  if (!yardstick || !entry.test(lab) || !lab.includes('<canvas id="view" ')) throw new Error('bench:startup: the built pages are not as this script expects (their entry <script> or the canvas).');
   const page = lab
-    .replace(entry, `<script type="module" crossorigin src="../three-startup/${three[1]}"></script>`)
+    .replace(entry, `<script type="module" crossorigin src="../${from}/${yardstick[1]}"></script>`)
     .replaceAll('href="./', 'href="../')
     .replace('<canvas id="view" ', '<canvas id="view" width="608" height="456" ');
-  mkdirSync('dist-bench/three-in-lab', { recursive: true });
-  writeFileSync('dist-bench/three-in-lab/index.html', page);
+  mkdirSync(`dist-bench/${to}`, { recursive: true });
+  writeFileSync(`dist-bench/${to}/index.html`, page);
 }
-writeThreeInLabPage();
-const server = await serveStatic({ '/': 'dist', '/three-startup/': 'dist-bench/three-startup', '/three-in-lab/': 'dist-bench/three-in-lab' });
+writeOnLabPage('three-startup', 'three-in-lab');
+writeOnLabPage('three-worker', 'three-worker-in-lab');
+const YARDSTICKS = ['three-startup', 'three-in-lab', 'three-worker', 'three-worker-in-lab'];
+const server = await serveStatic({ '/': 'dist', ...Object.fromEntries(YARDSTICKS.map((name) => [`/${name}/`, `dist-bench/${name}`])) });
 const BASELINE = process.env.BASELINE ?? null;
 // Served alone at its root, as the lab is (its assets sit under its own folder).
 const baselineServer = BASELINE ? await serveStatic({ '/': BASELINE }) : null;
@@ -73,13 +78,14 @@ try {
   const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
   const times = [];
   const threeTimes = [];
-  const threeInLabTimes = [];
+  /** The other yardsticks' times, by folder. */
+  const yardstickTimes = { 'three-in-lab': [], 'three-worker': [], 'three-worker-in-lab': [] };
   const baselineTimes = [];
   const milestones = [];
   let loaded = [];
   let threeLoaded = [];
   await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt); // warm the disk cache for every page
-  await firstFrame(browser, `${server.url}three-in-lab/`, () => window.firstFrameAt);
+  for (const name of Object.keys(yardstickTimes)) await firstFrame(browser, `${server.url}${name}/`, () => window.firstFrameAt);
   await firstFrame(browser, `${server.url}three-startup/`, () => window.firstFrameAt);
   for (let run = 0; run < RUNS; run++) {
     const ours = await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt);
@@ -87,7 +93,7 @@ try {
     times.push(ours.at);
     milestones.push(ours.marks);
     threeTimes.push(three.at);
-    threeInLabTimes.push((await firstFrame(browser, `${server.url}three-in-lab/`, () => window.firstFrameAt)).at);
+    for (const [name, list] of Object.entries(yardstickTimes)) list.push((await firstFrame(browser, `${server.url}${name}/`, () => window.firstFrameAt)).at);
     if (baselineServer) baselineTimes.push((await firstFrame(browser, baselineServer.url, () => window.normalMapLab?.firstFrameAt)).at);
     loaded = ours.urls;
     threeLoaded = three.urls;
@@ -111,10 +117,13 @@ try {
   console.log('| page | JS + HTML gzip | median ms | range ms |\n|---|---:|---:|---:|');
   console.log(`| Normal Map Lab | ${sum(code, 'gzip')} | ${median(times).toFixed(0)} | ${spreadOf(times)} |`);
   console.log(`| three.js cube (bench/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`);
-  console.log(`| three.js cube on the lab's page (its HTML and CSS) | — | ${median(threeInLabTimes).toFixed(0)} | ${spreadOf(threeInLabTimes)} |`);
+  const rowOf = (label, list) => console.log(`| ${label} | — | ${median(list).toFixed(0)} | ${spreadOf(list)} |`);
+  rowOf("three.js cube on the lab's page (its HTML and CSS)", yardstickTimes['three-in-lab']);
+  rowOf('three.js cube drawn in a Worker (bench/three-worker)', yardstickTimes['three-worker']);
+  rowOf("three.js cube drawn in a Worker, on the lab's page", yardstickTimes['three-worker-in-lab']);
   if (baselineServer) console.log(`| the lab of BASELINE=${BASELINE} | — | ${median(baselineTimes).toFixed(0)} | ${spreadOf(baselineTimes)} |`);
   console.log(`\nRatio of medians, lab / three.js: ${(median(times) / median(threeTimes)).toFixed(2)}×`);
-  console.log(`Ratio of medians, lab / three.js on the lab's page: ${(median(times) / median(threeInLabTimes)).toFixed(2)}×`);
+  console.log(`Ratio of medians, lab / three.js on the lab's page: ${(median(times) / median(yardstickTimes['three-in-lab'])).toFixed(2)}×`);
   if (baselineServer) console.log(`Ratio of medians, lab / BASELINE: ${(median(times) / median(baselineTimes)).toFixed(2)}×`);
   const js = rows.filter((r) => r.path.endsWith('.js'));
   console.log(`First-load JavaScript (the lab's, before its first frame): ${sum(js, 'gzip')} bytes gzip (${(sum(js, 'gzip') / 1024).toFixed(1)} KiB)`);
