@@ -105,9 +105,11 @@ export function abandonProgram(gl: WebGL2RenderingContext, started: StartedProgr
  */
 export class StageLogs {
   private read: readonly Diagnostic[] | null = null;
+  /** The program and its shaders until the logs are read or let go. */
+  private started: StartedProgram | null;
 
-  constructor(private readonly gl: WebGL2RenderingContext, private started: StartedProgram | null) {
-    if (!started) this.read = [];
+  constructor(private readonly gl: WebGL2RenderingContext, started: StartedProgram) {
+    this.started = started;
   }
 
   /** The warnings if they were read already (asking costs nothing then), else null. */
