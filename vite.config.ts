@@ -1,3 +1,5 @@
+import { readdirSync } from 'node:fs';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { tsImport } from 'tsx/esm/api';
 import type { Plugin } from 'vite';
@@ -23,6 +25,8 @@ function contentSecurityPolicy(): Plugin {
 function pageTexts(): Plugin {
   const prefix = 'virtual:page-texts/';
   const sections = fileURLToPath(new URL('./src/i18n/first-sections.ts', import.meta.url));
+  const strings = fileURLToPath(new URL('./src/i18n/strings/', import.meta.url));
+  const textSources = () => [sections, ...readdirSync(strings).filter((name) => name.endsWith('.ts')).map((name) => join(strings, name))];
   return {
     name: 'normal-map-lab:page-texts',
     resolveId: (id) => (id.startsWith(prefix) ? `\0${id}` : null),
@@ -36,7 +40,10 @@ function pageTexts(): Plugin {
       for (const section of Object.values(FIRST_SECTIONS)) {
         for (const [key, entry] of Object.entries(section)) texts[key] = { [lang]: entry[lang] };
       }
-      this.addWatchFile(fileURLToPath(new URL('./src/i18n/strings/', import.meta.url)));
+      // Watch the files the texts come from, one by one: the dev server treats each watched path
+      // as an import of this module (an edit reloads the page with the new text), and a folder
+      // is no import it can resolve (it answered every page with its error overlay).
+      for (const file of textSources()) this.addWatchFile(file);
       return `export default ${JSON.stringify(texts)};`;
     },
   };

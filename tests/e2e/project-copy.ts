@@ -1,0 +1,84 @@
+/**
+ * The README's first command, `npm run dev`, run on a copy of this checkout, so that a test may
+ * edit the copy's sources (and never the checkout's own) and see what the dev server does with
+ * the edit. The copy's node_modules is hard-linked (a second or so, no disk), without Vite's
+ * cache, which the copy's dev server makes for itself.
+ */
+import { spawn } from 'node:child_process';
+import { cpSync, existsSync, mkdirSync, readdirSync, rmSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { join, resolve } from 'node:path';
+
+const ROOT = resolve(import.meta.dirname, '../..');
+/** What the checkout makes or caches; the copy makes its own or needs none. */
+const LEFT_OUT = new Set(['.git', 'node_modules', 'dist', 'dist-bench', 'test-results', 'playwright-report', '.cache']);
+
+export interface DevServer {
+  url: string;
+  /** The copy's root: edit its files to see the dev server follow. */
+  root: string;
+  /** Everything the dev server printed so far (its errors go to the terminal, not the page). */
+  log: () => string;
+  stop: () => void;
+}
+
+function freePort(): Promise<number> {
+  return new Promise((done, fail) => {
+    const server = createServer();
+    server.listen(0, '127.0.0.1', () => {
+      const address = server.address();
+      server.close(() => (address && typeof address === 'object' ? done(address.port) : fail(new Error('no port'))));
+    });
+    server.on('error', fail);
+  });
+}
+
+/** `npm run dev` in a fresh copy of the checkout, on a free port; resolves once it answers. */
+export async function startDevServer(name = 'dev-server'): Promise<DevServer> {
+  const root = join(ROOT, '.cache', name);
+  rmSync(root, { recursive: true, force: true });
+  mkdirSync(root, { recursive: true });
+  for (const entry of readdirSync(ROOT)) {
+    if (!LEFT_OUT.has(entry)) cpSync(join(ROOT, entry), join(root, entry), { recursive: true });
+  }
+  await new Promise<void>((done, fail) => {
+    const link = spawn('cp', ['-al', join(ROOT, 'node_modules'), join(root, 'node_modules')], { stdio: 'inherit' });
+    link.on('exit', (code) => (code === 0 ? done() : fail(new Error(`cp -al exited ${code}`))));
+  });
+  rmSync(join(root, 'node_modules', '.vite'), { recursive: true, force: true });
+  if (!existsSync(join(root, 'index.html'))) throw new Error(`The copy at ${root} has no index.html.`);
+
+  const port = await freePort();
+  let output = '';
+  // Its own process group, so that stop() ends npm, Vite and whatever Vite started.
+  const child = spawn('npm', ['run', 'dev', '--', '--port', String(port), '--strictPort', '--host', '127.0.0.1'], {
+    cwd: root,
+    detached: true,
+    stdio: ['ignore', 'pipe', 'pipe'],
+    env: { ...process.env, FORCE_COLOR: '0' },
+  });
+  child.stdout.on('data', (chunk: Buffer) => (output += chunk.toString()));
+  child.stderr.on('data', (chunk: Buffer) => (output += chunk.toString()));
+  const stop = () => {
+    try {
+      if (child.pid !== undefined) process.kill(-child.pid, 'SIGTERM');
+    } catch (error) {
+      if ((error as NodeJS.ErrnoException).code !== 'ESRCH') throw error;
+    }
+  };
+  const url = `http://127.0.0.1:${port}/`;
+  const deadline = Date.now() + 60_000;
+  for (;;) {
+    try {
+      if ((await fetch(url)).ok) break;
+    } catch {
+      // not listening yet
+    }
+    if (child.exitCode !== null || Date.now() > deadline) {
+      stop();
+      throw new Error(`npm run dev did not answer at ${url}:\n${output}`);
+    }
+    await new Promise((wait) => setTimeout(wait, 200));
+  }
+  return { url, root, log: () => output, stop };
+}
