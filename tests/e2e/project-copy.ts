@@ -19,7 +19,8 @@ export interface DevServer {
   root: string;
   /** Everything the dev server printed so far (its errors go to the terminal, not the page). */
   log: () => string;
-  stop: () => void;
+  /** Ends the dev server and removes the copy. */
+  stop: () => Promise<void>;
 }
 
 function freePort(): Promise<number> {
@@ -59,12 +60,15 @@ export async function startDevServer(name = 'dev-server'): Promise<DevServer> {
   });
   child.stdout.on('data', (chunk: Buffer) => (output += chunk.toString()));
   child.stderr.on('data', (chunk: Buffer) => (output += chunk.toString()));
-  const stop = () => {
+  const exited = new Promise<void>((done) => child.on('exit', () => done()));
+  const stop = async () => {
     try {
       if (child.pid !== undefined) process.kill(-child.pid, 'SIGTERM');
     } catch (error) {
       if ((error as NodeJS.ErrnoException).code !== 'ESRCH') throw error;
     }
+    await exited;
+    rmSync(root, { recursive: true, force: true });
   };
   const url = `http://127.0.0.1:${port}/`;
   const deadline = Date.now() + 60_000;
@@ -75,7 +79,7 @@ export async function startDevServer(name = 'dev-server'): Promise<DevServer> {
       // not listening yet
     }
     if (child.exitCode !== null || Date.now() > deadline) {
-      stop();
+      await stop();
       throw new Error(`npm run dev did not answer at ${url}:\n${output}`);
     }
     await new Promise((wait) => setTimeout(wait, 200));

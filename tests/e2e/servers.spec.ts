@@ -111,7 +111,9 @@ test.describe('npm run dev', () => {
     test.setTimeout(120_000);
     dev = await startDevServer();
   });
-  test.afterAll(() => dev?.stop());
+  test.afterAll(async () => {
+    await dev?.stop();
+  });
 
   test('opens whole in English and in Spanish, and serves the parts loaded later', async ({ page }) => {
     test.setTimeout(240_000);
