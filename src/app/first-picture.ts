@@ -6,9 +6,8 @@
 import { readFigures } from '../assets/figures';
 import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
-import { MeshLibrary } from '../scene/mesh-library';
-import type { MeshName } from '../scene/meshes';
-import { Renderer, type RendererStatus, type TextureSource } from '../scene/renderer';
+import { MeshLibrary, type MeshEvent } from '../scene/mesh-library';
+import { Renderer, type TextureSource } from '../scene/renderer';
 import type { ShaderFile } from '../shader/lesson-shaders';
 import type { NormalFormat } from '../texture/normal-format-table';
 import { byId } from '../ui/dom';
@@ -16,29 +15,29 @@ import { EncoderClient, helperCount } from '../workbench/encoder-client';
 import { MapSet } from '../workbench/map-set';
 import type { Store } from './store';
 
-/** The first map, being opened, and what settles with the first frame. */
+/**
+ * The first map, being opened, and the moments of the first picture, one promise each:
+ * `opening` (the map's set and colour are in), `firstFrame` (the first frame is drawn) and
+ * `deferred` (what may wait for the first picture may start now).
+ */
 export interface FirstMap {
   client: EncoderClient;
   builtIns: BuiltInMaps;
   opening: Promise<{ set: MapSet; colour: ImageBitmap }>;
-  /** Settles with the first frame (or a few seconds after the start at the latest). */
-  drawn: Promise<void>;
+  /** When the first frame was drawn (ms from navigation, the 'first-lit-frame' mark's own time); pending until it is. */
+  firstFrame: Promise<number>;
+  /** The first frame, or five seconds after the start at the latest: a frame that never comes holds nothing back. */
+  deferred: Promise<void>;
   /** The renderer, made at once (its GL context takes a while to make), or why it could not be. */
   renderer: Renderer | Error;
-  /** Where the renderer's callbacks go once the page is built (until then the status is kept by the renderer). */
-  hooks: { onStatus: (status: RendererStatus) => void; onFrame: () => void; onMesh: (name: MeshName, error: Error | null) => void };
-  /** Settles with the first frame only. */
-  drawnOnly: Promise<void>;
-  /** When the first frame was drawn (ms from navigation), or null until it is. */
-  firstFrameAt: () => number | null;
+  /** The scene's meshes; a failure before the page is built is kept in `failures` for the page to say. */
+  meshes: MeshLibrary;
   /** Each map's colour texture: the built-in ones' own. */
   colourOf: Map<MapSet, ImageBitmap>;
   /** What the renderer draws a map set with, once the first map is in. */
   sourceOf: (set: MapSet) => TextureSource;
   /** Whether the first map was handed to the renderer before the page was built. */
   drawsEarly: boolean;
-  /** Says again, through `hooks.onMesh`, what the meshes reported before the page was built. */
-  replayMeshes: () => void;
 }
 
 /**
@@ -52,39 +51,16 @@ export interface FirstMap {
 export function openFirstMap(store: Store, early: { fragment: ShaderFile; fallback: ShaderFile } | null): FirstMap {
   // The map's Worker and one helper per core (capped), which share out each encode.
   const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }), { helpers: helperCount(navigator.hardwareConcurrency) });
-  let firstFrame: () => void = () => {};
-  // The first frame, or a few seconds at the latest: a frame that never comes holds nothing back.
-  const drawn = new Promise<void>((resolve) => {
-    firstFrame = resolve;
-    setTimeout(resolve, 5000);
-  });
+  let drawnAt: (at: number) => void = () => {};
+  const firstFrame = new Promise<number>((resolve) => (drawnAt = resolve));
+  const deferred = Promise.race([firstFrame.then(() => undefined), new Promise<void>((resolve) => setTimeout(resolve, 5000))]);
   // The error pictures wait for the first frame, unless that frame shows them (the error view).
-  const errorPictures = () => (store.state.passes.some((pass) => pass.reads.errorImage) ? Promise.resolve() : drawn);
+  const errorPictures = () => (store.state.passes.some((pass) => pass.reads.errorImage) ? Promise.resolve() : deferred);
   const builtIns = new BuiltInMaps(client, () => byId('quality', HTMLSelectElement).value as 'fast' | 'high', errorPictures);
   const shownFormats = store.state.passes.map((pass) => pass.format).filter((format): format is NormalFormat => format !== null);
   const opening = builtIns.open(store.scene.map, shownFormats);
   opening.catch(() => {}); // awaited by startRenderer; this only keeps an early failure from being reported twice
-  let firstFrameAt: number | null = null;
-  let drawnNow: () => void = () => {};
-  const drawnOnly = new Promise<void>((resolve) => (drawnNow = resolve));
-  const meshErrors: Array<[MeshName, Error | null]> = [];
-  let renderer: Renderer | Error;
-  const hooks: FirstMap['hooks'] = {
-    onStatus: () => {},
-    onFrame: () => {
-      if (firstFrameAt !== null) return;
-      // The handle's time is the mark's, so that both say the same instant.
-      firstFrameAt = performance.mark('first-lit-frame').startTime;
-      firstFrame();
-      drawnNow();
-    },
-    // Until the page is built: a mesh that came asks for a frame, one that failed is said once the page can.
-    onMesh: (name, error) => {
-      if (error) meshErrors.push([name, error]);
-      else if (!(renderer instanceof Error)) renderer.requestFrame();
-    },
-  };
-  const meshes = new MeshLibrary((name, error) => hooks.onMesh(name, error));
+  const meshes = new MeshLibrary();
   const colourOf = new Map<MapSet, ImageBitmap>();
   let firstColour: ImageBitmap | null = null;
   const sourceOf = (set: MapSet): TextureSource => ({
@@ -93,10 +69,18 @@ export function openFirstMap(store: Store, early: { fragment: ShaderFile; fallba
     errorImage: (format) => set.errorImage(format),
     items: (mesh) => meshes.items(mesh),
   });
-  /** Until the map is in: nothing to draw with, so no frame (and no callback before the page is built). */
+  /** Until the map is in: nothing to draw with, so no frame. */
   const nothingYet: TextureSource = { colour: null, normalMap: () => null, errorImage: () => null, items: () => null };
+  let renderer: Renderer | Error;
   try {
-    renderer = new Renderer({ canvas: byId('view', HTMLCanvasElement), source: nothingYet, scene: store.scene, onStatus: (next) => hooks.onStatus(next), onFrame: () => hooks.onFrame() });
+    const made = new Renderer({ canvas: byId('view', HTMLCanvasElement), source: nothingYet, scene: store.scene });
+    // The handle's time is the mark's, so that both say the same instant.
+    made.addEventListener('frame', () => drawnAt(performance.mark('first-lit-frame').startTime), { once: true });
+    // A mesh that came is drawn (one that failed is said by the page).
+    meshes.addEventListener('mesh', (event) => {
+      if (!(event as MeshEvent).error) made.requestFrame();
+    });
+    renderer = made;
   } catch (error) {
     renderer = error instanceof Error ? error : new Error(String(error)); // said once the page can say it
   }
@@ -108,7 +92,7 @@ export function openFirstMap(store: Store, early: { fragment: ShaderFile; fallba
   const drawsEarly = early !== null && !(renderer instanceof Error);
   if (early && !(renderer instanceof Error)) {
     const made = renderer;
-    made.useFragment(early.fragment, early.fallback);
+    made.shader.use(early.fragment, early.fallback);
     meshes.items(store.scene.mesh); // its vertices are made (or fetched) meanwhile
     opening.then(({ set }) => {
       // What is on screen is asked for now (the workbench asks again once it is built: a no-op),
@@ -118,15 +102,11 @@ export function openFirstMap(store: Store, early: { fragment: ShaderFile; fallba
         if (made.isWaiting) made.requestFrame();
       };
       set.addEventListener('change', untilDrawn);
-      void drawnOnly.then(() => set.removeEventListener('change', untilDrawn));
+      void firstFrame.then(() => set.removeEventListener('change', untilDrawn));
       made.setSource(sourceOf(set));
     }, () => {});
   }
-  return {
-    client, builtIns, opening, drawn, drawnOnly, renderer, hooks, colourOf, sourceOf, drawsEarly,
-    firstFrameAt: () => firstFrameAt,
-    replayMeshes: () => meshErrors.splice(0).forEach(([name, error]) => hooks.onMesh(name, error)),
-  };
+  return { client, builtIns, opening, firstFrame, deferred, renderer, meshes, colourOf, sourceOf, drawsEarly };
 }
 
 /**

@@ -10,7 +10,9 @@ import { phraseOf, type Phrase } from '../i18n/phrase';
 import { loadLanguage, loadTexts } from '../i18n/table';
 import { DEFAULT_STEP, languageFrom, openingOf, stepById } from '../lesson/steps';
 import { modeFromQuery } from '../exercise/starters';
-import type { Renderer } from '../scene/renderer';
+import type { MeshEvent } from '../scene/mesh-library';
+import type { MeshName } from '../scene/meshes';
+import type { Renderer, RendererStatus, StatusEvent } from '../scene/renderer';
 import { defaultScene, planDifference, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
@@ -107,7 +109,7 @@ export function startLesson(): void {
   const first = openFirstMap(store, early);
   // The page is built after the first picture (its panels would hold the thread the picture needs),
   // or at once when the map cannot come, and a second at the latest.
-  const pictureFirst = first.drawsEarly ? Promise.race([first.drawnOnly, first.opening.then(() => new Promise<void>(() => {}), () => undefined), new Promise<void>((resolve) => setTimeout(resolve, 1000))]) : null;
+  const pictureFirst = first.drawsEarly ? Promise.race([first.firstFrame, first.opening.then(() => new Promise<void>(() => {}), () => undefined), new Promise<void>((resolve) => setTimeout(resolve, 1000))]) : null;
   // A link that names a device (dev=) brings the device's sentences with the page's texts.
   const deviceTexts = link.scene.device ? loadTexts('profiles') : null;
   void Promise.all([share, texts, pictureFirst, deviceTexts]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module), mode, texts: stepTexts }, first));
@@ -133,7 +135,7 @@ function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
       // What draws while the text does not build: the mode's own text (the starter, or the step's shader).
-      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: texts.original(step) }) ?? 'context-lost';
+      return renderer?.shader.set({ name: step.file, source: text }, { name: step.file, source: texts.original(step) }) ?? 'context-lost';
     },
   });
   if (link.shareProblem) lesson.addNote({ kind: 'warning', phrase: { key: 'lesson.sharedProblem', vars: { problem: link.shareProblem } } });
@@ -170,37 +172,24 @@ function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<
 /** Makes the renderer (handed to `made` at once, before the first compile), waits for the first map and wires the page to it. */
 async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, firstMap: FirstMap, exercise: ExercisePanel, made: (renderer: Renderer) => void): Promise<void> {
   const canvas = byId('view', HTMLCanvasElement);
-  const { client, builtIns, opening, drawn, hooks, colourOf, sourceOf: source } = firstMap;
+  const { client, builtIns, opening, deferred, meshes, colourOf, sourceOf: source } = firstMap;
   if (firstMap.renderer instanceof Error) throw firstMap.renderer;
   const renderer = firstMap.renderer;
-  hooks.onMesh = (name, error) => {
-    if (error) status.add({ kind: 'error', phrase: { key: 'page.meshFailed', vars: { mesh: { key: `controls.mesh.${name}` }, reason: phraseOf(error) } } });
-    else renderer.requestFrame();
-  };
-  firstMap.replayMeshes();
-  hooks.onStatus = (next) => {
+  const meshFailed = (name: MeshName, error: Error) => status.add({ kind: 'error', phrase: { key: 'page.meshFailed', vars: { mesh: { key: `controls.mesh.${name}` }, reason: phraseOf(error) } } });
+  for (const { name, error } of meshes.failures) meshFailed(name, error); // before the page could say them
+  meshes.addEventListener('mesh', (event) => {
+    const { name, error } = event as MeshEvent;
+    if (error) meshFailed(name, error);
+  });
+  const showStatus = (next: Readonly<RendererStatus>) => {
     status.setRenderer(next);
     lesson.showStatus(next);
     // No frame is coming for now: the student needs the editor to see why and to fix it.
     if (next.contextLost || (next.error && !next.fallback)) editor.load();
   };
-  // The page's part of the first frame: whenever it came, before the page was built or after.
-  let pageSawFirstFrame = false;
-  const afterFirstFrame = () => {
-    if (pageSawFirstFrame) return;
-    pageSawFirstFrame = true;
-    lab.firstFrameAt = firstMap.firstFrameAt();
-    editor.load(); // the editor is not needed for the first picture: it loads once the cube is on screen
-    registerOffline(status);
-  };
-  const recordFrame = hooks.onFrame;
-  let labMade = false;
-  hooks.onFrame = () => {
-    recordFrame();
-    if (labMade) afterFirstFrame();
-  };
+  renderer.addEventListener('status', (event) => showStatus((event as StatusEvent).status));
   // What the renderer said while the page was being built (a lost context, a first frame's warnings) is said now.
-  if (renderer.currentStatus.contextLost || firstMap.firstFrameAt() !== null) hooks.onStatus(renderer.currentStatus);
+  if (renderer.currentStatus.contextLost || renderer.stats.frames > 0) showStatus(renderer.currentStatus);
   made(renderer);
   lesson.compileNow();
   performance.mark('lab:programs');
@@ -225,15 +214,19 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
   };
   editor.onReady(() => (lab.editorReady = true));
   window.normalMapLab = lab;
-  labMade = true;
-  if (firstMap.firstFrameAt() !== null) afterFirstFrame();
+  // The page's part of the first frame, whenever it came, before the page was built or after.
+  void firstMap.firstFrame.then((at) => {
+    lab.firstFrameAt = at;
+    editor.load(); // the editor is not needed for the first picture: it loads once the cube is on screen
+    registerOffline(status);
+  });
   const workbench = new Workbench({
     client,
     builtIn,
     store,
-    firstFrame: drawn,
+    firstFrame: deferred,
     onAdopt: (set) => renderer.setSource(source(set)),
-    lendGPU: (use) => renderer.lend((gpu) => use(gpu)),
+    lendGPU: (use) => renderer.offscreen.lend((gpu) => use(gpu)),
     // A frame only when something new is to be drawn: idle stays idle.
     onVariant: (_set, drawn) => {
       const { effects } = store.scene;
@@ -274,7 +267,7 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     },
     read: (format, rect) => {
       try {
-        return renderer.readRegion(rect, { maps: { left: format, right: null, divider: 0.5 }, differenceView: true });
+        return renderer.offscreen.readRegion(rect, { maps: { left: format, right: null, divider: 0.5 }, differenceView: true });
       } catch {
         return null; // a map still on its way: the next frame brings the loupe up to date
       }

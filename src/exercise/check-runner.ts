@@ -1,7 +1,7 @@
 /**
  * "Check my shader": draws the student's shader, the step's solution and (when they differ)
  * the known mistakes from the same fixed poses into small float targets (src/gl/float-target.ts),
- * with the renderer's own programs, textures and meshes (`renderer.lend`), never the canvas,
+ * with the renderer's own programs, textures and meshes (`renderer.offscreen.lend`), never the canvas,
  * and compares them (src/exercise/compare.ts). Nothing is compared against a stored picture or
  * number: the reference is drawn here, now, by this GPU, from the maps on this page.
  *
@@ -202,14 +202,14 @@ export class CheckRunner {
 
   /** What the renders are made from besides the shader: the colour texture and the normal maps (by identity). */
   private inputsOf(passes: readonly PlannedPass[]): unknown[] {
-    return this.renderer.lend((_gpu, source) => [source.colour, ...passes.map((pass) => (pass.format && pass.reads.normalMap ? source.normalMap(pass.format) : null))]) ?? [];
+    return this.renderer.offscreen.lend((_gpu, source) => [source.colour, ...passes.map((pass) => (pass.format && pass.reads.normalMap ? source.normalMap(pass.format) : null))]) ?? [];
   }
 
   /** Waits until the textures of every pass are there, asking for the ones that are not. */
   private async mapsReady(passes: readonly PlannedPass[]): Promise<void> {
     const deadline = performance.now() + MAP_WAIT_MS;
     for (;;) {
-      const ready = this.renderer.lend((gpu, source) => gpu.textures.forPasses(passes, source) !== null);
+      const ready = this.renderer.offscreen.lend((gpu, source) => gpu.textures.forPasses(passes, source) !== null);
       if (ready === null) throw new Stop({ kind: 'context-lost' });
       if (ready) return;
       for (const pass of passes) if (pass.format) this.requestMap(pass.format);
@@ -230,7 +230,7 @@ export class CheckRunner {
     for (let p = 0; p < plan.poses.length; p++) {
       const pass = passes[plan.views[plan.poses[p].view].map];
       const started = performance.now();
-      const outcome = this.renderer.lend((gpu, source) => {
+      const outcome = this.renderer.offscreen.lend((gpu, source) => {
         const lookup = gpu.programs.forCheck(pass, fragment);
         if (lookup.error) return lookup.error;
         const entry = lookup.entry!;

@@ -205,8 +205,8 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
       onProgress?.({ stage: 'accuracy', done: i, total: variants.length });
       const scene = await showVariant(lab, original, variant, signal);
       const level0 = { SAMPLE_LEVEL0: true, ...variant.defines };
-      const gbuffer = lab.renderer.readFloatFrame({ GBUFFER: true, ...level0 });
-      const shaded = lab.renderer.readFloatFrame(level0);
+      const gbuffer = lab.renderer.offscreen.readFloatFrame({ GBUFFER: true, ...level0 });
+      const shaded = lab.renderer.offscreen.readFloatFrame(level0);
       const light = lightDirection([0, 0, 0], scene.view) as unknown as [number, number, number];
       measured.push({
         ...variant,

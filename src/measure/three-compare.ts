@@ -111,7 +111,7 @@ export async function compareWithThree(ours: Renderer, scene: Scene, options: { 
   renderer.render(world, camera);
   const theirs = pixelsOf(threeGl, width, height);
 
-  const frame = ours.frame();
+  const frame = ours.offscreen.frame();
   const oursTime = await frameTime(ours.gl, frames, frame.draw);
   // Our canvas may not keep its drawing buffer: draw once more and read in the same task.
   frame.draw();

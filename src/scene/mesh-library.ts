@@ -1,11 +1,21 @@
-/** The scene's meshes, built on first ask (three.js is fetched only for the sphere and the knot). */
+/**
+ * The scene's meshes, built on first ask (three.js is fetched only for the sphere and the knot).
+ * Each one that comes, or fails, is a 'mesh' event (`MeshEvent`); the failures are kept, so
+ * that a page built later can still say them.
+ */
 import { meshItems, type DrawItem, type MeshName } from './meshes';
 
-export class MeshLibrary {
+export class MeshEvent extends Event {
+  constructor(readonly name: MeshName, readonly error: Error | null) {
+    super('mesh');
+  }
+}
+
+export class MeshLibrary extends EventTarget {
+  /** Every mesh that could not be built so far, in order. */
+  readonly failures: Array<{ name: MeshName; error: Error }> = [];
   private readonly ready = new Map<MeshName, DrawItem[]>();
   private readonly pending = new Set<MeshName>();
-
-  constructor(private readonly onReady: (name: MeshName, error: Error | null) => void) {}
 
   items(name: MeshName): readonly DrawItem[] | null {
     const items = this.ready.get(name);
@@ -16,11 +26,13 @@ export class MeshLibrary {
         (built) => {
           this.ready.set(name, built);
           this.pending.delete(name);
-          this.onReady(name, null);
+          this.dispatchEvent(new MeshEvent(name, null));
         },
-        (error: unknown) => {
-          this.pending.delete(name);
-          this.onReady(name, error instanceof Error ? error : new Error(String(error)));
+        (reason: unknown) => {
+          this.pending.delete(name); // may be asked for again
+          const error = reason instanceof Error ? reason : new Error(String(reason));
+          this.failures.push({ name, error });
+          this.dispatchEvent(new MeshEvent(name, error));
         },
       );
     }

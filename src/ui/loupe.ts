@@ -4,7 +4,7 @@
  * DXT1's 4×4 blocks and what Z-stripping does to them are compared point by point. It follows
  * the pointer, or is pinned: a click or a tap pins (and unpins) it, Alt + the arrow keys move a
  * pinned spot from the keyboard. It draws only while it is on: each update reads two small
- * regions of frames drawn off screen (src/scene/renderer.ts, `readRegion`).
+ * regions of frames drawn off screen (src/scene/offscreen-reads.ts, `readRegion`).
  */
 import { onLanguage, t } from '../i18n/i18n';
 import type { NormalFormat } from '../texture/normal-format-table';

@@ -30,7 +30,7 @@ const hasAstcenc = (process.env.PATH ?? '').split(delimiter).some((dir) => dir &
 async function uploadedTexels(page: Page, format: string): Promise<{ width: number; height: number; rgba: number[]; path: string; internalFormat: string }> {
   return page.evaluate((format) => {
     const lab = window.normalMapLab!;
-    const answer = lab.renderer.lend((gpu, source) => {
+    const answer = lab.renderer.offscreen.lend((gpu, source) => {
       const pass = { from: 0, to: 1, format: format as 'astc', reads: { colour: false, normalMap: true, errorImage: false }, defines: {}, uniforms: [] };
       const texture = gpu.textures.forPasses([pass], source)?.[0].normalMap;
       const image = source.normalMap(format as 'astc');

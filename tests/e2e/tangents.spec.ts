@@ -13,7 +13,7 @@ interface FloatFrame { width: number; height: number; data: number[] }
 
 async function floatFrame(page: Page): Promise<FloatFrame> {
   return page.evaluate(() => {
-    const frame = window.normalMapLab!.renderer.readFloatFrame();
+    const frame = window.normalMapLab!.renderer.offscreen.readFloatFrame();
     return { width: frame.width, height: frame.height, data: Array.from(frame.data) };
   });
 }

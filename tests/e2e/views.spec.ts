@@ -71,7 +71,7 @@ test.describe('the difference view', () => {
         const lab = window.normalMapLab!;
         const { width, height } = lab.renderer.gl.canvas;
         const frames = ((window as unknown as { differenceFrames?: Record<string, Uint8Array> }).differenceFrames ??= {});
-        frames[k] = lab.renderer.readRegion({ x: 0, y: 0, width, height }, { differenceView: true });
+        frames[k] = lab.renderer.offscreen.readRegion({ x: 0, y: 0, width, height }, { differenceView: true });
       }, k);
     };
     await frameAt('4');

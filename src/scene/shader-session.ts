@@ -1,0 +1,75 @@
+/**
+ * The fragment shader the renderer draws with, and the compile API the page uses: the editor's
+ * text (`set`: built now, answered for that very text) or the first picture's (`use`: the
+ * compile starts now and the frame that needs it finishes it). The vertex shader stays the
+ * lesson's. A change of text dispatches 'change', which the renderer answers by planning its
+ * frame anew and asking for one.
+ */
+import { CUBE_FRAGMENT, type ShaderFile } from '../shader/lesson-shaders';
+import type { RendererState } from './frame-ready';
+import type { FramePlan } from './frame';
+import type { GpuResources } from './gpu-resources';
+import type { ProgramEntry, ProgramLookup } from './program-cache';
+import type { CompileAnswer } from './renderer-status';
+
+export class ShaderSession extends EventTarget {
+  private text: ShaderFile = CUBE_FRAGMENT;
+  /** What draws while `text` does not build and nothing of it built before: the step's own shader. */
+  private fallback: ShaderFile | undefined = undefined;
+
+  constructor(private readonly state: () => RendererState | null) {
+    super();
+  }
+
+  get fragment(): ShaderFile {
+    return this.text;
+  }
+
+  /**
+   * Draws with `fragment` from now on; `fallback` (the step's own shader) draws while it does
+   * not build and nothing of it built before. Builds what the current passes need at once and
+   * answers for this very text; null when there is no GL context (the answer then comes with
+   * the renderer's status once it is back).
+   */
+  set(fragment: ShaderFile, fallback?: ShaderFile): CompileAnswer | null {
+    this.change(fragment, fallback);
+    const state = this.state();
+    const gpu = state?.gpu;
+    if (!state || !gpu || gpu.gl.isContextLost()) return null;
+    const lookups = this.lookups(gpu, state.plan);
+    const built = lookups.map((lookup) => lookup.entry).filter((entry): entry is ProgramEntry => entry !== null);
+    const error = lookups.find((lookup) => lookup.error)?.error ?? null;
+    return {
+      error,
+      warnings: error ? [] : built.flatMap((entry) => entry.logs.warnings()),
+      buildMs: built.reduce((sum, entry) => sum + entry.buildMs, 0),
+      fallback: lookups.some((lookup) => lookup.fallback),
+    };
+  }
+
+  /**
+   * As `set`, without waiting for the programs: they start compiling now, in the GPU process,
+   * while the page goes on, and the frame that needs them waits only for what is left (the
+   * first picture, drawn before the page has its panels). The fallback is built only if this
+   * text does not build.
+   */
+  use(fragment: ShaderFile, fallback?: ShaderFile): void {
+    this.change(fragment, fallback);
+    const state = this.state();
+    const gpu = state?.gpu;
+    if (!state || !gpu || gpu.gl.isContextLost()) return;
+    for (const pass of [...state.plan.passes, ...(state.plan.reference?.passes ?? [])]) gpu.programs.prepare(pass, fragment);
+    gpu.gl.flush(); // hands the commands to the GPU process now, not at the next query
+  }
+
+  /** The program of each pass of `plan` for the current text (its fallback where it does not build). */
+  lookups(gpu: GpuResources, plan: Pick<FramePlan, 'passes' | 'keys'>): ProgramLookup[] {
+    return plan.passes.map((pass, i) => gpu.programs.get(pass, this.text, plan.keys[i], this.fallback));
+  }
+
+  private change(fragment: ShaderFile, fallback: ShaderFile | undefined): void {
+    this.text = fragment;
+    this.fallback = fallback;
+    this.dispatchEvent(new Event('change'));
+  }
+}
