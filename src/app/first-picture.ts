@@ -6,7 +6,7 @@
 import { readFigures } from '../assets/figures';
 import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
-import { MeshLibrary, type MeshEvent } from '../scene/mesh-library';
+import { MeshLibrary, type MeshEvent } from '../mesh/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
 import type { ShaderFile } from '../shader/lesson-shaders';
 import type { NormalFormat } from '../texture/normal-format-table';

@@ -8,7 +8,7 @@
  */
 import { lightDirection } from '../scene/camera';
 import type { Renderer } from '../scene/renderer';
-import { cubeModel } from '../scene/meshes';
+import { cubeModel } from '../mesh/scene-meshes';
 import { DEFAULT_EFFECTS, type Scene } from '../scene/scene';
 import type { MapSet, Variant } from '../workbench/map-set';
 import { cubeSurface, measureAccuracy, sphereSurface, type AccuracyResult, type ReferenceSurface, type SourceMap } from './accuracy';

@@ -9,7 +9,7 @@ import type { ShaderFile } from '../shader/lesson-shaders';
 import { eyePosition, lightDirection, viewProjection } from './camera';
 import type { DifferenceView } from './difference-view';
 import type { GpuResources } from './gpu-resources';
-import { normalMatrixOf, type DrawItem } from './meshes';
+import { normalMatrixOf, type DrawItem } from '../mesh/scene-meshes';
 import { ProgramCache, type ProgramEntry, type ProgramLookup } from './program-cache';
 import { planDifference, planPasses, type Pass, type Scene, type View } from './scene';
 import type { PassTextures } from './texture-cache';

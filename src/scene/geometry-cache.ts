@@ -4,7 +4,7 @@
  * here; dispose() frees it all. (The overlay's program is the OverlayRenderer's.)
  */
 import { GpuMesh } from '../gl/mesh';
-import { GpuOverlay, overlayLines, type OverlayAnchor } from '../gl/overlay';
+import { GpuOverlay, overlayLines, type OverlayAnchor } from './overlay';
 import type { Geometry } from '../mesh/geometry';
 
 export class GeometryCache {

@@ -6,7 +6,7 @@
 import { queryCompressionSupport, uploadColourImage, type CompressionSupport, type UploadedTexture } from '../gl/texture';
 import type { DifferenceView } from './difference-view';
 import { GeometryCache } from './geometry-cache';
-import { OverlayRenderer } from './overlay-renderer';
+import { OverlayRenderer } from './overlay';
 import { ProgramCache } from './program-cache';
 import { TextureCache } from './texture-cache';
 import type { ColourImage } from './texture-source';

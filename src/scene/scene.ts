@@ -7,7 +7,7 @@
 import type { BuiltInMapId } from '../assets/manifest';
 import type { DeviceProfile } from '../texture/device-profiles';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
-import type { MeshName } from './meshes';
+import type { MeshName } from '../mesh/scene-meshes';
 
 export interface Effects {
   /** N·L diffuse light (off: the colour texel alone). */

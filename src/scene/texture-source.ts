@@ -2,7 +2,7 @@
 import type { DDSImage } from '../texture/dds';
 import type { NormalFormat } from '../texture/normal-format-table';
 import type { RGBAImage } from '../texture/rgba-image';
-import type { DrawItem, MeshName } from './meshes';
+import type { DrawItem, MeshName } from '../mesh/scene-meshes';
 
 export type ColourImage = TexImageSource & { width: number; height: number };
 

@@ -9,7 +9,7 @@
 import { clampShininess, clampView, DEFAULT_DIFFERENCE_SCALE, DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_MAPS, DEFAULT_VIEW, DIFFERENCE_SCALES, differenceScaleOf, DIVIDER_LIMITS, EFFECT_NAMES, type DifferenceScale, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
 import type { Opening } from '../lesson/steps';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
-import { MESH_NAMES, type MeshName } from '../scene/meshes';
+import { MESH_NAMES, type MeshName } from '../mesh/scene-meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-format-table';
 import { isDeviceProfile, type DeviceProfile } from '../texture/device-profiles';
 import type { Phrase } from '../i18n/phrase';

@@ -2,8 +2,8 @@ import { expect, test, type Page } from '@playwright/test';
 import { mat3, mat4, vec3, vec4 } from 'gl-matrix';
 import { PNG } from 'pngjs';
 import { viewProjection } from '../../src/scene/camera';
-import { HARD_CASE_POSITIONS } from '../../src/scene/general-meshes';
-import { scaledCubeModel } from '../../src/scene/meshes';
+import { HARD_CASE_POSITIONS } from '../../src/mesh/general-meshes';
+import { scaledCubeModel } from '../../src/mesh/scene-meshes';
 import { canvasShot, frames, nextFrame, openLesson, settle } from './helpers';
 
 const HARD_CASES = '?mesh=hard-cases&yaw=0&pitch=0&dist=11';

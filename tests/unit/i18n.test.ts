@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { fill, num, placeholders, t } from '../../src/i18n/i18n';
 import { asIs, PhrasedError, phraseOf, say } from '../../src/i18n/phrase';
 import { SECTIONS, TABLE } from '../../src/i18n/sections';
-import { MESH_NAMES } from '../../src/scene/meshes';
+import { MESH_NAMES } from '../../src/mesh/scene-meshes';
 import { NORMAL_FORMAT_NAMES } from '../../src/texture/normal-formats';
 
 /**

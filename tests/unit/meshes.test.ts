@@ -1,9 +1,9 @@
 import { mat3, mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { OVERLAY_COLOURS, overlayLines } from '../../src/gl/overlay';
+import { OVERLAY_COLOURS, overlayLines } from '../../src/scene/overlay';
 import { DEFAULT_EFFECTS, DEFAULT_MAPS, planPasses } from '../../src/scene/scene';
-import { hardCases } from '../../src/scene/general-meshes';
-import { lessonCube, normalMatrixOf } from '../../src/scene/meshes';
+import { hardCases } from '../../src/mesh/general-meshes';
+import { lessonCube, normalMatrixOf } from '../../src/mesh/scene-meshes';
 
 describe('the hard cases', () => {
   const items = hardCases();

@@ -5,12 +5,12 @@
  * picture's code holds only the cube.
  */
 import { mat4 } from 'gl-matrix';
-import { createCube, scaledCubeModel } from '../mesh/cube';
-import { computeFaceFrames } from '../mesh/face-tangents';
-import type { Geometry } from '../mesh/geometry';
-import { generateTangents, type Mesh } from '../mesh/tangents';
-import { GENERAL_LAYOUT, interleaveGeneral } from '../mesh/vertex-layout';
-import type { DrawItem } from './meshes';
+import { createCube, scaledCubeModel } from './cube';
+import { computeFaceFrames } from './face-tangents';
+import type { Geometry } from './geometry';
+import { generateTangents, type Mesh } from './tangents';
+import { GENERAL_LAYOUT, interleaveGeneral } from './vertex-layout';
+import type { DrawItem } from './scene-meshes';
 
 export const HARD_CASE_POSITIONS: Readonly<Record<string, [number, number, number]>> = {
   'degenerate UVs': [-3, 1.6, 0],

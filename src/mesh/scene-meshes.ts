@@ -5,13 +5,13 @@
  * but the cube live in general-meshes.ts, loaded with the first of them.
  */
 import { mat3, mat4 } from 'gl-matrix';
-import { createCube, scaledCubeModel } from '../mesh/cube';
-import { computeFaceFrames } from '../mesh/face-tangents';
-import type { Geometry } from '../mesh/geometry';
-import { LESSON_LAYOUT, interleave } from '../mesh/vertex-layout';
+import { createCube, scaledCubeModel } from './cube';
+import { computeFaceFrames } from './face-tangents';
+import type { Geometry } from './geometry';
+import { LESSON_LAYOUT, interleave } from './vertex-layout';
 
-export type { Geometry } from '../mesh/geometry';
-export { scaledCubeModel } from '../mesh/cube';
+export type { Geometry } from './geometry';
+export { scaledCubeModel } from './cube';
 
 export type MeshName = 'cube' | 'scaled-cube' | 'sphere' | 'torus-knot' | 'hard-cases';
 export const MESH_NAMES: readonly MeshName[] = ['cube', 'scaled-cube', 'sphere', 'torus-knot', 'hard-cases'];

@@ -3,7 +3,7 @@
  * Each one that comes, or fails, is a 'mesh' event (`MeshEvent`); the failures are kept, so
  * that a page built later can still say them.
  */
-import { meshItems, type DrawItem, type MeshName } from './meshes';
+import { meshItems, type DrawItem, type MeshName } from './scene-meshes';
 
 export class MeshEvent extends Event {
   constructor(readonly name: MeshName, readonly error: Error | null) {
