@@ -28,7 +28,7 @@ import { bindControls } from './controls';
 import { EditorLoader } from './editor-loader';
 import { openFirstMap, type FirstMap } from './first-picture';
 import type { Lab } from './lab';
-import { PageStatus } from './page-status';
+import { PageStatus } from '../ui/page-status';
 import { Store } from './store';
 import { syncUrl } from './url-sync';
 import { Workbench } from './workbench';
