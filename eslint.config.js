@@ -1,5 +1,5 @@
 // ESLint: typescript-eslint's type-checked rules and an import-cycle rule, run by `npm test`
-// with zero warnings allowed. The markup check (scripts/check-markup.mjs) stays beside it.
+// with zero warnings allowed. The markup check (scripts/lib/check-markup.mjs) stays beside it.
 import js from '@eslint/js';
 import importX, { createNodeResolver } from 'eslint-plugin-import-x';
 import globals from 'globals';
@@ -11,7 +11,7 @@ export default tseslint.config(
   ...tseslint.configs.recommendedTypeChecked,
   {
     languageOptions: {
-      parserOptions: { projectService: { allowDefaultProject: ['*.js', 'scripts/*.mjs'] }, tsconfigRootDir: import.meta.dirname },
+      parserOptions: { projectService: { allowDefaultProject: ['*.js', 'scripts/*.mjs', 'scripts/lib/*.mjs'] }, tsconfigRootDir: import.meta.dirname },
       globals: { ...globals.browser, ...globals.node },
     },
     plugins: { 'import-x': importX },

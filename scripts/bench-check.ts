@@ -8,15 +8,15 @@
  * - failing: the step's first known mistake, a new comment each time (the mistakes' renders made
  *   while each could still be the closest; their programs kept after the first).
  * Medians of RUNS (default 5) with min–max, the machine's load average beside them. Writes
- * bench/check-results.json.
+ * bench/results/check-results.json.
  *   RUNS=5 npm run bench:check          NML_SKIP_BUILD=1 serves the dist/ already built
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { chromium } from '@playwright/test';
 import { mistakesOf, mistakeText } from '../src/exercise/mistakes';
-import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
-import { CHROMIUM_ARGS, startPreview } from './preview-server.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
+import { CHROMIUM_ARGS, startPreview } from './lib/preview-server.mjs';
 
 const RUNS = Number(process.env.RUNS ?? 5);
 const STEPS: Array<[id: string, file: string]> = [
@@ -87,7 +87,7 @@ try {
   for (const row of rows) {
     console.log(`| ${row.step} | ${row.poses} | ${row.first.ms.toFixed(0)} | ${spread(row.passing.map((r) => r.ms))} | ${spread(row.failing.map((r) => r.ms))} (${row.mistake}) |`);
   }
-  writeFileSync('bench/check-results.json', `${JSON.stringify({ runs: RUNS, renderer: renderer.name, loadAverage: { before: loadBefore, after: loadAfter }, rows }, null, 2)}\n`);
+  writeFileSync('bench/results/check-results.json', `${JSON.stringify({ runs: RUNS, renderer: renderer.name, loadAverage: { before: loadBefore, after: loadAfter }, rows }, null, 2)}\n`);
 } finally {
   server.stop();
 }

@@ -8,8 +8,8 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
-import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
-import { CHROMIUM_ARGS, startPreview } from './preview-server.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
+import { CHROMIUM_ARGS, startPreview } from './lib/preview-server.mjs';
 
 const EDITS = Number(process.env.EDITS ?? 20);
 const executablePath = await findChromium();

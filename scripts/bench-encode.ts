@@ -1,7 +1,7 @@
 /**
  * `npm run bench:encode`: error and speed of every encoder, on the lesson's wavy map, three
  * harder synthetic ones and real normal maps from a Debian game-data package
- * (scripts/encode-real-maps.ts; fetched and cached on first use, and said so when they cannot
+ * (scripts/bench/encode-real-maps.ts; fetched and cached on first use, and said so when they cannot
  * be had), side by side with libsquish (npm dxt-js, the 2017 asm.js build: range fit and cluster
  * fit, uniform metric) and, where installed, ImageMagick's DDS writer (cluster fit).
  *
@@ -13,9 +13,9 @@
  * of the rounds' ratios. Every target of the encoder issue is checked per map. Also: the CLI's
  * encode over worker_threads against one thread (wall time, bytes compared, and a control of
  * plain arithmetic that shows how much of the other cores the machine's load left), and the
- * page's encode of a 4096² map with its own Worker code (scripts/encode-memory.ts): each
+ * page's encode of a 4096² map with its own Worker code (scripts/bench/encode-memory.ts): each
  * Worker's peak memory, against the page's way before the pool, and its helpers' speed-up.
- * Writes bench/encode-results.json; `npx tsx scripts/encode-readme.ts` puts its tables in the
+ * Writes bench/results/encode-results.json; `npx tsx scripts/bench/encode-readme.ts` puts its tables in the
  * README.
  *   RUNS=3 SIZE=256 npm run bench:encode        SKIP_MEMORY=1 SKIP_THREADS=1 to leave those out
  */
@@ -31,15 +31,15 @@ import { readDDS } from '../src/texture/dds';
 import { compareNormals, type ErrorStats } from '../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
 import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normal-map';
-import { EncodePool, encodeOnThreads } from './encode-pool';
-import { measurePageMemory, parallelControl, type PageMemoryResult } from './encode-memory';
-import { loadRealMaps, REAL_MAP_PACKAGE, REAL_MAPS } from './encode-real-maps';
+import { EncodePool, encodeOnThreads } from './lib/encode-pool';
+import { measurePageMemory, parallelControl, type PageMemoryResult } from './bench/encode-memory';
+import { loadRealMaps, REAL_MAP_PACKAGE, REAL_MAPS } from './bench/encode-real-maps';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 const RUNS = Number(process.env.RUNS ?? 3);
 const SIZE = Number(process.env.SIZE ?? 256);
 const SYNTHETIC: TestMapName[] = ['wavy', 'bumps', 'noise', 'grazing'];
-const OUT = join(dirname(fileURLToPath(import.meta.url)), '..', 'bench', 'encode-results.json');
+const OUT = join(dirname(fileURLToPath(import.meta.url)), '..', 'bench', 'results', 'encode-results.json');
 
 export interface EncodeRow {
   map: string;
@@ -246,7 +246,7 @@ if (!process.env.SKIP_THREADS) {
 }
 
 /**
- * The page's encode of a 4096² map (scripts/encode-memory.ts: its own Worker code on
+ * The page's encode of a 4096² map (scripts/bench/encode-memory.ts: its own Worker code on
  * worker_threads): each Worker's peak memory against the page's way before the pool, and the
  * wall time with one helper per core against none.
  */

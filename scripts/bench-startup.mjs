@@ -3,14 +3,14 @@
  * - bytes of the first load (the HTML, the script and style it pulls, and the assets the first
  *   scene fetches), raw and gzip-compressed;
  * - time from navigation to the first lit frame in headless Chromium (SwiftShader), beside the
- *   same cube built with three.js (bench/three-startup/: a box, the same colour PNG and DXT1 map
+ *   same cube built with three.js (bench/yardsticks/three-startup/: a box, the same colour PNG and DXT1 map
  *   through DDSLoader, MeshLambertMaterial, rendered once when both textures are in). Both pages
  *   are served by one plain static server and loaded alternately, each in a fresh browser
  *   context, RUNS times (default 9); the table gives medians, ranges and the ratio of medians;
  * - the same three.js cube on the lab's own page (its built HTML and CSS, the three.js script in
  *   place of the lab's; written to dist-bench/three-in-lab/ by this script): what the page alone
  *   costs the first picture, which the bare three.js page does not pay;
- * - that cube drawn by three.js in a module Worker on an OffscreenCanvas (bench/three-worker/),
+ * - that cube drawn by three.js in a module Worker on an OffscreenCanvas (bench/yardsticks/three-worker/),
  *   on a page of its own and on the lab's page: whether drawing off the main thread helps.
  * Software rendering: read the times as a baseline to compare against, not as a phone's.
  * BASELINE=<a built dist folder> (another version of the lab, e.g. an older commit's
@@ -21,9 +21,9 @@ import { spawnSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
-import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
-import { CHROMIUM_ARGS } from './preview-server.mjs';
-import { serveStatic } from './static-server.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
+import { CHROMIUM_ARGS } from './lib/preview-server.mjs';
+import { serveStatic } from './lib/static-server.mjs';
 
 const RUNS = Number(process.env.RUNS ?? 9);
 const executablePath = await findChromium();
@@ -32,7 +32,7 @@ if (!executablePath) {
   process.exit(1);
 }
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '--config', 'bench/three-startup/vite.config.ts'], ['vite', 'build', '--config', 'bench/three-worker/vite.config.ts']]) {
+for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '--config', 'bench/yardsticks/three-startup/vite.config.ts'], ['vite', 'build', '--config', 'bench/yardsticks/three-worker/vite.config.ts']]) {
   if (spawnSync('npx', args, { stdio: 'inherit' }).status !== 0) throw new Error(`npx ${args.join(' ')} failed`);
 }
 /**
@@ -116,10 +116,10 @@ try {
   console.log(`\nNavigation → first lit frame, ${RUNS} runs each, alternating, one browser\n`);
   console.log('| page | JS + HTML gzip | median ms | range ms |\n|---|---:|---:|---:|');
   console.log(`| Normal Map Lab | ${sum(code, 'gzip')} | ${median(times).toFixed(0)} | ${spreadOf(times)} |`);
-  console.log(`| three.js cube (bench/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`);
+  console.log(`| three.js cube (bench/yardsticks/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`);
   const rowOf = (label, list) => console.log(`| ${label} | — | ${median(list).toFixed(0)} | ${spreadOf(list)} |`);
   rowOf("three.js cube on the lab's page (its HTML and CSS)", yardstickTimes['three-in-lab']);
-  rowOf('three.js cube drawn in a Worker (bench/three-worker)', yardstickTimes['three-worker']);
+  rowOf('three.js cube drawn in a Worker (bench/yardsticks/three-worker)', yardstickTimes['three-worker']);
   rowOf("three.js cube drawn in a Worker, on the lab's page", yardstickTimes['three-worker-in-lab']);
   if (baselineServer) console.log(`| the lab of BASELINE=${BASELINE} | — | ${median(baselineTimes).toFixed(0)} | ${spreadOf(baselineTimes)} |`);
   console.log(`\nRatio of medians, lab / three.js: ${(median(times) / median(threeTimes)).toFixed(2)}×`);

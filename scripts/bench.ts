@@ -1,6 +1,6 @@
 /**
  * `npm run bench`: what accuracy costs in time, measured headless (Playwright + Chromium on
- * SwiftShader) and in Node, written to bench/results.json, bench/results.md and bench/plot.svg.
+ * SwiftShader) and in Node, written to bench/results/results.json, bench/results/results.md and bench/results/plot.svg.
  *
  * - Shader and texture choices: error against the double-precision reference, and time per
  *   fragment from the timing harness (src/measure/timing.ts: a large off-screen target, the fixed
@@ -28,11 +28,11 @@ import { costPlotSVG, paretoFront, type CostPoint } from '../src/measure/plot';
 import type { CostResult } from '../src/measure/run';
 import type { ThreeComparison } from '../src/measure/three-compare';
 import type { TimingPreset, TimingRun } from '../src/measure/timing';
-import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
-import { CHROMIUM_ARGS, startPreview } from './preview-server.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
+import { CHROMIUM_ARGS, startPreview } from './lib/preview-server.mjs';
 import '../src/i18n/sections'; // every text, for the tables this script writes
 
-const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench' }, readme: { type: 'boolean', default: false } } });
+const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench/results' }, readme: { type: 'boolean', default: false } } });
 const small = values.small;
 const out = values.out;
 const PRESET: TimingPreset = small ? 'quick' : 'full';

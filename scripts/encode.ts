@@ -18,7 +18,7 @@ import { compareNormals } from '../src/texture/normal-error';
 import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
 import { detectGreenConvention, flipGreen } from '../src/texture/green-convention';
 import { decodeNormalsRGBA8 } from '../src/texture/normal-map';
-import { defaultThreads, encodeOnThreads } from './encode-pool';
+import { defaultThreads, encodeOnThreads } from './lib/encode-pool';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 const USAGE = 'usage: npm run encode -- <in.png|in.jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--metric mean|worst] [--threads N] [--no-mips] [--container dds|ktx2] [--flip-green] -o <out.dds|out.ktx2>';

@@ -4,7 +4,7 @@
  * checks). Per built-in map: the colour texture, the lossless normal map, each format's texture
  * (DDS, or KTX2 for ETC2/EAC/ASTC) at the shipped effort, and the figures — measured by the
  * workbench's own analyseVariant on the file just made, as the page would measure it. ASTC is
- * made and decoded by ARM's astcenc (scripts/astcenc.ts), which must be installed; without it
+ * made and decoded by ARM's astcenc (scripts/lib/astcenc.ts), which must be installed; without it
  * the script stops and says so.
  *
  * `npm run assets -- --maps tiles,rock` remakes only those maps' files.
@@ -21,7 +21,7 @@ import { encodeNormalMap, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/
 import { encodeNormalsRGBA8 } from '../src/texture/normal-map';
 import { writeTextureFile } from '../src/texture/texture-file';
 import { analyseVariant } from '../src/workbench/analyse';
-import { AstcencMissing, decodeASTCLevel0, encodeASTCNormalMap } from './astcenc';
+import { AstcencMissing, decodeASTCLevel0, encodeASTCNormalMap } from './lib/astcenc';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 export const ASSET_DIR = join(dirname(fileURLToPath(import.meta.url)), '..', 'public', 'assets');
@@ -72,7 +72,7 @@ export function buildAssetFiles(options: BuildOptions = {}): Map<string, Uint8Ar
     const variants: MapFigures['variants'] = {};
     for (const format of options.formats ?? NORMAL_FORMAT_NAMES) {
       options.onStep?.(`${map.id}: ${format}`);
-      // ASTC is astcenc's (scripts/astcenc.ts), measured on astcenc's own decode: the lesson has
+      // ASTC is astcenc's (scripts/lib/astcenc.ts), measured on astcenc's own decode: the lesson has
       // no ASTC encoder or CPU decoder. Every other format is ours, decoded by our decoders.
       const image = format === 'astc' ? encodeASTCNormalMap(normals) : encodeNormalMap(normals, { format, quality: SHIPPED_QUALITY });
       const file = writeTextureFile(image, containerOf(format));

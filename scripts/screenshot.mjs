@@ -5,8 +5,8 @@
  */
 import { mkdirSync } from 'node:fs';
 import { chromium } from '@playwright/test';
-import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
-import { CHROMIUM_ARGS, startPreview } from './preview-server.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
+import { CHROMIUM_ARGS, startPreview } from './lib/preview-server.mjs';
 
 /** Where the loupe is pinned, as fractions of the canvas. */
 const LOUPE_AT = { x: 0.81, y: 0.32 };

@@ -7,7 +7,7 @@
  */
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
-import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
 
 const e2eOnly = process.argv.includes('--e2e-only');
 const results = 'test-results';
@@ -29,7 +29,7 @@ function readJson(path) {
   }
 }
 
-if (run('node', ['scripts/check-markup.mjs', 'src']) !== 0) broken = true;
+if (run('node', ['scripts/lib/check-markup.mjs', 'src']) !== 0) broken = true;
 
 // typescript-eslint's type-checked rules and import-x/no-cycle over everything, no warning allowed.
 if (run('npx', ['eslint', '--max-warnings', '0', '.']) !== 0) {

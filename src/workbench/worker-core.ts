@@ -1,6 +1,6 @@
 /**
  * The encoder Worker's logic, apart from the Worker global so that Node runs it too (the unit
- * tests, scripts/encode-memory.ts). One script plays two parts:
+ * tests, scripts/bench/encode-memory.ts). One script plays two parts:
  * - **the map's Worker** decodes the map someone brought and keeps it as it came (RGBA8, or the
  *   normals of a built-in map or an EAC file), never as float normals of the whole level. It
  *   makes a variant band by band (src/texture/encode-rows.ts): it sends each band's rows to a
@@ -28,7 +28,7 @@ export interface WorkerHost {
   post(message: WorkerReply, transfer?: Transferable[]): void;
   /** An image file's pixels, RGBA8 rows top first; throws a message for the user if it cannot. */
   decodeImage(bytes: ArrayBuffer): Promise<{ width: number; height: number; rgba: Uint8Array }>;
-  /** Called where memory may peak (while a band encodes, as bands arrive, in the join), for scripts/encode-memory.ts. */
+  /** Called where memory may peak (while a band encodes, as bands arrive, in the join), for scripts/bench/encode-memory.ts. */
   probe?: () => void;
 }
 

@@ -16,7 +16,7 @@ import type { ErrorStats, TiltBand } from '../../src/texture/normal-error';
 import { NORMAL_FORMAT_NAMES } from '../../src/texture/normal-formats';
 import { readTextureFile } from '../../src/texture/texture-file';
 import { analyseVariant } from '../../src/workbench/analyse';
-import { astcencPath, decodeASTCLevel0 } from '../../scripts/astcenc';
+import { astcencPath, decodeASTCLevel0 } from '../../scripts/lib/astcenc';
 
 const committed = (name: string) => new Uint8Array(readFileSync(join(ASSET_DIR, name)));
 const TOLERANCE = 1e-9;

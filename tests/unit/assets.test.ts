@@ -2,7 +2,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
-import { astcencPath } from '../../scripts/astcenc';
+import { astcencPath } from '../../scripts/lib/astcenc';
 import { ASSET_DIR, buildAssetFiles } from '../../scripts/make-assets';
 import { builtInMapImages, builtInNormals } from '../../src/assets/built-in';
 import { ASSETS, BUILT_IN_MAPS, containerOf, manifestFiles, TEXTURE_NOT_SHIPPED } from '../../src/assets/manifest';
@@ -20,7 +20,7 @@ const committed = (name: string) => new Uint8Array(readFileSync(join(ASSET_DIR, 
  * measures them again, and `npm run assets` remakes them.
  */
 const REBUILT = NORMAL_FORMAT_NAMES.filter((format) => NORMAL_FORMATS[format].texture !== 'etc2-rgb' && (format !== 'astc' || astcencPath() !== null));
-/** ASTC's files are astcenc's (scripts/astcenc.ts): without astcenc they are not made again here, and the test says so. */
+/** ASTC's files are astcenc's (scripts/lib/astcenc.ts): without astcenc they are not made again here, and the test says so. */
 if (!astcencPath()) console.warn('astcenc is not installed: the ASTC files are not made again (apt-get install astcenc, as .ci/run does).');
 
 describe('the manifest', () => {

@@ -13,7 +13,7 @@ import { unpackNormals } from '../../src/texture/normal-formats';
 import { encodeNormalsRGBA8, type NormalField } from '../../src/texture/normal-map';
 import { readTextureFile, writeTextureFile } from '../../src/texture/texture-file';
 import { analyseVariant } from '../../src/workbench/analyse';
-import { astcencPath, decodeASTCLevel0, encodeASTCNormalMap } from '../../scripts/astcenc';
+import { astcencPath, decodeASTCLevel0, encodeASTCNormalMap } from '../../scripts/lib/astcenc';
 
 /** The normals as astcenc -normal stores them: x in red, green and blue, y in alpha. */
 function rrrg(field: NormalField): Uint8Array {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { encodeNormalMap } from '../../src/texture/normal-formats';
-import { encodeOnThreads } from '../../scripts/encode-pool';
+import { encodeOnThreads } from '../../scripts/lib/encode-pool';
 
 describe('the CLI’s encode over worker_threads', () => {
   it('gives the bytes of one thread, every level, and reports progress up to 1', async () => {
@@ -25,7 +25,7 @@ describe('the CLI’s encode over worker_threads', () => {
 
 describe('a pool of threads kept for several encodes', () => {
   it('gives the same bytes on its second encode as one thread', async () => {
-    const { EncodePool } = await import('../../scripts/encode-pool');
+    const { EncodePool } = await import('../../scripts/lib/encode-pool');
     const pool = new EncodePool(2);
     try {
       for (const name of ['wavy', 'bumps'] as const) {

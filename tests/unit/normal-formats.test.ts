@@ -65,7 +65,7 @@ describe('every normal format, encoded and decoded as the shader reads it', () =
     // Our mode-6 encoder: one line through each block's RGBA, 16 steps, 7-bit ends + p-bit.
     bc7: { mean: 1.0, max: 5 }, //        0.76 / 3.8
   };
-  /** Every format the page encodes: all but ASTC, which astcenc makes (scripts/astcenc.ts). */
+  /** Every format the page encodes: all but ASTC, which astcenc makes (scripts/lib/astcenc.ts). */
   const ENCODED = NORMAL_FORMAT_NAMES.filter((format): format is Exclude<NormalFormat, 'astc'> => format !== 'astc');
   it.each(ENCODED)('%s: angular error within its bound', (format) => {
     const decoded = decodeNormalLevel(encodeNormalLevel(field, format, 'high'), 256, 256, format);

@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { phoneSection, README_MARKERS } from '../../scripts/phone-section';
+import { phoneSection, README_MARKERS } from '../../scripts/lib/phone-section';
 
 const root = join(import.meta.dirname, '..', '..');
 

@@ -20,10 +20,10 @@ import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'no
 import { tmpdir } from 'node:os';
 import { delimiter, join } from 'node:path';
 import { PNG } from 'pngjs';
-import { readASTCFile, writeASTCFile } from '../src/texture/astc-file';
-import type { DDSImage } from '../src/texture/dds';
-import { flipLevelVertically } from '../src/texture/flip';
-import { encodeNormalsRGBA8, normalMipChain, type NormalField } from '../src/texture/normal-map';
+import { readASTCFile, writeASTCFile } from '../../src/texture/astc-file';
+import type { DDSImage } from '../../src/texture/dds';
+import { flipLevelVertically } from '../../src/texture/flip';
+import { encodeNormalsRGBA8, normalMipChain, type NormalField } from '../../src/texture/normal-map';
 
 /** The astcenc the scripts run; $ASTCENC overrides the one on the PATH. */
 export function astcencPath(): string | null {

@@ -6,6 +6,6 @@ export default defineConfig({
   root: import.meta.dirname,
   base: './',
   logLevel: 'warn',
-  build: { target: 'es2022', outDir: '../../dist-bench/three-worker', emptyOutDir: true },
+  build: { target: 'es2022', outDir: '../../../dist-bench/three-worker', emptyOutDir: true },
   worker: { format: 'es' },
 });

@@ -4,7 +4,7 @@
  * directional light, on a canvas of the lab's size with the lab's multisampling — rendered once,
  * when both textures have arrived. `window.firstFrameAt` is
  * set right after that render call returns, the moment the lab's own `firstFrameAt` marks.
- * Built apart from the site (bench/three-startup/vite.config.ts): it is never part of the lesson.
+ * Built apart from the site (bench/yardsticks/three-startup/vite.config.ts): it is never part of the lesson.
  */
 import { TextureLoader, WebGLRenderer } from 'three';
 import { DDSLoader } from 'three/examples/jsm/loaders/DDSLoader.js';

@@ -1,6 +1,6 @@
 /**
  * The lesson's first picture as the three.js yardsticks of `npm run bench:startup` build it
- * (bench/three-startup on the main thread, bench/three-worker in a Worker): one camera, an
+ * (bench/yardsticks/three-startup on the main thread, bench/yardsticks/three-worker in a Worker): one camera, an
  * ambient and a directional light, and a box with the colour texture and the DXT1 normal map
  * under MeshLambertMaterial. One module, so that every yardstick draws the same scene.
  */

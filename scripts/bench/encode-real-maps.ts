@@ -2,7 +2,7 @@
  * Real normal maps for `npm run bench:encode`, from Debian's cube2-data package (the Cube 2 /
  * Sauerbraten demo content): fetched with `apt-get download`, unpacked with `dpkg-deb -x` (not
  * installed) and cached, cropped to 512×512, under .cache/real-maps/ (git-ignored).
- *   npx tsx scripts/encode-real-maps.ts      fetches them now
+ *   npx tsx scripts/bench/encode-real-maps.ts      fetches them now
  * The package's copyright file puts these under "Files: *": Copyright Mozilla Foundation,
  * License CC-BY-3.0.
  */
@@ -28,7 +28,7 @@ export const REAL_MAPS: ReadonlyArray<{ name: string; file: string }> = [
   { name: 'rock (cr_env_tex_006)', file: 'gor/cr_env_tex_006_nm.jpg' },
 ];
 
-export const REAL_MAP_DIR = join(dirname(fileURLToPath(import.meta.url)), '..', '.cache', 'real-maps');
+export const REAL_MAP_DIR = join(dirname(fileURLToPath(import.meta.url)), '..', '..', '.cache', 'real-maps');
 
 const cached = (file: string) => join(REAL_MAP_DIR, file.replaceAll('/', '_').replace(/\.\w+$/, '.png'));
 

@@ -1,16 +1,16 @@
 /**
- * `npx tsx scripts/encode-readme.ts`: the README's tables of "What the encoders cost", made
- * from bench/encode-results.json (written by `npm run bench:encode`), between the markers
+ * `npx tsx scripts/bench/encode-readme.ts`: the README's tables of "What the encoders cost", made
+ * from bench/results/encode-results.json (written by `npm run bench:encode`), between the markers
  * <!-- bench:encode:start --> and <!-- bench:encode:end -->.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
-import type { EncodeRow } from './bench-encode';
+import { NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-formats';
+import type { EncodeRow } from '../bench-encode';
 import type { PageMemoryResult } from './encode-memory';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const results = JSON.parse(readFileSync(join(root, 'bench', 'encode-results.json'), 'utf8')) as {
   generated: string;
   machine: { node: string; cpu: string; cores: number; loadAverage: number[] };
@@ -75,7 +75,7 @@ if (results.memory) {
   const m = results.memory;
   const range = (xs: number[]) => `${Math.min(...xs).toFixed(0)}–${Math.max(...xs).toFixed(0)}`;
   const runs = m.speedUps.map((x, r) => `${f2(x)}× (${f2(m.controls[r])}×)`).join(', ');
-  lines.push('', `The page: ${m.map} at ${m.side}², DXT1 \`${m.quality}\` with mips, made and measured by the page's own Worker code (\`scripts/encode-memory.ts\`, on worker_threads): ${f2(median(m.seconds.pool))} s with ${m.helpers} helpers against ${f2(median(m.seconds.oneWorker))} s with the map's Worker alone (the way before the pool: ${f2(median(m.seconds.wholeLevel))} s), medians of ${m.seconds.pool.length} alternations. The speed-up of each alternation, with the control measured right after it in brackets: ${runs}; load average ${m.loadAverage.map((l) => l.toFixed(1)).join(', ')} along the way.`);
+  lines.push('', `The page: ${m.map} at ${m.side}², DXT1 \`${m.quality}\` with mips, made and measured by the page's own Worker code (\`scripts/bench/encode-memory.ts\`, on worker_threads): ${f2(median(m.seconds.pool))} s with ${m.helpers} helpers against ${f2(median(m.seconds.oneWorker))} s with the map's Worker alone (the way before the pool: ${f2(median(m.seconds.wholeLevel))} s), medians of ${m.seconds.pool.length} alternations. The speed-up of each alternation, with the control measured right after it in brackets: ${runs}; load average ${m.loadAverage.map((l) => l.toFixed(1)).join(', ')} along the way.`);
   lines.push('', `Memory of that encode, each Worker's peak (JS heap in use and ArrayBuffers, after a full collection at every sample; as allocated, garbage not yet collected included, in brackets). Input ${m.inputMB.toFixed(0)} MB of RGBA8; output ${m.outputMB.dds.toFixed(1)} MB of DXT1 and a ${m.outputMB.errorPicture.toFixed(0)} MB error picture.`, '');
   lines.push('| Worker | peak MB |');
   lines.push('|---|---:|');

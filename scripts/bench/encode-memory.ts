@@ -1,5 +1,5 @@
 /**
- * `npx tsx scripts/encode-memory.ts`: the workbench's encode of a large map with the
+ * `npx tsx scripts/bench/encode-memory.ts`: the workbench's encode of a large map with the
  * page's own code (EncoderClient, worker-core.ts) on worker_threads in place of Workers: how
  * much memory each Worker holds at most, against the page's way before the pool (the whole
  * level as float normals, analyseVariant), and the wall time with and without helpers.
@@ -9,16 +9,16 @@
  * block rows of a band, as bands arrive, in the join): allocated, so garbage not yet collected
  * counts too. A browser's Worker holds the same arrays (performance.measureUserAgentSpecificMemory
  * is not available headless).
- *   SIDE=4096 HELPERS=2 QUALITY=fast RUNS=3 npx tsx scripts/encode-memory.ts
+ *   SIDE=4096 HELPERS=2 QUALITY=fast RUNS=3 npx tsx scripts/bench/encode-memory.ts
  */
 import { availableParallelism, loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { Worker } from 'node:worker_threads';
 import { PNG } from 'pngjs';
-import { testMap } from '../src/assets/test-maps';
-import { encodeNormalsRGBA8 } from '../src/texture/normal-map';
-import { EncoderClient } from '../src/workbench/encoder-client';
-import type { SourceFile } from '../src/workbench/protocol';
+import { testMap } from '../../src/assets/test-maps';
+import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { EncoderClient } from '../../src/workbench/encoder-client';
+import type { SourceFile } from '../../src/workbench/protocol';
 import { loadRealMaps } from './encode-real-maps';
 
 const WORKER_SOURCE = `import('tsx/esm/api').then((tsx) => { tsx.register(); return import(${JSON.stringify(new URL('./encode-memory-worker.ts', import.meta.url).href)}); })`;

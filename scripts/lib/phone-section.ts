@@ -1,9 +1,9 @@
 /** The README's profile tables from the shipped figures (used by scripts/phone-table.ts and its test). */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { readFigures } from '../src/assets/figures';
-import { BUILT_IN_MAPS } from '../src/assets/manifest';
-import { profileMarkdown } from '../src/workbench/profile-markdown';
+import { readFigures } from '../../src/assets/figures';
+import { BUILT_IN_MAPS } from '../../src/assets/manifest';
+import { profileMarkdown } from '../../src/workbench/profile-markdown';
 
 export const README_MARKERS = ['<!-- phones:start -->', '<!-- phones:end -->'] as const;
 

@@ -1,6 +1,6 @@
-/** One thread of scripts/encode-pool.ts: encodes the bands it is sent, one at a time. */
+/** One thread of scripts/lib/encode-pool.ts: encodes the bands it is sent, one at a time. */
 import { parentPort } from 'node:worker_threads';
-import { encodeBand, planBands } from '../src/texture/encode-rows';
+import { encodeBand, planBands } from '../../src/texture/encode-rows';
 import type { BandTask } from './encode-pool';
 
 if (!parentPort) throw new Error('encode-pool-worker runs as a worker thread.');

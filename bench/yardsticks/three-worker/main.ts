@@ -1,9 +1,9 @@
 /**
- * A yardstick of `npm run bench:startup`: bench/three-startup's cube (the same box, colour PNG,
+ * A yardstick of `npm run bench:startup`: bench/yardsticks/three-startup's cube (the same box, colour PNG,
  * DXT1 map, MeshLambertMaterial, light and camera), drawn by three.js in a module Worker on the
  * canvas handed over as an OffscreenCanvas. It asks whether a first picture drawn off the page's
  * main thread comes sooner. `window.firstFrameAt` is the moment the Worker's render call returned,
- * on this page's clock. Built apart from the site (bench/three-worker/vite.config.ts).
+ * on this page's clock. Built apart from the site (bench/yardsticks/three-worker/vite.config.ts).
  */
 declare global {
   interface Window {

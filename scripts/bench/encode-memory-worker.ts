@@ -1,5 +1,5 @@
 /**
- * One thread of scripts/encode-memory.ts: the page's encoder Worker logic (worker-core.ts) in a
+ * One thread of scripts/bench/encode-memory.ts: the page's encoder Worker logic (worker-core.ts) in a
  * worker_thread, sampling its own memory (this thread's JS heap in use plus its ArrayBuffers,
  * which Node counts per thread) wherever the logic may peak, after a full collection (`live`)
  * or as allocated; or, as `whole`, the page's way before the pool: the whole level as float
@@ -9,10 +9,10 @@ import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
 import { parentPort, workerData } from 'node:worker_threads';
 import { PNG } from 'pngjs';
-import { decodeNormalsRGBA8 } from '../src/texture/normal-map';
-import { analyseVariant } from '../src/workbench/analyse';
-import { createEncoderWorker } from '../src/workbench/worker-core';
-import type { WorkerRequest, WorkerSetup } from '../src/workbench/protocol';
+import { decodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { analyseVariant } from '../../src/workbench/analyse';
+import { createEncoderWorker } from '../../src/workbench/worker-core';
+import type { WorkerRequest, WorkerSetup } from '../../src/workbench/protocol';
 
 if (!parentPort) throw new Error('encode-memory-worker runs as a worker thread.');
 const port = parentPort;

@@ -1,5 +1,5 @@
 /**
- * `npx tsx scripts/measure-formats.ts [size] [formats] [repeats]`
+ * `npx tsx scripts/bench/measure-formats.ts [size] [formats] [repeats]`
  *
  * Angular error (degrees: mean, RMS, 99th percentile, max) of level 0 of the built-in wavy map
  * at size × size, and encode speed, for each normal format and effort, side by side in one run.
@@ -7,9 +7,9 @@
  * less than wall time would; it is printed as MPix/s, median (slowest–fastest) over the repeats.
  * Compare speeds as ratios within one run.
  */
-import { wavyNormals } from '../src/assets/wavy';
-import { compareNormals } from '../src/texture/normal-error';
-import { decodeNormalLevel, encodeNormalLevel, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/texture/normal-formats';
+import { wavyNormals } from '../../src/assets/wavy';
+import { compareNormals } from '../../src/texture/normal-error';
+import { decodeNormalLevel, encodeNormalLevel, NORMAL_FORMAT_NAMES, type NormalFormat } from '../../src/texture/normal-formats';
 
 const size = Number(process.argv[2] ?? 256);
 const formats = (process.argv[3] ?? 'bc1,bc1-xy,bc5,etc2,etc2-xy,eac-rg').split(',') as NormalFormat[];

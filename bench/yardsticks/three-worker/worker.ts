@@ -1,5 +1,5 @@
 /**
- * The Worker of bench/three-worker: bench/three-startup's scene (its lesson-cube.ts), on an
+ * The Worker of bench/yardsticks/three-worker: bench/yardsticks/three-startup's scene (its lesson-cube.ts), on an
  * OffscreenCanvas. The colour PNG comes through ImageBitmapLoader (no DOM images in a Worker),
  * turned over as TextureLoader's image would be by the texture's flipY.
  */

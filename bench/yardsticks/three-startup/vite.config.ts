@@ -6,5 +6,5 @@ export default defineConfig({
   root: import.meta.dirname,
   base: './',
   logLevel: 'warn',
-  build: { target: 'es2022', outDir: '../../dist-bench/three-startup', emptyOutDir: true },
+  build: { target: 'es2022', outDir: '../../../dist-bench/three-startup', emptyOutDir: true },
 });

@@ -1,17 +1,17 @@
 /**
- * `npx tsx scripts/encode-profile.ts`: the BC1 encoder's one-thread speed against libsquish
+ * `npx tsx scripts/bench/encode-profile.ts`: the BC1 encoder's one-thread speed against libsquish
  * (dxt-js), level 0 of every map bench:encode measures, runs interleaved so that load on the
  * machine falls on both alike; and a digest of every output, to check that a speed-up leaves
  * the bytes as they were.
- *   RUNS=5 MAPS=real ONLY=rock FORMATS=bc1,bc1-xy npx tsx scripts/encode-profile.ts [--digest FILE]
+ *   RUNS=5 MAPS=real ONLY=rock FORMATS=bc1,bc1-xy npx tsx scripts/bench/encode-profile.ts [--digest FILE]
  */
 import { createHash } from 'node:crypto';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { loadavg } from 'node:os';
-import { testMap, type TestMapName } from '../src/assets/test-maps';
-import { encodeNormalLevel, type NormalFormat } from '../src/texture/normal-formats';
-import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normal-map';
+import { testMap, type TestMapName } from '../../src/assets/test-maps';
+import { encodeNormalLevel, type NormalFormat } from '../../src/texture/normal-formats';
+import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../../src/texture/normal-map';
 import { loadRealMaps } from './encode-real-maps';
 
 const RUNS = Number(process.env.RUNS ?? 3);
