@@ -15,8 +15,8 @@
  * plain arithmetic that shows how much of the other cores the machine's load left), and the
  * page's encode of a 4096² map with its own Worker code (scripts/bench/encode-memory.ts): each
  * Worker's peak memory, against the page's way before the pool, and its helpers' speed-up.
- * Writes bench/results/encode-results.json; `npx tsx scripts/bench/encode-readme.ts` puts its tables in the
- * README.
+ * Writes bench/results/encode-results.json; `npx tsx scripts/bench/encode-tables.ts` puts its tables in
+ * docs/benchmarks/encoders.md.
  *   RUNS=3 SIZE=256 npm run bench:encode        SKIP_MEMORY=1 SKIP_THREADS=1 to leave those out
  */
 import { execFileSync, spawnSync } from 'node:child_process';

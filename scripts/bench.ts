@@ -12,9 +12,9 @@
  *   npm run bench                 full run (the `full` timing preset)
  *   npm run bench -- --small      a quick run (the `quick` preset, smaller meshes)
  *   npm run bench -- --out DIR    write somewhere else
- *   npm run bench -- --readme     also put the tables into README.md (between its bench:cost markers)
+ *   npm run bench -- --docs       also put the tables into docs/benchmarks/cost-of-accuracy.md (between its bench:* markers)
  */
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { chromium } from '@playwright/test';
@@ -29,10 +29,11 @@ import type { CostResult } from '../src/measure/run';
 import type { ThreeComparison } from '../src/measure/three-compare';
 import type { TimingPreset, TimingRun } from '../src/measure/timing';
 import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
+import { GENERATED_DOCS, writeSections } from './lib/doc-section';
 import { CHROMIUM_ARGS, startPreview } from './lib/preview-server.mjs';
 import '../src/i18n/sections'; // every text, for the tables this script writes
 
-const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench/results' }, readme: { type: 'boolean', default: false } } });
+const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench/results' }, docs: { type: 'boolean', default: false } } });
 const small = values.small;
 const out = values.out;
 const PRESET: TimingPreset = small ? 'quick' : 'full';
@@ -200,19 +201,12 @@ const lines = [
 ];
 writeFileSync(join(out, 'results.md'), lines.join('\n'));
 writeFileSync(join(out, 'plot.svg'), costPlotSVG(points, { text: plotText('en') }));
-/** Replaces what lies between the README's `<!-- bench:NAME:start -->` and `<!-- bench:NAME:end -->`. */
-function intoReadme(readme: string, name: string, body: readonly string[]): string {
-  const start = `<!-- bench:${name}:start -->`, end = `<!-- bench:${name}:end -->`;
-  const from = readme.indexOf(start), to = readme.indexOf(end);
-  if (from < 0 || to < from) throw new Error(`README.md has no ${start} … ${end} section.`);
-  return `${readme.slice(0, from + start.length)}\n${body.join('\n')}\n${readme.slice(to)}`;
-}
-if (values.readme) {
-  let readme = readFileSync('README.md', 'utf8');
-  readme = intoReadme(readme, 'cost', costTable);
-  readme = intoReadme(readme, 'three', [`**Against three.js**, as an independent production engine: ${threeLines.join('\n')}`]);
-  readme = intoReadme(readme, 'tangents', tangentTable);
-  writeFileSync('README.md', readme);
+if (values.docs) {
+  writeSections('.', GENERATED_DOCS.cost, {
+    'bench:cost': costTable,
+    'bench:three': [`**Against three.js**, as an independent production engine: ${threeLines.join('\n')}`],
+    'bench:tangents': tangentTable,
+  });
 }
 console.log(lines.join('\n'));
-console.log(`wrote ${join(out, 'results.json')}, ${join(out, 'results.md')}, ${join(out, 'plot.svg')}${values.readme ? ', README.md' : ''}`);
+console.log(`wrote ${join(out, 'results.json')}, ${join(out, 'results.md')}, ${join(out, 'plot.svg')}${values.docs ? `, ${GENERATED_DOCS.cost}` : ''}`);

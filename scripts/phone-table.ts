@@ -1,22 +1,21 @@
 /**
  * `npm run phones`: the profile table of the built-in maps (src/workbench/profile-markdown.ts),
  * from their shipped figures (public/assets/<map>-figures.json, made by `npm run assets`), put
- * in README.md between <!-- phones:start --> and <!-- phones:end -->; `--check` only says
- * whether the README holds it.
+ * in docs/benchmarks/phones.md between <!-- phones:start --> and <!-- phones:end -->; `--check`
+ * only says whether the file holds it.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { phoneSection, README_MARKERS } from './lib/phone-section';
+import { GENERATED_DOCS, withSection } from './lib/doc-section';
+import { PHONE_SECTION, phoneSection } from './lib/phone-section';
 
 const root = join(import.meta.dirname, '..');
-const readme = readFileSync(join(root, 'README.md'), 'utf8');
-const [start, end] = README_MARKERS;
-const a = readme.indexOf(start), b = readme.indexOf(end);
-if (a < 0 || b < a) throw new Error(`README.md has no ${start} … ${end} markers.`);
-const fresh = `${readme.slice(0, a + start.length)}\n${phoneSection(root).join('\n')}\n${readme.slice(b)}`;
+const file = GENERATED_DOCS.phones;
+const text = readFileSync(join(root, file), 'utf8');
+const fresh = withSection(text, PHONE_SECTION, phoneSection(root), file);
 if (process.argv.includes('--check')) {
-  console.log(fresh === readme ? 'README.md holds the profile table of the shipped figures.' : 'README.md differs from the shipped figures: run npm run phones.');
-  process.exit(fresh === readme ? 0 : 1);
+  console.log(fresh === text ? `${file} holds the profile table of the shipped figures.` : `${file} differs from the shipped figures: run npm run phones.`);
+  process.exit(fresh === text ? 0 : 1);
 }
-writeFileSync(join(root, 'README.md'), fresh);
-console.log('README.md: the profile table written between the markers.');
+writeFileSync(join(root, file), fresh);
+console.log(`${file}: the profile table written between the markers.`);

@@ -1,5 +1,5 @@
 /**
- * `npm run screenshot:check`: the README's picture of a failed check (docs/exercise-check.png),
+ * `npm run screenshot:check`: the picture of a failed check in docs/exercise-mode.md (docs/exercise-check.png),
  * taken by the project itself: step 4 in exercise mode with the tangent left unnormalised, which
  * only the non-uniformly scaled cube can show, checked as a student would (typed in, button pressed).
  */

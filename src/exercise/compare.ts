@@ -19,7 +19,7 @@ export interface Tolerance {
 }
 
 /**
- * The tolerance, and why (measured: see the README's exercise section):
+ * The tolerance, and why (measured: see docs/exercise-mode.md):
  * - colour 1/255: one step of an 8-bit canvas; nothing smaller can be seen. Rewriting the same
  *   maths in other words (another order, inversesqrt for normalize, the sRGB curve by hand)
  *   moves values by about 1e-6.

@@ -1,7 +1,7 @@
 /**
- * The profile table of the built-in maps as Markdown, for the README's "On phones and in glTF"
- * (`npm run phones` writes it; tests/unit/phone-table.test.ts checks the README holds what the
- * shipped figures give). The numbers are the page's own (src/workbench/profiles.ts).
+ * The profile table of the built-in maps as Markdown, for docs/benchmarks/phones.md ("On phones
+ * and in glTF"; `npm run phones` writes it; tests/unit/phone-table.test.ts checks the file holds
+ * what the shipped figures give). The numbers are the page's own (src/workbench/profiles.ts).
  */
 import type { MapFigures } from '../assets/figures';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';

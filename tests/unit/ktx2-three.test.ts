@@ -4,7 +4,7 @@
  * per format written here — and hands the GPU the same levels, sizes and bytes our reader does.
  * Where it refuses a file, the refusal is the fact a student needs: three.js r187 maps ETC2 RGB
  * only in its sRGB form (VK_FORMAT_ETC2_R8G8B8_SRGB_BLOCK), which would bend every normal, so
- * an ETC2 normal map reaches three.js as EAC RG11 instead (README, "On phones and in glTF").
+ * an ETC2 normal map reaches three.js as EAC RG11 instead (docs/benchmarks/phones.md, "KTX2 in other tools").
  */
 import { readFileSync } from 'node:fs';
 import * as THREE from 'three';

@@ -1,21 +1,21 @@
 /**
- * The README's "On phones and in glTF" tables are what the shipped figures give (the page's own
- * profile rows, src/workbench/profiles.ts): `npm run phones` wrote them, and they cannot drift.
+ * The "On phones and in glTF" tables (docs/benchmarks/phones.md) are what the shipped figures
+ * give (the page's own profile rows, src/workbench/profiles.ts): `npm run phones` wrote them, and
+ * they cannot drift.
  */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { phoneSection, README_MARKERS } from '../../scripts/lib/phone-section';
+import { GENERATED_DOCS, sectionOf } from '../../scripts/lib/doc-section';
+import { PHONE_SECTION, phoneSection } from '../../scripts/lib/phone-section';
 
 const root = join(import.meta.dirname, '..', '..');
 
-describe('the README’s profile tables', () => {
+describe('the profile tables of docs/benchmarks/phones.md', () => {
   it('equal a fresh computation from public/assets/*-figures.json', () => {
-    const readme = readFileSync(join(root, 'README.md'), 'utf8');
-    const [start, end] = README_MARKERS;
-    const a = readme.indexOf(start), b = readme.indexOf(end);
-    expect(a, 'the markers are in the README').toBeGreaterThan(0);
-    expect(readme.slice(a + start.length, b)).toBe(`\n${phoneSection(root).join('\n')}\n`);
+    const section = sectionOf(readFileSync(join(root, GENERATED_DOCS.phones), 'utf8'), PHONE_SECTION);
+    expect(section, 'the markers are in the file').not.toBeNull();
+    expect(section).toBe(`\n${phoneSection(root).join('\n')}\n`);
   });
 
   it('list no DXT1 on a phone and no ETC2 on the desktop; every device has RGBA8', () => {

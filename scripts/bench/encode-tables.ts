@@ -1,17 +1,18 @@
 /**
- * `npx tsx scripts/bench/encode-readme.ts`: the README's tables of "What the encoders cost", made
- * from bench/results/encode-results.json (written by `npm run bench:encode`), between the markers
- * <!-- bench:encode:start --> and <!-- bench:encode:end -->.
+ * `npx tsx scripts/bench/encode-tables.ts`: the tables of "What the encoders cost"
+ * (docs/benchmarks/encoders.md), made from bench/results/encode-results.json (written by
+ * `npm run bench:encode`), between the markers <!-- bench:encode:start --> and <!-- bench:encode:end -->.
  */
-import { readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-formats';
 import type { EncodeRow } from '../bench-encode';
 import type { PageMemoryResult } from './encode-memory';
+import { GENERATED_DOCS, writeSections } from '../lib/doc-section';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
-const results = JSON.parse(readFileSync(join(root, 'bench', 'encode-results.json'), 'utf8')) as {
+const results = JSON.parse(readFileSync(join(root, 'bench', 'results', 'encode-results.json'), 'utf8')) as {
   generated: string;
   machine: { node: string; cpu: string; cores: number; loadAverage: number[] };
   runs: number;
@@ -86,9 +87,5 @@ if (results.memory) {
 }
 if (results.realMaps.missing) lines.push('', `Real maps were missing in this run: ${results.realMaps.missing}.`);
 
-const readme = readFileSync(join(root, 'README.md'), 'utf8');
-const start = '<!-- bench:encode:start -->', end = '<!-- bench:encode:end -->';
-const a = readme.indexOf(start), b = readme.indexOf(end);
-if (a < 0 || b < a) throw new Error(`README.md has no ${start} … ${end} markers.`);
-writeFileSync(join(root, 'README.md'), `${readme.slice(0, a + start.length)}\n${lines.join('\n')}\n${readme.slice(b)}`);
-console.log(`README.md: ${lines.length} lines between the markers`);
+writeSections(root, GENERATED_DOCS.encoders, { 'bench:encode': lines });
+console.log(`${GENERATED_DOCS.encoders}: ${lines.length} lines between the markers`);
