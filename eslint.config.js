@@ -1,5 +1,5 @@
 // ESLint: typescript-eslint's type-checked rules and an import-cycle rule, run by `npm test`
-// with zero warnings allowed. The markup check (scripts/lib/check-markup.mjs) stays beside it.
+// with zero warnings allowed. The markup check (scripts/lib/check-markup.ts) stays beside it.
 import js from '@eslint/js';
 import importX, { createNodeResolver } from 'eslint-plugin-import-x';
 import globals from 'globals';
@@ -11,15 +11,15 @@ export default tseslint.config(
   ...tseslint.configs.recommendedTypeChecked,
   {
     languageOptions: {
-      parserOptions: { projectService: { allowDefaultProject: ['*.js', 'scripts/*.mjs', 'scripts/lib/*.mjs'] }, tsconfigRootDir: import.meta.dirname },
+      parserOptions: { projectService: { allowDefaultProject: ['*.js'] }, tsconfigRootDir: import.meta.dirname },
       globals: { ...globals.browser, ...globals.node },
     },
     plugins: { 'import-x': importX },
     // TypeScript's own files by their extensionless names, as Vite resolves them.
     settings: {
-      'import-x/extensions': ['.ts', '.js', '.mjs'],
+      'import-x/extensions': ['.ts', '.js'],
       'import-x/parsers': { '@typescript-eslint/parser': ['.ts'] },
-      'import-x/resolver-next': [createNodeResolver({ extensions: ['.ts', '.js', '.mjs'] })],
+      'import-x/resolver-next': [createNodeResolver({ extensions: ['.ts', '.js'] })],
     },
     rules: {
       'import-x/no-cycle': ['error', { ignoreExternal: true }],
@@ -38,8 +38,8 @@ export default tseslint.config(
     },
   },
   {
-    // Plain JavaScript scripts have no types to check against.
-    files: ['**/*.mjs', '**/*.js'],
+    // This config, the one file in plain JavaScript (ESLint reads it before any TypeScript loader), has no types to check against.
+    files: ['**/*.js'],
     ...tseslint.configs.disableTypeChecked,
   },
 );

@@ -1,5 +1,5 @@
 import { defineConfig } from '@playwright/test';
-import { findChromium } from './scripts/lib/chromium.mjs';
+import { findChromium } from './scripts/lib/chromium';
 
 const executablePath: string | undefined = (await findChromium()) ?? undefined;
 // LAB_PORT lets two checkouts run their browser tests side by side.

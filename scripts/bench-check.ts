@@ -15,8 +15,8 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { chromium } from '@playwright/test';
 import { mistakesOf, mistakeText } from '../src/exercise/mistakes';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
-import { CHROMIUM_ARGS, startPreview } from './lib/preview-server.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
 
 const RUNS = Number(process.env.RUNS ?? 5);
 const STEPS: Array<[id: string, file: string]> = [

@@ -28,9 +28,9 @@ import { costPlotSVG, paretoFront, type CostPoint } from '../src/measure/plot';
 import type { CostResult } from '../src/measure/run';
 import type { ThreeComparison } from '../src/measure/three-compare';
 import type { TimingPreset, TimingRun } from '../src/measure/timing';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium';
 import { GENERATED_DOCS, writeSections } from './lib/doc-section';
-import { CHROMIUM_ARGS, startPreview } from './lib/preview-server.mjs';
+import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
 import '../src/i18n/sections'; // every text, for the tables this script writes
 
 const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench/results' }, docs: { type: 'boolean', default: false } } });

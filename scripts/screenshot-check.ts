@@ -6,8 +6,8 @@
 import { mkdirSync, readFileSync } from 'node:fs';
 import { chromium } from '@playwright/test';
 import { mistakesOf, mistakeText } from '../src/exercise/mistakes';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
-import { CHROMIUM_ARGS, startPreview } from './lib/preview-server.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
 
 const MISTAKE = process.env.MISTAKE ?? 'tangent-not-normalised';
 const executablePath = await findChromium();

@@ -2,7 +2,7 @@ import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { findMarkupSinks } from '../../scripts/lib/check-markup.mjs';
+import { findMarkupSinks } from '../../scripts/lib/check-markup';
 
 describe('the markup lint rule', () => {
   it('finds every way of turning text into markup or code', () => {

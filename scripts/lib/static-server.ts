@@ -5,15 +5,16 @@
  */
 import { createReadStream, statSync } from 'node:fs';
 import { createServer } from 'node:http';
+import type { AddressInfo } from 'node:net';
 import { extname, join, normalize } from 'node:path';
 
-const TYPES = {
+const TYPES: Readonly<Record<string, string>> = {
   '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml',
   '.png': 'image/png', '.json': 'application/json', '.dds': 'application/octet-stream', '.ktx2': 'image/ktx2',
   '.wasm': 'application/wasm', '.webmanifest': 'application/manifest+json', '.map': 'application/json',
 };
 
-export function serveStatic(mounts) {
+export function serveStatic(mounts: Readonly<Record<string, string>>): Promise<{ url: string; stop: () => void }> {
   const prefixes = Object.keys(mounts).sort((a, b) => b.length - a.length);
   const server = createServer((request, response) => {
     const path = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
@@ -31,7 +32,7 @@ export function serveStatic(mounts) {
   });
   return new Promise((resolve) => {
     server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
+      const { port } = server.address() as AddressInfo;
       resolve({ url: `http://127.0.0.1:${port}/`, stop: () => server.close() });
     });
   });

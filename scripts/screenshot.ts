@@ -5,8 +5,8 @@
  */
 import { mkdirSync } from 'node:fs';
 import { chromium } from '@playwright/test';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
-import { CHROMIUM_ARGS, startPreview } from './lib/preview-server.mjs';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
 
 /** Where the loupe is pinned, as fractions of the canvas. */
 const LOUPE_AT = { x: 0.81, y: 0.32 };
@@ -27,6 +27,7 @@ try {
   // A click pins the loupe: on a panel in the highlight, where the two sides' blocks differ
   // (the same spot with each side's map, whichever side of the divider it is on).
   const box = await page.locator('#view').boundingBox();
+  if (!box) throw new Error('screenshot: the page has no canvas to pin the loupe on.');
   await page.mouse.click(box.x + box.width * LOUPE_AT.x, box.y + box.height * LOUPE_AT.y);
   await page.waitForTimeout(1000);
   mkdirSync('docs', { recursive: true });

@@ -10,7 +10,8 @@ export const CHROMIUM_HELP = [
   'Or point to one:       CHROMIUM_PATH=/path/to/chromium npm test',
 ].join('\n');
 
-export async function findChromium() {
+/** $CHROMIUM_PATH, else Debian's /usr/bin/chromium, else Playwright's own, else null. */
+export async function findChromium(): Promise<string | null> {
   const candidates = [process.env.CHROMIUM_PATH, '/usr/bin/chromium', '/usr/bin/chromium-browser'];
   for (const path of candidates) if (path && existsSync(path)) return path;
   try {

@@ -3,13 +3,13 @@
  * that drive a browser (screenshot, benchmarks). Returns the URL and a stop function.
  */
 import { spawn, spawnSync } from 'node:child_process';
-import { createServer } from 'node:net';
+import { createServer, type AddressInfo } from 'node:net';
 
-function freePort() {
+function freePort(): Promise<number> {
   return new Promise((resolve, reject) => {
     const server = createServer();
     server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
+      const { port } = server.address() as AddressInfo;
       server.close(() => resolve(port));
     });
     server.on('error', reject);
@@ -17,13 +17,13 @@ function freePort() {
 }
 
 /** NML_SKIP_BUILD=1 serves the dist/ already there (the browser tests build it once for all). */
-export async function startPreview() {
+export async function startPreview(): Promise<{ url: string; stop: () => void }> {
   if (process.env.NML_SKIP_BUILD !== '1') {
     const build = spawnSync('npx', ['vite', 'build', '--logLevel', 'warn'], { stdio: 'inherit' });
     if (build.status !== 0) throw new Error('vite build failed');
   }
   const port = await freePort();
-    // --bypass-lock: Vite allows one preview per project, and the browser tests may hold it.
+  // --bypass-lock: Vite allows one preview per project, and the browser tests may hold it.
   const child = spawn('npx', ['vite', 'preview', '--port', String(port), '--strictPort', '--host', '127.0.0.1', '--bypass-lock'], {
     stdio: ['ignore', 'ignore', 'inherit'],
     detached: true,
@@ -41,9 +41,9 @@ export async function startPreview() {
   }
   const stop = () => {
     try {
-      process.kill(-child.pid);
+      if (child.pid !== undefined) process.kill(-child.pid);
     } catch (error) {
-      if (error.code !== 'ESRCH') throw error; // already gone
+      if ((error as NodeJS.ErrnoException).code !== 'ESRCH') throw error; // already gone
     }
   };
   return { url, stop };

@@ -7,7 +7,8 @@
  */
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
+import { checkMarkup } from './lib/check-markup';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium';
 
 const e2eOnly = process.argv.includes('--e2e-only');
 const results = 'test-results';
@@ -16,20 +17,25 @@ let passed = 0;
 let failed = 0;
 let broken = false;
 
-function run(command, args) {
+function run(command: string, args: string[]): number {
   const child = spawnSync(command, args, { stdio: 'inherit', env: process.env });
   return child.status ?? 1;
 }
 
-function readJson(path) {
+/** What Vitest's JSON reporter writes, as far as this script reads it. */
+interface UnitReport { numPassedTests: number; numFailedTests: number }
+/** What Playwright's JSON reporter writes, as far as this script reads it. */
+interface E2EReport { stats?: { expected: number; unexpected: number; flaky?: number } }
+
+function readJson<T>(path: string): T | null {
   try {
-    return JSON.parse(readFileSync(path, 'utf8'));
+    return JSON.parse(readFileSync(path, 'utf8')) as T;
   } catch {
     return null;
   }
 }
 
-if (run('node', ['scripts/lib/check-markup.mjs', 'src']) !== 0) broken = true;
+if (!checkMarkup('src')) broken = true;
 
 // typescript-eslint's type-checked rules and import-x/no-cycle over everything, no warning allowed.
 if (run('npx', ['eslint', '--max-warnings', '0', '.']) !== 0) {
@@ -46,7 +52,7 @@ if (!e2eOnly) {
   const unitReport = `${results}/unit.json`;
   rmSync(unitReport, { force: true });
   const status = run('npx', ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${unitReport}`]);
-  const report = readJson(unitReport);
+  const report = readJson<UnitReport>(unitReport);
   if (report) {
     passed += report.numPassedTests;
     failed += report.numFailedTests;
@@ -62,7 +68,7 @@ if (!chromium) {
   const e2eReport = `${results}/e2e.json`;
   rmSync(e2eReport, { force: true });
   const status = run('npx', ['playwright', 'test']);
-  const report = existsSync(e2eReport) ? readJson(e2eReport) : null;
+  const report = existsSync(e2eReport) ? readJson<E2EReport>(e2eReport) : null;
   if (report?.stats) {
     passed += report.stats.expected + (report.stats.flaky ?? 0);
     failed += report.stats.unexpected;

@@ -20,10 +20,10 @@
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
-import { chromium } from '@playwright/test';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium.mjs';
-import { CHROMIUM_ARGS } from './lib/preview-server.mjs';
-import { serveStatic } from './lib/static-server.mjs';
+import { chromium, type Browser } from '@playwright/test';
+import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { CHROMIUM_ARGS } from './lib/preview-server';
+import { serveStatic } from './lib/static-server';
 
 const RUNS = Number(process.env.RUNS ?? 9);
 const executablePath = await findChromium();
@@ -31,7 +31,7 @@ if (!executablePath) {
   console.error(CHROMIUM_HELP);
   process.exit(1);
 }
-const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const median = (xs: readonly number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '--config', 'bench/yardsticks/three-startup/vite.config.ts'], ['vite', 'build', '--config', 'bench/yardsticks/three-worker/vite.config.ts']]) {
   if (spawnSync('npx', args, { stdio: 'inherit' }).status !== 0) throw new Error(`npx ${args.join(' ')} failed`);
 }
@@ -40,7 +40,7 @@ for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '
  * canvas given the size the yardstick's page gives it; its links point back at the lab's files
  * (one folder up). Written to dist-bench/<to>/.
  */
-function writeOnLabPage(from, to) {
+function writeOnLabPage(from: string, to: string): void {
   const yardstick = /<script type="module" crossorigin src="\.\/(assets\/[^"]+\.js)"><\/script>/.exec(readFileSync(`dist-bench/${from}/index.html`, 'utf8'));
   const lab = readFileSync('dist/index.html', 'utf8');
   const entry = /<script type="module" crossorigin src="\.\/assets\/[^"]+\.js"><\/script>/;
@@ -59,13 +59,21 @@ const server = await serveStatic({ '/': 'dist', ...Object.fromEntries(YARDSTICKS
 const BASELINE = process.env.BASELINE ?? null;
 // Served alone at its root, as the lab is (its assets sit under its own folder).
 const baselineServer = BASELINE ? await serveStatic({ '/': BASELINE }) : null;
+interface FirstFrame {
+  /** Milliseconds from navigation to the first lit frame. */
+  at: number;
+  /** The paths fetched before it. */
+  urls: string[];
+  /** The page's performance marks, by name. */
+  marks: Record<string, number>;
+}
 /** Milliseconds from navigation to the first lit frame of one fresh load, and the paths it fetched. */
-async function firstFrame(browser, url, read) {
+async function firstFrame(browser: Browser, url: string, read: () => number | null | undefined): Promise<FirstFrame> {
   const context = await browser.newContext({ serviceWorkers: 'block' });
   const page = await context.newPage();
   await page.goto(url);
   await page.waitForFunction(read, undefined, { timeout: 60_000 });
-  const at = await page.evaluate(read);
+  const at = (await page.evaluate(read))!;
   // The lab's milestones (src/app/lesson-app.ts), where it has them.
   const marks = await page.evaluate(() => Object.fromEntries(performance.getEntriesByType('mark').map((m) => [m.name, m.startTime])));
   // The files asked for before the first frame: what the first picture may have waited for.
@@ -73,17 +81,17 @@ async function firstFrame(browser, url, read) {
   await context.close();
   return { at, urls, marks };
 }
-const spreadOf = (xs) => `${Math.min(...xs).toFixed(0)}–${Math.max(...xs).toFixed(0)}`;
+const spreadOf = (xs: readonly number[]): string => `${Math.min(...xs).toFixed(0)}–${Math.max(...xs).toFixed(0)}`;
 try {
   const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
-  const times = [];
-  const threeTimes = [];
+  const times: number[] = [];
+  const threeTimes: number[] = [];
   /** The other yardsticks' times, by folder. */
-  const yardstickTimes = { 'three-in-lab': [], 'three-worker': [], 'three-worker-in-lab': [] };
-  const baselineTimes = [];
-  const milestones = [];
-  let loaded = [];
-  let threeLoaded = [];
+  const yardstickTimes: Record<string, number[]> = { 'three-in-lab': [], 'three-worker': [], 'three-worker-in-lab': [] };
+  const baselineTimes: number[] = [];
+  const milestones: Array<Record<string, number>> = [];
+  let loaded: string[] = [];
+  let threeLoaded: string[] = [];
   await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt); // warm the disk cache for every page
   for (const name of Object.keys(yardstickTimes)) await firstFrame(browser, `${server.url}${name}/`, () => window.firstFrameAt);
   await firstFrame(browser, `${server.url}three-startup/`, () => window.firstFrameAt);
@@ -105,19 +113,19 @@ try {
     return { path, raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length };
   });
   const code = rows.filter((r) => /\.(html|js|css|svg)$|\/$/.test(r.path));
-  const sum = (list, key) => list.reduce((s, r) => s + r[key], 0);
+  const sum = (list: ReadonlyArray<{ raw: number; gzip: number }>, key: 'raw' | 'gzip'): number => list.reduce((s, r) => s + r[key], 0);
   console.log('\nFirst load (files the page fetched before its first frame)\n');
   console.log('| file | bytes | gzip |\n|---|---:|---:|');
   for (const r of rows) console.log(`| ${r.path} | ${r.raw} | ${r.gzip} |`);
   console.log(`| **code (html, js, css)** | ${sum(code, 'raw')} | ${sum(code, 'gzip')} |`);
   console.log(`| **everything** | ${sum(rows, 'raw')} | ${sum(rows, 'gzip')} |`);
-  const threeFile = (p) => `dist-bench${p}`;
+  const threeFile = (p: string): string => `dist-bench${p}`;
   const threeCode = [...new Set(threeLoaded)].filter((p) => /\.(html|js)$|\/$/.test(p)).map((p) => readFileSync(threeFile(p.endsWith('/') ? `${p}index.html` : p)));
   console.log(`\nNavigation → first lit frame, ${RUNS} runs each, alternating, one browser\n`);
   console.log('| page | JS + HTML gzip | median ms | range ms |\n|---|---:|---:|---:|');
   console.log(`| Normal Map Lab | ${sum(code, 'gzip')} | ${median(times).toFixed(0)} | ${spreadOf(times)} |`);
   console.log(`| three.js cube (bench/yardsticks/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`);
-  const rowOf = (label, list) => console.log(`| ${label} | — | ${median(list).toFixed(0)} | ${spreadOf(list)} |`);
+  const rowOf = (label: string, list: readonly number[]): void => console.log(`| ${label} | — | ${median(list).toFixed(0)} | ${spreadOf(list)} |`);
   rowOf("three.js cube on the lab's page (its HTML and CSS)", yardstickTimes['three-in-lab']);
   rowOf('three.js cube drawn in a Worker (bench/yardsticks/three-worker)', yardstickTimes['three-worker']);
   rowOf("three.js cube drawn in a Worker, on the lab's page", yardstickTimes['three-worker-in-lab']);
