@@ -5,7 +5,7 @@ import { tsImport } from 'tsx/esm/api';
 import type { Plugin } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { defineConfig } from 'vitest/config';
-import { CSP_HEADER, CSP_META } from './scripts/lib/csp';
+import { CSP_HEADER, CSP_META } from './scripts/lib/csp.mjs';
 
 /** Puts the Content Security Policy into the built page, first thing in <head>. */
 function contentSecurityPolicy(): Plugin {

@@ -4,7 +4,7 @@
  * the network gone. Accessibility has its own file (a11y.spec.ts).
  */
 import { expect, test, type Page } from '@playwright/test';
-import { CSP_HEADER, CSP_META } from '../../scripts/lib/csp';
+import { CSP_HEADER, CSP_META } from '../../scripts/lib/csp.mjs';
 import { canvasShot, currentShader, differingFraction, frames, glError, nextFrame, normalMapPng, openEditor, openLesson, setEditorText, settle } from './helpers';
 
 type Probe = { violations: string[]; live: Record<string, number>; workers: Worker[] };

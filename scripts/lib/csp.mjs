@@ -11,6 +11,9 @@
  *   (adoptedStyleSheets), which CSP does not govern, and element.style from script is allowed.
  * - img-src 'self' blob: data:: icons and pictures the page draws itself.
  * The dev server (`npm run dev`) goes without it: Vite injects its styles inline there.
+ *
+ * Plain JavaScript, with its types in csp.d.mts: vite.config.ts imports it, and Vite's native
+ * config loader (planned to become its default) needs an import that Node runs as it is.
  */
 const DIRECTIVES = [
   "default-src 'self'",
