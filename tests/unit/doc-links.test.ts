@@ -1,7 +1,8 @@
 /**
  * The README and every page under docs/ point at what exists: each relative link (and picture) at
  * a file, each #anchor at a heading of its page, and each repository path they name in backticks
- * (`src/…`, `scripts/…`, `tests/…`…) at a file or folder. A file moved without its docs fails here.
+ * (`src/…`, `scripts/…`, `tests/…`…) at a file or folder; and the README links every page of docs/.
+ * A file moved without its docs fails here.
  */
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { dirname, join, relative } from 'node:path';
@@ -48,6 +49,12 @@ function pathsOf(text: string): string[] {
 describe('the README and docs/', () => {
   it('are found: the README and more than one page under docs/', () => {
     expect(pages.length).toBeGreaterThan(2);
+  });
+
+  it('every page under docs/ is linked from the README', () => {
+    const readme = join(root, 'README.md');
+    const linked = new Set(linksOf(readFileSync(readme, 'utf8')).map((target) => join(root, decodeURIComponent(target.split('#')[0]))));
+    expect(pages.filter((page) => page !== readme && !linked.has(page)).map((page) => relative(root, page))).toEqual([]);
   });
 
   for (const page of pages) {
