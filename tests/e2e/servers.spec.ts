@@ -13,7 +13,7 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { TABLE } from '../../src/i18n/sections';
-import { serveStatic } from '../../scripts/static-server.mjs';
+import { serveStatic } from '../../scripts/lib/static-server';
 import { normalMapPng, withoutOverlays } from './helpers';
 import { startDevServer, type DevServer } from './project-copy';
 
