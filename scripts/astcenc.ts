@@ -3,7 +3,7 @@
  * lesson has no ASTC encoder nor CPU decoder of its own, so the shipped ASTC maps are astcenc's,
  * and their figures are measured on astcenc's own decode (`-dl`).
  *
- * Each mip level (made from the float normals as for every format, src/texture/normal-map.ts)
+ * Each mip level (made from the float normals as for every format, src/texture/normals/normal-map.ts)
  * is written as an 8-bit PNG of the normals (x, y, z in red, green, blue) and compressed with
  * `astcenc -cl level.png level.astc 4x4 -medium -normal -j 1`. `-normal` is ARM's recipe for
  * normal maps: it swizzles the input to x in red, green and blue and y in alpha (`-esw rrrg`),
@@ -20,10 +20,10 @@ import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'no
 import { tmpdir } from 'node:os';
 import { delimiter, join } from 'node:path';
 import { PNG } from 'pngjs';
-import { readASTCFile, writeASTCFile } from '../src/texture/astc-file';
-import type { DDSImage } from '../src/texture/dds';
+import { readASTCFile, writeASTCFile } from '../src/texture/containers/astc-file';
+import type { DDSImage } from '../src/texture/containers/dds';
 import { flipLevelVertically } from '../src/texture/flip';
-import { encodeNormalsRGBA8, normalMipChain, type NormalField } from '../src/texture/normal-map';
+import { encodeNormalsRGBA8, normalMipChain, type NormalField } from '../src/texture/normals/normal-map';
 
 /** The astcenc the scripts run; $ASTCENC overrides the one on the PATH. */
 export function astcencPath(): string | null {

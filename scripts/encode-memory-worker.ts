@@ -9,7 +9,7 @@ import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
 import { parentPort, workerData } from 'node:worker_threads';
 import { PNG } from 'pngjs';
-import { decodeNormalsRGBA8 } from '../src/texture/normal-map';
+import { decodeNormalsRGBA8 } from '../src/texture/normals/normal-map';
 import { analyseVariant } from '../src/workbench/analyse';
 import { createEncoderWorker } from '../src/workbench/worker-core';
 import type { WorkerRequest, WorkerSetup } from '../src/workbench/protocol';

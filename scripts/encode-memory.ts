@@ -16,7 +16,7 @@ import { fileURLToPath } from 'node:url';
 import { Worker } from 'node:worker_threads';
 import { PNG } from 'pngjs';
 import { testMap } from '../src/assets/test-maps';
-import { encodeNormalsRGBA8 } from '../src/texture/normal-map';
+import { encodeNormalsRGBA8 } from '../src/texture/normals/normal-map';
 import { EncoderClient } from '../src/workbench/encoder-client';
 import type { SourceFile } from '../src/workbench/protocol';
 import { loadRealMaps } from './encode-real-maps';

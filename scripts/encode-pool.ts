@@ -6,11 +6,11 @@
  */
 import { availableParallelism } from 'node:os';
 import { Worker } from 'node:worker_threads';
-import type { BC1Objective } from '../src/texture/bc1-encoder';
-import type { DDSImage } from '../src/texture/dds';
+import type { BC1Objective } from '../src/texture/codecs/bc1/bc1-encoder';
+import type { DDSImage } from '../src/texture/containers/dds';
 import { finishBands, planBands, type BandResult } from '../src/texture/encode-rows';
 import type { EncodeQuality, NormalFormat } from '../src/texture/normal-formats';
-import type { NormalField } from '../src/texture/normal-map';
+import type { NormalField } from '../src/texture/normals/normal-map';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 export interface PoolEncodeOptions {

@@ -11,7 +11,7 @@ import { createRequire } from 'node:module';
 import { loadavg } from 'node:os';
 import { testMap, type TestMapName } from '../src/assets/test-maps';
 import { encodeNormalLevel, type NormalFormat } from '../src/texture/normal-formats';
-import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normal-map';
+import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normals/normal-map';
 import { loadRealMaps } from './encode-real-maps';
 
 const RUNS = Number(process.env.RUNS ?? 3);

@@ -13,11 +13,11 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import jpeg from 'jpeg-js';
 import { PNG } from 'pngjs';
-import { canWriteDDS, writeTextureFile, type TextureContainer } from '../src/texture/texture-file';
-import { compareNormals } from '../src/texture/normal-error';
+import { canWriteDDS, writeTextureFile, type TextureContainer } from '../src/texture/containers/texture-file';
+import { compareNormals } from '../src/texture/normals/normal-error';
 import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
-import { detectGreenConvention, flipGreen } from '../src/texture/green-convention';
-import { decodeNormalsRGBA8 } from '../src/texture/normal-map';
+import { detectGreenConvention, flipGreen } from '../src/texture/normals/green-convention';
+import { decodeNormalsRGBA8 } from '../src/texture/normals/normal-map';
 import { defaultThreads, encodeOnThreads } from './encode-pool';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 

@@ -16,10 +16,10 @@ import { PNG } from 'pngjs';
 import { builtInMapImages } from '../src/assets/built-in';
 import { figuresToJSON, type MapFigures, type ShippedVariant } from '../src/assets/figures';
 import { BUILT_IN_MAPS, containerOf, SHIPPED_QUALITY, type BuiltInMap } from '../src/assets/manifest';
-import { ERROR_RAMP_TOP_DEGREES } from '../src/texture/error-ramp';
+import { ERROR_RAMP_TOP_DEGREES } from '../src/texture/normals/error-ramp';
 import { encodeNormalMap, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/texture/normal-formats';
-import { encodeNormalsRGBA8 } from '../src/texture/normal-map';
-import { writeTextureFile } from '../src/texture/texture-file';
+import { encodeNormalsRGBA8 } from '../src/texture/normals/normal-map';
+import { writeTextureFile } from '../src/texture/containers/texture-file';
 import { analyseVariant } from '../src/workbench/analyse';
 import { AstcencMissing, decodeASTCLevel0, encodeASTCNormalMap } from './astcenc';
 import '../src/i18n/sections'; // every text, for the messages this tool prints

@@ -8,7 +8,7 @@
  * Compare speeds as ratios within one run.
  */
 import { wavyNormals } from '../src/assets/wavy';
-import { compareNormals } from '../src/texture/normal-error';
+import { compareNormals } from '../src/texture/normals/normal-error';
 import { decodeNormalLevel, encodeNormalLevel, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/texture/normal-formats';
 
 const size = Number(process.argv[2] ?? 256);

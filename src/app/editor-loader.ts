@@ -34,7 +34,7 @@ export class EditorLoader {
   load(): void {
     if (this.requested) return;
     this.requested = true;
-    import('./../editor/editor').then(({ createShaderEditor }) => {
+    import('../editor/editor').then(({ createShaderEditor }) => {
       this.lesson.attachEditor(createShaderEditor);
       this.ready = true;
       for (const listener of this.listeners.splice(0)) listener();

@@ -14,9 +14,9 @@ import { decodeTextureOnGPU, toRGBA8TopDown } from '../gl/gpu-decode';
 import { uploadDDS } from '../gl/texture';
 import type { GpuResources } from '../scene/gpu-resources';
 import * as decoders from '../texture/cpu-decoders';
-import type { DDSImage } from '../texture/dds';
+import type { DDSImage } from '../texture/containers/dds';
 import type { NormalFormat } from '../texture/normal-format-table';
-import { readTextureFile } from '../texture/texture-file';
+import { readTextureFile } from '../texture/containers/texture-file';
 import type { MapSet } from '../workbench/map-set';
 
 /** Runs `use` with the renderer's GL objects, or gives null when there is no context. */

@@ -13,7 +13,7 @@
  * Heights are in texels: a slope of 1 leans the normal 45°. The colour is averaged in linear
  * light, then encoded to sRGB (IEC 61966-2-1), as an artist's texture is stored.
  */
-import type { NormalField } from '../texture/normal-map';
+import type { NormalField } from '../texture/normals/normal-map';
 
 /** What a surface function writes for one point: its height and its linear albedo. */
 export interface SurfaceSample {

@@ -4,7 +4,7 @@
  * again. Pure and deterministic; 512 × 512 normals take about 0.04 s (wavy), 0.85 s (tiles) and
  * 1 s (rock) of CPU time in Node on the project's (busy) 2-core machine.
  */
-import type { NormalField } from '../texture/normal-map';
+import type { NormalField } from '../texture/normals/normal-map';
 import type { BuiltInMapId } from './manifest';
 import { rockMap } from './rock';
 import { stoneTiles } from './stone';

@@ -10,8 +10,8 @@
  * FiguresError that says where. JSON has no NaN: a tilt band with no texels has the mean null in
  * the file and NaN once read, as compareNormals gives it.
  */
-import type { ErrorStats, TiltBand } from '../texture/normal-error';
-import { TILT_BANDS } from '../texture/normal-error';
+import type { ErrorStats, TiltBand } from '../texture/normals/normal-error';
+import { TILT_BANDS } from '../texture/normals/normal-error';
 import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-format-table';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from './manifest';
 
@@ -34,7 +34,7 @@ export interface MapFigures {
   width: number;
   height: number;
   quality: EncodeQuality;
-  /** The error ramp's top, degrees, that the pictures were drawn with (src/texture/error-ramp.ts). */
+  /** The error ramp's top, degrees, that the pictures were drawn with (src/texture/normals/error-ramp.ts). */
   errorRampTopDegrees: number;
   /** Formats the file measures (a file made before a format existed lacks it). */
   variants: Partial<Record<NormalFormat, ShippedVariant>>;

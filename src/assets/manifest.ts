@@ -5,7 +5,7 @@
  *
  * Per map: its colour texture (sRGB PNG), its lossless normal map (RGBA PNG, the 8-bit encoding
  * of the source normals), for every format of src/texture/normal-formats.ts a texture file at
- * `high` effort with its full mip chain — in the container src/texture/texture-file.ts writes it
+ * `high` effort with its full mip chain — in the container src/texture/containers/texture-file.ts writes it
  * in: DDS for the BC formats, KTX2 for ETC2 and EAC, which DDS has no agreed code for — and one
  * figures file (src/assets/figures.ts
  * reads it) with each format's error statistics, error by tilt and the name of its error picture.
@@ -19,7 +19,7 @@
  */
 import type { Language } from '../i18n/i18n';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-format-table';
-import { defaultContainer, type TextureContainer } from '../texture/containers';
+import { defaultContainer, type TextureContainer } from '../texture/containers/kinds';
 
 export type BuiltInMapId = 'wavy' | 'tiles' | 'rock';
 export const BUILT_IN_MAP_IDS: readonly BuiltInMapId[] = ['wavy', 'tiles', 'rock'];
@@ -51,7 +51,7 @@ export interface BuiltInMap {
    * mip chain; null where none is shipped.
    */
   textures: Readonly<Record<NormalFormat, string | null>>;
-  /** Per format, the error picture (level 0, the error ramp of src/texture/error-ramp.ts), RGBA PNG. */
+  /** Per format, the error picture (level 0, the error ramp of src/texture/normals/error-ramp.ts), RGBA PNG. */
   errorImage: Readonly<Record<NormalFormat, string>>;
   /** The figures file, JSON (src/assets/figures.ts). */
   figures: string;

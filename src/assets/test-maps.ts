@@ -6,7 +6,7 @@
  * - `grazing`: a steep wave whose normals lean 60–85° from the surface normal, where rebuilding
  *   z from x and y magnifies every error.
  */
-import type { NormalField } from '../texture/normal-map';
+import type { NormalField } from '../texture/normals/normal-map';
 import { seededRandom } from './stone';
 import { wavyNormals } from './wavy';
 

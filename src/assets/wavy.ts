@@ -6,7 +6,7 @@
  * normalize(−s·∂h/∂u, −s·∂h/∂v, 1). Texel (column, row) sits at u = (column + ½) / width and
  * v = 1 − (row + ½) / height: the file's top row is v ≈ 1, so green (+y) is "up in the picture".
  */
-import type { NormalField } from '../texture/normal-map';
+import type { NormalField } from '../texture/normals/normal-map';
 
 export interface Wave {
   /** Cycles across the map along u and along v. */

@@ -9,8 +9,8 @@
  * so does one whose blocks cannot be turned over (ETC2, ASTC, BC7 of other modes than 6) when the
  * GPU samples it: then its rows stay top first and `rowsTopDown` says so, for a lookup at 1 − v.
  */
-import type { DDSImage } from '../texture/dds';
-import { isBC7Mode6Only } from '../texture/bc7-mode6';
+import type { DDSImage } from '../texture/containers/dds';
+import { isBC7Mode6Only } from '../texture/codecs/bc7/bc7-mode6';
 import { canFlipLevel, flipLevelVertically } from '../texture/flip';
 import type { TextureFormat } from '../texture/formats';
 

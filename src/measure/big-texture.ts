@@ -10,7 +10,7 @@
  * its own encoder made. Levels whose tile is under 4 texels are left out: the chain stops at
  * 4 × factor texels (16² for a factor of 4), which a timing never samples (see fragment-bench.ts).
  */
-import type { DDSImage, DDSLevel } from '../texture/dds';
+import type { DDSImage, DDSLevel } from '../texture/containers/dds';
 import { BYTES_PER_BLOCK, isBlockCompressed, type TextureFormat } from '../texture/formats';
 
 /** Bytes of one tiling unit (a 4×4 block, or an RGBA8 texel) and its side in texels. */

@@ -22,7 +22,7 @@ import * as decoders from '../texture/cpu-decoders';
 import { LESSON_LAYOUT, VERTEX_ATTRIBUTES } from '../mesh/vertex-layout';
 import { composeShader } from '../shader/compose';
 import { CHUNKS, CUBE_FRAGMENT, CUBE_VERTEX, type ShaderFile } from '../shader/lesson-shaders';
-import type { DDSImage } from '../texture/dds';
+import type { DDSImage } from '../texture/containers/dds';
 import type { NormalFormat } from '../texture/normal-formats';
 import { tileImage } from './big-texture';
 import { TEXELS_PER_PIXEL, type Probe, type Sampling } from './probes';

@@ -5,7 +5,7 @@
  * 95 % interval, and the harness's own checks (the fixed share, the noise floor, the loop).
  */
 import { timeEach, timingMethod, type TimingMethod } from '../gl/gpu-timer';
-import type { DDSImage } from '../texture/dds';
+import type { DDSImage } from '../texture/containers/dds';
 import type { NormalFormat } from '../texture/normal-formats';
 import { FragmentBench, type BenchTarget, type BenchTexture } from './fragment-bench';
 import { REFERENCE_PROBE, type Probe, type TimingPlan } from './probes';

@@ -5,7 +5,7 @@
 import { missingUniforms, type ShaderCompileError } from '../gl/program';
 import type { UploadedTexture } from '../gl/texture';
 import type { Diagnostic } from '../shader/info-log';
-import type { DeviceProfile } from '../texture/device-profiles';
+import type { DeviceProfile } from '../devices/device-profiles';
 import { samplerClashes } from '../shader/uniforms';
 import type { ProgramLookup } from './program-cache';
 import type { Pass } from './scene';

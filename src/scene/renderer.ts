@@ -20,7 +20,7 @@
  */
 import { fitCanvas } from '../gl/canvas';
 import { createContext, maskExtensions } from '../gl/context';
-import { hiddenExtensions, type DeviceProfile } from '../texture/device-profiles';
+import { hiddenExtensions, type DeviceProfile } from '../devices/device-profiles';
 import { readColourRegion, readFloatTarget } from '../gl/float-target';
 import { CUBE_FRAGMENT, type ShaderFile } from '../shader/lesson-shaders';
 import { createDrawScratch, drawFrame, planFrame, type Frame, type FrameOptions, type FramePlan, type Ready } from './frame';

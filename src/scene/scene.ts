@@ -5,7 +5,7 @@
  */
 
 import type { BuiltInMapId } from '../assets/manifest';
-import type { DeviceProfile } from '../texture/device-profiles';
+import type { DeviceProfile } from '../devices/device-profiles';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 import type { MeshName } from './meshes';
 
@@ -82,7 +82,7 @@ export interface Scene {
   /** An accuracy variant's defines (src/measure/variants.ts), to show it on the cube; usually none. */
   variant?: Readonly<Record<string, boolean>>;
   /**
-   * The device the lesson's GL context stands in for (src/texture/device-profiles.ts): the
+   * The device the lesson's GL context stands in for (src/devices/device-profiles.ts): the
    * compression extensions it lacks are hidden, so its maps are sampled as there. None: this browser.
    */
   device?: DeviceProfile;

@@ -12,7 +12,7 @@
  * waits for it as for a map on its way (forPasses gives null, `onLoaded` asks for a frame).
  */
 import { needsCPUDecoders, uploadDDS, uploadRGBA, type CompressionSupport, type CPUDecoders, type UploadedTexture } from '../gl/texture';
-import type { DDSImage } from '../texture/dds';
+import type { DDSImage } from '../texture/containers/dds';
 import type { NormalFormat } from '../texture/normal-format-table';
 import type { Pass } from './scene';
 import type { TextureSource } from './texture-source';

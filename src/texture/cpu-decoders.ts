@@ -4,13 +4,13 @@
  * of BC7 mode-6 blocks. src/scene/texture-cache.ts loads this module the first time an upload
  * needs it (src/gl/texture.ts, `needsCPUDecoders`); the DXT1 maps of the first frame never do.
  */
-import { flipBC7Mode6Block } from './bc7-mode6';
+import { flipBC7Mode6Block } from './codecs/bc7/bc7-mode6';
 import { blocksAcross } from './blocks';
 import { canFlipBlocks } from './flip';
 
 export { decodeToRGBA8 } from './decode';
 
-/** A level of BC7 mode-6 blocks turned upside down for GL (src/texture/bc7-mode6.ts says why this is exact). */
+/** A level of BC7 mode-6 blocks turned upside down for GL (src/texture/codecs/bc7/bc7-mode6.ts says why this is exact). */
 export function flipBC7Level(width: number, height: number, data: Uint8Array): Uint8Array {
   if (!canFlipBlocks(height)) throw new RangeError(`A bc7 level ${height} texels high cannot be flipped block by block.`);
   const out = new Uint8Array(data.byteLength);

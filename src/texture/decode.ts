@@ -1,9 +1,9 @@
 /** Any supported level to RGBA8 on the CPU: for the metrics and for GPUs without the extension. */
-import { decodeBC1 } from './bc1';
-import { decodeBC3, decodeBC4, decodeBC5 } from './bc4';
-import { decodeEACR11, decodeEACRG11 } from './eac';
-import { decodeBC7Mode6, isBC7Mode6Only } from './bc7-mode6';
-import { decodeETC2 } from './etc2';
+import { decodeBC1 } from './codecs/bc1/bc1';
+import { decodeBC3, decodeBC4, decodeBC5 } from './codecs/bc4/bc4';
+import { decodeEACR11, decodeEACRG11 } from './codecs/eac/eac';
+import { decodeBC7Mode6, isBC7Mode6Only } from './codecs/bc7/bc7-mode6';
+import { decodeETC2 } from './codecs/etc2/etc2';
 import { PhrasedError } from '../i18n/phrase';
 import type { TextureFormat } from './formats';
 

@@ -13,11 +13,11 @@
  *
  * Memory: a band needs its own rows of normals (and their mips), not the image's.
  */
-import type { BC1Objective } from './bc1-encoder';
-import type { DDSImage } from './dds';
+import type { BC1Objective } from './codecs/bc1/bc1-encoder';
+import type { DDSImage } from './containers/dds';
 import { EncodeCancelled } from './encode-cancelled';
 import { encodeNormalLevel, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from './normal-formats';
-import { normalMipChain, type NormalField } from './normal-map';
+import { normalMipChain, type NormalField } from './normals/normal-map';
 
 export interface BandPlan {
   width: number;

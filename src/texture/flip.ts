@@ -13,7 +13,7 @@
  * `canFlipBlocks` says when. EAC (R11, RG11) flips the same way: its base, multiplier and table
  * hold for the whole block, and each texel has its own 3-bit index, stored column by column.
  * BC7 mode 6 (one subset, the only mode our encoder writes) flips too, with its ends swapped
- * when the anchor texel needs it (src/texture/bc7-mode6.ts, flipBC7Mode6Block; the page loads
+ * when the anchor texel needs it (src/texture/codecs/bc7/bc7-mode6.ts, flipBC7Mode6Block; the page loads
  * that with its CPU decoders, src/texture/cpu-decoders.ts); `canFlipLevel` says whether a BC7
  * level is all mode 6.
  * ETC2 RGB, BC7's other modes and ASTC do not: their sub-blocks, partitions and planar gradients
@@ -21,7 +21,7 @@
  * from the picture turned over instead (bottom row first, KTXorientation "ru"), so they need no
  * flip (src/gl/texture.ts).
  */
-import { isBC7Mode6Only } from './bc7-mode6';
+import { isBC7Mode6Only } from './codecs/bc7/bc7-mode6';
 import { blocksAcross } from './blocks';
 import { BYTES_PER_BLOCK, type TextureFormat } from './formats';
 

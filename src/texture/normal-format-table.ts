@@ -4,7 +4,7 @@
  * which says more of each) so that the page's first load, which only names and plans them, does
  * not carry the codecs.
  */
-import type { BC1Quality } from './bc1-encoder';
+import type { BC1Quality } from './codecs/bc1/bc1-encoder';
 import type { TextureFormat } from './formats';
 
 export type NormalFormat = 'rgba8' | 'bc1' | 'bc1-xy' | 'bc3n' | 'bc5' | 'etc2' | 'etc2-xy' | 'eac-rg' | 'astc' | 'bc7';

@@ -18,27 +18,27 @@
  * ASTC is made by ARM's astcenc (`npm run assets`: `-cl … 4x4 -medium -normal`): the page has no
  * ASTC encoder nor CPU decoder, so `encodeNormalLevel` refuses it (NoEncoderError) and its figures
  * come from astcenc's own decoder (`-dl`), or, for a file someone brings, from the GPU's.
- * BC7 comes from our mode-6 encoder (src/texture/bc7-mode6.ts), whose blocks, having one subset,
+ * BC7 comes from our mode-6 encoder (src/texture/codecs/bc7/bc7-mode6.ts), whose blocks, having one subset,
  * the lab can turn over for GL (src/texture/flip.ts) and decode on the CPU.
  *
  * The encoders minimise what matters for a normal: BC1 compares the angle between the source
  * normal and each candidate's decoded (for `bc1-xy`, rebuilt) normal; the BC4-style channels of
  * BC3 and BC5 code x and y each to the least squared error.
  */
-import { decodeBC1 } from './bc1';
+import { decodeBC1 } from './codecs/bc1/bc1';
 import { EncodeCancelled } from './encode-cancelled';
-import { encodeBC1, encodeBC1Normals, type BC1Objective } from './bc1-encoder';
-import { decodeBC3, decodeBC5 } from './bc4';
-import { decodeEAC11 } from './eac';
-import { encodeEACChannel } from './eac-encoder';
+import { encodeBC1, encodeBC1Normals, type BC1Objective } from './codecs/bc1/bc1-encoder';
+import { decodeBC3, decodeBC5 } from './codecs/bc4/bc4';
+import { decodeEAC11 } from './codecs/eac/eac';
+import { encodeEACChannel } from './codecs/eac/eac-encoder';
 import { NoCPUDecoderError } from './decode';
-import { decodeETC2 } from './etc2';
-import { encodeETC2 } from './etc2-encoder';
-import { encodeBC4Channel, interleaveBlocks } from './bc4-encoder';
-import { decodeBC7Mode6, encodeBC7Mode6 } from './bc7-mode6';
+import { decodeETC2 } from './codecs/etc2/etc2';
+import { encodeETC2 } from './codecs/etc2/etc2-encoder';
+import { encodeBC4Channel, interleaveBlocks } from './codecs/bc4/bc4-encoder';
+import { decodeBC7Mode6, encodeBC7Mode6 } from './codecs/bc7/bc7-mode6';
 import { PhrasedError } from '../i18n/phrase';
-import type { DDSImage } from './dds';
-import { encodeNormalsRGBA8, normalMipChain, type NormalField } from './normal-map';
+import type { DDSImage } from './containers/dds';
+import { encodeNormalsRGBA8, normalMipChain, type NormalField } from './normals/normal-map';
 import { NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalLayout } from './normal-format-table';
 
 export { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalFormatInfo, type NormalLayout } from './normal-format-table';

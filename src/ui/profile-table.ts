@@ -7,7 +7,7 @@
 import { language, t } from '../i18n/i18n';
 import { builtInMapById } from '../assets/manifest';
 import { MADE_ELSEWHERE, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
-import type { ErrorStats } from '../texture/normal-error';
+import type { ErrorStats } from '../texture/normals/normal-error';
 import type { MapSet } from '../workbench/map-set';
 import { profileRows, type BasisPick, type ProfileRow } from '../workbench/profiles';
 import { degrees, formatLabel, kib } from './messages';

@@ -11,7 +11,7 @@ import type { Opening } from '../lesson/steps';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-format-table';
-import { isDeviceProfile, type DeviceProfile } from '../texture/device-profiles';
+import { isDeviceProfile, type DeviceProfile } from '../devices/device-profiles';
 import type { Phrase } from '../i18n/phrase';
 
 const VIEW_PARAMS: ReadonlyArray<readonly [keyof View, string]> = [

@@ -4,10 +4,10 @@
  * All text goes in with textContent: map names come from the user's files.
  */
 import { num, t } from '../i18n/i18n';
-import { sniffContainer } from '../texture/containers';
-import { ERROR_RAMP_TOP_DEGREES, rampGradientCSS } from '../texture/error-ramp';
+import { sniffContainer } from '../texture/containers/kinds';
+import { ERROR_RAMP_TOP_DEGREES, rampGradientCSS } from '../texture/normals/error-ramp';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
-import { TILT_BANDS } from '../texture/normal-error';
+import { TILT_BANDS } from '../texture/normals/normal-error';
 import type { MapSet, Variant } from '../workbench/map-set';
 import { downloadFile } from './download';
 import { degrees, formatLabel, kib } from './messages';

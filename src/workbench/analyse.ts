@@ -3,12 +3,12 @@
  * in one format — encoded (or given as a DDS file), decoded as the GPU would, and measured
  * against the source.
  */
-import { readTextureFile, writeTextureFile } from '../texture/texture-file';
+import { readTextureFile, writeTextureFile } from '../texture/containers/texture-file';
 import { decodeToRGBA8 } from '../texture/decode';
-import { errorImage } from '../texture/error-ramp';
-import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normal-error';
+import { errorImage } from '../texture/normals/error-ramp';
+import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normals/normal-error';
 import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-formats';
-import type { NormalField } from '../texture/normal-map';
+import type { NormalField } from '../texture/normals/normal-map';
 
 export interface VariantResult {
   format: NormalFormat;

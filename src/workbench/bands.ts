@@ -13,11 +13,11 @@
  */
 import type { BandPlan, BandResult } from '../texture/encode-rows';
 import { encodeBand, finishBands } from '../texture/encode-rows';
-import { errorImage } from '../texture/error-ramp';
-import { compareNormals, TILT_BANDS, type ErrorStats } from '../texture/normal-error';
+import { errorImage } from '../texture/normals/error-ramp';
+import { compareNormals, TILT_BANDS, type ErrorStats } from '../texture/normals/normal-error';
 import { decodeNormalLevel, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-formats';
-import { decodeNormalsRGBA8 } from '../texture/normal-map';
-import { writeTextureFile } from '../texture/texture-file';
+import { decodeNormalsRGBA8 } from '../texture/normals/normal-map';
+import { writeTextureFile } from '../texture/containers/texture-file';
 import type { VariantResult } from './analyse';
 
 /**
@@ -95,7 +95,7 @@ function selectInPlace(values: Float32Array, count: number, rank: number): numbe
 }
 
 /**
- * The errors of a whole level, fed band by band, as statsOf (src/texture/normal-error.ts)
+ * The errors of a whole level, fed band by band, as statsOf (src/texture/normals/normal-error.ts)
  * reports them, holding only the largest 1 % (and a little more) instead of every texel: the
  * 99th percentile of n values is the smallest of their n − k largest, k = ⌈0.99·n⌉ − 1 (the
  * rank statsOf reads in the sorted copy). NaN sorts last there, so it counts as the largest.

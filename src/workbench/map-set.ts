@@ -11,10 +11,10 @@
  */
 import type { MapFigures } from '../assets/figures';
 import { phraseOf, say, type Phrase } from '../i18n/phrase';
-import type { DDSImage } from '../texture/dds';
+import type { DDSImage } from '../texture/containers/dds';
 import type { RGBAImage } from '../texture/rgba-image';
-import { sniffContainer } from '../texture/containers';
-import { readDDS } from '../texture/dds';
+import { sniffContainer } from '../texture/containers/kinds';
+import { readDDS } from '../texture/containers/dds';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-format-table';
 import type { VariantResult } from './analyse';
 import { EncodeCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
@@ -62,7 +62,7 @@ export interface MapSetChange {
  */
 async function readTexture(bytes: Uint8Array): Promise<DDSImage> {
   if (sniffContainer(bytes) === 'dds') return readDDS(bytes);
-  return (await import('../texture/texture-file')).readTextureFile(bytes);
+  return (await import('../texture/containers/texture-file')).readTextureFile(bytes);
 }
 
 /** Dispatches 'change' (detail: MapSetChange) when a variant lands, fails or makes progress, or the effort changes. */

@@ -5,8 +5,8 @@
  */
 import type { MapFigures } from '../assets/figures';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
-import type { DeviceProfile } from '../texture/device-profiles';
-import type { BasisTarget } from '../texture/basis-targets';
+import type { DeviceProfile } from '../devices/device-profiles';
+import type { BasisTarget } from '../devices/basis-targets';
 import { profileRows, type ProfileRow } from './profiles';
 
 const DEVICE: Readonly<Record<DeviceProfile, string>> = { desktop: 'Desktop', android: 'Android', iphone: 'iPhone', core: 'WebGL2 core' };

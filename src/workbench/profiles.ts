@@ -1,6 +1,6 @@
 /**
  * The profile table's numbers, pure: for a map, per device profile, the lesson's formats that
- * device samples natively (src/texture/device-profiles.ts), each with its size on the GPU and
+ * device samples natively (src/devices/device-profiles.ts), each with its size on the GPU and
  * its error; the one the numbers favour; and what three.js's KTX2Loader would transcode a Basis
  * file to there, and whether that is the same GPU format.
  *
@@ -16,8 +16,8 @@
  * The formats come from the data (NORMAL_FORMAT_NAMES through `normalFormatsOn`): a format added
  * there appears here without a change.
  */
-import { ktx2LoaderTarget, type BasisCodec, type BasisTarget } from '../texture/basis-targets';
-import { DEVICE_PROFILES, normalFormatsOn, type DeviceProfile } from '../texture/device-profiles';
+import { ktx2LoaderTarget, type BasisCodec, type BasisTarget } from '../devices/basis-targets';
+import { DEVICE_PROFILES, normalFormatsOn, type DeviceProfile } from '../devices/device-profiles';
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/formats';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
 

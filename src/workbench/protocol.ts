@@ -2,7 +2,7 @@
 import type { BuiltInMapId } from '../assets/manifest';
 import type { Phrase } from '../i18n/phrase';
 import type { EncodeQuality, NormalFormat, NormalLayout } from '../texture/normal-format-table';
-import type { ErrorStats, TiltBand } from '../texture/normal-error';
+import type { ErrorStats, TiltBand } from '../texture/normals/normal-error';
 
 /**
  * The map to work on: an image file (decoded in the Worker), a DDS file, or one of the lesson's
@@ -31,7 +31,7 @@ export type WorkerSetup =
   | { type: 'helpers'; ports: MessagePort[] }
   | { type: 'serve'; port: MessagePort };
 
-/** The guess of which way a brought map's green points, as the file came (src/texture/green-convention.ts). */
+/** The guess of which way a brought map's green points, as the file came (src/texture/normals/green-convention.ts). */
 export interface GreenReading {
   /** Null when the slopes do not decide it. */
   convention: 'opengl' | 'directx' | null;

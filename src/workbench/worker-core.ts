@@ -16,9 +16,9 @@ import { PhrasedError } from '../i18n/phrase';
 import { decodeToRGBA8 } from '../texture/decode';
 import { planBands, type BandPlan, type BandResult } from '../texture/encode-rows';
 import { decodeNormalLevel, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
-import type { NormalField } from '../texture/normal-map';
-import { readTextureFile } from '../texture/texture-file';
-import { detectGreenConvention } from '../texture/green-convention';
+import type { NormalField } from '../texture/normals/normal-map';
+import { readTextureFile } from '../texture/containers/texture-file';
+import { detectGreenConvention } from '../texture/normals/green-convention';
 import { analyseVariant, layoutOfDDSFormat, type VariantResult } from './analyse';
 import { analyseBand, BandJoin, normalsOfRows, type BandMeasure, type BandRows } from './bands';
 import type { BandReply, BandRowsMessage, BandTask, GreenReading, SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
@@ -62,7 +62,7 @@ async function hold(file: SourceFile, host: WorkerHost): Promise<HeldMap> {
 const GUESS_SIDE = 1024;
 
 /**
- * Which way the map's green points, guessed from its slopes (src/texture/green-convention.ts),
+ * Which way the map's green points, guessed from its slopes (src/texture/normals/green-convention.ts),
  * as the file came: on every k-th texel of every k-th row when a side exceeds GUESS_SIDE.
  */
 export function guessGreen(map: HeldMap): GreenReading {

@@ -13,9 +13,9 @@ import { delimiter, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { decodeBC7Mode6 } from '../../src/texture/bc7-mode6';
+import { decodeBC7Mode6 } from '../../src/texture/codecs/bc7/bc7-mode6';
 import { flipLevelVertically } from '../../src/texture/flip';
-import { readTextureFile } from '../../src/texture/texture-file';
+import { readTextureFile } from '../../src/texture/containers/texture-file';
 import { canvasShot, differingFraction, normalMapPng, openLesson, settle } from './helpers';
 
 const ASSETS = fileURLToPath(new URL('../../public/assets/', import.meta.url));

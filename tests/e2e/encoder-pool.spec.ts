@@ -5,7 +5,7 @@
  */
 import { expect, test, type Worker } from '@playwright/test';
 import { testMap } from '../../src/assets/test-maps';
-import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 import { analyseVariant } from '../../src/workbench/analyse';
 import { helperCount } from '../../src/workbench/encoder-client';
 import { normalMapPng, openLesson } from './helpers';

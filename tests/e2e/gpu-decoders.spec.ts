@@ -12,8 +12,8 @@ import { delimiter, join } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { wavyNormals } from '../../src/assets/wavy';
-import { decodeBC7Mode6Block, encodeBC7Mode6 } from '../../src/texture/bc7-mode6';
-import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { decodeBC7Mode6Block, encodeBC7Mode6 } from '../../src/texture/codecs/bc7/bc7-mode6';
+import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 import { eacRG11OracleTexture, etc2OracleTexture, type OracleTexture } from '../unit/fixtures/etc-gpu-oracle';
 
 const EXTENSIONS: Record<number, string> = {

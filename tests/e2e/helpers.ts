@@ -3,7 +3,7 @@ import { expect, type Page } from '@playwright/test';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
 import { testMap } from '../../src/assets/test-maps';
-import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 
 /** Loads the lesson and waits for its first lit frame and for the frames to stop. */
 export async function openLesson(page: Page, query = ''): Promise<void> {

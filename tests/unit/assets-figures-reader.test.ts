@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { seededRandom } from '../../src/assets/stone';
 import { figuresToJSON, FiguresError, readFigures, type MapFigures } from '../../src/assets/figures';
-import { TILT_BANDS } from '../../src/texture/normal-error';
+import { TILT_BANDS } from '../../src/texture/normals/normal-error';
 
 /** A small valid file: a 4×4 map, two formats, one tilt band empty. */
 function valid(): MapFigures {

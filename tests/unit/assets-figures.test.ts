@@ -11,10 +11,10 @@ import { ASSET_DIR } from '../../scripts/make-assets';
 import { builtInNormals } from '../../src/assets/built-in';
 import { figuresToJSON, readFigures } from '../../src/assets/figures';
 import { BUILT_IN_MAPS, SHIPPED_QUALITY } from '../../src/assets/manifest';
-import { ERROR_RAMP_TOP_DEGREES } from '../../src/texture/error-ramp';
-import type { ErrorStats, TiltBand } from '../../src/texture/normal-error';
+import { ERROR_RAMP_TOP_DEGREES } from '../../src/texture/normals/error-ramp';
+import type { ErrorStats, TiltBand } from '../../src/texture/normals/normal-error';
 import { NORMAL_FORMAT_NAMES } from '../../src/texture/normal-formats';
-import { readTextureFile } from '../../src/texture/texture-file';
+import { readTextureFile } from '../../src/texture/containers/texture-file';
 import { analyseVariant } from '../../src/workbench/analyse';
 import { astcencPath, decodeASTCLevel0 } from '../../scripts/astcenc';
 

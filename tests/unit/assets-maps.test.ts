@@ -5,8 +5,8 @@ import { rockMap } from '../../src/assets/rock';
 import { seededRandom } from '../../src/assets/stone';
 import { tilesMap, tilesSurface } from '../../src/assets/tiles';
 import { wavyNormals } from '../../src/assets/wavy';
-import { angleBetween } from '../../src/texture/normal-error';
-import type { NormalField } from '../../src/texture/normal-map';
+import { angleBetween } from '../../src/texture/normals/normal-error';
+import type { NormalField } from '../../src/texture/normals/normal-map';
 
 const DEG = 180 / Math.PI;
 

@@ -8,8 +8,8 @@ import { builtInMapImages, builtInNormals } from '../../src/assets/built-in';
 import { ASSETS, BUILT_IN_MAPS, containerOf, manifestFiles, TEXTURE_NOT_SHIPPED } from '../../src/assets/manifest';
 import { wavyNormalAt, wavyNormals } from '../../src/assets/wavy';
 import { encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS } from '../../src/texture/normal-formats';
-import { normalMipChain } from '../../src/texture/normal-map';
-import { readTextureFile, sniffContainer } from '../../src/texture/texture-file';
+import { normalMipChain } from '../../src/texture/normals/normal-map';
+import { readTextureFile, sniffContainer } from '../../src/texture/containers/texture-file';
 
 const committed = (name: string) => new Uint8Array(readFileSync(join(ASSET_DIR, name)));
 

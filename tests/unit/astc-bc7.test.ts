@@ -7,11 +7,11 @@ import { describe, expect, it } from 'vitest';
 import { gpuOnlyFormat, holdsXYInRGBA } from '../../src/app/gpu-file';
 import { wavyNormals } from '../../src/assets/wavy';
 import { toRGBA8TopDown } from '../../src/gl/gpu-decode';
-import { writeASTCFile } from '../../src/texture/astc-file';
-import { compareNormals } from '../../src/texture/normal-error';
+import { writeASTCFile } from '../../src/texture/containers/astc-file';
+import { compareNormals } from '../../src/texture/normals/normal-error';
 import { unpackNormals } from '../../src/texture/normal-formats';
-import { encodeNormalsRGBA8, type NormalField } from '../../src/texture/normal-map';
-import { readTextureFile, writeTextureFile } from '../../src/texture/texture-file';
+import { encodeNormalsRGBA8, type NormalField } from '../../src/texture/normals/normal-map';
+import { readTextureFile, writeTextureFile } from '../../src/texture/containers/texture-file';
 import { analyseVariant } from '../../src/workbench/analyse';
 import { astcencPath, decodeASTCLevel0, encodeASTCNormalMap } from '../../scripts/astcenc';
 

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { wavyNormals } from '../../src/assets/wavy';
-import { bc1Palette, decodeBC1 } from '../../src/texture/bc1';
-import { BC1BlockEncoder, encodeBC1, type BC1Quality } from '../../src/texture/bc1-encoder';
-import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normal-map';
-import { EXPAND5, EXPAND6, pack565 } from '../../src/texture/rgb565';
+import { bc1Palette, decodeBC1 } from '../../src/texture/codecs/bc1/bc1';
+import { BC1BlockEncoder, encodeBC1, type BC1Quality } from '../../src/texture/codecs/bc1/bc1-encoder';
+import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
+import { EXPAND5, EXPAND6, pack565 } from '../../src/texture/codecs/bc1/rgb565';
 
 /** An 8-byte BC1 block from its two codes and 16 indices. */
 function block(c0: number, c1: number, indices: number[]): Uint8Array {

@@ -1,13 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { wavyNormals } from '../../src/assets/wavy';
-import { BC7_WEIGHTS4, decodeBC7Mode6, decodeBC7Mode6Block, encodeBC7Mode6, encodeBC7Mode6Block, isBC7Mode6Only } from '../../src/texture/bc7-mode6';
+import { BC7_WEIGHTS4, decodeBC7Mode6, decodeBC7Mode6Block, encodeBC7Mode6, encodeBC7Mode6Block, isBC7Mode6Only } from '../../src/texture/codecs/bc7/bc7-mode6';
 import { flipBC7Level } from '../../src/texture/cpu-decoders';
 import { flipLevelVertically } from '../../src/texture/flip';
 import { forEachTexelInBlock } from '../../src/texture/blocks';
-import { readKTX2, writeKTX2 } from '../../src/texture/ktx2';
-import { compareNormals } from '../../src/texture/normal-error';
+import { readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
+import { compareNormals } from '../../src/texture/normals/normal-error';
 import { decodeNormalLevel, encodeNormalLevel, unpackNormals } from '../../src/texture/normal-formats';
-import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 
 describe('BC7 mode 6 (our own encoder, for BC7 test files)', () => {
   it('decodes a hand-built block by the format reference: mode bits, 7-bit ends with p-bits, 3-bit anchor', () => {

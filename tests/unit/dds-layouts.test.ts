@@ -5,7 +5,7 @@
  * out from the masks by hand, not by the reader.
  */
 import { describe, expect, it } from 'vitest';
-import { DDSError, readDDS } from '../../src/texture/dds';
+import { DDSError, readDDS } from '../../src/texture/containers/dds';
 
 const DDPF_ALPHAPIXELS = 0x1, DDPF_ALPHA = 0x2, DDPF_RGB = 0x40, DDPF_YUV = 0x200, DDPF_LUMINANCE = 0x20000;
 

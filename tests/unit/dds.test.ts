@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { DDSError, MAX_DDS_SIDE, readDDS, writeDDS, type DDSImage } from '../../src/texture/dds';
+import { DDSError, MAX_DDS_SIDE, readDDS, writeDDS, type DDSImage } from '../../src/texture/containers/dds';
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/formats';
 
 function sampleImage(format: TextureFormat, width: number, height: number, options: { mips?: boolean; srgb?: boolean } = {}): DDSImage {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { maskExtensions } from '../../src/gl/context';
-import { ktx2LoaderTarget } from '../../src/texture/basis-targets';
-import { extensionOf, normalFormatsOn, profileExtensions, samples } from '../../src/texture/device-profiles';
+import { ktx2LoaderTarget } from '../../src/devices/basis-targets';
+import { extensionOf, normalFormatsOn, profileExtensions, samples } from '../../src/devices/device-profiles';
 
 describe('device profiles', () => {
   it('desktop samples the BC formats and BC7, phones ETC2/EAC and ASTC, WebGL2 core only RGBA8', () => {

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { decodeEAC11, decodeEACBlock, decodeEACRG11, eacValue } from '../../src/texture/eac';
-import { EACBlockEncoder, encodeEACChannel } from '../../src/texture/eac-encoder';
+import { decodeEAC11, decodeEACBlock, decodeEACRG11, eacValue } from '../../src/texture/codecs/eac/eac';
+import { EACBlockEncoder, encodeEACChannel } from '../../src/texture/codecs/eac/eac-encoder';
 
 const oracle = JSON.parse(readFileSync(new URL('./fixtures/etcpack-oracle.json', import.meta.url), 'utf8')) as { eac: Array<[string, string]> };
 const fromHex = (hex: string) => Uint8Array.from(hex.match(/../g) ?? [], (h) => parseInt(h, 16));

@@ -6,10 +6,10 @@ import { promisify } from 'node:util';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
-import { readDDS } from '../../src/texture/dds';
-import { readKTX2 } from '../../src/texture/ktx2';
-import { flipGreen } from '../../src/texture/green-convention';
-import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { readDDS } from '../../src/texture/containers/dds';
+import { readKTX2 } from '../../src/texture/containers/ktx2';
+import { flipGreen } from '../../src/texture/normals/green-convention';
+import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 
 const run = promisify(execFile);
 const dir = mkdtempSync(join(tmpdir(), 'nml-cli-'));

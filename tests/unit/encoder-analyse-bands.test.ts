@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { encodeBand, planBands } from '../../src/texture/encode-rows';
-import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 import { analyseVariant } from '../../src/workbench/analyse';
 import { bandNormals, finishBandAnalysis, measureBand } from '../../src/workbench/bands';
 

@@ -3,7 +3,7 @@ import { testMap } from '../../src/assets/test-maps';
 import { wavyNormals } from '../../src/assets/wavy';
 import { encodeBand, encodeBands, finishBands, planBands, rowsOfField, type BandResult } from '../../src/texture/encode-rows';
 import { encodeNormalMap, type NormalFormat } from '../../src/texture/normal-formats';
-import type { NormalField } from '../../src/texture/normal-map';
+import type { NormalField } from '../../src/texture/normals/normal-map';
 
 /** A crop of a test map: odd sizes make the clamped edges and short last bands. */
 function crop(field: NormalField, width: number, height: number): NormalField {

@@ -1,12 +1,12 @@
 import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import { testMap, type TestMapName } from '../../src/assets/test-maps';
-import { BC1BlockEncoder } from '../../src/texture/bc1-encoder';
-import { decodeBC1 } from '../../src/texture/bc1';
+import { BC1BlockEncoder } from '../../src/texture/codecs/bc1/bc1-encoder';
+import { decodeBC1 } from '../../src/texture/codecs/bc1/bc1';
 import { unpackNormal } from '../../src/texture/blocks';
-import { angleBetween, compareNormals } from '../../src/texture/normal-error';
+import { angleBetween, compareNormals } from '../../src/texture/normals/normal-error';
 import { decodeNormalLevel, encodeNormalLevel } from '../../src/texture/normal-formats';
-import { encodeNormalsRGBA8, type NormalField } from '../../src/texture/normal-map';
+import { encodeNormalsRGBA8, type NormalField } from '../../src/texture/normals/normal-map';
 
 const dxt = createRequire(import.meta.url)('dxt-js') as {
   compress(data: Uint8Array, w: number, h: number, flags: number): Uint8Array;

@@ -3,12 +3,12 @@ import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { wavyNormals } from '../../src/assets/wavy';
 import { readBlock } from '../../src/texture/blocks';
-import { decodeETC2, decodeETC2Block, etc2Mode } from '../../src/texture/etc2';
-import { ETC2BlockEncoder } from '../../src/texture/etc2-encoder';
-import { compareNormals } from '../../src/texture/normal-error';
+import { decodeETC2, decodeETC2Block, etc2Mode } from '../../src/texture/codecs/etc2/etc2';
+import { ETC2BlockEncoder } from '../../src/texture/codecs/etc2/etc2-encoder';
+import { compareNormals } from '../../src/texture/normals/normal-error';
 import { decodeNormalLevel, encodeNormalLevel } from '../../src/texture/normal-formats';
-import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
-import { decodeEACRG11 } from '../../src/texture/eac';
+import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
+import { decodeEACRG11 } from '../../src/texture/codecs/eac/eac';
 import { eacRG11OracleTexture, etc2OracleTexture, type OracleTexture } from './fixtures/etc-gpu-oracle';
 
 /** Blocks and their texels from an independent decoder (see the fixture's `source`). */

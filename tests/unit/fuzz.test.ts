@@ -8,9 +8,9 @@ import fc from 'fast-check';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { decodeShare, encodeShare, ShareError } from '../../src/editor/share';
 import { loadStepText } from '../../src/editor/storage';
-import { DDSError, readDDS, writeDDS, type DDSImage } from '../../src/texture/dds';
+import { DDSError, readDDS, writeDDS, type DDSImage } from '../../src/texture/containers/dds';
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/formats';
-import { KTX2Error, readKTX2, writeKTX2 } from '../../src/texture/ktx2';
+import { KTX2Error, readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
 
 function valid(format: TextureFormat, width: number, height: number, dx10: boolean): Uint8Array {
   const levels = mipChainSizes(width, height).map(([w, h]) => ({ width: w, height: h, data: new Uint8Array(levelByteLength(format, w, h)).fill(7) }));

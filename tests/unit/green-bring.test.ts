@@ -7,7 +7,7 @@ import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { wavyNormals } from '../../src/assets/wavy';
-import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 import { EncoderClient, type WorkerSource } from '../../src/workbench/encoder-client';
 import type { SourceFile } from '../../src/workbench/protocol';
 import { flipHeldGreen, guessGreen, type HeldMap } from '../../src/workbench/worker-core';

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { wavyNormals } from '../../src/assets/wavy';
-import { detectGreenConvention, flipGreen } from '../../src/texture/green-convention';
-import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../../src/texture/normal-map';
+import { detectGreenConvention, flipGreen } from '../../src/texture/normals/green-convention';
+import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../../src/texture/normals/normal-map';
 
 /** Normals of z = h(u, v) by finite differences, rows top first (v up), OpenGL convention. */
 function fromHeight(size: number, h: (u: number, v: number) => number, strength = 1): NormalField {

@@ -10,9 +10,9 @@ import { readFileSync } from 'node:fs';
 import * as THREE from 'three';
 import { KTX2Loader } from 'three/examples/jsm/loaders/KTX2Loader.js';
 import { describe, expect, it } from 'vitest';
-import type { DDSImage } from '../../src/texture/dds';
+import type { DDSImage } from '../../src/texture/containers/dds';
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/formats';
-import { readKTX2, writeKTX2 } from '../../src/texture/ktx2';
+import { readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
 
 /** The three.js format constant each of the lesson's formats should arrive as (UNORM, not sRGB). */
 const THREE_FORMAT: Partial<Record<TextureFormat, number>> = {

@@ -5,11 +5,11 @@
  */
 import { read } from 'ktx-parse';
 import { describe, expect, it } from 'vitest';
-import { readASTCFile, writeASTCFile } from '../../src/texture/astc-file';
-import { writeDDS, type DDSImage } from '../../src/texture/dds';
+import { readASTCFile, writeASTCFile } from '../../src/texture/containers/astc-file';
+import { writeDDS, type DDSImage } from '../../src/texture/containers/dds';
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/formats';
-import { KTX2Error, readKTX2, writeKTX2 } from '../../src/texture/ktx2';
-import { readTextureFile, TextureFileError, writeTextureFile } from '../../src/texture/texture-file';
+import { KTX2Error, readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
+import { readTextureFile, TextureFileError, writeTextureFile } from '../../src/texture/containers/texture-file';
 
 const FORMATS: TextureFormat[] = ['rgba8', 'bc1', 'bc3', 'bc4', 'bc5', 'bc7', 'etc2-rgb', 'eac-r11', 'eac-rg11', 'astc-4x4'];
 

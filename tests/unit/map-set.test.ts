@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { writeDDS } from '../../src/texture/dds';
+import { writeDDS } from '../../src/texture/containers/dds';
 import type { EncodeQuality, NormalFormat } from '../../src/texture/normal-formats';
 import { EncoderClient } from '../../src/workbench/encoder-client';
 import { MapSet } from '../../src/workbench/map-set';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { normalFormatsOn } from '../../src/texture/device-profiles';
+import { normalFormatsOn } from '../../src/devices/device-profiles';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-formats';
 import { favoured, gpuBytesOf, profileRows, sameGpuFormat, type ProfileFormat } from '../../src/workbench/profiles';
 

@@ -3,7 +3,7 @@ import { queryCompressionSupport } from '../../src/gl/texture';
 import type { RGBAImage, TextureSource } from '../../src/scene/renderer';
 import type { Pass } from '../../src/scene/scene';
 import { TextureCache } from '../../src/scene/texture-cache';
-import type { DDSImage } from '../../src/texture/dds';
+import type { DDSImage } from '../../src/texture/containers/dds';
 import type { TextureFormat } from '../../src/texture/formats';
 import type { NormalFormat } from '../../src/texture/normal-formats';
 import { asWebGL2, fakeOf, FakeGL, FakeTexture, type FakeGLOptions } from './fakes/fake-gl';

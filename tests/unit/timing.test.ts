@@ -8,7 +8,7 @@ import { syntheticFragment } from '../../src/measure/shaders';
 import { bootstrapMedian, containsOne, median, pairedRatio, quantile, seededRandom, shuffled } from '../../src/measure/stats';
 import { summarise, verdict, type ProbeResult, type TimingRun } from '../../src/measure/timing';
 import { COST_VARIANTS } from '../../src/measure/variants';
-import type { DDSImage } from '../../src/texture/dds';
+import type { DDSImage } from '../../src/texture/containers/dds';
 
 describe('the statistics of a timing run', () => {
   it('draws the same random numbers from the same seed, and shuffles into a permutation', () => {

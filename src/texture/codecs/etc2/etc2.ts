@@ -18,7 +18,7 @@
  * ETC1 offsets move a texel only along (1, 1, 1), which is why normal maps, whose texels vary
  * in x and y, suffer in the two ETC1 modes and gain most from planar, T and H.
  */
-import { blocksAcross, forEachTexelInBlock } from './blocks';
+import { blocksAcross, forEachTexelInBlock } from '../../blocks';
 
 export const ETC2_BLOCK_BYTES = 8;
 

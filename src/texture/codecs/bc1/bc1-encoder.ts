@@ -28,7 +28,7 @@
  * with its wider search in bc1-wider-search.ts; the block's bytes in bc1-pack.ts. The encoder
  * holds its scratch memory, so encoding a block allocates nothing.
  */
-import { blocksAcross, readBlock, readNormalBlock, unpackNormal } from './blocks';
+import { blocksAcross, readBlock, readNormalBlock, unpackNormal } from '../../blocks';
 import { BC1_BLOCK_BYTES } from './bc1';
 import { BlockError } from './bc1-block-error';
 import { BlockAxis, leastSquaresEndpoints } from './bc1-endpoints';

@@ -13,9 +13,9 @@
  * The file is untrusted input. Every size is checked against the byte length before anything
  * is allocated; a converted copy is at most 4 bytes per byte of the input (L8 → RGBA8).
  */
-import type { Entry } from '../i18n/i18n';
-import { asIs, PhrasedError, type Phrase } from '../i18n/phrase';
-import { levelByteLength, mipChainSizes, type TextureFormat } from './formats';
+import type { Entry } from '../../i18n/i18n';
+import { asIs, PhrasedError, type Phrase } from '../../i18n/phrase';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../formats';
 
 /** A DDS file the lesson does not read; its phrase says what is wrong in the page's language (src/i18n/strings/files.ts), its message in English. */
 export class DDSError extends PhrasedError {

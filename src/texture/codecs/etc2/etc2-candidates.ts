@@ -14,7 +14,7 @@
  * shader does, so blue is free. The normal metrics add the block's worst texel again
  * (WORST_WEIGHT), so one rim texel is not sacrificed to the average.
  */
-import { unpackNormal } from './blocks';
+import { unpackNormal } from '../../blocks';
 import { decodeETC2Block, type ETC2Mode } from './etc2';
 import { stuffedWord, writeBlockWords } from './etc2-pack';
 

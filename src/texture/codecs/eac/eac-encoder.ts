@@ -15,7 +15,7 @@
  *
  * The encoder holds its scratch memory, so encoding a block allocates nothing.
  */
-import { blocksAcross } from './blocks';
+import { blocksAcross } from '../../blocks';
 import { EAC_MODIFIERS } from './eac';
 
 export type EACQuality = 'fast' | 'high';

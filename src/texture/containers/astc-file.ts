@@ -6,9 +6,9 @@
  * The lesson reads 2D, 4×4 blocks (16 bytes each), one mip level: the format astcenc makes with
  * `-cl in.png out.astc 4x4 -medium`.
  */
-import { asIs, PhrasedError } from '../i18n/phrase';
+import { asIs, PhrasedError } from '../../i18n/phrase';
 import type { DDSImage } from './dds';
-import { levelByteLength } from './formats';
+import { levelByteLength } from '../formats';
 
 /** An .astc file the lesson does not read; its phrase says what is wrong in the page's language (src/i18n/strings/files.ts), its message in English. */
 export class ASTCFileError extends PhrasedError {

@@ -9,7 +9,7 @@
  * The divisions truncate, as SwiftShader does; the D3D spec lets hardware differ by a few
  * levels here, so an encoder must not lean on the exact rounding.
  */
-import { blocksAcross, forEachTexelInBlock } from './blocks';
+import { blocksAcross, forEachTexelInBlock } from '../../blocks';
 import { unpack565 } from './rgb565';
 
 export const BC1_BLOCK_BYTES = 8;

@@ -6,8 +6,8 @@
  * otherwise six values, four steps between, then 0 and 255.
  * Divisions truncate, as SwiftShader's decoder does.
  */
-import { blocksAcross, forEachTexelInBlock } from './blocks';
-import { bc1Palette } from './bc1';
+import { blocksAcross, forEachTexelInBlock } from '../../blocks';
+import { bc1Palette } from '../bc1/bc1';
 
 /** Fills `out` (8 values) with the palette of a channel block at data[offset]. */
 export function channelPalette(data: Uint8Array, offset: number, out: Int32Array): void {

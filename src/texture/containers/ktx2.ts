@@ -22,9 +22,9 @@ import {
   KHR_SUPERCOMPRESSION_NONE, createDefaultContainer, read, write,
   type KTX2BasicFormatSample, type KTX2Container, type KTX2DataFormatDescriptorBasicFormat,
 } from 'ktx-parse';
-import { asIs, PhrasedError, type Phrase } from '../i18n/phrase';
+import { asIs, PhrasedError, type Phrase } from '../../i18n/phrase';
 import type { DDSImage, DDSLevel } from './dds';
-import { levelByteLength, mipChainSizes, type TextureFormat } from './formats';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../formats';
 
 /** A KTX2 file the lesson does not read; its phrase says what is wrong in the page's language (src/i18n/strings/files.ts), its message in English. */
 export class KTX2Error extends PhrasedError {

@@ -5,11 +5,11 @@
  */
 import { ASTCFileError, isASTCFile, readASTCFile } from './astc-file';
 import { DDSError, readDDS, writeDDS, type DDSImage } from './dds';
-import { PhrasedError } from '../i18n/phrase';
-import { defaultContainer, sniffContainer, type TextureContainer } from './containers';
+import { PhrasedError } from '../../i18n/phrase';
+import { defaultContainer, sniffContainer, type TextureContainer } from './kinds';
 import { KTX2Error, readKTX2, writeKTX2 } from './ktx2';
 
-export { canWriteDDS, defaultContainer, sniffContainer, type TextureContainer } from './containers';
+export { canWriteDDS, defaultContainer, sniffContainer, type TextureContainer } from './kinds';
 
 /** Neither container, or too short to tell; its phrase says so in the page's language. */
 export class TextureFileError extends PhrasedError {

@@ -1,6 +1,6 @@
 /**
  * Which GPU format three.js's KTX2Loader would transcode a Basis Universal file (UASTC or ETC1S)
- * to on a device of each profile (src/texture/device-profiles.ts has the profiles). Apart from
+ * to on a device of each profile (src/devices/device-profiles.ts has the profiles). Apart from
  * the profiles, so that only the profile table, loaded on demand, carries it.
  */
 import { profileExtensions, type CompressionExtension, type DeviceProfile } from './device-profiles';

@@ -20,7 +20,7 @@
  * 15 − k gives the same texels, since BC7_WEIGHTS4[15 − k] = 64 − BC7_WEIGHTS4[k]. Blocks of the
  * other modes (partitions, rotations, two index sets) are not turned here.
  */
-import { blocksAcross, readBlock } from './blocks';
+import { blocksAcross, readBlock } from '../../blocks';
 
 export const BC7_WEIGHTS4 = [0, 4, 9, 13, 17, 21, 26, 30, 34, 38, 43, 47, 51, 55, 60, 64] as const;
 

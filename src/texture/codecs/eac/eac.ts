@@ -11,7 +11,7 @@
  * RG11 is two such blocks, red then green, 16 bytes. Unlike BC4/BC5's 8-bit palette ends, the
  * result has 11 bits: a normal's x and y come back to about 0.03° rather than 0.2°.
  */
-import { blocksAcross, forEachTexelInBlock } from './blocks';
+import { blocksAcross, forEachTexelInBlock } from '../../blocks';
 
 export const EAC_R11_BLOCK_BYTES = 8;
 export const EAC_RG11_BLOCK_BYTES = 16;

@@ -18,7 +18,7 @@
  * differential), etc2-planar.ts and etc2-th-modes.ts; codes and their 8-bit values in
  * etc2-quantise.ts; the block's bits in etc2-pack.ts.
  */
-import { blocksAcross, readBlock, readNormalBlock } from './blocks';
+import { blocksAcross, readBlock, readNormalBlock } from '../../blocks';
 import { ETC2_BLOCK_BYTES, type ETC2Mode } from './etc2';
 import { ETC2Candidates, type ETC2Metric, type ETC2Quality } from './etc2-candidates';
 import { tryPlanar } from './etc2-planar';

@@ -4,9 +4,9 @@
  * `fast`: the block's min and max as endpoints, eight-value mode.
  * `high`: every endpoint pair within a few levels of min and max, in both modes (the six-value
  * mode adds exact 0 and 255, which helps blocks that touch an extreme), keeping the pair with the
- * least squared error. Each try decodes exactly as the GPU does (src/texture/bc4.ts).
+ * least squared error. Each try decodes exactly as the GPU does (src/texture/codecs/bc4/bc4.ts).
  */
-import { blocksAcross, readBlock } from './blocks';
+import { blocksAcross, readBlock } from '../../blocks';
 import { channelPalette } from './bc4';
 
 export type BC4Quality = 'fast' | 'high';

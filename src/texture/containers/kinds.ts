@@ -1,8 +1,8 @@
 /**
  * Which file a texture travels in, told by its first bytes and chosen by its format: small, so
- * the page can know a container without loading the readers (src/texture/texture-file.ts).
+ * the page can know a container without loading the readers (src/texture/containers/texture-file.ts).
  */
-import type { TextureFormat } from './formats';
+import type { TextureFormat } from '../formats';
 
 export type TextureContainer = 'dds' | 'ktx2';
 
