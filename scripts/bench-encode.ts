@@ -29,7 +29,7 @@ import { PNG } from 'pngjs';
 import { testMap, type TestMapName } from '../src/assets/test-maps';
 import { readDDS } from '../src/texture/containers/dds';
 import { compareNormals, type ErrorStats } from '../src/texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
+import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-codec';
 import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normals/normal-map';
 import { EncodePool, encodeOnThreads } from './encode-pool';
 import { measurePageMemory, parallelControl, type PageMemoryResult } from './encode-memory';

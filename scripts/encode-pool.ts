@@ -9,7 +9,7 @@ import { Worker } from 'node:worker_threads';
 import type { BC1Objective } from '../src/texture/codecs/bc1/bc1-encoder';
 import type { DDSImage } from '../src/texture/containers/dds';
 import { finishBands, planBands, type BandResult } from '../src/texture/encode-rows';
-import type { EncodeQuality, NormalFormat } from '../src/texture/normal-formats';
+import type { EncodeQuality, NormalFormat } from '../src/texture/normal-codec';
 import type { NormalField } from '../src/texture/normals/normal-map';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 

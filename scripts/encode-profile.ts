@@ -10,7 +10,7 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { loadavg } from 'node:os';
 import { testMap, type TestMapName } from '../src/assets/test-maps';
-import { encodeNormalLevel, type NormalFormat } from '../src/texture/normal-formats';
+import { encodeNormalLevel, type NormalFormat } from '../src/texture/normal-codec';
 import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normals/normal-map';
 import { loadRealMaps } from './encode-real-maps';
 

@@ -6,7 +6,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
+import { NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-codec';
 import type { EncodeRow } from './bench-encode';
 import type { PageMemoryResult } from './encode-memory';
 

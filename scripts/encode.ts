@@ -15,7 +15,7 @@ import jpeg from 'jpeg-js';
 import { PNG } from 'pngjs';
 import { canWriteDDS, writeTextureFile, type TextureContainer } from '../src/texture/containers/texture-file';
 import { compareNormals } from '../src/texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-formats';
+import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-codec';
 import { detectGreenConvention, flipGreen } from '../src/texture/normals/green-convention';
 import { decodeNormalsRGBA8 } from '../src/texture/normals/normal-map';
 import { defaultThreads, encodeOnThreads } from './encode-pool';

@@ -17,7 +17,7 @@ import { builtInMapImages } from '../src/assets/built-in';
 import { figuresToJSON, type MapFigures, type ShippedVariant } from '../src/assets/figures';
 import { BUILT_IN_MAPS, containerOf, SHIPPED_QUALITY, type BuiltInMap } from '../src/assets/manifest';
 import { ERROR_RAMP_TOP_DEGREES } from '../src/texture/normals/error-ramp';
-import { encodeNormalMap, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/texture/normal-formats';
+import { encodeNormalMap, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/texture/normal-codec';
 import { encodeNormalsRGBA8 } from '../src/texture/normals/normal-map';
 import { writeTextureFile } from '../src/texture/containers/texture-file';
 import { analyseVariant } from '../src/workbench/analyse';

@@ -9,7 +9,7 @@
  */
 import { wavyNormals } from '../src/assets/wavy';
 import { compareNormals } from '../src/texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalLevel, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/texture/normal-formats';
+import { decodeNormalLevel, encodeNormalLevel, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/texture/normal-codec';
 
 const size = Number(process.argv[2] ?? 256);
 const formats = (process.argv[3] ?? 'bc1,bc1-xy,bc5,etc2,etc2-xy,eac-rg').split(',') as NormalFormat[];

@@ -8,7 +8,7 @@ import { language, onLanguage, t } from '../i18n/i18n';
 import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, planDifference, type EffectName, type View } from '../scene/scene';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
 import { DEVICE_PROFILES, extensionOf, samples, type DeviceProfile } from '../devices/device-profiles';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 import { loadTexts } from '../i18n/table';
 import { byId } from '../ui/dom';
 import { formatLabel } from '../ui/messages';

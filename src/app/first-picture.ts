@@ -10,7 +10,7 @@ import { MeshLibrary } from '../scene/mesh-library';
 import type { MeshName } from '../scene/meshes';
 import { Renderer, type RendererStatus, type TextureSource } from '../scene/renderer';
 import type { ShaderFile } from '../shader/lesson-shaders';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import { byId } from '../ui/dom';
 import { EncoderClient, helperCount } from '../workbench/encoder-client';
 import { MapSet } from '../workbench/map-set';

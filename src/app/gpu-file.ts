@@ -15,7 +15,7 @@ import { uploadDDS } from '../gl/texture';
 import type { GpuResources } from '../scene/gpu-resources';
 import * as decoders from '../texture/cpu-decoders';
 import type { DDSImage } from '../texture/containers/dds';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import { readTextureFile } from '../texture/containers/texture-file';
 import type { MapSet } from '../workbench/map-set';
 

@@ -17,7 +17,7 @@ import { byId } from '../ui/dom';
 import { ExercisePanel, exerciseTexts, type ModeHolder } from '../ui/exercise-panel';
 import { LessonPanel } from '../ui/lesson-panel';
 import { Loupe } from '../ui/loupe';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import { formatLabel, onSide } from '../ui/messages';
 import { translateDom } from '../ui/translate-dom';
 import { openedBy, parseViewQuery } from '../ui/url-state';

@@ -5,7 +5,7 @@
 import { onLanguage } from '../i18n/i18n';
 import { say, type Phrase } from '../i18n/phrase';
 import type { RendererStatus } from '../scene/renderer';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import { byId, showMessages } from '../ui/dom';
 import { said, statusMessages, type Message, type Note } from '../ui/messages';
 

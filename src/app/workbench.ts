@@ -10,7 +10,7 @@ import { onLanguage, t } from '../i18n/i18n';
 import { phraseOf, say } from '../i18n/phrase';
 import { loadTexts } from '../i18n/table';
 import { planDifference, REFERENCE_FORMAT, type Pass } from '../scene/scene';
-import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-format-table';
+import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-formats/registry';
 import { byId, showMessages } from '../ui/dom';
 import { formatLabel, said, type Note } from '../ui/messages';
 import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } from '../ui/workbench-panel';

@@ -12,7 +12,7 @@
  */
 import type { ErrorStats, TiltBand } from '../texture/normals/normal-error';
 import { TILT_BANDS } from '../texture/normals/normal-error';
-import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-format-table';
+import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../texture/normal-formats/registry';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from './manifest';
 
 export const FIGURES_KIND = 'normal-map-lab/figures';

@@ -4,7 +4,7 @@
  * assets/; tests/unit/assets.test.ts checks that each one is made, committed and reproduced.
  *
  * Per map: its colour texture (sRGB PNG), its lossless normal map (RGBA PNG, the 8-bit encoding
- * of the source normals), for every format of src/texture/normal-formats.ts a texture file at
+ * of the source normals), for every format of src/texture/normal-codec.ts a texture file at
  * `high` effort with its full mip chain — in the container src/texture/containers/texture-file.ts writes it
  * in: DDS for the BC formats, KTX2 for ETC2 and EAC, which DDS has no agreed code for — and one
  * figures file (src/assets/figures.ts
@@ -18,7 +18,7 @@
  * Its figures and error picture are shipped like every other format's.
  */
 import type { Language } from '../i18n/i18n';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-format-table';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-formats/registry';
 import { defaultContainer, type TextureContainer } from '../texture/containers/kinds';
 
 export type BuiltInMapId = 'wavy' | 'tiles' | 'rock';

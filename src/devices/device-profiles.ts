@@ -13,8 +13,8 @@
  * - core: WebGL2 with no compression extension at all; even ETC2, which OpenGL ES 3.0 requires,
  *   is an extension in WebGL2 (WEBGL_compressed_texture_etc).
  */
-import type { TextureFormat } from '../texture/formats';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import type { TextureFormat } from '../texture/storage';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 
 export type DeviceProfile = 'desktop' | 'android' | 'iphone' | 'core';
 export const DEVICE_PROFILES: readonly DeviceProfile[] = ['desktop', 'android', 'iphone', 'core'];

@@ -31,7 +31,7 @@ import type { Renderer, TextureSource } from '../scene/renderer';
 import { DEFAULT_EFFECTS, DEFAULT_SHININESS, planPasses } from '../scene/scene';
 import type { PassTextures } from '../scene/texture-cache';
 import { defineLines } from '../shader/compose';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import { agrees, compareRenders, distance, heatMap, pixelDifference, TOLERANCE, type Comparison, type HeatImage, type Tolerance } from './compare';
 import { mistakesOf, mistakeText } from './mistakes';
 import { planPoses, PROBE_SIZE, probeNormalMap, type CheckMesh, type PosePlan } from './poses';

@@ -12,7 +12,7 @@
 import type { DDSImage } from '../texture/containers/dds';
 import { isBC7Mode6Only } from '../texture/codecs/bc7/bc7-mode6';
 import { canFlipLevel, flipLevelVertically } from '../texture/flip';
-import type { TextureFormat } from '../texture/formats';
+import type { TextureFormat } from '../texture/storage';
 
 export interface CompressionSupport {
   s3tc: WEBGL_compressed_texture_s3tc | null;

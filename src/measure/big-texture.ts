@@ -11,7 +11,7 @@
  * 4 × factor texels (16² for a factor of 4), which a timing never samples (see fragment-bench.ts).
  */
 import type { DDSImage, DDSLevel } from '../texture/containers/dds';
-import { BYTES_PER_BLOCK, isBlockCompressed, type TextureFormat } from '../texture/formats';
+import { BYTES_PER_BLOCK, isBlockCompressed, type TextureFormat } from '../texture/storage';
 
 /** Bytes of one tiling unit (a 4×4 block, or an RGBA8 texel) and its side in texels. */
 function unitOf(format: TextureFormat): { bytes: number; side: number } {

@@ -23,7 +23,7 @@ import { LESSON_LAYOUT, VERTEX_ATTRIBUTES } from '../mesh/vertex-layout';
 import { composeShader } from '../shader/compose';
 import { CHUNKS, CUBE_FRAGMENT, CUBE_VERTEX, type ShaderFile } from '../shader/lesson-shaders';
 import type { DDSImage } from '../texture/containers/dds';
-import type { NormalFormat } from '../texture/normal-formats';
+import type { NormalFormat } from '../texture/normal-codec';
 import { tileImage } from './big-texture';
 import { TEXELS_PER_PIXEL, type Probe, type Sampling } from './probes';
 import { CONSTANT_FRAGMENT, syntheticFragment } from './shaders';

@@ -20,7 +20,7 @@
  *   reference plus N iterations of arithmetic: must come out slower, more so as N grows).
  */
 import { planPasses, DEFAULT_EFFECTS } from '../scene/scene';
-import type { NormalFormat } from '../texture/normal-formats';
+import type { NormalFormat } from '../texture/normal-codec';
 import type { CostVariant } from './variants';
 
 export type Sampling = 'magnified' | 'minified';

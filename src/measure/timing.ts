@@ -6,7 +6,7 @@
  */
 import { timeEach, timingMethod, type TimingMethod } from '../gl/gpu-timer';
 import type { DDSImage } from '../texture/containers/dds';
-import type { NormalFormat } from '../texture/normal-formats';
+import type { NormalFormat } from '../texture/normal-codec';
 import { FragmentBench, type BenchTarget, type BenchTexture } from './fragment-bench';
 import { REFERENCE_PROBE, type Probe, type TimingPlan } from './probes';
 import { bootstrapMedian, containsOne, median, pairedRatio, seededRandom, shuffled, type Interval } from './stats';

@@ -5,7 +5,7 @@
  */
 import { t, type Language } from '../i18n/i18n';
 import type { Effects } from '../scene/scene';
-import type { EncodeQuality, NormalFormat } from '../texture/normal-formats';
+import type { EncodeQuality, NormalFormat } from '../texture/normal-codec';
 
 export interface CostVariant {
   id: string;

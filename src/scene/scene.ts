@@ -6,7 +6,7 @@
 
 import type { BuiltInMapId } from '../assets/manifest';
 import type { DeviceProfile } from '../devices/device-profiles';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 import type { MeshName } from './meshes';
 
 export interface Effects {

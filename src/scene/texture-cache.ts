@@ -13,7 +13,7 @@
  */
 import { needsCPUDecoders, uploadDDS, uploadRGBA, type CompressionSupport, type CPUDecoders, type UploadedTexture } from '../gl/texture';
 import type { DDSImage } from '../texture/containers/dds';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import type { Pass } from './scene';
 import type { TextureSource } from './texture-source';
 

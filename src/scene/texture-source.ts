@@ -1,6 +1,6 @@
 /** Where the renderer gets its CPU-side textures and meshes; it keeps them, to rebuild after a context loss. */
 import type { DDSImage } from '../texture/containers/dds';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import type { RGBAImage } from '../texture/rgba-image';
 import type { DrawItem, MeshName } from './meshes';
 

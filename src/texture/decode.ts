@@ -5,7 +5,7 @@ import { decodeEACR11, decodeEACRG11 } from './codecs/eac/eac';
 import { decodeBC7Mode6, isBC7Mode6Only } from './codecs/bc7/bc7-mode6';
 import { decodeETC2 } from './codecs/etc2/etc2';
 import { PhrasedError } from '../i18n/phrase';
-import type { TextureFormat } from './formats';
+import type { TextureFormat } from './storage';
 
 /** A format the lesson reads and uploads compressed, but cannot decode on the CPU (BC7, ASTC). */
 export class NoCPUDecoderError extends PhrasedError {

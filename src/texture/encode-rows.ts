@@ -16,7 +16,7 @@
 import type { BC1Objective } from './codecs/bc1/bc1-encoder';
 import type { DDSImage } from './containers/dds';
 import { EncodeCancelled } from './encode-cancelled';
-import { encodeNormalLevel, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from './normal-formats';
+import { encodeNormalLevel, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from './normal-codec';
 import { normalMipChain, type NormalField } from './normals/normal-map';
 
 export interface BandPlan {

@@ -23,7 +23,7 @@
  */
 import { isBC7Mode6Only } from './codecs/bc7/bc7-mode6';
 import { blocksAcross } from './blocks';
-import { BYTES_PER_BLOCK, type TextureFormat } from './formats';
+import { BYTES_PER_BLOCK, type TextureFormat } from './storage';
 
 export function canFlipBlocks(height: number): boolean {
   return height < 4 || height % 4 === 0;

@@ -16,7 +16,7 @@ import type { CheckResult, CheckRunner } from '../exercise/check-runner';
 import { loadProgress, recordCheck, saveProgress, stateOf, type Progress } from '../exercise/progress';
 import { EXERCISES, exerciseFor, originalText, storageKey, type ExerciseMode } from '../exercise/starters';
 import type { Renderer } from '../scene/renderer';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import { checkResultNodes, type ShownResult } from './check-result';
 import { byId } from './dom';
 import type { LessonPanel, StepTexts } from './lesson-panel';

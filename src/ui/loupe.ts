@@ -7,7 +7,7 @@
  * regions of frames drawn off screen (src/scene/renderer.ts, `readRegion`).
  */
 import { onLanguage, t } from '../i18n/i18n';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import { byId } from './dom';
 
 /** The side of each magnified panel, CSS pixels. */

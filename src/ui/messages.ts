@@ -8,7 +8,7 @@ import { num, t } from '../i18n/i18n';
 import { say, type Phrase } from '../i18n/phrase';
 import type { RendererStatus } from '../scene/renderer';
 import { extensionOf, samples } from '../devices/device-profiles';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 
 export interface Message {
   kind: 'info' | 'warning' | 'error';

@@ -6,7 +6,7 @@
  */
 import { language, t } from '../i18n/i18n';
 import { builtInMapById } from '../assets/manifest';
-import { MADE_ELSEWHERE, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import { MADE_ELSEWHERE, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 import type { ErrorStats } from '../texture/normals/normal-error';
 import type { MapSet } from '../workbench/map-set';
 import { profileRows, type BasisPick, type ProfileRow } from '../workbench/profiles';

@@ -10,7 +10,7 @@ import { clampShininess, clampView, DEFAULT_DIFFERENCE_SCALE, DEFAULT_EFFECTS, D
 import type { Opening } from '../lesson/steps';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
-import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-format-table';
+import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats/registry';
 import { isDeviceProfile, type DeviceProfile } from '../devices/device-profiles';
 import type { Phrase } from '../i18n/phrase';
 

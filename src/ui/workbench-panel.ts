@@ -6,7 +6,7 @@
 import { num, t } from '../i18n/i18n';
 import { sniffContainer } from '../texture/containers/kinds';
 import { ERROR_RAMP_TOP_DEGREES, rampGradientCSS } from '../texture/normals/error-ramp';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 import { TILT_BANDS } from '../texture/normals/normal-error';
 import type { MapSet, Variant } from '../workbench/map-set';
 import { downloadFile } from './download';

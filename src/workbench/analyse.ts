@@ -7,7 +7,7 @@ import { readTextureFile, writeTextureFile } from '../texture/containers/texture
 import { decodeToRGBA8 } from '../texture/decode';
 import { errorImage } from '../texture/normals/error-ramp';
 import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-formats';
+import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-codec';
 import type { NormalField } from '../texture/normals/normal-map';
 
 export interface VariantResult {

@@ -15,7 +15,7 @@ import type { BandPlan, BandResult } from '../texture/encode-rows';
 import { encodeBand, finishBands } from '../texture/encode-rows';
 import { errorImage } from '../texture/normals/error-ramp';
 import { compareNormals, TILT_BANDS, type ErrorStats } from '../texture/normals/normal-error';
-import { decodeNormalLevel, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-formats';
+import { decodeNormalLevel, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-codec';
 import { decodeNormalsRGBA8 } from '../texture/normals/normal-map';
 import { writeTextureFile } from '../texture/containers/texture-file';
 import type { VariantResult } from './analyse';

@@ -7,7 +7,7 @@
  */
 import { PhrasedError } from '../i18n/phrase';
 import { EncodeCancelled } from '../texture/encode-cancelled';
-import type { EncodeQuality, NormalFormat } from '../texture/normal-format-table';
+import type { EncodeQuality, NormalFormat } from '../texture/normal-formats/registry';
 import type { VariantResult } from './analyse';
 import type { GreenReading, SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
 

@@ -15,7 +15,7 @@ import type { DDSImage } from '../texture/containers/dds';
 import type { RGBAImage } from '../texture/rgba-image';
 import { sniffContainer } from '../texture/containers/kinds';
 import { readDDS } from '../texture/containers/dds';
-import type { EncodeQuality, NormalFormat } from '../texture/normal-format-table';
+import type { EncodeQuality, NormalFormat } from '../texture/normal-formats/registry';
 import type { VariantResult } from './analyse';
 import { EncodeCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
 import type { GreenReading, SourceFile } from './protocol';

@@ -4,7 +4,7 @@
  * shipped figures give). The numbers are the page's own (src/workbench/profiles.ts).
  */
 import type { MapFigures } from '../assets/figures';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 import type { DeviceProfile } from '../devices/device-profiles';
 import type { BasisTarget } from '../devices/basis-targets';
 import { profileRows, type ProfileRow } from './profiles';

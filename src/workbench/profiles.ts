@@ -18,8 +18,8 @@
  */
 import { ktx2LoaderTarget, type BasisCodec, type BasisTarget } from '../devices/basis-targets';
 import { DEVICE_PROFILES, normalFormatsOn, type DeviceProfile } from '../devices/device-profiles';
-import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/formats';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/storage';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 
 /** A format's angular error on the map, degrees. */
 export interface FormatFigures {

@@ -1,7 +1,7 @@
 /** Messages between the page and the encoder Workers. Buffers move (transfer), never copy. */
 import type { BuiltInMapId } from '../assets/manifest';
 import type { Phrase } from '../i18n/phrase';
-import type { EncodeQuality, NormalFormat, NormalLayout } from '../texture/normal-format-table';
+import type { EncodeQuality, NormalFormat, NormalLayout } from '../texture/normal-formats/registry';
 import type { ErrorStats, TiltBand } from '../texture/normals/normal-error';
 
 /**

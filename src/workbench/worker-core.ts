@@ -15,7 +15,7 @@ import { builtInNormals } from '../assets/built-in';
 import { PhrasedError } from '../i18n/phrase';
 import { decodeToRGBA8 } from '../texture/decode';
 import { planBands, type BandPlan, type BandResult } from '../texture/encode-rows';
-import { decodeNormalLevel, type EncodeQuality, type NormalFormat } from '../texture/normal-formats';
+import { decodeNormalLevel, type EncodeQuality, type NormalFormat } from '../texture/normal-codec';
 import type { NormalField } from '../texture/normals/normal-map';
 import { readTextureFile } from '../texture/containers/texture-file';
 import { detectGreenConvention } from '../texture/normals/green-convention';

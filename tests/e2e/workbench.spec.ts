@@ -2,7 +2,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { decodeToRGBA8 } from '../../src/texture/decode';
 import { readDDS } from '../../src/texture/containers/dds';
-import { levelByteLength, type TextureFormat } from '../../src/texture/formats';
+import { levelByteLength, type TextureFormat } from '../../src/texture/storage';
 import { canvasShot, differingFraction, frames, nextFrame, normalMapPng, openLesson, settle } from './helpers';
 
 function half(shot: PNG, side: 'left' | 'right'): PNG {

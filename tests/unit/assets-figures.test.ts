@@ -13,7 +13,7 @@ import { figuresToJSON, readFigures } from '../../src/assets/figures';
 import { BUILT_IN_MAPS, SHIPPED_QUALITY } from '../../src/assets/manifest';
 import { ERROR_RAMP_TOP_DEGREES } from '../../src/texture/normals/error-ramp';
 import type { ErrorStats, TiltBand } from '../../src/texture/normals/normal-error';
-import { NORMAL_FORMAT_NAMES } from '../../src/texture/normal-formats';
+import { NORMAL_FORMAT_NAMES } from '../../src/texture/normal-codec';
 import { readTextureFile } from '../../src/texture/containers/texture-file';
 import { analyseVariant } from '../../src/workbench/analyse';
 import { astcencPath, decodeASTCLevel0 } from '../../scripts/astcenc';

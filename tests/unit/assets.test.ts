@@ -7,7 +7,7 @@ import { ASSET_DIR, buildAssetFiles } from '../../scripts/make-assets';
 import { builtInMapImages, builtInNormals } from '../../src/assets/built-in';
 import { ASSETS, BUILT_IN_MAPS, containerOf, manifestFiles, TEXTURE_NOT_SHIPPED } from '../../src/assets/manifest';
 import { wavyNormalAt, wavyNormals } from '../../src/assets/wavy';
-import { encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS } from '../../src/texture/normal-formats';
+import { encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS } from '../../src/texture/normal-codec';
 import { normalMipChain } from '../../src/texture/normals/normal-map';
 import { readTextureFile, sniffContainer } from '../../src/texture/containers/texture-file';
 

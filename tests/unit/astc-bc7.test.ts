@@ -9,7 +9,7 @@ import { wavyNormals } from '../../src/assets/wavy';
 import { toRGBA8TopDown } from '../../src/gl/gpu-decode';
 import { writeASTCFile } from '../../src/texture/containers/astc-file';
 import { compareNormals } from '../../src/texture/normals/normal-error';
-import { unpackNormals } from '../../src/texture/normal-formats';
+import { unpackNormals } from '../../src/texture/normal-codec';
 import { encodeNormalsRGBA8, type NormalField } from '../../src/texture/normals/normal-map';
 import { readTextureFile, writeTextureFile } from '../../src/texture/containers/texture-file';
 import { analyseVariant } from '../../src/workbench/analyse';

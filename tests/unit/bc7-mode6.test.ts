@@ -6,7 +6,7 @@ import { flipLevelVertically } from '../../src/texture/flip';
 import { forEachTexelInBlock } from '../../src/texture/blocks';
 import { readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
 import { compareNormals } from '../../src/texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalLevel, unpackNormals } from '../../src/texture/normal-formats';
+import { decodeNormalLevel, encodeNormalLevel, unpackNormals } from '../../src/texture/normal-codec';
 import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 
 describe('BC7 mode 6 (our own encoder, for BC7 test files)', () => {

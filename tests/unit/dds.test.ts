@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { DDSError, MAX_DDS_SIDE, readDDS, writeDDS, type DDSImage } from '../../src/texture/containers/dds';
-import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/formats';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/storage';
 
 function sampleImage(format: TextureFormat, width: number, height: number, options: { mips?: boolean; srgb?: boolean } = {}): DDSImage {
   const sizes = options.mips === false ? [[width, height]] : mipChainSizes(width, height);

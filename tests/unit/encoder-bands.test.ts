@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { wavyNormals } from '../../src/assets/wavy';
 import { encodeBand, encodeBands, finishBands, planBands, rowsOfField, type BandResult } from '../../src/texture/encode-rows';
-import { encodeNormalMap, type NormalFormat } from '../../src/texture/normal-formats';
+import { encodeNormalMap, type NormalFormat } from '../../src/texture/normal-codec';
 import type { NormalField } from '../../src/texture/normals/normal-map';
 
 /** A crop of a test map: odd sizes make the clamped edges and short last bands. */

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { EncodeCancelled, EncoderClient, type WorkerSource } from '../../src/workbench/encoder-client';
 import type { SourceFile, WorkerReply, WorkerRequest } from '../../src/workbench/protocol';
-import type { NormalFormat } from '../../src/texture/normal-formats';
+import type { NormalFormat } from '../../src/texture/normal-codec';
 import { FakeWorkerFactory, type FakeWorker } from './fakes/fake-worker';
 
 /** Lets every promise callback queued so far run (a macrotask comes after all microtasks). */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
-import { encodeNormalMap } from '../../src/texture/normal-formats';
+import { encodeNormalMap } from '../../src/texture/normal-codec';
 import { encodeOnThreads } from '../../scripts/encode-pool';
 
 describe('the CLI’s encode over worker_threads', () => {

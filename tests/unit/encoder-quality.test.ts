@@ -5,7 +5,7 @@ import { BC1BlockEncoder } from '../../src/texture/codecs/bc1/bc1-encoder';
 import { decodeBC1 } from '../../src/texture/codecs/bc1/bc1';
 import { unpackNormal } from '../../src/texture/blocks';
 import { angleBetween, compareNormals } from '../../src/texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalLevel } from '../../src/texture/normal-formats';
+import { decodeNormalLevel, encodeNormalLevel } from '../../src/texture/normal-codec';
 import { encodeNormalsRGBA8, type NormalField } from '../../src/texture/normals/normal-map';
 
 const dxt = createRequire(import.meta.url)('dxt-js') as {

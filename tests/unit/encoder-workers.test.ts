@@ -4,7 +4,7 @@ import { builtInNormals } from '../../src/assets/built-in';
 import { testMap } from '../../src/assets/test-maps';
 import { writeDDS } from '../../src/texture/containers/dds';
 import { statsOf } from '../../src/texture/normals/normal-error';
-import { encodeNormalMap, type EncodeQuality, type NormalFormat } from '../../src/texture/normal-formats';
+import { encodeNormalMap, type EncodeQuality, type NormalFormat } from '../../src/texture/normal-codec';
 import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 import { analyseVariant, normalsFromDDS, type VariantResult } from '../../src/workbench/analyse';
 import { ErrorTally } from '../../src/workbench/bands';

@@ -6,7 +6,7 @@ import { readBlock } from '../../src/texture/blocks';
 import { decodeETC2, decodeETC2Block, etc2Mode } from '../../src/texture/codecs/etc2/etc2';
 import { ETC2BlockEncoder } from '../../src/texture/codecs/etc2/etc2-encoder';
 import { compareNormals } from '../../src/texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalLevel } from '../../src/texture/normal-formats';
+import { decodeNormalLevel, encodeNormalLevel } from '../../src/texture/normal-codec';
 import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 import { decodeEACRG11 } from '../../src/texture/codecs/eac/eac';
 import { eacRG11OracleTexture, etc2OracleTexture, type OracleTexture } from './fixtures/etc-gpu-oracle';

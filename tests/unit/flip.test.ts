@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { decodeToRGBA8 } from '../../src/texture/decode';
 import { canFlipBlocks, flipLevelVertically } from '../../src/texture/flip';
-import { levelByteLength, type TextureFormat } from '../../src/texture/formats';
+import { levelByteLength, type TextureFormat } from '../../src/texture/storage';
 
 function randomBytes(length: number, seed: number): Uint8Array {
   const bytes = new Uint8Array(length);

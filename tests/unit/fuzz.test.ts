@@ -9,7 +9,7 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { decodeShare, encodeShare, ShareError } from '../../src/editor/share';
 import { loadStepText } from '../../src/editor/storage';
 import { DDSError, readDDS, writeDDS, type DDSImage } from '../../src/texture/containers/dds';
-import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/formats';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/storage';
 import { KTX2Error, readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
 
 function valid(format: TextureFormat, width: number, height: number, dx10: boolean): Uint8Array {

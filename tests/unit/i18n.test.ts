@@ -5,7 +5,7 @@ import { fill, num, placeholders, t } from '../../src/i18n/i18n';
 import { asIs, PhrasedError, phraseOf, say } from '../../src/i18n/phrase';
 import { SECTIONS, TABLE } from '../../src/i18n/sections';
 import { MESH_NAMES } from '../../src/scene/meshes';
-import { NORMAL_FORMAT_NAMES } from '../../src/texture/normal-formats';
+import { NORMAL_FORMAT_NAMES } from '../../src/texture/normal-codec';
 
 /**
  * The keys whose Spanish and English are the same on purpose: proper names (formats, languages),

@@ -11,7 +11,7 @@ import * as THREE from 'three';
 import { KTX2Loader } from 'three/examples/jsm/loaders/KTX2Loader.js';
 import { describe, expect, it } from 'vitest';
 import type { DDSImage } from '../../src/texture/containers/dds';
-import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/formats';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/storage';
 import { readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
 
 /** The three.js format constant each of the lesson's formats should arrive as (UNORM, not sRGB). */

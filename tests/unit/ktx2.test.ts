@@ -7,7 +7,7 @@ import { read } from 'ktx-parse';
 import { describe, expect, it } from 'vitest';
 import { readASTCFile, writeASTCFile } from '../../src/texture/containers/astc-file';
 import { writeDDS, type DDSImage } from '../../src/texture/containers/dds';
-import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/formats';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/storage';
 import { KTX2Error, readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
 import { readTextureFile, TextureFileError, writeTextureFile } from '../../src/texture/containers/texture-file';
 

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { writeDDS } from '../../src/texture/containers/dds';
-import type { EncodeQuality, NormalFormat } from '../../src/texture/normal-formats';
+import type { EncodeQuality, NormalFormat } from '../../src/texture/normal-codec';
 import { EncoderClient } from '../../src/workbench/encoder-client';
 import { MapSet } from '../../src/workbench/map-set';
 import type { WorkerReply, WorkerRequest } from '../../src/workbench/protocol';

@@ -10,7 +10,7 @@ import { readDDS } from '../../src/texture/containers/dds';
 import { readKTX2 } from '../../src/texture/containers/ktx2';
 import { errorImage, rampColour } from '../../src/texture/normals/error-ramp';
 import { angleBetween, compareNormals, statsOf } from '../../src/texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NoEncoderError, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-formats';
+import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NoEncoderError, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-codec';
 import { analyseVariant, normalsFromDDS } from '../../src/workbench/analyse';
 import { safeFileName } from '../../src/ui/workbench-panel';
 

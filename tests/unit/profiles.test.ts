@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { normalFormatsOn } from '../../src/devices/device-profiles';
-import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-formats';
+import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-codec';
 import { favoured, gpuBytesOf, profileRows, sameGpuFormat, type ProfileFormat } from '../../src/workbench/profiles';
 
 const entry = (format: NormalFormat, mean: number | null): ProfileFormat => ({

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { clampView, DEFAULT_EFFECTS, DEFAULT_MAPS, DEFAULT_VIEW, planPasses, type Effects, type MapChoice } from '../../src/scene/scene';
-import type { NormalFormat } from '../../src/texture/normal-formats';
+import type { NormalFormat } from '../../src/texture/normal-codec';
 import { formatViewQuery, parseViewQuery } from '../../src/ui/url-state';
 import { say } from '../../src/i18n/phrase';
 

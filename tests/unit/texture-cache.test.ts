@@ -4,8 +4,8 @@ import type { RGBAImage, TextureSource } from '../../src/scene/renderer';
 import type { Pass } from '../../src/scene/scene';
 import { TextureCache } from '../../src/scene/texture-cache';
 import type { DDSImage } from '../../src/texture/containers/dds';
-import type { TextureFormat } from '../../src/texture/formats';
-import type { NormalFormat } from '../../src/texture/normal-formats';
+import type { TextureFormat } from '../../src/texture/storage';
+import type { NormalFormat } from '../../src/texture/normal-codec';
 import { asWebGL2, fakeOf, FakeGL, FakeTexture, type FakeGLOptions } from './fakes/fake-gl';
 
 /** A DDS image with a full mip chain of 4×4 blocks (8 bytes each), every byte `fill`. */

@@ -22,7 +22,7 @@ import { readDDS, writeDDS } from '../../src/texture/containers/dds';
 import { decodeToRGBA8 } from '../../src/texture/decode';
 import { readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
 import { compareNormals } from '../../src/texture/normals/normal-error';
-import { encodeNormalMap, unpackNormals } from '../../src/texture/normal-formats';
+import { encodeNormalMap, unpackNormals } from '../../src/texture/normal-codec';
 import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 import { readTextureFile } from '../../src/texture/containers/texture-file';
 

@@ -8,7 +8,7 @@
  */
 import { asIs, PhrasedError } from '../../i18n/phrase';
 import type { DDSImage } from './dds';
-import { levelByteLength } from '../formats';
+import { levelByteLength } from '../storage';
 
 /** An .astc file the lesson does not read; its phrase says what is wrong in the page's language (src/i18n/strings/files.ts), its message in English. */
 export class ASTCFileError extends PhrasedError {

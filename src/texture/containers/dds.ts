@@ -15,7 +15,7 @@
  */
 import type { Entry } from '../../i18n/i18n';
 import { asIs, PhrasedError, type Phrase } from '../../i18n/phrase';
-import { levelByteLength, mipChainSizes, type TextureFormat } from '../formats';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../storage';
 
 /** A DDS file the lesson does not read; its phrase says what is wrong in the page's language (src/i18n/strings/files.ts), its message in English. */
 export class DDSError extends PhrasedError {

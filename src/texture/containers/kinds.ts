@@ -2,7 +2,7 @@
  * Which file a texture travels in, told by its first bytes and chosen by its format: small, so
  * the page can know a container without loading the readers (src/texture/containers/texture-file.ts).
  */
-import type { TextureFormat } from '../formats';
+import type { TextureFormat } from '../storage';
 
 export type TextureContainer = 'dds' | 'ktx2';
 

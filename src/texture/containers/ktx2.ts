@@ -24,7 +24,7 @@ import {
 } from 'ktx-parse';
 import { asIs, PhrasedError, type Phrase } from '../../i18n/phrase';
 import type { DDSImage, DDSLevel } from './dds';
-import { levelByteLength, mipChainSizes, type TextureFormat } from '../formats';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../storage';
 
 /** A KTX2 file the lesson does not read; its phrase says what is wrong in the page's language (src/i18n/strings/files.ts), its message in English. */
 export class KTX2Error extends PhrasedError {

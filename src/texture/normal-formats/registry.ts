@@ -1,11 +1,11 @@
 /**
  * The lesson's normal-map formats as data: their names, GPU formats, bits and layouts (what the
- * shader does with a texel), apart from their encoders and decoders (src/texture/normal-formats.ts,
+ * shader does with a texel), apart from their encoders and decoders (src/texture/normal-codec.ts,
  * which says more of each) so that the page's first load, which only names and plans them, does
  * not carry the codecs.
  */
-import type { BC1Quality } from './codecs/bc1/bc1-encoder';
-import type { TextureFormat } from './formats';
+import type { BC1Quality } from '../codecs/bc1/bc1-encoder';
+import type { TextureFormat } from '../storage';
 
 export type NormalFormat = 'rgba8' | 'bc1' | 'bc1-xy' | 'bc3n' | 'bc5' | 'etc2' | 'etc2-xy' | 'eac-rg' | 'astc' | 'bc7';
 export type EncodeQuality = BC1Quality;

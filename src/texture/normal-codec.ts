@@ -39,9 +39,9 @@ import { decodeBC7Mode6, encodeBC7Mode6 } from './codecs/bc7/bc7-mode6';
 import { PhrasedError } from '../i18n/phrase';
 import type { DDSImage } from './containers/dds';
 import { encodeNormalsRGBA8, normalMipChain, type NormalField } from './normals/normal-map';
-import { NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalLayout } from './normal-format-table';
+import { NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalLayout } from './normal-formats/registry';
 
-export { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalFormatInfo, type NormalLayout } from './normal-format-table';
+export { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalFormatInfo, type NormalLayout } from './normal-formats/registry';
 
 /** A format the page reads from other tools' files but cannot encode itself (ASTC: astcenc makes it). */
 export class NoEncoderError extends PhrasedError {
