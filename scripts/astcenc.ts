@@ -76,7 +76,7 @@ export function encodeASTCNormalMap(field: NormalField): DDSImage {
       const image = readASTCFile(new Uint8Array(readFileSync(astc)));
       return { width: level.width, height: level.height, data: new Uint8Array(image.levels[0].data) };
     });
-    return { format: 'astc-4x4', width: field.width, height: field.height, levels, srgb: false, rowsBottomUp: true };
+    return { format: 'astc', width: field.width, height: field.height, levels, srgb: false, rowsBottomUp: true };
   });
 }
 
@@ -90,7 +90,7 @@ export function decodeASTCLevel0(image: DDSImage): Uint8Array {
   const { width, height, data } = image.levels[0];
   return withTemp((dir) => {
     const astc = join(dir, 'level.astc'), png = join(dir, 'level.png');
-    writeFileSync(astc, writeASTCFile({ format: 'astc-4x4', width, height, srgb: false, levels: [{ width, height, data }] }));
+    writeFileSync(astc, writeASTCFile({ format: 'astc', width, height, srgb: false, levels: [{ width, height, data }] }));
     execFileSync(astcenc, ['-dl', astc, png, '-j', '1', '-silent']);
     const decoded = PNG.sync.read(readFileSync(png));
     const rgba = new Uint8Array(decoded.data);

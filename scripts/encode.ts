@@ -15,13 +15,14 @@ import jpeg from 'jpeg-js';
 import { PNG } from 'pngjs';
 import { canWriteDDS, writeTextureFile, type TextureContainer } from '../src/texture/containers/texture-file';
 import { compareNormals } from '../src/texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../src/texture/normal-codec';
+import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMATS } from '../src/texture/normal-codec';
+import { isNormalFormat, MADE_ELSEWHERE, NORMAL_FORMAT_NAMES } from '../src/texture/normal-formats/registry';
 import { detectGreenConvention, flipGreen } from '../src/texture/normals/green-convention';
 import { decodeNormalsRGBA8 } from '../src/texture/normals/normal-map';
 import { defaultThreads, encodeOnThreads } from './encode-pool';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 
-const USAGE = 'usage: npm run encode -- <in.png|in.jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--metric mean|worst] [--threads N] [--no-mips] [--container dds|ktx2] [--flip-green] -o <out.dds|out.ktx2>';
+const USAGE = `usage: npm run encode -- <in.png|in.jpg> --format ${NORMAL_FORMAT_NAMES.filter((name) => !MADE_ELSEWHERE.has(name)).join('|')} [--quality fast|high] [--metric mean|worst] [--threads N] [--no-mips] [--container dds|ktx2] [--flip-green] -o <out.dds|out.ktx2>`;
 const MAX_SIDE = 16384;
 
 class UsageError extends Error {}
@@ -71,8 +72,8 @@ async function main(argv: string[]): Promise<void> {
     return;
   }
   if (positionals.length !== 1) throw new UsageError(`Give exactly one input image.\n${USAGE}`);
-  const format = values.format as NormalFormat | undefined;
-  if (!format || !NORMAL_FORMAT_NAMES.includes(format)) throw new UsageError(`--format must be one of ${NORMAL_FORMAT_NAMES.join(', ')}.\n${USAGE}`);
+  const format = values.format;
+  if (!isNormalFormat(format)) throw new UsageError(`--format must be one of ${NORMAL_FORMAT_NAMES.join(', ')}.\n${USAGE}`);
   if (format === 'astc') throw new UsageError('The lesson has no ASTC encoder: ASTC maps are made by ARM’s astcenc, as npm run assets does (astcenc -cl map.png map.astc 4x4 -medium -normal).');
   const quality = values.quality;
   if (quality !== 'fast' && quality !== 'high') throw new UsageError('--quality must be fast or high.');

@@ -24,7 +24,7 @@ export type LendGPU = <T>(use: (gpu: GpuResources) => T) => T | null;
 
 /** The lesson's normal format for a texture file of ASTC or BC7, or null for any other (read the usual way). */
 export function gpuOnlyFormat(image: DDSImage): NormalFormat | null {
-  return image.format === 'astc-4x4' ? 'astc' : image.format === 'bc7' ? 'bc7' : null;
+  return image.format === 'astc' || image.format === 'bc7' ? image.format : null;
 }
 
 /**

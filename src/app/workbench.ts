@@ -14,7 +14,8 @@ import { NORMAL_FORMAT_NAMES, type EncodeQuality, type NormalFormat } from '../t
 import { byId, showMessages } from '../ui/dom';
 import { formatLabel, said, type Note } from '../ui/messages';
 import { drawErrorPicture, gainSentence, renderNumbers, renderTilt, sideLabel } from '../ui/workbench-panel';
-import { EncodeCancelled, type EncoderClient } from '../workbench/encoder-client';
+import { EncodeCancelled } from '../texture/encode-cancelled';
+import type { EncoderClient } from '../workbench/encoder-client';
 import { MapSet, type MapSetChange } from '../workbench/map-set';
 import type { SourceFile } from '../workbench/protocol';
 import type { GreenSwitch } from '../ui/green-switch';

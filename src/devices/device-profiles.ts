@@ -13,7 +13,7 @@
  * - core: WebGL2 with no compression extension at all; even ETC2, which OpenGL ES 3.0 requires,
  *   is an extension in WebGL2 (WEBGL_compressed_texture_etc).
  */
-import type { TextureFormat } from '../texture/storage';
+import { STORAGES, type TextureFormat } from '../texture/storage';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 
 export type DeviceProfile = 'desktop' | 'android' | 'iphone' | 'core';
@@ -51,24 +51,7 @@ export function isCompressionExtension(name: string): name is CompressionExtensi
 
 /** The extension a texture format is sampled through; null for RGBA8, which every WebGL2 has. */
 export function extensionOf(format: TextureFormat): CompressionExtension | null {
-  switch (format) {
-    case 'rgba8':
-      return null;
-    case 'bc1':
-    case 'bc3':
-      return 'WEBGL_compressed_texture_s3tc';
-    case 'bc4':
-    case 'bc5':
-      return 'EXT_texture_compression_rgtc';
-    case 'bc7':
-      return 'EXT_texture_compression_bptc';
-    case 'etc2-rgb':
-    case 'eac-r11':
-    case 'eac-rg11':
-      return 'WEBGL_compressed_texture_etc';
-    case 'astc-4x4':
-      return 'WEBGL_compressed_texture_astc';
-  }
+  return (STORAGES[format].gl?.extensionName as CompressionExtension | undefined) ?? null;
 }
 
 /** Whether a device of the profile samples the texture format itself (else the lab decodes it on the CPU). */

@@ -12,7 +12,7 @@
 import type { DDSImage } from '../texture/containers/dds';
 import { isBC7Mode6Only } from '../texture/codecs/bc7/bc7-mode6';
 import { canFlipLevel, flipLevelVertically } from '../texture/flip';
-import type { TextureFormat } from '../texture/storage';
+import { STORAGES, type TextureFormat } from '../texture/storage';
 
 export interface CompressionSupport {
   s3tc: WEBGL_compressed_texture_s3tc | null;
@@ -67,34 +67,12 @@ export interface UploadedTexture {
 
 /** The compressed internal format for a DDS image, or null when this GPU cannot sample it. */
 function compressedFormat(format: TextureFormat, srgb: boolean, support: CompressionSupport): [number, string] | null {
-  const { s3tc, s3tcSrgb, rgtc, etc, bptc, astc } = support;
-  switch (format) {
-    case 'bc1':
-      if (srgb) return s3tcSrgb && [s3tcSrgb.COMPRESSED_SRGB_S3TC_DXT1_EXT, 'COMPRESSED_SRGB_S3TC_DXT1_EXT'];
-      return s3tc && [s3tc.COMPRESSED_RGB_S3TC_DXT1_EXT, 'COMPRESSED_RGB_S3TC_DXT1_EXT'];
-    case 'bc3':
-      if (srgb) return s3tcSrgb && [s3tcSrgb.COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT, 'COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT'];
-      return s3tc && [s3tc.COMPRESSED_RGBA_S3TC_DXT5_EXT, 'COMPRESSED_RGBA_S3TC_DXT5_EXT'];
-    case 'bc4':
-      return rgtc && [rgtc.COMPRESSED_RED_RGTC1_EXT, 'COMPRESSED_RED_RGTC1_EXT'];
-    case 'bc5':
-      return rgtc && [rgtc.COMPRESSED_RED_GREEN_RGTC2_EXT, 'COMPRESSED_RED_GREEN_RGTC2_EXT'];
-    case 'rgba8':
-      return null;
-    case 'eac-r11':
-      return etc && [etc.COMPRESSED_R11_EAC, 'COMPRESSED_R11_EAC'];
-    case 'eac-rg11':
-      return etc && [etc.COMPRESSED_RG11_EAC, 'COMPRESSED_RG11_EAC'];
-    case 'bc7':
-      if (srgb) return bptc && [bptc.COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT, 'COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT'];
-      return bptc && [bptc.COMPRESSED_RGBA_BPTC_UNORM_EXT, 'COMPRESSED_RGBA_BPTC_UNORM_EXT'];
-    case 'astc-4x4':
-      if (srgb) return astc && [astc.COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR, 'COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR'];
-      return astc && [astc.COMPRESSED_RGBA_ASTC_4x4_KHR, 'COMPRESSED_RGBA_ASTC_4x4_KHR'];
-    // Its blocks cannot be flipped without decoding (src/texture/flip.ts): fillDDS decodes it.
-    case 'etc2-rgb':
-      return etc && [etc.COMPRESSED_RGB8_ETC2, 'COMPRESSED_RGB8_ETC2'];
-  }
+  const gl = STORAGES[format].gl;
+  if (!gl) return null;
+  // Storages without an sRGB form (BC4, BC5, ETC2 RGB, EAC) read sRGB data as linear.
+  const { extension, internalFormat } = srgb && gl.srgb ? gl.srgb : gl;
+  const enums = support[extension] as unknown as Readonly<Record<string, number>> | null;
+  return enums && [enums[internalFormat], internalFormat];
 }
 
 function setSampling(gl: WebGL2RenderingContext, levels: number): void {
@@ -115,7 +93,10 @@ function createTexture(gl: WebGL2RenderingContext): WebGLTexture {
 export type CPUDecoders = typeof import('../texture/cpu-decoders');
 
 /** Whether the lesson decodes the level on the CPU: every format but ASTC, and BC7 when all mode 6 (src/texture/decode.ts). */
-const decodableOnCPU = (format: TextureFormat, data: Uint8Array) => format !== 'astc-4x4' && (format !== 'bc7' || isBC7Mode6Only(data));
+const decodableOnCPU = (format: TextureFormat, data: Uint8Array) => {
+  const { cpuDecoder } = STORAGES[format];
+  return cpuDecoder === 'always' || (cpuDecoder === 'bc7-mode6' && isBC7Mode6Only(data));
+};
 
 /** How an image reaches the GPU: as it is, turned over block by block, decoded, or not at all. */
 function planUpload(image: DDSImage, support: CompressionSupport) {
@@ -172,7 +153,7 @@ function fillDDS(gl: WebGL2RenderingContext, texture: WebGLTexture, image: DDSIm
     // No extension, no CPU decoder: one flat normal, and the page says the format is not available here.
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE, FLAT_NORMAL);
     setSampling(gl, 1);
-    return { texture, path: 'unavailable', internalFormat: 'RGBA8', gpuBytes: 4, decodedBecause: 'no-extension', missingExtension: GPU_ONLY_EXTENSIONS[image.format] };
+    return { texture, path: 'unavailable', internalFormat: 'RGBA8', gpuBytes: 4, decodedBecause: 'no-extension', missingExtension: STORAGES[image.format].gl?.extensionName };
   }
   const internalFormat = image.srgb ? gl.SRGB8_ALPHA8 : gl.RGBA8;
   image.levels.forEach((level, i) => {
@@ -185,9 +166,6 @@ function fillDDS(gl: WebGL2RenderingContext, texture: WebGLTexture, image: DDSIm
   const decodedBecause = compressed && !flippable ? 'not-flippable' : 'no-extension';
   return { texture, path: 'cpu-decoded', internalFormat: image.srgb ? 'SRGB8_ALPHA8' : 'RGBA8', gpuBytes, decodedBecause };
 }
-
-/** The extensions of the formats the lesson cannot decode on the CPU (src/texture/decode.ts). */
-const GPU_ONLY_EXTENSIONS: Partial<Record<TextureFormat, string>> = { bc7: 'EXT_texture_compression_bptc', 'astc-4x4': 'WEBGL_compressed_texture_astc' };
 
 /** The normal (0, 0, 1) in every layout the lab reads: 128 where x or y may sit (red, green, alpha), 255 in blue for z. */
 const FLAT_NORMAL = Uint8Array.of(128, 128, 255, 128);

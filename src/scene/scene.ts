@@ -151,7 +151,7 @@ export interface Pass {
 function passFor(effects: Effects, format: NormalFormat, from: number, to: number): Pass {
   const normalMap = effects.normalMap;
   const errorView = normalMap && effects.errorView; // the error of a map nobody reads means nothing
-  const layout = NORMAL_FORMATS[format].layout;
+  const layoutDefine = NORMAL_FORMATS[format].define;
   const defines: Record<string, boolean> = {};
   const uniforms = ['u_model', 'u_viewProjection'];
   if (effects.normalMatrix) {
@@ -172,9 +172,7 @@ function passFor(effects: Effects, format: NormalFormat, from: number, to: numbe
     }
     if (normalMap) {
       defines.NORMAL_MAP = true;
-      if (layout === 'xy-rg') defines.Z_FROM_XY = true;
-      if (layout === 'xy-ag') defines.NORMAL_XY_AG = true;
-      if (layout === 'xy-ra') defines.NORMAL_XY_RA = true;
+      if (layoutDefine) defines[layoutDefine] = true;
       uniforms.push('tex_normals');
     }
     if (effects.courseSamplerName) defines.COURSE_SAMPLER_NAME = true;

@@ -5,16 +5,27 @@ import { decodeEACR11, decodeEACRG11 } from './codecs/eac/eac';
 import { decodeBC7Mode6, isBC7Mode6Only } from './codecs/bc7/bc7-mode6';
 import { decodeETC2 } from './codecs/etc2/etc2';
 import { PhrasedError } from '../i18n/phrase';
-import type { TextureFormat } from './storage';
+import { STORAGES, type TextureFormat } from './storage';
 
 /** A format the lesson reads and uploads compressed, but cannot decode on the CPU (BC7, ASTC). */
 export class NoCPUDecoderError extends PhrasedError {
   override readonly name = 'NoCPUDecoderError';
 }
 
-const GPU_ONLY: Partial<Record<TextureFormat, string>> = {
-  bc7: 'BC7 (EXT_texture_compression_bptc)',
-  'astc-4x4': 'ASTC 4×4 (WEBGL_compressed_texture_astc)',
+type Decoder = (data: Uint8Array, width: number, height: number) => Uint8Array;
+
+/** Each storage's CPU decoder to RGBA8; null where only the GPU decodes it. */
+const DECODERS: Readonly<Record<TextureFormat, Decoder | null>> = {
+  rgba8: (data) => data,
+  bc1: decodeBC1,
+  bc3: decodeBC3,
+  bc4: decodeBC4,
+  bc5: decodeBC5,
+  etc2: decodeETC2,
+  'eac-r': decodeEACR11,
+  'eac-rg': decodeEACRG11,
+  bc7: decodeBC7Mode6,
+  astc: null,
 };
 
 /**
@@ -22,8 +33,9 @@ const GPU_ONLY: Partial<Record<TextureFormat, string>> = {
  * made of mode-6 blocks only (our encoder's: pass the level's bytes to ask about those).
  */
 export function canDecodeOnCPU(format: TextureFormat, data?: Uint8Array): boolean {
-  if (format === 'bc7') return data !== undefined && isBC7Mode6Only(data);
-  return GPU_ONLY[format] === undefined;
+  const { cpuDecoder } = STORAGES[format];
+  if (cpuDecoder === 'bc7-mode6') return data !== undefined && isBC7Mode6Only(data);
+  return cpuDecoder === 'always';
 }
 
 /**
@@ -32,19 +44,7 @@ export function canDecodeOnCPU(format: TextureFormat, data?: Uint8Array): boolea
  * blocks of other modes than 6.
  */
 export function decodeToRGBA8(format: TextureFormat, width: number, height: number, data: Uint8Array): Uint8Array {
-  switch (format) {
-    case 'bc1': return decodeBC1(data, width, height);
-    case 'bc3': return decodeBC3(data, width, height);
-    case 'bc4': return decodeBC4(data, width, height);
-    case 'bc5': return decodeBC5(data, width, height);
-    case 'etc2-rgb': return decodeETC2(data, width, height);
-    case 'eac-r11': return decodeEACR11(data, width, height);
-    case 'eac-rg11': return decodeEACRG11(data, width, height);
-    case 'rgba8': return data;
-    case 'bc7':
-      if (isBC7Mode6Only(data)) return decodeBC7Mode6(data, width, height);
-      throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: GPU_ONLY[format]! } });
-    case 'astc-4x4':
-      throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: GPU_ONLY[format]! } });
-  }
+  const decode = DECODERS[format];
+  if (!decode || !canDecodeOnCPU(format, data)) throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: STORAGES[format].gpuOnlyName ?? format } });
+  return decode(data, width, height);
 }

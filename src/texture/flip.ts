@@ -23,7 +23,7 @@
  */
 import { isBC7Mode6Only } from './codecs/bc7/bc7-mode6';
 import { blocksAcross } from './blocks';
-import { BYTES_PER_BLOCK, type TextureFormat } from './storage';
+import { STORAGES, type BlockPart, type TextureFormat } from './storage';
 
 export function canFlipBlocks(height: number): boolean {
   return height < 4 || height % 4 === 0;
@@ -31,9 +31,10 @@ export function canFlipBlocks(height: number): boolean {
 
 /** Whether this level can be turned over exactly: by flipLevelVertically, or for BC7 by cpu-decoders.ts's flipBC7Level. */
 export function canFlipLevel(format: TextureFormat, height: number, data: Uint8Array): boolean {
-  if (format === 'rgba8') return true;
-  if (format === 'etc2-rgb' || format === 'astc-4x4') return false;
-  if (format === 'bc7' && !isBC7Mode6Only(data)) return false;
+  const { flip } = STORAGES[format];
+  if (flip.kind === 'texels') return true;
+  if (flip.kind === 'none') return false;
+  if (flip.kind === 'bc7-mode6' && !isBC7Mode6Only(data)) return false;
   return canFlipBlocks(height);
 }
 
@@ -78,6 +79,8 @@ function flipEACRows(src: Uint8Array, s: number, dst: Uint8Array, d: number, row
   }
 }
 
+const FLIP_PART: Readonly<Record<BlockPart, typeof flipColourRows>> = { colour: flipColourRows, channel: flipChannelRows, eac: flipEACRows };
+
 /** Returns a vertically flipped copy of one level. Throws if the blocks cannot be flipped exactly. */
 export function flipLevelVertically(format: TextureFormat, width: number, height: number, data: Uint8Array): Uint8Array {
   const out = new Uint8Array(data.byteLength);
@@ -91,23 +94,17 @@ export function flipLevelVertically(format: TextureFormat, width: number, height
   if (!canFlipBlocks(height)) {
     throw new RangeError(`A ${format} level ${height} texels high cannot be flipped block by block.`);
   }
-  const blockBytes = BYTES_PER_BLOCK[format];
+  const { blockBytes, flip } = STORAGES[format];
+  if (flip.kind !== 'parts') throw new RangeError(`${format} blocks cannot be turned over without decoding them.`);
   const bw = blocksAcross(width);
   const bh = blocksAcross(height);
   const rows = Math.min(4, height);
+  const parts = flip.parts.map((part) => FLIP_PART[part]);
   for (let by = 0; by < bh; by++) {
     for (let bx = 0; bx < bw; bx++) {
       const s = (by * bw + bx) * blockBytes;
       const d = ((bh - 1 - by) * bw + bx) * blockBytes;
-      switch (format) {
-        case 'bc1': flipColourRows(data, s, out, d, rows); break;
-        case 'bc4': flipChannelRows(data, s, out, d, rows); break;
-        case 'bc3': flipChannelRows(data, s, out, d, rows); flipColourRows(data, s + 8, out, d + 8, rows); break;
-        case 'bc5': flipChannelRows(data, s, out, d, rows); flipChannelRows(data, s + 8, out, d + 8, rows); break;
-        case 'eac-r11': flipEACRows(data, s, out, d, rows); break;
-        case 'eac-rg11': flipEACRows(data, s, out, d, rows); flipEACRows(data, s + 8, out, d + 8, rows); break;
-        default: throw new RangeError(`${format} blocks cannot be turned over without decoding them.`);
-      }
+      for (let i = 0; i < parts.length; i++) parts[i](data, s + 8 * i, out, d + 8 * i, rows);
     }
   }
   return out;

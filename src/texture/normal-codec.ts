@@ -1,6 +1,7 @@
 /**
  * The ways the lesson stores a normal map, from the course's DXT1 to the formats that truly fix
- * its blockiness, each with its encoder, its decoder and how the shader reads it back.
+ * its blockiness: each format's encoder and decoder, run from its descriptor
+ * (src/texture/normal-formats/, one module each; the shader reads it back by its layout's define).
  *
  * | format   | GPU format           | bits/texel | stores          | shader rebuilds        |
  * |----------|----------------------|-----------:|-----------------|------------------------|
@@ -25,23 +26,20 @@
  * normal and each candidate's decoded (for `bc1-xy`, rebuilt) normal; the BC4-style channels of
  * BC3 and BC5 code x and y each to the least squared error.
  */
-import { decodeBC1 } from './codecs/bc1/bc1';
 import { EncodeCancelled } from './encode-cancelled';
 import { encodeBC1, encodeBC1Normals, type BC1Objective } from './codecs/bc1/bc1-encoder';
-import { decodeBC3, decodeBC5 } from './codecs/bc4/bc4';
 import { decodeEAC11 } from './codecs/eac/eac';
 import { encodeEACChannel } from './codecs/eac/eac-encoder';
-import { NoCPUDecoderError } from './decode';
-import { decodeETC2 } from './codecs/etc2/etc2';
+import { decodeToRGBA8 } from './decode';
 import { encodeETC2 } from './codecs/etc2/etc2-encoder';
 import { encodeBC4Channel, interleaveBlocks } from './codecs/bc4/bc4-encoder';
-import { decodeBC7Mode6, encodeBC7Mode6 } from './codecs/bc7/bc7-mode6';
+import { encodeBC7Mode6 } from './codecs/bc7/bc7-mode6';
 import { PhrasedError } from '../i18n/phrase';
 import type { DDSImage } from './containers/dds';
 import { encodeNormalsRGBA8, normalMipChain, type NormalField } from './normals/normal-map';
-import { NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalLayout } from './normal-formats/registry';
+import { NORMAL_FORMATS, type EncodeQuality, type NormalEncoder, type NormalFormat, type NormalLayout } from './normal-formats/registry';
 
-export { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalFormatInfo, type NormalLayout } from './normal-formats/registry';
+export { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalFormatDescriptor, type NormalLayout } from './normal-formats/registry';
 
 /** A format the page reads from other tools' files but cannot encode itself (ASTC: astcenc makes it). */
 export class NoEncoderError extends PhrasedError {
@@ -51,9 +49,9 @@ export class NoEncoderError extends PhrasedError {
 
 const byte = (c: number) => Math.min(255, Math.max(0, Math.round((c * 0.5 + 0.5) * 255)));
 
-/** The texels each format's encoder starts from: x, y, z as bytes, moved where the format wants them. */
-function packForFormat(field: NormalField, format: NormalFormat): Uint8Array {
-  if (format !== 'bc3n') return encodeNormalsRGBA8(field, { zeroBlue: NORMAL_FORMATS[format].layout !== 'xyz' });
+/** The texels an encoder starts from: x, y, z as bytes, moved where the layout wants them (z zeroed when rebuilt). */
+function packForLayout(field: NormalField, layout: NormalLayout): Uint8Array {
+  if (layout !== 'xy-ag') return encodeNormalsRGBA8(field, { zeroBlue: layout !== 'xyz' });
   const { width, height, normals } = field;
   const rgba = new Uint8Array(width * height * 4);
   for (let i = 0; i < width * height; i++) {
@@ -63,9 +61,47 @@ function packForFormat(field: NormalField, format: NormalFormat): Uint8Array {
   return rgba;
 }
 
+interface EncodeJob {
+  field: NormalField;
+  /** The normals as bytes in the format's layout (empty for BC1, which makes its texels block by block). */
+  texels: Uint8Array;
+  quality: EncodeQuality;
+  objective: BC1Objective;
+  onProgress: (fraction: number) => void;
+}
+
+/** Each encoder a descriptor can name (src/texture/normal-formats/descriptor.ts, NormalEncoder). */
+const ENCODERS: { readonly [C in NormalEncoder['codec']]: (job: EncodeJob, encoder: Extract<NormalEncoder, { codec: C }>) => Uint8Array } = {
+  rgba8: ({ texels, onProgress }) => {
+    onProgress(1);
+    return texels;
+  },
+  'bc7-mode6': ({ texels, field, onProgress }) => {
+    const blocks = encodeBC7Mode6(texels, field.width, field.height);
+    onProgress(1);
+    return blocks;
+  },
+  bc1: ({ field, quality, objective, onProgress }, { metric }) => encodeBC1Normals(field, { quality, metric, objective, onProgress }),
+  bc3n: ({ field: { width, height }, texels, quality, onProgress }) => {
+    const alpha = encodeBC4Channel(texels, width, height, 3, quality, (f) => onProgress(f / 2));
+    const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true, onProgress: (f) => onProgress(0.5 + f / 2) });
+    return interleaveBlocks(alpha, colour);
+  },
+  bc5: ({ field: { width, height }, texels, quality, onProgress }) =>
+    interleaveBlocks(encodeBC4Channel(texels, width, height, 0, quality, (f) => onProgress(f / 2)), encodeBC4Channel(texels, width, height, 1, quality, (f) => onProgress(0.5 + f / 2))),
+  etc2: ({ field, texels, quality, onProgress }, { metric }) => encodeETC2(texels, field.width, field.height, { quality, metric, normals: field.normals, onProgress }),
+  'eac-rg': ({ field, quality, onProgress }) => {
+    // From the float normals, not the 8-bit texels: EAC keeps 11 bits.
+    const values = eacTargets(field);
+    return interleaveBlocks(
+      encodeEACChannel(values, field.width, field.height, { channel: 0, channels: 2, quality, onProgress: (f) => onProgress(f / 2) }),
+      encodeEACChannel(values, field.width, field.height, { channel: 1, channels: 2, quality, onProgress: (f) => onProgress(0.5 + f / 2) }));
+  },
+};
+
 /**
- * Encodes one level. Returns the bytes of that level in the format's GPU layout.
- * `onProgress` hears the fraction of the level done, every few block rows.
+ * Encodes one level with the format's encoder. Returns the bytes of that level in the format's
+ * GPU layout. `onProgress` hears the fraction of the level done, every few block rows.
  */
 export function encodeNormalLevel(
   field: NormalField,
@@ -75,45 +111,12 @@ export function encodeNormalLevel(
   /** How BC1's angles add up: the mean (default) or with the worst texel weighed in. */
   objective: BC1Objective = 'mean',
 ): Uint8Array {
-  const { width, height } = field;
-  // BC1 makes its texels from the normals block by block (the same bytes), without this image.
-  const texels = format === 'bc1' || format === 'bc1-xy' ? new Uint8Array(0) : packForFormat(field, format);
-  const firstHalf = (f: number) => onProgress(f / 2);
-  const secondHalf = (f: number) => onProgress(0.5 + f / 2);
-  switch (format) {
-    case 'rgba8':
-      onProgress(1);
-      return texels;
-    case 'bc7': {
-      const blocks = encodeBC7Mode6(texels, width, height);
-      onProgress(1);
-      return blocks;
-    }
-    case 'astc':
-      throw new NoEncoderError({ key: 'format.noEncoder.astc' });
-    case 'bc1':
-      return encodeBC1Normals(field, { quality, metric: 'normal', objective, onProgress });
-    case 'bc1-xy':
-      return encodeBC1Normals(field, { quality, metric: 'normal-xy', objective, onProgress });
-    case 'bc3n': {
-      const alpha = encodeBC4Channel(texels, width, height, 3, quality, firstHalf);
-      const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true, onProgress: secondHalf });
-      return interleaveBlocks(alpha, colour);
-    }
-    case 'bc5':
-      return interleaveBlocks(encodeBC4Channel(texels, width, height, 0, quality, firstHalf), encodeBC4Channel(texels, width, height, 1, quality, secondHalf));
-    case 'etc2':
-      return encodeETC2(texels, width, height, { quality, metric: 'normal', normals: field.normals, onProgress });
-    case 'etc2-xy':
-      return encodeETC2(texels, width, height, { quality, metric: 'normal-xy', normals: field.normals, onProgress });
-    case 'eac-rg': {
-      // From the float normals, not the 8-bit texels: EAC keeps 11 bits.
-      const values = eacTargets(field);
-      return interleaveBlocks(
-        encodeEACChannel(values, width, height, { channel: 0, channels: 2, quality, onProgress: firstHalf }),
-        encodeEACChannel(values, width, height, { channel: 1, channels: 2, quality, onProgress: secondHalf }));
-    }
-  }
+  const { encoder, layout } = NORMAL_FORMATS[format];
+  if (encoder === null) throw new NoEncoderError({ key: `format.noEncoder.${format}` });
+  // BC1 and EAC make their texels from the float normals, without this image.
+  const texels = encoder.codec === 'bc1' || encoder.codec === 'eac-rg' ? new Uint8Array(0) : packForLayout(field, layout);
+  const run = ENCODERS[encoder.codec] as (job: EncodeJob, encoder: NormalEncoder) => Uint8Array;
+  return run({ field, texels, quality, objective, onProgress }, encoder);
 }
 
 /** x and y of each normal as EAC's 11-bit values, (c + 1) / 2 · 2047, two per texel. */
@@ -143,20 +146,8 @@ function decodeEACNormals(data: Uint8Array, width: number, height: number): Norm
 /** Decodes one level to the normals the shader would see (unit vectors). */
 export function decodeNormalLevel(data: Uint8Array, width: number, height: number, format: NormalFormat): NormalField {
   const info = NORMAL_FORMATS[format];
-  if (info.texture === 'eac-rg11') return decodeEACNormals(data, width, height);
-  const rgba =
-    info.texture === 'bc1' ? decodeBC1(data, width, height)
-    : info.texture === 'bc3' ? decodeBC3(data, width, height)
-    : info.texture === 'bc5' ? decodeBC5(data, width, height)
-    : info.texture === 'etc2-rgb' ? decodeETC2(data, width, height)
-    : info.texture === 'bc7' ? decodeBC7Mode6(data, width, height)
-    : info.texture === 'astc-4x4' ? noCPUDecoder()
-    : data;
-  return unpackNormals(rgba, width, height, info.layout);
-}
-
-function noCPUDecoder(): never {
-  throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: 'ASTC 4×4 (WEBGL_compressed_texture_astc)' } });
+  if (info.texture === 'eac-rg') return decodeEACNormals(data, width, height);
+  return unpackNormals(decodeToRGBA8(info.texture, width, height, data), width, height, info.layout);
 }
 
 /** RGBA8 texels to unit normals, for a layout: what the fragment shader does per texel. */
@@ -189,8 +180,6 @@ export interface EncodeNormalMapOptions {
   /** Called after each level with the fraction done (by texels). Return false to stop. */
   onProgress?: (fraction: number) => boolean | void;
 }
-
-export { EncodeCancelled } from './encode-cancelled';
 
 /**
  * A normal map, from unit normals to a DDS image with its mip chain — the job the course did

@@ -10,7 +10,7 @@ import { clampShininess, clampView, DEFAULT_DIFFERENCE_SCALE, DEFAULT_EFFECTS, D
 import type { Opening } from '../lesson/steps';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../scene/meshes';
-import { NORMAL_FORMAT_NAMES, type NormalFormat } from '../texture/normal-formats/registry';
+import { isNormalFormat } from '../texture/normal-formats/registry';
 import { isDeviceProfile, type DeviceProfile } from '../devices/device-profiles';
 import type { Phrase } from '../i18n/phrase';
 
@@ -81,16 +81,15 @@ export function parseViewQuery(search: string): ParsedViewState {
       else problems.push({ key: 'link.unknownEffect' });
     }
   }
-  const isFormat = (value: string): value is NormalFormat => (NORMAL_FORMAT_NAMES as readonly string[]).includes(value);
   const left = params.get('left');
   if (left !== null) {
-    if (isFormat(left)) maps.left = left;
+    if (isNormalFormat(left)) maps.left = left;
     else problems.push({ key: 'link.notFormat', vars: { param: 'left' } });
   }
   const right = params.get('right');
   if (right !== null) {
     if (right === 'none') maps.right = null;
-    else if (isFormat(right)) maps.right = right;
+    else if (isNormalFormat(right)) maps.right = right;
     else problems.push({ key: 'link.notFormat', vars: { param: 'right' } });
   }
   const split = params.get('split');
@@ -133,8 +132,8 @@ export function parseViewQuery(search: string): ParsedViewState {
   const named = {
     view: Object.fromEntries(namedView.map((key) => [key, clamped[key]])) as Partial<View>,
     maps: {
-      ...(left !== null && isFormat(left) ? { left: maps.left } : {}),
-      ...(right !== null && (right === 'none' || isFormat(right)) ? { right: maps.right } : {}),
+      ...(left !== null && isNormalFormat(left) ? { left: maps.left } : {}),
+      ...(right !== null && (right === 'none' || isNormalFormat(right)) ? { right: maps.right } : {}),
       ...(split !== null && split.trim() !== '' && Number.isFinite(Number(split)) ? { divider: maps.divider } : {}),
     },
     map: mapParam !== null && map === mapParam,

@@ -72,7 +72,7 @@ export function analyseVariant(source: NormalField, format: NormalFormat, option
 
 /** How a DDS someone brings holds its normals, by its format: the usual convention of each. */
 export function layoutOfDDSFormat(format: string): NormalLayout {
-  return format === 'bc5' || format === 'eac-rg11' ? 'xy-rg' : format === 'bc3' ? 'xy-ag' : format === 'astc-4x4' ? 'xy-ra' : 'xyz';
+  return format === 'bc5' || format === 'eac-rg' ? 'xy-rg' : format === 'bc3' ? 'xy-ag' : format === 'astc' ? 'xy-ra' : 'xyz';
 }
 
 /** The source normals of a DDS file someone brings: level 0, decoded, in its format's convention. */
@@ -80,7 +80,7 @@ export function normalsFromDDS(bytes: Uint8Array): NormalField {
   const image = readTextureFile(bytes);
   const level = image.levels[0];
   // EAC keeps 11 bits; an RGBA8 copy would round them away.
-  if (image.format === 'eac-rg11') return decodeNormalLevel(level.data, level.width, level.height, 'eac-rg');
+  if (image.format === 'eac-rg') return decodeNormalLevel(level.data, level.width, level.height, 'eac-rg');
   const rgba = decodeToRGBA8(image.format, level.width, level.height, level.data);
   return unpackNormals(rgba, level.width, level.height, layoutOfDDSFormat(image.format));
 }

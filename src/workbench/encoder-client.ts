@@ -11,7 +11,6 @@ import type { EncodeQuality, NormalFormat } from '../texture/normal-formats/regi
 import type { VariantResult } from './analyse';
 import type { GreenReading, SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
 
-export { EncodeCancelled } from '../texture/encode-cancelled';
 
 type Pending = { resolve: (reply: WorkerReply) => void; reject: (error: Error) => void; onProgress?: (fraction: number) => void };
 

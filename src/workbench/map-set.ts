@@ -17,7 +17,8 @@ import { sniffContainer } from '../texture/containers/kinds';
 import { readDDS } from '../texture/containers/dds';
 import type { EncodeQuality, NormalFormat } from '../texture/normal-formats/registry';
 import type { VariantResult } from './analyse';
-import { EncodeCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
+import { EncodeCancelled } from '../texture/encode-cancelled';
+import type { EncoderClient, WorkerSource } from './encoder-client';
 import type { GreenReading, SourceFile } from './protocol';
 
 export interface Variant extends VariantResult {

@@ -54,11 +54,11 @@ export interface ProfileRow {
 
 /** The GPU format each KTX2Loader target is, where the lesson has it (ETC1 blocks are ETC2 RGB blocks; ETC2 RGBA and PVRTC it has not). */
 export const TARGET_TEXTURE: Readonly<Record<BasisTarget, TextureFormat | null>> = {
-  'astc-4x4': 'astc-4x4',
+  'astc-4x4': 'astc',
   bc7: 'bc7',
   bc1: 'bc1',
   bc3: 'bc3',
-  etc1: 'etc2-rgb',
+  etc1: 'etc2',
   etc2: null,
   pvrtc: null,
   rgba32: 'rgba8',

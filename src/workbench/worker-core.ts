@@ -52,7 +52,7 @@ async function hold(file: SourceFile, host: WorkerHost): Promise<HeldMap> {
   const image = readTextureFile(new Uint8Array(file.bytes));
   const level = image.levels[0];
   // EAC keeps 11 bits; an RGBA8 copy would round them away.
-  if (image.format === 'eac-rg11') {
+  if (image.format === 'eac-rg') {
     return { kind: 'normals', width: level.width, height: level.height, normals: decodeNormalLevel(level.data, level.width, level.height, 'eac-rg').normals };
   }
   return { kind: 'rgba', width: level.width, height: level.height, layout: layoutOfDDSFormat(image.format), rgba: decodeToRGBA8(image.format, level.width, level.height, level.data) };

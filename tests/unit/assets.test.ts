@@ -19,7 +19,7 @@ const committed = (name: string) => new Uint8Array(readFileSync(join(ASSET_DIR, 
  * test together), so its files are not re-encoded here; tests/unit/assets-figures.test.ts still
  * measures them again, and `npm run assets` remakes them.
  */
-const REBUILT = NORMAL_FORMAT_NAMES.filter((format) => NORMAL_FORMATS[format].texture !== 'etc2-rgb' && (format !== 'astc' || astcencPath() !== null));
+const REBUILT = NORMAL_FORMAT_NAMES.filter((format) => NORMAL_FORMATS[format].texture !== 'etc2' && (format !== 'astc' || astcencPath() !== null));
 /** ASTC's files are astcenc's (scripts/astcenc.ts): without astcenc they are not made again here, and the test says so. */
 if (!astcencPath()) console.warn('astcenc is not installed: the ASTC files are not made again (apt-get install astcenc, as .ci/run does).');
 

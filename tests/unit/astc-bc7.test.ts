@@ -27,7 +27,7 @@ function rrrg(field: NormalField): Uint8Array {
 
 describe('measuring a format on another decoder’s texels', () => {
   const field = wavyNormals(32, 32);
-  const file = writeASTCFile({ format: 'astc-4x4', width: 32, height: 32, srgb: false, levels: [{ width: 32, height: 32, data: new Uint8Array(64 * 16) }] });
+  const file = writeASTCFile({ format: 'astc', width: 32, height: 32, srgb: false, levels: [{ width: 32, height: 32, data: new Uint8Array(64 * 16) }] });
 
   it('reads them in the format’s layout (ASTC: x in RGB, y in alpha, z rebuilt), not the file’s blocks', () => {
     const result = analyseVariant(field, 'astc', { quality: 'high', given: file, decoded: rrrg(field) });
@@ -59,8 +59,8 @@ describe('a brought ASTC file', () => {
   });
 
   it('is measured on the GPU when it is ASTC or BC7, read the usual way otherwise', () => {
-    const image = (format: 'astc-4x4' | 'bc7' | 'bc5') => ({ format, width: 4, height: 4, srgb: false, levels: [] });
-    expect([gpuOnlyFormat(image('astc-4x4')), gpuOnlyFormat(image('bc7')), gpuOnlyFormat(image('bc5'))]).toEqual(['astc', 'bc7', null]);
+    const image = (format: 'astc' | 'bc7' | 'bc5') => ({ format, width: 4, height: 4, srgb: false, levels: [] });
+    expect([gpuOnlyFormat(image('astc')), gpuOnlyFormat(image('bc7')), gpuOnlyFormat(image('bc5'))]).toEqual(['astc', 'bc7', null]);
   });
 });
 
@@ -69,7 +69,7 @@ describe.skipIf(!astcencPath())('astcenc’s ASTC files (needs astcenc)', () => 
   const image = encodeASTCNormalMap(field);
 
   it('are made bottom row first, with every mip level, and say so in KTX2 (KTXorientation "ru")', () => {
-    expect(image).toMatchObject({ format: 'astc-4x4', rowsBottomUp: true });
+    expect(image).toMatchObject({ format: 'astc', rowsBottomUp: true });
     expect(image.levels.map((level) => level.width)).toEqual([64, 32, 16, 8, 4, 2, 1]);
     expect(readTextureFile(writeTextureFile(image)).rowsBottomUp).toBe(true);
   });

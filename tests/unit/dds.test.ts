@@ -72,8 +72,8 @@ describe('writeDDS → readDDS', () => {
   it('reads ASTC 4×4 by the DXGI code some tools write (134), and refuses to write ETC2, EAC or ASTC as DDS', () => {
     const bytes = writeDDS(sampleImage('bc7', 8, 8), { dx10: true });
     header(bytes).setUint32(128, 134, true);
-    expect(readDDS(bytes).format).toBe('astc-4x4');
-    for (const format of ['etc2-rgb', 'eac-r11', 'eac-rg11', 'astc-4x4'] as const) {
+    expect(readDDS(bytes).format).toBe('astc');
+    for (const format of ['etc2', 'eac-r', 'eac-rg', 'astc'] as const) {
       expect(() => writeDDS(sampleImage(format, 8, 8))).toThrow(/no DDS code.*KTX2/);
     }
   });

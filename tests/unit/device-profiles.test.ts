@@ -9,8 +9,8 @@ describe('device profiles', () => {
     expect(normalFormatsOn('android')).toEqual(['rgba8', 'etc2', 'etc2-xy', 'eac-rg', 'astc']);
     expect(normalFormatsOn('iphone')).toEqual(['rgba8', 'etc2', 'etc2-xy', 'eac-rg', 'astc']);
     expect(normalFormatsOn('core')).toEqual(['rgba8']);
-    expect(samples('android', 'astc-4x4')).toBe(true);
-    expect(samples('desktop', 'astc-4x4')).toBe(false);
+    expect(samples('android', 'astc')).toBe(true);
+    expect(samples('desktop', 'astc')).toBe(false);
     expect(samples('desktop', 'bc7')).toBe(true);
     expect(extensionOf('rgba8')).toBeNull();
   });

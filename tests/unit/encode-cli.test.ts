@@ -48,9 +48,9 @@ describe('npm run encode', () => {
   }, 30_000);
 
   it.each([
-    ['eac-rg', 'eac-rg11', 155],
-    ['etc2', 'etc2-rgb', 147],
-    ['etc2-xy', 'etc2-rgb', 147],
+    ['eac-rg', 'eac-rg', 155],
+    ['etc2', 'etc2', 147],
+    ['etc2-xy', 'etc2', 147],
   ])('--format %s -o x.ktx2 writes a KTX2 file that readKTX2 reads back as %s (vkFormat %i)', async (format, texture, vkFormat) => {
     const output = join(dir, `out-${format}.ktx2`);
     const result = await encode(input, '--format', format, '--quality', 'fast', '-o', output);

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { EncodeCancelled, EncoderClient, type WorkerSource } from '../../src/workbench/encoder-client';
+import { EncodeCancelled } from '../../src/texture/encode-cancelled';
+import { EncoderClient, type WorkerSource } from '../../src/workbench/encoder-client';
 import type { SourceFile, WorkerReply, WorkerRequest } from '../../src/workbench/protocol';
 import type { NormalFormat } from '../../src/texture/normal-codec';
 import { FakeWorkerFactory, type FakeWorker } from './fakes/fake-worker';

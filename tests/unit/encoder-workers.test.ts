@@ -8,7 +8,8 @@ import { encodeNormalMap, type EncodeQuality, type NormalFormat } from '../../sr
 import { decodeNormalsRGBA8, encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 import { analyseVariant, normalsFromDDS, type VariantResult } from '../../src/workbench/analyse';
 import { ErrorTally } from '../../src/workbench/bands';
-import { EncodeCancelled, EncoderClient, helperCount, type WorkerSource } from '../../src/workbench/encoder-client';
+import { EncodeCancelled } from '../../src/texture/encode-cancelled';
+import { EncoderClient, helperCount, type WorkerSource } from '../../src/workbench/encoder-client';
 import type { SourceFile, WorkerRequest, WorkerSetup } from '../../src/workbench/protocol';
 import { planFor } from '../../src/workbench/worker-core';
 import { FakeWorkerFactory } from './fakes/fake-worker';

@@ -12,7 +12,7 @@ function randomBytes(length: number, seed: number): Uint8Array {
 describe('flipping block-compressed levels without decoding', () => {
   // Any 8 or 16 bytes are a valid block, so random data exercises every mode and index.
   const sizes: Array<[number, number]> = [[8, 8], [16, 4], [4, 2], [2, 1], [12, 8], [1, 1]];
-  for (const format of ['bc1', 'bc3', 'bc4', 'bc5', 'eac-r11', 'eac-rg11'] as const satisfies readonly TextureFormat[]) {
+  for (const format of ['bc1', 'bc3', 'bc4', 'bc5', 'eac-r', 'eac-rg'] as const satisfies readonly TextureFormat[]) {
     it.each(sizes)(`${format} %i×%i: decode(flip(x)) = flip(decode(x))`, (width, height) => {
       const data = randomBytes(levelByteLength(format, width, height), width * 31 + height);
       const flippedThenDecoded = decodeToRGBA8(format, width, height, flipLevelVertically(format, width, height, data));
@@ -27,7 +27,7 @@ describe('flipping block-compressed levels without decoding', () => {
   });
 
   it('refuses the blocks it cannot turn over exactly (ETC2 RGB, BC7, ASTC)', () => {
-    for (const format of ['etc2-rgb', 'bc7', 'astc-4x4'] as const) {
+    for (const format of ['etc2', 'bc7', 'astc'] as const) {
       expect(() => flipLevelVertically(format, 4, 4, new Uint8Array(levelByteLength(format, 4, 4)))).toThrow(/cannot be turned over/);
     }
   });

@@ -104,7 +104,7 @@ describe('fuzzing readDDS', () => {
   });
 });
 
-const KTX2_FORMATS: TextureFormat[] = ['rgba8', 'bc1', 'bc3', 'bc4', 'bc5', 'bc7', 'etc2-rgb', 'eac-r11', 'eac-rg11', 'astc-4x4'];
+const KTX2_FORMATS: TextureFormat[] = ['rgba8', 'bc1', 'bc3', 'bc4', 'bc5', 'bc7', 'etc2', 'eac-r', 'eac-rg', 'astc'];
 const ktx2Seeds = KTX2_FORMATS.map((format) => writeKTX2({
   format, width: 16, height: 8, srgb: false,
   levels: mipChainSizes(16, 8).map(([w, h]) => ({ width: w, height: h, data: new Uint8Array(levelByteLength(format, w, h)).fill(5) })),

@@ -22,9 +22,9 @@ const THREE_FORMAT: Partial<Record<TextureFormat, number>> = {
   bc4: THREE.RED_RGTC1_Format,
   bc5: THREE.RED_GREEN_RGTC2_Format,
   bc7: THREE.RGBA_BPTC_Format,
-  'eac-r11': THREE.R11_EAC_Format,
-  'eac-rg11': THREE.RG11_EAC_Format,
-  'astc-4x4': THREE.RGBA_ASTC_4x4_Format,
+  'eac-r': THREE.R11_EAC_Format,
+  'eac-rg': THREE.RG11_EAC_Format,
+  'astc': THREE.RGBA_ASTC_4x4_Format,
 };
 
 function loader(): KTX2Loader {
@@ -80,7 +80,7 @@ describe('three.js’s KTX2Loader reads the KTX2 files the lesson writes', () =>
   }
 
   it('etc2-rgb: refused by r187, which maps ETC2 RGB only as sRGB (a normal map must not be sRGB-decoded)', async () => {
-    const file = writeKTX2(sample('etc2-rgb', 16, 16));
+    const file = writeKTX2(sample('etc2', 16, 16));
     await expect(threeRead(file)).rejects.toThrow(/Unsupported vkFormat: 147/);
     // And our file says linear, as a normal map must: vkFormat 147, ETC2_R8G8B8_UNORM_BLOCK.
     expect(new DataView(file.buffer, file.byteOffset).getUint32(12, true)).toBe(147);

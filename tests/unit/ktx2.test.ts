@@ -11,7 +11,7 @@ import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/te
 import { KTX2Error, readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
 import { readTextureFile, TextureFileError, writeTextureFile } from '../../src/texture/containers/texture-file';
 
-const FORMATS: TextureFormat[] = ['rgba8', 'bc1', 'bc3', 'bc4', 'bc5', 'bc7', 'etc2-rgb', 'eac-r11', 'eac-rg11', 'astc-4x4'];
+const FORMATS: TextureFormat[] = ['rgba8', 'bc1', 'bc3', 'bc4', 'bc5', 'bc7', 'etc2', 'eac-r', 'eac-rg', 'astc'];
 
 function sampleImage(format: TextureFormat, width: number, height: number, options: { mips?: boolean; srgb?: boolean } = {}): DDSImage {
   const sizes = options.mips === false ? [[width, height]] : mipChainSizes(width, height);
@@ -73,7 +73,7 @@ describe('writeKTX2 → readKTX2', () => {
 
   it.each([
     ['rgba8', 37, 1, 4], ['bc1', 131, 128, 8], ['bc3', 137, 130, 16], ['bc4', 139, 131, 8], ['bc5', 141, 132, 16], ['bc7', 145, 134, 16],
-    ['etc2-rgb', 147, 161, 8], ['eac-r11', 153, 161, 8], ['eac-rg11', 155, 161, 16], ['astc-4x4', 157, 162, 16],
+    ['etc2', 147, 161, 8], ['eac-r', 153, 161, 8], ['eac-rg', 155, 161, 16], ['astc', 157, 162, 16],
   ] as const)('%s: vkFormat %i, DFD colour model %i, %i bytes per block, as the specifications list them', (format, vkFormat, model, blockBytes) => {
     const bytes = writeKTX2(sampleImage(format, 16, 16));
     expect(Array.from(bytes.subarray(0, 12))).toEqual([0xab, 0x4b, 0x54, 0x58, 0x20, 0x32, 0x30, 0xbb, 0x0d, 0x0a, 0x1a, 0x0a]);
@@ -101,7 +101,7 @@ describe('writeKTX2 → readKTX2', () => {
   });
 
   it('keeps which way the rows run: KTXorientation "ru" written and read back as rowsBottomUp, "rd" files without it', () => {
-    const bytes = writeKTX2({ ...sampleImage('astc-4x4', 8, 8), rowsBottomUp: true });
+    const bytes = writeKTX2({ ...sampleImage('astc', 8, 8), rowsBottomUp: true });
     expect(read(bytes).keyValue.KTXorientation).toBe('ru');
     expect(readKTX2(bytes).rowsBottomUp).toBe(true);
     expect(readKTX2(handMade({ vkFormat: 147, width: 4, height: 4, levels: [new Uint8Array(8)], model: 161, blockBytes: 8, orientation: 'ru' })).rowsBottomUp).toBe(true);
@@ -121,7 +121,7 @@ describe('writeKTX2 → readKTX2', () => {
     const level1 = Uint8Array.from({ length: 8 }, (_, i) => 100 + i);
     const level2 = Uint8Array.from({ length: 8 }, (_, i) => 200 + i);
     const image = readKTX2(handMade({ vkFormat: 147, width: 8, height: 8, levels: [level0, level1, level2], model: 161, blockBytes: 8 }));
-    expect(image.format).toBe('etc2-rgb');
+    expect(image.format).toBe('etc2');
     expect(image.levels.map((l) => Array.from(l.data))).toEqual([Array.from(level0), Array.from(level1), Array.from(level2)]);
   });
 });
@@ -151,7 +151,7 @@ describe('readKTX2 rejects what it cannot read with KTX2Error, naming it', () =>
   });
 
   it('every truncation of a valid file throws KTX2Error and nothing else', () => {
-    const bytes = writeKTX2(sampleImage('eac-rg11', 16, 16));
+    const bytes = writeKTX2(sampleImage('eac-rg', 16, 16));
     for (let length = 0; length < bytes.length; length += 3) expect(() => readKTX2(bytes.subarray(0, length))).toThrow(KTX2Error);
   });
 });
@@ -161,7 +161,7 @@ describe('readTextureFile and .astc', () => {
     const bc5 = sampleImage('bc5', 8, 8);
     expect(readTextureFile(writeDDS(bc5)).format).toBe('bc5');
     expect(readTextureFile(writeKTX2(bc5)).format).toBe('bc5');
-    const astc = sampleImage('astc-4x4', 12, 8, { mips: false });
+    const astc = sampleImage('astc', 12, 8, { mips: false });
     const file = writeASTCFile(astc);
     expect(readTextureFile(file).levels[0].data).toEqual(astc.levels[0].data);
     expect(() => readTextureFile(new Uint8Array([0x89, 0x50, 0x4e, 0x47, 0, 0, 0, 0]))).toThrow(TextureFileError);
@@ -171,11 +171,11 @@ describe('readTextureFile and .astc', () => {
 
   it('writes ETC2, EAC and ASTC as KTX2 by default, the BC formats as DDS', () => {
     expect(String.fromCharCode(...writeTextureFile(sampleImage('bc1', 8, 8)).subarray(0, 4))).toBe('DDS ');
-    for (const format of ['etc2-rgb', 'eac-rg11', 'astc-4x4'] as const) expect(writeTextureFile(sampleImage(format, 8, 8))[1]).toBe(0x4b);
+    for (const format of ['etc2', 'eac-rg', 'astc'] as const) expect(writeTextureFile(sampleImage(format, 8, 8))[1]).toBe(0x4b);
   });
 
   it('rejects .astc files of other block sizes, 3D ones and truncated ones', () => {
-    const file = writeASTCFile(sampleImage('astc-4x4', 8, 8, { mips: false }));
+    const file = writeASTCFile(sampleImage('astc', 8, 8, { mips: false }));
     const with6 = file.slice(); with6[4] = 6; with6[5] = 6;
     expect(() => readASTCFile(with6)).toThrow(/6×6 blocks/);
     expect(() => readASTCFile(file.subarray(0, 40))).toThrow(/Truncated .astc/);

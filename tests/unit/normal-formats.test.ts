@@ -170,7 +170,7 @@ describe('the workbench’s analysis', () => {
 
   it('measures ETC2 and EAC variants, whose files are KTX2 (DDS has no code for them), and reads them back given', () => {
     const field = wavyNormals(32, 32);
-    for (const [format, texture] of [['etc2', 'etc2-rgb'], ['eac-rg', 'eac-rg11']] as const) {
+    for (const [format, texture] of [['etc2', 'etc2'], ['eac-rg', 'eac-rg']] as const) {
       const encoded = analyseVariant(field, format, { quality: 'fast' });
       expect(readKTX2(encoded.dds).format).toBe(texture);
       expect(analyseVariant(field, format, { quality: 'fast', given: encoded.dds }).stats).toEqual(encoded.stats);

@@ -151,7 +151,7 @@ describe.skipIf(!has('astcenc'))('ARM astcenc (astcenc)', () => {
     run('astcenc', '-cl', png, file('a.astc'), '4x4', '-medium', '-silent');
     const bytes = bytesOf('a.astc');
     const image = readTextureFile(bytes);
-    expect(image).toMatchObject({ format: 'astc-4x4', width: SIZE, height: SIZE });
+    expect(image).toMatchObject({ format: 'astc', width: SIZE, height: SIZE });
     expect(image.levels[0].data).toEqual(bytes.subarray(16));
     const viaKTX2 = readKTX2(writeKTX2(image));
     expect(viaKTX2.levels[0].data).toEqual(image.levels[0].data);

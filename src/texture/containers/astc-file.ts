@@ -31,14 +31,14 @@ export function readASTCFile(bytes: Uint8Array): DDSImage {
   if (bx !== 4 || by !== 4 || bz !== 1) throw new ASTCFileError({ key: 'file.astc.blocks', vars: { blocks: `${bx}×${by}${bz > 1 ? `×${bz}` : ''}` } });
   if (depth !== 1) throw new ASTCFileError({ key: 'file.astc.slices', vars: { slices: depth } });
   if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) throw new ASTCFileError({ key: 'file.astc.size', vars: { width, height, max: MAX_SIDE } });
-  const length = levelByteLength('astc-4x4', width, height);
+  const length = levelByteLength('astc', width, height);
   if (bytes.byteLength < 16 + length) throw new ASTCFileError({ key: 'file.astc.truncated', vars: { width, height, needed: 16 + length, bytes: bytes.byteLength } });
-  return { format: 'astc-4x4', width, height, srgb: false, levels: [{ width, height, data: bytes.subarray(16, 16 + length) }] };
+  return { format: 'astc', width, height, srgb: false, levels: [{ width, height, data: bytes.subarray(16, 16 + length) }] };
 }
 
 /** Writes level 0 of an ASTC 4×4 image as an .astc file (the container holds no mips). */
 export function writeASTCFile(image: DDSImage): Uint8Array {
-  if (image.format !== 'astc-4x4') throw new ASTCFileError(asIs(`An .astc file holds ASTC blocks, not ${image.format}.`)); // a programmer's slip
+  if (image.format !== 'astc') throw new ASTCFileError(asIs(`An .astc file holds ASTC blocks, not ${image.format}.`)); // a programmer's slip
   const level = image.levels[0];
   const out = new Uint8Array(16 + level.data.byteLength);
   out.set([0x13, 0xab, 0xa1, 0x5c, 4, 4, 1]);

@@ -101,9 +101,9 @@ const DXGI_FORMATS: Record<number, [TextureFormat, boolean]> = {
   99: ['bc7', true], //    BC7_UNORM_SRGB
   // ASTC codes that dxgiformat.h carried in early Windows 10 SDKs (later removed) and that some
   // tools still write; nothing else names ASTC in a DDS file.
-  133: ['astc-4x4', false], // ASTC_4X4_TYPELESS
-  134: ['astc-4x4', false], // ASTC_4X4_UNORM
-  135: ['astc-4x4', true], //  ASTC_4X4_UNORM_SRGB
+  133: ['astc', false], // ASTC_4X4_TYPELESS
+  134: ['astc', false], // ASTC_4X4_UNORM
+  135: ['astc', true], //  ASTC_4X4_UNORM_SRGB
 };
 
 /** DXGI formats that exist but that the lesson does not read, by name, for the message. */

@@ -2,7 +2,7 @@
  * Which file a texture travels in, told by its first bytes and chosen by its format: small, so
  * the page can know a container without loading the readers (src/texture/containers/texture-file.ts).
  */
-import type { TextureFormat } from '../storage';
+import { STORAGES, type TextureFormat } from '../storage';
 
 export type TextureContainer = 'dds' | 'ktx2';
 
@@ -15,7 +15,7 @@ export function sniffContainer(bytes: Uint8Array): TextureContainer | null {
 
 /** DDS has no code for ETC2, EAC or ASTC that tools agree on: those go in KTX2. */
 export function canWriteDDS(format: TextureFormat): boolean {
-  return format !== 'etc2-rgb' && format !== 'eac-r11' && format !== 'eac-rg11' && format !== 'astc-4x4';
+  return STORAGES[format].dds;
 }
 
 /** The container to save a format in when nobody asked: DDS where it can hold it, else KTX2. */

@@ -45,9 +45,9 @@ const VK_FORMATS: Record<number, [TextureFormat, boolean]> = {
   137: ['bc3', false], 138: ['bc3', true], //           BC3
   139: ['bc4', false], 141: ['bc5', false], //          BC4_UNORM, BC5_UNORM
   145: ['bc7', false], 146: ['bc7', true], //           BC7
-  147: ['etc2-rgb', false], 148: ['etc2-rgb', true], // ETC2_R8G8B8
-  153: ['eac-r11', false], 155: ['eac-rg11', false], // EAC_R11_UNORM, EAC_R11G11_UNORM
-  157: ['astc-4x4', false], 158: ['astc-4x4', true], // ASTC_4x4
+  147: ['etc2', false], 148: ['etc2', true], // ETC2_R8G8B8
+  153: ['eac-r', false], 155: ['eac-rg', false], // EAC_R11_UNORM, EAC_R11G11_UNORM
+  157: ['astc', false], 158: ['astc', true], // ASTC_4x4
 };
 
 /** Uncompressed vkFormats read by converting to RGBA8: bytes per texel and where R, G, B, A sit (−1: absent). */
@@ -74,7 +74,7 @@ const SUPERCOMPRESSION_NAMES: Record<number, string> = { 1: 'BasisLZ', 2: 'Zstan
 /** What the lesson writes: vkFormat [linear, sRGB]. */
 const VK_WRITE: Record<TextureFormat, [number, number]> = {
   rgba8: [37, 43], bc1: [131, 132], bc3: [137, 138], bc4: [139, 139], bc5: [141, 141], bc7: [145, 146],
-  'etc2-rgb': [147, 148], 'eac-r11': [153, 153], 'eac-rg11': [155, 155], 'astc-4x4': [157, 158],
+  'etc2': [147, 148], 'eac-r': [153, 153], 'eac-rg': [155, 155], 'astc': [157, 158],
 };
 
 /** Reads a KTX2 file into the lesson's image (the same shape readDDS returns). Throws KTX2Error. */
@@ -195,7 +195,7 @@ function blockSample(channel: number, offset: number, bits: number): KTX2BasicFo
  */
 function descriptorFor(format: TextureFormat, srgb: boolean): KTX2DataFormatDescriptorBasicFormat {
   const blocks = format !== 'rgba8';
-  const bytes = blocks ? ({ bc1: 8, bc4: 8, 'etc2-rgb': 8, 'eac-r11': 8 } as Partial<Record<TextureFormat, number>>)[format] ?? 16 : 4;
+  const bytes = blocks ? ({ bc1: 8, bc4: 8, 'etc2': 8, 'eac-r': 8 } as Partial<Record<TextureFormat, number>>)[format] ?? 16 : 4;
   const samples: KTX2BasicFormatSample[] =
     format === 'rgba8'
       ? [KHR_DF_CHANNEL_RGBSDA_RED, KHR_DF_CHANNEL_RGBSDA_GREEN, KHR_DF_CHANNEL_RGBSDA_BLUE, KHR_DF_CHANNEL_RGBSDA_ALPHA].map((channel, i) => ({
@@ -205,8 +205,8 @@ function descriptorFor(format: TextureFormat, srgb: boolean): KTX2DataFormatDesc
         samplePosition: [0, 0, 0, 0], sampleLower: 0, sampleUpper: 255,
       }))
       : format === 'bc3' ? [blockSample(15, 0, 64), blockSample(0, 64, 64)]
-        : format === 'bc5' || format === 'eac-rg11' ? [blockSample(0, 0, 64), blockSample(1, 64, 64)]
-          : format === 'etc2-rgb' ? [blockSample(2, 0, 64)]
+        : format === 'bc5' || format === 'eac-rg' ? [blockSample(0, 0, 64), blockSample(1, 64, 64)]
+          : format === 'etc2' ? [blockSample(2, 0, 64)]
             : [blockSample(0, 0, 8 * bytes)];
   return {
     vendorId: KHR_DF_VENDORID_KHRONOS,

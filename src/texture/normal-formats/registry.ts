@@ -1,43 +1,39 @@
 /**
- * The lesson's normal-map formats as data: their names, GPU formats, bits and layouts (what the
- * shader does with a texel), apart from their encoders and decoders (src/texture/normal-codec.ts,
- * which says more of each) so that the page's first load, which only names and plans them, does
- * not carry the codecs.
+ * The lesson's normal-map formats, one descriptor each (the modules beside this one, shaped by
+ * descriptor.ts), in the order the page lists them. Adding a format is one module and one line
+ * here (and its label in src/i18n/strings/formats.ts); tests/unit/normal-format-registry.test.ts
+ * walks this list and round-trips every format. Data only: the page's first load plans with it
+ * and carries no codec (those are src/texture/normal-codec.ts).
  */
-import type { BC1Quality } from '../codecs/bc1/bc1-encoder';
-import type { TextureFormat } from '../storage';
+import type { NormalFormatDescriptor } from './descriptor';
+import { astc } from './astc';
+import { bc1 } from './bc1';
+import { bc1XY } from './bc1-xy';
+import { bc3n } from './bc3n';
+import { bc5 } from './bc5';
+import { bc7 } from './bc7';
+import { eacRG } from './eac-rg';
+import { etc2 } from './etc2';
+import { etc2XY } from './etc2-xy';
+import { rgba8 } from './rgba8';
 
-export type NormalFormat = 'rgba8' | 'bc1' | 'bc1-xy' | 'bc3n' | 'bc5' | 'etc2' | 'etc2-xy' | 'eac-rg' | 'astc' | 'bc7';
-export type EncodeQuality = BC1Quality;
+export type { EncodeQuality, LayoutDefine, NormalEncoder, NormalFormatDescriptor, NormalLayout } from './descriptor';
 
-/**
- * Where x and y (and z) sit in the decoded texel, i.e. what the shader does with it. `xy-ra` is ARM's layout for ASTC normal maps (astcenc -normal, swizzle rrrg): x in red (and
- * green and blue), y in alpha, z rebuilt; ASTC's endpoint modes then code one luminance and
- * one alpha channel, the two it codes best.
- */
-export type NormalLayout = 'xyz' | 'xy-rg' | 'xy-ag' | 'xy-ra';
+const REGISTRY = [rgba8, bc1, bc1XY, bc3n, bc5, etc2, etc2XY, eacRG, astc, bc7] as const;
 
-export interface NormalFormatInfo {
-  label: string;
-  texture: TextureFormat;
-  bitsPerTexel: number;
-  layout: NormalLayout;
-}
+/** A normal-map format's one name. */
+export type NormalFormat = (typeof REGISTRY)[number]['id'];
 
-export const NORMAL_FORMATS: Readonly<Record<NormalFormat, NormalFormatInfo>> = {
-  rgba8: { label: 'RGBA8 (uncompressed)', texture: 'rgba8', bitsPerTexel: 32, layout: 'xyz' },
-  bc1: { label: 'DXT1 (BC1)', texture: 'bc1', bitsPerTexel: 4, layout: 'xyz' },
-  'bc1-xy': { label: 'Z-stripped DXT1', texture: 'bc1', bitsPerTexel: 4, layout: 'xy-rg' },
-  bc3n: { label: 'DXT5nm (BC3, x in alpha)', texture: 'bc3', bitsPerTexel: 8, layout: 'xy-ag' },
-  bc5: { label: 'BC5 (RGTC2)', texture: 'bc5', bitsPerTexel: 8, layout: 'xy-rg' },
-  etc2: { label: 'ETC2 RGB', texture: 'etc2-rgb', bitsPerTexel: 4, layout: 'xyz' },
-  'etc2-xy': { label: 'Z-stripped ETC2 RGB', texture: 'etc2-rgb', bitsPerTexel: 4, layout: 'xy-rg' },
-  'eac-rg': { label: 'EAC RG11', texture: 'eac-rg11', bitsPerTexel: 8, layout: 'xy-rg' },
-  astc: { label: 'ASTC 4×4 (x in RGB, y in alpha)', texture: 'astc-4x4', bitsPerTexel: 8, layout: 'xy-ra' },
-  bc7: { label: 'BC7 (BPTC)', texture: 'bc7', bitsPerTexel: 8, layout: 'xyz' },
+export const NORMAL_FORMATS: { readonly [F in NormalFormat]: NormalFormatDescriptor<F> } = Object.fromEntries(REGISTRY.map((format) => [format.id, format])) as {
+  readonly [F in NormalFormat]: NormalFormatDescriptor<F>;
 };
 
-export const NORMAL_FORMAT_NAMES = Object.keys(NORMAL_FORMATS) as NormalFormat[];
+export const NORMAL_FORMAT_NAMES: NormalFormat[] = REGISTRY.map((format) => format.id);
 
 /** Formats the page reads from other tools' files but does not make itself (ASTC: ARM's astcenc). */
-export const MADE_ELSEWHERE: ReadonlySet<NormalFormat> = new Set<NormalFormat>(['astc']);
+export const MADE_ELSEWHERE: ReadonlySet<NormalFormat> = new Set(REGISTRY.filter((format) => format.encoder === null).map((format) => format.id));
+
+/** Whether a text (a link's `left=`, the CLI's `--format`, a Worker's message) names a format. */
+export function isNormalFormat(value: unknown): value is NormalFormat {
+  return (NORMAL_FORMAT_NAMES as readonly unknown[]).includes(value);
+}
