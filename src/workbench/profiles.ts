@@ -52,7 +52,11 @@ export interface ProfileRow {
   basis: Record<BasisCodec, BasisPick>;
 }
 
-/** The GPU format each KTX2Loader target is, where the lesson has it (ETC1 blocks are ETC2 RGB blocks; ETC2 RGBA and PVRTC it has not). */
+/**
+ * The lesson's storage (src/texture/storage.ts) each KTX2Loader target is, where the lesson has it. The keys are
+ * three.js's target names, not the lesson's: its `etc1` blocks are ETC2 RGB blocks (our `etc2`); its `etc2` is ETC2
+ * RGBA, which the lesson has not, nor PVRTC.
+ */
 export const TARGET_TEXTURE: Readonly<Record<BasisTarget, TextureFormat | null>> = {
   'astc-4x4': 'astc',
   bc7: 'bc7',
