@@ -10,8 +10,8 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { loadavg } from 'node:os';
 import { testMap, type TestMapName } from '../src/assets/test-maps';
-import { encodeNormalLevel, type NormalFormat } from '../src/texture/normal-formats';
-import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normal-map';
+import { encodeNormalLevel, type NormalFormat } from '../src/texture/normal-codec';
+import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normals/normal-map';
 import { loadRealMaps } from './encode-real-maps';
 
 const RUNS = Number(process.env.RUNS ?? 3);

@@ -24,7 +24,7 @@
  */
 import { fitCanvas } from '../gl/canvas';
 import { createContext, maskExtensions } from '../gl/context';
-import { hiddenExtensions, type DeviceProfile } from '../texture/device-profiles';
+import { hiddenExtensions, type DeviceProfile } from '../devices/device-profiles';
 import { createDrawScratch, drawFrame, planFrame, type FramePlan, type Ready } from './frame';
 import { complete, readyFor, type RendererState } from './frame-ready';
 import { GpuResources } from './gpu-resources';

@@ -5,8 +5,8 @@
  */
 
 import type { BuiltInMapId } from '../assets/manifest';
-import type { DeviceProfile } from '../texture/device-profiles';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import type { DeviceProfile } from '../devices/device-profiles';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 import type { MeshName } from '../mesh/scene-meshes';
 
 export interface Effects {
@@ -82,7 +82,7 @@ export interface Scene {
   /** An accuracy variant's defines (src/measure/variants.ts), to show it on the cube; usually none. */
   variant?: Readonly<Record<string, boolean>>;
   /**
-   * The device the lesson's GL context stands in for (src/texture/device-profiles.ts): the
+   * The device the lesson's GL context stands in for (src/devices/device-profiles.ts): the
    * compression extensions it lacks are hidden, so its maps are sampled as there. None: this browser.
    */
   device?: DeviceProfile;
@@ -151,7 +151,7 @@ export interface Pass {
 function passFor(effects: Effects, format: NormalFormat, from: number, to: number): Pass {
   const normalMap = effects.normalMap;
   const errorView = normalMap && effects.errorView; // the error of a map nobody reads means nothing
-  const layout = NORMAL_FORMATS[format].layout;
+  const layoutDefine = NORMAL_FORMATS[format].define;
   const defines: Record<string, boolean> = {};
   const uniforms = ['u_model', 'u_viewProjection'];
   if (effects.normalMatrix) {
@@ -172,9 +172,7 @@ function passFor(effects: Effects, format: NormalFormat, from: number, to: numbe
     }
     if (normalMap) {
       defines.NORMAL_MAP = true;
-      if (layout === 'xy-rg') defines.Z_FROM_XY = true;
-      if (layout === 'xy-ag') defines.NORMAL_XY_AG = true;
-      if (layout === 'xy-ra') defines.NORMAL_XY_RA = true;
+      if (layoutDefine) defines[layoutDefine] = true;
       uniforms.push('tex_normals');
     }
     if (effects.courseSamplerName) defines.COURSE_SAMPLER_NAME = true;

@@ -13,7 +13,7 @@
  * `canFlipBlocks` says when. EAC (R11, RG11) flips the same way: its base, multiplier and table
  * hold for the whole block, and each texel has its own 3-bit index, stored column by column.
  * BC7 mode 6 (one subset, the only mode our encoder writes) flips too, with its ends swapped
- * when the anchor texel needs it (src/texture/bc7-mode6.ts, flipBC7Mode6Block; the page loads
+ * when the anchor texel needs it (src/texture/codecs/bc7/bc7-mode6.ts, flipBC7Mode6Block; the page loads
  * that with its CPU decoders, src/texture/cpu-decoders.ts); `canFlipLevel` says whether a BC7
  * level is all mode 6.
  * ETC2 RGB, BC7's other modes and ASTC do not: their sub-blocks, partitions and planar gradients
@@ -21,9 +21,9 @@
  * from the picture turned over instead (bottom row first, KTXorientation "ru"), so they need no
  * flip (src/gl/texture.ts).
  */
-import { isBC7Mode6Only } from './bc7-mode6';
+import { isBC7Mode6Only } from './codecs/bc7/bc7-mode6';
 import { blocksAcross } from './blocks';
-import { BYTES_PER_BLOCK, type TextureFormat } from './formats';
+import { STORAGES, type BlockPart, type TextureFormat } from './storage';
 
 export function canFlipBlocks(height: number): boolean {
   return height < 4 || height % 4 === 0;
@@ -31,9 +31,10 @@ export function canFlipBlocks(height: number): boolean {
 
 /** Whether this level can be turned over exactly: by flipLevelVertically, or for BC7 by cpu-decoders.ts's flipBC7Level. */
 export function canFlipLevel(format: TextureFormat, height: number, data: Uint8Array): boolean {
-  if (format === 'rgba8') return true;
-  if (format === 'etc2-rgb' || format === 'astc-4x4') return false;
-  if (format === 'bc7' && !isBC7Mode6Only(data)) return false;
+  const { flip } = STORAGES[format];
+  if (flip.kind === 'texels') return true;
+  if (flip.kind === 'none') return false;
+  if (flip.kind === 'bc7-mode6' && !isBC7Mode6Only(data)) return false;
   return canFlipBlocks(height);
 }
 
@@ -78,6 +79,8 @@ function flipEACRows(src: Uint8Array, s: number, dst: Uint8Array, d: number, row
   }
 }
 
+const FLIP_PART: Readonly<Record<BlockPart, typeof flipColourRows>> = { colour: flipColourRows, channel: flipChannelRows, eac: flipEACRows };
+
 /** Returns a vertically flipped copy of one level. Throws if the blocks cannot be flipped exactly. */
 export function flipLevelVertically(format: TextureFormat, width: number, height: number, data: Uint8Array): Uint8Array {
   const out = new Uint8Array(data.byteLength);
@@ -91,23 +94,17 @@ export function flipLevelVertically(format: TextureFormat, width: number, height
   if (!canFlipBlocks(height)) {
     throw new RangeError(`A ${format} level ${height} texels high cannot be flipped block by block.`);
   }
-  const blockBytes = BYTES_PER_BLOCK[format];
+  const { blockBytes, flip } = STORAGES[format];
+  if (flip.kind !== 'parts') throw new RangeError(`${format} blocks cannot be turned over without decoding them.`);
   const bw = blocksAcross(width);
   const bh = blocksAcross(height);
   const rows = Math.min(4, height);
+  const parts = flip.parts.map((part) => FLIP_PART[part]);
   for (let by = 0; by < bh; by++) {
     for (let bx = 0; bx < bw; bx++) {
       const s = (by * bw + bx) * blockBytes;
       const d = ((bh - 1 - by) * bw + bx) * blockBytes;
-      switch (format) {
-        case 'bc1': flipColourRows(data, s, out, d, rows); break;
-        case 'bc4': flipChannelRows(data, s, out, d, rows); break;
-        case 'bc3': flipChannelRows(data, s, out, d, rows); flipColourRows(data, s + 8, out, d + 8, rows); break;
-        case 'bc5': flipChannelRows(data, s, out, d, rows); flipChannelRows(data, s + 8, out, d + 8, rows); break;
-        case 'eac-r11': flipEACRows(data, s, out, d, rows); break;
-        case 'eac-rg11': flipEACRows(data, s, out, d, rows); flipEACRows(data, s + 8, out, d + 8, rows); break;
-        default: throw new RangeError(`${format} blocks cannot be turned over without decoding them.`);
-      }
+      for (let i = 0; i < parts.length; i++) parts[i](data, s + 8 * i, out, d + 8 * i, rows);
     }
   }
   return out;

@@ -3,12 +3,12 @@
  * in one format — encoded (or given as a DDS file), decoded as the GPU would, and measured
  * against the source.
  */
-import { readTextureFile, writeTextureFile } from '../texture/texture-file';
+import { readTextureFile, writeTextureFile } from '../texture/containers/texture-file';
 import { decodeToRGBA8 } from '../texture/decode';
-import { errorImage } from '../texture/error-ramp';
-import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normal-error';
-import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-formats';
-import type { NormalField } from '../texture/normal-map';
+import { errorImage } from '../texture/normals/error-ramp';
+import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normals/normal-error';
+import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-codec';
+import type { NormalField } from '../texture/normals/normal-map';
 
 export interface VariantResult {
   format: NormalFormat;
@@ -72,7 +72,7 @@ export function analyseVariant(source: NormalField, format: NormalFormat, option
 
 /** How a DDS someone brings holds its normals, by its format: the usual convention of each. */
 export function layoutOfDDSFormat(format: string): NormalLayout {
-  return format === 'bc5' || format === 'eac-rg11' ? 'xy-rg' : format === 'bc3' ? 'xy-ag' : format === 'astc-4x4' ? 'xy-ra' : 'xyz';
+  return format === 'bc5' || format === 'eac-rg' ? 'xy-rg' : format === 'bc3' ? 'xy-ag' : format === 'astc' ? 'xy-ra' : 'xyz';
 }
 
 /** The source normals of a DDS file someone brings: level 0, decoded, in its format's convention. */
@@ -80,7 +80,7 @@ export function normalsFromDDS(bytes: Uint8Array): NormalField {
   const image = readTextureFile(bytes);
   const level = image.levels[0];
   // EAC keeps 11 bits; an RGBA8 copy would round them away.
-  if (image.format === 'eac-rg11') return decodeNormalLevel(level.data, level.width, level.height, 'eac-rg');
+  if (image.format === 'eac-rg') return decodeNormalLevel(level.data, level.width, level.height, 'eac-rg');
   const rgba = decodeToRGBA8(image.format, level.width, level.height, level.data);
   return unpackNormals(rgba, level.width, level.height, layoutOfDDSFormat(image.format));
 }

@@ -11,13 +11,14 @@
  */
 import type { MapFigures } from '../assets/figures';
 import { phraseOf, say, type Phrase } from '../i18n/phrase';
-import type { DDSImage } from '../texture/dds';
+import type { DDSImage } from '../texture/containers/dds';
 import type { RGBAImage } from '../texture/rgba-image';
-import { sniffContainer } from '../texture/containers';
-import { readDDS } from '../texture/dds';
-import type { EncodeQuality, NormalFormat } from '../texture/normal-format-table';
+import { sniffContainer } from '../texture/containers/kinds';
+import { readDDS } from '../texture/containers/dds';
+import type { EncodeQuality, NormalFormat } from '../texture/normal-formats/registry';
 import type { VariantResult } from './analyse';
-import { EncodeCancelled, type EncoderClient, type WorkerSource } from './encoder-client';
+import { EncodeCancelled } from '../texture/encode-cancelled';
+import type { EncoderClient, WorkerSource } from './encoder-client';
 import type { GreenReading, SourceFile } from './protocol';
 
 export interface Variant extends VariantResult {
@@ -62,7 +63,7 @@ export interface MapSetChange {
  */
 async function readTexture(bytes: Uint8Array): Promise<DDSImage> {
   if (sniffContainer(bytes) === 'dds') return readDDS(bytes);
-  return (await import('../texture/texture-file')).readTextureFile(bytes);
+  return (await import('../texture/containers/texture-file')).readTextureFile(bytes);
 }
 
 /** Dispatches 'change' (detail: MapSetChange) when a variant lands, fails or makes progress, or the effort changes. */

@@ -1,6 +1,6 @@
 /**
  * The profile table's numbers, pure: for a map, per device profile, the lesson's formats that
- * device samples natively (src/texture/device-profiles.ts), each with its size on the GPU and
+ * device samples natively (src/devices/device-profiles.ts), each with its size on the GPU and
  * its error; the one the numbers favour; and what three.js's KTX2Loader would transcode a Basis
  * file to there, and whether that is the same GPU format.
  *
@@ -16,10 +16,10 @@
  * The formats come from the data (NORMAL_FORMAT_NAMES through `normalFormatsOn`): a format added
  * there appears here without a change.
  */
-import { ktx2LoaderTarget, type BasisCodec, type BasisTarget } from '../texture/basis-targets';
-import { DEVICE_PROFILES, normalFormatsOn, type DeviceProfile } from '../texture/device-profiles';
-import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/formats';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
+import { ktx2LoaderTarget, type BasisCodec, type BasisTarget } from '../devices/basis-targets';
+import { DEVICE_PROFILES, normalFormatsOn, type DeviceProfile } from '../devices/device-profiles';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/storage';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 
 /** A format's angular error on the map, degrees. */
 export interface FormatFigures {
@@ -52,13 +52,17 @@ export interface ProfileRow {
   basis: Record<BasisCodec, BasisPick>;
 }
 
-/** The GPU format each KTX2Loader target is, where the lesson has it (ETC1 blocks are ETC2 RGB blocks; ETC2 RGBA and PVRTC it has not). */
+/**
+ * The lesson's storage (src/texture/storage.ts) each KTX2Loader target is, where the lesson has it. The keys are
+ * three.js's target names, not the lesson's: its `etc1` blocks are ETC2 RGB blocks (our `etc2`); its `etc2` is ETC2
+ * RGBA, which the lesson has not, nor PVRTC.
+ */
 export const TARGET_TEXTURE: Readonly<Record<BasisTarget, TextureFormat | null>> = {
-  'astc-4x4': 'astc-4x4',
+  'astc-4x4': 'astc',
   bc7: 'bc7',
   bc1: 'bc1',
   bc3: 'bc3',
-  etc1: 'etc2-rgb',
+  etc1: 'etc2',
   etc2: null,
   pvrtc: null,
   rgba32: 'rgba8',
