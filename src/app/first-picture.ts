@@ -9,7 +9,7 @@ import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
 import { MeshLibrary, type MeshEvent } from '../mesh/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
 import type { ShaderFile } from '../shader/lesson-shaders';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import { byId } from '../ui/dom';
 import { EncoderClient, helperCount } from '../workbench/encoder-client';
 import { MapSet } from '../workbench/map-set';

@@ -14,9 +14,9 @@ import { decodeTextureOnGPU, toRGBA8TopDown } from '../gl/gpu-decode';
 import { uploadDDS } from '../gl/texture';
 import type { GpuResources } from '../scene/gpu-resources';
 import * as decoders from '../texture/cpu-decoders';
-import type { DDSImage } from '../texture/dds';
-import type { NormalFormat } from '../texture/normal-format-table';
-import { readTextureFile } from '../texture/texture-file';
+import type { DDSImage } from '../texture/containers/dds';
+import type { NormalFormat } from '../texture/normal-formats/registry';
+import { readTextureFile } from '../texture/containers/texture-file';
 import type { MapSet } from '../workbench/map-set';
 
 /** Runs `use` with the renderer's GL objects, or gives null when there is no context. */
@@ -24,7 +24,7 @@ export type LendGPU = <T>(use: (gpu: GpuResources) => T) => T | null;
 
 /** The lesson's normal format for a texture file of ASTC or BC7, or null for any other (read the usual way). */
 export function gpuOnlyFormat(image: DDSImage): NormalFormat | null {
-  return image.format === 'astc-4x4' ? 'astc' : image.format === 'bc7' ? 'bc7' : null;
+  return image.format === 'astc' || image.format === 'bc7' ? image.format : null;
 }
 
 /**

@@ -12,8 +12,8 @@
  * waits for it as for a map on its way (forPasses gives null, `onLoaded` asks for a frame).
  */
 import { needsCPUDecoders, uploadDDS, uploadRGBA, type CompressionSupport, type CPUDecoders, type UploadedTexture } from '../gl/texture';
-import type { DDSImage } from '../texture/dds';
-import type { NormalFormat } from '../texture/normal-format-table';
+import type { DDSImage } from '../texture/containers/dds';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 import type { Pass } from './scene';
 import type { TextureSource } from './texture-source';
 

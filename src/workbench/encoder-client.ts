@@ -7,11 +7,10 @@
  */
 import { PhrasedError } from '../i18n/phrase';
 import { EncodeCancelled } from '../texture/encode-cancelled';
-import type { EncodeQuality, NormalFormat } from '../texture/normal-format-table';
+import type { EncodeQuality, NormalFormat } from '../texture/normal-formats/registry';
 import type { VariantResult } from './analyse';
 import type { GreenReading, SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
 
-export { EncodeCancelled } from '../texture/encode-cancelled';
 
 type Pending = { resolve: (reply: WorkerReply) => void; reject: (error: Error) => void; onProgress?: (fraction: number) => void };
 

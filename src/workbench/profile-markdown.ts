@@ -4,9 +4,9 @@
  * what the shipped figures give). The numbers are the page's own (src/workbench/profiles.ts).
  */
 import type { MapFigures } from '../assets/figures';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-format-table';
-import type { DeviceProfile } from '../texture/device-profiles';
-import type { BasisTarget } from '../texture/basis-targets';
+import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
+import type { DeviceProfile } from '../devices/device-profiles';
+import type { BasisTarget } from '../devices/basis-targets';
 import { profileRows, type ProfileRow } from './profiles';
 
 const DEVICE: Readonly<Record<DeviceProfile, string>> = { desktop: 'Desktop', android: 'Android', iphone: 'iPhone', core: 'WebGL2 core' };

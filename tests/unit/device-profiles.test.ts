@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { maskExtensions } from '../../src/gl/context';
-import { ktx2LoaderTarget } from '../../src/texture/basis-targets';
-import { extensionOf, normalFormatsOn, profileExtensions, samples } from '../../src/texture/device-profiles';
+import { ktx2LoaderTarget } from '../../src/devices/basis-targets';
+import { extensionOf, normalFormatsOn, profileExtensions, samples } from '../../src/devices/device-profiles';
 
 describe('device profiles', () => {
   it('desktop samples the BC formats and BC7, phones ETC2/EAC and ASTC, WebGL2 core only RGBA8', () => {
@@ -9,8 +9,8 @@ describe('device profiles', () => {
     expect(normalFormatsOn('android')).toEqual(['rgba8', 'etc2', 'etc2-xy', 'eac-rg', 'astc']);
     expect(normalFormatsOn('iphone')).toEqual(['rgba8', 'etc2', 'etc2-xy', 'eac-rg', 'astc']);
     expect(normalFormatsOn('core')).toEqual(['rgba8']);
-    expect(samples('android', 'astc-4x4')).toBe(true);
-    expect(samples('desktop', 'astc-4x4')).toBe(false);
+    expect(samples('android', 'astc')).toBe(true);
+    expect(samples('desktop', 'astc')).toBe(false);
     expect(samples('desktop', 'bc7')).toBe(true);
     expect(extensionOf('rgba8')).toBeNull();
   });

@@ -6,10 +6,10 @@ import { promisify } from 'node:util';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
-import { readDDS } from '../../src/texture/dds';
-import { readKTX2 } from '../../src/texture/ktx2';
-import { flipGreen } from '../../src/texture/green-convention';
-import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
+import { readDDS } from '../../src/texture/containers/dds';
+import { readKTX2 } from '../../src/texture/containers/ktx2';
+import { flipGreen } from '../../src/texture/normals/green-convention';
+import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 
 const run = promisify(execFile);
 const dir = mkdtempSync(join(tmpdir(), 'nml-cli-'));
@@ -48,9 +48,9 @@ describe('npm run encode', () => {
   }, 30_000);
 
   it.each([
-    ['eac-rg', 'eac-rg11', 155],
-    ['etc2', 'etc2-rgb', 147],
-    ['etc2-xy', 'etc2-rgb', 147],
+    ['eac-rg', 'eac-rg', 155],
+    ['etc2', 'etc2', 147],
+    ['etc2-xy', 'etc2', 147],
   ])('--format %s -o x.ktx2 writes a KTX2 file that readKTX2 reads back as %s (vkFormat %i)', async (format, texture, vkFormat) => {
     const output = join(dir, `out-${format}.ktx2`);
     const result = await encode(input, '--format', format, '--quality', 'fast', '-o', output);

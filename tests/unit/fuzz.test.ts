@@ -8,9 +8,9 @@ import fc from 'fast-check';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { decodeShare, encodeShare, ShareError } from '../../src/editor/share';
 import { loadStepText } from '../../src/editor/storage';
-import { DDSError, readDDS, writeDDS, type DDSImage } from '../../src/texture/dds';
-import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/formats';
-import { KTX2Error, readKTX2, writeKTX2 } from '../../src/texture/ktx2';
+import { DDSError, readDDS, writeDDS, type DDSImage } from '../../src/texture/containers/dds';
+import { levelByteLength, mipChainSizes, type TextureFormat } from '../../src/texture/storage';
+import { KTX2Error, readKTX2, writeKTX2 } from '../../src/texture/containers/ktx2';
 
 function valid(format: TextureFormat, width: number, height: number, dx10: boolean): Uint8Array {
   const levels = mipChainSizes(width, height).map(([w, h]) => ({ width: w, height: h, data: new Uint8Array(levelByteLength(format, w, h)).fill(7) }));
@@ -104,7 +104,7 @@ describe('fuzzing readDDS', () => {
   });
 });
 
-const KTX2_FORMATS: TextureFormat[] = ['rgba8', 'bc1', 'bc3', 'bc4', 'bc5', 'bc7', 'etc2-rgb', 'eac-r11', 'eac-rg11', 'astc-4x4'];
+const KTX2_FORMATS: TextureFormat[] = ['rgba8', 'bc1', 'bc3', 'bc4', 'bc5', 'bc7', 'etc2', 'eac-r', 'eac-rg', 'astc'];
 const ktx2Seeds = KTX2_FORMATS.map((format) => writeKTX2({
   format, width: 16, height: 8, srgb: false,
   levels: mipChainSizes(16, 8).map(([w, h]) => ({ width: w, height: h, data: new Uint8Array(levelByteLength(format, w, h)).fill(5) })),

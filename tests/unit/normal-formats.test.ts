@@ -1,16 +1,16 @@
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../src/assets/test-maps';
 import { wavyNormals } from '../../src/assets/wavy';
-import { BC1BlockEncoder } from '../../src/texture/bc1-encoder';
+import { BC1BlockEncoder } from '../../src/texture/codecs/bc1/bc1-encoder';
 import { readBlock } from '../../src/texture/blocks';
-import { channelPalette } from '../../src/texture/bc4';
-import { encodeNormalsRGBA8 } from '../../src/texture/normal-map';
-import { BC4BlockEncoder } from '../../src/texture/bc4-encoder';
-import { readDDS } from '../../src/texture/dds';
-import { readKTX2 } from '../../src/texture/ktx2';
-import { errorImage, rampColour } from '../../src/texture/error-ramp';
-import { angleBetween, compareNormals, statsOf } from '../../src/texture/normal-error';
-import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NoEncoderError, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-formats';
+import { channelPalette } from '../../src/texture/codecs/bc4/bc4';
+import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
+import { BC4BlockEncoder } from '../../src/texture/codecs/bc4/bc4-encoder';
+import { readDDS } from '../../src/texture/containers/dds';
+import { readKTX2 } from '../../src/texture/containers/ktx2';
+import { errorImage, rampColour } from '../../src/texture/normals/error-ramp';
+import { angleBetween, compareNormals, statsOf } from '../../src/texture/normals/normal-error';
+import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NoEncoderError, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-codec';
 import { analyseVariant, normalsFromDDS } from '../../src/workbench/analyse';
 import { safeFileName } from '../../src/ui/workbench-panel';
 
@@ -170,7 +170,7 @@ describe('the workbench’s analysis', () => {
 
   it('measures ETC2 and EAC variants, whose files are KTX2 (DDS has no code for them), and reads them back given', () => {
     const field = wavyNormals(32, 32);
-    for (const [format, texture] of [['etc2', 'etc2-rgb'], ['eac-rg', 'eac-rg11']] as const) {
+    for (const [format, texture] of [['etc2', 'etc2'], ['eac-rg', 'eac-rg']] as const) {
       const encoded = analyseVariant(field, format, { quality: 'fast' });
       expect(readKTX2(encoded.dds).format).toBe(texture);
       expect(analyseVariant(field, format, { quality: 'fast', given: encoded.dds }).stats).toEqual(encoded.stats);
