@@ -5,7 +5,8 @@
 import { spawn, spawnSync } from 'node:child_process';
 import { createServer, type AddressInfo } from 'node:net';
 
-function freePort(): Promise<number> {
+/** A port no one listens on now, on the loopback address. */
+export function freePort(): Promise<number> {
   return new Promise((resolve, reject) => {
     const server = createServer();
     server.listen(0, '127.0.0.1', () => {
@@ -14,6 +15,24 @@ function freePort(): Promise<number> {
     });
     server.on('error', reject);
   });
+}
+
+/**
+ * Resolves once `url` answers 200, polling every 200 ms; throws after `ms`, or as soon as
+ * `gone()` says the server's process has ended.
+ */
+export async function untilAnswers(url: string, what: string, ms = 60_000, gone: () => boolean = () => false): Promise<void> {
+  const deadline = Date.now() + ms;
+  for (;;) {
+    try {
+      if ((await fetch(url)).ok) return;
+    } catch {
+      // not listening yet
+    }
+    if (gone()) throw new Error(`${what} ended before it answered at ${url}`);
+    if (Date.now() > deadline) throw new Error(`${what} did not answer at ${url} within ${ms / 1000} s`);
+    await new Promise((wait) => setTimeout(wait, 200));
+  }
 }
 
 /** NML_SKIP_BUILD=1 serves the dist/ already there (the browser tests build it once for all). */
@@ -29,16 +48,7 @@ export async function startPreview(): Promise<{ url: string; stop: () => void }>
     detached: true,
   });
   const url = `http://127.0.0.1:${port}/`;
-  const deadline = Date.now() + 60_000;
-  for (;;) {
-    try {
-      if ((await fetch(url)).ok) break;
-    } catch {
-      // not listening yet
-    }
-    if (Date.now() > deadline) throw new Error(`vite preview did not answer at ${url} within 60 s`);
-    await new Promise((r) => setTimeout(r, 200));
-  }
+  await untilAnswers(url, 'vite preview');
   const stop = () => {
     try {
       if (child.pid !== undefined) process.kill(-child.pid);

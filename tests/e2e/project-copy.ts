@@ -6,8 +6,8 @@
  */
 import { spawn } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, readdirSync, rmSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { join, resolve } from 'node:path';
+import { freePort, untilAnswers } from '../../scripts/lib/preview-server';
 
 const ROOT = resolve(import.meta.dirname, '../..');
 /** What the checkout makes or caches; the copy makes its own or needs none. */
@@ -21,17 +21,6 @@ export interface DevServer {
   log: () => string;
   /** Ends the dev server and removes the copy. */
   stop: () => Promise<void>;
-}
-
-function freePort(): Promise<number> {
-  return new Promise((done, fail) => {
-    const server = createServer();
-    server.listen(0, '127.0.0.1', () => {
-      const address = server.address();
-      server.close(() => (address && typeof address === 'object' ? done(address.port) : fail(new Error('no port'))));
-    });
-    server.on('error', fail);
-  });
 }
 
 /** `npm run dev` in a fresh copy of the checkout, on a free port; resolves once it answers. */
@@ -71,18 +60,11 @@ export async function startDevServer(name = 'dev-server'): Promise<DevServer> {
     rmSync(root, { recursive: true, force: true });
   };
   const url = `http://127.0.0.1:${port}/`;
-  const deadline = Date.now() + 60_000;
-  for (;;) {
-    try {
-      if ((await fetch(url)).ok) break;
-    } catch {
-      // not listening yet
-    }
-    if (child.exitCode !== null || Date.now() > deadline) {
-      await stop();
-      throw new Error(`npm run dev did not answer at ${url}:\n${output}`);
-    }
-    await new Promise((wait) => setTimeout(wait, 200));
+  try {
+    await untilAnswers(url, 'npm run dev', 60_000, () => child.exitCode !== null);
+  } catch (error) {
+    await stop();
+    throw new Error(`${error instanceof Error ? error.message : String(error)}:\n${output}`, { cause: error });
   }
   return { url, root, log: () => output, stop };
 }
