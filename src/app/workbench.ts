@@ -18,6 +18,7 @@ import { EncodeCancelled, type EncoderClient } from '../workbench/encoder-client
 import { MapSet, type MapSetChange } from '../workbench/map-set';
 import type { SourceFile } from '../workbench/protocol';
 import type { GreenSwitch } from '../ui/green-switch';
+import { SideLabel } from '../ui/side-label';
 import type { LendGPU } from './gpu-file';
 import type { Store } from './store';
 
@@ -48,6 +49,7 @@ export class Workbench {
   private readonly progress = byId('progress', HTMLProgressElement);
   private readonly workLabel = byId('work-label', HTMLSpanElement);
   private readonly effort = byId('quality', HTMLSelectElement);
+  private readonly labels = { left: new SideLabel(byId('label-left', HTMLParagraphElement), 'left'), right: new SideLabel(byId('label-right', HTMLParagraphElement), 'right') };
 
   /** The profile table's module, loaded when its panel is first opened (src/ui/profile-table.ts). */
   private profileTable: typeof import('../ui/profile-table') | null = null;
@@ -244,8 +246,8 @@ export class Workbench {
     if (this.held) return;
     const { scene, passes } = this.options.store.state;
     const maps = this.current;
-    byId('label-left', HTMLParagraphElement).textContent = scene.effects.normalMap ? sideLabel(maps, scene.maps.left) : '';
-    byId('label-right', HTMLParagraphElement).textContent = passes.length > 1 && scene.maps.right ? sideLabel(maps, scene.maps.right) : '';
+    this.labels.left.show(scene.effects.normalMap ? sideLabel(maps, scene.maps.left) : null);
+    this.labels.right.show(passes.length > 1 && scene.maps.right ? sideLabel(maps, scene.maps.right) : null);
     renderNumbers(byId('numbers', HTMLTableElement), maps);
     byId('gain', HTMLParagraphElement).textContent = gainSentence(maps);
     renderTilt(byId('tilt', HTMLTableElement), maps);

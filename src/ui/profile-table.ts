@@ -100,7 +100,9 @@ export function renderProfiles(body: HTMLElement, set: MapSet, measure: (formats
   }
   const table = element('table', '', 'numbers');
   table.id = 'profiles-table';
-  table.append(element('caption', t('profiles.caption')));
+  const caption = element('caption', t('profiles.caption'));
+  caption.id = 'profiles-caption';
+  table.append(caption);
   const head = element('tr');
   for (const key of ['profiles.col.device', 'profiles.col.formats', 'profiles.col.favoured', 'profiles.col.uastc', 'profiles.col.etc1s']) {
     const th = element('th', t(key));
@@ -110,6 +112,17 @@ export function renderProfiles(body: HTMLElement, set: MapSet, measure: (formats
   table.append(element('thead'), element('tbody'));
   table.tHead!.append(head);
   table.tBodies[0].append(...rows.map(rowOf));
-  parts.push(table);
-  body.replaceChildren(...parts);
+  // Wider than a phone: it scrolls in a box of its own, named by its caption (as the page's other
+  // tables). The box stays from one rendering to the next, so a scrolled table stays where it was.
+  let box = body.querySelector<HTMLDivElement>(':scope > .table-scroll');
+  if (!box) {
+    box = element('div', '', 'table-scroll');
+    box.setAttribute('role', 'region');
+    box.tabIndex = 0;
+    box.setAttribute('aria-labelledby', caption.id);
+    body.append(box);
+  }
+  box.replaceChildren(table);
+  for (const child of [...body.children]) if (child !== box) child.remove();
+  box.before(...parts);
 }

@@ -38,13 +38,28 @@ export function gpuBytes(variant: Variant): number {
   return variant.image.levels.reduce((sum, level) => sum + level.data.byteLength, 0);
 }
 
-/** "DXT1 (BC1) · 4 bits/texel · 170.7 KiB · mean 0.72° · max 3.44°" — a side's label. */
-export function sideLabel(set: MapSet, format: NormalFormat): string {
+/** A side's label: all of it, and the short form a narrow canvas shows (format and mean) with the rest. */
+export interface SideLabelText {
+  /** "DXT1 (BC1) · 4 bits/texel · 170.7 KiB · mean 0.72° · max 3.44°" */
+  full: string;
+  /** ["DXT1 (BC1)", "mean 0.72°"]: the format and the mean (or "measuring…" until its figures are in). */
+  short: readonly [format: string, figure: string];
+  /** "4 bits/texel · 170.7 KiB · max 3.44°": what the short form leaves out. */
+  rest: string;
+}
+
+export function sideLabel(set: MapSet, format: NormalFormat): SideLabelText {
   const variant = set.variant(format);
-  const parts = [formatLabel(format), t('workbench.side.bits', { bits: NORMAL_FORMATS[format].bitsPerTexel })];
-  if (variant) parts.push(kib(gpuBytes(variant)), t('workbench.side.mean', { value: degrees(variant.stats.mean) }), t('workbench.side.max', { value: degrees(variant.stats.max) }));
-  else parts.push(t(set.failure(format) ? 'workbench.side.failed' : 'workbench.side.measuring'));
-  return parts.join(' · ');
+  const name = formatLabel(format);
+  const bits = t('workbench.side.bits', { bits: NORMAL_FORMATS[format].bitsPerTexel });
+  if (!variant) {
+    const state = t(set.failure(format) ? 'workbench.side.failed' : 'workbench.side.measuring');
+    return { full: [name, bits, state].join(' · '), short: [name, state], rest: bits };
+  }
+  const size = kib(gpuBytes(variant));
+  const mean = t('workbench.side.mean', { value: degrees(variant.stats.mean) });
+  const max = t('workbench.side.max', { value: degrees(variant.stats.max) });
+  return { full: [name, bits, size, mean, max].join(' · '), short: [name, mean], rest: [bits, size, max].join(' · ') };
 }
 
 /** One row per variant measured, each format's effort levels together: error against time. */
