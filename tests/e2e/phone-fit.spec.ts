@@ -12,7 +12,8 @@
  * One page per size: the steps, the mode and the language are changed in place.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { normalMapPng, openEditor, settle } from './helpers';
+import { PNG } from 'pngjs';
+import { normalMapPng, openEditor, openLesson, settle } from './helpers';
 
 const LABEL_SHARE = 0.12;
 const SIZES = [{ width: 360, height: 640 }, { width: 390, height: 844 }];
@@ -144,3 +145,82 @@ for (const size of SIZES) {
     });
   });
 }
+
+/** Mean of blue − red over the box's rightmost 3 px column, from a screenshot: the shade is blue, the page's ground and the text are grey. */
+async function blueAtRightEdge(page: Page, selector: string): Promise<number> {
+  const shot = PNG.sync.read(await page.locator(selector).screenshot());
+  let sum = 0;
+  let n = 0;
+  for (let y = 0; y < shot.height; y++) {
+    for (let x = shot.width - 3; x < shot.width; x++) {
+      const i = (y * shot.width + x) * 4;
+      sum += shot.data[i + 2] - shot.data[i];
+      n++;
+    }
+  }
+  return sum / n;
+}
+
+test.describe('at 360 × 640, what stands in for the wide parts', () => {
+  test.use({ viewport: SIZES[0] });
+
+  test('a side label is a button with the format and the mean, and shows the rest when tapped, in both languages', async ({ page }) => {
+    await openEditor(page, '?step=z-stripped&lang=es');
+    const left = page.locator('#label-left');
+    const button = left.locator('.side-short');
+    await expect(left.getByRole('button', { name: 'Izquierda: DXT1 (BC1) · media 1,16°' })).toBeVisible();
+    await expect(button).toHaveAttribute('aria-expanded', 'false');
+    await expect(left.locator('.side-full')).toBeHidden();
+    await expect(left.locator('.side-rest')).toBeHidden();
+    await button.click();
+    await expect(button).toHaveAttribute('aria-expanded', 'true');
+    await expect(left.locator('.side-rest')).toBeVisible();
+    await expect(left.locator('.side-rest')).toHaveText('4 bits/texel · 170,7 KiB · máx. 43,00°');
+    // It stays open while the page draws again, and says itself in the other language.
+    await page.locator('#language').selectOption('en');
+    await expect(page.locator('#label-right').getByRole('button', { name: 'Right: Z-stripped DXT1 · mean 1.18°' })).toBeVisible();
+    await expect(left.locator('.side-rest')).toHaveText('4 bits/texel · 170.7 KiB · max 43.00°');
+    await button.click();
+    await expect(button).toHaveAttribute('aria-expanded', 'false');
+    await expect(left.locator('.side-rest')).toBeHidden();
+  });
+
+  test('a wide table scrolls in its own box: named by its caption, reached by Tab, moved by the arrow keys, with a shade where more is', async ({ page }) => {
+    await openLesson(page, '?step=z-stripped&lang=en');
+    await expect(page.locator('#numbers tbody tr')).toHaveCount(2);
+    const box = page.getByRole('region', { name: /^Angular error against the source, level 0/ });
+    await expect(box).toHaveClass(/table-scroll/);
+    const scroll = () => box.evaluate((element) => ({ left: element.scrollLeft, max: element.scrollWidth - element.clientWidth }));
+    expect((await scroll()).max).toBeGreaterThan(100);
+    await box.scrollIntoViewIfNeeded();
+    const more = await blueAtRightEdge(page, '.table-scroll:has(#numbers)');
+    // Tab from the control before it reaches the box, and an arrow key scrolls it.
+    await page.locator('#measure-all').focus();
+    await page.keyboard.press('Tab');
+    await expect(box).toBeFocused();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(async () => (await scroll()).left).toBeGreaterThan(0);
+    await box.evaluate((element) => (element.scrollLeft = element.scrollWidth));
+    await expect.poll(async () => { const { left, max } = await scroll(); return max - left; }).toBeLessThan(1);
+    const end = await blueAtRightEdge(page, '.table-scroll:has(#numbers)');
+    // Measured: 52 with the shade, 6 without (the ground, #111317, is itself a little blue).
+    expect(more).toBeGreaterThan(end + 15);
+    // The format of each row stays in view, and so does the caption.
+    const first = await page.locator('#numbers tbody tr:first-child > th').boundingBox();
+    const outer = await box.boundingBox();
+    expect(first!.x).toBeGreaterThanOrEqual(outer!.x - 0.5);
+    await expect(page.locator('#numbers-caption')).toBeInViewport({ ratio: 1 });
+  });
+});
+
+test.describe('at 1100 × 800 nothing of the phone’s forms shows', () => {
+  test('the side labels are the whole line, with no button; the tables do not scroll', async ({ page }) => {
+    await openLesson(page, '?step=z-stripped&lang=en');
+    await expect(page.locator('#label-left')).toBeVisible();
+    expect(await page.locator('#label-left').innerText()).toMatch(/^DXT1 \(BC1\) · 4 bits\/texel · 170\.7 KiB · mean 1\.16° · max 43\.00°$/);
+    await expect(page.locator('.side-short')).toHaveCount(2);
+    await expect(page.locator('.side-short').first()).toBeHidden();
+    const scrolls = await page.locator('.table-scroll:has(#numbers), .table-scroll:has(#tilt)').evaluateAll((boxes) => boxes.map((b) => b.scrollWidth - b.clientWidth));
+    expect(scrolls).toEqual([0, 0]);
+  });
+});
