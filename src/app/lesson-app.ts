@@ -14,6 +14,7 @@ import type { MeshEvent } from '../mesh/mesh-library';
 import type { MeshName } from '../mesh/scene-meshes';
 import type { Renderer, RendererStatus, StatusEvent } from '../scene/renderer';
 import { defaultScene, planDifference, type Scene } from '../scene/scene';
+import { isStopped } from '../measure/stopped';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
 import { ExercisePanel, exerciseTexts, type ModeHolder } from '../ui/exercise-panel';
@@ -248,10 +249,15 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
   });
   if (!firstMap.drawsEarly) renderer.setSource(source(builtIn));
   bindControls(store, canvas);
-  attachCostPanel((options) => lab.measure(options), (result) => {
-    if (!result) return store.update((scene) => ({ ...scene, variant: undefined }));
-    if (result.kind === 'texture' && workbench.maps.quality !== result.quality) workbench.setEffort(result.quality);
-    store.update((scene) => ({ ...scene, mesh: result.mesh, effects: { ...scene.effects, ...result.effects }, maps: { left: result.format, right: null, divider: 0.5 }, variant: result.defines }));
+  attachCostPanel({
+    measure: (options) => lab.measure(options),
+    show: (result) => {
+      if (!result) return store.update((scene) => ({ ...scene, variant: undefined }));
+      if (result.kind === 'texture' && workbench.maps.quality !== result.quality) workbench.setEffort(result.quality);
+      store.update((scene) => ({ ...scene, mesh: result.mesh, effects: { ...scene.effects, ...result.effects }, maps: { left: result.format, right: null, divider: 0.5 }, variant: result.defines }));
+    },
+    isStopped,
+    report: () => import('../measure/report'),
   });
   bindMapInputs(canvas, (file) => void workbench.bring(file));
   const loupe = new Loupe({

@@ -52,8 +52,8 @@ export class Workbench {
   private readonly effort = byId('quality', HTMLSelectElement);
   private readonly labels = { left: new SideLabel(byId('label-left', HTMLParagraphElement), 'left'), right: new SideLabel(byId('label-right', HTMLParagraphElement), 'right') };
 
-  /** The profile table's module, loaded when its panel is first opened (src/ui/profile-table.ts). */
-  private profileTable: typeof import('../ui/profile-table') | null = null;
+  /** The profile table's view and its numbers, loaded when its panel is first opened (src/ui/profile-table.ts, src/workbench/profiles.ts). */
+  private profileTable: { view: typeof import('../ui/profile-table'); numbers: typeof import('../workbench/profiles') } | null = null;
   private readonly profilesPanel = byId('profiles-panel', HTMLDetailsElement);
   /** The guess of a brought map's green convention and its switch, loaded with the first map brought. */
   private green: Promise<GreenSwitch> | null = null;
@@ -80,8 +80,8 @@ export class Workbench {
     byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
     this.profilesPanel.addEventListener('toggle', () => {
       if (!this.profilesPanel.open || this.profileTable) return;
-      void Promise.all([import('../ui/profile-table'), loadTexts('profiles')]).then(([module]) => {
-        this.profileTable = module;
+      void Promise.all([import('../ui/profile-table'), import('../workbench/profiles'), loadTexts('profiles')]).then(([view, numbers]) => {
+        this.profileTable = { view, numbers };
         this.render();
       });
     });
@@ -270,7 +270,7 @@ export class Workbench {
     }
     showMessages(byId('work-messages', HTMLUListElement), this.notes.map(said));
     if (this.profileTable && this.profilesPanel.open) {
-      this.profileTable.renderProfiles(byId('profiles-body', HTMLDivElement), maps, (formats) => formats.forEach((format) => maps.request(format)));
+      this.profileTable.view.renderProfiles(byId('profiles-body', HTMLDivElement), this.profileTable.numbers.profileTableOf(maps), (formats) => formats.forEach((format) => maps.request(format)));
     }
   }
 }

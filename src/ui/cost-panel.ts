@@ -8,7 +8,6 @@
 import { onLanguage, t, type Vars } from '../i18n/i18n';
 import { loadTexts } from '../i18n/table';
 import type { CostResult, MeasureOptions, MeasureProgress } from '../measure/run';
-import { isStopped } from '../measure/stopped';
 import { byId } from './dom';
 import { translateDom } from './translate-dom';
 import './cost-panel.css';
@@ -18,7 +17,18 @@ export type ShowVariant = (result: CostResult | null) => void;
 
 const STAGE_KEYS: Record<MeasureProgress['stage'], string> = { maps: 'cost.status.maps', accuracy: 'cost.status.accuracy', timing: 'cost.status.timing' };
 
-export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<CostResult[]>, show: ShowVariant): void {
+/** The text and plot of a measurement (src/measure/report.ts), handed over by the page with the first results. */
+export type CostReport = typeof import('../measure/report');
+
+export interface CostPanelOptions {
+  measure: (options?: MeasureOptions) => Promise<CostResult[]>;
+  show: ShowVariant;
+  /** Whether a measurement failed because it was stopped on request. */
+  isStopped: (error: unknown) => boolean;
+  report: () => Promise<CostReport>;
+}
+
+export function attachCostPanel({ measure, show, isStopped, report }: CostPanelOptions): void {
   const panel = byId('cost-panel', HTMLDetailsElement);
   const button = byId('cost-measure', HTMLButtonElement);
   const stop = byId('cost-stop', HTMLButtonElement);
@@ -39,8 +49,8 @@ export function attachCostPanel(measure: (options?: MeasureOptions) => Promise<C
   const render = async () => {
     if (!results) return;
     const shown = results;
-    const { renderResults } = await import('./cost-results');
-    if (shown === results) renderResults(shown, views, show);
+    const [{ renderResults }, texts] = await Promise.all([import('./cost-results'), report()]);
+    if (shown === results) renderResults(shown, views, show, texts);
   };
   stop.addEventListener('click', () => running?.abort());
   // The panel's texts come when it is first opened (its summary's is in the first load).

@@ -1,18 +1,16 @@
 /**
  * A measurement's results on the page: the table (one row per choice, with the time's 95 %
  * interval, or "no measurable difference"), how the times were taken (the harness's own checks),
- * and the plot, SVG built element by element from the data tree of src/measure/plot.ts (text
+ * and the plot, SVG built element by element from the data tree the page's report gives (text
  * only as text nodes). Each point is a button: focus or hover marks its row of the table and
  * writes that row under the plot (the table lies above, often out of view: the page is not
  * scrolled away from the plot under a keyboard user's focus); Enter or a click shows the choice
  * on the cube; its accessible name and tooltip carry the row's figures. Loaded with the first results.
  */
 import { num, t } from '../i18n/i18n';
-import { costText, harnessLines, plotText, pointOf } from '../measure/cost-text';
-import { costPlot, FONT, paretoFront, type CostPoint, type SvgNode } from '../measure/plot';
+import type { CostPoint, SvgNode } from '../measure/plot';
 import type { CostResult } from '../measure/run';
-import { variantLabel } from '../measure/variants';
-import type { ShowVariant } from './cost-panel';
+import type { CostReport, ShowVariant } from './cost-panel';
 
 export interface ResultViews {
   body: HTMLTableSectionElement;
@@ -23,10 +21,10 @@ export interface ResultViews {
 const SVG = 'http://www.w3.org/2000/svg';
 const CURRENT = 'cost-current';
 
-function tableRow(r: CostResult, onFront: boolean, show: ShowVariant): HTMLTableRowElement {
+function tableRow(r: CostResult, onFront: boolean, show: ShowVariant, report: CostReport): HTMLTableRowElement {
   const row = document.createElement('tr');
-  const text = costText();
-  const label = variantLabel(r);
+  const text = report.costText();
+  const label = report.variantLabel(r);
   const isReference = r.id === 'reference';
   const cells = [
     label,
@@ -59,11 +57,11 @@ function tableRow(r: CostResult, onFront: boolean, show: ShowVariant): HTMLTable
 }
 
 /** Text widths in the plot's own font, as this browser draws it. */
-function textWidth(): (text: string, size: number) => number {
+function textWidth(font: string): (text: string, size: number) => number {
   const context = document.createElement('canvas').getContext('2d');
   if (!context) return (text, size) => text.length * size * 0.62;
   return (text, size) => {
-    context.font = `${size}px ${FONT}`;
+    context.font = `${size}px ${font}`;
     return context.measureText(text).width;
   };
 }
@@ -78,12 +76,12 @@ function svgElement(tree: SvgNode, onPoint: (element: SVGElement, point: CostPoi
   return element;
 }
 
-export function renderResults(results: readonly CostResult[], views: ResultViews, show: ShowVariant): void {
-  const points = results.map((r) => pointOf(r)).filter((p): p is CostPoint => p !== null);
-  const front = paretoFront(points);
+export function renderResults(results: readonly CostResult[], views: ResultViews, show: ShowVariant, report: CostReport): void {
+  const points = results.map((r) => report.pointOf(r)).filter((p): p is CostPoint => p !== null);
+  const front = report.paretoFront(points);
   const rows = new Map<string, HTMLTableRowElement>();
   views.body.replaceChildren(...results.map((r) => {
-    const row = tableRow(r, front.has(r.id), show);
+    const row = tableRow(r, front.has(r.id), show, report);
     rows.set(r.id, row);
     return row;
   }));
@@ -93,7 +91,7 @@ export function renderResults(results: readonly CostResult[], views: ResultViews
     const heading = document.createElement('h3');
     heading.textContent = t('cost.harness.heading');
     const list = document.createElement('ul');
-    list.append(...harnessLines(run, results[0].renderer).map((line) => {
+    list.append(...report.harnessLines(run, results[0].renderer).map((line) => {
       const item = document.createElement('li');
       item.textContent = line;
       return item;
@@ -121,7 +119,7 @@ export function renderResults(results: readonly CostResult[], views: ResultViews
     const cells = [...row.cells].slice(0, -1).map((cell) => cell.textContent ?? '');
     rowText.textContent = [cells[0], ...cells.slice(1).map((text, i) => `${headings[i + 1]}: ${text}`).filter((line) => !line.endsWith(': —') && !line.endsWith(': '))].join(' · ');
   };
-  const { tree } = costPlot(points, { text: plotText(), textWidth: textWidth() });
+  const { tree } = report.costPlot(points, { text: report.plotText(), textWidth: textWidth(report.FONT) });
   const svg = svgElement(tree, (element, point) => {
     const result = byId.get(point.id)!;
     pointElements.set(point.id, element);

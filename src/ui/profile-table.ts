@@ -1,15 +1,13 @@
 /**
  * The workbench's profile table, as DOM (loaded when its panel is first opened, with its texts):
  * per device, the formats it samples natively with their size and error on the map on screen,
- * what the numbers favour, and KTX2Loader's picks for a Basis file (src/workbench/profiles.ts
- * has the numbers and the rule). Text only, through textContent: a brought map's name is the user's.
+ * what the numbers favour, and KTX2Loader's picks for a Basis file. The numbers and the rule are
+ * src/workbench/profiles.ts's (`profileTableOf`, computed by app/workbench.ts and given here). Text only, through textContent: a brought map's name is the user's.
  */
 import { language, t } from '../i18n/i18n';
 import { builtInMapById } from '../assets/manifest';
-import { MADE_ELSEWHERE, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
-import type { ErrorStats } from '../texture/normals/normal-error';
-import type { MapSet } from '../workbench/map-set';
-import { profileRows, type BasisPick, type ProfileRow } from '../workbench/profiles';
+import { MADE_ELSEWHERE, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
+import type { BasisPick, ProfileRow, ProfileTable } from '../workbench/profiles';
 import { degrees, formatLabel, kib } from './messages';
 
 /** A KTX2Loader target by name (format names, the same in both languages but RGBA32's note). */
@@ -20,22 +18,6 @@ function element<K extends keyof HTMLElementTagNameMap>(tag: K, text = '', class
   if (text) made.textContent = text;
   if (className) made.className = className;
   return made;
-}
-
-/**
- * A format's error figures at the set's effort, without making anything: its variant's once
- * made, else a built-in map's shipped figures; null otherwise.
- */
-export function figuresOf(set: MapSet, format: NormalFormat): ErrorStats | null {
-  const variant = set.variant(format);
-  if (variant) return variant.stats;
-  const shipped = set.shipped?.figures;
-  return shipped?.quality === set.quality ? shipped.variants[format]?.stats ?? null : null;
-}
-
-/** Formats no figure is had for yet, that measuring could bring (those that failed, and those the page does not make, left out). */
-export function missingFormats(set: MapSet): NormalFormat[] {
-  return NORMAL_FORMAT_NAMES.filter((format) => !figuresOf(set, format) && !set.failure(format) && !MADE_ELSEWHERE.has(format));
 }
 
 function rowOf(row: ProfileRow): HTMLTableRowElement {
@@ -81,20 +63,19 @@ function rowOf(row: ProfileRow): HTMLTableRowElement {
  * Renders the table for the set on screen into `body`. `measure` asks for the formats still
  * without figures (a brought map's, or any the lesson does not ship).
  */
-export function renderProfiles(body: HTMLElement, set: MapSet, measure: (formats: NormalFormat[]) => void): void {
-  const rows = profileRows({ width: set.width, height: set.height, figuresOf: (format) => figuresOf(set, format) });
-  const missing = missingFormats(set);
+export function renderProfiles(body: HTMLElement, data: ProfileTable, measure: (formats: NormalFormat[]) => void): void {
+  const { rows, missing } = data;
   const explain = element('p', t('profiles.explain'), 'explain');
   // A built-in map by its title in the page's language («Paneles y remaches»), a brought one by its file name.
-  const name = set.shipped ? builtInMapById(set.shipped.figures.map).label[language()] : set.name;
-  const source = element('p', t(set.shipped ? 'profiles.source.shipped' : 'profiles.source.measured', { name, effort: t(`effort.${set.quality}`) }));
+  const name = data.builtIn ? builtInMapById(data.builtIn).label[language()] : data.name;
+  const source = element('p', t(data.builtIn ? 'profiles.source.shipped' : 'profiles.source.measured', { name, effort: t(`effort.${data.quality}`) }));
   source.id = 'profiles-source';
   const parts: HTMLElement[] = [explain, source];
   if (missing.length) {
     const button = element('button', t('profiles.measureMissing', { count: missing.length }));
     button.type = 'button';
     button.id = 'profiles-measure';
-    button.disabled = missing.every((format) => set.isPending(format));
+    button.disabled = data.allPending;
     button.addEventListener('click', () => measure(missing));
     parts.push(button);
   }

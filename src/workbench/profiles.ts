@@ -19,7 +19,9 @@
 import { ktx2LoaderTarget, type BasisCodec, type BasisTarget } from '../devices/basis-targets';
 import { DEVICE_PROFILES, normalFormatsOn, type DeviceProfile } from '../devices/device-profiles';
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/storage';
-import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
+import { MADE_ELSEWHERE, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
+import type { BuiltInMapId } from '../assets/manifest';
+import type { MapSet } from './map-set';
 
 /** A format's angular error on the map, degrees. */
 export interface FormatFigures {
@@ -112,4 +114,46 @@ export function profileRows(map: { width: number; height: number; figuresOf: (fo
     };
     return { profile, formats, smallest, best, basis: { uastc: pick('uastc', best), etc1s: pick('etc1s', smallest) } };
   });
+}
+
+/**
+ * A format's error figures at the set's effort, without making anything: its variant's once
+ * made, else a built-in map's shipped figures; null otherwise.
+ */
+export function figuresOf(set: MapSet, format: NormalFormat): FormatFigures | null {
+  const variant = set.variant(format);
+  if (variant) return variant.stats;
+  const shipped = set.shipped?.figures;
+  return shipped?.quality === set.quality ? (shipped.variants[format]?.stats ?? null) : null;
+}
+
+/** Formats no figure is had for yet, that measuring could bring (those that failed, and those the page does not make, left out). */
+export function missingFormats(set: MapSet): NormalFormat[] {
+  return NORMAL_FORMAT_NAMES.filter((format) => !figuresOf(set, format) && !set.failure(format) && !MADE_ELSEWHERE.has(format));
+}
+
+/** What the profile table shows for a map set, as data: its rows, and what is still to measure. */
+export interface ProfileTable {
+  rows: ProfileRow[];
+  /** Formats without figures that measuring could bring. */
+  missing: NormalFormat[];
+  /** Whether every one of them is being made already. */
+  allPending: boolean;
+  /** A built-in map's id (its figures are the shipped ones), or null for a map someone brought. */
+  builtIn: BuiltInMapId | null;
+  /** The brought map's file name (the user's text). */
+  name: string;
+  quality: MapSet['quality'];
+}
+
+export function profileTableOf(set: MapSet): ProfileTable {
+  const missing = missingFormats(set);
+  return {
+    rows: profileRows({ width: set.width, height: set.height, figuresOf: (format) => figuresOf(set, format) }),
+    missing,
+    allPending: missing.every((format) => set.isPending(format)),
+    builtIn: set.shipped ? set.shipped.figures.map : null,
+    name: set.name,
+    quality: set.quality,
+  };
 }
