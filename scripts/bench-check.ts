@@ -3,9 +3,9 @@
  * (WebGL2 on SwiftShader, the slowest GPU a student meets), through the page's own check
  * (`normalMapLab.exercise.checkText`, the path of the button without the click):
  * - first: the step's first check (the solution's renders made and kept, both programs compiled);
- * - passing: the solution again with a new comment each time (a new text: its program compiled
- *   anew; the solution's renders kept);
- * - failing: the step's first known mistake, a new comment each time (the mistakes' renders made
+ * - passing: the solution again with a new define each time (new code: its program compiled
+ *   anew, as the programs are kept by their code, comments aside; the solution's renders kept);
+ * - failing: the step's first known mistake, a new define each time (the mistakes' renders made
  *   while each could still be the closest; their programs kept after the first).
  * Medians of RUNS (default 5) with min–max, the machine's load average beside them. Writes
  * bench/check-results.json.
@@ -15,6 +15,8 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { chromium } from '@playwright/test';
 import { mistakesOf, mistakeText } from '../src/exercise/mistakes';
+import '../src/i18n/sections';
+import { shaderText } from '../src/lesson/shader-text';
 import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
 import { CHROMIUM_ARGS, startPreview } from './preview-server.mjs';
 
@@ -59,7 +61,7 @@ try {
       const info = gl.getExtension('WEBGL_debug_renderer_info');
       return String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
     });
-    const solution = readFileSync(`shaders/steps/${file}`, 'utf8');
+    const solution = shaderText(readFileSync(`shaders/steps/${file}`, 'utf8'), 'en');
     const mistake = mistakesOf(step)[0];
     const wrong = mistakeText(solution, mistake);
     const time = (text: string) => page.evaluate(async (text) => {
@@ -72,8 +74,8 @@ try {
     const first = await time(solution);
     const passing: Timed[] = [];
     const failing: Timed[] = [];
-    for (let i = 0; i < RUNS; i++) passing.push(await time(`${solution}\n// run ${i}\n`));
-    for (let i = 0; i < RUNS; i++) failing.push(await time(`${wrong}\n// run ${i}\n`));
+    for (let i = 0; i < RUNS; i++) passing.push(await time(`${solution}\n#define RUN_${i}\n`));
+    for (let i = 0; i < RUNS; i++) failing.push(await time(`${wrong}\n#define RUN_${i}\n`));
     if (!first.passed || passing.some((r) => !r.passed) || failing.some((r) => r.passed)) throw new Error(`${step}: a verdict came out wrong.`);
     rows.push({ step, poses: first.poses, first, passing, failing, mistake: mistake.id });
     console.log(`${step}: first ${first.ms.toFixed(0)} ms, passing ${spread(passing.map((r) => r.ms))} ms, failing ${spread(failing.map((r) => r.ms))} ms`);

@@ -1,5 +1,5 @@
-// Step 1 — the colour texel alone. Your exercise: read the colour texture.
-// The colour texture is bound to texture unit 0; the program set tex_diffuse to 0 once, at start-up.
+//@shader.colour.starter.header
+//@shader.colour.starter.header
 precision highp float;
 
 in vec2 v_uv;
@@ -8,12 +8,12 @@ in vec3 v_tangent;
 
 out vec4 fragColor;
 
-uniform sampler2D tex_diffuse; // unit 0: the colour texture (sRGB; the sampler decodes it to linear)
+uniform sampler2D tex_diffuse; //@shader.shared.unit-0-colour
 
 #include <srgb>
 
 void main() {
-  // TODO: read the colour texel at v_uv from tex_diffuse, instead of this flat stand-in.
+  //@shader.colour.starter.todo
   vec3 albedo = vec3(0.6, 0.45, 0.3);
   fragColor = vec4(linearToSrgb(albedo), 1.0);
 }

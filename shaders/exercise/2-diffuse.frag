@@ -1,4 +1,4 @@
-// Step 2 — diffuse light with the vertex normal. Your exercise: colour × (ambient + max(N·L, 0)).
+//@shader.diffuse.starter.header
 precision highp float;
 
 in vec2 v_uv;
@@ -7,17 +7,17 @@ in vec3 v_tangent;
 
 out vec4 fragColor;
 
-uniform sampler2D tex_diffuse;  // unit 0
-uniform vec3 u_lightDirection;  // world space, unit, towards the light
+uniform sampler2D tex_diffuse;  //@shader.shared.unit-0
+uniform vec3 u_lightDirection;  //@shader.shared.light-direction
 uniform float u_ambient;
 
 #include <srgb>
 
 void main() {
   vec3 albedo = texture(tex_diffuse, v_uv).rgb;
-  // TODO: N is the vertex normal (interpolation shortens it: renormalise it), and the light on
-  // the surface is max(N·L, 0). Until then every pixel gets the full light.
+  //@shader.diffuse.starter.todo
+  //@shader.diffuse.starter.todo
   float diffuse = 1.0;
   vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
-  fragColor = vec4(linearToSrgb(colour), 1.0);   // the screen expects sRGB
+  fragColor = vec4(linearToSrgb(colour), 1.0);   //@shader.shared.screen-expects-srgb
 }

@@ -1,4 +1,4 @@
-// Step 5 — unpack and normalise. Your exercise: turn the texel into a unit normal.
+//@shader.normalize.starter.header
 precision highp float;
 
 in vec2 v_uv;
@@ -7,8 +7,8 @@ in vec3 v_tangent;
 
 out vec4 fragColor;
 
-uniform sampler2D tex_diffuse;  // unit 0
-uniform sampler2D tex_normals;  // unit 1
+uniform sampler2D tex_diffuse;  //@shader.shared.unit-0
+uniform sampler2D tex_normals;  //@shader.shared.unit-1
 uniform vec3 u_lightDirection;
 uniform float u_ambient;
 
@@ -20,8 +20,8 @@ void main() {
   vec3 T = normalize(v_tangent);
   vec3 B = cross(N, T);
   mat3 TBN = mat3(T, B, N);
-  // TODO: the texel holds [0, 1]; a direction needs [−1, 1]. And 8-bit or DXT1 texels are not
-  // unit vectors: give n length 1.
+  //@shader.normalize.starter.todo
+  //@shader.normalize.starter.todo
   vec3 n = texture(tex_normals, v_uv).rgb;
   N = TBN * n;
   float diffuse = max(dot(N, u_lightDirection), 0.0);

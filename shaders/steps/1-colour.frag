@@ -1,5 +1,5 @@
-// Step 1 — the colour texel alone.
-// The colour texture is bound to texture unit 0; the program set tex_diffuse to 0 once, at start-up.
+//@shader.colour.header
+//@shader.colour.header
 precision highp float;
 
 in vec2 v_uv;
@@ -9,11 +9,11 @@ in vec3 v_tangent;
 out vec4 fragColor;
 
 #ifdef SHOW_MISTAKE
-// The course text's slip: the shader says tex_image, the program looks up "tex_diffuse".
+//@shader.colour.course-slip
 uniform sampler2D tex_image;
 #define COLOUR_TEXTURE tex_image
 #else
-uniform sampler2D tex_diffuse; // unit 0: the colour texture (sRGB; the sampler decodes it to linear)
+uniform sampler2D tex_diffuse; //@shader.shared.unit-0-colour
 #define COLOUR_TEXTURE tex_diffuse
 #endif
 

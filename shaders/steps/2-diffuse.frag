@@ -1,4 +1,4 @@
-// Step 2 — diffuse light with the vertex normal: colour × (ambient + max(N·L, 0)).
+//@shader.diffuse.header
 precision highp float;
 
 in vec2 v_uv;
@@ -7,20 +7,20 @@ in vec3 v_tangent;
 
 out vec4 fragColor;
 
-uniform sampler2D tex_diffuse;  // unit 0
-uniform vec3 u_lightDirection;  // world space, unit, towards the light
+uniform sampler2D tex_diffuse;  //@shader.shared.unit-0
+uniform vec3 u_lightDirection;  //@shader.shared.light-direction
 uniform float u_ambient;
 
 #include <srgb>
 
 void main() {
   vec3 albedo = texture(tex_diffuse, v_uv).rgb;
-  vec3 N = normalize(v_normal);  // interpolation shortens it between vertices
+  vec3 N = normalize(v_normal);  //@shader.diffuse.renormalise
   float diffuse = max(dot(N, u_lightDirection), 0.0);
   vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
 #ifdef SHOW_MISTAKE
-  fragColor = vec4(colour, 1.0);                 // linear light written as if it were sRGB: too dark
+  fragColor = vec4(colour, 1.0);                 //@shader.diffuse.mistake
 #else
-  fragColor = vec4(linearToSrgb(colour), 1.0);   // the screen expects sRGB
+  fragColor = vec4(linearToSrgb(colour), 1.0);   //@shader.shared.screen-expects-srgb
 #endif
 }

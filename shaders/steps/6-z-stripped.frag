@@ -1,6 +1,6 @@
-// Step 6 — the extra objective: DXT1 on the left, Z-stripped DXT1 on the right.
-// The right half is compiled with Z_FROM_XY: its map has no blue, so z comes from x² + y² + z² = 1.
-// With SPECULAR (on when the step opens) a Blinn–Phong highlight is added: DXT1's blocks show in it.
+//@shader.z-stripped.header
+//@shader.z-stripped.header
+//@shader.z-stripped.header
 precision highp float;
 
 in vec2 v_uv;
@@ -10,13 +10,13 @@ in vec3 v_worldPosition;
 
 out vec4 fragColor;
 
-uniform sampler2D tex_diffuse;  // unit 0
-uniform sampler2D tex_normals;  // unit 1
+uniform sampler2D tex_diffuse;  //@shader.shared.unit-0
+uniform sampler2D tex_normals;  //@shader.shared.unit-1
 uniform vec3 u_lightDirection;
 uniform float u_ambient;
 #ifdef SPECULAR
-uniform vec3 u_cameraPosition;  // world space
-uniform float u_shininess;      // the highlight's exponent
+uniform vec3 u_cameraPosition;  //@shader.shared.world-space
+uniform float u_shininess;      //@shader.shared.shininess
 #endif
 
 #include <srgb>
@@ -30,9 +30,9 @@ void main() {
 #ifdef Z_FROM_XY
   vec2 xy = texel.rg * 2.0 - 1.0;
 #ifdef SHOW_MISTAKE
-  vec3 n = vec3(xy, sqrt(1.0 - dot(xy, xy)));            // NaN wherever compression left (x, y) outside the unit circle
+  vec3 n = vec3(xy, sqrt(1.0 - dot(xy, xy)));            //@shader.z-stripped.mistake
 #else
-  vec3 n = vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));  // clamped: such a normal lies in the surface
+  vec3 n = vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));  //@shader.z-stripped.clamped
 #endif
 #else
   vec3 n = normalize(texel.rgb * 2.0 - 1.0);
@@ -41,9 +41,9 @@ void main() {
   float diffuse = max(dot(N, u_lightDirection), 0.0);
   vec3 colour = albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
 #ifdef SPECULAR
-  // The half vector between the light and the eye: the highlight turns with N far faster than
-  // N·L does (its exponent), so every error of the map shows in it. (n + 8) / 8 keeps a sharper
-  // highlight about as bright in total; none where the light is behind the surface.
+  //@shader.z-stripped.half-vector
+  //@shader.z-stripped.half-vector
+  //@shader.z-stripped.half-vector
   vec3 V = normalize(u_cameraPosition - v_worldPosition);
   vec3 H = normalize(u_lightDirection + V);
   float highlight = diffuse > 0.0 ? pow(max(dot(N, H), 0.0), u_shininess) * (u_shininess + 8.0) / 8.0 : 0.0;

@@ -103,7 +103,9 @@ export function startLesson(): void {
   const stepTexts = exerciseTexts(mode);
   // The step's text, as saved or its own, draws the first picture; a shared text is read with the page.
   const step = link.step;
-  const early = hashed ? null : { fragment: { name: step.file, source: stepTexts.load(step) ?? stepTexts.original(step) }, fallback: { name: step.file, source: stepTexts.original(step) } };
+  // Its comments come with the page's texts: the template (the same code, markers for comments)
+  // builds the same programs, which the programs' cache keys on the code alone.
+  const early = hashed ? null : { fragment: { name: step.file, source: stepTexts.load(step) ?? stepTexts.template(step) }, fallback: { name: step.file, source: stepTexts.template(step) } };
   const first = openFirstMap(store, early);
   // The page is built after the first picture (its panels would hold the thread the picture needs),
   // or at once when the map cannot come, and a second at the latest.
@@ -133,7 +135,7 @@ function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
       // What draws while the text does not build: the mode's own text (the starter, or the step's shader).
-      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: texts.original(step) }) ?? 'context-lost';
+      return renderer?.setFragment({ name: step.file, source: text }, { name: step.file, source: texts.original(step, language()) }) ?? 'context-lost';
     },
   });
   if (link.shareProblem) lesson.addNote({ kind: 'warning', phrase: { key: 'lesson.sharedProblem', vars: { problem: link.shareProblem } } });

@@ -4,8 +4,9 @@
  * a mistake better than the solution, it names that mistake (its texts are in the table of
  * texts: `exercise.mistake.<id>.name` and `.why`, in Spanish and English).
  *
- * Every `find` occurs exactly once in its step's solution (a unit test holds the catalogue to
- * the shaders, so an edit of a step's shader cannot quietly make a mistake equal the solution).
+ * Every `find` is code, never a comment, and occurs exactly once in its step's solution in every
+ * language (a unit test holds the catalogue to the shaders, so an edit of a step's shader cannot
+ * quietly make a mistake equal the solution, and a mistake is the same code whatever the language).
  *
  * Two mistakes the lesson's students make are not here on purpose:
  * - T and N left in object space: in this lab the vertex shader (which the student does not edit)
@@ -28,8 +29,8 @@ const MISTAKES: Readonly<Record<string, readonly Mistake[]>> = {
     { id: 'v-flipped', edits: [['texture(COLOUR_TEXTURE, v_uv)', 'texture(COLOUR_TEXTURE, vec2(v_uv.x, 1.0 - v_uv.y))']] },
   ],
   diffuse: [
-    { id: 'linear-without-srgb', edits: [['fragColor = vec4(linearToSrgb(colour), 1.0);   // the screen', 'fragColor = vec4(colour, 1.0);   // the screen']] },
-    { id: 'gamma-22', edits: [['fragColor = vec4(linearToSrgb(colour), 1.0);   // the screen', 'fragColor = vec4(pow(colour, vec3(1.0 / 2.2)), 1.0);   // the screen']] },
+    { id: 'linear-without-srgb', edits: [['fragColor = vec4(linearToSrgb(colour), 1.0);', 'fragColor = vec4(colour, 1.0);']] },
+    { id: 'gamma-22', edits: [['fragColor = vec4(linearToSrgb(colour), 1.0);', 'fragColor = vec4(pow(colour, vec3(1.0 / 2.2)), 1.0);']] },
     { id: 'no-max', edits: [['max(dot(N, u_lightDirection), 0.0)', 'dot(N, u_lightDirection)']] },
     { id: 'light-reversed', edits: [['max(dot(N, u_lightDirection), 0.0)', 'max(dot(N, -u_lightDirection), 0.0)']] },
     { id: 'no-ambient', edits: [['albedo * (u_ambient + (1.0 - u_ambient) * diffuse)', 'albedo * diffuse']] },

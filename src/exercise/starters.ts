@@ -13,6 +13,8 @@ import starter3 from '../../shaders/exercise/3-no-tbn.frag?raw';
 import starter4 from '../../shaders/exercise/4-tbn.frag?raw';
 import starter5 from '../../shaders/exercise/5-normalize.frag?raw';
 import starter6 from '../../shaders/exercise/6-z-stripped.frag?raw';
+import type { Language } from '../i18n/i18n';
+import { shaderText } from '../lesson/shader-text';
 import { stepById, type Step } from '../lesson/steps';
 
 export type ExerciseMode = 'exercise' | 'solution';
@@ -22,8 +24,9 @@ export type ExerciseKind = 'unlit' | 'lit' | 'tbn';
 
 export interface Exercise {
   step: Step;
+  /** The starter's template: its code, a marker per comment line (src/shader/shader-comments.ts). */
   starter: string;
-  /** The step's own shader. */
+  /** The step's own shader (its template): the check draws it and its known mistakes, whose code is the same in every language. */
   solution: string;
   kind: ExerciseKind;
 }
@@ -53,10 +56,15 @@ export function modeFromQuery(search: string): ExerciseMode | null {
   return (EXERCISE_MODES as readonly string[]).includes(value ?? '') ? (value as ExerciseMode) : null;
 }
 
-/** The text a step starts from in a mode: the starter in the exercise, the step's shader otherwise. */
-export function originalText(step: Step, mode: ExerciseMode): string {
+/** The template a step starts from in a mode: the starter's in the exercise, the step's shader's otherwise. */
+export function originalTemplate(step: Step, mode: ExerciseMode): string {
   const exercise = exerciseFor(step);
   return mode === 'exercise' && exercise ? exercise.starter : step.shader;
+}
+
+/** The text a step starts from in a mode, its comments in `lang`. */
+export function originalText(step: Step, mode: ExerciseMode, lang: Language): string {
+  return shaderText(originalTemplate(step, mode), lang);
 }
 
 /** Where a step's text is saved: the worked example keeps the key it always had. */

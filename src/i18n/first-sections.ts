@@ -11,8 +11,10 @@ import { exercise } from './strings/exercise';
 import { formats } from './strings/formats';
 import { lesson } from './strings/lesson';
 import { page } from './strings/page';
+import { shaderLab } from './strings/shader-lab';
+import { shaderSteps } from './strings/shader-steps';
 import { status } from './strings/status';
 import { views } from './strings/views';
 import { workbench } from './strings/workbench';
 
-export const FIRST_SECTIONS: Readonly<Record<string, Section>> = { common, page, controls, formats, lesson, status, workbench, views, exercise };
+export const FIRST_SECTIONS: Readonly<Record<string, Section>> = { common, page, controls, formats, lesson, status, workbench, views, exercise, shaderSteps, shaderLab };

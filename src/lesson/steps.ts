@@ -29,6 +29,10 @@ export interface Step {
   id: string;
   /** File name shown in messages and downloads. */
   file: string;
+  /**
+   * The step's own shader as a template: its code, with a marker per comment line whose text is
+   * in the table of texts (src/shader/shader-comments.ts); `shaderText` gives it in a language.
+   */
   shader: string;
   /** The effects the step sets; the overlay and the normal transform stay as the student left them. */
   effects: Omit<Effects, 'mistake' | 'overlay' | 'normalMatrix'>;

@@ -1,5 +1,5 @@
 /**
- * The renderer's programs: one per (set of #defines, fragment source), built on first use.
+ * The renderer's programs: one per (set of #defines, fragment code), built on first use.
  *
  * - A variant that fails to build is remembered with its error (tried once, not every frame),
  *   and the last good program with the same #defines keeps drawing in its place: an edit that
@@ -23,6 +23,7 @@ import { t } from '../i18n/i18n';
 import { composeShader, type ComposedShader } from '../shader/compose';
 import { findLoopProblems, MAX_LOOP_TURNS } from '../shader/loop-guard';
 import { CHUNKS, CUBE_VERTEX, type ShaderFile } from '../shader/lesson-shaders';
+import { shaderCode } from '../shader/shader-comments';
 import { declaredUniforms } from '../shader/uniforms';
 import type { Pass } from './scene';
 
@@ -71,9 +72,14 @@ export class ProgramCache {
     private readonly samplerUnits: ReadonlyArray<readonly [string, number]>,
   ) {}
 
-  /** The cache key of a pass drawn with a fragment shader; computed when either changes, not per frame. */
+  /**
+   * The cache key of a pass drawn with a fragment shader; computed when either changes, not per
+   * frame. The source counts by its code alone (src/shader/shader-comments.ts): texts that differ
+   * only in their comments (a step's shader in Spanish and in English, a comment being typed) build
+   * the same program, with its messages on the same lines.
+   */
   static keyOf(pass: Pass & { key: string }, fragment: ShaderFile): string {
-    return `${pass.key}\u0000${fragment.name}\u0000${fragment.source}`;
+    return `${pass.key}\u0000${fragment.name}\u0000${shaderCode(fragment.source)}`;
   }
 
   /**

@@ -8,13 +8,13 @@
  * The check itself (src/exercise/check-runner.ts) is loaded on the first press; what it answers
  * is shown by ./check-result.ts, the report made by ./progress-report.ts.
  */
-import { loadStepText, saveStepText } from '../editor/storage';
+import { clearStepText, loadStepText, saveStepText } from '../editor/storage';
 import { language, onLanguage, t } from '../i18n/i18n';
 import { loadTexts } from '../i18n/table';
 import type { Step } from '../lesson/steps';
 import type { CheckResult, CheckRunner } from '../exercise/check-runner';
 import { loadProgress, recordCheck, saveProgress, stateOf, type Progress } from '../exercise/progress';
-import { EXERCISES, exerciseFor, originalText, storageKey, type ExerciseMode } from '../exercise/starters';
+import { EXERCISES, exerciseFor, originalTemplate, originalText, storageKey, type ExerciseMode } from '../exercise/starters';
 import type { Renderer } from '../scene/renderer';
 import type { NormalFormat } from '../texture/normal-format-table';
 import { checkResultNodes, type ShownResult } from './check-result';
@@ -30,9 +30,11 @@ export interface ModeHolder {
 /** Where each step's text comes from and goes to in the current mode (the lesson panel's hook). */
 export function exerciseTexts(mode: ModeHolder): StepTexts {
   return {
-    original: (step) => originalText(step, mode.current),
+    original: (step, lang) => originalText(step, mode.current, lang),
+    template: (step) => originalTemplate(step, mode.current),
     load: (step) => loadStepText(storageKey(step, mode.current)),
     save: (step, text) => saveStepText(storageKey(step, mode.current), text),
+    clear: (step) => clearStepText(storageKey(step, mode.current)),
     // "Show me the mistake" switches the step's own shader's SHOW_MISTAKE blocks: the starter has none.
     showsMistake: (step) => !(mode.current === 'exercise' && exerciseFor(step)),
   };

@@ -4,10 +4,11 @@
  * download). Every edit is saved before it is compiled; compiling waits for a pause in typing
  * (about 150 ms) unless Ctrl/Cmd + Enter asks for it now.
  */
-import { loadStepText, saveStepText, type SaveResult } from '../editor/storage';
+import { clearStepText, loadStepText, saveStepText, type SaveResult } from '../editor/storage';
 import type { ShaderEditor, ShaderEditorOptions } from '../editor/editor';
 import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
 import { say, type Phrase } from '../i18n/phrase';
+import { shaderText } from '../lesson/shader-text';
 import { STEPS, type Step } from '../lesson/steps';
 import type { CompileAnswer, RendererStatus } from '../scene/renderer';
 import type { Diagnostic } from '../shader/info-log';
@@ -17,6 +18,9 @@ import { downloadFile } from './download';
 import { missingUniformMessage, said, type Message, type Note } from './messages';
 
 export const COMPILE_DELAY_MS = 150;
+
+/** The note that the student's own text stays as it is when the language changes. */
+const KEPT_NOTE = 'lesson.keptText';
 
 /** "2 errors, 1 warning": the status line's count of what the compiler said. */
 function summarise(diagnostics: readonly Diagnostic[]): string {
@@ -32,17 +36,24 @@ function summarise(diagnostics: readonly Diagnostic[]): string {
  * gives the starter and the student's answer instead.
  */
 export interface StepTexts {
-  original(step: Step): string;
+  /** The text the step starts from, its comments in `lang`. */
+  original(step: Step, lang: Language): string;
+  /** The same text with a marker for each comment (src/shader/shader-comments.ts): its code, before the page's texts are in. */
+  template(step: Step): string;
   load(step: Step): string | null;
   save(step: Step, text: string): SaveResult;
+  /** Forgets the saved text: the step shows its own again, in the page's language. */
+  clear(step: Step): void;
   /** Whether "show me the mistake" means anything for the text (it switches the step's own shader's SHOW_MISTAKE blocks). */
   showsMistake(step: Step): boolean;
 }
 
 const OWN_TEXTS: StepTexts = {
-  original: (step) => step.shader,
+  original: (step, lang) => shaderText(step.shader, lang),
+  template: (step) => step.shader,
   load: (step) => loadStepText(step.id),
   save: (step, text) => saveStepText(step.id, text),
+  clear: (step) => clearStepText(step.id),
   showsMistake: () => true,
 };
 
@@ -74,11 +85,14 @@ export class LessonPanel {
   /** The pause in typing before a compile; tests may lengthen it to prove Ctrl+Enter. */
   compileDelayMs = COMPILE_DELAY_MS;
   private readonly texts: StepTexts;
+  /** The language the text was last shown in: a text that is that language's original follows the next one. */
+  private shownIn: Language;
 
   constructor(private readonly options: LessonPanelOptions) {
     this.step = options.step;
     this.texts = options.texts ?? OWN_TEXTS;
-    this.text = options.sharedText ?? this.texts.load(this.step) ?? this.texts.original(this.step);
+    this.shownIn = language();
+    this.text = options.sharedText ?? this.texts.load(this.step) ?? this.texts.original(this.step, this.shownIn);
     this.buildStepList();
     // The Language select sets the page's one language (src/i18n); every panel follows it.
     const select = byId('language', HTMLSelectElement);
@@ -91,6 +105,7 @@ export class LessonPanel {
     });
     onLanguage(() => {
       select.value = language();
+      this.followLanguage();
       this.renderTexts();
       this.renderAnswer();
       this.renderNotes();
@@ -164,8 +179,11 @@ export class LessonPanel {
 
   private edited(text: string): void {
     this.text = text;
-    // Saved first: whatever happens next, the student's text is kept.
-    const saved = this.texts.save(this.step, text);
+    // Saved first: whatever happens next, the student's text is kept. The step's own text is no
+    // edit: nothing is kept, so it follows the language.
+    let saved: SaveResult = { ok: true };
+    if (text === this.texts.original(this.step, language())) this.texts.clear(this.step);
+    else saved = this.texts.save(this.step, text);
     this.saveProblem = saved.ok ? null : saved.reason;
     this.renderNotes();
     clearTimeout(this.timer);
@@ -183,7 +201,8 @@ export class LessonPanel {
   setStep(step: Step, sharedText: string | null = null): void {
     clearTimeout(this.timer);
     this.step = step;
-    this.text = sharedText ?? this.texts.load(step) ?? this.texts.original(step);
+    this.text = sharedText ?? this.texts.load(step) ?? this.texts.original(step, language());
+    this.shownIn = language();
     this.notes = [];
     this.editor?.replace(this.text, step.file);
     this.renderTexts();
@@ -197,9 +216,27 @@ export class LessonPanel {
   }
 
   private resetStep(): void {
-    // One undoable edit: Ctrl+Z brings the student's text back.
-    if (this.editor) this.editor.replace(this.texts.original(this.step), this.step.file);
-    else this.edited(this.texts.original(this.step));
+    this.notes = this.notes.filter((note) => note.phrase.key !== KEPT_NOTE);
+    this.replaceText(this.texts.original(this.step, language()));
+  }
+
+  /** One undoable edit (Ctrl+Z brings the text before it back), saved or forgotten as any edit. */
+  private replaceText(text: string): void {
+    if (this.editor) this.editor.replace(text, this.step.file);
+    else this.edited(text);
+  }
+
+  /**
+   * After a change of language: the step's own text, untouched, comes in the new language; a text
+   * the student wrote (or was shared) is never touched, and the page says it keeps it.
+   */
+  private followLanguage(): void {
+    const before = this.shownIn;
+    const now = language();
+    this.shownIn = now;
+    if (before === now) return;
+    if (this.text === this.texts.original(this.step, before)) this.replaceText(this.texts.original(this.step, now));
+    else if (this.text !== this.texts.original(this.step, now)) this.addNote({ kind: 'info', phrase: { key: KEPT_NOTE } });
   }
 
   private async share(): Promise<void> {

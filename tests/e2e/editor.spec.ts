@@ -1,5 +1,7 @@
 import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
+import '../../src/i18n/sections';
+import { shaderText } from '../../src/lesson/shader-text';
 import { canvasShot, currentShader, differingFraction, erroredLines, frames, nextFrame, openEditor, setEditorText, settle } from './helpers';
 
 test.describe('the live GLSL editor', () => {
@@ -90,7 +92,7 @@ test.describe('the live GLSL editor', () => {
     test(`a ${what} share link gives a message and the step's own shader`, async ({ page }) => {
       await openEditor(page, `?step=tbn&lang=en${hash}`);
       await expect(page.locator('#editor-messages')).toContainText('The step’s own shader is shown');
-      expect(await currentShader(page)).toBe(readFileSync('shaders/steps/4-tbn.frag', 'utf8'));
+      expect(await currentShader(page)).toBe(shaderText(readFileSync('shaders/steps/4-tbn.frag', 'utf8'), 'en'));
     });
   }
 

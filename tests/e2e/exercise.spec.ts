@@ -7,6 +7,9 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { mistakesOf, mistakeText } from '../../src/exercise/mistakes';
+import type { Language } from '../../src/i18n/i18n';
+import '../../src/i18n/sections';
+import { shaderText } from '../../src/lesson/shader-text';
 import { currentShader, frames, glError, openEditor, seriousViolations, setEditorText, settle } from './helpers';
 
 const FILES: Record<string, string> = {
@@ -17,8 +20,9 @@ const FILES: Record<string, string> = {
   normalize: '5-normalize.frag',
   'z-stripped': '6-z-stripped.frag',
 };
-const solutionOf = (step: string) => readFileSync(`shaders/steps/${FILES[step]}`, 'utf8');
-const starterOf = (step: string) => readFileSync(`shaders/exercise/${FILES[step]}`, 'utf8');
+/** The files are templates (a marker per comment line); the page shows them in its language. */
+const solutionOf = (step: string, lang: Language = 'en') => shaderText(readFileSync(`shaders/steps/${FILES[step]}`, 'utf8'), lang);
+const starterOf = (step: string, lang: Language = 'en') => shaderText(readFileSync(`shaders/exercise/${FILES[step]}`, 'utf8'), lang);
 
 interface Answer {
   kind: string;
@@ -82,7 +86,7 @@ test.describe('exercise mode: the check', () => {
   test('the same maths written another way passes; the known mistake is named in Spanish', async ({ page }) => {
     test.setTimeout(120_000);
     await openExercise(page, 'tbn', 'es');
-    const solution = solutionOf('tbn');
+    const solution = solutionOf('tbn', 'es'); // the student's text in Spanish: judged by its code alone
     // TBN · n as a sum of its columns, and the normal's renormalisation by hand.
     const rewritten = solution
       .replace('N = TBN * n;', 'N = n.x * T + n.y * B + n.z * N;')

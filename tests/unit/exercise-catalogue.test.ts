@@ -7,7 +7,8 @@ import { describe, expect, it } from 'vitest';
 import { TABLE } from '../../src/i18n/sections';
 import { STEPS } from '../../src/lesson/steps';
 import { mistakesOf, mistakeText, MistakeEditError, stepsWithMistakes } from '../../src/exercise/mistakes';
-import { EXERCISES, exerciseFor, modeFromQuery, originalText, storageKey } from '../../src/exercise/starters';
+import { EXERCISES, exerciseFor, modeFromQuery, originalTemplate, originalText, storageKey } from '../../src/exercise/starters';
+import { shaderText } from '../../src/lesson/shader-text';
 import { planPasses, DEFAULT_EFFECTS } from '../../src/scene/scene';
 import { composeShader } from '../../src/shader/compose';
 import { CHUNKS } from '../../src/shader/lesson-shaders';
@@ -30,7 +31,8 @@ describe('the exercises', () => {
 
   it('give each step a starter with TODOs that differs from the solution and declares what the solution declares', () => {
     for (const exercise of EXERCISES) {
-      expect(exercise.starter, exercise.step.id).toMatch(/TODO/);
+      expect(shaderText(exercise.starter, 'en'), exercise.step.id).toMatch(/\/\/ TODO/);
+      expect(shaderText(exercise.starter, 'es'), exercise.step.id).toMatch(/\/\/ TODO/);
       expect(exercise.starter).not.toBe(exercise.solution);
       expect(exercise.starter).not.toMatch(/SHOW_MISTAKE/); // the worked example's toggle belongs to the worked example
       for (const defines of definesOf(exercise.step.id)) {
@@ -56,9 +58,13 @@ describe('the exercises', () => {
     expect(storageKey(tbn, 'solution')).toBe('tbn');
     expect(storageKey(tbn, 'exercise')).toBe('tbn:exercise');
     expect(storageKey(lab, 'exercise')).toBe('workbench'); // no exercise: one text
-    expect(originalText(tbn, 'exercise')).toBe(exerciseFor(tbn)!.starter);
-    expect(originalText(tbn, 'solution')).toBe(tbn.shader);
-    expect(originalText(lab, 'exercise')).toBe(lab.shader);
+    for (const lang of ['es', 'en'] as const) {
+      expect(originalText(tbn, 'exercise', lang)).toBe(shaderText(exerciseFor(tbn)!.starter, lang));
+      expect(originalText(tbn, 'solution', lang)).toBe(shaderText(tbn.shader, lang));
+      expect(originalText(lab, 'exercise', lang)).toBe(shaderText(lab.shader, lang));
+    }
+    expect(originalTemplate(tbn, 'exercise')).toBe(exerciseFor(tbn)!.starter);
+    expect(originalTemplate(lab, 'exercise')).toBe(lab.shader);
   });
 });
 

@@ -25,12 +25,12 @@ function pass(defines: Record<string, boolean>): Pass & { key: string } {
   };
 }
 
-/** A student's fragment shader that builds; `tag` makes each text distinct. */
+/** A student's fragment shader that builds; `tag` makes each one distinct code. */
 function good(tag: string | number): ShaderFile {
   return {
     name: 'student.frag',
     source: [
-      `// variant ${tag}`,
+      `#define VARIANT_${tag}`, // a distinct code: the cache keys programs on code, comments aside
       'precision highp float;',
       'in vec2 v_uv;',
       'uniform sampler2D tex_diffuse;',
@@ -46,7 +46,7 @@ function typo(tag: string | number): ShaderFile {
   return {
     name: 'student.frag',
     source: [
-      `// broken ${tag}`,
+      `#define BROKEN_${tag}`,
       'precision highp float;',
       'out vec4 fragColor;',
       'void main() { vec4 colour = vec4(1.0); fragColor = colr; }',
@@ -75,7 +75,7 @@ function setUp(options: FakeGLOptions = {}) {
 const LIT = pass({ DIFFUSE: true, NORMAL_MAP: true });
 const FLAT = pass({ NORMAL_MAP: true });
 
-describe('ProgramCache builds one program per (#defines, fragment source)', () => {
+describe('ProgramCache builds one program per (#defines, fragment code)', () => {
   it('builds on first use and hands out the same program after, with no GL work', () => {
     const { gl, cache } = setUp();
     const first = cache.get(LIT, good(1));
@@ -89,6 +89,16 @@ describe('ProgramCache builds one program per (#defines, fragment source)', () =
     expect(cache.builds).toBe(1);
   });
 
+  it('a text that differs only in its comments is the same program, built once', () => {
+    const { gl, cache } = setUp();
+    const plain = good(1);
+    const first = cache.get(LIT, plain);
+    const commented = cache.get(LIT, { ...plain, source: plain.source.replace('out vec4 fragColor;', 'out vec4 fragColor; // written by the student') });
+    expect(commented).toMatchObject({ error: null, fresh: false });
+    expect(commented.entry).toBe(first.entry);
+    expect(gl.count('linkProgram')).toBe(1);
+  });
+
   it('another define set or another text is another program', () => {
     const { gl, cache, program } = setUp();
     const a = program(cache.get(LIT, good(1)));
@@ -97,7 +107,7 @@ describe('ProgramCache builds one program per (#defines, fragment source)', () =
     expect(new Set([a, b, c]).size).toBe(3);
     expect(gl.live().programs).toBe(3);
     // The defines reach the compiler: the fragment of LIT starts with both, sorted.
-    expect(gl.compiledSources()[1]).toMatch(/^#version 300 es\n#define DIFFUSE\n#define NORMAL_MAP\n\/\/ variant 1/);
+    expect(gl.compiledSources()[1]).toMatch(/^#version 300 es\n#define DIFFUSE\n#define NORMAL_MAP\n#define VARIANT_1\n/);
   });
 
   it('binds the vertex attributes, and keeps no shader object once the warnings are read', () => {

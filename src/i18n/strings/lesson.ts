@@ -27,6 +27,11 @@ export const lesson: Section = {
   'lesson.noMessages': { es: 'sin mensajes', en: 'no messages' },
   'lesson.linkCopied': { es: 'Enlace copiado: lleva este shader en la URL.', en: 'Link copied: it carries this shader in the URL.' },
   'lesson.linkReady': { es: 'El enlace de la barra de direcciones lleva ahora este shader.', en: 'The link in the address bar now carries this shader.' },
+  /** Said when the language changes and the editor keeps the student's text (its comments stay as they were). */
+  'lesson.keptText': {
+    es: 'Se conserva tu texto tal como está: sus comentarios no cambian de idioma. «Restaurar el paso» trae el del paso en español.',
+    en: 'Your text is kept as it is: its comments do not change language. “Reset step” brings the step’s own, in English.',
+  },
   'lesson.sharedProblem': { es: '{problem} Se muestra el shader del propio paso.', en: '{problem} The step’s own shader is shown.' },
   'lesson.samplerClash': {
     es: 'Los samplers "{a}" y "{b}" leen los dos la unidad de textura {unit}: uno de ellos lee la textura del otro.',
