@@ -1,0 +1,204 @@
+/**
+ * The lesson's shaders in the student's language, in a real browser (WebGL2 on SwiftShader):
+ * - with `lang=es` a starter and a worked example open with their comments in Spanish;
+ * - the Spanish and the English text of every starter, worked example and the Free lab's shader,
+ *   each compiled from its own text (each saved as the student's text, on a page of its own, so
+ *   that neither reuses the other's program), link programs with the same active uniforms and
+ *   draw the same picture, byte for byte (tolerance 0: same code, same GPU);
+ * - switching the language brings an untouched text in the new language, keeps an edited one as
+ *   it is, and says so; "Reset step" gives the text of the page's language.
+ * The expected texts are the shader files assembled in each language (src/lesson/shader-text.ts),
+ * read here in Node.
+ */
+import { expect, test, type Browser, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import type { Language } from '../../src/i18n/i18n';
+import '../../src/i18n/sections';
+import { shaderText } from '../../src/lesson/shader-text';
+import { shaderCode } from '../../src/shader/shader-comments';
+import { canvasShot, currentShader, openEditor, setEditorText, settle } from './helpers';
+
+const FILES: Record<string, string> = {
+  colour: '1-colour.frag',
+  diffuse: '2-diffuse.frag',
+  'no-tbn': '3-no-tbn.frag',
+  tbn: '4-tbn.frag',
+  normalize: '5-normalize.frag',
+  'z-stripped': '6-z-stripped.frag',
+};
+
+interface Text {
+  step: string;
+  mode: 'exercise' | 'solution';
+  /** The file, a template: code, a marker per comment line. */
+  template: string;
+  /** Where the page saves the student's text (src/exercise/starters.ts, `storageKey`). */
+  storageKey: string;
+}
+
+const TEXTS: Text[] = [
+  ...Object.entries(FILES).flatMap(([step, file]): Text[] => [
+    { step, mode: 'exercise', template: readFileSync(`shaders/exercise/${file}`, 'utf8'), storageKey: `${step}:exercise` },
+    { step, mode: 'solution', template: readFileSync(`shaders/steps/${file}`, 'utf8'), storageKey: step },
+  ]),
+  { step: 'workbench', mode: 'solution', template: readFileSync('shaders/cube.frag', 'utf8'), storageKey: 'workbench' },
+];
+
+const urlOf = (text: Text, lang: Language) => `?step=${text.step}${text.mode === 'exercise' ? '&mode=exercise' : ''}&lang=${lang}`;
+
+interface Drawn {
+  /** Each program a frame drew with, in draw order: its active uniforms, sorted. */
+  programs: string[][];
+  /** The fragment shaders compiled since the page opened. */
+  fragmentSources: string[];
+}
+
+/**
+ * Records, from before the page's first script, every fragment shader's source handed to GL and,
+ * for the frame asked for, the program each draw call used.
+ */
+async function recordGl(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const proto = WebGL2RenderingContext.prototype;
+    const sources: string[] = [];
+    const programs: WebGLProgram[] = [];
+    const record = { sources, programs, on: false };
+    (window as unknown as { glRecord: typeof record }).glRecord = record;
+    const shaderSource = proto.shaderSource;
+    proto.shaderSource = function (this: WebGL2RenderingContext, shader: WebGLShader, source: string) {
+      if (this.getShaderParameter(shader, this.SHADER_TYPE) === this.FRAGMENT_SHADER) sources.push(source);
+      shaderSource.call(this, shader, source);
+    };
+    const drawElements = proto.drawElements;
+    proto.drawElements = function (this: WebGL2RenderingContext, ...args: Parameters<WebGL2RenderingContext['drawElements']>) {
+      if (record.on) programs.push(this.getParameter(this.CURRENT_PROGRAM) as WebGLProgram);
+      drawElements.apply(this, args);
+    };
+  });
+}
+
+/** The programs of one frame drawn now, and the fragment sources compiled so far. */
+async function drawn(page: Page): Promise<Drawn> {
+  await page.evaluate(() => {
+    (window as unknown as { glRecord: { on: boolean; programs: unknown[] } }).glRecord.programs.length = 0;
+    (window as unknown as { glRecord: { on: boolean } }).glRecord.on = true;
+    window.normalMapLab!.renderer.requestFrame();
+  });
+  await page.waitForFunction(() => (window as unknown as { glRecord: { programs: unknown[] } }).glRecord.programs.length > 0);
+  await settle(page);
+  return page.evaluate(() => {
+    const record = (window as unknown as { glRecord: { on: boolean; programs: WebGLProgram[]; sources: string[] } }).glRecord;
+    record.on = false;
+    const gl = window.normalMapLab!.renderer.gl;
+    const programs = record.programs.map((program) => {
+      const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
+      const uniforms: string[] = [];
+      for (let i = 0; i < count; i++) {
+        const info = gl.getActiveUniform(program, i)!;
+        uniforms.push(`${info.name}:${info.type}:${info.size}`);
+      }
+      return uniforms.sort();
+    });
+    return { programs, fragmentSources: [...record.sources] };
+  });
+}
+
+/** A fresh page whose saved text for the step is `text`, as a student's own: its program is compiled from that very text. */
+async function openWithSaved(browser: Browser, text: Text, source: string, lang: Language): Promise<{ page: Page; close: () => Promise<void> }> {
+  const context = await browser.newContext({ viewport: { width: 1100, height: 800 }, deviceScaleFactor: 1 });
+  await context.addInitScript(([key, value]) => {
+    if (!sessionStorage.getItem('seeded')) {
+      localStorage.setItem(key, JSON.stringify({ version: 1, text: value }));
+      sessionStorage.setItem('seeded', '1');
+    }
+  }, [`normal-map-lab:step:${text.storageKey}`, source] as const);
+  const page = await context.newPage();
+  await recordGl(page);
+  await openEditor(page, urlOf(text, lang));
+  return { page, close: () => context.close() };
+}
+
+test.describe('the shaders in the student’s language', () => {
+  test('with lang=es a starter and a worked example open with Spanish comments, and none in English', async ({ page }) => {
+    await openEditor(page, '?step=tbn&mode=exercise&lang=es');
+    const starter = TEXTS.find((t) => t.step === 'tbn' && t.mode === 'exercise')!;
+    expect(await currentShader(page)).toBe(shaderText(starter.template, 'es'));
+    await expect(page.locator('.cm-content')).toContainText('TODO: N y T llegan del vértice en espacio de mundo');
+    await expect(page.locator('.cm-content')).not.toContainText('arrive from the vertex');
+
+    await page.getByRole('radio', { name: 'Ejemplo resuelto' }).check();
+    const solution = TEXTS.find((t) => t.step === 'tbn' && t.mode === 'solution')!;
+    await expect.poll(() => currentShader(page)).toBe(shaderText(solution.template, 'es'));
+    await expect(page.locator('.cm-content')).toContainText('según +v, con UV de mano derecha');
+    await expect(page.locator('.cm-content')).not.toContainText('along +v');
+  });
+
+  for (const text of TEXTS) {
+    test(`${text.step} (${text.mode}): the Spanish and the English text link the same uniforms and draw the same picture`, async ({ browser }) => {
+      test.setTimeout(120_000);
+      const seen: Array<Drawn & { picture: Buffer; lang: Language }> = [];
+      for (const lang of ['es', 'en'] as const) {
+        const source = shaderText(text.template, lang);
+        const { page, close } = await openWithSaved(browser, text, source, lang);
+        try {
+          expect(await currentShader(page)).toBe(source);
+          const frame = await drawn(page);
+          seen.push({ ...frame, picture: (await canvasShot(page)).data, lang });
+          // The program was built from this language's own text, comments and all (every file opens with a comment).
+          const heading = (lang: Language) => shaderText(text.template, lang).split('\n')[0];
+          expect(heading(lang)).toMatch(/^\/\/ /);
+          expect(frame.fragmentSources.some((compiled) => compiled.includes(heading(lang))), `${lang}: compiled from its own text`).toBe(true);
+          expect(frame.fragmentSources.some((compiled) => compiled.includes(heading(lang === 'es' ? 'en' : 'es')))).toBe(false);
+          expect(frame.programs.length).toBeGreaterThan(0);
+        } finally {
+          await close();
+        }
+      }
+      const [es, en] = seen;
+      expect(es.programs).toEqual(en.programs);
+      expect(es.programs.flat().some((uniform) => uniform.startsWith('tex_') || uniform.startsWith('u_'))).toBe(true);
+      // The code the GPU compiled is the same, comments aside.
+      const code = (frame: Drawn) => frame.fragmentSources.map(shaderCode).sort();
+      expect(code(es)).toEqual(code(en));
+      expect(es.picture.equals(en.picture), 'the same picture, byte for byte').toBe(true);
+    });
+  }
+
+  test('switching the language brings an untouched text in the new language, keeps an edited one and says so; reset gives the page’s language', async ({ page }) => {
+    const starter = TEXTS.find((t) => t.step === 'tbn' && t.mode === 'exercise')!;
+    await openEditor(page, '?step=tbn&mode=exercise&lang=en');
+    expect(await currentShader(page)).toBe(shaderText(starter.template, 'en'));
+
+    // Untouched: it follows the language, and nothing is said.
+    await page.getByLabel('Language').selectOption('es');
+    await expect.poll(() => currentShader(page)).toBe(shaderText(starter.template, 'es'));
+    await expect(page.locator('#editor-messages')).not.toContainText('Se conserva tu texto');
+
+    // Edited: it stays as it is, in both directions, and the page says so.
+    const mine = shaderText(starter.template, 'es').replace('vec3 N = n;', 'vec3 N = normalize(v_normal); // mi intento');
+    await setEditorText(page, mine);
+    await page.getByLabel('Idioma').selectOption('en');
+    await expect(page.locator('#step-title')).toHaveText('4. TBN: from tangent space to world space');
+    expect(await currentShader(page)).toBe(mine);
+    await expect(page.locator('#editor-messages')).toContainText('Your text is kept as it is: its comments do not change language.');
+    await page.getByLabel('Language').selectOption('es');
+    await expect(page.locator('#editor-messages')).toContainText('Se conserva tu texto tal como está: sus comentarios no cambian de idioma.');
+    expect(await currentShader(page)).toBe(mine);
+    await page.getByLabel('Idioma').selectOption('en');
+    await expect.poll(() => new URL(page.url()).searchParams.get('lang')).toBe('en');
+    await page.reload();
+    await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
+    expect(await currentShader(page)).toBe(mine); // saved as the student left it
+
+    // Reset: the step's text in the page's language; then it follows the language again.
+    await page.getByRole('button', { name: 'Reset step' }).click();
+    await expect.poll(() => currentShader(page)).toBe(shaderText(starter.template, 'en'));
+    await expect(page.locator('#editor-messages')).not.toContainText('Your text is kept');
+    await page.getByLabel('Language').selectOption('es');
+    await expect.poll(() => currentShader(page)).toBe(shaderText(starter.template, 'es'));
+    await expect.poll(() => new URL(page.url()).searchParams.get('lang')).toBe('es');
+    await page.reload();
+    await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
+    expect(await currentShader(page)).toBe(shaderText(starter.template, 'es'));
+  });
+});
