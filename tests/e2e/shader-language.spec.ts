@@ -129,7 +129,7 @@ test.describe('the shaders in the student’s language', () => {
     await page.getByRole('radio', { name: 'Ejemplo resuelto' }).check();
     const solution = TEXTS.find((t) => t.step === 'tbn' && t.mode === 'solution')!;
     await expect.poll(() => currentShader(page)).toBe(shaderText(solution.template, 'es'));
-    await expect(page.locator('.cm-content')).toContainText('según +v, con UV de mano derecha');
+    await expect(page.locator('.cm-content')).toContainText('según +v, para UV de mano derecha');
     await expect(page.locator('.cm-content')).not.toContainText('along +v');
   });
 

@@ -43,7 +43,7 @@ export const shaderLab: Section = {
   },
   'shader.lab.error-view': {
     es: lines(
-      'unidad 2: el ángulo entre la normal de cada texel decodificado y la del original, como rampa de color.',
+      'unidad 2: el ángulo entre la normal de cada texel decodificado y la del mapa original, como rampa de color.',
       'Sus texels ya son colores de pantalla: ni iluminación ni codificación sRGB.',
     ),
     en: lines(
@@ -70,9 +70,9 @@ export const shaderLab: Section = {
   'shader.lab.unit-1': { es: 'unidad 1: el mapa de normales, datos lineales', en: 'unit 1: the normal map, linear data' },
   'shader.lab.rows-top-down': {
     es: lines(
-      'Cierto para un mapa cuyas filas van de arriba abajo en la GPU (un archivo ASTC o BC7 traído, cuyos',
+      'true para un mapa cuyas filas van de arriba abajo en la GPU (un archivo ASTC o BC7 que alguien trajo, cuyos',
       'bloques no se pueden voltear sin decodificarlos): se lee en (u, 1 − v), como glTF y three.js',
-      'leen las texturas comprimidas. Los mapas de la lección van en el orden de GL y lo dejan en falso.',
+      'leen las texturas comprimidas. Los mapas de la lección están en el orden de GL y lo dejan en false.',
     ),
     en: lines(
       'True for a map whose rows run top first on the GPU (an ASTC or BC7 file someone brought, whose',
@@ -159,7 +159,7 @@ export const shaderLab: Section = {
     es: lines(
       'Blinn–Phong: el vector medio entre la luz y el ojo. El brillo especular cambia con la',
       'normal mucho más deprisa que N·L (por su exponente), así que en él se ven los errores del mapa.',
-      '(n + 8) / 8 mantiene un brillo más estrecho con un total parecido (Akenine-Möller et al.,',
+      '(n + 8) / 8 da a un brillo más estrecho casi la misma energía total (Akenine-Möller et al.,',
       'Real-Time Rendering, 4.ª ed., §9.8); no hay brillo donde la luz queda detrás de la superficie.',
     ),
     en: lines(

@@ -53,7 +53,7 @@ export const shaderSteps: Section = {
     en: 'Step 2 — diffuse light with the vertex normal: colour × (ambient + max(N·L, 0)).',
   },
   'shader.diffuse.renormalise': { es: 'la interpolación la acorta entre vértices', en: 'interpolation shortens it between vertices' },
-  'shader.diffuse.mistake': { es: 'luz lineal escrita como si fuera sRGB: demasiado oscuro', en: 'linear light written as if it were sRGB: too dark' },
+  'shader.diffuse.mistake': { es: 'luz lineal escrita como si fuera sRGB: todo sale demasiado oscuro', en: 'linear light written as if it were sRGB: too dark' },
   'shader.diffuse.starter.header': {
     es: 'Paso 2 — luz difusa con la normal del vértice. Tu ejercicio: color × (ambiente + max(N·L, 0)).',
     en: 'Step 2 — diffuse light with the vertex normal. Your exercise: colour × (ambient + max(N·L, 0)).',
@@ -99,10 +99,10 @@ export const shaderSteps: Section = {
     en: 'Step 4 — tangent space to world space: TBN = mat3(T, B, N) with B = cross(N, T).',
   },
   'shader.tbn.mistake': {
-    es: 'los factores al revés: B apunta hacia abajo en la imagen y cada relieve se ilumina del revés',
+    es: 'los factores intercambiados: B apunta hacia abajo en la imagen y cada relieve se ilumina al revés',
     en: 'the factors swapped: B points down the picture, every bump is lit upside down',
   },
-  'shader.tbn.along-v': { es: 'según +v, con UV de mano derecha', en: 'along +v, for right-handed UVs' },
+  'shader.tbn.along-v': { es: 'según +v, para UV de mano derecha', en: 'along +v, for right-handed UVs' },
   'shader.tbn.not-normalised': { es: 'aún sin normalizar: es el paso siguiente', en: 'not yet normalised: the next step' },
   'shader.tbn.starter.header': {
     es: 'Paso 4 — del espacio tangente al de mundo. Tu ejercicio: construir TBN y llevar con ella la normal del mapa al mundo.',
@@ -171,8 +171,8 @@ export const shaderSteps: Section = {
   'shader.z-stripped.half-vector': {
     es: lines(
       'El vector medio entre la luz y el ojo: el brillo cambia con N mucho más deprisa que',
-      'N·L (por su exponente), así que en él se ve cada error del mapa. (n + 8) / 8 mantiene un brillo',
-      'más estrecho con un total parecido; no hay brillo donde la luz queda detrás de la superficie.',
+      'N·L (por su exponente), así que en él se ve cada error del mapa. (n + 8) / 8 da a un brillo',
+      'más estrecho casi la misma energía total; no hay brillo donde la luz queda detrás de la superficie.',
     ),
     en: lines(
       'The half vector between the light and the eye: the highlight turns with N far faster than',
