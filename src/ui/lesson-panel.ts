@@ -20,7 +20,7 @@ import { missingUniformMessage, said, type Message, type Note } from './messages
 export const COMPILE_DELAY_MS = 150;
 
 /** The note that the student's own text stays as it is when the language changes. */
-const KEPT_NOTE = 'lesson.keptText';
+const KEPT_NOTE: Note = { kind: 'info', phrase: { key: 'lesson.keptText' } };
 
 /** "2 errors, 1 warning": the status line's count of what the compiler said. */
 function summarise(diagnostics: readonly Diagnostic[]): string {
@@ -216,7 +216,7 @@ export class LessonPanel {
   }
 
   private resetStep(): void {
-    this.notes = this.notes.filter((note) => note.phrase.key !== KEPT_NOTE);
+    this.notes = this.notes.filter((note) => note.phrase.key !== KEPT_NOTE.phrase.key);
     this.replaceText(this.texts.original(this.step, language()));
   }
 
@@ -236,7 +236,7 @@ export class LessonPanel {
     this.shownIn = now;
     if (before === now) return;
     if (this.text === this.texts.original(this.step, before)) this.replaceText(this.texts.original(this.step, now));
-    else if (this.text !== this.texts.original(this.step, now)) this.addNote({ kind: 'info', phrase: { key: KEPT_NOTE } });
+    else if (this.text !== this.texts.original(this.step, now)) this.addNote(KEPT_NOTE);
   }
 
   private async share(): Promise<void> {
