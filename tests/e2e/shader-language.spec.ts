@@ -164,6 +164,20 @@ test.describe('the shaders in the student’s language', () => {
     });
   }
 
+  for (const [query, passes] of [['?step=tbn&mode=exercise&lang=es', 1], ['?step=workbench&lang=es', 2], ['?step=z-stripped&lang=en', 2]] as const) {
+    test(`${query}: the first picture's programs, built from the template before the texts are in, are the ones the editor's text draws with`, async ({ page }) => {
+      await recordGl(page);
+      await openEditor(page, query);
+      await page.getByRole('button', { name: /Compile|Compilar/ }).click(); // the editor's own text, compiled now
+      await settle(page);
+      // One program per pass, built once: the text in the page's language found them built.
+      expect(await page.evaluate(() => window.normalMapLab!.renderer.stats.programBuilds)).toBe(passes);
+      const sources = await page.evaluate(() => (window as unknown as { glRecord: { sources: string[] } }).glRecord.sources);
+      expect(sources).toHaveLength(passes);
+      expect(sources.every((source) => source.includes('//@shader.'))).toBe(true);
+    });
+  }
+
   test('switching the language brings an untouched text in the new language, keeps an edited one and says so; reset gives the page’s language', async ({ page }) => {
     const starter = TEXTS.find((t) => t.step === 'tbn' && t.mode === 'exercise')!;
     await openEditor(page, '?step=tbn&mode=exercise&lang=en');
