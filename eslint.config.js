@@ -5,6 +5,22 @@ import importX, { createNodeResolver } from 'eslint-plugin-import-x';
 import globals from 'globals';
 import tseslint from 'typescript-eslint';
 
+/** The rooms of src/ by layer (docs/architecture.md): pure ones first, the app last. */
+const PURE = ['i18n', 'shader', 'texture', 'mesh', 'lesson', 'assets'];
+const ABOVE_PURE = ['gl', 'scene', 'ui', 'app', 'workbench', 'measure', 'editor', 'exercise'];
+const room = (name) => `./src/${name}`;
+/** `target` may import none of `from` (scene/scene.ts, the scene as data, is pure: anyone may read it). */
+const zone = (target, from, message) => ({ target: target.map(room), from: from.map(room), ...(from.includes('scene') ? { except: ['./scene.ts'] } : {}), message });
+const LAYERS = [
+  zone(PURE, ABOVE_PURE, 'A pure room (no DOM, no GL) imports only pure rooms.'),
+  zone(['gl'], ABOVE_PURE.filter((name) => name !== 'gl'), 'gl/ wraps GL objects and imports only pure rooms.'),
+  zone(['scene'], ['ui', 'app', 'workbench', 'measure', 'editor', 'exercise'], 'scene/ turns a scene into GL work: it imports gl/ and pure rooms.'),
+  zone(['workbench'], ['gl', 'scene', 'ui', 'app', 'measure', 'editor', 'exercise'], 'workbench/ owns the maps and their Workers: it imports pure rooms.'),
+  zone(['editor'], ['gl', 'scene', 'ui', 'app', 'workbench', 'measure', 'exercise'], 'editor/ is the editor and its storage: it imports pure rooms.'),
+  zone(['measure', 'exercise'], ['ui', 'app', 'editor'], 'measure/ and exercise/ draw through scene/ and gl/; the page (app/) shows what they find.'),
+  zone(['ui'], ['app'], 'Only app/ knows app/.'),
+];
+
 export default tseslint.config(
   { ignores: ['dist/', 'dist-bench/', 'dev-dist/', 'node_modules/', 'test-results/', 'playwright-report/', '.cache/'] },
   js.configs.recommended,
@@ -26,6 +42,27 @@ export default tseslint.config(
       // TypeScript checks names itself (and knows the DOM and Node types); see typescript-eslint's FAQ.
       'no-undef': 'off',
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+    },
+  },
+  {
+    // The layers of docs/architecture.md, as rules: a room imports only the rooms below it.
+    files: ['src/**/*.ts'],
+    rules: {
+      'import-x/no-restricted-paths': ['error', { zones: LAYERS }],
+    },
+  },
+  {
+    // Panels take data and callbacks: from the rooms that compute or store, the shapes of their
+    // data (type imports) and nothing that runs; app/ hands them the rest.
+    files: ['src/ui/**/*.ts'],
+    rules: {
+      '@typescript-eslint/no-restricted-imports': ['error', {
+        patterns: [{
+          group: ['../measure/*', '../exercise/*', '../editor/*', '../workbench/*', '../app/*'],
+          allowTypeImports: true,
+          message: 'A panel in ui/ is given data and callbacks: import only types from this room, and let src/app/ pass the rest.',
+        }],
+      }],
     },
   },
   {

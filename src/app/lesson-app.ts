@@ -17,7 +17,8 @@ import { defaultScene, planDifference, type Scene } from '../scene/scene';
 import { isStopped } from '../measure/stopped';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
-import { ExercisePanel, exerciseTexts, type ModeHolder } from '../ui/exercise-panel';
+import { ExercisePanel, type ModeHolder } from '../ui/exercise-panel';
+import { EXERCISE_BOOK, exerciseTexts } from './exercise-book';
 import { LessonPanel } from '../ui/lesson-panel';
 import { Loupe } from '../ui/loupe';
 import type { NormalFormat } from '../texture/normal-formats/registry';
@@ -142,7 +143,7 @@ function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<
     },
   });
   if (link.shareProblem) lesson.addNote({ kind: 'warning', phrase: { key: 'lesson.sharedProblem', vars: { problem: link.shareProblem } } });
-  const exercise = new ExercisePanel({ lesson, mode, onMode: () => url.now() });
+  const exercise = new ExercisePanel({ lesson, book: EXERCISE_BOOK, mode, onMode: () => url.now() });
   const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: language(), mode: mode.current }));
   onLanguage(() => url.now()); // the link keeps the language
   const editor = new EditorLoader(lesson);

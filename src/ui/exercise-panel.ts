@@ -8,18 +8,17 @@
  * The check itself (src/exercise/check-runner.ts) is loaded on the first press; what it answers
  * is shown by ./check-result.ts, the report made by ./progress-report.ts.
  */
-import { clearStepText, loadStepText, saveStepText } from '../editor/storage';
 import { language, onLanguage, t } from '../i18n/i18n';
 import { loadTexts } from '../i18n/table';
 import type { Step } from '../lesson/steps';
 import type { CheckResult, CheckRunner } from '../exercise/check-runner';
-import { loadProgress, recordCheck, saveProgress, stateOf, type Progress } from '../exercise/progress';
-import { EXERCISES, exerciseFor, originalTemplate, originalText, storageKey, type ExerciseMode } from '../exercise/starters';
+import type { loadProgress, Progress, recordCheck, stateOf } from '../exercise/progress';
+import type { Exercise, ExerciseMode } from '../exercise/starters';
 import type { Renderer } from '../scene/renderer';
 import type { NormalFormat } from '../texture/normal-formats/registry';
 import { checkResultNodes, type ShownResult } from './check-result';
 import { byId } from './dom';
-import type { LessonPanel, StepTexts } from './lesson-panel';
+import type { LessonPanel } from './lesson-panel';
 import { showProgressReport } from './progress-report';
 
 /** The mode the page is in, read by the lesson panel's texts and written by this panel. */
@@ -27,21 +26,23 @@ export interface ModeHolder {
   current: ExerciseMode;
 }
 
-/** Where each step's text comes from and goes to in the current mode (the lesson panel's hook). */
-export function exerciseTexts(mode: ModeHolder): StepTexts {
-  return {
-    original: (step, lang) => originalText(step, mode.current, lang),
-    template: (step) => originalTemplate(step, mode.current),
-    load: (step) => loadStepText(storageKey(step, mode.current)),
-    save: (step, text) => saveStepText(storageKey(step, mode.current), text),
-    clear: (step) => clearStepText(storageKey(step, mode.current)),
-    // "Show me the mistake" switches the step's own shader's SHOW_MISTAKE blocks: the starter has none.
-    showsMistake: (step) => !(mode.current === 'exercise' && exerciseFor(step)),
-  };
+/** The exercises, the student's record and the check, as the page hands them over (src/app/exercise-book.ts). */
+export interface ExerciseBook {
+  /** The steps that have an exercise, in the lesson's order. */
+  stepIds: readonly string[];
+  exerciseFor(step: Step): Exercise | null;
+  loadProgress(): ReturnType<typeof loadProgress>;
+  recordCheck: typeof recordCheck;
+  /** False when the browser would not keep it. */
+  saveProgress(progress: Progress): boolean;
+  stateOf: typeof stateOf;
+  /** The check, loaded on the first press (it brings the float targets and the comparison). */
+  checkRunner(): Promise<typeof CheckRunner>;
 }
 
 export interface ExercisePanelOptions {
   lesson: LessonPanel;
+  book: ExerciseBook;
   mode: ModeHolder;
   /** After a switch of mode (the URL writes it). */
   onMode(mode: ExerciseMode): void;
@@ -51,8 +52,6 @@ interface Shown {
   stepId: string;
   result: ShownResult;
 }
-
-const stepIds = EXERCISES.map((exercise) => exercise.step.id);
 
 export class ExercisePanel {
   private renderer: Renderer | 'none' | null = null;
@@ -82,7 +81,7 @@ export class ExercisePanel {
   constructor(private readonly options: ExercisePanelOptions) {
     this.root = byId('exercise', HTMLDivElement);
     this.modeRoot = byId('exercise-mode', HTMLDivElement);
-    const read = loadProgress(stepIds);
+    const read = this.options.book.loadProgress();
     this.progress = read.progress;
     if (read.problem) this.progressProblem = t('exercise.problem.progress');
     this.elements = this.build();
@@ -147,7 +146,7 @@ export class ExercisePanel {
 
   private async runCheck(text: string): Promise<CheckResult | null> {
     const step = this.options.lesson.currentStep();
-    const exercise = exerciseFor(step);
+    const exercise = this.options.book.exerciseFor(step);
     if (!exercise || this.mode !== 'exercise') return null;
     if (this.renderer === 'none') {
       this.shown = { stepId: step.id, result: { kind: 'no-webgl2' } };
@@ -162,13 +161,13 @@ export class ExercisePanel {
         this.shown = { stepId: step.id, result: { kind: 'context-lost' } };
         return this.lastResult;
       }
-      const { CheckRunner } = await import('../exercise/check-runner');
+      const CheckRunner = await this.options.book.checkRunner();
       this.runner ??= new CheckRunner({ renderer, requestMap: (format) => this.requestMap(format) });
       if (this.poseBudgetMs !== null) this.runner.poseBudgetMs = this.poseBudgetMs;
       const result = await this.runner.check(exercise, text);
       if (result.kind === 'compared') {
-        this.progress = recordCheck(this.progress, step.id, result.passed, Date.now());
-        if (!saveProgress(this.progress)) this.progressProblem = t('exercise.problem.progressSave');
+        this.progress = this.options.book.recordCheck(this.progress, step.id, result.passed, Date.now());
+        if (!this.options.book.saveProgress(this.progress)) this.progressProblem = t('exercise.problem.progressSave');
       }
       this.shown = { stepId: step.id, result };
       return result;
@@ -216,7 +215,7 @@ export class ExercisePanel {
     const report = el('button');
     report.type = 'button';
     report.id = 'progress-open';
-    report.addEventListener('click', () => void loadTexts('exerciseResults').then(() => showProgressReport(this.dialog, this.progress)));
+    report.addEventListener('click', () => void loadTexts('exerciseResults').then(() => showProgressReport(this.dialog, this.progress, this.options.book)));
     const links = { exercise: el('a'), solution: el('a') };
     links.exercise.id = 'exercise-link';
     links.solution.id = 'solution-link';
@@ -234,7 +233,7 @@ export class ExercisePanel {
 
   private render(): void {
     const step = this.options.lesson.currentStep();
-    const exercise = exerciseFor(step);
+    const exercise = this.options.book.exerciseFor(step);
     const { elements } = this;
     this.root.hidden = exercise === null;
     this.modeRoot.hidden = exercise === null;
@@ -259,8 +258,8 @@ export class ExercisePanel {
   private renderBadges(): void {
     for (const item of byId('steps', HTMLOListElement).querySelectorAll('li')) {
       const id = item.querySelector('button')?.dataset.step;
-      if (!id || !stepIds.includes(id)) continue;
-      const state = stateOf(this.progress, id);
+      if (!id || !this.options.book.stepIds.includes(id)) continue;
+      const state = this.options.book.stateOf(this.progress, id);
       let badge = item.querySelector<HTMLSpanElement>('.step-progress');
       if (state === 'untried') {
         badge?.remove();

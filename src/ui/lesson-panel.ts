@@ -4,11 +4,10 @@
  * download). Every edit is saved before it is compiled; compiling waits for a pause in typing
  * (about 150 ms) unless Ctrl/Cmd + Enter asks for it now.
  */
-import { clearStepText, loadStepText, saveStepText, type SaveResult } from '../editor/storage';
+import type { SaveResult } from '../editor/storage';
 import type { ShaderEditor, ShaderEditorOptions } from '../editor/editor';
 import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
 import { say, type Phrase } from '../i18n/phrase';
-import { shaderText } from '../lesson/shader-text';
 import { STEPS, type Step } from '../lesson/steps';
 import type { CompileAnswer, RendererStatus } from '../scene/renderer';
 import type { Diagnostic } from '../shader/info-log';
@@ -48,15 +47,6 @@ export interface StepTexts {
   showsMistake(step: Step): boolean;
 }
 
-const OWN_TEXTS: StepTexts = {
-  original: (step, lang) => shaderText(step.shader, lang),
-  template: (step) => step.shader,
-  load: (step) => loadStepText(step.id),
-  save: (step, text) => saveStepText(step.id, text),
-  clear: (step) => clearStepText(step.id),
-  showsMistake: () => true,
-};
-
 export interface LessonPanelOptions {
   step: Step;
   /** Text to start the step with instead of its saved or original shader (a share link). */
@@ -68,8 +58,8 @@ export interface LessonPanelOptions {
    * renderer's status once the context is back) or ever ('no-webgl2').
    */
   onCompile(step: Step, text: string): CompileAnswer | 'context-lost' | 'no-webgl2';
-  /** Where the texts come from (default: each step's own shader and its saved edit). */
-  texts?: StepTexts;
+  /** Where the texts come from and are saved to (src/app/exercise-book.ts, `exerciseTexts`). */
+  texts: StepTexts;
 }
 
 export class LessonPanel {
@@ -90,7 +80,7 @@ export class LessonPanel {
 
   constructor(private readonly options: LessonPanelOptions) {
     this.step = options.step;
-    this.texts = options.texts ?? OWN_TEXTS;
+    this.texts = options.texts;
     this.shownIn = language();
     this.text = options.sharedText ?? this.texts.load(this.step) ?? this.texts.original(this.step, this.shownIn);
     this.buildStepList();

@@ -6,13 +6,11 @@
  */
 import { language, t } from '../i18n/i18n';
 import { STEPS } from '../lesson/steps';
-import { stateOf, type Progress } from '../exercise/progress';
-import { EXERCISES } from '../exercise/starters';
-
-const stepIds = EXERCISES.map((exercise) => exercise.step.id);
+import type { Progress } from '../exercise/progress';
+import type { ExerciseBook } from './exercise-panel';
 
 /** Fills `dialog` with the report of `progress` and opens it. */
-export function showProgressReport(dialog: HTMLDialogElement, progress: Progress): void {
+export function showProgressReport(dialog: HTMLDialogElement, progress: Progress, book: Pick<ExerciseBook, 'stepIds' | 'stateOf'>): void {
   const lang = language();
   const date = (at: number) => new Date(at).toLocaleString(lang === 'es' ? 'es-ES' : 'en-GB', { dateStyle: 'medium', timeStyle: 'short' });
   const title = document.createElement('h2');
@@ -29,16 +27,16 @@ export function showProgressReport(dialog: HTMLDialogElement, progress: Progress
   const body = table.createTBody();
   let passed = 0;
   for (const step of STEPS) {
-    if (!stepIds.includes(step.id)) continue;
+    if (!book.stepIds.includes(step.id)) continue;
     const record = progress[step.id];
-    const state = stateOf(progress, step.id);
+    const state = book.stateOf(progress, step.id);
     if (state === 'passed') passed++;
     const row = body.insertRow();
     row.dataset.step = step.id;
     for (const text of [step.text[lang].title, t(`exercise.report.state.${state}`), record?.passedAt ? date(record.passedAt) : '—', String(record?.checks ?? 0)]) row.insertCell().textContent = text;
   }
   const summary = document.createElement('p');
-  summary.textContent = t('exercise.report.summary', { passed, total: stepIds.length });
+  summary.textContent = t('exercise.report.summary', { passed, total: book.stepIds.length });
   const note = document.createElement('p');
   note.className = 'hint';
   note.textContent = t('exercise.report.note', { date: date(Date.now()) });
