@@ -1,7 +1,7 @@
 /**
  * The CLI's encode over every core: the bands of src/texture/encode-rows.ts handed to a pool
  * of worker_threads, joined in order, so the bytes are those of one thread (tested in
- * tests/unit/encoder-pool.test.ts). The source normals sit in one SharedArrayBuffer that every
+ * tests/unit/scripts/encode-pool.test.ts). The source normals sit in one SharedArrayBuffer that every
  * thread reads; each band's result comes back transferred.
  */
 import { availableParallelism } from 'node:os';

@@ -1,6 +1,6 @@
 /**
  * `npm run assets`: makes every file the lesson loads, into public/assets/ (src/assets/manifest.ts
- * names them). Deterministic: running it again gives the same bytes (tests/unit/assets.test.ts
+ * names them). Deterministic: running it again gives the same bytes (tests/unit/assets/manifest.test.ts
  * checks). Per built-in map: the colour texture, the lossless normal map, each format's texture
  * (DDS, or KTX2 for ETC2/EAC/ASTC) at the shipped effort, and the figures — measured by the
  * workbench's own analyseVariant on the file just made, as the page would measure it. ASTC is

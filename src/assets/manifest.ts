@@ -1,7 +1,7 @@
 /**
  * The files `npm run assets` makes, under public/assets/, and the lesson loads: the built-in
  * normal maps as data the page can use. Every name here is a plain file name (no path) under
- * assets/; tests/unit/assets.test.ts checks that each one is made, committed and reproduced.
+ * assets/; tests/unit/assets/manifest.test.ts checks that each one is made, committed and reproduced.
  *
  * Per map: its colour texture (sRGB PNG), its lossless normal map (RGBA PNG, the 8-bit encoding
  * of the source normals), for every format of src/texture/normal-codec.ts a texture file at

@@ -56,7 +56,7 @@ const HIGH_LIGHT = { lightAzimuth: -20, lightElevation: 60 };
  * The shipped figures step 6 quotes (public/assets/tiles-figures.json, made by `npm run assets`):
  * the panels-and-rivets map's mean angular error (degrees) of DXT1 and of Z-stripped DXT1, by how
  * far the source normal leans from the surface's, and over the whole map. Bands are given to 2
- * decimals, the worst texel to 1; tests/unit/step-figures.test.ts checks every figure and every
+ * decimals, the worst texel to 1; tests/unit/lesson/step-figures.test.ts checks every figure and every
  * "wins"/"loses" against the file, so the text cannot drift from the numbers.
  */
 export const Z_STRIPPING_FIGURES = {

@@ -1,6 +1,6 @@
 /**
  * The profile table of the built-in maps as Markdown, for the README's "On phones and in glTF"
- * (`npm run phones` writes it; tests/unit/phone-table.test.ts checks the README holds what the
+ * (`npm run phones` writes it; tests/unit/scripts/phone-section.test.ts checks the README holds what the
  * shipped figures give). The numbers are the page's own (src/workbench/profiles.ts).
  */
 import type { MapFigures } from '../assets/figures';

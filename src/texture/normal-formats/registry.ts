@@ -1,7 +1,7 @@
 /**
  * The lesson's normal-map formats, one descriptor each (the modules beside this one, shaped by
  * descriptor.ts), in the order the page lists them. Adding a format is one module and one line
- * here (and its label in src/i18n/strings/formats.ts); tests/unit/normal-format-registry.test.ts
+ * here (and its label in src/i18n/strings/formats.ts); tests/unit/texture/normal-formats/registry.test.ts
  * walks this list and round-trips every format. Data only: the page's first load plans with it
  * and carries no codec (those are src/texture/normal-codec.ts).
  */
