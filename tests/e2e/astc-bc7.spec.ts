@@ -1,5 +1,5 @@
 /**
- * ASTC 4×4 and BC7 in the page (issue 17): the built-in maps' files (astcenc's ASTC, encoded from
+ * ASTC 4×4 and BC7 in the page: the built-in maps' files (astcenc's ASTC, encoded from
  * the picture turned over so that its blocks are in GL's order; our mode-6 BC7, whose blocks the
  * lab turns over) go to the GPU compressed; the GPU's decode of what the page uploaded is
  * astcenc's own decode of the committed file, and the bytes our mode-6 decoder gives; the lab's

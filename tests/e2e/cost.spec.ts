@@ -1,3 +1,8 @@
+/**
+ * What accuracy costs in time, measured in the page: the reference variant has zero error and worse
+ * ones more, the harness sees a known amount of work, the panel times nothing until asked, and
+ * three.js draws the same cube.
+ */
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';

@@ -1,3 +1,8 @@
+/**
+ * The lesson's cube in a real browser: lit and normal-mapped with the DXT1 map uploaded compressed,
+ * drawn only when something changes, the same after a context loss or without S3TC, and its view,
+ * light and maps in the URL.
+ */
 import { expect, test } from '@playwright/test';
 import { canvasShot, differingFraction, frames, glError, nextFrame, openLesson, settle, withoutOverlays } from './helpers';
 

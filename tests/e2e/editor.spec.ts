@@ -1,3 +1,8 @@
+/**
+ * The live GLSL editor: errors show on their lines while the last good image stays, edits change
+ * the picture, the text survives a reload and travels in a share link, and every step's shader
+ * builds.
+ */
 import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { canvasShot, currentShader, differingFraction, erroredLines, frames, nextFrame, openEditor, setEditorText, settle } from './helpers';

@@ -1,5 +1,5 @@
 /**
- * The phones' formats in the page (issue 17): EAC RG11 is sampled compressed (its blocks are
+ * The phones' formats in the page: EAC RG11 is sampled compressed (its blocks are
  * turned over exactly, src/texture/flip.ts), ETC2 RGB is decoded on the CPU because its blocks
  * cannot be; both draw the same surface as the uncompressed map, within what each format loses.
  */

@@ -1,5 +1,5 @@
 /**
- * Device profiles in the page (issue 17, item 3): the Device select (and `dev=` in the link)
+ * Device profiles in the page: the Device select (and `dev=` in the link)
  * hides the compression extensions that device lacks in the lesson's own GL context; the maps it
  * cannot sample are then decoded on the CPU and uploaded as RGBA8, the status line says so
  * naming the device, and the formats menus mark what is native there. The workbench's profile

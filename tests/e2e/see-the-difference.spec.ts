@@ -1,5 +1,5 @@
 /**
- * Issue 13, the parts built so far: light that reveals normals (a specular highlight, lighting
+ * Seeing the difference on the cube: light that reveals normals (a specular highlight, lighting
  * only, the light dragged with Shift), built-in maps with something to show, and no work the
  * view did not ask for (no encoder Worker at load: the built-in maps' figures are shipped).
  */

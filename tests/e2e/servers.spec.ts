@@ -5,8 +5,7 @@
  * console error, no failed request, no text key on screen where a text belongs, and a lit first
  * frame; then the parts loaded later (the editor, the encoder's Worker with a brought map,
  * three.js's chunk, the CPU decoders, three.js's MikkTSpace in WebAssembly, later sections of
- * texts). On the dev server, an edited text reaches the
- * open page.
+ * texts). On the dev server, an edited text reaches the open page.
  */
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync, writeFileSync } from 'node:fs';

@@ -1,8 +1,8 @@
 /**
- * What the first frame waits for (issue 13, item 8): only what it draws. The textures on screen are
- * asked for at once, beside the colour texture and the figures, not after them; the programs are
- * built while they travel; the error pictures (the workbench's panel) wait for the first frame;
- * and the first frame waits neither for the page's texts nor for its panels.
+ * The first frame waits only for what it draws: the textures on screen are asked for at once,
+ * beside the colour texture and the figures, not after them; the programs are built while they
+ * travel; the error pictures (the workbench's panel) wait for the first frame; and the first
+ * frame waits neither for the page's texts nor for its panels.
  * Orders of events, read from the browser's resource timing: no durations are asserted.
  */
 import { expect, test } from '@playwright/test';

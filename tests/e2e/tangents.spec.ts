@@ -1,3 +1,7 @@
+/**
+ * Tangent frames on screen: the hard cases render finite values, a mirrored face shades like its
+ * twin (w = −1), the normal matrix undoes a non-uniform scale, and the overlay draws T, B and N.
+ */
 import { expect, test, type Page } from '@playwright/test';
 import { mat3, mat4, vec3, vec4 } from 'gl-matrix';
 import { PNG } from 'pngjs';

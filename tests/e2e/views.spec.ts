@@ -1,5 +1,5 @@
 /**
- * Issue 13, items 4 and 5: the difference view (each side against the uncompressed map, as
+ * The views that show a comparison: the difference view (each side against the uncompressed map, as
  * |difference| × k in the shaded picture) and the view each step opens on; step 6's opening view
  * shows DXT1's blocks: against the uncompressed map, at least 2 % of the cube's pixels on the
  * same side change by 8 levels or more.
@@ -244,7 +244,7 @@ test.describe('every step opens on a view that shows its point', () => {
       await page.locator(`#steps button[data-step="${id}"]`).click();
       await expect.poll(async () => { const got = await opening(page); return JSON.stringify(got.scene) === JSON.stringify(got.declared) && got.shown === got.declared.map; }, { message: `step ${id} chosen from the list` }).toBe(true);
     }
-    // Step 6 as the issue asks: the panels map, the highlight on, DXT1 beside Z-stripped DXT1.
+    // Step 6 opens on what shows its point: the panels map, the highlight on, DXT1 beside Z-stripped DXT1.
     const six = await opening(page);
     expect(six.scene).toMatchObject({ map: 'tiles', effects: { specular: true, diffuse: true, normalMap: true }, maps: { left: 'bc1', right: 'bc1-xy' } });
     expect(await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.missingUniforms)).toEqual([]);

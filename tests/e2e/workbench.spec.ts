@@ -1,3 +1,8 @@
+/**
+ * The compression workbench: the split view, the numbers and the error view per side, every format
+ * measured, a map of your own encoded in the Worker, and the GPU decoding exactly what our decoders
+ * decode.
+ */
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { decodeToRGBA8 } from '../../src/texture/decode';

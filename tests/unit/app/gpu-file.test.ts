@@ -1,5 +1,5 @@
 /**
- * The pure parts of ASTC and BC7 in the lesson (issue 17): astcenc's files (bottom row first,
+ * The pure parts of ASTC and BC7 in the lesson (the GPU-file decode): astcenc's files (bottom row first,
  * measured on its decode), the measure of a decoder's texels, the GPU read-back's rows, and how a
  * brought ASTC file is told from a colour one. The GPU's side is tests/e2e/astc-bc7.spec.ts.
  */

@@ -1,3 +1,7 @@
+/**
+ * A figures file reads back what was written, and anything else (another map, an unknown format, a
+ * mutated file) is refused with FiguresError saying where.
+ */
 import { describe, expect, it } from 'vitest';
 import { seededRandom } from '../../../src/assets/stone';
 import { figuresToJSON, FiguresError, readFigures, type MapFigures } from '../../../src/assets/figures';

@@ -1,3 +1,7 @@
+/**
+ * The manifest names exactly the committed assets, `npm run assets` remakes each one byte for byte,
+ * and the wavy map is unit normals that tile, with green up the picture.
+ */
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';

@@ -1,3 +1,8 @@
+/**
+ * The built-in maps' generators: baked normals equal the height's analytic slopes, the noise and
+ * the maps tile seamlessly, their normals lean the way the height climbs, and each has the detail
+ * it is for.
+ */
 import { describe, expect, it } from 'vitest';
 import { bakeSurface, linearToSRGBByte, sRGBByteToLinear, type BakedMap } from '../../../src/assets/bake';
 import { periodicCells, periodicValueNoise, type CellHit } from '../../../src/assets/noise';

@@ -1,3 +1,7 @@
+/**
+ * Each device profile samples the formats that device does (desktop BC, phones ETC2/EAC and ASTC,
+ * WebGL2 core RGBA8 alone), and a masked context answers as that device would.
+ */
 import { describe, expect, it } from 'vitest';
 import { maskExtensions } from '../../../src/gl/context';
 import { ktx2LoaderTarget } from '../../../src/devices/basis-targets';

@@ -1,5 +1,5 @@
 /**
- * The Device switch's pure parts and its texture cache (issue 17, item 3): `dev=` in the link,
+ * The Device switch's pure parts and its texture cache: `dev=` in the link,
  * the same image uploaded again when the support it was uploaded under changes, and the status
  * sentences that name the device.
  */

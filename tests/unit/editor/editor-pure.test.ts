@@ -1,3 +1,7 @@
+/**
+ * The editor's parts that need no browser: the uniforms a shader declares, share links (zip bombs
+ * refused), per-step storage, the GLSL colouring, and language and step from the link.
+ */
 import { StringStream } from '@codemirror/language';
 import { deflateSync, strToU8 } from 'fflate';
 import { afterEach, describe, expect, it, vi } from 'vitest';

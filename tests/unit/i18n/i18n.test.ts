@@ -1,3 +1,7 @@
+/**
+ * Every text in both languages with the same placeholders, every key the code and the markup use in
+ * the table, and phrases said in the language asked for.
+ */
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';

@@ -1,3 +1,7 @@
+/**
+ * The accuracy measurement finds the angle a variant tilts the normal by, in the face's own frame;
+ * the cost plot marks the Pareto front on a log scale with labels that never overlap.
+ */
 import { describe, expect, it } from 'vitest';
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import { cubeSurface, inverseTranspose3, measureAccuracy, sphereSurface, sampleBilinear, type SourceMap } from '../../../src/measure/accuracy';

@@ -1,3 +1,8 @@
+/**
+ * A timing run's statistics, plan and words: seeded intervals that cover the true ratio, samples
+ * paired with the reference to cancel the load, each probe timed once, and "no measurable
+ * difference" where an interval holds 1.
+ */
 import { describe, expect, it } from 'vitest';
 import { composeShader } from '../../../src/shader/compose';
 import { CHUNKS, CUBE_FRAGMENT } from '../../../src/shader/lesson-shaders';

@@ -1,3 +1,8 @@
+/**
+ * The cube as the lesson builds it: 24 vertices, right-handed frames on every face (B = cross(N, T)
+ * points where v grows), no NaN from a degenerate face, and the vertex layout the attributes
+ * declare.
+ */
 import { describe, expect, it } from 'vitest';
 import { createCube } from '../../../src/mesh/cube';
 import { computeFaceFrames } from '../../../src/mesh/face-tangents';

@@ -1,3 +1,7 @@
+/**
+ * The hard cases (degenerate and mirrored UVs, non-uniform scale, tiny and huge cubes) have finite,
+ * unit, perpendicular frames, and the overlay draws three segments per vertex in their colours.
+ */
 import { mat3, mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { OVERLAY_COLOURS, overlayLines } from '../../../src/scene/overlay';

@@ -1,3 +1,8 @@
+/**
+ * generateTangents agrees with the lesson's per-face formula on the cube and with MikkTSpace on
+ * curved meshes, splits at mirrored UVs, and survives any input (property tests) with unit,
+ * perpendicular frames.
+ */
 import fc from 'fast-check';
 import { BufferGeometry, PlaneGeometry, SphereGeometry, TorusKnotGeometry } from 'three';
 import * as MikkTSpace from 'three/examples/jsm/libs/mikktspace.module.js';

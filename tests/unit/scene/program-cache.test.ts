@@ -1,3 +1,8 @@
+/**
+ * ProgramCache builds one program per #defines and fragment text, reads logs only when asked,
+ * remembers a failure, keeps the last good program drawing, falls back to the step's shader, and
+ * stays within its cap.
+ */
 import { describe, expect, it } from 'vitest';
 import { ShaderCompileError } from '../../../src/gl/program';
 import { ProgramCache, type ProgramLookup } from '../../../src/scene/program-cache';

@@ -1,3 +1,7 @@
+/**
+ * A scene plans only the passes and defines its effects declare (the split view, each format's
+ * layout of x and y), and the view round-trips through the URL, garbage and absurd values refused.
+ */
 import { describe, expect, it } from 'vitest';
 import { clampView, DEFAULT_EFFECTS, DEFAULT_MAPS, DEFAULT_VIEW, planPasses, type Effects, type MapChoice } from '../../../src/scene/scene';
 import type { NormalFormat } from '../../../src/texture/normal-codec';

@@ -1,3 +1,7 @@
+/**
+ * TextureCache uploads only what a pass reads, each image once, decodes on the CPU a map the GPU
+ * cannot sample, and makes the frame wait while a map is on its way.
+ */
 import { describe, expect, it } from 'vitest';
 import { queryCompressionSupport } from '../../../src/gl/texture';
 import type { RGBAImage, TextureSource } from '../../../src/scene/renderer';

@@ -1,3 +1,7 @@
+/**
+ * The markup lint (scripts/check-markup.mjs) finds every way of turning text into markup or code,
+ * and finds none in src/.
+ */
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';

@@ -1,3 +1,8 @@
+/**
+ * The encoder CLI's pool of worker_threads gives one thread's bytes at every level, reports
+ * progress up to 1, stops when aborted, and gives the same bytes again when kept for another
+ * encode.
+ */
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../../src/assets/test-maps';
 import { encodeNormalMap } from '../../../src/texture/normal-codec';

@@ -1,3 +1,7 @@
+/**
+ * `npm run encode` writes the container, mips and bytes its options ask for, and says which way
+ * green points, flipping a DirectX-style map on --flip-green.
+ */
 import { execFile } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';

@@ -1,3 +1,8 @@
+/**
+ * composeShader writes #version, the sorted defines and the source with its chunks inlined, maps
+ * each compiled line back to its file, and parseInfoLog puts every compiler message on the
+ * student's line.
+ */
 import { describe, expect, it } from 'vitest';
 import { composeShader, ShaderComposeError } from '../../../src/shader/compose';
 import { parseInfoLog, summarise } from '../../../src/shader/info-log';

@@ -1,3 +1,7 @@
+/**
+ * The loop guard refuses while, do and unbounded for loops on their own lines, counts the turns of
+ * bounded ones, and keeps a shader with an endless loop from reaching the GPU.
+ */
 import { describe, expect, it } from 'vitest';
 import { STEPS } from '../../../src/lesson/steps';
 import { CHUNKS, CUBE_FRAGMENT } from '../../../src/shader/lesson-shaders';

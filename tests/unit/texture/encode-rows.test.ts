@@ -1,3 +1,7 @@
+/**
+ * An encode in bands of rows, finished in any order, gives encodeNormalMap's bytes at every level
+ * and size, and refuses a wrong-sized row or a missing band with typed errors.
+ */
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../../src/assets/test-maps';
 import { wavyNormals } from '../../../src/assets/wavy';

@@ -1,3 +1,7 @@
+/**
+ * Flipping block-compressed levels without decoding equals decoding and then flipping, twice gives
+ * the original, and blocks that cannot be turned over exactly (ETC2 RGB, BC7, ASTC) are refused.
+ */
 import { describe, expect, it } from 'vitest';
 import { decodeToRGBA8 } from '../../../src/texture/decode';
 import { canFlipBlocks, flipLevelVertically } from '../../../src/texture/flip';

@@ -1,3 +1,8 @@
+/**
+ * Every normal format, encoded and decoded as the shader reads it, stays within its angular-error
+ * bound and in the order its bits promise (BC5 < DXT5nm < DXT1); the error statistics and the
+ * workbench's analysis measure it.
+ */
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../../src/assets/test-maps';
 import { wavyNormals } from '../../../src/assets/wavy';
@@ -53,7 +58,7 @@ describe('every normal format, encoded and decoded as the shader reads it', () =
   // Bounds on the 256² wavy map, level 0 (high effort); measured values in the comments.
   const bounds: Record<Exclude<NormalFormat, 'astc'>, { mean: number; max: number }> = {
     rgba8: { mean: 0.25, max: 0.5 }, //   0.17 / 0.38
-    // The BC1 encoder minimises the mean angle (issue 15): its worst texel here is 5.05° / 5.08°,
+    // The BC1 encoder minimises the mean angle (not the worst texel): its worst texel here is 5.05° / 5.08°,
     // libsquish's cluster fit 5.6° on the same map.
     bc1: { mean: 1.3, max: 6 }, //        ~1.1 / ~5.1
     'bc1-xy': { mean: 1.4, max: 6 }, //   ~1.1 / ~5.1

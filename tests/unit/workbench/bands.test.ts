@@ -1,3 +1,7 @@
+/**
+ * The workbench's analysis in bands of RGBA8 rows, as a pool of Workers runs it, gives
+ * analyseVariant's file, error picture and statistics.
+ */
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../../src/assets/test-maps';
 import { encodeBand, planBands } from '../../../src/texture/encode-rows';

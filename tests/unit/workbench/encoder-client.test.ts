@@ -1,3 +1,8 @@
+/**
+ * EncoderClient runs the Worker's requests one at a time in order, loads a map once, brings each
+ * request only its own progress, and on cancel or a dead Worker rejects what was pending and starts
+ * afresh.
+ */
 import { describe, expect, it } from 'vitest';
 import { EncodeCancelled } from '../../../src/texture/encode-cancelled';
 import { EncoderClient, type WorkerSource } from '../../../src/workbench/encoder-client';

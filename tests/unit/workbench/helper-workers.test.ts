@@ -1,3 +1,8 @@
+/**
+ * The workbench's encode over helper Workers gives one thread's file, picture and statistics with
+ * any number of helpers, cancels and fails as one, and ErrorTally gives statsOf's numbers from
+ * bands.
+ */
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
 import { builtInNormals } from '../../../src/assets/built-in';

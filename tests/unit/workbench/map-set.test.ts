@@ -1,3 +1,7 @@
+/**
+ * MapSet starts no Worker until something is asked for, makes each variant once, in order, and
+ * keeps its queue right through cancels and a Worker that dies.
+ */
 import { describe, expect, it } from 'vitest';
 import { writeDDS } from '../../../src/texture/containers/dds';
 import type { EncodeQuality, NormalFormat } from '../../../src/texture/normal-codec';

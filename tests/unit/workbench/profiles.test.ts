@@ -1,3 +1,7 @@
+/**
+ * The profile table: which formats the numbers favour (★ smallest, ◆ best), each format's GPU size
+ * with mips, and one row per device with the formats it samples and KTX2Loader's picks.
+ */
 import { describe, expect, it } from 'vitest';
 import { normalFormatsOn } from '../../../src/devices/device-profiles';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../../src/texture/normal-codec';

@@ -1,5 +1,5 @@
 /**
- * A DirectX-style map brought to the workbench (issue 17, item 5): the map's Worker guesses its
+ * A DirectX-style map brought to the workbench: the map's Worker (worker-core) guesses its
  * green convention as the file came, and with the switch on turns green over before encoding,
  * so the figures are those of the OpenGL-style original.
  */

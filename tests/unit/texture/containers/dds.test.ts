@@ -1,3 +1,7 @@
+/**
+ * writeDDS and readDDS round-trip every format the lesson writes (FourCC and DX10 headers, sRGB,
+ * BGRA, odd sizes), and a malformed or truncated file is refused only with DDSError.
+ */
 import { describe, expect, it } from 'vitest';
 import { DDSError, MAX_DDS_SIDE, readDDS, writeDDS, type DDSImage } from '../../../../src/texture/containers/dds';
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../../../../src/texture/storage';

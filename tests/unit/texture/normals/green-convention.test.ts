@@ -1,3 +1,7 @@
+/**
+ * detectGreenConvention tells an OpenGL-style map (green up) from a DirectX-style one by its
+ * slopes, and withholds the guess where the slopes cannot tell.
+ */
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../../../src/assets/test-maps';
 import { wavyNormals } from '../../../../src/assets/wavy';

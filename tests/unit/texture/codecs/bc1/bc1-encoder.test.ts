@@ -1,3 +1,7 @@
+/**
+ * BC1 at high effort is never worse than fast in the mean angular error the benchmark measures, and
+ * its worst texel is no worse than libsquish's cluster fit (dxt-js).
+ */
 import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import { testMap, type TestMapName } from '../../../../../src/assets/test-maps';

@@ -1,3 +1,8 @@
+/**
+ * BC1 (DXT1) decodes hand-made blocks as the format says (565 expansion, four- and three-colour
+ * modes), encodes solid colours and ramps within stated levels, and keeps the wavy map under 1°
+ * mean error.
+ */
 import { describe, expect, it } from 'vitest';
 import { wavyNormals } from '../../../../../src/assets/wavy';
 import { bc1Palette, decodeBC1 } from '../../../../../src/texture/codecs/bc1/bc1';

@@ -1,3 +1,7 @@
+/**
+ * Our BC7 mode-6 codec decodes a hand-built block by the format reference, reports the error of
+ * what it writes, beats DXT1 on the wavy map, and turns its blocks upside down exactly.
+ */
 import { describe, expect, it } from 'vitest';
 import { wavyNormals } from '../../../../../src/assets/wavy';
 import { BC7_WEIGHTS4, decodeBC7Mode6, decodeBC7Mode6Block, encodeBC7Mode6, encodeBC7Mode6Block, isBC7Mode6Only } from '../../../../../src/texture/codecs/bc7/bc7-mode6';

@@ -1,3 +1,7 @@
+/**
+ * The EAC R11/RG11 decoder matches Ericsson's reference decoder and the specification's example;
+ * the encoder codes solid blocks exactly and reports the error the decoder will see.
+ */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { decodeEAC11, decodeEACBlock, decodeEACRG11, eacValue } from '../../../../../src/texture/codecs/eac/eac';

@@ -1,3 +1,8 @@
+/**
+ * The ETC2 RGB decoder matches Ericsson's reference decoder in all five modes; the encoder writes
+ * only blocks the decoder reads, fits smooth normals in planar mode, and beats DXT1 on the wavy
+ * map.
+ */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { testMap } from '../../../../../src/assets/test-maps';
