@@ -53,6 +53,7 @@ test.describe('accessibility', () => {
       return [...candidates, ...inEditor].filter((e) => !(e as HTMLButtonElement).disabled && e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden')
         .map((e) => `${e.tagName.toLowerCase()}#${e.id || e.className || e.getAttribute('aria-label')}`);
     });
+    expect(controls.length, 'controls to reach').toBeGreaterThan(0);
     const reached: string[] = [];
     const invisible: string[] = [];
     await page.locator('body').focus();

@@ -39,7 +39,12 @@ test.describe('the first frame waits only for what it draws', () => {
       }
       const drawnOnly = list.filter((f) => f.name.endsWith('.dds') || f.name.endsWith('.ktx2')).map((f) => f.name).sort();
       expect(drawnOnly, 'no texture the view does not show').toEqual([...textures].sort());
-      for (const picture of list.filter((f) => f.name.endsWith('-error.png'))) {
+      // Each texture on screen brings its error picture once the first frame is drawn; a view with
+      // no normal map on screen (the diffuse step) asks for none.
+      const expected = textures.map((name) => name.replace(/\.dds$/, '-error.png')).sort();
+      const errorPictures = async () => (await fetches(page)).list.filter((f) => f.name.endsWith('-error.png'));
+      await expect.poll(async () => (await errorPictures()).map((f) => f.name).sort(), { message: 'the error pictures of the textures on screen were fetched' }).toEqual(expected);
+      for (const picture of await errorPictures()) {
         expect(picture.start, `${picture.name} waits for the first frame`).toBeGreaterThanOrEqual(firstFrameAt);
       }
     });

@@ -131,6 +131,8 @@ test.describe('tangent frames and the hard cases', () => {
       await openLesson(page, `?mesh=${mesh}&right=none`);
       expect(await page.evaluate(() => window.normalMapLab!.renderer.gl.getError())).toBe(0);
       const frame = await floatFrame(page);
+      expect(frame.data.length, 'a frame of texels').toBe(frame.width * frame.height * 4);
+      expect(frame.width * frame.height).toBeGreaterThan(0);
       expect(frame.data.every(Number.isFinite)).toBe(true);
     }
   });

@@ -75,7 +75,9 @@ describe('the texture cache under a change of device', () => {
     const android = draw();
     expect(android.path).toBe('cpu-decoded');
     expect(android.decodedBecause).toBe('no-extension');
-    expect(fakeOf(android.texture, FakeTexture).levels.every((level) => !level.compressed)).toBe(true);
+    const levels = fakeOf(android.texture, FakeTexture).levels;
+    expect(levels.length, 'levels uploaded').toBeGreaterThan(0);
+    expect(levels.every((level) => !level.compressed)).toBe(true);
     expect(uploads).toBe(2);
     expect(fake.live().textures).toBe(1); // the desktop texture was deleted
 

@@ -28,10 +28,19 @@ describe('the hard cases', () => {
 
   it('the mirrored twin has w = −1 exactly on its mirrored quad', () => {
     const { positions, tangents } = items[2].geometry.frames;
+    let mirrored = 0, plain = 0;
     for (let v = 0; v < positions.length / 3; v++) {
-      if (positions[3 * v] > 0.5) expect(tangents[4 * v + 3]).toBe(-1);
-      if (positions[3 * v] < -0.5) expect(tangents[4 * v + 3]).toBe(1);
+      if (positions[3 * v] > 0.5) {
+        expect(tangents[4 * v + 3]).toBe(-1);
+        mirrored++;
+      }
+      if (positions[3 * v] < -0.5) {
+        expect(tangents[4 * v + 3]).toBe(1);
+        plain++;
+      }
     }
+    expect(mirrored, 'vertices on the mirrored quad').toBeGreaterThan(0);
+    expect(plain, 'vertices on the unmirrored quad').toBeGreaterThan(0);
   });
 
   it('the tiny and huge cubes have the same frames as a cube of size 1', () => {

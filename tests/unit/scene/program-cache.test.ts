@@ -444,19 +444,23 @@ describe('eviction beyond MAX_PROGRAMS', () => {
     const { gl, cache } = setUp();
     const random = mulberry32(12);
     const passes = [LIT, FLAT, pass({ ERROR_VIEW: true }), pass({ DIFFUSE: true })];
-    let fallbacks = 0;
+    let fallbacks = 0, drawnChecked = 0;
     for (let frame = 0; frame < 600; frame++) {
       const n = Math.floor(random() * 40);
       const text = random() < 0.3 ? typo(n) : good(n);
       const drawn = [passes[Math.floor(random() * 4)], passes[Math.floor(random() * 4)]].map((p) => cache.get(p, text, undefined, random() < 0.5 ? STEP_SHADER : undefined));
       for (const lookup of drawn) {
-        if (lookup.entry) expect(fakeOf(lookup.entry.program, FakeProgram).deleted, `frame ${frame}`).toBe(false);
+        if (lookup.entry) {
+          expect(fakeOf(lookup.entry.program, FakeProgram).deleted, `frame ${frame}`).toBe(false);
+          drawnChecked++;
+        }
         if (lookup.fallback) fallbacks++;
       }
     }
     // The sequence did reach what it is meant to test: evictions, and the step's shader drawn.
     expect(gl.count('deleteProgram')).toBeGreaterThan(0);
     expect(fallbacks).toBeGreaterThan(0);
+    expect(drawnChecked, 'frames that drew a program').toBeGreaterThan(0);
     expect(gl.errors).toEqual([]);
     expect(gl.repeatedDeletes).toEqual([]);
     cache.dispose();

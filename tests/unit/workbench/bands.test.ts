@@ -37,6 +37,7 @@ describe('the workbench analysis in bands of RGBA8 rows, as a Worker pool would 
         expect(t.texels).toBe(whole.byTilt[i].texels);
         if (t.texels > 0) expect(t.mean).toBeCloseTo(whole.byTilt[i].mean, 9);
       });
+      expect(banded.byTilt.some((t) => t.texels > 0), 'a tilt band with texels, whose mean is compared').toBe(true);
     }
   }, 60_000);
 });

@@ -49,6 +49,7 @@ function expectSameVariant(pooled: VariantResult, single: VariantResult, what: s
     expect(t.texels).toBe(single.byTilt[i].texels);
     if (t.texels > 0) expect(t.mean).toBeCloseTo(single.byTilt[i].mean, 9); // summed by band, then added
   });
+  expect(pooled.byTilt.some((t) => t.texels > 0), `${what}: a tilt band with texels, whose mean is compared`).toBe(true);
 }
 
 describe('the workbench’s encode over helper Workers', () => {
