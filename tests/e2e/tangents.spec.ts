@@ -1,3 +1,7 @@
+/**
+ * Tangent frames on screen: the hard cases render finite values, a mirrored face shades like its
+ * twin (w = −1), the normal matrix undoes a non-uniform scale, and the overlay draws T, B and N.
+ */
 import { expect, test, type Page } from '@playwright/test';
 import { mat3, mat4, vec3, vec4 } from 'gl-matrix';
 import { PNG } from 'pngjs';
@@ -127,6 +131,8 @@ test.describe('tangent frames and the hard cases', () => {
       await openLesson(page, `?mesh=${mesh}&right=none`);
       expect(await page.evaluate(() => window.normalMapLab!.renderer.gl.getError())).toBe(0);
       const frame = await floatFrame(page);
+      expect(frame.data.length, 'a frame of texels').toBe(frame.width * frame.height * 4);
+      expect(frame.width * frame.height).toBeGreaterThan(0);
       expect(frame.data.every(Number.isFinite)).toBe(true);
     }
   });
