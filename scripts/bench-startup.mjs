@@ -59,6 +59,9 @@ const server = await serveStatic({ '/': 'dist', ...Object.fromEntries(YARDSTICKS
 const BASELINE = process.env.BASELINE ?? null;
 // Served alone at its root, as the lab is (its assets sit under its own folder).
 const baselineServer = BASELINE ? await serveStatic({ '/': BASELINE }) : null;
+// The lab opens on the Free lab, named in the link (its address alone opens the lesson's first
+// step, or where a visitor left off): the view these figures have always been measured on.
+const LAB_VIEW = '?step=workbench';
 /** Milliseconds from navigation to the first lit frame of one fresh load, and the paths it fetched. */
 async function firstFrame(browser, url, read) {
   const context = await browser.newContext({ serviceWorkers: 'block' });
@@ -84,17 +87,17 @@ try {
   const milestones = [];
   let loaded = [];
   let threeLoaded = [];
-  await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt); // warm the disk cache for every page
+  await firstFrame(browser, `${server.url}${LAB_VIEW}`, () => window.normalMapLab?.firstFrameAt); // warm the disk cache for every page
   for (const name of Object.keys(yardstickTimes)) await firstFrame(browser, `${server.url}${name}/`, () => window.firstFrameAt);
   await firstFrame(browser, `${server.url}three-startup/`, () => window.firstFrameAt);
   for (let run = 0; run < RUNS; run++) {
-    const ours = await firstFrame(browser, server.url, () => window.normalMapLab?.firstFrameAt);
+    const ours = await firstFrame(browser, `${server.url}${LAB_VIEW}`, () => window.normalMapLab?.firstFrameAt);
     const three = await firstFrame(browser, `${server.url}three-startup/`, () => window.firstFrameAt);
     times.push(ours.at);
     milestones.push(ours.marks);
     threeTimes.push(three.at);
     for (const [name, list] of Object.entries(yardstickTimes)) list.push((await firstFrame(browser, `${server.url}${name}/`, () => window.firstFrameAt)).at);
-    if (baselineServer) baselineTimes.push((await firstFrame(browser, baselineServer.url, () => window.normalMapLab?.firstFrameAt)).at);
+    if (baselineServer) baselineTimes.push((await firstFrame(browser, `${baselineServer.url}${LAB_VIEW}`, () => window.normalMapLab?.firstFrameAt)).at);
     loaded = ours.urls;
     threeLoaded = three.urls;
   }

@@ -108,7 +108,7 @@ async function gpuCosts(): Promise<{ shader: CostResult[]; three: ThreeCompariso
   try {
     const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
     const page = await browser.newPage({ viewport: { width: 1100, height: 800 }, deviceScaleFactor: 1 });
-    await page.goto(server.url);
+    await page.goto(`${server.url}?step=workbench`);
     await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
     const shader = await page.evaluate((timing) => window.normalMapLab!.measure({ timing }), PRESET);
     const three = await page.evaluate(() => window.normalMapLab!.compareWithThree());

@@ -8,8 +8,10 @@ import { ContextUnavailableError } from '../gl/context';
 import { language, LANGUAGES, onLanguage, setLanguage, t, type Language } from '../i18n/i18n';
 import { phraseOf, type Phrase } from '../i18n/phrase';
 import { loadLanguage, loadTexts } from '../i18n/table';
-import { DEFAULT_STEP, languageFrom, openingOf, stepById } from '../lesson/steps';
-import { modeFromQuery } from '../exercise/starters';
+import { languageFrom, openingOf, stepById, STEPS } from '../lesson/steps';
+import { loadPlace, whereToOpen } from '../lesson/resume';
+import { loadProgress } from '../exercise/progress';
+import { EXERCISES, modeFromQuery, type ExerciseMode } from '../exercise/starters';
 import type { Renderer } from '../scene/renderer';
 import { defaultScene, planDifference, type Scene } from '../scene/scene';
 import { attachCostPanel } from '../ui/cost-panel';
@@ -55,15 +57,22 @@ function startLanguage(): void {
 /** src/editor/share.ts, loaded only for a link that carries a shader (it brings fflate). */
 type ShareModule = typeof import('../editor/share');
 
-/** The state a link asks for, with what it asked for that could not be had (said once the page's texts are in). */
-function fromLink(): { scene: Scene; step: ReturnType<typeof stepById> & object; problems: Phrase[] } {
+/**
+ * The state a link asks for, with what it asked for that could not be had (said once the page's
+ * texts are in). Without `step=`, the step is where this browser left off, else the lesson's first
+ * (src/lesson/resume.ts); the mode the link names wins over the one kept with that step.
+ */
+function fromLink(): { scene: Scene; step: ReturnType<typeof stepById> & object; mode: ExerciseMode; problems: Phrase[] } {
   const parsed = parseViewQuery(location.search);
   const problems = [...parsed.problems];
-  const step = stepById(parsed.step ?? DEFAULT_STEP) ?? stepById(DEFAULT_STEP)!;
+  const ids = STEPS.map((step) => step.id);
+  const exercises = EXERCISES.map((exercise) => exercise.step.id);
+  const where = whereToOpen(location.search, location.hash, loadPlace(ids), loadProgress(exercises).progress, ids, exercises);
+  const step = stepById(where.step)!;
   if (parsed.step !== null && !stepById(parsed.step)) problems.push({ key: 'link.notStep' });
   // A step opens on its own view (camera, light, map, effects, maps) except what the link names.
   const scene: Scene = { ...defaultScene(), mesh: parsed.mesh, differenceScale: parsed.differenceScale, device: parsed.device, ...openedBy(parsed, openingOf(step)) };
-  return { scene, step, problems };
+  return { scene, step, mode: modeFromQuery(location.search) ?? where.mode ?? 'solution', problems };
 }
 
 /** The shader a link's hash carries, or why it cannot be read. */
@@ -99,7 +108,7 @@ export function startLesson(): void {
   const link = fromLink();
   store.setScene(link.scene);
   // The exercise or the worked example (?mode=…): the lesson panel's texts follow it.
-  const mode: ModeHolder = { current: modeFromQuery(location.search) ?? 'solution' };
+  const mode: ModeHolder = { current: link.mode };
   const stepTexts = exerciseTexts(mode);
   // The step's text, as saved or its own, draws the first picture; a shared text is read with the page.
   const step = link.step;
@@ -113,7 +122,7 @@ export function startLesson(): void {
   void Promise.all([share, texts, pictureFirst, deviceTexts]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module), mode, texts: stepTexts }, first));
 }
 
-function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<typeof sharedFromLink> & { mode: ModeHolder; texts: ReturnType<typeof exerciseTexts> }, first: FirstMap): void {
+function startWith(store: Store, link: Omit<ReturnType<typeof fromLink>, 'mode'> & ReturnType<typeof sharedFromLink> & { mode: ModeHolder; texts: ReturnType<typeof exerciseTexts> }, first: FirstMap): void {
   performance.mark('lab:texts');
   startLanguage();
   const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
@@ -140,6 +149,7 @@ function startWith(store: Store, link: ReturnType<typeof fromLink> & ReturnType<
   const exercise = new ExercisePanel({ lesson, mode, onMode: () => url.now() });
   const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: language(), mode: mode.current }));
   onLanguage(() => url.now()); // the link keeps the language
+  url.now(); // the address names the step it opened, so that a copy of it opens the same
   const editor = new EditorLoader(lesson);
   renderLegend(byId('legend-bar', HTMLDivElement), byId('legend-ticks', HTMLDivElement));
   status.setWorking({ key: 'page.loading' });

@@ -1,21 +1,26 @@
 /**
  * One URL sync: the whole query is written from the state (scene, step, language) after each
  * change settles, with history.replaceState (no history entry per drag); the hash (a shared
- * shader) is kept.
+ * shader) is kept. The step is always written: the lesson's address without one opens where the
+ * visitor left off, so only a link that names its step opens the same view for everyone. The
+ * same moment keeps that place for the next visit without a step (src/lesson/resume.ts).
  */
-import { DEFAULT_STEP, openingOf, type Language, type Step } from '../lesson/steps';
+import type { ExerciseMode } from '../exercise/starters';
+import { savePlace } from '../lesson/resume';
+import { openingOf, type Language, type Step } from '../lesson/steps';
 import { formatLink } from '../ui/url-state';
 import type { Store } from './store';
 
 const SETTLE_MS = 200;
 
-export function syncUrl(store: Store, lesson: () => { step: Step; language: Language; mode?: string }): { now(): void } {
+export function syncUrl(store: Store, lesson: () => { step: Step; language: Language; mode: ExerciseMode }): { now(): void } {
   let timer = 0;
   const write = () => {
     const { step, language, mode } = lesson();
     const { scene } = store.state;
-    const query = formatLink({ ...scene, mesh: scene.mesh, step: step.id, defaultStep: DEFAULT_STEP, language, opening: openingOf(step), mode });
+    const query = formatLink({ ...scene, mesh: scene.mesh, step: step.id, language, opening: openingOf(step), mode });
     history.replaceState(null, '', `${location.pathname}${query}${location.hash}`);
+    savePlace({ step: step.id, mode });
   };
   const later = () => {
     clearTimeout(timer);

@@ -248,8 +248,6 @@ export const STEPS: readonly Step[] = [
   },
 ];
 
-export const DEFAULT_STEP = 'workbench';
-
 /** What a step opens on, whole: its camera and light, map, highlight, effects and maps. */
 export interface Opening {
   view: View;

@@ -184,9 +184,8 @@ export interface LinkState extends ViewState {
   mesh: MeshName;
   map: BuiltInMapId;
   shininess: number;
-  /** The step's id; the default step is left out. */
+  /** The step's id, always written: a link without one opens where its visitor left off. */
   step: string;
-  defaultStep: string;
   language: string;
   differenceScale: DifferenceScale;
   device?: DeviceProfile;
@@ -198,7 +197,7 @@ export interface LinkState extends ViewState {
 
 /** The whole query for the page's state: the one place the URL is written from. */
 export function formatLink(state: LinkState): string {
-  const extra: Record<string, string> = state.step === state.defaultStep ? {} : { step: state.step };
+  const extra: Record<string, string> = { step: state.step };
   if (state.mesh !== 'cube') extra.mesh = state.mesh;
   if (state.map !== (state.opening?.map ?? 'wavy')) extra.map = state.map;
   if (Math.round(state.shininess) !== Math.round(state.opening?.shininess ?? DEFAULT_SHININESS)) extra.shin = String(Math.round(state.shininess));

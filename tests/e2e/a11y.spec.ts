@@ -14,7 +14,7 @@ async function openEverything(page: Page): Promise<void> {
 
 test.describe('accessibility', () => {
   test('the lesson as it opens: no serious or critical violation', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
     expect(await seriousViolations(page)).toEqual([]);
   });
@@ -31,7 +31,7 @@ test.describe('accessibility', () => {
 
   test('the workbench with a map of one’s own measured: no serious or critical violation', async ({ page }) => {
     test.setTimeout(120_000);
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await openEverything(page);
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(64) });
     await expect.poll(() => page.evaluate(() => window.normalMapLab!.maps().name), { timeout: 60_000 }).toBe('bumps.png');
@@ -42,7 +42,7 @@ test.describe('accessibility', () => {
   });
 
   test('Tab reaches every control, each with a visible focus', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await openEverything(page);
     // Opening the workbench measures the maps; its progress row (and Cancel) shows only meanwhile.
     await expect.poll(() => page.evaluate(() => window.normalMapLab!.maps().busy), { timeout: 60_000 }).toBe(false);
@@ -86,7 +86,7 @@ test.describe('accessibility', () => {
     for (const reducedMotion of ['no-preference', 'reduce'] as const) {
       const context = await browser.newContext({ reducedMotion, viewport: { width: 1100, height: 800 } });
       const page = await context.newPage();
-      await openLesson(page, '?lang=en');
+      await openLesson(page, '?step=workbench&lang=en');
       await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
       await page.locator('.cm-content').click();
       await page.waitForTimeout(300);

@@ -19,7 +19,7 @@ import { readTextureFile } from '../../src/texture/texture-file';
 import { canvasShot, differingFraction, normalMapPng, openLesson, settle } from './helpers';
 
 const ASSETS = fileURLToPath(new URL('../../public/assets/', import.meta.url));
-const view = '?yaw=-30&pitch=20&dist=5&laz=-40&lel=35&fx=diffuse,normalMap,specular&lang=en&map=tiles';
+const view = '?step=workbench&yaw=-30&pitch=20&dist=5&laz=-40&lel=35&fx=diffuse,normalMap,specular&lang=en&map=tiles';
 const hasAstcenc = (process.env.PATH ?? '').split(delimiter).some((dir) => dir && existsSync(join(dir, 'astcenc')));
 
 /**

@@ -26,7 +26,7 @@ const kept = (page: Page) => page.evaluate(() => (window as unknown as { costRes
 test.describe('what accuracy costs in time', () => {
   test('the reference variant measures zero error; worse variants measure more; every result has its fields', async ({ page }) => {
     test.setTimeout(180_000);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const results = await page.evaluate(() => window.normalMapLab!.measure({ ids: ['reference', 'no-normalize', 'bc1-high', 'bc1-fast'], timing: 'test' }));
     const byId = Object.fromEntries(results.map((r) => [r.id, r]));
     expect(Object.keys(byId).sort()).toEqual(['bc1-fast', 'bc1-high', 'no-normalize', 'reference']);
@@ -80,7 +80,7 @@ test.describe('what accuracy costs in time', () => {
 
   test('the harness sees a known amount of work: the synthetic loop comes out slower, its interval above 1, and slower still with more iterations', async ({ page }) => {
     test.setTimeout(120_000);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     // The test preset: 2 × 128² fragments per sample, 21 repeats, loops of 64 and 256 steps.
     const [result] = await page.evaluate(() => window.normalMapLab!.measure({ ids: ['reference'], timing: 'test' }));
     const probe = (id: string) => result.timing!.probes.find((p) => p.id === id)!;
@@ -100,7 +100,7 @@ test.describe('what accuracy costs in time', () => {
         return name === 'EXT_disjoint_timer_query_webgl2' ? null : original.call(this, name);
       };
     });
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await quickPanel(page, ['reference', 'no-normalize'], { repeats: 11, synthetic: [256] });
     await page.locator('#cost-measure').click();
     await expect(page.locator('#cost-status')).toHaveText(/^Measured 2 choices on /, { timeout: 90_000 });
@@ -113,7 +113,7 @@ test.describe('what accuracy costs in time', () => {
 
   test('the normal matrix matches a non-uniformly scaled cube where mat3(model) does not; the sphere measures re-orthogonalising T', async ({ page }) => {
     test.setTimeout(180_000);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const ids = ['sphere', 'sphere-no-reorthogonalize', 'sphere-derivative-tbn', 'scaled-normal-matrix', 'scaled-derivative-tbn', 'scaled-model-matrix'];
     const results = await page.evaluate((ids) => window.normalMapLab!.measure({ ids, timing: false }), ids);
     const angle = Object.fromEntries(results.map((r) => [r.id, r.accuracy.meanAngle]));
@@ -143,7 +143,7 @@ test.describe('what accuracy costs in time', () => {
         return original.call(this, target, query);
       };
     });
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await page.locator('#view').focus();
     await page.keyboard.press('ArrowLeft');
     await page.waitForTimeout(1000);
@@ -220,7 +220,7 @@ test.describe('what accuracy costs in time', () => {
 
   test('our pipeline and three.js draw the same cube: pixel difference and frame-time ratio', async ({ page }) => {
     test.setTimeout(120_000);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const result = await page.evaluate(() => window.normalMapLab!.compareWithThree());
     // Measured: 0.05 levels on average, 0.12 % of pixels (antialiased edges) more than 8 levels apart.
     expect(result.meanLevelDifference).toBeLessThan(1);

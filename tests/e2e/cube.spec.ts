@@ -10,13 +10,13 @@ test.describe('the lesson’s cube', () => {
       if (message.type() === 'error' || message.type() === 'warning') problems.push(message.text());
     });
     page.on('pageerror', (error) => problems.push(error.message));
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     expect(problems).toEqual([]);
     expect(await glError(page)).toBe(0);
   });
 
   test('shows the lit, normal-mapped cube', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     await withoutOverlays(page, () => expect(page.locator('#view')).toHaveScreenshot('cube-default.png'));
   });
 
@@ -30,7 +30,7 @@ test.describe('the lesson’s cube', () => {
         return (original as (...a: unknown[]) => void).apply(this, args);
       };
     });
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const calls = await page.evaluate(() => (window as unknown as { compressedCalls: Array<{ level: number; format: number; width: number }> }).compressedCalls);
     const DXT1 = 0x83f0; // COMPRESSED_RGB_S3TC_DXT1_EXT
     // Two maps, DXT1 and Z-stripped DXT1, each with its ten levels 512 … 1.
@@ -42,7 +42,7 @@ test.describe('the lesson’s cube', () => {
   });
 
   test('switching the normal map off changes the lit pixels', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const mapped = await canvasShot(page);
     const before = await frames(page);
     await page.getByLabel('Normal map through TBN').uncheck();
@@ -54,14 +54,14 @@ test.describe('the lesson’s cube', () => {
   });
 
   test('draws nothing while nothing changes', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const before = await frames(page);
     await page.waitForTimeout(1000);
     expect(await frames(page)).toBe(before);
   });
 
   test('one input asks for one frame, not a loop', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const before = await frames(page);
     await page.locator('#view').focus();
     await page.keyboard.press('ArrowLeft');
@@ -70,7 +70,7 @@ test.describe('the lesson’s cube', () => {
   });
 
   test('a forced context loss and restore gives the same image', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const original = await canvasShot(page);
     await page.evaluate(() => {
       const lab = window.normalMapLab!;
@@ -87,7 +87,7 @@ test.describe('the lesson’s cube', () => {
   });
 
   test('warns about the uniform the course text misnames, while the image stays the same', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const right = await canvasShot(page);
     await expect(page.locator('#status')).not.toContainText('tex_diffuse');
     const before = await frames(page);
@@ -99,7 +99,7 @@ test.describe('the lesson’s cube', () => {
   });
 
   test('without WEBGL_compressed_texture_s3tc it decodes on the CPU, says so, and looks the same', async ({ page, browser }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const compressed = await canvasShot(page);
     const context = await browser.newContext();
     const phone = await context.newPage();
@@ -109,7 +109,7 @@ test.describe('the lesson’s cube', () => {
         return /s3tc/i.test(name) ? null : original.call(this, name as Parameters<typeof original>[0]);
       } as typeof original;
     });
-    await openLesson(phone);
+    await openLesson(phone, '?step=workbench');
     await expect(phone.locator('#status')).toContainText('decoded on the CPU');
     // Same texels reach the shader, so the images agree to within filtering differences.
     expect(differingFraction(compressed, await canvasShot(phone))).toBeLessThan(0.002);
@@ -121,7 +121,7 @@ test('a map that cannot be made gives a message, and the last image stays', asyn
   // The encoder's Worker cannot even start. (The built-in maps' compressed formats are shipped
   // files; RGBA8 is made by the encoder from the map's own generator.)
   await page.route('**/encode-worker*', (route) => route.fulfill({ status: 404, body: '' }));
-  await openLesson(page);
+  await openLesson(page, '?step=workbench');
   const before = await canvasShot(page);
   await page.getByLabel('Right', { exact: true }).selectOption('rgba8');
   await expect(page.locator('#work-messages')).toContainText('RGBA8 (uncompressed) of wavy: The encoder stopped unexpectedly');
@@ -137,7 +137,7 @@ test('a map that cannot be made gives a message, and the last image stays', asyn
 
 test.describe('camera, light and the URL', () => {
   test('the query sets the view, the effects and the maps', async ({ page }) => {
-    await openLesson(page, '?yaw=60&pitch=-20&fx=diffuse&left=bc5&right=none');
+    await openLesson(page, '?step=workbench&yaw=60&pitch=-20&fx=diffuse&left=bc5&right=none');
     await expect(page.getByLabel('Normal map through TBN')).not.toBeChecked();
     await expect(page.getByLabel(/Diffuse light/)).toBeChecked();
     await expect(page.getByLabel('Left', { exact: true })).toHaveValue('bc5');
@@ -147,7 +147,7 @@ test.describe('camera, light and the URL', () => {
   });
 
   test('dragging orbits the camera and the URL follows', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const box = (await page.locator('#view').boundingBox())!;
     // Away from the divider, which has its own drag.
     await page.mouse.move(box.x + box.width / 4, box.y + box.height / 2);
@@ -161,7 +161,7 @@ test.describe('camera, light and the URL', () => {
   });
 
   test('the light slider moves the light', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const before = await canvasShot(page);
     const frame = await frames(page);
     await page.getByLabel(/Around/).fill('120');
@@ -170,7 +170,7 @@ test.describe('camera, light and the URL', () => {
   });
 
   test('a broken query shows a note and the default view', async ({ page }) => {
-    await openLesson(page, '?yaw=%3Cimg%20src=x%3E&fx=nonsense');
+    await openLesson(page, '?step=workbench&yaw=%3Cimg%20src=x%3E&fx=nonsense');
     await expect(page.locator('#status')).toContainText('Ignored yaw');
     await expect(page.locator('#status img')).toHaveCount(0);
   });

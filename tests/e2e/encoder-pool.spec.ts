@@ -14,7 +14,7 @@ test.describe('the encoder’s pool of Workers', () => {
   test('a map someone brings is encoded by the map’s Worker and one helper per core, into one thread’s files', async ({ page }) => {
     const started: Worker[] = [];
     page.on('worker', (worker) => void started.push(worker));
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     expect(started).toHaveLength(0); // nothing is encoded at load: the lesson's maps are shipped
     const cores = await page.evaluate(() => navigator.hardwareConcurrency);
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(256) });
@@ -44,7 +44,7 @@ test.describe('the encoder’s pool of Workers', () => {
       started.push(worker);
       worker.on('close', () => closed.add(worker));
     });
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await page.setInputFiles('#map-file', { name: 'big.png', mimeType: 'image/png', buffer: normalMapPng(1024, 'grazing') });
     // Some progress first: the helpers are encoding bands.
     await expect.poll(() => page.locator('#progress').evaluate((p: HTMLProgressElement) => p.hasAttribute('value') && p.value > 0), { timeout: 60_000 }).toBe(true);

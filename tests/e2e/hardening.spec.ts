@@ -58,7 +58,7 @@ async function loseAndRestore(page: Page, count: number, ms = 100): Promise<void
 
 test.describe('the Content Security Policy', () => {
   test('the built page and the preview server both carry it: no inline script, no eval', async ({ page }) => {
-    const response = await page.goto('./');
+    const response = await page.goto('./?step=workbench');
     expect(response!.headers()['content-security-policy']).toBe(CSP_HEADER);
     expect(await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content')).toBe(CSP_META);
     for (const policy of [CSP_HEADER, CSP_META] as string[]) {
@@ -145,7 +145,7 @@ test.describe('faults', () => {
 
   test('the context lost during an encode: the encode finishes and its map is drawn', async ({ page }) => {
     test.setTimeout(120_000);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const wavy = await canvasShot(page);
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(512) });
     await expect(page.locator('#work')).toBeVisible({ timeout: 30_000 });
@@ -160,7 +160,7 @@ test.describe('faults', () => {
   test('twenty losses and restores in a row leak no GL object and give the same image', async ({ page }) => {
     test.setTimeout(120_000);
     await instrument(page);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const original = await canvasShot(page);
     const counts: string[] = [];
     for (let cycle = 1; cycle <= 20; cycle++) {
@@ -181,7 +181,7 @@ test.describe('faults', () => {
   test('a Worker that dies mid-encode gives a message; the page stays usable and the next map encodes', async ({ page }) => {
     test.setTimeout(120_000);
     await instrument(page);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     await page.getByLabel('Encoder effort').selectOption('high');
     await page.setInputFiles('#map-file', { name: 'big.png', mimeType: 'image/png', buffer: normalMapPng(1024, 'grazing') });
     await expect.poll(() => page.locator('#progress').evaluate((p: HTMLProgressElement) => p.value), { timeout: 30_000 }).toBeGreaterThan(0);
@@ -219,7 +219,7 @@ test.describe('offline', () => {
 
   test('after one visit the lesson, its editor and its sphere work with the network gone', async ({ page, context }) => {
     test.setTimeout(120_000);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     await page.evaluate(async () => {
       await navigator.serviceWorker.ready;
       if (!navigator.serviceWorker.controller) await new Promise((resolve) => navigator.serviceWorker.addEventListener('controllerchange', resolve, { once: true }));
@@ -229,7 +229,7 @@ test.describe('offline', () => {
     await page.goto('./?step=tbn&lang=en');
     await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
     await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
-    await page.goto('./');
+    await page.goto('./?step=workbench');
     await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
     await settle(page);
     expect(differingFraction(online, await canvasShot(page))).toBe(0);

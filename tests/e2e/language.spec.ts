@@ -164,7 +164,7 @@ async function restoreContext(page: Page): Promise<void> {
 
 test.describe('the page in the lesson’s language', () => {
   test('with ?lang=es no English text of the page is on screen or in an accessible name', async ({ page }) => {
-    await openLesson(page, '?lang=es&yaw=abc');
+    await openLesson(page, '?step=workbench&lang=es&yaw=abc');
     await showMessages(page);
     await expect(page.locator('html')).toHaveAttribute('lang', 'es');
     await expect(page.locator('#status')).toContainText('Se ha ignorado yaw: no es un número.');
@@ -184,7 +184,7 @@ test.describe('the page in the lesson’s language', () => {
 
   test('the check finds English: the same page with ?lang=en is full of it', async ({ page }) => {
     // The check is not vacuous: on the English page it finds the table's English texts and the common words.
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     const found = otherLanguage(await pageTexts(page), 'es');
     expect(found.length).toBeGreaterThan(50);
     expect(found.some((problem) => problem.includes('(controls.fx.normalMap)'))).toBe(true);
@@ -192,7 +192,7 @@ test.describe('the page in the lesson’s language', () => {
   });
 
   test('the Language select switches every panel at once, without a reload, and the link keeps the language', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await showMessages(page);
     await page.evaluate(() => ((window as unknown as { samePage: boolean }).samePage = true));
     expect(otherLanguage(await pageTexts(page), 'en')).toEqual([]);
@@ -212,7 +212,7 @@ test.describe('the page in the lesson’s language', () => {
   });
 
   test('with ?lang=en no Spanish is left over, the lost context included', async ({ page }) => {
-    await openLesson(page, '?lang=en&yaw=abc');
+    await openLesson(page, '?step=workbench&lang=en&yaw=abc');
     await showMessages(page);
     await page.getByLabel('Right', { exact: true }).selectOption('rgba8'); // encoded here: the work line and a third side label
     await expect(page.locator('#label-right')).toContainText('RGBA8 (uncompressed)');
@@ -230,7 +230,7 @@ test.describe('the page in the lesson’s language', () => {
         return (getContext as (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) => RenderingContext | null).call(this, kind, ...rest);
       } as typeof getContext;
     });
-    await page.goto('./?lang=es');
+    await page.goto('./?step=workbench&lang=es');
     await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
     await expect(page.locator('#status')).toContainText('Este navegador no puede darle a la página un contexto WebGL2');
     await expect(page.locator('#compile-status')).toHaveText('sin WebGL2: aquí no se puede compilar nada');
@@ -240,7 +240,7 @@ test.describe('the page in the lesson’s language', () => {
 
 test('a map someone brings is read, encoded and shown with Spanish messages', async ({ page }) => {
   // On a phone, as the Device select has it: the status line and the formats menus say it in Spanish too.
-  await openLesson(page, '?lang=es&dev=android');
+  await openLesson(page, '?step=workbench&lang=es&dev=android');
   await expect(page.locator('#status')).toContainText('Un móvil Android no puede muestrear DXT1 (BC1)');
   await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(64) });
   await expect(page.locator('#work-messages')).toContainText('Ahora se muestra bumps.png (64×64).', { timeout: 60_000 });

@@ -6,7 +6,7 @@
 import { expect, test } from '@playwright/test';
 import { canvasShot, differingFraction, openLesson } from './helpers';
 
-const view = '?yaw=-30&pitch=20&dist=5&laz=-40&lel=35&fx=diffuse,normalMap,specular&lang=en';
+const view = '?step=workbench&yaw=-30&pitch=20&dist=5&laz=-40&lel=35&fx=diffuse,normalMap,specular&lang=en';
 
 test.describe('the phones’ formats on the cube', () => {
   test('EAC RG11 goes to the GPU compressed, right side up; ETC2 RGB is decoded first', async ({ page }) => {

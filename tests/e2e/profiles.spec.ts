@@ -11,7 +11,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { normalMapPng, openLesson, settle } from './helpers';
 
-const view = '?fx=diffuse,normalMap&left=bc1&right=bc5&lang=en';
+const view = '?step=workbench&fx=diffuse,normalMap&left=bc1&right=bc5&lang=en';
 
 /** What the renderer's context answers now, through the mask, and how each side was uploaded. */
 async function gpuState(page: Page) {
@@ -133,7 +133,7 @@ async function openProfiles(page: Page): Promise<void> {
 
 test.describe('the profile table', () => {
   test('for a built-in map, from its shipped figures: a row per device with its native formats, sizes, errors and KTX2Loader’s picks', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await openProfiles(page);
     const figures = JSON.parse(readFileSync('public/assets/wavy-figures.json', 'utf8')) as { formats: Record<string, { stats: { mean: number; max: number } }> };
     const desktop = await profileRow(page, 'desktop');
@@ -169,7 +169,7 @@ test.describe('the profile table', () => {
   });
 
   test('for a map someone brings, from the Worker’s measurements, with a button that measures what is missing', async ({ page }) => {
-    await openLesson(page, '?lang=en&left=bc1&right=bc5');
+    await openLesson(page, '?step=workbench&lang=en&left=bc1&right=bc5');
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(64) });
     await expect(page.locator('#work-messages')).toContainText('Now showing bumps.png (64×64).', { timeout: 60_000 });
     await openProfiles(page);
@@ -209,7 +209,7 @@ const numbers = (page: Page, format: string) => page.locator(`#numbers tr[data-f
 
 test.describe('a map in DirectX convention', () => {
   test('is guessed as such, with its confidence; the switch flips green before encoding, and the figures are the original’s', async ({ page }) => {
-    await openLesson(page, '?lang=en&left=bc1&right=bc5');
+    await openLesson(page, '?step=workbench&lang=en&left=bc1&right=bc5');
     await expect(page.locator('#green-switch')).toBeHidden(); // a built-in map is OpenGL-style
     await bring(page, 'bumps-gl.png', normalMapPng(64));
     await expect(page.locator('#green-guess')).toHaveText(/^Looks like OpenGL convention \(green up\), confidence \d+ %: a guess from the map’s slopes\.$/);

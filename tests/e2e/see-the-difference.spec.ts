@@ -9,7 +9,7 @@ import { canvasShot, differingFraction, frames, nextFrame, openLesson, settle } 
 test.describe('light that reveals normals', () => {
   test('the specular highlight changes the picture, and only while it is on', async ({ page }) => {
     // The light from where the camera is: the highlight sits where the map's normals face the eye.
-    await openLesson(page, '?lang=en&right=none&laz=-35&lel=25');
+    await openLesson(page, '?step=workbench&lang=en&right=none&laz=-35&lel=25');
     const diffuse = await canvasShot(page);
     let frame = await frames(page);
     await page.locator('#fx-specular').check();
@@ -24,7 +24,7 @@ test.describe('light that reveals normals', () => {
   });
 
   test('lighting only replaces the colour by grey: the colour texture is no longer read', async ({ page }) => {
-    await openLesson(page, '?lang=en&right=none');
+    await openLesson(page, '?step=workbench&lang=en&right=none');
     const frame = await frames(page);
     await page.locator('#fx-lightingOnly').check();
     await nextFrame(page, frame);
@@ -45,7 +45,7 @@ test.describe('light that reveals normals', () => {
   });
 
   test('Shift + drag moves the light, not the camera', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     const before = await page.evaluate(() => window.normalMapLab!.scene().view);
     const box = (await page.locator('#view').boundingBox())!;
     await page.keyboard.down('Shift');
@@ -81,7 +81,7 @@ test.describe('maps that have something to show, and no work that was not asked 
         },
       });
     });
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     const frame = await frames(page);
     await page.waitForTimeout(1000);
     expect(await frames(page)).toBe(frame);
@@ -93,7 +93,7 @@ test.describe('maps that have something to show, and no work that was not asked 
   });
 
   test('choosing another built-in map shows it, with its own colour and numbers, and the link says so', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     const wavy = await canvasShot(page);
     const wavyMean = await page.locator('#numbers tr[data-format="bc1"] td').nth(3).innerText();
     const frame = await frames(page);
@@ -109,7 +109,7 @@ test.describe('maps that have something to show, and no work that was not asked 
 
 test.describe('the loupe', () => {
   test('magnifies the same spot with each side’s map, nearest-neighbour; pinned by a click, moved by Alt + arrows', async ({ page }) => {
-    await openLesson(page, '?lang=en&dist=2.5&yaw=-10&pitch=10');
+    await openLesson(page, '?step=workbench&lang=en&dist=2.5&yaw=-10&pitch=10');
     await expect(page.locator('#loupe')).toBeHidden();
     await page.locator('#loupe-on').check();
     await page.locator('#loupe-grid').uncheck();
@@ -141,7 +141,7 @@ test.describe('the loupe', () => {
   });
 
   test('off, it draws nothing: the page stays quiet', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     const frame = await frames(page);
     const box = (await page.locator('#view').boundingBox())!;
     await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);

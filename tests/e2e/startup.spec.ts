@@ -25,7 +25,7 @@ async function fetches(page: import('@playwright/test').Page): Promise<{ list: F
 }
 
 test.describe('the first frame waits only for what it draws', () => {
-  for (const [query, textures] of [['', ['wavy-bc1.dds', 'wavy-bc1-xy.dds']], ['?step=diffuse&map=tiles', []], ['?step=tbn&map=rock', ['rock-bc1.dds']]] as const) {
+  for (const [query, textures] of [['?step=workbench', ['wavy-bc1.dds', 'wavy-bc1-xy.dds']], ['?step=diffuse&map=tiles', []], ['?step=tbn&map=rock', ['rock-bc1.dds']]] as const) {
     test(`${query || 'the free lab'}: the textures on screen are fetched beside the colour, the error pictures after the first frame`, async ({ page }) => {
       await openLesson(page, query);
       const { list, firstFrameAt } = await fetches(page);
@@ -46,7 +46,7 @@ test.describe('the first frame waits only for what it draws', () => {
   }
 
   test('with the error view on, the first frame shows the error pictures: they are not held back', async ({ page }) => {
-    await openLesson(page, '?fx=diffuse,normalMap,errorView');
+    await openLesson(page, '?step=workbench&fx=diffuse,normalMap,errorView');
     const { list, firstFrameAt } = await fetches(page);
     const pictures = list.filter((f) => f.name.endsWith('-error.png'));
     expect(pictures.map((f) => f.name).sort()).toEqual(['wavy-bc1-error.png', 'wavy-bc1-xy-error.png']);
@@ -62,7 +62,7 @@ test.describe('the first frame waits only for what it draws', () => {
       await held;
       await route.continue();
     });
-    await page.goto('./');
+    await page.goto('./?step=workbench');
     await page.waitForFunction(() => window.normalMapLab?.renderer != null || document.querySelector('#status li') !== null);
     // Nothing is drawn while the maps are held, yet both programs of the split view are built.
     await expect.poll(() => page.evaluate(() => window.normalMapLab?.renderer.stats.programBuilds ?? 0)).toBeGreaterThanOrEqual(2);
@@ -83,7 +83,7 @@ test.describe('the first frame waits only for what it draws', () => {
       await held;
       await route.continue();
     });
-    await page.goto('./?lang=en');
+    await page.goto('./?step=workbench&lang=en');
     await page.waitForFunction(() => performance.getEntriesByName('first-lit-frame').length > 0);
     expect(asked, 'the texts were asked for (and are held)').toBe(true);
     // Drawn, yet the page is not built: no debugging handle, no lesson text.

@@ -108,7 +108,7 @@ test.describe('tangent frames and the hard cases', () => {
       }
       return counts;
     };
-    await openLesson(page, '?mesh=sphere&fx=diffuse,normalMap&right=none');
+    await openLesson(page, '?step=workbench&mesh=sphere&fx=diffuse,normalMap&right=none');
     const off = saturated(await canvasShot(page));
     expect(off).toEqual({ red: 0, green: 0, blue: 0 });
     const frame = await frames(page);

@@ -228,7 +228,7 @@ test.describe('every step opens on a view that shows its point', () => {
 
   test('opened by its link, and chosen from the list, each step shows what it declares', async ({ page }) => {
     test.setTimeout(120_000);
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     const ids = await page.locator('#steps button').evaluateAll((buttons) => buttons.map((b) => (b as HTMLElement).dataset.step!));
     expect(ids).toHaveLength(7);
     for (const id of ids) {

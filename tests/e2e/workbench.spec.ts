@@ -18,7 +18,7 @@ async function measured(page: Page, formats: string[]): Promise<void> {
 
 test.describe('the compression workbench', () => {
   test('the split view shows two different halves: DXT1 left, Z-stripped DXT1 right', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const split = await canvasShot(page);
     await expect(page.locator('#label-left')).toContainText('DXT1 (BC1)');
     await expect(page.locator('#label-right')).toContainText('Z-stripped DXT1');
@@ -33,7 +33,7 @@ test.describe('the compression workbench', () => {
   });
 
   test('dragging the divider moves the split, and the keyboard moves it too', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const box = (await page.locator('#view').boundingBox())!;
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
@@ -46,7 +46,7 @@ test.describe('the compression workbench', () => {
   });
 
   test('the numbers, the gain of Z-stripping, the tilt table and the error legend appear', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     await measured(page, ['bc1', 'bc1-xy']);
     const mean = Number((await page.locator('#numbers tr[data-format="bc1"] td').nth(3).innerText()).replace('°', ''));
     expect(mean).toBeGreaterThan(0.2);
@@ -70,7 +70,7 @@ test.describe('the compression workbench', () => {
   });
 
   test('the error view puts the angular error on the cube, per side', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     await measured(page, ['bc1', 'bc1-xy']);
     const lit = await canvasShot(page);
     const frame = await frames(page);
@@ -83,7 +83,7 @@ test.describe('the compression workbench', () => {
 
   test('measures every format, BC5 and DXT5nm far below DXT1', async ({ page }) => {
     test.setTimeout(120_000);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     await page.getByRole('button', { name: 'Measure every format' }).click();
     await measured(page, ['bc1', 'bc1-xy', 'bc3n', 'bc5', 'rgba8']);
     const meanOf = async (format: string) => Number((await page.locator(`#numbers tr[data-format="${format}"] td`).nth(3).innerText()).replace('°', ''));
@@ -95,7 +95,7 @@ test.describe('the compression workbench', () => {
   });
 
   test('a dropped file that is not an image gives a message and keeps the old maps', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const before = await canvasShot(page);
     await page.setInputFiles('#map-file', { name: 'broken<img src=x onerror=alert(1)>.png', mimeType: 'image/png', buffer: Buffer.from('this is not a PNG') });
     await expect(page.locator('#work-messages li.error')).toContainText('could not be used');
@@ -107,7 +107,7 @@ test.describe('the compression workbench', () => {
   });
 
   test('a map of your own replaces the wavy one, and each variant downloads as a DDS', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const before = await canvasShot(page);
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(128) });
     await expect(page.locator('#work-messages')).toContainText('Now showing bumps.png (128×128)', { timeout: 60_000 });
@@ -126,7 +126,7 @@ test.describe('the compression workbench', () => {
   });
 
   test('a large map encodes in the Worker with progress, the page stays usable, and Cancel keeps the old maps', async ({ page }) => {
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     await page.getByLabel('Encoder effort').selectOption('high');
     await page.setInputFiles('#map-file', { name: 'big.png', mimeType: 'image/png', buffer: normalMapPng(1024, 'grazing') });
     await expect(page.locator('#work')).toBeVisible({ timeout: 30_000 });
@@ -150,7 +150,7 @@ test.describe('the GPU decodes exactly what our decoders decode', () => {
       let seed = format.length * 977;
       const data = Array.from({ length: levelByteLength(format, SIZE, SIZE) }, () => (seed = (seed * 1103515245 + 12345) >>> 0) >>> 24);
       const expected = Array.from(decodeToRGBA8(format, SIZE, SIZE, new Uint8Array(data)));
-      await page.goto('./');
+      await page.goto('./?step=workbench');
       const actual = await page.evaluate(({ format, data, size }) => {
         const canvas = document.createElement('canvas');
         const gl = canvas.getContext('webgl2')!;

@@ -13,7 +13,7 @@ async function count(page: Page, list: string, text: RegExp): Promise<number> {
 
 test.describe('the encoder’s progress bar', () => {
   test('done: the bar shows while a map encodes, then goes, and the page says once that it is shown', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(128) });
     await expect(page.locator('#work')).toBeVisible();
     await expect.poll(() => page.evaluate(() => window.normalMapLab!.maps().name), { timeout: 60_000 }).toBe('bumps.png');
@@ -25,14 +25,14 @@ test.describe('the encoder’s progress bar', () => {
   });
 
   test('after the page loads and its maps are ready, no bar stays', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await expect.poll(() => page.evaluate(() => window.normalMapLab!.maps().busy), { timeout: 60_000 }).toBe(false);
     await expect(page.locator('#work')).toBeHidden();
     await expect(page.locator('#work-label')).toHaveText('');
   });
 
   test('cancelled: the bar goes and the page says once that it was cancelled', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await page.getByLabel('Encoder effort').selectOption('high');
     await page.setInputFiles('#map-file', { name: 'big.png', mimeType: 'image/png', buffer: normalMapPng(1024, 'grazing') });
     await expect(page.locator('#work')).toBeVisible();
@@ -45,7 +45,7 @@ test.describe('the encoder’s progress bar', () => {
   });
 
   test('failed: a file that is no image ends the work with one message', async ({ page }) => {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await page.setInputFiles('#map-file', { name: 'notes.png', mimeType: 'image/png', buffer: Buffer.from('not a picture at all') });
     await expect.poll(() => count(page, '#work-messages', /notes\.png could not be used/)).toBe(1);
     await expect(page.locator('#work')).toBeHidden();
@@ -56,7 +56,7 @@ test.describe('the encoder’s progress bar', () => {
 
 test.describe('the cost panel’s “measuring…”', () => {
   async function openPanel(page: Page, measure: 'small' | 'fail'): Promise<void> {
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await page.evaluate((measure) => {
       const lab = window.normalMapLab!;
       const real = lab.measure.bind(lab);
@@ -79,7 +79,7 @@ test.describe('the cost panel’s “measuring…”', () => {
 
   test('cancelled: Stop ends the measurement and says so', async ({ page }) => {
     test.setTimeout(120_000);
-    await openLesson(page, '?lang=en');
+    await openLesson(page, '?step=workbench&lang=en');
     await page.locator('#cost-panel summary').click();
     await page.locator('#cost-measure').click();
     await expect(page.locator('#cost-status')).toHaveText(/Measuring/);

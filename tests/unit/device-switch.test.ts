@@ -8,7 +8,7 @@ import { maskExtensions } from '../../src/gl/context';
 import { queryCompressionSupport, type UploadedTexture } from '../../src/gl/texture';
 import { setLanguage } from '../../src/i18n/i18n';
 import { say } from '../../src/i18n/phrase';
-import { DEFAULT_STEP } from '../../src/lesson/steps';
+import { FREE_LAB } from '../../src/lesson/resume';
 import type { RendererStatus, TextureSource } from '../../src/scene/renderer';
 import { defaultScene, type Pass } from '../../src/scene/scene';
 import { TextureCache } from '../../src/scene/texture-cache';
@@ -23,7 +23,7 @@ describe('dev= in the link', () => {
     const parsed = parseViewQuery('?dev=android');
     expect(parsed.device).toBe('android');
     expect(parsed.problems).toEqual([]);
-    const link = (device?: 'android') => formatLink({ ...defaultScene(), device, step: DEFAULT_STEP, defaultStep: DEFAULT_STEP, language: 'en' });
+    const link = (device?: 'android') => formatLink({ ...defaultScene(), device, step: FREE_LAB, language: 'en' });
     expect(new URLSearchParams(link('android')).get('dev')).toBe('android');
     expect(new URLSearchParams(link()).has('dev')).toBe(false);
   });

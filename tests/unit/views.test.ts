@@ -4,7 +4,8 @@
  * to it, and what a link names winning over it, field by field).
  */
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_STEP, openingOf, STEPS, stepById } from '../../src/lesson/steps';
+import { FREE_LAB } from '../../src/lesson/resume';
+import { openingOf, STEPS, stepById } from '../../src/lesson/steps';
 import { defaultScene, DEFAULT_EFFECTS, planDifference, planPasses, type Scene } from '../../src/scene/scene';
 import { fullScaleLevels } from '../../src/ui/difference-legend';
 import { formatLink, openedBy, parseViewQuery } from '../../src/ui/url-state';
@@ -49,16 +50,16 @@ describe('the difference view', () => {
 });
 
 describe('each step’s opening view in the link', () => {
-  const link = (state: Scene, step: string) => formatLink({ ...state, step, defaultStep: DEFAULT_STEP, language: 'en', opening: openingOf(stepById(step)!) });
+  const link = (state: Scene, step: string) => formatLink({ ...state, step, language: 'en', opening: openingOf(stepById(step)!) });
   const opened = (query: string) => {
     const parsed = parseViewQuery(query);
-    return openedBy(parsed, openingOf(stepById(parsed.step ?? DEFAULT_STEP)!));
+    return openedBy(parsed, openingOf(stepById(parsed.step)!));
   };
 
-  it('a step’s own opening view writes nothing but the step', () => {
+  it('a step’s own opening view writes nothing but the step (the Free lab’s too: a link without one opens where its visitor left off)', () => {
     for (const step of STEPS) {
       const state = { ...defaultScene(), ...openingOf(step) };
-      expect(link(state, step.id), step.id).toBe(step.id === DEFAULT_STEP ? '?lang=en' : `?step=${step.id}&lang=en`);
+      expect(link(state, step.id), step.id).toBe(`?step=${step.id}&lang=en`);
       expect(opened(link(state, step.id)), step.id).toEqual(openingOf(step));
     }
   });
@@ -93,6 +94,6 @@ describe('each step’s opening view in the link', () => {
     const bad = parseViewQuery('?dk=10');
     expect(bad.differenceScale).toBe(16);
     expect(bad.problems).toHaveLength(1);
-    expect(link({ ...defaultScene(), differenceScale: 4 }, DEFAULT_STEP)).toContain('dk=4');
+    expect(link({ ...defaultScene(), differenceScale: 4 }, FREE_LAB)).toContain('dk=4');
   });
 });
