@@ -3,7 +3,9 @@ import { tsImport } from 'tsx/esm/api';
 import type { Plugin } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { defineConfig } from 'vitest/config';
+import type { ManifestTransform } from 'workbox-build';
 import { CSP_HEADER, CSP_META } from './scripts/csp.mjs';
+import type { ManifestFile } from './src/offline/lesson-files';
 
 /** Puts the Content Security Policy into the built page, first thing in <head>. */
 function contentSecurityPolicy(): Plugin {
@@ -42,15 +44,35 @@ function pageTexts(): Plugin {
   };
 }
 
+/**
+ * The service worker's list of the built site's files (src/offline/lesson-files.ts,
+ * `ManifestFile`): each with its size, and whether it waits until it is used (`later`) or is
+ * installed with the page (src/offline/first-view.ts). A first-view pattern that matches no file
+ * stops the build.
+ */
+const lessonFiles: ManifestTransform = async (entries) => {
+  const firstView = fileURLToPath(new URL('./src/offline/first-view.ts', import.meta.url));
+  const { FIRST_VIEW_FILES, isFirstView } = (await tsImport(firstView, import.meta.url)) as typeof import('./src/offline/first-view');
+  const unmatched = FIRST_VIEW_FILES.filter((pattern) => !entries.some((entry) => pattern.test(entry.url)));
+  if (unmatched.length > 0) throw new Error(`src/offline/first-view.ts: no built file matches ${unmatched.join(', ')}`);
+  const manifest = entries.map((entry) => ({ url: entry.url, revision: entry.revision, bytes: entry.size, later: !isFirstView(entry.url) }) satisfies ManifestFile);
+  return { manifest: manifest as unknown as typeof entries, warnings: [] };
+};
+
 export default defineConfig({
   // Relative base: dist/ works from any sub-path or static file host.
   base: './',
   plugins: [
     contentSecurityPolicy(),
     pageTexts(),
-    // Offline after the first visit (classrooms have bad Wi-Fi): a Workbox service worker that
-    // precaches the whole built site, maps and lazy chunks included. Registered from src/main.ts.
+    // Offline without paying for it up front (classrooms have bad Wi-Fi, phones pay for data): a
+    // service worker of the lesson's own (src/offline/sw.ts) installs the first view's files and
+    // keeps every other file the first time it is used; the page can ask for the rest at once.
+    // Registered from src/app/offline.ts.
     VitePWA({
+      strategies: 'injectManifest',
+      srcDir: 'src/offline',
+      filename: 'sw.ts',
       injectRegister: null,
       registerType: 'prompt',
       manifest: {
@@ -63,18 +85,13 @@ export default defineConfig({
         display: 'standalone',
         icons: [{ src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml' }],
       },
-      workbox: {
-        // The site and every map's textures and figures; the error pictures (8.9 MB of per-texel
-        // noise) are cached the first time a view shows them instead.
-        globPatterns: ['**/*.{html,js,css,svg,wasm,webmanifest}', 'assets/*.{dds,ktx2,json}', 'assets/*-{color,normal}.png'],
-        runtimeCaching: [{ urlPattern: /\/assets\/[\w-]+-error\.png$/, handler: 'CacheFirst', options: { cacheName: 'error-pictures' } }],
-        // three.js's chunk is about 700 kB; nothing else comes near the limit.
-        maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
-        // ?step=…&lang=… and share links are the same page: answer every navigation with it.
-        navigateFallback: 'index.html',
-        cleanupOutdatedCaches: true,
-        // The first visit is controlled at once; a later version waits for the tabs to close.
-        clientsClaim: true,
+      injectManifest: {
+        // The whole built site, every map in every format and every error picture: "the lesson".
+        globPatterns: ['**/*.{html,js,css,svg,wasm,webmanifest}', 'assets/*.{dds,ktx2,json,png}'],
+        // Only Vite's chunks carry a hash in their names; the maps (public/assets/) are kept by revision.
+        dontCacheBustURLsMatching: /^assets\/.+\.(?:js|css)$/,
+        manifestTransforms: [lessonFiles],
+        rollupFormat: 'iife',
       },
     }),
   ],

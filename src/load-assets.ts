@@ -4,9 +4,26 @@
  */
 import { ASSETS } from './assets/manifest';
 import { PhrasedError } from './i18n/phrase';
+import { NOT_OFFLINE_HEADER } from './offline/lesson-files';
+
+/** Files the service worker said this device does not hold, while the network is gone; and who is told. */
+const notOffline: string[] = [];
+let tellNotOffline: ((name: string) => void) | null = null;
+
+/** `listener` hears of every file of the lesson that could not come offline, those before it too (the page says so once it is built). */
+export function onNotOffline(listener: (name: string) => void): void {
+  tellNotOffline = listener;
+  for (const name of notOffline.splice(0)) listener(name);
+}
 
 export async function fetchAsset(name: string): Promise<Uint8Array> {
   const response = await fetch(new URL(`assets/${name}`, document.baseURI));
+  // The service worker's answer for a file of the lesson this device has never fetched, with the network gone.
+  if (response.headers.has(NOT_OFFLINE_HEADER)) {
+    if (tellNotOffline) tellNotOffline(name);
+    else notOffline.push(name);
+    throw new PhrasedError({ key: 'offline.notYet', vars: { name } });
+  }
   if (!response.ok) throw new PhrasedError({ key: 'page.assetFailed', vars: { name, status: response.status } });
   return new Uint8Array(await response.arrayBuffer());
 }

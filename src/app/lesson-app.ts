@@ -22,6 +22,7 @@ import { Loupe } from '../ui/loupe';
 import type { NormalFormat } from '../texture/normal-format-table';
 import { formatLabel, onSide } from '../ui/messages';
 import { translateDom } from '../ui/translate-dom';
+import { onNotOffline } from '../load-assets';
 import { openedBy, parseViewQuery } from '../ui/url-state';
 import { renderLegend } from '../ui/workbench-panel';
 import { bindControls } from './controls';
@@ -147,6 +148,11 @@ function startWith(store: Store, link: Omit<ReturnType<typeof fromLink>, 'mode'>
   });
   if (link.shareProblem) lesson.addNote({ kind: 'warning', phrase: { key: 'lesson.sharedProblem', vars: { problem: link.shareProblem } } });
   const exercise = new ExercisePanel({ lesson, mode, onMode: () => url.now() });
+  // Offline, a view whose files never came to this device: said for the step, beside the file's own failure.
+  onNotOffline(() => {
+    const { text } = lesson.currentStep();
+    status.add({ kind: 'warning', phrase: { key: 'offline.stepNotYet', vars: { step: { es: text.es.title, en: text.en.title } } } });
+  });
   const url = syncUrl(store, () => ({ step: lesson.currentStep(), language: language(), mode: mode.current }));
   onLanguage(() => url.now()); // the link keeps the language
   url.now(); // the address names the step it opened, so that a copy of it opens the same
@@ -201,7 +207,8 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     pageSawFirstFrame = true;
     lab.firstFrameAt = firstMap.firstFrameAt();
     editor.load(); // the editor is not needed for the first picture: it loads once the cube is on screen
-    registerOffline(status);
+    // Offline use (the service worker and its control) comes after the first picture, as a chunk of its own.
+    void import('./offline').then(({ startOffline }) => startOffline(status), () => {});
   };
   const recordFrame = hooks.onFrame;
   let labMade = false;
@@ -316,17 +323,4 @@ function bindMapInputs(canvas: HTMLCanvasElement, bring: (file: File) => void): 
     const file = event.dataTransfer?.files[0];
     if (file) bring(file);
   });
-}
-
-/**
- * Offline after this visit: the service worker precaches the whole site (a no-op in `npm run
- * dev`). A new version waits until every tab of the lesson is closed, so nothing reloads under a student.
- */
-function registerOffline(status: PageStatus): void {
-  void import('virtual:pwa-register').then(({ registerSW }) => registerSW({
-    immediate: true,
-    onNeedRefresh: () => status.add({ kind: 'info', phrase: { key: 'page.newVersion' } }),
-    // Offline use is an extra (private windows and some browsers refuse service workers): say so quietly.
-    onRegisterError: (error: unknown) => console.info(`The lesson will not work offline: ${error instanceof Error ? error.message : String(error)}`),
-  }));
 }

@@ -10,9 +10,10 @@ import { controls } from './strings/controls';
 import { exercise } from './strings/exercise';
 import { formats } from './strings/formats';
 import { lesson } from './strings/lesson';
+import { offline } from './strings/offline';
 import { page } from './strings/page';
 import { status } from './strings/status';
 import { views } from './strings/views';
 import { workbench } from './strings/workbench';
 
-export const FIRST_SECTIONS: Readonly<Record<string, Section>> = { common, page, controls, formats, lesson, status, workbench, views, exercise };
+export const FIRST_SECTIONS: Readonly<Record<string, Section>> = { common, page, controls, formats, lesson, status, workbench, views, exercise, offline };

@@ -1,7 +1,7 @@
 /**
  * Nothing lost, nobody in: the Content Security Policy, markup in user-controlled text, GL
- * context loss at awkward moments, a Worker that dies, storage that is full, and the page with
- * the network gone. Accessibility has its own file (a11y.spec.ts).
+ * context loss at awkward moments, a Worker that dies, storage that is full. The page with the
+ * network gone has its own file (offline.spec.ts), and so has accessibility (a11y.spec.ts).
  */
 import { expect, test, type Page } from '@playwright/test';
 import { CSP_HEADER, CSP_META } from '../../scripts/csp.mjs';
@@ -211,30 +211,5 @@ test.describe('faults', () => {
     await nextFrame(page, frame);
     await expect(page.locator('#editor-messages')).toContainText(/edits are not saved/);
     await expect(page.locator('#compile-status')).toHaveText(/compiled in \d+ ms/);
-  });
-});
-
-test.describe('offline', () => {
-  test.use({ serviceWorkers: 'allow' });
-
-  test('after one visit the lesson, its editor and its sphere work with the network gone', async ({ page, context }) => {
-    test.setTimeout(120_000);
-    await openLesson(page, '?step=workbench');
-    await page.evaluate(async () => {
-      await navigator.serviceWorker.ready;
-      if (!navigator.serviceWorker.controller) await new Promise((resolve) => navigator.serviceWorker.addEventListener('controllerchange', resolve, { once: true }));
-    });
-    const online = await canvasShot(page);
-    await context.setOffline(true);
-    await page.goto('./?step=tbn&lang=en');
-    await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
-    await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
-    await page.goto('./?step=workbench');
-    await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
-    await settle(page);
-    expect(differingFraction(online, await canvasShot(page))).toBe(0);
-    await page.getByLabel('Mesh').selectOption('sphere');
-    await expect.poll(() => page.evaluate(() => window.normalMapLab!.renderer.isWaiting)).toBe(false);
-    await expect(page.locator('#status')).not.toContainText('could not');
   });
 });

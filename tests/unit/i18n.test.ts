@@ -13,7 +13,7 @@ import { NORMAL_FORMAT_NAMES } from '../../src/texture/normal-formats';
  * both languages is one someone forgot to translate.
  */
 const SAME_IN_BOTH = new Set([
-  'language.es', 'language.en', 'unit.degrees', 'unit.kib', 'unit.ms', 'unit.percent', 'common.asIs',
+  'language.es', 'language.en', 'unit.degrees', 'unit.kib', 'unit.mb', 'unit.ms', 'unit.percent', 'common.asIs',
   'format.bc1', 'format.bc5', 'format.etc2', 'format.eac-rg', 'format.bc7',
   'workbench.col.bits', 'workbench.col.rms', 'workbench.tilt.band', 'workbench.legend.top', 'workbench.side.bits', 'workbench.encodeTime',
   'lesson.errors.one', 'status.compileError', 'file.dds.fourCCHint', 'views.difference.times', 'views.difference.tick.zero',

@@ -6,6 +6,7 @@ export const common: Section = {
   'language.en': { es: 'English', en: 'English' },
   'unit.degrees': { es: '{value}°', en: '{value}°' },
   'unit.kib': { es: '{value} KiB', en: '{value} KiB' },
+  'unit.mb': { es: '{value} MB', en: '{value} MB' },
   'unit.ms': { es: '{value} ms', en: '{value} ms' },
   'unit.percent': { es: '{value} %', en: '{value} %' },
   /** Text that is not the page's own (a compiler's log, a browser's error), as it is (src/i18n/phrase.ts). */
