@@ -1,7 +1,8 @@
 /**
  * A plain static file server for the benchmarks that compare two pages: every page is served the
  * same way (no compression, no cache headers), so neither gets an advantage from its server.
- * `mounts` maps a URL prefix to a folder; the longest matching prefix wins.
+ * `mounts` maps a URL prefix to a folder; the longest matching prefix wins. `onServed(path, bytes)`,
+ * if given, is told of each file once it has been sent whole (what a visit downloads).
  */
 import { createReadStream, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -13,7 +14,7 @@ const TYPES = {
   '.wasm': 'application/wasm', '.webmanifest': 'application/manifest+json', '.map': 'application/json',
 };
 
-export function serveStatic(mounts) {
+export function serveStatic(mounts, { onServed } = {}) {
   const prefixes = Object.keys(mounts).sort((a, b) => b.length - a.length);
   const server = createServer((request, response) => {
     const path = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
@@ -26,7 +27,9 @@ export function serveStatic(mounts) {
       response.writeHead(404).end();
       return;
     }
-    response.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream' });
+    const bytes = statSync(file).size;
+    response.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream', 'Content-Length': bytes });
+    if (onServed) response.on('finish', () => onServed(path, bytes));
     createReadStream(file).pipe(response);
   });
   return new Promise((resolve) => {

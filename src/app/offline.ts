@@ -35,8 +35,9 @@ async function keepFile(cache: Cache, file: LessonFile, signal: AbortSignal, onB
     pieces.push(value);
     onBytes(value.byteLength);
   }
+  // Only the type goes with it: the body is whole and decoded, whatever the server's length and encoding said.
   const type = response.headers.get('Content-Type') ?? '';
-  await cache.put(file.key, new Response(new Blob(pieces as BlobPart[], { type }), { status: 200, headers: response.headers }));
+  await cache.put(file.key, new Response(new Blob(pieces as BlobPart[], { type }), { status: 200, headers: { 'Content-Type': type } }));
 }
 
 /** Keeps `files`, `LANES` at a time; stops at the first failure or when `signal` aborts. */

@@ -1,0 +1,81 @@
+/**
+ * `npm run bench:first-visit`: what a student's first visit to the lesson's address downloads,
+ * counted by the server (every byte it sends, the service worker's fetches included), in a fresh
+ * headless Chromium with service workers allowed:
+ * - to the first lit frame: files sent whole before the page's first frame;
+ * - once the page is quiet: the service worker installed and in control, nothing sent for QUIET_MS;
+ * - for the whole lesson offline: after "Make the whole lesson available offline" has finished.
+ * One plain static server (no compression, no cache headers: each file fetched is sent whole; a
+ * host that compresses or answers revalidations with 304 sends less). BASELINE=<a built dist
+ * folder> measures that build's first visit too (its quiet page; it has no whole-lesson button).
+ * NML_SKIP_BUILD=1 measures the dist/ already there.
+ */
+import { spawnSync } from 'node:child_process';
+import { chromium } from '@playwright/test';
+import { CHROMIUM_HELP, findChromium } from './chromium.mjs';
+import { CHROMIUM_ARGS } from './preview-server.mjs';
+import { serveStatic } from './static-server.mjs';
+
+const QUIET_MS = 3000;
+const executablePath = await findChromium();
+if (!executablePath) {
+  console.error(CHROMIUM_HELP);
+  process.exit(1);
+}
+if (process.env.NML_SKIP_BUILD !== '1' && spawnSync('npx', ['vite', 'build', '--logLevel', 'warn'], { stdio: 'inherit' }).status !== 0) throw new Error('vite build failed');
+
+const KiB = (bytes) => `${(bytes / 1024).toFixed(0)} KiB`;
+const MiB = (bytes) => `${(bytes / 1024 / 1024).toFixed(2)} MiB`;
+
+/** One first visit to `folder`'s lesson address; the bytes sent at each milestone, and the files. */
+async function firstVisit(browser, folder, { wholeLesson }) {
+  const served = [];
+  const server = await serveStatic({ '/': folder }, { onServed: (path, bytes) => served.push({ path, bytes, at: Date.now() }) });
+  const context = await browser.newContext({ serviceWorkers: 'allow', viewport: { width: 1100, height: 800 } });
+  try {
+    const page = await context.newPage();
+    await page.goto(server.url);
+    await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null, undefined, { timeout: 60_000 });
+    const firstFrame = await page.evaluate(() => performance.timeOrigin + window.normalMapLab.firstFrameAt);
+    const step = await page.evaluate(() => window.normalMapLab.lesson.currentStep().id);
+    await page.evaluate(async () => {
+      await navigator.serviceWorker.ready;
+      if (!navigator.serviceWorker.controller) await new Promise((resolve) => navigator.serviceWorker.addEventListener('controllerchange', resolve, { once: true }));
+    });
+    // This build's offline control, where it has one, shows once the worker has kept what the page fetched before it.
+    if (wholeLesson) await page.locator('#offline').waitFor({ state: 'visible', timeout: 60_000 });
+    const quiet = async () => {
+      for (let count = -1; count !== served.length;) {
+        count = served.length;
+        await page.waitForTimeout(QUIET_MS);
+      }
+    };
+    await quiet();
+    const sum = (list) => list.reduce((total, file) => total + file.bytes, 0);
+    const result = { step, toFirstFrame: sum(served.filter((file) => file.at <= firstFrame)), quiet: sum(served), files: served.length, whole: null, shown: null };
+    if (wholeLesson) {
+      result.shown = await page.locator('#offline-all').textContent();
+      await page.locator('#offline-all').click();
+      await page.locator('#offline-status').filter({ hasText: /whole lesson is on this device/ }).waitFor({ timeout: 300_000 });
+      await quiet();
+      result.whole = sum(served);
+    }
+    return result;
+  } finally {
+    await context.close();
+    server.stop();
+  }
+}
+
+const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
+try {
+  const ours = await firstVisit(browser, 'dist', { wholeLesson: true });
+  const baseline = process.env.BASELINE ? await firstVisit(browser, process.env.BASELINE, { wholeLesson: false }) : null;
+  console.log('\nA first visit to the lesson\'s address (bytes sent by the server, no compression)\n');
+  console.log('| build | opens | to the first lit frame | once the page is quiet | the whole lesson offline |\n|---|---|---:|---:|---:|');
+  console.log(`| this one | ${ours.step} | ${KiB(ours.toFirstFrame)} (${ours.toFirstFrame} B) | ${MiB(ours.quiet)} (${ours.quiet} B) | ${MiB(ours.whole)} (${ours.whole} B) |`);
+  if (baseline) console.log(`| BASELINE=${process.env.BASELINE} | ${baseline.step} | ${KiB(baseline.toFirstFrame)} (${baseline.toFirstFrame} B) | ${MiB(baseline.quiet)} (${baseline.quiet} B) | — |`);
+  console.log(`\nThe button said: ${ours.shown}`);
+} finally {
+  await browser.close();
+}
