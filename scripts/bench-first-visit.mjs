@@ -2,13 +2,17 @@
  * `npm run bench:first-visit`: what a student's first visit to the lesson's address downloads,
  * counted by the server (every byte it sends, the service worker's fetches included), in a fresh
  * headless Chromium with service workers allowed:
- * - to the first lit frame: files sent whole before the page's first frame;
+ * - to the first lit frame: the document and the files whose responses ended before the page's
+ *   first frame (its resource timing, the page's own clock);
  * - once the page is quiet: the service worker installed and in control, nothing sent for QUIET_MS;
  * - for the whole lesson offline: after "Make the whole lesson available offline" has finished.
  * One plain static server (no compression, no cache headers: each file fetched is sent whole; a
  * host that compresses or answers revalidations with 304 sends less). BASELINE=<a built dist
  * folder> measures that build's first visit too (its quiet page; it has no whole-lesson button).
- * NML_SKIP_BUILD=1 measures the dist/ already there.
+ * RUNS (default 3) fresh visits each; the table gives medians, and the range where runs differ
+ * (on a loaded machine the first frame can come after the page's few-second net, and the error
+ * pictures that wait for it are then counted before it). VIEW=<a query>, e.g. VIEW='?step=workbench', visits that link instead of the bare address (the
+ * same link for BASELINE). NML_SKIP_BUILD=1 measures the dist/ already there.
  */
 import { spawnSync } from 'node:child_process';
 import { chromium } from '@playwright/test';
@@ -17,6 +21,8 @@ import { CHROMIUM_ARGS } from './preview-server.mjs';
 import { serveStatic } from './static-server.mjs';
 
 const QUIET_MS = 3000;
+const VIEW = process.env.VIEW ?? '';
+const RUNS = Number(process.env.RUNS ?? 3);
 const executablePath = await findChromium();
 if (!executablePath) {
   console.error(CHROMIUM_HELP);
@@ -30,13 +36,14 @@ const MiB = (bytes) => `${(bytes / 1024 / 1024).toFixed(2)} MiB`;
 /** One first visit to `folder`'s lesson address; the bytes sent at each milestone, and the files. */
 async function firstVisit(browser, folder, { wholeLesson }) {
   const served = [];
-  const server = await serveStatic({ '/': folder }, { onServed: (path, bytes) => served.push({ path, bytes, at: Date.now() }) });
+  const server = await serveStatic({ '/': folder }, { onServed: (path, bytes) => served.push({ path, bytes }) });
   const context = await browser.newContext({ serviceWorkers: 'allow', viewport: { width: 1100, height: 800 } });
   try {
     const page = await context.newPage();
-    await page.goto(server.url);
+    await page.goto(`${server.url}${VIEW}`);
     await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null, undefined, { timeout: 60_000 });
-    const firstFrame = await page.evaluate(() => performance.timeOrigin + window.normalMapLab.firstFrameAt);
+    // What came before the first frame, by the page's own clock: the document and every file whose response ended before it.
+    const beforeFrame = await page.evaluate(() => [new URL(location.href).pathname, ...performance.getEntriesByType('resource').filter((entry) => entry.responseEnd <= window.normalMapLab.firstFrameAt).map((entry) => new URL(entry.name).pathname)]);
     const step = await page.evaluate(() => window.normalMapLab.lesson.currentStep().id);
     await page.evaluate(async () => {
       await navigator.serviceWorker.ready;
@@ -52,7 +59,8 @@ async function firstVisit(browser, folder, { wholeLesson }) {
     };
     await quiet();
     const sum = (list) => list.reduce((total, file) => total + file.bytes, 0);
-    const result = { step, toFirstFrame: sum(served.filter((file) => file.at <= firstFrame)), quiet: sum(served), files: served.length, whole: null, shown: null };
+    const firstServed = (path) => served.find((file) => file.path === path) ?? { bytes: 0 };
+    const result = { step, toFirstFrame: sum([...new Set(beforeFrame)].map(firstServed)), quiet: sum(served), files: served.length, whole: null, shown: null };
     if (wholeLesson) {
       result.shown = await page.locator('#offline-all').textContent();
       await page.locator('#offline-all').click();
@@ -67,14 +75,28 @@ async function firstVisit(browser, folder, { wholeLesson }) {
   }
 }
 
+/** The median of each figure over RUNS visits, with its range where the runs differ. */
+async function visits(browser, folder, options) {
+  const runs = [];
+  for (let run = 0; run < RUNS; run++) runs.push(await firstVisit(browser, folder, options));
+  const figure = (key, unit) => {
+    const values = runs.map((r) => r[key]).sort((a, b) => a - b);
+    if (values[0] === null) return '—';
+    const median = values[Math.floor(values.length / 2)];
+    const range = values[0] === values.at(-1) ? '' : `, ${unit(values[0])}–${unit(values.at(-1))}`;
+    return `${unit(median)} (${median} B${range})`;
+  };
+  return { step: runs[0].step, shown: runs[0].shown, toFirstFrame: figure('toFirstFrame', KiB), quiet: figure('quiet', MiB), whole: figure('whole', MiB) };
+}
+
 const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
 try {
-  const ours = await firstVisit(browser, 'dist', { wholeLesson: true });
-  const baseline = process.env.BASELINE ? await firstVisit(browser, process.env.BASELINE, { wholeLesson: false }) : null;
-  console.log('\nA first visit to the lesson\'s address (bytes sent by the server, no compression)\n');
+  const ours = await visits(browser, 'dist', { wholeLesson: true });
+  const baseline = process.env.BASELINE ? await visits(browser, process.env.BASELINE, { wholeLesson: false }) : null;
+  console.log(`\nA first visit to ${VIEW ? `the link ${VIEW}` : "the lesson's address"} (bytes sent by the server, no compression; median of ${RUNS})\n`);
   console.log('| build | opens | to the first lit frame | once the page is quiet | the whole lesson offline |\n|---|---|---:|---:|---:|');
-  console.log(`| this one | ${ours.step} | ${KiB(ours.toFirstFrame)} (${ours.toFirstFrame} B) | ${MiB(ours.quiet)} (${ours.quiet} B) | ${MiB(ours.whole)} (${ours.whole} B) |`);
-  if (baseline) console.log(`| BASELINE=${process.env.BASELINE} | ${baseline.step} | ${KiB(baseline.toFirstFrame)} (${baseline.toFirstFrame} B) | ${MiB(baseline.quiet)} (${baseline.quiet} B) | — |`);
+  console.log(`| this one | ${ours.step} | ${ours.toFirstFrame} | ${ours.quiet} | ${ours.whole} |`);
+  if (baseline) console.log(`| BASELINE=${process.env.BASELINE} | ${baseline.step} | ${baseline.toFirstFrame} | ${baseline.quiet} | — |`);
   console.log(`\nThe button said: ${ours.shown}`);
 } finally {
   await browser.close();

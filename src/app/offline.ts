@@ -23,9 +23,13 @@ function lessonFiles(worker: ServiceWorker): Promise<LessonFile[] | null> {
   });
 }
 
-/** Fetches one file past the service worker and keeps it once it is whole; `onBytes` is told of each piece. */
-async function keepFile(cache: Cache, file: LessonFile, signal: AbortSignal, onBytes: (bytes: number) => void): Promise<void> {
-  const response = await fetch(file.url, { signal, cache: 'no-cache', credentials: 'same-origin', headers: { [DOWNLOAD_HEADER]: '1' } });
+/**
+ * Fetches one file past the service worker and keeps it once it is whole; `onBytes` is told of
+ * each piece. `mode` 'no-cache' asks the server whether a copy in the HTTP cache is current;
+ * 'force-cache' takes the copy this very page fetched, where the browser kept one.
+ */
+async function keepFile(cache: Cache, file: LessonFile, mode: RequestCache, signal: AbortSignal, onBytes: (bytes: number) => void): Promise<void> {
+  const response = await fetch(file.url, { signal, cache: mode, credentials: 'same-origin', headers: { [DOWNLOAD_HEADER]: '1' } });
   if (!response.ok || !response.body) throw new PhrasedError({ key: 'page.assetFailed', vars: { name: new URL(file.url).pathname.split('/').pop() ?? file.url, status: response.status } });
   const reader = response.body.getReader();
   const pieces: Uint8Array[] = [];
@@ -41,11 +45,11 @@ async function keepFile(cache: Cache, file: LessonFile, signal: AbortSignal, onB
 }
 
 /** Keeps `files`, `LANES` at a time; stops at the first failure or when `signal` aborts. */
-async function keepAll(files: readonly LessonFile[], signal: AbortSignal, onBytes: (bytes: number) => void): Promise<void> {
+async function keepAll(files: readonly LessonFile[], mode: RequestCache, signal: AbortSignal, onBytes: (bytes: number) => void): Promise<void> {
   const cache = await caches.open(LESSON_CACHE);
   const queue = [...files];
   const lane = async () => {
-    for (let file = queue.shift(); file && !signal.aborted; file = queue.shift()) await keepFile(cache, file, signal, onBytes);
+    for (let file = queue.shift(); file && !signal.aborted; file = queue.shift()) await keepFile(cache, file, mode, signal, onBytes);
   };
   await Promise.all(Array.from({ length: LANES }, lane));
 }
@@ -71,7 +75,7 @@ class OfflineControl {
       const files = await lessonFiles(this.worker);
       const fetched = fetchedByThisPage();
       // Quiet: a failure only means the file is kept the next time it is used.
-      if (files) await keepAll(files.filter((file) => !file.cached && fetched.has(file.url)), new AbortController().signal, () => {}).catch(() => {});
+      if (files) await keepAll(files.filter((file) => !file.cached && fetched.has(file.url)), 'force-cache', new AbortController().signal, () => {}).catch(() => {});
     }
     await this.offer();
   }
@@ -96,7 +100,7 @@ class OfflineControl {
     this.panel.show({ kind: 'working', done, total: rest.bytes });
     let ended: Parameters<OfflineControl['offer']>[0];
     try {
-      await keepAll(rest.files, stop.signal, (bytes) => {
+      await keepAll(rest.files, 'no-cache', stop.signal, (bytes) => {
         done += bytes;
         this.panel.show({ kind: 'working', done, total: rest.bytes });
       });

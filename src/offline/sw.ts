@@ -28,9 +28,13 @@ const INDEX = BY_URL.get(new URL('index.html', BASE).href);
 /** What the service worker of the lesson's earlier versions kept (Workbox's precache of the whole site). */
 const EARLIER_CACHES = [`workbox-precache-v2-${self.registration.scope}`, 'error-pictures'];
 
-/** A file fetched for keeping: a name without a hash is fetched past the HTTP cache, so that its content is this revision's. */
+/**
+ * A file fetched for keeping: a name without a hash is revalidated with the server, so that its
+ * content is this revision's (a host that answers with 304 sends nothing again); a hashed name is
+ * its content, so the copy the page's own visit just put in the HTTP cache will do.
+ */
 async function fetchForKeeping(file: ManifestFile): Promise<Response> {
-  const response = await fetch(new URL(file.url, BASE), { cache: file.revision ? 'reload' : 'default', credentials: 'same-origin' });
+  const response = await fetch(new URL(file.url, BASE), { cache: file.revision ? 'no-cache' : 'force-cache', credentials: 'same-origin' });
   if (!response.ok) throw new Error(`${file.url}: HTTP ${response.status}`);
   return response;
 }
