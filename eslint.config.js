@@ -18,6 +18,7 @@ const LAYERS = [
   zone(['workbench'], ['gl', 'scene', 'ui', 'app', 'measure', 'editor', 'exercise'], 'workbench/ owns the maps and their Workers: it imports pure rooms.'),
   zone(['editor'], ['gl', 'scene', 'ui', 'app', 'workbench', 'measure', 'exercise'], 'editor/ is the editor and its storage: it imports pure rooms.'),
   zone(['measure', 'exercise'], ['ui', 'app', 'editor'], 'measure/ and exercise/ draw through scene/ and gl/; the page (app/) shows what they find.'),
+  zone(['offline'], ABOVE_PURE, 'offline/ (the service worker and its file lists) imports only pure rooms: it runs where no page is.'),
   zone(['ui'], ['app'], 'Only app/ knows app/.'),
 ];
 

@@ -10,6 +10,7 @@ import { controls } from './strings/controls';
 import { exercise } from './strings/exercise';
 import { formats } from './strings/formats';
 import { lesson } from './strings/lesson';
+import { offline } from './strings/offline';
 import { page } from './strings/page';
 import { shaderLab } from './strings/shader-lab';
 import { shaderSteps } from './strings/shader-steps';
@@ -17,4 +18,4 @@ import { status } from './strings/status';
 import { views } from './strings/views';
 import { workbench } from './strings/workbench';
 
-export const FIRST_SECTIONS: Readonly<Record<string, Section>> = { common, page, controls, formats, lesson, status, workbench, views, exercise, shaderSteps, shaderLab };
+export const FIRST_SECTIONS: Readonly<Record<string, Section>> = { common, page, controls, formats, lesson, status, workbench, views, exercise, shaderSteps, shaderLab, offline };

@@ -1,7 +1,7 @@
 /**
  * Nothing lost, nobody in: the Content Security Policy, markup in user-controlled text, GL
- * context loss at awkward moments, a Worker that dies, storage that is full, and the page with
- * the network gone. Accessibility has its own file (a11y.spec.ts).
+ * context loss at awkward moments, a Worker that dies, storage that is full. The page with the
+ * network gone has its own file (offline.spec.ts), and so has accessibility (a11y.spec.ts).
  */
 import { expect, test, type Page } from '@playwright/test';
 import { CSP_HEADER, CSP_META } from '../../scripts/lib/csp.mjs';
@@ -58,7 +58,7 @@ async function loseAndRestore(page: Page, count: number, ms = 100): Promise<void
 
 test.describe('the Content Security Policy', () => {
   test('the built page and the preview server both carry it: no inline script, no eval', async ({ page }) => {
-    const response = await page.goto('./');
+    const response = await page.goto('./?step=workbench');
     expect(response!.headers()['content-security-policy']).toBe(CSP_HEADER);
     expect(await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content')).toBe(CSP_META);
     for (const policy of [CSP_HEADER, CSP_META] as string[]) {
@@ -145,7 +145,7 @@ test.describe('faults', () => {
 
   test('the context lost during an encode: the encode finishes and its map is drawn', async ({ page }) => {
     test.setTimeout(120_000);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const wavy = await canvasShot(page);
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(512) });
     await expect(page.locator('#work')).toBeVisible({ timeout: 30_000 });
@@ -160,7 +160,7 @@ test.describe('faults', () => {
   test('twenty losses and restores in a row leak no GL object and give the same image', async ({ page }) => {
     test.setTimeout(120_000);
     await instrument(page);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     const original = await canvasShot(page);
     const counts: string[] = [];
     for (let cycle = 1; cycle <= 20; cycle++) {
@@ -181,7 +181,7 @@ test.describe('faults', () => {
   test('a Worker that dies mid-encode gives a message; the page stays usable and the next map encodes', async ({ page }) => {
     test.setTimeout(120_000);
     await instrument(page);
-    await openLesson(page);
+    await openLesson(page, '?step=workbench');
     await page.getByLabel('Encoder effort').selectOption('high');
     await page.setInputFiles('#map-file', { name: 'big.png', mimeType: 'image/png', buffer: normalMapPng(1024, 'grazing') });
     await expect.poll(() => page.locator('#progress').evaluate((p: HTMLProgressElement) => p.value), { timeout: 30_000 }).toBeGreaterThan(0);
@@ -211,30 +211,5 @@ test.describe('faults', () => {
     await nextFrame(page, frame);
     await expect(page.locator('#editor-messages')).toContainText(/edits are not saved/);
     await expect(page.locator('#compile-status')).toHaveText(/compiled in \d+ ms/);
-  });
-});
-
-test.describe('offline', () => {
-  test.use({ serviceWorkers: 'allow' });
-
-  test('after one visit the lesson, its editor and its sphere work with the network gone', async ({ page, context }) => {
-    test.setTimeout(120_000);
-    await openLesson(page);
-    await page.evaluate(async () => {
-      await navigator.serviceWorker.ready;
-      if (!navigator.serviceWorker.controller) await new Promise((resolve) => navigator.serviceWorker.addEventListener('controllerchange', resolve, { once: true }));
-    });
-    const online = await canvasShot(page);
-    await context.setOffline(true);
-    await page.goto('./?step=tbn&lang=en');
-    await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
-    await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
-    await page.goto('./');
-    await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
-    await settle(page);
-    expect(differingFraction(online, await canvasShot(page))).toBe(0);
-    await page.getByLabel('Mesh').selectOption('sphere');
-    await expect.poll(() => page.evaluate(() => window.normalMapLab!.renderer.isWaiting)).toBe(false);
-    await expect(page.locator('#status')).not.toContainText('could not');
   });
 });
