@@ -37,7 +37,13 @@ function readJson<T>(path: string): T | null {
 
 if (!checkMarkup('src')) broken = true;
 
-// typescript-eslint's type-checked rules and import-x/no-cycle over everything, no warning allowed.
+// The formatter's check: the tree as Prettier writes it (.prettierrc.json; `npm run format` fixes it).
+if (run('npx', ['prettier', '--check', '--log-level', 'warn', '.']) !== 0) {
+  console.error('\nThe formatting check failed: run `npm run format` (npx prettier --write .).');
+  broken = true;
+}
+
+// typescript-eslint's type-checked rules, import-x/no-cycle and the layers' zones over everything, no warning allowed.
 if (run('npx', ['eslint', '--max-warnings', '0', '.']) !== 0) {
   console.error('\nThe lint failed (npx eslint --max-warnings 0 .).');
   broken = true;
