@@ -10,14 +10,39 @@ const PURE = ['i18n', 'shader', 'texture', 'mesh', 'lesson', 'assets'];
 const ABOVE_PURE = ['gl', 'scene', 'ui', 'app', 'workbench', 'measure', 'editor', 'exercise'];
 const room = (name) => `./src/${name}`;
 /** `target` may import none of `from` (scene/scene.ts, the scene as data, is pure: anyone may read it). */
-const zone = (target, from, message) => ({ target: target.map(room), from: from.map(room), ...(from.includes('scene') ? { except: ['./scene.ts'] } : {}), message });
+const zone = (target, from, message) => ({
+  target: target.map(room),
+  from: from.map(room),
+  ...(from.includes('scene') ? { except: ['./scene.ts'] } : {}),
+  message,
+});
 const LAYERS = [
   zone(PURE, ABOVE_PURE, 'A pure room (no DOM, no GL) imports only pure rooms.'),
-  zone(['gl'], ABOVE_PURE.filter((name) => name !== 'gl'), 'gl/ wraps GL objects and imports only pure rooms.'),
-  zone(['scene'], ['ui', 'app', 'workbench', 'measure', 'editor', 'exercise'], 'scene/ turns a scene into GL work: it imports gl/ and pure rooms.'),
-  zone(['workbench'], ['gl', 'scene', 'ui', 'app', 'measure', 'editor', 'exercise'], 'workbench/ owns the maps and their Workers: it imports pure rooms.'),
-  zone(['editor'], ['gl', 'scene', 'ui', 'app', 'workbench', 'measure', 'exercise'], 'editor/ is the editor and its storage: it imports pure rooms.'),
-  zone(['measure', 'exercise'], ['ui', 'app', 'editor'], 'measure/ and exercise/ draw through scene/ and gl/; the page (app/) shows what they find.'),
+  zone(
+    ['gl'],
+    ABOVE_PURE.filter((name) => name !== 'gl'),
+    'gl/ wraps GL objects and imports only pure rooms.',
+  ),
+  zone(
+    ['scene'],
+    ['ui', 'app', 'workbench', 'measure', 'editor', 'exercise'],
+    'scene/ turns a scene into GL work: it imports gl/ and pure rooms.',
+  ),
+  zone(
+    ['workbench'],
+    ['gl', 'scene', 'ui', 'app', 'measure', 'editor', 'exercise'],
+    'workbench/ owns the maps and their Workers: it imports pure rooms.',
+  ),
+  zone(
+    ['editor'],
+    ['gl', 'scene', 'ui', 'app', 'workbench', 'measure', 'exercise'],
+    'editor/ is the editor and its storage: it imports pure rooms.',
+  ),
+  zone(
+    ['measure', 'exercise'],
+    ['ui', 'app', 'editor'],
+    'measure/ and exercise/ draw through scene/ and gl/; the page (app/) shows what they find.',
+  ),
   zone(['offline'], ABOVE_PURE, 'offline/ (the service worker and its file lists) imports only pure rooms: it runs where no page is.'),
   zone(['ui'], ['app'], 'Only app/ knows app/.'),
 ];
@@ -57,13 +82,18 @@ export default tseslint.config(
     // data (type imports) and nothing that runs; app/ hands them the rest.
     files: ['src/ui/**/*.ts'],
     rules: {
-      '@typescript-eslint/no-restricted-imports': ['error', {
-        patterns: [{
-          group: ['../measure/*', '../exercise/*', '../editor/*', '../workbench/*', '../app/*'],
-          allowTypeImports: true,
-          message: 'A panel in ui/ is given data and callbacks: import only types from this room, and let src/app/ pass the rest.',
-        }],
-      }],
+      '@typescript-eslint/no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              group: ['../measure/*', '../exercise/*', '../editor/*', '../workbench/*', '../app/*'],
+              allowTypeImports: true,
+              message: 'A panel in ui/ is given data and callbacks: import only types from this room, and let src/app/ pass the rest.',
+            },
+          ],
+        },
+      ],
     },
   },
   {

@@ -14,7 +14,9 @@ function contentSecurityPolicy(): Plugin {
   return {
     name: 'normal-map-lab:csp',
     apply: 'build',
-    transformIndexHtml: () => [{ tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: CSP_META }, injectTo: 'head-prepend' }],
+    transformIndexHtml: () => [
+      { tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: CSP_META }, injectTo: 'head-prepend' },
+    ],
   };
 }
 
@@ -28,7 +30,12 @@ function pageTexts(): Plugin {
   const prefix = 'virtual:page-texts/';
   const sections = fileURLToPath(new URL('./src/i18n/first-sections.ts', import.meta.url));
   const strings = fileURLToPath(new URL('./src/i18n/strings/', import.meta.url));
-  const textSources = () => [sections, ...readdirSync(strings).filter((name) => name.endsWith('.ts')).map((name) => join(strings, name))];
+  const textSources = () => [
+    sections,
+    ...readdirSync(strings)
+      .filter((name) => name.endsWith('.ts'))
+      .map((name) => join(strings, name)),
+  ];
   return {
     name: 'normal-map-lab:page-texts',
     resolveId: (id) => (id.startsWith(prefix) ? `\0${id}` : null),
@@ -37,7 +44,10 @@ function pageTexts(): Plugin {
       const lang = id.slice(prefix.length + 1);
       if (lang !== 'es' && lang !== 'en') throw new Error(`No texts in "${lang}".`);
       // A fresh read each time (tsImport does not cache): the dev server picks up an edited text.
-      const { FIRST_SECTIONS } = (await tsImport(`${sections}?t=${Date.now()}`, import.meta.url)) as typeof import('./src/i18n/first-sections');
+      const { FIRST_SECTIONS } = (await tsImport(
+        `${sections}?t=${Date.now()}`,
+        import.meta.url,
+      )) as typeof import('./src/i18n/first-sections');
       const texts: Record<string, { es?: string; en?: string }> = {};
       for (const section of Object.values(FIRST_SECTIONS)) {
         for (const [key, entry] of Object.entries(section)) texts[key] = { [lang]: entry[lang] };
@@ -62,7 +72,9 @@ const lessonFiles: ManifestTransform = async (entries) => {
   const { FIRST_VIEW_FILES, isFirstView } = (await tsImport(firstView, import.meta.url)) as typeof import('./src/offline/first-view');
   const unmatched = FIRST_VIEW_FILES.filter((pattern) => !entries.some((entry) => pattern.test(entry.url)));
   if (unmatched.length > 0) throw new Error(`src/offline/first-view.ts: no built file matches ${unmatched.join(', ')}`);
-  const manifest = entries.map((entry) => ({ url: entry.url, revision: entry.revision, bytes: entry.size, later: !isFirstView(entry.url) }) satisfies ManifestFile);
+  const manifest = entries.map(
+    (entry) => ({ url: entry.url, revision: entry.revision, bytes: entry.size, later: !isFirstView(entry.url) }) satisfies ManifestFile,
+  );
   return { manifest: manifest as unknown as typeof entries, warnings: [] };
 };
 

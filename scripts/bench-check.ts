@@ -64,32 +64,43 @@ try {
     const solution = shaderText(readFileSync(`shaders/steps/${file}`, 'utf8'), 'en');
     const mistake = mistakesOf(step)[0];
     const wrong = mistakeText(solution, mistake);
-    const time = (text: string) => page.evaluate(async (text) => {
-      const started = performance.now();
-      const result = await window.normalMapLab!.exercise!.checkText(text);
-      const ms = performance.now() - started;
-      if (result?.kind !== 'compared') throw new Error(`The check answered ${result?.kind ?? 'nothing'}.`);
-      return { ms, passed: result.passed, poses: result.plan.poses.length, sides: result.sidesDrawn };
-    }, text);
+    const time = (text: string) =>
+      page.evaluate(async (text) => {
+        const started = performance.now();
+        const result = await window.normalMapLab!.exercise!.checkText(text);
+        const ms = performance.now() - started;
+        if (result?.kind !== 'compared') throw new Error(`The check answered ${result?.kind ?? 'nothing'}.`);
+        return { ms, passed: result.passed, poses: result.plan.poses.length, sides: result.sidesDrawn };
+      }, text);
     const first = await time(solution);
     const passing: Timed[] = [];
     const failing: Timed[] = [];
     for (let i = 0; i < RUNS; i++) passing.push(await time(`${solution}\n#define RUN_${i}\n`));
     for (let i = 0; i < RUNS; i++) failing.push(await time(`${wrong}\n#define RUN_${i}\n`));
-    if (!first.passed || passing.some((r) => !r.passed) || failing.some((r) => r.passed)) throw new Error(`${step}: a verdict came out wrong.`);
+    if (!first.passed || passing.some((r) => !r.passed) || failing.some((r) => r.passed))
+      throw new Error(`${step}: a verdict came out wrong.`);
     rows.push({ step, poses: first.poses, first, passing, failing, mistake: mistake.id });
-    console.log(`${step}: first ${first.ms.toFixed(0)} ms, passing ${spread(passing.map((r) => r.ms))} ms, failing ${spread(failing.map((r) => r.ms))} ms`);
+    console.log(
+      `${step}: first ${first.ms.toFixed(0)} ms, passing ${spread(passing.map((r) => r.ms))} ms, failing ${spread(failing.map((r) => r.ms))} ms`,
+    );
     await page.close();
   }
   await browser.close();
   const loadAfter = loadavg()[0];
-  console.log(`\nOne check, ms (median of ${RUNS} (min–max)), headless Chromium, ${renderer.name}; load average ${loadBefore.toFixed(1)} before, ${loadAfter.toFixed(1)} after\n`);
+  console.log(
+    `\nOne check, ms (median of ${RUNS} (min–max)), headless Chromium, ${renderer.name}; load average ${loadBefore.toFixed(1)} before, ${loadAfter.toFixed(1)} after\n`,
+  );
   console.log('| exercise | poses | first check | passing check | failing check (mistake) |');
   console.log('| --- | ---: | ---: | ---: | --- |');
   for (const row of rows) {
-    console.log(`| ${row.step} | ${row.poses} | ${row.first.ms.toFixed(0)} | ${spread(row.passing.map((r) => r.ms))} | ${spread(row.failing.map((r) => r.ms))} (${row.mistake}) |`);
+    console.log(
+      `| ${row.step} | ${row.poses} | ${row.first.ms.toFixed(0)} | ${spread(row.passing.map((r) => r.ms))} | ${spread(row.failing.map((r) => r.ms))} (${row.mistake}) |`,
+    );
   }
-  writeFileSync('bench/results/check-results.json', `${JSON.stringify({ runs: RUNS, renderer: renderer.name, loadAverage: { before: loadBefore, after: loadAfter }, rows }, null, 2)}\n`);
+  writeFileSync(
+    'bench/results/check-results.json',
+    `${JSON.stringify({ runs: RUNS, renderer: renderer.name, loadAverage: { before: loadBefore, after: loadAfter }, rows }, null, 2)}\n`,
+  );
 } finally {
   server.stop();
 }

@@ -33,7 +33,10 @@ try {
   for (const mode of ['typing', 'Ctrl+Enter'] as const) {
     if (mode === 'Ctrl+Enter') await page.evaluate(() => (window.normalMapLab!.lesson.compileDelayMs = 600000));
     for (let i = 0; i < EDITS; i++) {
-      const text = original.replace('u_ambient + (1.0 - u_ambient) * diffuse', `u_ambient + ${(0.5 + i / (2 * EDITS)).toFixed(3)} * diffuse /* ${mode} */`);
+      const text = original.replace(
+        'u_ambient + (1.0 - u_ambient) * diffuse',
+        `u_ambient + ${(0.5 + i / (2 * EDITS)).toFixed(3)} * diffuse /* ${mode} */`,
+      );
       await page.locator('.cm-content').click();
       await page.keyboard.press('ControlOrMeta+a');
       const before = await page.evaluate(() => window.normalMapLab!.renderer.stats.frames);
@@ -53,7 +56,9 @@ try {
   const editor = files.filter((f) => f.startsWith('editor-')).reduce((s, f) => s + gz(f), 0);
   const all = files.reduce((s, f) => s + gz(f), 0);
   const entry = files.filter((f) => f.startsWith('index-')).reduce((s, f) => s + gz(f), 0);
-  console.log(`\nJavaScript, gzip: first load ${(entry / 1024).toFixed(1)} KiB; editor chunk ${(editor / 1024).toFixed(1)} KiB (loaded after the first frame); all chunks ${(all / 1024).toFixed(1)} KiB; the editor is ${((100 * editor) / all).toFixed(0)} % of all JavaScript.`);
+  console.log(
+    `\nJavaScript, gzip: first load ${(entry / 1024).toFixed(1)} KiB; editor chunk ${(editor / 1024).toFixed(1)} KiB (loaded after the first frame); all chunks ${(all / 1024).toFixed(1)} KiB; the editor is ${((100 * editor) / all).toFixed(0)} % of all JavaScript.`,
+  );
 } finally {
   server.stop();
 }

@@ -80,7 +80,9 @@ function time(encode: () => Uint8Array, texels: number, runs = RUNS, child = fal
  * of every encoder per round, in order: run r of each is comparable with run r of the others.
  */
 function rounds(encoders: Array<[string, () => Uint8Array]>, texels: number): Array<[string, { data: Uint8Array; mpix: number[] }]> {
-  const results = encoders.map(([name, encode]) => [name, { data: encode(), mpix: [] as number[] }] as [string, { data: Uint8Array; mpix: number[] }]);
+  const results = encoders.map(
+    ([name, encode]) => [name, { data: encode(), mpix: [] as number[] }] as [string, { data: Uint8Array; mpix: number[] }],
+  );
   for (let r = 0; r < RUNS; r++) {
     encoders.forEach(([, encode], e) => {
       const before = cpuSeconds().self;
@@ -118,9 +120,13 @@ function imageMagick(rgba: Uint8Array, size: number, dir: string): { data: Uint8
   const output = join(dir, 'out.dds');
   writeFileSync(input, PNG.sync.write(png));
   const run = () => {
-    execFileSync('convert', [input, '-define', 'dds:compression=dxt1', '-define', 'dds:cluster-fit=true', '-define', 'dds:mipmaps=0', output], {
-      env: { ...process.env, MAGICK_THREAD_LIMIT: '1', OMP_NUM_THREADS: '1' },
-    });
+    execFileSync(
+      'convert',
+      [input, '-define', 'dds:compression=dxt1', '-define', 'dds:cluster-fit=true', '-define', 'dds:mipmaps=0', output],
+      {
+        env: { ...process.env, MAGICK_THREAD_LIMIT: '1', OMP_NUM_THREADS: '1' },
+      },
+    );
     return readDDS(new Uint8Array(readFileSync(output))).levels[0].data;
   };
   return time(run, size * size, RUNS, true);
@@ -132,7 +138,11 @@ const magick = hasImageMagick();
 const dir = mkdtempSync(join(tmpdir(), 'nml-bench-'));
 
 const real = loadRealMaps(true, log);
-const maps: Array<{ name: string; kind: 'synthetic' | 'real'; field: NormalField; file?: string }> = SYNTHETIC.map((name) => ({ name, kind: 'synthetic' as const, field: testMap(name, SIZE) }));
+const maps: Array<{ name: string; kind: 'synthetic' | 'real'; field: NormalField; file?: string }> = SYNTHETIC.map((name) => ({
+  name,
+  kind: 'synthetic' as const,
+  field: testMap(name, SIZE),
+}));
 if ('missing' in real) {
   log(`\nReal normal maps missing: ${real.missing}. Measuring the synthetic maps only.\n`);
 } else {
@@ -144,7 +154,14 @@ for (const { name, kind, field } of maps) {
   const texels = size * size;
   log(`measuring ${name} (${size}×${size}) …`);
   const measure = (encoder: string, format: NormalFormat, result: { data: Uint8Array; mpix: number[] }) => {
-    rows.push({ map: name, kind, encoder, format, mpix: result.mpix, stats: compareNormals(field, decodeNormalLevel(result.data, size, size, format)).stats });
+    rows.push({
+      map: name,
+      kind,
+      encoder,
+      format,
+      mpix: result.mpix,
+      stats: compareNormals(field, decodeNormalLevel(result.data, size, size, format)).stats,
+    });
   };
   // DXT1, plain and Z-stripped: ours and libsquish timed in rounds, one run of each per round,
   // so that the ratios the targets ask for compare runs made under the same load.
@@ -158,13 +175,21 @@ for (const { name, kind, field } of maps) {
     ];
     for (const [encoder, result] of rounds(encoders, texels)) measure(encoder, format, result);
     // The worst-texel trade, timed once: its speed is `high`'s.
-    measure('ours high --metric worst', format, time(() => encodeNormalLevel(field, format, 'high', undefined, 'worst'), texels, 1));
+    measure(
+      'ours high --metric worst',
+      format,
+      time(() => encodeNormalLevel(field, format, 'high', undefined, 'worst'), texels, 1),
+    );
     if (magick) measure('ImageMagick cluster fit', format, imageMagick(rgba, size, dir));
   }
   if (kind === 'synthetic') {
     for (const format of ['bc3n', 'bc5', 'rgba8'] as const) {
       for (const quality of format === 'rgba8' ? (['high'] as const) : (['fast', 'high'] as const)) {
-        measure(`ours ${quality}`, format, time(() => encodeNormalLevel(field, format, quality), texels));
+        measure(
+          `ours ${quality}`,
+          format,
+          time(() => encodeNormalLevel(field, format, quality), texels),
+        );
       }
     }
   }
@@ -178,21 +203,42 @@ interface TargetCheck {
   checks: Array<{ target: string; value: string; met: boolean }>;
 }
 const targets: TargetCheck[] = [];
-const find = (map: string, format: NormalFormat, encoder: string) => rows.find((r) => r.map === map && r.format === format && r.encoder === encoder);
+const find = (map: string, format: NormalFormat, encoder: string) =>
+  rows.find((r) => r.map === map && r.format === format && r.encoder === encoder);
 for (const { name } of maps) {
   for (const format of ['bc1', 'bc1-xy'] as const) {
-    const fast = find(name, format, 'ours fast')!, high = find(name, format, 'ours high')!;
-    const range = find(name, format, 'libsquish range fit')!, cluster = find(name, format, 'libsquish cluster fit')!;
+    const fast = find(name, format, 'ours fast')!,
+      high = find(name, format, 'ours high')!;
+    const range = find(name, format, 'libsquish range fit')!,
+      cluster = find(name, format, 'libsquish cluster fit')!;
     const im = find(name, format, 'ImageMagick cluster fit');
     const pct = (a: number, b: number) => `${((a / b - 1) * 100).toFixed(1)} %`;
     const checks = [
       { target: 'high mean ≤ fast mean', value: pct(high.stats.mean, fast.stats.mean), met: high.stats.mean <= fast.stats.mean },
-      { target: 'high mean ≤ libsquish cluster fit', value: pct(high.stats.mean, cluster.stats.mean), met: high.stats.mean <= cluster.stats.mean },
-      ...(im ? [{ target: 'high mean ≤ ImageMagick', value: pct(high.stats.mean, im.stats.mean), met: high.stats.mean <= im.stats.mean }] : []),
-      { target: 'high max ≤ libsquish cluster fit max', value: `${high.stats.max.toFixed(1)}° / ${cluster.stats.max.toFixed(1)}°`, met: high.stats.max <= cluster.stats.max },
+      {
+        target: 'high mean ≤ libsquish cluster fit',
+        value: pct(high.stats.mean, cluster.stats.mean),
+        met: high.stats.mean <= cluster.stats.mean,
+      },
+      ...(im
+        ? [{ target: 'high mean ≤ ImageMagick', value: pct(high.stats.mean, im.stats.mean), met: high.stats.mean <= im.stats.mean }]
+        : []),
+      {
+        target: 'high max ≤ libsquish cluster fit max',
+        value: `${high.stats.max.toFixed(1)}° / ${cluster.stats.max.toFixed(1)}°`,
+        met: high.stats.max <= cluster.stats.max,
+      },
       { target: 'fast mean < libsquish range fit', value: pct(fast.stats.mean, range.stats.mean), met: fast.stats.mean < range.stats.mean },
-      { target: 'fast ≥ 1.5 × range fit speed', value: `${ratio(fast.mpix, range.mpix).toFixed(2)}×`, met: ratio(fast.mpix, range.mpix) >= 1.5 },
-      { target: 'high ≥ 1 × cluster fit speed', value: `${ratio(high.mpix, cluster.mpix).toFixed(2)}×`, met: ratio(high.mpix, cluster.mpix) >= 1 },
+      {
+        target: 'fast ≥ 1.5 × range fit speed',
+        value: `${ratio(fast.mpix, range.mpix).toFixed(2)}×`,
+        met: ratio(fast.mpix, range.mpix) >= 1.5,
+      },
+      {
+        target: 'high ≥ 1 × cluster fit speed',
+        value: `${ratio(high.mpix, cluster.mpix).toFixed(2)}×`,
+        met: ratio(high.mpix, cluster.mpix) >= 1,
+      },
     ];
     targets.push({ map: name, format, highMean: high.stats.mean, checks });
   }
@@ -205,7 +251,8 @@ function tiled(side: number): { rgba: Uint8Array; name: string } {
   const tileRGBA = encodeNormalsRGBA8(tile.field);
   const rgba = new Uint8Array(side * side * 4);
   for (let y = 0; y < side; y++) {
-    for (let x = 0; x < side; x += t) rgba.set(tileRGBA.subarray(4 * (y % t) * t, 4 * ((y % t) * t + Math.min(t, side - x))), 4 * (y * side + x));
+    for (let x = 0; x < side; x += t)
+      rgba.set(tileRGBA.subarray(4 * (y % t) * t, 4 * ((y % t) * t + Math.min(t, side - x))), 4 * (y * side + x));
   }
   return { rgba, name: tile.name };
 }
@@ -228,7 +275,8 @@ if (!process.env.SKIP_THREADS) {
   const coldSeconds = (performance.now() - started) / 1000;
   const pool = new EncodePool(count);
   await encodeOnThreads(decodeNormalsRGBA8(rgba.subarray(0, 4 * side * 64), side, 64, 'rgb'), { format: 'bc1', quality: 'fast', pool });
-  const one: number[] = [], warm: number[] = [];
+  const one: number[] = [],
+    warm: number[] = [];
   const oneImage = encodeNormalMap(field, { format: 'bc1', quality: 'high' });
   const images = [many];
   for (let r = 0; r < Math.max(1, RUNS); r++) {
@@ -242,7 +290,20 @@ if (!process.env.SKIP_THREADS) {
   await pool.close();
   const identical = images.every((image) => oneImage.levels.every((l, k) => Buffer.from(l.data).equals(Buffer.from(image.levels[k].data))));
   const control = median(await parallelControl(count, Math.max(1, RUNS)));
-  threads = { map: `${name}, tiled`, size: side, format: 'bc1', quality: 'high', threads: count, oneThreadSeconds: one, coldPoolSeconds: coldSeconds, warmPoolSeconds: warm, warmSpeedUp: median(one) / median(warm), controlSpeedUp: control, identical, loadAverage: loadavg()[0] };
+  threads = {
+    map: `${name}, tiled`,
+    size: side,
+    format: 'bc1',
+    quality: 'high',
+    threads: count,
+    oneThreadSeconds: one,
+    coldPoolSeconds: coldSeconds,
+    warmPoolSeconds: warm,
+    warmSpeedUp: median(one) / median(warm),
+    controlSpeedUp: control,
+    identical,
+    loadAverage: loadavg()[0],
+  };
 }
 
 /**
@@ -257,7 +318,13 @@ if (!process.env.SKIP_MEMORY) {
 
 const result = {
   generated: new Date().toISOString(),
-  machine: { node: process.version, arch: process.arch, cpu: cpus()[0]?.model ?? 'unknown', cores: availableParallelism(), loadAverage: loadavg() },
+  machine: {
+    node: process.version,
+    arch: process.arch,
+    cpu: cpus()[0]?.model ?? 'unknown',
+    cores: availableParallelism(),
+    loadAverage: loadavg(),
+  },
   runs: RUNS,
   syntheticSize: SIZE,
   speed: 'MPix per CPU-second, one thread (ImageMagick: its process, start-up included)',
@@ -276,10 +343,13 @@ log('| map | format | encoder | mean ° | rms ° | p99 ° | max ° | MPix/CPU-s 
 log('|---|---|---|---:|---:|---:|---:|---:|');
 for (const r of rows) {
   const spread = `${fmt(median(r.mpix), 2)} (${fmt(Math.min(...r.mpix), 2)}–${fmt(Math.max(...r.mpix), 2)})`;
-  log(`| ${r.map} | ${NORMAL_FORMATS[r.format].label} | ${r.encoder} | ${fmt(r.stats.mean)} | ${fmt(r.stats.rms)} | ${fmt(r.stats.p99)} | ${fmt(r.stats.max)} | ${spread} |`);
+  log(
+    `| ${r.map} | ${NORMAL_FORMATS[r.format].label} | ${r.encoder} | ${fmt(r.stats.mean)} | ${fmt(r.stats.rms)} | ${fmt(r.stats.p99)} | ${fmt(r.stats.max)} | ${spread} |`,
+  );
 }
 log('\nTargets per map\n');
-for (const t of targets) log(`${t.map}, ${NORMAL_FORMATS[t.format].label}: ${t.checks.map((c) => `${c.met ? '✓' : '✗'} ${c.target} (${c.value})`).join('; ')}`);
+for (const t of targets)
+  log(`${t.map}, ${NORMAL_FORMATS[t.format].label}: ${t.checks.map((c) => `${c.met ? '✓' : '✗'} ${c.target} (${c.value})`).join('; ')}`);
 if (threads) log(`\nthreads: ${JSON.stringify(threads)}`);
 if (memory) log(`memory: ${JSON.stringify(memory)}`);
 if (!magick) log('\n(ImageMagick not installed: apt-get install imagemagick adds its rows.)');

@@ -28,7 +28,8 @@ if (!executablePath) {
   console.error(CHROMIUM_HELP);
   process.exit(1);
 }
-if (process.env.NML_SKIP_BUILD !== '1' && spawnSync('npx', ['vite', 'build', '--logLevel', 'warn'], { stdio: 'inherit' }).status !== 0) throw new Error('vite build failed');
+if (process.env.NML_SKIP_BUILD !== '1' && spawnSync('npx', ['vite', 'build', '--logLevel', 'warn'], { stdio: 'inherit' }).status !== 0)
+  throw new Error('vite build failed');
 
 const KiB = (bytes: number) => `${(bytes / 1024).toFixed(0)} KiB`;
 const MiB = (bytes: number) => `${(bytes / 1024 / 1024).toFixed(2)} MiB`;
@@ -52,11 +53,20 @@ async function firstVisit(browser: Browser, folder: string, { wholeLesson }: { w
     await page.goto(`${server.url}${VIEW}`);
     await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null, undefined, { timeout: 60_000 });
     // What came before the first frame, by the page's own clock: the document and every file whose response ended before it.
-    const beforeFrame = await page.evaluate(() => [new URL(location.href).pathname, ...performance.getEntriesByType('resource').filter((entry) => (entry as PerformanceResourceTiming).responseEnd <= window.normalMapLab!.firstFrameAt!).map((entry) => new URL(entry.name).pathname)]);
+    const beforeFrame = await page.evaluate(() => [
+      new URL(location.href).pathname,
+      ...performance
+        .getEntriesByType('resource')
+        .filter((entry) => (entry as PerformanceResourceTiming).responseEnd <= window.normalMapLab!.firstFrameAt!)
+        .map((entry) => new URL(entry.name).pathname),
+    ]);
     const step = await page.evaluate(() => window.normalMapLab!.lesson.currentStep().id);
     await page.evaluate(async () => {
       await navigator.serviceWorker.ready;
-      if (!navigator.serviceWorker.controller) await new Promise((resolve) => navigator.serviceWorker.addEventListener('controllerchange', () => resolve(undefined), { once: true }));
+      if (!navigator.serviceWorker.controller)
+        await new Promise((resolve) =>
+          navigator.serviceWorker.addEventListener('controllerchange', () => resolve(undefined), { once: true }),
+        );
     });
     // This build's offline control, where it has one, shows once the worker has kept what the page fetched before it.
     if (wholeLesson) await page.locator('#offline').waitFor({ state: 'visible', timeout: 60_000 });
@@ -69,11 +79,21 @@ async function firstVisit(browser: Browser, folder: string, { wholeLesson }: { w
     await quiet();
     const sum = (list: ReadonlyArray<{ bytes: number }>) => list.reduce((total, file) => total + file.bytes, 0);
     const firstServed = (path: string) => served.find((file) => file.path === path) ?? { bytes: 0 };
-    const result: Visit = { step, toFirstFrame: sum([...new Set(beforeFrame)].map(firstServed)), quiet: sum(served), files: served.length, whole: null, shown: null };
+    const result: Visit = {
+      step,
+      toFirstFrame: sum([...new Set(beforeFrame)].map(firstServed)),
+      quiet: sum(served),
+      files: served.length,
+      whole: null,
+      shown: null,
+    };
     if (wholeLesson) {
       result.shown = await page.locator('#offline-all').textContent();
       await page.locator('#offline-all').click();
-      await page.locator('#offline-status').filter({ hasText: /whole lesson is on this device/ }).waitFor({ timeout: 300_000 });
+      await page
+        .locator('#offline-status')
+        .filter({ hasText: /whole lesson is on this device/ })
+        .waitFor({ timeout: 300_000 });
       await quiet();
       result.whole = sum(served);
     }
@@ -96,14 +116,22 @@ async function visits(browser: Browser, folder: string, options: { wholeLesson: 
     const range = known[0] === known.at(-1) ? '' : `, ${unit(known[0])}–${unit(known.at(-1)!)}`;
     return `${unit(median)} (${median} B${range})`;
   };
-  return { step: runs[0].step, shown: runs[0].shown, toFirstFrame: figure('toFirstFrame', KiB), quiet: figure('quiet', MiB), whole: figure('whole', MiB) };
+  return {
+    step: runs[0].step,
+    shown: runs[0].shown,
+    toFirstFrame: figure('toFirstFrame', KiB),
+    quiet: figure('quiet', MiB),
+    whole: figure('whole', MiB),
+  };
 }
 
 const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
 try {
   const ours = await visits(browser, 'dist', { wholeLesson: true });
   const baseline = process.env.BASELINE ? await visits(browser, process.env.BASELINE, { wholeLesson: false }) : null;
-  console.log(`\nA first visit to ${VIEW ? `the link ${VIEW}` : "the lesson's address"} (bytes sent by the server, no compression; median of ${RUNS})\n`);
+  console.log(
+    `\nA first visit to ${VIEW ? `the link ${VIEW}` : "the lesson's address"} (bytes sent by the server, no compression; median of ${RUNS})\n`,
+  );
   console.log('| build | opens | to the first lit frame | once the page is quiet | the whole lesson offline |\n|---|---|---:|---:|---:|');
   console.log(`| this one | ${ours.step} | ${ours.toFirstFrame} | ${ours.quiet} | ${ours.whole} |`);
   if (baseline) console.log(`| BASELINE=${process.env.BASELINE} | ${baseline.step} | ${baseline.toFirstFrame} | ${baseline.quiet} | — |`);

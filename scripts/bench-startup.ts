@@ -32,7 +32,11 @@ if (!executablePath) {
   process.exit(1);
 }
 const median = (xs: readonly number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '--config', 'bench/yardsticks/three-startup/vite.config.ts'], ['vite', 'build', '--config', 'bench/yardsticks/three-worker/vite.config.ts']]) {
+for (const args of [
+  ['vite', 'build', '--logLevel', 'warn'],
+  ['vite', 'build', '--config', 'bench/yardsticks/three-startup/vite.config.ts'],
+  ['vite', 'build', '--config', 'bench/yardsticks/three-worker/vite.config.ts'],
+]) {
   if (spawnSync('npx', args, { stdio: 'inherit' }).status !== 0) throw new Error(`npx ${args.join(' ')} failed`);
 }
 /**
@@ -41,10 +45,13 @@ for (const args of [['vite', 'build', '--logLevel', 'warn'], ['vite', 'build', '
  * (one folder up). Written to dist-bench/<to>/.
  */
 function writeOnLabPage(from: string, to: string): void {
-  const yardstick = /<script type="module" crossorigin src="\.\/(assets\/[^"]+\.js)"><\/script>/.exec(readFileSync(`dist-bench/${from}/index.html`, 'utf8'));
+  const yardstick = /<script type="module" crossorigin src="\.\/(assets\/[^"]+\.js)"><\/script>/.exec(
+    readFileSync(`dist-bench/${from}/index.html`, 'utf8'),
+  );
   const lab = readFileSync('dist/index.html', 'utf8');
   const entry = /<script type="module" crossorigin src="\.\/assets\/[^"]+\.js"><\/script>/;
-  if (!yardstick || !entry.test(lab) || !lab.includes('<canvas id="view" ')) throw new Error('bench:startup: the built pages are not as this script expects (their entry <script> or the canvas).');
+  if (!yardstick || !entry.test(lab) || !lab.includes('<canvas id="view" '))
+    throw new Error('bench:startup: the built pages are not as this script expects (their entry <script> or the canvas).');
   const page = lab
     .replace(entry, `<script type="module" crossorigin src="../${from}/${yardstick[1]}"></script>`)
     .replaceAll('href="./', 'href="../')
@@ -80,7 +87,16 @@ async function firstFrame(browser: Browser, url: string, read: () => number | nu
   // The lab's milestones (src/app/lesson-app.ts), where it has them.
   const marks = await page.evaluate(() => Object.fromEntries(performance.getEntriesByType('mark').map((m) => [m.name, m.startTime])));
   // The files asked for before the first frame: what the first picture may have waited for.
-  const urls = await page.evaluate((at) => [location.pathname, ...performance.getEntriesByType('resource').filter((r) => r.startTime < at).map((r) => new URL(r.name).pathname)], at);
+  const urls = await page.evaluate(
+    (at) => [
+      location.pathname,
+      ...performance
+        .getEntriesByType('resource')
+        .filter((r) => r.startTime < at)
+        .map((r) => new URL(r.name).pathname),
+    ],
+    at,
+  );
   await context.close();
   return { at, urls, marks };
 }
@@ -104,17 +120,21 @@ try {
     times.push(ours.at);
     milestones.push(ours.marks);
     threeTimes.push(three.at);
-    for (const [name, list] of Object.entries(yardstickTimes)) list.push((await firstFrame(browser, `${server.url}${name}/`, () => window.firstFrameAt)).at);
-    if (baselineServer) baselineTimes.push((await firstFrame(browser, `${baselineServer.url}${LAB_VIEW}`, () => window.normalMapLab?.firstFrameAt)).at);
+    for (const [name, list] of Object.entries(yardstickTimes))
+      list.push((await firstFrame(browser, `${server.url}${name}/`, () => window.firstFrameAt)).at);
+    if (baselineServer)
+      baselineTimes.push((await firstFrame(browser, `${baselineServer.url}${LAB_VIEW}`, () => window.normalMapLab?.firstFrameAt)).at);
     loaded = ours.urls;
     threeLoaded = three.urls;
   }
   await browser.close();
-  const rows = [...new Set(loaded)].filter((p) => !p.endsWith('.map')).map((path) => {
-    const file = `dist${path === '/' ? '/index.html' : path}`;
-    const bytes = readFileSync(file);
-    return { path, raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length };
-  });
+  const rows = [...new Set(loaded)]
+    .filter((p) => !p.endsWith('.map'))
+    .map((path) => {
+      const file = `dist${path === '/' ? '/index.html' : path}`;
+      const bytes = readFileSync(file);
+      return { path, raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length };
+    });
   const code = rows.filter((r) => /\.(html|js|css|svg)$|\/$/.test(r.path));
   const sum = (list: ReadonlyArray<{ raw: number; gzip: number }>, key: 'raw' | 'gzip'): number => list.reduce((s, r) => s + r[key], 0);
   console.log('\nFirst load (files the page fetched before its first frame)\n');
@@ -123,25 +143,42 @@ try {
   console.log(`| **code (html, js, css)** | ${sum(code, 'raw')} | ${sum(code, 'gzip')} |`);
   console.log(`| **everything** | ${sum(rows, 'raw')} | ${sum(rows, 'gzip')} |`);
   const threeFile = (p: string): string => `dist-bench${p}`;
-  const threeCode = [...new Set(threeLoaded)].filter((p) => /\.(html|js)$|\/$/.test(p)).map((p) => readFileSync(threeFile(p.endsWith('/') ? `${p}index.html` : p)));
+  const threeCode = [...new Set(threeLoaded)]
+    .filter((p) => /\.(html|js)$|\/$/.test(p))
+    .map((p) => readFileSync(threeFile(p.endsWith('/') ? `${p}index.html` : p)));
   console.log(`\nNavigation → first lit frame, ${RUNS} runs each, alternating, one browser\n`);
   console.log('| page | JS + HTML gzip | median ms | range ms |\n|---|---:|---:|---:|');
   console.log(`| Normal Map Lab | ${sum(code, 'gzip')} | ${median(times).toFixed(0)} | ${spreadOf(times)} |`);
-  console.log(`| three.js cube (bench/yardsticks/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`);
-  const rowOf = (label: string, list: readonly number[]): void => console.log(`| ${label} | — | ${median(list).toFixed(0)} | ${spreadOf(list)} |`);
+  console.log(
+    `| three.js cube (bench/yardsticks/three-startup) | ${threeCode.reduce((s, b) => s + gzipSync(b, { level: 9 }).length, 0)} | ${median(threeTimes).toFixed(0)} | ${spreadOf(threeTimes)} |`,
+  );
+  const rowOf = (label: string, list: readonly number[]): void =>
+    console.log(`| ${label} | — | ${median(list).toFixed(0)} | ${spreadOf(list)} |`);
   rowOf("three.js cube on the lab's page (its HTML and CSS)", yardstickTimes['three-in-lab']);
   rowOf('three.js cube drawn in a Worker (bench/yardsticks/three-worker)', yardstickTimes['three-worker']);
   rowOf("three.js cube drawn in a Worker, on the lab's page", yardstickTimes['three-worker-in-lab']);
-  if (baselineServer) console.log(`| the lab of BASELINE=${BASELINE} | — | ${median(baselineTimes).toFixed(0)} | ${spreadOf(baselineTimes)} |`);
+  if (baselineServer)
+    console.log(`| the lab of BASELINE=${BASELINE} | — | ${median(baselineTimes).toFixed(0)} | ${spreadOf(baselineTimes)} |`);
   console.log(`\nRatio of medians, lab / three.js: ${(median(times) / median(threeTimes)).toFixed(2)}×`);
-  console.log(`Ratio of medians, lab / three.js on the lab's page: ${(median(times) / median(yardstickTimes['three-in-lab'])).toFixed(2)}×`);
+  console.log(
+    `Ratio of medians, lab / three.js on the lab's page: ${(median(times) / median(yardstickTimes['three-in-lab'])).toFixed(2)}×`,
+  );
   if (baselineServer) console.log(`Ratio of medians, lab / BASELINE: ${(median(times) / median(baselineTimes)).toFixed(2)}×`);
   const js = rows.filter((r) => r.path.endsWith('.js'));
-  console.log(`First-load JavaScript (the lab's, before its first frame): ${sum(js, 'gzip')} bytes gzip (${(sum(js, 'gzip') / 1024).toFixed(1)} KiB)`);
+  console.log(
+    `First-load JavaScript (the lab's, before its first frame): ${sum(js, 'gzip')} bytes gzip (${(sum(js, 'gzip') / 1024).toFixed(1)} KiB)`,
+  );
   const names = ['lab:start', 'lab:context', 'lab:texts', 'lab:programs', 'lab:map', 'first-lit-frame'];
-  console.log('\nThe lab\'s milestones, median ms from navigation\n');
+  console.log("\nThe lab's milestones, median ms from navigation\n");
   console.log(`| ${names.join(' | ')} |\n|${names.map(() => '---:').join('|')}|`);
-  console.log(`| ${names.map((n) => { const xs = milestones.map((m) => m[n]).filter((x) => x != null); return xs.length ? median(xs).toFixed(0) : '—'; }).join(' | ')} |`);
+  console.log(
+    `| ${names
+      .map((n) => {
+        const xs = milestones.map((m) => m[n]).filter((x) => x != null);
+        return xs.length ? median(xs).toFixed(0) : '—';
+      })
+      .join(' | ')} |`,
+  );
 } finally {
   server.stop();
   baselineServer?.stop();

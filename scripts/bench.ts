@@ -33,14 +33,27 @@ import { GENERATED_DOCS, writeSections } from './lib/doc-section';
 import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
 import '../src/i18n/sections'; // every text, for the tables this script writes
 
-const { values } = parseArgs({ options: { small: { type: 'boolean', default: false }, out: { type: 'string', default: 'bench/results' }, docs: { type: 'boolean', default: false } } });
+const { values } = parseArgs({
+  options: {
+    small: { type: 'boolean', default: false },
+    out: { type: 'string', default: 'bench/results' },
+    docs: { type: 'boolean', default: false },
+  },
+});
 const small = values.small;
 const out = values.out;
 const PRESET: TimingPreset = small ? 'quick' : 'full';
 const REPEATS = small ? 3 : 7;
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-interface CpuRow { method: string; triangles: number; medianMs: number; minMs: number; maxMs: number; repeats: number }
+interface CpuRow {
+  method: string;
+  triangles: number;
+  medianMs: number;
+  minMs: number;
+  maxMs: number;
+  repeats: number;
+}
 
 /** A grid of columns × rows quads (2 triangles each), shared vertices, as three builds it. */
 function plane(columns: number, rows: number) {
@@ -62,7 +75,10 @@ function quads(columns: number, rows: number) {
   const positions = new Float32Array(count * 12);
   const uvs = new Float32Array(count * 8);
   for (let q = 0; q < count; q++) {
-    const x = (q % columns) / columns, y = Math.floor(q / columns) / rows, sx = 1 / columns, sy = 1 / rows;
+    const x = (q % columns) / columns,
+      y = Math.floor(q / columns) / rows,
+      sx = 1 / columns,
+      sy = 1 / rows;
     positions.set([x, y, 0, x + sx, y, 0, x + sx, y + sy, 0, x, y + sy, 0], q * 12);
     uvs.set([x, y, x + sx, y, x + sx, y + sy, x, y + sy], q * 8);
   }
@@ -125,7 +141,14 @@ const { shader, three } = await gpuCosts();
 const cpu = await cpuTangents();
 const timing: TimingRun = shader[0].timing!;
 mkdirSync(out, { recursive: true });
-const meta = { date: new Date().toISOString(), node: process.version, small, preset: PRESET, renderer: shader[0]?.renderer, browser: shader[0]?.browser };
+const meta = {
+  date: new Date().toISOString(),
+  node: process.version,
+  small,
+  preset: PRESET,
+  renderer: shader[0]?.renderer,
+  browser: shader[0]?.browser,
+};
 // The timing run once at the top; each row keeps only its own figures.
 const rows = shader.map(({ timing: _, ...row }) => row);
 writeFileSync(join(out, 'results.json'), JSON.stringify({ meta, timing, shader: rows, three, cpu }, null, 2));
@@ -140,7 +163,10 @@ function measurable(): string[] {
   const said = new Set<string>();
   const lines: string[] = [];
   for (const r of shader) {
-    for (const [sampling, time] of [['magnified', r.time?.magnified], ['minified', r.time?.minified]] as const) {
+    for (const [sampling, time] of [
+      ['magnified', r.time?.magnified],
+      ['minified', r.time?.minified],
+    ] as const) {
       if (!time || time.verdict === 'reference' || said.has(`${time.probe}`)) continue;
       said.add(time.probe);
       const what = r.kind === 'texture' ? `${r.label.replace(/, \w+ encoder$/, '')} (${sampling})` : r.label;
@@ -156,18 +182,23 @@ const costTable = [
   '',
   '| choice | kind | mean error ° | max error ° | mean N·L error | shading ns / fragment (95 % CI) | × reference, magnified (95 % CI) | × reference, minified (95 % CI) | map error mean / max ° | encode ms (MPix/s) | Pareto |',
   '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|:-:|',
-  ...shader.map((r) => `| ${cell(r.label)} | ${r.kind} | ${f(r.accuracy.meanAngle, 4)} | ${f(r.accuracy.maxAngle)} | ${f(r.accuracy.meanDiffuseError, 5)} | ${text.ns(r.time?.magnified.nsPerFragment ?? null)} | ${text.ratio(r.time?.magnified ?? null, r.id === 'reference')} | ${r.time?.minified ? text.ratio(r.time.minified, r.id === 'reference') : '—'} | ${r.texture ? `${f(r.texture.meanAngle)} / ${f(r.texture.maxAngle, 2)}` : '—'} | ${r.texture?.encodeMs ? `${f(r.texture.encodeMs, 0)} (${f(r.texture.megapixelsPerSecond ?? 0, 2)})` : '—'} | ${front.has(r.id) ? '★' : ''} |`),
+  ...shader.map(
+    (r) =>
+      `| ${cell(r.label)} | ${r.kind} | ${f(r.accuracy.meanAngle, 4)} | ${f(r.accuracy.maxAngle)} | ${f(r.accuracy.meanDiffuseError, 5)} | ${text.ns(r.time?.magnified.nsPerFragment ?? null)} | ${text.ratio(r.time?.magnified ?? null, r.id === 'reference')} | ${r.time?.minified ? text.ratio(r.time.minified, r.id === 'reference') : '—'} | ${r.texture ? `${f(r.texture.meanAngle)} / ${f(r.texture.maxAngle, 2)}` : '—'} | ${r.texture?.encodeMs ? `${f(r.texture.encodeMs, 0)} (${f(r.texture.megapixelsPerSecond ?? 0, 2)})` : '—'} | ${front.has(r.id) ? '★' : ''} |`,
+  ),
   '',
-  '**How it was timed**, and the harness\'s own checks:',
+  "**How it was timed**, and the harness's own checks:",
   '',
   ...harnessLines(timing, meta.renderer ?? '', 'en').map((line) => `- ${line}`),
   '',
   '| harness probe | ns / fragment, nothing subtracted | shading ns / fragment (95 % CI) | × reference (95 % CI) |',
   '|---|---:|---:|---:|',
-  ...['empty', 'constant', 'reference', 'reference-again', ...timing.probes.filter((p) => p.kind === 'synthetic').map((p) => p.id)].map((id) => {
-    const p = probe(id);
-    return `| ${id} | ${Number.isFinite(p.grossNsPerFragment) ? f(p.grossNsPerFragment, 1) : '— (no fragments)'} | ${text.ns(p.nsPerFragment)} | ${p.reference ? text.interval(p.ratio) : '—'} |`;
-  }),
+  ...['empty', 'constant', 'reference', 'reference-again', ...timing.probes.filter((p) => p.kind === 'synthetic').map((p) => p.id)].map(
+    (id) => {
+      const p = probe(id);
+      return `| ${id} | ${Number.isFinite(p.grossNsPerFragment) ? f(p.grossNsPerFragment, 1) : '— (no fragments)'} | ${text.ns(p.nsPerFragment)} | ${p.reference ? text.interval(p.ratio) : '—'} |`;
+    },
+  ),
   '',
   '**Measurable on this renderer** (each probe once, against the reference sampled the same way):',
   '',
@@ -209,4 +240,6 @@ if (values.docs) {
   });
 }
 console.log(lines.join('\n'));
-console.log(`wrote ${join(out, 'results.json')}, ${join(out, 'results.md')}, ${join(out, 'plot.svg')}${values.docs ? `, ${GENERATED_DOCS.cost}` : ''}`);
+console.log(
+  `wrote ${join(out, 'results.json')}, ${join(out, 'results.md')}, ${join(out, 'plot.svg')}${values.docs ? `, ${GENERATED_DOCS.cost}` : ''}`,
+);

@@ -74,18 +74,24 @@ async function main(argv: string[]): Promise<void> {
   if (positionals.length !== 1) throw new UsageError(`Give exactly one input image.\n${USAGE}`);
   const format = values.format;
   if (!isNormalFormat(format)) throw new UsageError(`--format must be one of ${NORMAL_FORMAT_NAMES.join(', ')}.\n${USAGE}`);
-  if (format === 'astc') throw new UsageError('The lesson has no ASTC encoder: ASTC maps are made by ARM’s astcenc, as npm run assets does (astcenc -cl map.png map.astc 4x4 -medium -normal).');
+  if (format === 'astc')
+    throw new UsageError(
+      'The lesson has no ASTC encoder: ASTC maps are made by ARM’s astcenc, as npm run assets does (astcenc -cl map.png map.astc 4x4 -medium -normal).',
+    );
   const quality = values.quality;
   if (quality !== 'fast' && quality !== 'high') throw new UsageError('--quality must be fast or high.');
   if (!values.output) throw new UsageError(`Name the output with -o out.dds.\n${USAGE}`);
   const objective = values.metric;
   if (objective !== 'mean' && objective !== 'worst') throw new UsageError('--metric must be mean or worst.');
   const threadsGiven = values.threads === undefined ? undefined : Number(values.threads);
-  if (threadsGiven !== undefined && (!Number.isInteger(threadsGiven) || threadsGiven < 1 || threadsGiven > 64)) throw new UsageError('--threads must be a whole number from 1 to 64.');
+  if (threadsGiven !== undefined && (!Number.isInteger(threadsGiven) || threadsGiven < 1 || threadsGiven > 64))
+    throw new UsageError('--threads must be a whole number from 1 to 64.');
   const container = (values.container ?? (/\.ktx2$/i.test(values.output) ? 'ktx2' : 'dds')) as TextureContainer;
   if (container !== 'dds' && container !== 'ktx2') throw new UsageError('--container must be dds or ktx2.');
   if (container === 'dds' && !canWriteDDS(NORMAL_FORMATS[format].texture)) {
-    throw new UsageError(`${NORMAL_FORMATS[format].label} has no DDS code that tools agree on: write KTX2 (--container ktx2 or -o ${values.output.replace(/\.[^./]*$/, '')}.ktx2).`);
+    throw new UsageError(
+      `${NORMAL_FORMATS[format].label} has no DDS code that tools agree on: write KTX2 (--container ktx2 or -o ${values.output.replace(/\.[^./]*$/, '')}.ktx2).`,
+    );
   }
 
   const input = positionals[0];
@@ -96,21 +102,25 @@ async function main(argv: string[]): Promise<void> {
     throw new UsageError(`Cannot read ${input}.`);
   }
   const { width, height, rgba } = decodeImage(bytes, input);
-  if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) throw new UsageError(`${input} is ${width}×${height}; each side must be 1 to ${MAX_SIDE}.`);
+  if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE)
+    throw new UsageError(`${input} is ${width}×${height}; each side must be 1 to ${MAX_SIDE}.`);
 
   const read = decodeNormalsRGBA8(rgba, width, height, 'rgb');
   // A guess, from the map's slopes, whether green points up (OpenGL, what the lesson expects) or down.
   const green = detectGreenConvention(read);
-  console.log(`green: ${green.message}${values['flip-green'] ? ' Flipping green (--flip-green).' : green.convention === 'directx' ? ' Add --flip-green to flip it.' : ''}`);
+  console.log(
+    `green: ${green.message}${values['flip-green'] ? ' Flipping green (--flip-green).' : green.convention === 'directx' ? ' Add --flip-green to flip it.' : ''}`,
+  );
   const source = values['flip-green'] ? flipGreen(read) : read;
   // Starting a thread costs a second or two (tsx compiles the encoder in each): by default only
   // maps of 2048² and more, where that is small against the encode, go to every core.
   const threads = threadsGiven ?? (width * height >= 2048 * 2048 ? defaultThreads() : 1);
   const started = performance.now();
   // One thread encodes here; more split the map into bands of rows (the same bytes).
-  const image = threads === 1
-    ? encodeNormalMap(source, { format, quality, objective, mips: !values['no-mips'] })
-    : await encodeOnThreads(source, { format, quality, objective, threads, mips: !values['no-mips'] });
+  const image =
+    threads === 1
+      ? encodeNormalMap(source, { format, quality, objective, mips: !values['no-mips'] })
+      : await encodeOnThreads(source, { format, quality, objective, threads, mips: !values['no-mips'] });
   const seconds = (performance.now() - started) / 1000;
   const dds = writeTextureFile(image, container);
   writeFileSync(values.output, dds);
@@ -118,9 +128,15 @@ async function main(argv: string[]): Promise<void> {
   const report = compareNormals(source, decodeNormalLevel(image.levels[0].data, width, height, format));
   const s = report.stats;
   const texels = image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
-  console.log(`${input} → ${values.output}: ${NORMAL_FORMATS[format].label}, ${quality}, --metric ${objective}, ${width}×${height}, ${image.levels.length} level(s), ${container.toUpperCase()}, ${dds.byteLength} bytes`);
-  console.log(`angular error of level 0 (degrees): mean ${s.mean.toFixed(3)}  rms ${s.rms.toFixed(3)}  p99 ${s.p99.toFixed(3)}  max ${s.max.toFixed(3)}`);
-  console.log(`encoded in ${seconds.toFixed(2)} s (${(texels / seconds / 1e6).toFixed(2)} MPix/s, all levels, ${threads} thread${threads === 1 ? '' : 's'})`);
+  console.log(
+    `${input} → ${values.output}: ${NORMAL_FORMATS[format].label}, ${quality}, --metric ${objective}, ${width}×${height}, ${image.levels.length} level(s), ${container.toUpperCase()}, ${dds.byteLength} bytes`,
+  );
+  console.log(
+    `angular error of level 0 (degrees): mean ${s.mean.toFixed(3)}  rms ${s.rms.toFixed(3)}  p99 ${s.p99.toFixed(3)}  max ${s.max.toFixed(3)}`,
+  );
+  console.log(
+    `encoded in ${seconds.toFixed(2)} s (${(texels / seconds / 1e6).toFixed(2)} MPix/s, all levels, ${threads} thread${threads === 1 ? '' : 's'})`,
+  );
 }
 
 main(process.argv.slice(2)).catch((error: unknown) => {

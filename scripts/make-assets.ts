@@ -43,7 +43,14 @@ export function errorPng(rgba: Uint8Array, width: number, height: number): Uint8
   for (const filterType of [0, -1]) {
     const image = new PNG({ width, height, colorType: 2, inputHasAlpha: true });
     image.data = Buffer.from(rgba);
-    const bytes = PNG.sync.write(image, { colorType: 2, inputColorType: 6, inputHasAlpha: true, deflateLevel: 9, deflateStrategy: 0, filterType });
+    const bytes = PNG.sync.write(image, {
+      colorType: 2,
+      inputColorType: 6,
+      inputHasAlpha: true,
+      deflateLevel: 9,
+      deflateStrategy: 0,
+      filterType,
+    });
     if (!best || bytes.byteLength < best.byteLength) best = bytes;
   }
   return best!;
@@ -83,13 +90,23 @@ export function buildAssetFiles(options: BuildOptions = {}): Map<string, Uint8Ar
       const result = analyseVariant(normals, format, { quality: SHIPPED_QUALITY, given: file, decoded });
       files.set(map.errorImage[format], errorPng(result.errorImage, map.width, map.height));
       const variant: ShippedVariant = {
-        format, quality: SHIPPED_QUALITY, stats: result.stats, byTilt: result.byTilt, errorImage: map.errorImage[format], encodeMs: null,
+        format,
+        quality: SHIPPED_QUALITY,
+        stats: result.stats,
+        byTilt: result.byTilt,
+        errorImage: map.errorImage[format],
+        encodeMs: null,
       };
       variants[format] = variant;
     }
     if (options.formats) continue;
     const figures: MapFigures = {
-      map: map.id, width: map.width, height: map.height, quality: SHIPPED_QUALITY, errorRampTopDegrees: ERROR_RAMP_TOP_DEGREES, variants,
+      map: map.id,
+      width: map.width,
+      height: map.height,
+      quality: SHIPPED_QUALITY,
+      errorRampTopDegrees: ERROR_RAMP_TOP_DEGREES,
+      variants,
     };
     files.set(map.figures, new TextEncoder().encode(figuresToJSON(figures)));
   }

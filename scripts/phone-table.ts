@@ -14,7 +14,11 @@ const file = GENERATED_DOCS.phones;
 const text = readFileSync(join(root, file), 'utf8');
 const fresh = withSection(text, PHONE_SECTION, phoneSection(root), file);
 if (process.argv.includes('--check')) {
-  console.log(fresh === text ? `${file} holds the profile table of the shipped figures.` : `${file} differs from the shipped figures: run npm run phones.`);
+  console.log(
+    fresh === text
+      ? `${file} holds the profile table of the shipped figures.`
+      : `${file} differs from the shipped figures: run npm run phones.`,
+  );
   process.exit(fresh === text ? 0 : 1);
 }
 writeFileSync(join(root, file), fresh);

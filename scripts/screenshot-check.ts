@@ -23,7 +23,10 @@ try {
   const page = await browser.newPage({ viewport: { width: 1100, height: 1400 }, deviceScaleFactor: 1 });
   await page.goto(`${server.url}?step=tbn&mode=exercise&lang=${process.env.LAB_LANG ?? 'en'}`);
   await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
-  const text = mistakeText(shaderText(readFileSync('shaders/steps/4-tbn.frag', 'utf8'), process.env.LAB_LANG === 'es' ? 'es' : 'en'), mistakesOf('tbn').find((m) => m.id === MISTAKE)!);
+  const text = mistakeText(
+    shaderText(readFileSync('shaders/steps/4-tbn.frag', 'utf8'), process.env.LAB_LANG === 'es' ? 'es' : 'en'),
+    mistakesOf('tbn').find((m) => m.id === MISTAKE)!,
+  );
   await page.locator('.cm-content').click();
   await page.keyboard.press('ControlOrMeta+a');
   await page.keyboard.insertText(text);

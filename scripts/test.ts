@@ -1,5 +1,5 @@
 /**
- * `npm test`: the markup check, the lint and the type check, then the unit tests (Vitest, in
+ * `npm test`: the markup check, the formatting check, the lint and the type check, then the unit tests (Vitest, in
  * Node), then the browser tests (Playwright, headless Chromium with WebGL2 on SwiftShader), then
  * one closing line over both:
  *   N passed, N failed
@@ -23,9 +23,14 @@ function run(command: string, args: string[]): number {
 }
 
 /** What Vitest's JSON reporter writes, as far as this script reads it. */
-interface UnitReport { numPassedTests: number; numFailedTests: number }
+interface UnitReport {
+  numPassedTests: number;
+  numFailedTests: number;
+}
 /** What Playwright's JSON reporter writes, as far as this script reads it. */
-interface E2EReport { stats?: { expected: number; unexpected: number; flaky?: number } }
+interface E2EReport {
+  stats?: { expected: number; unexpected: number; flaky?: number };
+}
 
 function readJson<T>(path: string): T | null {
   try {

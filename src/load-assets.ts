@@ -40,7 +40,10 @@ export async function loadColourTexture(name: string = ASSETS.colour): Promise<I
 
 /** An RGBA PNG's pixels exactly as stored, rows top first (no colour conversion, no premultiplication). */
 export async function fetchPixels(name: string): Promise<Uint8Array> {
-  const bitmap = await createImageBitmap(new Blob([(await fetchAsset(name)) as BlobPart], { type: 'image/png' }), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+  const bitmap = await createImageBitmap(new Blob([(await fetchAsset(name)) as BlobPart], { type: 'image/png' }), {
+    premultiplyAlpha: 'none',
+    colorSpaceConversion: 'none',
+  });
   const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
   const context = canvas.getContext('2d', { willReadFrequently: true });
   if (!context) throw new PhrasedError({ key: 'page.assetNoPixels', vars: { name } });

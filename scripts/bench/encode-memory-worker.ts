@@ -20,15 +20,21 @@ const port = parentPort;
 // fresh context made after it has `gc`.
 setFlagsFromString('--expose-gc');
 const gc = (globalThis as { gc?: () => void }).gc ?? (runInNewContext('gc') as () => void);
-const sample = () => { const m = process.memoryUsage(); return m.heapUsed + m.arrayBuffers; };
+const sample = () => {
+  const m = process.memoryUsage();
+  return m.heapUsed + m.arrayBuffers;
+};
 let peak = 0;
 const { mode, probing } = workerData as { mode: 'page' | 'whole'; probing: 'live' | 'allocated' | 'none' };
 /** `live` collects before each sample (what is held), `allocated` does not (garbage included). */
-const probe = probing === 'none' ? undefined : () => {
-  if (probing === 'live') gc();
-  const now = sample();
-  if (now > peak) peak = now;
-};
+const probe =
+  probing === 'none'
+    ? undefined
+    : () => {
+        if (probing === 'live') gc();
+        const now = sample();
+        if (now > peak) peak = now;
+      };
 
 /** The page decodes with createImageBitmap; here pngjs gives the same RGBA8 rows. */
 async function decodeImage(bytes: ArrayBuffer) {
@@ -40,11 +46,17 @@ async function decodeImage(bytes: ArrayBuffer) {
 export type MemoryQuery = { type: 'memory'; reset: boolean };
 export type WholeRequest = { type: 'whole'; rgba: Uint8Array; width: number; height: number; format: 'bc1'; quality: 'fast' | 'high' };
 
-const handle = mode === 'whole' ? null : createEncoderWorker({
-  post: (message, transfer = []) => { probe?.(); port.postMessage(message, transfer as never); },
-  decodeImage,
-  probe,
-});
+const handle =
+  mode === 'whole'
+    ? null
+    : createEncoderWorker({
+        post: (message, transfer = []) => {
+          probe?.();
+          port.postMessage(message, transfer as never);
+        },
+        decodeImage,
+        probe,
+      });
 
 port.on('message', (message: WorkerRequest | WorkerSetup | MemoryQuery | WholeRequest) => {
   if (message.type === 'memory') {

@@ -59,7 +59,12 @@ class ThreadWorker {
   /** Resolves with the first message of `type`. */
   next<T>(type: string): Promise<T> {
     return new Promise((resolve) => {
-      const listener = (data: { type: string }) => { if (data.type === type) { this.thread.off('message', listener); resolve(data as T); } };
+      const listener = (data: { type: string }) => {
+        if (data.type === type) {
+          this.thread.off('message', listener);
+          resolve(data as T);
+        }
+      };
       this.thread.on('message', listener);
     });
   }
@@ -76,7 +81,8 @@ function tiledMap(side: number): { rgba: Uint8Array; name: string } {
   const t = tile.size;
   const rgba = new Uint8Array(side * side * 4);
   for (let y = 0; y < side; y++) {
-    for (let x = 0; x < side; x += t) rgba.set(tile.rgba.subarray(4 * (y % t) * t, 4 * ((y % t) * t + Math.min(t, side - x))), 4 * (y * side + x));
+    for (let x = 0; x < side; x += t)
+      rgba.set(tile.rgba.subarray(4 * (y % t) * t, 4 * ((y % t) * t + Math.min(t, side - x))), 4 * (y * side + x));
   }
   return { rgba, name: tile.name };
 }
@@ -124,7 +130,15 @@ export async function parallelControl(count: number, runs = 1): Promise<number[]
   const workers = Array.from({ length: count }, () => new Worker(source, { eval: true }));
   const run = async (threads: number) => {
     const t = performance.now();
-    await Promise.all(workers.slice(0, threads).map((w) => new Promise((resolve) => { w.once('message', resolve); w.postMessage(3e8 / threads); })));
+    await Promise.all(
+      workers.slice(0, threads).map(
+        (w) =>
+          new Promise((resolve) => {
+            w.once('message', resolve);
+            w.postMessage(3e8 / threads);
+          }),
+      ),
+    );
     return performance.now() - t;
   };
   const ratios: number[] = [];
@@ -136,7 +150,14 @@ export async function parallelControl(count: number, runs = 1): Promise<number[]
 /** Encodes the map with `helpers` helpers; returns what each thread held and its time. */
 async function pooled(file: SourceFile, helpers: number, quality: 'fast' | 'high', probing: Probing) {
   const threads: ThreadWorker[] = [];
-  const client = new EncoderClient(() => { const t = new ThreadWorker('page', probing); threads.push(t); return t as unknown as globalThis.Worker; }, { helpers });
+  const client = new EncoderClient(
+    () => {
+      const t = new ThreadWorker('page', probing);
+      threads.push(t);
+      return t as unknown as globalThis.Worker;
+    },
+    { helpers },
+  );
   const source = { key: {}, file: () => Promise.resolve(file) };
   await client.load(source);
   // Every thread answers once its module has loaded: the encode below starts on threads ready.
@@ -146,7 +167,13 @@ async function pooled(file: SourceFile, helpers: number, quality: 'fast' | 'high
   const seconds = (performance.now() - started) / 1000;
   const peaks = await Promise.all(threads.map((t) => t.memory()));
   client.cancel();
-  return { seconds, result, loaded: idle[0].now / MB, mapPeak: peaks[0].peak / MB, helperPeaks: peaks.slice(1).map((p, i) => (p.peak - idle[i + 1].now) / MB) };
+  return {
+    seconds,
+    result,
+    loaded: idle[0].now / MB,
+    mapPeak: peaks[0].peak / MB,
+    helperPeaks: peaks.slice(1).map((p, i) => (p.peak - idle[i + 1].now) / MB),
+  };
 }
 
 /** The page's way before the pool, in one thread: peak above what it held, and its time. */
@@ -162,8 +189,12 @@ async function wholeLevel(rgba: Uint8Array, side: number, quality: 'fast' | 'hig
   return { peak: (after.peak - before.now) / MB, seconds: ms / 1000 };
 }
 
-export async function measurePageMemory(options: { side?: number; helpers?: number; quality?: 'fast' | 'high'; runs?: number; log?: (line: string) => void } = {}): Promise<PageMemoryResult> {
-  const side = options.side ?? 4096, quality = options.quality ?? 'fast', runs = options.runs ?? 3;
+export async function measurePageMemory(
+  options: { side?: number; helpers?: number; quality?: 'fast' | 'high'; runs?: number; log?: (line: string) => void } = {},
+): Promise<PageMemoryResult> {
+  const side = options.side ?? 4096,
+    quality = options.quality ?? 'fast',
+    runs = options.runs ?? 3;
   const helpers = options.helpers ?? Math.min(8, availableParallelism());
   const log = options.log ?? (() => {});
   const { rgba, name } = tiledMap(side);
@@ -173,10 +204,16 @@ export async function measurePageMemory(options: { side?: number; helpers?: numb
   const file: SourceFile = { kind: 'image', name: `${name}.png`, bytes: bytes.buffer };
   const loads = [loadavg()[0]];
   const peaks = async (probing: Probing): Promise<{ peaks: MemoryPeaks; dds: number; picture: number }> => {
-    log(`memory (${probing}): ${name} tiled to ${side}², DXT1 ${quality} with mips, the page's Workers on worker_threads (${helpers} helpers), then one Worker with the whole level …`);
+    log(
+      `memory (${probing}): ${name} tiled to ${side}², DXT1 ${quality} with mips, the page's Workers on worker_threads (${helpers} helpers), then one Worker with the whole level …`,
+    );
     const run = await pooled(file, helpers, quality, probing);
     const whole = await wholeLevel(rgba, side, quality, probing);
-    return { peaks: { mapWorker: { loaded: run.loaded, peak: run.mapPeak }, helpers: run.helperPeaks, wholeLevel: whole.peak }, dds: run.result.dds.byteLength, picture: run.result.errorImage.byteLength };
+    return {
+      peaks: { mapWorker: { loaded: run.loaded, peak: run.mapPeak }, helpers: run.helperPeaks, wholeLevel: whole.peak },
+      dds: run.result.dds.byteLength,
+      picture: run.result.errorImage.byteLength,
+    };
   };
   const live = await peaks('live');
   const allocated = await peaks('allocated');

@@ -20,27 +20,41 @@ const formats = (process.env.FORMATS ?? 'bc1,bc1-xy').split(',') as NormalFormat
 const digestFile = process.argv.includes('--digest') ? process.argv[process.argv.indexOf('--digest') + 1] : null;
 
 const require = createRequire(import.meta.url);
-const dxt = require('dxt-js') as { compress(data: Uint8Array, w: number, h: number, flags: number): Uint8Array; flags: Record<string, number> };
+const dxt = require('dxt-js') as {
+  compress(data: Uint8Array, w: number, h: number, flags: number): Uint8Array;
+  flags: Record<string, number>;
+};
 const squish = (rgba: Uint8Array, size: number, fit: 'range' | 'cluster') => {
   const f = dxt.flags;
-  return new Uint8Array(dxt.compress(rgba, size, size, f.DXT1 | f.ColourMetricUniform | (fit === 'range' ? f.ColourRangeFit : f.ColourClusterFit)));
+  return new Uint8Array(
+    dxt.compress(rgba, size, size, f.DXT1 | f.ColourMetricUniform | (fit === 'range' ? f.ColourRangeFit : f.ColourClusterFit)),
+  );
 };
 
 const maps: Array<{ name: string; field: NormalField }> = [];
-if (which !== 'real') for (const name of ['wavy', 'bumps', 'noise', 'grazing'] as TestMapName[]) maps.push({ name, field: testMap(name, 256) });
+if (which !== 'real')
+  for (const name of ['wavy', 'bumps', 'noise', 'grazing'] as TestMapName[]) maps.push({ name, field: testMap(name, 256) });
 if (which !== 'synthetic') {
   const real = loadRealMaps(false);
   if (!('missing' in real)) for (const m of real) maps.push({ name: m.name, field: decodeNormalsRGBA8(m.rgba, m.size, m.size, 'rgb') });
 }
 
-const cpu = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1e6; };
+const cpu = () => {
+  const u = process.cpuUsage();
+  return (u.user + u.system) / 1e6;
+};
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const digests: Record<string, string> = {};
 const ratios: Array<{ fast: number; high: number }> = [];
-console.log(`load ${loadavg().map((l) => l.toFixed(1)).join(' ')}, ${RUNS} runs`);
+console.log(
+  `load ${loadavg()
+    .map((l) => l.toFixed(1))
+    .join(' ')}, ${RUNS} runs`,
+);
 const only = process.env.ONLY;
 for (const { name, field } of maps.filter((m) => !only || m.name.startsWith(only))) {
-  const size = field.width, mpix = (size * size) / 1e6;
+  const size = field.width,
+    mpix = (size * size) / 1e6;
   for (const format of formats) {
     const rgba = encodeNormalsRGBA8(field, { zeroBlue: format === 'bc1-xy' });
     const jobs: Record<string, () => Uint8Array> = {
@@ -52,25 +66,39 @@ for (const { name, field } of maps.filter((m) => !only || m.name.startsWith(only
     const seconds: Record<string, number[]> = { fast: [], high: [], range: [], cluster: [] };
     for (const [job, run] of Object.entries(jobs)) {
       const data = run();
-      if (job === 'fast' || job === 'high') digests[`${name}/${format}/${job}`] = createHash('sha256').update(data).digest('hex').slice(0, 16);
+      if (job === 'fast' || job === 'high')
+        digests[`${name}/${format}/${job}`] = createHash('sha256').update(data).digest('hex').slice(0, 16);
     }
     for (let r = 0; r < RUNS; r++) {
-      for (const [job, run] of Object.entries(jobs)) { const t = cpu(); run(); seconds[job].push(cpu() - t); }
+      for (const [job, run] of Object.entries(jobs)) {
+        const t = cpu();
+        run();
+        seconds[job].push(cpu() - t);
+      }
     }
     const m = (job: string) => mpix / median(seconds[job]);
     // The ratio of each run's pair (timed one right after the other), then their median.
     const ratio = (ours: string, theirs: string) => median(seconds[ours].map((s, r) => seconds[theirs][r] / s));
-    const fast = ratio('fast', 'range'), high = ratio('high', 'cluster');
+    const fast = ratio('fast', 'range'),
+      high = ratio('high', 'cluster');
     ratios.push({ fast, high });
     const best = (ours: string, theirs: string) => Math.min(...seconds[theirs]) / Math.min(...seconds[ours]);
-    console.log(`${name.padEnd(24)} ${format.padEnd(7)} (fastest runs: ${best('fast', 'range').toFixed(2)}×, ${best('high', 'cluster').toFixed(2)}×) fast ${m('fast').toFixed(2)} / range ${m('range').toFixed(2)} = ${fast.toFixed(2)}×   high ${m('high').toFixed(3)} / cluster ${m('cluster').toFixed(3)} = ${high.toFixed(2)}×`);
+    console.log(
+      `${name.padEnd(24)} ${format.padEnd(7)} (fastest runs: ${best('fast', 'range').toFixed(2)}×, ${best('high', 'cluster').toFixed(2)}×) fast ${m('fast').toFixed(2)} / range ${m('range').toFixed(2)} = ${fast.toFixed(2)}×   high ${m('high').toFixed(3)} / cluster ${m('cluster').toFixed(3)} = ${high.toFixed(2)}×`,
+    );
   }
 }
 const geo = (xs: number[]) => Math.exp(xs.reduce((s, x) => s + Math.log(x), 0) / xs.length);
-console.log(`geometric mean: fast ${geo(ratios.map((r) => r.fast)).toFixed(2)}×, high ${geo(ratios.map((r) => r.high)).toFixed(2)}×; load ${loadavg()[0].toFixed(1)}`);
+console.log(
+  `geometric mean: fast ${geo(ratios.map((r) => r.fast)).toFixed(2)}×, high ${geo(ratios.map((r) => r.high)).toFixed(2)}×; load ${loadavg()[0].toFixed(1)}`,
+);
 if (digestFile) {
   let before: Record<string, string> | null = null;
-  try { before = JSON.parse(readFileSync(digestFile, 'utf8')) as Record<string, string>; } catch { /* first run */ }
+  try {
+    before = JSON.parse(readFileSync(digestFile, 'utf8')) as Record<string, string>;
+  } catch {
+    /* first run */
+  }
   if (before) {
     const changed = Object.keys(digests).filter((k) => before[k] !== digests[k]);
     console.log(changed.length === 0 ? `bytes: identical to ${digestFile}` : `bytes CHANGED: ${changed.join(', ')}`);

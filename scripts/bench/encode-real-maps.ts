@@ -14,7 +14,11 @@ import { fileURLToPath } from 'node:url';
 import jpeg from 'jpeg-js';
 import { PNG } from 'pngjs';
 
-export const REAL_MAP_PACKAGE = { name: 'cube2-data', version: '1.3-1', licence: 'CC-BY-3.0 (copyright Mozilla Foundation, per the package’s copyright file)' };
+export const REAL_MAP_PACKAGE = {
+  name: 'cube2-data',
+  version: '1.3-1',
+  licence: 'CC-BY-3.0 (copyright Mozilla Foundation, per the package’s copyright file)',
+};
 const ROOT = 'usr/share/games/cube2/packages';
 /** Side of the square every map is cropped to (its top-left corner). */
 export const REAL_MAP_SIZE = 512;

@@ -34,6 +34,8 @@ for (const format of formats) {
     times.sort((a, b) => a - b);
     const s = compareNormals(field, decodeNormalLevel(data, size, size, format)).stats;
     const rate = (ms: number) => ((size * size) / ms / 1000).toFixed(2);
-    console.log(`| ${format} | ${quality} | ${s.mean.toFixed(3)} | ${s.rms.toFixed(3)} | ${s.p99.toFixed(3)} | ${s.max.toFixed(3)} | ${rate(times[times.length >> 1])} (${rate(times[times.length - 1])}–${rate(times[0])}) |`);
+    console.log(
+      `| ${format} | ${quality} | ${s.mean.toFixed(3)} | ${s.rms.toFixed(3)} | ${s.p99.toFixed(3)} | ${s.max.toFixed(3)} | ${rate(times[times.length >> 1])} (${rate(times[times.length - 1])}–${rate(times[0])}) |`,
+    );
   }
 }

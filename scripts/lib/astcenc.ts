@@ -40,7 +40,9 @@ export function astcencPath(): string | null {
 export class AstcencMissing extends Error {
   override readonly name = 'AstcencMissing';
   constructor() {
-    super('astcenc is not installed: the lesson’s ASTC maps are made by ARM’s astcenc. Install it (Debian: apt-get install astcenc, as .ci/run does) or set ASTCENC to its path.');
+    super(
+      'astcenc is not installed: the lesson’s ASTC maps are made by ARM’s astcenc. Install it (Debian: apt-get install astcenc, as .ci/run does) or set ASTCENC to its path.',
+    );
   }
 }
 
@@ -70,7 +72,8 @@ export function encodeASTCNormalMap(field: NormalField): DDSImage {
   const astcenc = tool();
   return withTemp((dir) => {
     const levels = normalMipChain(field).map((level, i) => {
-      const png = join(dir, `level${i}.png`), astc = join(dir, `level${i}.astc`);
+      const png = join(dir, `level${i}.png`),
+        astc = join(dir, `level${i}.astc`);
       writePNG(png, flipLevelVertically('rgba8', level.width, level.height, encodeNormalsRGBA8(level)), level.width, level.height);
       execFileSync(astcenc, ['-cl', png, astc, '4x4', '-medium', '-normal', '-j', '1', '-silent']);
       const image = readASTCFile(new Uint8Array(readFileSync(astc)));
@@ -89,7 +92,8 @@ export function decodeASTCLevel0(image: DDSImage): Uint8Array {
   const astcenc = tool();
   const { width, height, data } = image.levels[0];
   return withTemp((dir) => {
-    const astc = join(dir, 'level.astc'), png = join(dir, 'level.png');
+    const astc = join(dir, 'level.astc'),
+      png = join(dir, 'level.png');
     writeFileSync(astc, writeASTCFile({ format: 'astc', width, height, srgb: false, levels: [{ width, height, data }] }));
     execFileSync(astcenc, ['-dl', astc, png, '-j', '1', '-silent']);
     const decoded = PNG.sync.read(readFileSync(png));

@@ -31,10 +31,12 @@ function files(dir: string): string[] {
 export function findMarkupSinks(root: string): string[] {
   const found: string[] = [];
   for (const file of files(root)) {
-    readFileSync(file, 'utf8').split('\n').forEach((line, i) => {
-      const code = line.replace(/\/\/.*$/, '');
-      for (const [pattern, what] of FORBIDDEN) if (pattern.test(code)) found.push(`${relative(process.cwd(), file)}:${i + 1}: ${what}`);
-    });
+    readFileSync(file, 'utf8')
+      .split('\n')
+      .forEach((line, i) => {
+        const code = line.replace(/\/\/.*$/, '');
+        for (const [pattern, what] of FORBIDDEN) if (pattern.test(code)) found.push(`${relative(process.cwd(), file)}:${i + 1}: ${what}`);
+      });
   }
   return found;
 }

@@ -19,14 +19,16 @@ export function markersOf(name: string): readonly [string, string] {
 /** What lies between the markers (with its surrounding newlines), or null where they are missing. */
 export function sectionOf(text: string, name: string): string | null {
   const [start, end] = markersOf(name);
-  const a = text.indexOf(start), b = text.indexOf(end);
+  const a = text.indexOf(start),
+    b = text.indexOf(end);
   return a < 0 || b < a ? null : text.slice(a + start.length, b);
 }
 
 /** The text with `body` between the markers; `file` names the text in the error when they are missing. */
 export function withSection(text: string, name: string, body: readonly string[], file: string): string {
   const [start, end] = markersOf(name);
-  const a = text.indexOf(start), b = text.indexOf(end);
+  const a = text.indexOf(start),
+    b = text.indexOf(end);
   if (a < 0 || b < a) throw new Error(`${file} has no ${start} … ${end} markers.`);
   return `${text.slice(0, a + start.length)}\n${body.join('\n')}\n${text.slice(b)}`;
 }

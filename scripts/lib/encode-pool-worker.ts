@@ -14,7 +14,10 @@ port.on('message', (task: BandTask) => {
     quality: task.quality,
     objective: task.objective,
     onProgress: (fraction) => {
-      if (fraction - last >= 0.25) { last = fraction; port.postMessage({ type: 'progress', band: task.band, fraction }); }
+      if (fraction - last >= 0.25) {
+        last = fraction;
+        port.postMessage({ type: 'progress', band: task.band, fraction });
+      }
     },
   });
   port.postMessage({ type: 'done', result }, [...result.levels.map((l) => l.buffer as ArrayBuffer), result.next.buffer as ArrayBuffer]);

@@ -95,7 +95,17 @@ export async function encodeOnThreads(field: NormalField, options: PoolEncodeOpt
           return;
         }
         const band = next++;
-        const task: BandTask = { width: field.width, height: field.height, mips: options.mips !== false, bandRows: plan.bandRows, band, format: options.format, quality, objective, normals: shared };
+        const task: BandTask = {
+          width: field.width,
+          height: field.height,
+          mips: options.mips !== false,
+          bandRows: plan.bandRows,
+          band,
+          format: options.format,
+          quality,
+          objective,
+          normals: shared,
+        };
         worker.postMessage(task);
       };
       for (const worker of pool.workers.slice(0, Math.min(threads, plan.bands.length))) {
@@ -113,7 +123,10 @@ export async function encodeOnThreads(field: NormalField, options: PoolEncodeOpt
         };
         worker.on('message', onMessage);
         worker.on('error', reject);
-        listeners.push(() => { worker.off('message', onMessage); worker.off('error', reject); });
+        listeners.push(() => {
+          worker.off('message', onMessage);
+          worker.off('error', reject);
+        });
         feed(worker);
       }
     });

@@ -60,7 +60,10 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
         }
         const format = option.value as NormalFormat;
         const texture = NORMAL_FORMATS[format].texture;
-        option.text = device && extensionOf(texture) ? t(samples(device, texture) ? 'profiles.menu.native' : 'profiles.menu.cpu', { format: formatLabel(format) }) : formatLabel(format);
+        option.text =
+          device && extensionOf(texture)
+            ? t(samples(device, texture) ? 'profiles.menu.native' : 'profiles.menu.cpu', { format: formatLabel(format) })
+            : formatLabel(format);
       }
     }
   };
@@ -103,24 +106,41 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement): void {
   for (const [name, box] of effectBoxes) {
     box.addEventListener('change', () => store.update((scene) => ({ ...scene, effects: { ...scene.effects, [name]: box.checked } })));
   }
-  meshSelect.addEventListener('change', () => store.update((scene) => {
-    const mesh = meshSelect.value as MeshName;
-    // The hard cases stand in a row: look at them from the front, from further away.
-    const view = mesh === 'hard-cases' ? { ...scene.view, yaw: 0, pitch: 0, distance: 11 } : scene.view;
-    return { ...scene, mesh, view, effects: { ...scene.effects, normalMatrix: mesh === 'hard-cases' || scene.effects.normalMatrix } };
-  }));
-  overlayAt.addEventListener('change', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, at: overlayAt.value as 'vertices' | 'faces' } })));
-  overlayLength.addEventListener('input', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, length: Number(overlayLength.value) } })));
-  overlayOnTop.addEventListener('change', () => store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, onTop: overlayOnTop.checked } })));
+  meshSelect.addEventListener('change', () =>
+    store.update((scene) => {
+      const mesh = meshSelect.value as MeshName;
+      // The hard cases stand in a row: look at them from the front, from further away.
+      const view = mesh === 'hard-cases' ? { ...scene.view, yaw: 0, pitch: 0, distance: 11 } : scene.view;
+      return { ...scene, mesh, view, effects: { ...scene.effects, normalMatrix: mesh === 'hard-cases' || scene.effects.normalMatrix } };
+    }),
+  );
+  overlayAt.addEventListener('change', () =>
+    store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, at: overlayAt.value as 'vertices' | 'faces' } })),
+  );
+  overlayLength.addEventListener('input', () =>
+    store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, length: Number(overlayLength.value) } })),
+  );
+  overlayOnTop.addEventListener('change', () =>
+    store.update((scene) => ({ ...scene, overlay: { ...scene.overlay, onTop: overlayOnTop.checked } })),
+  );
   mapSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, map: mapSelect.value as BuiltInMapId })));
   // The device's sentences come with its texts: the scene changes once they are in (or could not be had).
   deviceSelect.addEventListener('change', () => {
     const device = (deviceSelect.value || undefined) as DeviceProfile | undefined;
     void loadTexts('profiles').then(() => store.update((scene) => ({ ...scene, device })));
   });
-  leftSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: leftSelect.value as NormalFormat } })));
-  rightSelect.addEventListener('change', () => store.update((scene) => ({ ...scene, maps: { ...scene.maps, right: rightSelect.value === 'none' ? null : (rightSelect.value as NormalFormat) } })));
-  shininess.addEventListener('input', () => store.update((scene) => ({ ...scene, shininess: clampShininess(2 ** Number(shininess.value)) })));
+  leftSelect.addEventListener('change', () =>
+    store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: leftSelect.value as NormalFormat } })),
+  );
+  rightSelect.addEventListener('change', () =>
+    store.update((scene) => ({
+      ...scene,
+      maps: { ...scene.maps, right: rightSelect.value === 'none' ? null : (rightSelect.value as NormalFormat) },
+    })),
+  );
+  shininess.addEventListener('input', () =>
+    store.update((scene) => ({ ...scene, shininess: clampShininess(2 ** Number(shininess.value)) })),
+  );
   azimuth.addEventListener('input', () => setView({ ...store.scene.view, lightAzimuth: Number(azimuth.value) }));
   elevation.addEventListener('input', () => setView({ ...store.scene.view, lightElevation: Number(elevation.value) }));
   byId('reset-view', HTMLButtonElement).addEventListener('click', () => setView({ ...DEFAULT_VIEW }));

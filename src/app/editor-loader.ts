@@ -34,12 +34,14 @@ export class EditorLoader {
   load(): void {
     if (this.requested) return;
     this.requested = true;
-    import('../editor/editor').then(({ createShaderEditor }) => {
-      this.lesson.attachEditor(createShaderEditor);
-      this.ready = true;
-      for (const listener of this.listeners.splice(0)) listener();
-    }).catch((error: unknown) => {
-      this.lesson.addNote({ kind: 'error', phrase: { key: 'lesson.editorFailed', vars: { reason: phraseOf(error) } } });
-    });
+    import('../editor/editor')
+      .then(({ createShaderEditor }) => {
+        this.lesson.attachEditor(createShaderEditor);
+        this.ready = true;
+        for (const listener of this.listeners.splice(0)) listener();
+      })
+      .catch((error: unknown) => {
+        this.lesson.addNote({ kind: 'error', phrase: { key: 'lesson.editorFailed', vars: { reason: phraseOf(error) } } });
+      });
   }
 }

@@ -50,7 +50,9 @@ export interface FirstMap {
  */
 export function openFirstMap(store: Store, early: { fragment: ShaderFile; fallback: ShaderFile } | null): FirstMap {
   // The map's Worker and one helper per core (capped), which share out each encode.
-  const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }), { helpers: helperCount(navigator.hardwareConcurrency) });
+  const client = new EncoderClient(() => new Worker(new URL('../workbench/encode-worker.ts', import.meta.url), { type: 'module' }), {
+    helpers: helperCount(navigator.hardwareConcurrency),
+  });
   let drawnAt: (at: number) => void = () => {};
   const firstFrame = new Promise<number>((resolve) => (drawnAt = resolve));
   const deferred = Promise.race([firstFrame.then(() => undefined), new Promise<void>((resolve) => setTimeout(resolve, 5000))]);
@@ -85,26 +87,32 @@ export function openFirstMap(store: Store, early: { fragment: ShaderFile; fallba
     renderer = error instanceof Error ? error : new Error(String(error)); // said once the page can say it
   }
   performance.mark('lab:context');
-  opening.then(({ set, colour }) => {
-    colourOf.set(set, colour);
-    firstColour = colour;
-  }, () => {});
+  opening.then(
+    ({ set, colour }) => {
+      colourOf.set(set, colour);
+      firstColour = colour;
+    },
+    () => {},
+  );
   const drawsEarly = early !== null && !(renderer instanceof Error);
   if (early && !(renderer instanceof Error)) {
     const made = renderer;
     made.shader.use(early.fragment, early.fallback);
     meshes.items(store.scene.mesh); // its vertices are made (or fetched) meanwhile
-    opening.then(({ set }) => {
-      // What is on screen is asked for now (the workbench asks again once it is built: a no-op),
-      // and each piece that comes asks for the frame while that frame still waits for one.
-      for (const format of shownFormats) set.request(format);
-      const untilDrawn = () => {
-        if (made.isWaiting) made.requestFrame();
-      };
-      set.addEventListener('change', untilDrawn);
-      void firstFrame.then(() => set.removeEventListener('change', untilDrawn));
-      made.setSource(sourceOf(set));
-    }, () => {});
+    opening.then(
+      ({ set }) => {
+        // What is on screen is asked for now (the workbench asks again once it is built: a no-op),
+        // and each piece that comes asks for the frame while that frame still waits for one.
+        for (const format of shownFormats) set.request(format);
+        const untilDrawn = () => {
+          if (made.isWaiting) made.requestFrame();
+        };
+        set.addEventListener('change', untilDrawn);
+        void firstFrame.then(() => set.removeEventListener('change', untilDrawn));
+        made.setSource(sourceOf(set));
+      },
+      () => {},
+    );
   }
   return { client, builtIns, opening, firstFrame, deferred, renderer, meshes, colourOf, sourceOf, drawsEarly };
 }
@@ -123,7 +131,11 @@ export class BuiltInMaps {
    * thread and shown by the workbench's panel, so unless the view itself shows them they wait for
    * the first frame, which then does not wait for them.
    */
-  constructor(private readonly client: EncoderClient, private readonly quality: () => 'fast' | 'high', private readonly errorPictures: () => Promise<void>) {}
+  constructor(
+    private readonly client: EncoderClient,
+    private readonly quality: () => 'fast' | 'high',
+    private readonly errorPictures: () => Promise<void>,
+  ) {}
 
   /** Opens a map; `formats` are fetched at once, beside the colour and the figures (the view needs them). */
   open(id: BuiltInMapId, formats: readonly NormalFormat[] = []): Promise<{ set: MapSet; colour: ImageBitmap }> {

@@ -44,7 +44,11 @@ export function decodeOnGPU(lend: LendGPU, image: DDSImage, format: NormalFormat
     }
   });
   if (!decoded) throw new PhrasedError({ key: 'file.gpu.noContext' });
-  if ('missing' in decoded) throw new PhrasedError({ key: 'file.gpu.unavailable', vars: { format: { key: `format.${format}` }, extension: decoded.missing ?? '' } });
+  if ('missing' in decoded)
+    throw new PhrasedError({
+      key: 'file.gpu.unavailable',
+      vars: { format: { key: `format.${format}` }, extension: decoded.missing ?? '' },
+    });
   return decoded.rgba;
 }
 
@@ -63,14 +67,22 @@ export function holdsXYInRGBA(rgba: Uint8Array): boolean {
  * Returns what to tell the user, or null when the file is neither ASTC nor BC7. Throws a
  * PhrasedError naming what the file is and why it is not read.
  */
-export async function bringGPUFile(bytes: Uint8Array, name: string, set: MapSet, lend: LendGPU): Promise<{ format: NormalFormat; note: Phrase } | null> {
+export async function bringGPUFile(
+  bytes: Uint8Array,
+  name: string,
+  set: MapSet,
+  lend: LendGPU,
+): Promise<{ format: NormalFormat; note: Phrase } | null> {
   const image = readTextureFile(bytes);
   const format = gpuOnlyFormat(image);
   if (!format) return null;
   const label: Phrase = { key: `format.${format}` };
   if (image.srgb) throw new PhrasedError({ key: 'file.gpu.srgb', vars: { format: label } });
   if (image.width !== set.width || image.height !== set.height) {
-    throw new PhrasedError({ key: 'file.gpu.size', vars: { format: label, width: image.width, height: image.height, map: set.name, mapWidth: set.width, mapHeight: set.height } });
+    throw new PhrasedError({
+      key: 'file.gpu.size',
+      vars: { format: label, width: image.width, height: image.height, map: set.name, mapWidth: set.width, mapHeight: set.height },
+    });
   }
   const rgba = decodeOnGPU(lend, image, format);
   if (format === 'astc' && !holdsXYInRGBA(rgba)) throw new PhrasedError({ key: 'file.gpu.astcColour' });

@@ -76,7 +76,13 @@ function fromLink(): { scene: Scene; step: ReturnType<typeof stepById> & object;
   const step = stepById(where.step)!;
   if (parsed.step !== null && !stepById(parsed.step)) problems.push({ key: 'link.notStep' });
   // A step opens on its own view (camera, light, map, effects, maps) except what the link names.
-  const scene: Scene = { ...defaultScene(), mesh: parsed.mesh, differenceScale: parsed.differenceScale, device: parsed.device, ...openedBy(parsed, openingOf(step)) };
+  const scene: Scene = {
+    ...defaultScene(),
+    mesh: parsed.mesh,
+    differenceScale: parsed.differenceScale,
+    device: parsed.device,
+    ...openedBy(parsed, openingOf(step)),
+  };
   return { scene, step, mode: modeFromQuery(location.search) ?? where.mode ?? 'solution', problems };
 }
 
@@ -119,17 +125,38 @@ export function startLesson(): void {
   const step = link.step;
   // Its comments come with the page's texts: the template (the same code, markers for comments)
   // builds the same programs, which the programs' cache keys on the code alone.
-  const early = hashed ? null : { fragment: { name: step.file, source: stepTexts.load(step) ?? stepTexts.template(step) }, fallback: { name: step.file, source: stepTexts.template(step) } };
+  const early = hashed
+    ? null
+    : {
+        fragment: { name: step.file, source: stepTexts.load(step) ?? stepTexts.template(step) },
+        fallback: { name: step.file, source: stepTexts.template(step) },
+      };
   const first = openFirstMap(store, early);
   // The page is built after the first picture (its panels would hold the thread the picture needs),
   // or at once when the map cannot come, and a second at the latest.
-  const pictureFirst = first.drawsEarly ? Promise.race([first.firstFrame, first.opening.then(() => new Promise<void>(() => {}), () => undefined), new Promise<void>((resolve) => setTimeout(resolve, 1000))]) : null;
+  const pictureFirst = first.drawsEarly
+    ? Promise.race([
+        first.firstFrame,
+        first.opening.then(
+          () => new Promise<void>(() => {}),
+          () => undefined,
+        ),
+        new Promise<void>((resolve) => setTimeout(resolve, 1000)),
+      ])
+    : null;
   // A link that names a device (dev=) brings the device's sentences with the page's texts.
   const deviceTexts = link.scene.device ? loadTexts('profiles') : null;
-  void Promise.all([share, texts, pictureFirst, deviceTexts]).then(([module]) => startWith(store, { ...link, ...sharedFromLink(module), mode, texts: stepTexts }, first));
+  void Promise.all([share, texts, pictureFirst, deviceTexts]).then(([module]) =>
+    startWith(store, { ...link, ...sharedFromLink(module), mode, texts: stepTexts }, first),
+  );
 }
 
-function startWith(store: Store, link: Omit<ReturnType<typeof fromLink>, 'mode'> & ReturnType<typeof sharedFromLink> & { mode: ModeHolder; texts: ReturnType<typeof exerciseTexts> }, first: FirstMap): void {
+function startWith(
+  store: Store,
+  link: Omit<ReturnType<typeof fromLink>, 'mode'> &
+    ReturnType<typeof sharedFromLink> & { mode: ModeHolder; texts: ReturnType<typeof exerciseTexts> },
+  first: FirstMap,
+): void {
   performance.mark('lab:texts');
   startLanguage();
   const status = new PageStatus(() => store.state.passes.map((pass) => pass.format));
@@ -143,13 +170,21 @@ function startWith(store: Store, link: Omit<ReturnType<typeof fromLink>, 'mode'>
     texts,
     // The step's opening view; the overlay and the normal transform stay as the student left them.
     onStep: (step) => {
-      store.update((scene) => ({ ...scene, ...openingOf(step), effects: { ...scene.effects, ...step.effects, mistake: false }, variant: undefined }));
+      store.update((scene) => ({
+        ...scene,
+        ...openingOf(step),
+        effects: { ...scene.effects, ...step.effects, mistake: false },
+        variant: undefined,
+      }));
       exercise.showStep(step);
     },
     onCompile: (step, text) => {
       if (renderer === 'none') return 'no-webgl2';
       // What draws while the text does not build: the mode's own text (the starter, or the step's shader).
-      return renderer?.shader.set({ name: step.file, source: text }, { name: step.file, source: texts.original(step, language()) }) ?? 'context-lost';
+      return (
+        renderer?.shader.set({ name: step.file, source: text }, { name: step.file, source: texts.original(step, language()) }) ??
+        'context-lost'
+      );
     },
   });
   if (link.shareProblem) lesson.addNote({ kind: 'warning', phrase: { key: 'lesson.sharedProblem', vars: { problem: link.shareProblem } } });
@@ -190,12 +225,24 @@ function startWith(store: Store, link: Omit<ReturnType<typeof fromLink>, 'mode'>
 }
 
 /** Makes the renderer (handed to `made` at once, before the first compile), waits for the first map and wires the page to it. */
-async function startRenderer(store: Store, status: PageStatus, lesson: LessonPanel, editor: EditorLoader, firstMap: FirstMap, exercise: ExercisePanel, made: (renderer: Renderer) => void): Promise<void> {
+async function startRenderer(
+  store: Store,
+  status: PageStatus,
+  lesson: LessonPanel,
+  editor: EditorLoader,
+  firstMap: FirstMap,
+  exercise: ExercisePanel,
+  made: (renderer: Renderer) => void,
+): Promise<void> {
   const canvas = byId('view', HTMLCanvasElement);
   const { client, builtIns, opening, deferred, meshes, colourOf, sourceOf: source } = firstMap;
   if (firstMap.renderer instanceof Error) throw firstMap.renderer;
   const renderer = firstMap.renderer;
-  const meshFailed = (name: MeshName, error: Error) => status.add({ kind: 'error', phrase: { key: 'page.meshFailed', vars: { mesh: { key: `controls.mesh.${name}` }, reason: phraseOf(error) } } });
+  const meshFailed = (name: MeshName, error: Error) =>
+    status.add({
+      kind: 'error',
+      phrase: { key: 'page.meshFailed', vars: { mesh: { key: `controls.mesh.${name}` }, reason: phraseOf(error) } },
+    });
   for (const { name, error } of meshes.failures) meshFailed(name, error); // before the page could say them
   meshes.addEventListener('mesh', (event) => {
     const { name, error } = event as MeshEvent;
@@ -239,7 +286,10 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     lab.firstFrameAt = at;
     editor.load(); // the editor is not needed for the first picture: it loads once the cube is on screen
     // Offline use (the service worker and its control) comes after the first picture, as a chunk of its own.
-    void import('./offline').then(({ startOffline }) => startOffline(status), () => {});
+    void import('./offline').then(
+      ({ startOffline }) => startOffline(status),
+      () => {},
+    );
   });
   const workbench = new Workbench({
     client,
@@ -252,7 +302,8 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     onVariant: (_set, drawn) => {
       const { effects } = store.scene;
       const errorShown = effects.normalMap && effects.errorView;
-      if (drawn === 'effort' || drawn === 'normal-map' || (drawn === 'error-image' && errorShown) || (drawn !== null && renderer.isWaiting)) renderer.requestFrame();
+      if (drawn === 'effort' || drawn === 'normal-map' || (drawn === 'error-image' && errorShown) || (drawn !== null && renderer.isWaiting))
+        renderer.requestFrame();
     },
   });
   exercise.attach(renderer, (format) => workbench.maps.request(format));
@@ -261,11 +312,19 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     if (scene.map === previous.scene.map) return;
     // Another built-in map: shown once its colour and figures are in; the old one stays until then.
     const wanted = scene.map;
-    builtIns.open(wanted).then(({ set, colour }) => {
-      if (store.scene.map !== wanted) return;
-      colourOf.set(set, colour);
-      workbench.adopt(set);
-    }).catch((error: unknown) => status.add({ kind: 'error', phrase: { key: 'page.mapFailed', vars: { map: builtInMapById(wanted).label, reason: phraseOf(error) } } }));
+    builtIns
+      .open(wanted)
+      .then(({ set, colour }) => {
+        if (store.scene.map !== wanted) return;
+        colourOf.set(set, colour);
+        workbench.adopt(set);
+      })
+      .catch((error: unknown) =>
+        status.add({
+          kind: 'error',
+          phrase: { key: 'page.mapFailed', vars: { map: builtInMapById(wanted).label, reason: phraseOf(error) } },
+        }),
+      );
   });
   if (!firstMap.drawsEarly) renderer.setSource(source(builtIn));
   bindControls(store, canvas);
@@ -274,7 +333,13 @@ async function startRenderer(store: Store, status: PageStatus, lesson: LessonPan
     show: (result) => {
       if (!result) return store.update((scene) => ({ ...scene, variant: undefined }));
       if (result.kind === 'texture' && workbench.maps.quality !== result.quality) workbench.setEffort(result.quality);
-      store.update((scene) => ({ ...scene, mesh: result.mesh, effects: { ...scene.effects, ...result.effects }, maps: { left: result.format, right: null, divider: 0.5 }, variant: result.defines }));
+      store.update((scene) => ({
+        ...scene,
+        mesh: result.mesh,
+        effects: { ...scene.effects, ...result.effects },
+        maps: { left: result.format, right: null, divider: 0.5 },
+        variant: result.defines,
+      }));
     },
     isStopped,
     report: () => import('../measure/report'),

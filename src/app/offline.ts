@@ -18,7 +18,8 @@ const LANES = 3;
 function lessonFiles(worker: ServiceWorker): Promise<LessonFile[] | null> {
   return new Promise((resolve) => {
     const channel = new MessageChannel();
-    channel.port1.onmessage = (event: MessageEvent<{ files: LessonFile[] | null }>) => resolve(Array.isArray(event.data?.files) ? event.data.files : null);
+    channel.port1.onmessage = (event: MessageEvent<{ files: LessonFile[] | null }>) =>
+      resolve(Array.isArray(event.data?.files) ? event.data.files : null);
     worker.postMessage({ type: 'lesson-files' }, [channel.port2]);
   });
 }
@@ -28,9 +29,19 @@ function lessonFiles(worker: ServiceWorker): Promise<LessonFile[] | null> {
  * each piece. `mode` 'no-cache' asks the server whether a copy in the HTTP cache is current;
  * 'force-cache' takes the copy this very page fetched, where the browser kept one.
  */
-async function keepFile(cache: Cache, file: LessonFile, mode: RequestCache, signal: AbortSignal, onBytes: (bytes: number) => void): Promise<void> {
+async function keepFile(
+  cache: Cache,
+  file: LessonFile,
+  mode: RequestCache,
+  signal: AbortSignal,
+  onBytes: (bytes: number) => void,
+): Promise<void> {
   const response = await fetch(file.url, { signal, cache: mode, credentials: 'same-origin', headers: { [DOWNLOAD_HEADER]: '1' } });
-  if (!response.ok || !response.body) throw new PhrasedError({ key: 'page.assetFailed', vars: { name: new URL(file.url).pathname.split('/').pop() ?? file.url, status: response.status } });
+  if (!response.ok || !response.body)
+    throw new PhrasedError({
+      key: 'page.assetFailed',
+      vars: { name: new URL(file.url).pathname.split('/').pop() ?? file.url, status: response.status },
+    });
   const reader = response.body.getReader();
   const pieces: Uint8Array[] = [];
   for (;;) {
@@ -45,7 +56,12 @@ async function keepFile(cache: Cache, file: LessonFile, mode: RequestCache, sign
 }
 
 /** Keeps `files`, `LANES` at a time; stops at the first failure or when `signal` aborts. */
-async function keepAll(files: readonly LessonFile[], mode: RequestCache, signal: AbortSignal, onBytes: (bytes: number) => void): Promise<void> {
+async function keepAll(
+  files: readonly LessonFile[],
+  mode: RequestCache,
+  signal: AbortSignal,
+  onBytes: (bytes: number) => void,
+): Promise<void> {
   const cache = await caches.open(LESSON_CACHE);
   const queue = [...files];
   const lane = async () => {
@@ -75,7 +91,13 @@ class OfflineControl {
       const files = await lessonFiles(this.worker);
       const fetched = fetchedByThisPage();
       // Quiet: a failure only means the file is kept the next time it is used.
-      if (files) await keepAll(files.filter((file) => !file.cached && fetched.has(file.url)), 'force-cache', new AbortController().signal, () => {}).catch(() => {});
+      if (files)
+        await keepAll(
+          files.filter((file) => !file.cached && fetched.has(file.url)),
+          'force-cache',
+          new AbortController().signal,
+          () => {},
+        ).catch(() => {});
     }
     await this.offer();
   }
@@ -107,7 +129,8 @@ class OfflineControl {
       if (stop.signal.aborted) ended = { kind: 'stopped' };
     } catch (error) {
       stop.abort(); // the other lanes stop too
-      ended = error instanceof DOMException && error.name === 'AbortError' ? { kind: 'stopped' } : { kind: 'failed', reason: phraseOf(error) };
+      ended =
+        error instanceof DOMException && error.name === 'AbortError' ? { kind: 'stopped' } : { kind: 'failed', reason: phraseOf(error) };
     } finally {
       this.stop = null;
     }
@@ -119,12 +142,15 @@ class OfflineControl {
 export function startOffline(status: PageStatus): void {
   if (!('serviceWorker' in navigator)) return;
   const controlledFromStart = navigator.serviceWorker.controller !== null;
-  void import('virtual:pwa-register').then(({ registerSW }) => registerSW({
-    immediate: true,
-    onNeedRefresh: () => status.add({ kind: 'info', phrase: { key: 'page.newVersion' } }),
-    // Offline use is an extra (private windows and some browsers refuse service workers): say so quietly.
-    onRegisterError: (error: unknown) => console.info(`The lesson will not work offline: ${error instanceof Error ? error.message : String(error)}`),
-  }));
+  void import('virtual:pwa-register').then(({ registerSW }) =>
+    registerSW({
+      immediate: true,
+      onNeedRefresh: () => status.add({ kind: 'info', phrase: { key: 'page.newVersion' } }),
+      // Offline use is an extra (private windows and some browsers refuse service workers): say so quietly.
+      onRegisterError: (error: unknown) =>
+        console.info(`The lesson will not work offline: ${error instanceof Error ? error.message : String(error)}`),
+    }),
+  );
   // The first visit is controlled once the worker has installed the first view's files (it claims the page).
   const controller = new Promise<ServiceWorker>((resolve) => {
     const now = navigator.serviceWorker.controller;

@@ -50,7 +50,10 @@ export class Workbench {
   private readonly progress = byId('progress', HTMLProgressElement);
   private readonly workLabel = byId('work-label', HTMLSpanElement);
   private readonly effort = byId('quality', HTMLSelectElement);
-  private readonly labels = { left: new SideLabel(byId('label-left', HTMLParagraphElement), 'left'), right: new SideLabel(byId('label-right', HTMLParagraphElement), 'right') };
+  private readonly labels = {
+    left: new SideLabel(byId('label-left', HTMLParagraphElement), 'left'),
+    right: new SideLabel(byId('label-right', HTMLParagraphElement), 'right'),
+  };
 
   /** The profile table's view and its numbers, loaded when its panel is first opened (src/ui/profile-table.ts, src/workbench/profiles.ts). */
   private profileTable: { view: typeof import('../ui/profile-table'); numbers: typeof import('../workbench/profiles') } | null = null;
@@ -76,7 +79,9 @@ export class Workbench {
     });
     this.effort.addEventListener('change', () => this.setEffort(this.effort.value as EncodeQuality));
     // Measuring is encoding here, timed: even the shipped variants are made again.
-    byId('measure-all', HTMLButtonElement).addEventListener('click', () => NORMAL_FORMAT_NAMES.forEach((format) => this.current.measure(format)));
+    byId('measure-all', HTMLButtonElement).addEventListener('click', () =>
+      NORMAL_FORMAT_NAMES.forEach((format) => this.current.measure(format)),
+    );
     byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
     this.profilesPanel.addEventListener('toggle', () => {
       if (!this.profilesPanel.open || this.profileTable) return;
@@ -126,7 +131,7 @@ export class Workbench {
     const isTexture = /\.(dds|ktx2|astc)$/i.test(file.name);
     try {
       const bytes = await file.arrayBuffer();
-      if (isTexture && await this.bringGPUFile(file.name, new Uint8Array(bytes))) return;
+      if (isTexture && (await this.bringGPUFile(file.name, new Uint8Array(bytes)))) return;
       const green = await this.green;
       green.show(file); // another file: its own guess, once read
       const source: SourceFile = { kind: isTexture ? 'dds' : 'image', name: file.name, bytes, flipGreen: green.flipFor(file) };
@@ -208,7 +213,11 @@ export class Workbench {
       if (set === this.current) this.options.onVariant(set, (event as CustomEvent<MapSetChange>).detail.drawn);
       for (const format of NORMAL_FORMAT_NAMES) {
         const failure = set.failurePhrase(format);
-        if (failure) this.note({ kind: 'error', phrase: { key: 'workbench.failure', vars: { format: { key: `format.${format}` }, name: set.name, reason: failure } } });
+        if (failure)
+          this.note({
+            kind: 'error',
+            phrase: { key: 'workbench.failure', vars: { format: { key: `format.${format}` }, name: set.name, reason: failure } },
+          });
       }
       if (set === this.incoming) this.adoptIfReady(set);
       this.render();
@@ -222,7 +231,10 @@ export class Workbench {
     const { maps } = this.options.store.scene;
     if ((maps.left === 'astc' || maps.right === 'astc') && set.failure('astc')) {
       const other = (format: NormalFormat | null) => (format === 'astc' ? REFERENCE_FORMAT : format);
-      this.options.store.update((scene) => ({ ...scene, maps: { ...scene.maps, left: other(scene.maps.left)!, right: other(scene.maps.right) } }));
+      this.options.store.update((scene) => ({
+        ...scene,
+        maps: { ...scene.maps, left: other(scene.maps.left)!, right: other(scene.maps.right) },
+      }));
       return this.adoptIfReady(set); // the store has asked for what is now on screen
     }
     const wanted = this.options.store.state.passes.map((pass) => pass.format).filter((f): f is NormalFormat => f !== null);
@@ -266,12 +278,17 @@ export class Workbench {
       const { format, quality, fraction } = busy.progress;
       this.progress.value = fraction;
       const vars = { format: formatLabel(format), effort: t(`effort.${quality}`), percent: Math.round(fraction * 100) };
-      this.workLabel.textContent = this.incoming ? t('workbench.encodingFile', { ...vars, name: this.incoming.name }) : t('workbench.encoding', vars);
+      this.workLabel.textContent = this.incoming
+        ? t('workbench.encodingFile', { ...vars, name: this.incoming.name })
+        : t('workbench.encoding', vars);
     }
     showMessages(byId('work-messages', HTMLUListElement), this.notes.map(said));
     if (this.profileTable && this.profilesPanel.open) {
-      this.profileTable.view.renderProfiles(byId('profiles-body', HTMLDivElement), this.profileTable.numbers.profileTableOf(maps), (formats) => formats.forEach((format) => maps.request(format)));
+      this.profileTable.view.renderProfiles(
+        byId('profiles-body', HTMLDivElement),
+        this.profileTable.numbers.profileTableOf(maps),
+        (formats) => formats.forEach((format) => maps.request(format)),
+      );
     }
   }
 }
-

@@ -91,10 +91,13 @@ export function bakeSurface(options: BakeOptions): BakedMap {
   const sums = new Float64Array(size * size * 3);
   const toSlope = ss / 2; // central difference over two fine steps of 1/ss texel
   for (let j = 0; j < fine; j++) {
-    const up = ((j + fine - 1) % fine) * fine, here = j * fine, down = ((j + 1) % fine) * fine;
+    const up = ((j + fine - 1) % fine) * fine,
+      here = j * fine,
+      down = ((j + 1) % fine) * fine;
     const texelRow = Math.floor(j / ss) * size;
     for (let i = 0; i < fine; i++) {
-      const left = (i + fine - 1) % fine, right = (i + 1) % fine;
+      const left = (i + fine - 1) % fine,
+        right = (i + 1) % fine;
       const nx = -(heights[here + right] - heights[here + left]) * toSlope;
       const ny = (heights[down + i] - heights[up + i]) * toSlope;
       const inverseLength = 1 / Math.sqrt(nx * nx + ny * ny + 1);
@@ -108,9 +111,13 @@ export function bakeSurface(options: BakeOptions): BakedMap {
   const normals = new Float32Array(size * size * 3);
   for (let t = 0; t < size * size; t++) {
     // z of every fine normal is > 0, so the sum never vanishes.
-    const x = sums[3 * t], y = sums[3 * t + 1], z = sums[3 * t + 2];
+    const x = sums[3 * t],
+      y = sums[3 * t + 1],
+      z = sums[3 * t + 2];
     const length = Math.sqrt(x * x + y * y + z * z);
-    normals[3 * t] = x / length; normals[3 * t + 1] = y / length; normals[3 * t + 2] = z / length;
+    normals[3 * t] = x / length;
+    normals[3 * t + 1] = y / length;
+    normals[3 * t + 2] = z / length;
   }
 
   let colour = new Uint8Array(0);

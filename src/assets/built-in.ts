@@ -14,17 +14,23 @@ import { wavyNormals } from './wavy';
 /** The source normals of a built-in map, size × size (the shipped files are 512). */
 export function builtInNormals(id: BuiltInMapId, size = 512): NormalField {
   switch (id) {
-    case 'wavy': return wavyNormals(size, size);
-    case 'tiles': return tilesMap(size, { colour: false }).normals;
-    case 'rock': return rockMap(size, { colour: false }).normals;
+    case 'wavy':
+      return wavyNormals(size, size);
+    case 'tiles':
+      return tilesMap(size, { colour: false }).normals;
+    case 'rock':
+      return rockMap(size, { colour: false }).normals;
   }
 }
 
 /** A built-in map's normals and its colour texture (sRGB RGBA8, rows top first), made together. */
 export function builtInMapImages(id: BuiltInMapId, size = 512): { normals: NormalField; colour: Uint8Array } {
   switch (id) {
-    case 'wavy': return { normals: wavyNormals(size, size), colour: stoneTiles(size) };
-    case 'tiles': return tilesMap(size);
-    case 'rock': return rockMap(size);
+    case 'wavy':
+      return { normals: wavyNormals(size, size), colour: stoneTiles(size) };
+    case 'tiles':
+      return tilesMap(size);
+    case 'rock':
+      return rockMap(size);
   }
 }

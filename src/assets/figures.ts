@@ -42,7 +42,10 @@ export interface MapFigures {
 
 export class FiguresError extends Error {
   override readonly name = 'FiguresError';
-  constructor(readonly path: string, problem: string) {
+  constructor(
+    readonly path: string,
+    problem: string,
+  ) {
     super(`The figures file is not valid: ${path} ${problem}.`);
   }
 }
@@ -74,8 +77,7 @@ export function figuresToJSON(figures: MapFigures): string {
   return `${JSON.stringify(file, null, 2)}\n`;
 }
 
-const isRecord = (value: unknown): value is Record<string, unknown> =>
-  typeof value === 'object' && value !== null && !Array.isArray(value);
+const isRecord = (value: unknown): value is Record<string, unknown> => typeof value === 'object' && value !== null && !Array.isArray(value);
 
 function record(value: unknown, path: string): Record<string, unknown> {
   if (!isRecord(value)) throw new FiguresError(path, 'should be an object');

@@ -57,16 +57,16 @@ export interface BuiltInMap {
   figures: string;
 }
 
-function builtInMap(
-  id: BuiltInMapId,
-  colour: string,
-  label: Record<Language, string>,
-  description: Record<Language, string>,
-): BuiltInMap {
+function builtInMap(id: BuiltInMapId, colour: string, label: Record<Language, string>, description: Record<Language, string>): BuiltInMap {
   const perFormat = (name: (format: NormalFormat) => string | null) =>
     Object.fromEntries(NORMAL_FORMAT_NAMES.map((format) => [format, name(format)])) as Record<NormalFormat, string | null>;
   return {
-    id, label, description, width: 512, height: 512, colour,
+    id,
+    label,
+    description,
+    width: 512,
+    height: 512,
+    colour,
     normalSource: `${id}-normal.png`,
     textures: perFormat((format) => (TEXTURE_NOT_SHIPPED.has(format) ? null : `${id}-${format}.${containerOf(format)}`)),
     errorImage: perFormat((format) => `${id}-${format}-error.png`) as Record<NormalFormat, string>,
@@ -75,18 +75,33 @@ function builtInMap(
 }
 
 export const BUILT_IN_MAPS: readonly BuiltInMap[] = [
-  builtInMap('wavy', 'stone-color.png', { es: 'Ondas', en: 'Waves' }, {
-    es: 'Tres ondas suaves: el mapa de la práctica.',
-    en: 'Three gentle waves: the course’s own map.',
-  }),
-  builtInMap('tiles', 'tiles-color.png', { es: 'Paneles y remaches', en: 'Panels and rivets' }, {
-    es: 'Paneles metálicos con biseles, juntas y remaches: aristas vivas, donde DXT1 y quitar la Z fallan a la vista.',
-    en: 'Metal panels with bevels, seams and rivets: sharp edges, where DXT1 and Z-stripping visibly fail.',
-  }),
-  builtInMap('rock', 'rock-color.png', { es: 'Roca', en: 'Rock' }, {
-    es: 'Relieve fino de piedra con grietas: cada bloque de 4 × 4 guarda muchas direcciones.',
-    en: 'Fine stone relief with cracks: every 4 × 4 block holds many directions.',
-  }),
+  builtInMap(
+    'wavy',
+    'stone-color.png',
+    { es: 'Ondas', en: 'Waves' },
+    {
+      es: 'Tres ondas suaves: el mapa de la práctica.',
+      en: 'Three gentle waves: the course’s own map.',
+    },
+  ),
+  builtInMap(
+    'tiles',
+    'tiles-color.png',
+    { es: 'Paneles y remaches', en: 'Panels and rivets' },
+    {
+      es: 'Paneles metálicos con biseles, juntas y remaches: aristas vivas, donde DXT1 y quitar la Z fallan a la vista.',
+      en: 'Metal panels with bevels, seams and rivets: sharp edges, where DXT1 and Z-stripping visibly fail.',
+    },
+  ),
+  builtInMap(
+    'rock',
+    'rock-color.png',
+    { es: 'Roca', en: 'Rock' },
+    {
+      es: 'Relieve fino de piedra con grietas: cada bloque de 4 × 4 guarda muchas direcciones.',
+      en: 'Fine stone relief with cracks: every 4 × 4 block holds many directions.',
+    },
+  ),
 ];
 
 export function builtInMapById(id: BuiltInMapId): BuiltInMap {

@@ -25,12 +25,17 @@ export function periodicValueNoise(random: Random, cells: number, period: number
   const scale = cells / period;
   const fade = (t: number) => t * t * t * (t * (t * 6 - 15) + 10);
   return (x, y) => {
-    const fx = reduce(x, period) * scale, fy = reduce(y, period) * scale;
+    const fx = reduce(x, period) * scale,
+      fy = reduce(y, period) * scale;
     // min(): a coordinate a hair below the period can round up to `cells` after scaling.
-    const x0 = Math.min(cells - 1, Math.floor(fx)), y0 = Math.min(cells - 1, Math.floor(fy));
-    const tx = fade(fx - x0), ty = fade(fy - y0);
-    const c0 = x0, c1 = wrap(x0 + 1, cells);
-    const r0 = y0 * cells, r1 = wrap(y0 + 1, cells) * cells;
+    const x0 = Math.min(cells - 1, Math.floor(fx)),
+      y0 = Math.min(cells - 1, Math.floor(fy));
+    const tx = fade(fx - x0),
+      ty = fade(fy - y0);
+    const c0 = x0,
+      c1 = wrap(x0 + 1, cells);
+    const r0 = y0 * cells,
+      r1 = wrap(y0 + 1, cells) * cells;
     const top = lattice[r0 + c0] + (lattice[r0 + c1] - lattice[r0 + c0]) * tx;
     const bottom = lattice[r1 + c0] + (lattice[r1 + c1] - lattice[r1 + c0]) * tx;
     return top + (bottom - top) * ty;
@@ -69,33 +74,56 @@ export function periodicCells(random: Random, cells: number, period: number, jit
     points[2 * i + 1] = (0.5 + jitter * (random() - 0.5)) * size;
   }
   return (xIn, yIn, out) => {
-    const x = reduce(xIn, period), y = reduce(yIn, period);
-    const cx = Math.floor(x / size), cy = Math.floor(y / size);
-    let best = Infinity, bestX = 0, bestY = 0, bestCell = 0, bestI = 0, bestJ = 0;
+    const x = reduce(xIn, period),
+      y = reduce(yIn, period);
+    const cx = Math.floor(x / size),
+      cy = Math.floor(y / size);
+    let best = Infinity,
+      bestX = 0,
+      bestY = 0,
+      bestCell = 0,
+      bestI = 0,
+      bestJ = 0;
     for (let dj = -1; dj <= 1; dj++) {
       for (let di = -1; di <= 1; di++) {
-        const i = cx + di, j = cy + dj;
+        const i = cx + di,
+          j = cy + dj;
         const cell = wrap(j, cells) * cells + wrap(i, cells);
-        const px = i * size + points[2 * cell], py = j * size + points[2 * cell + 1];
+        const px = i * size + points[2 * cell],
+          py = j * size + points[2 * cell + 1];
         const d2 = (px - x) ** 2 + (py - y) ** 2;
         if (d2 < best) {
-          best = d2; bestX = px; bestY = py; bestCell = cell; bestI = i; bestJ = j;
+          best = d2;
+          bestX = px;
+          bestY = py;
+          bestCell = cell;
+          bestI = i;
+          bestJ = j;
         }
       }
     }
-    let edge = Infinity, neighbour = bestCell, neighbourX = bestX, neighbourY = bestY;
+    let edge = Infinity,
+      neighbour = bestCell,
+      neighbourX = bestX,
+      neighbourY = bestY;
     for (let dj = -1; dj <= 1; dj++) {
       for (let di = -1; di <= 1; di++) {
         if (di === 0 && dj === 0) continue;
-        const i = bestI + di, j = bestJ + dj;
+        const i = bestI + di,
+          j = bestJ + dj;
         const cell = wrap(j, cells) * cells + wrap(i, cells);
-        const px = i * size + points[2 * cell], py = j * size + points[2 * cell + 1];
-        const ex = px - bestX, ey = py - bestY;
+        const px = i * size + points[2 * cell],
+          py = j * size + points[2 * cell + 1];
+        const ex = px - bestX,
+          ey = py - bestY;
         const length = Math.sqrt(ex * ex + ey * ey);
         const d = ((x - (px + bestX) / 2) * ex + (y - (py + bestY) / 2) * ey) / length;
         // d is negative on the nearest point's side; its magnitude is the distance to the bisector.
         if (-d < edge) {
-          edge = -d; neighbour = cell; neighbourX = px; neighbourY = py;
+          edge = -d;
+          neighbour = cell;
+          neighbourX = px;
+          neighbourY = py;
         }
       }
     }
@@ -103,8 +131,10 @@ export function periodicCells(random: Random, cells: number, period: number, jit
     out.neighbour = neighbour;
     out.nearest = Math.sqrt(best);
     out.edge = edge;
-    out.fromNearestX = x - bestX; out.fromNearestY = y - bestY;
-    out.fromNeighbourX = x - neighbourX; out.fromNeighbourY = y - neighbourY;
+    out.fromNearestX = x - bestX;
+    out.fromNearestY = y - bestY;
+    out.fromNeighbourX = x - neighbourX;
+    out.fromNeighbourY = y - neighbourY;
   };
 }
 

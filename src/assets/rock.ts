@@ -17,32 +17,56 @@ import { seededRandom } from './stone';
 
 /** Slab tints, sRGB: one grey-brown stone, a little warmer or cooler from slab to slab. */
 const STONE: ReadonlyArray<readonly [number, number, number]> = [
-  [136, 127, 116], [142, 132, 120], [130, 124, 116], [138, 128, 114], [132, 126, 120],
+  [136, 127, 116],
+  [142, 132, 120],
+  [130, 124, 116],
+  [138, 128, 114],
+  [132, 126, 120],
 ].map((c) => c.map(sRGBByteToLinear) as [number, number, number]);
 
-const emptyHit = (): CellHit => ({ id: 0, neighbour: 0, nearest: 0, edge: 0, fromNearestX: 0, fromNearestY: 0, fromNeighbourX: 0, fromNeighbourY: 0 });
+const emptyHit = (): CellHit => ({
+  id: 0,
+  neighbour: 0,
+  nearest: 0,
+  edge: 0,
+  fromNearestX: 0,
+  fromNearestY: 0,
+  fromNeighbourX: 0,
+  fromNeighbourY: 0,
+});
 
 /** The rock surface, a function of (x, y) in texels that repeats every `size`, for bakeSurface. */
-export function rockSurface(size = 512, options: { seed?: number; colour?: boolean } = {}): (x: number, y: number, out: SurfaceSample) => void {
+export function rockSurface(
+  size = 512,
+  options: { seed?: number; colour?: boolean } = {},
+): (x: number, y: number, out: SurfaceSample) => void {
   const random = seededRandom(options.seed ?? 41);
   const withColour = options.colour !== false;
   const s = size / 512;
-  const warpX = periodicValueNoise(random, 4, size), warpY = periodicValueNoise(random, 4, size);
-  const wobbleX = periodicValueNoise(random, 16, size), wobbleY = periodicValueNoise(random, 16, size);
+  const warpX = periodicValueNoise(random, 4, size),
+    warpY = periodicValueNoise(random, 4, size);
+  const wobbleX = periodicValueNoise(random, 16, size),
+    wobbleY = periodicValueNoise(random, 16, size);
   const slabs = periodicCells(random, 5, size, 0.9);
   const chips = periodicCells(random, 11, size, 0.9);
   const chipMask = periodicValueNoise(random, 6, size);
   const octaves = [4, 8, 16, 32, 64, 128].map((cells) => periodicValueNoise(random, cells, size));
-  const mottle = periodicValueNoise(random, 24, size), patches = periodicValueNoise(random, 6, size);
+  const mottle = periodicValueNoise(random, 24, size),
+    patches = periodicValueNoise(random, 6, size);
   const grains = periodicValueNoise(random, 170, size);
   const slabCount = 25;
   const slabHeight = Float64Array.from({ length: slabCount }, () => 3.5 * s * random());
   const slabLeanX = Float64Array.from({ length: slabCount }, () => 0.1 * (random() - 0.5));
   const slabLeanY = Float64Array.from({ length: slabCount }, () => 0.1 * (random() - 0.5));
   const slabTint = Array.from({ length: slabCount }, () => STONE[Math.floor(random() * STONE.length)]);
-  const big = emptyHit(), small = emptyHit();
-  const crackWidth = 3.2 * s, crackDepth = 3 * s, chipWidth = 1.6 * s, chipDepth = 1.4 * s;
-  const warp = 44 * s, wobble = 8 * s;
+  const big = emptyHit(),
+    small = emptyHit();
+  const crackWidth = 3.2 * s,
+    crackDepth = 3 * s,
+    chipWidth = 1.6 * s,
+    chipDepth = 1.4 * s;
+  const warp = 44 * s,
+    wobble = 8 * s;
   /**
    * Octave heights, about 0.6 of the one before while the frequency doubles, so the finer the
    * octave the more it leans the surface: the grain of the rock is in the last three. (A seventh, 2-texel octave
@@ -69,7 +93,8 @@ export function rockSurface(size = 512, options: { seed?: number; colour?: boole
     const chip = chipOpen * chipDepth * Math.max(0, 1 - small.edge / chipWidth);
     height -= chip;
 
-    let relief = 0, broad = 0;
+    let relief = 0,
+      broad = 0;
     for (let k = 0; k < octaves.length; k++) {
       const n = octaves[k](x, y);
       relief += amplitudes[k] * (ridged[k] ? 0.5 - Math.abs(2 * n - 1) : n - 0.5);
@@ -86,7 +111,9 @@ export function rockSurface(size = 512, options: { seed?: number; colour?: boole
     shade *= 1 - 0.6 * intoCrack * intoCrack - 0.45 * (chip / chipDepth);
     const grain = smoothstep(0.72, 0.8, grains(x, y));
     shade *= 1 - 0.25 * grain;
-    out.red = tint[0] * shade; out.green = tint[1] * shade; out.blue = tint[2] * shade;
+    out.red = tint[0] * shade;
+    out.green = tint[1] * shade;
+    out.blue = tint[2] * shade;
   };
 }
 

@@ -19,12 +19,15 @@ export function seededRandom(seed: number): () => number {
 /** Smooth value noise on a lattice of `cells` per side that wraps, so the texture tiles. */
 function valueNoise(random: () => number, cells: number): (u: number, v: number) => number {
   const lattice = Float64Array.from({ length: cells * cells }, random);
-  const at = (x: number, y: number) => lattice[((y % cells) + cells) % cells * cells + (((x % cells) + cells) % cells)];
+  const at = (x: number, y: number) => lattice[(((y % cells) + cells) % cells) * cells + (((x % cells) + cells) % cells)];
   const fade = (t: number) => t * t * (3 - 2 * t);
   return (u, v) => {
-    const x = u * cells, y = v * cells;
-    const x0 = Math.floor(x), y0 = Math.floor(y);
-    const fx = fade(x - x0), fy = fade(y - y0);
+    const x = u * cells,
+      y = v * cells;
+    const x0 = Math.floor(x),
+      y0 = Math.floor(y);
+    const fx = fade(x - x0),
+      fy = fade(y - y0);
     const top = at(x0, y0) + (at(x0 + 1, y0) - at(x0, y0)) * fx;
     const bottom = at(x0, y0 + 1) + (at(x0 + 1, y0 + 1) - at(x0, y0 + 1)) * fx;
     return top + (bottom - top) * fy;
@@ -32,7 +35,12 @@ function valueNoise(random: () => number, cells: number): (u: number, v: number)
 }
 
 const STONES: ReadonlyArray<readonly [number, number, number]> = [
-  [168, 150, 128], [150, 140, 126], [178, 160, 134], [140, 128, 116], [160, 146, 120], [132, 124, 112],
+  [168, 150, 128],
+  [150, 140, 126],
+  [178, 160, 134],
+  [140, 128, 116],
+  [160, 146, 120],
+  [132, 124, 112],
 ];
 const MORTAR: readonly [number, number, number] = [96, 88, 80];
 

@@ -20,10 +20,13 @@ function fieldFromHeight(size: number, height: (x: number, y: number) => number,
       // Central differences; rows go down the picture, so +v (up) is −y.
       const dx = (h(x + 1, y) - h(x - 1, y)) / 2;
       const dv = (h(x, y - 1) - h(x, y + 1)) / 2;
-      const nx = -strength * dx, ny = -strength * dv;
+      const nx = -strength * dx,
+        ny = -strength * dv;
       const length = Math.hypot(nx, ny, 1);
       const i = 3 * (y * size + x);
-      normals[i] = nx / length; normals[i + 1] = ny / length; normals[i + 2] = 1 / length;
+      normals[i] = nx / length;
+      normals[i + 1] = ny / length;
+      normals[i + 2] = 1 / length;
     }
   }
   return { width: size, height: size, normals };
@@ -32,14 +35,18 @@ function fieldFromHeight(size: number, height: (x: number, y: number) => number,
 function bumps(size: number): NormalField {
   const random = seededRandom(11);
   const centres = Array.from({ length: 24 }, () => [random() * size, random() * size, (0.04 + random() * 0.08) * size]);
-  return fieldFromHeight(size, (x, y) => {
-    let top = 0;
-    for (const [cx, cy, r] of centres) {
-      const d2 = (x - cx) ** 2 + (y - cy) ** 2;
-      if (d2 < r * r) top = Math.max(top, Math.sqrt(r * r - d2));
-    }
-    return top;
-  }, 0.9);
+  return fieldFromHeight(
+    size,
+    (x, y) => {
+      let top = 0;
+      for (const [cx, cy, r] of centres) {
+        const d2 = (x - cx) ** 2 + (y - cy) ** 2;
+        if (d2 < r * r) top = Math.max(top, Math.sqrt(r * r - d2));
+      }
+      return top;
+    },
+    0.9,
+  );
 }
 
 function noise(size: number): NormalField {
@@ -66,9 +73,13 @@ function grazing(size: number): NormalField {
 
 export function testMap(name: TestMapName, size = 256): NormalField {
   switch (name) {
-    case 'wavy': return wavyNormals(size, size);
-    case 'bumps': return bumps(size);
-    case 'noise': return noise(size);
-    case 'grazing': return grazing(size);
+    case 'wavy':
+      return wavyNormals(size, size);
+    case 'bumps':
+      return bumps(size);
+    case 'noise':
+      return noise(size);
+    case 'grazing':
+      return grazing(size);
   }
 }

@@ -15,7 +15,10 @@ import { periodicValueNoise, smoothstep } from './noise';
 import { seededRandom } from './stone';
 
 interface Panel {
-  x0: number; y0: number; x1: number; y1: number;
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
   /** Half the seam's width: the groove floor next to this panel's edge. */
   seam: number;
   /** Width of the bevel that climbs from the floor to the top. */
@@ -31,13 +34,24 @@ interface Panel {
 }
 
 /** Rivets every `spacing` texels along the sides named, `inset` from the edge. */
-function rivetRow(x0: number, y0: number, x1: number, y1: number, inset: number, spacing: number, sides: string): Array<readonly [number, number]> {
+function rivetRow(
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  inset: number,
+  spacing: number,
+  sides: string,
+): Array<readonly [number, number]> {
   const out: Array<readonly [number, number]> = [];
   const along = (from: number, to: number) => {
     const count = Math.max(1, Math.round((to - from) / spacing));
     return Array.from({ length: count + 1 }, (_, k) => from + ((to - from) * k) / count);
   };
-  const left = x0 + inset, right = x1 - inset, top = y0 + inset, bottom = y1 - inset;
+  const left = x0 + inset,
+    right = x1 - inset,
+    top = y0 + inset,
+    bottom = y1 - inset;
   if (sides.includes('t')) for (const x of along(left, right)) out.push([x, top]);
   if (sides.includes('b')) for (const x of along(left, right)) out.push([x, bottom]);
   if (sides.includes('l')) for (const y of along(top, bottom).slice(1, -1)) out.push([left, y]);
@@ -46,7 +60,11 @@ function rivetRow(x0: number, y0: number, x1: number, y1: number, inset: number,
 }
 
 const PAINTS: ReadonlyArray<readonly [number, number, number]> = [
-  [92, 104, 112], [86, 98, 104], [98, 108, 114], [80, 92, 100], [104, 110, 112],
+  [92, 104, 112],
+  [86, 98, 104],
+  [98, 108, 114],
+  [80, 92, 100],
+  [104, 110, 112],
 ].map((c) => c.map(sRGBByteToLinear) as [number, number, number]);
 const TILE_PAINT = [62, 68, 74].map(sRGBByteToLinear) as [number, number, number];
 const STEEL = [170, 172, 170].map(sRGBByteToLinear) as [number, number, number];
@@ -55,17 +73,40 @@ function layout(size: number, random: () => number): Panel[] {
   const s = size / 512; // every length below is for a 512 map
   const q = size / 2;
   const paint = () => PAINTS[Math.floor(random() * PAINTS.length)];
-  const plate = (x0: number, y0: number, x1: number, y1: number): Panel =>
-    ({ x0, y0, x1, y1, seam: 2 * s, bevel: 4 * s, rise: 3.5 * s, rivets: [], paint: paint() });
+  const plate = (x0: number, y0: number, x1: number, y1: number): Panel => ({
+    x0,
+    y0,
+    x1,
+    y1,
+    seam: 2 * s,
+    bevel: 4 * s,
+    rise: 3.5 * s,
+    rivets: [],
+    paint: paint(),
+  });
   const panels: Panel[] = [];
 
   // Top left: one big plate, rivets all round, a round hatch with eight bolts.
   const big = plate(0, 0, q, q);
   big.rivets = rivetRow(0, 0, q, q, 14 * s, 26 * s, 'tblr');
-  const r = 60 * s, c = q / 2, b = 44 * s, d = b * Math.SQRT1_2;
+  const r = 60 * s,
+    c = q / 2,
+    b = 44 * s,
+    d = b * Math.SQRT1_2;
   big.hatch = {
-    x: c, y: c, radius: r,
-    bolts: [[c + b, c], [c - b, c], [c, c + b], [c, c - b], [c + d, c + d], [c - d, c + d], [c + d, c - d], [c - d, c - d]],
+    x: c,
+    y: c,
+    radius: r,
+    bolts: [
+      [c + b, c],
+      [c - b, c],
+      [c, c + b],
+      [c, c - b],
+      [c + d, c + d],
+      [c - d, c + d],
+      [c + d, c - d],
+      [c - d, c - d],
+    ],
   };
   panels.push(big);
 
@@ -73,7 +114,17 @@ function layout(size: number, random: () => number): Panel[] {
   const tile = q / 4;
   for (let j = 0; j < 4; j++) {
     for (let i = 0; i < 4; i++) {
-      panels.push({ x0: q + i * tile, y0: j * tile, x1: q + (i + 1) * tile, y1: (j + 1) * tile, seam: 3 * s, bevel: 3 * s, rise: 3 * s, rivets: [], paint: TILE_PAINT });
+      panels.push({
+        x0: q + i * tile,
+        y0: j * tile,
+        x1: q + (i + 1) * tile,
+        y1: (j + 1) * tile,
+        seam: 3 * s,
+        bevel: 3 * s,
+        rise: 3 * s,
+        rivets: [],
+        paint: TILE_PAINT,
+      });
     }
   }
 
@@ -89,7 +140,12 @@ function layout(size: number, random: () => number): Panel[] {
     for (let i = 0; i < 2; i++) {
       const p = plate(q + (i * q) / 2, q + (j * q) / 2, q + ((i + 1) * q) / 2, q + ((j + 1) * q) / 2);
       const inset = 14 * s;
-      p.rivets = [[p.x0 + inset, p.y0 + inset], [p.x1 - inset, p.y0 + inset], [p.x0 + inset, p.y1 - inset], [p.x1 - inset, p.y1 - inset]];
+      p.rivets = [
+        [p.x0 + inset, p.y0 + inset],
+        [p.x1 - inset, p.y0 + inset],
+        [p.x0 + inset, p.y1 - inset],
+        [p.x1 - inset, p.y1 - inset],
+      ];
       panels.push(p);
     }
   }
@@ -97,7 +153,14 @@ function layout(size: number, random: () => number): Panel[] {
 }
 
 /** A dome-headed rivet or bolt: centre, head radius, radius of the sphere it is cut from, how bare its metal is. */
-interface Head { x: number; y: number; radius: number; sphere: number; base: number; metal: number }
+interface Head {
+  x: number;
+  y: number;
+  radius: number;
+  sphere: number;
+  base: number;
+  metal: number;
+}
 
 /**
  * The tiles surface, a function of (x, y) in texels that repeats every `size`, for bakeSurface.
@@ -105,7 +168,10 @@ interface Head { x: number; y: number; radius: number; sphere: number; base: num
  * falls on a cell edge), each listing the heads that reach into it, so a sample tests one panel
  * and a head or two, not all of them.
  */
-export function tilesSurface(size = 512, options: { seed?: number; colour?: boolean } = {}): { surface: (x: number, y: number, out: SurfaceSample) => void; panels: Panel[] } {
+export function tilesSurface(
+  size = 512,
+  options: { seed?: number; colour?: boolean } = {},
+): { surface: (x: number, y: number, out: SurfaceSample) => void; panels: Panel[] } {
   const random = seededRandom(options.seed ?? 23);
   const withColour = options.colour !== false;
   const panels = layout(size, random);
@@ -116,11 +182,20 @@ export function tilesSurface(size = 512, options: { seed?: number; colour?: bool
   const speckle = periodicValueNoise(random, 128, size);
   const wear = periodicValueNoise(random, 32, size);
   // Heads: a cap of a sphere of radius R cut at the head's radius r, rim slope asin(r/R) ≈ 46°.
-  const head = (x: number, y: number, radius: number, sphere: number, metal: number): Head =>
-    ({ x, y, radius, sphere, base: Math.sqrt(sphere * sphere - radius * radius), metal });
-  const halfGroove = 4 * s, grooveDepth = 2.5 * s, ring = 1.5 * s;
+  const head = (x: number, y: number, radius: number, sphere: number, metal: number): Head => ({
+    x,
+    y,
+    radius,
+    sphere,
+    base: Math.sqrt(sphere * sphere - radius * radius),
+    metal,
+  });
+  const halfGroove = 4 * s,
+    grooveDepth = 2.5 * s,
+    ring = 1.5 * s;
 
-  const cells = 16, cell = size / cells;
+  const cells = 16,
+    cell = size / cells;
   const panelOf = new Int32Array(cells * cells);
   const headsOf: Head[][] = Array.from({ length: cells * cells }, () => []);
   panels.forEach((p, index) => {
@@ -130,7 +205,8 @@ export function tilesSurface(size = 512, options: { seed?: number; colour?: bool
     ];
     for (let j = 0; j < cells; j++) {
       for (let i = 0; i < cells; i++) {
-        const cx = (i + 0.5) * cell, cy = (j + 0.5) * cell;
+        const cx = (i + 0.5) * cell,
+          cy = (j + 0.5) * cell;
         if (cx < p.x0 || cx >= p.x1 || cy < p.y0 || cy >= p.y1) continue;
         panelOf[j * cells + i] = index;
         const reach = cell / 2 + 5 * s + ring;
@@ -140,7 +216,8 @@ export function tilesSurface(size = 512, options: { seed?: number; colour?: bool
   });
 
   const surface = (xIn: number, yIn: number, out: SurfaceSample) => {
-    const x = ((xIn % size) + size) % size, y = ((yIn % size) + size) % size;
+    const x = ((xIn % size) + size) % size,
+      y = ((yIn % size) + size) % size;
     const c = Math.min(cells - 1, Math.floor(y / cell)) * cells + Math.min(cells - 1, Math.floor(x / cell));
     const panel = panels[panelOf[c]];
     // Chebyshev distance to the panel's edge: square panels, mitred bevel corners.
@@ -149,9 +226,11 @@ export function tilesSurface(size = 512, options: { seed?: number; colour?: bool
     let height = climb * panel.rise;
     // A faint hammered surface: broad dents and a fine ripple, mostly on the tops.
     if (climb > 0) height += climb * (1.2 * s * dents(x, y) + 0.12 * s * ripple(x, y));
-    let shade = 1, metal = 0;
+    let shade = 1,
+      metal = 0;
     if (panel.hatch) {
-      const dx = x - panel.hatch.x, dy = y - panel.hatch.y;
+      const dx = x - panel.hatch.x,
+        dy = y - panel.hatch.y;
       const fromRing = Math.abs(Math.sqrt(dx * dx + dy * dy) - panel.hatch.radius);
       // A groove with a flat floor and 45° walls around the hatch.
       const cut = Math.min(grooveDepth, Math.max(0, halfGroove - fromRing));

@@ -26,7 +26,14 @@ export const WAVY_WAVES: readonly Wave[] = [
 export const WAVY_STRENGTH = 0.035;
 
 /** The unit normal of the wavy surface at (u, v), into out[offset..offset+2]. */
-export function wavyNormalAt(u: number, v: number, out: Float32Array | number[], offset = 0, waves = WAVY_WAVES, strength = WAVY_STRENGTH): void {
+export function wavyNormalAt(
+  u: number,
+  v: number,
+  out: Float32Array | number[],
+  offset = 0,
+  waves = WAVY_WAVES,
+  strength = WAVY_STRENGTH,
+): void {
   let dhdu = 0;
   let dhdv = 0;
   for (const wave of waves) {

@@ -16,7 +16,13 @@ export type BasisTarget = 'astc-4x4' | 'bc7' | 'bc1' | 'bc3' | 'etc1' | 'etc2' |
  * PVRTC — each only where the device has its extension — and RGBA32 when none fits. (`hasAlpha`
  * picks the second format of a pair: BC3 for BC1, ETC2 for ETC1.) PVRTC needs power-of-two sizes.
  */
-const BASIS_OPTIONS: ReadonlyArray<{ needs: CompressionExtension; codecs: readonly BasisCodec[]; targets: readonly [BasisTarget, BasisTarget] | readonly [BasisTarget]; etc1s: number; uastc: number }> = [
+const BASIS_OPTIONS: ReadonlyArray<{
+  needs: CompressionExtension;
+  codecs: readonly BasisCodec[];
+  targets: readonly [BasisTarget, BasisTarget] | readonly [BasisTarget];
+  etc1s: number;
+  uastc: number;
+}> = [
   { needs: 'WEBGL_compressed_texture_astc', codecs: ['uastc'], targets: ['astc-4x4', 'astc-4x4'], etc1s: Infinity, uastc: 1 },
   { needs: 'EXT_texture_compression_bptc', codecs: ['etc1s', 'uastc'], targets: ['bc7', 'bc7'], etc1s: 3, uastc: 2 },
   { needs: 'WEBGL_compressed_texture_s3tc', codecs: ['etc1s', 'uastc'], targets: ['bc1', 'bc3'], etc1s: 4, uastc: 5 },
@@ -30,7 +36,11 @@ const BASIS_OPTIONS: ReadonlyArray<{ needs: CompressionExtension; codecs: readon
  * (not Android) KTX2Loader also drops ASTC, ETC1 and ETC2 when a GPU claims all of ASTC, ETC2,
  * BPTC and S3TC, since Mesa decodes them in software; the desktop profile never claims them.
  */
-export function ktx2LoaderTarget(profile: DeviceProfile, codec: BasisCodec, options: { hasAlpha?: boolean; width?: number; height?: number } = {}): BasisTarget {
+export function ktx2LoaderTarget(
+  profile: DeviceProfile,
+  codec: BasisCodec,
+  options: { hasAlpha?: boolean; width?: number; height?: number } = {},
+): BasisTarget {
   const { hasAlpha = false, width = 512, height = 512 } = options;
   const powerOfTwo = (n: number) => n <= 2 || (n & (n - 1)) === 0;
   const ranked = BASIS_OPTIONS.filter((option) => option.codecs.includes(codec)).sort((a, b) => a[codec] - b[codec]);

@@ -34,7 +34,12 @@ export const COMPRESSION_EXTENSIONS = [
 export type CompressionExtension = (typeof COMPRESSION_EXTENSIONS)[number];
 
 const PROFILE_EXTENSIONS: Readonly<Record<DeviceProfile, readonly CompressionExtension[]>> = {
-  desktop: ['WEBGL_compressed_texture_s3tc', 'WEBGL_compressed_texture_s3tc_srgb', 'EXT_texture_compression_rgtc', 'EXT_texture_compression_bptc'],
+  desktop: [
+    'WEBGL_compressed_texture_s3tc',
+    'WEBGL_compressed_texture_s3tc_srgb',
+    'EXT_texture_compression_rgtc',
+    'EXT_texture_compression_bptc',
+  ],
   android: ['WEBGL_compressed_texture_etc', 'WEBGL_compressed_texture_etc1', 'WEBGL_compressed_texture_astc'],
   iphone: ['WEBGL_compressed_texture_astc', 'WEBGL_compressed_texture_etc'],
   core: [],

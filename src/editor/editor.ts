@@ -92,12 +92,7 @@ export function createShaderEditor(options: ShaderEditorOptions): ShaderEditor {
         glsl,
         syntaxHighlighting(highlight),
         lintGutter(),
-        keymap.of([
-          { key: 'Mod-Enter', run: () => (options.onCompileNow(), true) },
-          indentWithTab,
-          ...defaultKeymap,
-          ...historyKeymap,
-        ]),
+        keymap.of([{ key: 'Mod-Enter', run: () => (options.onCompileNow(), true) }, indentWithTab, ...defaultKeymap, ...historyKeymap]),
         labelled.of(contentAttributes(options.label)),
         EditorView.updateListener.of((update) => {
           if (update.docChanged) options.onChange(update.state.doc.toString());

@@ -32,7 +32,17 @@ import { DEFAULT_EFFECTS, DEFAULT_SHININESS, planPasses } from '../scene/scene';
 import type { PassTextures } from '../scene/texture-cache';
 import { defineLines } from '../shader/compose';
 import type { NormalFormat } from '../texture/normal-formats/registry';
-import { agrees, compareRenders, distance, heatMap, pixelDifference, TOLERANCE, type Comparison, type HeatImage, type Tolerance } from './compare';
+import {
+  agrees,
+  compareRenders,
+  distance,
+  heatMap,
+  pixelDifference,
+  TOLERANCE,
+  type Comparison,
+  type HeatImage,
+  type Tolerance,
+} from './compare';
 import { mistakesOf, mistakeText } from './mistakes';
 import { planPoses, PROBE_SIZE, probeNormalMap, type CheckMesh, type PosePlan } from './poses';
 import type { Exercise } from './starters';
@@ -148,7 +158,12 @@ export class CheckRunner {
       const student = await this.side(plan, passes, { name: file, source: text });
       const inputs = this.inputsOf(passes);
       let solution: Side;
-      if (this.kept && this.kept.exercise === exercise && sameInputs(this.kept.inputs, inputs) && this.kept.side.renders[0]?.length === plan.width * plan.height * 4) {
+      if (
+        this.kept &&
+        this.kept.exercise === exercise &&
+        sameInputs(this.kept.inputs, inputs) &&
+        this.kept.side.renders[0]?.length === plan.width * plan.height * 4
+      ) {
         solution = this.kept.side;
       } else {
         solution = await this.side(plan, passes, { name: file, source: exercise.solution }, { trusted: true });
@@ -172,7 +187,12 @@ export class CheckRunner {
             differing += countDiffering(student.renders[p], render);
             return differing / comparison.pixels < bar;
           };
-          const side = await this.side(plan, passes, { name: file, source: mistakeText(exercise.solution, known) }, { trusted: true, watch });
+          const side = await this.side(
+            plan,
+            passes,
+            { name: file, source: mistakeText(exercise.solution, known) },
+            { trusted: true, watch },
+          );
           sidesDrawn++;
           if (side.renders.length < plan.poses.length) continue;
           const against = compareRenders(plan, side.renders, student.renders, AMBIENT);
@@ -182,7 +202,20 @@ export class CheckRunner {
         }
         if (best && (best.exact ? best.distance < own : best.distance <= NEARER * own)) mistake = best;
       }
-      return { kind: 'compared', passed, picturesAgree: agrees(comparison), tolerance: TOLERANCE, comparison, missing: student.missing, distance: passed ? 0 : distance(comparison) + (interfaceDiffers ? 1 : 0), mistake, heat: heatMap(comparison, plan), plan, ms: performance.now() - started, sidesDrawn };
+      return {
+        kind: 'compared',
+        passed,
+        picturesAgree: agrees(comparison),
+        tolerance: TOLERANCE,
+        comparison,
+        missing: student.missing,
+        distance: passed ? 0 : distance(comparison) + (interfaceDiffers ? 1 : 0),
+        mistake,
+        heat: heatMap(comparison, plan),
+        plan,
+        ms: performance.now() - started,
+        sidesDrawn,
+      };
     } catch (error) {
       if (error instanceof Stop) return error.result;
       throw error;
@@ -202,7 +235,12 @@ export class CheckRunner {
 
   /** What the renders are made from besides the shader: the colour texture and the normal maps (by identity). */
   private inputsOf(passes: readonly PlannedPass[]): unknown[] {
-    return this.renderer.offscreen.lend((_gpu, source) => [source.colour, ...passes.map((pass) => (pass.format && pass.reads.normalMap ? source.normalMap(pass.format) : null))]) ?? [];
+    return (
+      this.renderer.offscreen.lend((_gpu, source) => [
+        source.colour,
+        ...passes.map((pass) => (pass.format && pass.reads.normalMap ? source.normalMap(pass.format) : null)),
+      ]) ?? []
+    );
   }
 
   /** Waits until the textures of every pass are there, asking for the ones that are not. */
@@ -223,7 +261,12 @@ export class CheckRunner {
    * (`trusted`) that does not build is the lab's own fault, and says so. `watch` may stop the
    * drawing early (the renders then fall short of the plan's poses).
    */
-  private async side(plan: PosePlan, passes: readonly PlannedPass[], fragment: { name: string; source: string }, options: { trusted?: boolean; watch?: Watch } = {}): Promise<Side> {
+  private async side(
+    plan: PosePlan,
+    passes: readonly PlannedPass[],
+    fragment: { name: string; source: string },
+    options: { trusted?: boolean; watch?: Watch } = {},
+  ): Promise<Side> {
     const renders: Float32Array[] = [];
     const missing = new Set<string>();
     let slice = performance.now();
@@ -256,7 +299,14 @@ export class CheckRunner {
     return { renders, missing: [...missing].sort() };
   }
 
-  private drawPose(gpu: GpuResources, source: TextureSource, plan: PosePlan, pass: PlannedPass, entry: ProgramEntry, p: number): Float32Array | 'lost' | 'no-float-target' {
+  private drawPose(
+    gpu: GpuResources,
+    source: TextureSource,
+    plan: PosePlan,
+    pass: PlannedPass,
+    entry: ProgramEntry,
+    p: number,
+  ): Float32Array | 'lost' | 'no-float-target' {
     const gl = gpu.gl;
     const pose = plan.poses[p];
     const view = plan.views[pose.view];
@@ -279,12 +329,28 @@ export class CheckRunner {
     try {
       let textures: PassTextures[] = own;
       if (view.probe) {
-        const probe: UploadedTexture = { texture: texture(PROBE_SIZE, this.probe), path: 'uncompressed', internalFormat: 'RGBA8', gpuBytes: PROBE_SIZE * PROBE_SIZE * 4 };
+        const probe: UploadedTexture = {
+          texture: texture(PROBE_SIZE, this.probe),
+          path: 'uncompressed',
+          internalFormat: 'RGBA8',
+          gpuBytes: PROBE_SIZE * PROBE_SIZE * 4,
+        };
         textures = [{ normalMap: probe, errorImage: null }]; // drawPasses binds it on the normals' unit
       }
       const whiteTexture = white ? texture(1, new Uint8Array([255, 255, 255, 255])) : null;
-      const target = { view: { ...view.camera, ...pose.light }, shininess: DEFAULT_SHININESS, width: plan.width, height: plan.height, transparent: true };
-      const ready = { textures, items: this.items[view.mesh], lookups: [{ entry, error: null, fresh: false, fallback: false }], programs: [entry] };
+      const target = {
+        view: { ...view.camera, ...pose.light },
+        shininess: DEFAULT_SHININESS,
+        width: plan.width,
+        height: plan.height,
+        transparent: true,
+      };
+      const ready = {
+        textures,
+        items: this.items[view.mesh],
+        lookups: [{ entry, error: null, fresh: false, fallback: false }],
+        programs: [entry],
+      };
       const data = readFloatTarget(gl, plan.width, plan.height, () => {
         // Bound here, after the target was made: making it binds its own texture on the active unit.
         if (whiteTexture) {

@@ -82,8 +82,10 @@ export function srgbToLinear(v: number): number {
 export function pixelDifference(a: Float32Array, b: Float32Array, i: number): number {
   let worst = 0;
   for (let c = 0; c < 3; c++) {
-    const x = a[i + c], y = b[i + c];
-    const fx = Number.isFinite(x), fy = Number.isFinite(y);
+    const x = a[i + c],
+      y = b[i + c];
+    const fx = Number.isFinite(x),
+      fy = Number.isFinite(y);
     if (!fx || !fy) {
       if (fx !== fy) return 1;
       continue;
@@ -122,14 +124,32 @@ export function recoveredNormal(axisRenders: readonly Float32Array[], i: number,
  * Compares `candidate` with `reference`, pose by pose (both in the plan's order). `ambient` is
  * the ambient term the renders were lit with (the normals are read back through it).
  */
-export function compareRenders(plan: PosePlan, reference: readonly Float32Array[], candidate: readonly Float32Array[], ambient: number, tolerance: Tolerance = TOLERANCE): Comparison {
+export function compareRenders(
+  plan: PosePlan,
+  reference: readonly Float32Array[],
+  candidate: readonly Float32Array[],
+  ambient: number,
+  tolerance: Tolerance = TOLERANCE,
+): Comparison {
   const size = plan.width * plan.height;
-  if (reference.length !== plan.poses.length || candidate.length !== plan.poses.length) throw new Error('Each pose needs one render on each side.');
-  let pixels = 0, differing = 0, maxDifference = 0, nonFinite = 0;
-  const views: ViewDifference[] = plan.views.map(() => ({ colour: new Float32Array(size).fill(-1), normal: null, notANumber: new Uint8Array(size), backdrop: new Float32Array(size * 4), pixels: 0, differing: 0 }));
+  if (reference.length !== plan.poses.length || candidate.length !== plan.poses.length)
+    throw new Error('Each pose needs one render on each side.');
+  let pixels = 0,
+    differing = 0,
+    maxDifference = 0,
+    nonFinite = 0;
+  const views: ViewDifference[] = plan.views.map(() => ({
+    colour: new Float32Array(size).fill(-1),
+    normal: null,
+    notANumber: new Uint8Array(size),
+    backdrop: new Float32Array(size * 4),
+    pixels: 0,
+    differing: 0,
+  }));
   const seenBackdrop = new Set<number>();
   plan.poses.forEach((pose, p) => {
-    const a = reference[p], b = candidate[p];
+    const a = reference[p],
+      b = candidate[p];
     const view = views[pose.view];
     if (!seenBackdrop.has(pose.view)) {
       seenBackdrop.add(pose.view);
@@ -140,7 +160,8 @@ export function compareRenders(plan: PosePlan, reference: readonly Float32Array[
       if (!(a[i + 3] > 0) && !(b[i + 3] > 0)) continue; // drawn by neither: the background
       pixels++;
       view.pixels++;
-      const fa = finitePixel(a, i), fb = finitePixel(b, i);
+      const fa = finitePixel(a, i),
+        fb = finitePixel(b, i);
       if (fa && !fb) nonFinite++;
       if (fa !== fb) view.notANumber[k] = 1;
       const d = pixelDifference(a, b, i);
@@ -165,11 +186,13 @@ export function compareRenders(plan: PosePlan, reference: readonly Float32Array[
         });
         return out;
       };
-      const ra = axes(reference), ca = axes(candidate);
+      const ra = axes(reference),
+        ca = axes(candidate);
       if (ra.length !== 6) return;
       const map = new Float32Array(size).fill(-1);
       views[v].normal = map;
-      let viewPixels = 0, viewDiffering = 0;
+      let viewPixels = 0,
+        viewDiffering = 0;
       for (let k = 0; k < size; k++) {
         const i = 4 * k;
         const drawn = ra.some((render) => render[i + 3] > 0) || ca.some((render) => render[i + 3] > 0);
@@ -179,10 +202,12 @@ export function compareRenders(plan: PosePlan, reference: readonly Float32Array[
         normal!.pixels++;
         viewPixels++;
         let distance: number;
-        if (!nr || !nc) distance = nr === nc ? 0 : 2; // unknown on one side only: as far as normals can be
+        if (!nr || !nc)
+          distance = nr === nc ? 0 : 2; // unknown on one side only: as far as normals can be
         else {
           distance = Math.hypot(nr[0] - nc[0], nr[1] - nc[1], nr[2] - nc[2]);
-          const lr = Math.hypot(...nr), lc = Math.hypot(...nc);
+          const lr = Math.hypot(...nr),
+            lc = Math.hypot(...nc);
           if (lr > 1e-3 && lc > 1e-3) {
             const cos = (nr[0] * nc[0] + nr[1] * nc[1] + nr[2] * nc[2]) / (lr * lc);
             normal!.maxDegrees = Math.max(normal!.maxDegrees, (Math.acos(Math.min(1, Math.max(-1, cos))) * 180) / Math.PI);
@@ -208,7 +233,11 @@ export function compareRenders(plan: PosePlan, reference: readonly Float32Array[
  * (the mirrored quads, the probe) is not averaged away by the views where it cannot.
  */
 export function agrees(comparison: Comparison, tolerance: Tolerance = TOLERANCE): boolean {
-  return comparison.worstShare <= tolerance.share && comparison.nonFinite === 0 && (comparison.normal === null || comparison.normal.worstShare <= tolerance.share);
+  return (
+    comparison.worstShare <= tolerance.share &&
+    comparison.nonFinite === 0 &&
+    (comparison.normal === null || comparison.normal.worstShare <= tolerance.share)
+  );
 }
 
 /** How far apart two shaders' pictures are, for ranking the known mistakes: the differing shares. */
@@ -228,7 +257,12 @@ export interface HeatImage {
   gap: number;
 }
 
-const HOT: ReadonlyArray<readonly [number, number, number]> = [[255, 235, 59], [255, 152, 0], [244, 67, 54], [183, 28, 28]];
+const HOT: ReadonlyArray<readonly [number, number, number]> = [
+  [255, 235, 59],
+  [255, 152, 0],
+  [244, 67, 54],
+  [183, 28, 28],
+];
 const NOT_A_NUMBER: readonly [number, number, number] = [224, 64, 251];
 
 /** The heat ramp at t ∈ [0, 1]: yellow just over the tolerance, dark red at 64 × it. */

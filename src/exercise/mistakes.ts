@@ -24,7 +24,13 @@ export interface Mistake {
 
 const MISTAKES: Readonly<Record<string, readonly Mistake[]>> = {
   colour: [
-    { id: 'tex-image', edits: [['uniform sampler2D tex_diffuse;', 'uniform sampler2D tex_image;'], ['#define COLOUR_TEXTURE tex_diffuse', '#define COLOUR_TEXTURE tex_image']] },
+    {
+      id: 'tex-image',
+      edits: [
+        ['uniform sampler2D tex_diffuse;', 'uniform sampler2D tex_image;'],
+        ['#define COLOUR_TEXTURE tex_diffuse', '#define COLOUR_TEXTURE tex_image'],
+      ],
+    },
     { id: 'texel-without-srgb', edits: [['fragColor = vec4(linearToSrgb(albedo), 1.0);', 'fragColor = vec4(albedo, 1.0);']] },
     { id: 'v-flipped', edits: [['texture(COLOUR_TEXTURE, v_uv)', 'texture(COLOUR_TEXTURE, vec2(v_uv.x, 1.0 - v_uv.y))']] },
   ],
@@ -40,7 +46,13 @@ const MISTAKES: Readonly<Record<string, readonly Mistake[]>> = {
     { id: 'map-not-read', edits: [['normalize(texture(tex_normals, v_uv).rgb * 2.0 - 1.0)', 'normalize(v_normal)']] },
     { id: 'no-unpack', edits: [['texture(tex_normals, v_uv).rgb * 2.0 - 1.0', 'texture(tex_normals, v_uv).rgb']] },
     { id: 'colour-as-normals', edits: [['texture(tex_normals, v_uv)', 'texture(tex_diffuse, v_uv)']] },
-    { id: 'sampler-misspelt', edits: [['uniform sampler2D tex_normals;', 'uniform sampler2D tex_normal;'], ['texture(tex_normals, v_uv)', 'texture(tex_normal, v_uv)']] },
+    {
+      id: 'sampler-misspelt',
+      edits: [
+        ['uniform sampler2D tex_normals;', 'uniform sampler2D tex_normal;'],
+        ['texture(tex_normals, v_uv)', 'texture(tex_normal, v_uv)'],
+      ],
+    },
   ],
   tbn: [
     { id: 'cross-t-n', edits: [['vec3 B = cross(N, T);', 'vec3 B = cross(T, N);']] },
@@ -52,13 +64,25 @@ const MISTAKES: Readonly<Record<string, readonly Mistake[]>> = {
   normalize: [
     { id: 'no-normalise', edits: [['n = normalize(n);', '']] },
     { id: 'no-unpack', edits: [['texture(tex_normals, v_uv).rgb * 2.0 - 1.0', 'texture(tex_normals, v_uv).rgb']] },
-    { id: 'normalise-before-unpack', edits: [['texture(tex_normals, v_uv).rgb * 2.0 - 1.0', 'texture(tex_normals, v_uv).rgb'], ['n = normalize(n);', 'n = normalize(n) * 2.0 - 1.0;']] },
+    {
+      id: 'normalise-before-unpack',
+      edits: [
+        ['texture(tex_normals, v_uv).rgb * 2.0 - 1.0', 'texture(tex_normals, v_uv).rgb'],
+        ['n = normalize(n);', 'n = normalize(n) * 2.0 - 1.0;'],
+      ],
+    },
     { id: 'cross-t-n', edits: [['vec3 B = cross(N, T);', 'vec3 B = cross(T, N);']] },
     { id: 'tbn-transposed', edits: [['N = TBN * n;', 'N = n * TBN;']] },
   ],
   'z-stripped': [
-    { id: 'sqrt-no-clamp', edits: [['vec3 n = vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));', 'vec3 n = vec3(xy, sqrt(1.0 - dot(xy, xy)));']] },
-    { id: 'no-sqrt', edits: [['vec3 n = vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));', 'vec3 n = vec3(xy, max(0.0, 1.0 - dot(xy, xy)));']] },
+    {
+      id: 'sqrt-no-clamp',
+      edits: [['vec3 n = vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));', 'vec3 n = vec3(xy, sqrt(1.0 - dot(xy, xy)));']],
+    },
+    {
+      id: 'no-sqrt',
+      edits: [['vec3 n = vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));', 'vec3 n = vec3(xy, max(0.0, 1.0 - dot(xy, xy)));']],
+    },
     { id: 'z-from-blue', edits: [['vec3 n = vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));', 'vec3 n = texel.rgb * 2.0 - 1.0;']] },
     { id: 'xy-not-unpacked', edits: [['vec2 xy = texel.rg * 2.0 - 1.0;', 'vec2 xy = texel.rg;']] },
   ],

@@ -94,7 +94,8 @@ export function planPoses(kind: ExerciseKind, options: PlanOptions = {}): PosePl
   const lit = kind !== 'unlit';
   const views: Array<CheckView & { light: keyof typeof FRONT_LIGHT }> = [];
   for (let map = 0; map < maps; map++) {
-    const view = (mesh: CheckMesh, camera: CheckView['camera'], light: keyof typeof FRONT_LIGHT, probe = false) => views.push({ mesh, camera, light, map, probe });
+    const view = (mesh: CheckMesh, camera: CheckView['camera'], light: keyof typeof FRONT_LIGHT, probe = false) =>
+      views.push({ mesh, camera, light, map, probe });
     view('cube', CORNER_A, 'a');
     view('cube', CORNER_B, 'b');
     if (lit) {

@@ -33,7 +33,8 @@ const MAX_CHECKS = 1_000_000;
 const EARLIEST = Date.UTC(2020, 0, 1);
 const LATEST = Date.UTC(2200, 0, 1);
 
-const isTime = (value: unknown): value is number => typeof value === 'number' && Number.isFinite(value) && value >= EARLIEST && value <= LATEST;
+const isTime = (value: unknown): value is number =>
+  typeof value === 'number' && Number.isFinite(value) && value >= EARLIEST && value <= LATEST;
 
 /** One step's record, or null when any field is not what this lab writes. */
 function stepRecord(value: unknown): StepProgress | null {
@@ -59,7 +60,8 @@ export function parseProgress(raw: string | null, stepIds: readonly string[]): R
   }
   if (typeof value !== 'object' || value === null || Array.isArray(value)) return { progress: {}, problem: 'unreadable' };
   const { version, steps } = value as Record<string, unknown>;
-  if (version !== VERSION || typeof steps !== 'object' || steps === null || Array.isArray(steps)) return { progress: {}, problem: 'unreadable' };
+  if (version !== VERSION || typeof steps !== 'object' || steps === null || Array.isArray(steps))
+    return { progress: {}, problem: 'unreadable' };
   const progress: Record<string, StepProgress> = {};
   let dropped = false;
   for (const [id, record] of Object.entries(steps as Record<string, unknown>)) {

@@ -42,7 +42,14 @@ const NOT_A_VIEW = new Set(['lang', 'mode']);
  * Decides what a visit opens. `stepIds` is the lesson's order (the Free lab last); `exercises`
  * the steps that have an exercise. A `step=` the lesson does not know falls back like no step.
  */
-export function whereToOpen(search: string, hash: string, place: Place | null, progress: Progress, stepIds: readonly string[], exercises: readonly string[]): WhereToOpen {
+export function whereToOpen(
+  search: string,
+  hash: string,
+  place: Place | null,
+  progress: Progress,
+  stepIds: readonly string[],
+  exercises: readonly string[],
+): WhereToOpen {
   const params = new URLSearchParams(search.length > 2000 ? '' : search);
   const named = params.get('step');
   if (named !== null && stepIds.includes(named)) return { step: named, mode: null, from: 'link' };

@@ -15,7 +15,11 @@ export class ContextUnavailableError extends Error {
   override readonly name = 'ContextUnavailableError';
 }
 
-export function createContext(canvas: HTMLCanvasElement, handlers: ContextHandlers, attributes: WebGLContextAttributes = {}): {
+export function createContext(
+  canvas: HTMLCanvasElement,
+  handlers: ContextHandlers,
+  attributes: WebGLContextAttributes = {},
+): {
   gl: WebGL2RenderingContext;
   dispose(): void;
 } {
@@ -53,6 +57,12 @@ export function createContext(canvas: HTMLCanvasElement, handlers: ContextHandle
 export function maskExtensions(gl: WebGL2RenderingContext, hidden: () => ReadonlySet<string>): void {
   const getExtension = gl.getExtension.bind(gl) as (name: string) => unknown;
   const getSupported = gl.getSupportedExtensions.bind(gl);
-  Object.defineProperty(gl, 'getExtension', { configurable: true, value: (name: string) => (hidden().has(name) ? null : getExtension(name)) });
-  Object.defineProperty(gl, 'getSupportedExtensions', { configurable: true, value: () => getSupported()?.filter((name) => !hidden().has(name)) ?? null });
+  Object.defineProperty(gl, 'getExtension', {
+    configurable: true,
+    value: (name: string) => (hidden().has(name) ? null : getExtension(name)),
+  });
+  Object.defineProperty(gl, 'getSupportedExtensions', {
+    configurable: true,
+    value: () => getSupported()?.filter((name) => !hidden().has(name)) ?? null,
+  });
 }

@@ -6,7 +6,13 @@
  */
 type Rect = { x: number; y: number; width: number; height: number };
 
-function drawOffscreen<T>(gl: WebGL2RenderingContext, internalFormat: GLenum, size: { width: number; height: number }, draw: () => void, read: () => T): T {
+function drawOffscreen<T>(
+  gl: WebGL2RenderingContext,
+  internalFormat: GLenum,
+  size: { width: number; height: number },
+  draw: () => void,
+  read: () => T,
+): T {
   const colour = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, colour);
   gl.texStorage2D(gl.TEXTURE_2D, 1, internalFormat, size.width, size.height);
@@ -40,7 +46,12 @@ export function readFloatTarget(gl: WebGL2RenderingContext, width: number, heigh
 }
 
 /** One rectangle of a frame drawn into RGBA8 of `size`, rows bottom first as GL gives them. */
-export function readColourRegion(gl: WebGL2RenderingContext, size: { width: number; height: number }, rect: Rect, draw: () => void): Uint8Array {
+export function readColourRegion(
+  gl: WebGL2RenderingContext,
+  size: { width: number; height: number },
+  rect: Rect,
+  draw: () => void,
+): Uint8Array {
   return drawOffscreen(gl, gl.RGBA8, size, draw, () => {
     const data = new Uint8Array(rect.width * rect.height * 4);
     gl.readPixels(rect.x, rect.y, rect.width, rect.height, gl.RGBA, gl.UNSIGNED_BYTE, data);

@@ -46,7 +46,8 @@ export function decodeTextureOnGPU(gl: WebGL2RenderingContext, texture: WebGLTex
     gl.attachShader(program, vertex);
     gl.attachShader(program, fragment);
     gl.linkProgram(program);
-    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(`The GPU decoder's program does not link: ${gl.getProgramInfoLog(program) ?? ''}`);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS))
+      throw new Error(`The GPU decoder's program does not link: ${gl.getProgramInfoLog(program) ?? ''}`);
     return readFloatTarget(gl, width, height, () => {
       gl.viewport(0, 0, width, height);
       gl.disable(gl.SCISSOR_TEST);

@@ -12,7 +12,12 @@ export class GpuMesh {
 
   private readonly indexType: number;
 
-  constructor(private readonly gl: WebGL2RenderingContext, vertices: Float32Array, indices: Uint16Array | Uint32Array, layout: VertexLayout) {
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    vertices: Float32Array,
+    indices: Uint16Array | Uint32Array,
+    layout: VertexLayout,
+  ) {
     this.indexCount = indices.length;
     this.indexType = indices instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
     this.vao = gl.createVertexArray();

@@ -20,7 +20,9 @@ export class ShaderCompileError extends Error {
     readonly source: string,
     readonly diagnostics: Diagnostic[],
   ) {
-    super(`${stage === 'link' ? 'Link' : `${stage[0].toUpperCase()}${stage.slice(1)} shader`} failed: ${diagnostics[0]?.message ?? log.trim()}`);
+    super(
+      `${stage === 'link' ? 'Link' : `${stage[0].toUpperCase()}${stage.slice(1)} shader`} failed: ${diagnostics[0]?.message ?? log.trim()}`,
+    );
   }
 }
 
@@ -108,7 +110,10 @@ export class StageLogs {
   /** The program and its shaders until the logs are read or let go. */
   private started: StartedProgram | null;
 
-  constructor(private readonly gl: WebGL2RenderingContext, started: StartedProgram) {
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    started: StartedProgram,
+  ) {
     this.started = started;
   }
 
@@ -121,8 +126,13 @@ export class StageLogs {
   warnings(): readonly Diagnostic[] {
     if (this.read) return this.read;
     const { vertex, fragment, sources } = this.started!;
-    const stages = [[vertex, sources.vertex], [fragment, sources.fragment]] as const;
-    this.read = stages.flatMap(([shader, composed]) => parseInfoLog(this.gl.getShaderInfoLog(shader) ?? '', composed.lineMap).filter((d) => d.severity === 'warning'));
+    const stages = [
+      [vertex, sources.vertex],
+      [fragment, sources.fragment],
+    ] as const;
+    this.read = stages.flatMap(([shader, composed]) =>
+      parseInfoLog(this.gl.getShaderInfoLog(shader) ?? '', composed.lineMap).filter((d) => d.severity === 'warning'),
+    );
     this.release();
     return this.read;
   }
@@ -151,7 +161,10 @@ export class StageLogs {
 export function finishProgram(gl: WebGL2RenderingContext, started: StartedProgram): BuiltProgram {
   const { program, sources } = started;
   if (!(gl.getProgramParameter(program, gl.LINK_STATUS) as boolean)) {
-    const stages = [['vertex', started.vertex, sources.vertex], ['fragment', started.fragment, sources.fragment]] as const;
+    const stages = [
+      ['vertex', started.vertex, sources.vertex],
+      ['fragment', started.fragment, sources.fragment],
+    ] as const;
     for (const [stage, shader, composed] of stages) {
       if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) continue;
       const log = gl.getShaderInfoLog(shader) ?? '';
@@ -164,7 +177,15 @@ export function finishProgram(gl: WebGL2RenderingContext, started: StartedProgra
   }
   const uniforms = new Map<string, WebGLUniformLocation>();
   const samplers = new Set<string>();
-  const samplerTypes = new Set<number>([gl.SAMPLER_2D, gl.SAMPLER_3D, gl.SAMPLER_CUBE, gl.SAMPLER_2D_ARRAY, gl.SAMPLER_2D_SHADOW, gl.INT_SAMPLER_2D, gl.UNSIGNED_INT_SAMPLER_2D]);
+  const samplerTypes = new Set<number>([
+    gl.SAMPLER_2D,
+    gl.SAMPLER_3D,
+    gl.SAMPLER_CUBE,
+    gl.SAMPLER_2D_ARRAY,
+    gl.SAMPLER_2D_SHADOW,
+    gl.INT_SAMPLER_2D,
+    gl.UNSIGNED_INT_SAMPLER_2D,
+  ]);
   const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
   for (let i = 0; i < count; i++) {
     const info = gl.getActiveUniform(program, i);
@@ -191,6 +212,9 @@ export function buildProgram(gl: WebGL2RenderingContext, sources: ProgramSources
  * nothing: the lesson's `tex_image` / `tex_diffuse` trap. A uniform that is declared but
  * unused (the compiler removed it) is not missing: a shader may ignore its inputs.
  */
-export function missingUniforms(built: Pick<BuiltProgram, 'uniforms'> & { declared: ReadonlySet<string> }, wanted: readonly string[]): string[] {
+export function missingUniforms(
+  built: Pick<BuiltProgram, 'uniforms'> & { declared: ReadonlySet<string> },
+  wanted: readonly string[],
+): string[] {
   return wanted.filter((name) => !built.uniforms.has(name) && !built.declared.has(name));
 }

@@ -121,8 +121,14 @@ export function needsCPUDecoders(image: DDSImage, support: CompressionSupport): 
  * Uploads every mip level of a DDS image to a new texture bound on TEXTURE_2D. `decoders` must be
  * given where needsCPUDecoders says so.
  */
-export function uploadDDS(gl: WebGL2RenderingContext, image: DDSImage, support: CompressionSupport, decoders: CPUDecoders | null = null): UploadedTexture {
-  if (!decoders && needsCPUDecoders(image, support)) throw new Error(`Uploading this ${image.format} image needs the CPU decoders (src/texture/cpu-decoders.ts).`);
+export function uploadDDS(
+  gl: WebGL2RenderingContext,
+  image: DDSImage,
+  support: CompressionSupport,
+  decoders: CPUDecoders | null = null,
+): UploadedTexture {
+  if (!decoders && needsCPUDecoders(image, support))
+    throw new Error(`Uploading this ${image.format} image needs the CPU decoders (src/texture/cpu-decoders.ts).`);
   const texture = createTexture(gl);
   try {
     return fillDDS(gl, texture, image, support, decoders);
@@ -132,7 +138,13 @@ export function uploadDDS(gl: WebGL2RenderingContext, image: DDSImage, support: 
   }
 }
 
-function fillDDS(gl: WebGL2RenderingContext, texture: WebGLTexture, image: DDSImage, support: CompressionSupport, decoders: CPUDecoders | null): UploadedTexture {
+function fillDDS(
+  gl: WebGL2RenderingContext,
+  texture: WebGLTexture,
+  image: DDSImage,
+  support: CompressionSupport,
+  decoders: CPUDecoders | null,
+): UploadedTexture {
   gl.bindTexture(gl.TEXTURE_2D, texture);
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
   const { compressed, bottomUp, flippable, topDown, path } = planUpload(image, support);
@@ -140,9 +152,12 @@ function fillDDS(gl: WebGL2RenderingContext, texture: WebGLTexture, image: DDSIm
   if (path === 'compressed' && compressed) {
     const [internalFormat, name] = compressed;
     image.levels.forEach((level, i) => {
-      const data = bottomUp || topDown ? level.data
-        : image.format === 'bc7' ? decoders!.flipBC7Level(level.width, level.height, level.data)
-        : flipLevelVertically(image.format, level.width, level.height, level.data);
+      const data =
+        bottomUp || topDown
+          ? level.data
+          : image.format === 'bc7'
+            ? decoders!.flipBC7Level(level.width, level.height, level.data)
+            : flipLevelVertically(image.format, level.width, level.height, level.data);
       gl.compressedTexImage2D(gl.TEXTURE_2D, i, internalFormat, level.width, level.height, 0, data);
       gpuBytes += data.byteLength;
     });
@@ -153,7 +168,14 @@ function fillDDS(gl: WebGL2RenderingContext, texture: WebGLTexture, image: DDSIm
     // No extension, no CPU decoder: one flat normal, and the page says the format is not available here.
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE, FLAT_NORMAL);
     setSampling(gl, 1);
-    return { texture, path: 'unavailable', internalFormat: 'RGBA8', gpuBytes: 4, decodedBecause: 'no-extension', missingExtension: STORAGES[image.format].gl?.extensionName };
+    return {
+      texture,
+      path: 'unavailable',
+      internalFormat: 'RGBA8',
+      gpuBytes: 4,
+      decodedBecause: 'no-extension',
+      missingExtension: STORAGES[image.format].gl?.extensionName,
+    };
   }
   const internalFormat = image.srgb ? gl.SRGB8_ALPHA8 : gl.RGBA8;
   image.levels.forEach((level, i) => {
@@ -174,7 +196,11 @@ const FLAT_NORMAL = Uint8Array.of(128, 128, 255, 128);
  * Uploads an RGBA8 image given top row first (flipped on the way). `nearest` samples without
  * filtering or mips, so every texel shows as the block it is: for data views such as the error map.
  */
-export function uploadRGBA(gl: WebGL2RenderingContext, image: { width: number; height: number; rgba: Uint8Array }, options: { nearest?: boolean } = {}): UploadedTexture {
+export function uploadRGBA(
+  gl: WebGL2RenderingContext,
+  image: { width: number; height: number; rgba: Uint8Array },
+  options: { nearest?: boolean } = {},
+): UploadedTexture {
   const texture = createTexture(gl);
   gl.bindTexture(gl.TEXTURE_2D, texture);
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
@@ -204,5 +230,5 @@ export function uploadColourImage(gl: WebGL2RenderingContext, image: TexImageSou
   const width = (image as { width: number }).width;
   const height = (image as { height: number }).height;
   setSampling(gl, Math.floor(Math.log2(Math.max(width, height))) + 1);
-  return { texture, path: 'uncompressed', internalFormat: 'SRGB8_ALPHA8', gpuBytes: Math.round(width * height * 4 * 4 / 3) };
+  return { texture, path: 'uncompressed', internalFormat: 'SRGB8_ALPHA8', gpuBytes: Math.round((width * height * 4 * 4) / 3) };
 }

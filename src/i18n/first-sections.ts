@@ -18,4 +18,17 @@ import { status } from './strings/status';
 import { views } from './strings/views';
 import { workbench } from './strings/workbench';
 
-export const FIRST_SECTIONS: Readonly<Record<string, Section>> = { common, page, controls, formats, lesson, status, workbench, views, exercise, shaderSteps, shaderLab, offline };
+export const FIRST_SECTIONS: Readonly<Record<string, Section>> = {
+  common,
+  page,
+  controls,
+  formats,
+  lesson,
+  status,
+  workbench,
+  views,
+  exercise,
+  shaderSteps,
+  shaderLab,
+  offline,
+};

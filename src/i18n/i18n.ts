@@ -34,7 +34,8 @@ export function addTexts(name: string, section: Readonly<Record<string, Partial<
   for (const [key, text] of Object.entries(section)) {
     const had = next[key];
     for (const lang of LANGUAGES) {
-      if (had?.[lang] !== undefined && text[lang] !== undefined && had[lang] !== text[lang]) throw new Error(`The text key "${key}" of section "${name}" is defined twice.`);
+      if (had?.[lang] !== undefined && text[lang] !== undefined && had[lang] !== text[lang])
+        throw new Error(`The text key "${key}" of section "${name}" is defined twice.`);
     }
     next[key] = { ...had, ...text };
   }

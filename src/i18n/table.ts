@@ -24,10 +24,13 @@ const languages = new Map<Language, Promise<void>>();
 export function loadLanguage(lang: Language): Promise<void> {
   let load = languages.get(lang);
   if (!load) {
-    load = LANGUAGE_TEXTS[lang]().then((module) => addTexts(`first load (${lang})`, module.default), (error: unknown) => {
-      languages.delete(lang);
-      console.warn(`The page's texts in ${lang} could not be loaded: ${error instanceof Error ? error.message : String(error)}`);
-    });
+    load = LANGUAGE_TEXTS[lang]().then(
+      (module) => addTexts(`first load (${lang})`, module.default),
+      (error: unknown) => {
+        languages.delete(lang);
+        console.warn(`The page's texts in ${lang} could not be loaded: ${error instanceof Error ? error.message : String(error)}`);
+      },
+    );
     languages.set(lang, load);
   }
   return load;
@@ -53,13 +56,16 @@ const loading = new Map<LaterSection, Promise<void>>();
 export function loadTexts(name: LaterSection): Promise<void> {
   let load = loading.get(name);
   if (!load) {
-    load = LATER_SECTIONS[name]().then((section) => {
-      addTexts(name, section);
-      retell();
-    }, (error: unknown) => {
-      loading.delete(name); // may be tried again
-      console.warn(`The texts of ${name} could not be loaded: ${error instanceof Error ? error.message : String(error)}`);
-    });
+    load = LATER_SECTIONS[name]().then(
+      (section) => {
+        addTexts(name, section);
+        retell();
+      },
+      (error: unknown) => {
+        loading.delete(name); // may be tried again
+        console.warn(`The texts of ${name} could not be loaded: ${error instanceof Error ? error.message : String(error)}`);
+      },
+    );
     loading.set(name, load);
   }
   return load;

@@ -48,7 +48,15 @@ export interface Step {
 }
 
 const single = (left: MapChoice['left'] = 'bc1'): MapChoice => ({ left, right: null, divider: 0.5 });
-const lit = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, specular: false, lightingOnly: false, differenceView: false };
+const lit = {
+  diffuse: true,
+  normalMap: true,
+  errorView: false,
+  courseSamplerName: false,
+  specular: false,
+  lightingOnly: false,
+  differenceView: false,
+};
 /**
  * Light from high above, a little to the left: the three faces in sight get clearly different
  * N·L (0.47 the front, +Z; 0.17 the left, −X; 0.87 the top), and on every face a bump's upper
@@ -65,8 +73,14 @@ const HIGH_LIGHT = { lightAzimuth: -20, lightElevation: 60 };
  */
 export const Z_STRIPPING_FIGURES = {
   map: 'tiles',
-  wins: [{ from: 0, to: 15, bc1: 0.84, stripped: 0.83 }, { from: 15, to: 30, bc1: 6.6, stripped: 6.32 }],
-  loses: [{ from: 30, to: 45, bc1: 3.72, stripped: 4.0 }, { from: 45, to: 60, bc1: 1.83, stripped: 2.15 }],
+  wins: [
+    { from: 0, to: 15, bc1: 0.84, stripped: 0.83 },
+    { from: 15, to: 30, bc1: 6.6, stripped: 6.32 },
+  ],
+  loses: [
+    { from: 30, to: 45, bc1: 3.72, stripped: 4.0 },
+    { from: 45, to: 60, bc1: 1.83, stripped: 2.15 },
+  ],
   mean: { bc1: 1.16, stripped: 1.18 },
   max: { bc1: 43.0, stripped: 34.1 },
 } as const satisfies { map: BuiltInMapId } & Record<string, unknown>;
@@ -104,12 +118,14 @@ export const STEPS: readonly Step[] = [
       es: {
         title: '1. El texel de color',
         body: 'El shader solo lee la textura de color en la unidad 0. El programa fija una vez, al iniciar, qué unidad lee cada sampler: glUniform1i(tex_diffuse, 0) y glUniform1i(tex_normals, 1).',
-        mistake: 'Muéstrame el error del enunciado: el shader declara tex_image y el programa busca "tex_diffuse". glGetUniformLocation devuelve −1 (un GLint con signo), glUniform1i no hace nada… y la imagen sale bien por suerte, porque un sampler sin fijar lee la unidad 0.',
+        mistake:
+          'Muéstrame el error del enunciado: el shader declara tex_image y el programa busca "tex_diffuse". glGetUniformLocation devuelve −1 (un GLint con signo), glUniform1i no hace nada… y la imagen sale bien por suerte, porque un sampler sin fijar lee la unidad 0.',
       },
       en: {
         title: '1. The colour texel',
         body: 'The shader only reads the colour texture on unit 0. The program sets, once at start-up, which unit each sampler reads: glUniform1i(tex_diffuse, 0) and glUniform1i(tex_normals, 1).',
-        mistake: 'Show me the course text’s slip: the shader declares tex_image and the program looks up "tex_diffuse". glGetUniformLocation returns −1 (a signed GLint), glUniform1i does nothing… and the picture is right by luck, because an unset sampler reads unit 0.',
+        mistake:
+          'Show me the course text’s slip: the shader declares tex_image and the program looks up "tex_diffuse". glGetUniformLocation returns −1 (a signed GLint), glUniform1i does nothing… and the picture is right by luck, because an unset sampler reads unit 0.',
       },
     },
   },
@@ -132,7 +148,8 @@ export const STEPS: readonly Step[] = [
       en: {
         title: '2. Diffuse light with the vertex normal',
         body: 'Colour × (ambient + max(N·L, 0)) with the vertex normal, renormalised after interpolation. Every face of a cube is flat: one brightness per face.',
-        mistake: 'Show me the mistake: writing linear light without encoding it to sRGB. The screen expects sRGB, and everything comes out too dark.',
+        mistake:
+          'Show me the mistake: writing linear light without encoding it to sRGB. The screen expects sRGB, and everything comes out too dark.',
       },
     },
   },
@@ -171,12 +188,14 @@ export const STEPS: readonly Step[] = [
       es: {
         title: '4. TBN: del espacio tangente al de mundo',
         body: 'T y N llegan del vértice ya en espacio de mundo; B = cross(N, T) completa la base y TBN = mat3(T, B, N) lleva la normal del mapa al mundo. Ahora todas las caras se iluminan bien. (La normal del texel aún no se normaliza: eso es el paso siguiente.)',
-        mistake: 'Muéstrame el error: cross(T, N) en lugar de cross(N, T). B apunta al revés y cada relieve se ilumina desde el lado equivocado.',
+        mistake:
+          'Muéstrame el error: cross(T, N) en lugar de cross(N, T). B apunta al revés y cada relieve se ilumina desde el lado equivocado.',
       },
       en: {
         title: '4. TBN: from tangent space to world space',
         body: 'T and N arrive from the vertex already in world space; B = cross(N, T) completes the basis, and TBN = mat3(T, B, N) takes the map’s normal to the world. Now every face is lit right. (The texel’s normal is not normalised yet: that is the next step.)',
-        mistake: 'Show me the mistake: cross(T, N) instead of cross(N, T). B points the other way, and every bump is lit from the wrong side.',
+        mistake:
+          'Show me the mistake: cross(T, N) instead of cross(N, T). B points the other way, and every bump is lit from the wrong side.',
       },
     },
   },
@@ -194,12 +213,14 @@ export const STEPS: readonly Step[] = [
       es: {
         title: '5. Desempaquetar y normalizar',
         body: 'texel × 2 − 1 pasa de [0, 1] a [−1, 1], y normalize() devuelve la longitud 1: los formatos de textura (8 bits, y más aún DXT1) no guardan vectores unitarios. Como TBN es ortonormal, N = TBN · n conserva esa longitud.',
-        mistake: 'Muéstrame el error: sin normalize(). Cada normal un poco corta o larga escala la luz difusa: manchas sutiles de brillo que siguen a los bloques de DXT1.',
+        mistake:
+          'Muéstrame el error: sin normalize(). Cada normal un poco corta o larga escala la luz difusa: manchas sutiles de brillo que siguen a los bloques de DXT1.',
       },
       en: {
         title: '5. Unpack and normalise',
         body: 'texel × 2 − 1 takes [0, 1] to [−1, 1], and normalize() restores unit length: texture formats (8 bits, DXT1 even more) do not store unit vectors. TBN is orthonormal, so N = TBN · n keeps that length.',
-        mistake: 'Show me the mistake: no normalize(). Each slightly short or long normal scales the diffuse light: faint blotches of brightness that follow DXT1’s blocks.',
+        mistake:
+          'Show me the mistake: no normalize(). Each slightly short or long normal scales the diffuse light: faint blotches of brightness that follow DXT1’s blocks.',
       },
     },
   },
@@ -220,12 +241,14 @@ export const STEPS: readonly Step[] = [
       es: {
         title: '6. Objetivo extra: DXT1 contra DXT1 sin Z',
         body: `A la izquierda, el mapa en DXT1; a la derecha, el mismo mapa sin el canal azul antes de comprimir, con z reconstruida de x² + y² + z² = 1. El brillo especular delata los bloques de 4×4 que la luz difusa disimula: míralos con la lupa o con la vista de diferencia. ${zStrippingFigures('es')} Lo que elimina los bloques es un formato que guarde x e y por separado: BC5 o DXT5nm.`,
-        mistake: 'Muéstrame el error: sqrt(1 − x² − y²) sin max(0, …). La compresión deja algunos (x, y) fuera del círculo unidad, y la raíz de un negativo es NaN.',
+        mistake:
+          'Muéstrame el error: sqrt(1 − x² − y²) sin max(0, …). La compresión deja algunos (x, y) fuera del círculo unidad, y la raíz de un negativo es NaN.',
       },
       en: {
         title: '6. Extra objective: DXT1 against Z-stripped DXT1',
         body: `On the left, the map in DXT1; on the right, the same map with its blue channel removed before compression and z rebuilt from x² + y² + z² = 1. The specular highlight gives away the 4×4 blocks that diffuse light hides: look at them with the loupe or the difference view. ${zStrippingFigures('en')} What removes the blocks is a format that stores x and y separately: BC5 or DXT5nm.`,
-        mistake: 'Show me the mistake: sqrt(1 − x² − y²) without max(0, …). Compression leaves some (x, y) outside the unit circle, and the square root of a negative is NaN.',
+        mistake:
+          'Show me the mistake: sqrt(1 − x² − y²) without max(0, …). Compression leaves some (x, y) outside the unit circle, and the square root of a negative is NaN.',
       },
     },
   },
@@ -263,7 +286,13 @@ export interface Opening {
 
 /** A step's opening view; the effects a step leaves alone (overlay, normal transform) at their defaults, no mistake shown. */
 export function openingOf(step: Step): Opening {
-  return { view: { ...step.view }, map: step.map, shininess: step.shininess, effects: { ...DEFAULT_EFFECTS, ...step.effects, mistake: false }, maps: { ...step.maps } };
+  return {
+    view: { ...step.view },
+    map: step.map,
+    shininess: step.shininess,
+    effects: { ...DEFAULT_EFFECTS, ...step.effects, mistake: false },
+    maps: { ...step.maps },
+  };
 }
 
 export function stepById(id: string | null): Step | null {

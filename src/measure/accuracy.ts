@@ -43,7 +43,11 @@ export interface AccuracyResult {
 type V3 = [number, number, number];
 const DEG = 180 / Math.PI;
 
-interface Frame { t: V3; b: V3; n: V3 }
+interface Frame {
+  t: V3;
+  b: V3;
+  n: V3;
+}
 
 /**
  * The surface a measurement knows exactly: for each G-buffer pixel (its uv and the face code,
@@ -73,7 +77,7 @@ export function cubeSurface(model: ArrayLike<number> = IDENTITY): ReferenceSurfa
     frames.set(Math.round(4 * n[0] + 2 * n[1] + n[2]), worldFrame({ t, b, n }, model, normalMatrix));
   }
   // A code between two faces' is a pixel that straddles an edge.
-  return { frameAt: (_u, _v, code) => (Math.abs(code - Math.round(code)) < 1e-3 ? frames.get(Math.round(code)) ?? null : null) };
+  return { frameAt: (_u, _v, code) => (Math.abs(code - Math.round(code)) < 1e-3 ? (frames.get(Math.round(code)) ?? null) : null) };
 }
 
 /**
@@ -86,7 +90,8 @@ export function cubeSurface(model: ArrayLike<number> = IDENTITY): ReferenceSurfa
 export function sphereSurface(): ReferenceSurface {
   return {
     frameAt: (u, v) => {
-      const phi = 2 * Math.PI * u, theta = Math.PI * (1 - v);
+      const phi = 2 * Math.PI * u,
+        theta = Math.PI * (1 - v);
       const n: V3 = [-Math.cos(phi) * Math.sin(theta), Math.cos(theta), Math.sin(phi) * Math.sin(theta)];
       const t: V3 = [Math.sin(phi), 0, Math.cos(phi)];
       const b: V3 = [Math.cos(phi) * Math.cos(theta), Math.sin(theta), -Math.sin(phi) * Math.cos(theta)];
@@ -97,7 +102,8 @@ export function sphereSurface(): ReferenceSurface {
 
 /** The map's texel at GL texel coordinates (row 0 at the bottom: the upload flips the file). */
 function texel(map: SourceMap, x: number, y: number, out: number[]): void {
-  const w = map.width, h = map.height;
+  const w = map.width,
+    h = map.height;
   const column = ((x % w) + w) % w;
   const row = h - 1 - (((y % h) + h) % h);
   const i = 4 * (row * w + column);
@@ -108,18 +114,45 @@ function texel(map: SourceMap, x: number, y: number, out: number[]): void {
 
 /** Bilinear sample of the unpacked map at (u, v), in double precision. */
 export function sampleBilinear(map: SourceMap, u: number, v: number, out: number[]): void {
-  const x = u * map.width - 0.5, y = v * map.height - 0.5;
-  const x0 = Math.floor(x), y0 = Math.floor(y);
-  const fx = x - x0, fy = y - y0;
-  const a = [0, 0, 0], b = [0, 0, 0], c = [0, 0, 0], d = [0, 0, 0];
-  texel(map, x0, y0, a); texel(map, x0 + 1, y0, b); texel(map, x0, y0 + 1, c); texel(map, x0 + 1, y0 + 1, d);
+  const x = u * map.width - 0.5,
+    y = v * map.height - 0.5;
+  const x0 = Math.floor(x),
+    y0 = Math.floor(y);
+  const fx = x - x0,
+    fy = y - y0;
+  const a = [0, 0, 0],
+    b = [0, 0, 0],
+    c = [0, 0, 0],
+    d = [0, 0, 0];
+  texel(map, x0, y0, a);
+  texel(map, x0 + 1, y0, b);
+  texel(map, x0, y0 + 1, c);
+  texel(map, x0 + 1, y0 + 1, d);
   for (let k = 0; k < 3; k++) out[k] = (a[k] * (1 - fx) + b[k] * fx) * (1 - fy) + (c[k] * (1 - fx) + d[k] * fx) * fy;
 }
 
 /** The inverse transpose of a column-major 4×4's upper 3×3, row-major, in double precision. */
 export function inverseTranspose3(m: ArrayLike<number>): number[] {
-  const a = m[0], b = m[4], c = m[8], d = m[1], e = m[5], f = m[9], g = m[2], h = m[6], i = m[10];
-  const cofactors = [e * i - f * h, f * g - d * i, d * h - e * g, c * h - b * i, a * i - c * g, b * g - a * h, b * f - c * e, c * d - a * f, a * e - b * d];
+  const a = m[0],
+    b = m[4],
+    c = m[8],
+    d = m[1],
+    e = m[5],
+    f = m[9],
+    g = m[2],
+    h = m[6],
+    i = m[10];
+  const cofactors = [
+    e * i - f * h,
+    f * g - d * i,
+    d * h - e * g,
+    c * h - b * i,
+    a * i - c * g,
+    b * g - a * h,
+    b * f - c * e,
+    c * d - a * f,
+    a * e - b * d,
+  ];
   const determinant = a * cofactors[0] + b * cofactors[1] + c * cofactors[2];
   if (!determinant) throw new RangeError('The model matrix has no inverse.');
   return cofactors.map((v) => v / determinant);
@@ -143,9 +176,19 @@ function worldFrame(frame: Frame, model: ArrayLike<number>, normalMatrix: readon
 }
 
 /** `surface`: where the exact frames come from (the lesson's unscaled cube if left out). */
-export function measureAccuracy(gbuffer: FloatImage, shaded: FloatImage, map: SourceMap, light: V3, surface: ReferenceSurface = cubeSurface()): AccuracyResult {
+export function measureAccuracy(
+  gbuffer: FloatImage,
+  shaded: FloatImage,
+  map: SourceMap,
+  light: V3,
+  surface: ReferenceSurface = cubeSurface(),
+): AccuracyResult {
   const sample = [0, 0, 0];
-  let pixels = 0, angleSum = 0, angleMax = 0, diffuseSum = 0, diffuseMax = 0;
+  let pixels = 0,
+    angleSum = 0,
+    angleMax = 0,
+    diffuseSum = 0,
+    diffuseMax = 0;
   for (let p = 0; p < gbuffer.width * gbuffer.height; p++) {
     if (gbuffer.data[4 * p + 3] !== 1) continue; // background
     const frame = surface.frameAt(gbuffer.data[4 * p], gbuffer.data[4 * p + 1], gbuffer.data[4 * p + 2]);
@@ -157,7 +200,10 @@ export function measureAccuracy(gbuffer: FloatImage, shaded: FloatImage, map: So
     const got: V3 = [shaded.data[4 * p], shaded.data[4 * p + 1], shaded.data[4 * p + 2]];
     const cross = [got[1] * ref[2] - got[2] * ref[1], got[2] * ref[0] - got[0] * ref[2], got[0] * ref[1] - got[1] * ref[0]];
     const angle = Math.atan2(Math.hypot(cross[0], cross[1], cross[2]), got[0] * ref[0] + got[1] * ref[1] + got[2] * ref[2]) * DEG;
-    const diffuse = Math.abs(Math.max(0, got[0] * light[0] + got[1] * light[1] + got[2] * light[2]) - Math.max(0, ref[0] * light[0] + ref[1] * light[1] + ref[2] * light[2]));
+    const diffuse = Math.abs(
+      Math.max(0, got[0] * light[0] + got[1] * light[1] + got[2] * light[2]) -
+        Math.max(0, ref[0] * light[0] + ref[1] * light[1] + ref[2] * light[2]),
+    );
     pixels++;
     angleSum += angle;
     diffuseSum += diffuse;

@@ -21,12 +21,14 @@ function unitOf(format: TextureFormat): { bytes: number; side: number } {
 /** One level tiled `factor` × `factor` times: rows of units (blocks, or texels) copied across and down. */
 export function tileLevel(format: TextureFormat, level: DDSLevel, factor: number): DDSLevel {
   const { bytes, side } = unitOf(format);
-  if (level.width % side || level.height % side) throw new RangeError(`A ${level.width}×${level.height} level of ${format} does not tile in whole blocks.`);
-  const across = level.width / side, down = level.height / side;
+  if (level.width % side || level.height % side)
+    throw new RangeError(`A ${level.width}×${level.height} level of ${format} does not tile in whole blocks.`);
+  const across = level.width / side,
+    down = level.height / side;
   const row = across * bytes;
   const data = new Uint8Array(row * factor * down * factor);
   for (let y = 0; y < down * factor; y++) {
-    const source = level.data.subarray((y % down) * row, (y % down + 1) * row);
+    const source = level.data.subarray((y % down) * row, ((y % down) + 1) * row);
     for (let x = 0; x < factor; x++) data.set(source, (y * factor + x) * row);
   }
   return { width: level.width * factor, height: level.height * factor, data };

@@ -36,7 +36,8 @@ export function costText(lang?: Language): CostText {
       if (time.verdict === 'reference') return t(isReference ? 'cost.time.reference' : 'cost.time.referenceProgram', undefined, lang);
       return text.interval(time.ratio);
     },
-    ns: (ns: Interval | null) => (ns ? t('cost.ns', { value: num(ns.value, 1, lang), low: num(ns.low, 1, lang), high: num(ns.high, 1, lang) }, lang) : '—'),
+    ns: (ns: Interval | null) =>
+      ns ? t('cost.ns', { value: num(ns.value, 1, lang), low: num(ns.low, 1, lang), high: num(ns.high, 1, lang) }, lang) : '—',
   };
   return text;
 }
@@ -49,7 +50,11 @@ export function pointOf(r: CostResult, lang?: Language): CostPoint | null {
   if (!isReferenceProgram && !time.ratio) return null;
   const text = costText(lang);
   const short = variantShortLabel(r, lang);
-  const title = t('cost.plot.point', { short, choice: variantLabel(r, lang), error: text.degrees(r.accuracy.meanAngle, 4), time: text.ratio(time, r.id === 'reference') }, lang);
+  const title = t(
+    'cost.plot.point',
+    { short, choice: variantLabel(r, lang), error: text.degrees(r.accuracy.meanAngle, 4), time: text.ratio(time, r.id === 'reference') },
+    lang,
+  );
   return {
     id: r.id,
     label: short,
@@ -62,15 +67,34 @@ export function pointOf(r: CostResult, lang?: Language): CostPoint | null {
   };
 }
 
-const SUPERSCRIPTS: Readonly<Record<string, string>> = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+const SUPERSCRIPTS: Readonly<Record<string, string>> = {
+  '-': '⁻',
+  0: '⁰',
+  1: '¹',
+  2: '²',
+  3: '³',
+  4: '⁴',
+  5: '⁵',
+  6: '⁶',
+  7: '⁷',
+  8: '⁸',
+  9: '⁹',
+};
 const superscript = (power: number) => [...String(power)].map((c) => SUPERSCRIPTS[c] ?? c).join('');
 
 export function plotText(lang?: Language): PlotText {
   const key = (name: string) => t(`cost.plot.${name}`, undefined, lang);
   const text = costText(lang);
   return {
-    title: key('title'), xLabel: key('xLabel'), yLabel: key('yLabel'), shader: key('shader'), texture: key('texture'),
-    same: key('same'), front: key('front'), zero: key('zero'), reference: key('reference'),
+    title: key('title'),
+    xLabel: key('xLabel'),
+    yLabel: key('yLabel'),
+    shader: key('shader'),
+    texture: key('texture'),
+    same: key('same'),
+    front: key('front'),
+    zero: key('zero'),
+    reference: key('reference'),
     // Decimals down to a thousandth of a degree, then powers of ten.
     errorTick: (degrees) => {
       const power = Math.round(Math.log10(degrees));
@@ -87,23 +111,32 @@ export function harnessLines(run: TimingRun, renderer: string, lang?: Language):
   const constant = probe('constant');
   const reference = probe('reference');
   const lines = [
-    t('cost.harness.setup', { method: t(`cost.method.${run.method}`, undefined, lang), renderer, draws: run.draws, size: run.size, repeats: run.repeats }, lang),
+    t(
+      'cost.harness.setup',
+      { method: t(`cost.method.${run.method}`, undefined, lang), renderer, draws: run.draws, size: run.size, repeats: run.repeats },
+      lang,
+    ),
     ...(run.draws !== run.drawsAsked ? [t('cost.harness.raised', { asked: run.drawsAsked, draws: run.draws }, lang)] : []),
     t('cost.harness.fixed', { share: text.percent(run.fixedShare) }, lang),
   ];
-  if (constant) lines.push(t('cost.harness.constant', { ns: num(constant.grossNsPerFragment, 1, lang), share: text.percent(run.constantShare) }, lang));
+  if (constant)
+    lines.push(t('cost.harness.constant', { ns: num(constant.grossNsPerFragment, 1, lang), share: text.percent(run.constantShare) }, lang));
   const again = probe('reference-again');
   if (again) {
     lines.push(t('cost.harness.again', { ratio: text.interval(again.ratio) }, lang));
     if (again.ratio && !(again.ratio.low <= 1 && again.ratio.high >= 1)) lines.push(t('cost.harness.noisy', undefined, lang));
   }
-  for (const loop of run.probes.filter((p): p is ProbeResult & { iterations: number } => p.kind === 'synthetic' && p.iterations !== undefined)) {
+  for (const loop of run.probes.filter(
+    (p): p is ProbeResult & { iterations: number } => p.kind === 'synthetic' && p.iterations !== undefined,
+  )) {
     const extra = loop.nsPerFragment && reference?.nsPerFragment ? loop.nsPerFragment.value - reference.nsPerFragment.value : NaN;
     lines.push(t('cost.harness.loop', { n: loop.iterations, ratio: text.interval(loop.ratio), ns: num(extra, 1, lang) }, lang));
   }
   const textures = Object.values(run.textures);
   if (textures.length > 1) lines.push(t('cost.harness.textures', { side: textures[0].width, levels: textures[0].levels }, lang));
-  const decoded = Object.entries(run.textures).filter(([, texture]) => texture?.path === 'cpu-decoded').map(([format]) => format);
+  const decoded = Object.entries(run.textures)
+    .filter(([, texture]) => texture?.path === 'cpu-decoded')
+    .map(([format]) => format);
   if (decoded.length) lines.push(t('cost.harness.decoded', { formats: decoded.join(', ') }, lang));
   return lines;
 }

@@ -63,7 +63,12 @@ const LIGHT = (() => {
 
 /** One quad over the whole target, its uv from `origin` across `span` (texture coordinates). */
 function quad(origin: [number, number], span: number): Float32Array {
-  const corners: Array<[number, number]> = [[0, 0], [1, 0], [1, 1], [0, 1]];
+  const corners: Array<[number, number]> = [
+    [0, 0],
+    [1, 0],
+    [1, 1],
+    [0, 1],
+  ];
   const out = new Float32Array(4 * LESSON_LAYOUT.floats);
   corners.forEach(([x, y], i) => {
     out.set([2 * x - 1, 2 * y - 1, 0, origin[0] + x * span, origin[1] + y * span, 0, 0, 1, 1, 0, 0], i * LESSON_LAYOUT.floats);
@@ -109,7 +114,14 @@ export class FragmentBench {
         const image = big(mapOf(format));
         const uploaded = uploadDDS(gl, image, support, decoders);
         this.maps.set(key, uploaded);
-        this.textures.set(format, { width: image.width, height: image.height, levels: image.levels.length, path: image.format === 'rgba8' ? 'uncompressed' : uploaded.path, internalFormat: uploaded.internalFormat, gpuBytes: uploaded.gpuBytes });
+        this.textures.set(format, {
+          width: image.width,
+          height: image.height,
+          levels: image.levels.length,
+          path: image.format === 'rgba8' ? 'uncompressed' : uploaded.path,
+          internalFormat: uploaded.internalFormat,
+          gpuBytes: uploaded.gpuBytes,
+        });
       }
       const source = mapOf('rgba8').levels[0];
       this.colour = uploadColourImage(gl, new ImageData(new Uint8ClampedArray(source.data), source.width, source.height));
@@ -118,10 +130,13 @@ export class FragmentBench {
         const span = (TEXELS_PER_PIXEL[sampling] * size) / side;
         // Draw k starts where draw k − 1's uv ended, across then down, wrapping (REPEAT).
         const tilesAcross = Math.max(1, Math.round(1 / span));
-        this.quads.set(sampling, Array.from({ length: Math.min(QUAD_ORIGINS, tilesAcross * tilesAcross) }, (_, k) => {
-          const origin: [number, number] = [(k % tilesAcross) * span, (Math.floor(k / tilesAcross) % tilesAcross) * span];
-          return new GpuMesh(gl, quad(origin, span), QUAD_INDICES, LESSON_LAYOUT);
-        }));
+        this.quads.set(
+          sampling,
+          Array.from({ length: Math.min(QUAD_ORIGINS, tilesAcross * tilesAcross) }, (_, k) => {
+            const origin: [number, number] = [(k % tilesAcross) * span, (Math.floor(k / tilesAcross) % tilesAcross) * span];
+            return new GpuMesh(gl, quad(origin, span), QUAD_INDICES, LESSON_LAYOUT);
+          }),
+        );
       }
       for (const probe of probes) this.program(probe);
     } catch (error) {
@@ -139,7 +154,9 @@ export class FragmentBench {
   draw(probe: Probe): void {
     const gl = this.gl;
     const built = this.program(probe);
-    const depth = gl.isEnabled(gl.DEPTH_TEST), cull = gl.isEnabled(gl.CULL_FACE), blend = gl.isEnabled(gl.BLEND);
+    const depth = gl.isEnabled(gl.DEPTH_TEST),
+      cull = gl.isEnabled(gl.CULL_FACE),
+      blend = gl.isEnabled(gl.BLEND);
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
     gl.viewport(0, 0, this.options.size, this.options.size);
     gl.disable(gl.DEPTH_TEST);
@@ -190,7 +207,8 @@ export class FragmentBench {
 
   private program(probe: Probe): BuiltProgram {
     const defines = probe.iterations === undefined ? probe.defines : { ...probe.defines, SYNTHETIC_ITERATIONS: probe.iterations };
-    const fragment: ShaderFile = probe.kind === 'constant' ? CONSTANT_FRAGMENT : probe.kind === 'synthetic' ? syntheticFragment(CUBE_FRAGMENT) : CUBE_FRAGMENT;
+    const fragment: ShaderFile =
+      probe.kind === 'constant' ? CONSTANT_FRAGMENT : probe.kind === 'synthetic' ? syntheticFragment(CUBE_FRAGMENT) : CUBE_FRAGMENT;
     const key = `${fragment.name}\u0000${JSON.stringify(Object.entries(defines).sort())}`;
     const cached = this.programs.get(key);
     if (cached) return cached;

@@ -50,11 +50,16 @@ export function overlaps(a: Box, b: Box, gap = 0): boolean {
   return a.x < b.x + b.width + gap && b.x < a.x + a.width + gap && a.y < b.y + b.height + gap && b.y < a.y + a.height + gap;
 }
 
-const inside = (box: Box, bounds: Box) => box.x >= bounds.x && box.y >= bounds.y && box.x + box.width <= bounds.x + bounds.width && box.y + box.height <= bounds.y + bounds.height;
+const inside = (box: Box, bounds: Box) =>
+  box.x >= bounds.x && box.y >= bounds.y && box.x + box.width <= bounds.x + bounds.width && box.y + box.height <= bounds.y + bounds.height;
 
 /** Positions around the anchor at distance d: right, left, above, below, then the diagonals. */
 function ring(request: LabelRequest, d: number): Box[] {
-  const { anchor: { x, y }, width: w, height: h } = request;
+  const {
+    anchor: { x, y },
+    width: w,
+    height: h,
+  } = request;
   return [
     { x: x + d, y: y - h / 2, width: w, height: h },
     { x: x - d - w, y: y - h / 2, width: w, height: h },
@@ -81,11 +86,15 @@ export function placeLabels(requests: readonly LabelRequest[], options: Placemen
   const taken: Box[] = [...options.obstacles];
   const free = (box: Box) => inside(box, bounds) && !taken.some((other) => overlaps(box, other, gap));
   // Most crowded first: the number of other points within a label's reach.
-  const crowding = (r: LabelRequest) => requests.filter((o) => o !== r && Math.abs(o.anchor.x - r.anchor.x) < r.width + 20 && Math.abs(o.anchor.y - r.anchor.y) < 3 * r.height).length;
+  const crowding = (r: LabelRequest) =>
+    requests.filter((o) => o !== r && Math.abs(o.anchor.x - r.anchor.x) < r.width + 20 && Math.abs(o.anchor.y - r.anchor.y) < 3 * r.height)
+      .length;
   const order = requests.map((r, i) => ({ r, i, c: crowding(r) })).sort((a, b) => b.c - a.c || a.i - b.i);
   const placed = new Map<string, PlacedLabel>();
   const strip = options.overflow ?? { x: bounds.x, y: bounds.y + bounds.height + gap, width: bounds.width };
-  let overflowX = strip.x, overflowY = strip.y, rowHeight = 0;
+  let overflowX = strip.x,
+    overflowY = strip.y,
+    rowHeight = 0;
   for (const { r } of order) {
     let box: Box | undefined;
     for (let d = near; d <= near + 60 && !box; d += 6) box = ring(r, d).find(free);

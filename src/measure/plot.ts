@@ -82,8 +82,14 @@ export function paretoFront(points: ReadonlyArray<Pick<CostPoint, 'id' | 'time' 
   return front;
 }
 
-const node = (tag: string, attributes: Record<string, string | number>, text?: string, children?: SvgNode[]): SvgNode =>
-  ({ tag, attributes: Object.fromEntries(Object.entries(attributes).map(([k, v]) => [k, typeof v === 'number' ? String(Math.round(v * 10) / 10) : v])), text, children });
+const node = (tag: string, attributes: Record<string, string | number>, text?: string, children?: SvgNode[]): SvgNode => ({
+  tag,
+  attributes: Object.fromEntries(
+    Object.entries(attributes).map(([k, v]) => [k, typeof v === 'number' ? String(Math.round(v * 10) / 10) : v]),
+  ),
+  text,
+  children,
+});
 
 /** Ticks at 1, 2 or 5 × 10ᵏ covering [lo, hi], about five of them. */
 export function niceTicks(lo: number, hi: number): number[] {
@@ -118,7 +124,11 @@ function marker(kind: PointKind, x: number, y: number, filled: boolean): SvgNode
 export function costPlot(points: readonly CostPoint[], options: PlotOptions): Plot {
   const { text } = options;
   const measure = options.textWidth ?? estimateWidth;
-  const width = 760, left = 78, right = 24, top = 66, bottom = 58;
+  const width = 760,
+    left = 78,
+    right = 24,
+    top = 66,
+    bottom = 58;
   const plotted = points.filter((p) => Number.isFinite(p.error) && p.error >= 0 && Number.isFinite(p.time));
   const positive = plotted.filter((p) => p.error > 0).map((p) => p.error);
   const hasZero = plotted.some((p) => p.error === 0);
@@ -127,11 +137,15 @@ export function costPlot(points: readonly CostPoint[], options: PlotOptions): Pl
   const decades = hi - lo;
   const zeroBand = hasZero ? 30 : 0;
   const plotHeight = Math.max(260, 48 * decades);
-  const plotTop = top, logBottom = top + plotHeight, plotBottom = logBottom + zeroBand;
+  const plotTop = top,
+    logBottom = top + plotHeight,
+    plotBottom = logBottom + zeroBand;
   const times = plotted.flatMap((p) => [p.time, ...(p.interval ? [p.interval.low, p.interval.high] : [])]);
-  const xLo0 = Math.min(1, ...times), xHi0 = Math.max(1, ...times);
+  const xLo0 = Math.min(1, ...times),
+    xHi0 = Math.max(1, ...times);
   const pad = Math.max(0.05, 0.08 * (xHi0 - xLo0));
-  const xLo = xLo0 - pad, xHi = xHi0 + pad;
+  const xLo = xLo0 - pad,
+    xHi = xHi0 + pad;
   const x = (ratio: number) => left + ((ratio - xLo) / (xHi - xLo)) * (width - left - right);
   const y = (error: number) => (error > 0 ? plotTop + ((hi - Math.log10(error)) / decades) * plotHeight : logBottom + zeroBand / 2 + 4);
 
@@ -146,7 +160,13 @@ export function costPlot(points: readonly CostPoint[], options: PlotOptions): Pl
     grid.push(node('text', { x: left - 8, y: at + 4, 'text-anchor': 'end' }, text.zero));
     // The axis break: two short slashes where the log scale ends.
     const b = logBottom + zeroBand / 4;
-    grid.push(node('path', { d: `M${left - 5},${b + 3} L${left + 5},${b - 3} M${left - 5},${b + 7} L${left + 5},${b + 1}`, stroke: MUTED, fill: 'none' }));
+    grid.push(
+      node('path', {
+        d: `M${left - 5},${b + 3} L${left + 5},${b - 3} M${left - 5},${b + 7} L${left + 5},${b + 1}`,
+        stroke: MUTED,
+        fill: 'none',
+      }),
+    );
   }
   for (const tick of niceTicks(xLo, xHi)) {
     grid.push(node('line', { x1: x(tick), y1: plotBottom, x2: x(tick), y2: plotBottom + 5, stroke: MUTED }));
@@ -164,25 +184,48 @@ export function costPlot(points: readonly CostPoint[], options: PlotOptions): Pl
   obstacles.push({ x: x(1) + 2, y: plotTop - 16, width: measure(text.reference, 10) + 4, height: 12 });
   const labelHeight = Math.ceil(LABEL_SIZE * 1.3);
   const labels = placeLabels(
-    plotted.map((p) => ({ id: p.id, anchor: { x: x(p.time), y: y(p.error) }, width: Math.ceil(measure(p.label, LABEL_SIZE)) + 2, height: labelHeight })),
+    plotted.map((p) => ({
+      id: p.id,
+      anchor: { x: x(p.time), y: y(p.error) },
+      width: Math.ceil(measure(p.label, LABEL_SIZE)) + 2,
+      height: labelHeight,
+    })),
     // The first ring just clears the point's own mark (its half-size, a pixel, the gap).
-    { bounds: { x: left + 2, y: plotTop - 2, width: width - left - right - 2, height: plotBottom - plotTop + 2 }, obstacles, near: MARKER + 4, overflow: { x: left, y: plotBottom + 62, width: width - left - right } },
+    {
+      bounds: { x: left + 2, y: plotTop - 2, width: width - left - right - 2, height: plotBottom - plotTop + 2 },
+      obstacles,
+      near: MARKER + 4,
+      overflow: { x: left, y: plotBottom + 62, width: width - left - right },
+    },
   );
   const labelOf = new Map(labels.map((l) => [l.id, l]));
   const overflowBottom = Math.max(0, ...labels.filter((l) => l.overflow).map((l) => l.box.y + l.box.height));
   const height = Math.max(plotBottom + bottom, overflowBottom + 12);
 
   const front = paretoFront(plotted);
-  const frontPath = plotted.filter((p) => front.has(p.id)).sort((a, b) => a.time - b.time || b.error - a.error)
-    .map((p, i) => `${i ? 'L' : 'M'}${x(p.time).toFixed(1)},${y(p.error).toFixed(1)}`).join(' ');
+  const frontPath = plotted
+    .filter((p) => front.has(p.id))
+    .sort((a, b) => a.time - b.time || b.error - a.error)
+    .map((p, i) => `${i ? 'L' : 'M'}${x(p.time).toFixed(1)},${y(p.error).toFixed(1)}`)
+    .join(' ');
 
   const dots = plotted.map((p): SvgNode => {
-    const px = x(p.time), py = y(p.error);
+    const px = x(p.time),
+      py = y(p.error);
     const label = labelOf.get(p.id)!;
     const children: SvgNode[] = [node('title', {}, p.title)];
     if (p.interval) {
-      const x0 = x(p.interval.low), x1 = x(p.interval.high);
-      children.push(node('path', { d: `M${x0.toFixed(1)},${py.toFixed(1)} H${x1.toFixed(1)} M${x0.toFixed(1)},${(py - 4).toFixed(1)} V${(py + 4).toFixed(1)} M${x1.toFixed(1)},${(py - 4).toFixed(1)} V${(py + 4).toFixed(1)}`, stroke: COLOURS[p.kind], 'stroke-width': 1.5, fill: 'none', class: 'interval' }));
+      const x0 = x(p.interval.low),
+        x1 = x(p.interval.high);
+      children.push(
+        node('path', {
+          d: `M${x0.toFixed(1)},${py.toFixed(1)} H${x1.toFixed(1)} M${x0.toFixed(1)},${(py - 4).toFixed(1)} V${(py + 4).toFixed(1)} M${x1.toFixed(1)},${(py - 4).toFixed(1)} V${(py + 4).toFixed(1)}`,
+          stroke: COLOURS[p.kind],
+          'stroke-width': 1.5,
+          fill: 'none',
+          class: 'interval',
+        }),
+      );
     }
     children.push(marker(p.kind, px, py, !p.hollow));
     if (label.leader) {
@@ -190,7 +233,9 @@ export function costPlot(points: readonly CostPoint[], options: PlotOptions): Pl
       const by = Math.min(Math.max(py, label.box.y), label.box.y + label.box.height);
       children.push(node('line', { x1: px, y1: py, x2: bx, y2: by, stroke: MUTED, 'stroke-width': 0.75, class: 'leader' }));
     }
-    children.push(node('text', { x: label.box.x + 1, y: label.box.y + LABEL_SIZE, 'font-size': String(LABEL_SIZE), class: 'label' }, p.label));
+    children.push(
+      node('text', { x: label.box.x + 1, y: label.box.y + LABEL_SIZE, 'font-size': String(LABEL_SIZE), class: 'label' }, p.label),
+    );
     return { ...node('g', { 'data-id': p.id, class: 'point' }, undefined, children), point: p };
   });
 
@@ -211,20 +256,33 @@ export function costPlot(points: readonly CostPoint[], options: PlotOptions): Pl
     width,
     height,
     labels,
-    tree: node('svg', { xmlns: 'http://www.w3.org/2000/svg', viewBox: `0 0 ${width} ${height}`, width: String(width), height: String(height), 'font-family': FONT, 'font-size': '12', fill: INK }, undefined, [
-      node('rect', { width: String(width), height: String(height), fill: BACKGROUND }),
-      node('text', { x: left, y: 22, 'font-size': '15' }, text.title),
-      ...legend,
-      ...grid,
-      node('line', { x1: left, y1: plotBottom, x2: width - right, y2: plotBottom, stroke: MUTED }),
-      node('line', { x1: left, y1: plotTop, x2: left, y2: plotBottom, stroke: MUTED }),
-      node('text', { x: (left + width - right) / 2, y: plotBottom + 42, 'text-anchor': 'middle' }, text.xLabel),
-      node('text', { x: 18, y: middle, 'text-anchor': 'middle', transform: `rotate(-90 18 ${middle.toFixed(1)})` }, text.yLabel),
-      referenceLine,
-      referenceText,
-      ...(frontPath ? [node('path', { d: frontPath, fill: 'none', stroke: FRONT, 'stroke-dasharray': '5 4', class: 'front' })] : []),
-      ...dots,
-    ]),
+    tree: node(
+      'svg',
+      {
+        xmlns: 'http://www.w3.org/2000/svg',
+        viewBox: `0 0 ${width} ${height}`,
+        width: String(width),
+        height: String(height),
+        'font-family': FONT,
+        'font-size': '12',
+        fill: INK,
+      },
+      undefined,
+      [
+        node('rect', { width: String(width), height: String(height), fill: BACKGROUND }),
+        node('text', { x: left, y: 22, 'font-size': '15' }, text.title),
+        ...legend,
+        ...grid,
+        node('line', { x1: left, y1: plotBottom, x2: width - right, y2: plotBottom, stroke: MUTED }),
+        node('line', { x1: left, y1: plotTop, x2: left, y2: plotBottom, stroke: MUTED }),
+        node('text', { x: (left + width - right) / 2, y: plotBottom + 42, 'text-anchor': 'middle' }, text.xLabel),
+        node('text', { x: 18, y: middle, 'text-anchor': 'middle', transform: `rotate(-90 18 ${middle.toFixed(1)})` }, text.yLabel),
+        referenceLine,
+        referenceText,
+        ...(frontPath ? [node('path', { d: frontPath, fill: 'none', stroke: FRONT, 'stroke-dasharray': '5 4', class: 'front' })] : []),
+        ...dots,
+      ],
+    ),
   };
 }
 
@@ -232,7 +290,9 @@ const escapeXml = (value: string) => value.replace(/[<>&"']/g, (c) => `&#${c.cha
 
 /** The tree as the text of an .svg file, every attribute and text escaped. */
 export function svgText(tree: SvgNode): string {
-  const attributes = Object.entries(tree.attributes).map(([k, v]) => ` ${k}="${escapeXml(v)}"`).join('');
+  const attributes = Object.entries(tree.attributes)
+    .map(([k, v]) => ` ${k}="${escapeXml(v)}"`)
+    .join('');
   const inside = (tree.text !== undefined ? escapeXml(tree.text) : '') + (tree.children ?? []).map(svgText).join('');
   return `<${tree.tag}${attributes}>${inside}</${tree.tag}>`;
 }

@@ -63,11 +63,19 @@ export const FORMAT_REFERENCES: Readonly<Record<Sampling, string>> = { magnified
 
 /** The defines a variant's program compiles with: its pass's (format and effects) and its own. */
 export function programDefines(variant: Pick<CostVariant, 'format' | 'effects' | 'defines'>): Record<string, boolean> {
-  const [pass] = planPasses({ effects: { ...DEFAULT_EFFECTS, ...variant.effects }, maps: { left: variant.format, right: null, divider: 0.5 }, variant: variant.defines });
+  const [pass] = planPasses({
+    effects: { ...DEFAULT_EFFECTS, ...variant.effects },
+    maps: { left: variant.format, right: null, divider: 0.5 },
+    variant: variant.defines,
+  });
   return pass.defines;
 }
 
-const defineKey = (defines: Readonly<Record<string, boolean>>) => Object.keys(defines).filter((k) => defines[k]).sort().join('+');
+const defineKey = (defines: Readonly<Record<string, boolean>>) =>
+  Object.keys(defines)
+    .filter((k) => defines[k])
+    .sort()
+    .join('+');
 
 /**
  * The probes the given rows need, the harness's own always included, each once; `synthetic`
@@ -85,20 +93,39 @@ export function planTiming(variants: readonly CostVariant[], synthetic: readonly
   add({ id: 'constant', kind: 'constant', ...harness, reference: null });
   add({ id: REFERENCE_PROBE, kind: 'lab', ...harness, reference: null });
   add({ id: 'reference-again', kind: 'lab', ...harness, reference: REFERENCE_PROBE });
-  for (const iterations of synthetic) add({ id: `loop-${iterations}`, kind: 'synthetic', ...harness, iterations, reference: REFERENCE_PROBE });
+  for (const iterations of synthetic)
+    add({ id: `loop-${iterations}`, kind: 'synthetic', ...harness, iterations, reference: REFERENCE_PROBE });
   const rows = new Map<string, RowProbes>();
   for (const variant of variants) {
     const defines = programDefines(variant);
     if (variant.kind === 'shader') {
       const key = defineKey(defines);
       const id = key === defineKey(base) && variant.format === 'rgba8' ? REFERENCE_PROBE : `shader:${key}`;
-      rows.set(variant.id, { magnified: add({ id, kind: 'lab', format: variant.format, sampling: 'magnified', defines, reference: REFERENCE_PROBE }), minified: null });
+      rows.set(variant.id, {
+        magnified: add({ id, kind: 'lab', format: variant.format, sampling: 'magnified', defines, reference: REFERENCE_PROBE }),
+        minified: null,
+      });
       continue;
     }
     const at = (sampling: Sampling) => {
       // RGBA8 from its own copy: its time against the reference's shows what a texture costs that the caches have not just seen.
-      add({ id: FORMAT_REFERENCES[sampling], kind: 'lab', format: 'rgba8', texture: 'rgba8:own', sampling, defines: base, reference: sampling === 'magnified' ? REFERENCE_PROBE : null });
-      return add({ id: `${variant.format}:${sampling}`, kind: 'lab', format: variant.format, sampling, defines, reference: FORMAT_REFERENCES[sampling] });
+      add({
+        id: FORMAT_REFERENCES[sampling],
+        kind: 'lab',
+        format: 'rgba8',
+        texture: 'rgba8:own',
+        sampling,
+        defines: base,
+        reference: sampling === 'magnified' ? REFERENCE_PROBE : null,
+      });
+      return add({
+        id: `${variant.format}:${sampling}`,
+        kind: 'lab',
+        format: variant.format,
+        sampling,
+        defines,
+        reference: FORMAT_REFERENCES[sampling],
+      });
     };
     rows.set(variant.id, { magnified: at('magnified'), minified: at('minified') });
   }

@@ -79,7 +79,6 @@ export interface MeasureLab {
 
 type Lab = MeasureLab;
 
-
 /**
  * The reference's source: the RGBA8 variant's level 0, which holds the map's own 8-bit texels
  * (the built-in map or one someone brought), rows top first.
@@ -103,14 +102,26 @@ function textureCost(variant: Variant): NonNullable<CostResult['texture']> {
   const texels = variant.image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
   const bytes = variant.image.levels.reduce((sum, level) => sum + level.data.byteLength, 0);
   const encodeMs = variant.encodeMs;
-  return { meanAngle: variant.stats.mean, maxAngle: variant.stats.max, encodeMs, megapixelsPerSecond: encodeMs ? texels / 1e3 / encodeMs : null, bytes };
+  return {
+    meanAngle: variant.stats.mean,
+    maxAngle: variant.stats.max,
+    encodeMs,
+    megapixelsPerSecond: encodeMs ? texels / 1e3 / encodeMs : null,
+    bytes,
+  };
 }
 
 /**
  * Resolves once `test()` holds, looking again whenever one of `targets` says something changed
  * (a map set's 'change', the renderer's 'frame'); rejects when stopped or after `timeoutMs`.
  */
-function until(test: () => boolean, what: string, targets: readonly EventTarget[], signal?: AbortSignal, timeoutMs = 120_000): Promise<void> {
+function until(
+  test: () => boolean,
+  what: string,
+  targets: readonly EventTarget[],
+  signal?: AbortSignal,
+  timeoutMs = 120_000,
+): Promise<void> {
   return new Promise((resolve, reject) => {
     const events = ['change', 'frame'];
     const done = (error?: Error) => {
@@ -137,20 +148,40 @@ async function mapFor(lab: Lab, format: CostVariant['format'], quality: CostVari
   const maps = lab.maps();
   // Measured means encoded here: a shipped variant carries no encode time, so it is made again.
   maps.measure(format, quality);
-  await until(() => (maps.variant(format, quality)?.encodeMs ?? null) !== null || maps.failure(format, quality) !== null, `the ${format} map`, [maps], signal);
+  await until(
+    () => (maps.variant(format, quality)?.encodeMs ?? null) !== null || maps.failure(format, quality) !== null,
+    `the ${format} map`,
+    [maps],
+    signal,
+  );
   const failure = maps.failure(format, quality);
   if (failure) throw new Error(`The ${format} map could not be made: ${failure}`);
   return maps.variant(format, quality)!;
 }
 
 /** Puts the variant's mesh, effects and map (at its effort) on screen and waits for its frame. */
-async function showVariant(lab: Lab, original: Scene, variant: Pick<CostVariant, 'format' | 'quality' | 'mesh' | 'effects'>, signal?: AbortSignal): Promise<Scene> {
+async function showVariant(
+  lab: Lab,
+  original: Scene,
+  variant: Pick<CostVariant, 'format' | 'quality' | 'mesh' | 'effects'>,
+  signal?: AbortSignal,
+): Promise<Scene> {
   await mapFor(lab, variant.format, variant.quality, signal);
   lab.maps().setQuality(variant.quality); // the renderer draws each format at the set's effort
-  const scene: Scene = { ...original, mesh: variant.mesh, effects: { ...DEFAULT_EFFECTS, ...variant.effects }, maps: { left: variant.format, right: null, divider: 0.5 } };
+  const scene: Scene = {
+    ...original,
+    mesh: variant.mesh,
+    effects: { ...DEFAULT_EFFECTS, ...variant.effects },
+    maps: { left: variant.format, right: null, divider: 0.5 },
+  };
   const before = lab.renderer.stats.frames;
   lab.setScene(scene);
-  await until(() => lab.renderer.stats.frames > before && !lab.renderer.isWaiting, 'a frame of the variant', [lab.renderer, lab.maps()], signal);
+  await until(
+    () => lab.renderer.stats.frames > before && !lab.renderer.isWaiting,
+    'a frame of the variant',
+    [lab.renderer, lab.maps()],
+    signal,
+  );
   // Nothing may encode while the GPU is timed: on a software renderer the Worker takes its cores.
   await until(() => !lab.maps().busy, 'the encoder to finish', [lab.maps()], signal);
   return scene;
@@ -173,14 +204,20 @@ export async function measureAgainstThree(lab: Lab): Promise<ThreeComparison> {
 export function timingConfig(options: Pick<MeasureOptions, 'timing' | 'repeats' | 'drawsPerSample'>): TimingConfig | null {
   const { timing } = options;
   if (timing === false) return null;
-  const chosen: TimingConfig = timing === undefined || typeof timing === 'string' ? TIMING_PRESETS[timing ?? 'quick'] : { ...TIMING_PRESETS.quick, ...timing };
+  const chosen: TimingConfig =
+    timing === undefined || typeof timing === 'string' ? TIMING_PRESETS[timing ?? 'quick'] : { ...TIMING_PRESETS.quick, ...timing };
   return { ...chosen, repeats: options.repeats ?? chosen.repeats, draws: options.drawsPerSample ?? chosen.draws };
 }
 
 function rowTime(run: TimingRun, probes: RowProbes): NonNullable<CostResult['time']> {
   const at = (id: string): RowTime => {
     const probe = run.probes.find((p) => p.id === id)!;
-    return { probe: id, nsPerFragment: probe.nsPerFragment, ratio: probe.ratio, verdict: probe.reference ? verdict(probe.ratio) : 'reference' };
+    return {
+      probe: id,
+      nsPerFragment: probe.nsPerFragment,
+      ratio: probe.ratio,
+      verdict: probe.reference ? verdict(probe.ratio) : 'reference',
+    };
   };
   return { magnified: at(probes.magnified), minified: probes.minified ? at(probes.minified) : null };
 }
@@ -231,6 +268,9 @@ export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Prom
   // Each format is timed with the lab's `high` map (the harness times the format, not the encoder).
   const mapOf = (format: CostVariant['format']) => (lab.maps().variant(format, 'high') ?? lab.maps().variant(format, 'fast'))!.image;
   onProgress?.({ stage: 'timing', done: 0, total: config.repeats });
-  const run = await runTiming(gl, plan, mapOf, config, { signal, onRepeat: (done, total) => onProgress?.({ stage: 'timing', done, total }) });
+  const run = await runTiming(gl, plan, mapOf, config, {
+    signal,
+    onRepeat: (done, total) => onProgress?.({ stage: 'timing', done, total }),
+  });
   return measured.map((row) => ({ ...row, time: rowTime(run, plan.rows.get(row.id)!), timing: run }));
 }

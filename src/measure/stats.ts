@@ -87,7 +87,10 @@ export function bootstrapMedian(values: readonly number[], options: BootstrapOpt
 export function pairedRatio(sample: readonly number[], reference: readonly number[], options: BootstrapOptions = {}): Interval | null {
   if (sample.length !== reference.length) throw new RangeError('A ratio pairs the same repeats: the two lists must be as long.');
   if (reference.some((r) => !(r > 0))) return null;
-  return bootstrapMedian(sample.map((s, r) => s / reference[r]), options);
+  return bootstrapMedian(
+    sample.map((s, r) => s / reference[r]),
+    options,
+  );
 }
 
 /** "No measurable difference": the interval of a ratio contains 1. */

@@ -94,7 +94,13 @@ export interface Samples {
  * shared machine falls on both sides of the ratio. It doubles the work, and makes the intervals
  * far narrower than pairing over a whole repeat.
  */
-export async function runTiming(gl: WebGL2RenderingContext, plan: TimingPlan, mapOf: (format: NormalFormat) => DDSImage, config: TimingConfig, options: TimingRunOptions = {}): Promise<TimingRun> {
+export async function runTiming(
+  gl: WebGL2RenderingContext,
+  plan: TimingPlan,
+  mapOf: (format: NormalFormat) => DDSImage,
+  config: TimingConfig,
+  options: TimingRunOptions = {},
+): Promise<TimingRun> {
   const started = performance.now();
   const bench = new FragmentBench(gl, config, plan.probes, mapOf);
   try {
@@ -105,7 +111,12 @@ export async function runTiming(gl: WebGL2RenderingContext, plan: TimingPlan, ma
     const ms = new Map<string, number[]>(plan.probes.map((p) => [p.id, []]));
     const anchors = new Map<string, number[]>(plan.probes.map((p) => [p.id, []]));
     const timeOptions = { sync: () => bench.readBack() };
-    const time = (probes: readonly Probe[]) => timeEach(gl, probes.map((probe) => () => bench.draw(probe)), timeOptions);
+    const time = (probes: readonly Probe[]) =>
+      timeEach(
+        gl,
+        probes.map((probe) => () => bench.draw(probe)),
+        timeOptions,
+      );
     // Warm-up: every program compiled and every texture resident before anything counts.
     await time(plan.probes);
     // Enough fragments that what does not grow with them stays under the target share: more
@@ -120,7 +131,8 @@ export async function runTiming(gl: WebGL2RenderingContext, plan: TimingPlan, ma
     let done = 0;
     for (let attempt = 0; done < config.repeats; attempt++) {
       checkStopped(options.signal);
-      if (attempt >= 2 * config.repeats) throw new Error(`The ${method} timings kept failing: ${done} of ${config.repeats} repeats complete.`);
+      if (attempt >= 2 * config.repeats)
+        throw new Error(`The ${method} timings kept failing: ${done} of ${config.repeats} repeats complete.`);
       const order = shuffled(others, random);
       const sequence = [reference, ...order.flatMap((probe) => [probe, reference])];
       const timings = await time(sequence);
@@ -137,7 +149,16 @@ export async function runTiming(gl: WebGL2RenderingContext, plan: TimingPlan, ma
       options.onRepeat?.(++done, config.repeats);
     }
     const { size, repeats, seed } = config;
-    return summarise(plan, { ms, anchors }, (probe) => bench.fragments(probe), { method, size, draws: bench.draws, drawsAsked: config.draws, repeats, seed, textures: Object.fromEntries(bench.textures), wallMs: performance.now() - started });
+    return summarise(plan, { ms, anchors }, (probe) => bench.fragments(probe), {
+      method,
+      size,
+      draws: bench.draws,
+      drawsAsked: config.draws,
+      repeats,
+      seed,
+      textures: Object.fromEntries(bench.textures),
+      wallMs: performance.now() - started,
+    });
   } finally {
     bench.dispose();
   }

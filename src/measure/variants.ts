@@ -27,17 +27,41 @@ export interface CostVariant {
 /** A choice's name in a language, from the table of texts (src/i18n/strings/cost.ts). */
 export function variantLabel(variant: Pick<CostVariant, 'id' | 'kind' | 'format' | 'quality'>, lang?: Language): string {
   if (variant.kind === 'shader') return t(`cost.variant.${variant.id}`, undefined, lang);
-  return t('cost.variant.texture', { format: t(`cost.format.${variant.format}`, undefined, lang), effort: t(`cost.effort.${variant.quality}`, undefined, lang) }, lang);
+  return t(
+    'cost.variant.texture',
+    { format: t(`cost.format.${variant.format}`, undefined, lang), effort: t(`cost.effort.${variant.quality}`, undefined, lang) },
+    lang,
+  );
 }
 
 /** The few words beside a choice's point on the plot. */
 export function variantShortLabel(variant: Pick<CostVariant, 'id' | 'kind' | 'format' | 'quality'>, lang?: Language): string {
   if (variant.kind === 'shader') return t(`cost.short.${variant.id}`, undefined, lang);
-  return t('cost.short.texture', { format: t(`cost.format.short.${variant.format}`, undefined, lang), effort: t(`cost.effort.short.${variant.quality}`, undefined, lang) }, lang);
+  return t(
+    'cost.short.texture',
+    {
+      format: t(`cost.format.short.${variant.format}`, undefined, lang),
+      effort: t(`cost.effort.short.${variant.quality}`, undefined, lang),
+    },
+    lang,
+  );
 }
 
-const shader = (id: string, defines: Record<string, boolean> = {}, mesh: CostVariant['mesh'] = 'cube', effects: Partial<Effects> = {}): CostVariant =>
-  ({ id, label: t(`cost.variant.${id}`, undefined, 'en'), kind: 'shader', format: 'rgba8', quality: 'high', mesh, effects, defines });
+const shader = (
+  id: string,
+  defines: Record<string, boolean> = {},
+  mesh: CostVariant['mesh'] = 'cube',
+  effects: Partial<Effects> = {},
+): CostVariant => ({
+  id,
+  label: t(`cost.variant.${id}`, undefined, 'en'),
+  kind: 'shader',
+  format: 'rgba8',
+  quality: 'high',
+  mesh,
+  effects,
+  defines,
+});
 
 const TEXTURE_FORMATS: readonly NormalFormat[] = ['bc1', 'bc1-xy', 'bc3n', 'bc5'];
 

@@ -18,14 +18,49 @@ export interface Cube {
 
 /** Corners of each face, counter-clockwise from outside, starting at the UV (0,0) corner. */
 const FACES: ReadonlyArray<ReadonlyArray<readonly [number, number, number]>> = [
-  [[-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]], //     +Z (front)
-  [[1, -1, -1], [-1, -1, -1], [-1, 1, -1], [1, 1, -1]], // −Z (back)
-  [[1, -1, 1], [1, -1, -1], [1, 1, -1], [1, 1, 1]], //     +X (right)
-  [[-1, -1, -1], [-1, -1, 1], [-1, 1, 1], [-1, 1, -1]], // −X (left)
-  [[-1, 1, 1], [1, 1, 1], [1, 1, -1], [-1, 1, -1]], //     +Y (top)
-  [[-1, -1, -1], [1, -1, -1], [1, -1, 1], [-1, -1, 1]], // −Y (bottom)
+  [
+    [-1, -1, 1],
+    [1, -1, 1],
+    [1, 1, 1],
+    [-1, 1, 1],
+  ], //     +Z (front)
+  [
+    [1, -1, -1],
+    [-1, -1, -1],
+    [-1, 1, -1],
+    [1, 1, -1],
+  ], // −Z (back)
+  [
+    [1, -1, 1],
+    [1, -1, -1],
+    [1, 1, -1],
+    [1, 1, 1],
+  ], //     +X (right)
+  [
+    [-1, -1, -1],
+    [-1, -1, 1],
+    [-1, 1, 1],
+    [-1, 1, -1],
+  ], // −X (left)
+  [
+    [-1, 1, 1],
+    [1, 1, 1],
+    [1, 1, -1],
+    [-1, 1, -1],
+  ], //     +Y (top)
+  [
+    [-1, -1, -1],
+    [1, -1, -1],
+    [1, -1, 1],
+    [-1, -1, 1],
+  ], // −Y (bottom)
 ];
-const QUAD_UVS = [[0, 0], [1, 0], [1, 1], [0, 1]] as const;
+const QUAD_UVS = [
+  [0, 0],
+  [1, 0],
+  [1, 1],
+  [0, 1],
+] as const;
 
 /** A cube of half-size `halfSize`, centred on the origin. */
 export function createCube(halfSize = 1): Cube {
@@ -35,7 +70,10 @@ export function createCube(halfSize = 1): Cube {
   FACES.forEach((corners, face) => {
     corners.forEach((corner, k) => {
       const vertex = face * 4 + k;
-      positions.set(corner.map((c) => c * halfSize), vertex * 3);
+      positions.set(
+        corner.map((c) => c * halfSize),
+        vertex * 3,
+      );
       uvs.set(QUAD_UVS[k], vertex * 2);
     });
     const first = face * 4;

@@ -33,8 +33,10 @@ export function computeFaceFrames(mesh: Pick<Cube, 'positions' | 'uvs'>, vertice
     const [i0, i1, i2] = [first, first + 1, first + 2];
     const e1 = sub3(positions, i1, i0);
     const e2 = sub3(positions, i2, i0);
-    const du1 = uvs[2 * i1] - uvs[2 * i0], dv1 = uvs[2 * i1 + 1] - uvs[2 * i0 + 1];
-    const du2 = uvs[2 * i2] - uvs[2 * i0], dv2 = uvs[2 * i2 + 1] - uvs[2 * i0 + 1];
+    const du1 = uvs[2 * i1] - uvs[2 * i0],
+      dv1 = uvs[2 * i1 + 1] - uvs[2 * i0 + 1];
+    const du2 = uvs[2 * i2] - uvs[2 * i0],
+      dv2 = uvs[2 * i2 + 1] - uvs[2 * i0 + 1];
     const n = normalize3(cross3(e1, e2), [0, 0, 1]);
     const det = du1 * dv2 - du2 * dv1;
     let t: number[];

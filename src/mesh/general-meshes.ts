@@ -60,9 +60,14 @@ export function mirroredQuads(): Geometry {
 }
 
 export function hardCases(): DrawItem[] {
-  const at = (label: string, scale = 1) => mat4.scale(mat4.create(), mat4.fromTranslation(mat4.create(), HARD_CASE_POSITIONS[label]), [scale, scale, scale]);
+  const at = (label: string, scale = 1) =>
+    mat4.scale(mat4.create(), mat4.fromTranslation(mat4.create(), HARD_CASE_POSITIONS[label]), [scale, scale, scale]);
   return [
-    { label: 'degenerate UVs', geometry: general(quad([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0], [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5])), model: at('degenerate UVs') },
+    {
+      label: 'degenerate UVs',
+      geometry: general(quad([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0], [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5])),
+      model: at('degenerate UVs'),
+    },
     {
       label: 'zero-area triangle',
       // The second triangle's corners lie on one line: no area, no normal, no tangent of its own.
@@ -75,7 +80,11 @@ export function hardCases(): DrawItem[] {
       model: at('zero-area triangle'),
     },
     { label: 'mirrored UVs', geometry: general(mirrorTwins()), model: at('mirrored UVs', 0.6) },
-    { label: 'non-uniform scale', geometry: scaledCube(1), model: scaledCubeModel(mat4.create(), HARD_CASE_POSITIONS['non-uniform scale']) },
+    {
+      label: 'non-uniform scale',
+      geometry: scaledCube(1),
+      model: scaledCubeModel(mat4.create(), HARD_CASE_POSITIONS['non-uniform scale']),
+    },
     { label: 'positions at 1e-6', geometry: scaledCube(1e-6), model: at('positions at 1e-6', 0.7e6) },
     { label: 'positions at 1e6', geometry: scaledCube(1e6), model: at('positions at 1e6', 0.7e-6) },
   ];
@@ -91,7 +100,6 @@ async function threeMesh(name: 'sphere' | 'torus-knot'): Promise<Mesh> {
     indices: Uint32Array.from(geometry.index!.array),
   };
 }
-
 
 /** The draw items of a mesh other than the cube. */
 export async function generalMeshItems(name: 'sphere' | 'torus-knot' | 'hard-cases'): Promise<DrawItem[]> {

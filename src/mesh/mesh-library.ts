@@ -6,7 +6,10 @@
 import { meshItems, type DrawItem, type MeshName } from './scene-meshes';
 
 export class MeshEvent extends Event {
-  constructor(readonly name: MeshName, readonly error: Error | null) {
+  constructor(
+    readonly name: MeshName,
+    readonly error: Error | null,
+  ) {
     super('mesh');
   }
 }

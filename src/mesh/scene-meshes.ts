@@ -43,11 +43,14 @@ export function cubeModel(name: 'cube' | 'scaled-cube'): mat4 {
 
 export async function meshItems(name: MeshName): Promise<DrawItem[]> {
   switch (name) {
-    case 'cube': return [{ label: 'cube', geometry: lessonCube(), model: cubeModel('cube') }];
-    case 'scaled-cube': return [{ label: 'cube, non-uniform scale', geometry: lessonCube(), model: cubeModel('scaled-cube') }];
+    case 'cube':
+      return [{ label: 'cube', geometry: lessonCube(), model: cubeModel('cube') }];
+    case 'scaled-cube':
+      return [{ label: 'cube, non-uniform scale', geometry: lessonCube(), model: cubeModel('scaled-cube') }];
     case 'sphere':
     case 'torus-knot':
-    case 'hard-cases': return (await import('./general-meshes')).generalMeshItems(name);
+    case 'hard-cases':
+      return (await import('./general-meshes')).generalMeshItems(name);
   }
 }
 

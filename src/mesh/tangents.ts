@@ -38,7 +38,9 @@ export function safeNormalize(x: number, y: number, z: number): Vec3 | null {
   if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) return null;
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   if (!(m > 0)) return null;
-  const a = x / m, b = y / m, c = z / m;
+  const a = x / m,
+    b = y / m,
+    c = z / m;
   const length = Math.sqrt(a * a + b * b + c * c);
   return [a / length, b / length, c / length];
 }
@@ -62,7 +64,9 @@ function normalizeInto(x: number, y: number, z: number, out: Float64Array, at: n
   if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) return false;
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   if (!(m > 0)) return false;
-  const a = x / m, b = y / m, c = z / m;
+  const a = x / m,
+    b = y / m,
+    c = z / m;
   const length = Math.sqrt(a * a + b * b + c * c);
   out[at] = a / length;
   out[at + 1] = b / length;
@@ -102,35 +106,70 @@ function triangleFrames(mesh: Mesh, indices: ArrayLike<number>, triangleCount: n
     usable: new Uint8Array(triangleCount),
     handedness: new Int8Array(triangleCount),
   };
-  const xyz = mesh.positions, st = mesh.uvs;
+  const xyz = mesh.positions,
+    st = mesh.uvs;
   const edges = new Float64Array(6);
   for (let t = 0; t < triangleCount; t++) {
-    const i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
+    const i0 = indices[3 * t],
+      i1 = indices[3 * t + 1],
+      i2 = indices[3 * t + 2];
     if (!(i0 < vertexCount && i1 < vertexCount && i2 < vertexCount)) continue;
-    const e1x = xyz[3 * i1] - xyz[3 * i0], e1y = xyz[3 * i1 + 1] - xyz[3 * i0 + 1], e1z = xyz[3 * i1 + 2] - xyz[3 * i0 + 2];
-    const e2x = xyz[3 * i2] - xyz[3 * i0], e2y = xyz[3 * i2 + 1] - xyz[3 * i0 + 1], e2z = xyz[3 * i2 + 2] - xyz[3 * i0 + 2];
+    const e1x = xyz[3 * i1] - xyz[3 * i0],
+      e1y = xyz[3 * i1 + 1] - xyz[3 * i0 + 1],
+      e1z = xyz[3 * i1 + 2] - xyz[3 * i0 + 2];
+    const e2x = xyz[3 * i2] - xyz[3 * i0],
+      e2y = xyz[3 * i2 + 1] - xyz[3 * i0 + 1],
+      e2z = xyz[3 * i2 + 2] - xyz[3 * i0 + 2];
     let usable = 0;
     if (normalizeInto(e1x, e1y, e1z, edges, 0) && normalizeInto(e2x, e2y, e2z, edges, 3)) {
-      const ax = edges[0], ay = edges[1], az = edges[2], bx = edges[3], by = edges[4], bz = edges[5];
+      const ax = edges[0],
+        ay = edges[1],
+        az = edges[2],
+        bx = edges[3],
+        by = edges[4],
+        bz = edges[5];
       if (normalizeInto(ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx, frames.normal, 3 * t)) usable |= 4;
     }
     // Rescale positions and UVs so that products neither overflow nor underflow.
     const ps = Math.max(Math.abs(e1x), Math.abs(e1y), Math.abs(e1z), Math.abs(e2x), Math.abs(e2y), Math.abs(e2z));
-    const u0 = st[2 * i0] ?? NaN, v0 = st[2 * i0 + 1] ?? NaN;
-    const du1 = (st[2 * i1] ?? NaN) - u0, dv1 = (st[2 * i1 + 1] ?? NaN) - v0;
-    const du2 = (st[2 * i2] ?? NaN) - u0, dv2 = (st[2 * i2 + 1] ?? NaN) - v0;
+    const u0 = st[2 * i0] ?? NaN,
+      v0 = st[2 * i0 + 1] ?? NaN;
+    const du1 = (st[2 * i1] ?? NaN) - u0,
+      dv1 = (st[2 * i1 + 1] ?? NaN) - v0;
+    const du2 = (st[2 * i2] ?? NaN) - u0,
+      dv2 = (st[2 * i2 + 1] ?? NaN) - v0;
     const us = Math.max(Math.abs(du1), Math.abs(dv1), Math.abs(du2), Math.abs(dv2));
     frames.usable[t] = usable;
     if (!(ps > 0) || !(us > 0) || !Number.isFinite(ps) || !Number.isFinite(us)) continue;
-    const a1 = du1 / us, b1 = dv1 / us, a2 = du2 / us, b2 = dv2 / us;
+    const a1 = du1 / us,
+      b1 = dv1 / us,
+      a2 = du2 / us,
+      b2 = dv2 / us;
     const det = a1 * b2 - a2 * b1;
     // Relative test: the UV triangle's area against the lengths of its sides.
     if (!(Math.abs(det) > 1e-9 * (Math.abs(a1 * b2) + Math.abs(a2 * b1)))) continue;
     const f = 1 / det;
-    const sx1 = e1x / ps, sy1 = e1y / ps, sz1 = e1z / ps, sx2 = e2x / ps, sy2 = e2y / ps, sz2 = e2z / ps;
-    const tx = f * (b2 * sx1 - b1 * sx2), ty = f * (b2 * sy1 - b1 * sy2), tz = f * (b2 * sz1 - b1 * sz2);
-    const bx = f * (a1 * sx2 - a2 * sx1), by = f * (a1 * sy2 - a2 * sy1), bz = f * (a1 * sz2 - a2 * sz1);
-    if (!(Number.isFinite(tx) && Number.isFinite(ty) && Number.isFinite(tz) && Number.isFinite(bx) && Number.isFinite(by) && Number.isFinite(bz))) continue;
+    const sx1 = e1x / ps,
+      sy1 = e1y / ps,
+      sz1 = e1z / ps,
+      sx2 = e2x / ps,
+      sy2 = e2y / ps,
+      sz2 = e2z / ps;
+    const tx = f * (b2 * sx1 - b1 * sx2),
+      ty = f * (b2 * sy1 - b1 * sy2),
+      tz = f * (b2 * sz1 - b1 * sz2);
+    const bx = f * (a1 * sx2 - a2 * sx1),
+      by = f * (a1 * sy2 - a2 * sy1),
+      bz = f * (a1 * sz2 - a2 * sz1);
+    if (!(
+      Number.isFinite(tx) &&
+      Number.isFinite(ty) &&
+      Number.isFinite(tz) &&
+      Number.isFinite(bx) &&
+      Number.isFinite(by) &&
+      Number.isFinite(bz)
+    ))
+      continue;
     frames.handedness[t] = det > 0 ? 1 : -1;
     if (normalizeInto(tx, ty, tz, frames.tangent, 3 * t)) usable |= 1;
     if (normalizeInto(bx, by, bz, frames.bitangent, 3 * t)) usable |= 2;
@@ -161,7 +200,8 @@ export function generateTangents(mesh: Mesh): TangentMesh {
   for (let t = 0; t < triangleCount; t++) {
     for (let k = 0; k < 3; k++) {
       const v = indices[3 * t + k];
-      outIndices[3 * t + k] = handedness[t] < 0 && v < vertexCount && copyOf[v] >= 0 ? copyOf[v] : Math.min(v, Math.max(0, vertexCount - 1));
+      outIndices[3 * t + k] =
+        handedness[t] < 0 && v < vertexCount && copyOf[v] >= 0 ? copyOf[v] : Math.min(v, Math.max(0, vertexCount - 1));
     }
   }
   const source = new Uint32Array(total);
@@ -178,7 +218,12 @@ export function generateTangents(mesh: Mesh): TangentMesh {
   for (let t = 0; t < triangleCount; t++) {
     for (let k = 0; k < 3; k++) {
       const v = outIndices[3 * t + k];
-      const weight = cornerAngle(mesh.positions, 3 * source[v], 3 * source[outIndices[3 * t + (k + 1) % 3]], 3 * source[outIndices[3 * t + (k + 2) % 3]]);
+      const weight = cornerAngle(
+        mesh.positions,
+        3 * source[v],
+        3 * source[outIndices[3 * t + ((k + 1) % 3)]],
+        3 * source[outIndices[3 * t + ((k + 2) % 3)]],
+      );
       if (!(weight > 0)) continue;
       for (let c = 0; c < 3; c++) {
         if (usable[t] & 1) accT[3 * v + c] += weight * frameT[3 * t + c];
@@ -197,10 +242,8 @@ export function generateTangents(mesh: Mesh): TangentMesh {
     const s = source[v];
     for (let c = 0; c < 3; c++) positions[3 * v + c] = Number.isFinite(mesh.positions[3 * s + c]) ? mesh.positions[3 * s + c] : 0;
     for (let c = 0; c < 2; c++) uvs[2 * v + c] = Number.isFinite(mesh.uvs[2 * s + c]) ? mesh.uvs[2 * s + c] : 0;
-    const n =
-      safeNormalize(mesh.normals[3 * s], mesh.normals[3 * s + 1], mesh.normals[3 * s + 2]) ??
-      safeNormalize(accN[3 * v], accN[3 * v + 1], accN[3 * v + 2]) ??
-      [0, 0, 1];
+    const n = safeNormalize(mesh.normals[3 * s], mesh.normals[3 * s + 1], mesh.normals[3 * s + 2]) ??
+      safeNormalize(accN[3 * v], accN[3 * v + 1], accN[3 * v + 2]) ?? [0, 0, 1];
     const [tx, ty, tz] = [accT[3 * v], accT[3 * v + 1], accT[3 * v + 2]];
     const d = n[0] * tx + n[1] * ty + n[2] * tz;
     let tangent = safeNormalize(tx - d * n[0], ty - d * n[1], tz - d * n[2]);

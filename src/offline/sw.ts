@@ -9,7 +9,15 @@
  * so nothing reloads under a student; the first visit is controlled at once.
  */
 /// <reference lib="webworker" />
-import { DOWNLOAD_HEADER, LESSON_CACHE, fileKey, NOT_OFFLINE_HEADER, type LessonFile, type LessonFilesRequest, type ManifestFile } from './lesson-files';
+import {
+  DOWNLOAD_HEADER,
+  LESSON_CACHE,
+  fileKey,
+  NOT_OFFLINE_HEADER,
+  type LessonFile,
+  type LessonFilesRequest,
+  type ManifestFile,
+} from './lesson-files';
 
 declare const self: ServiceWorkerGlobalScope & { __WB_MANIFEST: ManifestFile[] };
 
@@ -40,23 +48,27 @@ async function fetchForKeeping(file: ManifestFile): Promise<Response> {
 }
 
 self.addEventListener('install', (event) => {
-  event.waitUntil((async () => {
-    const cache = await caches.open(LESSON_CACHE);
-    for (const { file, key } of BY_URL.values()) {
-      if (file.later || (await cache.match(key))) continue;
-      await cache.put(key, await fetchForKeeping(file));
-    }
-  })());
+  event.waitUntil(
+    (async () => {
+      const cache = await caches.open(LESSON_CACHE);
+      for (const { file, key } of BY_URL.values()) {
+        if (file.later || (await cache.match(key))) continue;
+        await cache.put(key, await fetchForKeeping(file));
+      }
+    })(),
+  );
 });
 
 self.addEventListener('activate', (event) => {
-  event.waitUntil((async () => {
-    const cache = await caches.open(LESSON_CACHE);
-    const current = new Set([...BY_URL.values()].map(({ key }) => key));
-    for (const request of await cache.keys()) if (!current.has(request.url)) await cache.delete(request);
-    for (const name of EARLIER_CACHES) await caches.delete(name);
-    await self.clients.claim();
-  })());
+  event.waitUntil(
+    (async () => {
+      const cache = await caches.open(LESSON_CACHE);
+      const current = new Set([...BY_URL.values()].map(({ key }) => key));
+      for (const request of await cache.keys()) if (!current.has(request.url)) await cache.delete(request);
+      for (const name of EARLIER_CACHES) await caches.delete(name);
+      await self.clients.claim();
+    })(),
+  );
 });
 
 /** The lesson's answer for a file that is not on this device while the network is gone. */
@@ -110,6 +122,11 @@ self.addEventListener('message', (event) => {
     event.waitUntil(self.skipWaiting());
   } else if (data.type === 'lesson-files') {
     const port = event.ports[0];
-    event.waitUntil(lessonFiles().then((files) => port?.postMessage({ files }), () => port?.postMessage({ files: null })));
+    event.waitUntil(
+      lessonFiles().then(
+        (files) => port?.postMessage({ files }),
+        () => port?.postMessage({ files: null }),
+      ),
+    );
   }
 });

@@ -64,7 +64,12 @@ export interface FrameOptions {
  * The scene's passes, each with `extra` defines on top of its own, keyed for `fragment`; with
  * `differenceView`, also the reference frame the difference view compares them with.
  */
-export function planFrame(scene: Scene, fragment: ShaderFile, extra: Readonly<Record<string, boolean>> | null, differenceView = false): FramePlan {
+export function planFrame(
+  scene: Scene,
+  fragment: ShaderFile,
+  extra: Readonly<Record<string, boolean>> | null,
+  differenceView = false,
+): FramePlan {
   const planned = (passes: Pass[]) => {
     const out = passes.map((pass) => {
       const defines = extra ? { ...pass.defines, ...extra } : pass.defines;
@@ -108,7 +113,12 @@ export function drawFrame(gpu: GpuResources, plan: FramePlan, ready: Ready, targ
     drawPasses(gpu, plan.passes, ready, target, scratch);
     return false;
   }
-  referenceReady.difference.draw(target, reference.scale, () => drawPasses(gpu, plan.passes, ready, target, scratch), () => drawPasses(gpu, reference.passes, referenceReady, target, scratch));
+  referenceReady.difference.draw(
+    target,
+    reference.scale,
+    () => drawPasses(gpu, plan.passes, ready, target, scratch),
+    () => drawPasses(gpu, reference.passes, referenceReady, target, scratch),
+  );
   return true;
 }
 

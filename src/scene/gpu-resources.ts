@@ -33,12 +33,23 @@ export class GpuResources {
   private disposed = false;
 
   /** `onLoaded`: code a frame waited for has come (the CPU decoders): draw again. */
-  constructor(readonly gl: WebGL2RenderingContext, colour: ColourImage | null, private readonly onUpload: () => void, onLoaded: () => void = () => {}) {
+  constructor(
+    readonly gl: WebGL2RenderingContext,
+    colour: ColourImage | null,
+    private readonly onUpload: () => void,
+    onLoaded: () => void = () => {},
+  ) {
     this.support = queryCompressionSupport(gl);
     this.geometries = new GeometryCache(gl);
     this.overlay = new OverlayRenderer(gl, this.geometries);
-    this.programs = new ProgramCache(gl, [['tex_diffuse', UNITS.colour], ['tex_normals', UNITS.normals], ['tex_error', UNITS.error]]);
-    this.textures = new TextureCache(gl, this.support, onUpload, () => { if (!this.disposed) onLoaded(); });
+    this.programs = new ProgramCache(gl, [
+      ['tex_diffuse', UNITS.colour],
+      ['tex_normals', UNITS.normals],
+      ['tex_error', UNITS.error],
+    ]);
+    this.textures = new TextureCache(gl, this.support, onUpload, () => {
+      if (!this.disposed) onLoaded();
+    });
     this.setColour(colour);
   }
 

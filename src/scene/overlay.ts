@@ -82,7 +82,10 @@ export class GpuOverlay {
   private buffer: WebGLBuffer | null;
   readonly vertexCount: number;
 
-  constructor(private readonly gl: WebGL2RenderingContext, lines: Float32Array) {
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    lines: Float32Array,
+  ) {
     this.vertexCount = lines.length / FLOATS;
     this.vao = gl.createVertexArray();
     this.buffer = gl.createBuffer();
@@ -114,7 +117,10 @@ export class OverlayRenderer {
   private program: BuiltProgram | null = null;
   private readonly normalMatrix = mat3.create();
 
-  constructor(private readonly gl: WebGL2RenderingContext, private readonly geometries: GeometryCache) {}
+  constructor(
+    private readonly gl: WebGL2RenderingContext,
+    private readonly geometries: GeometryCache,
+  ) {}
 
   /** Draws over the bound framebuffer; `inverseTranspose` as the mesh's shader does (NORMAL_MATRIX), else mat3(model). */
   draw(items: readonly DrawItem[], options: OverlayOptions, viewProjection: mat4, inverseTranspose: boolean): void {

@@ -216,11 +216,13 @@ function deleteEntry(gl: WebGL2RenderingContext, entry: ProgramEntry): void {
 function composeFailure(error: unknown, file: string): ShaderCompileError {
   const message = error instanceof Error ? error.message : String(error);
   const line = Number(/:(\d+):/.exec(message)?.[1] ?? NaN);
-  return new ShaderCompileError('fragment', message, '', [{
-    severity: 'error',
-    at: Number.isFinite(line) ? { file, line } : null,
-    message: message.replace(/^[^:]*:\d+:\s*/, ''),
-  }]);
+  return new ShaderCompileError('fragment', message, '', [
+    {
+      severity: 'error',
+      at: Number.isFinite(line) ? { file, line } : null,
+      message: message.replace(/^[^:]*:\d+:\s*/, ''),
+    },
+  ]);
 }
 
 /** The loop guard's findings, reported like compile errors on the student's own lines. */

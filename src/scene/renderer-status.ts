@@ -42,12 +42,24 @@ export interface CompileAnswer {
 }
 
 /** The status after a frame of `passes` drawn with these programs and textures. */
-export function statusOf(passes: readonly Pass[], lookups: readonly ProgramLookup[], textures: readonly PassTextures[], previous: RendererStatus): RendererStatus {
+export function statusOf(
+  passes: readonly Pass[],
+  lookups: readonly ProgramLookup[],
+  textures: readonly PassTextures[],
+  previous: RendererStatus,
+): RendererStatus {
   const programs = lookups.flatMap((lookup) => (lookup.entry ? [lookup.entry] : []));
   const fresh = lookups.find((lookup) => lookup.fresh)?.entry;
   return {
     normalMaps: textures.map((t) => t.normalMap),
-    missingUniforms: [...new Set(passes.flatMap((pass, i) => { const entry = lookups[i].entry; return entry ? missingUniforms(entry, pass.uniforms) : []; }))],
+    missingUniforms: [
+      ...new Set(
+        passes.flatMap((pass, i) => {
+          const entry = lookups[i].entry;
+          return entry ? missingUniforms(entry, pass.uniforms) : [];
+        }),
+      ),
+    ],
     error: lookups.find((lookup) => lookup.error)?.error ?? null,
     fallback: lookups.some((lookup) => lookup.fallback),
     // Only what was read: a frame does not wait for the logs (Renderer reads them after it).
@@ -60,11 +72,20 @@ export function statusOf(passes: readonly Pass[], lookups: readonly ProgramLooku
 }
 
 /** Warnings compared by what they say, not by count: another cached program may warn as often about something else. */
-const warningText = (warnings: readonly Diagnostic[]) => warnings.map((w) => `${w.at?.file ?? ''}:${w.at?.line ?? ''}:${w.message}`).join('\n');
+const warningText = (warnings: readonly Diagnostic[]) =>
+  warnings.map((w) => `${w.at?.file ?? ''}:${w.at?.line ?? ''}:${w.message}`).join('\n');
 
 export function sameStatus(a: RendererStatus, b: RendererStatus): boolean {
-  return a.error === b.error && a.device === b.device && a.fallback === b.fallback && a.contextLost === b.contextLost && a.lastBuildMs === b.lastBuildMs &&
-    warningText(a.warnings) === warningText(b.warnings) && a.samplerClashes.join('|') === b.samplerClashes.join('|') &&
-    a.normalMaps.length === b.normalMaps.length && a.normalMaps.every((t, i) => t === b.normalMaps[i]) &&
-    a.missingUniforms.join('\n') === b.missingUniforms.join('\n');
+  return (
+    a.error === b.error &&
+    a.device === b.device &&
+    a.fallback === b.fallback &&
+    a.contextLost === b.contextLost &&
+    a.lastBuildMs === b.lastBuildMs &&
+    warningText(a.warnings) === warningText(b.warnings) &&
+    a.samplerClashes.join('|') === b.samplerClashes.join('|') &&
+    a.normalMaps.length === b.normalMaps.length &&
+    a.normalMaps.every((t, i) => t === b.normalMaps[i]) &&
+    a.missingUniforms.join('\n') === b.missingUniforms.join('\n')
+  );
 }

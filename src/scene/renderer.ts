@@ -76,7 +76,16 @@ export class Renderer extends EventTarget {
   /** The last drawn frame's programs and textures, for that task. */
   private logsOf: Ready | null = null;
   private waiting = false;
-  private status: RendererStatus = { normalMaps: [], missingUniforms: [], error: null, fallback: false, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false };
+  private status: RendererStatus = {
+    normalMaps: [],
+    missingUniforms: [],
+    error: null,
+    fallback: false,
+    warnings: [],
+    samplerClashes: [],
+    lastBuildMs: null,
+    contextLost: false,
+  };
   /** The device the context stands in for, and the extensions it hides for it. */
   private device: DeviceProfile | undefined;
   private hidden: ReadonlySet<string>;
@@ -87,7 +96,14 @@ export class Renderer extends EventTarget {
   constructor(options: RendererOptions) {
     super();
     const gpu = () => this.gpu;
-    this.stats = { frames: 0, textureUploads: 0, contextRestores: 0, get programBuilds() { return gpu()?.programs.builds ?? 0; } };
+    this.stats = {
+      frames: 0,
+      textureUploads: 0,
+      contextRestores: 0,
+      get programBuilds() {
+        return gpu()?.programs.builds ?? 0;
+      },
+    };
     this.canvas = options.canvas;
     this.source = options.source;
     this.scene = options.scene;
@@ -196,7 +212,12 @@ export class Renderer extends EventTarget {
   }
 
   private init(gl: WebGL2RenderingContext): void {
-    this.gpu = new GpuResources(gl, this.source.colour, () => this.stats.textureUploads++, () => this.requestFrame());
+    this.gpu = new GpuResources(
+      gl,
+      this.source.colour,
+      () => this.stats.textureUploads++,
+      () => this.requestFrame(),
+    );
   }
 
   private report(change: Partial<RendererStatus>): void {
@@ -215,9 +236,16 @@ export class Renderer extends EventTarget {
     // Nothing that builds, not even the step's own shader: draw nothing, keep the last frame.
     if (!complete(ready)) return;
     fitCanvas(this.canvas);
-    const difference = drawFrame(gpu, this.plan, ready, { view: this.scene.view, shininess: this.scene.shininess, width: this.canvas.width, height: this.canvas.height, transparent: false }, this.scratch);
+    const difference = drawFrame(
+      gpu,
+      this.plan,
+      ready,
+      { view: this.scene.view, shininess: this.scene.shininess, width: this.canvas.width, height: this.canvas.height, transparent: false },
+      this.scratch,
+    );
     // Not over the difference view: it shows what differs between two frames, and lines drawn on it would read as differences.
-    if (this.scene.effects.overlay && !difference) gpu.overlay.draw(ready.items, this.scene.overlay, this.scratch.viewProjection, this.scene.effects.normalMatrix);
+    if (this.scene.effects.overlay && !difference)
+      gpu.overlay.draw(ready.items, this.scene.overlay, this.scratch.viewProjection, this.scene.effects.normalMatrix);
     this.stats.frames++;
     this.dispatchEvent(new Event('frame'));
     this.readLogsAfter(ready);

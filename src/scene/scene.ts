@@ -37,7 +37,18 @@ export interface Effects {
 
 export type EffectName = keyof Effects;
 
-export const EFFECT_NAMES: readonly EffectName[] = ['diffuse', 'normalMap', 'errorView', 'courseSamplerName', 'mistake', 'normalMatrix', 'overlay', 'specular', 'lightingOnly', 'differenceView'];
+export const EFFECT_NAMES: readonly EffectName[] = [
+  'diffuse',
+  'normalMap',
+  'errorView',
+  'courseSamplerName',
+  'mistake',
+  'normalMatrix',
+  'overlay',
+  'specular',
+  'lightingOnly',
+  'differenceView',
+];
 
 /** Which normal map each side of the split view reads; `right: null` means no split. */
 export interface MapChoice {
@@ -90,7 +101,18 @@ export interface Scene {
 
 export const DEFAULT_OVERLAY: Readonly<OverlayOptions> = { at: 'vertices', length: 0.35, onTop: false };
 
-export const DEFAULT_EFFECTS: Readonly<Effects> = { diffuse: true, normalMap: true, errorView: false, courseSamplerName: false, mistake: false, normalMatrix: false, overlay: false, specular: false, lightingOnly: false, differenceView: false };
+export const DEFAULT_EFFECTS: Readonly<Effects> = {
+  diffuse: true,
+  normalMap: true,
+  errorView: false,
+  courseSamplerName: false,
+  mistake: false,
+  normalMatrix: false,
+  overlay: false,
+  specular: false,
+  lightingOnly: false,
+  differenceView: false,
+};
 
 /** The Blinn–Phong exponent: from a broad sheen to a pin-point highlight. */
 export const SHININESS_LIMITS = [4, 512] as const;
@@ -128,7 +150,16 @@ export const VIEW_LIMITS: Readonly<Record<keyof View, readonly [number, number]>
 };
 
 export function defaultScene(): Scene {
-  return { mesh: 'cube', map: 'wavy', effects: { ...DEFAULT_EFFECTS }, view: { ...DEFAULT_VIEW }, maps: { ...DEFAULT_MAPS }, overlay: { ...DEFAULT_OVERLAY }, shininess: DEFAULT_SHININESS, differenceScale: DEFAULT_DIFFERENCE_SCALE };
+  return {
+    mesh: 'cube',
+    map: 'wavy',
+    effects: { ...DEFAULT_EFFECTS },
+    view: { ...DEFAULT_VIEW },
+    maps: { ...DEFAULT_MAPS },
+    overlay: { ...DEFAULT_OVERLAY },
+    shininess: DEFAULT_SHININESS,
+    differenceScale: DEFAULT_DIFFERENCE_SCALE,
+  };
 }
 
 /**

@@ -46,8 +46,14 @@ export class TextureCache {
   /** Settles once the CPU decoders are loaded, for whoever waits on them (the tests); starts the load. */
   loadDecoders(): Promise<void> {
     this.decodersLoad ??= import('../texture/cpu-decoders').then(
-      (module) => { this.decoders = module; this.onLoaded(); },
-      (error: unknown) => { this.decodersFailed = error instanceof Error ? error : new Error(String(error)); this.onLoaded(); },
+      (module) => {
+        this.decoders = module;
+        this.onLoaded();
+      },
+      (error: unknown) => {
+        this.decodersFailed = error instanceof Error ? error : new Error(String(error));
+        this.onLoaded();
+      },
     );
     return this.decodersLoad;
   }
@@ -89,7 +95,13 @@ export class TextureCache {
   }
 
   /** The texture made from `image` under `how`, uploading it (and dropping the one it replaces) if either is new. */
-  private cached<T>(cache: Map<NormalFormat, { image: T; how: CompressionSupport | null; texture: UploadedTexture }>, format: NormalFormat, image: T, how: CompressionSupport | null, upload: () => UploadedTexture): UploadedTexture {
+  private cached<T>(
+    cache: Map<NormalFormat, { image: T; how: CompressionSupport | null; texture: UploadedTexture }>,
+    format: NormalFormat,
+    image: T,
+    how: CompressionSupport | null,
+    upload: () => UploadedTexture,
+  ): UploadedTexture {
     const entry = cache.get(format);
     if (entry?.image === image && entry.how === how) return entry.texture;
     // Upload first: if it throws, the cache still holds a live texture, never a deleted one.

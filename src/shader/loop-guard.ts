@@ -39,7 +39,8 @@ interface Token {
   line: number;
 }
 
-const TOKEN = /\s+|([A-Za-z_]\w*)|(\d+\.\d*(?:[eE][+-]?\d+)?[fF]?|\.\d+(?:[eE][+-]?\d+)?[fF]?|\d+[eE][+-]?\d+[fF]?|0[xX][0-9a-fA-F]+[uU]?|\d+[uU]?)|(\+\+|--|<<=|>>=|[+\-*/%&|^<>!=]=|&&|\|\||\^\^|<<|>>|[{}()[\];,.+\-*/%<>=!~?:&|^])/y;
+const TOKEN =
+  /\s+|([A-Za-z_]\w*)|(\d+\.\d*(?:[eE][+-]?\d+)?[fF]?|\.\d+(?:[eE][+-]?\d+)?[fF]?|\d+[eE][+-]?\d+[fF]?|0[xX][0-9a-fA-F]+[uU]?|\d+[uU]?)|(\+\+|--|<<=|>>=|[+\-*/%&|^<>!=]=|&&|\|\||\^\^|<<|>>|[{}()[\];,.+\-*/%<>=!~?:&|^])/y;
 
 /** Comments blanked (newlines kept, so lines stay where they were). */
 function withoutComments(code: string): string {
@@ -236,7 +237,8 @@ function forLoop(tokens: readonly Token[], at: number, constants: ReadonlyMap<st
   }
   for (let i = body.from; i <= body.to; i++) {
     const text = tokens[i].text;
-    const modifies = (text === index && ASSIGNMENTS.has(tokens[i + 1]?.text ?? '')) || ((text === '++' || text === '--') && tokens[i + 1]?.text === index);
+    const modifies =
+      (text === index && ASSIGNMENTS.has(tokens[i + 1]?.text ?? '')) || ((text === '++' || text === '--') && tokens[i + 1]?.text === index);
     if (modifies) {
       problems.push({ kind: 'modified', line: tokens[i].line, index });
       return null;
@@ -253,7 +255,8 @@ function forLoop(tokens: readonly Token[], at: number, constants: ReadonlyMap<st
 /** How often a loop from `start`, while `index op bound`, stepped by `delta`, runs; null when it never stops. */
 export function loopTurns(start: number, op: string, bound: number, delta: number): number | null {
   if (delta === 0 || !Number.isFinite(start) || !Number.isFinite(bound)) return null;
-  const runs = (value: number) => (op === '<' ? value < bound : op === '<=' ? value <= bound : op === '>' ? value > bound : op === '>=' ? value >= bound : value !== bound);
+  const runs = (value: number) =>
+    op === '<' ? value < bound : op === '<=' ? value <= bound : op === '>' ? value > bound : op === '>=' ? value >= bound : value !== bound;
   if (!runs(start)) return 0;
   const span = bound - start;
   // Moving away from the bound: it holds until the index overflows (or, for floats, forever).
@@ -330,7 +333,8 @@ function totalTurns(tokens: readonly Token[], loops: readonly Loop[]): number {
     memo.set(name, sum);
     return sum;
   };
-  const multiplier = (i: number) => loops.filter((loop) => loop.from <= i && i <= loop.to).reduce((product, loop) => product * loop.turns, 1);
+  const multiplier = (i: number) =>
+    loops.filter((loop) => loop.from <= i && i <= loop.to).reduce((product, loop) => product * loop.turns, 1);
   const turnsIn = (range: { from: number; to: number }): number => {
     let sum = 0;
     for (let i = range.from; i <= range.to; i++) {

@@ -52,7 +52,9 @@ export function assembleShader(template: string, text: (key: string) => string |
     const found = text(run.key);
     const parts = found === undefined ? Array<string>(run.lines).fill(run.key) : found.split('\n');
     if (parts.length !== run.lines) {
-      throw new ShaderTextError(`The comment "${run.key}" has ${parts.length} line(s) of text for ${run.lines} marker line(s) (line ${run.first + 1}).`);
+      throw new ShaderTextError(
+        `The comment "${run.key}" has ${parts.length} line(s) of text for ${run.lines} marker line(s) (line ${run.first + 1}).`,
+      );
     }
     parts.forEach((part, i) => {
       const at = run.first + i;

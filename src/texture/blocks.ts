@@ -66,7 +66,9 @@ export function readNormalBlock(normals: Float32Array, width: number, height: nu
     for (let x = 0; x < 4; x++) {
       const src = 3 * (sy * width + Math.min(bx * 4 + x, width - 1));
       const dst = 3 * (y * 4 + x);
-      out[dst] = normals[src]; out[dst + 1] = normals[src + 1]; out[dst + 2] = normals[src + 2];
+      out[dst] = normals[src];
+      out[dst + 1] = normals[src + 1];
+      out[dst + 2] = normals[src + 2];
     }
   }
 }
@@ -81,8 +83,12 @@ export function unpackNormal(r: number, g: number, b: number, xy: boolean, out: 
   const z = xy ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : (b / 255) * 2 - 1;
   const length = Math.sqrt(x * x + y * y + z * z);
   if (length > 1e-9) {
-    out[o] = x / length; out[o + 1] = y / length; out[o + 2] = z / length;
+    out[o] = x / length;
+    out[o + 1] = y / length;
+    out[o + 2] = z / length;
   } else {
-    out[o] = 0; out[o + 1] = 0; out[o + 2] = 1;
+    out[o] = 0;
+    out[o + 1] = 0;
+    out[o + 2] = 1;
   }
 }

@@ -14,7 +14,8 @@ export { decodeToRGBA8 } from './decode';
 export function flipBC7Level(width: number, height: number, data: Uint8Array): Uint8Array {
   if (!canFlipBlocks(height)) throw new RangeError(`A bc7 level ${height} texels high cannot be flipped block by block.`);
   const out = new Uint8Array(data.byteLength);
-  const bw = blocksAcross(width), bh = blocksAcross(height);
+  const bw = blocksAcross(width),
+    bh = blocksAcross(height);
   const rows = Math.min(4, height);
   for (let by = 0; by < bh; by++) {
     for (let bx = 0; bx < bw; bx++) flipBC7Mode6Block(data, (by * bw + bx) * 16, out, ((bh - 1 - by) * bw + bx) * 16, rows);

@@ -45,6 +45,7 @@ export function canDecodeOnCPU(format: TextureFormat, data?: Uint8Array): boolea
  */
 export function decodeToRGBA8(format: TextureFormat, width: number, height: number, data: Uint8Array): Uint8Array {
   const decode = DECODERS[format];
-  if (!decode || !canDecodeOnCPU(format, data)) throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: STORAGES[format].gpuOnlyName ?? format } });
+  if (!decode || !canDecodeOnCPU(format, data))
+    throw new NoCPUDecoderError({ key: 'file.noCPUDecoder', vars: { format: STORAGES[format].gpuOnlyName ?? format } });
   return decode(data, width, height);
 }

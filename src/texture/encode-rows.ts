@@ -84,23 +84,30 @@ function bandRowsOf(plan: BandPlan, b: number, k: number): [number, number] {
  * arithmetic of downsampleNormals exactly, on a band.
  */
 function downsampleRows(level: NormalField, from: number, levelHeight: number, width: number, first: number, end: number): NormalField {
-  const src = level.normals, sw = level.width;
+  const src = level.normals,
+    sw = level.width;
   const out = new Float32Array(width * (end - first) * 3);
   for (let y = first; y < end; y++) {
     for (let x = 0; x < width; x++) {
-      let sx = 0, sy = 0, sz = 0;
+      let sx = 0,
+        sy = 0,
+        sz = 0;
       for (let dy = 0; dy < 2; dy++) {
         const py = Math.min(2 * y + dy, levelHeight - 1) - from;
         for (let dx = 0; dx < 2; dx++) {
           const px = Math.min(2 * x + dx, sw - 1);
           const i = 3 * (py * sw + px);
-          sx += src[i]; sy += src[i + 1]; sz += src[i + 2];
+          sx += src[i];
+          sy += src[i + 1];
+          sz += src[i + 2];
         }
       }
       const length = Math.hypot(sx, sy, sz);
       const o = 3 * ((y - first) * width + x);
       if (length > 1e-12) {
-        out[o] = sx / length; out[o + 1] = sy / length; out[o + 2] = sz / length;
+        out[o] = sx / length;
+        out[o + 1] = sy / length;
+        out[o + 2] = sz / length;
       } else {
         out[o + 2] = 1;
       }
@@ -127,7 +134,17 @@ export function encodeBand(plan: BandPlan, b: number, rows: Float32Array, option
   let done = 0;
   for (let k = 0; k <= plan.bandLevels; k++) {
     // The last band can hold no row of a level (a band of one row has none of the next).
-    levels.push(level.height === 0 ? new Uint8Array(0) : encodeNormalLevel(level, options.format, quality, (f) => options.onProgress?.((done + f * weights[k]) / total), options.objective));
+    levels.push(
+      level.height === 0
+        ? new Uint8Array(0)
+        : encodeNormalLevel(
+            level,
+            options.format,
+            quality,
+            (f) => options.onProgress?.((done + f * weights[k]) / total),
+            options.objective,
+          ),
+    );
     done += weights[k];
     if (k < plan.levels.length - 1) {
       const [from] = bandRowsOf(plan, b, k);
@@ -155,16 +172,27 @@ export function finishBands(plan: BandPlan, results: readonly BandResult[], opti
     const parts = byBand.map((r) => r.levels[k]);
     const data = new Uint8Array(parts.reduce((s, p) => s + p.length, 0));
     let offset = 0;
-    for (const part of parts) { data.set(part, offset); offset += part.length; }
+    for (const part of parts) {
+      data.set(part, offset);
+      offset += part.length;
+    }
     levels.push({ ...plan.levels[k], data });
   }
   if (plan.bandLevels < plan.levels.length - 1) {
     const size = plan.levels[plan.bandLevels + 1];
     const normals = new Float32Array(size.width * size.height * 3);
     let offset = 0;
-    for (const r of byBand) { normals.set(r.next, offset); offset += r.next.length; }
+    for (const r of byBand) {
+      normals.set(r.next, offset);
+      offset += r.next.length;
+    }
     const rest = normalMipChain({ width: size.width, height: size.height, normals });
-    for (const level of rest) levels.push({ width: level.width, height: level.height, data: encodeNormalLevel(level, options.format, quality, undefined, options.objective) });
+    for (const level of rest)
+      levels.push({
+        width: level.width,
+        height: level.height,
+        data: encodeNormalLevel(level, options.format, quality, undefined, options.objective),
+      });
   }
   return { format: NORMAL_FORMATS[options.format].texture, width: plan.width, height: plan.height, levels, srgb: false };
 }
@@ -179,22 +207,31 @@ export interface NormalRows {
 
 /** Rows of a normal field (views, no copy). */
 export function rowsOfField(field: NormalField): NormalRows {
-  return { width: field.width, height: field.height, read: (first, end) => field.normals.subarray(3 * field.width * first, 3 * field.width * end) };
+  return {
+    width: field.width,
+    height: field.height,
+    read: (first, end) => field.normals.subarray(3 * field.width * first, 3 * field.width * end),
+  };
 }
 
 /**
  * The whole encode on this thread, band after band: the same bytes as encodeNormalMap, holding
  * one band of normals at a time. `onProgress` returning false stops it (EncodeCancelled).
  */
-export function encodeBands(source: NormalRows, options: BandEncodeOptions & { mips?: boolean; bandRows?: number; shouldStop?: () => boolean }): DDSImage {
+export function encodeBands(
+  source: NormalRows,
+  options: BandEncodeOptions & { mips?: boolean; bandRows?: number; shouldStop?: () => boolean },
+): DDSImage {
   const plan = planBands(source.width, source.height, options);
   const results: BandResult[] = [];
   for (let b = 0; b < plan.bands.length; b++) {
     const [y0, y1] = plan.bands[b];
-    results.push(encodeBand(plan, b, source.read(y0, y1), {
-      ...options,
-      onProgress: (f) => options.onProgress?.((y0 + f * (y1 - y0)) / plan.height),
-    }));
+    results.push(
+      encodeBand(plan, b, source.read(y0, y1), {
+        ...options,
+        onProgress: (f) => options.onProgress?.((y0 + f * (y1 - y0)) / plan.height),
+      }),
+    );
     if (options.shouldStop?.()) throw new EncodeCancelled('Encoding was cancelled.');
   }
   return finishBands(plan, results, options);

@@ -55,8 +55,12 @@ function flipChannelRows(src: Uint8Array, s: number, dst: Uint8Array, d: number,
   const out = row.map((_, r) => row[r < rows ? rows - 1 - r : r]);
   const newLo = out[0] | (out[1] << 12);
   const newHi = out[2] | (out[3] << 12);
-  dst[d + 2] = newLo & 255; dst[d + 3] = (newLo >>> 8) & 255; dst[d + 4] = (newLo >>> 16) & 255;
-  dst[d + 5] = newHi & 255; dst[d + 6] = (newHi >>> 8) & 255; dst[d + 7] = (newHi >>> 16) & 255;
+  dst[d + 2] = newLo & 255;
+  dst[d + 3] = (newLo >>> 8) & 255;
+  dst[d + 4] = (newLo >>> 16) & 255;
+  dst[d + 5] = newHi & 255;
+  dst[d + 6] = (newHi >>> 8) & 255;
+  dst[d + 7] = (newHi >>> 16) & 255;
 }
 
 /**
@@ -79,7 +83,11 @@ function flipEACRows(src: Uint8Array, s: number, dst: Uint8Array, d: number, row
   }
 }
 
-const FLIP_PART: Readonly<Record<BlockPart, typeof flipColourRows>> = { colour: flipColourRows, channel: flipChannelRows, eac: flipEACRows };
+const FLIP_PART: Readonly<Record<BlockPart, typeof flipColourRows>> = {
+  colour: flipColourRows,
+  channel: flipChannelRows,
+  eac: flipEACRows,
+};
 
 /** Returns a vertically flipped copy of one level. Throws if the blocks cannot be flipped exactly. */
 export function flipLevelVertically(format: TextureFormat, width: number, height: number, data: Uint8Array): Uint8Array {

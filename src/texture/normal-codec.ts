@@ -39,13 +39,19 @@ import type { DDSImage } from './containers/dds';
 import { encodeNormalsRGBA8, normalMipChain, type NormalField } from './normals/normal-map';
 import { NORMAL_FORMATS, type EncodeQuality, type NormalEncoder, type NormalFormat, type NormalLayout } from './normal-formats/registry';
 
-export { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat, type NormalFormatDescriptor, type NormalLayout } from './normal-formats/registry';
+export {
+  NORMAL_FORMAT_NAMES,
+  NORMAL_FORMATS,
+  type EncodeQuality,
+  type NormalFormat,
+  type NormalFormatDescriptor,
+  type NormalLayout,
+} from './normal-formats/registry';
 
 /** A format the page reads from other tools' files but cannot encode itself (ASTC: astcenc makes it). */
 export class NoEncoderError extends PhrasedError {
   override readonly name = 'NoEncoderError';
 }
-
 
 const byte = (c: number) => Math.min(255, Math.max(0, Math.round((c * 0.5 + 0.5) * 255)));
 
@@ -71,33 +77,50 @@ interface EncodeJob {
 }
 
 /** Each encoder a descriptor can name (src/texture/normal-formats/descriptor.ts, NormalEncoder). */
-const ENCODERS: { readonly [C in NormalEncoder['codec']]: (job: EncodeJob, encoder: Extract<NormalEncoder, { codec: C }>) => Uint8Array } = {
-  rgba8: ({ texels, onProgress }) => {
-    onProgress(1);
-    return texels;
-  },
-  'bc7-mode6': ({ texels, field, onProgress }) => {
-    const blocks = encodeBC7Mode6(texels, field.width, field.height);
-    onProgress(1);
-    return blocks;
-  },
-  bc1: ({ field, quality, objective, onProgress }, { metric }) => encodeBC1Normals(field, { quality, metric, objective, onProgress }),
-  bc3n: ({ field: { width, height }, texels, quality, onProgress }) => {
-    const alpha = encodeBC4Channel(texels, width, height, 3, quality, (f) => onProgress(f / 2));
-    const colour = encodeBC1(texels, width, height, { quality, weights: [0, 1, 0], metric: 'rgb', fourColourOnly: true, onProgress: (f) => onProgress(0.5 + f / 2) });
-    return interleaveBlocks(alpha, colour);
-  },
-  bc5: ({ field: { width, height }, texels, quality, onProgress }) =>
-    interleaveBlocks(encodeBC4Channel(texels, width, height, 0, quality, (f) => onProgress(f / 2)), encodeBC4Channel(texels, width, height, 1, quality, (f) => onProgress(0.5 + f / 2))),
-  etc2: ({ field, texels, quality, onProgress }, { metric }) => encodeETC2(texels, field.width, field.height, { quality, metric, normals: field.normals, onProgress }),
-  'eac-rg': ({ field, quality, onProgress }) => {
-    // From the float normals, not the 8-bit texels: EAC keeps 11 bits.
-    const values = eacTargets(field);
-    return interleaveBlocks(
-      encodeEACChannel(values, field.width, field.height, { channel: 0, channels: 2, quality, onProgress: (f) => onProgress(f / 2) }),
-      encodeEACChannel(values, field.width, field.height, { channel: 1, channels: 2, quality, onProgress: (f) => onProgress(0.5 + f / 2) }));
-  },
-};
+const ENCODERS: { readonly [C in NormalEncoder['codec']]: (job: EncodeJob, encoder: Extract<NormalEncoder, { codec: C }>) => Uint8Array } =
+  {
+    rgba8: ({ texels, onProgress }) => {
+      onProgress(1);
+      return texels;
+    },
+    'bc7-mode6': ({ texels, field, onProgress }) => {
+      const blocks = encodeBC7Mode6(texels, field.width, field.height);
+      onProgress(1);
+      return blocks;
+    },
+    bc1: ({ field, quality, objective, onProgress }, { metric }) => encodeBC1Normals(field, { quality, metric, objective, onProgress }),
+    bc3n: ({ field: { width, height }, texels, quality, onProgress }) => {
+      const alpha = encodeBC4Channel(texels, width, height, 3, quality, (f) => onProgress(f / 2));
+      const colour = encodeBC1(texels, width, height, {
+        quality,
+        weights: [0, 1, 0],
+        metric: 'rgb',
+        fourColourOnly: true,
+        onProgress: (f) => onProgress(0.5 + f / 2),
+      });
+      return interleaveBlocks(alpha, colour);
+    },
+    bc5: ({ field: { width, height }, texels, quality, onProgress }) =>
+      interleaveBlocks(
+        encodeBC4Channel(texels, width, height, 0, quality, (f) => onProgress(f / 2)),
+        encodeBC4Channel(texels, width, height, 1, quality, (f) => onProgress(0.5 + f / 2)),
+      ),
+    etc2: ({ field, texels, quality, onProgress }, { metric }) =>
+      encodeETC2(texels, field.width, field.height, { quality, metric, normals: field.normals, onProgress }),
+    'eac-rg': ({ field, quality, onProgress }) => {
+      // From the float normals, not the 8-bit texels: EAC keeps 11 bits.
+      const values = eacTargets(field);
+      return interleaveBlocks(
+        encodeEACChannel(values, field.width, field.height, { channel: 0, channels: 2, quality, onProgress: (f) => onProgress(f / 2) }),
+        encodeEACChannel(values, field.width, field.height, {
+          channel: 1,
+          channels: 2,
+          quality,
+          onProgress: (f) => onProgress(0.5 + f / 2),
+        }),
+      );
+    },
+  };
 
 /**
  * Encodes one level with the format's encoder. Returns the bytes of that level in the format's
@@ -138,7 +161,9 @@ function decodeEACNormals(data: Uint8Array, width: number, height: number): Norm
     const y = (values[2 * i + 1] / 2047) * 2 - 1;
     const z = Math.sqrt(Math.max(0, 1 - x * x - y * y));
     const length = Math.hypot(x, y, z);
-    normals[3 * i] = x / length; normals[3 * i + 1] = y / length; normals[3 * i + 2] = z / length;
+    normals[3 * i] = x / length;
+    normals[3 * i + 1] = y / length;
+    normals[3 * i + 2] = z / length;
   }
   return { width, height, normals };
 }
@@ -162,7 +187,9 @@ export function unpackNormals(rgba: Uint8Array, width: number, height: number, l
     const z = layout === 'xyz' ? (rgba[4 * i + 2] / 255) * 2 - 1 : Math.sqrt(Math.max(0, 1 - x * x - y * y));
     const length = Math.hypot(x, y, z);
     if (length > 1e-9) {
-      normals[3 * i] = x / length; normals[3 * i + 1] = y / length; normals[3 * i + 2] = z / length;
+      normals[3 * i] = x / length;
+      normals[3 * i + 1] = y / length;
+      normals[3 * i + 2] = z / length;
     } else {
       normals[3 * i + 2] = 1;
     }
@@ -191,9 +218,15 @@ export function encodeNormalMap(field: NormalField, options: EncodeNormalMapOpti
   let done = 0;
   const levels = chain.map((level) => {
     const texels = level.width * level.height;
-    const data = encodeNormalLevel(level, options.format, options.quality ?? 'high', (fraction) => {
-      options.onProgress?.((done + fraction * texels) / total);
-    }, options.objective);
+    const data = encodeNormalLevel(
+      level,
+      options.format,
+      options.quality ?? 'high',
+      (fraction) => {
+        options.onProgress?.((done + fraction * texels) / total);
+      },
+      options.objective,
+    );
     done += texels;
     if (options.onProgress?.(done / total) === false) throw new EncodeCancelled('Encoding was cancelled.');
     return { width: level.width, height: level.height, data };

@@ -39,7 +39,9 @@ export interface GLExtensions {
 }
 
 /** One compressed internal format: the extension object it is on and the enum's name there. */
-export type GLInternalFormat = { [K in keyof GLExtensions]: { extension: K; internalFormat: keyof GLExtensions[K] & string } }[keyof GLExtensions];
+export type GLInternalFormat = {
+  [K in keyof GLExtensions]: { extension: K; internalFormat: keyof GLExtensions[K] & string };
+}[keyof GLExtensions];
 
 /** The 8-byte parts a block is made of, each of which turns over by its own rows (src/texture/flip.ts). */
 export type BlockPart = 'colour' | 'channel' | 'eac';
@@ -66,37 +68,103 @@ export interface StorageDescriptor {
 }
 
 const s3tc = (internalFormat: keyof WEBGL_compressed_texture_s3tc, srgb: keyof WEBGL_compressed_texture_s3tc_srgb) =>
-  ({ extension: 's3tc', internalFormat, extensionName: 'WEBGL_compressed_texture_s3tc', srgb: { extension: 's3tcSrgb', internalFormat: srgb } }) as const;
-const rgtc = (internalFormat: keyof EXT_texture_compression_rgtc) => ({ extension: 'rgtc', internalFormat, extensionName: 'EXT_texture_compression_rgtc' }) as const;
-const etc = (internalFormat: keyof WEBGL_compressed_texture_etc) => ({ extension: 'etc', internalFormat, extensionName: 'WEBGL_compressed_texture_etc' }) as const;
+  ({
+    extension: 's3tc',
+    internalFormat,
+    extensionName: 'WEBGL_compressed_texture_s3tc',
+    srgb: { extension: 's3tcSrgb', internalFormat: srgb },
+  }) as const;
+const rgtc = (internalFormat: keyof EXT_texture_compression_rgtc) =>
+  ({ extension: 'rgtc', internalFormat, extensionName: 'EXT_texture_compression_rgtc' }) as const;
+const etc = (internalFormat: keyof WEBGL_compressed_texture_etc) =>
+  ({ extension: 'etc', internalFormat, extensionName: 'WEBGL_compressed_texture_etc' }) as const;
 
 export const STORAGES: Readonly<Record<TextureFormat, StorageDescriptor>> = {
   rgba8: { id: 'rgba8', blockBytes: 4, gl: null, flip: { kind: 'texels' }, cpuDecoder: 'always', dds: true },
-  bc1: { id: 'bc1', blockBytes: 8, gl: s3tc('COMPRESSED_RGB_S3TC_DXT1_EXT', 'COMPRESSED_SRGB_S3TC_DXT1_EXT'), flip: { kind: 'parts', parts: ['colour'] }, cpuDecoder: 'always', dds: true },
-  bc3: {
-    id: 'bc3', blockBytes: 16, gl: s3tc('COMPRESSED_RGBA_S3TC_DXT5_EXT', 'COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT'),
-    flip: { kind: 'parts', parts: ['channel', 'colour'] }, cpuDecoder: 'always', dds: true,
+  bc1: {
+    id: 'bc1',
+    blockBytes: 8,
+    gl: s3tc('COMPRESSED_RGB_S3TC_DXT1_EXT', 'COMPRESSED_SRGB_S3TC_DXT1_EXT'),
+    flip: { kind: 'parts', parts: ['colour'] },
+    cpuDecoder: 'always',
+    dds: true,
   },
-  bc4: { id: 'bc4', blockBytes: 8, gl: rgtc('COMPRESSED_RED_RGTC1_EXT'), flip: { kind: 'parts', parts: ['channel'] }, cpuDecoder: 'always', dds: true },
-  bc5: { id: 'bc5', blockBytes: 16, gl: rgtc('COMPRESSED_RED_GREEN_RGTC2_EXT'), flip: { kind: 'parts', parts: ['channel', 'channel'] }, cpuDecoder: 'always', dds: true },
+  bc3: {
+    id: 'bc3',
+    blockBytes: 16,
+    gl: s3tc('COMPRESSED_RGBA_S3TC_DXT5_EXT', 'COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT'),
+    flip: { kind: 'parts', parts: ['channel', 'colour'] },
+    cpuDecoder: 'always',
+    dds: true,
+  },
+  bc4: {
+    id: 'bc4',
+    blockBytes: 8,
+    gl: rgtc('COMPRESSED_RED_RGTC1_EXT'),
+    flip: { kind: 'parts', parts: ['channel'] },
+    cpuDecoder: 'always',
+    dds: true,
+  },
+  bc5: {
+    id: 'bc5',
+    blockBytes: 16,
+    gl: rgtc('COMPRESSED_RED_GREEN_RGTC2_EXT'),
+    flip: { kind: 'parts', parts: ['channel', 'channel'] },
+    cpuDecoder: 'always',
+    dds: true,
+  },
   etc2: { id: 'etc2', blockBytes: 8, gl: etc('COMPRESSED_RGB8_ETC2'), flip: { kind: 'none' }, cpuDecoder: 'always', dds: false },
-  'eac-r': { id: 'eac-r', blockBytes: 8, gl: etc('COMPRESSED_R11_EAC'), flip: { kind: 'parts', parts: ['eac'] }, cpuDecoder: 'always', dds: false },
-  'eac-rg': { id: 'eac-rg', blockBytes: 16, gl: etc('COMPRESSED_RG11_EAC'), flip: { kind: 'parts', parts: ['eac', 'eac'] }, cpuDecoder: 'always', dds: false },
+  'eac-r': {
+    id: 'eac-r',
+    blockBytes: 8,
+    gl: etc('COMPRESSED_R11_EAC'),
+    flip: { kind: 'parts', parts: ['eac'] },
+    cpuDecoder: 'always',
+    dds: false,
+  },
+  'eac-rg': {
+    id: 'eac-rg',
+    blockBytes: 16,
+    gl: etc('COMPRESSED_RG11_EAC'),
+    flip: { kind: 'parts', parts: ['eac', 'eac'] },
+    cpuDecoder: 'always',
+    dds: false,
+  },
   bc7: {
-    id: 'bc7', blockBytes: 16,
-    gl: { extension: 'bptc', internalFormat: 'COMPRESSED_RGBA_BPTC_UNORM_EXT', extensionName: 'EXT_texture_compression_bptc', srgb: { extension: 'bptc', internalFormat: 'COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT' } },
-    flip: { kind: 'bc7-mode6' }, cpuDecoder: 'bc7-mode6', gpuOnlyName: 'BC7 (EXT_texture_compression_bptc)', dds: true,
+    id: 'bc7',
+    blockBytes: 16,
+    gl: {
+      extension: 'bptc',
+      internalFormat: 'COMPRESSED_RGBA_BPTC_UNORM_EXT',
+      extensionName: 'EXT_texture_compression_bptc',
+      srgb: { extension: 'bptc', internalFormat: 'COMPRESSED_SRGB_ALPHA_BPTC_UNORM_EXT' },
+    },
+    flip: { kind: 'bc7-mode6' },
+    cpuDecoder: 'bc7-mode6',
+    gpuOnlyName: 'BC7 (EXT_texture_compression_bptc)',
+    dds: true,
   },
   astc: {
-    id: 'astc', blockBytes: 16,
-    gl: { extension: 'astc', internalFormat: 'COMPRESSED_RGBA_ASTC_4x4_KHR', extensionName: 'WEBGL_compressed_texture_astc', srgb: { extension: 'astc', internalFormat: 'COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR' } },
-    flip: { kind: 'none' }, cpuDecoder: 'none', gpuOnlyName: 'ASTC 4×4 (WEBGL_compressed_texture_astc)', dds: false,
+    id: 'astc',
+    blockBytes: 16,
+    gl: {
+      extension: 'astc',
+      internalFormat: 'COMPRESSED_RGBA_ASTC_4x4_KHR',
+      extensionName: 'WEBGL_compressed_texture_astc',
+      srgb: { extension: 'astc', internalFormat: 'COMPRESSED_SRGB8_ALPHA8_ASTC_4x4_KHR' },
+    },
+    flip: { kind: 'none' },
+    cpuDecoder: 'none',
+    gpuOnlyName: 'ASTC 4×4 (WEBGL_compressed_texture_astc)',
+    dds: false,
   },
 };
 
 /** Bytes of one 4×4 block, or of one texel for `rgba8`. */
 export const BYTES_PER_BLOCK: Readonly<Record<Exclude<TextureFormat, 'rgba8'>, number>> = Object.fromEntries(
-  Object.values(STORAGES).filter((s) => s.id !== 'rgba8').map((s) => [s.id, s.blockBytes]),
+  Object.values(STORAGES)
+    .filter((s) => s.id !== 'rgba8')
+    .map((s) => [s.id, s.blockBytes]),
 ) as Record<Exclude<TextureFormat, 'rgba8'>, number>;
 
 export function isBlockCompressed(format: TextureFormat): format is Exclude<TextureFormat, 'rgba8'> {

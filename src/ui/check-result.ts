@@ -30,7 +30,9 @@ export function checkResultNodes(result: ShownResult): HTMLElement[] {
     case 'compile-error': {
       const first = result.error.diagnostics.find((d) => d.severity === 'error') ?? result.error.diagnostics[0];
       const message = first?.message ?? result.error.message;
-      const text = first?.at ? t('exercise.problem.compileAt', { line: first.at.line, message }) : t('exercise.problem.compile', { message });
+      const text = first?.at
+        ? t('exercise.problem.compileAt', { line: first.at.line, message })
+        : t('exercise.problem.compile', { message });
       return [para(text, 'check-problem')];
     }
     case 'context-lost':
@@ -58,7 +60,12 @@ function comparedNodes(result: Compared): HTMLElement[] {
   } else if (result.picturesAgree) {
     nodes.push(para(t('exercise.result.failedInterface'), 'check-verdict failed'));
   } else {
-    nodes.push(para(t('exercise.result.failed', { poses, share: percent(c.share), worst, limit, steps: Math.round(c.maxDifference * 255) }), 'check-verdict failed'));
+    nodes.push(
+      para(
+        t('exercise.result.failed', { poses, share: percent(c.share), worst, limit, steps: Math.round(c.maxDifference * 255) }),
+        'check-verdict failed',
+      ),
+    );
   }
   const details = document.createElement('ul');
   details.className = 'check-details';
@@ -67,7 +74,8 @@ function comparedNodes(result: Compared): HTMLElement[] {
     li.textContent = text;
     details.append(li);
   };
-  if (c.normal && (c.normal.differing > 0 || !result.passed)) item(t('exercise.result.normal', { share: percent(c.normal.share), degrees: num(c.normal.maxDegrees, 1) }));
+  if (c.normal && (c.normal.differing > 0 || !result.passed))
+    item(t('exercise.result.normal', { share: percent(c.normal.share), degrees: num(c.normal.maxDegrees, 1) }));
   if (c.nonFinite > 0) item(t('exercise.result.nan', { count: c.nonFinite }));
   if (result.missing.length) item(t('exercise.result.missing', { names: result.missing.join(', ') }));
   item(t('exercise.result.time', { seconds: num(result.ms / 1000, 1) }));
@@ -78,7 +86,10 @@ function comparedNodes(result: Compared): HTMLElement[] {
     if (result.mistake) {
       box.dataset.mistake = result.mistake.id;
       const name = t(`exercise.mistake.${result.mistake.id}.name`);
-      box.append(para(t(result.mistake.exact ? 'exercise.result.mistakeExact' : 'exercise.result.mistakeClose', { name }), 'mistake-name'), para(t(`exercise.mistake.${result.mistake.id}.why`)));
+      box.append(
+        para(t(result.mistake.exact ? 'exercise.result.mistakeExact' : 'exercise.result.mistakeClose', { name }), 'mistake-name'),
+        para(t(`exercise.mistake.${result.mistake.id}.why`)),
+      );
     } else {
       box.append(para(t('exercise.result.noMistake')));
     }
@@ -97,12 +108,15 @@ function heatFigure(result: Compared): HTMLElement {
   canvas.height = result.heat.height;
   canvas.setAttribute('role', 'img');
   canvas.setAttribute('aria-label', t('exercise.heat.label'));
-  canvas.getContext('2d')?.putImageData(new ImageData(new Uint8ClampedArray(result.heat.rgba), result.heat.width, result.heat.height), 0, 0);
+  canvas
+    .getContext('2d')
+    ?.putImageData(new ImageData(new Uint8ClampedArray(result.heat.rgba), result.heat.width, result.heat.height), 0, 0);
   const caption = document.createElement('figcaption');
   const meshes = new Set(result.plan.views.map((view) => view.mesh));
   const more = `${meshes.has('scaled-cube') ? t('exercise.heat.scaled') : ''}${meshes.has('mirrored') ? t('exercise.heat.mirrored') : ''}`;
   const maps = new Set(result.plan.views.map((view) => view.map)).size;
-  const rows = maps > 1 ? t('exercise.heat.rowsMaps') : t(result.comparison.normal ? 'exercise.heat.rowsNormal' : 'exercise.heat.rowsColour');
+  const rows =
+    maps > 1 ? t('exercise.heat.rowsMaps') : t(result.comparison.normal ? 'exercise.heat.rowsNormal' : 'exercise.heat.rowsColour');
   caption.textContent = t('exercise.heat.caption', { more, rows });
   figure.append(canvas, caption);
   return figure;

@@ -15,7 +15,11 @@ import './cost-panel.css';
 /** Shows a measured choice on the cube: its map on the whole canvas, drawn with its defines. */
 export type ShowVariant = (result: CostResult | null) => void;
 
-const STAGE_KEYS: Record<MeasureProgress['stage'], string> = { maps: 'cost.status.maps', accuracy: 'cost.status.accuracy', timing: 'cost.status.timing' };
+const STAGE_KEYS: Record<MeasureProgress['stage'], string> = {
+  maps: 'cost.status.maps',
+  accuracy: 'cost.status.accuracy',
+  timing: 'cost.status.timing',
+};
 
 /** The text and plot of a measurement (src/measure/report.ts), handed over by the page with the first results. */
 export type CostReport = typeof import('../measure/report');

@@ -80,22 +80,26 @@ export function renderResults(results: readonly CostResult[], views: ResultViews
   const points = results.map((r) => report.pointOf(r)).filter((p): p is CostPoint => p !== null);
   const front = report.paretoFront(points);
   const rows = new Map<string, HTMLTableRowElement>();
-  views.body.replaceChildren(...results.map((r) => {
-    const row = tableRow(r, front.has(r.id), show, report);
-    rows.set(r.id, row);
-    return row;
-  }));
+  views.body.replaceChildren(
+    ...results.map((r) => {
+      const row = tableRow(r, front.has(r.id), show, report);
+      rows.set(r.id, row);
+      return row;
+    }),
+  );
 
   const run = results.find((r) => r.timing)?.timing ?? null;
   if (run) {
     const heading = document.createElement('h3');
     heading.textContent = t('cost.harness.heading');
     const list = document.createElement('ul');
-    list.append(...report.harnessLines(run, results[0].renderer).map((line) => {
-      const item = document.createElement('li');
-      item.textContent = line;
-      return item;
-    }));
+    list.append(
+      ...report.harnessLines(run, results[0].renderer).map((line) => {
+        const item = document.createElement('li');
+        item.textContent = line;
+        return item;
+      }),
+    );
     views.harness.replaceChildren(heading, list);
   }
   views.harness.hidden = !run;
@@ -117,7 +121,13 @@ export function renderResults(results: readonly CostResult[], views: ResultViews
     pointElements.get(id)?.classList.toggle(CURRENT, on);
     if (!on || !row) return;
     const cells = [...row.cells].slice(0, -1).map((cell) => cell.textContent ?? '');
-    rowText.textContent = [cells[0], ...cells.slice(1).map((text, i) => `${headings[i + 1]}: ${text}`).filter((line) => !line.endsWith(': —') && !line.endsWith(': '))].join(' · ');
+    rowText.textContent = [
+      cells[0],
+      ...cells
+        .slice(1)
+        .map((text, i) => `${headings[i + 1]}: ${text}`)
+        .filter((line) => !line.endsWith(': —') && !line.endsWith(': ')),
+    ].join(' · ');
   };
   const { tree } = report.costPlot(points, { text: report.plotText(), textWidth: textWidth(report.FONT) });
   const svg = svgElement(tree, (element, point) => {

@@ -35,11 +35,17 @@ export function attachDifferenceControls(onScale: (scale: DifferenceScale) => vo
     note.textContent = t('views.difference.needsShading');
     const levels = fullScaleLevels(scale);
     text.textContent = t('views.difference.legend', { levels, k: scale });
-    ticks.replaceChildren(...[t('views.difference.tick.zero'), t('views.difference.tick.levels', { levels: levels / 2 }), t('views.difference.tick.full', { levels })]
-      .map((tick) => Object.assign(document.createElement('span'), { textContent: tick })));
+    ticks.replaceChildren(
+      ...[
+        t('views.difference.tick.zero'),
+        t('views.difference.tick.levels', { levels: levels / 2 }),
+        t('views.difference.tick.full', { levels }),
+      ].map((tick) => Object.assign(document.createElement('span'), { textContent: tick })),
+    );
   };
   const translate = () => {
-    for (const label of [byId('fx-differenceView', HTMLInputElement).closest('label'), byId('difference-scale-label', HTMLLabelElement)]) if (label) translateDom(label);
+    for (const label of [byId('fx-differenceView', HTMLInputElement).closest('label'), byId('difference-scale-label', HTMLLabelElement)])
+      if (label) translateDom(label);
     select.replaceChildren(...DIFFERENCE_SCALES.map((k) => new Option(t('views.difference.times', { k }), String(k))));
     render();
   };

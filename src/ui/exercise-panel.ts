@@ -137,10 +137,12 @@ export class ExercisePanel {
   /** Checks `text` as the current step's answer, as if it were in the editor (the benchmark uses it). */
   checkText(text: string): Promise<CheckResult | null> {
     // The outcome's texts (verdicts, problems, mistakes) come with the first check.
-    this.running ??= loadTexts('exerciseResults').then(() => this.runCheck(text)).finally(() => {
-      this.running = null;
-      this.render();
-    });
+    this.running ??= loadTexts('exerciseResults')
+      .then(() => this.runCheck(text))
+      .finally(() => {
+        this.running = null;
+        this.render();
+      });
     return this.running;
   }
 
@@ -215,7 +217,10 @@ export class ExercisePanel {
     const report = el('button');
     report.type = 'button';
     report.id = 'progress-open';
-    report.addEventListener('click', () => void loadTexts('exerciseResults').then(() => showProgressReport(this.dialog, this.progress, this.options.book)));
+    report.addEventListener(
+      'click',
+      () => void loadTexts('exerciseResults').then(() => showProgressReport(this.dialog, this.progress, this.options.book)),
+    );
     const links = { exercise: el('a'), solution: el('a') };
     links.exercise.id = 'exercise-link';
     links.solution.id = 'solution-link';

@@ -48,7 +48,9 @@ export class GreenSwitch {
     const shown = this.shown;
     this.guess.hidden = this.label.hidden = shown === null;
     if (!shown) return;
-    this.guess.textContent = t(`profiles.green.${shown.green.convention ?? 'unsure'}`, { percent: Math.round(shown.green.confidence * 100) });
+    this.guess.textContent = t(`profiles.green.${shown.green.convention ?? 'unsure'}`, {
+      percent: Math.round(shown.green.confidence * 100),
+    });
     this.input.checked = this.flipFor(shown.file);
   }
 }

@@ -157,8 +157,12 @@ export class LessonPanel {
       line.textContent = t(answer === 'context-lost' ? 'lesson.waiting' : 'lesson.noWebGL');
       line.className = 'compile-status warning';
     } else if (answer.error) {
-      this.editor?.showDiagnostics(answer.error.diagnostics.length ? answer.error.diagnostics : [{ severity: 'error', at: null, message: answer.error.message }]);
-      line.textContent = summarise(answer.error.diagnostics.length ? answer.error.diagnostics : [{ severity: 'error', at: null, message: answer.error.message }]);
+      this.editor?.showDiagnostics(
+        answer.error.diagnostics.length ? answer.error.diagnostics : [{ severity: 'error', at: null, message: answer.error.message }],
+      );
+      line.textContent = summarise(
+        answer.error.diagnostics.length ? answer.error.diagnostics : [{ severity: 'error', at: null, message: answer.error.message }],
+      );
       line.className = 'compile-status error';
     } else {
       this.editor?.showDiagnostics(answer.warnings);

@@ -62,17 +62,21 @@ export class Loupe {
       this.spot = this.at(event);
       this.later();
     });
-    canvas.addEventListener('keydown', (event) => {
-      if (!this.on.checked || !event.altKey) return;
-      const step = { ArrowLeft: [-KEY_STEP, 0], ArrowRight: [KEY_STEP, 0], ArrowUp: [0, -KEY_STEP], ArrowDown: [0, KEY_STEP] }[event.key];
-      if (!step) return;
-      event.preventDefault();
-      event.stopImmediatePropagation(); // Alt + arrows move the loupe, not the camera
-      const spot = this.spot ?? { x: canvas.clientWidth / 2, y: canvas.clientHeight / 2 };
-      this.spot = { x: clamp(spot.x + step[0], 0, canvas.clientWidth), y: clamp(spot.y + step[1], 0, canvas.clientHeight) };
-      this.pinned = true;
-      this.update();
-    }, { capture: true });
+    canvas.addEventListener(
+      'keydown',
+      (event) => {
+        if (!this.on.checked || !event.altKey) return;
+        const step = { ArrowLeft: [-KEY_STEP, 0], ArrowRight: [KEY_STEP, 0], ArrowUp: [0, -KEY_STEP], ArrowDown: [0, KEY_STEP] }[event.key];
+        if (!step) return;
+        event.preventDefault();
+        event.stopImmediatePropagation(); // Alt + arrows move the loupe, not the camera
+        const spot = this.spot ?? { x: canvas.clientWidth / 2, y: canvas.clientHeight / 2 };
+        this.spot = { x: clamp(spot.x + step[0], 0, canvas.clientWidth), y: clamp(spot.y + step[1], 0, canvas.clientHeight) };
+        this.pinned = true;
+        this.update();
+      },
+      { capture: true },
+    );
   }
 
   /** Whether the loupe is on (an effect of the view: it draws nothing while off). */
@@ -140,7 +144,8 @@ function draw(canvas: HTMLCanvasElement, pixels: Uint8Array | null, size: number
   context.clearRect(0, 0, LOUPE_SIZE, LOUPE_SIZE);
   if (!pixels) return;
   const image = new ImageData(size, size);
-  for (let row = 0; row < size; row++) image.data.set(pixels.subarray((size - 1 - row) * size * 4, (size - row) * size * 4), row * size * 4);
+  for (let row = 0; row < size; row++)
+    image.data.set(pixels.subarray((size - 1 - row) * size * 4, (size - row) * size * 4), row * size * 4);
   context.imageSmoothingEnabled = false;
   const scratch = new OffscreenCanvas(size, size);
   scratch.getContext('2d')?.putImageData(image, 0, 0);

@@ -58,7 +58,10 @@ export function statusMessages(status: Readonly<RendererStatus>, formats: Readon
     // Standing in for a device: its name, and, where it lacks the format, the extension it lacks.
     if (device && (map.path === 'compressed' || !samples(device, texture))) {
       const key = map.path === 'compressed' ? 'profiles.status.compressed' : 'profiles.status.noExtension';
-      messages.push({ kind: 'info', text: onSide(t(key, { ...vars, device: t(`profiles.device.${device}`), extension: extensionOf(texture) ?? '' }), i, sides) });
+      messages.push({
+        kind: 'info',
+        text: onSide(t(key, { ...vars, device: t(`profiles.device.${device}`), extension: extensionOf(texture) ?? '' }), i, sides),
+      });
     } else if (map.path === 'compressed' && map.rowsTopDown) {
       messages.push({ kind: 'info', text: onSide(t('status.rowsTopDown', vars), i, sides) });
     } else if (map.path === 'compressed') {

@@ -35,7 +35,8 @@ export function attachOrbit(options: OrbitOptions): () => void {
     dragging.y = event.clientY;
     const view = getView();
     // Shift + drag moves the light, as Shift + the arrow keys do.
-    if (event.shiftKey) onChange(clampView({ ...view, lightAzimuth: view.lightAzimuth + dx * speed, lightElevation: view.lightElevation - dy * speed }));
+    if (event.shiftKey)
+      onChange(clampView({ ...view, lightAzimuth: view.lightAzimuth + dx * speed, lightElevation: view.lightElevation - dy * speed }));
     else onChange(clampView({ ...view, yaw: view.yaw - dx * speed, pitch: view.pitch + dy * speed }));
   };
   const up = (event: PointerEvent) => {

@@ -50,7 +50,9 @@ function rowOf(row: ProfileRow): HTMLTableRowElement {
   const pick = (basis: BasisPick) => {
     const cell = element('td', '', basis.against === null ? '' : basis.agrees ? 'agrees' : 'differs');
     cell.dataset.target = basis.target;
-    cell.textContent = basis.against ? t(basis.agrees ? 'profiles.basis.same' : 'profiles.basis.differs', { target: targetName(basis.target) }) : targetName(basis.target);
+    cell.textContent = basis.against
+      ? t(basis.agrees ? 'profiles.basis.same' : 'profiles.basis.differs', { target: targetName(basis.target) })
+      : targetName(basis.target);
     return cell;
   };
   const formats = element('td');
@@ -68,7 +70,10 @@ export function renderProfiles(body: HTMLElement, data: ProfileTable, measure: (
   const explain = element('p', t('profiles.explain'), 'explain');
   // A built-in map by its title in the page's language («Paneles y remaches»), a brought one by its file name.
   const name = data.builtIn ? builtInMapById(data.builtIn).label[language()] : data.name;
-  const source = element('p', t(data.builtIn ? 'profiles.source.shipped' : 'profiles.source.measured', { name, effort: t(`effort.${data.quality}`) }));
+  const source = element(
+    'p',
+    t(data.builtIn ? 'profiles.source.shipped' : 'profiles.source.measured', { name, effort: t(`effort.${data.quality}`) }),
+  );
   source.id = 'profiles-source';
   const parts: HTMLElement[] = [explain, source];
   if (missing.length) {

@@ -33,7 +33,13 @@ export function showProgressReport(dialog: HTMLDialogElement, progress: Progress
     if (state === 'passed') passed++;
     const row = body.insertRow();
     row.dataset.step = step.id;
-    for (const text of [step.text[lang].title, t(`exercise.report.state.${state}`), record?.passedAt ? date(record.passedAt) : '—', String(record?.checks ?? 0)]) row.insertCell().textContent = text;
+    for (const text of [
+      step.text[lang].title,
+      t(`exercise.report.state.${state}`),
+      record?.passedAt ? date(record.passedAt) : '—',
+      String(record?.checks ?? 0),
+    ])
+      row.insertCell().textContent = text;
   }
   const summary = document.createElement('p');
   summary.textContent = t('exercise.report.summary', { passed, total: book.stepIds.length });

@@ -13,7 +13,10 @@ export class SideLabel {
   private readonly toggle = document.createElement('button');
   private readonly rest = document.createElement('span');
 
-  constructor(private readonly element: HTMLElement, private readonly side: 'left' | 'right') {
+  constructor(
+    private readonly element: HTMLElement,
+    private readonly side: 'left' | 'right',
+  ) {
     this.full.className = 'side-full';
     this.toggle.type = 'button';
     this.toggle.className = 'side-short';
@@ -34,7 +37,10 @@ export class SideLabel {
     // Two lines, the format over its mean: narrower than one line, so the cube shows between the labels.
     this.toggle.replaceChildren(...text.short.map((line) => Object.assign(document.createElement('span'), { textContent: line })));
     // The side first, as the page says it elsewhere ("Left: DXT1 (BC1) · mean 0.72°"): the visible words stay in the name.
-    this.toggle.setAttribute('aria-label', t(this.side === 'left' ? 'page.side.left' : 'page.side.right', { what: text.short.join(' · ') }));
+    this.toggle.setAttribute(
+      'aria-label',
+      t(this.side === 'left' ? 'page.side.left' : 'page.side.right', { what: text.short.join(' · ') }),
+    );
     this.rest.textContent = text.rest;
   }
 

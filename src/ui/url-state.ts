@@ -6,7 +6,24 @@
  * by field. The query is untrusted: every value is
  * parsed as a number or a known effect name, clamped, and anything else is dropped with a note.
  */
-import { clampShininess, clampView, DEFAULT_DIFFERENCE_SCALE, DEFAULT_EFFECTS, DEFAULT_SHININESS, DEFAULT_MAPS, DEFAULT_VIEW, DIFFERENCE_SCALES, differenceScaleOf, DIVIDER_LIMITS, EFFECT_NAMES, type DifferenceScale, type Effects, type EffectName, type MapChoice, type View } from '../scene/scene';
+import {
+  clampShininess,
+  clampView,
+  DEFAULT_DIFFERENCE_SCALE,
+  DEFAULT_EFFECTS,
+  DEFAULT_SHININESS,
+  DEFAULT_MAPS,
+  DEFAULT_VIEW,
+  DIFFERENCE_SCALES,
+  differenceScaleOf,
+  DIVIDER_LIMITS,
+  EFFECT_NAMES,
+  type DifferenceScale,
+  type Effects,
+  type EffectName,
+  type MapChoice,
+  type View,
+} from '../scene/scene';
 import type { Opening } from '../lesson/steps';
 import { BUILT_IN_MAP_IDS, type BuiltInMapId } from '../assets/manifest';
 import { MESH_NAMES, type MeshName } from '../mesh/scene-meshes';
@@ -58,8 +75,18 @@ export function parseViewQuery(search: string): ParsedViewState {
   const problems: Phrase[] = [];
   if (search.length > MAX_QUERY_LENGTH) {
     return {
-      view, effects, maps, mesh: 'cube', map: 'wavy', shininess: DEFAULT_SHININESS, step: null, language: null, given: { effects: false, maps: false },
-      differenceScale: DEFAULT_DIFFERENCE_SCALE, device: undefined, named: { view: {}, maps: {}, map: false, shininess: false },
+      view,
+      effects,
+      maps,
+      mesh: 'cube',
+      map: 'wavy',
+      shininess: DEFAULT_SHININESS,
+      step: null,
+      language: null,
+      given: { effects: false, maps: false },
+      differenceScale: DEFAULT_DIFFERENCE_SCALE,
+      device: undefined,
+      named: { view: {}, maps: {}, map: false, shininess: false },
       problems: [{ key: 'link.tooLong' }],
     };
   }
@@ -76,7 +103,10 @@ export function parseViewQuery(search: string): ParsedViewState {
   const fx = params.get('fx');
   if (fx !== null) {
     for (const name of EFFECT_NAMES) effects[name] = false;
-    for (const name of fx.split(',').map((s) => s.trim()).filter(Boolean)) {
+    for (const name of fx
+      .split(',')
+      .map((s) => s.trim())
+      .filter(Boolean)) {
       if ((EFFECT_NAMES as readonly string[]).includes(name)) effects[name as EffectName] = true;
       else problems.push({ key: 'link.unknownEffect' });
     }
@@ -139,7 +169,21 @@ export function parseViewQuery(search: string): ParsedViewState {
     map: mapParam !== null && map === mapParam,
     shininess: shinParam !== null && shinParam.trim() !== '' && Number.isFinite(Number(shinParam)),
   };
-  return { view: clamped, effects, maps, mesh, map, shininess, problems, given, step: params.get('step'), language: params.get('lang'), differenceScale, device, named };
+  return {
+    view: clamped,
+    effects,
+    maps,
+    mesh,
+    map,
+    shininess,
+    problems,
+    given,
+    step: params.get('step'),
+    language: params.get('lang'),
+    differenceScale,
+    device,
+    named,
+  };
 }
 
 /**
@@ -199,7 +243,8 @@ export function formatLink(state: LinkState): string {
   const extra: Record<string, string> = { step: state.step };
   if (state.mesh !== 'cube') extra.mesh = state.mesh;
   if (state.map !== (state.opening?.map ?? 'wavy')) extra.map = state.map;
-  if (Math.round(state.shininess) !== Math.round(state.opening?.shininess ?? DEFAULT_SHININESS)) extra.shin = String(Math.round(state.shininess));
+  if (Math.round(state.shininess) !== Math.round(state.opening?.shininess ?? DEFAULT_SHININESS))
+    extra.shin = String(Math.round(state.shininess));
   if (state.differenceScale !== DEFAULT_DIFFERENCE_SCALE) extra.dk = String(state.differenceScale);
   if (state.device) extra.dev = state.device;
   extra.lang = state.language;

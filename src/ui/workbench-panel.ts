@@ -23,7 +23,11 @@ function cell(row: HTMLTableRowElement, text: string, header = false): HTMLTable
 /** A file name made only of safe characters, from whatever the user's file was called. */
 export function safeFileName(name: string): string {
   const base = name.split(/[\\/]/).pop() ?? '';
-  const stem = base.replace(/\.[^.]*$/, '').replace(/[^\w-]+/g, '_').replace(/^_+|_+$/g, '').slice(0, 60);
+  const stem = base
+    .replace(/\.[^.]*$/, '')
+    .replace(/[^\w-]+/g, '_')
+    .replace(/^_+|_+$/g, '')
+    .slice(0, 60);
   return stem || 'normal-map';
 }
 
@@ -65,28 +69,39 @@ export function sideLabel(set: MapSet, format: NormalFormat): SideLabelText {
 /** One row per variant measured, each format's effort levels together: error against time. */
 export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
   const order = (v: Variant) => NORMAL_FORMAT_NAMES.indexOf(v.format) * 2 + (v.quality === 'fast' ? 0 : 1);
-  const rows = set.allVariants().sort((a, b) => order(a) - order(b)).map((variant) => {
-    const { format } = variant;
-    const row = document.createElement('tr');
-    row.dataset.format = format;
-    row.dataset.quality = variant.quality;
-    cell(row, formatLabel(format), true);
-    cell(row, format === 'rgba8' ? '—' : t(`effort.${variant.quality}`));
-    cell(row, String(NORMAL_FORMATS[format].bitsPerTexel));
-    cell(row, kib(gpuBytes(variant)));
-    for (const value of [variant.stats.mean, variant.stats.rms, variant.stats.p99, variant.stats.max]) cell(row, degrees(value));
-    const texels = variant.image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
-    cell(row, variant.encodeMs === null ? '—' : t('workbench.encodeTime', { ms: variant.encodeMs.toFixed(0), rate: num(texels / variant.encodeMs / 1000, 2) }));
-    const button = document.createElement('button');
-    button.type = 'button';
-    button.textContent = t('workbench.download');
-    const kind = sniffContainer(variant.dds);
-    const container = kind === 'dds' ? 'DDS' : kind === 'ktx2' ? 'KTX2' : '.astc';
-    button.setAttribute('aria-label', t('workbench.download.label', { format: formatLabel(format), effort: t(`effort.${variant.quality}`), container }));
-    button.addEventListener('click', () => download(variant, set));
-    cell(row, '').append(button);
-    return row;
-  });
+  const rows = set
+    .allVariants()
+    .sort((a, b) => order(a) - order(b))
+    .map((variant) => {
+      const { format } = variant;
+      const row = document.createElement('tr');
+      row.dataset.format = format;
+      row.dataset.quality = variant.quality;
+      cell(row, formatLabel(format), true);
+      cell(row, format === 'rgba8' ? '—' : t(`effort.${variant.quality}`));
+      cell(row, String(NORMAL_FORMATS[format].bitsPerTexel));
+      cell(row, kib(gpuBytes(variant)));
+      for (const value of [variant.stats.mean, variant.stats.rms, variant.stats.p99, variant.stats.max]) cell(row, degrees(value));
+      const texels = variant.image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
+      cell(
+        row,
+        variant.encodeMs === null
+          ? '—'
+          : t('workbench.encodeTime', { ms: variant.encodeMs.toFixed(0), rate: num(texels / variant.encodeMs / 1000, 2) }),
+      );
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.textContent = t('workbench.download');
+      const kind = sniffContainer(variant.dds);
+      const container = kind === 'dds' ? 'DDS' : kind === 'ktx2' ? 'KTX2' : '.astc';
+      button.setAttribute(
+        'aria-label',
+        t('workbench.download.label', { format: formatLabel(format), effort: t(`effort.${variant.quality}`), container }),
+      );
+      button.addEventListener('click', () => download(variant, set));
+      cell(row, '').append(button);
+      return row;
+    });
   table.tBodies[0].replaceChildren(...rows);
 }
 
@@ -141,8 +156,20 @@ export function drawErrorPicture(canvas: HTMLCanvasElement, caption: HTMLElement
   }
   canvas.width = set.width;
   canvas.height = set.height;
-  context.putImageData(new ImageData(new Uint8ClampedArray(variant.errorImage.buffer as ArrayBuffer, variant.errorImage.byteOffset, variant.errorImage.byteLength), set.width, set.height), 0, 0);
-  caption.textContent = t('workbench.caption', { format: formatLabel(variant.format), mean: degrees(variant.stats.mean), max: degrees(variant.stats.max) });
+  context.putImageData(
+    new ImageData(
+      new Uint8ClampedArray(variant.errorImage.buffer as ArrayBuffer, variant.errorImage.byteOffset, variant.errorImage.byteLength),
+      set.width,
+      set.height,
+    ),
+    0,
+    0,
+  );
+  caption.textContent = t('workbench.caption', {
+    format: formatLabel(variant.format),
+    mean: degrees(variant.stats.mean),
+    max: degrees(variant.stats.max),
+  });
 }
 
 export function renderLegend(bar: HTMLElement, ticks: HTMLElement): void {

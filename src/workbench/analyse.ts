@@ -7,7 +7,15 @@ import { readTextureFile, writeTextureFile } from '../texture/containers/texture
 import { decodeToRGBA8 } from '../texture/decode';
 import { errorImage } from '../texture/normals/error-ramp';
 import { compareNormals, type ErrorStats, type TiltBand } from '../texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, unpackNormals, type EncodeQuality, type NormalFormat, type NormalLayout } from '../texture/normal-codec';
+import {
+  decodeNormalLevel,
+  encodeNormalMap,
+  NORMAL_FORMATS,
+  unpackNormals,
+  type EncodeQuality,
+  type NormalFormat,
+  type NormalLayout,
+} from '../texture/normal-codec';
 import type { NormalField } from '../texture/normals/normal-map';
 
 export interface VariantResult {
@@ -53,7 +61,9 @@ export function analyseVariant(source: NormalField, format: NormalFormat, option
     throw new RangeError(`The ${format} map is ${level.width}×${level.height}, the source ${source.width}×${source.height}.`);
   }
   if (options.decoded && options.decoded.byteLength !== level.width * level.height * 4) {
-    throw new RangeError(`The decoded ${format} level holds ${options.decoded.byteLength} bytes, not ${level.width}×${level.height} RGBA8.`);
+    throw new RangeError(
+      `The decoded ${format} level holds ${options.decoded.byteLength} bytes, not ${level.width}×${level.height} RGBA8.`,
+    );
   }
   const decoded = options.decoded
     ? unpackNormals(options.decoded, level.width, level.height, NORMAL_FORMATS[format].layout)

@@ -24,15 +24,15 @@ import type { VariantResult } from './analyse';
  * How a band's rows travel: the map's own texels (RGBA8, and how the map is read: `rgb` as an
  * image is, or a DDS file's layout), or unit normals (a built-in map, an EAC file).
  */
-export type BandRows =
-  | { kind: 'rgba'; layout: 'rgb' | NormalLayout; bytes: Uint8Array }
-  | { kind: 'normals'; normals: Float32Array };
+export type BandRows = { kind: 'rgba'; layout: 'rgb' | NormalLayout; bytes: Uint8Array } | { kind: 'normals'; normals: Float32Array };
 
 /** A band's source normals from its rows (width × rows), decoded per texel as the whole map is. */
 export function normalsOfRows(rows: BandRows, width: number): Float32Array {
   if (rows.kind === 'normals') return rows.normals;
   const height = rows.bytes.length / (4 * width);
-  return rows.layout === 'rgb' ? decodeNormalsRGBA8(rows.bytes, width, height, 'rgb').normals : unpackNormals(rows.bytes, width, height, rows.layout).normals;
+  return rows.layout === 'rgb'
+    ? decodeNormalsRGBA8(rows.bytes, width, height, 'rgb').normals
+    : unpackNormals(rows.bytes, width, height, rows.layout).normals;
 }
 
 /** A band's source normals from its RGBA8 rows (rows [y0, y1) of an image, width × rows × 4). */
@@ -78,14 +78,22 @@ export function analyseBand(
 
 /** The value of rank `rank` (ascending) among values[0..count), which are left reordered (Hoare's selection). */
 function selectInPlace(values: Float32Array, count: number, rank: number): number {
-  let lo = 0, hi = count - 1;
+  let lo = 0,
+    hi = count - 1;
   while (hi > lo) {
     const pivot = values[(lo + hi) >> 1];
-    let i = lo, j = hi;
+    let i = lo,
+      j = hi;
     while (i <= j) {
       while (values[i] < pivot) i++;
       while (values[j] > pivot) j--;
-      if (i <= j) { const v = values[i]; values[i] = values[j]; values[j] = v; i++; j--; }
+      if (i <= j) {
+        const v = values[i];
+        values[i] = values[j];
+        values[j] = v;
+        i++;
+        j--;
+      }
     }
     if (rank <= j) hi = j;
     else if (rank >= i) lo = i;
@@ -109,7 +117,10 @@ export class ErrorTally {
   private nans = 0;
   private readonly parts: Array<{ sum: number; squares: number; max: number } | undefined>;
 
-  constructor(readonly texels: number, bands: number) {
+  constructor(
+    readonly texels: number,
+    bands: number,
+  ) {
     this.keep = texels - Math.min(texels - 1, Math.ceil(0.99 * texels) - 1);
     this.largest = new Float32Array(2 * this.keep);
     this.parts = new Array<undefined>(bands).fill(undefined);
@@ -117,7 +128,9 @@ export class ErrorTally {
 
   /** Band `band`'s errors, in any order of bands. */
   add(band: number, values: Float32Array): void {
-    let sum = 0, squares = 0, max = 0;
+    let sum = 0,
+      squares = 0,
+      max = 0;
     for (let i = 0; i < values.length; i++) {
       const v = values[i];
       sum += v;
@@ -134,7 +147,8 @@ export class ErrorTally {
 
   /** Keeps the largest `keep` values held, and raises the floor to the smallest of them. */
   private compact(): void {
-    const values = this.largest, keep = this.keep;
+    const values = this.largest,
+      keep = this.keep;
     const threshold = selectInPlace(values, this.held, this.held - keep);
     let n = 0;
     for (let i = 0; i < this.held; i++) if (values[i] > threshold) values[n++] = values[i];
@@ -146,10 +160,13 @@ export class ErrorTally {
   stats(): ErrorStats {
     const n = this.texels;
     if (n === 0) return { mean: NaN, rms: NaN, p99: NaN, max: NaN, texels: 0 };
-    let sum = 0, squares = 0, max = 0;
+    let sum = 0,
+      squares = 0,
+      max = 0;
     for (const part of this.parts) {
       if (!part) throw new RangeError('ErrorTally: a band is missing.');
-      sum += part.sum; squares += part.squares;
+      sum += part.sum;
+      squares += part.squares;
       if (part.max > max) max = part.max;
     }
     const p99 = this.nans >= this.keep ? NaN : selectInPlace(this.largest, this.held, this.held - this.keep);
@@ -167,7 +184,10 @@ export class BandJoin {
   private readonly tally: ErrorTally;
   private readonly tilts: Array<{ sums: number[]; counts: number[] } | undefined>;
 
-  constructor(private readonly plan: BandPlan, private readonly options: { format: NormalFormat; quality: EncodeQuality }) {
+  constructor(
+    private readonly plan: BandPlan,
+    private readonly options: { format: NormalFormat; quality: EncodeQuality },
+  ) {
     this.picture = new Uint8Array(plan.width * plan.height * 4);
     this.tally = new ErrorTally(plan.width * plan.height, plan.bands.length);
     this.tilts = new Array<undefined>(plan.bands.length).fill(undefined);
@@ -186,10 +206,14 @@ export class BandJoin {
     this.results.length = 0; // the bands' own bytes: the levels hold them joined now
     const dds = writeTextureFile(image);
     probe?.();
-    const sums = TILT_BANDS.map(() => 0), counts = TILT_BANDS.map(() => 0);
+    const sums = TILT_BANDS.map(() => 0),
+      counts = TILT_BANDS.map(() => 0);
     for (const tilt of this.tilts) {
       if (!tilt) throw new RangeError('BandJoin: a band is missing.');
-      tilt.sums.forEach((s, i) => { sums[i] += s; counts[i] += tilt.counts[i]; });
+      tilt.sums.forEach((s, i) => {
+        sums[i] += s;
+        counts[i] += tilt.counts[i];
+      });
     }
     return {
       format: this.options.format,

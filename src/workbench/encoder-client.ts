@@ -11,7 +11,6 @@ import type { EncodeQuality, NormalFormat } from '../texture/normal-formats/regi
 import type { VariantResult } from './analyse';
 import type { GreenReading, SourceFile, WorkerReply, WorkerRequest, WorkerSetup } from './protocol';
 
-
 type Pending = { resolve: (reply: WorkerReply) => void; reject: (error: Error) => void; onProgress?: (fraction: number) => void };
 
 /** A map the Worker can hold: its file, and an identity so the client knows what is loaded. */
@@ -56,7 +55,10 @@ export class EncoderClient {
   /** Bumped by cancel: jobs queued before it do not start. */
   private generation = 0;
 
-  constructor(private readonly createWorker: () => Worker, options: EncoderClientOptions = {}) {
+  constructor(
+    private readonly createWorker: () => Worker,
+    options: EncoderClientOptions = {},
+  ) {
     this.helperCount = Math.max(0, Math.floor(options.helpers ?? 0));
   }
 

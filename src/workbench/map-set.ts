@@ -91,7 +91,10 @@ export class MapSet extends EventTarget {
   progress: { format: NormalFormat; quality: EncodeQuality; fraction: number } | null = null;
 
   /** A map from a file someone brought: decoded in the Worker first, to learn its size. */
-  static async open(client: EncoderClient, options: Omit<MapSetOptions, 'width' | 'height' | 'file'> & { file: SourceFile }): Promise<MapSet> {
+  static async open(
+    client: EncoderClient,
+    options: Omit<MapSetOptions, 'width' | 'height' | 'file'> & { file: SourceFile },
+  ): Promise<MapSet> {
     const file = options.file;
     const set = new MapSet(client, { ...options, width: 0, height: 0, file: () => Promise.resolve(file) });
     const size = await client.load(set.source);
@@ -101,7 +104,10 @@ export class MapSet extends EventTarget {
     return set;
   }
 
-  constructor(private readonly client: EncoderClient, options: MapSetOptions) {
+  constructor(
+    private readonly client: EncoderClient,
+    options: MapSetOptions,
+  ) {
     super();
     this.name = options.name;
     this.width = options.width;
@@ -186,17 +192,32 @@ export class MapSet extends EventTarget {
       // The texture first (the frame waits for it), then its error picture.
       this.fetching.add(key);
       const failed = (error: unknown) => this.failures.set(key, phraseOf(error));
-      void texture.then(async (bytes) => {
-        const variant: Variant = { format, dds: bytes, stats: shipped.stats, byTilt: shipped.byTilt, errorImage: new Uint8Array(0), encodeMs: null, quality, image: await readTexture(bytes) };
-        this.variants.set(key, variant);
-        this.changed('normal-map');
-        return this.shipped!.errorImage(format).then((errorImage) => {
-          if (this.variants.get(key) === variant) this.variants.set(key, { ...variant, errorImage });
+      void texture
+        .then(async (bytes) => {
+          const variant: Variant = {
+            format,
+            dds: bytes,
+            stats: shipped.stats,
+            byTilt: shipped.byTilt,
+            errorImage: new Uint8Array(0),
+            encodeMs: null,
+            quality,
+            image: await readTexture(bytes),
+          };
+          this.variants.set(key, variant);
+          this.changed('normal-map');
+          return this.shipped!.errorImage(format).then((errorImage) => {
+            if (this.variants.get(key) === variant) this.variants.set(key, { ...variant, errorImage });
+          });
+        })
+        .then(
+          () => 'error-image' as const,
+          (error: unknown) => (failed(error), null),
+        )
+        .then((drawn) => {
+          this.fetching.delete(key);
+          this.changed(drawn);
         });
-      }).then(() => 'error-image' as const, (error: unknown) => (failed(error), null)).then((drawn) => {
-        this.fetching.delete(key);
-        this.changed(drawn);
-      });
       return;
     }
     this.queue.push({ format, quality });

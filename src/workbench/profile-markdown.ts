@@ -11,7 +11,14 @@ import { profileRows, type ProfileRow } from './profiles';
 
 const DEVICE: Readonly<Record<DeviceProfile, string>> = { desktop: 'Desktop', android: 'Android', iphone: 'iPhone', core: 'WebGL2 core' };
 const TARGET: Readonly<Record<BasisTarget, string>> = {
-  'astc-4x4': 'ASTC 4×4', bc7: 'BC7', bc1: 'DXT1 (BC1)', bc3: 'DXT5 (BC3)', etc1: 'ETC1', etc2: 'ETC2 RGBA', pvrtc: 'PVRTC', rgba32: 'RGBA8',
+  'astc-4x4': 'ASTC 4×4',
+  bc7: 'BC7',
+  bc1: 'DXT1 (BC1)',
+  bc3: 'DXT5 (BC3)',
+  etc1: 'ETC1',
+  etc2: 'ETC2 RGBA',
+  pvrtc: 'PVRTC',
+  rgba32: 'RGBA8',
 };
 
 const kib = (bytes: number) => (bytes / 1024).toFixed(1);
@@ -33,13 +40,17 @@ export function profileMarkdown(maps: ReadonlyArray<{ title: string; figures: Ma
       for (const entry of row.formats) {
         const marks = [entry.format === row.smallest ? '★' : '', entry.format === row.best ? '◆' : ''].join('');
         const error = entry.figures ? [entry.figures.mean.toFixed(2), entry.figures.max.toFixed(1)] : ['—', '—'];
-        lines.push(`| ${DEVICE[row.profile]} | ${label(entry.format)} | ${entry.bitsPerTexel} | ${kib(entry.gpuBytes)} | ${error[0]} | ${error[1]} | ${marks} |`);
+        lines.push(
+          `| ${DEVICE[row.profile]} | ${label(entry.format)} | ${entry.bitsPerTexel} | ${kib(entry.gpuBytes)} | ${error[0]} | ${error[1]} | ${marks} |`,
+        );
       }
     }
     lines.push('', '| device | ★ smallest, lowest mean | ◆ lowest mean | KTX2Loader, ETC1S | KTX2Loader, UASTC |', '|---|---|---|---|---|');
     for (const row of rows) {
       const pick = (codec: 'etc1s' | 'uastc') => `${TARGET[row.basis[codec].target]}${row.basis[codec].agrees ? '' : ' ≠'}`;
-      lines.push(`| ${DEVICE[row.profile]} | ${row.smallest ? label(row.smallest) : '—'} | ${row.best ? label(row.best) : '—'} | ${pick('etc1s')} | ${pick('uastc')} |`);
+      lines.push(
+        `| ${DEVICE[row.profile]} | ${row.smallest ? label(row.smallest) : '—'} | ${row.best ? label(row.best) : '—'} | ${pick('etc1s')} | ${pick('uastc')} |`,
+      );
     }
     lines.push('');
   }

@@ -99,7 +99,11 @@ export function sameGpuFormat(target: BasisTarget, format: NormalFormat | null):
 }
 
 /** One row per profile for a map of `width` × `height` whose figures `figuresOf` reads (null: not measured). */
-export function profileRows(map: { width: number; height: number; figuresOf: (format: NormalFormat) => FormatFigures | null }): ProfileRow[] {
+export function profileRows(map: {
+  width: number;
+  height: number;
+  figuresOf: (format: NormalFormat) => FormatFigures | null;
+}): ProfileRow[] {
   return DEVICE_PROFILES.map((profile) => {
     const formats = normalFormatsOn(profile).map((format): ProfileFormat => ({
       format,

@@ -17,7 +17,11 @@ export type SourceFile =
 export type WorkerRequest =
   | { type: 'load'; id: number; source: SourceFile }
   | {
-      type: 'analyse'; id: number; format: NormalFormat; quality: EncodeQuality; given?: ArrayBuffer;
+      type: 'analyse';
+      id: number;
+      format: NormalFormat;
+      quality: EncodeQuality;
+      given?: ArrayBuffer;
       /** Level 0 of `given` as the GPU decoded it (RGBA8, rows top first): ASTC and BC7 files, which the Worker cannot decode. */
       decoded?: ArrayBuffer;
     };
@@ -27,9 +31,7 @@ export type WorkerRequest =
  * to each helper Worker it spreads an encode over; `serve` makes a Worker a helper, with its
  * port to the map's Worker.
  */
-export type WorkerSetup =
-  | { type: 'helpers'; ports: MessagePort[] }
-  | { type: 'serve'; port: MessagePort };
+export type WorkerSetup = { type: 'helpers'; ports: MessagePort[] } | { type: 'serve'; port: MessagePort };
 
 /** The guess of which way a brought map's green points, as the file came (src/texture/normals/green-convention.ts). */
 export interface GreenReading {
@@ -59,8 +61,7 @@ export type WorkerReply =
 
 /** A band's rows as they travel (see BandRows in analyse.ts). */
 export type BandRowsMessage =
-  | { kind: 'rgba'; layout: 'rgb' | NormalLayout; bytes: ArrayBuffer }
-  | { kind: 'normals'; normals: ArrayBuffer };
+  { kind: 'rgba'; layout: 'rgb' | NormalLayout; bytes: ArrayBuffer } | { kind: 'normals'; normals: ArrayBuffer };
 
 /** From the map's Worker to a helper, on its port: one band of one encode (`job`). */
 export interface BandTask {

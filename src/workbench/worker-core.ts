@@ -34,8 +34,8 @@ export interface WorkerHost {
 
 /** The map as the map's Worker keeps it. */
 export type HeldMap = { width: number; height: number } & (
-  | { kind: 'rgba'; layout: 'rgb' | 'xyz' | 'xy-rg' | 'xy-ag' | 'xy-ra'; rgba: Uint8Array }
-  | { kind: 'normals'; normals: Float32Array });
+  { kind: 'rgba'; layout: 'rgb' | 'xyz' | 'xy-rg' | 'xy-ag' | 'xy-ra'; rgba: Uint8Array } | { kind: 'normals'; normals: Float32Array }
+);
 
 /** Level-0 rows per band at most; fewer when that would leave a helper idle. */
 const BAND_ROWS = 64;
@@ -53,9 +53,20 @@ async function hold(file: SourceFile, host: WorkerHost): Promise<HeldMap> {
   const level = image.levels[0];
   // EAC keeps 11 bits; an RGBA8 copy would round them away.
   if (image.format === 'eac-rg') {
-    return { kind: 'normals', width: level.width, height: level.height, normals: decodeNormalLevel(level.data, level.width, level.height, 'eac-rg').normals };
+    return {
+      kind: 'normals',
+      width: level.width,
+      height: level.height,
+      normals: decodeNormalLevel(level.data, level.width, level.height, 'eac-rg').normals,
+    };
   }
-  return { kind: 'rgba', width: level.width, height: level.height, layout: layoutOfDDSFormat(image.format), rgba: decodeToRGBA8(image.format, level.width, level.height, level.data) };
+  return {
+    kind: 'rgba',
+    width: level.width,
+    height: level.height,
+    layout: layoutOfDDSFormat(image.format),
+    rgba: decodeToRGBA8(image.format, level.width, level.height, level.data),
+  };
 }
 
 /** The largest side the green guess reads: a bigger map is read every k-th texel (the guess needs slopes, not every texel). */
@@ -67,17 +78,21 @@ const GUESS_SIDE = 1024;
  */
 export function guessGreen(map: HeldMap): GreenReading {
   const step = Math.max(1, Math.ceil(Math.max(map.width, map.height) / GUESS_SIDE));
-  const width = Math.ceil(map.width / step), height = Math.ceil(map.height / step);
+  const width = Math.ceil(map.width / step),
+    height = Math.ceil(map.height / step);
   const size = map.kind === 'normals' ? 3 : 4;
   const source = map.kind === 'normals' ? map.normals : map.rgba;
   const picked = map.kind === 'normals' ? new Float32Array(width * height * 3) : new Uint8Array(width * height * 4);
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
-      const from = ((y * step) * map.width + x * step) * size;
+      const from = (y * step * map.width + x * step) * size;
       for (let c = 0; c < size; c++) picked[(y * width + x) * size + c] = source[from + c];
     }
   }
-  const rows: BandRows = picked instanceof Float32Array ? { kind: 'normals', normals: picked } : { kind: 'rgba', layout: map.kind === 'rgba' ? map.layout : 'rgb', bytes: picked };
+  const rows: BandRows =
+    picked instanceof Float32Array
+      ? { kind: 'normals', normals: picked }
+      : { kind: 'rgba', layout: map.kind === 'rgba' ? map.layout : 'rgb', bytes: picked };
   const guess = detectGreenConvention({ width, height, normals: normalsOfRows(rows, width) });
   return { convention: guess.convention, confidence: guess.confidence };
 }
@@ -105,10 +120,14 @@ function fieldOf(map: HeldMap): NormalField {
 }
 
 const toMessage = (rows: BandRows): BandRowsMessage =>
-  rows.kind === 'normals' ? { kind: 'normals', normals: rows.normals.buffer as ArrayBuffer } : { kind: 'rgba', layout: rows.layout, bytes: rows.bytes.buffer as ArrayBuffer };
+  rows.kind === 'normals'
+    ? { kind: 'normals', normals: rows.normals.buffer as ArrayBuffer }
+    : { kind: 'rgba', layout: rows.layout, bytes: rows.bytes.buffer as ArrayBuffer };
 
 const fromMessage = (rows: BandRowsMessage): BandRows =>
-  rows.kind === 'normals' ? { kind: 'normals', normals: new Float32Array(rows.normals) } : { kind: 'rgba', layout: rows.layout, bytes: new Uint8Array(rows.bytes) };
+  rows.kind === 'normals'
+    ? { kind: 'normals', normals: new Float32Array(rows.normals) }
+    : { kind: 'rgba', layout: rows.layout, bytes: new Uint8Array(rows.bytes) };
 
 /** Bands of about BAND_ROWS rows, halved (to 8) until each lane has four to share out evenly. */
 export function planFor(width: number, height: number, lanes: number): BandPlan {
@@ -130,15 +149,29 @@ function serve(port: MessagePort, host: WorkerHost): void {
         quality: task.quality,
         onProgress: (fraction) => {
           host.probe?.();
-          if (fraction - last >= 0.1) { last = fraction; reply({ type: 'band-progress', job: task.job, band: task.band, fraction }); }
+          if (fraction - last >= 0.1) {
+            last = fraction;
+            reply({ type: 'band-progress', job: task.job, band: task.band, fraction });
+          }
         },
       });
       host.probe?.();
       const levels = result.levels.map((l) => l.buffer as ArrayBuffer);
-      const perTexel = measure.perTexel.buffer as ArrayBuffer, errorImage = measure.errorImage!.buffer as ArrayBuffer;
+      const perTexel = measure.perTexel.buffer as ArrayBuffer,
+        errorImage = measure.errorImage!.buffer as ArrayBuffer;
       const next = result.next.buffer as ArrayBuffer;
       reply(
-        { type: 'band-done', job: task.job, band: task.band, levels, next, perTexel, errorImage, tiltSums: measure.tiltSums, tiltCounts: measure.tiltCounts },
+        {
+          type: 'band-done',
+          job: task.job,
+          band: task.band,
+          levels,
+          next,
+          perTexel,
+          errorImage,
+          tiltSums: measure.tiltSums,
+          tiltCounts: measure.tiltCounts,
+        },
         [...new Set([...levels, next, perTexel, errorImage])],
       );
     } catch (error) {
@@ -160,17 +193,33 @@ class Helpers {
   run(
     plan: BandPlan,
     map: HeldMap,
-    options: { format: NormalFormat; quality: EncodeQuality; onProgress: (band: number, fraction: number) => void; onBand: (result: BandResult, measure: BandMeasure) => void },
+    options: {
+      format: NormalFormat;
+      quality: EncodeQuality;
+      onProgress: (band: number, fraction: number) => void;
+      onBand: (result: BandResult, measure: BandMeasure) => void;
+    },
   ): Promise<void> {
     const job = ++this.job;
-    let next = 0, finished = 0;
+    let next = 0,
+      finished = 0;
     return new Promise<void>((resolve, reject) => {
       const send = (port: MessagePort) => {
         if (next >= plan.bands.length) return;
         const band = next++;
         const [y0, y1] = plan.bands[band];
         const rows = toMessage(rowsOf(map, y0, y1));
-        const task: BandTask = { type: 'band', job, band, width: plan.width, height: plan.height, bandRows: plan.bandRows, format: options.format, quality: options.quality, rows };
+        const task: BandTask = {
+          type: 'band',
+          job,
+          band,
+          width: plan.width,
+          height: plan.height,
+          bandRows: plan.bandRows,
+          format: options.format,
+          quality: options.quality,
+          rows,
+        };
         port.postMessage(task, [rows.kind === 'normals' ? rows.normals : rows.bytes]);
       };
       for (const port of this.ports) {
@@ -184,7 +233,13 @@ class Helpers {
           }
           options.onBand(
             { band: reply.band, levels: reply.levels.map((b) => new Uint8Array(b)), next: new Float32Array(reply.next) },
-            { band: reply.band, perTexel: new Float32Array(reply.perTexel), errorImage: new Uint8Array(reply.errorImage), tiltSums: reply.tiltSums, tiltCounts: reply.tiltCounts },
+            {
+              band: reply.band,
+              perTexel: new Float32Array(reply.perTexel),
+              errorImage: new Uint8Array(reply.errorImage),
+              tiltSums: reply.tiltSums,
+              tiltCounts: reply.tiltCounts,
+            },
           );
           if (++finished === plan.bands.length) resolve();
           else send(port);
@@ -212,7 +267,12 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
     };
     if (request.given) {
       const decoded = request.decoded ? new Uint8Array(request.decoded) : undefined;
-      const result = analyseVariant(fieldOf(map), request.format, { quality: request.quality, given: new Uint8Array(request.given), decoded, onProgress: report });
+      const result = analyseVariant(fieldOf(map), request.format, {
+        quality: request.quality,
+        given: new Uint8Array(request.given),
+        decoded,
+        onProgress: report,
+      });
       return send(request.id, result);
     }
     const { format, quality } = request;
@@ -236,7 +296,14 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
     } else {
       for (let b = 0; b < plan.bands.length; b++) {
         const [y0, y1] = plan.bands[b];
-        const band = analyseBand(plan, b, rowsOf(map, y0, y1), { format, quality, onProgress: (f) => { host.probe?.(); progress(b, f); } });
+        const band = analyseBand(plan, b, rowsOf(map, y0, y1), {
+          format,
+          quality,
+          onProgress: (f) => {
+            host.probe?.();
+            progress(b, f);
+          },
+        });
         keep(band.result, band.measure);
       }
     }
@@ -248,10 +315,23 @@ export function createEncoderWorker(host: WorkerHost): (message: WorkerRequest |
   }
 
   function send(id: number, result: VariantResult): void {
-    const dds = result.dds.byteOffset === 0 && result.dds.byteLength === result.dds.buffer.byteLength ? result.dds.buffer as ArrayBuffer : result.dds.slice().buffer;
+    const dds =
+      result.dds.byteOffset === 0 && result.dds.byteLength === result.dds.buffer.byteLength
+        ? (result.dds.buffer as ArrayBuffer)
+        : result.dds.slice().buffer;
     const errorImage = result.errorImage.buffer as ArrayBuffer;
     host.post(
-      { type: 'variant', id, format: result.format, dds, stats: result.stats, byTilt: result.byTilt, errorImage, encodeMs: result.encodeMs, quality: result.quality },
+      {
+        type: 'variant',
+        id,
+        format: result.format,
+        dds,
+        stats: result.stats,
+        byTilt: result.byTilt,
+        errorImage,
+        encodeMs: result.encodeMs,
+        quality: result.quality,
+      },
       [dds, errorImage],
     );
   }

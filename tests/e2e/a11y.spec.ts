@@ -48,9 +48,12 @@ test.describe('accessibility', () => {
     await expect.poll(() => page.evaluate(() => window.normalMapLab!.maps().busy), { timeout: 60_000 }).toBe(false);
     await settle(page);
     const controls = await page.evaluate(() => {
-      const candidates = document.querySelectorAll<HTMLElement>('a[href], button, input, select, textarea, summary, [tabindex]:not([tabindex="-1"]), [contenteditable="true"]');
+      const candidates = document.querySelectorAll<HTMLElement>(
+        'a[href], button, input, select, textarea, summary, [tabindex]:not([tabindex="-1"]), [contenteditable="true"]',
+      );
       const inEditor = document.getElementById('editor')!.shadowRoot!.querySelectorAll<HTMLElement>('[contenteditable="true"]');
-      return [...candidates, ...inEditor].filter((e) => !(e as HTMLButtonElement).disabled && e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden')
+      return [...candidates, ...inEditor]
+        .filter((e) => !(e as HTMLButtonElement).disabled && e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden')
         .map((e) => `${e.tagName.toLowerCase()}#${e.id || e.className || e.getAttribute('aria-label')}`);
     });
     expect(controls.length, 'controls to reach').toBeGreaterThan(0);
@@ -67,7 +70,9 @@ test.describe('accessibility', () => {
         // The focus ring may be drawn on the element or on the editor's frame around it.
         const framed = element.closest('.cm-editor') ?? element;
         const style = getComputedStyle(framed);
-        const visible = (style.outlineStyle !== 'none' && parseFloat(style.outlineWidth) > 0) || style.boxShadow !== 'none' ||
+        const visible =
+          (style.outlineStyle !== 'none' && parseFloat(style.outlineWidth) > 0) ||
+          style.boxShadow !== 'none' ||
           (element.tagName === 'g' && getComputedStyle(element.querySelector('circle')!).strokeWidth !== '0px');
         const name = `${element.tagName.toLowerCase()}#${element.id || element.className || element.getAttribute('aria-label')}`;
         return { name, visible };

@@ -27,20 +27,47 @@ const hasAstcenc = (process.env.PATH ?? '').split(delimiter).some((dir) => dir &
  * an RGBA8 framebuffer on the page's own context and read back: rows in the order the texture
  * holds them (row 0 first).
  */
-async function uploadedTexels(page: Page, format: string): Promise<{ width: number; height: number; rgba: number[]; path: string; internalFormat: string }> {
+async function uploadedTexels(
+  page: Page,
+  format: string,
+): Promise<{ width: number; height: number; rgba: number[]; path: string; internalFormat: string }> {
   return page.evaluate((format) => {
     const lab = window.normalMapLab!;
     const answer = lab.renderer.offscreen.lend((gpu, source) => {
-      const pass = { from: 0, to: 1, format: format as 'astc', reads: { colour: false, normalMap: true, errorImage: false }, defines: {}, uniforms: [] };
+      const pass = {
+        from: 0,
+        to: 1,
+        format: format as 'astc',
+        reads: { colour: false, normalMap: true, errorImage: false },
+        defines: {},
+        uniforms: [],
+      };
       const texture = gpu.textures.forPasses([pass], source)?.[0].normalMap;
       const image = source.normalMap(format as 'astc');
       if (!texture || !image) throw new Error(`No ${format} texture on the GPU.`);
       const { width, height } = image;
       const gl = gpu.gl;
-      const shader = (type: number, text: string) => { const s = gl.createShader(type)!; gl.shaderSource(s, text); gl.compileShader(s); return s; };
+      const shader = (type: number, text: string) => {
+        const s = gl.createShader(type)!;
+        gl.shaderSource(s, text);
+        gl.compileShader(s);
+        return s;
+      };
       const program = gl.createProgram();
-      gl.attachShader(program, shader(gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }'));
-      gl.attachShader(program, shader(gl.FRAGMENT_SHADER, '#version 300 es\nprecision highp float; uniform highp sampler2D map; out vec4 colour; void main() { colour = texelFetch(map, ivec2(gl_FragCoord.xy), 0); }'));
+      gl.attachShader(
+        program,
+        shader(
+          gl.VERTEX_SHADER,
+          '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }',
+        ),
+      );
+      gl.attachShader(
+        program,
+        shader(
+          gl.FRAGMENT_SHADER,
+          '#version 300 es\nprecision highp float; uniform highp sampler2D map; out vec4 colour; void main() { colour = texelFetch(map, ivec2(gl_FragCoord.xy), 0); }',
+        ),
+      );
       gl.linkProgram(program);
       const target = gl.createTexture();
       gl.bindTexture(gl.TEXTURE_2D, target);
@@ -95,12 +122,18 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     expect(status[1]).toMatchObject({ path: 'compressed', internalFormat: 'COMPRESSED_RGBA_BPTC_UNORM_EXT' });
     // In GL's order already (ASTC) or turned over block by block (BC7): neither is left top row first.
     expect(status.map((s) => s?.rowsTopDown ?? false)).toEqual([false, false]);
-    await expect(page.locator('#status')).toContainText('Left: ASTC 4×4 (x in RGB, y in alpha) uploaded compressed with compressedTexImage2D as COMPRESSED_RGBA_ASTC_4x4_KHR');
-    await expect(page.locator('#status')).toContainText('Right: BC7 (BPTC) uploaded compressed with compressedTexImage2D as COMPRESSED_RGBA_BPTC_UNORM_EXT');
+    await expect(page.locator('#status')).toContainText(
+      'Left: ASTC 4×4 (x in RGB, y in alpha) uploaded compressed with compressedTexImage2D as COMPRESSED_RGBA_ASTC_4x4_KHR',
+    );
+    await expect(page.locator('#status')).toContainText(
+      'Right: BC7 (BPTC) uploaded compressed with compressedTexImage2D as COMPRESSED_RGBA_BPTC_UNORM_EXT',
+    );
     expect(await page.evaluate(() => window.normalMapLab!.renderer.gl.getError())).toBe(0);
   });
 
-  test('the GPU’s decode of the uploaded ASTC is astcenc’s decode of the committed file; BC7’s is our mode-6 decode, turned over', async ({ page }) => {
+  test('the GPU’s decode of the uploaded ASTC is astcenc’s decode of the committed file; BC7’s is our mode-6 decode, turned over', async ({
+    page,
+  }) => {
     test.skip(!hasAstcenc, 'astcenc is not installed (apt-get install astcenc)');
     await openLesson(page, `${view}&left=astc&right=bc7`);
     const astc = await uploadedTexels(page, 'astc');
@@ -129,7 +162,9 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     expect(differingFraction(reference, bc7)).toBeLessThan(0.01);
   });
 
-  test('a GPU without ASTC or BPTC: ASTC is not available and the page says why, BC7 (all mode 6) is decoded on the CPU, the other side keeps its map', async ({ page }) => {
+  test('a GPU without ASTC or BPTC: ASTC is not available and the page says why, BC7 (all mode 6) is decoded on the CPU, the other side keeps its map', async ({
+    page,
+  }) => {
     // As a desktop GPU without ASTC would answer, and one without BPTC (a phone): before the page's scripts run.
     await page.addInitScript(() => {
       const prototype = WebGL2RenderingContext.prototype as unknown as { getExtension(name: string): unknown };
@@ -142,13 +177,22 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
     expect(status[0]).toMatchObject({ path: 'unavailable', missingExtension: 'WEBGL_compressed_texture_astc' });
     expect(status[1]).toMatchObject({ path: 'compressed', internalFormat: 'COMPRESSED_RGB_S3TC_DXT1_EXT' });
-    await expect(page.locator('#status')).toContainText('Left: ASTC 4×4 (x in RGB, y in alpha) is not available on this device: its GPU does not sample it (WEBGL_compressed_texture_astc is missing) and the lesson has no CPU decoder for it.');
+    await expect(page.locator('#status')).toContainText(
+      'Left: ASTC 4×4 (x in RGB, y in alpha) is not available on this device: its GPU does not sample it (WEBGL_compressed_texture_astc is missing) and the lesson has no CPU decoder for it.',
+    );
     // The DXT1 side is drawn as ever: the same pixels as on a page where ASTC is there.
     const withoutASTC = await canvasShot(page);
     await openLesson(page, `${view}&left=bc7&right=bc1`);
-    expect((await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps))[0]).toMatchObject({ path: 'cpu-decoded', internalFormat: 'RGBA8', decodedBecause: 'no-extension' });
+    expect((await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps))[0]).toMatchObject({
+      path: 'cpu-decoded',
+      internalFormat: 'RGBA8',
+      decodedBecause: 'no-extension',
+    });
     expect(await page.evaluate(() => window.normalMapLab!.renderer.gl.getError())).toBe(0);
-    const context = await page.context().browser()!.newContext({ viewport: { width: 1100, height: 800 }, deviceScaleFactor: 1, serviceWorkers: 'block' });
+    const context = await page
+      .context()
+      .browser()!
+      .newContext({ viewport: { width: 1100, height: 800 }, deviceScaleFactor: 1, serviceWorkers: 'block' });
     const full = await context.newPage();
     await openLesson(full, `${view}&left=astc&right=bc1`);
     const withASTC = await canvasShot(full);
@@ -163,25 +207,35 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
 
   test('the lesson’s own ASTC (KTX2) and BC7 (DDS) files, brought back: the GPU’s decode gives the shipped figures', async ({ page }) => {
     await openLesson(page, `${view}&left=bc1&right=rgba8`);
-    const shipped = (JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')) as { formats: Record<string, { stats: Record<string, number> }> }).formats;
-    for (const [name, format, label] of [['tiles-astc.ktx2', 'astc', 'ASTC 4×4 (x in RGB, y in alpha)'], ['tiles-bc7.dds', 'bc7', 'BC7 (BPTC)']] as const) {
+    const shipped = (
+      JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')) as { formats: Record<string, { stats: Record<string, number> }> }
+    ).formats;
+    for (const [name, format, label] of [
+      ['tiles-astc.ktx2', 'astc', 'ASTC 4×4 (x in RGB, y in alpha)'],
+      ['tiles-bc7.dds', 'bc7', 'BC7 (BPTC)'],
+    ] as const) {
       await page.setInputFiles('#map-file', { name, mimeType: 'application/octet-stream', buffer: readFileSync(join(ASSETS, name)) });
       await expect(page.locator('#work-messages')).toContainText(`${name} is now the ${label} side of tiles`, { timeout: 60_000 });
       const stats = await page.evaluate((format) => window.normalMapLab!.maps().variant(format)!.stats, format);
       // The shipped figures came from astcenc's decode (ASTC) and our mode-6 decoder (BC7); the
       // GPU decodes both to the same bytes, so the figures are the same to rounding.
-      for (const key of ['mean', 'rms', 'p99', 'max'] as const) expect(Math.abs(stats[key] - shipped[format].stats[key]), `${format} ${key}`).toBeLessThan(1e-9);
+      for (const key of ['mean', 'rms', 'p99', 'max'] as const)
+        expect(Math.abs(stats[key] - shipped[format].stats[key]), `${format} ${key}`).toBeLessThan(1e-9);
       const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
       expect(status[1]).toMatchObject({ path: 'compressed' });
       expect(status[1]?.rowsTopDown ?? false).toBe(false); // in GL's order (ASTC) or turned over (BC7 mode 6)
     }
   });
 
-  test('a PNG brought while a side shows ASTC is adopted; that side shows RGBA8, and the page says it has no ASTC encoder', async ({ page }) => {
+  test('a PNG brought while a side shows ASTC is adopted; that side shows RGBA8, and the page says it has no ASTC encoder', async ({
+    page,
+  }) => {
     await openLesson(page, `${view}&left=bc1&right=astc`);
     await page.setInputFiles('#map-file', { name: 'bumps.png', mimeType: 'image/png', buffer: normalMapPng(128) });
     await expect(page.locator('#work-messages')).toContainText('Now showing bumps.png (128×128)', { timeout: 60_000 });
-    await expect(page.locator('#work-messages')).toContainText('of bumps.png: The page has no ASTC encoder; ASTC maps are made by ARM’s astcenc');
+    await expect(page.locator('#work-messages')).toContainText(
+      'of bumps.png: The page has no ASTC encoder; ASTC maps are made by ARM’s astcenc',
+    );
     expect(await page.evaluate(() => window.normalMapLab!.scene().maps)).toMatchObject({ left: 'bc1', right: 'rgba8' });
   });
 
@@ -198,7 +252,9 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     }
     expect(bytes[4]).toBe(6);
     await page.setInputFiles('#map-file', { name: 'six.astc', mimeType: 'application/octet-stream', buffer: bytes });
-    await expect(page.locator('#work-messages li.error')).toContainText('six.astc could not be used: Unsupported .astc file: 6×6 blocks; the lesson reads ASTC 4×4. The previous maps stay.');
+    await expect(page.locator('#work-messages li.error')).toContainText(
+      'six.astc could not be used: Unsupported .astc file: 6×6 blocks; the lesson reads ASTC 4×4. The previous maps stay.',
+    );
     expect(await page.evaluate(() => window.normalMapLab!.maps().name)).toBe('tiles');
     await settle(page);
     expect(differingFraction(before, await canvasShot(page))).toBe(0);
@@ -210,8 +266,14 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     execFileSync('astcenc', ['-cl', join(ASSETS, 'tiles-normal.png'), join(dir, 'tiles.astc'), '4x4', '-medium', '-normal', '-silent']);
     await openLesson(page, `${view}&left=bc1&right=astc`);
     const shippedSide = await canvasShot(page);
-    await page.setInputFiles('#map-file', { name: 'tiles.astc', mimeType: 'application/octet-stream', buffer: readFileSync(join(dir, 'tiles.astc')) });
-    await expect(page.locator('#work-messages')).toContainText('tiles.astc is now the ASTC 4×4 (x in RGB, y in alpha) side of tiles', { timeout: 60_000 });
+    await page.setInputFiles('#map-file', {
+      name: 'tiles.astc',
+      mimeType: 'application/octet-stream',
+      buffer: readFileSync(join(dir, 'tiles.astc')),
+    });
+    await expect(page.locator('#work-messages')).toContainText('tiles.astc is now the ASTC 4×4 (x in RGB, y in alpha) side of tiles', {
+      timeout: 60_000,
+    });
     await settle(page);
     const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
     // astcenc's .astc holds the top row first and its blocks cannot be turned over: it stays so, read at 1 − v.
@@ -223,7 +285,9 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     expect(differingFraction(shippedSide, await canvasShot(page))).toBeLessThan(0.01);
     // Its figures, from the GPU's decode, beside the shipped ones from astcenc's own decode.
     const figures = await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.stats);
-    const shipped = (JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')) as { formats: { astc: { stats: { mean: number } } } }).formats.astc.stats;
+    const shipped = (
+      JSON.parse(readFileSync(join(ASSETS, 'tiles-figures.json'), 'utf8')) as { formats: { astc: { stats: { mean: number } } } }
+    ).formats.astc.stats;
     expect(figures.texels).toBe(512 * 512);
     // 0.3043° against 0.3040° here.
     expect(Math.abs(figures.mean - shipped.mean)).toBeLessThan(0.05);

@@ -14,15 +14,18 @@ import { openLesson, seriousViolations } from './helpers';
 
 /** The cost panel measures with the harness's short test run (src/measure/timing.ts), keeping what it got. */
 async function quickPanel(page: Page, ids?: readonly string[], timing: MeasureOptions['timing'] = 'test'): Promise<void> {
-  await page.evaluate(({ ids, timing }) => {
-    const lab = window.normalMapLab!;
-    const real = lab.measure.bind(lab);
-    lab.measure = async (options) => {
-      const results = await real({ ...options, ...(ids ? { ids } : {}), timing });
-      (window as unknown as { costResults: CostResult[] }).costResults = results;
-      return results;
-    };
-  }, { ids, timing });
+  await page.evaluate(
+    ({ ids, timing }) => {
+      const lab = window.normalMapLab!;
+      const real = lab.measure.bind(lab);
+      lab.measure = async (options) => {
+        const results = await real({ ...options, ...(ids ? { ids } : {}), timing });
+        (window as unknown as { costResults: CostResult[] }).costResults = results;
+        return results;
+      };
+    },
+    { ids, timing },
+  );
   await page.locator('#cost-panel summary').click();
 }
 
@@ -32,7 +35,9 @@ test.describe('what accuracy costs in time', () => {
   test('the reference variant measures zero error; worse variants measure more; every result has its fields', async ({ page }) => {
     test.setTimeout(180_000);
     await openLesson(page, '?step=workbench');
-    const results = await page.evaluate(() => window.normalMapLab!.measure({ ids: ['reference', 'no-normalize', 'bc1-high', 'bc1-fast'], timing: 'test' }));
+    const results = await page.evaluate(() =>
+      window.normalMapLab!.measure({ ids: ['reference', 'no-normalize', 'bc1-high', 'bc1-fast'], timing: 'test' }),
+    );
     const byId = Object.fromEntries(results.map((r) => [r.id, r]));
     expect(Object.keys(byId).sort()).toEqual(['bc1-fast', 'bc1-high', 'no-normalize', 'reference']);
     // The reference is the lab's own shader on the uncompressed map, sampled as the CPU reference samples it.
@@ -83,13 +88,16 @@ test.describe('what accuracy costs in time', () => {
     expect(await page.evaluate(() => window.normalMapLab!.maps().quality)).toBe('high');
   });
 
-  test('the harness sees a known amount of work: the synthetic loop comes out slower, its interval above 1, and slower still with more iterations', async ({ page }) => {
+  test('the harness sees a known amount of work: the synthetic loop comes out slower, its interval above 1, and slower still with more iterations', async ({
+    page,
+  }) => {
     test.setTimeout(120_000);
     await openLesson(page, '?step=workbench');
     // The test preset: 2 × 128² fragments per sample, 21 repeats, loops of 64 and 256 steps.
     const [result] = await page.evaluate(() => window.normalMapLab!.measure({ ids: ['reference'], timing: 'test' }));
     const probe = (id: string) => result.timing!.probes.find((p) => p.id === id)!;
-    const short = probe('loop-64'), long = probe('loop-256');
+    const short = probe('loop-64'),
+      long = probe('loop-256');
     expect(short.ratio!.low).toBeGreaterThan(1);
     expect(long.ratio!.low).toBeGreaterThan(short.ratio!.high); // four times the loop: clearly more
     expect(short.nsPerFragment!.value).toBeGreaterThan(probe('reference').nsPerFragment!.value);
@@ -109,17 +117,28 @@ test.describe('what accuracy costs in time', () => {
     await quickPanel(page, ['reference', 'no-normalize'], { repeats: 11, synthetic: [256] });
     await page.locator('#cost-measure').click();
     await expect(page.locator('#cost-status')).toHaveText(/^Measured 2 choices on /, { timeout: 90_000 });
-    await expect(page.locator('#cost-harness')).toContainText('the CPU’s clock until a one-pixel readPixels returns, as this browser offers no GPU timer');
+    await expect(page.locator('#cost-harness')).toContainText(
+      'the CPU’s clock until a one-pixel readPixels returns, as this browser offers no GPU timer',
+    );
     const [reference] = await kept(page);
     expect(reference.timing!.method).toBe('cpu-readback');
     const loop = reference.timing!.probes.find((p) => p.id === 'loop-256')!;
     expect(loop.ratio!.low).toBeGreaterThan(1);
   });
 
-  test('the normal matrix matches a non-uniformly scaled cube where mat3(model) does not; the sphere measures re-orthogonalising T', async ({ page }) => {
+  test('the normal matrix matches a non-uniformly scaled cube where mat3(model) does not; the sphere measures re-orthogonalising T', async ({
+    page,
+  }) => {
     test.setTimeout(180_000);
     await openLesson(page, '?step=workbench');
-    const ids = ['sphere', 'sphere-no-reorthogonalize', 'sphere-derivative-tbn', 'scaled-normal-matrix', 'scaled-derivative-tbn', 'scaled-model-matrix'];
+    const ids = [
+      'sphere',
+      'sphere-no-reorthogonalize',
+      'sphere-derivative-tbn',
+      'scaled-normal-matrix',
+      'scaled-derivative-tbn',
+      'scaled-model-matrix',
+    ];
     const results = await page.evaluate((ids) => window.normalMapLab!.measure({ ids, timing: false }), ids);
     const angle = Object.fromEntries(results.map((r) => [r.id, r.accuracy.meanAngle]));
     expect(Object.keys(angle).sort()).toEqual([...ids].sort());
@@ -137,7 +156,9 @@ test.describe('what accuracy costs in time', () => {
     expect(angle['sphere-derivative-tbn']).toBeGreaterThan(2 * angle.sphere); // a flat frame per triangle
   });
 
-  test('the panel times nothing while closed, measures when opened and asked, and its plot is readable by eye and by keyboard', async ({ page }) => {
+  test('the panel times nothing while closed, measures when opened and asked, and its plot is readable by eye and by keyboard', async ({
+    page,
+  }) => {
     test.setTimeout(300_000);
     await page.addInitScript(() => {
       const counter = { queries: 0 };
@@ -164,7 +185,10 @@ test.describe('what accuracy costs in time', () => {
     // The table and the panel carry the intervals, and say how the times were taken.
     const ratios = await page.locator('#cost-table tbody tr td:nth-child(6)').allTextContents();
     expect(ratios[0]).toBe('the reference');
-    for (const text of ratios.slice(1)) expect(text).toMatch(/^(× \d+\.\d{2,3} \(\d+\.\d{2,3}–\d+\.\d{2,3}\)|no measurable difference \(\d+\.\d{2,3}–\d+\.\d{2,3}\)|the reference’s own program)$/);
+    for (const text of ratios.slice(1))
+      expect(text).toMatch(
+        /^(× \d+\.\d{2,3} \(\d+\.\d{2,3}–\d+\.\d{2,3}\)|no measurable difference \(\d+\.\d{2,3}–\d+\.\d{2,3}\)|the reference’s own program)$/,
+      );
     await expect(page.locator('#cost-harness')).toContainText('fragments per sample');
     await expect(page.locator('#cost-harness')).toContainText('-step loop');
 
@@ -199,10 +223,21 @@ test.describe('what accuracy costs in time', () => {
     await first.focus();
     await expect(page.locator('#cost-table tr[data-variant="no-normalize"]')).toHaveClass(/cost-current/);
     const row = await page.locator('#cost-table tr[data-variant="no-normalize"] > *').allTextContents();
-    const expected = [row[0], `mean error: ${row[1]}`, `max error: ${row[2]}`, `N·L error: ${row[3]}`, `ns per fragment: ${row[4]}`, `× reference, magnified: ${row[5]}`, ...(row[9] ? [`Pareto: ${row[9]}`] : [])];
+    const expected = [
+      row[0],
+      `mean error: ${row[1]}`,
+      `max error: ${row[2]}`,
+      `N·L error: ${row[3]}`,
+      `ns per fragment: ${row[4]}`,
+      `× reference, magnified: ${row[5]}`,
+      ...(row[9] ? [`Pareto: ${row[9]}`] : []),
+    ];
     await expect(page.locator('#cost-plot .cost-point-row')).toHaveText(expected.join(' · '));
     await expect(page.locator('#cost-plot .cost-point-row')).toBeInViewport(); // beside the plot, where the focus is
-    await expect(first).toHaveAttribute('aria-label', /^no normalise: no normalise after unpacking; mean error 0\.\d{4}°; time (× |no measurable difference )/);
+    await expect(first).toHaveAttribute(
+      'aria-label',
+      /^no normalise: no normalise after unpacking; mean error 0\.\d{4}°; time (× |no measurable difference )/,
+    );
     await page.mouse.move(0, 0); // nothing under the pointer: only the focus marks a row
     await page.keyboard.press('Tab');
     await expect(page.locator('#cost-table tr[data-variant="no-normalize"]')).not.toHaveClass(/cost-current/);
@@ -210,15 +245,23 @@ test.describe('what accuracy costs in time', () => {
 
     // Each measured choice can be shown on the cube, from the table or from the plot, by mouse or keyboard.
     const frame = await page.evaluate(() => window.normalMapLab!.renderer.stats.frames);
-    await page.getByRole('button', { name: 'Show tangent frame from screen-space derivatives (no tangent attribute) on the cube', exact: true }).click();
+    await page
+      .getByRole('button', { name: 'Show tangent frame from screen-space derivatives (no tangent attribute) on the cube', exact: true })
+      .click();
     await page.waitForFunction((n) => window.normalMapLab!.renderer.stats.frames > n, frame);
-    expect(await page.evaluate(() => window.normalMapLab!.scene())).toMatchObject({ maps: { left: 'rgba8', right: null }, variant: { DERIVATIVE_TBN: true } });
+    expect(await page.evaluate(() => window.normalMapLab!.scene())).toMatchObject({
+      maps: { left: 'rgba8', right: null },
+      variant: { DERIVATIVE_TBN: true },
+    });
     expect(await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.error)).toBeNull();
     await page.locator('#cost-plot [data-id="scaled-model-matrix"] > circle').click(); // its mark, as a user aims
-    await expect.poll(() => page.evaluate(() => window.normalMapLab!.scene())).toMatchObject({ mesh: 'scaled-cube', effects: { normalMatrix: false }, maps: { left: 'rgba8' } });
+    await expect
+      .poll(() => page.evaluate(() => window.normalMapLab!.scene()))
+      .toMatchObject({ mesh: 'scaled-cube', effects: { normalMatrix: false }, maps: { left: 'rgba8' } });
     await page.locator('#cost-plot [data-id="bc1-fast"]').focus();
     await page.keyboard.press('Enter');
-    await expect.poll(() => page.evaluate(() => ({ scene: window.normalMapLab!.scene(), quality: window.normalMapLab!.maps().quality })))
+    await expect
+      .poll(() => page.evaluate(() => ({ scene: window.normalMapLab!.scene(), quality: window.normalMapLab!.maps().quality })))
       .toMatchObject({ scene: { mesh: 'cube', maps: { left: 'bc1', right: null } }, quality: 'fast' });
     await expect(page.locator('#quality')).toHaveValue('fast');
   });
@@ -240,7 +283,11 @@ test.describe('what accuracy costs in time', () => {
     // Serves the dist/ this test run already built, rather than rebuilding it under the other tests.
     // Playwright's NODE_OPTIONS (its own module loader) must not reach the child processes.
     const { NODE_OPTIONS: _, ...env } = process.env;
-    const run = spawnSync('npx', ['tsx', 'scripts/bench.ts', '--small', '--out', out], { encoding: 'utf8', timeout: 280_000, env: { ...env, NML_SKIP_BUILD: '1' } });
+    const run = spawnSync('npx', ['tsx', 'scripts/bench.ts', '--small', '--out', out], {
+      encoding: 'utf8',
+      timeout: 280_000,
+      env: { ...env, NML_SKIP_BUILD: '1' },
+    });
     expect(run.status, run.stderr).toBe(0);
     for (const file of ['results.json', 'results.md', 'plot.svg']) expect(existsSync(join(out, file))).toBe(true);
     const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8')) as {
@@ -255,7 +302,9 @@ test.describe('what accuracy costs in time', () => {
     expect(results.shader.every((r) => r.timing === undefined)).toBe(true); // the run once, at the top
     expect(results.timing.probes.find((p) => p.id === 'loop-256')!.ratio!.low).toBeGreaterThan(1);
     expect(results.three.meanLevelDifference).toBeLessThan(1);
-    expect(results.cpu.map((r) => r.method)).toEqual(expect.arrayContaining(['per-face (the lesson)', 'generateTangents (per vertex)', 'MikkTSpace (three.js port)']));
+    expect(results.cpu.map((r) => r.method)).toEqual(
+      expect.arrayContaining(['per-face (the lesson)', 'generateTangents (per vertex)', 'MikkTSpace (three.js port)']),
+    );
     const markdown = readFileSync(join(out, 'results.md'), 'utf8');
     expect(markdown).toContain('× reference, magnified (95 % CI)');
     expect(markdown).toMatch(/× \d+\.\d\d \(\d+\.\d\d–\d+\.\d\d\)/);

@@ -36,7 +36,9 @@ test.describe('the lesson’s cube', () => {
       };
     });
     await openLesson(page, '?step=workbench');
-    const calls = await page.evaluate(() => (window as unknown as { compressedCalls: Array<{ level: number; format: number; width: number }> }).compressedCalls);
+    const calls = await page.evaluate(
+      () => (window as unknown as { compressedCalls: Array<{ level: number; format: number; width: number }> }).compressedCalls,
+    );
     const DXT1 = 0x83f0; // COMPRESSED_RGB_S3TC_DXT1_EXT
     // Two maps, DXT1 and Z-stripped DXT1, each with its ten levels 512 … 1.
     const levels = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9];

@@ -7,7 +7,17 @@ import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import '../../src/i18n/sections';
 import { shaderText } from '../../src/lesson/shader-text';
-import { canvasShot, currentShader, differingFraction, erroredLines, frames, nextFrame, openEditor, setEditorText, settle } from './helpers';
+import {
+  canvasShot,
+  currentShader,
+  differingFraction,
+  erroredLines,
+  frames,
+  nextFrame,
+  openEditor,
+  setEditorText,
+  settle,
+} from './helpers';
 
 test.describe('the live GLSL editor', () => {
   test('a syntax error shows on its line, the last good image stays, and fixing it brings the image back', async ({ page }) => {
@@ -46,7 +56,10 @@ test.describe('the live GLSL editor', () => {
     await openEditor(page);
     const before = await canvasShot(page);
     const frame = await frames(page);
-    await setEditorText(page, (await currentShader(page)).replace('float diffuse = max(dot(N, u_lightDirection), 0.0);', 'float diffuse = 1.0;'));
+    await setEditorText(
+      page,
+      (await currentShader(page)).replace('float diffuse = max(dot(N, u_lightDirection), 0.0);', 'float diffuse = 1.0;'),
+    );
     await nextFrame(page, frame);
     expect(differingFraction(before, await canvasShot(page))).toBeGreaterThan(0.05);
   });
@@ -81,7 +94,10 @@ test.describe('the live GLSL editor', () => {
 
   test('a share link restores the text in a fresh browser', async ({ page, browser }) => {
     await openEditor(page);
-    const edited = (await currentShader(page)).replace('float diffuse = max(dot(N, u_lightDirection), 0.0);', 'float diffuse = 0.5; // shared');
+    const edited = (await currentShader(page)).replace(
+      'float diffuse = max(dot(N, u_lightDirection), 0.0);',
+      'float diffuse = 0.5; // shared',
+    );
     await setEditorText(page, edited);
     await page.getByRole('button', { name: 'Share' }).click();
     await expect.poll(() => new URL(page.url()).hash).toMatch(/^#src=[\w-]+$/);
@@ -93,7 +109,11 @@ test.describe('the live GLSL editor', () => {
     await context.close();
   });
 
-  for (const [what, hash] of [['garbage', '#src=%%%not-base64%%%'], ['oversized', `#src=${'A'.repeat(20_000)}`], ['not deflate', '#src=aGVsbG8gd29ybGQ']] as const) {
+  for (const [what, hash] of [
+    ['garbage', '#src=%%%not-base64%%%'],
+    ['oversized', `#src=${'A'.repeat(20_000)}`],
+    ['not deflate', '#src=aGVsbG8gd29ybGQ'],
+  ] as const) {
     test(`a ${what} share link gives a message and the step's own shader`, async ({ page }) => {
       await openEditor(page, `?step=tbn&lang=en${hash}`);
       await expect(page.locator('#editor-messages')).toContainText('The step’s own shader is shown');
@@ -103,7 +123,12 @@ test.describe('the live GLSL editor', () => {
 
   test('warns about a uniform the app sets that the shader no longer declares', async ({ page }) => {
     await openEditor(page);
-    await setEditorText(page, (await currentShader(page)).replace('uniform sampler2D tex_diffuse;', 'uniform sampler2D tex_image;').replace('texture(tex_diffuse,', 'texture(tex_image,'));
+    await setEditorText(
+      page,
+      (await currentShader(page))
+        .replace('uniform sampler2D tex_diffuse;', 'uniform sampler2D tex_image;')
+        .replace('texture(tex_diffuse,', 'texture(tex_image,'),
+    );
     await expect(page.locator('#editor-messages li.warning')).toContainText('does not declare "tex_diffuse"');
   });
 
@@ -111,14 +136,20 @@ test.describe('the live GLSL editor', () => {
     await openEditor(page);
     const shader = (await currentShader(page))
       .replace('uniform sampler2D tex_normals;', 'uniform sampler2D tex_normals;\nuniform sampler2D tex_extra;')
-      .replace('vec3 albedo = texture(tex_diffuse, v_uv).rgb;', 'vec3 albedo = texture(tex_diffuse, v_uv).rgb * texture(tex_extra, v_uv).r;');
+      .replace(
+        'vec3 albedo = texture(tex_diffuse, v_uv).rgb;',
+        'vec3 albedo = texture(tex_diffuse, v_uv).rgb * texture(tex_extra, v_uv).r;',
+      );
     await setEditorText(page, shader);
     await expect(page.locator('#editor-messages li.warning')).toContainText('"tex_diffuse" and "tex_extra" both read texture unit 0');
   });
 
   test('a shader that ignores its inputs is fine: no warning', async ({ page }) => {
     await openEditor(page);
-    const shader = (await currentShader(page)).replace(/void main\(\) \{[\s\S]*\}\s*$/, 'void main() {\n  fragColor = vec4(1.0, 0.5, 0.0, 1.0);\n}\n');
+    const shader = (await currentShader(page)).replace(
+      /void main\(\) \{[\s\S]*\}\s*$/,
+      'void main() {\n  fragColor = vec4(1.0, 0.5, 0.0, 1.0);\n}\n',
+    );
     const frame = await frames(page);
     await setEditorText(page, shader);
     await nextFrame(page, frame);
@@ -128,11 +159,18 @@ test.describe('the live GLSL editor', () => {
 
   test('with storage disabled the editor works and says it cannot save', async ({ page }) => {
     await page.addInitScript(() => {
-      Object.defineProperty(window, 'localStorage', { get() { throw new DOMException('denied', 'SecurityError'); } });
+      Object.defineProperty(window, 'localStorage', {
+        get() {
+          throw new DOMException('denied', 'SecurityError');
+        },
+      });
     });
     await openEditor(page);
     const frame = await frames(page);
-    await setEditorText(page, (await currentShader(page)).replace('float diffuse = max(dot(N, u_lightDirection), 0.0);', 'float diffuse = 0.25;'));
+    await setEditorText(
+      page,
+      (await currentShader(page)).replace('float diffuse = max(dot(N, u_lightDirection), 0.0);', 'float diffuse = 0.25;'),
+    );
     await nextFrame(page, frame);
     await expect(page.locator('#editor-messages')).toContainText('your edits are not saved');
   });
@@ -144,7 +182,9 @@ test.describe('the lesson’s steps', () => {
     await openEditor(page, '?step=colour&lang=en');
     let previous = await canvasShot(page);
     // The guided path; the free lab after it draws what step 6 draws, with the lesson's full shader.
-    const steps = (await page.locator('#steps button').evaluateAll((buttons) => buttons.map((b) => (b as HTMLElement).dataset.step!))).filter((id) => id !== 'workbench');
+    const steps = (
+      await page.locator('#steps button').evaluateAll((buttons) => buttons.map((b) => (b as HTMLElement).dataset.step!))
+    ).filter((id) => id !== 'workbench');
     expect(steps).toEqual(['colour', 'diffuse', 'no-tbn', 'tbn', 'normalize', 'z-stripped']);
     for (const id of steps.slice(1)) {
       const frame = await frames(page);

@@ -47,7 +47,11 @@ test.describe('the encoder’s pool of Workers', () => {
     await openLesson(page, '?step=workbench&lang=en');
     await page.setInputFiles('#map-file', { name: 'big.png', mimeType: 'image/png', buffer: normalMapPng(1024, 'grazing') });
     // Some progress first: the helpers are encoding bands.
-    await expect.poll(() => page.locator('#progress').evaluate((p: HTMLProgressElement) => p.hasAttribute('value') && p.value > 0), { timeout: 60_000 }).toBe(true);
+    await expect
+      .poll(() => page.locator('#progress').evaluate((p: HTMLProgressElement) => p.hasAttribute('value') && p.value > 0), {
+        timeout: 60_000,
+      })
+      .toBe(true);
     const cores = await page.evaluate(() => navigator.hardwareConcurrency);
     expect(started).toHaveLength(1 + helperCount(cores));
     await page.locator('#cancel').click();

@@ -37,14 +37,24 @@ interface Answer {
 async function check(page: Page, name = 'Check my shader'): Promise<Answer> {
   const before = await page.evaluate(() => window.normalMapLab!.exercise!.lastResult);
   await page.getByRole('button', { name }).click();
-  await page.waitForFunction((old) => {
-    const panel = window.normalMapLab!.exercise!;
-    return panel.lastResult !== old && !document.querySelector<HTMLButtonElement>('#check-shader')!.disabled;
-  }, before, { timeout: 60_000 });
+  await page.waitForFunction(
+    (old) => {
+      const panel = window.normalMapLab!.exercise!;
+      return panel.lastResult !== old && !document.querySelector<HTMLButtonElement>('#check-shader')!.disabled;
+    },
+    before,
+    { timeout: 60_000 },
+  );
   return page.evaluate(() => {
     const r = window.normalMapLab!.exercise!.lastResult!;
     return r.kind === 'compared'
-      ? { kind: r.kind, passed: r.passed, mistake: r.mistake?.id ?? null, exact: r.mistake?.exact ?? null, normalWorst: r.comparison.normal?.worstShare ?? null }
+      ? {
+          kind: r.kind,
+          passed: r.passed,
+          mistake: r.mistake?.id ?? null,
+          exact: r.mistake?.exact ?? null,
+          normalWorst: r.comparison.normal?.worstShare ?? null,
+        }
       : { kind: r.kind, passed: null, mistake: null, exact: null, normalWorst: null };
   });
 }
@@ -69,7 +79,9 @@ test.describe('exercise mode: the check', () => {
         const answer = await check(page);
         expect(answer, mistake.id).toMatchObject({ kind: 'compared', passed: false, mistake: mistake.id, exact: true });
         await expect(page.locator('.check-verdict')).toHaveText(/^✗ Not yet/);
-        await expect(page.locator(`.check-mistake[data-mistake="${mistake.id}"] .mistake-name`)).toContainText('It behaves exactly like a known mistake');
+        await expect(page.locator(`.check-mistake[data-mistake="${mistake.id}"] .mistake-name`)).toContainText(
+          'It behaves exactly like a known mistake',
+        );
         await expect(page.locator('#check-heat')).toBeVisible();
       }
 
@@ -95,12 +107,20 @@ test.describe('exercise mode: the check', () => {
     await setEditorText(page, rewritten);
     expect(await check(page, 'Comprobar mi shader')).toMatchObject({ passed: true });
     await expect(page.locator('.check-verdict')).toHaveText(/^✓ Correcto/);
-    await setEditorText(page, mistakeText(solution, mistakesOf('tbn').find((m) => m.id === 'cross-t-n')!));
+    await setEditorText(
+      page,
+      mistakeText(
+        solution,
+        mistakesOf('tbn').find((m) => m.id === 'cross-t-n')!,
+      ),
+    );
     const crossed = await check(page, 'Comprobar mi shader');
     expect(crossed).toMatchObject({ passed: false, mistake: 'cross-t-n' });
     // The normal read back from the axis lights sees it too: B reversed tilts most bumps the other way.
     expect(crossed.normalWorst).toBeGreaterThan(0.5);
-    await expect(page.locator('.check-mistake')).toContainText('Se comporta exactamente como un error conocido: cross(T, N) en lugar de cross(N, T)');
+    await expect(page.locator('.check-mistake')).toContainText(
+      'Se comporta exactamente como un error conocido: cross(T, N) en lugar de cross(N, T)',
+    );
     await expect(page.locator('.check-mistake')).toContainText('El producto vectorial cambia de signo');
     expect(await seriousViolations(page)).toEqual([]);
   });
@@ -154,7 +174,9 @@ test.describe('exercise mode: hostile and broken shaders', () => {
     await setEditorText(page, text);
     await expect(page.locator('#compile-status')).toHaveText(/1 error/);
     expect(await check(page)).toMatchObject({ kind: 'compile-error' });
-    await expect(page.locator('.check-problem')).toHaveText(`Your shader does not compile, so it cannot be checked. The first error, on line ${at + 2}: The lab does not run while loops: their turns depend on the data and might never end, which freezes the page on a software GPU. Use a for loop with a fixed bound, such as for (int i = 0; i < 16; i++).`);
+    await expect(page.locator('.check-problem')).toHaveText(
+      `Your shader does not compile, so it cannot be checked. The first error, on line ${at + 2}: The lab does not run while loops: their turns depend on the data and might never end, which freezes the page on a software GPU. Use a for loop with a fixed bound, such as for (int i = 0; i < 16; i++).`,
+    );
     // The page answers and draws: the camera turns.
     const drawn = await frames(page);
     await page.locator('#view').focus();
@@ -174,7 +196,9 @@ test.describe('exercise mode: hostile and broken shaders', () => {
     lines[at] = lines[at].replace('u_lightDirection', 'u_lightDirektion');
     await setEditorText(page, lines.join('\n'));
     expect(await check(page)).toMatchObject({ kind: 'compile-error' });
-    await expect(page.locator('.check-problem')).toContainText(`does not compile, so it cannot be checked. The first error, on line ${at + 1}:`);
+    await expect(page.locator('.check-problem')).toContainText(
+      `does not compile, so it cannot be checked. The first error, on line ${at + 1}:`,
+    );
     await expect(page.locator('.check-problem')).toContainText('u_lightDirektion');
   });
 
@@ -183,7 +207,9 @@ test.describe('exercise mode: hostile and broken shaders', () => {
     const long = `${solutionOf('colour')}\n// ${'a very long comment '.repeat(1600)}\n`;
     await setEditorText(page, long);
     expect(await check(page)).toMatchObject({ kind: 'refused' });
-    await expect(page.locator('.check-problem')).toContainText(`This text is ${long.length} characters long; the check takes at most 30000`);
+    await expect(page.locator('.check-problem')).toContainText(
+      `This text is ${long.length} characters long; the check takes at most 30000`,
+    );
     expect(await currentShader(page)).toBe(long);
   });
 
@@ -234,7 +260,9 @@ test.describe('exercise mode: modes, links and progress', () => {
     await expect(page.locator('#exercise-mode')).toBeHidden();
   });
 
-  test('progress survives a reload, shows in the step list and the report, and corrupt storage is dropped with a word', async ({ page }) => {
+  test('progress survives a reload, shows in the step list and the report, and corrupt storage is dropped with a word', async ({
+    page,
+  }) => {
     test.setTimeout(120_000);
     await openExercise(page, 'colour');
     await setEditorText(page, mistakeText(solutionOf('colour'), mistakesOf('colour')[1]));
@@ -258,7 +286,16 @@ test.describe('exercise mode: modes, links and progress', () => {
     await page.getByRole('button', { name: 'Close' }).click();
 
     // Storage a hand or another version broke: the page works, what is not valid is gone, and it says so.
-    for (const junk of ['}{', JSON.stringify({ version: 1, steps: { colour: { passedAt: 'yesterday', checks: 1, lastCheckAt: Date.now(), lastPassed: true }, tbn: { passedAt: null, checks: 3, lastCheckAt: Date.now(), lastPassed: false } } })]) {
+    for (const junk of [
+      '}{',
+      JSON.stringify({
+        version: 1,
+        steps: {
+          colour: { passedAt: 'yesterday', checks: 1, lastCheckAt: Date.now(), lastPassed: true },
+          tbn: { passedAt: null, checks: 3, lastCheckAt: Date.now(), lastPassed: false },
+        },
+      }),
+    ]) {
       await page.evaluate((junk) => localStorage.setItem('normal-map-lab:progress', junk), junk);
       await page.reload();
       await page.waitForFunction(() => window.normalMapLab?.editorReady === true);
@@ -269,7 +306,9 @@ test.describe('exercise mode: modes, links and progress', () => {
     // And the next check is saved over it.
     await setEditorText(page, solutionOf('colour'));
     expect(await check(page)).toMatchObject({ passed: true });
-    const stored = await page.evaluate(() => JSON.parse(localStorage.getItem('normal-map-lab:progress')!) as { steps: Record<string, { checks: number }> });
+    const stored = await page.evaluate(
+      () => JSON.parse(localStorage.getItem('normal-map-lab:progress')!) as { steps: Record<string, { checks: number }> },
+    );
     expect(Object.keys(stored.steps).sort()).toEqual(['colour', 'tbn']);
     expect(stored.steps.colour.checks).toBe(1);
   });

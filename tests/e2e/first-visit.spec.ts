@@ -52,11 +52,17 @@ test.describe('the lesson’s address', () => {
   test('with checks kept but no step: the first exercise not yet passed', async ({ page }) => {
     await page.addInitScript(() => {
       const at = Date.UTC(2026, 10, 1);
-      localStorage.setItem('normal-map-lab:progress', JSON.stringify({ version: 1, steps: {
-        colour: { passedAt: at, checks: 1, lastCheckAt: at, lastPassed: true },
-        diffuse: { passedAt: at, checks: 2, lastCheckAt: at, lastPassed: true },
-        'no-tbn': { passedAt: null, checks: 3, lastCheckAt: at, lastPassed: false },
-      } }));
+      localStorage.setItem(
+        'normal-map-lab:progress',
+        JSON.stringify({
+          version: 1,
+          steps: {
+            colour: { passedAt: at, checks: 1, lastCheckAt: at, lastPassed: true },
+            diffuse: { passedAt: at, checks: 2, lastCheckAt: at, lastPassed: true },
+            'no-tbn': { passedAt: null, checks: 3, lastCheckAt: at, lastPassed: false },
+          },
+        }),
+      );
     });
     await openLesson(page, '?lang=en');
     expect(await stepOf(page)).toBe('no-tbn');

@@ -17,40 +17,63 @@ import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
 import { eacRG11OracleTexture, etc2OracleTexture, type OracleTexture } from '../unit/fixtures/etc-gpu-oracle';
 
 const EXTENSIONS: Record<number, string> = {
-  0x9274: 'WEBGL_compressed_texture_etc', 0x9272: 'WEBGL_compressed_texture_etc',
-  0x93b0: 'WEBGL_compressed_texture_astc', 0x8e8c: 'EXT_texture_compression_bptc',
+  0x9274: 'WEBGL_compressed_texture_etc',
+  0x9272: 'WEBGL_compressed_texture_etc',
+  0x93b0: 'WEBGL_compressed_texture_astc',
+  0x8e8c: 'EXT_texture_compression_bptc',
 };
 
 /** Uploads, draws and reads back one texture in a blank page; null when the extension is missing. */
 async function decodeOnGPU(page: Page, texture: OracleTexture): Promise<number[] | null> {
   await page.setContent('<canvas id="c"></canvas>');
-  return page.evaluate(({ width, height, data, internalFormat, extension }) => {
-    const canvas = document.getElementById('c') as HTMLCanvasElement;
-    canvas.width = width;
-    canvas.height = height;
-    const gl = canvas.getContext('webgl2', { antialias: false });
-    if (!gl || !gl.getExtension(extension)) return null;
-    gl.bindTexture(gl.TEXTURE_2D, gl.createTexture());
-    gl.compressedTexImage2D(gl.TEXTURE_2D, 0, internalFormat, width, height, 0, new Uint8Array(data));
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    const shader = (type: number, source: string) => {
-      const s = gl.createShader(type)!;
-      gl.shaderSource(s, source);
-      gl.compileShader(s);
-      return s;
-    };
-    const program = gl.createProgram();
-    gl.attachShader(program, shader(gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }'));
-    gl.attachShader(program, shader(gl.FRAGMENT_SHADER, '#version 300 es\nprecision highp float; uniform sampler2D map; out vec4 colour; void main() { colour = texelFetch(map, ivec2(gl_FragCoord.xy), 0); }'));
-    gl.linkProgram(program);
-    gl.useProgram(program);
-    gl.viewport(0, 0, width, height);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    const pixels = new Uint8Array(width * height * 4);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    if (gl.getError() !== gl.NO_ERROR) throw new Error('GL error while decoding');
-    return Array.from(pixels);
-  }, { width: texture.width, height: texture.height, data: Array.from(texture.data), internalFormat: texture.internalFormat, extension: EXTENSIONS[texture.internalFormat] });
+  return page.evaluate(
+    ({ width, height, data, internalFormat, extension }) => {
+      const canvas = document.getElementById('c') as HTMLCanvasElement;
+      canvas.width = width;
+      canvas.height = height;
+      const gl = canvas.getContext('webgl2', { antialias: false });
+      if (!gl || !gl.getExtension(extension)) return null;
+      gl.bindTexture(gl.TEXTURE_2D, gl.createTexture());
+      gl.compressedTexImage2D(gl.TEXTURE_2D, 0, internalFormat, width, height, 0, new Uint8Array(data));
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      const shader = (type: number, source: string) => {
+        const s = gl.createShader(type)!;
+        gl.shaderSource(s, source);
+        gl.compileShader(s);
+        return s;
+      };
+      const program = gl.createProgram();
+      gl.attachShader(
+        program,
+        shader(
+          gl.VERTEX_SHADER,
+          '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }',
+        ),
+      );
+      gl.attachShader(
+        program,
+        shader(
+          gl.FRAGMENT_SHADER,
+          '#version 300 es\nprecision highp float; uniform sampler2D map; out vec4 colour; void main() { colour = texelFetch(map, ivec2(gl_FragCoord.xy), 0); }',
+        ),
+      );
+      gl.linkProgram(program);
+      gl.useProgram(program);
+      gl.viewport(0, 0, width, height);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      const pixels = new Uint8Array(width * height * 4);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+      if (gl.getError() !== gl.NO_ERROR) throw new Error('GL error while decoding');
+      return Array.from(pixels);
+    },
+    {
+      width: texture.width,
+      height: texture.height,
+      data: Array.from(texture.data),
+      internalFormat: texture.internalFormat,
+      extension: EXTENSIONS[texture.internalFormat],
+    },
+  );
 }
 
 function expectWithin(texture: OracleTexture, pixels: number[] | null): void {
@@ -77,14 +100,24 @@ test.describe('the GPU’s decoders against references we did not write', () => 
     const texels = new Uint8Array(64);
     for (let b = 0; b < 256; b++) {
       decodeBC7Mode6Block(blocks, 16 * b, texels);
-      for (let i = 0; i < 16; i++) expected.set(texels.subarray(4 * i, 4 * i + 4), 4 * ((4 * (b >> 4) + (i >> 2)) * 64 + 4 * (b % 16) + (i & 3)));
+      for (let i = 0; i < 16; i++)
+        expected.set(texels.subarray(4 * i, 4 * i + 4), 4 * ((4 * (b >> 4) + (i >> 2)) * 64 + 4 * (b % 16) + (i & 3)));
     }
-    const texture: OracleTexture = { name: 'BC7', internalFormat: 0x8e8c, glName: 'COMPRESSED_RGBA_BPTC_UNORM_EXT', width: 64, height: 64, data: blocks, expected, tolerance: 0 };
+    const texture: OracleTexture = {
+      name: 'BC7',
+      internalFormat: 0x8e8c,
+      glName: 'COMPRESSED_RGBA_BPTC_UNORM_EXT',
+      width: 64,
+      height: 64,
+      data: blocks,
+      expected,
+      tolerance: 0,
+    };
     expectWithin(texture, await decodeOnGPU(page, texture));
   });
 
   const hasAstcenc = (process.env.PATH ?? '').split(delimiter).some((dir) => existsSync(join(dir, 'astcenc')));
-  test('ASTC 4×4: SwiftShader decodes astcenc\'s file exactly as astcenc does', async ({ page }) => {
+  test("ASTC 4×4: SwiftShader decodes astcenc's file exactly as astcenc does", async ({ page }) => {
     test.skip(!hasAstcenc, 'astcenc is not installed (apt-get install astcenc)');
     const dir = mkdtempSync(join(tmpdir(), 'nml-astc-'));
     const png = new PNG({ width: 64, height: 64 });
@@ -94,8 +127,14 @@ test.describe('the GPU’s decoders against references we did not write', () => 
     execFileSync('astcenc', ['-dl', join(dir, 'a.astc'), join(dir, 'a.png'), '-silent']);
     const decoded = PNG.sync.read(readFileSync(join(dir, 'a.png')));
     const texture: OracleTexture = {
-      name: 'ASTC', internalFormat: 0x93b0, glName: 'COMPRESSED_RGBA_ASTC_4x4_KHR', width: 64, height: 64,
-      data: new Uint8Array(readFileSync(join(dir, 'a.astc')).subarray(16)), expected: new Uint8Array(decoded.data), tolerance: 0,
+      name: 'ASTC',
+      internalFormat: 0x93b0,
+      glName: 'COMPRESSED_RGBA_ASTC_4x4_KHR',
+      width: 64,
+      height: 64,
+      data: new Uint8Array(readFileSync(join(dir, 'a.astc')).subarray(16)),
+      expected: new Uint8Array(decoded.data),
+      tolerance: 0,
     };
     expectWithin(texture, await decodeOnGPU(page, texture));
   });

@@ -5,7 +5,19 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { CSP_HEADER, CSP_META } from '../../scripts/lib/csp.mjs';
-import { canvasShot, currentShader, differingFraction, frames, glError, nextFrame, normalMapPng, openEditor, openLesson, setEditorText, settle } from './helpers';
+import {
+  canvasShot,
+  currentShader,
+  differingFraction,
+  frames,
+  glError,
+  nextFrame,
+  normalMapPng,
+  openEditor,
+  openLesson,
+  setEditorText,
+  settle,
+} from './helpers';
 
 type Probe = { violations: string[]; live: Record<string, number>; workers: Worker[] };
 const probe = (page: Page) => page.evaluate(() => (window as unknown as { probe: Probe }).probe);
@@ -19,7 +31,9 @@ async function instrument(page: Page): Promise<void> {
   await page.addInitScript(() => {
     const state: Probe = { violations: [], live: {}, workers: [] };
     (window as unknown as { probe: Probe }).probe = state;
-    document.addEventListener('securitypolicyviolation', (event) => state.violations.push(`${event.effectiveDirective} ${event.blockedURI}`));
+    document.addEventListener('securitypolicyviolation', (event) =>
+      state.violations.push(`${event.effectiveDirective} ${event.blockedURI}`),
+    );
     const kinds = ['Buffer', 'Texture', 'Program', 'Shader', 'VertexArray', 'Framebuffer', 'Renderbuffer', 'Query', 'Sampler'];
     const prototype = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
     for (const kind of kinds) {
@@ -35,7 +49,13 @@ async function instrument(page: Page): Promise<void> {
         return remove.call(this, object);
       };
     }
-    document.addEventListener('webglcontextlost', () => { for (const kind of Object.keys(state.live)) state.live[kind] = 0; }, true);
+    document.addEventListener(
+      'webglcontextlost',
+      () => {
+        for (const kind of Object.keys(state.live)) state.live[kind] = 0;
+      },
+      true,
+    );
     const Original = window.Worker;
     window.Worker = class extends Original {
       constructor(url: string | URL, options?: WorkerOptions) {
@@ -62,7 +82,10 @@ test.describe('the Content Security Policy', () => {
     expect(response!.headers()['content-security-policy']).toBe(CSP_HEADER);
     expect(await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content')).toBe(CSP_META);
     for (const policy of [CSP_HEADER, CSP_META] as string[]) {
-      const scripts = policy.split(';').map((d) => d.trim()).find((d) => d.startsWith('script-src'))!;
+      const scripts = policy
+        .split(';')
+        .map((d) => d.trim())
+        .find((d) => d.startsWith('script-src'))!;
       expect(scripts).not.toMatch(/'unsafe-eval'|'unsafe-inline'|\*|data:|blob:/);
       expect(policy).toMatch(/object-src 'none'/);
     }
@@ -184,7 +207,9 @@ test.describe('faults', () => {
     await openLesson(page, '?step=workbench');
     await page.getByLabel('Encoder effort').selectOption('high');
     await page.setInputFiles('#map-file', { name: 'big.png', mimeType: 'image/png', buffer: normalMapPng(1024, 'grazing') });
-    await expect.poll(() => page.locator('#progress').evaluate((p: HTMLProgressElement) => p.value), { timeout: 30_000 }).toBeGreaterThan(0);
+    await expect
+      .poll(() => page.locator('#progress').evaluate((p: HTMLProgressElement) => p.value), { timeout: 30_000 })
+      .toBeGreaterThan(0);
     // As the browser reports a crashed Worker: it stops, and an error event reaches its owner.
     await page.evaluate(() => {
       const worker = (window as unknown as { probe: Probe }).probe.workers.at(-1)!;
@@ -203,11 +228,16 @@ test.describe('faults', () => {
 
   test('with storage full the editor works and says it cannot save', async ({ page }) => {
     await page.addInitScript(() => {
-      Storage.prototype.setItem = () => { throw new DOMException('full', 'QuotaExceededError'); };
+      Storage.prototype.setItem = () => {
+        throw new DOMException('full', 'QuotaExceededError');
+      };
     });
     await openEditor(page);
     const frame = await frames(page);
-    await setEditorText(page, (await currentShader(page)).replace('float diffuse = max(dot(N, u_lightDirection), 0.0);', 'float diffuse = 0.25;'));
+    await setEditorText(
+      page,
+      (await currentShader(page)).replace('float diffuse = max(dot(N, u_lightDirection), 0.0);', 'float diffuse = 0.25;'),
+    );
     await nextFrame(page, frame);
     await expect(page.locator('#editor-messages')).toContainText(/edits are not saved/);
     await expect(page.locator('#compile-status')).toHaveText(/compiled in \d+ ms/);

@@ -42,12 +42,13 @@ export async function nextFrame(page: Page, before: number): Promise<void> {
  * Playwright's own `style` option would inject.
  */
 export async function withoutOverlays<T>(page: Page, shot: () => Promise<T>): Promise<T> {
-  const set = (hidden: boolean) => page.evaluate((hidden) => {
-    for (const element of document.querySelectorAll<HTMLElement>('.side-label, .divider')) {
-      if (hidden) element.style.setProperty('visibility', 'hidden', 'important');
-      else element.style.removeProperty('visibility');
-    }
-  }, hidden);
+  const set = (hidden: boolean) =>
+    page.evaluate((hidden) => {
+      for (const element of document.querySelectorAll<HTMLElement>('.side-label, .divider')) {
+        if (hidden) element.style.setProperty('visibility', 'hidden', 'important');
+        else element.style.removeProperty('visibility');
+      }
+    }, hidden);
   await set(true);
   try {
     return await shot();

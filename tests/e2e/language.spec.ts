@@ -27,17 +27,132 @@ const PROPER_NAMES = ['Normal Map Lab', 'Blinn–Phong', 'Español', 'English'];
 
 const STOP_WORDS: Record<Language, string[]> = {
   en: [
-    'the', 'and', 'of', 'with', 'to', 'from', 'is', 'are', 'was', 'this', 'that', 'it', 'on', 'in', 'by', 'for', 'at', 'as', 'be',
-    'has', 'not', 'cannot', 'could', 'will', 'your', 'you', 'here', 'only', 'each', 'every', 'when', 'what', 'where', 'which',
-    'map', 'maps', 'light', 'left', 'right', 'show', 'draw', 'drag', 'mean', 'effort', 'mesh', 'cube', 'view', 'camera', 'status',
-    'loading', 'download', 'share', 'reset', 'compile', 'compiled', 'step', 'steps', 'format', 'texture', 'zoom', 'grid', 'pinned',
-    'encoding', 'measure', 'measuring', 'around', 'height', 'length', 'none', 'split', 'off', 'uploaded', 'decoded', 'lost', 'bring',
-    'file', 'choose', 'cancel', 'waiting', 'errors', 'warning', 'warnings', 'lesson', 'link', 'copied',
+    'the',
+    'and',
+    'of',
+    'with',
+    'to',
+    'from',
+    'is',
+    'are',
+    'was',
+    'this',
+    'that',
+    'it',
+    'on',
+    'in',
+    'by',
+    'for',
+    'at',
+    'as',
+    'be',
+    'has',
+    'not',
+    'cannot',
+    'could',
+    'will',
+    'your',
+    'you',
+    'here',
+    'only',
+    'each',
+    'every',
+    'when',
+    'what',
+    'where',
+    'which',
+    'map',
+    'maps',
+    'light',
+    'left',
+    'right',
+    'show',
+    'draw',
+    'drag',
+    'mean',
+    'effort',
+    'mesh',
+    'cube',
+    'view',
+    'camera',
+    'status',
+    'loading',
+    'download',
+    'share',
+    'reset',
+    'compile',
+    'compiled',
+    'step',
+    'steps',
+    'format',
+    'texture',
+    'zoom',
+    'grid',
+    'pinned',
+    'encoding',
+    'measure',
+    'measuring',
+    'around',
+    'height',
+    'length',
+    'none',
+    'split',
+    'off',
+    'uploaded',
+    'decoded',
+    'lost',
+    'bring',
+    'file',
+    'choose',
+    'cancel',
+    'waiting',
+    'errors',
+    'warning',
+    'warnings',
+    'lesson',
+    'link',
+    'copied',
   ],
   es: [
-    'el', 'la', 'los', 'las', 'del', 'con', 'para', 'por', 'una', 'sin', 'que', 'se', 'es', 'en', 'su', 'sus',
-    'mapa', 'mapas', 'luz', 'izquierda', 'derecha', 'malla', 'cubo', 'cargando', 'esfuerzo', 'media', 'formato', 'textura',
-    'lupa', 'rejilla', 'cámara', 'estado', 'paso', 'lección', 'enlace', 'archivo', 'compilar', 'compilado', 'descargar',
+    'el',
+    'la',
+    'los',
+    'las',
+    'del',
+    'con',
+    'para',
+    'por',
+    'una',
+    'sin',
+    'que',
+    'se',
+    'es',
+    'en',
+    'su',
+    'sus',
+    'mapa',
+    'mapas',
+    'luz',
+    'izquierda',
+    'derecha',
+    'malla',
+    'cubo',
+    'cargando',
+    'esfuerzo',
+    'media',
+    'formato',
+    'textura',
+    'lupa',
+    'rejilla',
+    'cámara',
+    'estado',
+    'paso',
+    'lección',
+    'enlace',
+    'archivo',
+    'compilar',
+    'compilado',
+    'descargar',
   ],
 };
 
@@ -51,7 +166,8 @@ async function pageTexts(page: Page): Promise<Found[]> {
   return page.evaluate((aside) => {
     const found: Array<{ where: string; text: string }> = [];
     const clean = (text: string) => text.replace(/\s+/g, ' ').trim();
-    const name = (element: Element) => `${element.tagName.toLowerCase()}${element.id ? `#${element.id}` : ''}${element.className && typeof element.className === 'string' ? `.${element.className.split(' ')[0]}` : ''}`;
+    const name = (element: Element) =>
+      `${element.tagName.toLowerCase()}${element.id ? `#${element.id}` : ''}${element.className && typeof element.className === 'string' ? `.${element.className.split(' ')[0]}` : ''}`;
     const roots: Array<Document | ShadowRoot> = [document];
     for (let i = 0; i < roots.length; i++) {
       for (const element of roots[i].querySelectorAll('*')) {
@@ -68,7 +184,10 @@ async function pageTexts(page: Page): Promise<Found[]> {
         // An option shows when its select does (a select inside a closed panel does not).
         const shown = option ? element.closest('select')?.checkVisibility?.() : (element as HTMLElement).checkVisibility?.();
         if (!shown) continue;
-        const own = [...element.childNodes].filter((node) => node.nodeType === Node.TEXT_NODE).map((node) => node.textContent ?? '').join(' ');
+        const own = [...element.childNodes]
+          .filter((node) => node.nodeType === Node.TEXT_NODE)
+          .map((node) => node.textContent ?? '')
+          .join(' ');
         if (clean(own)) found.push({ where: name(element), text: clean(own) });
       }
     }
@@ -80,10 +199,13 @@ async function pageTexts(page: Page): Promise<Found[]> {
 
 /** The literal pieces of a text around its placeholders, each worth looking for. */
 function pieces(text: string): string[] {
-  return text.split(/\{\w+\}/).map((piece) => piece.trim().replace(/^[\s.,:;()«»“”"·–—-]+|[\s.,:;()«»“”"·–—-]+$/g, '')).filter((piece) => {
-    if (!/\p{L}.*\p{L}/u.test(piece)) return false; // symbols and numbers say nothing of a language
-    return !/^[\p{Lu}\d\s/]+$/u.test(piece); // acronyms (DDS, GPU, RMS) are the same in both
-  });
+  return text
+    .split(/\{\w+\}/)
+    .map((piece) => piece.trim().replace(/^[\s.,:;()«»“”"·–—-]+|[\s.,:;()«»“”"·–—-]+$/g, ''))
+    .filter((piece) => {
+      if (!/\p{L}.*\p{L}/u.test(piece)) return false; // symbols and numbers say nothing of a language
+      return !/^[\p{Lu}\d\s/]+$/u.test(piece); // acronyms (DDS, GPU, RMS) are the same in both
+    });
 }
 
 const escape = (text: string) => text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
@@ -172,7 +294,9 @@ test.describe('the page in the lesson’s language', () => {
     await expect(page.locator('#legend-ticks')).toContainText('0,5°');
     expect(otherLanguage(await pageTexts(page), 'es')).toEqual([]);
     await bringBrokenDDS(page);
-    await expect(page.locator('#work-messages')).toContainText('roto.dds no se ha podido usar: Cabecera DDS rota: el tamaño del formato de píxel es 0, no 32.');
+    await expect(page.locator('#work-messages')).toContainText(
+      'roto.dds no se ha podido usar: Cabecera DDS rota: el tamaño del formato de píxel es 0, no 32.',
+    );
     expect(otherLanguage(await pageTexts(page), 'es')).toEqual([]);
     await loseContext(page);
     await expect(page.locator('#status')).toContainText('Se ha perdido el contexto de la GPU');
@@ -227,7 +351,11 @@ test.describe('the page in the lesson’s language', () => {
       const getContext = HTMLCanvasElement.prototype.getContext;
       HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
         if (kind === 'webgl2') return null;
-        return (getContext as (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) => RenderingContext | null).call(this, kind, ...rest);
+        return (getContext as (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) => RenderingContext | null).call(
+          this,
+          kind,
+          ...rest,
+        );
       } as typeof getContext;
     });
     await page.goto('./?step=workbench&lang=es');

@@ -22,7 +22,8 @@ const BROKEN: ReadonlyArray<{ kind: string; make(original: string): string; erro
   {
     // Compiles on its own; the linker refuses an input the vertex shader never writes.
     kind: 'compiles but does not link',
-    make: (original) => `in highp vec3 v_notFromTheVertexShader;\n${original.replaceAll('void main() {', 'void main() {\n  if (v_notFromTheVertexShader.x > 1e30) discard;')}`,
+    make: (original) =>
+      `in highp vec3 v_notFromTheVertexShader;\n${original.replaceAll('void main() {', 'void main() {\n  if (v_notFromTheVertexShader.x > 1e30) discard;')}`,
     errorLine: () => 1, // a link log has no line: it goes on the first line
   },
   { kind: 'is empty', make: () => '', errorLine: () => 1 },
@@ -40,12 +41,17 @@ async function markedLines(page: Page, line: number): Promise<number[]> {
 }
 
 async function storeText(page: Page, step: string, text: string): Promise<void> {
-  await page.evaluate(([key, text]) => localStorage.setItem(key, JSON.stringify({ version: 1, text })), [STORAGE_PREFIX + step, text] as const);
+  await page.evaluate(([key, text]) => localStorage.setItem(key, JSON.stringify({ version: 1, text })), [
+    STORAGE_PREFIX + step,
+    text,
+  ] as const);
 }
 
 test.describe('a saved shader that does not build', () => {
   for (const id of STEP_IDS) {
-    test(`step ${id}: each broken text draws the step's own shader, opens in the editor with its errors, and Reset restores it`, async ({ page }) => {
+    test(`step ${id}: each broken text draws the step's own shader, opens in the editor with its errors, and Reset restores it`, async ({
+      page,
+    }) => {
       await openLesson(page, `?step=${id}&lang=en`);
       await waitForEditor(page);
       const original = await currentShader(page);
@@ -98,7 +104,11 @@ test.describe('the editor never waits on the picture', () => {
       const getContext = HTMLCanvasElement.prototype.getContext;
       HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
         if (kind === 'webgl2') return null;
-        return (getContext as (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) => RenderingContext | null).call(this, kind, ...rest);
+        return (getContext as (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) => RenderingContext | null).call(
+          this,
+          kind,
+          ...rest,
+        );
       } as typeof getContext;
     });
     await page.goto('./?step=tbn&lang=en');
@@ -110,11 +120,17 @@ test.describe('the editor never waits on the picture', () => {
     await expect(page.locator('.cm-content')).toContainText('cross(N, T)');
   });
 
-  test('with the context lost before the first frame the editor loads, the page says so, and the picture comes with the context', async ({ page }) => {
+  test('with the context lost before the first frame the editor loads, the page says so, and the picture comes with the context', async ({
+    page,
+  }) => {
     await page.addInitScript(() => {
       const getContext = HTMLCanvasElement.prototype.getContext;
       HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
-        const context = (getContext as (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) => RenderingContext | null).call(this, kind, ...rest);
+        const context = (getContext as (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) => RenderingContext | null).call(
+          this,
+          kind,
+          ...rest,
+        );
         if (kind === 'webgl2' && context && !(window as unknown as { lostOnce?: WEBGL_lose_context }).lostOnce) {
           const lose = (context as WebGL2RenderingContext).getExtension('WEBGL_lose_context')!;
           (window as unknown as { lostOnce?: WEBGL_lose_context }).lostOnce = lose;

@@ -30,7 +30,8 @@ async function offlineReady(page: Page): Promise<void> {
 function cachedPaths(page: Page): Promise<string[]> {
   return page.evaluate(async () => {
     const paths: string[] = [];
-    for (const name of await caches.keys()) for (const request of await (await caches.open(name)).keys()) paths.push(new URL(request.url).pathname);
+    for (const name of await caches.keys())
+      for (const request of await (await caches.open(name)).keys()) paths.push(new URL(request.url).pathname);
     return paths.sort();
   });
 }
@@ -42,8 +43,11 @@ function fetchedPaths(page: Page): Promise<string[]> {
 
 /** Megabytes of the built site beyond the first view: what the whole-lesson button has to fetch after a visit that fetched nothing else. */
 function restOfTheSite(): number {
-  const walk = (dir: string): string[] => readdirSync(dir).flatMap((name) => (statSync(join(dir, name)).isDirectory() ? walk(join(dir, name)) : [join(dir, name)]));
-  const files = walk('dist').map((path) => relative('dist', path)).filter((path) => path !== 'sw.js' && !path.endsWith('.map'));
+  const walk = (dir: string): string[] =>
+    readdirSync(dir).flatMap((name) => (statSync(join(dir, name)).isDirectory() ? walk(join(dir, name)) : [join(dir, name)]));
+  const files = walk('dist')
+    .map((path) => relative('dist', path))
+    .filter((path) => path !== 'sw.js' && !path.endsWith('.map'));
   return files.filter((path) => !isFirstView(path)).reduce((sum, path) => sum + statSync(join('dist', path)).size, 0) / 1e6;
 }
 
@@ -57,7 +61,10 @@ test('offline, the views opened before work again; a step never opened says it n
   for (const path of await fetchedPaths(page)) fetched.add(path);
   // What the visits kept: what they fetched and the first view, nothing else (no other map, no three.js).
   const kept = await cachedPaths(page);
-  expect(kept.filter((path) => /(wavy-bc|tiles-|rock-|three|-error\.png)/.test(path) && !fetched.has(path)), 'nothing kept that no view used').toEqual([]);
+  expect(
+    kept.filter((path) => /(wavy-bc|tiles-|rock-|three|-error\.png)/.test(path) && !fetched.has(path)),
+    'nothing kept that no view used',
+  ).toEqual([]);
   expect(kept).toContain('/assets/tiles-bc1.dds'); // step 4's map, fetched before the service worker was there
   expect(kept).toContain('/assets/rock-bc1.dds');
   await open(page, '?step=tbn&lang=en');
@@ -73,12 +80,17 @@ test('offline, the views opened before work again; a step never opened says it n
 
   // Step 6 was never opened on this device: its Z-stripped map never came.
   await page.goto('./?step=z-stripped&lang=en');
-  await expect(page.locator('#status')).toContainText('“6. Extra objective: DXT1 against Z-stripped DXT1” needs the network once: it has never been opened on this device');
+  await expect(page.locator('#status')).toContainText(
+    '“6. Extra objective: DXT1 against Z-stripped DXT1” needs the network once: it has never been opened on this device',
+  );
   await page.goto('./?step=z-stripped&lang=es');
   await expect(page.locator('#status')).toContainText('necesita la red una vez: no se ha abierto nunca en este dispositivo');
 });
 
-test('the whole lesson: its size shown first, then downloaded with a progress bar, and every step works offline', async ({ page, context }) => {
+test('the whole lesson: its size shown first, then downloaded with a progress bar, and every step works offline', async ({
+  page,
+  context,
+}) => {
   await open(page, '?step=colour&lang=en');
   await offlineReady(page);
   const button = page.locator('#offline-all');
@@ -87,9 +99,14 @@ test('the whole lesson: its size shown first, then downloaded with a progress ba
   // Step 1 fetched only the first view: the rest is the whole site beyond it (to the shown decimal).
   expect(Math.abs(shown - restOfTheSite())).toBeLessThanOrEqual(0.05);
   let sawProgress = false;
-  const watching = page.locator('#offline-progress').waitFor({ state: 'visible' }).then(() => (sawProgress = true));
+  const watching = page
+    .locator('#offline-progress')
+    .waitFor({ state: 'visible' })
+    .then(() => (sawProgress = true));
   await button.click();
-  await expect(page.locator('#offline-status')).toHaveText(/^The whole lesson is on this device \(\d+\.\d MB\): it works offline\.$/, { timeout: 120_000 });
+  await expect(page.locator('#offline-status')).toHaveText(/^The whole lesson is on this device \(\d+\.\d MB\): it works offline\.$/, {
+    timeout: 120_000,
+  });
   await watching;
   expect(sawProgress).toBe(true);
   await expect(button).toBeHidden();

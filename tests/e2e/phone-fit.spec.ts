@@ -16,7 +16,10 @@ import { PNG } from 'pngjs';
 import { normalMapPng, openEditor, openLesson, settle } from './helpers';
 
 const LABEL_SHARE = 0.12;
-const SIZES = [{ width: 360, height: 640 }, { width: 390, height: 844 }];
+const SIZES = [
+  { width: 360, height: 640 },
+  { width: 390, height: 844 },
+];
 /** Every step, and the side labels it opens with: one per map drawn through TBN (steps 1 and 2 draw none). */
 const LABELS: Record<string, number> = { colour: 0, diffuse: 0, 'no-tbn': 1, tbn: 1, normalize: 1, 'z-stripped': 2, workbench: 2 };
 const STEP_IDS = Object.keys(LABELS);
@@ -96,11 +99,15 @@ for (const size of SIZES) {
   test.describe(`at ${size.width} × ${size.height}`, () => {
     test.use({ viewport: size });
 
-    test('every step, in both languages and both modes, the workbench open and a map brought: nothing passes the screen\'s edge', async ({ page }) => {
+    test("every step, in both languages and both modes, the workbench open and a map brought: nothing passes the screen's edge", async ({
+      page,
+    }) => {
       test.setTimeout(300_000);
       await openEditor(page, '?step=colour&lang=es');
       await expect(page.locator('#steps button')).toHaveCount(STEP_IDS.length);
-      expect(await page.locator('#steps button').evaluateAll((buttons) => buttons.map((b) => (b as HTMLElement).dataset.step))).toEqual(STEP_IDS);
+      expect(await page.locator('#steps button').evaluateAll((buttons) => buttons.map((b) => (b as HTMLElement).dataset.step))).toEqual(
+        STEP_IDS,
+      );
       const found: string[] = [];
       for (const lang of ['es', 'en'] as const) {
         if (lang === 'en') {
@@ -109,7 +116,7 @@ for (const size of SIZES) {
         }
         for (const id of STEP_IDS) {
           await openStep(page, id);
-          found.push(...await misfits(page, `${id} (${lang})`, LABELS[id]));
+          found.push(...(await misfits(page, `${id} (${lang})`, LABELS[id])));
         }
         for (const id of EXERCISE_STEPS) {
           await openStep(page, id);
@@ -118,7 +125,7 @@ for (const size of SIZES) {
             await quiet(page);
           }
           await expect(page.locator('#exercise-mode-exercise')).toBeChecked();
-          found.push(...await misfits(page, `${id}, exercise (${lang})`, LABELS[id]));
+          found.push(...(await misfits(page, `${id}, exercise (${lang})`, LABELS[id])));
         }
         await page.locator('#exercise-mode-solution').check();
         await quiet(page);
@@ -128,7 +135,7 @@ for (const size of SIZES) {
       await page.evaluate(() => document.querySelectorAll('details').forEach((d) => (d.open = true)));
       await expect(page.locator('#profiles-table tbody tr')).not.toHaveCount(0);
       await quiet(page);
-      found.push(...await misfits(page, 'workbench, panels open (en)', 2));
+      found.push(...(await misfits(page, 'workbench, panels open (en)', 2)));
       // A map brought, under a long name, and every format measured: the longest rows there are.
       await page.setInputFiles('#map-file', { name: LONG_NAME, mimeType: 'image/png', buffer: normalMapPng(64) });
       await expect.poll(() => page.evaluate(() => window.normalMapLab!.maps().name), { timeout: 60_000 }).toBe(LONG_NAME);
@@ -136,11 +143,11 @@ for (const size of SIZES) {
       await expect(page.locator('#numbers tbody tr').first()).toBeVisible();
       await quiet(page);
       expect(await page.locator('#numbers tbody tr').count()).toBeGreaterThan(5);
-      found.push(...await misfits(page, 'a map brought, every format measured (en)', 2));
+      found.push(...(await misfits(page, 'a map brought, every format measured (en)', 2)));
       await page.locator('#language').selectOption('es');
       await expect(page.locator('html')).toHaveAttribute('lang', 'es');
       await settle(page);
-      found.push(...await misfits(page, 'a map brought, every format measured (es)', 2));
+      found.push(...(await misfits(page, 'a map brought, every format measured (es)', 2)));
       expect(found).toEqual([]);
     });
   });
@@ -185,7 +192,9 @@ test.describe('at 360 × 640, what stands in for the wide parts', () => {
     await expect(left.locator('.side-rest')).toBeHidden();
   });
 
-  test('a wide table scrolls in its own box: named by its caption, reached by Tab, moved by the arrow keys, with a shade where more is', async ({ page }) => {
+  test('a wide table scrolls in its own box: named by its caption, reached by Tab, moved by the arrow keys, with a shade where more is', async ({
+    page,
+  }) => {
     await openLesson(page, '?step=z-stripped&lang=en');
     await expect(page.locator('#numbers tbody tr')).toHaveCount(2);
     const box = page.getByRole('region', { name: /^Angular error against the source, level 0/ });
@@ -201,7 +210,12 @@ test.describe('at 360 × 640, what stands in for the wide parts', () => {
     await page.keyboard.press('ArrowRight');
     await expect.poll(async () => (await scroll()).left).toBeGreaterThan(0);
     await box.evaluate((element) => (element.scrollLeft = element.scrollWidth));
-    await expect.poll(async () => { const { left, max } = await scroll(); return max - left; }).toBeLessThan(1);
+    await expect
+      .poll(async () => {
+        const { left, max } = await scroll();
+        return max - left;
+      })
+      .toBeLessThan(1);
     const end = await blueAtRightEdge(page, '.table-scroll:has(#numbers)');
     // Measured: 52 with the shade, 6 without (the ground, #111317, is itself a little blue).
     expect(more).toBeGreaterThan(end + 15);
@@ -217,10 +231,14 @@ test.describe('at 1100 × 800 nothing of the phone’s forms shows', () => {
   test('the side labels are the whole line, with no button; the tables do not scroll', async ({ page }) => {
     await openLesson(page, '?step=z-stripped&lang=en');
     await expect(page.locator('#label-left')).toBeVisible();
-    expect(await page.locator('#label-left').innerText()).toMatch(/^DXT1 \(BC1\) · 4 bits\/texel · 170\.7 KiB · mean 1\.16° · max 43\.00°$/);
+    expect(await page.locator('#label-left').innerText()).toMatch(
+      /^DXT1 \(BC1\) · 4 bits\/texel · 170\.7 KiB · mean 1\.16° · max 43\.00°$/,
+    );
     await expect(page.locator('.side-short')).toHaveCount(2);
     await expect(page.locator('.side-short').first()).toBeHidden();
-    const scrolls = await page.locator('.table-scroll:has(#numbers), .table-scroll:has(#tilt)').evaluateAll((boxes) => boxes.map((b) => b.scrollWidth - b.clientWidth));
+    const scrolls = await page
+      .locator('.table-scroll:has(#numbers), .table-scroll:has(#tilt)')
+      .evaluateAll((boxes) => boxes.map((b) => b.scrollWidth - b.clientWidth));
     expect(scrolls).toEqual([0, 0]);
   });
 });

@@ -19,7 +19,10 @@ test.describe('the phones’ formats on the cube', () => {
   test('each draws the surface of the uncompressed map: a block turned wrong would not', async ({ page }) => {
     await openLesson(page, `${view}&left=rgba8`);
     const reference = await canvasShot(page);
-    for (const [format, most] of [['eac-rg', 0.01], ['etc2', 0.05]] as const) {
+    for (const [format, most] of [
+      ['eac-rg', 0.01],
+      ['etc2', 0.05],
+    ] as const) {
       await openLesson(page, `${view}&left=${format}`);
       // EAC's 11-bit x and y are all but exact; ETC2's 4 bits per texel move highlights more.
       expect(differingFraction(reference, await canvasShot(page)), format).toBeLessThan(most);

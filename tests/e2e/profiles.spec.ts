@@ -17,7 +17,13 @@ const view = '?step=workbench&fx=diffuse,normalMap&left=bc1&right=bc5&lang=en';
 async function gpuState(page: Page) {
   return page.evaluate(() => {
     const { gl, currentStatus, stats } = window.normalMapLab!.renderer;
-    const names = ['WEBGL_compressed_texture_s3tc', 'EXT_texture_compression_rgtc', 'EXT_texture_compression_bptc', 'WEBGL_compressed_texture_etc', 'WEBGL_compressed_texture_astc'];
+    const names = [
+      'WEBGL_compressed_texture_s3tc',
+      'EXT_texture_compression_rgtc',
+      'EXT_texture_compression_bptc',
+      'WEBGL_compressed_texture_etc',
+      'WEBGL_compressed_texture_astc',
+    ];
     return {
       got: Object.fromEntries(names.map((name) => [name, gl.getExtension(name) !== null])),
       listed: gl.getSupportedExtensions() ?? [],
@@ -34,24 +40,52 @@ async function chooseDevice(page: Page, device: string): Promise<void> {
 }
 
 test.describe('the Device switch', () => {
-  test('Android hides S3TC and RGTC: DXT1 and BC5 are decoded on the CPU, the status names the phone; desktop brings them back', async ({ page }) => {
+  test('Android hides S3TC and RGTC: DXT1 and BC5 are decoded on the CPU, the status names the phone; desktop brings them back', async ({
+    page,
+  }) => {
     await openLesson(page, view);
     const before = await gpuState(page);
     // SwiftShader has them all: what follows is the mask's doing.
-    expect(before.got).toMatchObject({ WEBGL_compressed_texture_s3tc: true, EXT_texture_compression_rgtc: true, WEBGL_compressed_texture_etc: true });
-    expect(before.sides).toEqual([{ path: 'compressed', internalFormat: 'COMPRESSED_RGB_S3TC_DXT1_EXT' }, { path: 'compressed', internalFormat: 'COMPRESSED_RED_GREEN_RGTC2_EXT' }]);
+    expect(before.got).toMatchObject({
+      WEBGL_compressed_texture_s3tc: true,
+      EXT_texture_compression_rgtc: true,
+      WEBGL_compressed_texture_etc: true,
+    });
+    expect(before.sides).toEqual([
+      { path: 'compressed', internalFormat: 'COMPRESSED_RGB_S3TC_DXT1_EXT' },
+      { path: 'compressed', internalFormat: 'COMPRESSED_RED_GREEN_RGTC2_EXT' },
+    ]);
 
     await chooseDevice(page, 'android');
     const android = await gpuState(page);
-    expect(android.got).toEqual({ WEBGL_compressed_texture_s3tc: false, EXT_texture_compression_rgtc: false, EXT_texture_compression_bptc: false, WEBGL_compressed_texture_etc: true, WEBGL_compressed_texture_astc: true });
-    for (const hidden of ['WEBGL_compressed_texture_s3tc', 'WEBGL_compressed_texture_s3tc_srgb', 'EXT_texture_compression_rgtc', 'EXT_texture_compression_bptc']) expect(android.listed).not.toContain(hidden);
+    expect(android.got).toEqual({
+      WEBGL_compressed_texture_s3tc: false,
+      EXT_texture_compression_rgtc: false,
+      EXT_texture_compression_bptc: false,
+      WEBGL_compressed_texture_etc: true,
+      WEBGL_compressed_texture_astc: true,
+    });
+    for (const hidden of [
+      'WEBGL_compressed_texture_s3tc',
+      'WEBGL_compressed_texture_s3tc_srgb',
+      'EXT_texture_compression_rgtc',
+      'EXT_texture_compression_bptc',
+    ])
+      expect(android.listed).not.toContain(hidden);
     expect(android.listed).toContain('WEBGL_compressed_texture_etc');
     expect(android.listed).toContain('WEBGL_lose_context'); // only compression extensions are hidden
     // The same images, uploaded again the way an Android phone must.
-    expect(android.sides).toEqual([{ path: 'cpu-decoded', internalFormat: 'RGBA8' }, { path: 'cpu-decoded', internalFormat: 'RGBA8' }]);
+    expect(android.sides).toEqual([
+      { path: 'cpu-decoded', internalFormat: 'RGBA8' },
+      { path: 'cpu-decoded', internalFormat: 'RGBA8' },
+    ]);
     expect(android.uploads).toBeGreaterThanOrEqual(before.uploads + 2);
-    await expect(page.locator('#status')).toContainText('Left: An Android phone cannot sample DXT1 (BC1): it lacks WEBGL_compressed_texture_s3tc. So the map was decoded on the CPU and uploaded as RGBA8');
-    await expect(page.locator('#status')).toContainText('Right: An Android phone cannot sample BC5 (RGTC2): it lacks EXT_texture_compression_rgtc.');
+    await expect(page.locator('#status')).toContainText(
+      'Left: An Android phone cannot sample DXT1 (BC1): it lacks WEBGL_compressed_texture_s3tc. So the map was decoded on the CPU and uploaded as RGBA8',
+    );
+    await expect(page.locator('#status')).toContainText(
+      'Right: An Android phone cannot sample BC5 (RGTC2): it lacks EXT_texture_compression_rgtc.',
+    );
     // The menus mark what the phone samples natively.
     await expect(page.locator('#map-left option[value="bc1"]')).toHaveText('DXT1 (BC1) — via the CPU');
     await expect(page.locator('#map-left option[value="eac-rg"]')).toHaveText('EAC RG11 — native');
@@ -59,9 +93,16 @@ test.describe('the Device switch', () => {
 
     await chooseDevice(page, 'desktop');
     const desktop = await gpuState(page);
-    expect(desktop.got).toMatchObject({ WEBGL_compressed_texture_s3tc: true, EXT_texture_compression_rgtc: true, WEBGL_compressed_texture_etc: false, WEBGL_compressed_texture_astc: false });
+    expect(desktop.got).toMatchObject({
+      WEBGL_compressed_texture_s3tc: true,
+      EXT_texture_compression_rgtc: true,
+      WEBGL_compressed_texture_etc: false,
+      WEBGL_compressed_texture_astc: false,
+    });
     expect(desktop.sides).toEqual(before.sides);
-    await expect(page.locator('#status')).toContainText('Left: A desktop computer samples DXT1 (BC1) as it is: uploaded compressed as COMPRESSED_RGB_S3TC_DXT1_EXT');
+    await expect(page.locator('#status')).toContainText(
+      'Left: A desktop computer samples DXT1 (BC1) as it is: uploaded compressed as COMPRESSED_RGB_S3TC_DXT1_EXT',
+    );
     await expect(page.locator('#map-left option[value="eac-rg"]')).toHaveText('EAC RG11 — via the CPU');
 
     await chooseDevice(page, '');
@@ -81,7 +122,10 @@ test.describe('the Device switch', () => {
     await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
     await settle(page);
     await expect(page.locator('#device')).toHaveValue('iphone');
-    expect((await gpuState(page)).sides).toEqual([{ path: 'cpu-decoded', internalFormat: 'RGBA8' }, { path: 'compressed', internalFormat: 'COMPRESSED_RG11_EAC' }]);
+    expect((await gpuState(page)).sides).toEqual([
+      { path: 'cpu-decoded', internalFormat: 'RGBA8' },
+      { path: 'compressed', internalFormat: 'COMPRESSED_RG11_EAC' },
+    ]);
 
     // After a loss the context is given back with the same mask: the support is queried through it.
     await page.evaluate(() => {
@@ -95,7 +139,10 @@ test.describe('the Device switch', () => {
     await settle(page);
     const restored = await gpuState(page);
     expect(restored.got.WEBGL_compressed_texture_s3tc).toBe(false);
-    expect(restored.sides).toEqual([{ path: 'cpu-decoded', internalFormat: 'RGBA8' }, { path: 'compressed', internalFormat: 'COMPRESSED_RG11_EAC' }]);
+    expect(restored.sides).toEqual([
+      { path: 'cpu-decoded', internalFormat: 'RGBA8' },
+      { path: 'compressed', internalFormat: 'COMPRESSED_RG11_EAC' },
+    ]);
 
     await openLesson(page, `${view}&dev=nokia`);
     await expect(page.locator('#device')).toHaveValue('');
@@ -132,17 +179,23 @@ async function openProfiles(page: Page): Promise<void> {
 }
 
 test.describe('the profile table', () => {
-  test('for a built-in map, from its shipped figures: a row per device with its native formats, sizes, errors and KTX2Loader’s picks', async ({ page }) => {
+  test('for a built-in map, from its shipped figures: a row per device with its native formats, sizes, errors and KTX2Loader’s picks', async ({
+    page,
+  }) => {
     await openLesson(page, '?step=workbench&lang=en');
     await openProfiles(page);
-    const figures = JSON.parse(readFileSync('public/assets/wavy-figures.json', 'utf8')) as { formats: Record<string, { stats: { mean: number; max: number } }> };
+    const figures = JSON.parse(readFileSync('public/assets/wavy-figures.json', 'utf8')) as {
+      formats: Record<string, { stats: { mean: number; max: number } }>;
+    };
     const desktop = await profileRow(page, 'desktop');
     expect(desktop.formats).toEqual(expect.arrayContaining(['rgba8', 'bc1', 'bc1-xy', 'bc3n', 'bc5']));
     expect(desktop.formats).not.toContain('etc2');
     expect(desktop.formats).not.toContain('eac-rg');
     // DXT1 of the 512² map with its mips, and its shipped error.
     const bc1 = figures.formats.bc1.stats;
-    expect(desktop.texts[desktop.formats.indexOf('bc1')]).toContain(`DXT1 (BC1): 170.7 KiB, ${bc1.mean.toFixed(2)}° / ${bc1.max.toFixed(2)}°`);
+    expect(desktop.texts[desktop.formats.indexOf('bc1')]).toContain(
+      `DXT1 (BC1): 170.7 KiB, ${bc1.mean.toFixed(2)}° / ${bc1.max.toFixed(2)}°`,
+    );
     expect(desktop.uastc).toEqual({ target: 'bc7', className: 'differs' });
     const android = await profileRow(page, 'android');
     expect(android.formats).not.toContain('bc1');
@@ -205,14 +258,19 @@ async function bring(page: Page, name: string, buffer: Buffer): Promise<void> {
 }
 
 /** The mean and max of a format in the workbench's numbers table. */
-const numbers = (page: Page, format: string) => page.locator(`#numbers tr[data-format="${format}"] td`).evaluateAll((cells) => [cells[3].textContent, cells[6].textContent]);
+const numbers = (page: Page, format: string) =>
+  page.locator(`#numbers tr[data-format="${format}"] td`).evaluateAll((cells) => [cells[3].textContent, cells[6].textContent]);
 
 test.describe('a map in DirectX convention', () => {
-  test('is guessed as such, with its confidence; the switch flips green before encoding, and the figures are the original’s', async ({ page }) => {
+  test('is guessed as such, with its confidence; the switch flips green before encoding, and the figures are the original’s', async ({
+    page,
+  }) => {
     await openLesson(page, '?step=workbench&lang=en&left=bc1&right=bc5');
     await expect(page.locator('#green-switch')).toBeHidden(); // a built-in map is OpenGL-style
     await bring(page, 'bumps-gl.png', normalMapPng(64));
-    await expect(page.locator('#green-guess')).toHaveText(/^Looks like OpenGL convention \(green up\), confidence \d+ %: a guess from the map’s slopes\.$/);
+    await expect(page.locator('#green-guess')).toHaveText(
+      /^Looks like OpenGL convention \(green up\), confidence \d+ %: a guess from the map’s slopes\.$/,
+    );
     const original = { bc1: await numbers(page, 'bc1'), bc5: await numbers(page, 'bc5') };
 
     await bring(page, 'bumps-dx.png', directXPng());
@@ -224,7 +282,9 @@ test.describe('a map in DirectX convention', () => {
     await flip.check();
     // Read and encoded again, green turned over: the same texels as the original, so the same figures.
     await expect(page.locator('#work-messages')).toContainText('Now showing bumps-dx.png (64×64).', { timeout: 60_000 });
-    await expect.poll(async () => ({ bc1: await numbers(page, 'bc1'), bc5: await numbers(page, 'bc5') }), { timeout: 60_000 }).toEqual(original);
+    await expect
+      .poll(async () => ({ bc1: await numbers(page, 'bc1'), bc5: await numbers(page, 'bc5') }), { timeout: 60_000 })
+      .toEqual(original);
     // The guess is of the file as it came: still DirectX.
     await expect(page.locator('#green-guess')).toContainText('Looks like DirectX convention');
     await expect(flip).toBeChecked();

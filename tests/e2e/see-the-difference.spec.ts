@@ -85,7 +85,10 @@ test.describe('maps that have something to show, and no work that was not asked 
     const frame = await frames(page);
     await page.waitForTimeout(1000);
     expect(await frames(page)).toBe(frame);
-    expect(await page.evaluate(() => (window as unknown as { workerCounts: { workers: number; messages: number } }).workerCounts)).toEqual({ workers: 0, messages: 0 });
+    expect(await page.evaluate(() => (window as unknown as { workerCounts: { workers: number; messages: number } }).workerCounts)).toEqual({
+      workers: 0,
+      messages: 0,
+    });
     await expect(page.locator('#work')).toBeHidden();
     // The numbers are there all the same: shipped with the site.
     await expect(page.locator('#numbers tr[data-format="bc1"]')).toBeVisible();
@@ -118,14 +121,21 @@ test.describe('the loupe', () => {
     await expect(page.locator('#loupe-status')).toContainText('Pinned');
     await expect(page.locator('#loupe-left-label')).toHaveText('Left: DXT1 (BC1)');
     await expect(page.locator('#loupe-right-label')).toHaveText('Right: Z-stripped DXT1');
-    const panels = () => page.evaluate(() => ['loupe-left', 'loupe-right'].map((id) => {
-      const canvas = document.getElementById(id) as HTMLCanvasElement;
-      return Array.from(canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data);
-    }));
+    const panels = () =>
+      page.evaluate(() =>
+        ['loupe-left', 'loupe-right'].map((id) => {
+          const canvas = document.getElementById(id) as HTMLCanvasElement;
+          return Array.from(canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data);
+        }),
+      );
     const [left, right] = await panels();
     // Nearest-neighbour at 8×: every 8 × 8 cell of the panel is one colour.
     const cell = (x: number, y: number) => left.slice((y * 160 + x) * 4, (y * 160 + x) * 4 + 3).join();
-    for (const [cx, cy] of [[3, 3], [7, 11], [12, 5]]) {
+    for (const [cx, cy] of [
+      [3, 3],
+      [7, 11],
+      [12, 5],
+    ]) {
       expect(cell(cx * 8, cy * 8)).toBe(cell(cx * 8 + 7, cy * 8 + 7));
     }
     // The same spot, two maps: the panels differ where DXT1 and Z-stripped DXT1 do.

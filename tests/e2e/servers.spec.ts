@@ -91,7 +91,11 @@ async function expectLaterParts(page: Page, trouble: Trouble): Promise<void> {
   await expect.poll(() => page.evaluate(() => window.normalMapLab!.renderer.isWaiting), { timeout: 60_000 }).toBe(false);
   // A phone without S3TC: the CPU decoders' chunk and the device profiles' texts.
   await page.locator('#device').selectOption('android');
-  await expect.poll(() => page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps.some((map) => map?.path === 'cpu-decoded')), { timeout: 60_000 }).toBe(true);
+  await expect
+    .poll(() => page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps.some((map) => map?.path === 'cpu-decoded')), {
+      timeout: 60_000,
+    })
+    .toBe(true);
   // The comparison with three.js: its MikkTSpace port, WebAssembly.
   await page.evaluate(() => window.normalMapLab!.compareWithThree());
   // The cost panel's texts are a section loaded when it opens.

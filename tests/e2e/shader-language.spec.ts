@@ -104,14 +104,22 @@ async function drawn(page: Page): Promise<Drawn> {
 }
 
 /** A fresh page whose saved text for the step is `text`, as a student's own: its program is compiled from that very text. */
-async function openWithSaved(browser: Browser, text: Text, source: string, lang: Language): Promise<{ page: Page; close: () => Promise<void> }> {
+async function openWithSaved(
+  browser: Browser,
+  text: Text,
+  source: string,
+  lang: Language,
+): Promise<{ page: Page; close: () => Promise<void> }> {
   const context = await browser.newContext({ viewport: { width: 1100, height: 800 }, deviceScaleFactor: 1 });
-  await context.addInitScript(([key, value]) => {
-    if (!sessionStorage.getItem('seeded')) {
-      localStorage.setItem(key, JSON.stringify({ version: 1, text: value }));
-      sessionStorage.setItem('seeded', '1');
-    }
-  }, [`normal-map-lab:step:${text.storageKey}`, source] as const);
+  await context.addInitScript(
+    ([key, value]) => {
+      if (!sessionStorage.getItem('seeded')) {
+        localStorage.setItem(key, JSON.stringify({ version: 1, text: value }));
+        sessionStorage.setItem('seeded', '1');
+      }
+    },
+    [`normal-map-lab:step:${text.storageKey}`, source] as const,
+  );
   const page = await context.newPage();
   await recordGl(page);
   await openEditor(page, urlOf(text, lang));
@@ -134,7 +142,9 @@ test.describe('the shaders in the student’s language', () => {
   });
 
   for (const text of TEXTS) {
-    test(`${text.step} (${text.mode}): the Spanish and the English text link the same uniforms and draw the same picture`, async ({ browser }) => {
+    test(`${text.step} (${text.mode}): the Spanish and the English text link the same uniforms and draw the same picture`, async ({
+      browser,
+    }) => {
       test.setTimeout(120_000);
       const seen: Array<Drawn & { picture: Buffer; lang: Language }> = [];
       for (const lang of ['es', 'en'] as const) {
@@ -147,7 +157,10 @@ test.describe('the shaders in the student’s language', () => {
           // The program was built from this language's own text, comments and all (every file opens with a comment).
           const heading = (lang: Language) => shaderText(text.template, lang).split('\n')[0];
           expect(heading(lang)).toMatch(/^\/\/ /);
-          expect(frame.fragmentSources.some((compiled) => compiled.includes(heading(lang))), `${lang}: compiled from its own text`).toBe(true);
+          expect(
+            frame.fragmentSources.some((compiled) => compiled.includes(heading(lang))),
+            `${lang}: compiled from its own text`,
+          ).toBe(true);
           expect(frame.fragmentSources.some((compiled) => compiled.includes(heading(lang === 'es' ? 'en' : 'es')))).toBe(false);
           expect(frame.programs.length).toBeGreaterThan(0);
         } finally {
@@ -164,8 +177,14 @@ test.describe('the shaders in the student’s language', () => {
     });
   }
 
-  for (const [query, passes] of [['?step=tbn&mode=exercise&lang=es', 1], ['?step=workbench&lang=es', 2], ['?step=z-stripped&lang=en', 2]] as const) {
-    test(`${query}: the first picture's programs, built from the template before the texts are in, are the ones the editor's text draws with`, async ({ page }) => {
+  for (const [query, passes] of [
+    ['?step=tbn&mode=exercise&lang=es', 1],
+    ['?step=workbench&lang=es', 2],
+    ['?step=z-stripped&lang=en', 2],
+  ] as const) {
+    test(`${query}: the first picture's programs, built from the template before the texts are in, are the ones the editor's text draws with`, async ({
+      page,
+    }) => {
       await recordGl(page);
       await openEditor(page, query);
       await page.getByRole('button', { name: /Compile|Compilar/ }).click(); // the editor's own text, compiled now
@@ -178,7 +197,9 @@ test.describe('the shaders in the student’s language', () => {
     });
   }
 
-  test('switching the language brings an untouched text in the new language, keeps an edited one and says so; reset gives the page’s language', async ({ page }) => {
+  test('switching the language brings an untouched text in the new language, keeps an edited one and says so; reset gives the page’s language', async ({
+    page,
+  }) => {
     const starter = TEXTS.find((t) => t.step === 'tbn' && t.mode === 'exercise')!;
     await openEditor(page, '?step=tbn&mode=exercise&lang=en');
     expect(await currentShader(page)).toBe(shaderText(starter.template, 'en'));
@@ -196,7 +217,9 @@ test.describe('the shaders in the student’s language', () => {
     expect(await currentShader(page)).toBe(mine);
     await expect(page.locator('#editor-messages')).toContainText('Your text is kept as it is: its comments do not change language.');
     await page.getByLabel('Language').selectOption('es');
-    await expect(page.locator('#editor-messages')).toContainText('Se conserva tu texto tal como está: sus comentarios no cambian de idioma.');
+    await expect(page.locator('#editor-messages')).toContainText(
+      'Se conserva tu texto tal como está: sus comentarios no cambian de idioma.',
+    );
     expect(await currentShader(page)).toBe(mine);
     await page.getByLabel('Idioma').selectOption('en');
     await expect.poll(() => new URL(page.url()).searchParams.get('lang')).toBe('en');

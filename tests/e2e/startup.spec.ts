@@ -25,8 +25,14 @@ async function fetches(page: import('@playwright/test').Page): Promise<{ list: F
 }
 
 test.describe('the first frame waits only for what it draws', () => {
-  for (const [query, textures] of [['?step=workbench', ['wavy-bc1.dds', 'wavy-bc1-xy.dds']], ['?step=diffuse&map=tiles', []], ['?step=tbn&map=rock', ['rock-bc1.dds']]] as const) {
-    test(`${query || 'the free lab'}: the textures on screen are fetched beside the colour, the error pictures after the first frame`, async ({ page }) => {
+  for (const [query, textures] of [
+    ['?step=workbench', ['wavy-bc1.dds', 'wavy-bc1-xy.dds']],
+    ['?step=diffuse&map=tiles', []],
+    ['?step=tbn&map=rock', ['rock-bc1.dds']],
+  ] as const) {
+    test(`${query || 'the free lab'}: the textures on screen are fetched beside the colour, the error pictures after the first frame`, async ({
+      page,
+    }) => {
       await openLesson(page, query);
       const { list, firstFrameAt } = await fetches(page);
       const colour = list.find((f) => f.name.endsWith('-color.png'));
@@ -37,13 +43,20 @@ test.describe('the first frame waits only for what it draws', () => {
         // Asked for before the colour texture had even arrived: not queued behind it.
         expect(texture!.start).toBeLessThan(colour!.end);
       }
-      const drawnOnly = list.filter((f) => f.name.endsWith('.dds') || f.name.endsWith('.ktx2')).map((f) => f.name).sort();
+      const drawnOnly = list
+        .filter((f) => f.name.endsWith('.dds') || f.name.endsWith('.ktx2'))
+        .map((f) => f.name)
+        .sort();
       expect(drawnOnly, 'no texture the view does not show').toEqual([...textures].sort());
       // Each texture on screen brings its error picture once the first frame is drawn; a view with
       // no normal map on screen (the diffuse step) asks for none.
       const expected = textures.map((name) => name.replace(/\.dds$/, '-error.png')).sort();
       const errorPictures = async () => (await fetches(page)).list.filter((f) => f.name.endsWith('-error.png'));
-      await expect.poll(async () => (await errorPictures()).map((f) => f.name).sort(), { message: 'the error pictures of the textures on screen were fetched' }).toEqual(expected);
+      await expect
+        .poll(async () => (await errorPictures()).map((f) => f.name).sort(), {
+          message: 'the error pictures of the textures on screen were fetched',
+        })
+        .toEqual(expected);
       for (const picture of await errorPictures()) {
         expect(picture.start, `${picture.name} waits for the first frame`).toBeGreaterThanOrEqual(firstFrameAt);
       }

@@ -13,7 +13,11 @@ import { canvasShot, frames, nextFrame, openLesson, settle } from './helpers';
 const HARD_CASES = '?mesh=hard-cases&yaw=0&pitch=0&dist=11';
 const DEG = 180 / Math.PI;
 
-interface FloatFrame { width: number; height: number; data: number[] }
+interface FloatFrame {
+  width: number;
+  height: number;
+  data: number[];
+}
 
 async function floatFrame(page: Page): Promise<FloatFrame> {
   return page.evaluate(() => {
@@ -23,7 +27,11 @@ async function floatFrame(page: Page): Promise<FloatFrame> {
 }
 
 /** Where a world point lands, in pixels (x from the left, y from the bottom, as GL reads), unrounded. */
-function projectExact(frame: FloatFrame, world: [number, number, number], view = { yaw: 0, pitch: 0, distance: 11, lightAzimuth: -50, lightElevation: 35 }): [number, number] {
+function projectExact(
+  frame: FloatFrame,
+  world: [number, number, number],
+  view = { yaw: 0, pitch: 0, distance: 11, lightAzimuth: -50, lightElevation: 35 },
+): [number, number] {
   const vp = viewProjection(mat4.create(), view, frame.width / frame.height);
   const clip = vec4.transformMat4(vec4.create(), [...world, 1], vp);
   return [((clip[0] / clip[3]) * 0.5 + 0.5) * frame.width, ((clip[1] / clip[3]) * 0.5 + 0.5) * frame.height];
@@ -40,7 +48,8 @@ function normalAt(frame: FloatFrame, [x, y]: [number, number]): [number, number,
   return [frame.data[i], frame.data[i + 1], frame.data[i + 2]];
 }
 
-const angle = (a: number[], b: number[]) => Math.acos(Math.min(1, Math.max(-1, (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (Math.hypot(...a) * Math.hypot(...b))))) * DEG;
+const angle = (a: number[], b: number[]) =>
+  Math.acos(Math.min(1, Math.max(-1, (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (Math.hypot(...a) * Math.hypot(...b))))) * DEG;
 
 test.describe('tangent frames and the hard cases', () => {
   test('the hard-cases scene renders into a float target with every value finite', async ({ page }) => {
@@ -50,7 +59,8 @@ test.describe('tangent frames and the hard cases', () => {
     expect(bad).toBe(0);
     // And it is not empty: the objects cover a good share of the pixels with unit normals.
     let covered = 0;
-    for (let i = 0; i < frame.data.length; i += 4) if (Math.abs(Math.hypot(frame.data[i], frame.data[i + 1], frame.data[i + 2]) - 1) < 1e-3) covered++;
+    for (let i = 0; i < frame.data.length; i += 4)
+      if (Math.abs(Math.hypot(frame.data[i], frame.data[i + 1], frame.data[i + 2]) - 1) < 1e-3) covered++;
     expect(covered / (frame.width * frame.height)).toBeGreaterThan(0.05);
   });
 

@@ -100,7 +100,9 @@ test.describe('the difference view', () => {
       }
       return out;
     });
-    console.log(`difference view: ${(100 * lit16).toFixed(1)} % of the right strip not black at k = 16 (screenshot); frames: ${JSON.stringify(scaling)}`);
+    console.log(
+      `difference view: ${(100 * lit16).toFixed(1)} % of the right strip not black at k = 16 (screenshot); frames: ${JSON.stringify(scaling)}`,
+    );
     expect(scaling.compared).toBeGreaterThan(100_000);
     expect(scaling.lit).toBeGreaterThan(10_000);
     expect([scaling.worst16, scaling.worst64, scaling.leftMax]).toEqual([0, 0, 0]);
@@ -122,18 +124,21 @@ test.describe('the difference view', () => {
     await page.mouse.click(box.x + box.width * 0.5, box.y + box.height * 0.45); // pins it on the front face
     await expect(page.locator('#loupe-left-label')).toHaveText('Left: RGBA8 (uncompressed), difference × 64');
     await expect(page.locator('#loupe-right-label')).toHaveText('Right: Z-stripped DXT1, difference × 64');
-    const panels = () => page.evaluate(() => ['loupe-left', 'loupe-right'].map((id) => {
-      const canvas = document.getElementById(id) as HTMLCanvasElement;
-      const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
-      let max = 0;
-      let lit = 0;
-      for (let i = 0; i < data.length; i += 4) {
-        const v = Math.max(data[i], data[i + 1], data[i + 2]);
-        max = Math.max(max, v);
-        if (v > 20) lit++;
-      }
-      return { max, lit: lit / (data.length / 4) };
-    }));
+    const panels = () =>
+      page.evaluate(() =>
+        ['loupe-left', 'loupe-right'].map((id) => {
+          const canvas = document.getElementById(id) as HTMLCanvasElement;
+          const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+          let max = 0;
+          let lit = 0;
+          for (let i = 0; i < data.length; i += 4) {
+            const v = Math.max(data[i], data[i + 1], data[i + 2]);
+            max = Math.max(max, v);
+            if (v > 20) lit++;
+          }
+          return { max, lit: lit / (data.length / 4) };
+        }),
+      );
     const [left, right] = await panels();
     expect(left.max).toBeLessThanOrEqual(1);
     expect(right.lit).toBeGreaterThan(0.05);
@@ -158,8 +163,9 @@ test.describe('the difference view’s GL objects', () => {
     expect(await page.evaluate(() => window.normalMapLab!.renderer.stats.programBuilds)).toBeLessThanOrEqual(builds + 1);
   });
 
-
-  test('made once, remade at another canvas size without piling up, rebuilt after a context loss with the same picture', async ({ page }) => {
+  test('made once, remade at another canvas size without piling up, rebuilt after a context loss with the same picture', async ({
+    page,
+  }) => {
     // Live GL objects per kind: created minus deleted (zeroed when the context is lost: they die with it).
     await page.addInitScript(() => {
       const live: Record<string, number> = {};
@@ -178,7 +184,13 @@ test.describe('the difference view’s GL objects', () => {
           return remove.call(this, object);
         };
       }
-      document.addEventListener('webglcontextlost', () => { for (const kind of Object.keys(live)) live[kind] = 0; }, true);
+      document.addEventListener(
+        'webglcontextlost',
+        () => {
+          for (const kind of Object.keys(live)) live[kind] = 0;
+        },
+        true,
+      );
     });
     const live = () => page.evaluate(() => ({ ...(window as unknown as { live: Record<string, number> }).live }));
     await openLesson(page, '?step=z-stripped&lang=en');
@@ -214,17 +226,20 @@ test.describe('the difference view’s GL objects', () => {
 
 test.describe('every step opens on a view that shows its point', () => {
   /** The scene's opening state against the step's own declaration (the lesson panel's current step). */
-  const opening = (page: Page) => page.evaluate(() => {
-    const lab = window.normalMapLab!;
-    const step = lab.lesson.currentStep();
-    const scene = lab.scene();
-    const effects = Object.fromEntries(Object.keys(step.effects).map((name) => [name, scene.effects[name as keyof typeof scene.effects]]));
-    return {
-      declared: { view: step.view, map: step.map, shininess: step.shininess, effects: step.effects, maps: step.maps },
-      scene: { view: scene.view, map: scene.map, shininess: scene.shininess, effects, maps: scene.maps },
-      shown: lab.maps().name,
-    };
-  });
+  const opening = (page: Page) =>
+    page.evaluate(() => {
+      const lab = window.normalMapLab!;
+      const step = lab.lesson.currentStep();
+      const scene = lab.scene();
+      const effects = Object.fromEntries(
+        Object.keys(step.effects).map((name) => [name, scene.effects[name as keyof typeof scene.effects]]),
+      );
+      return {
+        declared: { view: step.view, map: step.map, shininess: step.shininess, effects: step.effects, maps: step.maps },
+        scene: { view: scene.view, map: scene.map, shininess: scene.shininess, effects, maps: scene.maps },
+        shown: lab.maps().name,
+      };
+    });
 
   test('opened by its link, and chosen from the list, each step shows what it declares', async ({ page }) => {
     test.setTimeout(120_000);
@@ -242,11 +257,23 @@ test.describe('every step opens on a view that shows its point', () => {
     // From the list: each step's view replaces the one before (step 6 last: the most different).
     for (const id of [...ids.filter((id) => id !== 'z-stripped'), 'z-stripped']) {
       await page.locator(`#steps button[data-step="${id}"]`).click();
-      await expect.poll(async () => { const got = await opening(page); return JSON.stringify(got.scene) === JSON.stringify(got.declared) && got.shown === got.declared.map; }, { message: `step ${id} chosen from the list` }).toBe(true);
+      await expect
+        .poll(
+          async () => {
+            const got = await opening(page);
+            return JSON.stringify(got.scene) === JSON.stringify(got.declared) && got.shown === got.declared.map;
+          },
+          { message: `step ${id} chosen from the list` },
+        )
+        .toBe(true);
     }
     // Step 6 opens on what shows its point: the panels map, the highlight on, DXT1 beside Z-stripped DXT1.
     const six = await opening(page);
-    expect(six.scene).toMatchObject({ map: 'tiles', effects: { specular: true, diffuse: true, normalMap: true }, maps: { left: 'bc1', right: 'bc1-xy' } });
+    expect(six.scene).toMatchObject({
+      map: 'tiles',
+      effects: { specular: true, diffuse: true, normalMap: true },
+      maps: { left: 'bc1', right: 'bc1-xy' },
+    });
     expect(await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.missingUniforms)).toEqual([]);
   });
 
@@ -265,7 +292,12 @@ test.describe('every step opens on a view that shows its point', () => {
     // Another step and back: the step's own view.
     await page.locator('#steps button[data-step="tbn"]').click();
     await page.locator('#steps button[data-step="z-stripped"]').click();
-    await expect.poll(async () => { const back = await opening(page); return JSON.stringify(back.scene) === JSON.stringify(back.declared); }).toBe(true);
+    await expect
+      .poll(async () => {
+        const back = await opening(page);
+        return JSON.stringify(back.scene) === JSON.stringify(back.declared);
+      })
+      .toBe(true);
   });
 
   test('step 6: against the uncompressed map, DXT1 changes at least 2 % of the cube’s pixels by 8 levels or more', async ({ page }) => {
@@ -289,7 +321,12 @@ test.describe('every step opens on a view that shows its point', () => {
       }
     }
     const fraction = changed / cube;
-    test.info().annotations.push({ type: 'step 6, left side', description: `${changed} of ${cube} cube pixels (${(100 * fraction).toFixed(2)} %) change by ≥ 8 levels` });
+    test
+      .info()
+      .annotations.push({
+        type: 'step 6, left side',
+        description: `${changed} of ${cube} cube pixels (${(100 * fraction).toFixed(2)} %) change by ≥ 8 levels`,
+      });
     console.log(`step 6, left side: ${changed} of ${cube} cube pixels (${(100 * fraction).toFixed(2)} %) change by 8 levels or more`);
     expect(cube).toBeGreaterThan(20_000);
     expect(fraction).toBeGreaterThanOrEqual(0.02);

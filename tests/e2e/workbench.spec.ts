@@ -64,7 +64,10 @@ test.describe('the compression workbench', () => {
     const same = await page.evaluate(async () => {
       const maps = window.normalMapLab!.maps();
       const results = [];
-      for (const [format, file] of [['bc1', 'wavy-bc1.dds'], ['bc1-xy', 'wavy-bc1-xy.dds']] as const) {
+      for (const [format, file] of [
+        ['bc1', 'wavy-bc1.dds'],
+        ['bc1-xy', 'wavy-bc1-xy.dds'],
+      ] as const) {
         const committed = new Uint8Array(await (await fetch(`assets/${file}`)).arrayBuffer());
         const measured = maps.variant(format)!.dds;
         results.push(committed.length === measured.length && committed.every((b, i) => b === measured[i]));
@@ -91,7 +94,8 @@ test.describe('the compression workbench', () => {
     await openLesson(page, '?step=workbench');
     await page.getByRole('button', { name: 'Measure every format' }).click();
     await measured(page, ['bc1', 'bc1-xy', 'bc3n', 'bc5', 'rgba8']);
-    const meanOf = async (format: string) => Number((await page.locator(`#numbers tr[data-format="${format}"] td`).nth(3).innerText()).replace('°', ''));
+    const meanOf = async (format: string) =>
+      Number((await page.locator(`#numbers tr[data-format="${format}"] td`).nth(3).innerText()).replace('°', ''));
     expect(await meanOf('bc5')).toBeLessThan((await meanOf('bc1')) / 2);
     expect(await meanOf('bc3n')).toBeLessThan((await meanOf('bc1')) / 1.5);
     // Uncompressed, only 8-bit rounding is left: about 0.17° on average.
@@ -102,7 +106,11 @@ test.describe('the compression workbench', () => {
   test('a dropped file that is not an image gives a message and keeps the old maps', async ({ page }) => {
     await openLesson(page, '?step=workbench');
     const before = await canvasShot(page);
-    await page.setInputFiles('#map-file', { name: 'broken<img src=x onerror=alert(1)>.png', mimeType: 'image/png', buffer: Buffer.from('this is not a PNG') });
+    await page.setInputFiles('#map-file', {
+      name: 'broken<img src=x onerror=alert(1)>.png',
+      mimeType: 'image/png',
+      buffer: Buffer.from('this is not a PNG'),
+    });
     await expect(page.locator('#work-messages li.error')).toContainText('could not be used');
     await expect(page.locator('#work-messages li.error')).toContainText('<img src=x onerror=alert(1)>');
     await expect(page.locator('#work-messages img')).toHaveCount(0);
@@ -124,7 +132,7 @@ test.describe('the compression workbench', () => {
     const download = await downloading;
     expect(download.suggestedFilename()).toBe('bumps-bc1-high.dds');
     const chunks: Buffer[] = [];
-    for await (const chunk of (await download.createReadStream())) chunks.push(chunk as Buffer);
+    for await (const chunk of await download.createReadStream()) chunks.push(chunk as Buffer);
     const dds = readDDS(new Uint8Array(Buffer.concat(chunks)));
     expect(dds).toMatchObject({ format: 'bc1', width: 128, height: 128 });
     expect(dds.levels).toHaveLength(8);
@@ -135,7 +143,9 @@ test.describe('the compression workbench', () => {
     await page.getByLabel('Encoder effort').selectOption('high');
     await page.setInputFiles('#map-file', { name: 'big.png', mimeType: 'image/png', buffer: normalMapPng(1024, 'grazing') });
     await expect(page.locator('#work')).toBeVisible({ timeout: 30_000 });
-    await expect.poll(() => page.locator('#progress').evaluate((p: HTMLProgressElement) => p.value), { timeout: 30_000 }).toBeGreaterThan(0);
+    await expect
+      .poll(() => page.locator('#progress').evaluate((p: HTMLProgressElement) => p.value), { timeout: 30_000 })
+      .toBeGreaterThan(0);
     // While it encodes, the page still answers: a key press draws a frame.
     const frame = await frames(page);
     await page.locator('#view').focus();
@@ -150,47 +160,72 @@ test.describe('the compression workbench', () => {
 
 test.describe('the GPU decodes exactly what our decoders decode', () => {
   const SIZE = 64;
-  for (const [format, channels] of [['bc1', 3], ['bc3', 4], ['bc4', 1], ['bc5', 2]] as Array<[TextureFormat, number]>) {
+  for (const [format, channels] of [
+    ['bc1', 3],
+    ['bc3', 4],
+    ['bc4', 1],
+    ['bc5', 2],
+  ] as Array<[TextureFormat, number]>) {
     test(`${format}: texelFetch of random blocks equals decodeToRGBA8`, async ({ page }) => {
       let seed = format.length * 977;
       const data = Array.from({ length: levelByteLength(format, SIZE, SIZE) }, () => (seed = (seed * 1103515245 + 12345) >>> 0) >>> 24);
       const expected = Array.from(decodeToRGBA8(format, SIZE, SIZE, new Uint8Array(data)));
       await page.goto('./?step=workbench');
-      const actual = await page.evaluate(({ format, data, size }) => {
-        const canvas = document.createElement('canvas');
-        const gl = canvas.getContext('webgl2')!;
-        const s3tc = gl.getExtension('WEBGL_compressed_texture_s3tc')!;
-        const rgtc = gl.getExtension('EXT_texture_compression_rgtc')!;
-        const internal = { bc1: s3tc.COMPRESSED_RGB_S3TC_DXT1_EXT, bc3: s3tc.COMPRESSED_RGBA_S3TC_DXT5_EXT, bc4: rgtc.COMPRESSED_RED_RGTC1_EXT, bc5: rgtc.COMPRESSED_RED_GREEN_RGTC2_EXT }[format as 'bc1'];
-        const texture = gl.createTexture();
-        gl.bindTexture(gl.TEXTURE_2D, texture);
-        gl.compressedTexImage2D(gl.TEXTURE_2D, 0, internal, size, size, 0, new Uint8Array(data));
-        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-        const target = gl.createTexture();
-        gl.bindTexture(gl.TEXTURE_2D, target);
-        gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, size, size);
-        const fbo = gl.createFramebuffer();
-        gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
-        const shader = (type: number, source: string) => {
-          const s = gl.createShader(type)!;
-          gl.shaderSource(s, source);
-          gl.compileShader(s);
-          return s;
-        };
-        const program = gl.createProgram();
-        gl.attachShader(program, shader(gl.VERTEX_SHADER, '#version 300 es\nvoid main(){ vec2 p = vec2(gl_VertexID & 1, gl_VertexID >> 1) * 4.0 - 1.0; gl_Position = vec4(p, 0, 1); }'));
-        gl.attachShader(program, shader(gl.FRAGMENT_SHADER, '#version 300 es\nprecision highp float; uniform sampler2D t; out vec4 o; void main(){ o = texelFetch(t, ivec2(gl_FragCoord.xy), 0); }'));
-        gl.linkProgram(program);
-        gl.useProgram(program);
-        gl.activeTexture(gl.TEXTURE0);
-        gl.bindTexture(gl.TEXTURE_2D, texture);
-        gl.viewport(0, 0, size, size);
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
-        const pixels = new Uint8Array(size * size * 4);
-        gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-        return { pixels: Array.from(pixels), error: gl.getError() };
-      }, { format, data, size: SIZE });
+      const actual = await page.evaluate(
+        ({ format, data, size }) => {
+          const canvas = document.createElement('canvas');
+          const gl = canvas.getContext('webgl2')!;
+          const s3tc = gl.getExtension('WEBGL_compressed_texture_s3tc')!;
+          const rgtc = gl.getExtension('EXT_texture_compression_rgtc')!;
+          const internal = {
+            bc1: s3tc.COMPRESSED_RGB_S3TC_DXT1_EXT,
+            bc3: s3tc.COMPRESSED_RGBA_S3TC_DXT5_EXT,
+            bc4: rgtc.COMPRESSED_RED_RGTC1_EXT,
+            bc5: rgtc.COMPRESSED_RED_GREEN_RGTC2_EXT,
+          }[format as 'bc1'];
+          const texture = gl.createTexture();
+          gl.bindTexture(gl.TEXTURE_2D, texture);
+          gl.compressedTexImage2D(gl.TEXTURE_2D, 0, internal, size, size, 0, new Uint8Array(data));
+          gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+          const target = gl.createTexture();
+          gl.bindTexture(gl.TEXTURE_2D, target);
+          gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, size, size);
+          const fbo = gl.createFramebuffer();
+          gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+          gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
+          const shader = (type: number, source: string) => {
+            const s = gl.createShader(type)!;
+            gl.shaderSource(s, source);
+            gl.compileShader(s);
+            return s;
+          };
+          const program = gl.createProgram();
+          gl.attachShader(
+            program,
+            shader(
+              gl.VERTEX_SHADER,
+              '#version 300 es\nvoid main(){ vec2 p = vec2(gl_VertexID & 1, gl_VertexID >> 1) * 4.0 - 1.0; gl_Position = vec4(p, 0, 1); }',
+            ),
+          );
+          gl.attachShader(
+            program,
+            shader(
+              gl.FRAGMENT_SHADER,
+              '#version 300 es\nprecision highp float; uniform sampler2D t; out vec4 o; void main(){ o = texelFetch(t, ivec2(gl_FragCoord.xy), 0); }',
+            ),
+          );
+          gl.linkProgram(program);
+          gl.useProgram(program);
+          gl.activeTexture(gl.TEXTURE0);
+          gl.bindTexture(gl.TEXTURE_2D, texture);
+          gl.viewport(0, 0, size, size);
+          gl.drawArrays(gl.TRIANGLES, 0, 3);
+          const pixels = new Uint8Array(size * size * 4);
+          gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+          return { pixels: Array.from(pixels), error: gl.getError() };
+        },
+        { format, data, size: SIZE },
+      );
       expect(actual.error).toBe(0);
       let mismatches = 0;
       for (let i = 0; i < SIZE * SIZE; i++) {

@@ -60,9 +60,10 @@ test.describe('the cost panel’s “measuring…”', () => {
     await page.evaluate((measure) => {
       const lab = window.normalMapLab!;
       const real = lab.measure.bind(lab);
-      lab.measure = measure === 'fail'
-        ? () => Promise.reject(new Error('a planted failure'))
-        : (options) => real({ ...options, ids: ['reference', 'no-normalize'], repeats: 2, drawsPerSample: 2 });
+      lab.measure =
+        measure === 'fail'
+          ? () => Promise.reject(new Error('a planted failure'))
+          : (options) => real({ ...options, ids: ['reference', 'no-normalize'], repeats: 2, drawsPerSample: 2 });
     }, measure);
     await page.locator('#cost-panel summary').click();
   }
@@ -112,7 +113,9 @@ test.describe('the editor’s “compiling…”', () => {
     await expect(page.locator('#compile-status')).toHaveText(/compiled in \d+ ms|no change/);
   });
 
-  test('while the GPU context is lost a compile says it waits for the GPU, and gets its answer when the context returns', async ({ page }) => {
+  test('while the GPU context is lost a compile says it waits for the GPU, and gets its answer when the context returns', async ({
+    page,
+  }) => {
     await openEditor(page);
     const original = await page.evaluate(() => window.normalMapLab!.lesson.currentText());
     await page.evaluate(() => {

@@ -4,7 +4,18 @@
  * ambient and a directional light, and a box with the colour texture and the DXT1 normal map
  * under MeshLambertMaterial. One module, so that every yardstick draws the same scene.
  */
-import { AmbientLight, BoxGeometry, DirectionalLight, Mesh, MeshLambertMaterial, PerspectiveCamera, Scene, SRGBColorSpace, Vector2, type Texture } from 'three';
+import {
+  AmbientLight,
+  BoxGeometry,
+  DirectionalLight,
+  Mesh,
+  MeshLambertMaterial,
+  PerspectiveCamera,
+  Scene,
+  SRGBColorSpace,
+  Vector2,
+  type Texture,
+} from 'three';
 
 /** The scene without the cube (made before the textures arrive) and its camera. */
 export function lessonScene(aspect: number): { scene: Scene; camera: PerspectiveCamera } {

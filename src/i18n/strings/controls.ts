@@ -10,11 +10,17 @@ export const controls: Section = {
     en: 'Specular highlight (Blinn–Phong): where normal-map errors show',
   },
   'controls.shininess': { es: 'Exponente especular:', en: 'Shininess:' },
-  'controls.fx.lightingOnly': { es: 'Solo iluminación (gris en lugar de la textura de color)', en: 'Lighting only (grey instead of the colour texture)' },
+  'controls.fx.lightingOnly': {
+    es: 'Solo iluminación (gris en lugar de la textura de color)',
+    en: 'Lighting only (grey instead of the colour texture)',
+  },
   'controls.fx.normalMap': { es: 'Mapa de normales a través de TBN', en: 'Normal map through TBN' },
   'controls.fx.errorView': { es: 'Ver el error angular de cada mapa', en: 'Show the angular error of each map' },
   /** Followed by the sampler's name, `tex_image`, in parentheses. */
-  'controls.fx.courseSamplerName': { es: 'Declarar el sampler como lo hace el enunciado', en: 'Declare the sampler as the course text does' },
+  'controls.fx.courseSamplerName': {
+    es: 'Declarar el sampler como lo hace el enunciado',
+    en: 'Declare the sampler as the course text does',
+  },
   /** Followed by `mat3(model)` and a closing parenthesis. */
   'controls.fx.normalMatrix': {
     es: 'Normales con la inversa traspuesta (sin marcar, como en el enunciado:',
@@ -57,11 +63,17 @@ export const controls: Section = {
   'loupe.on': { es: 'Lupa', en: 'Loupe' },
   'loupe.zoom': { es: 'Aumento', en: 'Zoom' },
   'loupe.grid': { es: 'Rejilla de píxeles', en: 'Pixel grid' },
-  'loupe.left': { es: 'El punto bajo la lupa, dibujado con el mapa de la izquierda', en: 'The spot under the loupe, drawn with the left map' },
+  'loupe.left': {
+    es: 'El punto bajo la lupa, dibujado con el mapa de la izquierda',
+    en: 'The spot under the loupe, drawn with the left map',
+  },
   'loupe.right': { es: 'El mismo punto, dibujado con el mapa de la derecha', en: 'The same spot, drawn with the right map' },
   'loupe.pinned': {
     es: 'Fijada: haz clic en el cubo (o tócalo) para que vuelva a seguir al puntero; Alt + flechas la mueven.',
     en: 'Pinned: click the cube (or tap) to let it follow again; Alt + arrows move it.',
   },
-  'loupe.following': { es: 'Sigue al puntero: haz clic en el cubo (o tócalo) para fijarla.', en: 'Following the pointer: click the cube (or tap) to pin it.' },
+  'loupe.following': {
+    es: 'Sigue al puntero: haz clic en el cubo (o tócalo) para fijarla.',
+    en: 'Following the pointer: click the cube (or tap) to pin it.',
+  },
 };

@@ -28,11 +28,17 @@ export const cost: Section = {
   'cost.col.show': { es: 'En el cubo', en: 'On the cube' },
 
   'cost.status.measuring': { es: 'Midiendo…', en: 'Measuring…' },
-  'cost.status.maps': { es: 'Midiendo: preparando los mapas ({done} de {total})…', en: 'Measuring: preparing the maps ({done} of {total})…' },
+  'cost.status.maps': {
+    es: 'Midiendo: preparando los mapas ({done} de {total})…',
+    en: 'Measuring: preparing the maps ({done} of {total})…',
+  },
   'cost.status.accuracy': { es: 'Midiendo el error ({done} de {total})…', en: 'Measuring the error ({done} of {total})…' },
   'cost.status.timing': { es: 'Midiendo el tiempo: repetición {done} de {total}…', en: 'Measuring the time: repeat {done} of {total}…' },
   'cost.status.done': { es: 'Medidas {count} decisiones en {renderer}.', en: 'Measured {count} choices on {renderer}.' },
-  'cost.status.stopped': { es: 'Medición detenida; la tabla muestra la última medición completa, si la hay.', en: 'Measurement stopped; the table shows the last complete measurement, if any.' },
+  'cost.status.stopped': {
+    es: 'Medición detenida; la tabla muestra la última medición completa, si la hay.',
+    en: 'Measurement stopped; the table shows the last complete measurement, if any.',
+  },
   'cost.status.failed': { es: 'La medición ha fallado: {message}', en: 'The measurement failed: {message}' },
 
   'cost.show': { es: 'Ver', en: 'Show' },
@@ -46,7 +52,10 @@ export const cost: Section = {
   'cost.ns': { es: '{value} ({low}–{high})', en: '{value} ({low}–{high})' },
   'cost.encode': { es: '{ms} ({rate})', en: '{ms} ({rate})' },
 
-  'cost.method.timer-query': { es: 'el temporizador de la GPU (EXT_disjoint_timer_query_webgl2)', en: 'the GPU’s timer (EXT_disjoint_timer_query_webgl2)' },
+  'cost.method.timer-query': {
+    es: 'el temporizador de la GPU (EXT_disjoint_timer_query_webgl2)',
+    en: 'the GPU’s timer (EXT_disjoint_timer_query_webgl2)',
+  },
   'cost.method.cpu-readback': {
     es: 'el reloj de la CPU hasta que vuelve la lectura de un píxel (readPixels), porque este navegador no ofrece temporizador de GPU (gl.finish() no sirve: en Chromium solo vacía la cola, no espera): incluye el viaje de ida y vuelta al proceso de la GPU, y el coste fijo de abajo dice cuánto',
     en: 'the CPU’s clock until a one-pixel readPixels returns, as this browser offers no GPU timer (gl.finish() will not do: Chromium only flushes there, it does not wait): it includes the round trip to the GPU process, and the fixed cost below says how much',
@@ -89,8 +98,14 @@ export const cost: Section = {
     en: 'This GPU cannot sample {formats} compressed: they are decoded on the CPU and timed as RGBA8.',
   },
 
-  'cost.plot.title': { es: 'Error frente a tiempo por fragmento (elige un punto para verlo)', en: 'Error against time per fragment (choose a point to show it)' },
-  'cost.plot.xLabel': { es: 'tiempo de sombreado × el de la referencia (intervalo del 95 %)', en: 'shading time × the reference’s (95 % interval)' },
+  'cost.plot.title': {
+    es: 'Error frente a tiempo por fragmento (elige un punto para verlo)',
+    en: 'Error against time per fragment (choose a point to show it)',
+  },
+  'cost.plot.xLabel': {
+    es: 'tiempo de sombreado × el de la referencia (intervalo del 95 %)',
+    en: 'shading time × the reference’s (95 % interval)',
+  },
   'cost.plot.yLabel': { es: 'error angular medio (escala logarítmica)', en: 'mean angular error (log scale)' },
   'cost.plot.shader': { es: 'shader', en: 'shader choice' },
   'cost.plot.texture': { es: 'formato de textura', en: 'texture format' },
@@ -98,8 +113,14 @@ export const cost: Section = {
   'cost.plot.front': { es: 'frente de Pareto', en: 'Pareto front' },
   'cost.plot.zero': { es: '0 exacto', en: 'exactly 0' },
   'cost.plot.reference': { es: 'referencia', en: 'reference' },
-  'cost.plot.group': { es: 'Error frente a tiempo de cada decisión; el frente de Pareto, a trazos', en: 'Error against time for each choice; the Pareto front dashed' },
-  'cost.plot.point': { es: '{short}: {choice}; error medio {error}; tiempo {time}', en: '{short}: {choice}; mean error {error}; time {time}' },
+  'cost.plot.group': {
+    es: 'Error frente a tiempo de cada decisión; el frente de Pareto, a trazos',
+    en: 'Error against time for each choice; the Pareto front dashed',
+  },
+  'cost.plot.point': {
+    es: '{short}: {choice}; error medio {error}; tiempo {time}',
+    en: '{short}: {choice}; mean error {error}; time {time}',
+  },
 
   'cost.effort.fast': { es: 'codificador rápido', en: 'fast encoder' },
   'cost.effort.high': { es: 'codificador de alta calidad', en: 'high encoder' },
@@ -116,16 +137,40 @@ export const cost: Section = {
   'cost.variant.texture': { es: '{format}, {effort}', en: '{format}, {effort}' },
   'cost.short.texture': { es: '{format}, {effort}', en: '{format}, {effort}' },
 
-  'cost.variant.reference': { es: 'referencia: highp, normalizar, tangentes precalculadas, RGBA8', en: 'reference: highp, normalise, precomputed tangents, RGBA8' },
+  'cost.variant.reference': {
+    es: 'referencia: highp, normalizar, tangentes precalculadas, RGBA8',
+    en: 'reference: highp, normalise, precomputed tangents, RGBA8',
+  },
   'cost.variant.no-normalize': { es: 'sin normalizar tras desempaquetar', en: 'no normalise after unpacking' },
-  'cost.variant.derivative-tbn': { es: 'base tangente a partir de derivadas en pantalla (sin atributo de tangente)', en: 'tangent frame from screen-space derivatives (no tangent attribute)' },
+  'cost.variant.derivative-tbn': {
+    es: 'base tangente a partir de derivadas en pantalla (sin atributo de tangente)',
+    en: 'tangent frame from screen-space derivatives (no tangent attribute)',
+  },
   'cost.variant.mediump': { es: 'mediump en lugar de highp', en: 'mediump instead of highp' },
-  'cost.variant.sphere': { es: 'esfera: tangentes por vértice, T reortogonalizada en cada fragmento', en: 'sphere: per-vertex tangents, T re-orthogonalised per fragment' },
-  'cost.variant.sphere-no-reorthogonalize': { es: 'esfera: tangentes por vértice, T tal como llega interpolada', en: 'sphere: per-vertex tangents, T as interpolated' },
-  'cost.variant.sphere-derivative-tbn': { es: 'esfera: base tangente a partir de derivadas en pantalla', en: 'sphere: tangent frame from screen-space derivatives' },
-  'cost.variant.scaled-normal-matrix': { es: 'escala no uniforme: N con la inversa traspuesta', en: 'non-uniform scale: N through the inverse transpose' },
-  'cost.variant.scaled-derivative-tbn': { es: 'escala no uniforme: base tangente a partir de derivadas en pantalla', en: 'non-uniform scale: tangent frame from screen-space derivatives' },
-  'cost.variant.scaled-model-matrix': { es: 'escala no uniforme: el mat3(model) de la lección para N', en: 'non-uniform scale: the lesson’s mat3(model) for N' },
+  'cost.variant.sphere': {
+    es: 'esfera: tangentes por vértice, T reortogonalizada en cada fragmento',
+    en: 'sphere: per-vertex tangents, T re-orthogonalised per fragment',
+  },
+  'cost.variant.sphere-no-reorthogonalize': {
+    es: 'esfera: tangentes por vértice, T tal como llega interpolada',
+    en: 'sphere: per-vertex tangents, T as interpolated',
+  },
+  'cost.variant.sphere-derivative-tbn': {
+    es: 'esfera: base tangente a partir de derivadas en pantalla',
+    en: 'sphere: tangent frame from screen-space derivatives',
+  },
+  'cost.variant.scaled-normal-matrix': {
+    es: 'escala no uniforme: N con la inversa traspuesta',
+    en: 'non-uniform scale: N through the inverse transpose',
+  },
+  'cost.variant.scaled-derivative-tbn': {
+    es: 'escala no uniforme: base tangente a partir de derivadas en pantalla',
+    en: 'non-uniform scale: tangent frame from screen-space derivatives',
+  },
+  'cost.variant.scaled-model-matrix': {
+    es: 'escala no uniforme: el mat3(model) de la lección para N',
+    en: 'non-uniform scale: the lesson’s mat3(model) for N',
+  },
 
   'cost.short.reference': { es: 'referencia', en: 'reference' },
   'cost.short.no-normalize': { es: 'sin normalizar', en: 'no normalise' },

@@ -31,23 +31,38 @@ export const exerciseResults: Section = {
     es: 'Tu shader no declara {names}, que el programa fija: glGetUniformLocation devuelve −1 y ese valor nunca llega al shader.',
     en: 'Your shader does not declare {names}, which the program sets: glGetUniformLocation returns −1 and that value never reaches the shader.',
   },
-  'exercise.result.mistakeExact': { es: 'Se comporta exactamente como un error conocido: {name}.', en: 'It behaves exactly like a known mistake: {name}.' },
-  'exercise.result.mistakeClose': { es: 'De los errores conocidos de este paso, al que más se parece es: {name}.', en: 'Of this step’s known mistakes, it looks most like: {name}.' },
+  'exercise.result.mistakeExact': {
+    es: 'Se comporta exactamente como un error conocido: {name}.',
+    en: 'It behaves exactly like a known mistake: {name}.',
+  },
+  'exercise.result.mistakeClose': {
+    es: 'De los errores conocidos de este paso, al que más se parece es: {name}.',
+    en: 'Of this step’s known mistakes, it looks most like: {name}.',
+  },
   'exercise.result.noMistake': {
     es: 'No se parece a ninguno de los errores conocidos de este paso: mira en el mapa de calor dónde difiere.',
     en: 'It looks like none of this step’s known mistakes: the heat map shows where it differs.',
   },
   'exercise.result.time': { es: 'Comprobado en {seconds} s.', en: 'Checked in {seconds} s.' },
 
-  'exercise.heat.label': { es: 'Mapa de calor de las diferencias entre tu shader y la solución', en: 'Heat map of the differences between your shader and the solution' },
+  'exercise.heat.label': {
+    es: 'Mapa de calor de las diferencias entre tu shader y la solución',
+    en: 'Heat map of the differences between your shader and the solution',
+  },
   'exercise.heat.caption': {
     es: 'Cada cuadro es una vista: el cubo desde dos esquinas opuestas{more}. {rows} Gris: igual que la solución; de amarillo a rojo: de 1 a 64 veces la tolerancia; magenta: NaN.',
     en: 'Each tile is a view: the cube from two opposite corners{more}. {rows} Grey: as the solution; yellow to red: 1 to 64 times the tolerance; magenta: NaN.',
   },
   'exercise.heat.scaled': { es: ', el cubo con escala no uniforme', en: ', the cube under a non-uniform scale' },
   'exercise.heat.mirrored': { es: ' y dos cuadrados con los UV en espejo', en: ' and two quads with mirrored UVs' },
-  'exercise.heat.rowsColour': { es: 'La fila muestra el color (el mayor de todas las luces de la vista).', en: 'The row shows the colour (the largest over the view’s lights).' },
-  'exercise.heat.rowsNormal': { es: 'Arriba, el color (el mayor de todas las luces de la vista); abajo, la normal.', en: 'Top, the colour (the largest over the view’s lights); bottom, the normal.' },
+  'exercise.heat.rowsColour': {
+    es: 'La fila muestra el color (el mayor de todas las luces de la vista).',
+    en: 'The row shows the colour (the largest over the view’s lights).',
+  },
+  'exercise.heat.rowsNormal': {
+    es: 'Arriba, el color (el mayor de todas las luces de la vista); abajo, la normal.',
+    en: 'Top, the colour (the largest over the view’s lights); bottom, the normal.',
+  },
   'exercise.heat.rowsMaps': {
     es: 'Las dos primeras filas, con el mapa DXT1; las dos últimas, con el DXT1 sin Z. En cada par: color arriba, normal abajo.',
     en: 'The first two rows with the DXT1 map, the last two with Z-stripped DXT1. In each pair: colour on top, normal below.',
@@ -69,12 +84,18 @@ export const exerciseResults: Section = {
   'exercise.report.print': { es: 'Imprimir', en: 'Print' },
   'exercise.report.close': { es: 'Cerrar', en: 'Close' },
 
-  'exercise.mistake.tex-image.name': { es: 'el sampler se llama tex_image y no tex_diffuse', en: 'the sampler is called tex_image, not tex_diffuse' },
+  'exercise.mistake.tex-image.name': {
+    es: 'el sampler se llama tex_image y no tex_diffuse',
+    en: 'the sampler is called tex_image, not tex_diffuse',
+  },
   'exercise.mistake.tex-image.why': {
     es: 'El programa busca «tex_diffuse»: glGetUniformLocation devuelve −1 y glUniform1i no hace nada. La imagen sale bien solo por suerte, porque un sampler sin fijar lee la unidad 0, donde está el color. Llama al sampler como lo busca el programa.',
     en: 'The program looks up "tex_diffuse": glGetUniformLocation returns −1 and glUniform1i does nothing. The picture is right only by luck, because an unset sampler reads unit 0, where the colour is. Name the sampler as the program looks it up.',
   },
-  'exercise.mistake.texel-without-srgb.name': { es: 'el color se escribe sin codificar a sRGB', en: 'the colour is written without encoding it to sRGB' },
+  'exercise.mistake.texel-without-srgb.name': {
+    es: 'el color se escribe sin codificar a sRGB',
+    en: 'the colour is written without encoding it to sRGB',
+  },
   'exercise.mistake.texel-without-srgb.why': {
     es: 'El sampler decodifica la textura sRGB a luz lineal; la pantalla espera sRGB, así que hay que volver a codificar con linearToSrgb(). Sin eso todo sale más oscuro.',
     en: 'The sampler decodes the sRGB texture to linear light; the screen expects sRGB, so it must be encoded again with linearToSrgb(). Without that everything comes out darker.',
@@ -84,12 +105,18 @@ export const exerciseResults: Section = {
     es: 'Los UV del cubo ya tienen v hacia arriba y el laboratorio sube las imágenes volteadas para GL: 1 − v le da la vuelta otra vez. Lee la textura en v_uv tal cual.',
     en: 'The cube’s UVs already have v pointing up, and the lab uploads images flipped for GL: 1 − v turns the picture over again. Read the texture at v_uv as it is.',
   },
-  'exercise.mistake.linear-without-srgb.name': { es: 'luz lineal escrita sin codificar a sRGB', en: 'linear light written without encoding it to sRGB' },
+  'exercise.mistake.linear-without-srgb.name': {
+    es: 'luz lineal escrita sin codificar a sRGB',
+    en: 'linear light written without encoding it to sRGB',
+  },
   'exercise.mistake.linear-without-srgb.why': {
     es: 'La luz se calcula en valores lineales; la pantalla espera sRGB. Sin linearToSrgb() los tonos medios salen demasiado oscuros.',
     en: 'Light is computed in linear values; the screen expects sRGB. Without linearToSrgb() the mid-tones come out too dark.',
   },
-  'exercise.mistake.gamma-22.name': { es: 'pow(color, 1/2.2) en lugar de la curva sRGB', en: 'pow(colour, 1/2.2) instead of the sRGB curve' },
+  'exercise.mistake.gamma-22.name': {
+    es: 'pow(color, 1/2.2) en lugar de la curva sRGB',
+    en: 'pow(colour, 1/2.2) instead of the sRGB curve',
+  },
   'exercise.mistake.gamma-22.why': {
     es: 'Es una aproximación: cerca del negro la curva sRGB es una recta, no una potencia, y la diferencia se ve en las sombras. Usa linearToSrgb() del chunk <srgb>, que es la curva exacta.',
     en: 'It is an approximation: near black the sRGB curve is a straight line, not a power, and the difference shows in the shadows. Use linearToSrgb() from the <srgb> chunk, which is the exact curve.',
@@ -109,7 +136,10 @@ export const exerciseResults: Section = {
     es: 'El paso suma u_ambient: color × (ambiente + (1 − ambiente) · max(N·L, 0)). Sin ella las caras que no ven la luz quedan negras.',
     en: 'The step adds u_ambient: colour × (ambient + (1 − ambient) · max(N·L, 0)). Without it the faces that do not see the light stay black.',
   },
-  'exercise.mistake.vertex-normal-not-normalised.name': { es: 'la normal del vértice no se renormaliza', en: 'the vertex normal is not renormalised' },
+  'exercise.mistake.vertex-normal-not-normalised.name': {
+    es: 'la normal del vértice no se renormaliza',
+    en: 'the vertex normal is not renormalised',
+  },
   'exercise.mistake.vertex-normal-not-normalised.why': {
     es: 'La interpolación acorta la normal entre vértices, y mat3(model) con una escala no uniforme la alarga o la acorta: sin normalize() la luz se escala con su longitud. Se ve en el cubo escalado.',
     en: 'Interpolation shortens the normal between vertices, and mat3(model) under a non-uniform scale lengthens or shortens it: without normalize() the light scales with its length. It shows on the scaled cube.',
@@ -124,12 +154,18 @@ export const exerciseResults: Section = {
     es: 'El texel guarda la normal en [0, 1]; una dirección necesita [−1, 1]: n = texel × 2 − 1. Sin eso todas las normales se inclinan hacia (1, 1, 1).',
     en: 'The texel stores the normal in [0, 1]; a direction needs [−1, 1]: n = texel × 2 − 1. Without it every normal leans towards (1, 1, 1).',
   },
-  'exercise.mistake.colour-as-normals.name': { es: 'se lee la textura de color como mapa de normales', en: 'the colour texture is read as the normal map' },
+  'exercise.mistake.colour-as-normals.name': {
+    es: 'se lee la textura de color como mapa de normales',
+    en: 'the colour texture is read as the normal map',
+  },
   'exercise.mistake.colour-as-normals.why': {
     es: 'texture(tex_diffuse, …) lee la unidad 0, el color. El mapa de normales está en la unidad 1, detrás de tex_normals.',
     en: 'texture(tex_diffuse, …) reads unit 0, the colour. The normal map is on unit 1, behind tex_normals.',
   },
-  'exercise.mistake.sampler-misspelt.name': { es: 'el sampler del mapa tiene otro nombre (tex_normal)', en: 'the map’s sampler has another name (tex_normal)' },
+  'exercise.mistake.sampler-misspelt.name': {
+    es: 'el sampler del mapa tiene otro nombre (tex_normal)',
+    en: 'the map’s sampler has another name (tex_normal)',
+  },
   'exercise.mistake.sampler-misspelt.why': {
     es: 'El programa fija «tex_normals» a la unidad 1; un sampler con otro nombre no se fija nunca y lee la unidad 0: la textura de color. glGetUniformLocation devuelve −1 sin avisar.',
     en: 'The program sets "tex_normals" to unit 1; a sampler with another name is never set and reads unit 0: the colour texture. glGetUniformLocation returns −1 without a word.',
@@ -139,7 +175,10 @@ export const exerciseResults: Section = {
     es: 'El producto vectorial cambia de signo al cambiar el orden: B apunta hacia −v y cada relieve se ilumina desde el lado equivocado.',
     en: 'The cross product changes sign with the order: B points towards −v, and every bump is lit from the wrong side.',
   },
-  'exercise.mistake.map-normal-as-world.name': { es: 'la normal del mapa se usa como normal del mundo', en: 'the map’s normal is used as a world normal' },
+  'exercise.mistake.map-normal-as-world.name': {
+    es: 'la normal del mapa se usa como normal del mundo',
+    en: 'the map’s normal is used as a world normal',
+  },
   'exercise.mistake.map-normal-as-world.why': {
     es: 'El mapa guarda direcciones relativas a cada cara (espacio tangente). Sin TBN solo sale bien la cara +Z, cuyo espacio tangente coincide con el del mundo.',
     en: 'The map stores directions relative to each face (tangent space). Without TBN only the +Z face, whose tangent space matches the world’s, comes out right.',

@@ -59,4 +59,3 @@ export const exercise: Section = {
     en: 'The loops take {turns} turns per pixel (nested loops multiply); the lab allows at most {max}, so that no drawing freezes the page.',
   },
 };
-

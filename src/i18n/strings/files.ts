@@ -34,8 +34,14 @@ export const files: Section = {
     es: 'Este archivo no es una imagen que el navegador sepa decodificar (se espera PNG o JPEG).',
     en: 'This file is not an image the browser can decode (PNG or JPEG expected).',
   },
-  'file.imageTooBig': { es: 'La imagen mide {width}×{height}; el banco admite hasta {max}×{max}.', en: 'The image is {width}×{height}; the workbench takes up to {max}×{max}.' },
-  'file.noPixels': { es: 'Este navegador no puede leer los píxeles de una imagen en un Worker.', en: 'This browser cannot read image pixels in a Worker.' },
+  'file.imageTooBig': {
+    es: 'La imagen mide {width}×{height}; el banco admite hasta {max}×{max}.',
+    en: 'The image is {width}×{height}; the workbench takes up to {max}×{max}.',
+  },
+  'file.noPixels': {
+    es: 'Este navegador no puede leer los píxeles de una imagen en un Worker.',
+    en: 'This browser cannot read image pixels in a Worker.',
+  },
   'file.ktx1': {
     es: 'Un archivo KTX 1: la lección lee KTX 2 (vuelve a guardarlo con `ktx create` o toktx) y DDS.',
     en: 'A KTX 1 file: the lesson reads KTX 2 (re-save it with `ktx create` or toktx) and DDS.',
@@ -49,11 +55,23 @@ export const files: Section = {
     en: '{format} has no decoder on the CPU here: it can only be shown where the GPU samples it.',
   },
   'file.dds.notBytes': { es: 'No es un archivo DDS: se esperaban bytes.', en: 'Not a DDS file: expected bytes.' },
-  'file.dds.short': { es: 'No es un archivo DDS: {bytes} bytes no llegan a la cabecera de 128 bytes.', en: 'Not a DDS file: {bytes} bytes is shorter than the 128-byte header.' },
+  'file.dds.short': {
+    es: 'No es un archivo DDS: {bytes} bytes no llegan a la cabecera de 128 bytes.',
+    en: 'Not a DDS file: {bytes} bytes is shorter than the 128-byte header.',
+  },
   'file.dds.magic': { es: 'No es un archivo DDS: no empieza por "DDS ".', en: 'Not a DDS file: it does not start with "DDS ".' },
-  'file.dds.headerSize': { es: 'Cabecera DDS rota: el tamaño de la cabecera es {size}, no 124.', en: 'Broken DDS header: header size is {size}, not 124.' },
-  'file.dds.pixelFormatSize': { es: 'Cabecera DDS rota: el tamaño del formato de píxel es {size}, no 32.', en: 'Broken DDS header: pixel-format size is {size}, not 32.' },
-  'file.dds.size': { es: 'Tamaño de DDS no admitido, {width}×{height}: cada lado debe medir de 1 a {max}.', en: 'Unsupported DDS size {width}×{height}: each side must be 1 to {max}.' },
+  'file.dds.headerSize': {
+    es: 'Cabecera DDS rota: el tamaño de la cabecera es {size}, no 124.',
+    en: 'Broken DDS header: header size is {size}, not 124.',
+  },
+  'file.dds.pixelFormatSize': {
+    es: 'Cabecera DDS rota: el tamaño del formato de píxel es {size}, no 32.',
+    en: 'Broken DDS header: pixel-format size is {size}, not 32.',
+  },
+  'file.dds.size': {
+    es: 'Tamaño de DDS no admitido, {width}×{height}: cada lado debe medir de 1 a {max}.',
+    en: 'Unsupported DDS size {width}×{height}: each side must be 1 to {max}.',
+  },
   'file.dds.cube': {
     es: 'DDS no admitido: los cube maps y las texturas de volumen no son mapas de normales.',
     en: 'Unsupported DDS: cube maps and volume textures are not normal maps.',
@@ -64,7 +82,10 @@ export const files: Section = {
     en: 'Unsupported DDS format: DXGI format {format}; the lesson reads RGBA8, BC1, BC3, BC4, BC5, BC7 and ASTC 4×4.',
   },
   'file.dds.not2D': { es: 'DDS no admitido: solo se leen texturas 2D sencillas.', en: 'Unsupported DDS: only plain 2D textures are read.' },
-  'file.dds.array': { es: 'DDS no admitido: un array de texturas de {layers} capas.', en: 'Unsupported DDS: a texture array of {layers} layers.' },
+  'file.dds.array': {
+    es: 'DDS no admitido: un array de texturas de {layers} capas.',
+    en: 'Unsupported DDS: a texture array of {layers} layers.',
+  },
   'file.dds.fourCC': {
     es: 'Compresión DDS no admitida, "{fourCC}"{hint}; la lección lee archivos DXT1, DXT5, ATI1/BC4U, ATI2/BC5U y DX10.',
     en: 'Unsupported DDS compression "{fourCC}"{hint}; the lesson reads DXT1, DXT5, ATI1/BC4U, ATI2/BC5U and DX10 files.',
@@ -80,18 +101,39 @@ export const files: Section = {
     es: 'DDS roto: declara {levels} niveles de mipmap, pero {width}×{height} tiene como mucho {most}.',
     en: 'Broken DDS: {levels} mip levels declared, but {width}×{height} has at most {most}.',
   },
-  'file.dds.truncated': { es: 'DDS truncado: su cabecera pide {needed} bytes y el archivo tiene {bytes}.', en: 'Truncated DDS: its header needs {needed} bytes, the file has {bytes}.' },
+  'file.dds.truncated': {
+    es: 'DDS truncado: su cabecera pide {needed} bytes y el archivo tiene {bytes}.',
+    en: 'Truncated DDS: its header needs {needed} bytes, the file has {bytes}.',
+  },
   'file.dds.bitCount': {
     es: 'Formato de píxel DDS no admitido: {bits} bits por texel (se leen 8, 16, 24 o 32).',
     en: 'Unsupported DDS pixel format: {bits} bits per texel (8, 16, 24 or 32 are read).',
   },
-  'file.dds.emptyMask': { es: 'Formato de píxel DDS roto: la máscara de {channel} está vacía.', en: 'Broken DDS pixel format: the {channel} mask is empty.' },
-  'file.dds.maskTooWide': { es: 'Formato de píxel DDS roto: la máscara 0x{mask} no cabe en {bits} bits.', en: 'Broken DDS pixel format: mask 0x{mask} does not fit in {bits} bits.' },
-  'file.dds.maskRuns': { es: 'Formato de píxel DDS roto: la máscara 0x{mask} no es un único tramo de bits.', en: 'Broken DDS pixel format: mask 0x{mask} is not one run of bits.' },
-  'file.dds.masksOverlap': { es: 'Formato de píxel DDS roto: las máscaras de dos canales se solapan.', en: 'Broken DDS pixel format: two channel masks overlap.' },
+  'file.dds.emptyMask': {
+    es: 'Formato de píxel DDS roto: la máscara de {channel} está vacía.',
+    en: 'Broken DDS pixel format: the {channel} mask is empty.',
+  },
+  'file.dds.maskTooWide': {
+    es: 'Formato de píxel DDS roto: la máscara 0x{mask} no cabe en {bits} bits.',
+    en: 'Broken DDS pixel format: mask 0x{mask} does not fit in {bits} bits.',
+  },
+  'file.dds.maskRuns': {
+    es: 'Formato de píxel DDS roto: la máscara 0x{mask} no es un único tramo de bits.',
+    en: 'Broken DDS pixel format: mask 0x{mask} is not one run of bits.',
+  },
+  'file.dds.masksOverlap': {
+    es: 'Formato de píxel DDS roto: las máscaras de dos canales se solapan.',
+    en: 'Broken DDS pixel format: two channel masks overlap.',
+  },
   'file.ktx2.notBytes': { es: 'No es un archivo KTX2: se esperaban bytes.', en: 'Not a KTX2 file: expected bytes.' },
-  'file.ktx2.short': { es: 'No es un archivo KTX2: {bytes} bytes no llegan a su identificador.', en: 'Not a KTX2 file: {bytes} bytes is shorter than its identifier.' },
-  'file.ktx2.identifier': { es: 'No es un archivo KTX2: no empieza por el identificador de KTX 2.0.', en: 'Not a KTX2 file: it does not start with the KTX 2.0 identifier.' },
+  'file.ktx2.short': {
+    es: 'No es un archivo KTX2: {bytes} bytes no llegan a su identificador.',
+    en: 'Not a KTX2 file: {bytes} bytes is shorter than its identifier.',
+  },
+  'file.ktx2.identifier': {
+    es: 'No es un archivo KTX2: no empieza por el identificador de KTX 2.0.',
+    en: 'Not a KTX2 file: it does not start with the KTX 2.0 identifier.',
+  },
   'file.ktx2.format': {
     es: 'Formato KTX2 no admitido: vkFormat {format}; la lección lee RGBA8/RGB8/RG8/R8, BC1, BC3, BC4, BC5, BC7, ETC2 RGB, EAC R11/RG11 y ASTC 4×4.',
     en: 'Unsupported KTX2 format: vkFormat {format}; the lesson reads RGBA8/RGB8/RG8/R8, BC1, BC3, BC4, BC5, BC7, ETC2 RGB, EAC R11/RG11 and ASTC 4×4.',
@@ -105,10 +147,19 @@ export const files: Section = {
     es: 'Tamaño de KTX2 no admitido, {width}×{height}: cada lado debe medir de 1 a {max} (las texturas 1D no son mapas de normales).',
     en: 'Unsupported KTX2 size {width}×{height}: each side must be 1 to {max} (1D textures are not normal maps).',
   },
-  'file.ktx2.volume': { es: 'KTX2 no admitido: una textura 3D no es un mapa de normales.', en: 'Unsupported KTX2: a 3D texture is not a normal map.' },
-  'file.ktx2.cube': { es: 'KTX2 no admitido: los cube maps no son mapas de normales.', en: 'Unsupported KTX2: cube maps are not normal maps.' },
+  'file.ktx2.volume': {
+    es: 'KTX2 no admitido: una textura 3D no es un mapa de normales.',
+    en: 'Unsupported KTX2: a 3D texture is not a normal map.',
+  },
+  'file.ktx2.cube': {
+    es: 'KTX2 no admitido: los cube maps no son mapas de normales.',
+    en: 'Unsupported KTX2: cube maps are not normal maps.',
+  },
   'file.ktx2.faces': { es: 'Cabecera KTX2 rota: faceCount vale {faces}.', en: 'Broken KTX2 header: faceCount is {faces}.' },
-  'file.ktx2.array': { es: 'KTX2 no admitido: un array de texturas de {layers} capas.', en: 'Unsupported KTX2: a texture array of {layers} layers.' },
+  'file.ktx2.array': {
+    es: 'KTX2 no admitido: un array de texturas de {layers} capas.',
+    en: 'Unsupported KTX2: a texture array of {layers} layers.',
+  },
   'file.ktx2.noLevels': {
     es: 'KTX2 roto: levelCount 0 (mipmaps hechos por el cargador) no está permitido en un formato comprimido por bloques.',
     en: 'Broken KTX2: levelCount 0 (mips made by the loader) is not allowed for a block-compressed format.',
@@ -126,14 +177,17 @@ export const files: Section = {
   'file.ktx2.part.keyValue': { es: 'el bloque de datos clave/valor', en: 'key/value data' },
   'file.ktx2.part.supercompression': { es: 'el bloque de datos de supercompresión', en: 'supercompression data' },
   'file.ktx2.part.level': { es: 'el nivel de mipmap {level}', en: 'mip level {level}' },
-  'file.ktx2.dfdShort': { es: 'KTX2 roto: falta el Data Format Descriptor o es demasiado corto.', en: 'Broken KTX2: the Data Format Descriptor is missing or too short.' },
+  'file.ktx2.dfdShort': {
+    es: 'KTX2 roto: falta el Data Format Descriptor o es demasiado corto.',
+    en: 'Broken KTX2: the Data Format Descriptor is missing or too short.',
+  },
   'file.ktx2.levelLength': {
     es: 'KTX2 roto: el nivel de mipmap {level} ({width}×{height}) ocupa {length} bytes y su formato necesita {expected}.',
     en: 'Broken KTX2: mip level {level} ({width}×{height}) holds {length} bytes, its format needs {expected}.',
   },
   'file.ktx2.levelUncompressed': {
     es: 'KTX2 roto: la longitud sin comprimir del nivel de mipmap {level} no coincide con su longitud.',
-    en: 'Broken KTX2: mip level {level}\'s uncompressed length disagrees with its length.',
+    en: "Broken KTX2: mip level {level}'s uncompressed length disagrees with its length.",
   },
   'file.ktx2.parse': { es: 'KTX2 roto: {reason}', en: 'Broken KTX2: {reason}' },
   'file.ktx2.orientation': {
@@ -144,14 +198,26 @@ export const files: Section = {
     es: 'KTX2 roto: su Data Format Descriptor dice modelo de color {model}, y vkFormat {format} significa {expected}.',
     en: 'Broken KTX2: its Data Format Descriptor says colour model {model}, vkFormat {format} means {expected}.',
   },
-  'file.astc.magic': { es: 'No es un archivo .astc: no empieza por 0x5CA1AB13.', en: 'Not an .astc file: it does not start with 0x5CA1AB13.' },
-  'file.astc.short': { es: 'Archivo .astc truncado: {bytes} bytes no llegan a su cabecera de 16 bytes.', en: 'Truncated .astc file: {bytes} bytes is shorter than its 16-byte header.' },
-  'file.astc.blocks': { es: 'Archivo .astc no admitido: bloques de {blocks}; la lección lee ASTC 4×4.', en: 'Unsupported .astc file: {blocks} blocks; the lesson reads ASTC 4×4.' },
+  'file.astc.magic': {
+    es: 'No es un archivo .astc: no empieza por 0x5CA1AB13.',
+    en: 'Not an .astc file: it does not start with 0x5CA1AB13.',
+  },
+  'file.astc.short': {
+    es: 'Archivo .astc truncado: {bytes} bytes no llegan a su cabecera de 16 bytes.',
+    en: 'Truncated .astc file: {bytes} bytes is shorter than its 16-byte header.',
+  },
+  'file.astc.blocks': {
+    es: 'Archivo .astc no admitido: bloques de {blocks}; la lección lee ASTC 4×4.',
+    en: 'Unsupported .astc file: {blocks} blocks; the lesson reads ASTC 4×4.',
+  },
   'file.astc.slices': {
     es: 'Archivo .astc no admitido: {slices} cortes (una textura 3D no es un mapa de normales).',
     en: 'Unsupported .astc file: {slices} slices (a 3D texture is not a normal map).',
   },
-  'file.astc.size': { es: 'Tamaño de .astc no admitido, {width}×{height}: cada lado debe medir de 1 a {max}.', en: 'Unsupported .astc size {width}×{height}: each side must be 1 to {max}.' },
+  'file.astc.size': {
+    es: 'Tamaño de .astc no admitido, {width}×{height}: cada lado debe medir de 1 a {max}.',
+    en: 'Unsupported .astc size {width}×{height}: each side must be 1 to {max}.',
+  },
   'file.astc.truncated': {
     es: 'Archivo .astc truncado: {width}×{height} necesita {needed} bytes y el archivo tiene {bytes}.',
     en: 'Truncated .astc file: {width}×{height} needs {needed} bytes, the file has {bytes}.',

@@ -16,7 +16,10 @@ export const lesson: Section = {
     en: 'Fragment shader, editable. Tab indents; Escape then Tab leaves the editor',
   },
   'lesson.editor.loading': { es: 'Shader de fragmentos (el editor se está cargando)', en: 'Fragment shader (the editor is loading)' },
-  'lesson.waiting': { es: 'esperando a la GPU: se compila cuando vuelva el contexto', en: 'waiting for the GPU: it compiles when the context is back' },
+  'lesson.waiting': {
+    es: 'esperando a la GPU: se compila cuando vuelva el contexto',
+    en: 'waiting for the GPU: it compiles when the context is back',
+  },
   'lesson.noWebGL': { es: 'sin WebGL2: aquí no se puede compilar nada', en: 'no WebGL2: nothing can be compiled here' },
   'lesson.compiled': { es: 'compilado en {ms} ms', en: 'compiled in {ms} ms' },
   /** The status line's count of the compiler's messages: "2 errors, 1 warning". */
@@ -26,7 +29,10 @@ export const lesson: Section = {
   'lesson.warnings.other': { es: '{count} avisos', en: '{count} warnings' },
   'lesson.noMessages': { es: 'sin mensajes', en: 'no messages' },
   'lesson.linkCopied': { es: 'Enlace copiado: lleva este shader en la URL.', en: 'Link copied: it carries this shader in the URL.' },
-  'lesson.linkReady': { es: 'El enlace de la barra de direcciones lleva ahora este shader.', en: 'The link in the address bar now carries this shader.' },
+  'lesson.linkReady': {
+    es: 'El enlace de la barra de direcciones lleva ahora este shader.',
+    en: 'The link in the address bar now carries this shader.',
+  },
   /** Said when the language changes and the editor keeps the student's text (its comments stay as they were). */
   'lesson.keptText': {
     es: 'Se conserva tu texto tal como está: sus comentarios no cambian de idioma. «Restaurar el paso» trae el del paso en español.',
@@ -72,5 +78,8 @@ export const lesson: Section = {
     en: 'The shared shader in this link is too long; the step’s own shader is shown.',
   },
   'editor.share.notText': { es: 'El shader compartido en este enlace no es texto.', en: 'The shared shader in this link is not text.' },
-  'editor.share.unreadable': { es: 'El shader compartido en este enlace no se ha podido leer.', en: 'The shared shader in this link could not be read.' },
+  'editor.share.unreadable': {
+    es: 'El shader compartido en este enlace no se ha podido leer.',
+    en: 'The shared shader in this link could not be read.',
+  },
 };

@@ -51,7 +51,10 @@ export const page: Section = {
   },
   'link.notNumber': { es: 'Se ha ignorado {param}: no es un número.', en: 'Ignored {param}: not a number.' },
   'link.unknownEffect': { es: 'Se ha ignorado un nombre de efecto desconocido en fx.', en: 'Ignored an unknown effect name in fx.' },
-  'link.notFormat': { es: 'Se ha ignorado {param}: no es un formato de mapa de normales.', en: 'Ignored {param}: not a normal-map format.' },
+  'link.notFormat': {
+    es: 'Se ha ignorado {param}: no es un formato de mapa de normales.',
+    en: 'Ignored {param}: not a normal-map format.',
+  },
   'link.notMesh': { es: 'Se ha ignorado mesh: no es una malla del laboratorio.', en: 'Ignored mesh: not a mesh of the lab.' },
   'link.notMap': { es: 'Se ha ignorado map: no es uno de los mapas de normales incluidos.', en: 'Ignored map: not a built-in normal map.' },
   'link.notDevice': { es: 'Se ha ignorado dev: no es un dispositivo del laboratorio.', en: 'Ignored dev: not a device of the lab.' },

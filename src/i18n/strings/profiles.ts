@@ -38,10 +38,16 @@ export const profiles: Section = {
   'profiles.col.etc1s': { es: 'KTX2Loader con ETC1S', en: 'KTX2Loader with ETC1S' },
   'profiles.entry': { es: '{format}: {size}, {mean} / {max}', en: '{format}: {size}, {mean} / {max}' },
   'profiles.entry.missing': { es: '{format}: {size}, sin medir', en: '{format}: {size}, not measured' },
-  'profiles.entry.elsewhere': { es: '{format}: {size}, lo hace astcenc, no la página: trae su archivo .astc para medirlo', en: '{format}: {size}, made by astcenc, not by the page: bring its .astc file to measure it' },
+  'profiles.entry.elsewhere': {
+    es: '{format}: {size}, lo hace astcenc, no la página: trae su archivo .astc para medirlo',
+    en: '{format}: {size}, made by astcenc, not by the page: bring its .astc file to measure it',
+  },
   'profiles.smallest': { es: '★ {format} (el mejor con {bits} bits/texel)', en: '★ {format} (the best at {bits} bits/texel)' },
   'profiles.best': { es: '◆ {format} (el menor error medio)', en: '◆ {format} (the lowest mean error)' },
-  'profiles.onlyRgba8': { es: 'solo RGBA8: no hay formato comprimido entre el que elegir', en: 'RGBA8 only: no compressed format to choose from' },
+  'profiles.onlyRgba8': {
+    es: 'solo RGBA8: no hay formato comprimido entre el que elegir',
+    en: 'RGBA8 only: no compressed format to choose from',
+  },
   'profiles.none': { es: 'aún no hay nada medido', en: 'nothing measured yet' },
   'profiles.basis.differs': { es: '{target} ≠ no es lo que prefieren las cifras', en: '{target} ≠ not what the numbers favour' },
   'profiles.basis.same': { es: '{target} = lo que prefieren las cifras', en: '{target} = what the numbers favour' },
@@ -53,8 +59,14 @@ export const profiles: Section = {
   'profiles.target.etc2': { es: 'ETC2 RGBA', en: 'ETC2 RGBA' },
   'profiles.target.pvrtc': { es: 'PVRTC', en: 'PVRTC' },
   'profiles.target.rgba32': { es: 'RGBA32 (sin comprimir)', en: 'RGBA32 (uncompressed)' },
-  'profiles.source.shipped': { es: 'Cifras de {name} que trae la lección (esfuerzo {effort}).', en: 'The figures of {name} that the lesson ships ({effort} effort).' },
-  'profiles.source.measured': { es: 'Cifras de {name} medidas en este navegador (esfuerzo {effort}).', en: 'The figures of {name} measured in this browser ({effort} effort).' },
+  'profiles.source.shipped': {
+    es: 'Cifras de {name} que trae la lección (esfuerzo {effort}).',
+    en: 'The figures of {name} that the lesson ships ({effort} effort).',
+  },
+  'profiles.source.measured': {
+    es: 'Cifras de {name} medidas en este navegador (esfuerzo {effort}).',
+    en: 'The figures of {name} measured in this browser ({effort} effort).',
+  },
   'profiles.measureMissing': { es: 'Medir lo que falta ({count} formatos)', en: 'Measure what is missing ({count} formats)' },
 
   'profiles.green.opengl': {

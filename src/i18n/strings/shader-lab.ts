@@ -80,8 +80,14 @@ export const shaderLab: Section = {
       "three.js read compressed textures. The lesson's own maps are in GL's order and leave it false.",
     ),
   },
-  'shader.lab.light-direction': { es: 'espacio de mundo, longitud 1, apunta hacia la luz', en: 'world space, unit length, pointing towards the light' },
-  'shader.lab.ambient': { es: 'para que las caras de espaldas a la luz se sigan viendo', en: 'so that the faces turned away stay readable' },
+  'shader.lab.light-direction': {
+    es: 'espacio de mundo, longitud 1, apunta hacia la luz',
+    en: 'world space, unit length, pointing towards the light',
+  },
+  'shader.lab.ambient': {
+    es: 'para que las caras de espaldas a la luz se sigan viendo',
+    en: 'so that the faces turned away stay readable',
+  },
   'shader.lab.shininess': { es: 'el exponente de Blinn–Phong', en: 'the Blinn–Phong exponent' },
   'shader.lab.lighting-only': {
     es: 'un gris neutro: solo varía la luz, así que solo se ven las normales',
@@ -127,7 +133,10 @@ export const shaderLab: Section = {
     es: 'Una tangente que se ha quedado sin dirección (paralela a N, o de una cara degenerada): cualquier perpendicular.',
     en: 'A tangent with no direction left (parallel to N, or from a degenerate face): any perpendicular.',
   },
-  'shader.lab.derivative-handedness': { es: 'el sentido de la base viene con las derivadas', en: 'the handedness comes with the derivatives' },
+  'shader.lab.derivative-handedness': {
+    es: 'el sentido de la base viene con las derivadas',
+    en: 'the handedness comes with the derivatives',
+  },
   'shader.lab.bitangent': {
     es: 'La B = cross(N, T) de la lección, por el signo de la base: −1 donde las UV están reflejadas.',
     en: "The lesson's B = cross(N, T), times the handedness: −1 where the UVs are mirrored.",
@@ -154,7 +163,10 @@ export const shaderLab: Section = {
     ),
   },
   'shader.lab.as-it-comes': { es: 'la variante de precisión: tal como llega', en: 'the accuracy variant: as it comes' },
-  'shader.lab.no-normalize': { es: 'sin renormalizar en ningún sitio: de eso trata la variante', en: "no renormalising anywhere: the variant's whole point" },
+  'shader.lab.no-normalize': {
+    es: 'sin renormalizar en ningún sitio: de eso trata la variante',
+    en: "no renormalising anywhere: the variant's whole point",
+  },
   'shader.lab.blinn-phong': {
     es: lines(
       'Blinn–Phong: el vector medio entre la luz y el ojo. El brillo especular cambia con la',

@@ -53,7 +53,10 @@ export const shaderSteps: Section = {
     en: 'Step 2 — diffuse light with the vertex normal: colour × (ambient + max(N·L, 0)).',
   },
   'shader.diffuse.renormalise': { es: 'la interpolación la acorta entre vértices', en: 'interpolation shortens it between vertices' },
-  'shader.diffuse.mistake': { es: 'luz lineal escrita como si fuera sRGB: todo sale demasiado oscuro', en: 'linear light written as if it were sRGB: too dark' },
+  'shader.diffuse.mistake': {
+    es: 'luz lineal escrita como si fuera sRGB: todo sale demasiado oscuro',
+    en: 'linear light written as if it were sRGB: too dark',
+  },
   'shader.diffuse.starter.header': {
     es: 'Paso 2 — luz difusa con la normal del vértice. Tu ejercicio: color × (ambiente + max(N·L, 0)).',
     en: 'Step 2 — diffuse light with the vertex normal. Your exercise: colour × (ambient + max(N·L, 0)).',
@@ -167,7 +170,10 @@ export const shaderSteps: Section = {
     es: 'NaN allí donde la compresión dejó (x, y) fuera del círculo unidad',
     en: 'NaN wherever compression left (x, y) outside the unit circle',
   },
-  'shader.z-stripped.clamped': { es: 'recortado a 0: esa normal queda en el plano de la superficie', en: 'clamped: such a normal lies in the surface' },
+  'shader.z-stripped.clamped': {
+    es: 'recortado a 0: esa normal queda en el plano de la superficie',
+    en: 'clamped: such a normal lies in the surface',
+  },
   'shader.z-stripped.half-vector': {
     es: lines(
       'El vector medio entre la luz y el ojo: el brillo cambia con N mucho más deprisa que',

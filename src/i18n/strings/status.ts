@@ -13,7 +13,7 @@ export const status: Section = {
   'status.rgba8': { es: '{format} subido como RGBA8: {size} en la GPU.', en: '{format} uploaded as RGBA8, {size} on the GPU.' },
   'status.notFlippable': {
     es: '{format} se ha decodificado en la CPU y se ha subido como {internal} ({size} en la GPU): el laboratorio da la vuelta a cada textura para GL, y estos bloques no se pueden voltear sin decodificarlos. Los texels son los del propio formato.',
-    en: '{format} was decoded on the CPU and uploaded as {internal} ({size} on the GPU): the lab turns every texture upside down for GL, and these blocks cannot be turned without decoding them. The texels are the format\'s own.',
+    en: "{format} was decoded on the CPU and uploaded as {internal} ({size} on the GPU): the lab turns every texture upside down for GL, and these blocks cannot be turned without decoding them. The texels are the format's own.",
   },
   'status.unavailable': {
     es: '{format} no está disponible en este dispositivo: su GPU no lo muestrea (le falta {extension}) y la lección no tiene decodificador en la CPU para él. Este lado muestra una normal plana (0, 0, 1); los demás mapas siguen en pantalla.',

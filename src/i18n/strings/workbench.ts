@@ -55,26 +55,44 @@ export const workbench: Section = {
   'workbench.caption.measuring': { es: '{format}: midiendo…', en: '{format}: measuring…' },
   'workbench.encodeTime': { es: '{ms} ms ({rate} MPix/s)', en: '{ms} ms ({rate} MPix/s)' },
   'workbench.download': { es: 'Descargar', en: 'Download' },
-  'workbench.download.label': { es: 'Descargar {format}, esfuerzo {effort}, como {container}', en: 'Download {format}, {effort} effort, as {container}' },
+  'workbench.download.label': {
+    es: 'Descargar {format}, esfuerzo {effort}, como {container}',
+    en: 'Download {format}, {effort} effort, as {container}',
+  },
   'workbench.gain.lower': {
     es: 'En este mapa, quitar la Z reduce el error angular medio de DXT1 un {percent} % ({from} → {to}) y lleva el peor texel de {maxFrom} a {maxTo}, con los mismos 4 bits por texel.',
-    en: 'On this map, Z-stripping lowers DXT1\'s mean angular error by {percent} % ({from} → {to}) and changes the worst texel from {maxFrom} to {maxTo}, at the same 4 bits per texel.',
+    en: "On this map, Z-stripping lowers DXT1's mean angular error by {percent} % ({from} → {to}) and changes the worst texel from {maxFrom} to {maxTo}, at the same 4 bits per texel.",
   },
   'workbench.gain.raise': {
     es: 'En este mapa, quitar la Z aumenta el error angular medio de DXT1 un {percent} % ({from} → {to}) y lleva el peor texel de {maxFrom} a {maxTo}, con los mismos 4 bits por texel.',
-    en: 'On this map, Z-stripping raises DXT1\'s mean angular error by {percent} % ({from} → {to}) and changes the worst texel from {maxFrom} to {maxTo}, at the same 4 bits per texel.',
+    en: "On this map, Z-stripping raises DXT1's mean angular error by {percent} % ({from} → {to}) and changes the worst texel from {maxFrom} to {maxTo}, at the same 4 bits per texel.",
   },
   'workbench.reading': { es: 'Leyendo {name}…', en: 'Reading {name}…' },
-  'workbench.encoding': { es: 'Codificando: {format}, esfuerzo {effort}, {percent} %', en: 'Encoding: {format}, {effort} effort, {percent} %' },
-  'workbench.encodingFile': { es: 'Codificando {name}: {format}, esfuerzo {effort}, {percent} %', en: 'Encoding {name}: {format}, {effort} effort, {percent} %' },
-  'workbench.bringFailed': { es: '{name} no se ha podido usar: {reason} Se mantienen los mapas anteriores.', en: '{name} could not be used: {reason} The previous maps stay.' },
-  'workbench.cancelledFile': { es: 'Se ha cancelado {name}; se mantienen los mapas anteriores.', en: 'Cancelled {name}; the previous maps stay.' },
+  'workbench.encoding': {
+    es: 'Codificando: {format}, esfuerzo {effort}, {percent} %',
+    en: 'Encoding: {format}, {effort} effort, {percent} %',
+  },
+  'workbench.encodingFile': {
+    es: 'Codificando {name}: {format}, esfuerzo {effort}, {percent} %',
+    en: 'Encoding {name}: {format}, {effort} effort, {percent} %',
+  },
+  'workbench.bringFailed': {
+    es: '{name} no se ha podido usar: {reason} Se mantienen los mapas anteriores.',
+    en: '{name} could not be used: {reason} The previous maps stay.',
+  },
+  'workbench.cancelledFile': {
+    es: 'Se ha cancelado {name}; se mantienen los mapas anteriores.',
+    en: 'Cancelled {name}; the previous maps stay.',
+  },
   'workbench.cancelledMeasure': {
     es: 'Se ha cancelado la medida de {name}; vuelve a pedirla con «Medir todos los formatos».',
     en: 'Cancelled the measurement of {name}; ask again with “Measure every format”.',
   },
   'workbench.failure': { es: '{format} de {name}: {reason}', en: '{format} of {name}: {reason}' },
-  'workbench.notEncoded': { es: '{name} no se ha podido codificar; se mantienen los mapas anteriores.', en: '{name} could not be encoded; the previous maps stay.' },
+  'workbench.notEncoded': {
+    es: '{name} no se ha podido codificar; se mantienen los mapas anteriores.',
+    en: '{name} could not be encoded; the previous maps stay.',
+  },
   'workbench.nowShowing': { es: 'Ahora se muestra {name} ({width}×{height}).', en: 'Now showing {name} ({width}×{height}).' },
   'workbench.encoderStopped': {
     es: 'El codificador se ha detenido de forma inesperada; no se ha perdido nada, y volverá a arrancar con el próximo mapa.',

@@ -28,11 +28,14 @@ export function readASTCFile(bytes: Uint8Array): DDSImage {
   const [bx, by, bz] = [bytes[4], bytes[5], bytes[6]];
   const side = (o: number) => bytes[o] | (bytes[o + 1] << 8) | (bytes[o + 2] << 16);
   const [width, height, depth] = [side(7), side(10), side(13)];
-  if (bx !== 4 || by !== 4 || bz !== 1) throw new ASTCFileError({ key: 'file.astc.blocks', vars: { blocks: `${bx}×${by}${bz > 1 ? `×${bz}` : ''}` } });
+  if (bx !== 4 || by !== 4 || bz !== 1)
+    throw new ASTCFileError({ key: 'file.astc.blocks', vars: { blocks: `${bx}×${by}${bz > 1 ? `×${bz}` : ''}` } });
   if (depth !== 1) throw new ASTCFileError({ key: 'file.astc.slices', vars: { slices: depth } });
-  if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE) throw new ASTCFileError({ key: 'file.astc.size', vars: { width, height, max: MAX_SIDE } });
+  if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE)
+    throw new ASTCFileError({ key: 'file.astc.size', vars: { width, height, max: MAX_SIDE } });
   const length = levelByteLength('astc', width, height);
-  if (bytes.byteLength < 16 + length) throw new ASTCFileError({ key: 'file.astc.truncated', vars: { width, height, needed: 16 + length, bytes: bytes.byteLength } });
+  if (bytes.byteLength < 16 + length)
+    throw new ASTCFileError({ key: 'file.astc.truncated', vars: { width, height, needed: 16 + length, bytes: bytes.byteLength } });
   return { format: 'astc', width, height, srgb: false, levels: [{ width, height, data: bytes.subarray(16, 16 + length) }] };
 }
 
@@ -42,8 +45,14 @@ export function writeASTCFile(image: DDSImage): Uint8Array {
   const level = image.levels[0];
   const out = new Uint8Array(16 + level.data.byteLength);
   out.set([0x13, 0xab, 0xa1, 0x5c, 4, 4, 1]);
-  const put = (o: number, v: number) => { out[o] = v & 255; out[o + 1] = (v >> 8) & 255; out[o + 2] = (v >> 16) & 255; };
-  put(7, level.width); put(10, level.height); put(13, 1);
+  const put = (o: number, v: number) => {
+    out[o] = v & 255;
+    out[o + 1] = (v >> 8) & 255;
+    out[o + 2] = (v >> 16) & 255;
+  };
+  put(7, level.width);
+  put(10, level.height);
+  put(13, 1);
   out.set(level.data, 16);
   return out;
 }

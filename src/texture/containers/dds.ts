@@ -51,11 +51,24 @@ const HEADER_SIZE = 124;
 const PIXEL_FORMAT_SIZE = 32;
 const DX10_HEADER_SIZE = 20;
 
-const DDSD_CAPS = 0x1, DDSD_HEIGHT = 0x2, DDSD_WIDTH = 0x4, DDSD_PITCH = 0x8;
-const DDSD_PIXELFORMAT = 0x1000, DDSD_MIPMAPCOUNT = 0x20000, DDSD_LINEARSIZE = 0x80000;
-const DDPF_ALPHAPIXELS = 0x1, DDPF_ALPHA = 0x2, DDPF_FOURCC = 0x4, DDPF_RGB = 0x40, DDPF_YUV = 0x200, DDPF_LUMINANCE = 0x20000;
-const DDSCAPS_COMPLEX = 0x8, DDSCAPS_TEXTURE = 0x1000, DDSCAPS_MIPMAP = 0x400000;
-const DDSCAPS2_CUBEMAP = 0x200, DDSCAPS2_VOLUME = 0x200000;
+const DDSD_CAPS = 0x1,
+  DDSD_HEIGHT = 0x2,
+  DDSD_WIDTH = 0x4,
+  DDSD_PITCH = 0x8;
+const DDSD_PIXELFORMAT = 0x1000,
+  DDSD_MIPMAPCOUNT = 0x20000,
+  DDSD_LINEARSIZE = 0x80000;
+const DDPF_ALPHAPIXELS = 0x1,
+  DDPF_ALPHA = 0x2,
+  DDPF_FOURCC = 0x4,
+  DDPF_RGB = 0x40,
+  DDPF_YUV = 0x200,
+  DDPF_LUMINANCE = 0x20000;
+const DDSCAPS_COMPLEX = 0x8,
+  DDSCAPS_TEXTURE = 0x1000,
+  DDSCAPS_MIPMAP = 0x400000;
+const DDSCAPS2_CUBEMAP = 0x200,
+  DDSCAPS2_VOLUME = 0x200000;
 const DDS_DIMENSION_TEXTURE2D = 3;
 const DDS_RESOURCE_MISC_TEXTURECUBE = 0x4;
 
@@ -108,9 +121,21 @@ const DXGI_FORMATS: Record<number, [TextureFormat, boolean]> = {
 
 /** DXGI formats that exist but that the lesson does not read, by name, for the message. */
 const DXGI_NAMES: Record<number, string> = {
-  2: 'R32G32B32A32_FLOAT', 10: 'R16G16B16A16_FLOAT', 11: 'R16G16B16A16_UNORM', 24: 'R10G10B10A2_UNORM',
-  49: 'R8G8_UNORM', 61: 'R8_UNORM', 73: 'BC2_UNORM', 74: 'BC2_UNORM', 81: 'BC4_SNORM', 84: 'BC5_SNORM',
-  87: 'B8G8R8A8_UNORM', 88: 'B8G8R8X8_UNORM', 94: 'BC6H_TYPELESS', 95: 'BC6H_UF16', 96: 'BC6H_SF16',
+  2: 'R32G32B32A32_FLOAT',
+  10: 'R16G16B16A16_FLOAT',
+  11: 'R16G16B16A16_UNORM',
+  24: 'R10G10B10A2_UNORM',
+  49: 'R8G8_UNORM',
+  61: 'R8_UNORM',
+  73: 'BC2_UNORM',
+  74: 'BC2_UNORM',
+  81: 'BC4_SNORM',
+  84: 'BC5_SNORM',
+  87: 'B8G8R8A8_UNORM',
+  88: 'B8G8R8X8_UNORM',
+  94: 'BC6H_TYPELESS',
+  95: 'BC6H_UF16',
+  96: 'BC6H_SF16',
 };
 
 /** The FourCC each format is written with when no DX10 header is asked for (BC7 has none). */
@@ -228,13 +253,19 @@ const FOURCC_HINTS: Record<string, Entry> = {
   DXT2: { es: 'DXT3 premultiplicado', en: 'premultiplied DXT3' },
   DXT3: { es: 'BC2, alfa explícito de 4 bits', en: 'BC2, explicit 4-bit alpha' },
   DXT4: { es: 'DXT5 premultiplicado', en: 'premultiplied DXT5' },
-  RXGB: { es: 'el DXT5 con los canales cambiados de DOOM 3', en: 'DOOM 3\'s swizzled DXT5' },
+  RXGB: { es: 'el DXT5 con los canales cambiados de DOOM 3', en: "DOOM 3's swizzled DXT5" },
   ATC: { es: 'Qualcomm ATC', en: 'Qualcomm ATC' },
   ETC: { es: 'ETC1; para ETC usa KTX2', en: 'ETC1; use KTX2 for ETC' },
   ETC2: { es: 'ETC2; para ETC usa KTX2', en: 'ETC2; use KTX2 for ETC' },
   // BC7 has no FourCC of its own: DDS says it only in a DX10 header (DXGI_FORMAT_BC7_UNORM, 98).
-  BC7: { es: 'BC7 sin cabecera DX10, que es lo único que lo nombra (DXGI_FORMAT_BC7_UNORM); guárdalo con cabecera DX10 o en KTX2', en: 'BC7 without a DX10 header, the only thing that names it (DXGI_FORMAT_BC7_UNORM); save it with a DX10 header or as KTX2' },
-  BC7L: { es: 'BC7 sin cabecera DX10, que es lo único que lo nombra (DXGI_FORMAT_BC7_UNORM); guárdalo con cabecera DX10 o en KTX2', en: 'BC7 without a DX10 header, the only thing that names it (DXGI_FORMAT_BC7_UNORM); save it with a DX10 header or as KTX2' },
+  BC7: {
+    es: 'BC7 sin cabecera DX10, que es lo único que lo nombra (DXGI_FORMAT_BC7_UNORM); guárdalo con cabecera DX10 o en KTX2',
+    en: 'BC7 without a DX10 header, the only thing that names it (DXGI_FORMAT_BC7_UNORM); save it with a DX10 header or as KTX2',
+  },
+  BC7L: {
+    es: 'BC7 sin cabecera DX10, que es lo único que lo nombra (DXGI_FORMAT_BC7_UNORM); guárdalo con cabecera DX10 o en KTX2',
+    en: 'BC7 without a DX10 header, the only thing that names it (DXGI_FORMAT_BC7_UNORM); save it with a DX10 header or as KTX2',
+  },
   UYVY: { es: 'vídeo YUV', en: 'YUV video' },
   YUY2: { es: 'vídeo YUV', en: 'YUV video' },
 };
@@ -259,13 +290,15 @@ function readMaskLayout(flags: number, bitCount: number, masks: number[]): MaskL
   const hasAlpha = (flags & (DDPF_ALPHAPIXELS | DDPF_ALPHA)) !== 0;
   const use = [hasColour, hasColour && !luminance, hasColour && !luminance, hasAlpha];
   const limit = bitCount === 32 ? 0xffffffff : 2 ** bitCount - 1;
-  const shifts: number[] = [], widths: number[] = [];
+  const shifts: number[] = [],
+    widths: number[] = [];
   let seen = 0;
   for (let c = 0; c < 4; c++) {
     const mask = use[c] ? masks[c] >>> 0 : 0;
     if (mask === 0) {
       if (use[c] && c < 3) throw new DDSError({ key: 'file.dds.emptyMask', vars: { channel: 'RGB'[c] } });
-      shifts.push(0); widths.push(0);
+      shifts.push(0);
+      widths.push(0);
       continue;
     }
     if (mask > limit) throw new DDSError({ key: 'file.dds.maskTooWide', vars: { mask: mask.toString(16), bits: bitCount } });
@@ -273,10 +306,12 @@ function readMaskLayout(flags: number, bitCount: number, masks: number[]): MaskL
     while (((mask >>> shift) & 1) === 0) shift++;
     let width = 0;
     while (shift + width < 32 && ((mask >>> (shift + width)) & 1) === 1) width++;
-    if (shift + width < 32 && mask >>> (shift + width) !== 0) throw new DDSError({ key: 'file.dds.maskRuns', vars: { mask: mask.toString(16) } });
+    if (shift + width < 32 && mask >>> (shift + width) !== 0)
+      throw new DDSError({ key: 'file.dds.maskRuns', vars: { mask: mask.toString(16) } });
     if ((seen & mask) !== 0) throw new DDSError({ key: 'file.dds.masksOverlap' });
     seen |= mask;
-    shifts.push(shift); widths.push(width);
+    shifts.push(shift);
+    widths.push(width);
   }
   const identity = bitCount === 32 && !luminance && widths.every((w, c) => w === 8 && shifts[c] === 8 * c);
   return { bytesPerTexel: bitCount / 8, shifts, widths, luminance, identity };
@@ -345,8 +380,10 @@ export function writeDDS(image: DDSImage, options: WriteDDSOptions = {}): Uint8A
 
   set(0, MAGIC);
   set(4, HEADER_SIZE);
-  set(8, DDSD_CAPS | DDSD_HEIGHT | DDSD_WIDTH | DDSD_PIXELFORMAT |
-    (mipped ? DDSD_MIPMAPCOUNT : 0) | (compressed ? DDSD_LINEARSIZE : DDSD_PITCH));
+  set(
+    8,
+    DDSD_CAPS | DDSD_HEIGHT | DDSD_WIDTH | DDSD_PIXELFORMAT | (mipped ? DDSD_MIPMAPCOUNT : 0) | (compressed ? DDSD_LINEARSIZE : DDSD_PITCH),
+  );
   set(12, height);
   set(16, width);
   set(20, compressed ? levels[0].data.byteLength : width * 4);
@@ -354,12 +391,15 @@ export function writeDDS(image: DDSImage, options: WriteDDSOptions = {}): Uint8A
   set(76, PIXEL_FORMAT_SIZE);
   if (dx10 || compressed) {
     set(80, DDPF_FOURCC);
-    set(84, fourCC(dx10 ? 'DX10' : LEGACY_WRITE[format] ?? 'DX10'));
+    set(84, fourCC(dx10 ? 'DX10' : (LEGACY_WRITE[format] ?? 'DX10')));
   } else {
     set(80, DDPF_RGB | DDPF_ALPHAPIXELS);
     set(88, 32);
     const bgra = options.uncompressedOrder === 'bgra';
-    set(92, bgra ? 0xff0000 : 0xff); set(96, 0xff00); set(100, bgra ? 0xff : 0xff0000); set(104, 0xff000000);
+    set(92, bgra ? 0xff0000 : 0xff);
+    set(96, 0xff00);
+    set(100, bgra ? 0xff : 0xff0000);
+    set(104, 0xff000000);
   }
   set(108, DDSCAPS_TEXTURE | (mipped ? DDSCAPS_COMPLEX | DDSCAPS_MIPMAP : 0));
   if (dx10) {

@@ -9,7 +9,18 @@ export type TextureContainer = 'dds' | 'ktx2';
 /** The container the first bytes announce, or null. */
 export function sniffContainer(bytes: Uint8Array): TextureContainer | null {
   if (bytes.byteLength >= 4 && bytes[0] === 0x44 && bytes[1] === 0x44 && bytes[2] === 0x53 && bytes[3] === 0x20) return 'dds';
-  if (bytes.byteLength >= 12 && bytes[0] === 0xab && bytes[1] === 0x4b && bytes[2] === 0x54 && bytes[3] === 0x58 && bytes[4] === 0x20 && bytes[5] === 0x32 && bytes[6] === 0x30 && bytes[7] === 0xbb) return 'ktx2';
+  if (
+    bytes.byteLength >= 12 &&
+    bytes[0] === 0xab &&
+    bytes[1] === 0x4b &&
+    bytes[2] === 0x54 &&
+    bytes[3] === 0x58 &&
+    bytes[4] === 0x20 &&
+    bytes[5] === 0x32 &&
+    bytes[6] === 0x30 &&
+    bytes[7] === 0xbb
+  )
+    return 'ktx2';
   return null;
 }
 

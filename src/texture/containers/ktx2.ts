@@ -16,11 +16,27 @@
  * a converted copy (RGB8, RG8, R8, BGRA8 → RGBA8) is at most 4 bytes per input byte.
  */
 import {
-  KHR_DF_CHANNEL_RGBSDA_ALPHA, KHR_DF_CHANNEL_RGBSDA_BLUE, KHR_DF_CHANNEL_RGBSDA_GREEN, KHR_DF_CHANNEL_RGBSDA_RED,
-  KHR_DF_KHR_DESCRIPTORTYPE_BASICFORMAT, KHR_DF_MODEL_ASTC, KHR_DF_MODEL_ETC2, KHR_DF_MODEL_RGBSDA, KHR_DF_PRIMARIES_BT709,
-  KHR_DF_SAMPLE_DATATYPE_LINEAR, KHR_DF_TRANSFER_LINEAR, KHR_DF_TRANSFER_SRGB, KHR_DF_VENDORID_KHRONOS, KHR_DF_VERSION,
-  KHR_SUPERCOMPRESSION_NONE, createDefaultContainer, read, write,
-  type KTX2BasicFormatSample, type KTX2Container, type KTX2DataFormatDescriptorBasicFormat,
+  KHR_DF_CHANNEL_RGBSDA_ALPHA,
+  KHR_DF_CHANNEL_RGBSDA_BLUE,
+  KHR_DF_CHANNEL_RGBSDA_GREEN,
+  KHR_DF_CHANNEL_RGBSDA_RED,
+  KHR_DF_KHR_DESCRIPTORTYPE_BASICFORMAT,
+  KHR_DF_MODEL_ASTC,
+  KHR_DF_MODEL_ETC2,
+  KHR_DF_MODEL_RGBSDA,
+  KHR_DF_PRIMARIES_BT709,
+  KHR_DF_SAMPLE_DATATYPE_LINEAR,
+  KHR_DF_TRANSFER_LINEAR,
+  KHR_DF_TRANSFER_SRGB,
+  KHR_DF_VENDORID_KHRONOS,
+  KHR_DF_VERSION,
+  KHR_SUPERCOMPRESSION_NONE,
+  createDefaultContainer,
+  read,
+  write,
+  type KTX2BasicFormatSample,
+  type KTX2Container,
+  type KTX2DataFormatDescriptorBasicFormat,
 } from 'ktx-parse';
 import { asIs, PhrasedError, type Phrase } from '../../i18n/phrase';
 import type { DDSImage, DDSLevel } from './dds';
@@ -39,15 +55,24 @@ const HEADER_END = 12 + 68;
 
 /** vkFormat → [format, sRGB]: the formats the lesson reads as they are. */
 const VK_FORMATS: Record<number, [TextureFormat, boolean]> = {
-  37: ['rgba8', false], 43: ['rgba8', true], //         R8G8B8A8_UNORM / _SRGB
-  131: ['bc1', false], 132: ['bc1', true], //           BC1_RGB_UNORM_BLOCK / _SRGB
-  133: ['bc1', false], 134: ['bc1', true], //           BC1_RGBA (the lesson ignores alpha)
-  137: ['bc3', false], 138: ['bc3', true], //           BC3
-  139: ['bc4', false], 141: ['bc5', false], //          BC4_UNORM, BC5_UNORM
-  145: ['bc7', false], 146: ['bc7', true], //           BC7
-  147: ['etc2', false], 148: ['etc2', true], // ETC2_R8G8B8
-  153: ['eac-r', false], 155: ['eac-rg', false], // EAC_R11_UNORM, EAC_R11G11_UNORM
-  157: ['astc', false], 158: ['astc', true], // ASTC_4x4
+  37: ['rgba8', false],
+  43: ['rgba8', true], //         R8G8B8A8_UNORM / _SRGB
+  131: ['bc1', false],
+  132: ['bc1', true], //           BC1_RGB_UNORM_BLOCK / _SRGB
+  133: ['bc1', false],
+  134: ['bc1', true], //           BC1_RGBA (the lesson ignores alpha)
+  137: ['bc3', false],
+  138: ['bc3', true], //           BC3
+  139: ['bc4', false],
+  141: ['bc5', false], //          BC4_UNORM, BC5_UNORM
+  145: ['bc7', false],
+  146: ['bc7', true], //           BC7
+  147: ['etc2', false],
+  148: ['etc2', true], // ETC2_R8G8B8
+  153: ['eac-r', false],
+  155: ['eac-rg', false], // EAC_R11_UNORM, EAC_R11G11_UNORM
+  157: ['astc', false],
+  158: ['astc', true], // ASTC_4x4
 };
 
 /** Uncompressed vkFormats read by converting to RGBA8: bytes per texel and where R, G, B, A sit (−1: absent). */
@@ -64,24 +89,45 @@ const VK_CONVERTED: Record<number, { name: string; size: number; channels: [numb
 /** vkFormats met in the wild that the lesson does not read, by name, for the message. */
 const VK_NAMES: Record<number, string> = {
   0: 'VK_FORMAT_UNDEFINED (Basis Universal: ETC1S or UASTC, which need a transcoder)',
-  135: 'BC2', 136: 'BC2 sRGB', 140: 'BC4_SNORM (signed)', 142: 'BC5_SNORM (signed)', 143: 'BC6H (HDR)', 144: 'BC6H (HDR)',
-  149: 'ETC2 RGB with 1-bit alpha', 150: 'ETC2 RGB with 1-bit alpha', 151: 'ETC2 RGBA (EAC alpha)', 152: 'ETC2 RGBA (EAC alpha)',
-  154: 'EAC_R11_SNORM (signed)', 156: 'EAC_R11G11_SNORM (signed)', 97: 'R16G16B16A16_SFLOAT', 109: 'R32G32B32A32_SFLOAT',
+  135: 'BC2',
+  136: 'BC2 sRGB',
+  140: 'BC4_SNORM (signed)',
+  142: 'BC5_SNORM (signed)',
+  143: 'BC6H (HDR)',
+  144: 'BC6H (HDR)',
+  149: 'ETC2 RGB with 1-bit alpha',
+  150: 'ETC2 RGB with 1-bit alpha',
+  151: 'ETC2 RGBA (EAC alpha)',
+  152: 'ETC2 RGBA (EAC alpha)',
+  154: 'EAC_R11_SNORM (signed)',
+  156: 'EAC_R11G11_SNORM (signed)',
+  97: 'R16G16B16A16_SFLOAT',
+  109: 'R32G32B32A32_SFLOAT',
 };
 
 const SUPERCOMPRESSION_NAMES: Record<number, string> = { 1: 'BasisLZ', 2: 'Zstandard', 3: 'zlib' };
 
 /** What the lesson writes: vkFormat [linear, sRGB]. */
 const VK_WRITE: Record<TextureFormat, [number, number]> = {
-  rgba8: [37, 43], bc1: [131, 132], bc3: [137, 138], bc4: [139, 139], bc5: [141, 141], bc7: [145, 146],
-  'etc2': [147, 148], 'eac-r': [153, 153], 'eac-rg': [155, 155], 'astc': [157, 158],
+  rgba8: [37, 43],
+  bc1: [131, 132],
+  bc3: [137, 138],
+  bc4: [139, 139],
+  bc5: [141, 141],
+  bc7: [145, 146],
+  etc2: [147, 148],
+  'eac-r': [153, 153],
+  'eac-rg': [155, 155],
+  astc: [157, 158],
 };
 
 /** Reads a KTX2 file into the lesson's image (the same shape readDDS returns). Throws KTX2Error. */
 export function readKTX2(bytes: Uint8Array): DDSImage {
   if (!(bytes instanceof Uint8Array)) throw new KTX2Error({ key: 'file.ktx2.notBytes' });
   if (bytes.byteLength < HEADER_END || IDENTIFIER.some((b, i) => bytes[i] !== b)) {
-    throw new KTX2Error(bytes.byteLength < 12 ? { key: 'file.ktx2.short', vars: { bytes: bytes.byteLength } } : { key: 'file.ktx2.identifier' });
+    throw new KTX2Error(
+      bytes.byteLength < 12 ? { key: 'file.ktx2.short', vars: { bytes: bytes.byteLength } } : { key: 'file.ktx2.identifier' },
+    );
   }
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const u32 = (offset: number) => view.getUint32(offset, true);
@@ -117,7 +163,8 @@ export function readKTX2(bytes: Uint8Array): DDSImage {
   if (indexEnd > bytes.byteLength) throw new KTX2Error({ key: 'file.ktx2.indexCut' });
   const [dfdOffset, dfdLength, kvdOffset, kvdLength] = [48, 52, 56, 60].map(u32);
   const region = (part: Phrase, offset: number, length: number) => {
-    if (offset + length > bytes.byteLength) throw new KTX2Error({ key: 'file.ktx2.region', vars: { part, from: offset, to: offset + length, bytes: bytes.byteLength } });
+    if (offset + length > bytes.byteLength)
+      throw new KTX2Error({ key: 'file.ktx2.region', vars: { part, from: offset, to: offset + length, bytes: bytes.byteLength } });
   };
   if (dfdLength < 28 + 16) throw new KTX2Error({ key: 'file.ktx2.dfdShort' });
   region({ key: 'file.ktx2.part.dfd' }, dfdOffset, dfdLength);
@@ -130,7 +177,8 @@ export function readKTX2(bytes: Uint8Array): DDSImage {
     const offset = u64(HEADER_END + 24 * i);
     const length = u64(HEADER_END + 24 * i + 8);
     const expected = converted ? w * h * converted.size : levelByteLength(known[0], w, h);
-    if (length !== expected) throw new KTX2Error({ key: 'file.ktx2.levelLength', vars: { level: i, width: w, height: h, length, expected } });
+    if (length !== expected)
+      throw new KTX2Error({ key: 'file.ktx2.levelLength', vars: { level: i, width: w, height: h, length, expected } });
     if (u64(HEADER_END + 24 * i + 16) !== length) throw new KTX2Error({ key: 'file.ktx2.levelUncompressed', vars: { level: i } });
     region({ key: 'file.ktx2.part.level', vars: { level: i } }, offset, length);
     levels.push({ width: w, height: h, data: bytes.subarray(offset, offset + length) });
@@ -146,18 +194,34 @@ export function readKTX2(bytes: Uint8Array): DDSImage {
   // KTXorientation: "rd" (rows down, the default) or "ru" (rows up: GL's order, as the lesson's
   // ASTC files are written); a file turned left to right is not read.
   const raw = container.keyValue.KTXorientation;
-  const orientation = typeof raw === 'string' ? raw.replace(/\0+$/, '') : raw instanceof Uint8Array ? new TextDecoder().decode(raw).replace(/\0+$/, '') : '';
-  if ((orientation.length >= 1 && orientation[0] !== 'r') || (orientation.length >= 2 && orientation[1] !== 'd' && orientation[1] !== 'u')) {
+  const orientation =
+    typeof raw === 'string' ? raw.replace(/\0+$/, '') : raw instanceof Uint8Array ? new TextDecoder().decode(raw).replace(/\0+$/, '') : '';
+  if (
+    (orientation.length >= 1 && orientation[0] !== 'r') ||
+    (orientation.length >= 2 && orientation[1] !== 'd' && orientation[1] !== 'u')
+  ) {
     throw new KTX2Error({ key: 'file.ktx2.orientation', vars: { orientation } });
   }
   const rowsBottomUp = orientation[1] === 'u';
   const dfd = container.dataFormatDescriptor[0];
-  if (dfd && dfd.descriptorType === KHR_DF_KHR_DESCRIPTORTYPE_BASICFORMAT && dfd.colorModel !== 0 && dfd.colorModel !== expectedModel(vkFormat)) {
+  if (
+    dfd &&
+    dfd.descriptorType === KHR_DF_KHR_DESCRIPTORTYPE_BASICFORMAT &&
+    dfd.colorModel !== 0 &&
+    dfd.colorModel !== expectedModel(vkFormat)
+  ) {
     throw new KTX2Error({ key: 'file.ktx2.model', vars: { model: dfd.colorModel, format: vkFormat, expected: expectedModel(vkFormat) } });
   }
 
   if (converted) {
-    return { format: 'rgba8', width, height, srgb: converted.srgb, levels: levels.map((level) => ({ ...level, data: toRGBA8(level.data, converted.size, converted.channels) })), ...(rowsBottomUp ? { rowsBottomUp } : {}) };
+    return {
+      format: 'rgba8',
+      width,
+      height,
+      srgb: converted.srgb,
+      levels: levels.map((level) => ({ ...level, data: toRGBA8(level.data, converted.size, converted.channels) })),
+      ...(rowsBottomUp ? { rowsBottomUp } : {}),
+    };
   }
   return { format: known[0], width, height, levels, srgb: known[1], ...(rowsBottomUp ? { rowsBottomUp } : {}) };
 }
@@ -185,7 +249,14 @@ function expectedModel(vkFormat: number): number {
 
 /** One sample of a block-compressed format: `bits` bits from `offset`, channel id `channel`. */
 function blockSample(channel: number, offset: number, bits: number): KTX2BasicFormatSample {
-  return { bitOffset: offset, bitLength: bits - 1, channelType: channel, samplePosition: [0, 0, 0, 0], sampleLower: 0, sampleUpper: 0xffffffff };
+  return {
+    bitOffset: offset,
+    bitLength: bits - 1,
+    channelType: channel,
+    samplePosition: [0, 0, 0, 0],
+    sampleLower: 0,
+    sampleUpper: 0xffffffff,
+  };
 }
 
 /**
@@ -195,18 +266,26 @@ function blockSample(channel: number, offset: number, bits: number): KTX2BasicFo
  */
 function descriptorFor(format: TextureFormat, srgb: boolean): KTX2DataFormatDescriptorBasicFormat {
   const blocks = format !== 'rgba8';
-  const bytes = blocks ? ({ bc1: 8, bc4: 8, 'etc2': 8, 'eac-r': 8 } as Partial<Record<TextureFormat, number>>)[format] ?? 16 : 4;
+  const bytes = blocks ? (({ bc1: 8, bc4: 8, etc2: 8, 'eac-r': 8 } as Partial<Record<TextureFormat, number>>)[format] ?? 16) : 4;
   const samples: KTX2BasicFormatSample[] =
     format === 'rgba8'
-      ? [KHR_DF_CHANNEL_RGBSDA_RED, KHR_DF_CHANNEL_RGBSDA_GREEN, KHR_DF_CHANNEL_RGBSDA_BLUE, KHR_DF_CHANNEL_RGBSDA_ALPHA].map((channel, i) => ({
-        bitOffset: 8 * i, bitLength: 7,
-        // Alpha is never sRGB-encoded: the spec marks it linear in an sRGB descriptor.
-        channelType: channel | (srgb && channel === KHR_DF_CHANNEL_RGBSDA_ALPHA ? KHR_DF_SAMPLE_DATATYPE_LINEAR : 0),
-        samplePosition: [0, 0, 0, 0], sampleLower: 0, sampleUpper: 255,
-      }))
-      : format === 'bc3' ? [blockSample(15, 0, 64), blockSample(0, 64, 64)]
-        : format === 'bc5' || format === 'eac-rg' ? [blockSample(0, 0, 64), blockSample(1, 64, 64)]
-          : format === 'etc2' ? [blockSample(2, 0, 64)]
+      ? [KHR_DF_CHANNEL_RGBSDA_RED, KHR_DF_CHANNEL_RGBSDA_GREEN, KHR_DF_CHANNEL_RGBSDA_BLUE, KHR_DF_CHANNEL_RGBSDA_ALPHA].map(
+          (channel, i) => ({
+            bitOffset: 8 * i,
+            bitLength: 7,
+            // Alpha is never sRGB-encoded: the spec marks it linear in an sRGB descriptor.
+            channelType: channel | (srgb && channel === KHR_DF_CHANNEL_RGBSDA_ALPHA ? KHR_DF_SAMPLE_DATATYPE_LINEAR : 0),
+            samplePosition: [0, 0, 0, 0],
+            sampleLower: 0,
+            sampleUpper: 255,
+          }),
+        )
+      : format === 'bc3'
+        ? [blockSample(15, 0, 64), blockSample(0, 64, 64)]
+        : format === 'bc5' || format === 'eac-rg'
+          ? [blockSample(0, 0, 64), blockSample(1, 64, 64)]
+          : format === 'etc2'
+            ? [blockSample(2, 0, 64)]
             : [blockSample(0, 0, 8 * bytes)];
   return {
     vendorId: KHR_DF_VENDORID_KHRONOS,

@@ -5,6 +5,12 @@
 import type { NormalFormatDescriptor } from './descriptor';
 
 export const astc = {
-  id: 'astc', texture: 'astc', bitsPerTexel: 8, layout: 'xy-ra', define: 'NORMAL_XY_RA',
-  labelKey: 'format.astc', label: 'ASTC 4×4 (x in RGB, y in alpha)', encoder: null,
+  id: 'astc',
+  texture: 'astc',
+  bitsPerTexel: 8,
+  layout: 'xy-ra',
+  define: 'NORMAL_XY_RA',
+  labelKey: 'format.astc',
+  label: 'ASTC 4×4 (x in RGB, y in alpha)',
+  encoder: null,
 } as const satisfies NormalFormatDescriptor<'astc'>;

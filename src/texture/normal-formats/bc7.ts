@@ -2,6 +2,12 @@
 import type { NormalFormatDescriptor } from './descriptor';
 
 export const bc7 = {
-  id: 'bc7', texture: 'bc7', bitsPerTexel: 8, layout: 'xyz', define: null,
-  labelKey: 'format.bc7', label: 'BC7 (BPTC)', encoder: { codec: 'bc7-mode6' },
+  id: 'bc7',
+  texture: 'bc7',
+  bitsPerTexel: 8,
+  layout: 'xyz',
+  define: null,
+  labelKey: 'format.bc7',
+  label: 'BC7 (BPTC)',
+  encoder: { codec: 'bc7-mode6' },
 } as const satisfies NormalFormatDescriptor<'bc7'>;

@@ -2,6 +2,12 @@
 import type { NormalFormatDescriptor } from './descriptor';
 
 export const eacRG = {
-  id: 'eac-rg', texture: 'eac-rg', bitsPerTexel: 8, layout: 'xy-rg', define: 'Z_FROM_XY',
-  labelKey: 'format.eac-rg', label: 'EAC RG11', encoder: { codec: 'eac-rg' },
+  id: 'eac-rg',
+  texture: 'eac-rg',
+  bitsPerTexel: 8,
+  layout: 'xy-rg',
+  define: 'Z_FROM_XY',
+  labelKey: 'format.eac-rg',
+  label: 'EAC RG11',
+  encoder: { codec: 'eac-rg' },
 } as const satisfies NormalFormatDescriptor<'eac-rg'>;

@@ -24,14 +24,18 @@ const REGISTRY = [rgba8, bc1, bc1XY, bc3n, bc5, etc2, etc2XY, eacRG, astc, bc7] 
 /** A normal-map format's one name. */
 export type NormalFormat = (typeof REGISTRY)[number]['id'];
 
-export const NORMAL_FORMATS: { readonly [F in NormalFormat]: NormalFormatDescriptor<F> } = Object.fromEntries(REGISTRY.map((format) => [format.id, format])) as {
+export const NORMAL_FORMATS: { readonly [F in NormalFormat]: NormalFormatDescriptor<F> } = Object.fromEntries(
+  REGISTRY.map((format) => [format.id, format]),
+) as {
   readonly [F in NormalFormat]: NormalFormatDescriptor<F>;
 };
 
 export const NORMAL_FORMAT_NAMES: NormalFormat[] = REGISTRY.map((format) => format.id);
 
 /** Formats the page reads from other tools' files but does not make itself (ASTC: ARM's astcenc). */
-export const MADE_ELSEWHERE: ReadonlySet<NormalFormat> = new Set(REGISTRY.filter((format) => format.encoder === null).map((format) => format.id));
+export const MADE_ELSEWHERE: ReadonlySet<NormalFormat> = new Set(
+  REGISTRY.filter((format) => format.encoder === null).map((format) => format.id),
+);
 
 /** Whether a text (a link's `left=`, the CLI's `--format`, a Worker's message) names a format. */
 export function isNormalFormat(value: unknown): value is NormalFormat {

@@ -47,7 +47,9 @@ export function detectGreenConvention(field: NormalField): GreenGuess {
     gx[i] = -normals[3 * i] / nz;
     gy[i] = -normals[3 * i + 1] / nz;
   }
-  let cross = 0, squares = 0, texels = 0;
+  let cross = 0,
+    squares = 0,
+    texels = 0;
   for (let row = 1; row < height - 1; row++) {
     for (let column = 1; column < width - 1; column++) {
       const i = row * width + column;
@@ -64,9 +66,11 @@ export function detectGreenConvention(field: NormalField): GreenGuess {
   const convention: GreenConvention | null = texels === 0 || confidence < MIN_CONFIDENCE ? null : statistic > 0 ? 'opengl' : 'directx';
   const percent = Math.round(confidence * 100);
   const message =
-    convention === 'opengl' ? `Probably OpenGL-style, green up (confidence ${percent} %): the map's slopes fit a height field with green up, not down.`
-    : convention === 'directx' ? `Probably DirectX-style, green down (confidence ${percent} %): the slopes fit a height field only with green flipped. Flip green to use it here.`
-    : `Cannot tell which way green points (confidence ${percent} %): the map's slopes do not pin it down (no slopes across both axes, or not the slopes of any height field).`;
+    convention === 'opengl'
+      ? `Probably OpenGL-style, green up (confidence ${percent} %): the map's slopes fit a height field with green up, not down.`
+      : convention === 'directx'
+        ? `Probably DirectX-style, green down (confidence ${percent} %): the slopes fit a height field only with green flipped. Flip green to use it here.`
+        : `Cannot tell which way green points (confidence ${percent} %): the map's slopes do not pin it down (no slopes across both axes, or not the slopes of any height field).`;
   return { convention, confidence, statistic, texels, message };
 }
 

@@ -30,20 +30,30 @@ export interface NormalErrorReport {
   perTexel: Float32Array;
 }
 
-export const TILT_BANDS: ReadonlyArray<readonly [number, number]> = [[0, 15], [15, 30], [30, 45], [45, 60], [60, 90.0001]];
+export const TILT_BANDS: ReadonlyArray<readonly [number, number]> = [
+  [0, 15],
+  [15, 30],
+  [30, 45],
+  [45, 60],
+  [60, 90.0001],
+];
 
 const DEG = 180 / Math.PI;
 
 /** Angle in degrees between unit vectors, accurate also for tiny angles (atan2 of |a×b| and a·b). */
 export function angleBetween(ax: number, ay: number, az: number, bx: number, by: number, bz: number): number {
-  const cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+  const cx = ay * bz - az * by,
+    cy = az * bx - ax * bz,
+    cz = ax * by - ay * bx;
   return Math.atan2(Math.hypot(cx, cy, cz), ax * bx + ay * by + az * bz) * DEG;
 }
 
 export function statsOf(values: Float32Array): ErrorStats {
   const n = values.length;
   if (n === 0) return { mean: NaN, rms: NaN, p99: NaN, max: NaN, texels: 0 };
-  let sum = 0, squares = 0, max = 0;
+  let sum = 0,
+    squares = 0,
+    max = 0;
   for (let i = 0; i < n; i++) {
     sum += values[i];
     squares += values[i] * values[i];
@@ -59,7 +69,8 @@ export function compareNormals(source: NormalField, decoded: NormalField): Norma
     throw new RangeError(`Cannot compare a ${source.width}×${source.height} map with a ${decoded.width}×${decoded.height} one.`);
   }
   const n = source.width * source.height;
-  const s = source.normals, d = decoded.normals;
+  const s = source.normals,
+    d = decoded.normals;
   const perTexel = new Float32Array(n);
   const bandSums = TILT_BANDS.map(() => 0);
   const bandCounts = TILT_BANDS.map(() => 0);

@@ -23,8 +23,10 @@ export function encodeNormalsRGBA8(field: NormalField, options: { zeroBlue?: boo
   // toByte, inlined: this pass runs before every encode. For v in [0, 255], (v + 0.5) | 0 is
   // Math.round(v) exactly (v + 0.5 is exact below 256, and both round halves up).
   for (let i = 0, n = width * height; i < n; i++) {
-    let x = (normals[3 * i] * 0.5 + 0.5) * 255, y = (normals[3 * i + 1] * 0.5 + 0.5) * 255;
-    x = x > 0 ? (x < 255 ? x : 255) : 0; y = y > 0 ? (y < 255 ? y : 255) : 0;
+    let x = (normals[3 * i] * 0.5 + 0.5) * 255,
+      y = (normals[3 * i + 1] * 0.5 + 0.5) * 255;
+    x = x > 0 ? (x < 255 ? x : 255) : 0;
+    y = y > 0 ? (y < 255 ? y : 255) : 0;
     rgba[4 * i] = (x + 0.5) | 0;
     rgba[4 * i + 1] = (y + 0.5) | 0;
     if (zeroBlue) {
@@ -39,18 +41,12 @@ export function encodeNormalsRGBA8(field: NormalField, options: { zeroBlue?: boo
   return rgba;
 }
 
-
 /**
  * Decodes RGBA8 back to unit normals, the way the shader does: ×2−1, then either normalise
  * (`rgb`) or rebuild z from x² + y² + z² = 1 (`xy`, the Z-stripped map). The rebuilt z clamps
  * 1 − x² − y² at 0, because compression can push (x, y) outside the unit disk.
  */
-export function decodeNormalsRGBA8(
-  rgba: Uint8Array,
-  width: number,
-  height: number,
-  mode: 'rgb' | 'xy',
-): NormalField {
+export function decodeNormalsRGBA8(rgba: Uint8Array, width: number, height: number, mode: 'rgb' | 'xy'): NormalField {
   const normals = new Float32Array(width * height * 3);
   for (let i = 0; i < width * height; i++) {
     const x = (rgba[4 * i] / 255) * 2 - 1;
@@ -63,7 +59,9 @@ export function decodeNormalsRGBA8(
     }
     const length = Math.hypot(x, y, z);
     if (length > 1e-12) {
-      normals[3 * i] = x / length; normals[3 * i + 1] = y / length; normals[3 * i + 2] = z / length;
+      normals[3 * i] = x / length;
+      normals[3 * i + 1] = y / length;
+      normals[3 * i + 2] = z / length;
     } else {
       normals[3 * i + 2] = 1; // texel (128,128,128)-ish: no direction; the surface normal is the honest guess
     }
@@ -83,19 +81,25 @@ export function downsampleNormals(field: NormalField): NormalField {
   const out = new Float32Array(w * h * 3);
   for (let y = 0; y < h; y++) {
     for (let x = 0; x < w; x++) {
-      let sx = 0, sy = 0, sz = 0;
+      let sx = 0,
+        sy = 0,
+        sz = 0;
       for (let dy = 0; dy < 2; dy++) {
         const py = Math.min(2 * y + dy, height - 1);
         for (let dx = 0; dx < 2; dx++) {
           const px = Math.min(2 * x + dx, width - 1);
           const i = 3 * (py * width + px);
-          sx += normals[i]; sy += normals[i + 1]; sz += normals[i + 2];
+          sx += normals[i];
+          sy += normals[i + 1];
+          sz += normals[i + 2];
         }
       }
       const length = Math.hypot(sx, sy, sz);
       const o = 3 * (y * w + x);
       if (length > 1e-12) {
-        out[o] = sx / length; out[o + 1] = sy / length; out[o + 2] = sz / length;
+        out[o] = sx / length;
+        out[o + 1] = sy / length;
+        out[o + 2] = sz / length;
       } else {
         out[o + 2] = 1; // opposite normals cancelled out: fall back to the surface normal
       }

@@ -27,7 +27,13 @@ function rrrg(field: NormalField): Uint8Array {
 
 describe('measuring a format on another decoder’s texels', () => {
   const field = wavyNormals(32, 32);
-  const file = writeASTCFile({ format: 'astc', width: 32, height: 32, srgb: false, levels: [{ width: 32, height: 32, data: new Uint8Array(64 * 16) }] });
+  const file = writeASTCFile({
+    format: 'astc',
+    width: 32,
+    height: 32,
+    srgb: false,
+    levels: [{ width: 32, height: 32, data: new Uint8Array(64 * 16) }],
+  });
 
   it('reads them in the format’s layout (ASTC: x in RGB, y in alpha, z rebuilt), not the file’s blocks', () => {
     const result = analyseVariant(field, 'astc', { quality: 'high', given: file, decoded: rrrg(field) });
@@ -39,7 +45,9 @@ describe('measuring a format on another decoder’s texels', () => {
   });
 
   it('refuses texels of another size than the file’s level 0', () => {
-    expect(() => analyseVariant(field, 'astc', { quality: 'high', given: file, decoded: new Uint8Array(16 * 16 * 4) })).toThrow(/holds 1024 bytes, not 32×32 RGBA8/);
+    expect(() => analyseVariant(field, 'astc', { quality: 'high', given: file, decoded: new Uint8Array(16 * 16 * 4) })).toThrow(
+      /holds 1024 bytes, not 32×32 RGBA8/,
+    );
   });
 });
 

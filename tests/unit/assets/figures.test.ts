@@ -9,13 +9,29 @@ import { TILT_BANDS } from '../../../src/texture/normals/normal-error';
 
 /** A small valid file: a 4×4 map, two formats, one tilt band empty. */
 function valid(): MapFigures {
-  const byTilt = TILT_BANDS.map(([from, to], i) => ({ from, to: Math.min(90, to), texels: i === 4 ? 0 : 4, mean: i === 4 ? NaN : 0.5 + i / 10 }));
+  const byTilt = TILT_BANDS.map(([from, to], i) => ({
+    from,
+    to: Math.min(90, to),
+    texels: i === 4 ? 0 : 4,
+    mean: i === 4 ? NaN : 0.5 + i / 10,
+  }));
   const stats = { mean: 0.62, rms: 0.7, p99: 1.2, max: 1.25, texels: 16 };
   return {
-    map: 'tiles', width: 4, height: 4, quality: 'high', errorRampTopDegrees: 3,
+    map: 'tiles',
+    width: 4,
+    height: 4,
+    quality: 'high',
+    errorRampTopDegrees: 3,
     variants: {
       bc1: { format: 'bc1', quality: 'high', stats, byTilt, errorImage: 'tiles-bc1-error.png', encodeMs: null },
-      bc5: { format: 'bc5', quality: 'high', stats: { ...stats, mean: 0.1, rms: 0.12 }, byTilt, errorImage: 'tiles-bc5-error.png', encodeMs: null },
+      bc5: {
+        format: 'bc5',
+        quality: 'high',
+        stats: { ...stats, mean: 0.1, rms: 0.12 },
+        byTilt,
+        errorImage: 'tiles-bc5-error.png',
+        encodeMs: null,
+      },
     },
   };
 }
@@ -51,14 +67,30 @@ describe('readFigures', () => {
 
   it('rejects what is not a figures file, saying where', () => {
     for (const value of [null, 3, 'text', [], undefined]) expect(() => readFigures(value)).toThrow(FiguresError);
-    rejects((f) => { f.kind = 'something/else'; }, /kind/);
-    rejects((f) => { f.version = 2; }, /version/);
-    rejects((f) => { f.map = 'marble'; }, /map should be one of wavy, tiles, rock/);
-    rejects((f) => { f.width = 4.5; }, /width/);
-    rejects((f) => { f.width = 0; }, /width/);
-    rejects((f) => { f.quality = 'best'; }, /quality/);
-    rejects((f) => { f.errorRampTopDegrees = 0; }, /errorRampTopDegrees/);
-    rejects((f) => { f.formats = []; }, /formats should be an object/);
+    rejects((f) => {
+      f.kind = 'something/else';
+    }, /kind/);
+    rejects((f) => {
+      f.version = 2;
+    }, /version/);
+    rejects((f) => {
+      f.map = 'marble';
+    }, /map should be one of wavy, tiles, rock/);
+    rejects((f) => {
+      f.width = 4.5;
+    }, /width/);
+    rejects((f) => {
+      f.width = 0;
+    }, /width/);
+    rejects((f) => {
+      f.quality = 'best';
+    }, /quality/);
+    rejects((f) => {
+      f.errorRampTopDegrees = 0;
+    }, /errorRampTopDegrees/);
+    rejects((f) => {
+      f.formats = [];
+    }, /formats should be an object/);
   });
 
   it('rejects a file of another map than the one asked for', () => {
@@ -66,30 +98,60 @@ describe('readFigures', () => {
   });
 
   it('rejects unknown formats and malformed entries', () => {
-    rejects((f) => { at(f, 'formats').bc9 = at(f, 'formats.bc1'); }, /formats\.bc9: the format/);
+    rejects((f) => {
+      at(f, 'formats').bc9 = at(f, 'formats.bc1');
+    }, /formats\.bc9: the format/);
     rejects((f) => JSON.parse(JSON.stringify(f).replace('"bc1":', '"__proto__":')) as Json, /__proto__/);
-    rejects((f) => { at(f, 'formats.bc1.stats').mean = -1; }, /formats\.bc1\.stats\.mean/);
-    rejects((f) => { at(f, 'formats.bc1.stats').rms = '0.7'; }, /formats\.bc1\.stats\.rms/);
-    rejects((f) => { delete at(f, 'formats.bc1.stats').p99; }, /formats\.bc1\.stats\.p99/);
-    rejects((f) => { at(f, 'formats.bc1.stats').texels = 15; }, /texels should be width × height = 16/);
-    rejects((f) => { at(f, 'formats.bc1.stats').max = 0.1; }, /mean ≤ rms ≤ max/);
-    rejects((f) => { (at(f, 'formats.bc1').byTilt as Json[]).pop(); }, /byTilt should be a list of 5/);
-    rejects((f) => { at(f, 'formats.bc1.byTilt.1').from = 10; }, /byTilt\[1\] should be the band from 15° to 30°/);
-    rejects((f) => { at(f, 'formats.bc1.byTilt.0').mean = null; }, /byTilt\[0\]\.mean/);
-    rejects((f) => { at(f, 'formats.bc1.byTilt.4').mean = 0; }, /should be null for a band with no texels/);
-    rejects((f) => { at(f, 'formats.bc1.byTilt.0').texels = 17; }, /byTilt\[0\]\.texels/);
-    rejects((f) => { at(f, 'formats.bc1.byTilt.0').texels = 10; }, /at most the map's 16 texels, not 22/);
-    rejects((f) => { at(f, 'formats.bc1').encodeMs = 12.5; }, /encodeMs should be null/);
-    rejects((f) => { at(f, 'formats.bc1').quality = 'fast'; }, /should be the file's quality, high/);
+    rejects((f) => {
+      at(f, 'formats.bc1.stats').mean = -1;
+    }, /formats\.bc1\.stats\.mean/);
+    rejects((f) => {
+      at(f, 'formats.bc1.stats').rms = '0.7';
+    }, /formats\.bc1\.stats\.rms/);
+    rejects((f) => {
+      delete at(f, 'formats.bc1.stats').p99;
+    }, /formats\.bc1\.stats\.p99/);
+    rejects((f) => {
+      at(f, 'formats.bc1.stats').texels = 15;
+    }, /texels should be width × height = 16/);
+    rejects((f) => {
+      at(f, 'formats.bc1.stats').max = 0.1;
+    }, /mean ≤ rms ≤ max/);
+    rejects((f) => {
+      (at(f, 'formats.bc1').byTilt as Json[]).pop();
+    }, /byTilt should be a list of 5/);
+    rejects((f) => {
+      at(f, 'formats.bc1.byTilt.1').from = 10;
+    }, /byTilt\[1\] should be the band from 15° to 30°/);
+    rejects((f) => {
+      at(f, 'formats.bc1.byTilt.0').mean = null;
+    }, /byTilt\[0\]\.mean/);
+    rejects((f) => {
+      at(f, 'formats.bc1.byTilt.4').mean = 0;
+    }, /should be null for a band with no texels/);
+    rejects((f) => {
+      at(f, 'formats.bc1.byTilt.0').texels = 17;
+    }, /byTilt\[0\]\.texels/);
+    rejects((f) => {
+      at(f, 'formats.bc1.byTilt.0').texels = 10;
+    }, /at most the map's 16 texels, not 22/);
+    rejects((f) => {
+      at(f, 'formats.bc1').encodeMs = 12.5;
+    }, /encodeMs should be null/);
+    rejects((f) => {
+      at(f, 'formats.bc1').quality = 'fast';
+    }, /should be the file's quality, high/);
     for (const name of ['../secret.png', 'a/b.png', 'x.svg', 'https://example.com/x.png', '', 'UPPER.png']) {
-      rejects((f) => { at(f, 'formats.bc1').errorImage = name; }, /errorImage should be a plain \.png file name/);
+      rejects((f) => {
+        at(f, 'formats.bc1').errorImage = name;
+      }, /errorImage should be a plain \.png file name/);
     }
   });
 
   it('gives only FiguresError for 3000 seeded mutations of a valid file', () => {
     const random = seededRandom(2026);
     const values: Json[] = [null, -1, 0, 1e308, 'x', true, [], {}, 0.5, 16, 'high', 'bc1'];
-    const pick = <T,>(list: readonly T[]) => list[Math.floor(random() * list.length)];
+    const pick = <T>(list: readonly T[]) => list[Math.floor(random() * list.length)];
     let accepted = 0;
     for (let n = 0; n < 3000; n++) {
       const file = parsed();

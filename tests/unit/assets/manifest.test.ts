@@ -23,7 +23,9 @@ const committed = (name: string) => new Uint8Array(readFileSync(join(ASSET_DIR, 
  * test together), so its files are not re-encoded here; tests/unit/assets/shipped-figures.test.ts still
  * measures them again, and `npm run assets` remakes them.
  */
-const REBUILT = NORMAL_FORMAT_NAMES.filter((format) => NORMAL_FORMATS[format].texture !== 'etc2' && (format !== 'astc' || astcencPath() !== null));
+const REBUILT = NORMAL_FORMAT_NAMES.filter(
+  (format) => NORMAL_FORMATS[format].texture !== 'etc2' && (format !== 'astc' || astcencPath() !== null),
+);
 /** ASTC's files are astcenc's (scripts/lib/astcenc.ts): without astcenc they are not made again here, and the test says so. */
 if (!astcencPath()) console.warn('astcenc is not installed: the ASTC files are not made again (apt-get install astcenc, as .ci/run does).');
 
@@ -47,8 +49,18 @@ describe('the manifest', () => {
 
   it('keeps the names the page used before it (the wavy map’s)', () => {
     const wavy = BUILT_IN_MAPS.find((m) => m.id === 'wavy')!;
-    expect(ASSETS).toEqual({ normalSource: wavy.normalSource, colour: wavy.colour, normalBC1: wavy.textures.bc1, normalBC1XY: wavy.textures['bc1-xy'] });
-    expect(ASSETS).toEqual({ normalSource: 'wavy-normal.png', colour: 'stone-color.png', normalBC1: 'wavy-bc1.dds', normalBC1XY: 'wavy-bc1-xy.dds' });
+    expect(ASSETS).toEqual({
+      normalSource: wavy.normalSource,
+      colour: wavy.colour,
+      normalBC1: wavy.textures.bc1,
+      normalBC1XY: wavy.textures['bc1-xy'],
+    });
+    expect(ASSETS).toEqual({
+      normalSource: 'wavy-normal.png',
+      colour: 'stone-color.png',
+      normalBC1: 'wavy-bc1.dds',
+      normalBC1XY: 'wavy-bc1-xy.dds',
+    });
   });
 });
 
@@ -97,7 +109,9 @@ describe('the committed assets', () => {
 
   it('builtInNormals gives the normals the files were made from, without the colour', () => {
     for (const id of ['tiles', 'rock'] as const) {
-      expect(Buffer.compare(Buffer.from(builtInNormals(id, 64).normals.buffer), Buffer.from(builtInMapImages(id, 64).normals.normals.buffer))).toBe(0);
+      expect(
+        Buffer.compare(Buffer.from(builtInNormals(id, 64).normals.buffer), Buffer.from(builtInMapImages(id, 64).normals.normals.buffer)),
+      ).toBe(0);
     }
   });
 });
@@ -118,8 +132,14 @@ describe('the wavy normal map', () => {
   });
 
   it('tiles: whole-number wave frequencies repeat every 1 in u and in v', () => {
-    const a: number[] = [], b: number[] = [], c: number[] = [];
-    for (const [u, v] of [[0.1, 0.2], [0.77, 0.05], [0.5, 0.99]]) {
+    const a: number[] = [],
+      b: number[] = [],
+      c: number[] = [];
+    for (const [u, v] of [
+      [0.1, 0.2],
+      [0.77, 0.05],
+      [0.5, 0.99],
+    ]) {
       wavyNormalAt(u, v, a);
       wavyNormalAt(u + 1, v, b);
       wavyNormalAt(u, v - 1, c);

@@ -17,12 +17,18 @@ const DEG = 180 / Math.PI;
 
 describe('bakeSurface', () => {
   it('gives the analytic normal of a tiling sine surface, OpenGL-style: red +x, green up the picture', () => {
-    const size = 64, amplitude = 3, k = (2 * Math.PI) / size;
+    const size = 64,
+      amplitude = 3,
+      k = (2 * Math.PI) / size;
     // Height rises along x in one map and along y (down the picture) in the other.
     for (const along of ['x', 'y'] as const) {
       const map = bakeSurface({
-        size, supersample: 4, colour: false,
-        surface: (x, y, out) => { out.height = amplitude * Math.sin(k * (along === 'x' ? x : y)); },
+        size,
+        supersample: 4,
+        colour: false,
+        surface: (x, y, out) => {
+          out.height = amplitude * Math.sin(k * (along === 'x' ? x : y));
+        },
       });
       let worst = 0;
       for (let row = 0; row < size; row++) {
@@ -44,10 +50,14 @@ describe('bakeSurface', () => {
 
   it('averages colour in linear light and encodes it as sRGB', () => {
     // Half the samples black, half white: the mean is linear 0.5, sRGB code 188.
-    const map = bakeSurface({ size: 2, supersample: 2, surface: (x, _y, out) => {
-      out.height = 0;
-      out.red = out.green = out.blue = x % 1 < 0.5 ? 0 : 1;
-    } });
+    const map = bakeSurface({
+      size: 2,
+      supersample: 2,
+      surface: (x, _y, out) => {
+        out.height = 0;
+        out.red = out.green = out.blue = x % 1 < 0.5 ? 0 : 1;
+      },
+    });
     expect([...map.colour.subarray(0, 4)]).toEqual([188, 188, 188, 255]);
   });
 
@@ -65,7 +75,8 @@ describe('tiling noise', () => {
   it('value noise repeats after one period and stays in [0, 1]', () => {
     const noise = periodicValueNoise(seededRandom(3), 8, 64);
     for (let i = 0; i < 200; i++) {
-      const x = i * 0.731, y = i * 1.37;
+      const x = i * 0.731,
+        y = i * 1.37;
       expect(noise(x + 64, y)).toBeCloseTo(noise(x, y), 9);
       expect(noise(x, y - 64)).toBeCloseTo(noise(x, y), 9);
       expect(noise(x, y)).toBeGreaterThanOrEqual(0);
@@ -79,7 +90,8 @@ describe('tiling noise', () => {
     const b = { ...a };
     let changes = 0;
     for (let i = 0; i < 1000; i++) {
-      const x = i * 0.1, y = 37.3;
+      const x = i * 0.1,
+        y = 37.3;
       cells(x, y, a);
       cells(x + 100, y - 200, b);
       expect(b.id).toBe(a.id);
@@ -99,7 +111,8 @@ describe('tiling noise', () => {
 /** Largest angle between a texel and its right / lower neighbour, inside the map and across its wrap. */
 function neighbourAngles(field: NormalField): { inside: number[]; wrap: number[] } {
   const { width, height, normals: n } = field;
-  const inside: number[] = [], wrap: number[] = [];
+  const inside: number[] = [],
+    wrap: number[] = [];
   const angle = (a: number, b: number) => angleBetween(n[3 * a], n[3 * a + 1], n[3 * a + 2], n[3 * b], n[3 * b + 1], n[3 * b + 2]);
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
@@ -129,7 +142,8 @@ describe.each([
   });
 
   it('is made of unit normals facing out of the surface', () => {
-    let worstLength = 0, lowestZ = 1;
+    let worstLength = 0,
+      lowestZ = 1;
     for (let i = 0; i < size * size; i++) {
       worstLength = Math.max(worstLength, Math.abs(Math.hypot(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]) - 1));
       lowestZ = Math.min(lowestZ, normals[3 * i + 2]);
@@ -143,14 +157,17 @@ describe.each([
     const { inside, wrap } = neighbourAngles(map.normals);
     expect(largest(wrap)).toBeLessThanOrEqual(largest(inside));
     // The height is continuous, so a step across the wrap would be a seam.
-    let insideStep = 0, wrapStep = 0;
+    let insideStep = 0,
+      wrapStep = 0;
     const h = map.height;
     for (let y = 0; y < size; y++) {
       for (let x = 0; x < size; x++) {
         const right = Math.abs(h[y * size + ((x + 1) % size)] - h[y * size + x]);
         const down = Math.abs(h[((y + 1) % size) * size + x] - h[y * size + x]);
-        if (x === size - 1) wrapStep = Math.max(wrapStep, right); else insideStep = Math.max(insideStep, right);
-        if (y === size - 1) wrapStep = Math.max(wrapStep, down); else insideStep = Math.max(insideStep, down);
+        if (x === size - 1) wrapStep = Math.max(wrapStep, right);
+        else insideStep = Math.max(insideStep, right);
+        if (y === size - 1) wrapStep = Math.max(wrapStep, down);
+        else insideStep = Math.max(insideStep, down);
       }
     }
     expect(wrapStep).toBeLessThanOrEqual(insideStep);
@@ -158,15 +175,20 @@ describe.each([
 
   it('its normals lean the way its height climbs: red against ∂h/∂x, green with ∂h/∂row (up is +v)', () => {
     // Correlate each normal with central differences of the texels' heights.
-    let sxx = 0, sx = 0, syy = 0, sy = 0;
+    let sxx = 0,
+      sx = 0,
+      syy = 0,
+      sy = 0;
     const h = map.height;
     for (let y = 0; y < size; y++) {
       for (let x = 0; x < size; x++) {
         const dx = (h[y * size + ((x + 1) % size)] - h[y * size + ((x + size - 1) % size)]) / 2;
         const drow = (h[((y + 1) % size) * size + x] - h[((y + size - 1) % size) * size + x]) / 2;
         const i = 3 * (y * size + x);
-        sx += -dx * normals[i]; sxx += Math.abs(dx * normals[i]);
-        sy += drow * normals[i + 1]; syy += Math.abs(drow * normals[i + 1]);
+        sx += -dx * normals[i];
+        sxx += Math.abs(dx * normals[i]);
+        sy += drow * normals[i + 1];
+        syy += Math.abs(drow * normals[i + 1]);
       }
     }
     expect(sx / sxx).toBeGreaterThan(0.9);
@@ -174,7 +196,8 @@ describe.each([
   });
 
   it('has a colour texture: opaque sRGB with visible variation', () => {
-    let sum = 0, squares = 0;
+    let sum = 0,
+      squares = 0;
     for (let i = 0; i < size * size; i++) {
       if (map.colour[4 * i + 3] !== 255) throw new Error(`texel ${i} is not opaque`);
       sum += map.colour[4 * i + 1];

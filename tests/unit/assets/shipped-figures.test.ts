@@ -40,14 +40,21 @@ describe.each(BUILT_IN_MAPS.map((map) => [map.id, map] as const))('the %s map’
   const source = builtInNormals(map.id, map.width);
 
   it('are a valid figures file of this map, at the shipped effort, in canonical form', () => {
-    expect(figures).toMatchObject({ map: map.id, width: map.width, height: map.height, quality: SHIPPED_QUALITY, errorRampTopDegrees: ERROR_RAMP_TOP_DEGREES });
+    expect(figures).toMatchObject({
+      map: map.id,
+      width: map.width,
+      height: map.height,
+      quality: SHIPPED_QUALITY,
+      errorRampTopDegrees: ERROR_RAMP_TOP_DEGREES,
+    });
     expect(Object.keys(figures.variants).sort()).toEqual([...NORMAL_FORMAT_NAMES].sort());
     expect(figuresToJSON(figures)).toBe(text);
   });
 
   it.each(NORMAL_FORMAT_NAMES)('%s: the statistics, the tilt table and the error picture equal a fresh measurement', (format) => {
     // ASTC is measured on astcenc's own decode (the lesson has no CPU decoder for it): that needs astcenc here.
-    if (format === 'astc' && !astcencPath()) return void console.warn('astcenc is not installed: the ASTC figures are not measured again (apt-get install astcenc).');
+    if (format === 'astc' && !astcencPath())
+      return void console.warn('astcenc is not installed: the ASTC figures are not measured again (apt-get install astcenc).');
     const variant = figures.variants[format]!;
     expect(variant).toMatchObject({ format, quality: SHIPPED_QUALITY, encodeMs: null, errorImage: map.errorImage[format] });
     const name = map.textures[format];

@@ -26,13 +26,25 @@ async function failures(path: string, source: string): Promise<string[]> {
 
 describe('the layers', () => {
   it.each([
-    ['gl/ reaching up into scene/', 'src/gl/planted.ts', "import { Renderer } from '../scene/renderer';\nexport const planted = Renderer;\n"],
-    ['a pure room reaching into gl/', 'src/texture/planted.ts', "import { createContext } from '../gl/context';\nexport const planted = createContext;\n"],
+    [
+      'gl/ reaching up into scene/',
+      'src/gl/planted.ts',
+      "import { Renderer } from '../scene/renderer';\nexport const planted = Renderer;\n",
+    ],
+    [
+      'a pure room reaching into gl/',
+      'src/texture/planted.ts',
+      "import { createContext } from '../gl/context';\nexport const planted = createContext;\n",
+    ],
     ['scene/ reaching into the page', 'src/scene/planted.ts', "import { Store } from '../app/store';\nexport const planted = Store;\n"],
     ['a panel importing app/', 'src/ui/planted.ts', "import type { Store } from '../app/store';\nexport type Planted = Store;\n"],
-  ])('refuses %s', async (_name, path, source) => {
-    expect(await failures(path, source)).toContain('import-x/no-restricted-paths');
-  }, 120_000);
+  ])(
+    'refuses %s',
+    async (_name, path, source) => {
+      expect(await failures(path, source)).toContain('import-x/no-restricted-paths');
+    },
+    120_000,
+  );
 
   it('refuses a panel that runs a computing room’s code, and lets it name that room’s types', async () => {
     const runs = "import { measureCosts } from '../measure/run';\nexport const planted = measureCosts;\n";
@@ -42,8 +54,14 @@ describe('the layers', () => {
   }, 120_000);
 
   it('lets each room import the rooms below it, and anyone read the scene as data', async () => {
-    expect(await failures('src/scene/planted.ts', "import { createContext } from '../gl/context';\nexport const planted = createContext;\n")).toEqual([]);
-    expect(await failures('src/lesson/planted.ts', "import { DEFAULT_VIEW } from '../scene/scene';\nexport const planted = DEFAULT_VIEW;\n")).toEqual([]);
-    expect(await failures('src/app/planted.ts', "import { Renderer } from '../scene/renderer';\nexport const planted = Renderer;\n")).toEqual([]);
+    expect(
+      await failures('src/scene/planted.ts', "import { createContext } from '../gl/context';\nexport const planted = createContext;\n"),
+    ).toEqual([]);
+    expect(
+      await failures('src/lesson/planted.ts', "import { DEFAULT_VIEW } from '../scene/scene';\nexport const planted = DEFAULT_VIEW;\n"),
+    ).toEqual([]);
+    expect(
+      await failures('src/app/planted.ts', "import { Renderer } from '../scene/renderer';\nexport const planted = Renderer;\n"),
+    ).toEqual([]);
   }, 120_000);
 });

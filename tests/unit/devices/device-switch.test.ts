@@ -40,7 +40,8 @@ describe('dev= in the link', () => {
 
 function dxt1(side: number): DDSImage {
   const levels = [];
-  for (let size = side; size >= 1; size = Math.floor(size / 2)) levels.push({ width: size, height: size, data: new Uint8Array(Math.ceil(size / 4) ** 2 * 8).fill(0x5a) });
+  for (let size = side; size >= 1; size = Math.floor(size / 2))
+    levels.push({ width: size, height: size, data: new Uint8Array(Math.ceil(size / 4) ** 2 * 8).fill(0x5a) });
   return { format: 'bc1', width: side, height: side, levels, srgb: false };
 }
 
@@ -56,7 +57,14 @@ describe('the texture cache under a change of device', () => {
     const cache = new TextureCache(gl, queryCompressionSupport(gl), () => uploads++);
     const image = dxt1(8);
     const source = { normalMap: () => image, errorImage: () => null } as unknown as TextureSource;
-    const pass: Pass = { from: 0, to: 1, format: 'bc1', reads: { colour: true, normalMap: true, errorImage: false }, defines: {}, uniforms: [] };
+    const pass: Pass = {
+      from: 0,
+      to: 1,
+      format: 'bc1',
+      reads: { colour: true, normalMap: true, errorImage: false },
+      defines: {},
+      uniforms: [],
+    };
     const draw = (): UploadedTexture => cache.forPasses([pass], source)![0].normalMap!;
 
     const desktop = draw();
@@ -92,22 +100,36 @@ describe('the texture cache under a change of device', () => {
 describe('the status line names the device', () => {
   const status = (device: RendererStatus['device'], map: Partial<UploadedTexture>): RendererStatus => ({
     normalMaps: [{ texture: {}, path: 'cpu-decoded', internalFormat: 'RGBA8', gpuBytes: 1024 * 1365.3, ...map }],
-    missingUniforms: [], error: null, fallback: false, warnings: [], samplerClashes: [], lastBuildMs: null, contextLost: false, device,
+    missingUniforms: [],
+    error: null,
+    fallback: false,
+    warnings: [],
+    samplerClashes: [],
+    lastBuildMs: null,
+    contextLost: false,
+    device,
   });
 
   it('a format the device lacks: the device, the extension, the CPU decode; in both languages', () => {
     setLanguage('en');
     expect(statusMessages(status('android', { decodedBecause: 'no-extension' }), ['bc1'])[0].text).toBe(
-      'An Android phone cannot sample DXT1 (BC1): it lacks WEBGL_compressed_texture_s3tc. So the map was decoded on the CPU and uploaded as RGBA8, as a page would have to do there: the same texels, 1365.3 KiB on the GPU.');
+      'An Android phone cannot sample DXT1 (BC1): it lacks WEBGL_compressed_texture_s3tc. So the map was decoded on the CPU and uploaded as RGBA8, as a page would have to do there: the same texels, 1365.3 KiB on the GPU.',
+    );
     setLanguage('es');
-    expect(statusMessages(status('desktop', { decodedBecause: 'no-extension' }), ['eac-rg'])[0].text).toMatch(/^Un ordenador de escritorio no puede muestrear EAC RG11: le falta WEBGL_compressed_texture_etc\./);
+    expect(statusMessages(status('desktop', { decodedBecause: 'no-extension' }), ['eac-rg'])[0].text).toMatch(
+      /^Un ordenador de escritorio no puede muestrear EAC RG11: le falta WEBGL_compressed_texture_etc\./,
+    );
     setLanguage('en');
   });
 
   it('a format it samples: said as the device’s; without a device, the page speaks of this GPU as before', () => {
-    expect(statusMessages(status('iphone', { path: 'compressed', internalFormat: 'COMPRESSED_RG11_EAC' }), ['eac-rg'])[0].text).toMatch(/^An iPhone samples EAC RG11 as it is: uploaded compressed as COMPRESSED_RG11_EAC/);
+    expect(statusMessages(status('iphone', { path: 'compressed', internalFormat: 'COMPRESSED_RG11_EAC' }), ['eac-rg'])[0].text).toMatch(
+      /^An iPhone samples EAC RG11 as it is: uploaded compressed as COMPRESSED_RG11_EAC/,
+    );
     expect(statusMessages(status(undefined, { decodedBecause: 'no-extension' }), ['bc1'])[0].text).toMatch(/^This GPU cannot sample DXT1/);
     // ETC2 on a phone that has it: decoded only because the lab cannot turn its blocks over, as said without a device.
-    expect(statusMessages(status('android', { decodedBecause: 'not-flippable' }), ['etc2'])[0].text).toMatch(/cannot be turned without decoding/);
+    expect(statusMessages(status('android', { decodedBecause: 'not-flippable' }), ['etc2'])[0].text).toMatch(
+      /cannot be turned without decoding/,
+    );
   });
 });

@@ -48,8 +48,23 @@ describe('declared uniforms', () => {
   });
 
   it('finds samplers that share a unit', () => {
-    expect(samplerClashes(new Map([['tex_diffuse', 0], ['tex_normals', 1], ['tex_extra', 0]]))).toEqual([['tex_diffuse', 'tex_extra', 0]]);
-    expect(samplerClashes(new Map([['a', 0], ['b', 1]]))).toEqual([]);
+    expect(
+      samplerClashes(
+        new Map([
+          ['tex_diffuse', 0],
+          ['tex_normals', 1],
+          ['tex_extra', 0],
+        ]),
+      ),
+    ).toEqual([['tex_diffuse', 'tex_extra', 0]]);
+    expect(
+      samplerClashes(
+        new Map([
+          ['a', 0],
+          ['b', 1],
+        ]),
+      ),
+    ).toEqual([]);
   });
 });
 
@@ -80,7 +95,9 @@ describe('share links', () => {
 
   it('refuse to make a link for a shader too long to share', () => {
     let seed = 1;
-    const random = Array.from({ length: 40_000 }, () => String.fromCharCode(33 + ((seed = (seed * 1103515245 + 12345) >>> 0) >>> 8) % 90)).join('');
+    const random = Array.from({ length: 40_000 }, () =>
+      String.fromCharCode(33 + (((seed = (seed * 1103515245 + 12345) >>> 0) >>> 8) % 90)),
+    ).join('');
     expect(() => encodeShare(random)).toThrow(ShareError);
   });
 });
@@ -97,7 +114,9 @@ describe('per-step storage', () => {
   function fakeStorage(options: { full?: boolean } = {}): Storage {
     const data = new Map<string, string>();
     return {
-      get length() { return data.size; },
+      get length() {
+        return data.size;
+      },
       clear: () => data.clear(),
       getItem: (key) => data.get(key) ?? null,
       key: (i) => [...data.keys()][i] ?? null,
@@ -129,7 +148,14 @@ describe('per-step storage', () => {
   it('ignores anything stored that is not what it saved', () => {
     const storage = fakeStorage();
     vi.stubGlobal('localStorage', storage);
-    for (const junk of ['not json', '{"version":1,"text":42}', '{"version":2,"text":"x"}', 'null', '[]', `{"version":1,"text":"${'x'.repeat(300_000)}"}`]) {
+    for (const junk of [
+      'not json',
+      '{"version":1,"text":42}',
+      '{"version":2,"text":"x"}',
+      'null',
+      '[]',
+      `{"version":1,"text":"${'x'.repeat(300_000)}"}`,
+    ]) {
       storage.setItem('normal-map-lab:step:tbn', junk);
       expect(loadStepText('tbn')).toBeNull();
     }

@@ -19,7 +19,9 @@ import { activeLines, declaredUniforms } from '../../../src/shader/uniforms';
 function definesOf(stepId: string): Array<Record<string, boolean>> {
   const step = STEPS.find((s) => s.id === stepId)!;
   const formats = [step.maps.left, ...(step.maps.right ? [step.maps.right] : [])];
-  return formats.map((left) => planPasses({ effects: { ...DEFAULT_EFFECTS, ...step.effects }, maps: { left, right: null, divider: 0.5 } })[0].defines);
+  return formats.map(
+    (left) => planPasses({ effects: { ...DEFAULT_EFFECTS, ...step.effects }, maps: { left, right: null, divider: 0.5 } })[0].defines,
+  );
 }
 
 describe('the exercises', () => {
@@ -76,14 +78,16 @@ describe('the known mistakes', () => {
       expect(texts.length, exercise.step.id).toBeGreaterThanOrEqual(3);
       for (const text of texts) {
         expect(text).not.toBe(exercise.solution);
-        for (const defines of definesOf(exercise.step.id)) expect(findLoopProblems(composeShader({ name: 'm', source: text, chunks: CHUNKS, defines }).code)).toEqual([]);
+        for (const defines of definesOf(exercise.step.id))
+          expect(findLoopProblems(composeShader({ name: 'm', source: text, chunks: CHUNKS, defines }).code)).toEqual([]);
       }
       expect(new Set(texts).size).toBe(texts.length);
     }
   });
 
   it('change the lines the step compiles (not only a block its defines leave out)', () => {
-    const kept = (text: string, defines: Record<string, boolean>) => activeLines(composeShader({ name: 'f', source: text, chunks: CHUNKS, defines }).code, new Set(Object.keys(defines))).join('\n');
+    const kept = (text: string, defines: Record<string, boolean>) =>
+      activeLines(composeShader({ name: 'f', source: text, chunks: CHUNKS, defines }).code, new Set(Object.keys(defines))).join('\n');
     for (const exercise of EXERCISES) {
       for (const mistake of mistakesOf(exercise.step.id)) {
         const text = mistakeText(exercise.solution, mistake);
@@ -96,7 +100,15 @@ describe('the known mistakes', () => {
   it('refuse an edit that does not apply, or applies twice', () => {
     expect(() => mistakeText('a b', { id: 'x', edits: [['c', 'd']] })).toThrow(MistakeEditError);
     expect(() => mistakeText('a a', { id: 'x', edits: [['a', 'b']] })).toThrow(MistakeEditError);
-    expect(mistakeText('a b', { id: 'x', edits: [['a', 'c'], ['b', 'd']] })).toBe('c d');
+    expect(
+      mistakeText('a b', {
+        id: 'x',
+        edits: [
+          ['a', 'c'],
+          ['b', 'd'],
+        ],
+      }),
+    ).toBe('c d');
   });
 
   it('have a name and an explanation in Spanish and English', () => {
@@ -110,4 +122,3 @@ describe('the known mistakes', () => {
     }
   });
 });
-

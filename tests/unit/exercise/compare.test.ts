@@ -4,7 +4,17 @@
  * six axis lights, and the heat map's pixels.
  */
 import { describe, expect, it } from 'vitest';
-import { agrees, compareRenders, distance, heatColour, heatMap, heatPosition, recoveredNormal, srgbToLinear, TOLERANCE } from '../../../src/exercise/compare';
+import {
+  agrees,
+  compareRenders,
+  distance,
+  heatColour,
+  heatMap,
+  heatPosition,
+  recoveredNormal,
+  srgbToLinear,
+  TOLERANCE,
+} from '../../../src/exercise/compare';
 import { AXIS_LIGHTS, planPoses, type PosePlan } from '../../../src/exercise/poses';
 import { directionFromAngles } from '../../../src/scene/camera';
 
@@ -21,8 +31,18 @@ function plainPlan(views: number, size = 4): PosePlan {
   return {
     width: size,
     height: size,
-    views: Array.from({ length: views }, () => ({ mesh: 'cube' as const, camera: { yaw: 0, pitch: 0, distance: 5 }, map: 0, probe: false })),
-    poses: Array.from({ length: views }, (_, view) => ({ view, light: { lightAzimuth: 0, lightElevation: 0 }, albedo: 'texture' as const, axis: null })),
+    views: Array.from({ length: views }, () => ({
+      mesh: 'cube' as const,
+      camera: { yaw: 0, pitch: 0, distance: 5 },
+      map: 0,
+      probe: false,
+    })),
+    poses: Array.from({ length: views }, (_, view) => ({
+      view,
+      light: { lightAzimuth: 0, lightElevation: 0 },
+      albedo: 'texture' as const,
+      axis: null,
+    })),
   };
 }
 
@@ -112,7 +132,12 @@ function axisRenders(n: [number, number, number]): Float32Array[] {
 
 describe('the normal read back from six axis lights', () => {
   it('is the normal the shader lit with, whatever its direction', () => {
-    for (const n of [[0, 0, 1], [0.6, -0.48, 0.64], [-1, 0, 0], [0.2, 0.9, -0.3873]] as Array<[number, number, number]>) {
+    for (const n of [
+      [0, 0, 1],
+      [0.6, -0.48, 0.64],
+      [-1, 0, 0],
+      [0.2, 0.9, -0.3873],
+    ] as Array<[number, number, number]>) {
       const length = Math.hypot(...n);
       const unit = n.map((c) => c / length) as [number, number, number];
       const back = recoveredNormal(axisRenders(unit), 0, AMBIENT)!;
@@ -141,7 +166,11 @@ describe('the normal read back from six axis lights', () => {
       const axes = axisRenders(n);
       return oneView.poses.map((pose) => (pose.axis === null ? new Float32Array([0.5, 0.5, 0.5, 1]) : axes[pose.axis]));
     };
-    const tilted = (degrees: number): [number, number, number] => [Math.sin((degrees * Math.PI) / 180), 0, Math.cos((degrees * Math.PI) / 180)];
+    const tilted = (degrees: number): [number, number, number] => [
+      Math.sin((degrees * Math.PI) / 180),
+      0,
+      Math.cos((degrees * Math.PI) / 180),
+    ];
     const far = compareRenders(oneView, rendersFor([0, 0, 1]), rendersFor(tilted(2)), AMBIENT);
     expect(far.normal!.differing).toBe(1);
     expect(far.normal!.maxDegrees).toBeCloseTo(2, 2);

@@ -7,7 +7,14 @@ import { describe, expect, it } from 'vitest';
 import { AXIS_LIGHTS, opposite, planPoses, PROBE_SIZE, probeNormalMap } from '../../../src/exercise/poses';
 import { directionFromAngles } from '../../../src/scene/camera';
 
-const FACES: Array<[number, number, number]> = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
+const FACES: Array<[number, number, number]> = [
+  [1, 0, 0],
+  [-1, 0, 0],
+  [0, 1, 0],
+  [0, -1, 0],
+  [0, 0, 1],
+  [0, 0, -1],
+];
 const dot = (a: ArrayLike<number>, b: ArrayLike<number>) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 
 describe('the poses of a check', () => {
@@ -15,22 +22,39 @@ describe('the poses of a check', () => {
     for (const kind of ['unlit', 'lit', 'tbn'] as const) {
       const plan = planPoses(kind);
       for (const face of FACES) {
-        const seenIn = plan.views.map((view, i) => ({ view, i })).filter(({ view }) => {
-          if (view.mesh !== 'cube') return false;
-          const eye = vec3.scale(vec3.create(), directionFromAngles(vec3.create(), view.camera.yaw, view.camera.pitch), view.camera.distance);
-          // Seen when the eye is in front of the face's plane (the face at distance 1 from the centre).
-          return dot(face, eye) > 1;
-        });
+        const seenIn = plan.views
+          .map((view, i) => ({ view, i }))
+          .filter(({ view }) => {
+            if (view.mesh !== 'cube') return false;
+            const eye = vec3.scale(
+              vec3.create(),
+              directionFromAngles(vec3.create(), view.camera.yaw, view.camera.pitch),
+              view.camera.distance,
+            );
+            // Seen when the eye is in front of the face's plane (the face at distance 1 from the centre).
+            return dot(face, eye) > 1;
+          });
         expect(seenIn.length, `${kind} ${face.join()}`).toBeGreaterThan(0);
         if (kind === 'unlit') continue;
-        const signs = new Set(plan.poses.filter((p) => seenIn.some((s) => s.i === p.view) && p.axis === null).map((p) => Math.sign(dot(face, directionFromAngles(vec3.create(), p.light.lightAzimuth, p.light.lightElevation)))));
+        const signs = new Set(
+          plan.poses
+            .filter((p) => seenIn.some((s) => s.i === p.view) && p.axis === null)
+            .map((p) => Math.sign(dot(face, directionFromAngles(vec3.create(), p.light.lightAzimuth, p.light.lightElevation)))),
+        );
         expect([...signs].sort(), `${face.join()}`).toEqual([-1, 1]);
       }
     }
   });
 
   it('light the normal poses along ±X, ±Y, ±Z, over white, six per view of a lit step', () => {
-    const expected = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
+    const expected = [
+      [1, 0, 0],
+      [-1, 0, 0],
+      [0, 1, 0],
+      [0, -1, 0],
+      [0, 0, 1],
+      [0, 0, -1],
+    ];
     AXIS_LIGHTS.forEach((light, i) => {
       const d = directionFromAngles(vec3.create(), light.lightAzimuth, light.lightElevation);
       for (let c = 0; c < 3; c++) expect(d[c]).toBeCloseTo(expected[i][c], 12);
@@ -49,7 +73,19 @@ describe('the poses of a check', () => {
     expect(planPoses('lit').views.map((v) => v.mesh)).toEqual(['cube', 'cube', 'scaled-cube', 'scaled-cube']);
     expect(planPoses('tbn').views.map((v) => v.mesh)).toEqual(['cube', 'cube', 'scaled-cube', 'scaled-cube', 'mirrored']);
     const two = planPoses('tbn', { maps: 2, probes: [1] });
-    expect(two.views.map((v) => `${v.map}:${v.mesh}${v.probe ? '+probe' : ''}`)).toEqual(['0:cube', '0:cube', '0:scaled-cube', '0:scaled-cube', '0:mirrored', '1:cube', '1:cube', '1:scaled-cube', '1:scaled-cube', '1:mirrored', '1:cube+probe']);
+    expect(two.views.map((v) => `${v.map}:${v.mesh}${v.probe ? '+probe' : ''}`)).toEqual([
+      '0:cube',
+      '0:cube',
+      '0:scaled-cube',
+      '0:scaled-cube',
+      '0:mirrored',
+      '1:cube',
+      '1:cube',
+      '1:scaled-cube',
+      '1:scaled-cube',
+      '1:mirrored',
+      '1:cube+probe',
+    ]);
     expect(two.poses).toHaveLength(11 * 8);
     expect(opposite({ lightAzimuth: 170, lightElevation: -40 })).toEqual({ lightAzimuth: -10, lightElevation: 40 });
   });

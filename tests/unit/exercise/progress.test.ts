@@ -28,7 +28,15 @@ describe('the progress record', () => {
   });
 
   it('drops what is not its own: broken JSON, another version, too long a record', () => {
-    for (const raw of ['{', 'null', '[]', '"text"', '{"version":2,"steps":{}}', '{"version":1,"steps":[]}', `{"version":1,"steps":{},"x":"${'a'.repeat(20_000)}"}`]) {
+    for (const raw of [
+      '{',
+      'null',
+      '[]',
+      '"text"',
+      '{"version":2,"steps":{}}',
+      '{"version":1,"steps":[]}',
+      `{"version":1,"steps":{},"x":"${'a'.repeat(20_000)}"}`,
+    ]) {
       expect(parseProgress(raw, IDS), raw.slice(0, 40)).toEqual({ progress: {}, problem: 'unreadable' });
     }
   });
@@ -58,8 +66,25 @@ describe('the progress record', () => {
   });
 
   it('never throws and only ever gives valid records, whatever is stored (seeded)', () => {
-    const record = fc.record({ passedAt: fc.oneof(fc.constant(null), fc.double(), fc.integer()), checks: fc.oneof(fc.integer(), fc.double(), fc.string()), lastCheckAt: fc.oneof(fc.double(), fc.integer({ min: T - 1e6, max: T + 1e6 })), lastPassed: fc.oneof(fc.boolean(), fc.string()) }, { requiredKeys: [] });
-    const stored = fc.oneof(fc.string(), fc.json(), fc.record({ version: fc.constantFrom(1, 2, '1'), steps: fc.dictionary(fc.constantFrom(...IDS, 'other', '__proto__'), fc.oneof(record, fc.anything())) }).map((v) => JSON.stringify(v)));
+    const record = fc.record(
+      {
+        passedAt: fc.oneof(fc.constant(null), fc.double(), fc.integer()),
+        checks: fc.oneof(fc.integer(), fc.double(), fc.string()),
+        lastCheckAt: fc.oneof(fc.double(), fc.integer({ min: T - 1e6, max: T + 1e6 })),
+        lastPassed: fc.oneof(fc.boolean(), fc.string()),
+      },
+      { requiredKeys: [] },
+    );
+    const stored = fc.oneof(
+      fc.string(),
+      fc.json(),
+      fc
+        .record({
+          version: fc.constantFrom(1, 2, '1'),
+          steps: fc.dictionary(fc.constantFrom(...IDS, 'other', '__proto__'), fc.oneof(record, fc.anything())),
+        })
+        .map((v) => JSON.stringify(v)),
+    );
     fc.assert(
       fc.property(stored, (raw) => {
         const { progress } = parseProgress(raw, IDS);

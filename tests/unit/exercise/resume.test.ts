@@ -13,7 +13,8 @@ import { STEPS } from '../../../src/lesson/steps';
 const ids = STEPS.map((step) => step.id);
 const exercises = EXERCISES.map((exercise) => exercise.step.id);
 const at = Date.UTC(2026, 11, 1);
-const open = (search: string, place: Place | null = null, progress: Progress = {}, hash = '') => whereToOpen(search, hash, place, progress, ids, exercises);
+const open = (search: string, place: Place | null = null, progress: Progress = {}, hash = '') =>
+  whereToOpen(search, hash, place, progress, ids, exercises);
 
 describe('where a visit opens', () => {
   it('the lesson’s address, first visit: the lesson’s first step, the worked example', () => {
@@ -57,20 +58,45 @@ describe('where a visit opens', () => {
 
 describe('the kept place, validated on read', () => {
   it('round-trips', () => {
-    for (const step of ids) for (const mode of ['exercise', 'solution'] as const) expect(parsePlace(serializePlace({ step, mode }), ids)).toEqual({ step, mode });
+    for (const step of ids)
+      for (const mode of ['exercise', 'solution'] as const) expect(parsePlace(serializePlace({ step, mode }), ids)).toEqual({ step, mode });
   });
 
   it('drops what this lab did not write', () => {
-    for (const raw of [null, '', '{', 'null', '[]', '42', '"tbn"', '{"version":2,"step":"tbn","mode":"exercise"}', '{"version":1,"step":"nope","mode":"exercise"}',
-      '{"version":1,"step":"tbn","mode":"teacher"}', '{"version":1,"step":"tbn"}', '{"version":1,"step":["tbn"],"mode":"exercise"}', `{"version":1,"step":"tbn","mode":"exercise","x":"${'a'.repeat(300)}"}`]) {
+    for (const raw of [
+      null,
+      '',
+      '{',
+      'null',
+      '[]',
+      '42',
+      '"tbn"',
+      '{"version":2,"step":"tbn","mode":"exercise"}',
+      '{"version":1,"step":"nope","mode":"exercise"}',
+      '{"version":1,"step":"tbn","mode":"teacher"}',
+      '{"version":1,"step":"tbn"}',
+      '{"version":1,"step":["tbn"],"mode":"exercise"}',
+      `{"version":1,"step":"tbn","mode":"exercise","x":"${'a'.repeat(300)}"}`,
+    ]) {
       expect(parsePlace(raw, ids), String(raw)).toBeNull();
     }
   });
 
   it('anything at all stored still opens a step of the lesson', () => {
-    fc.assert(fc.property(fc.oneof(fc.string(), fc.json(), fc.record({ version: fc.constant(1), step: fc.string(), mode: fc.string() }).map((v) => JSON.stringify(v))), fc.string(), (raw, search) => {
-      const where = open(search, parsePlace(raw, ids));
-      expect(ids).toContain(where.step);
-    }), { numRuns: 2000 });
+    fc.assert(
+      fc.property(
+        fc.oneof(
+          fc.string(),
+          fc.json(),
+          fc.record({ version: fc.constant(1), step: fc.string(), mode: fc.string() }).map((v) => JSON.stringify(v)),
+        ),
+        fc.string(),
+        (raw, search) => {
+          const where = open(search, parsePlace(raw, ids));
+          expect(ids).toContain(where.step);
+        },
+      ),
+      { numRuns: 2000 },
+    );
   });
 });

@@ -123,11 +123,22 @@ const EXTENSIONS = {
 } as const;
 
 const UNIFORM_TYPES: Readonly<Record<string, number>> = {
-  float: ENUMS.FLOAT, vec2: ENUMS.FLOAT_VEC2, vec3: ENUMS.FLOAT_VEC3, vec4: ENUMS.FLOAT_VEC4,
-  int: ENUMS.INT, bool: ENUMS.BOOL, mat2: ENUMS.FLOAT_MAT2, mat3: ENUMS.FLOAT_MAT3, mat4: ENUMS.FLOAT_MAT4,
-  sampler2D: ENUMS.SAMPLER_2D, sampler3D: ENUMS.SAMPLER_3D, samplerCube: ENUMS.SAMPLER_CUBE,
-  sampler2DShadow: ENUMS.SAMPLER_2D_SHADOW, sampler2DArray: ENUMS.SAMPLER_2D_ARRAY,
-  isampler2D: ENUMS.INT_SAMPLER_2D, usampler2D: ENUMS.UNSIGNED_INT_SAMPLER_2D,
+  float: ENUMS.FLOAT,
+  vec2: ENUMS.FLOAT_VEC2,
+  vec3: ENUMS.FLOAT_VEC3,
+  vec4: ENUMS.FLOAT_VEC4,
+  int: ENUMS.INT,
+  bool: ENUMS.BOOL,
+  mat2: ENUMS.FLOAT_MAT2,
+  mat3: ENUMS.FLOAT_MAT3,
+  mat4: ENUMS.FLOAT_MAT4,
+  sampler2D: ENUMS.SAMPLER_2D,
+  sampler3D: ENUMS.SAMPLER_3D,
+  samplerCube: ENUMS.SAMPLER_CUBE,
+  sampler2DShadow: ENUMS.SAMPLER_2D_SHADOW,
+  sampler2DArray: ENUMS.SAMPLER_2D_ARRAY,
+  isampler2D: ENUMS.INT_SAMPLER_2D,
+  usampler2D: ENUMS.UNSIGNED_INT_SAMPLER_2D,
 };
 
 let serial = 0;
@@ -160,7 +171,10 @@ export class FakeProgram {
 }
 
 export class FakeUniformLocation {
-  constructor(readonly program: FakeProgram, readonly name: string) {}
+  constructor(
+    readonly program: FakeProgram,
+    readonly name: string,
+  ) {}
 }
 
 export interface FakeLevel {
@@ -252,7 +266,8 @@ export class FakeGL {
   createShader(type: number): FakeShader | null {
     this.record('createShader', [type]);
     if (this.contextLost) return null;
-    if (type !== ENUMS.VERTEX_SHADER && type !== ENUMS.FRAGMENT_SHADER) return this.fail('createShader', ENUMS.INVALID_ENUM, 'not a shader type'), null;
+    if (type !== ENUMS.VERTEX_SHADER && type !== ENUMS.FRAGMENT_SHADER)
+      return (this.fail('createShader', ENUMS.INVALID_ENUM, 'not a shader type'), null);
     const shader = new FakeShader(type === ENUMS.VERTEX_SHADER ? 'vertex' : 'fragment');
     this.shaders.add(shader);
     return shader;
@@ -275,7 +290,7 @@ export class FakeGL {
     if (!this.usable('getShaderParameter', shader)) return null;
     if (pname === ENUMS.COMPILE_STATUS) return shader.compiled;
     if (pname === ENUMS.DELETE_STATUS) return shader.deleted;
-    return this.fail('getShaderParameter', ENUMS.INVALID_ENUM, `pname ${pname}`), null;
+    return (this.fail('getShaderParameter', ENUMS.INVALID_ENUM, `pname ${pname}`), null);
   }
 
   getShaderInfoLog(shader: FakeShader): string | null {
@@ -334,11 +349,16 @@ export class FakeGL {
     this.record('getProgramParameter', [program, pname]);
     if (!this.usable('getProgramParameter', program)) return null;
     switch (pname) {
-      case ENUMS.LINK_STATUS: return program.linked;
-      case ENUMS.DELETE_STATUS: return program.deleted;
-      case ENUMS.ACTIVE_UNIFORMS: return program.uniforms.length;
-      case ENUMS.ATTACHED_SHADERS: return program.attached.size;
-      default: return this.fail('getProgramParameter', ENUMS.INVALID_ENUM, `pname ${pname}`), null;
+      case ENUMS.LINK_STATUS:
+        return program.linked;
+      case ENUMS.DELETE_STATUS:
+        return program.deleted;
+      case ENUMS.ACTIVE_UNIFORMS:
+        return program.uniforms.length;
+      case ENUMS.ATTACHED_SHADERS:
+        return program.attached.size;
+      default:
+        return (this.fail('getProgramParameter', ENUMS.INVALID_ENUM, `pname ${pname}`), null);
     }
   }
 
@@ -351,14 +371,14 @@ export class FakeGL {
     this.record('getActiveUniform', [program, index]);
     if (!this.usable('getActiveUniform', program)) return null;
     const info = program.uniforms[index];
-    if (!info) return this.fail('getActiveUniform', ENUMS.INVALID_VALUE, `index ${index}`), null;
+    if (!info) return (this.fail('getActiveUniform', ENUMS.INVALID_VALUE, `index ${index}`), null);
     return { ...info };
   }
 
   getUniformLocation(program: FakeProgram, name: string): FakeUniformLocation | null {
     this.record('getUniformLocation', [program, name]);
     if (!this.usable('getUniformLocation', program)) return null;
-    if (!program.linked) return this.fail('getUniformLocation', ENUMS.INVALID_OPERATION, 'program not linked'), null;
+    if (!program.linked) return (this.fail('getUniformLocation', ENUMS.INVALID_OPERATION, 'program not linked'), null);
     const found = program.uniforms.some((u) => u.name === name || u.name === `${name}[0]`);
     return found ? new FakeUniformLocation(program, name.replace(/\[0\]$/, '')) : null;
   }
@@ -380,7 +400,7 @@ export class FakeGL {
   getUniform(program: FakeProgram, location: FakeUniformLocation): unknown {
     this.record('getUniform', [program, location]);
     if (!this.usable('getUniform', program)) return null;
-    if (location.program !== program) return this.fail('getUniform', ENUMS.INVALID_OPERATION, 'location of another program'), null;
+    if (location.program !== program) return (this.fail('getUniform', ENUMS.INVALID_OPERATION, 'location of another program'), null);
     return program.values.get(location.name) ?? 0; // GL initialises every uniform to zero
   }
 
@@ -422,7 +442,15 @@ export class FakeGL {
     }
   }
 
-  compressedTexImage2D(target: number, level: number, internalFormat: number, width: number, height: number, border: number, data: ArrayBufferView): void {
+  compressedTexImage2D(
+    target: number,
+    level: number,
+    internalFormat: number,
+    width: number,
+    height: number,
+    border: number,
+    data: ArrayBufferView,
+  ): void {
     this.record('compressedTexImage2D', [target, level, internalFormat, width, height, border, data]);
     const texture = this.boundFor('compressedTexImage2D', target);
     if (!texture) return;
@@ -474,8 +502,8 @@ export class FakeGL {
   }
 
   private boundFor(call: string, target: number): FakeTexture | null {
-    if (target !== ENUMS.TEXTURE_2D) return this.fail(call, ENUMS.INVALID_ENUM, `target ${target}`), null;
-    if (!this.bound) return this.fail(call, ENUMS.INVALID_OPERATION, 'no texture bound'), null;
+    if (target !== ENUMS.TEXTURE_2D) return (this.fail(call, ENUMS.INVALID_ENUM, `target ${target}`), null);
+    if (!this.bound) return (this.fail(call, ENUMS.INVALID_OPERATION, 'no texture bound'), null);
     return this.bound;
   }
 }
@@ -495,7 +523,10 @@ export function asWebGL2(fake: FakeGL): WebGL2RenderingContext {
 }
 
 /** The fake's own object behind a handle the code under test returned. */
-export function fakeOf<T extends FakeShader | FakeProgram | FakeTexture>(handle: WebGLShader | WebGLProgram | WebGLTexture, kind: new (...args: never[]) => T): T {
+export function fakeOf<T extends FakeShader | FakeProgram | FakeTexture>(
+  handle: WebGLShader | WebGLProgram | WebGLTexture,
+  kind: new (...args: never[]) => T,
+): T {
   if (!(handle instanceof kind)) throw new Error(`Not a ${kind.name}: this handle did not come from a FakeGL.`);
   return handle;
 }
@@ -538,26 +569,41 @@ export function activeSourceLines(source: string): Array<{ line: number; text: s
 
 /** `defined(X)`, `defined X`, !, &&, ||, parentheses and integers; anything else counts as true. */
 function evaluateCondition(expression: string, defined: ReadonlySet<string>): boolean {
-  const tokens = expression
-    .replace(/\/\/.*$/, '')
-    .replace(/defined\s*\(\s*(\w+)\s*\)|defined\s+(\w+)/g, (_, a: string | undefined, b: string | undefined) => (defined.has(a ?? b ?? '') ? ' 1 ' : ' 0 '))
-    .match(/\d+|&&|\|\||[!()]|\S+/g) ?? [];
+  const tokens =
+    expression
+      .replace(/\/\/.*$/, '')
+      .replace(/defined\s*\(\s*(\w+)\s*\)|defined\s+(\w+)/g, (_, a: string | undefined, b: string | undefined) =>
+        defined.has(a ?? b ?? '') ? ' 1 ' : ' 0 ',
+      )
+      .match(/\d+|&&|\|\||[!()]|\S+/g) ?? [];
   let at = 0;
   let understood = true;
   const or = (): boolean => {
     let value = and();
-    while (tokens[at] === '||') { at++; const right = and(); value = value || right; }
+    while (tokens[at] === '||') {
+      at++;
+      const right = and();
+      value = value || right;
+    }
     return value;
   };
   const and = (): boolean => {
     let value = unary();
-    while (tokens[at] === '&&') { at++; const right = unary(); value = value && right; }
+    while (tokens[at] === '&&') {
+      at++;
+      const right = unary();
+      value = value && right;
+    }
     return value;
   };
   const unary = (): boolean => {
     const token = tokens[at++];
     if (token === '!') return !unary();
-    if (token === '(') { const value = or(); if (tokens[at++] !== ')') understood = false; return value; }
+    if (token === '(') {
+      const value = or();
+      if (tokens[at++] !== ')') understood = false;
+      return value;
+    }
     if (token !== undefined && /^\d+$/.test(token)) return Number(token) !== 0;
     understood = false;
     return true;

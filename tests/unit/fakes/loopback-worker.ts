@@ -29,7 +29,9 @@ export class LoopbackWorker {
     post: (message, transfer = []) => {
       if (this.terminated) return;
       const clone = structuredClone(message, { transfer });
-      setTimeout(() => { if (!this.terminated) this.onmessage?.({ data: clone }); }, 0);
+      setTimeout(() => {
+        if (!this.terminated) this.onmessage?.({ data: clone });
+      }, 0);
     },
     decodeImage: decodePNG,
   });
@@ -42,7 +44,9 @@ export class LoopbackWorker {
     this.received.push(clone.type);
     if (clone.type === 'helpers') this.ports.push(...clone.ports);
     if (clone.type === 'serve') this.ports.push(clone.port);
-    setTimeout(() => { if (!this.terminated) this.handle(clone); }, 0);
+    setTimeout(() => {
+      if (!this.terminated) this.handle(clone);
+    }, 0);
   }
 
   terminate(): void {

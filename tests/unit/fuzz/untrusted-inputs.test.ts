@@ -13,7 +13,11 @@ import { levelByteLength, mipChainSizes, type TextureFormat } from '../../../src
 import { KTX2Error, readKTX2, writeKTX2 } from '../../../src/texture/containers/ktx2';
 
 function valid(format: TextureFormat, width: number, height: number, dx10: boolean): Uint8Array {
-  const levels = mipChainSizes(width, height).map(([w, h]) => ({ width: w, height: h, data: new Uint8Array(levelByteLength(format, w, h)).fill(7) }));
+  const levels = mipChainSizes(width, height).map(([w, h]) => ({
+    width: w,
+    height: h,
+    data: new Uint8Array(levelByteLength(format, w, h)).fill(7),
+  }));
   const image: DDSImage = { format, width, height, levels, srgb: false };
   return writeDDS(image, { dx10 });
 }
@@ -31,7 +35,10 @@ function masked(flags: number, bitCount: number, masks: number[]): Uint8Array {
 }
 
 const seeds = [
-  ...(['bc1', 'bc3', 'bc4', 'bc5', 'rgba8', 'bc7'] as const).flatMap((format) => [valid(format, 16, 8, format === 'bc7'), valid(format, 8, 8, true)]),
+  ...(['bc1', 'bc3', 'bc4', 'bc5', 'rgba8', 'bc7'] as const).flatMap((format) => [
+    valid(format, 16, 8, format === 'bc7'),
+    valid(format, 8, 8, true),
+  ]),
   masked(0x40, 24, [0xff0000, 0xff00, 0xff, 0]), //       24-bit BGR
   masked(0x20000, 8, [0xff, 0, 0, 0]), //                 L8
   masked(0x20001, 16, [0xff, 0, 0, 0xff00]), //           A8L8
@@ -73,7 +80,12 @@ describe('fuzzing readDDS', () => {
     const mutation = fc.record({
       seed: fc.integer({ min: 0, max: seeds.length - 1 }),
       flips: fc.array(fc.record({ at: fc.nat(), value: fc.integer({ min: 0, max: 255 }) }), { maxLength: 8 }),
-      word: fc.option(fc.record({ at: fc.integer({ min: 0, max: 147 }), value: fc.oneof(fc.constantFrom(0, 1, 0xffffffff, 0x7fffffff, 16384, 16385, 40), fc.nat()) })),
+      word: fc.option(
+        fc.record({
+          at: fc.integer({ min: 0, max: 147 }),
+          value: fc.oneof(fc.constantFrom(0, 1, 0xffffffff, 0x7fffffff, 16384, 16385, 40), fc.nat()),
+        }),
+      ),
       cut: fc.option(fc.nat()),
       grow: fc.nat({ max: 64 }),
     });
@@ -105,10 +117,15 @@ describe('fuzzing readDDS', () => {
 });
 
 const KTX2_FORMATS: TextureFormat[] = ['rgba8', 'bc1', 'bc3', 'bc4', 'bc5', 'bc7', 'etc2', 'eac-r', 'eac-rg', 'astc'];
-const ktx2Seeds = KTX2_FORMATS.map((format) => writeKTX2({
-  format, width: 16, height: 8, srgb: false,
-  levels: mipChainSizes(16, 8).map(([w, h]) => ({ width: w, height: h, data: new Uint8Array(levelByteLength(format, w, h)).fill(5) })),
-}));
+const ktx2Seeds = KTX2_FORMATS.map((format) =>
+  writeKTX2({
+    format,
+    width: 16,
+    height: 8,
+    srgb: false,
+    levels: mipChainSizes(16, 8).map(([w, h]) => ({ width: w, height: h, data: new Uint8Array(levelByteLength(format, w, h)).fill(5) })),
+  }),
+);
 
 /** readKTX2 may answer only with an image whose levels come from inside the input, or with KTX2Error. */
 function checkKTX2(bytes: Uint8Array): void {
@@ -141,7 +158,12 @@ describe('fuzzing readKTX2', () => {
       seed: fc.integer({ min: 0, max: ktx2Seeds.length - 1 }),
       flips: fc.array(fc.record({ at: fc.nat(), value: fc.integer({ min: 0, max: 255 }) }), { maxLength: 6 }),
       // The header, the level index and the descriptor: where a word changes what is read.
-      word: fc.option(fc.record({ at: fc.integer({ min: 12, max: 260 }), value: fc.oneof(fc.constantFrom(0, 1, 6, 0xffffffff, 0x7fffffff, 16384, 16385, 40, 147, 155, 157), fc.nat()) })),
+      word: fc.option(
+        fc.record({
+          at: fc.integer({ min: 12, max: 260 }),
+          value: fc.oneof(fc.constantFrom(0, 1, 6, 0xffffffff, 0x7fffffff, 16384, 16385, 40, 147, 155, 157), fc.nat()),
+        }),
+      ),
       cut: fc.option(fc.nat()),
       grow: fc.nat({ max: 64 }),
     });
@@ -207,7 +229,13 @@ describe('fuzzing stored editor state', () => {
     const value = fc.oneof(
       fc.string({ maxLength: 200 }),
       fc.json(),
-      fc.anything().map((v) => { try { return JSON.stringify({ version: 1, text: v }) ?? 'x'; } catch { return 'x'; } }),
+      fc.anything().map((v) => {
+        try {
+          return JSON.stringify({ version: 1, text: v }) ?? 'x';
+        } catch {
+          return 'x';
+        }
+      }),
       fc.constant(`{"version":1,"text":"${'y'.repeat(600_000)}"}`),
     );
     fc.assert(

@@ -17,14 +17,53 @@ import { NORMAL_FORMAT_NAMES } from '../../../src/texture/normal-codec';
  * both languages is one someone forgot to translate.
  */
 const SAME_IN_BOTH = new Set([
-  'language.es', 'language.en', 'unit.degrees', 'unit.kib', 'unit.mb', 'unit.ms', 'unit.percent', 'common.asIs',
-  'format.bc1', 'format.bc5', 'format.etc2', 'format.eac-rg', 'format.bc7',
-  'workbench.col.bits', 'workbench.col.rms', 'workbench.tilt.band', 'workbench.legend.top', 'workbench.side.bits', 'workbench.encodeTime',
-  'lesson.errors.one', 'status.compileError', 'file.dds.fourCCHint', 'views.difference.times', 'views.difference.tick.zero',
-  'cost.col.pareto', 'cost.percent', 'cost.time.ratio', 'cost.ns', 'cost.encode', 'cost.format.bc3n', 'cost.format.bc5',
-  'cost.format.short.bc1', 'cost.format.short.bc3n', 'cost.format.short.bc5', 'cost.variant.texture', 'cost.short.texture', 'cost.short.mediump',
-  'controls.device.android', 'controls.device.iphone', 'profiles.entry', 'profiles.target.astc-4x4', 'profiles.target.bc7', 'profiles.target.bc1',
-  'profiles.target.bc3', 'profiles.target.etc1', 'profiles.target.etc2', 'profiles.target.pvrtc',
+  'language.es',
+  'language.en',
+  'unit.degrees',
+  'unit.kib',
+  'unit.mb',
+  'unit.ms',
+  'unit.percent',
+  'common.asIs',
+  'format.bc1',
+  'format.bc5',
+  'format.etc2',
+  'format.eac-rg',
+  'format.bc7',
+  'workbench.col.bits',
+  'workbench.col.rms',
+  'workbench.tilt.band',
+  'workbench.legend.top',
+  'workbench.side.bits',
+  'workbench.encodeTime',
+  'lesson.errors.one',
+  'status.compileError',
+  'file.dds.fourCCHint',
+  'views.difference.times',
+  'views.difference.tick.zero',
+  'cost.col.pareto',
+  'cost.percent',
+  'cost.time.ratio',
+  'cost.ns',
+  'cost.encode',
+  'cost.format.bc3n',
+  'cost.format.bc5',
+  'cost.format.short.bc1',
+  'cost.format.short.bc3n',
+  'cost.format.short.bc5',
+  'cost.variant.texture',
+  'cost.short.texture',
+  'cost.short.mediump',
+  'controls.device.android',
+  'controls.device.iphone',
+  'profiles.entry',
+  'profiles.target.astc-4x4',
+  'profiles.target.bc7',
+  'profiles.target.bc1',
+  'profiles.target.bc3',
+  'profiles.target.etc1',
+  'profiles.target.etc2',
+  'profiles.target.pvrtc',
 ]);
 
 const html = readFileSync('index.html', 'utf8');
@@ -55,7 +94,9 @@ describe('the table of texts', () => {
   });
 
   it('has a Spanish text different from the English one, except for the listed proper names and symbols', () => {
-    const same = Object.entries(TABLE).filter(([, entry]) => entry.es === entry.en).map(([key]) => key);
+    const same = Object.entries(TABLE)
+      .filter(([, entry]) => entry.es === entry.en)
+      .map(([key]) => key);
     expect(same.filter((key) => !SAME_IN_BOTH.has(key))).toEqual([]);
     expect([...SAME_IN_BOTH].filter((key) => !(key in TABLE))).toEqual([]); // the list names only real keys
   });
@@ -92,7 +133,12 @@ describe('the keys the code and the markup use', () => {
       }
       // Every accessible name or hint in the markup comes from the table.
       for (const name of ['aria-label', 'title', 'placeholder', 'alt', 'content']) {
-        if (attributes.has(name) && !attributes.has(`data-i18n-${name}`) && !(name === 'content' && attributes.get('name') !== 'description')) drift.push(`${name}="${attributes.get(name)}" without data-i18n-${name}`);
+        if (
+          attributes.has(name) &&
+          !attributes.has(`data-i18n-${name}`) &&
+          !(name === 'content' && attributes.get('name') !== 'description')
+        )
+          drift.push(`${name}="${attributes.get(name)}" without data-i18n-${name}`);
       }
     }
     expect(drift).toEqual([]);
@@ -124,9 +170,13 @@ describe('the keys the code and the markup use', () => {
   it('has a key for every format, effort and mesh the controls name', () => {
     const keys = [
       ...NORMAL_FORMAT_NAMES.map((format) => `format.${format}`),
-      'effort.fast', 'effort.high',
+      'effort.fast',
+      'effort.high',
       ...MESH_NAMES.map((mesh) => `controls.mesh.${mesh}`),
-      'lesson.errors.one', 'lesson.errors.other', 'lesson.warnings.one', 'lesson.warnings.other',
+      'lesson.errors.one',
+      'lesson.errors.other',
+      'lesson.warnings.one',
+      'lesson.warnings.other',
     ];
     expect(keys.filter((key) => !(key in TABLE))).toEqual([]);
   });
@@ -135,9 +185,15 @@ describe('the keys the code and the markup use', () => {
 describe('phrases', () => {
   it('are said in the language asked for, nested phrases and both-language values too', () => {
     const phrase = { key: 'workbench.bringFailed', vars: { name: 'x.png', reason: { key: 'file.notImage' } } };
-    expect(say(phrase, 'en')).toBe('x.png could not be used: This file is not an image the browser can decode (PNG or JPEG expected). The previous maps stay.');
-    expect(say(phrase, 'es')).toBe('x.png no se ha podido usar: Este archivo no es una imagen que el navegador sepa decodificar (se espera PNG o JPEG). Se mantienen los mapas anteriores.');
-    expect(say({ key: 'page.mapFailed', vars: { map: { es: 'Roca', en: 'Rock' }, reason: asIs('404') } }, 'es')).toBe('No se ha podido cargar el mapa «Roca»: 404');
+    expect(say(phrase, 'en')).toBe(
+      'x.png could not be used: This file is not an image the browser can decode (PNG or JPEG expected). The previous maps stay.',
+    );
+    expect(say(phrase, 'es')).toBe(
+      'x.png no se ha podido usar: Este archivo no es una imagen que el navegador sepa decodificar (se espera PNG o JPEG). Se mantienen los mapas anteriores.',
+    );
+    expect(say({ key: 'page.mapFailed', vars: { map: { es: 'Roca', en: 'Rock' }, reason: asIs('404') } }, 'es')).toBe(
+      'No se ha podido cargar el mapa «Roca»: 404',
+    );
   });
 
   it('give an error an English message and keep the phrase for the page', () => {

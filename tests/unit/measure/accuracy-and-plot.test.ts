@@ -4,7 +4,14 @@
  */
 import { describe, expect, it } from 'vitest';
 import { mat3, mat4, vec3 } from 'gl-matrix';
-import { cubeSurface, inverseTranspose3, measureAccuracy, sphereSurface, sampleBilinear, type SourceMap } from '../../../src/measure/accuracy';
+import {
+  cubeSurface,
+  inverseTranspose3,
+  measureAccuracy,
+  sphereSurface,
+  sampleBilinear,
+  type SourceMap,
+} from '../../../src/measure/accuracy';
 import { overlaps, placeLabels, type Box } from '../../../src/measure/label-placement';
 import { costPlot, costPlotSVG, niceTicks, paretoFront, type CostPoint, type PlotText, type SvgNode } from '../../../src/measure/plot';
 import { seededRandom } from '../../../src/measure/stats';
@@ -70,7 +77,13 @@ describe('the accuracy measurement', () => {
     const onlyZ = { width: 1, height: 1, data: gbuffer.data.slice(0, 4) };
     const surface = cubeSurface(model);
     expect(measureAccuracy(onlyZ, { width: 1, height: 1, data: [...exact, 1] }, tilted, light, surface).maxAngle).toBeLessThan(1e-4);
-    const skew = measureAccuracy(onlyZ, { width: 1, height: 1, data: [...lessonN, 1] }, { ...tilted, rgba: flatMap(128, 128, 255).rgba }, light, surface);
+    const skew = measureAccuracy(
+      onlyZ,
+      { width: 1, height: 1, data: [...lessonN, 1] },
+      { ...tilted, rgba: flatMap(128, 128, 255).rgba },
+      light,
+      surface,
+    );
     const expected = (Math.acos(Math.min(1, vec3.dot(lessonN, N))) * 180) / Math.PI;
     expect(expected).toBeGreaterThan(5); // the case is one where the lesson's way is visibly wrong
     expect(skew.maxAngle).toBeCloseTo(expected, 0); // within ½° (the flat map is 128/255, not exactly 0.5)
@@ -79,13 +92,19 @@ describe('the accuracy measurement', () => {
   it('knows the smooth sphere’s frame at any uv: T along ∂P/∂u, B along ∂P/∂v, right-handed', () => {
     // three.js's SphereGeometry: P(u, v) = (−cos φ sin θ, cos θ, sin φ sin θ), φ = 2πu, θ = π(1 − v).
     const P = (u: number, v: number) => {
-      const phi = 2 * Math.PI * u, theta = Math.PI * (1 - v);
+      const phi = 2 * Math.PI * u,
+        theta = Math.PI * (1 - v);
       return [-Math.cos(phi) * Math.sin(theta), Math.cos(theta), Math.sin(phi) * Math.sin(theta)];
     };
     const unit = (a: number[]) => a.map((c) => c / Math.hypot(...a));
     const dot = (a: number[], b: number[]) => a.reduce((sum, c, i) => sum + c * b[i], 0);
     const surface = sphereSurface();
-    for (const [u, v] of [[0.1, 0.3], [0.37, 0.5], [0.8, 0.9], [0.55, 0.05]]) {
+    for (const [u, v] of [
+      [0.1, 0.3],
+      [0.37, 0.5],
+      [0.8, 0.9],
+      [0.55, 0.05],
+    ]) {
       const { t, b, n } = surface.frameAt(u, v, 0)!;
       const h = 1e-6;
       const du = unit(P(u + h, v).map((c, i) => c - P(u - h, v)[i]));
@@ -142,7 +161,8 @@ describe('the label placement', () => {
     });
   }
 
-  const markers = (requests: ReturnType<typeof cloud>) => requests.map((r) => ({ x: r.anchor.x - 5, y: r.anchor.y - 5, width: 10, height: 10 }));
+  const markers = (requests: ReturnType<typeof cloud>) =>
+    requests.map((r) => ({ x: r.anchor.x - 5, y: r.anchor.y - 5, width: 10, height: 10 }));
 
   it('never lets two labels overlap, nor a label cover a marker, nor leave the plot (unless sent to the overflow strip)', () => {
     for (let seed = 1; seed <= 25; seed++) {
@@ -185,23 +205,38 @@ describe('the label placement', () => {
 
   it('gives the same answer for the same input', () => {
     const requests = cloud(7, 18);
-    expect(placeLabels(requests, { bounds, obstacles: markers(requests) })).toEqual(placeLabels(requests, { bounds, obstacles: markers(requests) }));
+    expect(placeLabels(requests, { bounds, obstacles: markers(requests) })).toEqual(
+      placeLabels(requests, { bounds, obstacles: markers(requests) }),
+    );
   });
 });
 
 describe('the cost plot', () => {
-  const point = (id: string, time: number, error: number, extra: Partial<CostPoint> = {}): CostPoint =>
-    ({ id, label: id, title: `${id}: ${error}°`, kind: 'shader', time, interval: { low: time - 0.05, high: time + 0.05 }, hollow: false, error, ...extra });
+  const point = (id: string, time: number, error: number, extra: Partial<CostPoint> = {}): CostPoint => ({
+    id,
+    label: id,
+    title: `${id}: ${error}°`,
+    kind: 'shader',
+    time,
+    interval: { low: time - 0.05, high: time + 0.05 },
+    hollow: false,
+    error,
+    ...extra,
+  });
   const text: PlotText = {
-    title: 't', xLabel: 'x', yLabel: 'y', shader: 'shader', texture: 'texture', same: 'same', front: 'front', zero: '0', reference: 'ref',
-    errorTick: (v) => `1e${Math.round(Math.log10(v))}°`, timeTick: (v) => v.toFixed(2),
+    title: 't',
+    xLabel: 'x',
+    yLabel: 'y',
+    shader: 'shader',
+    texture: 'texture',
+    same: 'same',
+    front: 'front',
+    zero: '0',
+    reference: 'ref',
+    errorTick: (v) => `1e${Math.round(Math.log10(v))}°`,
+    timeTick: (v) => v.toFixed(2),
   };
-  const points = [
-    point('fast-bad', 0.9, 2),
-    point('slow-good', 1.3, 0.1),
-    point('dominated', 1.3, 2),
-    point('middle', 1.1, 1),
-  ];
+  const points = [point('fast-bad', 0.9, 2), point('slow-good', 1.3, 0.1), point('dominated', 1.3, 2), point('middle', 1.1, 1)];
 
   /** Every element of a tree, depth first. */
   const all = (tree: SvgNode): SvgNode[] => [tree, ...(tree.children ?? []).flatMap(all)];
@@ -221,7 +256,11 @@ describe('the cost plot', () => {
     expect(b - c).toBeCloseTo(2 * decade, 0);
     expect(c - d).toBeCloseTo(3 * decade, 0);
     // One gridline and tick per decade, 10⁻⁵ to 10¹.
-    expect(all(tree).filter((n) => n.tag === 'text' && /°$/.test(n.text ?? '')).map((n) => n.text)).toEqual(['1e-5°', '1e-4°', '1e-3°', '1e-2°', '1e-1°', '1e0°', '1e1°']);
+    expect(
+      all(tree)
+        .filter((n) => n.tag === 'text' && /°$/.test(n.text ?? ''))
+        .map((n) => n.text),
+    ).toEqual(['1e-5°', '1e-4°', '1e-3°', '1e-2°', '1e-1°', '1e0°', '1e1°']);
   });
 
   it('gives an error of exactly 0 a place of its own, under the lowest decade, labelled', () => {
@@ -232,7 +271,10 @@ describe('the cost plot', () => {
   });
 
   it('tells the kinds apart by shape, draws each interval as an error bar, and hollows what is not measurable', () => {
-    const { tree } = costPlot([point('s', 1.2, 1), point('t', 0.8, 0.5, { kind: 'texture', hollow: true }), point('r', 1, 0.01, { interval: null })], { text });
+    const { tree } = costPlot(
+      [point('s', 1.2, 1), point('t', 0.8, 0.5, { kind: 'texture', hollow: true }), point('r', 1, 0.01, { interval: null })],
+      { text },
+    );
     const [s, tex, r] = groups(tree);
     expect(markerOf(s).tag).toBe('circle');
     expect(markerOf(tex).tag).toBe('rect');
@@ -241,7 +283,8 @@ describe('the cost plot', () => {
     expect(r.children!.filter((c) => c.attributes.class === 'interval')).toHaveLength(0);
     // The bar spans the interval: from x(1.15) to x(1.25).
     const bar = s.children!.find((c) => c.attributes.class === 'interval')!.attributes.d;
-    const x0 = Number(/^M([\d.]+),/.exec(bar)![1]), x1 = Number(/H([\d.]+)/.exec(bar)![1]);
+    const x0 = Number(/^M([\d.]+),/.exec(bar)![1]),
+      x1 = Number(/H([\d.]+)/.exec(bar)![1]);
     const m = markerOf(s);
     expect((x0 + x1) / 2).toBeCloseTo(Number(m.attributes.cx), 0); // centred on the point: 1.2 ± 0.05
     expect(x1 - x0).toBeGreaterThan(5);
@@ -249,12 +292,18 @@ describe('the cost plot', () => {
 
   it('places every label clear of the others and of every marker', () => {
     // Eighteen choices as a measurement gives them: several at one error, several at one time.
-    const many = Array.from({ length: 18 }, (_, i) => point(`choice number ${i}`, 1 + 0.01 * (i % 4), i < 6 ? 1e-5 * (1 + i) : 0.5 + 0.01 * i));
+    const many = Array.from({ length: 18 }, (_, i) =>
+      point(`choice number ${i}`, 1 + 0.01 * (i % 4), i < 6 ? 1e-5 * (1 + i) : 0.5 + 0.01 * i),
+    );
     const plot = costPlot(many, { text });
     for (const [i, a] of plot.labels.entries()) for (const b of plot.labels.slice(i + 1)) expect(overlaps(a.box, b.box)).toBe(false);
-    const markers = groups(plot.tree).map(markerOf).map((m) => m.tag === 'circle'
-      ? { x: Number(m.attributes.cx) - 5, y: Number(m.attributes.cy) - 5, width: 10, height: 10 }
-      : { x: Number(m.attributes.x), y: Number(m.attributes.y), width: 10, height: 10 });
+    const markers = groups(plot.tree)
+      .map(markerOf)
+      .map((m) =>
+        m.tag === 'circle'
+          ? { x: Number(m.attributes.cx) - 5, y: Number(m.attributes.cy) - 5, width: 10, height: 10 }
+          : { x: Number(m.attributes.x), y: Number(m.attributes.y), width: 10, height: 10 },
+      );
     for (const label of plot.labels) for (const m of markers) expect(overlaps(label.box, m)).toBe(false);
     expect(plot.height).toBeGreaterThanOrEqual(Math.max(...plot.labels.map((l) => l.box.y + l.box.height)));
   });

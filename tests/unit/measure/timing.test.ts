@@ -17,7 +17,9 @@ import type { DDSImage } from '../../../src/texture/containers/dds';
 
 describe('the statistics of a timing run', () => {
   it('draws the same random numbers from the same seed, and shuffles into a permutation', () => {
-    const a = seededRandom(42), b = seededRandom(42), c = seededRandom(43);
+    const a = seededRandom(42),
+      b = seededRandom(42),
+      c = seededRandom(43);
     const first = Array.from({ length: 5 }, a);
     expect(Array.from({ length: 5 }, b)).toEqual(first);
     expect(Array.from({ length: 5 }, c)).not.toEqual(first);
@@ -50,10 +52,13 @@ describe('the statistics of a timing run', () => {
   }
 
   it('covers the true ratio about 95 times in 100, and 1 rarely when the true ratio is 1.1', () => {
-    let covered = 0, sameCovered = 0, slowerFound = 0;
+    let covered = 0,
+      sameCovered = 0,
+      slowerFound = 0;
     const seeds = 100;
     for (let seed = 1; seed <= seeds; seed++) {
-      const slower = pair(seed, 1.1), same = pair(seed + 10_000, 1);
+      const slower = pair(seed, 1.1),
+        same = pair(seed + 10_000, 1);
       const ratio = pairedRatio(slower.sample, slower.reference, { resamples: 500, seed })!;
       if (ratio.low <= 1.1 && ratio.high >= 1.1) covered++;
       if (verdict(ratio) === 'slower') slowerFound++;
@@ -67,8 +72,22 @@ describe('the statistics of a timing run', () => {
 
   it('says slower, faster or the same, and gives nothing where there is nothing to divide by', () => {
     const { reference } = pair(3, 1);
-    expect(verdict(pairedRatio(reference.map((r) => 1.3 * r), reference))).toBe('slower');
-    expect(verdict(pairedRatio(reference.map((r) => 0.7 * r), reference))).toBe('faster');
+    expect(
+      verdict(
+        pairedRatio(
+          reference.map((r) => 1.3 * r),
+          reference,
+        ),
+      ),
+    ).toBe('slower');
+    expect(
+      verdict(
+        pairedRatio(
+          reference.map((r) => 0.7 * r),
+          reference,
+        ),
+      ),
+    ).toBe('faster');
     expect(containsOne(pairedRatio(reference, reference)!)).toBe(true);
     expect(verdict(null)).toBe('unknown');
     expect(pairedRatio([1], [0])).toBeNull();
@@ -77,10 +96,24 @@ describe('the statistics of a timing run', () => {
 });
 
 describe('what the samples of a run say', () => {
-  const probe = (id: string, kind: Probe['kind'], reference: string | null): Probe =>
-    ({ id, kind, format: 'rgba8', texture: 'rgba8', sampling: 'magnified', defines: {}, reference });
+  const probe = (id: string, kind: Probe['kind'], reference: string | null): Probe => ({
+    id,
+    kind,
+    format: 'rgba8',
+    texture: 'rgba8',
+    sampling: 'magnified',
+    defines: {},
+    reference,
+  });
   const plan: TimingPlan = {
-    probes: [probe('empty', 'empty', null), probe('constant', 'constant', null), probe(REFERENCE_PROBE, 'lab', null), probe('double', 'lab', REFERENCE_PROBE), probe('other-ref', 'lab', null), probe('vs-other', 'lab', 'other-ref')],
+    probes: [
+      probe('empty', 'empty', null),
+      probe('constant', 'constant', null),
+      probe(REFERENCE_PROBE, 'lab', null),
+      probe('double', 'lab', REFERENCE_PROBE),
+      probe('other-ref', 'lab', null),
+      probe('vs-other', 'lab', 'other-ref'),
+    ],
     rows: new Map(),
   };
   const run = { method: 'timer-query', size: 100, draws: 1, drawsAsked: 1, repeats: 9, seed: 1, textures: {}, wallMs: 0 } as const;
@@ -92,20 +125,35 @@ describe('what the samples of a run say', () => {
    */
   function samples(load: (r: number) => number) {
     const shading: Record<string, number> = { empty: -0.9, constant: 0, reference: 10, double: 20, 'other-ref': 15, 'vs-other': 30 };
-    const ms = new Map<string, number[]>(), anchors = new Map<string, number[]>();
+    const ms = new Map<string, number[]>(),
+      anchors = new Map<string, number[]>();
     for (const [id, s] of Object.entries(shading)) {
-      ms.set(id, Array.from({ length: run.repeats }, (_, r) => load(r) * (s + 1)));
-      anchors.set(id, Array.from({ length: run.repeats }, (_, r) => load(r) * 11));
+      ms.set(
+        id,
+        Array.from({ length: run.repeats }, (_, r) => load(r) * (s + 1)),
+      );
+      anchors.set(
+        id,
+        Array.from({ length: run.repeats }, (_, r) => load(r) * 11),
+      );
     }
     return { ms, anchors };
   }
 
   it('subtracts the fixed cost, pairs each sample with the reference around it, and so cancels the load', () => {
-    const result = summarise(plan, samples((r) => 1 + (r % 3)), () => 1e6, run);
+    const result = summarise(
+      plan,
+      samples((r) => 1 + (r % 3)),
+      () => 1e6,
+      run,
+    );
     const by = (id: string) => result.probes.find((p) => p.id === id)!;
     expect(result.constantShare).toBeCloseTo(1 / 11, 12);
     expect(result.fixedShare).toBeCloseTo(0.1 / 11, 12);
-    for (const [id, ratio] of [['double', 2], ['vs-other', 2]] as const) {
+    for (const [id, ratio] of [
+      ['double', 2],
+      ['vs-other', 2],
+    ] as const) {
       expect(by(id).ratio!.value).toBeCloseTo(ratio, 10);
       expect(by(id).ratio!.high - by(id).ratio!.low).toBeLessThan(1e-9); // the load is gone from the ratio
     }
@@ -118,7 +166,7 @@ describe('what the samples of a run say', () => {
 
   it('keeps one slow sample of the constant shader from spoiling its repeat', () => {
     const clean = samples(() => 1);
-    (clean.ms.get('constant')!)[4] = 50; // a busy moment: the constant took longer than the reference
+    clean.ms.get('constant')![4] = 50; // a busy moment: the constant took longer than the reference
     const result = summarise(plan, clean, () => 1e6, run);
     expect(result.probes.find((p) => p.id === 'double')!.ratio!.value).toBeCloseTo(2, 10);
   });
@@ -149,10 +197,19 @@ describe('the timing plan', () => {
     const rows = plan.rows.get('bc1-xy-high')!;
     expect(rows).toEqual({ magnified: 'bc1-xy:magnified', minified: 'bc1-xy:minified' });
     expect(plan.rows.get('bc1-xy-fast')).toEqual(rows); // the format is timed, not the encoder
-    expect(byId.get(rows.magnified)).toMatchObject({ format: 'bc1-xy', texture: 'bc1-xy', reference: FORMAT_REFERENCES.magnified, defines: { Z_FROM_XY: true } });
+    expect(byId.get(rows.magnified)).toMatchObject({
+      format: 'bc1-xy',
+      texture: 'bc1-xy',
+      reference: FORMAT_REFERENCES.magnified,
+      defines: { Z_FROM_XY: true },
+    });
     expect(byId.get(FORMAT_REFERENCES.minified)).toMatchObject({ format: 'rgba8', sampling: 'minified', reference: null });
     expect(byId.get(FORMAT_REFERENCES.magnified)!.texture).not.toBe(byId.get(REFERENCE_PROBE)!.texture);
-    expect(programDefines({ format: 'bc3n', effects: {}, defines: {} })).toMatchObject({ NORMAL_XY_AG: true, NORMAL_MAP: true, DIFFUSE: true });
+    expect(programDefines({ format: 'bc3n', effects: {}, defines: {} })).toMatchObject({
+      NORMAL_XY_AG: true,
+      NORMAL_MAP: true,
+      DIFFUSE: true,
+    });
   });
 });
 
@@ -176,7 +233,12 @@ describe('the big texture for timing a format', () => {
     expect(big.levels.map((l) => l.width)).toEqual([64, 32, 16]); // 16, 8, 4 tiled; the 2×2 and 1×1 levels have no whole block
     const level = big.levels[0];
     const across = 16; // blocks per row of the big level
-    for (const [bx, by] of [[0, 0], [5, 0], [3, 9], [15, 15]]) {
+    for (const [bx, by] of [
+      [0, 0],
+      [5, 0],
+      [3, 9],
+      [15, 15],
+    ]) {
       expect(level.data[(by * across + bx) * 8]).toBe((by % 4) * 4 + (bx % 4));
     }
     expect(level.data.byteLength).toBe(16 * image.levels[0].data.byteLength);
@@ -195,10 +257,12 @@ describe('the big texture for timing a format', () => {
     const boxFilter = (l: { width: number; data: Uint8Array }) => {
       const half = l.width / 2;
       const out = new Uint8Array(half * half * 4);
-      for (let y = 0; y < half; y++) for (let x = 0; x < half; x++) for (let c = 0; c < 4; c++) {
-        const at = (dx: number, dy: number) => l.data[((2 * y + dy) * l.width + 2 * x + dx) * 4 + c];
-        out[(y * half + x) * 4 + c] = (at(0, 0) + at(1, 0) + at(0, 1) + at(1, 1)) / 4; // multiples of 4: exact
-      }
+      for (let y = 0; y < half; y++)
+        for (let x = 0; x < half; x++)
+          for (let c = 0; c < 4; c++) {
+            const at = (dx: number, dy: number) => l.data[((2 * y + dy) * l.width + 2 * x + dx) * 4 + c];
+            out[(y * half + x) * 4 + c] = (at(0, 0) + at(1, 0) + at(0, 1) + at(1, 1)) / 4; // multiples of 4: exact
+          }
       return { width: half, height: half, data: out };
     };
     const tiledThenFiltered = boxFilter(tileLevel('rgba8', level0, 4));
@@ -214,7 +278,12 @@ describe('the big texture for timing a format', () => {
 describe('the synthetic variant', () => {
   it('wraps every main of the lab’s shader and composes into one program with one main', () => {
     const synthetic = syntheticFragment(CUBE_FRAGMENT);
-    const composed = composeShader({ name: synthetic.name, source: synthetic.source, chunks: CHUNKS, defines: { DIFFUSE: true, NORMAL_MAP: true, SYNTHETIC_ITERATIONS: 64 } });
+    const composed = composeShader({
+      name: synthetic.name,
+      source: synthetic.source,
+      chunks: CHUNKS,
+      defines: { DIFFUSE: true, NORMAL_MAP: true, SYNTHETIC_ITERATIONS: 64 },
+    });
     expect(composed.code).toContain('#define SYNTHETIC_ITERATIONS 64');
     expect(composed.code.match(/\bvoid\s+main\s*\(/g)).toHaveLength(1);
     expect(composed.code.match(/^void labMain\(\)/gm)!.length).toBe(CUBE_FRAGMENT.source.match(/^void main\(\)/gm)!.length);
@@ -232,12 +301,24 @@ describe('the figures in words', () => {
     // A bound that would read 1.00 gets a third decimal, so the side of 1 it lies on shows.
     expect(costText('en').interval({ value: 1.1, low: 1.0004, high: 1.11 })).toBe('× 1.100 (1.000–1.110)');
     expect(costText('en').interval({ value: 1.1, low: 1.004, high: 1.11 })).toBe('× 1.100 (1.004–1.110)');
-    expect(costText('en').ratio({ probe: REFERENCE_PROBE, nsPerFragment: null, ratio: null, verdict: 'reference' }, false)).toBe('the reference’s own program');
+    expect(costText('en').ratio({ probe: REFERENCE_PROBE, nsPerFragment: null, ratio: null, verdict: 'reference' }, false)).toBe(
+      'the reference’s own program',
+    );
   });
 
   it('says how the times were taken, and that a fallback timer is one', () => {
     const timing: TimingRun = {
-      method: 'cpu-readback', size: 128, draws: 8, drawsAsked: 2, repeats: 15, seed: 1, fragmentsPerSample: 131072, textures: {}, fixedShare: 0.012, constantShare: 0.05, wallMs: 1,
+      method: 'cpu-readback',
+      size: 128,
+      draws: 8,
+      drawsAsked: 2,
+      repeats: 15,
+      seed: 1,
+      fragmentsPerSample: 131072,
+      textures: {},
+      fixedShare: 0.012,
+      constantShare: 0.05,
+      wallMs: 1,
       probes: [],
     };
     const lines = harnessLines(timing, 'SwiftShader', 'en');
@@ -250,10 +331,33 @@ describe('the figures in words', () => {
 
   it('warns when the reference, timed again, came out different from itself', () => {
     const again = (low: number, high: number): ProbeResult => ({
-      id: 'reference-again', kind: 'lab', format: 'rgba8', texture: 'rgba8', sampling: 'magnified', defines: {}, reference: REFERENCE_PROBE,
-      samplesMs: [], fragments: 1, grossNsPerFragment: 1, nsPerFragment: null, ratio: { value: (low + high) / 2, low, high },
+      id: 'reference-again',
+      kind: 'lab',
+      format: 'rgba8',
+      texture: 'rgba8',
+      sampling: 'magnified',
+      defines: {},
+      reference: REFERENCE_PROBE,
+      samplesMs: [],
+      fragments: 1,
+      grossNsPerFragment: 1,
+      nsPerFragment: null,
+      ratio: { value: (low + high) / 2, low, high },
     });
-    const timing = (probe: ProbeResult): TimingRun => ({ method: 'timer-query', size: 1, draws: 1, drawsAsked: 1, repeats: 1, seed: 1, fragmentsPerSample: 1, textures: {}, fixedShare: 0, constantShare: 0, wallMs: 0, probes: [probe] });
+    const timing = (probe: ProbeResult): TimingRun => ({
+      method: 'timer-query',
+      size: 1,
+      draws: 1,
+      drawsAsked: 1,
+      repeats: 1,
+      seed: 1,
+      fragmentsPerSample: 1,
+      textures: {},
+      fixedShare: 0,
+      constantShare: 0,
+      wallMs: 0,
+      probes: [probe],
+    });
     const warning = /came out different from itself/;
     expect(harnessLines(timing(again(0.97, 1.04)), 'x', 'en').some((line) => warning.test(line))).toBe(false);
     expect(harnessLines(timing(again(0.82, 0.99)), 'x', 'en').some((line) => warning.test(line))).toBe(true);

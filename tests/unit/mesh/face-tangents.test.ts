@@ -37,17 +37,20 @@ describe('the cube as the lesson builds it', () => {
     }
   });
 
-  it.each(EXPECTED.map((e, face) => ({ ...e, index: face })))('face $face: N and T equal the analytic values', ({ index, normal, tangent }) => {
-    for (let v = index * 4; v < index * 4 + 4; v++) {
-      const n = vec(frames.normals, v);
-      const t = vec(frames.tangents, v);
-      n.forEach((c, i) => expect(Math.abs(c - normal[i])).toBeLessThanOrEqual(EPS));
-      t.forEach((c, i) => expect(Math.abs(c - tangent[i])).toBeLessThanOrEqual(EPS));
-      expect(Math.abs(dot(n, t))).toBeLessThanOrEqual(EPS);
-      expect(Math.abs(Math.hypot(...n) - 1)).toBeLessThanOrEqual(EPS);
-      expect(Math.abs(Math.hypot(...t) - 1)).toBeLessThanOrEqual(EPS);
-    }
-  });
+  it.each(EXPECTED.map((e, face) => ({ ...e, index: face })))(
+    'face $face: N and T equal the analytic values',
+    ({ index, normal, tangent }) => {
+      for (let v = index * 4; v < index * 4 + 4; v++) {
+        const n = vec(frames.normals, v);
+        const t = vec(frames.tangents, v);
+        n.forEach((c, i) => expect(Math.abs(c - normal[i])).toBeLessThanOrEqual(EPS));
+        t.forEach((c, i) => expect(Math.abs(c - tangent[i])).toBeLessThanOrEqual(EPS));
+        expect(Math.abs(dot(n, t))).toBeLessThanOrEqual(EPS);
+        expect(Math.abs(Math.hypot(...n) - 1)).toBeLessThanOrEqual(EPS);
+        expect(Math.abs(Math.hypot(...t) - 1)).toBeLessThanOrEqual(EPS);
+      }
+    },
+  );
 
   it('B = cross(N, T) points where v grows on every face (right-handed UVs)', () => {
     for (let face = 0; face < 6; face++) {

@@ -13,7 +13,14 @@ describe('the hard cases', () => {
   const items = hardCases();
 
   it('are six objects, every frame finite, unit and perpendicular', () => {
-    expect(items.map((i) => i.label)).toEqual(['degenerate UVs', 'zero-area triangle', 'mirrored UVs', 'non-uniform scale', 'positions at 1e-6', 'positions at 1e6']);
+    expect(items.map((i) => i.label)).toEqual([
+      'degenerate UVs',
+      'zero-area triangle',
+      'mirrored UVs',
+      'non-uniform scale',
+      'positions at 1e-6',
+      'positions at 1e6',
+    ]);
     for (const { geometry } of items) {
       const { normals, tangents } = geometry.frames;
       for (let v = 0; v < normals.length / 3; v++) {
@@ -28,7 +35,8 @@ describe('the hard cases', () => {
 
   it('the mirrored twin has w = −1 exactly on its mirrored quad', () => {
     const { positions, tangents } = items[2].geometry.frames;
-    let mirrored = 0, plain = 0;
+    let mirrored = 0,
+      plain = 0;
     for (let v = 0; v < positions.length / 3; v++) {
       if (positions[3 * v] > 0.5) {
         expect(tangents[4 * v + 3]).toBe(-1);
@@ -65,11 +73,14 @@ describe('the overlay', () => {
     const lines = overlayLines(twins, 'vertices');
     const vertices = twins.frames.positions.length / 3;
     expect(lines.length).toBe(vertices * 6 * 11);
-    const colourOf = (segment: number) => Array.from(lines.subarray(segment * 22 + 6, segment * 22 + 9)).map((c) => Math.round(c * 100) / 100);
+    const colourOf = (segment: number) =>
+      Array.from(lines.subarray(segment * 22 + 6, segment * 22 + 9)).map((c) => Math.round(c * 100) / 100);
     const mirrored = Array.from({ length: vertices }, (_, v) => twins.frames.tangents[4 * v + 3] < 0);
     for (let v = 0; v < vertices; v++) {
       expect(colourOf(3 * v)).toEqual(OVERLAY_COLOURS.tangent.map((c) => Math.round(c * 100) / 100));
-      expect(colourOf(3 * v + 1)).toEqual((mirrored[v] ? OVERLAY_COLOURS.mirroredBitangent : OVERLAY_COLOURS.bitangent).map((c) => Math.round(c * 100) / 100));
+      expect(colourOf(3 * v + 1)).toEqual(
+        (mirrored[v] ? OVERLAY_COLOURS.mirroredBitangent : OVERLAY_COLOURS.bitangent).map((c) => Math.round(c * 100) / 100),
+      );
       expect(colourOf(3 * v + 2)).toEqual(OVERLAY_COLOURS.normal.map((c) => Math.round(c * 100) / 100));
     }
   });

@@ -16,7 +16,8 @@ const UNIT = 1e-5; // |T| = 1 and T ⟂ N, after rounding to float32
 const DEG = 180 / Math.PI;
 
 function checkFrames(out: TangentMesh): void {
-  const n = out.normals, t = out.tangents;
+  const n = out.normals,
+    t = out.tangents;
   for (let v = 0; v < n.length / 3; v++) {
     const [nx, ny, nz] = [n[3 * v], n[3 * v + 1], n[3 * v + 2]];
     const [tx, ty, tz, w] = [t[4 * v], t[4 * v + 1], t[4 * v + 2], t[4 * v + 3]];
@@ -42,7 +43,8 @@ function fromThree(geometry: BufferGeometry): Mesh {
 function compareWithMikk(geometry: BufferGeometry): { angles: number[]; signMismatches: number } {
   const ours = generateTangents(fromThree(geometry));
   // negateSign = false: the library's own convention, which is ours (three.js flips w for glTF's UVs).
-  const mikk = computeMikkTSpaceTangents(geometry.index ? geometry.toNonIndexed() : geometry.clone(), MikkTSpace, false).attributes.tangent.array;
+  const mikk = computeMikkTSpaceTangents(geometry.index ? geometry.toNonIndexed() : geometry.clone(), MikkTSpace, false).attributes.tangent
+    .array;
   const angles: number[] = [];
   let signMismatches = 0;
   for (let corner = 0; corner < ours.indices.length; corner++) {
@@ -65,7 +67,7 @@ function mirroredPlane(): BufferGeometry {
   const position = plane.attributes.position;
   for (let i = 0; i < uv.count; i++) {
     const x = position.getX(i);
-    uv.setX(i, x <= 0 ? (x + 1) : (1 - x));
+    uv.setX(i, x <= 0 ? x + 1 : 1 - x);
   }
   return plane;
 }
@@ -78,7 +80,12 @@ describe('generateTangents', () => {
   it('agrees with the lesson’s per-face formula on the cube (±1e-6)', () => {
     const cube = createCube();
     const frames = computeFaceFrames(cube);
-    const out = generateTangents({ positions: cube.positions, normals: frames.normals, uvs: cube.uvs, indices: Uint32Array.from(cube.indices) });
+    const out = generateTangents({
+      positions: cube.positions,
+      normals: frames.normals,
+      uvs: cube.uvs,
+      indices: Uint32Array.from(cube.indices),
+    });
     expect(out.positions.length).toBe(cube.positions.length); // nothing mirrored, nothing split
     for (let v = 0; v < 24; v++) {
       for (let c = 0; c < 3; c++) expect(Math.abs(out.tangents[4 * v + c] - frames.tangents[3 * v + c])).toBeLessThanOrEqual(1e-6);
@@ -142,7 +149,11 @@ describe('generateTangents', () => {
     const triangle = fc.oneof(
       fc.record({ p: fc.tuple(point, point, point), w: fc.tuple(uv, uv, uv), n: point }),
       // near-degenerate: a corner almost on the opposite edge, or UVs almost collinear
-      fc.record({ p: point.chain((a) => fc.tuple(fc.constant(a), point, fc.constant([a[0] * (1 + 1e-7), a[1], a[2]] as [number, number, number]))), w: fc.tuple(uv, uv, uv), n: point }),
+      fc.record({
+        p: point.chain((a) => fc.tuple(fc.constant(a), point, fc.constant([a[0] * (1 + 1e-7), a[1], a[2]] as [number, number, number]))),
+        w: fc.tuple(uv, uv, uv),
+        n: point,
+      }),
     );
     fc.assert(
       fc.property(triangle, ({ p, w, n }) => {
@@ -162,8 +173,13 @@ describe('generateTangents', () => {
       fc.record({
         positions: fc.array(fc.double({ min: -1e6, max: 1e6, noNaN: true }), { minLength: vertices * 3, maxLength: vertices * 3 }),
         normals: fc.array(fc.double({ min: -1, max: 1, noNaN: true }), { minLength: vertices * 3, maxLength: vertices * 3 }),
-        uvs: fc.array(fc.oneof(fc.double({ min: -4, max: 4, noNaN: true }), fc.constant(0)), { minLength: vertices * 2, maxLength: vertices * 2 }),
-        indices: fc.array(fc.integer({ min: 0, max: vertices - 1 }), { minLength: 6, maxLength: 120 }).map((xs) => xs.slice(0, xs.length - (xs.length % 3))),
+        uvs: fc.array(fc.oneof(fc.double({ min: -4, max: 4, noNaN: true }), fc.constant(0)), {
+          minLength: vertices * 2,
+          maxLength: vertices * 2,
+        }),
+        indices: fc
+          .array(fc.integer({ min: 0, max: vertices - 1 }), { minLength: 6, maxLength: 120 })
+          .map((xs) => xs.slice(0, xs.length - (xs.length % 3))),
       }),
     );
     fc.assert(

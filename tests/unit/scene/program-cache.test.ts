@@ -12,7 +12,11 @@ import { CUBE_FRAGMENT, type ShaderFile } from '../../../src/shader/lesson-shade
 import { asWebGL2, fakeOf, FakeGL, FakeProgram, undeclaredIdentifier, type FakeGLOptions } from '../fakes/fake-gl';
 
 /** The renderer's sampler units (src/scene/renderer.ts: UNIT.colour, .normals, .error). */
-const SAMPLER_UNITS = [['tex_diffuse', 0], ['tex_normals', 1], ['tex_error', 2]] as const;
+const SAMPLER_UNITS = [
+  ['tex_diffuse', 0],
+  ['tex_normals', 1],
+  ['tex_error', 2],
+] as const;
 
 /** The cap the module documents ("It holds at most MAX_PROGRAMS programs"; MAX_PROGRAMS = 24). */
 const MAX_PROGRAMS = 24;
@@ -62,7 +66,13 @@ function typo(tag: string | number): ShaderFile {
 /** The lesson step's own shader, drawn when the student's text fails and nothing built before. */
 const STEP_SHADER: ShaderFile = {
   name: 'step.frag',
-  source: ['precision highp float;', 'uniform sampler2D tex_diffuse;', 'in vec2 v_uv;', 'out vec4 fragColor;', 'void main() { fragColor = texture(tex_diffuse, v_uv); }'].join('\n'),
+  source: [
+    'precision highp float;',
+    'uniform sampler2D tex_diffuse;',
+    'in vec2 v_uv;',
+    'out vec4 fragColor;',
+    'void main() { fragColor = texture(tex_diffuse, v_uv); }',
+  ].join('\n'),
 };
 
 function setUp(options: FakeGLOptions = {}) {
@@ -98,7 +108,10 @@ describe('ProgramCache builds one program per (#defines, fragment code)', () => 
     const { gl, cache } = setUp();
     const plain = good(1);
     const first = cache.get(LIT, plain);
-    const commented = cache.get(LIT, { ...plain, source: plain.source.replace('out vec4 fragColor;', 'out vec4 fragColor; // written by the student') });
+    const commented = cache.get(LIT, {
+      ...plain,
+      source: plain.source.replace('out vec4 fragColor;', 'out vec4 fragColor; // written by the student'),
+    });
     expect(commented).toMatchObject({ error: null, fresh: false });
     expect(commented.entry).toBe(first.entry);
     expect(gl.count('linkProgram')).toBe(1);
@@ -123,14 +136,26 @@ describe('ProgramCache builds one program per (#defines, fragment code)', () => 
     expect(gl.live()).toEqual({ shaders: 0, programs: 1, textures: 0 });
     expect(built.attached.size).toBe(0);
     // The locations the mesh's VAO uses (src/mesh/vertex-layout.ts), bound before linking.
-    expect(built.attributeLocations).toEqual(new Map([['a_position', 0], ['a_uv', 1], ['a_normal', 2], ['a_tangent', 3]]));
+    expect(built.attributeLocations).toEqual(
+      new Map([
+        ['a_position', 0],
+        ['a_uv', 1],
+        ['a_normal', 2],
+        ['a_tangent', 3],
+      ]),
+    );
     expect(gl.errors).toEqual([]);
   });
 
   it('sets each sampler once per program, when it is built, and knows the unit of each (0 where it sets none), asking GL nothing', () => {
     const { gl, cache } = setUp();
     const lit = cache.get(LIT, CUBE_FRAGMENT).entry;
-    expect(lit?.samplerUnits).toEqual(new Map([['tex_diffuse', 0], ['tex_normals', 1]]));
+    expect(lit?.samplerUnits).toEqual(
+      new Map([
+        ['tex_diffuse', 0],
+        ['tex_normals', 1],
+      ]),
+    );
     expect(gl.count('uniform1i')).toBe(2);
     for (let frame = 0; frame < 5; frame++) cache.get(LIT, CUBE_FRAGMENT);
     expect(gl.count('uniform1i')).toBe(2);
@@ -144,7 +169,12 @@ describe('ProgramCache builds one program per (#defines, fragment code)', () => 
   it('the course text’s sampler name is never set, so it reads unit 0 (the lesson’s tex_image slip)', () => {
     const { cache } = setUp();
     const entry = cache.get(pass({ DIFFUSE: true, NORMAL_MAP: true, COURSE_SAMPLER_NAME: true }), CUBE_FRAGMENT).entry;
-    expect(entry?.samplerUnits).toEqual(new Map([['tex_image', 0], ['tex_normals', 1]]));
+    expect(entry?.samplerUnits).toEqual(
+      new Map([
+        ['tex_image', 0],
+        ['tex_normals', 1],
+      ]),
+    );
     expect(entry?.uniforms.has('tex_diffuse')).toBe(false);
     expect(entry?.declared.has('tex_image')).toBe(true);
   });
@@ -157,7 +187,16 @@ describe('a linked program’s warnings are read when asked for, not by the fram
     const warnings = lines.flatMap((text, i) => (/\bpow\b/.test(text) ? [`WARNING: 0:${i + 1}: 'pow' : undefined for x < 0\n`] : []));
     return warnings.join('') + undeclaredIdentifier('colr')(source);
   };
-  const warned: ShaderFile = { name: 'student.frag', source: ['precision highp float;', 'in vec2 v_uv;', 'uniform sampler2D tex_diffuse;', 'out vec4 fragColor;', 'void main() { fragColor = pow(texture(tex_diffuse, v_uv), vec4(2.2)); }'].join('\n') };
+  const warned: ShaderFile = {
+    name: 'student.frag',
+    source: [
+      'precision highp float;',
+      'in vec2 v_uv;',
+      'uniform sampler2D tex_diffuse;',
+      'out vec4 fragColor;',
+      'void main() { fragColor = pow(texture(tex_diffuse, v_uv), vec4(2.2)); }',
+    ].join('\n'),
+  };
 
   it('the lookup asks for no log; the first read asks each stage once, on the student’s own line, and lets the shaders go', () => {
     const { gl, cache } = setUp({ compileLog: warnsOnPow });
@@ -189,7 +228,15 @@ describe('a linked program’s warnings are read when asked for, not by the fram
 });
 
 describe('prepare: a program started early and finished by the lookup that needs it', () => {
-  const QUERIES = ['getShaderParameter', 'getShaderInfoLog', 'getProgramParameter', 'getProgramInfoLog', 'getActiveUniform', 'getUniformLocation', 'getUniform'];
+  const QUERIES = [
+    'getShaderParameter',
+    'getShaderInfoLog',
+    'getProgramParameter',
+    'getProgramInfoLog',
+    'getActiveUniform',
+    'getUniformLocation',
+    'getUniform',
+  ];
   const queries = (gl: FakeGL) => QUERIES.reduce((sum, name) => sum + gl.count(name), 0);
 
   it('compiles and links without asking anything; the lookup finishes it without compiling again', () => {
@@ -205,8 +252,16 @@ describe('prepare: a program started early and finished by the lookup that needs
     expect(gl.count('linkProgram')).toBe(1);
     expect(cache.builds).toBe(1);
     // The same program a direct build gives: its samplers set, its logs left for later.
-    expect(lookup.entry?.samplerUnits).toEqual(new Map([['tex_diffuse', 0], ['tex_normals', 1]]));
-    expect(gl.count('getShaderParameter') + gl.count('getShaderInfoLog') + gl.count('getProgramInfoLog'), 'linked: no stage status, no log').toBe(0);
+    expect(lookup.entry?.samplerUnits).toEqual(
+      new Map([
+        ['tex_diffuse', 0],
+        ['tex_normals', 1],
+      ]),
+    );
+    expect(
+      gl.count('getShaderParameter') + gl.count('getShaderInfoLog') + gl.count('getProgramInfoLog'),
+      'linked: no stage status, no log',
+    ).toBe(0);
     expect(gl.live()).toEqual({ shaders: 2, programs: 1, textures: 0 });
     expect(gl.errors).toEqual([]);
   });
@@ -238,7 +293,14 @@ describe('prepare: a program started early and finished by the lookup that needs
 
   it('a text with an endless loop is not prepared: it never reaches the compiler, and the lookup says why', () => {
     const { gl, cache } = setUp();
-    const endless: ShaderFile = { name: 'student.frag', source: ['precision highp float;', 'out vec4 fragColor;', 'void main() { float x = 0.0; while (true) { x += 1.0; } fragColor = vec4(x); }'].join('\n') };
+    const endless: ShaderFile = {
+      name: 'student.frag',
+      source: [
+        'precision highp float;',
+        'out vec4 fragColor;',
+        'void main() { float x = 0.0; while (true) { x += 1.0; } fragColor = vec4(x); }',
+      ].join('\n'),
+    };
     cache.prepare(LIT, endless);
     expect(gl.count('compileShader')).toBe(0);
     const lookup = cache.get(LIT, endless);
@@ -263,7 +325,9 @@ describe('a variant that fails is remembered with its error and tried once', () 
     expect(lookup.entry).toBeNull();
     expect(lookup.error).toBeInstanceOf(ShaderCompileError);
     expect(lookup.error?.stage).toBe('fragment');
-    expect(lookup.error?.diagnostics).toEqual([{ severity: 'error', at: { file: 'student.frag', line: 4 }, message: "'colr' : undeclared identifier" }]);
+    expect(lookup.error?.diagnostics).toEqual([
+      { severity: 'error', at: { file: 'student.frag', line: 4 }, message: "'colr' : undeclared identifier" },
+    ]);
     // Composed line 7 = #version + 2 defines + line 4: the log speaks of the GPU's text.
     expect(lookup.error?.log).toBe("ERROR: 0:7: 'colr' : undeclared identifier\n");
     expect(gl.live()).toEqual({ shaders: 0, programs: 0, textures: 0 });
@@ -285,9 +349,15 @@ describe('a variant that fails is remembered with its error and tried once', () 
 
   it('a link failure is reported as one, and leaves nothing behind', () => {
     const { gl, cache } = setUp({
-      linkLog: (_vertex, fragment) => (/\bin vec3 v_extra\b/.test(fragment) ? "ERROR: Varying 'v_extra' has static-use in the fragment shader, but is undeclared in the vertex shader.\n" : ''),
+      linkLog: (_vertex, fragment) =>
+        /\bin vec3 v_extra\b/.test(fragment)
+          ? "ERROR: Varying 'v_extra' has static-use in the fragment shader, but is undeclared in the vertex shader.\n"
+          : '',
     });
-    const text: ShaderFile = { name: 'student.frag', source: 'precision highp float;\nin vec3 v_extra;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(v_extra, 1.0); }' };
+    const text: ShaderFile = {
+      name: 'student.frag',
+      source: 'precision highp float;\nin vec3 v_extra;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(v_extra, 1.0); }',
+    };
     const lookup = cache.get(LIT, text);
     expect(lookup.entry).toBeNull();
     expect(lookup.error?.stage).toBe('link');
@@ -299,7 +369,10 @@ describe('a variant that fails is remembered with its error and tried once', () 
 
   it('a text the composer refuses (an unknown chunk) is an error on its line, never sent to the GPU', () => {
     const { gl, cache } = setUp();
-    const text: ShaderFile = { name: 'student.frag', source: 'precision highp float;\n#include <nowhere>\nout vec4 fragColor;\nvoid main() { fragColor = vec4(1.0); }' };
+    const text: ShaderFile = {
+      name: 'student.frag',
+      source: 'precision highp float;\n#include <nowhere>\nout vec4 fragColor;\nvoid main() { fragColor = vec4(1.0); }',
+    };
     const lookup = cache.get(LIT, text);
     expect(lookup.entry).toBeNull();
     expect(lookup.error?.diagnostics[0]?.at).toEqual({ file: 'student.frag', line: 2 });
@@ -454,11 +527,14 @@ describe('eviction beyond MAX_PROGRAMS', () => {
     const { gl, cache } = setUp();
     const random = mulberry32(12);
     const passes = [LIT, FLAT, pass({ ERROR_VIEW: true }), pass({ DIFFUSE: true })];
-    let fallbacks = 0, drawnChecked = 0;
+    let fallbacks = 0,
+      drawnChecked = 0;
     for (let frame = 0; frame < 600; frame++) {
       const n = Math.floor(random() * 40);
       const text = random() < 0.3 ? typo(n) : good(n);
-      const drawn = [passes[Math.floor(random() * 4)], passes[Math.floor(random() * 4)]].map((p) => cache.get(p, text, undefined, random() < 0.5 ? STEP_SHADER : undefined));
+      const drawn = [passes[Math.floor(random() * 4)], passes[Math.floor(random() * 4)]].map((p) =>
+        cache.get(p, text, undefined, random() < 0.5 ? STEP_SHADER : undefined),
+      );
       for (const lookup of drawn) {
         if (lookup.entry) {
           expect(fakeOf(lookup.entry.program, FakeProgram).deleted, `frame ${frame}`).toBe(false);

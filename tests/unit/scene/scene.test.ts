@@ -52,7 +52,9 @@ describe('a scene simulates only the effects it declares', () => {
   });
 
   it('sets the light uniforms only when there is diffuse light', () => {
-    expect(planPasses(scene({}))[0].uniforms).toEqual(expect.arrayContaining(['tex_diffuse', 'tex_normals', 'u_lightDirection', 'u_ambient']));
+    expect(planPasses(scene({}))[0].uniforms).toEqual(
+      expect.arrayContaining(['tex_diffuse', 'tex_normals', 'u_lightDirection', 'u_ambient']),
+    );
     expect(planPasses(scene({ diffuse: false }))[0].uniforms).not.toContain('u_lightDirection');
   });
 

@@ -84,7 +84,12 @@ describe('TextureCache uploads only what a pass reads', () => {
     expect(uploads()).toBe(1);
     // DXT1 on a GPU that samples it: every level compressed, as the file has them.
     const levels = fake(textures?.normalMap).levels;
-    expect(levels.map((l) => [l.level, l.width, l.compressed])).toEqual([[0, 8, true], [1, 4, true], [2, 2, true], [3, 1, true]]);
+    expect(levels.map((l) => [l.level, l.width, l.compressed])).toEqual([
+      [0, 8, true],
+      [1, 4, true],
+      [2, 2, true],
+      [3, 1, true],
+    ]);
     expect(textures?.normalMap?.path).toBe('compressed');
   });
 
@@ -131,7 +136,10 @@ describe('TextureCache uploads only what a pass reads', () => {
     const texture = cache.forPasses([reading('bc1')], source)?.[0].normalMap;
     expect(texture?.path).toBe('cpu-decoded');
     expect(fake(texture).levels.map((l) => [l.internalFormat, l.byteLength])).toEqual([
-      [gl.RGBA8, 8 * 8 * 4], [gl.RGBA8, 4 * 4 * 4], [gl.RGBA8, 2 * 2 * 4], [gl.RGBA8, 1 * 1 * 4],
+      [gl.RGBA8, 8 * 8 * 4],
+      [gl.RGBA8, 4 * 4 * 4],
+      [gl.RGBA8, 2 * 2 * 4],
+      [gl.RGBA8, 1 * 1 * 4],
     ]);
     expect(gl.count('compressedTexImage2D')).toBe(0);
   });

@@ -74,7 +74,13 @@ describe('each step’s opening view in the link', () => {
     const split = { ...defaultScene(), ...openingOf(three), maps: { left: 'bc5' as const, right: 'bc1' as const, divider: 0.5 } };
     expect(opened(link(split, three.id)).maps).toEqual(split.maps);
     // The map, the highlight and the effects likewise.
-    const other = { ...defaultScene(), ...openingOf(step), map: 'wavy' as const, shininess: 32, effects: { ...openingOf(step).effects, specular: false } };
+    const other = {
+      ...defaultScene(),
+      ...openingOf(step),
+      map: 'wavy' as const,
+      shininess: 32,
+      effects: { ...openingOf(step).effects, specular: false },
+    };
     const back = opened(link(other, step.id));
     expect([back.map, back.shininess, back.effects]).toEqual(['wavy', 32, other.effects]);
   });

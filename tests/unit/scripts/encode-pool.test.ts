@@ -16,7 +16,9 @@ describe('the CLI’s encode over worker_threads', () => {
       const one = encodeNormalMap(field, { format, quality: 'fast' });
       const many = await encodeOnThreads(field, { format, quality: 'fast', threads: 2, bandRows: 8, onProgress: (f) => void seen.push(f) });
       expect(many.levels.map((l) => [l.width, l.height])).toEqual(one.levels.map((l) => [l.width, l.height]));
-      many.levels.forEach((level, k) => expect(Buffer.from(level.data).equals(Buffer.from(one.levels[k].data)), `${format} level ${k}`).toBe(true));
+      many.levels.forEach((level, k) =>
+        expect(Buffer.from(level.data).equals(Buffer.from(one.levels[k].data)), `${format} level ${k}`).toBe(true),
+      );
     }
     expect(Math.max(...seen)).toBe(1);
   }, 120_000);
@@ -24,7 +26,9 @@ describe('the CLI’s encode over worker_threads', () => {
   it('stops when its signal is aborted', async () => {
     const controller = new AbortController();
     controller.abort();
-    await expect(encodeOnThreads(testMap('noise', 64), { format: 'bc1', quality: 'fast', threads: 2, signal: controller.signal })).rejects.toThrow(/cancelled/);
+    await expect(
+      encodeOnThreads(testMap('noise', 64), { format: 'bc1', quality: 'fast', threads: 2, signal: controller.signal }),
+    ).rejects.toThrow(/cancelled/);
   });
 });
 

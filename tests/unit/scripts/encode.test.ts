@@ -38,34 +38,42 @@ describe('npm run encode', () => {
     ['bc1-xy', 'bc1', 'DXT1'],
     ['bc3n', 'bc3', 'DXT5'],
     ['bc5', 'bc5', 'ATI2'],
-  ])('--format %s writes a DDS that readDDS reads back as %s (FourCC %s)', async (format, texture, fourCC) => {
-    const output = join(dir, `out-${format}.dds`);
-    const result = await encode(input, '--format', format, '--quality', 'fast', '-o', output);
-    expect(result.code).toBe(0);
-    expect(result.stdout).toMatch(/mean \d+\.\d+ {2}rms/);
-    expect(result.stdout).toMatch(/MPix\/s/);
-    const bytes = new Uint8Array(readFileSync(output));
-    expect(String.fromCharCode(...bytes.subarray(84, 88))).toBe(fourCC);
-    const image = readDDS(bytes);
-    expect(image).toMatchObject({ format: texture, width: 64, height: 32 });
-    expect(image.levels).toHaveLength(7);
-  }, 30_000);
+  ])(
+    '--format %s writes a DDS that readDDS reads back as %s (FourCC %s)',
+    async (format, texture, fourCC) => {
+      const output = join(dir, `out-${format}.dds`);
+      const result = await encode(input, '--format', format, '--quality', 'fast', '-o', output);
+      expect(result.code).toBe(0);
+      expect(result.stdout).toMatch(/mean \d+\.\d+ {2}rms/);
+      expect(result.stdout).toMatch(/MPix\/s/);
+      const bytes = new Uint8Array(readFileSync(output));
+      expect(String.fromCharCode(...bytes.subarray(84, 88))).toBe(fourCC);
+      const image = readDDS(bytes);
+      expect(image).toMatchObject({ format: texture, width: 64, height: 32 });
+      expect(image.levels).toHaveLength(7);
+    },
+    30_000,
+  );
 
   it.each([
     ['eac-rg', 'eac-rg', 155],
     ['etc2', 'etc2', 147],
     ['etc2-xy', 'etc2', 147],
-  ])('--format %s -o x.ktx2 writes a KTX2 file that readKTX2 reads back as %s (vkFormat %i)', async (format, texture, vkFormat) => {
-    const output = join(dir, `out-${format}.ktx2`);
-    const result = await encode(input, '--format', format, '--quality', 'fast', '-o', output);
-    expect(result.code).toBe(0);
-    expect(result.stdout).toMatch(/KTX2/);
-    const bytes = new Uint8Array(readFileSync(output));
-    expect(new DataView(bytes.buffer, bytes.byteOffset).getUint32(12, true)).toBe(vkFormat);
-    const image = readKTX2(bytes);
-    expect(image).toMatchObject({ format: texture, width: 64, height: 32 });
-    expect(image.levels).toHaveLength(7);
-  }, 60_000);
+  ])(
+    '--format %s -o x.ktx2 writes a KTX2 file that readKTX2 reads back as %s (vkFormat %i)',
+    async (format, texture, vkFormat) => {
+      const output = join(dir, `out-${format}.ktx2`);
+      const result = await encode(input, '--format', format, '--quality', 'fast', '-o', output);
+      expect(result.code).toBe(0);
+      expect(result.stdout).toMatch(/KTX2/);
+      const bytes = new Uint8Array(readFileSync(output));
+      expect(new DataView(bytes.buffer, bytes.byteOffset).getUint32(12, true)).toBe(vkFormat);
+      const image = readKTX2(bytes);
+      expect(image).toMatchObject({ format: texture, width: 64, height: 32 });
+      expect(image.levels).toHaveLength(7);
+    },
+    60_000,
+  );
 
   it('--container ktx2 overrides the extension; BC5 in KTX2 reads back as BC5', async () => {
     const output = join(dir, 'bc5-as-ktx2.dds');
@@ -99,9 +107,20 @@ describe('npm run encode', () => {
   }, 30_000);
 
   it('--threads 2 writes the bytes of --threads 1; --metric worst is a different file', async () => {
-    const files = [['1', 'mean'], ['2', 'mean'], ['1', 'worst']].map(([threads, metric]) => join(dir, `t${threads}-${metric}.dds`));
-    const results = await Promise.all([['1', 'mean'], ['2', 'mean'], ['1', 'worst']].map(([threads, metric], i) =>
-      encode(input, '--format', 'bc1', '--quality', 'high', '--threads', threads, '--metric', metric, '-o', files[i])));
+    const files = [
+      ['1', 'mean'],
+      ['2', 'mean'],
+      ['1', 'worst'],
+    ].map(([threads, metric]) => join(dir, `t${threads}-${metric}.dds`));
+    const results = await Promise.all(
+      [
+        ['1', 'mean'],
+        ['2', 'mean'],
+        ['1', 'worst'],
+      ].map(([threads, metric], i) =>
+        encode(input, '--format', 'bc1', '--quality', 'high', '--threads', threads, '--metric', metric, '-o', files[i]),
+      ),
+    );
     expect(results.map((r) => r.code)).toEqual([0, 0, 0]);
     expect(results[1].stdout).toMatch(/2 threads/);
     const [one, two, worst] = files.map((f) => readFileSync(f));
@@ -115,14 +134,22 @@ describe('npm run encode', () => {
     ['a file that is not an image', [join(dir, 'out-bc1.dds'), '--format', 'bc1', '-o', join(dir, 'x.dds')], /neither a PNG nor a JPEG/],
     ['a missing file', [join(dir, 'nope.png'), '--format', 'bc1', '-o', join(dir, 'x.dds')], /Cannot read/],
     ['an unknown format', [input, '--format', 'bc9', '-o', join(dir, 'x.dds')], /--format must be one of/],
-    ['ASTC, which astcenc makes', [input, '--format', 'astc', '-o', join(dir, 'x.ktx2')], /no ASTC encoder: .*astcenc -cl map\.png map\.astc 4x4 -medium -normal/],
+    [
+      'ASTC, which astcenc makes',
+      [input, '--format', 'astc', '-o', join(dir, 'x.ktx2')],
+      /no ASTC encoder: .*astcenc -cl map\.png map\.astc 4x4 -medium -normal/,
+    ],
     ['no output', [input, '--format', 'bc1'], /Name the output/],
     ['a bad quality', [input, '--format', 'bc1', '--quality', 'best', '-o', join(dir, 'x.dds')], /--quality must be fast or high/],
     ['EAC asked for in a DDS', [input, '--format', 'eac-rg', '-o', join(dir, 'x.dds')], /EAC RG11 has no DDS code.*x\.ktx2/],
     ['a bad container', [input, '--format', 'bc1', '--container', 'zip', '-o', join(dir, 'x.dds')], /--container must be dds or ktx2/],
-  ])('%s: exit code 1 and a clear message', async (_, args, message) => {
-    const result = await encode(...args);
-    expect(result.code).toBe(1);
-    expect(result.stderr).toMatch(message);
-  }, 30_000);
+  ])(
+    '%s: exit code 1 and a clear message',
+    async (_, args, message) => {
+      const result = await encode(...args);
+      expect(result.code).toBe(1);
+      expect(result.stderr).toMatch(message);
+    },
+    30_000,
+  );
 });

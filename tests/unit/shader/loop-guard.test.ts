@@ -10,27 +10,41 @@ import { findLoopProblems, loopTurns, MAX_LOOP_TURNS } from '../../../src/shader
 import { ProgramCache } from '../../../src/scene/program-cache';
 import { asWebGL2, FakeGL } from '../fakes/fake-gl';
 
-const main = (body: string, before = '') => `precision highp float;\n${before}\nout vec4 fragColor;\nvoid main() {\n${body}\n  fragColor = vec4(1.0);\n}\n`;
+const main = (body: string, before = '') =>
+  `precision highp float;\n${before}\nout vec4 fragColor;\nvoid main() {\n${body}\n  fragColor = vec4(1.0);\n}\n`;
 const kinds = (code: string) => findLoopProblems(code).map((p) => p.kind);
 
 describe('the loop guard', () => {
   it('passes every shader of the lesson as composed (none has a loop)', () => {
     for (const file of [CUBE_FRAGMENT, ...STEPS.map((s) => ({ name: s.file, source: s.shader }))]) {
-      const composed = composeShader({ ...file, chunks: CHUNKS, defines: { DIFFUSE: true, NORMAL_MAP: true, Z_FROM_XY: true, SHOW_MISTAKE: true } });
+      const composed = composeShader({
+        ...file,
+        chunks: CHUNKS,
+        defines: { DIFFUSE: true, NORMAL_MAP: true, Z_FROM_XY: true, SHOW_MISTAKE: true },
+      });
       expect(findLoopProblems(composed.code), file.name).toEqual([]);
     }
   });
 
   it('refuses while and do loops, on their own lines, once each', () => {
     const code = main('  float x = 0.0;\n  while (x < 1.0) { x += 0.1; }\n  do { x -= 0.1; } while (x > 0.0);');
-    expect(findLoopProblems(code)).toEqual([{ kind: 'while', line: 6 }, { kind: 'do', line: 7 }]);
+    expect(findLoopProblems(code)).toEqual([
+      { kind: 'while', line: 6 },
+      { kind: 'do', line: 7 },
+    ]);
     expect(kinds(main('  while (true) {}'))).toEqual(['while']);
     // A while after a block is a while loop, not the end of a do.
     expect(kinds(main('  if (true) { } while (true) { }'))).toEqual(['while']);
   });
 
   it('accepts a bounded for loop in the shapes GLSL ES 1.00 allowed', () => {
-    for (const header of ['int i = 0; i < 16; i++', 'int i = 16; i > 0; --i', 'float t = 0.0; t <= 1.0; t += 0.125', 'int i = 0; 8 > i; i += 2', 'highp int i = 0; i != 10; i++']) {
+    for (const header of [
+      'int i = 0; i < 16; i++',
+      'int i = 16; i > 0; --i',
+      'float t = 0.0; t <= 1.0; t += 0.125',
+      'int i = 0; 8 > i; i += 2',
+      'highp int i = 0; i != 10; i++',
+    ]) {
       expect(kinds(main(`  for (${header}) { fragColor = vec4(0.0); }`)), header).toEqual([]);
     }
   });
@@ -94,7 +108,15 @@ describe('the loop guard', () => {
 });
 
 describe('the program cache with the loop guard', () => {
-  const pass = { from: 0, to: 1, format: 'bc1' as const, reads: { colour: true, normalMap: false, errorImage: false }, defines: { DIFFUSE: true }, uniforms: [], key: '#define DIFFUSE' };
+  const pass = {
+    from: 0,
+    to: 1,
+    format: 'bc1' as const,
+    reads: { colour: true, normalMap: false, errorImage: false },
+    defines: { DIFFUSE: true },
+    uniforms: [],
+    key: '#define DIFFUSE',
+  };
   const samplers = [['tex_diffuse', 0]] as const;
 
   it('sends no text with an endless loop to the GPU and reports it on the student’s own line, in words', () => {
@@ -103,10 +125,15 @@ describe('the program cache with the loop guard', () => {
     const source = main('  for (int i = 0; i < 4; i++) {\n    i = 0;\n  }');
     const lookup = cache.forCheck(pass, { name: 'student.frag', source });
     expect(lookup.entry).toBeNull();
-    expect(lookup.error?.diagnostics).toEqual([{ severity: 'error', at: { file: 'student.frag', line: 6 }, message: expect.stringContaining('changes its index i') }]);
+    expect(lookup.error?.diagnostics).toEqual([
+      { severity: 'error', at: { file: 'student.frag', line: 6 }, message: expect.stringContaining('changes its index i') },
+    ]);
     expect(gl.compiledSources()).toEqual([]);
     // The same loop, bounded, builds.
-    const fine = cache.forCheck(pass, { name: 'student.frag', source: main('  for (int i = 0; i < 4; i++) {\n    fragColor.x += 0.1;\n  }') });
+    const fine = cache.forCheck(pass, {
+      name: 'student.frag',
+      source: main('  for (int i = 0; i < 4; i++) {\n    fragColor.x += 0.1;\n  }'),
+    });
     expect(fine.error).toBeNull();
     expect(gl.compiledSources().length).toBe(2);
   });

@@ -32,8 +32,70 @@ const READ: ReadonlyArray<readonly [file: string, template: string]> = [
 ];
 
 const WORDS: Record<Language, ReadonlySet<string>> = {
-  en: new Set(['the', 'and', 'of', 'is', 'are', 'to', 'with', 'from', 'where', 'which', 'this', 'that', 'it', 'its', 'only', 'each', 'every', 'by', 'for', 'as', 'until', 'then', 'your', 'read', 'light', 'unit', 'space', 'step', 'face', 'map', 'wrong', 'rebuilt', 'normalised']),
-  es: new Set(['el', 'la', 'los', 'las', 'del', 'que', 'una', 'por', 'con', 'para', 'sin', 'es', 'se', 'su', 'sus', 'cada', 'donde', 'luz', 'unidad', 'espacio', 'paso', 'cara', 'mapa', 'mal', 'tu', 'lee', 'aún']),
+  en: new Set([
+    'the',
+    'and',
+    'of',
+    'is',
+    'are',
+    'to',
+    'with',
+    'from',
+    'where',
+    'which',
+    'this',
+    'that',
+    'it',
+    'its',
+    'only',
+    'each',
+    'every',
+    'by',
+    'for',
+    'as',
+    'until',
+    'then',
+    'your',
+    'read',
+    'light',
+    'unit',
+    'space',
+    'step',
+    'face',
+    'map',
+    'wrong',
+    'rebuilt',
+    'normalised',
+  ]),
+  es: new Set([
+    'el',
+    'la',
+    'los',
+    'las',
+    'del',
+    'que',
+    'una',
+    'por',
+    'con',
+    'para',
+    'sin',
+    'es',
+    'se',
+    'su',
+    'sus',
+    'cada',
+    'donde',
+    'luz',
+    'unidad',
+    'espacio',
+    'paso',
+    'cara',
+    'mapa',
+    'mal',
+    'tu',
+    'lee',
+    'aún',
+  ]),
 };
 
 /** The comments of a text, with their 0-based lines: what follows `//` on each line. */
@@ -59,12 +121,22 @@ describe('assembleShader and shaderCode', () => {
   it('puts each comment’s lines where its markers are, and keeps every line in its place', () => {
     const out = assembleShader(template, (key) => table[key]);
     expect(out.split('\n')).toEqual(['// first', '// second', 'float x = 1.0;   // why', '//', 'void main() {}']);
-    expect(commentRuns(template)).toEqual([{ key: 't.head', first: 0, lines: 2 }, { key: 't.tail', first: 2, lines: 1 }, { key: 't.blank', first: 3, lines: 1 }]);
+    expect(commentRuns(template)).toEqual([
+      { key: 't.head', first: 0, lines: 2 },
+      { key: 't.tail', first: 2, lines: 1 },
+      { key: 't.blank', first: 3, lines: 1 },
+    ]);
   });
 
   it('refuses a text whose lines do not match its markers, and shows the key of a text it lacks', () => {
     expect(() => assembleShader(template, (key) => (key === 't.head' ? 'one line' : table[key]))).toThrow(ShaderTextError);
-    expect(assembleShader(template, () => undefined).split('\n')).toEqual(['// t.head', '// t.head', 'float x = 1.0;   // t.tail', '// t.blank', 'void main() {}']);
+    expect(assembleShader(template, () => undefined).split('\n')).toEqual([
+      '// t.head',
+      '// t.head',
+      'float x = 1.0;   // t.tail',
+      '// t.blank',
+      'void main() {}',
+    ]);
   });
 
   it('takes out every comment, line comments carried on by a backslash and block comments too, keeping the lines', () => {
@@ -82,7 +154,10 @@ describe('the lesson’s shaders in Spanish and in English', () => {
       const runs = commentRuns(template);
       expect(runs.length, file).toBeGreaterThan(0);
       // A comment line that is not a marker would stay in one language.
-      expect(comments(template).filter((c) => !c.text.startsWith('@')), file).toEqual([]);
+      expect(
+        comments(template).filter((c) => !c.text.startsWith('@')),
+        file,
+      ).toEqual([]);
       expect(template, file).not.toContain('/*');
       for (const run of runs) {
         const entry = TABLE[run.key];
@@ -104,7 +179,10 @@ describe('the lesson’s shaders in Spanish and in English', () => {
           own.forEach((line, i) => byLine.set(run.first + i, { own: line.trim(), other: theirs[i].trim() }));
         }
         const found = comments(text);
-        expect(found.map((c) => c.line), file).toEqual([...byLine.keys()]);
+        expect(
+          found.map((c) => c.line),
+          file,
+        ).toEqual([...byLine.keys()]);
         for (const comment of found) {
           const expected = byLine.get(comment.line)!;
           expect(comment.text, `${file}:${comment.line + 1}`).toBe(expected.own);
@@ -130,7 +208,14 @@ describe('the lesson’s shaders in Spanish and in English', () => {
 
   it('compose to the same lines, the same line map and the same uniforms in both languages', () => {
     for (const [file, template] of READ) {
-      const [es, en] = (['es', 'en'] as const).map((lang) => composeShader({ name: 'f.frag', source: shaderText(template, lang), chunks: CHUNKS, defines: { DIFFUSE: true, NORMAL_MAP: true, SPECULAR: true, Z_FROM_XY: true } }));
+      const [es, en] = (['es', 'en'] as const).map((lang) =>
+        composeShader({
+          name: 'f.frag',
+          source: shaderText(template, lang),
+          chunks: CHUNKS,
+          defines: { DIFFUSE: true, NORMAL_MAP: true, SPECULAR: true, Z_FROM_XY: true },
+        }),
+      );
       expect(es.lineMap, file).toEqual(en.lineMap);
       expect(shaderCode(es.code), file).toBe(shaderCode(en.code));
       expect([...declaredUniforms(es.code)].sort(), file).toEqual([...declaredUniforms(en.code)].sort());
@@ -138,8 +223,16 @@ describe('the lesson’s shaders in Spanish and in English', () => {
   });
 
   it('give the steps and the exercises their texts from the templates the shader files are', () => {
-    for (const step of STEPS) expect(READ.some(([, template]) => template === step.shader), step.id).toBe(true);
-    for (const exercise of EXERCISES) expect(READ.some(([, template]) => template === exercise.starter), exercise.step.id).toBe(true);
+    for (const step of STEPS)
+      expect(
+        READ.some(([, template]) => template === step.shader),
+        step.id,
+      ).toBe(true);
+    for (const exercise of EXERCISES)
+      expect(
+        READ.some(([, template]) => template === exercise.starter),
+        exercise.step.id,
+      ).toBe(true);
   });
 });
 
@@ -149,7 +242,10 @@ describe('the known mistakes in both languages', () => {
       for (const mistake of mistakesOf(exercise.step.id)) {
         const code = shaderCode(mistakeText(exercise.solution, mistake));
         for (const lang of LANGUAGES) {
-          expect(shaderCode(mistakeText(shaderText(exercise.solution, lang), mistake)), `${exercise.step.id}: ${mistake.id} (${lang})`).toBe(code);
+          expect(
+            shaderCode(mistakeText(shaderText(exercise.solution, lang), mistake)),
+            `${exercise.step.id}: ${mistake.id} (${lang})`,
+          ).toBe(code);
         }
       }
     }

@@ -16,7 +16,14 @@ function crop(field: NormalField, width: number, height: number): NormalField {
   return { width, height, normals };
 }
 
-const sizes: Array<[number, number]> = [[1, 1], [5, 3], [64, 64], [130, 67], [37, 129], [96, 200]];
+const sizes: Array<[number, number]> = [
+  [1, 1],
+  [5, 3],
+  [64, 64],
+  [130, 67],
+  [37, 129],
+  [96, 200],
+];
 const formats: NormalFormat[] = ['bc1', 'bc1-xy', 'bc3n', 'bc5', 'rgba8'];
 
 describe('an encode in bands', () => {
@@ -27,7 +34,11 @@ describe('an encode in bands', () => {
       for (const bandRows of [8, 16, 64]) {
         const banded = encodeBands(rowsOfField(source), { format, quality: 'fast', bandRows });
         expect(banded.levels.map((l) => [l.width, l.height])).toEqual(whole.levels.map((l) => [l.width, l.height]));
-        banded.levels.forEach((level, k) => expect(Buffer.from(level.data).equals(Buffer.from(whole.levels[k].data)), `${format} level ${k}, bands of ${bandRows}`).toBe(true));
+        banded.levels.forEach((level, k) =>
+          expect(Buffer.from(level.data).equals(Buffer.from(whole.levels[k].data)), `${format} level ${k}, bands of ${bandRows}`).toBe(
+            true,
+          ),
+        );
       }
     }
   });
@@ -37,12 +48,18 @@ describe('an encode in bands', () => {
     const whole = encodeNormalMap(source, { format: 'bc1', quality: 'high' });
     const plan = planBands(150, 140, { bandRows: 16 });
     expect(plan.bands.length).toBe(9);
-    const results: BandResult[] = plan.bands.map(([y0, y1], b) => encodeBand(plan, b, source.normals.subarray(3 * 150 * y0, 3 * 150 * y1), { format: 'bc1', quality: 'high' }));
+    const results: BandResult[] = plan.bands.map(([y0, y1], b) =>
+      encodeBand(plan, b, source.normals.subarray(3 * 150 * y0, 3 * 150 * y1), { format: 'bc1', quality: 'high' }),
+    );
     const image = finishBands(plan, results.reverse(), { format: 'bc1', quality: 'high' });
     image.levels.forEach((level, k) => expect(Buffer.from(level.data).equals(Buffer.from(whole.levels[k].data))).toBe(true));
     const single = encodeBands(rowsOfField(source), { format: 'bc1-xy', quality: 'fast', mips: false, bandRows: 8 });
     expect(single.levels).toHaveLength(1);
-    expect(Buffer.from(single.levels[0].data).equals(Buffer.from(encodeNormalMap(source, { format: 'bc1-xy', quality: 'fast', mips: false }).levels[0].data))).toBe(true);
+    expect(
+      Buffer.from(single.levels[0].data).equals(
+        Buffer.from(encodeNormalMap(source, { format: 'bc1-xy', quality: 'fast', mips: false }).levels[0].data),
+      ),
+    ).toBe(true);
   });
 
   it('rejects rows of the wrong size and a missing band with typed errors', () => {

@@ -15,7 +15,14 @@ function randomBytes(length: number, seed: number): Uint8Array {
 
 describe('flipping block-compressed levels without decoding', () => {
   // Any 8 or 16 bytes are a valid block, so random data exercises every mode and index.
-  const sizes: Array<[number, number]> = [[8, 8], [16, 4], [4, 2], [2, 1], [12, 8], [1, 1]];
+  const sizes: Array<[number, number]> = [
+    [8, 8],
+    [16, 4],
+    [4, 2],
+    [2, 1],
+    [12, 8],
+    [1, 1],
+  ];
   for (const format of ['bc1', 'bc3', 'bc4', 'bc5', 'eac-r', 'eac-rg'] as const satisfies readonly TextureFormat[]) {
     it.each(sizes)(`${format} %i×%i: decode(flip(x)) = flip(decode(x))`, (width, height) => {
       const data = randomBytes(levelByteLength(format, width, height), width * 31 + height);

@@ -15,7 +15,15 @@ import { readDDS } from '../../../src/texture/containers/dds';
 import { readKTX2 } from '../../../src/texture/containers/ktx2';
 import { errorImage, rampColour } from '../../../src/texture/normals/error-ramp';
 import { angleBetween, compareNormals, statsOf } from '../../../src/texture/normals/normal-error';
-import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NoEncoderError, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../../src/texture/normal-codec';
+import {
+  decodeNormalLevel,
+  encodeNormalLevel,
+  encodeNormalMap,
+  NoEncoderError,
+  NORMAL_FORMAT_NAMES,
+  NORMAL_FORMATS,
+  type NormalFormat,
+} from '../../../src/texture/normal-codec';
 import { analyseVariant, normalsFromDDS } from '../../../src/workbench/analyse';
 import { safeFileName } from '../../../src/ui/workbench-panel';
 
@@ -37,7 +45,8 @@ describe('the BC4 channel block', () => {
   };
 
   it('encodes a solid block exactly', () => {
-    for (const v of [0, 1, 127, 200, 255]) expect(encode(new Array<number>(16).fill(v), 'fast').decoded).toEqual(new Array<number>(16).fill(v));
+    for (const v of [0, 1, 127, 200, 255])
+      expect(encode(new Array<number>(16).fill(v), 'fast').decoded).toEqual(new Array<number>(16).fill(v));
   });
 
   it('encodes eight evenly spaced values exactly (the eight-value palette)', () => {
@@ -87,7 +96,8 @@ describe('every normal format, encoded and decoded as the shader reads it', () =
   });
 
   it('orders the formats as their bits promise: BC5 < DXT5nm < DXT1 in mean error', () => {
-    const mean = (format: NormalFormat) => compareNormals(field, decodeNormalLevel(encodeNormalLevel(field, format, 'fast'), 256, 256, format)).stats.mean;
+    const mean = (format: NormalFormat) =>
+      compareNormals(field, decodeNormalLevel(encodeNormalLevel(field, format, 'fast'), 256, 256, format)).stats.mean;
     expect(mean('bc5')).toBeLessThan(mean('bc3n'));
     expect(mean('bc3n')).toBeLessThan(mean('bc1'));
   });
@@ -175,7 +185,10 @@ describe('the workbench’s analysis', () => {
 
   it('measures ETC2 and EAC variants, whose files are KTX2 (DDS has no code for them), and reads them back given', () => {
     const field = wavyNormals(32, 32);
-    for (const [format, texture] of [['etc2', 'etc2'], ['eac-rg', 'eac-rg']] as const) {
+    for (const [format, texture] of [
+      ['etc2', 'etc2'],
+      ['eac-rg', 'eac-rg'],
+    ] as const) {
       const encoded = analyseVariant(field, format, { quality: 'fast' });
       expect(readKTX2(encoded.dds).format).toBe(texture);
       expect(analyseVariant(field, format, { quality: 'fast', given: encoded.dds }).stats).toEqual(encoded.stats);

@@ -26,11 +26,18 @@ import { encodeNormalMap, unpackNormals } from '../../../src/texture/normal-code
 import { encodeNormalsRGBA8 } from '../../../src/texture/normals/normal-map';
 import { readTextureFile } from '../../../src/texture/containers/texture-file';
 
-const PACKAGES: Record<string, string> = { convert: 'imagemagick', nvcompress: 'libnvtt-bin', nvdecompress: 'libnvtt-bin', astcenc: 'astcenc' };
+const PACKAGES: Record<string, string> = {
+  convert: 'imagemagick',
+  nvcompress: 'libnvtt-bin',
+  nvdecompress: 'libnvtt-bin',
+  astcenc: 'astcenc',
+};
 const has = (tool: string) => (process.env.PATH ?? '').split(delimiter).some((dir) => existsSync(join(dir, tool)));
 const missing = Object.keys(PACKAGES).filter((tool) => !has(tool));
 if (missing.length > 0) {
-  console.warn(`tools-interop: skipping the tests of ${missing.join(', ')}: not installed (sudo apt-get install ${[...new Set(missing.map((t) => PACKAGES[t]))].join(' ')}).`);
+  console.warn(
+    `tools-interop: skipping the tests of ${missing.join(', ')}: not installed (sudo apt-get install ${[...new Set(missing.map((t) => PACKAGES[t]))].join(' ')}).`,
+  );
 }
 
 const dir = mkdtempSync(join(tmpdir(), 'nml-tools-'));
@@ -126,18 +133,25 @@ describe.skipIf(!has('nvcompress') || !has('nvdecompress'))('NVIDIA Texture Tool
     ['-bc3n', 'bc3', [[3, 0], 1]],
     ['-bc5', 'bc5', [0, 1]],
     ['-rgb', 'rgba8', [0, 1, 2]],
-  ] as const)('nvcompress %s: read as %s with its mip chain, decoded as nvdecompress decodes it', (option, format, channels: ReadonlyArray<number | readonly [number, number]>) => {
-    const name = `nv${option}.dds`;
-    run('nvcompress', option, ...(option === '-bc5' || option === '-bc3n' ? ['-normal'] : []), png, file(name));
-    const image = readDDS(bytesOf(name));
-    expect(image).toMatchObject({ format, width: SIZE, height: SIZE });
-    expect(image.levels).toHaveLength(7);
-    run('nvdecompress', file(name));
-    expect(maxDifference(level0(bytesOf(name)), readTGA(file(`nv${option}.tga`)), channels)).toBe(0);
-  });
+  ] as const)(
+    'nvcompress %s: read as %s with its mip chain, decoded as nvdecompress decodes it',
+    (option, format, channels: ReadonlyArray<number | readonly [number, number]>) => {
+      const name = `nv${option}.dds`;
+      run('nvcompress', option, ...(option === '-bc5' || option === '-bc3n' ? ['-normal'] : []), png, file(name));
+      const image = readDDS(bytesOf(name));
+      expect(image).toMatchObject({ format, width: SIZE, height: SIZE });
+      expect(image.levels).toHaveLength(7);
+      run('nvdecompress', file(name));
+      expect(maxDifference(level0(bytesOf(name)), readTGA(file(`nv${option}.tga`)), channels)).toBe(0);
+    },
+  );
 
   it('nvdecompress decodes our DXT1, DXT5nm and BC5 (ATI2) files as our decoder does', () => {
-    for (const [format, channels] of [['bc1', [0, 1, 2]], ['bc3n', [0, 1, 2]], ['bc5', [0, 1]]] as const) {
+    for (const [format, channels] of [
+      ['bc1', [0, 1, 2]],
+      ['bc3n', [0, 1, 2]],
+      ['bc5', [0, 1]],
+    ] as const) {
       const name = `ours-nv-${format}.dds`;
       writeFileSync(file(name), writeDDS(encodeNormalMap(field, { format, quality: 'fast' })));
       run('nvdecompress', file(name));
@@ -163,7 +177,10 @@ describe.skipIf(!has('astcenc'))('ARM astcenc (astcenc)', () => {
   });
 
   it('reads our RGBA8 DDS as its input: the same blocks as from the PNG', () => {
-    writeFileSync(file('ours-rgba8.dds'), writeDDS({ format: 'rgba8', width: SIZE, height: SIZE, srgb: false, levels: [{ width: SIZE, height: SIZE, data: source }] }));
+    writeFileSync(
+      file('ours-rgba8.dds'),
+      writeDDS({ format: 'rgba8', width: SIZE, height: SIZE, srgb: false, levels: [{ width: SIZE, height: SIZE, data: source }] }),
+    );
     run('astcenc', '-cl', png, file('from-png.astc'), '4x4', '-medium', '-silent');
     run('astcenc', '-cl', file('ours-rgba8.dds'), file('from-dds.astc'), '4x4', '-medium', '-silent');
     expect(bytesOf('from-dds.astc')).toEqual(bytesOf('from-png.astc'));
@@ -176,7 +193,7 @@ describe.skipIf(!has('astcenc'))('ARM astcenc (astcenc)', () => {
     expect(maxDifference(readDDS(bytesOf('b.dds')).levels[0].data, magick(file('b.png')))).toBe(0);
   });
 
-  it('-normal writes ARM\'s two-channel layout (x in RGB, y in alpha): read as xy-ra it is the source to within 1° mean', () => {
+  it("-normal writes ARM's two-channel layout (x in RGB, y in alpha): read as xy-ra it is the source to within 1° mean", () => {
     run('astcenc', '-cl', png, file('n.astc'), '4x4', '-medium', '-normal', '-silent');
     run('astcenc', '-dl', file('n.astc'), file('n.png'), '-silent');
     const decoded = magick(file('n.png'));

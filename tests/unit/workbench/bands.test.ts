@@ -11,14 +11,16 @@ import { bandNormals, finishBandAnalysis, measureBand } from '../../../src/workb
 
 describe('the workbench analysis in bands of RGBA8 rows, as a Worker pool would run it', () => {
   it('gives analyseVariant’s file, error picture and statistics', () => {
-    const width = 150, height = 140;
+    const width = 150,
+      height = 140;
     const full = encodeNormalsRGBA8(testMap('bumps', 160));
     const rgba = new Uint8Array(width * height * 4);
     for (let y = 0; y < height; y++) rgba.set(full.subarray(4 * y * 160, 4 * (y * 160 + width)), 4 * y * width);
     for (const format of ['bc1', 'bc1-xy', 'bc5'] as const) {
       const whole = analyseVariant(decodeNormalsRGBA8(rgba, width, height, 'rgb'), format, { quality: 'fast' });
       const plan = planBands(width, height, { bandRows: 16 });
-      const results = [], measures = [];
+      const results = [],
+        measures = [];
       for (let b = plan.bands.length - 1; b >= 0; b--) {
         const [y0, y1] = plan.bands[b];
         const rows = bandNormals(rgba.subarray(4 * width * y0, 4 * width * y1), width);
@@ -37,7 +39,10 @@ describe('the workbench analysis in bands of RGBA8 rows, as a Worker pool would 
         expect(t.texels).toBe(whole.byTilt[i].texels);
         if (t.texels > 0) expect(t.mean).toBeCloseTo(whole.byTilt[i].mean, 9);
       });
-      expect(banded.byTilt.some((t) => t.texels > 0), 'a tilt band with texels, whose mean is compared').toBe(true);
+      expect(
+        banded.byTilt.some((t) => t.texels > 0),
+        'a tilt band with texels, whose mean is compared',
+      ).toBe(true);
     }
   }, 60_000);
 });

@@ -63,10 +63,11 @@ function setUp() {
 }
 
 /** The types of the messages a Worker received, with the format of each analysis. */
-const log = (worker: FakeWorker) => worker.received.map((m) => {
-  const message = m as WorkerRequest;
-  return message.type === 'analyse' ? `analyse ${message.format}` : `load ${message.source.name}`;
-});
+const log = (worker: FakeWorker) =>
+  worker.received.map((m) => {
+    const message = m as WorkerRequest;
+    return message.type === 'analyse' ? `analyse ${message.format}` : `load ${message.source.name}`;
+  });
 
 /** Records how a promise settled, without awaiting it (so a test can check it has not yet). */
 function watch<T>(promise: Promise<T>) {
@@ -108,14 +109,27 @@ describe('EncoderClient runs requests one at a time, in order', () => {
     const { workers, client, answerLoad, answerAnalyse } = setUp();
     const rock = userImage('rock.png');
     const tiles = userImage('tiles.png');
-    const results = [client.analyse(rock, 'bc1', 'fast'), client.analyse(rock, 'bc5', 'fast'), client.analyse(tiles, 'bc1', 'fast'), client.analyse(rock, 'bc3n', 'fast')];
+    const results = [
+      client.analyse(rock, 'bc1', 'fast'),
+      client.analyse(rock, 'bc5', 'fast'),
+      client.analyse(tiles, 'bc1', 'fast'),
+      client.analyse(rock, 'bc3n', 'fast'),
+    ];
     for (const step of ['load', 'analyse', 'analyse', 'load', 'analyse', 'load', 'analyse']) {
       await settle();
       if (step === 'load') answerLoad();
       else answerAnalyse();
     }
     await Promise.all(results);
-    expect(log(workers.current)).toEqual(['load rock.png', 'analyse bc1', 'analyse bc5', 'load tiles.png', 'analyse bc1', 'load rock.png', 'analyse bc3n']);
+    expect(log(workers.current)).toEqual([
+      'load rock.png',
+      'analyse bc1',
+      'analyse bc5',
+      'load tiles.png',
+      'analyse bc1',
+      'load rock.png',
+      'analyse bc3n',
+    ]);
     expect([rock.reads(), tiles.reads()]).toEqual([2, 1]);
   });
 
@@ -154,7 +168,11 @@ describe('EncoderClient runs requests one at a time, in order', () => {
     await settle();
     answerLoad();
     await settle();
-    workers.current.reply({ type: 'failed', id: request().id, message: 'The image is 3×5: sides must be multiples of 4.' } satisfies WorkerReply);
+    workers.current.reply({
+      type: 'failed',
+      id: request().id,
+      message: 'The image is 3×5: sides must be multiples of 4.',
+    } satisfies WorkerReply);
     await expect(failing).rejects.toThrow('The image is 3×5: sides must be multiples of 4.');
     await settle();
     answerAnalyse();
@@ -289,7 +307,10 @@ describe('a Worker that dies', () => {
     answerLoad();
     await settle();
     const event = workers.current.crash();
-    const error = await running.then(() => null, (e: unknown) => e);
+    const error = await running.then(
+      () => null,
+      (e: unknown) => e,
+    );
     expect(error).toBeInstanceOf(Error);
     expect(error).not.toBeInstanceOf(EncodeCancelled);
     expect((error as Error).message).toMatch(/encoder stopped unexpectedly/);

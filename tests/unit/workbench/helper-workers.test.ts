@@ -27,7 +27,8 @@ const sourceOf = (file: SourceFile): WorkerSource => ({ key: {}, file: () => Pro
 
 /** A 150×140 image file (sides not multiples of 4, so bands end inside blocks at the bottom). */
 function bumpsPNG(): { file: SourceFile; rgba: Uint8Array; width: number; height: number } {
-  const width = 150, height = 140;
+  const width = 150,
+    height = 140;
   const full = encodeNormalsRGBA8(testMap('bumps', 160));
   const png = new PNG({ width, height });
   for (let y = 0; y < height; y++) png.data.set(full.subarray(4 * y * 160, 4 * (y * 160 + width)), 4 * y * width);
@@ -36,7 +37,8 @@ function bumpsPNG(): { file: SourceFile; rgba: Uint8Array; width: number; height
 }
 
 /** The same map, one thread, the whole level as floats: what the page made before the pool. */
-const oneThread = (normals: ReturnType<typeof decodeNormalsRGBA8>, format: NormalFormat, quality: EncodeQuality) => analyseVariant(normals, format, { quality });
+const oneThread = (normals: ReturnType<typeof decodeNormalsRGBA8>, format: NormalFormat, quality: EncodeQuality) =>
+  analyseVariant(normals, format, { quality });
 
 function expectSameVariant(pooled: VariantResult, single: VariantResult, what: string): void {
   expect(Buffer.from(pooled.dds).equals(Buffer.from(single.dds)), `${what}: the file`).toBe(true);
@@ -49,7 +51,10 @@ function expectSameVariant(pooled: VariantResult, single: VariantResult, what: s
     expect(t.texels).toBe(single.byTilt[i].texels);
     if (t.texels > 0) expect(t.mean).toBeCloseTo(single.byTilt[i].mean, 9); // summed by band, then added
   });
-  expect(pooled.byTilt.some((t) => t.texels > 0), `${what}: a tilt band with texels, whose mean is compared`).toBe(true);
+  expect(
+    pooled.byTilt.some((t) => t.texels > 0),
+    `${what}: a tilt band with texels, whose mean is compared`,
+  ).toBe(true);
 }
 
 describe('the workbench’s encode over helper Workers', () => {
@@ -59,10 +64,41 @@ describe('the workbench’s encode over helper Workers', () => {
     // A DDS someone brings: its RGBA8 rows travel, decoded by the file's layout (BC5: x and y).
     const bc5 = writeDDS(encodeNormalMap(testMap('noise', 96), { format: 'bc5', quality: 'fast' }));
     const wavy = builtInNormals('wavy', 96);
-    const cases: Array<{ name: string; file: SourceFile; source: ReturnType<typeof decodeNormalsRGBA8>; jobs: Array<[NormalFormat, EncodeQuality]> }> = [
-      { name: 'image', file: image.file, source: imageNormals, jobs: [['bc1', 'high'], ['bc1-xy', 'fast'], ['bc5', 'fast'], ['etc2', 'fast']] },
-      { name: 'dds', file: { kind: 'dds', name: 'noise.dds', bytes: bc5.slice().buffer }, source: normalsFromDDS(bc5), jobs: [['bc1', 'fast'], ['eac-rg', 'fast']] },
-      { name: 'built-in', file: { kind: 'built-in', id: 'wavy', name: 'wavy', width: 96, height: 96 }, source: wavy, jobs: [['bc1', 'high'], ['bc3n', 'fast']] },
+    const cases: Array<{
+      name: string;
+      file: SourceFile;
+      source: ReturnType<typeof decodeNormalsRGBA8>;
+      jobs: Array<[NormalFormat, EncodeQuality]>;
+    }> = [
+      {
+        name: 'image',
+        file: image.file,
+        source: imageNormals,
+        jobs: [
+          ['bc1', 'high'],
+          ['bc1-xy', 'fast'],
+          ['bc5', 'fast'],
+          ['etc2', 'fast'],
+        ],
+      },
+      {
+        name: 'dds',
+        file: { kind: 'dds', name: 'noise.dds', bytes: bc5.slice().buffer },
+        source: normalsFromDDS(bc5),
+        jobs: [
+          ['bc1', 'fast'],
+          ['eac-rg', 'fast'],
+        ],
+      },
+      {
+        name: 'built-in',
+        file: { kind: 'built-in', id: 'wavy', name: 'wavy', width: 96, height: 96 },
+        source: wavy,
+        jobs: [
+          ['bc1', 'high'],
+          ['bc3n', 'fast'],
+        ],
+      },
     ];
     for (const helpers of [0, 1, 3]) {
       const factory = new LoopbackWorkerFactory();
@@ -99,7 +135,12 @@ describe('the workbench’s encode over helper Workers', () => {
     const source = sourceOf(bumpsPNG().file);
     let cancelled = false;
     const running = client.analyse(source, 'bc1', 'high', {
-      onProgress: () => { if (!cancelled) { cancelled = true; client.cancel(); } },
+      onProgress: () => {
+        if (!cancelled) {
+          cancelled = true;
+          client.cancel();
+        }
+      },
     });
     await expect(running).rejects.toBeInstanceOf(EncodeCancelled);
     expect(factory.workers).toHaveLength(3);
@@ -119,7 +160,13 @@ describe('the workbench’s encode over helper Workers', () => {
       onProgress: () => {
         if (crashed) return;
         crashed = true;
-        const event = { message: 'Uncaught RangeError: Array buffer allocation failed', defaultPrevented: false, preventDefault() { this.defaultPrevented = true; } };
+        const event = {
+          message: 'Uncaught RangeError: Array buffer allocation failed',
+          defaultPrevented: false,
+          preventDefault() {
+            this.defaultPrevented = true;
+          },
+        };
         factory.workers[2].onerror?.(event as unknown as ErrorEvent);
       },
     });
@@ -136,7 +183,8 @@ describe('the client starts the helpers with the map’s Worker', () => {
     await settle();
     expect(workers.workers).toHaveLength(3);
     const [map, ...helpers] = workers.workers;
-    const first = map.received[0] as WorkerSetup, second = map.received[1] as WorkerRequest;
+    const first = map.received[0] as WorkerSetup,
+      second = map.received[1] as WorkerRequest;
     expect(first.type).toBe('helpers');
     expect(first.type === 'helpers' && first.ports.length).toBe(2);
     expect(second.type).toBe('load');
@@ -161,8 +209,16 @@ describe('the client starts the helpers with the map’s Worker', () => {
 describe('ErrorTally', () => {
   it('gives statsOf’s numbers from bands in any order, holding about 2 % of the values: ties, NaN and one band included', () => {
     let seed = 7;
-    const random = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
-    for (const [n, bands] of [[1, 1], [2, 2], [99, 3], [100, 1], [101, 4], [1000, 7], [40_000, 13]] as const) {
+    const random = () => (seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31;
+    for (const [n, bands] of [
+      [1, 1],
+      [2, 2],
+      [99, 3],
+      [100, 1],
+      [101, 4],
+      [1000, 7],
+      [40_000, 13],
+    ] as const) {
       const values = Float32Array.from({ length: n }, () => Math.round(random() * 50) / 4);
       if (n > 100) values[3] = NaN;
       const expected = statsOf(values);

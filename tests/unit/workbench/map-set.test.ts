@@ -20,19 +20,37 @@ function ddsBytes(marker: number): ArrayBuffer {
 }
 
 function variantReply(id: number, format: NormalFormat, quality: EncodeQuality, marker: number): WorkerReply {
-  return { type: 'variant', id, format, dds: ddsBytes(marker), stats: { mean: 1, rms: 1.5, p99: 4, max: 6, texels: 16 }, byTilt: [], errorImage: new Uint8Array(64).fill(marker).buffer, encodeMs: 3, quality };
+  return {
+    type: 'variant',
+    id,
+    format,
+    dds: ddsBytes(marker),
+    stats: { mean: 1, rms: 1.5, p99: 4, max: 6, texels: 16 },
+    byTilt: [],
+    errorImage: new Uint8Array(64).fill(marker).buffer,
+    encodeMs: 3,
+    quality,
+  };
 }
 
 function setUp(given?: Partial<Record<NormalFormat, Uint8Array>>) {
   const workers = new FakeWorkerFactory();
   const client = new EncoderClient(workers.create);
-  const set = new MapSet(client, { name: 'wavy', width: 4, height: 4, quality: 'high', file: () => Promise.resolve({ kind: 'built-in', id: 'wavy', name: 'wavy', width: 4, height: 4 }), given });
+  const set = new MapSet(client, {
+    name: 'wavy',
+    width: 4,
+    height: 4,
+    quality: 'high',
+    file: () => Promise.resolve({ kind: 'built-in', id: 'wavy', name: 'wavy', width: 4, height: 4 }),
+    given,
+  });
   let changes = 0;
   set.addEventListener('change', () => changes++);
   /** Answers what the current Worker holds: a load, then analyses with `marker`. */
   const answer = (marker = 7) => {
     const request = workers.current.last<WorkerRequest>();
-    if (request.type === 'load') workers.current.reply({ type: 'loaded', id: request.id, width: 4, height: 4, green: null } satisfies WorkerReply);
+    if (request.type === 'load')
+      workers.current.reply({ type: 'loaded', id: request.id, width: 4, height: 4, green: null } satisfies WorkerReply);
     else workers.current.reply(variantReply(request.id, request.format, request.quality, marker));
   };
   return { workers, client, set, answer, changes: () => changes };

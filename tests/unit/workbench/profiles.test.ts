@@ -8,7 +8,10 @@ import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../../..
 import { favoured, gpuBytesOf, profileRows, sameGpuFormat, type ProfileFormat } from '../../../src/workbench/profiles';
 
 const entry = (format: NormalFormat, mean: number | null): ProfileFormat => ({
-  format, gpuBytes: 0, bitsPerTexel: NORMAL_FORMATS[format].bitsPerTexel, figures: mean === null ? null : { mean, max: mean * 4 },
+  format,
+  gpuBytes: 0,
+  bitsPerTexel: NORMAL_FORMATS[format].bitsPerTexel,
+  figures: mean === null ? null : { mean, max: mean * 4 },
 });
 
 describe('what the numbers favour', () => {
@@ -67,7 +70,12 @@ describe('the profile rows', () => {
 
   it('KTX2Loader’s picks per profile, set against the numbers’ choice', () => {
     // UASTC: ASTC where there is ASTC, else BC7 (desktop); ETC1S: ETC1 on the phones, BC7 on desktop; RGBA32 on core.
-    expect(rows.map((row) => [row.basis.uastc.target, row.basis.etc1s.target])).toEqual([['bc7', 'bc7'], ['astc-4x4', 'etc1'], ['astc-4x4', 'etc1'], ['rgba32', 'rgba32']]);
+    expect(rows.map((row) => [row.basis.uastc.target, row.basis.etc1s.target])).toEqual([
+      ['bc7', 'bc7'],
+      ['astc-4x4', 'etc1'],
+      ['astc-4x4', 'etc1'],
+      ['rgba32', 'rgba32'],
+    ]);
     // With these figures the first format of each class is favoured: Android's ★ is plain ETC2, the
     // very blocks an ETC1 file transcodes to, so ETC1S agrees; UASTC's ASTC is not ◆ (EAC RG11).
     expect(byProfile.android.smallest).toBe('etc2');

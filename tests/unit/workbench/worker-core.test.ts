@@ -32,7 +32,12 @@ describe('a DirectX-style map brought to the workbench', () => {
   const side = 96;
   const original = encodeNormalsRGBA8(testMap('bumps', side));
   const asOpenGL: SourceFile = { kind: 'image', name: 'bumps-gl.png', bytes: png(side, side, original) };
-  const asDirectX = (flipGreen: boolean): SourceFile => ({ kind: 'image', name: 'bumps-dx.png', bytes: png(side, side, greenDown(original)), flipGreen });
+  const asDirectX = (flipGreen: boolean): SourceFile => ({
+    kind: 'image',
+    name: 'bumps-dx.png',
+    bytes: png(side, side, greenDown(original)),
+    flipGreen,
+  });
 
   it('is guessed DirectX as it came (switch on or off), the original OpenGL', async () => {
     const client = new EncoderClient(new LoopbackWorkerFactory().create);

@@ -23,7 +23,8 @@ import { EXPAND5 as EXPAND5_, EXPAND6 as EXPAND6_ } from './rgb565';
 
 // Module-local handles on the 565 tables: a bundler's (or tsx's) live import bindings can cost a
 // property read per use.
-const EXPAND5 = EXPAND5_, EXPAND6 = EXPAND6_;
+const EXPAND5 = EXPAND5_,
+  EXPAND6 = EXPAND6_;
 
 /**
  * The `worst` objective adds the block's worst texel this many more times: minimising the plain
@@ -81,33 +82,59 @@ export class BlockError {
   /** The pair's four RGB entries into `palette`, as bc1Palette decodes them. */
   private fillPalette(colour0: number, colour1: number): void {
     const p = this.palette;
-    const r0 = EXPAND5[colour0 >> 11], g0 = EXPAND6[(colour0 >> 5) & 63], b0 = EXPAND5[colour0 & 31];
-    const r1 = EXPAND5[colour1 >> 11], g1 = EXPAND6[(colour1 >> 5) & 63], b1 = EXPAND5[colour1 & 31];
-    p[0] = r0; p[1] = g0; p[2] = b0; p[3] = r1; p[4] = g1; p[5] = b1;
+    const r0 = EXPAND5[colour0 >> 11],
+      g0 = EXPAND6[(colour0 >> 5) & 63],
+      b0 = EXPAND5[colour0 & 31];
+    const r1 = EXPAND5[colour1 >> 11],
+      g1 = EXPAND6[(colour1 >> 5) & 63],
+      b1 = EXPAND5[colour1 & 31];
+    p[0] = r0;
+    p[1] = g0;
+    p[2] = b0;
+    p[3] = r1;
+    p[4] = g1;
+    p[5] = b1;
     if (colour0 > colour1 || this.fourColourOnly) {
       // Truncating divisions, as bc1Palette (and SwiftShader) decode: ⌊n / 3⌋ is
       // (n · 43691) >> 17 for every n below 98 304, and these are at most 765.
-      p[6] = ((2 * r0 + r1) * 43691) >> 17; p[7] = ((2 * g0 + g1) * 43691) >> 17; p[8] = ((2 * b0 + b1) * 43691) >> 17;
-      p[9] = ((r0 + 2 * r1) * 43691) >> 17; p[10] = ((g0 + 2 * g1) * 43691) >> 17; p[11] = ((b0 + 2 * b1) * 43691) >> 17;
+      p[6] = ((2 * r0 + r1) * 43691) >> 17;
+      p[7] = ((2 * g0 + g1) * 43691) >> 17;
+      p[8] = ((2 * b0 + b1) * 43691) >> 17;
+      p[9] = ((r0 + 2 * r1) * 43691) >> 17;
+      p[10] = ((g0 + 2 * g1) * 43691) >> 17;
+      p[11] = ((b0 + 2 * b1) * 43691) >> 17;
     } else {
-      p[6] = (r0 + r1) >> 1; p[7] = (g0 + g1) >> 1; p[8] = (b0 + b1) >> 1;
-      p[9] = 0; p[10] = 0; p[11] = 0;
+      p[6] = (r0 + r1) >> 1;
+      p[7] = (g0 + g1) >> 1;
+      p[8] = (b0 + b1) >> 1;
+      p[9] = 0;
+      p[10] = 0;
+      p[11] = 0;
     }
   }
 
   /** Nearest entry by weighted squared RGB distance; returns the block's total. */
   private assignRGB(texels: Float32Array, entries: number, limit: number): number {
     const p = this.palette;
-    const w0 = this.weights[0], w1 = this.weights[1], w2 = this.weights[2];
+    const w0 = this.weights[0],
+      w1 = this.weights[1],
+      w2 = this.weights[2];
     let total = 0;
     for (let i = 0; i < 16; i++) {
-      const r = texels[3 * i], g = texels[3 * i + 1], b = texels[3 * i + 2];
+      const r = texels[3 * i],
+        g = texels[3 * i + 1],
+        b = texels[3 * i + 2];
       let best = 0;
       let bestError = Infinity;
       for (let k = 0; k < entries; k++) {
-        const dr = p[3 * k] - r, dg = p[3 * k + 1] - g, db = p[3 * k + 2] - b;
+        const dr = p[3 * k] - r,
+          dg = p[3 * k + 1] - g,
+          db = p[3 * k + 2] - b;
         const e = w0 * dr * dr + w1 * dg * dg + w2 * db * db;
-        if (e < bestError) { bestError = e; best = k; }
+        if (e < bestError) {
+          bestError = e;
+          best = k;
+        }
       }
       this.indices[i] = best;
       total += bestError;
@@ -121,15 +148,20 @@ export class BlockError {
     const p = this.palette;
     const xy = this.metric === 'normal-xy';
     for (let k = 0; k < entries; k++) {
-      const x = UNPACK[p[3 * k]], y = UNPACK[p[3 * k + 1]];
+      const x = UNPACK[p[3 * k]],
+        y = UNPACK[p[3 * k + 1]];
       const z = xy ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : UNPACK[p[3 * k + 2]];
       const length = Math.sqrt(x * x + y * y + z * z);
       const o = 3 * k;
       if (length > 1e-9) {
         const inverse = 1 / length;
-        this.entryNormals[o] = x * inverse; this.entryNormals[o + 1] = y * inverse; this.entryNormals[o + 2] = z * inverse;
+        this.entryNormals[o] = x * inverse;
+        this.entryNormals[o + 1] = y * inverse;
+        this.entryNormals[o + 2] = z * inverse;
       } else {
-        this.entryNormals[o] = 0; this.entryNormals[o + 1] = 0; this.entryNormals[o + 2] = 1;
+        this.entryNormals[o] = 0;
+        this.entryNormals[o + 1] = 0;
+        this.entryNormals[o + 2] = 1;
       }
     }
   }
@@ -145,18 +177,40 @@ export class BlockError {
     const t = this.targets;
     const indices = this.indices;
     if (entries === 4 && this.worstWeight === 0 && this.polishWeight === 0) {
-      const e0x = e[0], e0y = e[1], e0z = e[2], e1x = e[3], e1y = e[4], e1z = e[5];
-      const e2x = e[6], e2y = e[7], e2z = e[8], e3x = e[9], e3y = e[10], e3z = e[11];
+      const e0x = e[0],
+        e0y = e[1],
+        e0z = e[2],
+        e1x = e[3],
+        e1y = e[4],
+        e1z = e[5];
+      const e2x = e[6],
+        e2y = e[7],
+        e2z = e[8],
+        e3x = e[9],
+        e3y = e[10],
+        e3z = e[11];
       let total = 0;
       for (let i = 0, o = 0; i < 16; i++, o += 3) {
-        const x = t[o], y = t[o + 1], z = t[o + 2];
-        let best = 0, bestDot = x * e0x + y * e0y + z * e0z;
+        const x = t[o],
+          y = t[o + 1],
+          z = t[o + 2];
+        let best = 0,
+          bestDot = x * e0x + y * e0y + z * e0z;
         const d1 = x * e1x + y * e1y + z * e1z;
-        if (d1 > bestDot) { bestDot = d1; best = 1; }
+        if (d1 > bestDot) {
+          bestDot = d1;
+          best = 1;
+        }
         const d2 = x * e2x + y * e2y + z * e2z;
-        if (d2 > bestDot) { bestDot = d2; best = 2; }
+        if (d2 > bestDot) {
+          bestDot = d2;
+          best = 2;
+        }
         const d3 = x * e3x + y * e3y + z * e3z;
-        if (d3 > bestDot) { bestDot = d3; best = 3; }
+        if (d3 > bestDot) {
+          bestDot = d3;
+          best = 3;
+        }
         indices[i] = best;
         const chord = 2 - 2 * bestDot;
         total += Math.sqrt(chord > 0 ? chord : 0);
@@ -169,11 +223,17 @@ export class BlockError {
     let total = 0;
     let worst = 0;
     for (let i = 0; i < 16; i++) {
-      const x = t[3 * i], y = t[3 * i + 1], z = t[3 * i + 2];
-      let best = 0, bestDot = x * e[0] + y * e[1] + z * e[2];
+      const x = t[3 * i],
+        y = t[3 * i + 1],
+        z = t[3 * i + 2];
+      let best = 0,
+        bestDot = x * e[0] + y * e[1] + z * e[2];
       for (let k = 1; k < entries; k++) {
         const d = x * e[3 * k] + y * e[3 * k + 1] + z * e[3 * k + 2];
-        if (d > bestDot) { bestDot = d; best = k; }
+        if (d > bestDot) {
+          bestDot = d;
+          best = k;
+        }
       }
       indices[i] = best;
       if (polish > 0) {
@@ -198,8 +258,10 @@ export class BlockError {
   exactAngles(colour0: number, colour1: number, indices: Uint8Array): number {
     this.fillPalette(colour0, colour1);
     this.unpackEntries(4);
-    const e = this.entryNormals, t = this.targets;
-    let total = 0, worst = 0;
+    const e = this.entryNormals,
+      t = this.targets;
+    let total = 0,
+      worst = 0;
     for (let i = 0; i < 16; i++) {
       const k = 3 * indices[i];
       const d = t[3 * i] * e[k] + t[3 * i + 1] * e[k + 1] + t[3 * i + 2] * e[k + 2];

@@ -49,15 +49,19 @@ export function createClusterScratch(candidates = 1): ClusterScratch {
  * search over splits is a few multiply-adds each. Splits with no solvable fit are left out.
  */
 function splitTable(fourColour: boolean): Float64Array {
-  const a1 = fourColour ? 2 / 3 : 1 / 2, a2 = fourColour ? 1 / 3 : 1 / 2;
-  const b1 = 1 - a1, b2 = 1 - a2;
+  const a1 = fourColour ? 2 / 3 : 1 / 2,
+    a2 = fourColour ? 1 / 3 : 1 / 2;
+  const b1 = 1 - a1,
+    b2 = 1 - a2;
   const rows: number[] = [];
   // Three-colour mode is the four-colour split with its two middle runs merged (j = k). The
   // order is the search's loop order; a split with no solvable fit gets 1/det = 0 (score 0).
   for (let i = 0; i <= 16; i++) {
     for (let j = i; j <= 16; j++) {
       for (let k = j; k <= (fourColour ? 16 : j); k++) {
-        const n2 = j - i, n3 = k - j, n1 = 16 - k;
+        const n2 = j - i,
+          n3 = k - j,
+          n1 = 16 - k;
         const A = i + n2 * a1 * a1 + n3 * a2 * a2;
         const B = n1 + n2 * b1 * b1 + n3 * b2 * b2;
         const C = n2 * a1 * b1 + n3 * a2 * b2;
@@ -79,18 +83,24 @@ const THREE = splitTable(false);
  * innermost loop short of registers. Returns the lowest score now kept.
  */
 function keepPending(scratch: ClusterScratch, pending: number, i: number, j: number): number {
-  const scores = scratch.scores, splits = scratch.splits, last = scores.length - 1;
+  const scores = scratch.scores,
+    splits = scratch.splits,
+    last = scores.length - 1;
   for (let n = 0; n < pending; n++) {
     const score = scratch.pendingScores[n];
     if (!(score > scores[last])) continue;
     let t = last;
     while (t > 0 && scores[t - 1] < score) {
       scores[t] = scores[t - 1];
-      splits[3 * t] = splits[3 * t - 3]; splits[3 * t + 1] = splits[3 * t - 2]; splits[3 * t + 2] = splits[3 * t - 1];
+      splits[3 * t] = splits[3 * t - 3];
+      splits[3 * t + 1] = splits[3 * t - 2];
+      splits[3 * t + 2] = splits[3 * t - 1];
       t--;
     }
     scores[t] = score;
-    splits[3 * t] = i; splits[3 * t + 1] = j; splits[3 * t + 2] = scratch.pendingK[n];
+    splits[3 * t] = i;
+    splits[3 * t + 1] = j;
+    splits[3 * t + 2] = scratch.pendingK[n];
   }
   return scores[last];
 }
@@ -104,11 +114,15 @@ function keepPending(scratch: ClusterScratch, pending: number, i: number, j: num
  * so the split to keep maximises e0·x0 + e1·x1 = (B·x0² − 2C·x0·x1 + A·x1²) / det.
  */
 function searchSplitsRGB(scratch: ClusterScratch, fourColour: boolean): void {
-  const P = scratch.prefix, Q = scratch.scaled;
+  const P = scratch.prefix,
+    Q = scratch.scaled;
   const table = fourColour ? FOUR : THREE;
   const a1 = fourColour ? 2 / 3 : 1 / 2;
-  const Tr = P[48], Tg = P[49], Tb = P[50];
-  const pendingScores = scratch.pendingScores, pendingK = scratch.pendingK;
+  const Tr = P[48],
+    Tg = P[49],
+    Tb = P[50];
+  const pendingScores = scratch.pendingScores,
+    pendingK = scratch.pendingK;
   let threshold = scratch.scores[scratch.scores.length - 1];
   let o = 0;
   for (let i = 0; i <= 16; i++) {
@@ -121,12 +135,27 @@ function searchSplitsRGB(scratch: ClusterScratch, fourColour: boolean): void {
       const kEnd = fourColour ? 16 : j;
       let pending = 0;
       for (let k = j, kr = jr; k <= kEnd; k++, kr += 3, o += 4) {
-        const A = table[o], B = table[o + 1], C2 = table[o + 2];
-        const x0r = ur + Q[kr], x0g = ug + Q[kr + 1], x0b = ub + Q[kr + 2];
-        const x1r = Tr - x0r, x1g = Tg - x0g, x1b = Tb - x0b;
-        const score = ((B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r) + (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
-          + (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * table[o + 3];
-        if (score > threshold) { pendingScores[pending] = score; pendingK[pending] = k; pending++; }
+        const A = table[o],
+          B = table[o + 1],
+          C2 = table[o + 2];
+        const x0r = ur + Q[kr],
+          x0g = ug + Q[kr + 1],
+          x0b = ub + Q[kr + 2];
+        const x1r = Tr - x0r,
+          x1g = Tg - x0g,
+          x1b = Tb - x0b;
+        const score =
+          (B * x0r * x0r -
+            C2 * x0r * x1r +
+            A * x1r * x1r +
+            (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g) +
+            (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) *
+          table[o + 3];
+        if (score > threshold) {
+          pendingScores[pending] = score;
+          pendingK[pending] = k;
+          pending++;
+        }
       }
       if (pending > 0) threshold = keepPending(scratch, pending, i, j);
     }
@@ -135,11 +164,14 @@ function searchSplitsRGB(scratch: ClusterScratch, fourColour: boolean): void {
 
 /** searchSplitsRGB without blue, for the Z-stripped map (weights 1, 1, 0). */
 function searchSplitsRG(scratch: ClusterScratch, fourColour: boolean): void {
-  const P = scratch.prefix, Q = scratch.scaled;
+  const P = scratch.prefix,
+    Q = scratch.scaled;
   const table = fourColour ? FOUR : THREE;
   const a1 = fourColour ? 2 / 3 : 1 / 2;
-  const Tr = P[48], Tg = P[49];
-  const pendingScores = scratch.pendingScores, pendingK = scratch.pendingK;
+  const Tr = P[48],
+    Tg = P[49];
+  const pendingScores = scratch.pendingScores,
+    pendingK = scratch.pendingK;
   let threshold = scratch.scores[scratch.scores.length - 1];
   let o = 0;
   for (let i = 0; i <= 16; i++) {
@@ -151,11 +183,19 @@ function searchSplitsRG(scratch: ClusterScratch, fourColour: boolean): void {
       const kEnd = fourColour ? 16 : j;
       let pending = 0;
       for (let k = j, kr = jr; k <= kEnd; k++, kr += 3, o += 4) {
-        const A = table[o], B = table[o + 1], C2 = table[o + 2];
-        const x0r = ur + Q[kr], x0g = ug + Q[kr + 1];
-        const x1r = Tr - x0r, x1g = Tg - x0g;
-        const score = ((B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r) + (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)) * table[o + 3];
-        if (score > threshold) { pendingScores[pending] = score; pendingK[pending] = k; pending++; }
+        const A = table[o],
+          B = table[o + 1],
+          C2 = table[o + 2];
+        const x0r = ur + Q[kr],
+          x0g = ug + Q[kr + 1];
+        const x1r = Tr - x0r,
+          x1g = Tg - x0g;
+        const score = (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r + (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)) * table[o + 3];
+        if (score > threshold) {
+          pendingScores[pending] = score;
+          pendingK[pending] = k;
+          pending++;
+        }
       }
       if (pending > 0) threshold = keepPending(scratch, pending, i, j);
     }
@@ -164,11 +204,15 @@ function searchSplitsRG(scratch: ClusterScratch, fourColour: boolean): void {
 
 /** searchSplitsRGB for any weights (BC3's colour half weighs green alone). */
 function searchWeightedSplits(scratch: ClusterScratch, fourColour: boolean, w0: number, w1: number, w2: number): void {
-  const P = scratch.prefix, Q = scratch.scaled;
+  const P = scratch.prefix,
+    Q = scratch.scaled;
   const table = fourColour ? FOUR : THREE;
   const a1 = fourColour ? 2 / 3 : 1 / 2;
-  const Tr = P[48], Tg = P[49], Tb = P[50];
-  const pendingScores = scratch.pendingScores, pendingK = scratch.pendingK;
+  const Tr = P[48],
+    Tg = P[49],
+    Tb = P[50];
+  const pendingScores = scratch.pendingScores,
+    pendingK = scratch.pendingK;
   let threshold = scratch.scores[scratch.scores.length - 1];
   let o = 0;
   for (let i = 0; i <= 16; i++) {
@@ -181,13 +225,25 @@ function searchWeightedSplits(scratch: ClusterScratch, fourColour: boolean, w0: 
       const kEnd = fourColour ? 16 : j;
       let pending = 0;
       for (let k = j, kr = jr; k <= kEnd; k++, kr += 3, o += 4) {
-        const A = table[o], B = table[o + 1], C2 = table[o + 2];
-        const x0r = ur + Q[kr], x0g = ug + Q[kr + 1], x0b = ub + Q[kr + 2];
-        const x1r = Tr - x0r, x1g = Tg - x0g, x1b = Tb - x0b;
-        const score = (w0 * (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r)
-          + w1 * (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g)
-          + w2 * (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) * table[o + 3];
-        if (score > threshold) { pendingScores[pending] = score; pendingK[pending] = k; pending++; }
+        const A = table[o],
+          B = table[o + 1],
+          C2 = table[o + 2];
+        const x0r = ur + Q[kr],
+          x0g = ug + Q[kr + 1],
+          x0b = ub + Q[kr + 2];
+        const x1r = Tr - x0r,
+          x1g = Tg - x0g,
+          x1b = Tb - x0b;
+        const score =
+          (w0 * (B * x0r * x0r - C2 * x0r * x1r + A * x1r * x1r) +
+            w1 * (B * x0g * x0g - C2 * x0g * x1g + A * x1g * x1g) +
+            w2 * (B * x0b * x0b - C2 * x0b * x1b + A * x1b * x1b)) *
+          table[o + 3];
+        if (score > threshold) {
+          pendingScores[pending] = score;
+          pendingK[pending] = k;
+          pending++;
+        }
       }
       if (pending > 0) threshold = keepPending(scratch, pending, i, j);
     }
@@ -219,7 +275,10 @@ export function clusterFit(
     for (let i = 1; i < 16; i++) {
       const v = order[i];
       let j = i - 1;
-      while (j >= 0 && t[order[j]] < t[v]) { order[j + 1] = order[j]; j--; }
+      while (j >= 0 && t[order[j]] < t[v]) {
+        order[j + 1] = order[j];
+        j--;
+      }
       order[j + 1] = v;
     }
     for (let c = 0; c < 3; c++) P[c] = 0;
@@ -227,10 +286,15 @@ export function clusterFit(
       for (let c = 0; c < 3; c++) P[3 * (i + 1) + c] = P[3 * i + c] + texels[3 * order[i] + c];
     }
   }
-  const w0 = weights[0], w1 = weights[1], w2 = weights[2];
-  const scores = scratch.scores, splits = scratch.splits, capacity = scores.length;
+  const w0 = weights[0],
+    w1 = weights[1],
+    w2 = weights[2];
+  const scores = scratch.scores,
+    splits = scratch.splits,
+    capacity = scores.length;
   scores.fill(-Infinity);
-  const a1 = fourColour ? 2 / 3 : 1 / 2, a2 = fourColour ? 1 / 3 : 1 / 2;
+  const a1 = fourColour ? 2 / 3 : 1 / 2,
+    a2 = fourColour ? 1 / 3 : 1 / 2;
   const Q = scratch.scaled;
   for (let n = 0; n < 51; n++) Q[n] = a2 * P[n];
   // The normal metrics weigh the channels 1, 1, 1 or 1, 1, 0: a product by 1 is exact and a
@@ -238,12 +302,17 @@ export function clusterFit(
   if (w0 === 1 && w1 === 1 && w2 === 1) searchSplitsRGB(scratch, fourColour);
   else if (w0 === 1 && w1 === 1 && w2 === 0) searchSplitsRG(scratch, fourColour);
   else searchWeightedSplits(scratch, fourColour, w0, w1, w2);
-  const b1 = 1 - a1, b2 = 1 - a2;
+  const b1 = 1 - a1,
+    b2 = 1 - a2;
   let found = 0;
   const E = scratch.endpoints;
   for (; found < capacity && scores[found] > -Infinity; found++) {
-    const i = splits[3 * found], j = splits[3 * found + 1], k = splits[3 * found + 2];
-    const n2 = j - i, n3 = k - j, n1 = 16 - k;
+    const i = splits[3 * found],
+      j = splits[3 * found + 1],
+      k = splits[3 * found + 2];
+    const n2 = j - i,
+      n3 = k - j,
+      n1 = 16 - k;
     const A = i + n2 * a1 * a1 + n3 * a2 * a2;
     const B = n1 + n2 * b1 * b1 + n3 * b2 * b2;
     const C = n2 * a1 * b1 + n3 * a2 * b2;
@@ -297,8 +366,10 @@ export function quantisedClusterFit(
   out: Float64Array,
 ): number {
   const { order, lastOrder, prefix: P } = scratch;
-  const a1 = fourColour ? 2 / 3 : 1 / 2, a2 = fourColour ? 1 / 3 : 1 / 2;
-  const b1 = 1 - a1, b2 = 1 - a2;
+  const a1 = fourColour ? 2 / 3 : 1 / 2,
+    a2 = fourColour ? 1 / 3 : 1 / 2;
+  const b1 = 1 - a1,
+    b2 = 1 - a2;
   let t = projections;
   let bestError = Infinity;
   lastOrder.fill(255);
@@ -307,11 +378,18 @@ export function quantisedClusterFit(
     for (let i = 1; i < 16; i++) {
       const v = order[i];
       let j = i - 1;
-      while (j >= 0 && t[order[j]] < t[v]) { order[j + 1] = order[j]; j--; }
+      while (j >= 0 && t[order[j]] < t[v]) {
+        order[j + 1] = order[j];
+        j--;
+      }
       order[j + 1] = v;
     }
     let same = true;
-    for (let i = 0; i < 16; i++) if (order[i] !== lastOrder[i]) { same = false; break; }
+    for (let i = 0; i < 16; i++)
+      if (order[i] !== lastOrder[i]) {
+        same = false;
+        break;
+      }
     if (same) break;
     lastOrder.set(order);
     for (let c = 0; c < 3; c++) P[c] = 0;
@@ -319,38 +397,72 @@ export function quantisedClusterFit(
       for (let c = 0; c < 3; c++) P[3 * (i + 1) + c] = P[3 * i + c] + texels[3 * order[i] + c];
     }
     let iterationError = Infinity;
-    let e0r = 0, e0g = 0, e0b = 0, e1r = 0, e1g = 0, e1b = 0;
+    let e0r = 0,
+      e0g = 0,
+      e0b = 0,
+      e1r = 0,
+      e1g = 0,
+      e1b = 0;
     for (let i = 0; i <= 16; i++) {
       for (let j = i; j <= 16; j++) {
         for (let k = j; k <= (fourColour ? 16 : j); k++) {
-          const n2 = j - i, n3 = k - j, n1 = 16 - k;
+          const n2 = j - i,
+            n3 = k - j,
+            n1 = 16 - k;
           const A = i + n2 * a1 * a1 + n3 * a2 * a2;
           const B = n1 + n2 * b1 * b1 + n3 * b2 * b2;
           const C = n2 * a1 * b1 + n3 * a2 * b2;
           const det = A * B - C * C;
           if (!(det > 1e-9)) continue;
           let error = 0;
-          let q0r = 0, q0g = 0, q0b = 0, q1r = 0, q1g = 0, q1b = 0;
+          let q0r = 0,
+            q0g = 0,
+            q0b = 0,
+            q1r = 0,
+            q1g = 0,
+            q1b = 0;
           for (let c = 0; c < 3; c++) {
             const w = weights[c];
             const x0 = P[3 * i + c] + a1 * (P[3 * j + c] - P[3 * i + c]) + a2 * (P[3 * k + c] - P[3 * j + c]);
             const x1 = P[48 + c] - x0;
-            const e0 = quantise((B * x0 - C * x1) / det, c), e1 = quantise((A * x1 - C * x0) / det, c);
+            const e0 = quantise((B * x0 - C * x1) / det, c),
+              e1 = quantise((A * x1 - C * x0) / det, c);
             error += w * (e0 * e0 * A + e1 * e1 * B + 2 * e0 * e1 * C - 2 * e0 * x0 - 2 * e1 * x1);
-            if (c === 0) { q0r = e0; q1r = e1; } else if (c === 1) { q0g = e0; q1g = e1; } else { q0b = e0; q1b = e1; }
+            if (c === 0) {
+              q0r = e0;
+              q1r = e1;
+            } else if (c === 1) {
+              q0g = e0;
+              q1g = e1;
+            } else {
+              q0b = e0;
+              q1b = e1;
+            }
           }
           if (error < iterationError) {
             iterationError = error;
-            e0r = q0r; e0g = q0g; e0b = q0b; e1r = q1r; e1g = q1g; e1b = q1b;
+            e0r = q0r;
+            e0g = q0g;
+            e0b = q0b;
+            e1r = q1r;
+            e1g = q1g;
+            e1b = q1b;
           }
         }
       }
     }
     if (!(iterationError < bestError)) break;
     bestError = iterationError;
-    out[0] = e0r; out[1] = e0g; out[2] = e0b; out[3] = e1r; out[4] = e1g; out[5] = e1b;
+    out[0] = e0r;
+    out[1] = e0g;
+    out[2] = e0b;
+    out[3] = e1r;
+    out[4] = e1g;
+    out[5] = e1b;
     // The next order: along the chosen pair's line, in the weighted space.
-    const dr = (e0r - e1r) * weights[0], dg = (e0g - e1g) * weights[1], db = (e0b - e1b) * weights[2];
+    const dr = (e0r - e1r) * weights[0],
+      dg = (e0g - e1g) * weights[1],
+      db = (e0b - e1b) * weights[2];
     t = scratch.projections;
     for (let i = 0; i < 16; i++) t[i] = texels[3 * i] * dr + texels[3 * i + 1] * dg + texels[3 * i + 2] * db;
   }

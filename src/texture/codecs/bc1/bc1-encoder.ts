@@ -79,7 +79,8 @@ export class BC1BlockEncoder {
       if (normals) {
         for (let i = 0; i < 48; i++) t[i] = normals[i];
       } else {
-        for (let i = 0; i < 16; i++) unpackNormal(texels[3 * i], texels[3 * i + 1], texels[3 * i + 2], this.metric === 'normal-xy', t, 3 * i);
+        for (let i = 0; i < 16; i++)
+          unpackNormal(texels[3 * i], texels[3 * i + 1], texels[3 * i + 2], this.metric === 'normal-xy', t, 3 * i);
       }
     }
     this.encodeTargets(texels, out, offset);
@@ -90,7 +91,16 @@ export class BC1BlockEncoder {
    * the normal metrics) into out[offset..offset+7]: encode() with the block read straight into
    * the encoder's own arrays.
    */
-  encodeImageBlock(rgba: Uint8Array, normals: Float32Array | undefined, width: number, height: number, bx: number, by: number, out: Uint8Array, offset: number): void {
+  encodeImageBlock(
+    rgba: Uint8Array,
+    normals: Float32Array | undefined,
+    width: number,
+    height: number,
+    bx: number,
+    by: number,
+    out: Uint8Array,
+    offset: number,
+  ): void {
     const texels = this.texels;
     if (bx * 4 + 3 >= width || by * 4 + 3 >= height) {
       // A block over the edge (rare): clamped reads.
@@ -104,8 +114,14 @@ export class BC1BlockEncoder {
     for (let y = 0; y < 4; y++) {
       const row = (by * 4 + y) * width + bx * 4;
       for (let x = 0, s = 4 * row, n = 3 * row, o = 12 * y; x < 4; x++, s += 4, n += 3, o += 3) {
-        texels[o] = rgba[s]; texels[o + 1] = rgba[s + 1]; texels[o + 2] = rgba[s + 2];
-        if (aim) { t[o] = normals[n]; t[o + 1] = normals[n + 1]; t[o + 2] = normals[n + 2]; }
+        texels[o] = rgba[s];
+        texels[o + 1] = rgba[s + 1];
+        texels[o + 2] = rgba[s + 2];
+        if (aim) {
+          t[o] = normals[n];
+          t[o + 1] = normals[n + 1];
+          t[o + 2] = normals[n + 2];
+        }
       }
     }
     if (aim) return this.encodeTargets(texels, out, offset);
@@ -119,19 +135,27 @@ export class BC1BlockEncoder {
    * image. Blocks over the edge repeat the last row and column, as readBlock does.
    */
   encodeNormalBlock(normals: Float32Array, width: number, height: number, bx: number, by: number, out: Uint8Array, offset: number): void {
-    const texels = this.texels, t = this.error.targets;
+    const texels = this.texels,
+      t = this.error.targets;
     const blue = this.metric === 'normal';
     const inside = bx * 4 + 3 < width && by * 4 + 3 < height;
     for (let y = 0, o = 0; y < 4; y++) {
       const sy = inside ? by * 4 + y : Math.min(by * 4 + y, height - 1);
       for (let x = 0; x < 4; x++, o += 3) {
         const n = 3 * (sy * width + (inside ? bx * 4 + x : Math.min(bx * 4 + x, width - 1)));
-        const nx = normals[n], ny = normals[n + 1], nz = normals[n + 2];
-        t[o] = nx; t[o + 1] = ny; t[o + 2] = nz;
+        const nx = normals[n],
+          ny = normals[n + 1],
+          nz = normals[n + 2];
+        t[o] = nx;
+        t[o + 1] = ny;
+        t[o + 2] = nz;
         // toByte as encodeNormalsRGBA8 has it: (v + 0.5) | 0 is Math.round(v) on [0, 255].
-        let r = (nx * 0.5 + 0.5) * 255, g = (ny * 0.5 + 0.5) * 255;
-        r = r > 0 ? (r < 255 ? r : 255) : 0; g = g > 0 ? (g < 255 ? g : 255) : 0;
-        texels[o] = (r + 0.5) | 0; texels[o + 1] = (g + 0.5) | 0;
+        let r = (nx * 0.5 + 0.5) * 255,
+          g = (ny * 0.5 + 0.5) * 255;
+        r = r > 0 ? (r < 255 ? r : 255) : 0;
+        g = g > 0 ? (g < 255 ? g : 255) : 0;
+        texels[o] = (r + 0.5) | 0;
+        texels[o + 1] = (g + 0.5) | 0;
         if (blue) {
           let b = (nz * 0.5 + 0.5) * 255;
           b = b > 0 ? (b < 255 ? b : 255) : 0;
@@ -195,7 +219,8 @@ export class BC1BlockEncoder {
 
   private encodeSolid(texels: Float32Array): void {
     const pair = solidColourPair(Math.round(texels[0]), Math.round(texels[1]), Math.round(texels[2]));
-    const c0 = pair >>> 16, c1 = pair & 0xffff;
+    const c0 = pair >>> 16,
+      c1 = pair & 0xffff;
     // The colour is the 1/3 point of (c0, c1): index 2 in four-colour mode, or index 3 of the
     // swapped pair; equal codes mean every channel is exact and the mode does not matter.
     this.search.consider(texels, Math.max(c0, c1), Math.min(c0, c1), false);
@@ -206,12 +231,7 @@ export class BC1BlockEncoder {
  * Encodes an RGBA8 image (alpha ignored) to BC1. `weights` weigh the squared error per channel:
  * a normal map wants equal weights, a Z-stripped one [1, 1, 0] (its blue is rebuilt, not read).
  */
-export function encodeBC1(
-  rgba: Uint8Array,
-  width: number,
-  height: number,
-  options: BC1EncodeOptions = {},
-): Uint8Array {
+export function encodeBC1(rgba: Uint8Array, width: number, height: number, options: BC1EncodeOptions = {}): Uint8Array {
   const bw = blocksAcross(width);
   const bh = blocksAcross(height);
   const out = new Uint8Array(bw * bh * BC1_BLOCK_BYTES);
@@ -220,7 +240,8 @@ export function encodeBC1(
     throw new RangeError(`encodeBC1: ${options.normals.length / 3} normals for a ${width}×${height} image.`);
   }
   for (let by = 0; by < bh; by++) {
-    for (let bx = 0; bx < bw; bx++) encoder.encodeImageBlock(rgba, options.normals, width, height, bx, by, out, (by * bw + bx) * BC1_BLOCK_BYTES);
+    for (let bx = 0; bx < bw; bx++)
+      encoder.encodeImageBlock(rgba, options.normals, width, height, bx, by, out, (by * bw + bx) * BC1_BLOCK_BYTES);
     if (options.onProgress && (by % 8 === 7 || by === bh - 1)) options.onProgress((by + 1) / bh);
   }
   return out;

@@ -7,7 +7,8 @@ import { EXPAND5, EXPAND6, NEAREST5 as NEAREST5_, NEAREST6 as NEAREST6_ } from '
 
 // Module-local handles on the 565 tables: a bundler's (or tsx's) live import bindings can cost a
 // property read per use, and these are read on every candidate.
-const NEAREST5 = NEAREST5_, NEAREST6 = NEAREST6_;
+const NEAREST5 = NEAREST5_,
+  NEAREST6 = NEAREST6_;
 
 /** The nearest 565 code to a colour (0..255, any reals): pack565 from rgb565.ts, inlined. */
 export function nearest565(r: number, g: number, b: number): number {
@@ -54,10 +55,14 @@ export function solidColourPair(r: number, g: number, b: number): number {
 
 /** Writes a block's eight bytes into out[offset..offset+7]. */
 export function writeBC1Block(out: Uint8Array, offset: number, colour0: number, colour1: number, indices: Uint8Array): void {
-  out[offset] = colour0 & 255; out[offset + 1] = colour0 >> 8;
-  out[offset + 2] = colour1 & 255; out[offset + 3] = colour1 >> 8;
+  out[offset] = colour0 & 255;
+  out[offset + 1] = colour0 >> 8;
+  out[offset + 2] = colour1 & 255;
+  out[offset + 3] = colour1 >> 8;
   let bits = 0;
   for (let i = 15; i >= 0; i--) bits = (bits << 2) | indices[i];
-  out[offset + 4] = bits & 255; out[offset + 5] = (bits >>> 8) & 255;
-  out[offset + 6] = (bits >>> 16) & 255; out[offset + 7] = (bits >>> 24) & 255;
+  out[offset + 4] = bits & 255;
+  out[offset + 5] = (bits >>> 8) & 255;
+  out[offset + 6] = (bits >>> 16) & 255;
+  out[offset + 7] = (bits >>> 24) & 255;
 }

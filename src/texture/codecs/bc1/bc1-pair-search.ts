@@ -27,7 +27,8 @@ import { bracket565 } from './rgb565';
 
 // Module-local handles on the functions called per candidate: a bundler's (or tsx's) live
 // import bindings can cost a property read per use.
-const nearest565 = nearest565_, leastSquaresEndpoints = leastSquaresEndpoints_;
+const nearest565 = nearest565_,
+  leastSquaresEndpoints = leastSquaresEndpoints_;
 
 /** Masks and one-step increments of the red, green and blue fields of a 565 code. */
 export const FIELD_MASKS = [0xf800, 0x07e0, 0x001f];
@@ -83,12 +84,16 @@ export class PairSearch {
   }
 
   save(block: SavedBlock): void {
-    block.colour0 = this.bestColour0; block.colour1 = this.bestColour1; block.error = this.bestError;
+    block.colour0 = this.bestColour0;
+    block.colour1 = this.bestColour1;
+    block.error = this.bestError;
     block.indices.set(this.bestIndices);
   }
 
   restore(block: SavedBlock): void {
-    this.bestColour0 = block.colour0; this.bestColour1 = block.colour1; this.bestError = block.error;
+    this.bestColour0 = block.colour0;
+    this.bestColour1 = block.colour1;
+    this.bestError = block.error;
     this.bestIndices.set(block.indices);
   }
 
@@ -98,7 +103,11 @@ export class PairSearch {
    * at least the best error, with the indices incomplete) once the pair cannot win.
    */
   consider(texels: Float32Array, colour0: number, colour1: number, earlyOut: boolean): number {
-    if (this.fourColourOnly && colour0 < colour1) { const c = colour0; colour0 = colour1; colour1 = c; }
+    if (this.fourColourOnly && colour0 < colour1) {
+      const c = colour0;
+      colour0 = colour1;
+      colour1 = c;
+    }
     if (this.quality === 'high' && this.tried.has((colour0 << 16) | colour1)) return this.bestError;
     const total = this.error.measure(texels, colour0, colour1, earlyOut ? this.bestError : Infinity);
     if (total < this.bestError) {
@@ -148,7 +157,10 @@ export class PairSearch {
     const found = clusterFit(texels, this.projections, this.weights, fourColour, this.scratch, sameBlock);
     const ends = this.scratch.endpoints;
     for (let n = 0; n < found; n++) {
-      for (let c = 0; c < 3; c++) { this.e0[c] = ends[6 * n + c]; this.e1[c] = ends[6 * n + 3 + c]; }
+      for (let c = 0; c < 3; c++) {
+        this.e0[c] = ends[6 * n + c];
+        this.e1[c] = ends[6 * n + 3 + c];
+      }
       this.fitMode(texels, fourColour, 2);
     }
   }
@@ -164,9 +176,12 @@ export class PairSearch {
         const mask = FIELD_MASKS[f];
         const unit = FIELD_UNITS[f];
         for (let direction = -1; direction <= 1; direction += 2) {
-          const c0 = this.bestColour0, c1 = this.bestColour1;
-          const f0 = (c0 & mask) + direction * unit, f1 = (c1 & mask) + direction * unit;
-          const in0 = f0 >= 0 && f0 <= mask, in1 = f1 >= 0 && f1 <= mask;
+          const c0 = this.bestColour0,
+            c1 = this.bestColour1;
+          const f0 = (c0 & mask) + direction * unit,
+            f1 = (c1 & mask) + direction * unit;
+          const in0 = f0 >= 0 && f0 <= mask,
+            in1 = f1 >= 0 && f1 <= mask;
           if (in0) this.consider(texels, (c0 & ~mask) | f0, c1, true);
           if (in1) this.consider(texels, c0, (c1 & ~mask) | f1, true);
           if (in0 && in1) this.consider(texels, (c0 & ~mask) | f0, (c1 & ~mask) | f1, true);

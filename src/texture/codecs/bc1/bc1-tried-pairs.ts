@@ -18,10 +18,16 @@ export class TriedPairs {
 
   /** Whether `key` was added since the last clear; adds it if not (until the set is 3/4 full). */
   has(key: number): boolean {
-    const keys = this.keys, stamps = this.stamps, stamp = this.stamp;
+    const keys = this.keys,
+      stamps = this.stamps,
+      stamp = this.stamp;
     for (let slot = Math.imul(key, 0x9e3779b1) >>> 23; ; slot = (slot + 1) & 511) {
       if (stamps[slot] !== stamp) {
-        if (this.count < 384) { stamps[slot] = stamp; keys[slot] = key; this.count++; }
+        if (this.count < 384) {
+          stamps[slot] = stamp;
+          keys[slot] = key;
+          this.count++;
+        }
         return false;
       }
       if (keys[slot] === key) return true;

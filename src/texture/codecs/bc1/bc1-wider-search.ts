@@ -37,24 +37,40 @@ export class WiderSearch {
 
   /** The pair libsquish's cluster fit would choose (see quantisedClusterFit), refitted if it wins. */
   private quantisedClusterCandidate(texels: Float32Array, fourColour: boolean): void {
-    const search = this.search, ends = this.quantisedEnds;
+    const search = this.search,
+      ends = this.quantisedEnds;
     if (quantisedClusterFit(texels, search.projections, search.weights, fourColour, this.quantisedScratch, ends) === Infinity) return;
-    for (let c = 0; c < 3; c++) { search.e0[c] = ends[c]; search.e1[c] = ends[3 + c]; }
+    for (let c = 0; c < 3; c++) {
+      search.e0[c] = ends[c];
+      search.e1[c] = ends[3 + c];
+    }
     search.fitMode(texels, fourColour, 2);
   }
 
   /** The two texels farthest apart (weighted RGB) as the endpoints, in both modes. */
   private farthestPair(texels: Float32Array): void {
-    const search = this.search, w = search.weights;
-    let far = -1, a = 0, b = 0;
+    const search = this.search,
+      w = search.weights;
+    let far = -1,
+      a = 0,
+      b = 0;
     for (let i = 0; i < 16; i++) {
       for (let j = i + 1; j < 16; j++) {
-        const dr = texels[3 * i] - texels[3 * j], dg = texels[3 * i + 1] - texels[3 * j + 1], db = texels[3 * i + 2] - texels[3 * j + 2];
+        const dr = texels[3 * i] - texels[3 * j],
+          dg = texels[3 * i + 1] - texels[3 * j + 1],
+          db = texels[3 * i + 2] - texels[3 * j + 2];
         const d = w[0] * dr * dr + w[1] * dg * dg + w[2] * db * db;
-        if (d > far) { far = d; a = i; b = j; }
+        if (d > far) {
+          far = d;
+          a = i;
+          b = j;
+        }
       }
     }
-    for (let c = 0; c < 3; c++) { search.e0[c] = texels[3 * a + c]; search.e1[c] = texels[3 * b + c]; }
+    for (let c = 0; c < 3; c++) {
+      search.e0[c] = texels[3 * a + c];
+      search.e1[c] = texels[3 * b + c];
+    }
     search.considerEndpoints(texels, true, true);
     if (!search.fourColourOnly) search.considerEndpoints(texels, false, true);
   }
@@ -73,10 +89,14 @@ export class WiderSearch {
           const mask = FIELD_MASKS[f];
           const unit = FIELD_UNITS[f] * step;
           for (let direction = -1; direction <= 1; direction += 2) {
-            const c0 = search.bestColour0, c1 = search.bestColour1;
-            const up0 = (c0 & mask) + direction * unit, up1 = (c1 & mask) + direction * unit;
-            const down0 = (c0 & mask) - direction * unit, down1 = (c1 & mask) - direction * unit;
-            const in0 = up0 >= 0 && up0 <= mask, in1 = up1 >= 0 && up1 <= mask;
+            const c0 = search.bestColour0,
+              c1 = search.bestColour1;
+            const up0 = (c0 & mask) + direction * unit,
+              up1 = (c1 & mask) + direction * unit;
+            const down0 = (c0 & mask) - direction * unit,
+              down1 = (c1 & mask) - direction * unit;
+            const in0 = up0 >= 0 && up0 <= mask,
+              in1 = up1 >= 0 && up1 <= mask;
             if (in0) search.consider(texels, (c0 & ~mask) | up0, c1, true);
             if (in1) search.consider(texels, c0, (c1 & ~mask) | up1, true);
             if (in0 && in1) search.consider(texels, (c0 & ~mask) | up0, (c1 & ~mask) | up1, true);

@@ -71,7 +71,10 @@ export class WorstTexel {
     if (this.objective === 'mean') {
       if (fast.colour0 !== search.bestColour0 || fast.colour1 !== search.bestColour1) this.preferFast(fast);
       this.polishWorst(texels);
-    } else if (search.error.exactAngles(search.bestColour0, search.bestColour1, search.bestIndices) >= 0 && search.error.worstAngle > WORST_LEVEL) {
+    } else if (
+      search.error.exactAngles(search.bestColour0, search.bestColour1, search.bestIndices) >= 0 &&
+      search.error.worstAngle > WORST_LEVEL
+    ) {
       this.wider.run(texels);
     }
   }
@@ -82,12 +85,17 @@ export class WorstTexel {
    * worst texel is worth it (see FAST_TRADE).
    */
   private preferFast(fast: SavedBlock): void {
-    const search = this.search, error = search.error;
+    const search = this.search,
+      error = search.error;
     const high = error.exactAngles(search.bestColour0, search.bestColour1, search.bestIndices);
     const highWorst = error.worstAngle;
     const fastSum = error.exactAngles(fast.colour0, fast.colour1, fast.indices);
     const fastWorst = error.worstAngle;
-    if (fastSum < high || highWorst > Math.max(WORST_LEVEL, fastWorst) || (highWorst > fastWorst && fastSum - high <= FAST_TRADE * (highWorst - fastWorst))) {
+    if (
+      fastSum < high ||
+      highWorst > Math.max(WORST_LEVEL, fastWorst) ||
+      (highWorst > fastWorst && fastSum - high <= FAST_TRADE * (highWorst - fastWorst))
+    ) {
       search.restore(fast);
     }
   }
@@ -104,10 +112,11 @@ export class WorstTexel {
    * see OUTLIER.
    */
   private polishWorst(texels: Float32Array): void {
-    const search = this.search, error = search.error;
+    const search = this.search,
+      error = search.error;
     const sum = error.exactAngles(search.bestColour0, search.bestColour1, search.bestIndices);
     const worst = error.worstAngle;
-    if (!(worst > WORST_LEVEL && worst > OUTLIER * (sum - worst) / 15)) return;
+    if (!(worst > WORST_LEVEL && worst > (OUTLIER * (sum - worst)) / 15)) return;
     const saved = this.saved;
     search.save(saved);
     error.polishWeight = POLISH_WEIGHT;

@@ -63,10 +63,7 @@ export function pack565(r: number, g: number, b: number): number {
  */
 export function bracket565(r: number, g: number, b: number): [below: number, above: number] {
   const [rr, gg, bb] = [clampByte(r), clampByte(g), clampByte(b)];
-  return [
-    (FLOOR5[rr] << 11) | (FLOOR6[gg] << 5) | FLOOR5[bb],
-    (CEIL5[rr] << 11) | (CEIL6[gg] << 5) | CEIL5[bb],
-  ];
+  return [(FLOOR5[rr] << 11) | (FLOOR6[gg] << 5) | FLOOR5[bb], (CEIL5[rr] << 11) | (CEIL6[gg] << 5) | CEIL5[bb]];
 }
 
 /** Writes the expanded 8-bit RGB of a 565 code into out[offset..offset+2]. */

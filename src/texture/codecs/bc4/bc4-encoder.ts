@@ -30,12 +30,14 @@ export class BC4BlockEncoder {
 
   /** Encodes 16 values (0..255) into out[offset..offset+7]. */
   encode(values: Float32Array, out: Uint8Array, offset: number): void {
-    let lo = 255, hi = 0;
+    let lo = 255,
+      hi = 0;
     for (let i = 0; i < 16; i++) {
       if (values[i] < lo) lo = values[i];
       if (values[i] > hi) hi = values[i];
     }
-    const min = Math.round(lo), max = Math.round(hi);
+    const min = Math.round(lo),
+      max = Math.round(hi);
     this.bestError = Infinity;
     if (max === min) {
       this.consider(values, min, min);
@@ -45,7 +47,8 @@ export class BC4BlockEncoder {
         // Eight values spanning the block, and six spanning it too (with 0 and 255 spare).
         this.searchAround(values, min, max);
         // Six values spanning only what 0 and 255 do not already cover exactly.
-        let innerLo = 255, innerHi = 0;
+        let innerLo = 255,
+          innerHi = 0;
         for (let i = 0; i < 16; i++) {
           const v = Math.round(values[i]);
           if (v === 0 || v === 255) continue;
@@ -60,11 +63,16 @@ export class BC4BlockEncoder {
     out[offset] = this.bestE0;
     out[offset + 1] = this.bestE1;
     // Sixteen 3-bit indices, little-endian, in two 24-bit halves.
-    let lowHalf = 0, highHalf = 0;
+    let lowHalf = 0,
+      highHalf = 0;
     for (let i = 7; i >= 0; i--) lowHalf = lowHalf * 8 + this.bestIndices[i];
     for (let i = 15; i >= 8; i--) highHalf = highHalf * 8 + this.bestIndices[i];
-    out[offset + 2] = lowHalf & 255; out[offset + 3] = (lowHalf >>> 8) & 255; out[offset + 4] = (lowHalf >>> 16) & 255;
-    out[offset + 5] = highHalf & 255; out[offset + 6] = (highHalf >>> 8) & 255; out[offset + 7] = (highHalf >>> 16) & 255;
+    out[offset + 2] = lowHalf & 255;
+    out[offset + 3] = (lowHalf >>> 8) & 255;
+    out[offset + 4] = (lowHalf >>> 16) & 255;
+    out[offset + 5] = highHalf & 255;
+    out[offset + 6] = (highHalf >>> 8) & 255;
+    out[offset + 7] = (highHalf >>> 16) & 255;
   }
 
   /** Every pair within SEARCH_RADIUS of (lo, hi), in both modes. */
@@ -85,10 +93,14 @@ export class BC4BlockEncoder {
     const p = this.palette;
     let total = 0;
     for (let i = 0; i < 16; i++) {
-      let best = 0, bestError = Infinity;
+      let best = 0,
+        bestError = Infinity;
       for (let k = 0; k < 8; k++) {
         const d = p[k] - values[i];
-        if (d * d < bestError) { bestError = d * d; best = k; }
+        if (d * d < bestError) {
+          bestError = d * d;
+          best = k;
+        }
       }
       this.indices[i] = best;
       total += bestError;

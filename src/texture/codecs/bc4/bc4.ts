@@ -34,7 +34,15 @@ export function channelIndex(data: Uint8Array, offset: number, texel: number): n
 
 type Writer = (rgba: Uint8Array, pixel: number, data: Uint8Array, offset: number, texel: number, palettes: Int32Array[]) => void;
 
-function decodeBlocks(data: Uint8Array, width: number, height: number, blockBytes: number, prepare: (offset: number, palettes: Int32Array[]) => void, write: Writer, fill: readonly number[]): Uint8Array {
+function decodeBlocks(
+  data: Uint8Array,
+  width: number,
+  height: number,
+  blockBytes: number,
+  prepare: (offset: number, palettes: Int32Array[]) => void,
+  write: Writer,
+  fill: readonly number[],
+): Uint8Array {
   const rgba = new Uint8Array(width * height * 4);
   for (let i = 0; i < rgba.length; i += 4) rgba.set(fill, i);
   const palettes = [new Int32Array(16), new Int32Array(8), new Int32Array(8)];
@@ -52,26 +60,45 @@ function decodeBlocks(data: Uint8Array, width: number, height: number, blockByte
 
 /** BC4 → RGBA8 with the channel in red (green and blue 0, alpha 255), as GL samples RED formats. */
 export function decodeBC4(data: Uint8Array, width: number, height: number): Uint8Array {
-  return decodeBlocks(data, width, height, 8,
+  return decodeBlocks(
+    data,
+    width,
+    height,
+    8,
     (offset, [, red]) => channelPalette(data, offset, red),
-    (rgba, p, d, offset, texel, [, red]) => { rgba[p] = red[channelIndex(d, offset, texel)]; },
-    [0, 0, 0, 255]);
+    (rgba, p, d, offset, texel, [, red]) => {
+      rgba[p] = red[channelIndex(d, offset, texel)];
+    },
+    [0, 0, 0, 255],
+  );
 }
 
 /** BC5 → RGBA8 with the two channels in red and green (blue 0, alpha 255). */
 export function decodeBC5(data: Uint8Array, width: number, height: number): Uint8Array {
-  return decodeBlocks(data, width, height, 16,
-    (offset, [, red, green]) => { channelPalette(data, offset, red); channelPalette(data, offset + 8, green); },
+  return decodeBlocks(
+    data,
+    width,
+    height,
+    16,
+    (offset, [, red, green]) => {
+      channelPalette(data, offset, red);
+      channelPalette(data, offset + 8, green);
+    },
     (rgba, p, d, offset, texel, [, red, green]) => {
       rgba[p] = red[channelIndex(d, offset, texel)];
       rgba[p + 1] = green[channelIndex(d, offset + 8, texel)];
     },
-    [0, 0, 0, 255]);
+    [0, 0, 0, 255],
+  );
 }
 
 /** BC3 → RGBA8: alpha from the channel block, colour from a BC1 block always in four-colour mode. */
 export function decodeBC3(data: Uint8Array, width: number, height: number): Uint8Array {
-  return decodeBlocks(data, width, height, 16,
+  return decodeBlocks(
+    data,
+    width,
+    height,
+    16,
     (offset, [colour, alpha]) => {
       channelPalette(data, offset, alpha);
       const c0 = data[offset + 8] | (data[offset + 9] << 8);
@@ -80,8 +107,11 @@ export function decodeBC3(data: Uint8Array, width: number, height: number): Uint
     },
     (rgba, p, d, offset, texel, [colour, alpha]) => {
       const index = (d[offset + 12 + (texel >> 2)] >> (2 * (texel & 3))) & 3;
-      rgba[p] = colour[4 * index]; rgba[p + 1] = colour[4 * index + 1]; rgba[p + 2] = colour[4 * index + 2];
+      rgba[p] = colour[4 * index];
+      rgba[p + 1] = colour[4 * index + 1];
+      rgba[p + 2] = colour[4 * index + 2];
       rgba[p + 3] = alpha[channelIndex(d, offset, texel)];
     },
-    [0, 0, 0, 255]);
+    [0, 0, 0, 255],
+  );
 }

@@ -64,7 +64,8 @@ export function flipBC7Mode6Block(src: Uint8Array, s: number, out: Uint8Array, d
   let bit = 65;
   for (let i = 0; i < 16; i++) {
     const count = i === 0 ? 3 : 4;
-    const y = i >> 2, x = i & 3;
+    const y = i >> 2,
+      x = i & 3;
     indices[4 * (y < rows ? rows - 1 - y : y) + x] = getBits(src, s, bit, count);
     bit += count;
   }
@@ -90,14 +91,16 @@ export function flipBC7Mode6Block(src: Uint8Array, s: number, out: Uint8Array, d
 
 /** Decodes a level of mode-6 blocks to RGBA8, rows top first. Throws for any other mode. */
 export function decodeBC7Mode6(data: Uint8Array, width: number, height: number): Uint8Array {
-  const bw = blocksAcross(width), bh = blocksAcross(height);
+  const bw = blocksAcross(width),
+    bh = blocksAcross(height);
   const rgba = new Uint8Array(width * height * 4);
   const texels = new Uint8Array(64);
   for (let by = 0; by < bh; by++) {
     for (let bx = 0; bx < bw; bx++) {
       decodeBC7Mode6Block(data, (by * bw + bx) * 16, texels);
       for (let i = 0; i < 16; i++) {
-        const x = 4 * bx + (i & 3), y = 4 * by + (i >> 2);
+        const x = 4 * bx + (i & 3),
+          y = 4 * by + (i >> 2);
         if (x < width && y < height) rgba.set(texels.subarray(4 * i, 4 * i + 4), 4 * (y * width + x));
       }
     }
@@ -128,28 +131,42 @@ export function encodeBC7Mode6Block(texels: Float32Array, out: Uint8Array, offse
   const mean = [0, 0, 0, 0];
   for (let i = 0; i < 16; i++) for (let c = 0; c < 4; c++) mean[c] += texels[4 * i + c] / 16;
   const cov = new Float64Array(16);
-  for (let i = 0; i < 16; i++) for (let a = 0; a < 4; a++) for (let b = 0; b < 4; b++) cov[4 * a + b] += (texels[4 * i + a] - mean[a]) * (texels[4 * i + b] - mean[b]);
+  for (let i = 0; i < 16; i++)
+    for (let a = 0; a < 4; a++) for (let b = 0; b < 4; b++) cov[4 * a + b] += (texels[4 * i + a] - mean[a]) * (texels[4 * i + b] - mean[b]);
   let axis = [1, 1, 1, 1];
   for (let k = 0; k < 8; k++) {
-    const next = [0, 1, 2, 3].map((a) => cov[4 * a] * axis[0] + cov[4 * a + 1] * axis[1] + cov[4 * a + 2] * axis[2] + cov[4 * a + 3] * axis[3]);
+    const next = [0, 1, 2, 3].map(
+      (a) => cov[4 * a] * axis[0] + cov[4 * a + 1] * axis[1] + cov[4 * a + 2] * axis[2] + cov[4 * a + 3] * axis[3],
+    );
     const length = Math.hypot(...next);
     if (!(length > 1e-9)) break;
     axis = next.map((v) => v / length);
   }
-  let lo = Infinity, hi = -Infinity;
+  let lo = Infinity,
+    hi = -Infinity;
   for (let i = 0; i < 16; i++) {
     let t = 0;
     for (let c = 0; c < 4; c++) t += (texels[4 * i + c] - mean[c]) * axis[c];
-    lo = Math.min(lo, t); hi = Math.max(hi, t);
+    lo = Math.min(lo, t);
+    hi = Math.max(hi, t);
   }
   let ends = [mean.map((m, c) => m + lo * axis[c]), mean.map((m, c) => m + hi * axis[c])];
-  let best = { error: Infinity, codes: [[0, 0, 0, 0], [0, 0, 0, 0]], p: [0, 0], indices: new Uint8Array(16) };
+  let best = {
+    error: Infinity,
+    codes: [
+      [0, 0, 0, 0],
+      [0, 0, 0, 0],
+    ],
+    p: [0, 0],
+    indices: new Uint8Array(16),
+  };
   for (let pass = 0; pass < 2; pass++) {
     for (let p0 = 0; p0 < 2; p0++) {
       for (let p1 = 0; p1 < 2; p1++) {
         const p = [p0, p1];
         const codes = ends.map((end, k) => end.map((v) => Math.min(127, Math.max(0, Math.round((v - p[k]) / 2)))));
-        const a = codes[0].map((code) => endpoint(code, p0)), b = codes[1].map((code) => endpoint(code, p1));
+        const a = codes[0].map((code) => endpoint(code, p0)),
+          b = codes[1].map((code) => endpoint(code, p1));
         const indices = new Uint8Array(16);
         let error = 0;
         for (let i = 0; i < 16; i++) {
@@ -157,7 +174,10 @@ export function encodeBC7Mode6Block(texels: Float32Array, out: Uint8Array, offse
           for (let k = 0; k < 16; k++) {
             let e = 0;
             for (let c = 0; c < 4; c++) e += (interpolate(a[c], b[c], BC7_WEIGHTS4[k]) - texels[4 * i + c]) ** 2;
-            if (e < bestE) { bestE = e; indices[i] = k; }
+            if (e < bestE) {
+              bestE = e;
+              indices[i] = k;
+            }
           }
           error += bestE;
         }
@@ -165,12 +185,21 @@ export function encodeBC7Mode6Block(texels: Float32Array, out: Uint8Array, offse
       }
     }
     // Least-squares ends for the indices chosen, then one more round of quantising.
-    let aa = 0, bb = 0, ab = 0;
-    const x0 = [0, 0, 0, 0], x1 = [0, 0, 0, 0];
+    let aa = 0,
+      bb = 0,
+      ab = 0;
+    const x0 = [0, 0, 0, 0],
+      x1 = [0, 0, 0, 0];
     for (let i = 0; i < 16; i++) {
-      const w = BC7_WEIGHTS4[best.indices[i]] / 64, v = 1 - w;
-      aa += v * v; bb += w * w; ab += v * w;
-      for (let c = 0; c < 4; c++) { x0[c] += v * texels[4 * i + c]; x1[c] += w * texels[4 * i + c]; }
+      const w = BC7_WEIGHTS4[best.indices[i]] / 64,
+        v = 1 - w;
+      aa += v * v;
+      bb += w * w;
+      ab += v * w;
+      for (let c = 0; c < 4; c++) {
+        x0[c] += v * texels[4 * i + c];
+        x1[c] += w * texels[4 * i + c];
+      }
     }
     const det = aa * bb - ab * ab;
     if (!(Math.abs(det) > 1e-9)) break;
@@ -202,7 +231,8 @@ export function encodeBC7Mode6Block(texels: Float32Array, out: Uint8Array, offse
 
 /** Encodes an RGBA8 image to BC7 (mode 6 throughout). */
 export function encodeBC7Mode6(rgba: Uint8Array, width: number, height: number): Uint8Array {
-  const bw = blocksAcross(width), bh = blocksAcross(height);
+  const bw = blocksAcross(width),
+    bh = blocksAcross(height);
   const out = new Uint8Array(bw * bh * 16);
   const texels = new Float32Array(64);
   for (let by = 0; by < bh; by++) {

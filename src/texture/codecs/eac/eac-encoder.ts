@@ -40,7 +40,8 @@ export class EACBlockEncoder {
 
   /** Encodes 16 values (0..2047, row-major texel y·4 + x) into out[offset..offset+7]. */
   encode(values: Float32Array, out: Uint8Array, offset: number): void {
-    let lo = Infinity, hi = -Infinity;
+    let lo = Infinity,
+      hi = -Infinity;
     for (let i = 0; i < 16; i++) {
       if (values[i] < lo) lo = values[i];
       if (values[i] > hi) hi = values[i];
@@ -89,10 +90,14 @@ export class EACBlockEncoder {
     }
     let total = 0;
     for (let i = 0; i < 16; i++) {
-      let bestK = 0, bestE = Infinity;
+      let bestK = 0,
+        bestE = Infinity;
       for (let k = 0; k < 8; k++) {
         const d = p[k] - values[i];
-        if (d * d < bestE) { bestE = d * d; bestK = k; }
+        if (d * d < bestE) {
+          bestE = d * d;
+          bestK = k;
+        }
       }
       this.indices[i] = bestK;
       total += bestE;
@@ -109,14 +114,19 @@ export class EACBlockEncoder {
     out[offset] = base;
     out[offset + 1] = (multiplier << 4) | table;
     // Indices from bit 47 down, texels column by column: k = 4x + y holds texel y·4 + x.
-    let high = 0, low = 0;
+    let high = 0,
+      low = 0;
     for (let k = 0; k < 16; k++) {
       const index = this.bestIndices[(k & 3) * 4 + (k >> 2)];
       if (k < 8) high = (high << 3) | index;
       else low = (low << 3) | index;
     }
-    out[offset + 2] = (high >>> 16) & 255; out[offset + 3] = (high >>> 8) & 255; out[offset + 4] = high & 255;
-    out[offset + 5] = (low >>> 16) & 255; out[offset + 6] = (low >>> 8) & 255; out[offset + 7] = low & 255;
+    out[offset + 2] = (high >>> 16) & 255;
+    out[offset + 3] = (high >>> 8) & 255;
+    out[offset + 4] = high & 255;
+    out[offset + 5] = (low >>> 16) & 255;
+    out[offset + 6] = (low >>> 8) & 255;
+    out[offset + 7] = low & 255;
   }
 }
 

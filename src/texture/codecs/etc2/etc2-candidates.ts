@@ -54,18 +54,23 @@ export class ETC2Candidates {
     if (normals) {
       for (let i = 0; i < 48; i++) this.targets[i] = normals[i];
     } else if (this.metric !== 'rgb') {
-      for (let i = 0; i < 16; i++) unpackNormal(texels[3 * i], texels[3 * i + 1], texels[3 * i + 2], this.metric === 'normal-xy', this.targets, 3 * i);
+      for (let i = 0; i < 16; i++)
+        unpackNormal(texels[3 * i], texels[3 * i + 1], texels[3 * i + 2], this.metric === 'normal-xy', this.targets, 3 * i);
     }
     this.bestError = Infinity;
   }
 
   texelError(i: number, r: number, g: number, b: number): number {
     if (this.metric === 'rgb') {
-      const t = this.texels, w = this.weights;
-      const dr = r - t[3 * i], dg = g - t[3 * i + 1], db = b - t[3 * i + 2];
+      const t = this.texels,
+        w = this.weights;
+      const dr = r - t[3 * i],
+        dg = g - t[3 * i + 1],
+        db = b - t[3 * i + 2];
       return w[0] * dr * dr + w[1] * dg * dg + w[2] * db * db;
     }
-    const x = (r / 255) * 2 - 1, y = (g / 255) * 2 - 1;
+    const x = (r / 255) * 2 - 1,
+      y = (g / 255) * 2 - 1;
     const z = this.metric === 'normal-xy' ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : (b / 255) * 2 - 1;
     const length = Math.sqrt(x * x + y * y + z * z);
     const t = this.targets;
@@ -83,15 +88,19 @@ export class ETC2Candidates {
       for (let k = 0; k < 3 * count; k++) e[k] = colours[k];
       return;
     }
-    for (let k = 0; k < count; k++) unpackNormal(colours[3 * k], colours[3 * k + 1], colours[3 * k + 2], this.metric === 'normal-xy', e, 3 * k);
+    for (let k = 0; k < count; k++)
+      unpackNormal(colours[3 * k], colours[3 * k + 1], colours[3 * k + 2], this.metric === 'normal-xy', e, 3 * k);
   }
 
   /** Error of texel i against prepared entry k. */
   entryError(i: number, k: number): number {
     const e = this.entries;
     if (this.metric === 'rgb') {
-      const t = this.texels, w = this.weights;
-      const dr = e[3 * k] - t[3 * i], dg = e[3 * k + 1] - t[3 * i + 1], db = e[3 * k + 2] - t[3 * i + 2];
+      const t = this.texels,
+        w = this.weights;
+      const dr = e[3 * k] - t[3 * i],
+        dg = e[3 * k + 1] - t[3 * i + 1],
+        db = e[3 * k + 2] - t[3 * i + 2];
       return w[0] * dr * dr + w[1] * dg * dg + w[2] * db * db;
     }
     const t = this.targets;
@@ -118,7 +127,8 @@ export class ETC2Candidates {
   private consider(): number {
     const mode = decodeETC2Block(this.candidate, 0, this.decoded);
     const d = this.decoded;
-    let total = 0, worst = 0;
+    let total = 0,
+      worst = 0;
     for (let i = 0; i < 16; i++) {
       const e = this.texelError(i, d[3 * i], d[3 * i + 1], d[3 * i + 2]);
       total += e;

@@ -74,7 +74,8 @@ export class ETC2BlockEncoder {
    * (48 floats, unit xyz) are the targets of the normal metrics when given.
    */
   encode(texels: Float32Array, out: Uint8Array, offset: number, normals?: Float32Array): void {
-    const modes = this.modes, candidates = this.candidates;
+    const modes = this.modes,
+      candidates = this.candidates;
     candidates.start(texels, normals);
     if (modes.has('individual') || modes.has('differential')) this.subBlocks.tryETC1(modes.has('individual'), modes.has('differential'));
     if (modes.has('planar')) tryPlanar(candidates);

@@ -31,8 +31,14 @@ export function indexWord(indices: Uint8Array): number {
 
 /** The block's eight bytes from its high and low words (unsigned), big-endian. */
 export function writeBlockWords(out: Uint8Array, hi: number, lo: number): void {
-  out[0] = hi >>> 24; out[1] = (hi >>> 16) & 255; out[2] = (hi >>> 8) & 255; out[3] = hi & 255;
-  out[4] = lo >>> 24; out[5] = (lo >>> 16) & 255; out[6] = (lo >>> 8) & 255; out[7] = lo & 255;
+  out[0] = hi >>> 24;
+  out[1] = (hi >>> 16) & 255;
+  out[2] = (hi >>> 8) & 255;
+  out[3] = hi & 255;
+  out[4] = lo >>> 24;
+  out[5] = (lo >>> 16) & 255;
+  out[6] = (lo >>> 8) & 255;
+  out[7] = lo & 255;
 }
 
 /**
@@ -52,7 +58,14 @@ export function stuffedWord(hi: number, free: readonly number[], mode: ETC2Mode)
  * Individual (two 444 bases) or differential (a 555 base and the 333 delta to the second) high
  * word: the bases' codes, each sub-block's intensity table, and the flip bit.
  */
-export function etc1HighWord(differential: boolean, flip: number, a: readonly number[], tableA: number, b: readonly number[], tableB: number): number {
+export function etc1HighWord(
+  differential: boolean,
+  flip: number,
+  a: readonly number[],
+  tableA: number,
+  b: readonly number[],
+  tableB: number,
+): number {
   let hi: number;
   if (differential) {
     const d = [0, 1, 2].map((c) => (b[c] - a[c]) & 7);
@@ -67,8 +80,16 @@ export function etc1HighWord(differential: boolean, flip: number, a: readonly nu
 /** Planar's high word, its free bits clear: O's 676 code, and H's red. */
 export function planarHighWord(codes: Int32Array): number {
   const [ro, go, bo, rh] = codes;
-  const hi = (ro << 25) | ((go >> 6) << 24) | ((go & 63) << 17) | ((bo >> 5) << 16) | (((bo >> 3) & 3) << 11) |
-    ((bo & 7) << 7) | ((rh >> 1) << 2) | 2 | (rh & 1);
+  const hi =
+    (ro << 25) |
+    ((go >> 6) << 24) |
+    ((go & 63) << 17) |
+    ((bo >> 5) << 16) |
+    (((bo >> 3) & 3) << 11) |
+    ((bo & 7) << 7) |
+    ((rh >> 1) << 2) |
+    2 |
+    (rh & 1);
   return hi >>> 0;
 }
 
@@ -81,13 +102,33 @@ export function planarLowWord(codes: Int32Array): number {
 
 /** T's high word, its free bits clear: colours A and B (444) and the 3-bit distance index d. */
 export function tHighWord(a: readonly number[], b: readonly number[], d: number): number {
-  const hi = ((a[0] >> 2) << 27) | ((a[0] & 3) << 24) | (a[1] << 20) | (a[2] << 16) | (b[0] << 12) | (b[1] << 8) | (b[2] << 4) | ((d >> 1) << 2) | 2 | (d & 1);
+  const hi =
+    ((a[0] >> 2) << 27) |
+    ((a[0] & 3) << 24) |
+    (a[1] << 20) |
+    (a[2] << 16) |
+    (b[0] << 12) |
+    (b[1] << 8) |
+    (b[2] << 4) |
+    ((d >> 1) << 2) |
+    2 |
+    (d & 1);
   return hi >>> 0;
 }
 
 /** H's high word, its free bits clear: A and B (444) in the order that gives d's lowest bit, and d's two others. */
 export function hHighWord(a: readonly number[], b: readonly number[], d: number): number {
-  const hi = (a[0] << 27) | ((a[1] >> 1) << 24) | ((a[1] & 1) << 20) | ((a[2] >> 3) << 19) | ((a[2] & 7) << 15) |
-    (b[0] << 11) | (b[1] << 7) | (b[2] << 3) | ((d >> 2) << 2) | 2 | ((d >> 1) & 1);
+  const hi =
+    (a[0] << 27) |
+    ((a[1] >> 1) << 24) |
+    ((a[1] & 1) << 20) |
+    ((a[2] >> 3) << 19) |
+    ((a[2] & 7) << 15) |
+    (b[0] << 11) |
+    (b[1] << 7) |
+    (b[2] << 3) |
+    ((d >> 2) << 2) |
+    2 |
+    ((d >> 1) & 1);
   return hi >>> 0;
 }

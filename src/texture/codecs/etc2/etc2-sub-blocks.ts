@@ -19,14 +19,18 @@ import { clamp255 as clamp255_, extend4 as extend4_, extend5 as extend5_, NEARES
 
 // Module-local handles on what the score loops call: a bundler's (or tsx's) live import bindings
 // can cost a property read per use (as in bc1-block-error.ts).
-const clamp255 = clamp255_, extend4 = extend4_, extend5 = extend5_;
+const clamp255 = clamp255_,
+  extend4 = extend4_,
+  extend5 = extend5_;
 
 /** Sub-block texels (row-major indices y·4 + x): [flip][sub-block] → 8 texels. */
-const SUB_BLOCKS: number[][][] = [0, 1].map((flip) => [0, 1].map((sub) => {
-  const texels: number[] = [];
-  for (let y = 0; y < 4; y++) for (let x = 0; x < 4; x++) if ((flip ? y >= 2 : x >= 2) === (sub === 1)) texels.push(4 * y + x);
-  return texels;
-}));
+const SUB_BLOCKS: number[][][] = [0, 1].map((flip) =>
+  [0, 1].map((sub) => {
+    const texels: number[] = [];
+    for (let y = 0; y < 4; y++) for (let x = 0; x < 4; x++) if ((flip ? y >= 2 : x >= 2) === (sub === 1)) texels.push(4 * y + x);
+    return texels;
+  }),
+);
 
 interface SubFit {
   base: [number, number, number]; // quantised codes (4- or 5-bit)
@@ -51,7 +55,16 @@ export class SubBlockModes {
       const [first, second] = SUB_BLOCKS[flip];
       if (individual) {
         // `high` keeps fast's pair too: a sub-block's own score is not the block's (the worst texel).
-        if (high) this.packETC1(false, flip, this.fitSubBlock(first, 4, undefined, false), this.fitSubBlock(second, 4, undefined, false), first, second, indices);
+        if (high)
+          this.packETC1(
+            false,
+            flip,
+            this.fitSubBlock(first, 4, undefined, false),
+            this.fitSubBlock(second, 4, undefined, false),
+            first,
+            second,
+            indices,
+          );
         const a = this.fitSubBlock(first, 4);
         const b = this.fitSubBlock(second, 4);
         this.packETC1(false, flip, a, b, first, second, indices);
@@ -84,18 +97,26 @@ export class SubBlockModes {
   /** Sum + worst-weighted error of one sub-block with base (8-bit) and table; indices to `indices`. */
   private subBlockScore(texels: readonly number[], r: number, g: number, b: number, table: number, indices?: Uint8Array): number {
     const [small, large] = ETC_INTENSITY[table];
-    const colours = this.colours, c = this.c;
+    const colours = this.colours,
+      c = this.c;
     for (let k = 0; k < 4; k++) {
       const m = k === 0 ? small : k === 1 ? large : k === 2 ? -small : -large;
-      colours[3 * k] = clamp255(r + m); colours[3 * k + 1] = clamp255(g + m); colours[3 * k + 2] = clamp255(b + m);
+      colours[3 * k] = clamp255(r + m);
+      colours[3 * k + 1] = clamp255(g + m);
+      colours[3 * k + 2] = clamp255(b + m);
     }
     c.setEntries(colours, 4);
-    let total = 0, worst = 0;
+    let total = 0,
+      worst = 0;
     for (const i of texels) {
-      let bestE = Infinity, bestK = 0;
+      let bestE = Infinity,
+        bestK = 0;
       for (let k = 0; k < 4; k++) {
         const e = c.entryError(i, k);
-        if (e < bestE) { bestE = e; bestK = k; }
+        if (e < bestE) {
+          bestE = e;
+          bestK = k;
+        }
       }
       if (indices) indices[i] = bestK;
       total += bestE;
@@ -110,7 +131,9 @@ export class SubBlockModes {
     const table = bits === 4 ? NEAREST4 : NEAREST5;
     const base: [number, number, number] = [0, 0, 0];
     if (start) {
-      base[0] = start[0]; base[1] = start[1]; base[2] = start[2];
+      base[0] = start[0];
+      base[1] = start[1];
+      base[2] = start[2];
     } else {
       for (let c = 0; c < 3; c++) {
         let sum = 0;
@@ -142,7 +165,10 @@ export class SubBlockModes {
           const around = fit.table;
           for (let t = Math.max(0, around - 1); t <= Math.min(7, around + 1); t++) {
             const score = this.subBlockScore(texels, extend(base[0]), extend(base[1]), extend(base[2]), t);
-            if (score < fit.score) { fit = { base, table: t, score }; improved = true; }
+            if (score < fit.score) {
+              fit = { base, table: t, score };
+              improved = true;
+            }
           }
         }
       }
@@ -151,7 +177,15 @@ export class SubBlockModes {
     return fit;
   }
 
-  private packETC1(differential: boolean, flip: number, a: SubFit, b: SubFit, first: readonly number[], second: readonly number[], indices: Uint8Array): void {
+  private packETC1(
+    differential: boolean,
+    flip: number,
+    a: SubFit,
+    b: SubFit,
+    first: readonly number[],
+    second: readonly number[],
+    indices: Uint8Array,
+  ): void {
     const extend = differential ? extend5 : extend4;
     this.subBlockScore(first, extend(a.base[0]), extend(a.base[1]), extend(a.base[2]), a.table, indices);
     this.subBlockScore(second, extend(b.base[0]), extend(b.base[1]), extend(b.base[2]), b.table, indices);

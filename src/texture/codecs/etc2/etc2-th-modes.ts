@@ -21,7 +21,8 @@ import { clamp255 as clamp255_, extend4 as extend4_, NEAREST4, quantise } from '
 
 // Module-local handles on what the paint loops call: a bundler's (or tsx's) live import bindings
 // can cost a property read per use (as in bc1-block-error.ts).
-const clamp255 = clamp255_, extend4 = extend4_;
+const clamp255 = clamp255_,
+  extend4 = extend4_;
 
 /** A T or H candidate: two 444 colours, a distance index, and its score. */
 interface PairFit {
@@ -64,12 +65,17 @@ export class THModes {
     const scoreT = (a: number[], b: number[], d: number) => this.scoreT(a, b, d);
     const scoreH = (a: number[], b: number[], d: number) => this.scoreH(a, b, d);
     const texels = this.c.texels;
-    let bestT: PairFit | null = null, bestH: PairFit | null = null;
+    let bestT: PairFit | null = null,
+      bestH: PairFit | null = null;
     for (const groups of splits) {
       const means = [0, 1].map((g) => {
         const m = [0, 0, 0];
         let n = 0;
-        for (let i = 0; i < 16; i++) if (groups[i] === g) { n++; for (let c = 0; c < 3; c++) m[c] += texels[3 * i + c]; }
+        for (let i = 0; i < 16; i++)
+          if (groups[i] === g) {
+            n++;
+            for (let c = 0; c < 3; c++) m[c] += texels[3 * i + c];
+          }
         return n === 0 ? null : m.map((v) => quantise(NEAREST4, v / n));
       });
       if (!means[0] || !means[1]) continue;
@@ -102,7 +108,8 @@ export class THModes {
       for (let k = 0; k < 6; k++) {
         if (this.c.metric === 'normal-xy' && k % 3 === 2) continue;
         for (const step of [-1, 1]) {
-          const a = [...from.a], b = [...from.b];
+          const a = [...from.a],
+            b = [...from.b];
           const colour = k < 3 ? a : b;
           colour[k % 3] += step;
           if (colour[k % 3] < 0 || colour[k % 3] > 15) continue;
@@ -119,14 +126,16 @@ export class THModes {
 
   /** Texels on either side of the mean along the principal axis (group 0 or 1). */
   private principalSplit(): Uint8Array {
-    const t = this.c.texels, w = this.c.weights;
+    const t = this.c.texels,
+      w = this.c.weights;
     const mean = [0, 0, 0];
     for (let i = 0; i < 16; i++) for (let c = 0; c < 3; c++) mean[c] += t[3 * i + c] / 16;
     const cov = new Float64Array(9);
     for (let i = 0; i < 16; i++) {
-      for (let a = 0; a < 3; a++) for (let b = 0; b < 3; b++) {
-        cov[3 * a + b] += Math.sqrt(w[a] * w[b]) * (t[3 * i + a] - mean[a]) * (t[3 * i + b] - mean[b]);
-      }
+      for (let a = 0; a < 3; a++)
+        for (let b = 0; b < 3; b++) {
+          cov[3 * a + b] += Math.sqrt(w[a] * w[b]) * (t[3 * i + a] - mean[a]) * (t[3 * i + b] - mean[b]);
+        }
     }
     let axis = [1, 1, 1];
     for (let k = 0; k < 8; k++) {
@@ -147,18 +156,28 @@ export class THModes {
   /** A few rounds of 2-means from a split. */
   private kMeansSplit(start: Uint8Array): Uint8Array {
     const groups = new Uint8Array(start);
-    const t = this.c.texels, w = this.c.weights;
+    const t = this.c.texels,
+      w = this.c.weights;
     for (let round = 0; round < 4; round++) {
-      const means = [[0, 0, 0], [0, 0, 0]];
+      const means = [
+        [0, 0, 0],
+        [0, 0, 0],
+      ];
       const counts = [0, 0];
-      for (let i = 0; i < 16; i++) { counts[groups[i]]++; for (let c = 0; c < 3; c++) means[groups[i]][c] += t[3 * i + c]; }
+      for (let i = 0; i < 16; i++) {
+        counts[groups[i]]++;
+        for (let c = 0; c < 3; c++) means[groups[i]][c] += t[3 * i + c];
+      }
       if (counts[0] === 0 || counts[1] === 0) break;
       for (let g = 0; g < 2; g++) for (let c = 0; c < 3; c++) means[g][c] /= counts[g];
       let changed = false;
       for (let i = 0; i < 16; i++) {
         const d = means.map((m) => w[0] * (t[3 * i] - m[0]) ** 2 + w[1] * (t[3 * i + 1] - m[1]) ** 2 + w[2] * (t[3 * i + 2] - m[2]) ** 2);
         const g = d[1] < d[0] ? 1 : 0;
-        if (g !== groups[i]) { groups[i] = g; changed = true; }
+        if (g !== groups[i]) {
+          groups[i] = g;
+          changed = true;
+        }
       }
       if (!changed) break;
     }
@@ -167,10 +186,14 @@ export class THModes {
 
   /** T's paint colours into this.colours: a, b + d, b, b − d. */
   private paintT(a: number[], b: number[], d: number): void {
-    const dist = ETC_DISTANCE[d], p = this.colours;
+    const dist = ETC_DISTANCE[d],
+      p = this.colours;
     for (let c = 0; c < 3; c++) {
       const bc = extend4(b[c]);
-      p[c] = extend4(a[c]); p[3 + c] = clamp255(bc + dist); p[6 + c] = bc; p[9 + c] = clamp255(bc - dist);
+      p[c] = extend4(a[c]);
+      p[3 + c] = clamp255(bc + dist);
+      p[6 + c] = bc;
+      p[9 + c] = clamp255(bc - dist);
     }
   }
 
@@ -184,10 +207,15 @@ export class THModes {
 
   /** H's paint colours into this.colours: a + d, a − d, b + d, b − d. */
   private paintH(a: number[], b: number[], d: number): void {
-    const dist = ETC_DISTANCE[d], p = this.colours;
+    const dist = ETC_DISTANCE[d],
+      p = this.colours;
     for (let c = 0; c < 3; c++) {
-      const ac = extend4(a[c]), bc = extend4(b[c]);
-      p[c] = clamp255(ac + dist); p[3 + c] = clamp255(ac - dist); p[6 + c] = clamp255(bc + dist); p[9 + c] = clamp255(bc - dist);
+      const ac = extend4(a[c]),
+        bc = extend4(b[c]);
+      p[c] = clamp255(ac + dist);
+      p[3 + c] = clamp255(ac - dist);
+      p[6 + c] = clamp255(bc + dist);
+      p[9 + c] = clamp255(bc - dist);
     }
   }
 
@@ -222,14 +250,19 @@ export class THModes {
 
   /** Nearest of the paint colours in this.colours per texel, as the index word (bits 31..0); the score to paintScore. */
   private assignPaint(): number {
-    const indices = this.paintIndices, c = this.c;
+    const indices = this.paintIndices,
+      c = this.c;
     c.setEntries(this.colours, 4);
-    let total = 0, worst = 0;
+    let total = 0,
+      worst = 0;
     for (let i = 0; i < 16; i++) {
       let bestE = Infinity;
       for (let k = 0; k < 4; k++) {
         const e = c.entryError(i, k);
-        if (e < bestE) { bestE = e; indices[i] = k; }
+        if (e < bestE) {
+          bestE = e;
+          indices[i] = k;
+        }
       }
       total += bestE;
       if (bestE > worst) worst = bestE;

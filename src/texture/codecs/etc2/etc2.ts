@@ -24,7 +24,14 @@ export const ETC2_BLOCK_BYTES = 8;
 
 /** ETC1/ETC2 intensity modifier tables: [small, large]; the four offsets are +s, +l, −s, −l. */
 export const ETC_INTENSITY: ReadonlyArray<readonly [number, number]> = [
-  [2, 8], [5, 17], [9, 29], [13, 42], [18, 60], [24, 80], [33, 106], [47, 183],
+  [2, 8],
+  [5, 17],
+  [9, 29],
+  [13, 42],
+  [18, 60],
+  [24, 80],
+  [33, 106],
+  [47, 183],
 ];
 
 /** Texel offset for pixel-index value (msb·2 + lsb): 00 → +s, 01 → +l, 10 → −s, 11 → −l. */
@@ -130,13 +137,18 @@ export function decodeETC2Block(data: Uint8Array, offset: number, out: Uint8Arra
       for (let x = 0; x < 4; x++) {
         const p = 3 * index(x, y);
         const o = 3 * (4 * y + x);
-        out[o] = paint[p]; out[o + 1] = paint[p + 1]; out[o + 2] = paint[p + 2];
+        out[o] = paint[p];
+        out[o + 1] = paint[p + 1];
+        out[o + 2] = paint[p + 2];
       }
     }
     return mode;
   }
   // Individual or differential: two sub-blocks.
-  const base = [[0, 0, 0], [0, 0, 0]];
+  const base = [
+    [0, 0, 0],
+    [0, 0, 0],
+  ];
   if (mode === 'individual') {
     for (let c = 0; c < 3; c++) {
       base[0][c] = extend4(bits(hi, 63 - 8 * c, 4));
@@ -153,7 +165,7 @@ export function decodeETC2Block(data: Uint8Array, offset: number, out: Uint8Arra
   const flip = hi & 1;
   for (let y = 0; y < 4; y++) {
     for (let x = 0; x < 4; x++) {
-      const sub = flip ? (y >= 2 ? 1 : 0) : (x >= 2 ? 1 : 0);
+      const sub = flip ? (y >= 2 ? 1 : 0) : x >= 2 ? 1 : 0;
       const m = etcModifier(tables[sub], index(x, y));
       const o = 3 * (4 * y + x);
       for (let c = 0; c < 3; c++) out[o + c] = clamp255(base[sub][c] + m);

@@ -111,19 +111,59 @@ describe('readDDS rejects malformed files with DDSError', () => {
     ['wrong header size', () => mutate((v) => v.setUint32(4, 100, true)), /header size is 100/],
     ['wrong pixel-format size', () => mutate((v) => v.setUint32(76, 0, true)), /pixel-format size/],
     ['zero width', () => mutate((v) => v.setUint32(16, 0, true)), /Unsupported DDS size/],
-    ['absurd dimensions', () => mutate((v) => { v.setUint32(12, 0x7fffffff, true); v.setUint32(16, 0x7fffffff, true); }), /each side must be 1 to 16384/],
+    [
+      'absurd dimensions',
+      () =>
+        mutate((v) => {
+          v.setUint32(12, 0x7fffffff, true);
+          v.setUint32(16, 0x7fffffff, true);
+        }),
+      /each side must be 1 to 16384/,
+    ],
     ['too many mip levels', () => mutate((v) => v.setUint32(28, 40, true)), /40 mip levels declared/],
     ['truncated mip chain', () => valid().subarray(0, 128 + 512 + 10), /Truncated DDS: its header needs \d+ bytes, the file has 650/],
     ['size that does not match the data', () => mutate((v) => v.setUint32(16, 64, true)), /Truncated DDS/],
     ['unsupported FourCC', () => mutate((v) => v.setUint32(84, 0x33545844, true)), /Unsupported DDS compression "DXT3"/],
-    ['unknown DXGI format', () => { const b = writeDDS(sampleImage('bc5', 8, 8), { dx10: true }); header(b).setUint32(128, 200, true); return b; }, /DXGI format 200;/],
+    [
+      'unknown DXGI format',
+      () => {
+        const b = writeDDS(sampleImage('bc5', 8, 8), { dx10: true });
+        header(b).setUint32(128, 200, true);
+        return b;
+      },
+      /DXGI format 200;/,
+    ],
     ['cut-off DX10 header', () => writeDDS(sampleImage('bc5', 8, 8), { dx10: true }).subarray(0, 135), /DX10 header is cut off/],
     ['cube map', () => mutate((v) => v.setUint32(112, 0x200, true)), /cube maps/],
-    ['12 bits per texel', () => mutate((v) => { v.setUint32(80, 0x40, true); v.setUint32(88, 12, true); }), /12 bits per texel/],
-    ['no FourCC and no masks', () => mutate((v) => v.setUint32(80, 0, true)), /neither compressed \(FourCC\) nor described by RGB, luminance or alpha bit masks/],
-    ['BC6H (a DXGI format that exists but is not read)', () => { const b = writeDDS(sampleImage('bc5', 8, 8), { dx10: true }); header(b).setUint32(128, 95, true); return b; }, /DXGI format 95 \(BC6H_UF16\)/],
+    [
+      '12 bits per texel',
+      () =>
+        mutate((v) => {
+          v.setUint32(80, 0x40, true);
+          v.setUint32(88, 12, true);
+        }),
+      /12 bits per texel/,
+    ],
+    [
+      'no FourCC and no masks',
+      () => mutate((v) => v.setUint32(80, 0, true)),
+      /neither compressed \(FourCC\) nor described by RGB, luminance or alpha bit masks/,
+    ],
+    [
+      'BC6H (a DXGI format that exists but is not read)',
+      () => {
+        const b = writeDDS(sampleImage('bc5', 8, 8), { dx10: true });
+        header(b).setUint32(128, 95, true);
+        return b;
+      },
+      /DXGI format 95 \(BC6H_UF16\)/,
+    ],
     ['DXT3, named', () => mutate((v) => v.setUint32(84, 0x33545844, true)), /"DXT3" \(BC2, explicit 4-bit alpha\)/],
-    ['BC7 without a DX10 header, named', () => mutate((v) => v.setUint32(84, 0x20374342, true)), /"BC7 " \(BC7 without a DX10 header, the only thing that names it \(DXGI_FORMAT_BC7_UNORM\); save it with a DX10 header or as KTX2\)/],
+    [
+      'BC7 without a DX10 header, named',
+      () => mutate((v) => v.setUint32(84, 0x20374342, true)),
+      /"BC7 " \(BC7 without a DX10 header, the only thing that names it \(DXGI_FORMAT_BC7_UNORM\); save it with a DX10 header or as KTX2\)/,
+    ],
   ];
 
   it.each(cases)('%s', (_, make, message) => {
@@ -140,7 +180,11 @@ describe('readDDS rejects malformed files with DDSError', () => {
   });
 
   it('accepts the largest side it promises', () => {
-    const bytes = mutate((v) => { v.setUint32(12, 4, true); v.setUint32(16, MAX_DDS_SIDE, true); v.setUint32(28, 1, true); });
+    const bytes = mutate((v) => {
+      v.setUint32(12, 4, true);
+      v.setUint32(16, MAX_DDS_SIDE, true);
+      v.setUint32(28, 1, true);
+    });
     const padded = new Uint8Array(128 + levelByteLength('bc1', MAX_DDS_SIDE, 4));
     padded.set(bytes.subarray(0, 128));
     expect(readDDS(padded).width).toBe(MAX_DDS_SIDE);

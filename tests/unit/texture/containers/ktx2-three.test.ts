@@ -24,14 +24,22 @@ const THREE_FORMAT: Partial<Record<TextureFormat, number>> = {
   bc7: THREE.RGBA_BPTC_Format,
   'eac-r': THREE.R11_EAC_Format,
   'eac-rg': THREE.RG11_EAC_Format,
-  'astc': THREE.RGBA_ASTC_4x4_Format,
+  astc: THREE.RGBA_ASTC_4x4_Format,
 };
 
 function loader(): KTX2Loader {
   const ktx2 = new KTX2Loader();
   // What detectSupport(renderer) would find on a desktop with every extension; a file that needs
   // no transcoder (not Basis) is read the same whatever the device has.
-  ktx2.workerConfig = { astcSupported: true, astcHDRSupported: false, etc1Supported: true, etc2Supported: true, dxtSupported: true, bptcSupported: true, pvrtcSupported: false };
+  ktx2.workerConfig = {
+    astcSupported: true,
+    astcHDRSupported: false,
+    etc1Supported: true,
+    etc2Supported: true,
+    dxtSupported: true,
+    bptcSupported: true,
+    pvrtcSupported: false,
+  };
   return ktx2;
 }
 
@@ -55,7 +63,11 @@ function sample(format: TextureFormat, width: number, height: number): DDSImage 
 /** Levels as three.js keeps them: a compressed texture's mipmaps, or a data texture's own image and mipmaps. */
 function threeLevels(texture: THREE.CompressedTexture | THREE.DataTexture): Array<{ width: number; height: number; data: Uint8Array }> {
   const mipmaps = (texture.mipmaps ?? []) as Array<{ width: number; height: number; data: ArrayBufferView }>;
-  return mipmaps.map((m) => ({ width: m.width, height: m.height, data: new Uint8Array(m.data.buffer, m.data.byteOffset, m.data.byteLength) }));
+  return mipmaps.map((m) => ({
+    width: m.width,
+    height: m.height,
+    data: new Uint8Array(m.data.buffer, m.data.byteOffset, m.data.byteLength),
+  }));
 }
 
 describe('three.js’s KTX2Loader reads the KTX2 files the lesson writes', () => {

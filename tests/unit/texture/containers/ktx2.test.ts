@@ -27,13 +27,31 @@ function sampleImage(format: TextureFormat, width: number, height: number, optio
 const u32 = (bytes: Uint8Array, offset: number) => new DataView(bytes.buffer, bytes.byteOffset).getUint32(offset, true);
 
 /** A KTX2 file laid out by hand from the specification: header, level index, DFD, KVD, data. */
-function handMade(options: { vkFormat: number; width: number; height: number; levels: Uint8Array[]; model?: number; blockBytes?: number; faces?: number; layers?: number; depth?: number; scheme?: number; orientation?: string }): Uint8Array {
+function handMade(options: {
+  vkFormat: number;
+  width: number;
+  height: number;
+  levels: Uint8Array[];
+  model?: number;
+  blockBytes?: number;
+  faces?: number;
+  layers?: number;
+  depth?: number;
+  scheme?: number;
+  orientation?: string;
+}): Uint8Array {
   const { vkFormat, width, height, levels, model = 1, blockBytes = 4, faces = 1, layers = 0, depth = 0, scheme = 0, orientation } = options;
   const dfd = new Uint8Array(44);
   const dv = new DataView(dfd.buffer);
-  dv.setUint32(0, 44, true); dv.setUint16(10, 40, true); dv.setUint16(8, 2, true);
-  dfd[12] = model; dfd[13] = 1; dfd[14] = 1; dfd[20] = blockBytes;
-  dv.setUint8(30, 63); dv.setUint32(40, 0xffffffff, true);
+  dv.setUint32(0, 44, true);
+  dv.setUint16(10, 40, true);
+  dv.setUint16(8, 2, true);
+  dfd[12] = model;
+  dfd[13] = 1;
+  dfd[14] = 1;
+  dfd[20] = blockBytes;
+  dv.setUint8(30, 63);
+  dv.setUint32(40, 0xffffffff, true);
   const kv: number[] = [];
   if (orientation) {
     const text = [...new TextEncoder().encode('KTXorientation'), 0, ...new TextEncoder().encode(orientation), 0];
@@ -41,14 +59,17 @@ function handMade(options: { vkFormat: number; width: number; height: number; le
     while (kv.length % 4) kv.push(0);
   }
   const indexEnd = 80 + 24 * levels.length;
-  const dfdOffset = indexEnd, kvdOffset = dfdOffset + dfd.length;
+  const dfdOffset = indexEnd,
+    kvdOffset = dfdOffset + dfd.length;
   let dataOffset = kvdOffset + kv.length;
   dataOffset += (16 - (dataOffset % 16)) % 16;
   const total = dataOffset + levels.reduce((s, l) => s + l.length + 16, 0);
   const bytes = new Uint8Array(total);
   const view = new DataView(bytes.buffer);
   bytes.set([0xab, 0x4b, 0x54, 0x58, 0x20, 0x32, 0x30, 0xbb, 0x0d, 0x0a, 0x1a, 0x0a]);
-  [vkFormat, 1, width, height, depth, layers, faces, levels.length, scheme, dfdOffset, dfd.length, kvdOffset, kv.length].forEach((v, i) => view.setUint32(12 + 4 * i, v, true));
+  [vkFormat, 1, width, height, depth, layers, faces, levels.length, scheme, dfdOffset, dfd.length, kvdOffset, kv.length].forEach((v, i) =>
+    view.setUint32(12 + 4 * i, v, true),
+  );
   let offset = dataOffset;
   levels.forEach((level, i) => {
     view.setUint32(80 + 24 * i, offset, true);
@@ -72,24 +93,37 @@ describe('writeKTX2 → readKTX2', () => {
   });
 
   it.each([
-    ['rgba8', 37, 1, 4], ['bc1', 131, 128, 8], ['bc3', 137, 130, 16], ['bc4', 139, 131, 8], ['bc5', 141, 132, 16], ['bc7', 145, 134, 16],
-    ['etc2', 147, 161, 8], ['eac-r', 153, 161, 8], ['eac-rg', 155, 161, 16], ['astc', 157, 162, 16],
-  ] as const)('%s: vkFormat %i, DFD colour model %i, %i bytes per block, as the specifications list them', (format, vkFormat, model, blockBytes) => {
-    const bytes = writeKTX2(sampleImage(format, 16, 16));
-    expect(Array.from(bytes.subarray(0, 12))).toEqual([0xab, 0x4b, 0x54, 0x58, 0x20, 0x32, 0x30, 0xbb, 0x0d, 0x0a, 0x1a, 0x0a]);
-    expect(u32(bytes, 12)).toBe(vkFormat);
-    expect(u32(bytes, 16)).toBe(1); // typeSize
-    expect([u32(bytes, 20), u32(bytes, 24), u32(bytes, 28), u32(bytes, 32), u32(bytes, 36), u32(bytes, 40), u32(bytes, 44)]).toEqual([16, 16, 0, 0, 1, 5, 0]);
-    const dfdOffset = u32(bytes, 48);
-    expect(bytes[dfdOffset + 12]).toBe(model);
-    expect(bytes[dfdOffset + 14]).toBe(1); // KHR_DF_TRANSFER_LINEAR
-    expect(Array.from(bytes.subarray(dfdOffset + 16, dfdOffset + 20))).toEqual(format === 'rgba8' ? [0, 0, 0, 0] : [3, 3, 0, 0]);
-    expect(bytes[dfdOffset + 20]).toBe(blockBytes);
-    // Each level starts on a multiple of lcm(block bytes, 4) and the smallest comes last in the file.
-    const offsets = [0, 1, 2, 3, 4].map((i) => Number(new DataView(bytes.buffer).getBigUint64(80 + 24 * i, true)));
-    for (const o of offsets) expect(o % blockBytes).toBe(0);
-    expect(offsets[4]).toBeLessThan(offsets[0]);
-  });
+    ['rgba8', 37, 1, 4],
+    ['bc1', 131, 128, 8],
+    ['bc3', 137, 130, 16],
+    ['bc4', 139, 131, 8],
+    ['bc5', 141, 132, 16],
+    ['bc7', 145, 134, 16],
+    ['etc2', 147, 161, 8],
+    ['eac-r', 153, 161, 8],
+    ['eac-rg', 155, 161, 16],
+    ['astc', 157, 162, 16],
+  ] as const)(
+    '%s: vkFormat %i, DFD colour model %i, %i bytes per block, as the specifications list them',
+    (format, vkFormat, model, blockBytes) => {
+      const bytes = writeKTX2(sampleImage(format, 16, 16));
+      expect(Array.from(bytes.subarray(0, 12))).toEqual([0xab, 0x4b, 0x54, 0x58, 0x20, 0x32, 0x30, 0xbb, 0x0d, 0x0a, 0x1a, 0x0a]);
+      expect(u32(bytes, 12)).toBe(vkFormat);
+      expect(u32(bytes, 16)).toBe(1); // typeSize
+      expect([u32(bytes, 20), u32(bytes, 24), u32(bytes, 28), u32(bytes, 32), u32(bytes, 36), u32(bytes, 40), u32(bytes, 44)]).toEqual([
+        16, 16, 0, 0, 1, 5, 0,
+      ]);
+      const dfdOffset = u32(bytes, 48);
+      expect(bytes[dfdOffset + 12]).toBe(model);
+      expect(bytes[dfdOffset + 14]).toBe(1); // KHR_DF_TRANSFER_LINEAR
+      expect(Array.from(bytes.subarray(dfdOffset + 16, dfdOffset + 20))).toEqual(format === 'rgba8' ? [0, 0, 0, 0] : [3, 3, 0, 0]);
+      expect(bytes[dfdOffset + 20]).toBe(blockBytes);
+      // Each level starts on a multiple of lcm(block bytes, 4) and the smallest comes last in the file.
+      const offsets = [0, 1, 2, 3, 4].map((i) => Number(new DataView(bytes.buffer).getBigUint64(80 + 24 * i, true)));
+      for (const o of offsets) expect(o % blockBytes).toBe(0);
+      expect(offsets[4]).toBeLessThan(offsets[0]);
+    },
+  );
 
   it('writes sRGB as the sRGB vkFormat and transfer, and KTXorientation "rd"', () => {
     const bytes = writeKTX2(sampleImage('bc7', 8, 8, { srgb: true }));
@@ -104,12 +138,21 @@ describe('writeKTX2 → readKTX2', () => {
     const bytes = writeKTX2({ ...sampleImage('astc', 8, 8), rowsBottomUp: true });
     expect(read(bytes).keyValue.KTXorientation).toBe('ru');
     expect(readKTX2(bytes).rowsBottomUp).toBe(true);
-    expect(readKTX2(handMade({ vkFormat: 147, width: 4, height: 4, levels: [new Uint8Array(8)], model: 161, blockBytes: 8, orientation: 'ru' })).rowsBottomUp).toBe(true);
-    expect(readKTX2(handMade({ vkFormat: 147, width: 4, height: 4, levels: [new Uint8Array(8)], model: 161, blockBytes: 8, orientation: 'rd' })).rowsBottomUp).toBeUndefined();
+    expect(
+      readKTX2(handMade({ vkFormat: 147, width: 4, height: 4, levels: [new Uint8Array(8)], model: 161, blockBytes: 8, orientation: 'ru' }))
+        .rowsBottomUp,
+    ).toBe(true);
+    expect(
+      readKTX2(handMade({ vkFormat: 147, width: 4, height: 4, levels: [new Uint8Array(8)], model: 161, blockBytes: 8, orientation: 'rd' }))
+        .rowsBottomUp,
+    ).toBeUndefined();
   });
 
   it('reads hand-made files of the uncompressed layouts other tools write: RGB8, RG8, R8, BGRA8', () => {
-    const texel = (vkFormat: number, bytes: number[]) => Array.from(readKTX2(handMade({ vkFormat, width: 1, height: 1, levels: [Uint8Array.from(bytes)], blockBytes: bytes.length })).levels[0].data);
+    const texel = (vkFormat: number, bytes: number[]) =>
+      Array.from(
+        readKTX2(handMade({ vkFormat, width: 1, height: 1, levels: [Uint8Array.from(bytes)], blockBytes: bytes.length })).levels[0].data,
+      );
     expect(texel(23, [10, 20, 30])).toEqual([10, 20, 30, 255]);
     expect(texel(16, [10, 20])).toEqual([10, 20, 0, 255]);
     expect(texel(9, [10])).toEqual([10, 0, 0, 255]);
@@ -127,7 +170,8 @@ describe('writeKTX2 → readKTX2', () => {
 });
 
 describe('readKTX2 rejects what it cannot read with KTX2Error, naming it', () => {
-  const etc = (overrides: Partial<Parameters<typeof handMade>[0]>) => handMade({ vkFormat: 147, width: 4, height: 4, levels: [new Uint8Array(8)], model: 161, blockBytes: 8, ...overrides });
+  const etc = (overrides: Partial<Parameters<typeof handMade>[0]>) =>
+    handMade({ vkFormat: 147, width: 4, height: 4, levels: [new Uint8Array(8)], model: 161, blockBytes: 8, ...overrides });
   const cases: Array<[string, () => Uint8Array, RegExp]> = [
     ['not KTX2', () => new Uint8Array(100), /does not start with the KTX 2.0 identifier/],
     ['too short', () => new Uint8Array(5), /shorter than its identifier/],
@@ -141,7 +185,11 @@ describe('readKTX2 rejects what it cannot read with KTX2Error, naming it', () =>
     ['a level of the wrong size', () => etc({ levels: [new Uint8Array(16)] }), /holds 16 bytes, its format needs 8/],
     ['rows right to left', () => etc({ orientation: 'lu' }), /KTXorientation "lu" does not store rows left to right/],
     ['a DFD that contradicts vkFormat', () => etc({ model: 128 }), /colour model 128, vkFormat 147 means 161/],
-    ['too many levels', () => etc({ levels: [new Uint8Array(8), new Uint8Array(8), new Uint8Array(8), new Uint8Array(8)] }), /4 mip levels declared/],
+    [
+      'too many levels',
+      () => etc({ levels: [new Uint8Array(8), new Uint8Array(8), new Uint8Array(8), new Uint8Array(8)] }),
+      /4 mip levels declared/,
+    ],
     ['truncated data', () => etc({}).subarray(0, 140), /past the end/],
   ];
   it.each(cases)('%s', (_, make, message) => {
@@ -176,7 +224,9 @@ describe('readTextureFile and .astc', () => {
 
   it('rejects .astc files of other block sizes, 3D ones and truncated ones', () => {
     const file = writeASTCFile(sampleImage('astc', 8, 8, { mips: false }));
-    const with6 = file.slice(); with6[4] = 6; with6[5] = 6;
+    const with6 = file.slice();
+    with6[4] = 6;
+    with6[5] = 6;
     expect(() => readASTCFile(with6)).toThrow(/6×6 blocks/);
     expect(() => readASTCFile(file.subarray(0, 40))).toThrow(/Truncated .astc/);
   });

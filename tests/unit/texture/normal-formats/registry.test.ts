@@ -12,7 +12,13 @@ import { flipBC7Level } from '../../../../src/texture/cpu-decoders';
 import { NoCPUDecoderError } from '../../../../src/texture/decode';
 import { canFlipLevel, flipLevelVertically } from '../../../../src/texture/flip';
 import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NoEncoderError } from '../../../../src/texture/normal-codec';
-import { isNormalFormat, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat, type NormalFormatDescriptor } from '../../../../src/texture/normal-formats/registry';
+import {
+  isNormalFormat,
+  NORMAL_FORMAT_NAMES,
+  NORMAL_FORMATS,
+  type NormalFormat,
+  type NormalFormatDescriptor,
+} from '../../../../src/texture/normal-formats/registry';
 import type { NormalField } from '../../../../src/texture/normals/normal-map';
 import { compareNormals } from '../../../../src/texture/normals/normal-error';
 import { readTextureFile, writeTextureFile } from '../../../../src/texture/containers/texture-file';
@@ -58,7 +64,8 @@ function blockOf(format: NormalFormatDescriptor, data: Uint8Array, width: number
   const { blockBytes } = STORAGES[format.texture];
   if (format.texture === 'rgba8') {
     const out = new Uint8Array(64);
-    for (let y = 0; y < 4; y++) out.set(data.subarray(4 * ((4 * by + y) * width + 4 * bx), 4 * ((4 * by + y) * width + 4 * bx + 4)), 16 * y);
+    for (let y = 0; y < 4; y++)
+      out.set(data.subarray(4 * ((4 * by + y) * width + 4 * bx), 4 * ((4 * by + y) * width + 4 * bx + 4)), 16 * y);
     return out;
   }
   const offset = (by * (width / 4) + bx) * blockBytes;
@@ -102,7 +109,9 @@ describe('the normal-format registry', () => {
         expect(canFlipLevel(format.texture, SIZE, new Uint8Array(SIZE * SIZE))).toBe(false);
       });
       it(`${name}: a committed file reads, writes and reads back the same`, () => {
-        const image = readTextureFile(new Uint8Array(readFileSync(new URL(`../../../../public/assets/tiles-${name}.ktx2`, import.meta.url))));
+        const image = readTextureFile(
+          new Uint8Array(readFileSync(new URL(`../../../../public/assets/tiles-${name}.ktx2`, import.meta.url))),
+        );
         expect(image.format).toBe(format.texture);
         const again = readTextureFile(writeTextureFile(image));
         expect(again).toEqual(image);
@@ -163,6 +172,7 @@ describe('the names links have carried', () => {
   });
 
   it('a storage that is no normal-map format of its own (bc3, bc4, eac-r) is no link value', () => {
-    for (const value of ['bc3', 'bc4', 'eac-r']) expect(parseViewQuery(`?left=${value}`).problems).toEqual([{ key: 'link.notFormat', vars: { param: 'left' } }]);
+    for (const value of ['bc3', 'bc4', 'eac-r'])
+      expect(parseViewQuery(`?left=${value}`).problems).toEqual([{ key: 'link.notFormat', vars: { param: 'left' } }]);
   });
 });

@@ -14,9 +14,13 @@ function fromHeight(size: number, h: (u: number, v: number) => number, strength 
   const e = 1e-3;
   for (let row = 0; row < size; row++) {
     for (let column = 0; column < size; column++) {
-      const u = (column + 0.5) / size, v = 1 - (row + 0.5) / size;
-      const du = (h(u + e, v) - h(u - e, v)) / (2 * e), dv = (h(u, v + e) - h(u, v - e)) / (2 * e);
-      const x = -strength * du, y = -strength * dv, length = Math.hypot(x, y, 1);
+      const u = (column + 0.5) / size,
+        v = 1 - (row + 0.5) / size;
+      const du = (h(u + e, v) - h(u - e, v)) / (2 * e),
+        dv = (h(u, v + e) - h(u, v - e)) / (2 * e);
+      const x = -strength * du,
+        y = -strength * dv,
+        length = Math.hypot(x, y, 1);
       normals.set([x / length, y / length, 1 / length], 3 * (row * size + column));
     }
   }
@@ -59,7 +63,9 @@ describe('detectGreenConvention', () => {
     const random = () => (seed = (seed * 48271) % 2147483647) / 2147483647;
     const normals = new Float32Array(64 * 64 * 3);
     for (let i = 0; i < 64 * 64; i++) {
-      const x = (random() - 0.5) * 0.6, y = (random() - 0.5) * 0.6, length = Math.hypot(x, y, 1);
+      const x = (random() - 0.5) * 0.6,
+        y = (random() - 0.5) * 0.6,
+        length = Math.hypot(x, y, 1);
       normals.set([x / length, y / length, 1 / length], 3 * i);
     }
     expect(detectGreenConvention({ width: 64, height: 64, normals }).convention).toBeNull();

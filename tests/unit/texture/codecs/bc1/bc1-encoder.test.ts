@@ -24,10 +24,11 @@ const dxt = createRequire(import.meta.url)('dxt-js') as {
  */
 function roughMap(size: number, seed: number): NormalField {
   let s = seed;
-  const random = () => ((s = (s * 1103515245 + 12345) >>> 0) / 2 ** 32);
+  const random = () => (s = (s * 1103515245 + 12345) >>> 0) / 2 ** 32;
   const normals = new Float32Array(size * size * 3);
   for (let i = 0; i < size * size; i++) {
-    const tilt = Math.acos(1 - random() * 0.6), turn = random() * 2 * Math.PI;
+    const tilt = Math.acos(1 - random() * 0.6),
+      turn = random() * 2 * Math.PI;
     normals[3 * i] = Math.sin(tilt) * Math.cos(turn);
     normals[3 * i + 1] = Math.sin(tilt) * Math.sin(turn);
     normals[3 * i + 2] = Math.cos(tilt);
@@ -60,16 +61,23 @@ const maps: Array<[string, NormalField]> = [
 ];
 
 const meanError = (field: NormalField, format: 'bc1' | 'bc1-xy', quality: 'fast' | 'high', objective: 'mean' | 'worst' = 'mean') =>
-  compareNormals(field, decodeNormalLevel(encodeNormalLevel(field, format, quality, undefined, objective), field.width, field.height, format)).stats;
+  compareNormals(
+    field,
+    decodeNormalLevel(encodeNormalLevel(field, format, quality, undefined, objective), field.width, field.height, format),
+  ).stats;
 
 describe('BC1 high against fast, in the mean angular error the benchmark measures', () => {
-  it.each(maps)('%s: high ≤ fast, plain and Z-stripped', (_, field) => {
-    for (const format of ['bc1', 'bc1-xy'] as const) {
-      const fast = meanError(field, format, 'fast');
-      const high = meanError(field, format, 'high');
-      expect(high.mean, format).toBeLessThanOrEqual(fast.mean);
-    }
-  }, 60_000);
+  it.each(maps)(
+    '%s: high ≤ fast, plain and Z-stripped',
+    (_, field) => {
+      for (const format of ['bc1', 'bc1-xy'] as const) {
+        const fast = meanError(field, format, 'fast');
+        const high = meanError(field, format, 'high');
+        expect(high.mean, format).toBeLessThanOrEqual(fast.mean);
+      }
+    },
+    60_000,
+  );
 
   it('high is at least 2 % better than fast on the wavy and noise maps (it searches, not just keeps fast’s block)', () => {
     for (const field of [testMap('wavy', 128), testMap('noise', 128)]) {
@@ -100,11 +108,15 @@ describe('BC1 high against fast, in the mean angular error the benchmark measure
 
   it('block by block, high’s objective never exceeds fast’s, but where it polished a lone texel past 45°', () => {
     const field = roughMap(16, 3);
-    const texels = new Float32Array(48), normals = new Float32Array(48), fastOut = new Uint8Array(8), highOut = new Uint8Array(8);
+    const texels = new Float32Array(48),
+      normals = new Float32Array(48),
+      fastOut = new Uint8Array(8),
+      highOut = new Uint8Array(8);
     let polished = 0;
     for (const metric of ['normal', 'normal-xy'] as const) {
-      const options = { metric, weights: metric === 'normal' ? [1, 1, 1] as const : [1, 1, 0] as const };
-      const fast = new BC1BlockEncoder({ ...options, quality: 'fast' }), high = new BC1BlockEncoder({ ...options, quality: 'high' });
+      const options = { metric, weights: metric === 'normal' ? ([1, 1, 1] as const) : ([1, 1, 0] as const) };
+      const fast = new BC1BlockEncoder({ ...options, quality: 'fast' }),
+        high = new BC1BlockEncoder({ ...options, quality: 'high' });
       for (let b = 0; b < 16; b++) {
         for (let i = 0; i < 16; i++) {
           const p = 3 * (b * 16 + i);
@@ -120,7 +132,8 @@ describe('BC1 high against fast, in the mean angular error the benchmark measure
           // Polished: the worst texel was past 45° and is now lower than fast's.
           polished++;
           const aim = targets ?? unpacked(texels, metric);
-          const fastWorst = worstAngle(fastOut, aim, metric), highWorst = worstAngle(highOut, aim, metric);
+          const fastWorst = worstAngle(fastOut, aim, metric),
+            highWorst = worstAngle(highOut, aim, metric);
           expect(fastWorst).toBeGreaterThan(45);
           expect(highWorst).toBeLessThan(fastWorst);
         }

@@ -109,8 +109,25 @@ describe('BC1 encoding', () => {
   });
 
   it('chooses three-colour mode when its midpoint fits better, and only then', () => {
-    const midpointBlock = Array.from({ length: 16 }, (_, i) => [[0, 0, 0], [255, 255, 255], [127, 127, 127]][i % 3]);
-    const thirdsBlock = Array.from({ length: 16 }, (_, i) => [[0, 0, 0], [85, 85, 85], [170, 170, 170], [255, 255, 255]][i % 4]);
+    const midpointBlock = Array.from(
+      { length: 16 },
+      (_, i) =>
+        [
+          [0, 0, 0],
+          [255, 255, 255],
+          [127, 127, 127],
+        ][i % 3],
+    );
+    const thirdsBlock = Array.from(
+      { length: 16 },
+      (_, i) =>
+        [
+          [0, 0, 0],
+          [85, 85, 85],
+          [170, 170, 170],
+          [255, 255, 255],
+        ][i % 4],
+    );
     const mode = (bytes: Uint8Array) => ((bytes[0] | (bytes[1] << 8)) > (bytes[2] | (bytes[3] << 8)) ? 'four' : 'three');
     const mid = encodeBlock(midpointBlock);
     expect(mode(mid.bytes)).toBe('three');
@@ -146,7 +163,10 @@ describe('BC1 on the wavy normal map', () => {
     let sum = 0;
     let max = 0;
     for (let i = 0; i < 512 * 512; i++) {
-      const d = field.normals[3 * i] * decoded[3 * i] + field.normals[3 * i + 1] * decoded[3 * i + 1] + field.normals[3 * i + 2] * decoded[3 * i + 2];
+      const d =
+        field.normals[3 * i] * decoded[3 * i] +
+        field.normals[3 * i + 1] * decoded[3 * i + 1] +
+        field.normals[3 * i + 2] * decoded[3 * i + 2];
       const degrees = (Math.acos(Math.min(1, d)) * 180) / Math.PI;
       sum += degrees;
       max = Math.max(max, degrees);

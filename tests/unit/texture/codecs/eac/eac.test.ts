@@ -7,11 +7,13 @@ import { describe, expect, it } from 'vitest';
 import { decodeEAC11, decodeEACBlock, decodeEACRG11, eacValue } from '../../../../../src/texture/codecs/eac/eac';
 import { EACBlockEncoder, encodeEACChannel } from '../../../../../src/texture/codecs/eac/eac-encoder';
 
-const oracle = JSON.parse(readFileSync(new URL('../../../fixtures/etcpack-oracle.json', import.meta.url), 'utf8')) as { eac: Array<[string, string]> };
+const oracle = JSON.parse(readFileSync(new URL('../../../fixtures/etcpack-oracle.json', import.meta.url), 'utf8')) as {
+  eac: Array<[string, string]>;
+};
 const fromHex = (hex: string) => Uint8Array.from(hex.match(/../g) ?? [], (h) => parseInt(h, 16));
 
 describe('EAC R11 / RG11 decoder', () => {
-  it('matches Ericsson\'s reference decoder on every R11 block of the fixture (multiplier 0 included)', () => {
+  it("matches Ericsson's reference decoder on every R11 block of the fixture (multiplier 0 included)", () => {
     const out = new Uint16Array(16);
     let zeroMultiplier = 0;
     for (const [block, expected] of oracle.eac) {
@@ -24,7 +26,7 @@ describe('EAC R11 / RG11 decoder', () => {
     expect(zeroMultiplier).toBeGreaterThan(20);
   });
 
-  it('follows the spec\'s formula: base·8 + 4 + modifier·multiplier·8, clamped to 0..2047', () => {
+  it("follows the spec's formula: base·8 + 4 + modifier·multiplier·8, clamped to 0..2047", () => {
     expect(eacValue(128, 1, 0, 3)).toBe(128 * 8 + 4 - 15 * 8);
     expect(eacValue(255, 15, 0, 7)).toBe(2047);
     expect(eacValue(0, 15, 0, 3)).toBe(0);
@@ -48,7 +50,7 @@ describe('EAC R11 / RG11 decoder', () => {
 
 describe('EAC R11 encoder', () => {
   let seed = 3;
-  const random = () => ((seed = (seed * 48271) % 2147483647) / 2147483647);
+  const random = () => (seed = (seed * 48271) % 2147483647) / 2147483647;
 
   it('codes a solid block exactly (high) or within 1 of 2047 (fast)', () => {
     const out = new Uint8Array(8);
@@ -69,7 +71,8 @@ describe('EAC R11 encoder', () => {
     const high = new EACBlockEncoder('high');
     for (let n = 0; n < 200; n++) {
       // Mixed blocks: narrow ramps, wide spreads, and values at the ends of the range.
-      const centre = random() * 2047, spread = [4, 60, 600, 2047][n % 4];
+      const centre = random() * 2047,
+        spread = [4, 60, 600, 2047][n % 4];
       const values = Float32Array.from({ length: 16 }, () => Math.min(2047, Math.max(0, centre + (random() - 0.5) * spread)));
       for (const encoder of [fast, high]) {
         encoder.encode(values, out, 0);
@@ -84,15 +87,18 @@ describe('EAC R11 encoder', () => {
 
   it('encodeEACChannel reads the right channel of interleaved values and pads partial blocks', () => {
     // A 5×3 image, two channels: red = 100·x, green = 2000 − 300·y.
-    const width = 5, height = 3;
+    const width = 5,
+      height = 3;
     const values = new Float32Array(width * height * 2);
-    for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) {
-      values[2 * (y * width + x)] = 100 * x;
-      values[2 * (y * width + x) + 1] = 2000 - 300 * y;
-    }
+    for (let y = 0; y < height; y++)
+      for (let x = 0; x < width; x++) {
+        values[2 * (y * width + x)] = 100 * x;
+        values[2 * (y * width + x) + 1] = 2000 - 300 * y;
+      }
     const green = encodeEACChannel(values, width, height, { channel: 1, channels: 2, quality: 'high' });
     expect(green.length).toBe(2 * 8);
     const decoded = decodeEAC11(green, width, height, 1);
-    for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) expect(Math.abs(decoded[y * width + x] - (2000 - 300 * y))).toBeLessThan(40);
+    for (let y = 0; y < height; y++)
+      for (let x = 0; x < width; x++) expect(Math.abs(decoded[y * width + x] - (2000 - 300 * y))).toBeLessThan(40);
   });
 });

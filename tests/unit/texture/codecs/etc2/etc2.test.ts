@@ -24,7 +24,7 @@ const oracle = JSON.parse(readFileSync(new URL('../../../fixtures/etcpack-oracle
 const fromHex = (hex: string) => Uint8Array.from(hex.match(/../g) ?? [], (h) => parseInt(h, 16));
 
 describe('ETC2 RGB decoder', () => {
-  it('matches Ericsson\'s reference decoder exactly on every block of the fixture, all five modes', () => {
+  it("matches Ericsson's reference decoder exactly on every block of the fixture, all five modes", () => {
     const seen = new Map<string, number>();
     const out = new Uint8Array(48);
     for (const [block, expected] of oracle.etc2) {
@@ -37,7 +37,7 @@ describe('ETC2 RGB decoder', () => {
     for (const mode of ['individual', 'differential', 'T', 'H', 'planar']) expect(seen.get(mode) ?? 0).toBeGreaterThanOrEqual(100);
   });
 
-  it('decodes a hand-built differential block from the spec\'s rules', () => {
+  it("decodes a hand-built differential block from the spec's rules", () => {
     // Base 555 = (16, 8, 4), delta (+1, −1, 0); table 2 (9, 29) and 5 (24, 80); no flip.
     const hi = (16 << 27) | (1 << 24) | (8 << 19) | (7 << 16) | (4 << 11) | (0 << 8) | (2 << 5) | (5 << 2) | 0b10;
     // Every texel uses index 01 (+large): lsb bits all 1, msb bits all 0.
@@ -63,7 +63,7 @@ describe('ETC2 RGB decoder', () => {
 
 describe('ETC2 RGB encoder', () => {
   let seed = 7;
-  const random = () => ((seed = (seed * 48271) % 2147483647) / 2147483647);
+  const random = () => (seed = (seed * 48271) % 2147483647) / 2147483647;
   const randomBlock = () => Float32Array.from({ length: 48 }, () => Math.round(random() * 255));
 
   it('reports the error of the block as decodeETC2Block decodes it (rgb metric), in every mode it may choose', () => {
@@ -86,21 +86,27 @@ describe('ETC2 RGB encoder', () => {
     expect(seen.size).toBeGreaterThanOrEqual(3);
   });
 
-  it.each(['individual', 'differential', 'T', 'H', 'planar'] as const)('restricted to %s, writes only blocks the decoder reads in that mode', (mode) => {
-    const encoder = new ETC2BlockEncoder({ quality: 'fast', modes: [mode] });
-    const out = new Uint8Array(8);
-    for (let n = 0; n < 40; n++) {
-      encoder.encode(randomBlock(), out, 0);
-      expect(etc2Mode(((out[0] << 24) | (out[1] << 16) | (out[2] << 8) | out[3]) >>> 0)).toBe(mode);
-    }
-  });
+  it.each(['individual', 'differential', 'T', 'H', 'planar'] as const)(
+    'restricted to %s, writes only blocks the decoder reads in that mode',
+    (mode) => {
+      const encoder = new ETC2BlockEncoder({ quality: 'fast', modes: [mode] });
+      const out = new Uint8Array(8);
+      for (let n = 0; n < 40; n++) {
+        encoder.encode(randomBlock(), out, 0);
+        expect(etc2Mode(((out[0] << 24) | (out[1] << 16) | (out[2] << 8) | out[3]) >>> 0)).toBe(mode);
+      }
+    },
+  );
 
   it('codes a block that is a plane in every channel (what smooth normals are) almost exactly, in planar mode', () => {
     const texels = new Float32Array(48);
-    for (let y = 0; y < 4; y++) for (let x = 0; x < 4; x++) {
-      const i = 3 * (4 * y + x);
-      texels[i] = 60 + 12 * x + 4 * y; texels[i + 1] = 200 - 8 * y; texels[i + 2] = 128 + 3 * x - 5 * y;
-    }
+    for (let y = 0; y < 4; y++)
+      for (let x = 0; x < 4; x++) {
+        const i = 3 * (4 * y + x);
+        texels[i] = 60 + 12 * x + 4 * y;
+        texels[i + 1] = 200 - 8 * y;
+        texels[i + 2] = 128 + 3 * x - 5 * y;
+      }
     const encoder = new ETC2BlockEncoder({ quality: 'high' });
     const out = new Uint8Array(8);
     encoder.encode(texels, out, 0);
@@ -131,7 +137,8 @@ describe('ETC2 RGB encoder', () => {
 
   it('under the normal metric, beats DXT1 on the wavy map (planar mode fits smooth normals)', () => {
     const field = wavyNormals(64, 64);
-    const mean = (format: 'bc1' | 'etc2') => compareNormals(field, decodeNormalLevel(encodeNormalLevel(field, format, 'fast'), 64, 64, format)).stats.mean;
+    const mean = (format: 'bc1' | 'etc2') =>
+      compareNormals(field, decodeNormalLevel(encodeNormalLevel(field, format, 'fast'), 64, 64, format)).stats.mean;
     expect(mean('etc2')).toBeLessThan(mean('bc1'));
   });
 });
