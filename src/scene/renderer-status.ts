@@ -31,6 +31,18 @@ export interface RendererStatus {
   device?: DeviceProfile;
 }
 
+/** What the renderer says before its first frame: nothing drawn, nothing wrong (a fresh object each time). */
+export const noStatus = (): RendererStatus => ({
+  normalMaps: [],
+  missingUniforms: [],
+  error: null,
+  fallback: false,
+  warnings: [],
+  samplerClashes: [],
+  lastBuildMs: null,
+  contextLost: false,
+});
+
 /** The answer to one compile request, for that very text. */
 export interface CompileAnswer {
   error: ShaderCompileError | null;

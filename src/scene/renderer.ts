@@ -8,9 +8,8 @@
  *   textures it reads, uploaded the first time a pass needs them.
  * - Sets the sampler uniforms once per program, right after linking (unit 0 colour, unit 1
  *   normals, unit 2 error), and reports any uniform it sets that the program lacks.
- * - Waits, drawing nothing, while a texture a pass needs (the colour texture included) is still
- *   on its way: the canvas keeps its last frame. Programs build before then: the first frame
- *   does not wait for the textures to be compiled for.
+ * - Waits, drawing nothing, while a texture a pass needs (the colour one included) is on its
+ *   way: the canvas keeps its last frame. Programs build before then, not after the textures.
  * - Survives context loss: all GL objects are rebuilt from the CPU-side source and scene.
  * - Stands in for the scene's device (`scene.device`): its context hides the compression
  *   extensions that device lacks (`maskExtensions`, from before the first query, so also after a
@@ -25,12 +24,13 @@
 import { fitCanvas } from '../gl/canvas';
 import { createContext, maskExtensions } from '../gl/context';
 import { hiddenExtensions, type DeviceProfile } from '../devices/device-profiles';
-import { createDrawScratch, drawFrame, planFrame, type FramePlan, type Ready } from './frame';
+import { createDrawScratch, drawFrame, planFrame, type FramePlan } from './frame';
 import { complete, readyFor, type RendererState } from './frame-ready';
 import { GpuResources } from './gpu-resources';
 import { OffscreenReads } from './offscreen-reads';
-import { sameStatus, statusOf, type RendererStatus } from './renderer-status';
+import { noStatus, sameStatus, statusOf, type RendererStatus } from './renderer-status';
 import { ShaderSession } from './shader-session';
+import { WarningsAfterFrame } from './warnings-after-frame';
 import type { TextureSource } from './texture-source';
 import type { Scene } from './scene';
 
@@ -72,20 +72,9 @@ export class Renderer extends EventTarget {
   private source: TextureSource;
   private pending = 0;
   /** The task that reads, once a frame is drawn, the warnings of the programs it drew with. */
-  private logsTimer = 0;
-  /** The last drawn frame's programs and textures, for that task. */
-  private logsOf: Ready | null = null;
+  private readonly warnings = new WarningsAfterFrame();
   private waiting = false;
-  private status: RendererStatus = {
-    normalMaps: [],
-    missingUniforms: [],
-    error: null,
-    fallback: false,
-    warnings: [],
-    samplerClashes: [],
-    lastBuildMs: null,
-    contextLost: false,
-  };
+  private status: RendererStatus = noStatus();
   /** The device the context stands in for, and the extensions it hides for it. */
   private device: DeviceProfile | undefined;
   private hidden: ReadonlySet<string>;
@@ -186,7 +175,7 @@ export class Renderer extends EventTarget {
   dispose(): void {
     cancelAnimationFrame(this.pending);
     this.pending = 0;
-    clearTimeout(this.logsTimer);
+    this.warnings.dispose();
     this.gpu?.dispose();
     this.gpu = null;
     this.context.dispose();
@@ -248,26 +237,14 @@ export class Renderer extends EventTarget {
       gpu.overlay.draw(ready.items, this.scene.overlay, this.scratch.viewProjection, this.scene.effects.normalMatrix);
     this.stats.frames++;
     this.dispatchEvent(new Event('frame'));
-    this.readLogsAfter(ready);
-  }
-
-  /**
-   * The warnings of the programs a frame drew with, read in a task after it (the frame did not
-   * wait for them: each log is a question to the GPU process) and said with the status. A frame
-   * already asked for says them itself.
-   */
-  private readLogsAfter(ready: Ready): void {
-    this.logsOf = ready; // the last frame's programs, whichever frame the task follows
-    const gpu = this.gpu;
-    if (!gpu || this.logsTimer || ready.programs.every((entry) => entry.logs.known !== null)) return;
-    this.logsTimer = window.setTimeout(() => {
-      this.logsTimer = 0;
-      const last = this.logsOf;
-      this.logsOf = null;
-      // A context lost (or lost and given back) since: those programs and their shaders are gone.
-      if (!last || this.gpu !== gpu || gpu.gl.isContextLost()) return;
-      const warnings = last.lookups.flatMap((lookup) => lookup.entry?.logs.warnings() ?? []);
-      if (!this.pending && !sameStatus({ ...this.status, warnings }, this.status)) this.report({ warnings });
-    });
+    // A frame already asked for says the warnings itself.
+    this.warnings.after(
+      ready,
+      gpu,
+      () => this.gpu,
+      (warnings) => {
+        if (!this.pending && !sameStatus({ ...this.status, warnings }, this.status)) this.report({ warnings });
+      },
+    );
   }
 }

@@ -12,7 +12,7 @@
  *   and of the two ends apart and together, since that objective has kinks (its worst texel
  *   changes from one texel to another) at which one-code moves stall.
  */
-import { createQuantisedFitScratch, quantisedClusterFit } from './bc1-cluster-fit';
+import { createQuantisedFitScratch, quantisedClusterFit } from './bc1-quantised-fit';
 import { FIELD_MASKS, FIELD_UNITS, type PairSearch } from './bc1-pair-search';
 
 export class WiderSearch {

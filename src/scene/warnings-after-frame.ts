@@ -1,0 +1,37 @@
+/**
+ * The warnings of the programs a frame drew with, read in a task after it: the frame did not
+ * wait for them (each log is a question to the GPU process, src/gl/program.ts `StageLogs`).
+ * The task reads the last drawn frame's programs, whichever frame it follows, and gives up
+ * when the context they were built on is gone.
+ */
+import type { Diagnostic } from '../shader/info-log';
+import type { Ready } from './frame';
+import type { GpuResources } from './gpu-resources';
+
+export class WarningsAfterFrame {
+  private timer = 0;
+  private last: Ready | null = null;
+
+  /**
+   * After a frame drawn with `ready` on `gpu`: unless every program's warnings are known, reads
+   * them in a task and hands them to `say`. `current` answers the GPU objects of the moment.
+   */
+  after(ready: Ready, gpu: GpuResources, current: () => GpuResources | null, say: (warnings: Diagnostic[]) => void): void {
+    this.last = ready;
+    if (this.timer || ready.programs.every((entry) => entry.logs.known !== null)) return;
+    this.timer = window.setTimeout(() => {
+      this.timer = 0;
+      const last = this.last;
+      this.last = null;
+      // A context lost (or lost and given back) since: those programs and their shaders are gone.
+      if (!last || current() !== gpu || gpu.gl.isContextLost()) return;
+      say(last.lookups.flatMap((lookup) => lookup.entry?.logs.warnings() ?? []));
+    });
+  }
+
+  dispose(): void {
+    clearTimeout(this.timer);
+    this.timer = 0;
+    this.last = null;
+  }
+}
