@@ -321,12 +321,10 @@ test.describe('every step opens on a view that shows its point', () => {
       }
     }
     const fraction = changed / cube;
-    test
-      .info()
-      .annotations.push({
-        type: 'step 6, left side',
-        description: `${changed} of ${cube} cube pixels (${(100 * fraction).toFixed(2)} %) change by ≥ 8 levels`,
-      });
+    test.info().annotations.push({
+      type: 'step 6, left side',
+      description: `${changed} of ${cube} cube pixels (${(100 * fraction).toFixed(2)} %) change by ≥ 8 levels`,
+    });
     console.log(`step 6, left side: ${changed} of ${cube} cube pixels (${(100 * fraction).toFixed(2)} %) change by 8 levels or more`);
     expect(cube).toBeGreaterThan(20_000);
     expect(fraction).toBeGreaterThanOrEqual(0.02);
