@@ -17,7 +17,7 @@ import { chromium } from '@playwright/test';
 import { mistakesOf, mistakeText } from '../src/exercise/mistakes';
 import '../src/i18n/sections';
 import { shaderText } from '../src/lesson/shader-text';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { chromiumOrExit } from './lib/chromium';
 import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
 
 const RUNS = Number(process.env.RUNS ?? 5);
@@ -40,11 +40,7 @@ interface Timed {
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const spread = (xs: number[]) => `${median(xs).toFixed(0)} (${Math.min(...xs).toFixed(0)}–${Math.max(...xs).toFixed(0)})`;
 
-const executablePath = await findChromium();
-if (!executablePath) {
-  console.error(CHROMIUM_HELP);
-  process.exit(1);
-}
+const executablePath = await chromiumOrExit();
 const server = await startPreview();
 const rows: Array<{ step: string; poses: number; first: Timed; passing: Timed[]; failing: Timed[]; mistake: string }> = [];
 const loadBefore = loadavg()[0];

@@ -8,15 +8,11 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { chromiumOrExit } from './lib/chromium';
 import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
 
 const EDITS = Number(process.env.EDITS ?? 20);
-const executablePath = await findChromium();
-if (!executablePath) {
-  console.error(CHROMIUM_HELP);
-  process.exit(1);
-}
+const executablePath = await chromiumOrExit();
 const stats = (xs: readonly number[]): string => {
   const sorted = [...xs].sort((a, b) => a - b);
   return `median ${sorted[Math.floor(sorted.length / 2)].toFixed(0)} ms, worst ${sorted.at(-1)!.toFixed(0)} ms, best ${sorted[0].toFixed(0)} ms`;

@@ -16,18 +16,14 @@
  */
 import { spawnSync } from 'node:child_process';
 import { chromium, type Browser } from '@playwright/test';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { chromiumOrExit } from './lib/chromium';
 import { CHROMIUM_ARGS } from './lib/preview-server';
 import { serveStatic } from './lib/static-server';
 
 const QUIET_MS = 3000;
 const VIEW = process.env.VIEW ?? '';
 const RUNS = Number(process.env.RUNS ?? 3);
-const executablePath = await findChromium();
-if (!executablePath) {
-  console.error(CHROMIUM_HELP);
-  process.exit(1);
-}
+const executablePath = await chromiumOrExit();
 if (process.env.NML_SKIP_BUILD !== '1' && spawnSync('npx', ['vite', 'build', '--logLevel', 'warn'], { stdio: 'inherit' }).status !== 0)
   throw new Error('vite build failed');
 

@@ -21,16 +21,12 @@ import { spawnSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { chromium, type Browser } from '@playwright/test';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { chromiumOrExit } from './lib/chromium';
 import { CHROMIUM_ARGS } from './lib/preview-server';
 import { serveStatic } from './lib/static-server';
 
 const RUNS = Number(process.env.RUNS ?? 9);
-const executablePath = await findChromium();
-if (!executablePath) {
-  console.error(CHROMIUM_HELP);
-  process.exit(1);
-}
+const executablePath = await chromiumOrExit();
 const median = (xs: readonly number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 for (const args of [
   ['vite', 'build', '--logLevel', 'warn'],

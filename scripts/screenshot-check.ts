@@ -8,15 +8,11 @@ import { chromium } from '@playwright/test';
 import { mistakesOf, mistakeText } from '../src/exercise/mistakes';
 import '../src/i18n/sections';
 import { shaderText } from '../src/lesson/shader-text';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { chromiumOrExit } from './lib/chromium';
 import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
 
 const MISTAKE = process.env.MISTAKE ?? 'tangent-not-normalised';
-const executablePath = await findChromium();
-if (!executablePath) {
-  console.error(CHROMIUM_HELP);
-  process.exit(1);
-}
+const executablePath = await chromiumOrExit();
 const server = await startPreview();
 try {
   const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });

@@ -5,17 +5,13 @@
  */
 import { mkdirSync } from 'node:fs';
 import { chromium } from '@playwright/test';
-import { CHROMIUM_HELP, findChromium } from './lib/chromium';
+import { chromiumOrExit } from './lib/chromium';
 import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
 
 /** Where the loupe is pinned, as fractions of the canvas. */
 const LOUPE_AT = { x: 0.81, y: 0.32 };
 
-const executablePath = await findChromium();
-if (!executablePath) {
-  console.error(CHROMIUM_HELP);
-  process.exit(1);
-}
+const executablePath = await chromiumOrExit();
 const server = await startPreview();
 try {
   const browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });

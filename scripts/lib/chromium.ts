@@ -23,3 +23,11 @@ export async function findChromium(): Promise<string | null> {
   }
   return null;
 }
+
+/** The browser a script drives, or the way to get one said on stderr and the process ended. */
+export async function chromiumOrExit(): Promise<string> {
+  const found = await findChromium();
+  if (found) return found;
+  console.error(CHROMIUM_HELP);
+  process.exit(1);
+}

@@ -10,16 +10,17 @@ import { mistakesOf, mistakeText } from '../../src/exercise/mistakes';
 import type { Language } from '../../src/i18n/i18n';
 import '../../src/i18n/sections';
 import { shaderText } from '../../src/lesson/shader-text';
-import { currentShader, frames, glError, openEditor, seriousViolations, setEditorText, settle } from './helpers';
+import {
+  currentShader,
+  frames,
+  glError,
+  openEditor,
+  seriousViolations,
+  setEditorText,
+  settle,
+  STEP_SHADER_FILES as FILES,
+} from './helpers';
 
-const FILES: Record<string, string> = {
-  colour: '1-colour.frag',
-  diffuse: '2-diffuse.frag',
-  'no-tbn': '3-no-tbn.frag',
-  tbn: '4-tbn.frag',
-  normalize: '5-normalize.frag',
-  'z-stripped': '6-z-stripped.frag',
-};
 /** The files are templates (a marker per comment line); the page shows them in its language. */
 const solutionOf = (step: string, lang: Language = 'en') => shaderText(readFileSync(`shaders/steps/${FILES[step]}`, 'utf8'), lang);
 const starterOf = (step: string, lang: Language = 'en') => shaderText(readFileSync(`shaders/exercise/${FILES[step]}`, 'utf8'), lang);

@@ -117,3 +117,13 @@ export async function erroredLines(page: Page): Promise<number[]> {
     });
   });
 }
+
+/** Each step's own shader, by step id: its file under shaders/steps/ (a template, see src/shader/shader-comments.ts). */
+export const STEP_SHADER_FILES: Readonly<Record<string, string>> = {
+  colour: '1-colour.frag',
+  diffuse: '2-diffuse.frag',
+  'no-tbn': '3-no-tbn.frag',
+  tbn: '4-tbn.frag',
+  normalize: '5-normalize.frag',
+  'z-stripped': '6-z-stripped.frag',
+};

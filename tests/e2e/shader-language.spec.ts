@@ -16,16 +16,7 @@ import type { Language } from '../../src/i18n/i18n';
 import '../../src/i18n/sections';
 import { shaderText } from '../../src/lesson/shader-text';
 import { shaderCode } from '../../src/shader/shader-comments';
-import { canvasShot, currentShader, openEditor, setEditorText, settle } from './helpers';
-
-const FILES: Record<string, string> = {
-  colour: '1-colour.frag',
-  diffuse: '2-diffuse.frag',
-  'no-tbn': '3-no-tbn.frag',
-  tbn: '4-tbn.frag',
-  normalize: '5-normalize.frag',
-  'z-stripped': '6-z-stripped.frag',
-};
+import { canvasShot, currentShader, openEditor, setEditorText, settle, STEP_SHADER_FILES as FILES } from './helpers';
 
 interface Text {
   step: string;

@@ -10,6 +10,7 @@ import { setLanguage } from '../../../src/i18n/i18n';
 import { say } from '../../../src/i18n/phrase';
 import { FREE_LAB } from '../../../src/exercise/resume';
 import type { RendererStatus, TextureSource } from '../../../src/scene/renderer';
+import { noStatus } from '../../../src/scene/renderer-status';
 import { defaultScene, type Pass } from '../../../src/scene/scene';
 import { TextureCache } from '../../../src/scene/texture-cache';
 import type { DDSImage } from '../../../src/texture/containers/dds';
@@ -99,14 +100,8 @@ describe('the texture cache under a change of device', () => {
 
 describe('the status line names the device', () => {
   const status = (device: RendererStatus['device'], map: Partial<UploadedTexture>): RendererStatus => ({
+    ...noStatus(),
     normalMaps: [{ texture: {}, path: 'cpu-decoded', internalFormat: 'RGBA8', gpuBytes: 1024 * 1365.3, ...map }],
-    missingUniforms: [],
-    error: null,
-    fallback: false,
-    warnings: [],
-    samplerClashes: [],
-    lastBuildMs: null,
-    contextLost: false,
     device,
   });
 
