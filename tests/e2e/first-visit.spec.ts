@@ -5,7 +5,10 @@
  * every other opening names its step.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { currentShader, openLesson } from './helpers';
+import { readFileSync } from 'node:fs';
+import '../../src/i18n/sections';
+import { shaderText } from '../../src/lesson/shader-text';
+import { currentShader, openLesson, STEP_SHADER_FILES } from './helpers';
 
 const current = (page: Page) => page.locator('#steps button[aria-current="step"]');
 const stepOf = (page: Page) => page.evaluate(() => window.normalMapLab!.lesson.currentStep().id);
@@ -19,7 +22,7 @@ test.describe('the lesson’s address', () => {
     await expect(current(page)).toHaveAttribute('data-step', 'colour');
     // Step 1's own short shader in the editor, not the Free lab's with every effect a #define.
     const text = await currentShader(page);
-    expect(text).toBe(await page.evaluate(() => window.normalMapLab!.lesson.currentStep().shader));
+    expect(text).toBe(shaderText(readFileSync(`shaders/steps/${STEP_SHADER_FILES.colour}`, 'utf8'), 'en'));
     expect(text).not.toContain('#ifdef NORMAL_MAP');
     await expect.poll(() => new URL(page.url()).searchParams.get('step')).toBe('colour');
   });
