@@ -94,27 +94,49 @@ async function drawn(page: Page): Promise<Drawn> {
   });
 }
 
-/** A fresh page whose saved text for the step is `text`, as a student's own: its program is compiled from that very text. */
-async function openWithSaved(
-  browser: Browser,
-  text: Text,
-  source: string,
-  lang: Language,
-): Promise<{ page: Page; close: () => Promise<void> }> {
+/**
+ * A fresh page in `lang` with every text saved as the student's own, in that language, opened on
+ * the first: walking the texts from there compiles each one from its own text (programs are
+ * keyed on code, and every text's code is its own).
+ */
+async function openWithAllSaved(browser: Browser, lang: Language): Promise<{ page: Page; close: () => Promise<void> }> {
   const context = await browser.newContext({ viewport: { width: 1100, height: 800 }, deviceScaleFactor: 1 });
-  await context.addInitScript(
-    ([key, value]) => {
-      if (!sessionStorage.getItem('seeded')) {
-        localStorage.setItem(key, JSON.stringify({ version: 1, text: value }));
-        sessionStorage.setItem('seeded', '1');
-      }
-    },
-    [`normal-map-lab:step:${text.storageKey}`, source] as const,
-  );
+  const saved = TEXTS.map((text) => [`normal-map-lab:step:${text.storageKey}`, shaderText(text.template, lang)] as const);
+  await context.addInitScript((entries) => {
+    if (!sessionStorage.getItem('seeded')) {
+      for (const [key, value] of entries) localStorage.setItem(key, JSON.stringify({ version: 1, text: value }));
+      sessionStorage.setItem('seeded', '1');
+    }
+  }, saved);
   const page = await context.newPage();
   await recordGl(page);
-  await openEditor(page, urlOf(text, lang));
+  await openEditor(page, urlOf(TEXTS[0], lang));
   return { page, close: () => context.close() };
+}
+
+/** Shows `text` on the open page as a student would (its mode, then its step's button) and waits until it is compiled. */
+async function show(page: Page, text: Text, source: string, before: number): Promise<void> {
+  // The mode first (on the step shown, whose texts are built already), then the step: only this text is new to the page.
+  const mode = page.locator(`#exercise-mode-${text.mode}`);
+  if (await mode.isVisible()) await mode.check();
+  const step = await page.evaluate(() => window.normalMapLab!.lesson.currentStep().id);
+  if (step !== text.step) await page.locator(`#steps button[data-step="${text.step}"]`).click();
+  await expect.poll(() => currentShader(page)).toBe(source);
+  const heading = source.split('\n')[0];
+  await expect
+    .poll(
+      () =>
+        page.evaluate(
+          ([from, line]) =>
+            (window as unknown as { glRecord: { sources: string[] } }).glRecord.sources
+              .slice(from)
+              .some((compiled) => compiled.includes(line)),
+          [before, heading] as const,
+        ),
+      { message: `${text.step} (${text.mode}) is compiled from its own text` },
+    )
+    .toBe(true);
+  await settle(page);
 }
 
 test.describe('the shaders in the student’s language', () => {
@@ -132,41 +154,48 @@ test.describe('the shaders in the student’s language', () => {
     await expect(page.locator('.cm-content')).not.toContainText('along +v');
   });
 
-  for (const text of TEXTS) {
-    test(`${text.step} (${text.mode}): the Spanish and the English text link the same uniforms and draw the same picture`, async ({
-      browser,
-    }) => {
-      test.setTimeout(120_000);
-      const seen: Array<Drawn & { picture: Buffer; lang: Language }> = [];
-      for (const lang of ['es', 'en'] as const) {
-        const source = shaderText(text.template, lang);
-        const { page, close } = await openWithSaved(browser, text, source, lang);
-        try {
+  test('every text, in Spanish and in English, compiled from its own text, links the same uniforms and draws the same picture', async ({
+    browser,
+  }) => {
+    test.setTimeout(240_000);
+    const seen: Record<Language, Array<Drawn & { picture: Buffer }>> = { es: [], en: [] };
+    for (const lang of ['es', 'en'] as const) {
+      const { page, close } = await openWithAllSaved(browser, lang);
+      try {
+        for (const text of TEXTS) {
+          const source = shaderText(text.template, lang);
+          const before = await page.evaluate(() => (window as unknown as { glRecord: { sources: string[] } }).glRecord.sources.length);
+          // The first text is the page's first picture, compiled as it opened.
+          if (text !== TEXTS[0]) await show(page, text, source, before);
           expect(await currentShader(page)).toBe(source);
           const frame = await drawn(page);
-          seen.push({ ...frame, picture: (await canvasShot(page)).data, lang });
-          // The program was built from this language's own text, comments and all (every file opens with a comment).
-          const heading = (lang: Language) => shaderText(text.template, lang).split('\n')[0];
+          // This text's own compiles: the program was built from this language's text, comments and all.
+          const own = text === TEXTS[0] ? frame.fragmentSources : frame.fragmentSources.slice(before);
+          const heading = (of: Language) => shaderText(text.template, of).split('\n')[0];
           expect(heading(lang)).toMatch(/^\/\/ /);
           expect(
-            frame.fragmentSources.some((compiled) => compiled.includes(heading(lang))),
-            `${lang}: compiled from its own text`,
+            own.some((compiled) => compiled.includes(heading(lang))),
+            `${text.step} (${text.mode}, ${lang}): compiled from its own text`,
           ).toBe(true);
-          expect(frame.fragmentSources.some((compiled) => compiled.includes(heading(lang === 'es' ? 'en' : 'es')))).toBe(false);
+          expect(own.some((compiled) => compiled.includes(heading(lang === 'es' ? 'en' : 'es')))).toBe(false);
           expect(frame.programs.length).toBeGreaterThan(0);
-        } finally {
-          await close();
+          seen[lang].push({ programs: frame.programs, fragmentSources: own, picture: (await canvasShot(page)).data });
         }
+      } finally {
+        await close();
       }
-      const [es, en] = seen;
-      expect(es.programs).toEqual(en.programs);
+    }
+    TEXTS.forEach((text, i) => {
+      const [es, en] = [seen.es[i], seen.en[i]];
+      const name = `${text.step} (${text.mode})`;
+      expect(es.programs, `${name}: the same active uniforms`).toEqual(en.programs);
       expect(es.programs.flat().some((uniform) => uniform.startsWith('tex_') || uniform.startsWith('u_'))).toBe(true);
       // The code the GPU compiled is the same, comments aside.
       const code = (frame: Drawn) => frame.fragmentSources.map(shaderCode).sort();
-      expect(code(es)).toEqual(code(en));
-      expect(es.picture.equals(en.picture), 'the same picture, byte for byte').toBe(true);
+      expect(code(es), `${name}: the same code`).toEqual(code(en));
+      expect(es.picture.equals(en.picture), `${name}: the same picture, byte for byte`).toBe(true);
     });
-  }
+  });
 
   for (const [query, passes] of [
     ['?step=tbn&mode=exercise&lang=es', 1],
