@@ -10,19 +10,19 @@ import type { ProgramEntry, ProgramLookup } from './program-cache';
 import type { Scene } from './scene';
 import type { TextureSource } from './texture-source';
 
-/** The renderer as its parts see it. `gpu` is null while the context is lost. */
+/** The renderer as its parts see it, read live (made once: a frame allocates none). `gpu()` is null while the context is lost. */
 export interface RendererState {
-  readonly gpu: GpuResources | null;
-  readonly scene: Scene;
-  readonly source: TextureSource;
+  gpu(): GpuResources | null;
+  scene(): Scene;
+  source(): TextureSource;
   /** What an ordinary frame draws now. */
-  readonly plan: FramePlan;
+  plan(): FramePlan;
+  /** The fragment shader drawn with now. */
+  fragment(): ShaderFile;
   readonly canvas: HTMLCanvasElement;
   requestFrame(): void;
   /** The program of each pass of `plan` for the fragment shader drawn with now, built now where it is not. */
   lookups(gpu: GpuResources, plan: Pick<FramePlan, 'passes' | 'keys'>): ProgramLookup[];
-  /** The fragment shader drawn with now. */
-  readonly fragment: ShaderFile;
 }
 
 /**
@@ -30,11 +30,12 @@ export interface RendererState {
  * difference view's uncompressed map included: until it is made, the last frame stays).
  */
 export function readyFor(state: RendererState, gpu: GpuResources, plan: FramePlan): Ready | null {
-  const items = state.source.items(state.scene.mesh);
+  const source = state.source();
+  const items = source.items(state.scene().mesh);
   const colourMissing = !gpu.colour && plan.passes.some((pass) => pass.reads.colour);
   if (!items || colourMissing) return null;
   const part = (passes: Pick<FramePlan, 'passes' | 'keys'>): Ready | null => {
-    const textures = gpu.textures.forPasses(passes.passes, state.source);
+    const textures = gpu.textures.forPasses(passes.passes, source);
     if (!textures) return null;
     const lookups = state.lookups(gpu, passes);
     const programs = lookups.map((lookup) => lookup.entry).filter((entry): entry is ProgramEntry => entry !== null);

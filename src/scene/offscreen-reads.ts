@@ -14,18 +14,18 @@ import type { TextureSource } from './texture-source';
 export class OffscreenReads {
   private readonly scratch = createDrawScratch();
 
-  constructor(private readonly state: () => RendererState) {}
+  constructor(private readonly state: RendererState) {}
 
   /**
    * A frame of the current scene with extra defines (or other maps), ready to draw into
    * whatever framebuffer is bound; throws if a texture or mesh is still on its way.
    */
   frame(options: FrameOptions = {}): Frame {
-    const state = this.state();
-    const gpu = state.gpu;
+    const { state } = this;
+    const gpu = state.gpu();
     if (!gpu) throw new Error('No GL context.');
-    const scene = options.maps ? { ...state.scene, maps: options.maps } : state.scene;
-    const plan = planFrame(scene, state.fragment, options.defines ?? null, options.differenceView ?? false);
+    const scene = options.maps ? { ...state.scene(), maps: options.maps } : state.scene();
+    const plan = planFrame(scene, state.fragment(), options.defines ?? null, options.differenceView ?? false);
     const ready = readyFor(state, gpu, plan);
     if (!ready || !complete(ready)) throw new Error('The scene is not ready to draw.');
     fitCanvas(state.canvas);
@@ -59,9 +59,9 @@ export class OffscreenReads {
    * src/exercise/check-runner.ts). Null when there is no context (lost, and not yet given back).
    */
   lend<T>(use: (gpu: GpuResources, source: TextureSource) => T): T | null {
-    const state = this.state();
-    const gpu = state.gpu;
+    const { state } = this;
+    const gpu = state.gpu();
     if (!gpu || gpu.gl.isContextLost()) return null;
-    return use(gpu, state.source);
+    return use(gpu, state.source());
   }
 }

@@ -58,6 +58,22 @@ interface Started {
 const MAX_PROGRAMS = 24;
 const ATTRIBUTES = Object.fromEntries(VERTEX_ATTRIBUTES.map((a) => [a.name, a.location]));
 
+/**
+ * `shaderCode` of the texts seen last. A key is asked for at every plan (every move of the
+ * camera) and, while a text does not build, for its fallback at every frame; the texts change far
+ * less often than that, and stripping the comments reads the whole text.
+ */
+const CODES = new Map<string, string>();
+function codeOf(source: string): string {
+  let code = CODES.get(source);
+  if (code === undefined) {
+    code = shaderCode(source);
+    if (CODES.size >= 16) CODES.delete(CODES.keys().next().value!);
+    CODES.set(source, code);
+  }
+  return code;
+}
+
 export class ProgramCache {
   private readonly programs = new Map<string, ProgramEntry>();
   private readonly failures = new Map<string, ShaderCompileError>();
@@ -79,7 +95,7 @@ export class ProgramCache {
    * the same program, with its messages on the same lines.
    */
   static keyOf(pass: Pass & { key: string }, fragment: ShaderFile): string {
-    return `${pass.key}\u0000${fragment.name}\u0000${shaderCode(fragment.source)}`;
+    return `${pass.key}\u0000${fragment.name}\u0000${codeOf(fragment.source)}`;
   }
 
   /**

@@ -72,7 +72,9 @@ export class Renderer extends EventTarget {
   private source: TextureSource;
   private pending = 0;
   /** The task that reads, once a frame is drawn, the warnings of the programs it drew with. */
-  private readonly warnings = new WarningsAfterFrame();
+  private readonly warnings: WarningsAfterFrame;
+  /** The renderer as its shader session and off-screen reads see it: one view, read live, made once (a frame allocates none). */
+  private readonly state: RendererState;
   private waiting = false;
   private status: RendererStatus = noStatus();
   /** The device the context stands in for, and the extensions it hides for it. */
@@ -99,12 +101,29 @@ export class Renderer extends EventTarget {
     this.device = options.scene.device;
     this.hidden = hiddenExtensions(this.device);
     this.status = { ...this.status, device: this.device };
-    this.shader = new ShaderSession(() => this.state());
+    this.state = {
+      gpu: () => this.gpu,
+      scene: () => this.scene,
+      source: () => this.source,
+      plan: () => this.plan,
+      fragment: () => this.shader.fragment,
+      canvas: this.canvas,
+      requestFrame: () => this.requestFrame(),
+      lookups: (gpu, plan) => this.shader.lookups(gpu, plan),
+    };
+    this.warnings = new WarningsAfterFrame(
+      () => this.gpu,
+      // A frame already asked for says the warnings itself.
+      (warnings) => {
+        if (!this.pending && !sameStatus({ ...this.status, warnings }, this.status)) this.report({ warnings });
+      },
+    );
+    this.shader = new ShaderSession(this.state);
     this.shader.addEventListener('change', () => {
       this.plan = this.planFor();
       this.requestFrame();
     });
-    this.offscreen = new OffscreenReads(() => this.state());
+    this.offscreen = new OffscreenReads(this.state);
     this.plan = this.planFor();
     // The drawing buffer at its final size before the context exists: resizing it later makes
     // the browser allocate every buffer (multisampled ones included) a second time.
@@ -181,20 +200,6 @@ export class Renderer extends EventTarget {
     this.context.dispose();
   }
 
-  /** The renderer as its shader session and off-screen reads see it. */
-  private state(): RendererState {
-    return {
-      gpu: this.gpu,
-      scene: this.scene,
-      source: this.source,
-      plan: this.plan,
-      canvas: this.canvas,
-      fragment: this.shader.fragment,
-      requestFrame: () => this.requestFrame(),
-      lookups: (gpu, plan) => this.shader.lookups(gpu, plan),
-    };
-  }
-
   /** What an ordinary frame draws: the scene as the canvas shows it, the difference view included. */
   private planFor(): FramePlan {
     return planFrame(this.scene, this.shader.fragment, null, true);
@@ -217,7 +222,7 @@ export class Renderer extends EventTarget {
   private draw(): void {
     const gpu = this.gpu;
     if (!gpu || gpu.gl.isContextLost()) return;
-    const ready = readyFor(this.state(), gpu, this.plan);
+    const ready = readyFor(this.state, gpu, this.plan);
     this.waiting = ready === null;
     if (!ready) return; // keep the last frame until the source brings what is missing
     const next = statusOf(this.plan.passes, ready.lookups, ready.textures, this.status);
@@ -237,14 +242,6 @@ export class Renderer extends EventTarget {
       gpu.overlay.draw(ready.items, this.scene.overlay, this.scratch.viewProjection, this.scene.effects.normalMatrix);
     this.stats.frames++;
     this.dispatchEvent(new Event('frame'));
-    // A frame already asked for says the warnings itself.
-    this.warnings.after(
-      ready,
-      gpu,
-      () => this.gpu,
-      (warnings) => {
-        if (!this.pending && !sameStatus({ ...this.status, warnings }, this.status)) this.report({ warnings });
-      },
-    );
+    this.warnings.after(ready, gpu);
   }
 }

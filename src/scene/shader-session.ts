@@ -17,7 +17,7 @@ export class ShaderSession extends EventTarget {
   /** What draws while `text` does not build and nothing of it built before: the step's own shader. */
   private fallback: ShaderFile | undefined = undefined;
 
-  constructor(private readonly state: () => RendererState | null) {
+  constructor(private readonly state: RendererState) {
     super();
   }
 
@@ -33,10 +33,10 @@ export class ShaderSession extends EventTarget {
    */
   set(fragment: ShaderFile, fallback?: ShaderFile): CompileAnswer | null {
     this.change(fragment, fallback);
-    const state = this.state();
-    const gpu = state?.gpu;
-    if (!state || !gpu || gpu.gl.isContextLost()) return null;
-    const lookups = this.lookups(gpu, state.plan);
+    const { state } = this;
+    const gpu = state.gpu();
+    if (!gpu || gpu.gl.isContextLost()) return null;
+    const lookups = this.lookups(gpu, state.plan());
     const built = lookups.map((lookup) => lookup.entry).filter((entry): entry is ProgramEntry => entry !== null);
     const error = lookups.find((lookup) => lookup.error)?.error ?? null;
     return {
@@ -55,10 +55,11 @@ export class ShaderSession extends EventTarget {
    */
   use(fragment: ShaderFile, fallback?: ShaderFile): void {
     this.change(fragment, fallback);
-    const state = this.state();
-    const gpu = state?.gpu;
-    if (!state || !gpu || gpu.gl.isContextLost()) return;
-    for (const pass of [...state.plan.passes, ...(state.plan.reference?.passes ?? [])]) gpu.programs.prepare(pass, fragment);
+    const { state } = this;
+    const gpu = state.gpu();
+    if (!gpu || gpu.gl.isContextLost()) return;
+    const plan = state.plan();
+    for (const pass of [...plan.passes, ...(plan.reference?.passes ?? [])]) gpu.programs.prepare(pass, fragment);
     gpu.gl.flush(); // hands the commands to the GPU process now, not at the next query
   }
 

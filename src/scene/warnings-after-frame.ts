@@ -12,11 +12,14 @@ export class WarningsAfterFrame {
   private timer = 0;
   private last: Ready | null = null;
 
-  /**
-   * After a frame drawn with `ready` on `gpu`: unless every program's warnings are known, reads
-   * them in a task and hands them to `say`. `current` answers the GPU objects of the moment.
-   */
-  after(ready: Ready, gpu: GpuResources, current: () => GpuResources | null, say: (warnings: Diagnostic[]) => void): void {
+  /** `current` answers the GPU objects of the moment; `say` is handed the warnings once read. */
+  constructor(
+    private readonly current: () => GpuResources | null,
+    private readonly say: (warnings: Diagnostic[]) => void,
+  ) {}
+
+  /** After a frame drawn with `ready` on `gpu`: unless every program's warnings are known, reads them in a task. */
+  after(ready: Ready, gpu: GpuResources): void {
     this.last = ready;
     if (this.timer || ready.programs.every((entry) => entry.logs.known !== null)) return;
     this.timer = window.setTimeout(() => {
@@ -24,8 +27,8 @@ export class WarningsAfterFrame {
       const last = this.last;
       this.last = null;
       // A context lost (or lost and given back) since: those programs and their shaders are gone.
-      if (!last || current() !== gpu || gpu.gl.isContextLost()) return;
-      say(last.lookups.flatMap((lookup) => lookup.entry?.logs.warnings() ?? []));
+      if (!last || this.current() !== gpu || gpu.gl.isContextLost()) return;
+      this.say(last.lookups.flatMap((lookup) => lookup.entry?.logs.warnings() ?? []));
     });
   }
 
