@@ -17,7 +17,7 @@
  * an index passed to a function as `out`/`inout` (the compiler allows it; a student does not).
  * Pure: works on the composed text, reports composed-text line numbers for the caller to map.
  */
-import { activeLineFlags } from './uniforms';
+import { activeLineFlags, withoutComments } from './uniforms';
 
 /** Loop turns one fragment may take, every loop and call counted. */
 export const MAX_LOOP_TURNS = 1024;
@@ -41,11 +41,6 @@ interface Token {
 
 const TOKEN =
   /\s+|([A-Za-z_]\w*)|(\d+\.\d*(?:[eE][+-]?\d+)?[fF]?|\.\d+(?:[eE][+-]?\d+)?[fF]?|\d+[eE][+-]?\d+[fF]?|0[xX][0-9a-fA-F]+[uU]?|\d+[uU]?)|(\+\+|--|<<=|>>=|[+\-*/%&|^<>!=]=|&&|\|\||\^\^|<<|>>|[{}()[\];,.+\-*/%<>=!~?:&|^])/y;
-
-/** Comments blanked (newlines kept, so lines stay where they were). */
-function withoutComments(code: string): string {
-  return code.replace(/\/\*[\s\S]*?\*\//g, (comment) => comment.replace(/[^\n]/g, ' ')).replace(/\/\/[^\n]*/g, '');
-}
 
 /**
  * The tokens of the lines the preprocessor keeps (for the defines the text itself writes: the

@@ -69,7 +69,8 @@ export function activeLineFlags(code: string, defined: ReadonlySet<string>): boo
   return out;
 }
 
-function withoutComments(code: string): string {
+/** Comments blanked (newlines kept, so lines stay where they were; a block comment's columns too). */
+export function withoutComments(code: string): string {
   return code.replace(/\/\*[\s\S]*?\*\//g, (comment) => comment.replace(/[^\n]/g, ' ')).replace(/\/\/[^\n]*/g, '');
 }
 
