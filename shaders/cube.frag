@@ -64,6 +64,9 @@ uniform float u_level;   //@shader.lab.level-uniform
 #elif defined(LOD_BIAS)
 uniform float u_lodBias; //@shader.lab.bias-uniform
 #endif
+#ifdef TOKSVIG
+uniform sampler2D tex_normalLength; //@shader.lab.length-uniform
+#endif
 #endif
 
 #if defined(DIFFUSE) || defined(DEBUG_N_DOT_L)
@@ -164,6 +167,21 @@ void main() {
 #ifdef NORMAL_SCALE
   n = safeNormalize(n * vec3(u_normalScale, u_normalScale, 1.0), vec3(0.0, 0.0, 1.0)); //@shader.lab.normal-scale
 #endif
+#ifdef TOKSVIG
+  //@shader.lab.kept-length
+  //@shader.lab.kept-length
+  //@shader.lab.kept-length
+#if defined(SAMPLE_LEVEL0)
+  float keptStored = textureLod(tex_normalLength, v_uv, 0.0).r;
+#elif defined(FORCE_LEVEL)
+  float keptStored = textureLod(tex_normalLength, v_uv, u_level).r;
+#elif defined(LOD_BIAS)
+  float keptStored = texture(tex_normalLength, v_uv, u_lodBias).r;
+#else
+  float keptStored = texture(tex_normalLength, v_uv).r;
+#endif
+  float keptLength = 1.0 - keptStored * keptStored; //@shader.lab.kept-length-decode
+#endif
 #endif
 
 #ifdef NORMAL_MAP
@@ -220,7 +238,25 @@ void main() {
   //@shader.lab.blinn-phong
   vec3 V = safeNormalize(u_cameraPosition - v_worldPosition, N);
   vec3 H = safeNormalize(u_lightDirection + V, N);
-  float highlight = diffuse > 0.0 ? pow(max(dot(N, H), 0.0), u_shininess) * (u_shininess + 8.0) / 8.0 : 0.0;
+  float shininess = u_shininess;
+#ifdef TOKSVIG
+  //@shader.lab.toksvig
+  //@shader.lab.toksvig
+  //@shader.lab.toksvig
+  //@shader.lab.toksvig
+  float kept = clamp(keptLength, 1e-4, 1.0);
+  shininess *= kept / mix(shininess, 1.0, kept);
+#endif
+#ifdef GEOMETRIC_AA
+  //@shader.lab.geometric-aa
+  //@shader.lab.geometric-aa
+  //@shader.lab.geometric-aa
+  //@shader.lab.geometric-aa
+  vec3 dNx = dFdx(N), dNy = dFdy(N);
+  float kernel = min(0.5 * (dot(dNx, dNx) + dot(dNy, dNy)), 0.18);
+  shininess = 2.0 / min(2.0 / (shininess + 2.0) + kernel, 1.0) - 2.0;
+#endif
+  float highlight = diffuse > 0.0 ? pow(max(dot(N, H), 0.0), shininess) * (shininess + 8.0) / 8.0 : 0.0;
   colour += vec3(0.35 * highlight);
 #endif
 #else
@@ -230,6 +266,8 @@ void main() {
 #ifdef FLOAT_TARGET
   //@shader.lab.float-target
   fragColor = vec4(N, diffuse);
+#elif defined(LINEAR_OUTPUT)
+  fragColor = vec4(colour, 1.0); //@shader.lab.linear-output
 #else
   fragColor = vec4(linearToSrgb(colour), 1.0);
 #endif

@@ -18,6 +18,7 @@ import { attachDifferenceControls } from '../ui/difference-legend';
 import { attachOrbit } from '../ui/orbit';
 import { attachDivider } from '../ui/split-view';
 import type { Store } from './store';
+import { bindTurntable } from './turntable';
 
 export interface ControlsOptions {
   /** The tangent sources the mesh has ('own' always; a brought model's methods). */
@@ -110,6 +111,7 @@ export function bindControls(
   maxAnisotropy: () => number = () => 0,
 ): void {
   const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
+  bindTurntable(store);
   const meshSelect = byId('mesh', HTMLSelectElement);
   const overlayAt = byId('overlay-at', HTMLSelectElement);
   const overlayLength = byId('overlay-length', HTMLInputElement);
@@ -193,6 +195,9 @@ export function bindControls(
     shininess.value = String(Math.log2(scene.shininess));
     shininessValue.textContent = String(Math.round(scene.shininess));
     shininess.disabled = !scene.effects.specular;
+    // Both widen the highlight: without it they mean nothing (and the plan leaves them out).
+    effectBoxes.get('toksvig')!.disabled = !scene.effects.specular || !scene.effects.normalMap;
+    effectBoxes.get('geometricAA')!.disabled = !scene.effects.specular;
     azimuth.value = String(Math.round(scene.view.lightAzimuth));
     elevation.value = String(Math.round(scene.view.lightElevation));
     azimuthValue.textContent = azimuth.value;

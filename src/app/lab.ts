@@ -3,6 +3,7 @@
  * console, defined here once.
  */
 import type { MeasureLab, CostResult, MeasureOptions } from '../measure/run';
+import type { AliasingFigures, AliasingSetup, HighlightCase } from '../measure/highlight-aliasing';
 import type { ThreeComparison } from '../measure/three-compare';
 import type { ModelNormalComparison } from '../measure/three-model';
 import type { ExercisePanel } from '../ui/exercise-panel';
@@ -22,6 +23,11 @@ export interface Lab extends MeasureLab {
   loupe?: Loupe;
   /** The cost-of-accuracy measurement (loaded on first use). */
   measure(options?: MeasureOptions): Promise<CostResult[]>;
+  /**
+   * A distant highlight against its supersampled truth, for each case of effects: mean error and
+   * flicker over the setup's poses (src/measure/highlight-aliasing.ts, loaded on first use).
+   */
+  measureHighlight(setup: AliasingSetup, cases: readonly HighlightCase[]): Promise<{ figures: Record<string, AliasingFigures>; truthMs: number }>;
   /** The same scene in three.js: pixel difference and frame-time ratio (loaded on first use). */
   compareWithThree(): Promise<ThreeComparison>;
   /**

@@ -279,6 +279,8 @@ async function startRenderer(
       const [run] = await Promise.all([import('../measure/run'), loadTexts('cost')]);
       return run.measureCosts(lab, options);
     },
+    measureHighlight: async (setup, cases) =>
+      (await import('../measure/highlight-aliasing')).measureHighlight((options) => renderer.offscreen.readFloat(options), setup, cases),
     compareWithThree: async () => (await import('../measure/run')).measureAgainstThree(lab),
     compareModelWithThree: async (glb) => (await import('../measure/three-model')).compareModelWithThree(renderer, store.scene, glb),
   };

@@ -57,6 +57,8 @@ const lit = {
   lightingOnly: false,
   differenceView: false,
   ignoreHandedness: false,
+  toksvig: false,
+  geometricAA: false,
 };
 /**
  * Light from high above, a little to the left: the three faces in sight get clearly different

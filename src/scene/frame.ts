@@ -12,7 +12,7 @@ import type { GpuResources } from './gpu-resources';
 import { geometryFor, normalMatrixOf, type DrawItem } from '../mesh/scene-meshes';
 import { levelValue } from './levels';
 import { ProgramCache, type ProgramEntry, type ProgramLookup } from './program-cache';
-import { planDifference, planPasses, type DebugChannel, type Pass, type Scene, type View } from './scene';
+import { planDifference, planPasses, type DebugChannel, type Effects, type Pass, type Scene, type View } from './scene';
 import type { PassTextures } from './texture-cache';
 
 /** The light the lesson adds everywhere, so faces turned away from the light are not black. */
@@ -79,6 +79,11 @@ export interface FrameOptions {
   differenceView?: boolean;
   /** The debug channel to draw (the loupe: the scene's, as the canvas shows it); none by default: measurements measure the shading. */
   debug?: DebugChannel | null;
+  /** Effects and a camera for this frame only (a measurement's poses, with and without an effect); absent: the scene's. */
+  effects?: Partial<Effects>;
+  view?: View;
+  /** The frame's size in pixels (a supersampled reference); absent: the canvas's. The aspect decides the projection. */
+  size?: { width: number; height: number };
 }
 
 /**
@@ -164,7 +169,7 @@ export function drawFrame(gpu: GpuResources, plan: FramePlan, ready: Ready, targ
 
 /**
  * Draws every pass into the bound framebuffer, each scissored to its strip of the canvas, with
- * only the textures it reads bound (unit 0 colour, 1 normals, 2 error).
+ * only the textures it reads bound (unit 0 colour, 1 normals, 2 error, 5 the kept length).
  */
 export function drawPasses(
   gpu: GpuResources,
@@ -218,6 +223,12 @@ export function drawPasses(
       gl.uniform1i(u.get('u_normalRowsTopDown') ?? null, normalMap?.rowsTopDown ? 1 : 0);
     }
     if (pass.reads.errorImage) gpu.bind('error', ready.textures[i].errorImage?.texture ?? null);
+    if (pass.reads.normalLength) {
+      // Filtered as the map is, so that both are read at the same level.
+      const lengths = ready.textures[i].normalLength;
+      gpu.bind('lengths', lengths?.texture ?? null);
+      if (lengths) gpu.filterAnisotropic(target.anisotropy ?? 1);
+    }
     for (const item of ready.items) {
       gl.uniformMatrix4fv(u.get('u_model') ?? null, false, item.model);
       // A mirroring model matrix (a glTF node scaled by −1) turns the triangles' winding over.

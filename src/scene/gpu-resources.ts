@@ -15,7 +15,7 @@ import type { ColourImage } from './texture-source';
  * The texture unit each sampler reads, set once on every program right after it links. The
  * difference view's two frames sit on units of their own, which no cube shader reads.
  */
-export const UNITS = { colour: 0, normals: 1, error: 2, shown: 3, reference: 4 } as const;
+export const UNITS = { colour: 0, normals: 1, error: 2, shown: 3, reference: 4, lengths: 5 } as const;
 
 export class GpuResources {
   /** What the context samples compressed, as its extensions answer now (a device profile may hide some). */
@@ -51,6 +51,7 @@ export class GpuResources {
       ['tex_diffuse', UNITS.colour],
       ['tex_normals', UNITS.normals],
       ['tex_error', UNITS.error],
+      ['tex_normalLength', UNITS.lengths],
     ]);
     this.textures = new TextureCache(gl, this.support, onUpload, () => {
       if (!this.disposed) onLoaded();

@@ -60,12 +60,19 @@ export class OffscreenReads {
     const { state } = this;
     const gpu = state.gpu();
     if (!gpu) throw new Error('No GL context.');
-    const scene = { ...state.scene(), ...(options.maps ? { maps: options.maps } : {}), debug: options.debug ?? null };
+    const current = state.scene();
+    const scene = {
+      ...current,
+      ...(options.maps ? { maps: options.maps } : {}),
+      ...(options.effects ? { effects: { ...current.effects, ...options.effects } } : {}),
+      ...(options.view ? { view: options.view } : {}),
+      debug: options.debug ?? null,
+    };
     const plan = planFrame(scene, state.fragment(), options.defines ?? null, options.differenceView ?? false);
     const ready = readyFor(state, gpu, plan);
     if (!ready || !complete(ready)) throw new Error('The scene is not ready to draw.');
     fitCanvas(state.canvas);
-    const { width, height } = state.canvas;
+    const { width, height } = options.size ?? state.canvas;
     const target = drawTargetOf(scene, width, height, options.transparent ?? false);
     return { gpu, plan, ready, target };
   }
@@ -78,6 +85,12 @@ export class OffscreenReads {
   readFloatFrame(extraDefines: Readonly<Record<string, boolean>> = {}): { width: number; height: number; data: Float32Array } {
     const frame = this.frame({ defines: { FLOAT_TARGET: true, ...extraDefines }, transparent: true });
     return { width: frame.width, height: frame.height, data: readFloatTarget(frame.gl, frame.width, frame.height, frame.draw) };
+  }
+
+  /** A whole frame drawn with `options` into RGBA32F (rows bottom first): what the shader wrote, unclamped. Needs EXT_color_buffer_float. */
+  readFloat(options: FrameOptions): Float32Array {
+    const frame = this.frame(options);
+    return readFloatTarget(frame.gl, frame.width, frame.height, frame.draw);
   }
 
   /**

@@ -40,6 +40,10 @@ export interface Effects {
    * inverted picture wherever a model's UVs are mirrored (the seam it makes is the lesson).
    */
   ignoreHandedness: boolean;
+  /** With the highlight on: Toksvig's specular anti-aliasing, the exponent lowered where a mip level averaged the normals short. */
+  toksvig: boolean;
+  /** With the highlight on: geometric specular anti-aliasing, the exponent lowered by how much N changes across the pixel. */
+  geometricAA: boolean;
 }
 
 export type EffectName = keyof Effects;
@@ -126,6 +130,8 @@ export const DEFAULT_EFFECTS: Readonly<Effects> = {
   lightingOnly: false,
   differenceView: false,
   ignoreHandedness: false,
+  toksvig: false,
+  geometricAA: false,
 };
 
 /** Every effect, in the order of Effects (the order a link's `fx` lists them in). */
@@ -193,7 +199,8 @@ export interface Pass {
   format: NormalFormat | null;
   /** Whose tangents this pass draws the mesh with (and the overlay shows). */
   tangents: TangentSource;
-  reads: { colour: boolean; normalMap: boolean; errorImage: boolean };
+  /** `normalLength`: the kept length of the map's levels (TOKSVIG, src/texture/normals/length-map.ts); absent: not read. */
+  reads: { colour: boolean; normalMap: boolean; errorImage: boolean; normalLength?: boolean };
   /** One #define per effect the pass simulates, and nothing else. */
   defines: Record<string, boolean>;
   /** The uniforms the app sets for this pass: what its program must declare. */
@@ -235,6 +242,11 @@ function passFor(effects: Effects, side: Side): Pass {
       if (effects.specular) {
         defines.SPECULAR = true;
         uniforms.push('u_cameraPosition', 'u_shininess');
+        if (effects.toksvig && normalMap) {
+          defines.TOKSVIG = true;
+          uniforms.push('tex_normalLength');
+        }
+        if (effects.geometricAA) defines.GEOMETRIC_AA = true;
       }
     }
     if (normalMap) {
@@ -258,7 +270,12 @@ function passFor(effects: Effects, side: Side): Pass {
     to,
     format: normalMap ? format : null,
     tangents,
-    reads: { colour: !errorView && !effects.lightingOnly, normalMap: normalMap && !errorView, errorImage: errorView },
+    reads: {
+      colour: !errorView && !effects.lightingOnly,
+      normalMap: normalMap && !errorView,
+      errorImage: errorView,
+      ...(defines.TOKSVIG ? { normalLength: true } : {}),
+    },
     defines,
     uniforms,
   };

@@ -14,17 +14,22 @@
 import { needsCPUDecoders, uploadDDS, uploadRGBA, type CompressionSupport, type CPUDecoders, type UploadedTexture } from '../gl/texture';
 import type { DDSImage } from '../texture/containers/dds';
 import type { NormalFormat } from '../texture/normal-formats/registry';
-import type { Pass } from './scene';
+import { normalLengthMap } from '../texture/normals/length-map';
+import { REFERENCE_FORMAT, type Pass } from './scene';
 import type { TextureSource } from './texture-source';
 
 export interface PassTextures {
   normalMap: UploadedTexture | null;
   errorImage: UploadedTexture | null;
+  /** Toksvig's kept length (src/texture/normals/length-map.ts), made from the RGBA8 map, for a pass that reads it; else absent. */
+  normalLength?: UploadedTexture | null;
 }
 
 export class TextureCache {
   private readonly normalMaps = new Map<NormalFormat, { image: DDSImage; how: CompressionSupport | null; texture: UploadedTexture }>();
   private readonly errorImages = new Map<NormalFormat, { image: Uint8Array; how: CompressionSupport | null; texture: UploadedTexture }>();
+  /** The one kept-length texture, keyed by the RGBA8 map it was made from (a new map, a new texture). */
+  private readonly lengths = new Map<NormalFormat, { image: DDSImage; how: CompressionSupport | null; texture: UploadedTexture }>();
   private decoders: CPUDecoders | null = null;
   private decodersLoad: Promise<void> | null = null;
   /** Why the decoders' module could not be loaded; the next upload that needs them throws it. */
@@ -82,16 +87,31 @@ export class TextureCache {
         // RGBA8 whatever the support: no need to upload it again when that changes.
         errorImage = this.cached(this.errorImages, pass.format, image.rgba, null, () => uploadRGBA(this.gl, image, { nearest: true }));
       }
-      out.push({ normalMap, errorImage });
+      if (pass.reads.normalLength) {
+        const image = source.normalMap(REFERENCE_FORMAT);
+        if (!image) return null;
+        // RGBA8 goes up through the decoders' module as the reference map does: the frame waits for it.
+        if (this.lengths.get(REFERENCE_FORMAT)?.image !== image && !this.decoders && needsCPUDecoders(image, this.support)) {
+          if (this.decodersFailed) throw this.decodersFailed;
+          void this.loadDecoders();
+          return null;
+        }
+        const normalLength = this.cached(this.lengths, REFERENCE_FORMAT, image, null, () =>
+          uploadDDS(this.gl, normalLengthMap(image), this.support, this.decoders),
+        );
+        out.push({ normalMap, errorImage, normalLength });
+      } else out.push({ normalMap, errorImage });
     }
     return out;
   }
 
   /** Deletes every texture (a new source); safe to call twice. */
   clear(): void {
-    for (const entry of [...this.normalMaps.values(), ...this.errorImages.values()]) this.gl.deleteTexture(entry.texture.texture);
+    for (const entry of [...this.normalMaps.values(), ...this.errorImages.values(), ...this.lengths.values()])
+      this.gl.deleteTexture(entry.texture.texture);
     this.normalMaps.clear();
     this.errorImages.clear();
+    this.lengths.clear();
   }
 
   /** The texture made from `image` under `how`, uploading it (and dropping the one it replaces) if either is new. */

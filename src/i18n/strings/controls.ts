@@ -10,6 +10,15 @@ export const controls: Section = {
     en: 'Specular highlight (Blinn–Phong): where normal-map errors show',
   },
   'controls.shininess': { es: 'Exponente especular:', en: 'Shininess:' },
+  'controls.fx.toksvig': {
+    es: 'Toksvig: el brillo lejano, ensanchado por la longitud que conserva su nivel de mip',
+    en: 'Toksvig: a distant highlight widened by the length its mip level kept',
+  },
+  'controls.fx.geometricAA': {
+    es: 'Antialiasing especular geométrico: ensanchado por cuánto cambia N de un píxel a otro',
+    en: 'Geometric specular anti-aliasing: widened by how much N changes across a pixel',
+  },
+  'controls.turntable': { es: 'Girar el cubo', en: 'Turn the cube' },
   'controls.fx.lightingOnly': {
     es: 'Solo iluminación (gris en lugar de la textura de color)',
     en: 'Lighting only (grey instead of the colour texture)',

@@ -14,19 +14,19 @@ export const shaderLab: Section = {
       'El fragment shader de la lección: luz difusa por el color del texel, con mapa de normales.',
       'Los efectos llegan de la escena como #defines: DIFFUSE, SPECULAR, LIGHTING_ONLY, NORMAL_MAP,',
       'Z_FROM_XY, NORMAL_XY_AG, NORMAL_XY_RA, ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX (lo lee',
-      'el vertex shader), y de las mediciones FLOAT_TARGET, GBUFFER, SAMPLE_LEVEL0 y las variantes',
+      'el vertex shader), y de las mediciones FLOAT_TARGET, LINEAR_OUTPUT, GBUFFER, SAMPLE_LEVEL0 y las variantes',
       'de precisión NO_NORMALIZE, NO_REORTHOGONALIZE, DERIVATIVE_TBN, MEDIUMP; un canal de depuración es',
       'DEBUG_VIEW con un DEBUG_<NOMBRE> (DEBUG_UV, DEBUG_TANGENT, DEBUG_TANGENT_W, DEBUG_TEXEL…). Solo se',
-      'compila lo que la escena declara.',
+      'compila lo que la escena declara; TOKSVIG y GEOMETRIC_AA ensanchan el brillo lejos.',
     ),
     en: lines(
       "The lesson's fragment shader: diffuse light times the colour texel, normal-mapped.",
       'Effects arrive as #defines from the scene: DIFFUSE, SPECULAR, LIGHTING_ONLY, NORMAL_MAP,',
       'Z_FROM_XY, NORMAL_XY_AG, NORMAL_XY_RA, ERROR_VIEW, COURSE_SAMPLER_NAME, NORMAL_MATRIX (read',
-      'by the vertex shader), and from the measurements FLOAT_TARGET, GBUFFER, SAMPLE_LEVEL0 and the',
+      'by the vertex shader), and from the measurements FLOAT_TARGET, LINEAR_OUTPUT, GBUFFER, SAMPLE_LEVEL0 and the',
       'accuracy variants NO_NORMALIZE, NO_REORTHOGONALIZE, DERIVATIVE_TBN, MEDIUMP; a debug channel is',
       'DEBUG_VIEW with one DEBUG_<NAME> (DEBUG_UV, DEBUG_TANGENT, DEBUG_TANGENT_W, DEBUG_TEXEL…). Only',
-      'what a scene declares is compiled in.',
+      'what a scene declares is compiled in; TOKSVIG and GEOMETRIC_AA widen a distant highlight.',
     ),
   },
   'shader.lab.mediump': {
@@ -195,6 +195,55 @@ export const shaderLab: Section = {
       '(n + 8) / 8 keeps a sharper highlight about as bright in total (Akenine-Möller et al.,',
       'Real-Time Rendering, 4th ed., §9.8); none where the light is behind the surface.',
     ),
+  },
+  'shader.lab.length-uniform': {
+    es: 'la longitud que conserva cada nivel, en su propia textura',
+    en: 'the length each level keeps, in a texture of its own',
+  },
+  'shader.lab.kept-length': {
+    es: lines(
+      'Toksvig: cuánto ha encogido la media de las normales de este texel. Se guarda aparte, una',
+      'textura de un canal con el mismo nivel que el mapa, porque DXT1 no la conserva y los formatos',
+      'de dos canales (z reconstruida) no tienen sitio para ella; como √(1 − |n̄|), para que 8 bits basten cerca de 1.',
+    ),
+    en: lines(
+      'Toksvig: how much the mean of this texel\'s normals has shrunk. Kept apart, a one-channel',
+      'texture read at the same level as the map, because DXT1 does not keep it and two-channel',
+      'formats (z rebuilt) have no room for it; as √(1 − |n̄|), so that 8 bits are enough near 1.',
+    ),
+  },
+  'shader.lab.kept-length-decode': { es: '|n̄| de vuelta', en: '|n̄| back' },
+  'shader.lab.toksvig': {
+    es: lines(
+      'Toksvig (2005): una media corta dice que las normales de debajo se separan; el brillo se',
+      'ensancha en la misma medida: s′ = s · |n̄| / (|n̄| + s (1 − |n̄|)). En el nivel 0 |n̄| = 1 y',
+      'nada cambia; lejos, el brillo afilado y parpadeante se vuelve el brillo suave y estable',
+      'que tendría la media de los baches. (n + 8) / 8 con s′ mantiene su energía.',
+    ),
+    en: lines(
+      'Toksvig (2005): a short mean says the normals under it spread apart; the highlight widens',
+      'to match: s′ = s · |n̄| / (|n̄| + s (1 − |n̄|)). At level 0 |n̄| = 1 and nothing changes;',
+      'far away, the sharp flickering highlight becomes the soft steady one that the bumps',
+      'average out to. (n + 8) / 8 with s′ keeps its energy.',
+    ),
+  },
+  'shader.lab.geometric-aa': {
+    es: lines(
+      'Antialiasing especular geométrico (Kaplanyan et al. 2016; Tokuyoshi y Kaplanyan 2019): cuánto',
+      'cambia N de un píxel al vecino (dFdx, dFdy) se suma a la rugosidad, α² = 2 / (s + 2) de Beckmann,',
+      'con σ² = 0,25 y el tope κ = 0,18 del artículo. No lee ninguna textura: sirve para cualquier',
+      'formato, pero solo ve lo que cambia entre píxeles, no lo que cabe dentro de uno.',
+    ),
+    en: lines(
+      'Geometric specular anti-aliasing (Kaplanyan et al. 2016; Tokuyoshi and Kaplanyan 2019): how',
+      'much N changes from one pixel to the next (dFdx, dFdy) is added to the roughness, Beckmann\'s',
+      'α² = 2 / (s + 2), with the paper\'s σ² = 0.25 and cap κ = 0.18. It reads no texture: it works for',
+      'every format, but it sees only what changes between pixels, not what fits inside one.',
+    ),
+  },
+  'shader.lab.linear-output': {
+    es: 'la medición del brillo lejano: la luz sin recortar ni codificar, en coma flotante',
+    en: 'the distant-highlight measurement: the light neither clamped nor encoded, in floats',
   },
   'shader.lab.float-target': {
     es: 'La comprobación de estabilidad: la normal sombreada y la luz, sin recortar, en un destino de coma flotante.',

@@ -58,6 +58,27 @@ describe('a scene simulates only the effects it declares', () => {
     expect(planPasses(scene({ diffuse: false }))[0].uniforms).not.toContain('u_lightDirection');
   });
 
+  it('specular anti-aliasing compiles in only with the highlight on: Toksvig reads the kept length, the geometric method reads nothing', () => {
+    const [toksvig] = planPasses(scene({ specular: true, toksvig: true }, { right: null }));
+    expect(toksvig.defines).toEqual({ DIFFUSE: true, SPECULAR: true, TOKSVIG: true, NORMAL_MAP: true });
+    expect(toksvig.uniforms).toContain('tex_normalLength');
+    expect(toksvig.reads).toEqual({ colour: true, normalMap: true, errorImage: false, normalLength: true });
+    const [geometric] = planPasses(scene({ specular: true, geometricAA: true }, { right: null }));
+    expect(geometric.defines).toEqual({ DIFFUSE: true, SPECULAR: true, GEOMETRIC_AA: true, NORMAL_MAP: true });
+    expect(geometric.reads).toEqual({ colour: true, normalMap: true, errorImage: false });
+    // Without the highlight, or (Toksvig) without a map whose levels kept a length: nothing at all.
+    for (const fx of [
+      { toksvig: true, geometricAA: true },
+      { specular: true, toksvig: true, normalMap: false },
+    ]) {
+      const [pass] = planPasses(scene(fx, { right: null }));
+      expect(pass.defines).not.toHaveProperty('TOKSVIG');
+      expect(pass.uniforms).not.toContain('tex_normalLength');
+      expect(pass.reads).not.toHaveProperty('normalLength');
+    }
+    expect(planPasses(scene({ toksvig: true, geometricAA: true }, { right: null }))[0].defines).not.toHaveProperty('GEOMETRIC_AA');
+  });
+
   it('keeps the divider inside the canvas', () => {
     expect(planPasses(scene({}, { divider: 2 }))[0].to).toBe(0.95);
   });

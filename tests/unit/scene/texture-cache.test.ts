@@ -107,6 +107,29 @@ describe('TextureCache uploads only what a pass reads', () => {
     expect(gl.live().textures).toBe(1);
   });
 
+  it('a pass that reads the kept length gets it, made from the RGBA8 map (once, as RGBA8 levels), and no other pass asks for it', async () => {
+    const { gl, cache, maps, source, uploads } = setUp();
+    maps.normalMaps.set('bc1', dds(8, 0x11));
+    const [plain] = cache.forPasses([reading('bc1')], source) ?? [];
+    expect(plain).not.toHaveProperty('normalLength');
+    expect(maps.asked).toEqual(['normalMap bc1']);
+    const toksvig = pass('bc1', { normalMap: true, normalLength: true });
+    expect(cache.forPasses([toksvig], source)).toBeNull(); // the RGBA8 map is still on its way: the frame waits
+    const flat = new Uint8Array(8 * 8 * 4).fill(255).map((v, i) => (i % 4 === 0 || i % 4 === 1 ? 128 : v));
+    const rgba8 = { ...dds(8, 0, 'rgba8'), levels: [{ width: 8, height: 8, data: flat }] };
+    maps.normalMaps.set('rgba8', rgba8);
+    await cache.loadDecoders(); // RGBA8 goes up through them, as the reference map does
+    const [textures] = cache.forPasses([toksvig], source) ?? [];
+    const lengths = fake(textures?.normalLength);
+    expect(lengths.levels.map((l) => [l.level, l.width, l.compressed])).toEqual([[0, 8, false]]);
+    expect(uploads()).toBe(2);
+    cache.forPasses([toksvig], source);
+    expect(uploads()).toBe(2);
+    expect(gl.live().textures).toBe(2);
+    cache.clear();
+    expect(gl.live().textures).toBe(0);
+  });
+
   it('a pass without a normal map reads nothing', () => {
     const { gl, cache, source, maps } = setUp();
     expect(cache.forPasses([pass(null, {})], source)).toEqual([{ normalMap: null, errorImage: null }]);

@@ -1,0 +1,62 @@
+/**
+ * Toksvig's texture: for every texel of every mip level, how long the mean of the unit normals
+ * under it is, |n̄| ≤ 1 (1 where they all agree, shorter where they spread apart). The
+ * `averaged-kept-length` chain (src/texture/normals/mip-chains.ts) gives it; the shader
+ * (shaders/cube.frag, TOKSVIG) lowers the highlight's exponent by it.
+ *
+ * Why a texture of its own rather than the map's own length: renormalising throws the length
+ * away (the lab's chains do, as most tools do), DXT1's 5:6:5 endpoints do not keep it to the
+ * precision the exponent needs, and a two-channel format rebuilds z so that |n| = 1 always
+ * (the reason Toksvig fails on such maps: PlayCanvas #4260). One channel at the map's size and
+ * levels costs a quarter of an RGBA8 map; it is stored in RGBA8 here (r = g = b), which the
+ * renderer already uploads.
+ *
+ * Stored as √(1 − |n̄|) in 8 bits: near |n̄| = 1, where a highlight of exponent 256 halves its
+ * exponent for 1 − |n̄| = 1/256, plain |n̄| in 8 bits would have steps as large as the whole
+ * effect; the square root puts the steps there at (1/255)² ≈ 1.5 × 10⁻⁵. The shader decodes
+ * |n̄| = 1 − stored².
+ */
+import type { DDSImage } from '../containers/dds';
+import { averagedKeptLengthChain } from './mip-chains';
+import { decodeNormalsRGBA8 } from './normal-map';
+
+/** A length |n̄| as the texture stores it, 0…255. */
+export function storedLength(length: number): number {
+  const lost = Math.min(1, Math.max(0, 1 - length));
+  return Math.round(Math.sqrt(lost) * 255);
+}
+
+/** The |n̄| a stored byte stands for: what the shader decodes. */
+export function lengthOfStored(byte: number): number {
+  const s = byte / 255;
+  return 1 - s * s;
+}
+
+/**
+ * The kept-length texture of an RGBA8 normal map (rows as the map's, level 0 read as unit
+ * normals, normalize(rgb × 2 − 1)), with one level per level of `normalMipChain`.
+ */
+export function normalLengthMap(map: DDSImage): DDSImage {
+  if (map.format !== 'rgba8') throw new Error(`The kept length is made from the RGBA8 map, not ${map.format}.`);
+  const top = map.levels[0];
+  const chain = averagedKeptLengthChain(decodeNormalsRGBA8(top.data, top.width, top.height, 'rgb'));
+  const levels = chain.slice(0, Math.max(1, map.levels.length)).map((level) => {
+    const texels = level.width * level.height;
+    const data = new Uint8Array(texels * 4);
+    for (let i = 0; i < texels; i++) {
+      const n = level.normals;
+      const byte = storedLength(Math.hypot(n[3 * i], n[3 * i + 1], n[3 * i + 2]));
+      data[4 * i] = data[4 * i + 1] = data[4 * i + 2] = byte;
+      data[4 * i + 3] = 255;
+    }
+    return { width: level.width, height: level.height, data };
+  });
+  return {
+    format: 'rgba8',
+    width: map.width,
+    height: map.height,
+    levels,
+    srgb: false,
+    ...(map.rowsBottomUp ? { rowsBottomUp: true } : {}),
+  };
+}
