@@ -18,6 +18,7 @@ import {
   seriousViolations,
   setEditorText,
   settle,
+  sharedPage,
   STEP_SHADER_FILES as FILES,
 } from './helpers';
 
@@ -65,36 +66,50 @@ async function openExercise(page: Page, step: string, lang = 'en'): Promise<void
 }
 
 test.describe('exercise mode: the check', () => {
-  for (const step of Object.keys(FILES)) {
-    test(`${step}: the starter fails, each known mistake fails and is named, the solution passes`, async ({ page }) => {
-      test.setTimeout(240_000);
-      await openExercise(page, step);
-      expect(await currentShader(page)).toBe(starterOf(step));
-
-      const starter = await check(page);
-      expect(starter).toMatchObject({ kind: 'compared', passed: false });
-      await expect(page.locator('.check-verdict')).toHaveText(/^✗ Not yet/);
-
-      for (const mistake of mistakesOf(step)) {
-        await setEditorText(page, mistakeText(solutionOf(step), mistake));
-        const answer = await check(page);
-        expect(answer, mistake.id).toMatchObject({ kind: 'compared', passed: false, mistake: mistake.id, exact: true });
-        await expect(page.locator('.check-verdict')).toHaveText(/^✗ Not yet/);
-        await expect(page.locator(`.check-mistake[data-mistake="${mistake.id}"] .mistake-name`)).toContainText(
-          'It behaves exactly like a known mistake',
-        );
-        await expect(page.locator('#check-heat')).toBeVisible();
-      }
-
-      await setEditorText(page, solutionOf(step));
-      const solved = await check(page);
-      expect(solved).toMatchObject({ kind: 'compared', passed: true, mistake: null });
-      expect(solved.normalWorst).toBe(step === 'colour' ? null : 0);
-      await expect(page.locator('.check-verdict')).toHaveText(/^✓ Correct/);
-      await expect(page.locator(`#steps button[data-step="${step}"] + .step-progress`)).toHaveAttribute('data-state', 'passed');
-      expect(await glError(page)).toBe(0);
+  test.describe('every step, one after another on one page, as a student goes through them', () => {
+    test.describe.configure({ mode: 'serial' });
+    let page: Page;
+    test.beforeAll(async ({ browser }, testInfo) => {
+      page = await sharedPage(browser, testInfo);
     });
-  }
+    test.afterAll(async () => {
+      await page.context().close();
+    });
+
+    for (const [index, step] of Object.keys(FILES).entries()) {
+      test(`${step}: the starter fails, each known mistake fails and is named, the solution passes`, async () => {
+        test.setTimeout(240_000);
+        // The first step opens the page; each later one is reached by its button in the step list.
+        if (index === 0) await openExercise(page, step);
+        else await page.locator(`#steps button[data-step="${step}"]`).click();
+        await expect.poll(() => currentShader(page)).toBe(starterOf(step));
+        expect(new URL(page.url()).searchParams.get('mode')).toBe('exercise');
+
+        const starter = await check(page);
+        expect(starter).toMatchObject({ kind: 'compared', passed: false });
+        await expect(page.locator('.check-verdict')).toHaveText(/^✗ Not yet/);
+
+        for (const mistake of mistakesOf(step)) {
+          await setEditorText(page, mistakeText(solutionOf(step), mistake));
+          const answer = await check(page);
+          expect(answer, mistake.id).toMatchObject({ kind: 'compared', passed: false, mistake: mistake.id, exact: true });
+          await expect(page.locator('.check-verdict')).toHaveText(/^✗ Not yet/);
+          await expect(page.locator(`.check-mistake[data-mistake="${mistake.id}"] .mistake-name`)).toContainText(
+            'It behaves exactly like a known mistake',
+          );
+          await expect(page.locator('#check-heat')).toBeVisible();
+        }
+
+        await setEditorText(page, solutionOf(step));
+        const solved = await check(page);
+        expect(solved).toMatchObject({ kind: 'compared', passed: true, mistake: null });
+        expect(solved.normalWorst).toBe(step === 'colour' ? null : 0);
+        await expect(page.locator('.check-verdict')).toHaveText(/^✓ Correct/);
+        await expect(page.locator(`#steps button[data-step="${step}"] + .step-progress`)).toHaveAttribute('data-state', 'passed');
+        expect(await glError(page)).toBe(0);
+      });
+    }
+  });
 
   test('the same maths written another way passes; the known mistake is named in Spanish', async ({ page }) => {
     test.setTimeout(120_000);

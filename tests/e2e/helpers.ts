@@ -1,9 +1,20 @@
 import AxeBuilder from '@axe-core/playwright';
-import { expect, type Page } from '@playwright/test';
+import { expect, type Browser, type Page, type TestInfo } from '@playwright/test';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
 import { testMap } from '../../src/assets/test-maps';
 import { encodeNormalsRGBA8 } from '../../src/texture/normals/normal-map';
+
+/**
+ * A page that several tests of a serial describe walk through one after another (open it in
+ * `beforeAll`, close its context in `afterAll`): in a context of its own (as axe-core asks), made
+ * with the project's settings (base URL, viewport, service workers), which the browser alone would not apply.
+ */
+export async function sharedPage(browser: Browser, testInfo: TestInfo): Promise<Page> {
+  const { baseURL, viewport, deviceScaleFactor, serviceWorkers } = testInfo.project.use;
+  const context = await browser.newContext({ baseURL, viewport, deviceScaleFactor, serviceWorkers });
+  return context.newPage();
+}
 
 /** Loads the lesson and waits for its first lit frame and for the frames to stop. */
 export async function openLesson(page: Page, query = ''): Promise<void> {
