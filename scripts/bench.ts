@@ -1,11 +1,14 @@
 /**
  * `npm run bench`: what accuracy costs in time, measured headless (Playwright + Chromium on
- * SwiftShader) and in Node, written to bench/results/results.json, bench/results/results.md and bench/results/plot.svg.
+ * SwiftShader) and in Node, written to bench/results/results.json, bench/results/highlight-results.json,
+ * bench/results/results.md and bench/results/plot.svg.
  *
  * - Shader and texture choices: error against the double-precision reference, and time per
  *   fragment from the timing harness (src/measure/timing.ts: a large off-screen target, the fixed
  *   costs measured and subtracted, every choice interleaved with the reference in random order,
  *   ratios with 95 % bootstrap intervals, the synthetic loop that proves a difference shows).
+ * - A distant highlight (scripts/bench/highlight.ts): each specular anti-aliasing effect against a
+ *   supersampled truth, and its time from the same harness.
  * - Tangents on the CPU: the lesson's per-face formula, generateTangents, and MikkTSpace
  *   (three.js's port) on meshes from 12 to 1 000 000 triangles (to 10 000 with --small).
  * Every result is labelled with the renderer it ran on; compare times as ratios within one run.
@@ -28,6 +31,7 @@ import { costPlotSVG, paretoFront, type CostPoint } from '../src/measure/plot';
 import type { CostResult } from '../src/measure/run';
 import type { ThreeComparison } from '../src/measure/three-compare';
 import type { TimingPreset, TimingRun } from '../src/measure/timing';
+import { highlightBench, highlightTable, type HighlightResults } from './bench/highlight';
 import { CHROMIUM_HELP, findChromium } from './lib/chromium';
 import { GENERATED_DOCS, writeSections } from './lib/doc-section';
 import { CHROMIUM_ARGS, startPreview } from './lib/preview-server';
@@ -118,7 +122,7 @@ async function cpuTangents(): Promise<CpuRow[]> {
   return rows;
 }
 
-async function gpuCosts(): Promise<{ shader: CostResult[]; three: ThreeComparison }> {
+async function gpuCosts(): Promise<{ shader: CostResult[]; three: ThreeComparison; highlight: HighlightResults }> {
   const executablePath = await findChromium();
   if (!executablePath) throw new Error(CHROMIUM_HELP);
   const server = await startPreview();
@@ -129,15 +133,16 @@ async function gpuCosts(): Promise<{ shader: CostResult[]; three: ThreeCompariso
     await page.waitForFunction(() => window.normalMapLab?.firstFrameAt != null);
     const shader = await page.evaluate((timing) => window.normalMapLab!.measure({ timing }), PRESET);
     const three = await page.evaluate(() => window.normalMapLab!.compareWithThree());
+    const highlight = await highlightBench(page, server.url, PRESET);
     await browser.close();
-    return { shader, three };
+    return { shader, three, highlight };
   } finally {
     server.stop();
   }
 }
 
 const f = (x: number, digits = 3) => x.toFixed(digits);
-const { shader, three } = await gpuCosts();
+const { shader, three, highlight } = await gpuCosts();
 const cpu = await cpuTangents();
 const timing: TimingRun = shader[0].timing!;
 mkdirSync(out, { recursive: true });
@@ -152,6 +157,8 @@ const meta = {
 // The timing run once at the top; each row keeps only its own figures.
 const rows = shader.map(({ timing: _, ...row }) => row);
 writeFileSync(join(out, 'results.json'), JSON.stringify({ meta, timing, shader: rows, three, cpu }, null, 2));
+writeFileSync(join(out, 'highlight-results.json'), JSON.stringify({ meta, ...highlight }, null, 2));
+const highlightLines = highlightTable(highlight);
 
 const text = costText('en');
 const points = shader.map((r) => pointOf(r, 'en')).filter((p): p is CostPoint => p !== null);
@@ -225,6 +232,10 @@ const lines = [
   '',
   ...threeLines,
   '',
+  '## A distant highlight: specular anti-aliasing',
+  '',
+  ...highlightLines,
+  '',
   '## Tangents on the CPU',
   '',
   ...tangentTable,
@@ -237,9 +248,10 @@ if (values.docs) {
     'bench:cost': costTable,
     'bench:three': [`**Against three.js**, as an independent production engine: ${threeLines.join('\n')}`],
     'bench:tangents': tangentTable,
+    'bench:highlight': highlightLines,
   });
 }
 console.log(lines.join('\n'));
 console.log(
-  `wrote ${join(out, 'results.json')}, ${join(out, 'results.md')}, ${join(out, 'plot.svg')}${values.docs ? `, ${GENERATED_DOCS.cost}` : ''}`,
+  `wrote ${join(out, 'results.json')}, ${join(out, 'highlight-results.json')}, ${join(out, 'results.md')}, ${join(out, 'plot.svg')}${values.docs ? `, ${GENERATED_DOCS.cost}` : ''}`,
 );

@@ -19,6 +19,7 @@ import { attachOrbit } from '../ui/orbit';
 import { attachDivider } from '../ui/split-view';
 import type { Store } from './store';
 import { bindTurntable } from './turntable';
+import { attachDistancePanel } from '../ui/distance-panel';
 
 export interface ControlsOptions {
   /** The tangent sources the mesh has ('own' always; a brought model's methods). */
@@ -111,7 +112,8 @@ export function bindControls(
   maxAnisotropy: () => number = () => 0,
 ): void {
   const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
-  bindTurntable(store);
+  const turntable = bindTurntable(store);
+  attachDistancePanel({ update: (change) => store.update(change), turn: () => turntable.start() });
   const meshSelect = byId('mesh', HTMLSelectElement);
   const overlayAt = byId('overlay-at', HTMLSelectElement);
   const overlayLength = byId('overlay-length', HTMLInputElement);

@@ -279,8 +279,13 @@ async function startRenderer(
       const [run] = await Promise.all([import('../measure/run'), loadTexts('cost')]);
       return run.measureCosts(lab, options);
     },
-    measureHighlight: async (setup, cases) =>
-      (await import('../measure/highlight-aliasing')).measureHighlight((options) => renderer.offscreen.readFloat(options), setup, cases),
+    measureHighlight: async (setup, cases) => {
+      const module = await import('../measure/highlight-aliasing');
+      // Every map it draws made and uploadable first (RGBA8 goes up through the CPU decoders' module).
+      await module.mapsMade(workbench.maps, [module.TRUTH_FORMAT, ...cases.map((c) => c.format)]);
+      await renderer.offscreen.lend((gpu) => gpu.textures.loadDecoders());
+      return module.measureHighlight((options) => renderer.offscreen.readFloat(options), setup, cases);
+    },
     compareWithThree: async () => (await import('../measure/run')).measureAgainstThree(lab),
     compareModelWithThree: async (glb) => (await import('../measure/three-model')).compareModelWithThree(renderer, store.scene, glb),
   };

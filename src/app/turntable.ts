@@ -12,8 +12,13 @@ import type { Store } from './store';
 /** Degrees per second. */
 export const TURN_SPEED = 15;
 
-/** Binds the button; returns a stop for whoever needs the cube still (a test, a step that opens elsewhere). */
-export function bindTurntable(store: Store): () => void {
+export interface Turntable {
+  start(): void;
+  stop(): void;
+}
+
+/** Binds the button; `start` and `stop` for whoever else turns it (the distant-highlight section) or needs it still. */
+export function bindTurntable(store: Store): Turntable {
   const button = byId('turntable', HTMLButtonElement);
   let frame = 0;
   let last: number | null = null;
@@ -31,10 +36,11 @@ export function bindTurntable(store: Store): () => void {
     last = null;
     button.setAttribute('aria-pressed', 'false');
   };
-  button.addEventListener('click', () => {
-    if (frame) return stop();
+  const start = () => {
+    if (frame) return;
     button.setAttribute('aria-pressed', 'true');
     frame = requestAnimationFrame(step);
-  });
-  return stop;
+  };
+  button.addEventListener('click', () => (frame ? stop() : start()));
+  return { start, stop };
 }

@@ -125,6 +125,8 @@ export class Workbench {
     // The difference view compares every side with the uncompressed map: that one is on screen too.
     const { scene } = this.options.store;
     if (planDifference(scene)) set.request(REFERENCE_FORMAT);
+    // Toksvig's kept length is made from the uncompressed map, whichever map a side shows.
+    if (passes.some((pass) => pass.reads.normalLength)) set.request(REFERENCE_FORMAT);
     // A debug channel: the lit picture's maps still come (the loupe's numbers read them, and the picture is back at once).
     if (scene.debug) for (const pass of planPasses({ ...scene, debug: null })) if (pass.format) set.request(pass.format);
   }
@@ -267,6 +269,7 @@ export class Workbench {
     }
     const wanted = this.options.store.state.passes.map((pass) => pass.format).filter((f): f is NormalFormat => f !== null);
     if (planDifference(this.options.store.scene)) wanted.push(REFERENCE_FORMAT);
+    if (this.options.store.state.passes.some((pass) => pass.reads.normalLength)) wanted.push(REFERENCE_FORMAT);
     if (wanted.some((format) => set.failure(format))) {
       this.incoming = null;
       this.note({ kind: 'error', phrase: { key: 'workbench.notEncoded', vars: { name: set.name } } });

@@ -5,6 +5,7 @@
  */
 import { addTexts, type Entry, type Section } from './i18n';
 import { cost } from './strings/cost';
+import { distance } from './strings/distance';
 import { doctor } from './strings/doctor';
 import { exerciseResults } from './strings/exercise-results';
 import { files } from './strings/files';
@@ -13,7 +14,7 @@ import { profiles } from './strings/profiles';
 import { FIRST_SECTIONS } from './first-sections';
 import type { LaterSection } from './table';
 
-const LATER: Readonly<Record<LaterSection, Section>> = { cost, doctor, exerciseResults, files, models, profiles };
+const LATER: Readonly<Record<LaterSection, Section>> = { cost, distance, doctor, exerciseResults, files, models, profiles };
 
 export const SECTIONS: Readonly<Record<string, Section>> = { ...FIRST_SECTIONS, ...LATER };
 

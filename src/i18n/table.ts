@@ -4,7 +4,8 @@
  * needs only later, in both languages, the first time they are needed (`loadTexts`): the cost
  * panel's (when it opens or measures), a check's outcome (with the first check or report) and the
  * file readers' refusals (when a map is brought), the device profiles' (when a device is
- * chosen, the profile table opens or a map is brought), the doctor's (when a map is brought). Every section, joined, is `sections.ts`: the one
+ * chosen, the profile table opens or a map is brought), the doctor's (when a map is brought), the distant
+ * highlight's (when its section opens). Every section, joined, is `sections.ts`: the one
  * table the tests hold to both languages, which the Worker and Node use whole.
  */
 import { addTexts, retell, type Entry, type Language, type Section } from './i18n';
@@ -39,6 +40,7 @@ export function loadLanguage(lang: Language): Promise<void> {
 /** The sections loaded when first needed, by name. */
 export const LATER_SECTIONS = {
   cost: () => import('./strings/cost').then((m) => m.cost),
+  distance: () => import('./strings/distance').then((m) => m.distance),
   doctor: () => import('./strings/doctor').then((m) => m.doctor),
   exerciseResults: () => import('./strings/exercise-results').then((m) => m.exerciseResults),
   files: () => import('./strings/files').then((m) => m.files),

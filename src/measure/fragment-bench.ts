@@ -24,6 +24,7 @@ import { composeShader } from '../shader/compose';
 import { CHUNKS, CUBE_FRAGMENT, CUBE_VERTEX, type ShaderFile } from '../shader/lesson-shaders';
 import type { DDSImage } from '../texture/containers/dds';
 import type { NormalFormat } from '../texture/normal-codec';
+import { normalLengthMap } from '../texture/normals/length-map';
 import { tileImage } from './big-texture';
 import { TEXELS_PER_PIXEL, type Probe, type Sampling } from './probes';
 import { CONSTANT_FRAGMENT, syntheticFragment } from './shaders';
@@ -82,6 +83,8 @@ export class FragmentBench {
   private readonly maps = new Map<string, UploadedTexture>();
   private readonly quads = new Map<Sampling, GpuMesh[]>();
   private readonly colour: UploadedTexture;
+  /** Toksvig's kept length of the big RGBA8 map, for the probes that read it (TOKSVIG); else null. */
+  private readonly lengths: UploadedTexture | null = null;
   private readonly framebuffer: WebGLFramebuffer | null;
   private readonly target: WebGLTexture | null;
   readonly textures = new Map<NormalFormat, BenchTexture>();
@@ -123,6 +126,7 @@ export class FragmentBench {
           gpuBytes: uploaded.gpuBytes,
         });
       }
+      if (probes.some((p) => p.defines.TOKSVIG)) this.lengths = uploadDDS(gl, normalLengthMap(big(mapOf('rgba8'))), support, decoders);
       const source = mapOf('rgba8').levels[0];
       this.colour = uploadColourImage(gl, new ImageData(new Uint8ClampedArray(source.data), source.width, source.height));
       const side = this.textures.get('rgba8')?.width ?? BIG_TEXTURE_SIDE; // every map is tiled from the same source
@@ -172,6 +176,10 @@ export class FragmentBench {
     gl.bindTexture(gl.TEXTURE_2D, this.colour.texture);
     gl.activeTexture(gl.TEXTURE1);
     gl.bindTexture(gl.TEXTURE_2D, this.maps.get(probe.texture)?.texture ?? null);
+    if (probe.defines.TOKSVIG) {
+      gl.activeTexture(gl.TEXTURE2);
+      gl.bindTexture(gl.TEXTURE_2D, this.lengths?.texture ?? null);
+    }
     const quads = this.quads.get(probe.sampling) ?? [];
     for (let k = 0; k < this.draws; k++) quads[k % quads.length].draw();
     gl.disable(gl.SCISSOR_TEST);
@@ -198,6 +206,7 @@ export class FragmentBench {
     for (const uploaded of this.maps.values()) gl.deleteTexture(uploaded.texture);
     for (const meshes of this.quads.values()) for (const mesh of meshes) mesh.dispose();
     if (this.colour) gl.deleteTexture(this.colour.texture);
+    if (this.lengths) gl.deleteTexture(this.lengths.texture);
     gl.deleteFramebuffer(this.framebuffer);
     gl.deleteTexture(this.target);
     this.programs.clear();
@@ -231,6 +240,7 @@ export class FragmentBench {
     gl.uniform1f(u.get('u_shininess') ?? null, 32);
     gl.uniform1i(u.get('tex_diffuse') ?? null, 0);
     gl.uniform1i(u.get('tex_normals') ?? null, 1);
+    gl.uniform1i(u.get('tex_normalLength') ?? null, 2);
     return built;
   }
 }

@@ -19,7 +19,8 @@
  * The pictures come from the renderer's off-screen frames (src/scene/offscreen-reads.ts); the
  * figures are plain arithmetic on them, checked in Node (tests/unit/measure/highlight-aliasing.test.ts).
  */
-import type { Effects, View } from '../scene/scene';
+import type { Effects, MapChoice, View } from '../scene/scene';
+import type { NormalFormat } from '../texture/normal-formats/registry';
 
 /** What the measurement draws: the seen picture's size, the supersampling factor and the poses. */
 export interface AliasingSetup {
@@ -116,21 +117,30 @@ export function aliasingFigures(seen: readonly LinearPicture[], truth: readonly 
 export type DrawFloat = (options: {
   size: { width: number; height: number };
   view: View;
+  maps: MapChoice;
   effects: Partial<Effects>;
   defines: Record<string, boolean>;
   transparent: true;
 }) => Float32Array;
 
+/** One map over the whole cube. */
+const whole = (format: NormalFormat): MapChoice => ({ left: format, right: null, divider: 0.5 });
+
+/** The truth's map: the source itself, uncompressed, whatever map a case shows. */
+export const TRUTH_FORMAT: NormalFormat = 'rgba8';
+
 /** The effects the truth is drawn without: it is the reference every effect is judged against. */
 export const WITHOUT_ANTI_ALIASING: Readonly<Partial<Effects>> = { toksvig: false, geometricAA: false };
 
-/** The truth of every pose: supersampled, level 0 only, no anti-aliasing. */
+/** The truth of every pose: supersampled, level 0 of the uncompressed map only, no anti-aliasing. */
 export function truthPictures(draw: DrawFloat, setup: AliasingSetup): LinearPicture[] {
   const size = { width: setup.width * setup.factor, height: setup.height * setup.factor };
+  const maps = whole(TRUTH_FORMAT);
   return setup.views.map((view) => {
     const rgba = draw({
       size,
       view,
+      maps,
       effects: WITHOUT_ANTI_ALIASING,
       defines: { LINEAR_OUTPUT: true, SAMPLE_LEVEL0: true },
       transparent: true,
@@ -139,17 +149,19 @@ export function truthPictures(draw: DrawFloat, setup: AliasingSetup): LinearPict
   });
 }
 
-/** What the screen shows at every pose with `effects` (the GPU's own level choice, and the scene's other effects), unclamped. */
-export function seenPictures(draw: DrawFloat, setup: AliasingSetup, effects: Partial<Effects>): LinearPicture[] {
+/** What the screen shows at every pose with `format` over the cube and `effects` (the GPU's own level choice), unclamped. */
+export function seenPictures(draw: DrawFloat, setup: AliasingSetup, format: NormalFormat, effects: Partial<Effects>): LinearPicture[] {
   const size = { width: setup.width, height: setup.height };
+  const maps = whole(format);
   return setup.views.map((view) =>
-    downsample(draw({ size, view, effects, defines: { LINEAR_OUTPUT: true }, transparent: true }), size.width, size.height),
+    downsample(draw({ size, view, maps, effects, defines: { LINEAR_OUTPUT: true }, transparent: true }), size.width, size.height),
   );
 }
 
-/** One thing to measure: a name and the effects it draws with (on top of the scene's). */
+/** One thing to measure: a name, the map over the cube and the effects it draws with (on top of the scene's). */
 export interface HighlightCase {
   name: string;
+  format: NormalFormat;
   effects: Partial<Effects>;
 }
 
@@ -163,6 +175,69 @@ export function measureHighlight(
   const truth = truthPictures(draw, setup);
   const truthMs = performance.now() - start;
   const figures: Record<string, AliasingFigures> = {};
-  for (const { name, effects } of cases) figures[name] = aliasingFigures(seenPictures(draw, setup, effects), truth);
+  for (const { name, format, effects } of cases) figures[name] = aliasingFigures(seenPictures(draw, setup, format, effects), truth);
   return { figures, truthMs };
+}
+
+/**
+ * The distant highlight the lab measures (the browser test, `npm run bench`): the wavy map at
+ * shininess 256 (the link shows DXT1 beside BC5, so both are made), lighting only, the light just above the camera, a cube about 26 pixels wide in
+ * a 64 × 64 frame (the camera 7.5 half-sizes away) turning from −6° to +6° in steps of 2°, its
+ * truth 16 × 16 times as fine (at 32 × 32 the figures agree to 4 digits).
+ */
+export const DISTANT_HIGHLIGHT = {
+  query: 'map=wavy&left=bc1&right=bc5&fx=diffuse,normalMap,specular,lightingOnly&shin=256&yaw=0&pitch=0&laz=0&lel=10',
+  distance: 7.5,
+  yaws: [-6, -4, -2, 0, 2, 4, 6],
+  size: 64,
+  factor: 16,
+} as const;
+
+/** The maps it measures: the uncompressed one, DXT1 (the lesson's) and BC5 (two channels, z rebuilt: no room for a length). */
+export const HIGHLIGHT_FORMATS: readonly NormalFormat[] = ['rgba8', 'bc1', 'bc5'];
+
+/** The effects it compares, by name: the highlight alone, each method, and both. */
+export const HIGHLIGHT_EFFECTS: Readonly<Record<string, Partial<Effects>>> = {
+  off: {},
+  toksvig: { toksvig: true },
+  geometric: { geometricAA: true },
+  both: { toksvig: true, geometricAA: true },
+};
+
+/** Every format with every effect, named `<format>/<effect>`. */
+export const HIGHLIGHT_CASES: readonly HighlightCase[] = HIGHLIGHT_FORMATS.flatMap((format) =>
+  Object.entries(HIGHLIGHT_EFFECTS).map(([effect, effects]) => ({ name: `${format}/${effect}`, format, effects })),
+);
+
+/** The setup of DISTANT_HIGHLIGHT around a view (the scene's light and pitch, its yaw and distance replaced). */
+export function distantSetup(view: View): AliasingSetup {
+  const { size, factor, distance, yaws } = DISTANT_HIGHLIGHT;
+  return { width: size, height: size, factor, views: yaws.map((yaw) => ({ ...view, yaw, distance })) };
+}
+
+/** What `mapsMade` needs of the map set (src/workbench/map-set.ts). */
+export interface MapsToMake extends EventTarget {
+  request(format: NormalFormat): void;
+  variant(format: NormalFormat): unknown;
+  failure(format: NormalFormat): string | null;
+}
+
+/** Asks for every map in `formats` and settles once each is made (rejects with the first one that cannot be). */
+export function mapsMade(maps: MapsToMake, formats: readonly NormalFormat[]): Promise<void> {
+  const wanted = [...new Set(formats)];
+  for (const format of wanted) maps.request(format);
+  return new Promise((resolve, reject) => {
+    const look = () => {
+      const failed = wanted.find((format) => maps.failure(format) !== null);
+      if (failed) return done(new Error(`The ${failed} map could not be made: ${maps.failure(failed)}`));
+      if (wanted.every((format) => maps.variant(format))) done();
+    };
+    const done = (error?: Error) => {
+      maps.removeEventListener('change', look);
+      if (error) reject(error);
+      else resolve();
+    };
+    maps.addEventListener('change', look);
+    look();
+  });
 }

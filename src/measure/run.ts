@@ -17,7 +17,7 @@ import type { Interval } from './stats';
 import { MeasureStopped } from './stopped';
 import { compareWithThree, type ThreeComparison } from './three-compare';
 import { runTiming, TIMING_PRESETS, verdict, type TimingConfig, type TimingPreset, type TimingRun } from './timing';
-import { COST_VARIANTS, type CostVariant } from './variants';
+import { VARIANT_SETS, type CostVariant } from './variants';
 
 export { MeasureStopped } from './stopped';
 
@@ -54,6 +54,8 @@ export interface MeasureProgress {
 }
 
 export interface MeasureOptions {
+  /** Which choices (VARIANT_SETS): the cost panel's (default) or the distant highlight's. */
+  set?: keyof typeof VARIANT_SETS;
   ids?: readonly string[];
   /** How hard to time (a preset of src/measure/timing.ts, or its fields); false: measure the error only. */
   timing?: TimingPreset | Partial<TimingConfig> | false;
@@ -223,7 +225,7 @@ function rowTime(run: TimingRun, probes: RowProbes): NonNullable<CostResult['tim
 }
 
 export async function measureCosts(lab: Lab, options: MeasureOptions = {}): Promise<CostResult[]> {
-  const variants = COST_VARIANTS.filter((v) => !options.ids || options.ids.includes(v.id));
+  const variants = VARIANT_SETS[options.set ?? 'cost'].filter((v) => !options.ids || options.ids.includes(v.id));
   const config = timingConfig(options);
   const original = lab.scene();
   const quality = lab.maps().quality;

@@ -86,3 +86,18 @@ export const COST_VARIANTS: readonly CostVariant[] = [
   shader('scaled-model-matrix', {}, 'scaled-cube', { normalMatrix: false }),
   ...TEXTURE_FORMATS.flatMap((format) => [texture(format, 'fast'), texture(format, 'high')]),
 ];
+
+/**
+ * The distant highlight's choices, timed by the same harness as a set of their own (`measure({
+ * set: 'highlight' })`, `npm run bench`): the highlight alone, and with each anti-aliasing effect.
+ * Their shading normal is the reference's (they change the exponent, not N), so their error is
+ * measured another way: against a supersampled picture of a distant cube (src/measure/highlight-aliasing.ts).
+ */
+export const HIGHLIGHT_VARIANTS: readonly CostVariant[] = [
+  shader('specular', {}, 'cube', { specular: true }),
+  shader('toksvig', {}, 'cube', { specular: true, toksvig: true }),
+  shader('geometric-aa', {}, 'cube', { specular: true, geometricAA: true }),
+];
+
+/** The sets a measurement can take: the cost panel's, and the distant highlight's. */
+export const VARIANT_SETS = { cost: COST_VARIANTS, highlight: HIGHLIGHT_VARIANTS } as const;

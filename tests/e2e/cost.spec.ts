@@ -285,7 +285,7 @@ test.describe('what accuracy costs in time', () => {
     expect(Number.isFinite(result.frameTimeRatio)).toBe(true);
   });
 
-  test('npm run bench -- --small finishes and writes its three files, the intervals in them', () => {
+  test('npm run bench -- --small finishes and writes its four files, the intervals in them, the distant highlight with them', () => {
     test.setTimeout(300_000);
     const out = mkdtempSync(join(tmpdir(), 'nml-bench-'));
     // Serves the dist/ this test run already built, rather than rebuilding it under the other tests.
@@ -297,7 +297,7 @@ test.describe('what accuracy costs in time', () => {
       env: { ...env, NML_SKIP_BUILD: '1' },
     });
     expect(run.status, run.stderr).toBe(0);
-    for (const file of ['results.json', 'results.md', 'plot.svg']) expect(existsSync(join(out, file))).toBe(true);
+    for (const file of ['results.json', 'highlight-results.json', 'results.md', 'plot.svg']) expect(existsSync(join(out, file))).toBe(true);
     const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8')) as {
       meta: { renderer: string; preset: string };
       timing: { probes: Array<{ id: string; ratio: { low: number; high: number } | null }> };
@@ -317,5 +317,16 @@ test.describe('what accuracy costs in time', () => {
     expect(markdown).toContain('× reference, magnified (95 % CI)');
     expect(markdown).toMatch(/× \d+\.\d\d \(\d+\.\d\d–\d+\.\d\d\)/);
     expect(readFileSync(join(out, 'plot.svg'), 'utf8')).toMatch(/^<svg/);
+    // The distant highlight: every case against the truth, each effect timed by the same harness.
+    const highlight = JSON.parse(readFileSync(join(out, 'highlight-results.json'), 'utf8')) as {
+      figures: Record<string, { meanError: number; flicker: number; pixels: number }>;
+      time: Array<{ id: string; time: { magnified: { ratio: { low: number; high: number } | null } } | null }>;
+    };
+    expect(Object.keys(highlight.figures)).toHaveLength(12); // three maps × four effects
+    expect(Object.keys(highlight.figures)).toEqual(expect.arrayContaining(['rgba8/off', 'bc1/toksvig', 'bc5/geometric', 'bc5/both']));
+    for (const f of Object.values(highlight.figures)) expect(f.pixels).toBeGreaterThan(300);
+    expect(highlight.time.map((r) => r.id)).toEqual(['specular', 'toksvig', 'geometric-aa']);
+    for (const row of highlight.time) expect(row.time!.magnified.ratio!.low).toBeLessThanOrEqual(row.time!.magnified.ratio!.high);
+    expect(markdown).toContain('## A distant highlight: specular anti-aliasing');
   });
 });

@@ -1,51 +1,58 @@
 /**
- * A distant highlight, measured against its supersampled truth (src/measure/highlight-aliasing.ts):
- * the wavy map at shininess 256 on a cube about 26 pixels wide (a 64 × 64 frame, the camera 7.5
- * half-sizes away), the camera turning from −6° to +6° in steps of 2° with the light just above
- * it, lighting only (grey albedo: only the normals vary). The truth: the same poses 16 × 16 times
- * as fine, level 0 only, averaged in linear light (at 32 × 32 the figures agree to 4 digits).
+ * A distant highlight, measured against its supersampled truth (src/measure/highlight-aliasing.ts,
+ * DISTANT_HIGHLIGHT, which `npm run bench` measures too): the wavy map at shininess 256 on a cube
+ * about 26 pixels wide (a 64 × 64 frame, the camera 7.5 half-sizes away), the camera turning from
+ * −6° to +6° in steps of 2° with the light just above it, lighting only (grey albedo: only the
+ * normals vary), over the uncompressed map, DXT1 and BC5. The truth: the same poses 16 × 16 times
+ * as fine, level 0 of the uncompressed map only, averaged in linear light (at 32 × 32 the figures
+ * agree to 4 digits).
  *
- * The bound, stated as a fraction of the truth's mean light over the measured pixels: flicker
- * (how much more a pixel jumps between poses than the truth does) above 40 % with no
- * anti-aliasing, below 40 % with Toksvig and with the geometric method. On SwiftShader the
- * figures are 51 %, 28 % and 29 %. Toksvig also brings the mean error down, to at most 80 % of
- * the unfiltered one's (measured 70 %); the geometric method, which sees only how N changes
- * between pixels, is not claimed to (measured 91 %).
+ * The bound, as a fraction of the truth's mean light over the measured pixels: flicker (how much
+ * more a pixel jumps between poses than the truth does) above 25 % with no anti-aliasing and
+ * below it with Toksvig, for the uncompressed map and BC5 (SwiftShader: 34 % → 18 % and 36 % →
+ * 19 %). DXT1's own block error flickers too (58 % → 35 %): there, and everywhere, Toksvig at
+ * least takes 30 % of the flicker away (measured 39–49 %) and the geometric method 25 % (33–43 %).
+ * Toksvig's mean error: at most 70 % of the unfiltered one's on the uncompressed map and BC5
+ * (measured 60 %, 63 %), 85 % on DXT1 (77 %); the geometric method, which sees only how N changes
+ * between pixels, is not claimed to lower it (measured 94–105 %, 86 % on DXT1).
  *
  * And the page: the two effects are offered only with the highlight on, and the turntable turns
  * the cube until it is pressed again.
  */
 import { expect, test } from '@playwright/test';
-import { frames, nextFrame, openLesson } from './helpers';
+import { distantSetup, DISTANT_HIGHLIGHT, HIGHLIGHT_CASES, HIGHLIGHT_FORMATS } from '../../src/measure/highlight-aliasing';
+import { AFAR_DISTANCE } from '../../src/lesson/distance';
+import { frames, glError, nextFrame, openLesson } from './helpers';
 
-const FLICKER_BOUND = 0.4;
+const FLICKER_BOUND = 0.25;
 
 test('Toksvig and the geometric method stop a distant highlight flickering; the page offers them with the highlight, and turns the cube', async ({
   page,
 }) => {
-  await openLesson(
-    page,
-    '?step=workbench&lang=en&map=wavy&left=rgba8&fx=diffuse,normalMap,specular,lightingOnly&shin=256&yaw=0&pitch=0&laz=0&lel=10',
-  );
-  const { figures } = await page.evaluate(() => {
-    const lab = window.normalMapLab!;
-    const views = Array.from({ length: 7 }, (_, i) => ({ ...lab.scene().view, yaw: -6 + 2 * i, distance: 7.5 }));
-    return lab.measureHighlight({ width: 64, height: 64, factor: 16, views }, [
-      { name: 'off', effects: {} },
-      { name: 'toksvig', effects: { toksvig: true } },
-      { name: 'geometric', effects: { geometricAA: true } },
-    ]);
+  await openLesson(page, `?step=workbench&lang=en&${DISTANT_HIGHLIGHT.query}`);
+  const view = await page.evaluate(() => window.normalMapLab!.scene().view);
+  const { figures } = await page.evaluate(({ setup, cases }) => window.normalMapLab!.measureHighlight(setup, cases), {
+    setup: distantSetup(view),
+    cases: HIGHLIGHT_CASES.filter((c) => !c.name.endsWith('/both')),
   });
-  const { off, toksvig, geometric } = figures;
-  // The cube is small: a few hundred pixels wholly covered, the same ones in every case.
-  expect(off.pixels).toBeGreaterThan(300);
-  expect(off.pixels).toBeLessThan(1500);
-  expect(toksvig.pixels).toBe(off.pixels);
-  const relative = (value: number) => value / off.truthMean;
-  expect(relative(off.flicker)).toBeGreaterThan(FLICKER_BOUND);
-  expect(relative(toksvig.flicker)).toBeLessThan(FLICKER_BOUND);
-  expect(relative(geometric.flicker)).toBeLessThan(FLICKER_BOUND);
-  expect(toksvig.meanError).toBeLessThan(0.8 * off.meanError);
+  const share = (format: string, effect: string, figure: 'flicker' | 'meanError') =>
+    figures[`${format}/${effect}`][figure] / figures[`${format}/off`].truthMean;
+  for (const format of HIGHLIGHT_FORMATS) {
+    // The cube is small: a few hundred pixels wholly covered, the same ones in every case.
+    expect(figures[`${format}/off`].pixels).toBeGreaterThan(300);
+    expect(figures[`${format}/off`].pixels).toBeLessThan(1500);
+    expect(figures[`${format}/toksvig`].pixels).toBe(figures[`${format}/off`].pixels);
+    expect(share(format, 'toksvig', 'flicker'), `${format}: Toksvig's flicker`).toBeLessThan(0.7 * share(format, 'off', 'flicker'));
+    expect(share(format, 'geometric', 'flicker'), `${format}: the geometric flicker`).toBeLessThan(0.75 * share(format, 'off', 'flicker'));
+    const errorBound = format === 'bc1' ? 0.85 : 0.7;
+    expect(share(format, 'toksvig', 'meanError'), `${format}: Toksvig's error`).toBeLessThan(
+      errorBound * share(format, 'off', 'meanError'),
+    );
+  }
+  for (const format of ['rgba8', 'bc5']) {
+    expect(share(format, 'off', 'flicker'), `${format}: the flicker without anti-aliasing`).toBeGreaterThan(FLICKER_BOUND);
+    expect(share(format, 'toksvig', 'flicker'), `${format}: the flicker with Toksvig`).toBeLessThan(FLICKER_BOUND);
+  }
 
   // The page: both need the highlight; the turntable moves the yaw and stops when pressed again.
   const toksvigBox = page.locator('#fx-toksvig');
@@ -66,4 +73,22 @@ test('Toksvig and the geometric method stop a distant highlight flickering; the 
   await page.locator('#fx-specular').check();
   await nextFrame(page, drawn);
   expect(await yaw()).toBe(stopped);
+
+  // Toksvig on the canvas, DXT1 beside BC5: a frame comes (its kept length made from the RGBA8 map, asked for by the page).
+  const lit = await frames(page);
+  await toksvigBox.check();
+  await nextFrame(page, lit);
+  await expect.poll(() => page.evaluate(() => window.normalMapLab!.renderer.isWaiting)).toBe(false);
+  expect(await glError(page)).toBe(0);
+
+  // The section: its text comes when it opens; "Show me from afar" puts the distant view on and turns it.
+  await page.locator('#distance summary').click();
+  await expect(page.locator('#distance-text p')).toHaveCount(4);
+  await expect(page.locator('#distance-text')).toContainText('Toksvig');
+  await page.locator('#distance-show').click();
+  await expect(turntable).toHaveAttribute('aria-pressed', 'true');
+  const afar = await page.evaluate(() => window.normalMapLab!.scene());
+  expect(afar.view.distance).toBe(AFAR_DISTANCE);
+  expect(afar).toMatchObject({ shininess: 256, effects: { specular: true, toksvig: false } });
+  await turntable.click();
 });

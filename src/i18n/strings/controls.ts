@@ -19,6 +19,8 @@ export const controls: Section = {
     en: 'Geometric specular anti-aliasing: widened by how much N changes across a pixel',
   },
   'controls.turntable': { es: 'Girar el cubo', en: 'Turn the cube' },
+  'controls.distance': { es: 'Por qué parpadea un brillo lejano', en: 'Why a distant highlight flickers' },
+  'controls.distance.show': { es: 'Enséñamelo de lejos', en: 'Show me from afar' },
   'controls.fx.lightingOnly': {
     es: 'Solo iluminación (gris en lugar de la textura de color)',
     en: 'Lighting only (grey instead of the colour texture)',

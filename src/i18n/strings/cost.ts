@@ -172,6 +172,12 @@ export const cost: Section = {
     en: 'non-uniform scale: the lesson’s mat3(model) for N',
   },
 
+  'cost.variant.specular': { es: 'con brillo especular (Blinn–Phong)', en: 'with the specular highlight (Blinn–Phong)' },
+  'cost.variant.toksvig': { es: 'brillo con Toksvig (longitud conservada)', en: 'highlight with Toksvig (kept length)' },
+  'cost.variant.geometric-aa': {
+    es: 'brillo con antialiasing geométrico (derivadas de N)',
+    en: 'highlight with geometric anti-aliasing (derivatives of N)',
+  },
   'cost.short.reference': { es: 'referencia', en: 'reference' },
   'cost.short.no-normalize': { es: 'sin normalizar', en: 'no normalise' },
   'cost.short.derivative-tbn': { es: 'derivadas', en: 'derivatives' },
@@ -182,4 +188,7 @@ export const cost: Section = {
   'cost.short.scaled-normal-matrix': { es: 'escalado, inversa traspuesta', en: 'scaled, normal matrix' },
   'cost.short.scaled-derivative-tbn': { es: 'escalado, derivadas', en: 'scaled, derivatives' },
   'cost.short.scaled-model-matrix': { es: 'escalado, mat3(model)', en: 'scaled, mat3(model)' },
+  'cost.short.specular': { es: 'brillo', en: 'highlight' },
+  'cost.short.toksvig': { es: 'Toksvig', en: 'Toksvig' },
+  'cost.short.geometric-aa': { es: 'AA geométrico', en: 'geometric AA' },
 };

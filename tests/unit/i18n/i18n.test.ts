@@ -17,6 +17,7 @@ import { NORMAL_FORMAT_NAMES } from '../../../src/texture/normal-codec';
  * both languages is one someone forgot to translate.
  */
 const SAME_IN_BOTH = new Set([
+  'cost.short.toksvig', // a name
   'language.es',
   'language.en',
   'unit.degrees',
