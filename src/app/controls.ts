@@ -28,6 +28,11 @@ export interface ControlsOptions {
   modelNormalScale(): number | undefined;
 }
 
+/** The fragment shader on the page (the renderer's shader session): it says 'change' when another text draws. */
+export interface PageShader extends EventTarget {
+  readonly fragment: { readonly source: string };
+}
+
 /** The choice of a brought model's tangents, side by side: only where the mesh has them (a model). */
 function bindTangentSelects(store: Store, options: ControlsOptions): () => void {
   const selects = { left: byId('tangents-left', HTMLSelectElement), right: byId('tangents-right', HTMLSelectElement) };
@@ -104,13 +109,19 @@ function bindAnisotropy(store: Store, maxAnisotropy: () => number): () => void {
   return show;
 }
 
-/** `maxAnisotropy`: the most anisotropic filtering the context allows (0: none). */
+/**
+ * `maxAnisotropy`: the most anisotropic filtering the context allows (0: none). `shader`: the
+ * text on the page; the mip-level menus and the two specular anti-aliasing effects are offered
+ * only where it has their code (the Free lab's shader; no lesson step's).
+ */
 export function bindControls(
   store: Store,
   canvas: HTMLCanvasElement,
   options: ControlsOptions,
   maxAnisotropy: () => number = () => 0,
+  shader: PageShader | null = null,
 ): void {
+  const has = (define: string) => !shader || shader.fragment.source.includes(define);
   const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
   const turntable = bindTurntable(store);
   attachDistancePanel({ update: (change) => store.update(change), turn: () => turntable.start() });
@@ -198,8 +209,10 @@ export function bindControls(
     shininessValue.textContent = String(Math.round(scene.shininess));
     shininess.disabled = !scene.effects.specular;
     // Both widen the highlight: without it they mean nothing (and the plan leaves them out).
-    effectBoxes.get('toksvig')!.disabled = !scene.effects.specular || !scene.effects.normalMap;
-    effectBoxes.get('geometricAA')!.disabled = !scene.effects.specular;
+    effectBoxes.get('toksvig')!.disabled = !scene.effects.specular || !scene.effects.normalMap || !has('TOKSVIG');
+    effectBoxes.get('geometricAA')!.disabled = !scene.effects.specular || !has('GEOMETRIC_AA');
+    for (const id of ['level-left', 'level-right']) byId(id, HTMLSelectElement).disabled = !has('FORCE_LEVEL');
+    for (const id of ['lab-only-effects', 'lab-only-levels']) byId(id, HTMLParagraphElement).hidden = has('TOKSVIG') && has('FORCE_LEVEL');
     azimuth.value = String(Math.round(scene.view.lightAzimuth));
     elevation.value = String(Math.round(scene.view.lightElevation));
     azimuthValue.textContent = azimuth.value;
@@ -209,6 +222,7 @@ export function bindControls(
     debug.show(scene.debug);
   };
   store.subscribe(show);
+  shader?.addEventListener('change', () => show());
 
   for (const [name, box] of effectBoxes) {
     box.addEventListener('change', () => store.update((scene) => ({ ...scene, effects: { ...scene.effects, [name]: box.checked } })));

@@ -342,7 +342,7 @@ async function startRenderer(
   const bringing = bindBringing({ canvas, store, meshes, renderer, workbench });
   lab.bring = (files) => bringing.bring(files);
   // The most anisotropic filtering the context allows (0: none, or no context now).
-  bindControls(store, canvas, bringing, () => renderer.offscreen.lend((gpu) => gpu.maxAnisotropy) ?? 0);
+  bindControls(store, canvas, bringing, () => renderer.offscreen.lend((gpu) => gpu.maxAnisotropy) ?? 0, renderer.shader);
   attachCostPanel({
     measure: (options) => lab.measure(options),
     show: (result) => {

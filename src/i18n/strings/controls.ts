@@ -19,6 +19,10 @@ export const controls: Section = {
     en: 'Geometric specular anti-aliasing: widened by how much N changes across a pixel',
   },
   'controls.turntable': { es: 'Girar el cubo', en: 'Turn the cube' },
+  'controls.labOnly': {
+    es: 'Los niveles de mip y el antialiasing especular son del laboratorio libre: el shader de este paso no tiene código para ellos.',
+    en: 'Mip levels and specular anti-aliasing are the Free lab’s: this step’s shader has no code for them.',
+  },
   'controls.distance': { es: 'Por qué parpadea un brillo lejano', en: 'Why a distant highlight flickers' },
   'controls.distance.show': { es: 'Enséñamelo de lejos', en: 'Show me from afar' },
   'controls.fx.lightingOnly': {
