@@ -1,5 +1,5 @@
 /**
- * `npm run encode -- <in.png|jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--no-mips] [--container dds|ktx2] -o <out.dds|out.ktx2>`
+ * `npm run encode -- <in.png|jpg> --format bc1|bc1-xy|bc3n|bc5|rgba8|etc2|etc2-xy|eac-rg [--quality fast|high] [--chain averaged-renormalised|from-source|xy-filtered|…] [--no-mips] [--container dds|ktx2] -o <out.dds|out.ktx2>`
  *
  * The container follows the output's extension (.ktx2 → KTX2, otherwise DDS) unless
  * --container says; ETC2 and EAC have no DDS code, so they go in KTX2 only.
@@ -19,10 +19,11 @@ import { decodeNormalLevel, encodeNormalMap, NORMAL_FORMATS } from '../src/textu
 import { isNormalFormat, MADE_ELSEWHERE, NORMAL_FORMAT_NAMES } from '../src/texture/normal-formats/registry';
 import { detectGreenConvention, flipGreen } from '../src/texture/normals/green-convention';
 import { decodeNormalsRGBA8 } from '../src/texture/normals/normal-map';
+import { MIP_CHAIN_IDS, type MipChainId } from '../src/texture/normals/mip-chains';
 import { defaultThreads, encodeOnThreads } from './lib/encode-pool';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 
-const USAGE = `usage: npm run encode -- <in.png|in.jpg> --format ${NORMAL_FORMAT_NAMES.filter((name) => !MADE_ELSEWHERE.has(name)).join('|')} [--quality fast|high] [--metric mean|worst] [--threads N] [--no-mips] [--container dds|ktx2] [--flip-green] -o <out.dds|out.ktx2>`;
+const USAGE = `usage: npm run encode -- <in.png|in.jpg> --format ${NORMAL_FORMAT_NAMES.filter((name) => !MADE_ELSEWHERE.has(name)).join('|')} [--quality fast|high] [--metric mean|worst] [--threads N] [--chain ${MIP_CHAIN_IDS.join('|')}] [--no-mips] [--container dds|ktx2] [--flip-green] -o <out.dds|out.ktx2>`;
 const MAX_SIDE = 16384;
 
 class UsageError extends Error {}
@@ -60,6 +61,7 @@ async function main(argv: string[]): Promise<void> {
         container: { type: 'string' },
         metric: { type: 'string', default: 'mean' },
         threads: { type: 'string' },
+        chain: { type: 'string', default: 'averaged-renormalised' },
         help: { type: 'boolean', short: 'h', default: false },
       },
     });
@@ -83,6 +85,8 @@ async function main(argv: string[]): Promise<void> {
   if (!values.output) throw new UsageError(`Name the output with -o out.dds.\n${USAGE}`);
   const objective = values.metric;
   if (objective !== 'mean' && objective !== 'worst') throw new UsageError('--metric must be mean or worst.');
+  const chain = values.chain as MipChainId;
+  if (!MIP_CHAIN_IDS.includes(chain)) throw new UsageError(`--chain must be one of ${MIP_CHAIN_IDS.join(', ')}.`);
   const threadsGiven = values.threads === undefined ? undefined : Number(values.threads);
   if (threadsGiven !== undefined && (!Number.isInteger(threadsGiven) || threadsGiven < 1 || threadsGiven > 64))
     throw new UsageError('--threads must be a whole number from 1 to 64.');
@@ -114,12 +118,14 @@ async function main(argv: string[]): Promise<void> {
   const source = values['flip-green'] ? flipGreen(read) : read;
   // Starting a thread costs a second or two (tsx compiles the encoder in each): by default only
   // maps of 2048² and more, where that is small against the encode, go to every core.
-  const threads = threadsGiven ?? (width * height >= 2048 * 2048 ? defaultThreads() : 1);
+  // Only the lab's own chain is made band by band; another is made on one thread.
+  const threads = chain !== 'averaged-renormalised' ? 1 : (threadsGiven ?? (width * height >= 2048 * 2048 ? defaultThreads() : 1));
+  if (threads === 1 && (threadsGiven ?? 1) > 1) console.log(`--chain ${chain}: made on one thread.`);
   const started = performance.now();
   // One thread encodes here; more split the map into bands of rows (the same bytes).
   const image =
     threads === 1
-      ? encodeNormalMap(source, { format, quality, objective, mips: !values['no-mips'] })
+      ? encodeNormalMap(source, { format, quality, objective, chain, mips: !values['no-mips'] })
       : await encodeOnThreads(source, { format, quality, objective, threads, mips: !values['no-mips'] });
   const seconds = (performance.now() - started) / 1000;
   const dds = writeTextureFile(image, container);

@@ -36,7 +36,8 @@ import { encodeBC4Channel, interleaveBlocks } from './codecs/bc4/bc4-encoder';
 import { encodeBC7Mode6 } from './codecs/bc7/bc7-mode6';
 import { PhrasedError } from '../i18n/phrase';
 import type { DDSImage } from './containers/dds';
-import { encodeNormalsRGBA8, normalMipChain, type NormalField } from './normals/normal-map';
+import { MIP_CHAINS, type MipChainId } from './normals/mip-chains';
+import { encodeNormalsRGBA8, type NormalField } from './normals/normal-map';
 import { NORMAL_FORMATS, type EncodeQuality, type NormalEncoder, type NormalFormat, type NormalLayout } from './normal-formats/registry';
 
 export {
@@ -204,16 +205,23 @@ export interface EncodeNormalMapOptions {
   objective?: BC1Objective;
   /** false: level 0 only. */
   mips?: boolean;
+  /**
+   * How the levels are made (src/texture/normals/mip-chains.ts): averaged and renormalised, the
+   * lab's default; filtered from the source; for the two-channel layouts, x and y filtered…
+   * Each level's vectors are encoded as they are, the layout deciding what is stored.
+   */
+  chain?: MipChainId;
   /** Called after each level with the fraction done (by texels). Return false to stop. */
   onProgress?: (fraction: number) => boolean | void;
 }
 
 /**
  * A normal map, from unit normals to a DDS image with its mip chain — the job the course did
- * with GIMP. Each level is made from the float normals (averaged, renormalised), then encoded.
+ * with GIMP. Each level is made from the float normals (averaged and renormalised, unless
+ * `chain` says otherwise), then encoded.
  */
 export function encodeNormalMap(field: NormalField, options: EncodeNormalMapOptions): DDSImage {
-  const chain = options.mips === false ? [field] : normalMipChain(field);
+  const chain = options.mips === false ? [field] : MIP_CHAINS[options.chain ?? 'averaged-renormalised'].build(field);
   const total = chain.reduce((sum, level) => sum + level.width * level.height, 0);
   let done = 0;
   const levels = chain.map((level) => {
