@@ -27,7 +27,10 @@ export interface Lab extends MeasureLab {
    * A distant highlight against its supersampled truth, for each case of effects: mean error and
    * flicker over the setup's poses (src/measure/highlight-aliasing.ts, loaded on first use).
    */
-  measureHighlight(setup: AliasingSetup, cases: readonly HighlightCase[]): Promise<{ figures: Record<string, AliasingFigures>; truthMs: number }>;
+  measureHighlight(
+    setup: AliasingSetup,
+    cases: readonly HighlightCase[],
+  ): Promise<{ figures: Record<string, AliasingFigures>; truthMs: number }>;
   /** The same scene in three.js: pixel difference and frame-time ratio (loaded on first use). */
   compareWithThree(): Promise<ThreeComparison>;
   /**

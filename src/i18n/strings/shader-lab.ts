@@ -207,7 +207,7 @@ export const shaderLab: Section = {
       'de dos canales (z reconstruida) no tienen sitio para ella; como √(1 − |n̄|), para que 8 bits basten cerca de 1.',
     ),
     en: lines(
-      'Toksvig: how much the mean of this texel\'s normals has shrunk. Kept apart, a one-channel',
+      "Toksvig: how much the mean of this texel's normals has shrunk. Kept apart, a one-channel",
       'texture read at the same level as the map, because DXT1 does not keep it and two-channel',
       'formats (z rebuilt) have no room for it; as √(1 − |n̄|), so that 8 bits are enough near 1.',
     ),
@@ -236,8 +236,8 @@ export const shaderLab: Section = {
     ),
     en: lines(
       'Geometric specular anti-aliasing (Kaplanyan et al. 2016; Tokuyoshi and Kaplanyan 2019): how',
-      'much N changes from one pixel to the next (dFdx, dFdy) is added to the roughness, Beckmann\'s',
-      'α² = 2 / (s + 2), with the paper\'s σ² = 0.25 and cap κ = 0.18. It reads no texture: it works for',
+      "much N changes from one pixel to the next (dFdx, dFdy) is added to the roughness, Beckmann's",
+      "α² = 2 / (s + 2), with the paper's σ² = 0.25 and cap κ = 0.18. It reads no texture: it works for",
       'every format, but it sees only what changes between pixels, not what fits inside one.',
     ),
   },
