@@ -5,7 +5,7 @@
  */
 import { BUILT_IN_MAPS, type BuiltInMapId } from '../assets/manifest';
 import { language, onLanguage, t } from '../i18n/i18n';
-import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, planDifference, type EffectName, type View } from '../scene/scene';
+import { clampShininess, DEFAULT_VIEW, EFFECT_NAMES, planDifference, type EffectName, type Scene, type View } from '../scene/scene';
 import { ANISOTROPY_DEGREES, AUTO_LEVEL, DEFAULT_LEVELS, LEVEL_CHOICES, levelCode, levelOf } from '../scene/levels';
 import { MESH_NAMES, TANGENT_SOURCES, type MeshName, type TangentSource } from '../mesh/scene-meshes';
 import { DEVICE_PROFILES, extensionOf, samples, type DeviceProfile } from '../devices/device-profiles';
@@ -18,14 +18,20 @@ import { attachDifferenceControls } from '../ui/difference-legend';
 import { attachOrbit } from '../ui/orbit';
 import { attachDivider } from '../ui/split-view';
 import type { Store } from './store';
-import { bindTurntable } from './turntable';
-import { attachDistancePanel } from '../ui/distance-panel';
 
 export interface ControlsOptions {
   /** The tangent sources the mesh has ('own' always; a brought model's methods). */
   tangentSources(mesh: MeshName): readonly TangentSource[];
   /** The brought model's normalTexture.scale (undefined: none, or 1). */
   modelNormalScale(): number | undefined;
+  /** The most anisotropic filtering the context allows (0: none). */
+  maxAnisotropy(): number;
+  /**
+   * The text on the page: the mip-level menus and the two specular anti-aliasing effects are
+   * offered only where it has their code (the Free lab's shader; no lesson step's), and turned
+   * off where it has not.
+   */
+  shader: PageShader | null;
 }
 
 /** The fragment shader on the page (the renderer's shader session): it says 'change' when another text draws. */
@@ -109,22 +115,20 @@ function bindAnisotropy(store: Store, maxAnisotropy: () => number): () => void {
   return show;
 }
 
-/**
- * `maxAnisotropy`: the most anisotropic filtering the context allows (0: none). `shader`: the
- * text on the page; the mip-level menus and the two specular anti-aliasing effects are offered
- * only where it has their code (the Free lab's shader; no lesson step's).
- */
-export function bindControls(
-  store: Store,
-  canvas: HTMLCanvasElement,
-  options: ControlsOptions,
-  maxAnisotropy: () => number = () => 0,
-  shader: PageShader | null = null,
-): void {
+/** What a scene keeps of the lab-only choices where the page's shader lacks their code (`has`): nothing. */
+export function withoutLabOnly(scene: Scene, has: (define: string) => boolean): Scene {
+  const effects = {
+    ...scene.effects,
+    toksvig: scene.effects.toksvig && has('TOKSVIG'),
+    geometricAA: scene.effects.geometricAA && has('GEOMETRIC_AA'),
+  };
+  return { ...scene, effects, level: has('FORCE_LEVEL') ? scene.level : undefined };
+}
+
+export function bindControls(store: Store, canvas: HTMLCanvasElement, options: ControlsOptions): void {
+  const { shader } = options;
   const has = (define: string) => !shader || shader.fragment.source.includes(define);
   const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
-  const turntable = bindTurntable(store);
-  attachDistancePanel({ update: (change) => store.update(change), turn: () => turntable.start() });
   const meshSelect = byId('mesh', HTMLSelectElement);
   const overlayAt = byId('overlay-at', HTMLSelectElement);
   const overlayLength = byId('overlay-length', HTMLInputElement);
@@ -187,7 +191,7 @@ export function bindControls(
 
   const showTangents = bindTangentSelects(store, options);
   const showLevels = bindLevelSelects(store);
-  const showAnisotropy = bindAnisotropy(store, maxAnisotropy);
+  const showAnisotropy = bindAnisotropy(store, () => options.maxAnisotropy());
   const show = () => {
     const { scene, passes } = store.state;
     deviceSelect.value = scene.device ?? '';
@@ -220,6 +224,14 @@ export function bindControls(
     divider.show(passes.length > 1 ? passes[0].to : null);
     difference.show({ on: scene.effects.differenceView, possible: planDifference(scene) !== null, scale: scene.differenceScale });
     debug.show(scene.debug);
+    // A link or a step's shader without the code: the choice is dropped (after this change has reached everyone).
+    const kept = withoutLabOnly(scene, has);
+    if (
+      kept.effects.toksvig !== scene.effects.toksvig ||
+      kept.effects.geometricAA !== scene.effects.geometricAA ||
+      kept.level !== scene.level
+    )
+      queueMicrotask(() => store.update((current) => withoutLabOnly(current, has)));
   };
   store.subscribe(show);
   shader?.addEventListener('change', () => show());

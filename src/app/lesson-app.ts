@@ -35,6 +35,8 @@ import type { Lab } from './lab';
 import { PageStatus } from '../ui/page-status';
 import { Store } from './store';
 import { syncUrl } from './url-sync';
+import { bindTurntable } from './turntable';
+import { attachDistancePanel } from '../ui/distance-panel';
 import { Workbench } from './workbench';
 
 /** The page's language: the link's `lang`, else the browser's preference (English unless it prefers Spanish). */
@@ -341,8 +343,15 @@ async function startRenderer(
   if (!firstMap.drawsEarly) renderer.setSource(source(builtIn));
   const bringing = bindBringing({ canvas, store, meshes, renderer, workbench });
   lab.bring = (files) => bringing.bring(files);
-  // The most anisotropic filtering the context allows (0: none, or no context now).
-  bindControls(store, canvas, bringing, () => renderer.offscreen.lend((gpu) => gpu.maxAnisotropy) ?? 0, renderer.shader);
+  bindControls(store, canvas, {
+    tangentSources: (mesh) => bringing.tangentSources(mesh),
+    modelNormalScale: () => bringing.modelNormalScale(),
+    // The most anisotropic filtering the context allows (0: none, or no context now).
+    maxAnisotropy: () => renderer.offscreen.lend((gpu) => gpu.maxAnisotropy) ?? 0,
+    shader: renderer.shader,
+  });
+  const turntable = bindTurntable(store);
+  attachDistancePanel({ update: (change) => store.update(change), turn: () => turntable.start() });
   attachCostPanel({
     measure: (options) => lab.measure(options),
     show: (result) => {

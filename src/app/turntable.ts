@@ -6,6 +6,7 @@
  * for are the ones any drag would, and a hidden page asks for none (the browser stops the
  * animation frames, and the turn resumes from where it was, not with a jump).
  */
+import { clampView } from '../scene/scene';
 import { byId } from '../ui/dom';
 import type { Store } from './store';
 
@@ -23,11 +24,13 @@ export function bindTurntable(store: Store): Turntable {
   let frame = 0;
   let last: number | null = null;
   const step = (now: number) => {
+    if (!frame) return; // stopped meanwhile (by whoever the store's change reached)
     // A frame after a long gap (a hidden tab) turns by at most a tenth of a second.
     const seconds = last === null ? 0 : Math.min(0.1, (now - last) / 1000);
     last = now;
     if (seconds > 0)
-      store.update((scene) => ({ ...scene, view: { ...scene.view, yaw: ((scene.view.yaw + TURN_SPEED * seconds + 180) % 360) - 180 } }));
+      store.update((scene) => ({ ...scene, view: clampView({ ...scene.view, yaw: scene.view.yaw + TURN_SPEED * seconds }) }));
+    if (!frame) return;
     frame = requestAnimationFrame(step);
   };
   const stop = () => {

@@ -128,7 +128,11 @@ export class Workbench {
     // Toksvig's kept length is made from the uncompressed map, whichever map a side shows.
     if (passes.some((pass) => pass.reads.normalLength)) set.request(REFERENCE_FORMAT);
     // A debug channel: the lit picture's maps still come (the loupe's numbers read them, and the picture is back at once).
-    if (scene.debug) for (const pass of planPasses({ ...scene, debug: null })) if (pass.format) set.request(pass.format);
+    if (scene.debug)
+      for (const pass of planPasses({ ...scene, debug: null })) {
+        if (pass.format) set.request(pass.format);
+        if (pass.reads.normalLength) set.request(REFERENCE_FORMAT);
+      }
   }
 
   /**

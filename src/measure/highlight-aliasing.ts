@@ -183,7 +183,8 @@ export function measureHighlight(
  * The distant highlight the lab measures (the browser test, `npm run bench`): the wavy map at
  * shininess 256 (the link shows DXT1 beside BC5, so both are made), lighting only, the light just above the camera, a cube about 26 pixels wide in
  * a 64 × 64 frame (the camera 7.5 half-sizes away) turning from −6° to +6° in steps of 2°, its
- * truth 16 × 16 times as fine (at 32 × 32 the figures agree to 4 digits).
+ * truth 16 × 16 times as fine (at 32 × 32 no share moved by as much as 0.05 points, every case of
+ * HIGHLIGHT_CASES, measured once on SwiftShader).
  */
 export const DISTANT_HIGHLIGHT = {
   query: 'map=wavy&left=bc1&right=bc5&fx=diffuse,normalMap,specular,lightingOnly&shin=256&yaw=0&pitch=0&laz=0&lel=10',
@@ -198,9 +199,9 @@ export const HIGHLIGHT_FORMATS: readonly NormalFormat[] = ['rgba8', 'bc1', 'bc5'
 
 /** The effects it compares, by name: the highlight alone, each method, and both. */
 export const HIGHLIGHT_EFFECTS: Readonly<Record<string, Partial<Effects>>> = {
-  off: {},
-  toksvig: { toksvig: true },
-  geometric: { geometricAA: true },
+  off: WITHOUT_ANTI_ALIASING,
+  toksvig: { toksvig: true, geometricAA: false },
+  geometric: { toksvig: false, geometricAA: true },
   both: { toksvig: true, geometricAA: true },
 };
 

@@ -5,7 +5,7 @@
  * −6° to +6° in steps of 2° with the light just above it, lighting only (grey albedo: only the
  * normals vary), over the uncompressed map, DXT1 and BC5. The truth: the same poses 16 × 16 times
  * as fine, level 0 of the uncompressed map only, averaged in linear light (at 32 × 32 the figures
- * agree to 4 digits).
+ * move by less than 0.05 points).
  *
  * The bound, as a fraction of the truth's mean light over the measured pixels: flicker (how much
  * more a pixel jumps between poses than the truth does) above 25 % with no anti-aliasing and
@@ -14,10 +14,12 @@
  * least takes 30 % of the flicker away (measured 39–49 %) and the geometric method 25 % (33–43 %).
  * Toksvig's mean error: at most 70 % of the unfiltered one's on the uncompressed map and BC5
  * (measured 60 %, 63 %), 85 % on DXT1 (77 %); the geometric method, which sees only how N changes
- * between pixels, is not claimed to lower it (measured 94–105 %, 86 % on DXT1).
+ * between pixels, is not claimed to lower it (measured 103 % and 105 %, 86 % on DXT1). The bounds were
+ * set after a first measurement, each with a margin of at least 9 % of itself.
  *
- * And the page: the two effects are offered only with the highlight on, and the turntable turns
- * the cube until it is pressed again.
+ * And the page: the two effects are offered only with the highlight on and only where the page's
+ * shader has their code (a lesson step drops them, and a forced level, with a note), and the
+ * turntable turns the cube until it is pressed again.
  */
 import { expect, test } from '@playwright/test';
 import { distantSetup, DISTANT_HIGHLIGHT, HIGHLIGHT_CASES, HIGHLIGHT_FORMATS } from '../../src/measure/highlight-aliasing';
@@ -91,4 +93,14 @@ test('Toksvig and the geometric method stop a distant highlight flickering; the 
   expect(afar.view.distance).toBe(AFAR_DISTANCE);
   expect(afar).toMatchObject({ shininess: 256, effects: { specular: true, toksvig: false } });
   await turntable.click();
+
+  // A lesson step's shader has no code for them: a link's Toksvig and forced level are dropped, the controls say why.
+  await openLesson(page, '?step=z-stripped&lang=en&fx=diffuse,normalMap,specular,toksvig&lv=L3,auto');
+  await expect(page.locator('#lab-only-effects')).toBeVisible();
+  await expect(page.locator('#fx-toksvig')).toBeDisabled();
+  await expect(page.locator('#level-left')).toBeDisabled();
+  await expect.poll(() => page.evaluate(() => window.normalMapLab!.scene().effects.toksvig)).toBe(false);
+  expect(await page.evaluate(() => window.normalMapLab!.scene().level)).toBeUndefined();
+  await expect(page.locator('#editor-messages')).not.toContainText('tex_normalLength');
+  await expect(page.locator('#editor-messages')).not.toContainText('u_level');
 });

@@ -7,14 +7,16 @@
  * Why a texture of its own rather than the map's own length: renormalising throws the length
  * away (the lab's chains do, as most tools do), DXT1's 5:6:5 endpoints do not keep it to the
  * precision the exponent needs, and a two-channel format rebuilds z so that |n| = 1 always
- * (the reason Toksvig fails on such maps: PlayCanvas #4260). One channel at the map's size and
- * levels costs a quarter of an RGBA8 map; it is stored in RGBA8 here (r = g = b), which the
- * renderer already uploads.
+ * (the reason Toksvig fails on such maps: PlayCanvas #4260). One value per texel at the map's
+ * size and levels; it is kept in RGBA8 here (r = g = b), which the renderer already uploads
+ * (R8 would take a quarter of the memory).
  *
- * Stored as √(1 − |n̄|) in 8 bits: near |n̄| = 1, where a highlight of exponent 256 halves its
- * exponent for 1 − |n̄| = 1/256, plain |n̄| in 8 bits would have steps as large as the whole
- * effect; the square root puts the steps there at (1/255)² ≈ 1.5 × 10⁻⁵. The shader decodes
- * |n̄| = 1 − stored².
+ * Stored as √(1 − |n̄|) in 8 bits, decoded |n̄| = 1 − stored². Near |n̄| = 1, where a highlight
+ * of exponent 256 halves its exponent for 1 − |n̄| = 1/256, plain |n̄| in 8 bits would have one
+ * step as large as the whole effect; with the square root the first step is (1/255)² ≈ 1.5 × 10⁻⁵
+ * and a step at stored value b is about 2b/255², about 12 % of 1 − |n̄| at 1/256 (b ≈ 16). The
+ * GPU filters the stored value, not 1 − |n̄|: between texels and levels the square of the mean
+ * is below the mean of the squares, so the filtered 1 − |n̄| comes out a little low.
  */
 import type { DDSImage } from '../containers/dds';
 import { averagedKeptLengthChain } from './mip-chains';

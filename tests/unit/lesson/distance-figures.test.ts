@@ -51,6 +51,8 @@ describe('the distant-highlight section quotes the shipped results', () => {
       expect(share(`${format}/toksvig`, 'meanError')).toBeLessThan(share(`${format}/off`, 'meanError'));
     }
     expect(share('rgba8/geometric', 'flicker')).toBeLessThan(share('rgba8/off', 'flicker'));
+    // The text says the geometric method raises the mean error on the uncompressed map: it does.
+    expect(share('rgba8/geometric', 'meanError')).toBeGreaterThan(share('rgba8/off', 'meanError'));
   });
 
   it('each time ratio and its interval, to 2 decimals', () => {
