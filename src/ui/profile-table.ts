@@ -4,7 +4,7 @@
  * what the numbers favour, and KTX2Loader's picks for a Basis file. The numbers and the rule are
  * src/workbench/profiles.ts's (`profileTableOf`, computed by app/workbench.ts and given here). Text only, through textContent: a brought map's name is the user's.
  */
-import { language, t } from '../i18n/i18n';
+import { language, num, t } from '../i18n/i18n';
 import { builtInMapById } from '../assets/manifest';
 import { MADE_ELSEWHERE, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 import type { BasisPick, ProfileRow, ProfileTable } from '../workbench/profiles';
@@ -50,9 +50,13 @@ function rowOf(row: ProfileRow): HTMLTableRowElement {
   const pick = (basis: BasisPick) => {
     const cell = element('td', '', basis.against === null ? '' : basis.agrees ? 'agrees' : 'differs');
     cell.dataset.target = basis.target;
-    cell.textContent = basis.against
+    const named = basis.against
       ? t(basis.agrees ? 'profiles.basis.same' : 'profiles.basis.differs', { target: targetName(basis.target) })
       : targetName(basis.target);
+    // A built-in map's Basis file, measured: its error there and its size on the wire.
+    cell.textContent = basis.figures
+      ? t('profiles.basis.figures', { pick: named, mean: num(basis.figures.mean, 2), bits: num(basis.figures.fileBitsPerTexel, 1) })
+      : named;
     return cell;
   };
   const formats = element('td');

@@ -7,6 +7,7 @@ import type { MapFigures } from '../assets/figures';
 import { NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 import type { DeviceProfile } from '../devices/device-profiles';
 import type { BasisTarget } from '../devices/basis-targets';
+import { basisFiguresOf } from './basis-figures';
 import { profileRows, type ProfileRow } from './profiles';
 
 const DEVICE: Readonly<Record<DeviceProfile, string>> = { desktop: 'Desktop', android: 'Android', iphone: 'iPhone', core: 'WebGL2 core' };
@@ -26,7 +27,12 @@ const label = (format: NormalFormat) => NORMAL_FORMATS[format].label;
 
 /** The rows of every built-in map, from its shipped figures. */
 export function builtInRows(figures: MapFigures): ProfileRow[] {
-  return profileRows({ width: figures.width, height: figures.height, figuresOf: (format) => figures.variants[format]?.stats ?? null });
+  return profileRows({
+    width: figures.width,
+    height: figures.height,
+    figuresOf: (format) => figures.variants[format]?.stats ?? null,
+    basisFiguresOf: (codec, target) => basisFiguresOf(figures.map, codec, target),
+  });
 }
 
 /** One table per map: device, format, size, mean and max error, the marks; then KTX2Loader's picks. */
@@ -47,7 +53,10 @@ export function profileMarkdown(maps: ReadonlyArray<{ title: string; figures: Ma
     }
     lines.push('', '| device | ★ smallest, lowest mean | ◆ lowest mean | KTX2Loader, ETC1S | KTX2Loader, UASTC |', '|---|---|---|---|---|');
     for (const row of rows) {
-      const pick = (codec: 'etc1s' | 'uastc') => `${TARGET[row.basis[codec].target]}${row.basis[codec].agrees ? '' : ' ≠'}`;
+      const pick = (codec: 'etc1s' | 'uastc') => {
+        const { target, agrees, figures } = row.basis[codec];
+        return `${TARGET[target]}${agrees ? '' : ' ≠'}${figures ? ` · ${figures.mean.toFixed(2)}°, ${figures.fileBitsPerTexel.toFixed(1)} bits` : ''}`;
+      };
       lines.push(
         `| ${DEVICE[row.profile]} | ${row.smallest ? label(row.smallest) : '—'} | ${row.best ? label(row.best) : '—'} | ${pick('etc1s')} | ${pick('uastc')} |`,
       );

@@ -21,6 +21,7 @@ import { DEVICE_PROFILES, normalFormatsOn, type DeviceProfile } from '../devices
 import { levelByteLength, mipChainSizes, type TextureFormat } from '../texture/storage';
 import { MADE_ELSEWHERE, NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
 import type { BuiltInMapId } from '../assets/manifest';
+import { basisFiguresOf, type BasisFigures } from './basis-figures';
 import type { MapSet } from './map-set';
 
 /** A format's angular error on the map, degrees. */
@@ -40,6 +41,8 @@ export interface ProfileFormat {
 
 export interface BasisPick {
   target: BasisTarget;
+  /** The map's Basis file of this codec transcoded to `target`: its error (a built-in map's shipped figures), or null. */
+  figures: BasisFigures | null;
   /** The format the pick is set against (★ for ETC1S, ◆ for UASTC), or null while there is none. */
   against: NormalFormat | null;
   /** Whether the pick is the same GPU format as `against`. */
@@ -98,11 +101,18 @@ export function sameGpuFormat(target: BasisTarget, format: NormalFormat | null):
   return format !== null && TARGET_TEXTURE[target] === NORMAL_FORMATS[format].texture;
 }
 
-/** One row per profile for a map of `width` × `height` whose figures `figuresOf` reads (null: not measured). */
+/**
+ * One row per profile for a map of `width` × `height` whose figures `figuresOf` reads (null: not
+ * measured), and its Basis files' `basisFiguresOf` (none: not measured). KTX2Loader's pick is
+ * for a file with alpha: a Basis normal map keeps y there (basisu -separate_rg_to_color_alpha,
+ * as glTF's KHR_texture_basisu files do), so it gets BC3 where DXT1 would do for colour, and
+ * ETC2 RGBA where ETC1 would.
+ */
 export function profileRows(map: {
   width: number;
   height: number;
   figuresOf: (format: NormalFormat) => FormatFigures | null;
+  basisFiguresOf?: (codec: BasisCodec, target: BasisTarget) => BasisFigures | null;
 }): ProfileRow[] {
   return DEVICE_PROFILES.map((profile) => {
     const formats = normalFormatsOn(profile).map((format): ProfileFormat => ({
@@ -113,8 +123,8 @@ export function profileRows(map: {
     }));
     const { smallest, best } = favoured(formats);
     const pick = (codec: BasisCodec, against: NormalFormat | null): BasisPick => {
-      const target = ktx2LoaderTarget(profile, codec, { width: map.width, height: map.height });
-      return { target, against, agrees: sameGpuFormat(target, against) };
+      const target = ktx2LoaderTarget(profile, codec, { hasAlpha: true, width: map.width, height: map.height });
+      return { target, figures: map.basisFiguresOf?.(codec, target) ?? null, against, agrees: sameGpuFormat(target, against) };
     };
     return { profile, formats, smallest, best, basis: { uastc: pick('uastc', best), etc1s: pick('etc1s', smallest) } };
   });
@@ -152,11 +162,17 @@ export interface ProfileTable {
 
 export function profileTableOf(set: MapSet): ProfileTable {
   const missing = missingFormats(set);
+  const builtIn = set.shipped ? set.shipped.figures.map : null;
   return {
-    rows: profileRows({ width: set.width, height: set.height, figuresOf: (format) => figuresOf(set, format) }),
+    rows: profileRows({
+      width: set.width,
+      height: set.height,
+      figuresOf: (format) => figuresOf(set, format),
+      basisFiguresOf: builtIn ? (codec, target) => basisFiguresOf(builtIn, codec, target) : undefined,
+    }),
     missing,
     allPending: missing.every((format) => set.isPending(format)),
-    builtIn: set.shipped ? set.shipped.figures.map : null,
+    builtIn,
     name: set.name,
     quality: set.quality,
   };

@@ -169,6 +169,7 @@ async function profileRow(page: Page, profile: string) {
     smallest: await cells.nth(1).getAttribute('data-smallest'),
     best: await cells.nth(1).getAttribute('data-best'),
     uastc: { target: await cells.nth(2).getAttribute('data-target'), className: await cells.nth(2).getAttribute('class') },
+    uastcText: await cells.nth(2).textContent(),
     etc1s: { target: await cells.nth(3).getAttribute('data-target'), className: await cells.nth(3).getAttribute('class') },
   };
 }
@@ -202,7 +203,16 @@ test.describe('the profile table', () => {
     expect(android.formats).not.toContain('bc5');
     expect(android.formats).toEqual(expect.arrayContaining(['rgba8', 'etc2', 'etc2-xy', 'eac-rg']));
     expect(android.uastc.target).toBe('astc-4x4');
-    expect(android.etc1s.target).toBe('etc1');
+    // A Basis normal map keeps y in alpha: ETC1S goes to ETC2 RGBA there, not ETC1.
+    expect(android.etc1s.target).toBe('etc2');
+    // The built-in map's Basis file measured on that pick (bench/results/basis-figures.json), said in the cell.
+    const basis = JSON.parse(readFileSync('bench/results/basis-figures.json', 'utf8')) as {
+      maps: Array<{ map: string; codecs: Array<{ codec: string; bitsPerTexel: number; targets: Record<string, { mean: number }> }> }>;
+    };
+    const uastc = basis.maps.find((m) => m.map === 'wavy')!.codecs.find((c) => c.codec === 'uastc')!;
+    expect(android.uastcText).toContain(
+      `mean ${uastc.targets['astc-4x4'].mean.toFixed(2)}°, ${uastc.bitsPerTexel.toFixed(1)} bits per texel`,
+    );
     const iphone = await profileRow(page, 'iphone');
     expect(iphone.formats).toEqual(android.formats);
     expect(iphone.uastc.target).toBe('astc-4x4');

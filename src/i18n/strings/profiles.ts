@@ -50,6 +50,10 @@ export const profiles: Section = {
   },
   'profiles.none': { es: 'aún no hay nada medido', en: 'nothing measured yet' },
   'profiles.basis.differs': { es: '{target} ≠ no es lo que prefieren las cifras', en: '{target} ≠ not what the numbers favour' },
+  'profiles.basis.figures': {
+    es: '{pick}; el archivo de Basis de este mapa: {mean}° de media, {bits} bits por texel',
+    en: '{pick}; this map’s Basis file: mean {mean}°, {bits} bits per texel',
+  },
   'profiles.basis.same': { es: '{target} = lo que prefieren las cifras', en: '{target} = what the numbers favour' },
   'profiles.target.astc-4x4': { es: 'ASTC 4×4', en: 'ASTC 4×4' },
   'profiles.target.bc7': { es: 'BC7', en: 'BC7' },

@@ -68,21 +68,34 @@ describe('the profile rows', () => {
     expect(byProfile.core.formats.map((f) => f.format)).toEqual(['rgba8']);
   });
 
-  it('KTX2Loader’s picks per profile, set against the numbers’ choice', () => {
-    // UASTC: ASTC where there is ASTC, else BC7 (desktop); ETC1S: ETC1 on the phones, BC7 on desktop; RGBA32 on core.
+  it('KTX2Loader’s picks per profile for a Basis normal map (y in alpha), set against the numbers’ choice', () => {
+    // UASTC: ASTC where there is ASTC, else BC7 (desktop); ETC1S with alpha: ETC2 RGBA on the phones, BC7 on desktop; RGBA32 on core.
     expect(rows.map((row) => [row.basis.uastc.target, row.basis.etc1s.target])).toEqual([
       ['bc7', 'bc7'],
-      ['astc-4x4', 'etc1'],
-      ['astc-4x4', 'etc1'],
+      ['astc-4x4', 'etc2'],
+      ['astc-4x4', 'etc2'],
       ['rgba32', 'rgba32'],
     ]);
-    // With these figures the first format of each class is favoured: Android's ★ is plain ETC2, the
-    // very blocks an ETC1 file transcodes to, so ETC1S agrees; UASTC's ASTC is not ◆ (EAC RG11).
+    // ETC2 RGBA is not a format the lesson makes: it cannot agree with Android's ★ (plain ETC2 RGB); UASTC's ASTC is not ◆ (EAC RG11).
     expect(byProfile.android.smallest).toBe('etc2');
-    expect(byProfile.android.basis.etc1s).toEqual({ target: 'etc1', against: 'etc2', agrees: true });
+    expect(byProfile.android.basis.etc1s).toEqual({ target: 'etc2', figures: null, against: 'etc2', agrees: false });
     expect(byProfile.android.basis.uastc.agrees).toBe(false);
     expect(byProfile.desktop.basis.uastc).toMatchObject({ target: 'bc7', agrees: false });
-    expect(byProfile.core.basis.uastc).toEqual({ target: 'rgba32', against: null, agrees: false });
+    expect(byProfile.core.basis.uastc).toEqual({ target: 'rgba32', figures: null, against: null, agrees: false });
+  });
+
+  it('a built-in map’s Basis figures sit on the pick they were measured for, and nowhere else', () => {
+    const withBasis = profileRows({
+      width: 512,
+      height: 512,
+      figuresOf: figures,
+      basisFiguresOf: (codec, target) =>
+        codec === 'uastc' && target === 'astc-4x4' ? { mean: 0.36, max: 1.8, fileBitsPerTexel: 6.3 } : null,
+    });
+    const android = withBasis.find((row) => row.profile === 'android')!;
+    expect(android.basis.uastc.figures).toEqual({ mean: 0.36, max: 1.8, fileBitsPerTexel: 6.3 });
+    expect(android.basis.etc1s.figures).toBeNull();
+    expect(withBasis.find((row) => row.profile === 'desktop')!.basis.uastc.figures).toBeNull();
   });
 
   it('same GPU format: ETC1 is ETC2 RGB, RGBA32 is RGBA8, BC1 is both DXT1 variants; ETC2 RGBA the lesson has not', () => {
