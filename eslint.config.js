@@ -48,7 +48,7 @@ const LAYERS = [
 ];
 
 export default tseslint.config(
-  { ignores: ['dist/', 'dist-bench/', 'dev-dist/', 'node_modules/', 'test-results/', 'playwright-report/', '.cache/'] },
+  { ignores: ['dist/', 'dist-bench/', 'dev-dist/', 'node_modules/', 'test-results/', 'playwright-report/', '.cache/', 'wasm/'] }, // wasm/: AssemblyScript, checked by its own compiler (npm run wasm)
   js.configs.recommended,
   ...tseslint.configs.recommendedTypeChecked,
   {

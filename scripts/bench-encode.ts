@@ -34,6 +34,7 @@ import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src
 import { EncodePool, encodeOnThreads } from './lib/encode-pool';
 import { measurePageMemory, parallelControl, type PageMemoryResult } from './bench/encode-memory';
 import { loadRealMaps, REAL_MAP_PACKAGE, REAL_MAPS } from './bench/encode-real-maps';
+import { wasmRows, wasmTable } from './bench/encode-wasm';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 const RUNS = Number(process.env.RUNS ?? 3);
@@ -306,6 +307,11 @@ if (!process.env.SKIP_THREADS) {
   };
 }
 
+/** The WebAssembly encoders beside the TypeScript ones (scripts/bench/encode-wasm.ts): speed and digests. */
+log('WebAssembly: BC5 (two BC4 channels), TypeScript against WebAssembly …');
+const wasm = wasmRows(maps, Math.max(1, RUNS));
+log(['', ...wasmTable(wasm), ''].join('\n'));
+
 /**
  * The page's encode of a 4096² map (scripts/bench/encode-memory.ts: its own Worker code on
  * worker_threads): each Worker's peak memory against the page's way before the pool, and the
@@ -332,6 +338,7 @@ const result = {
   rows,
   targets,
   threads,
+  wasm,
   memory,
 };
 mkdirSync(dirname(OUT), { recursive: true });

@@ -8,6 +8,7 @@
  */
 import { blocksAcross, readBlock } from '../../blocks';
 import { channelPalette } from './bc4';
+import { encodeBC4ChannelWasm } from './bc4-wasm';
 
 export type BC4Quality = 'fast' | 'high';
 
@@ -113,8 +114,27 @@ export class BC4BlockEncoder {
   }
 }
 
-/** Encodes one channel (`channel` of each RGBA texel) of an image to BC4 blocks. */
+/**
+ * Encodes one channel (`channel` of each RGBA texel) of an image to BC4 blocks: by the
+ * WebAssembly encoder where it runs (src/texture/codecs/bc4/bc4-wasm.ts, the same bytes), else by
+ * `encodeBC4ChannelScalar`.
+ */
 export function encodeBC4Channel(
+  rgba: Uint8Array,
+  width: number,
+  height: number,
+  channel: number,
+  quality: BC4Quality = 'fast',
+  onProgress?: (fraction: number) => void,
+): Uint8Array {
+  return (
+    encodeBC4ChannelWasm(rgba, width, height, channel, quality === 'high', onProgress) ??
+    encodeBC4ChannelScalar(rgba, width, height, channel, quality, onProgress)
+  );
+}
+
+/** The TypeScript encoder of one channel: the WebAssembly one's oracle and fallback. */
+export function encodeBC4ChannelScalar(
   rgba: Uint8Array,
   width: number,
   height: number,
