@@ -5,9 +5,9 @@
  * bench/results/mip-format-figures.json and the tables of docs/benchmarks/mip-chains.md between
  * their markers; `--check` only says whether they hold what it measures now.
  */
-import { readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { GENERATED_DOCS, withSection } from './lib/doc-section';
+import { GENERATED_DOCS, withSection, writeOrCheck } from './lib/doc-section';
 import { MIP_FIGURES_FILE, MIP_SECTION, measureMipFigures, mipFiguresJSON, mipSection } from './lib/mip-figures';
 import {
   MIP_FORMAT_FIGURES_FILE,
@@ -30,24 +30,7 @@ const fresh: Record<string, string> = {
   [MIP_FORMAT_FIGURES_FILE]: mipFormatFiguresJSON(formats),
   [doc]: withSection(withSection(docText, MIP_SECTION, mipSection(maps), doc), MIP_FORMAT_SECTION, mipFormatSection(formats), doc),
 };
-const current = (file: string) => {
-  try {
-    return readFileSync(join(root, file), 'utf8');
-  } catch {
-    return null;
-  }
-};
-const stale = Object.keys(fresh).filter((file) => current(file) !== fresh[file]);
-
-if (process.argv.includes('--check')) {
-  console.log(
-    stale.length === 0
-      ? `${Object.keys(fresh).join(' and ')} hold the figures measured now.`
-      : `${stale.join(', ')}: stale; run npm run mip-figures.`,
-  );
-  process.exit(stale.length === 0 ? 0 : 1);
-}
-for (const file of stale) writeFileSync(join(root, file), fresh[file]);
+const stale = writeOrCheck(root, fresh, 'npm run mip-figures');
 console.log(
   `${maps.length} maps measured in ${seconds.toFixed(1)} s (making their normals and encoding every format included); ${stale.length ? `wrote ${stale.join(', ')}` : 'nothing changed'}.`,
 );

@@ -43,3 +43,29 @@ export function writeSections(root: string, file: string, sections: Readonly<Rec
   if (text !== before) writeFileSync(path, text);
   return text !== before;
 }
+
+/**
+ * A script's generated files (path under `root` → the whole text they should hold): with
+ * `--check` among the arguments, says whether they hold it and exits (1 when one is stale, naming
+ * `command` to remake them); otherwise writes the stale ones. Returns the stale files it wrote.
+ */
+export function writeOrCheck(root: string, fresh: Readonly<Record<string, string>>, command: string): string[] {
+  const current = (file: string) => {
+    try {
+      return readFileSync(join(root, file), 'utf8');
+    } catch {
+      return null;
+    }
+  };
+  const stale = Object.keys(fresh).filter((file) => current(file) !== fresh[file]);
+  if (process.argv.includes('--check')) {
+    console.log(
+      stale.length === 0
+        ? `${Object.keys(fresh).join(' and ')} hold the figures measured now.`
+        : `${stale.join(', ')}: stale; run ${command}.`,
+    );
+    process.exit(stale.length === 0 ? 0 : 1);
+  }
+  for (const file of stale) writeFileSync(join(root, file), fresh[file]);
+  return stale;
+}
