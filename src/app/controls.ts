@@ -127,7 +127,14 @@ export function withoutLabOnly(scene: Scene, has: (define: string) => boolean): 
 
 export function bindControls(store: Store, canvas: HTMLCanvasElement, options: ControlsOptions): void {
   const { shader } = options;
-  const has = (define: string) => !shader || shader.fragment.source.includes(define);
+  // Which lab-only code the page's shader has, looked for once per text (not on every change of the scene: the turntable changes it every frame).
+  const LAB_ONLY = ['TOKSVIG', 'GEOMETRIC_AA', 'FORCE_LEVEL'];
+  let present = new Set<string>();
+  const lookForLabOnly = () => (present = new Set(LAB_ONLY.filter((define) => !shader || shader.fragment.source.includes(define))));
+  lookForLabOnly();
+  const has = (define: string) => present.has(define);
+  const levelSelects = ['level-left', 'level-right'].map((id) => byId(id, HTMLSelectElement));
+  const labOnlyNotes = ['lab-only-effects', 'lab-only-levels'].map((id) => byId(id, HTMLParagraphElement));
   const effectBoxes = new Map<EffectName, HTMLInputElement>(EFFECT_NAMES.map((name) => [name, byId(`fx-${name}`, HTMLInputElement)]));
   const meshSelect = byId('mesh', HTMLSelectElement);
   const overlayAt = byId('overlay-at', HTMLSelectElement);
@@ -215,8 +222,8 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement, options: C
     // Both widen the highlight: without it they mean nothing (and the plan leaves them out).
     effectBoxes.get('toksvig')!.disabled = !scene.effects.specular || !scene.effects.normalMap || !has('TOKSVIG');
     effectBoxes.get('geometricAA')!.disabled = !scene.effects.specular || !has('GEOMETRIC_AA');
-    for (const id of ['level-left', 'level-right']) byId(id, HTMLSelectElement).disabled = !has('FORCE_LEVEL');
-    for (const id of ['lab-only-effects', 'lab-only-levels']) byId(id, HTMLParagraphElement).hidden = has('TOKSVIG') && has('FORCE_LEVEL');
+    for (const select of levelSelects) select.disabled = !has('FORCE_LEVEL');
+    for (const note of labOnlyNotes) note.hidden = has('TOKSVIG') && has('FORCE_LEVEL');
     azimuth.value = String(Math.round(scene.view.lightAzimuth));
     elevation.value = String(Math.round(scene.view.lightElevation));
     azimuthValue.textContent = azimuth.value;
@@ -225,16 +232,17 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement, options: C
     difference.show({ on: scene.effects.differenceView, possible: planDifference(scene) !== null, scale: scene.differenceScale });
     debug.show(scene.debug);
     // A link or a step's shader without the code: the choice is dropped (after this change has reached everyone).
-    const kept = withoutLabOnly(scene, has);
-    if (
-      kept.effects.toksvig !== scene.effects.toksvig ||
-      kept.effects.geometricAA !== scene.effects.geometricAA ||
-      kept.level !== scene.level
-    )
-      queueMicrotask(() => store.update((current) => withoutLabOnly(current, has)));
+    const drops =
+      (scene.effects.toksvig && !has('TOKSVIG')) ||
+      (scene.effects.geometricAA && !has('GEOMETRIC_AA')) ||
+      (scene.level !== undefined && !has('FORCE_LEVEL'));
+    if (drops) queueMicrotask(() => store.update((current) => withoutLabOnly(current, has)));
   };
   store.subscribe(show);
-  shader?.addEventListener('change', () => show());
+  shader?.addEventListener('change', () => {
+    lookForLabOnly();
+    show();
+  });
 
   for (const [name, box] of effectBoxes) {
     box.addEventListener('change', () => store.update((scene) => ({ ...scene, effects: { ...scene.effects, [name]: box.checked } })));

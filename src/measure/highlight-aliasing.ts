@@ -21,6 +21,7 @@
  */
 import type { Effects, MapChoice, View } from '../scene/scene';
 import type { NormalFormat } from '../texture/normal-formats/registry';
+import { until } from './until';
 
 /** What the measurement draws: the seen picture's size, the supersampling factor and the poses. */
 export interface AliasingSetup {
@@ -223,22 +224,12 @@ export interface MapsToMake extends EventTarget {
   failure(format: NormalFormat): string | null;
 }
 
-/** Asks for every map in `formats` and settles once each is made (rejects with the first one that cannot be). */
-export function mapsMade(maps: MapsToMake, formats: readonly NormalFormat[]): Promise<void> {
+/** Asks for every map in `formats` and settles once each is made (rejects with the first one that cannot be, or after two minutes). */
+export async function mapsMade(maps: MapsToMake, formats: readonly NormalFormat[]): Promise<void> {
   const wanted = [...new Set(formats)];
   for (const format of wanted) maps.request(format);
-  return new Promise((resolve, reject) => {
-    const look = () => {
-      const failed = wanted.find((format) => maps.failure(format) !== null);
-      if (failed) return done(new Error(`The ${failed} map could not be made: ${maps.failure(failed)}`));
-      if (wanted.every((format) => maps.variant(format))) done();
-    };
-    const done = (error?: Error) => {
-      maps.removeEventListener('change', look);
-      if (error) reject(error);
-      else resolve();
-    };
-    maps.addEventListener('change', look);
-    look();
-  });
+  const failed = () => wanted.find((format) => maps.failure(format) !== null);
+  await until(() => failed() !== undefined || wanted.every((format) => maps.variant(format)), 'the maps to measure', [maps]);
+  const format = failed();
+  if (format) throw new Error(`The ${format} map could not be made: ${maps.failure(format)}`);
 }

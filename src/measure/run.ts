@@ -15,6 +15,7 @@ import { cubeSurface, measureAccuracy, sphereSurface, type AccuracyResult, type 
 import { planTiming, type RowProbes } from './probes';
 import type { Interval } from './stats';
 import { MeasureStopped } from './stopped';
+import { until } from './until';
 import { compareWithThree, type ThreeComparison } from './three-compare';
 import { runTiming, TIMING_PRESETS, verdict, type TimingConfig, type TimingPreset, type TimingRun } from './timing';
 import { VARIANT_SETS, type CostVariant } from './variants';
@@ -111,38 +112,6 @@ function textureCost(variant: Variant): NonNullable<CostResult['texture']> {
     megapixelsPerSecond: encodeMs ? texels / 1e3 / encodeMs : null,
     bytes,
   };
-}
-
-/**
- * Resolves once `test()` holds, looking again whenever one of `targets` says something changed
- * (a map set's 'change', the renderer's 'frame'); rejects when stopped or after `timeoutMs`.
- */
-function until(
-  test: () => boolean,
-  what: string,
-  targets: readonly EventTarget[],
-  signal?: AbortSignal,
-  timeoutMs = 120_000,
-): Promise<void> {
-  return new Promise((resolve, reject) => {
-    const events = ['change', 'frame'];
-    const done = (error?: Error) => {
-      clearTimeout(timer);
-      for (const target of targets) for (const type of events) target.removeEventListener(type, look);
-      signal?.removeEventListener('abort', stopped);
-      if (error) reject(error);
-      else resolve();
-    };
-    const look = () => {
-      if (test()) done();
-    };
-    const stopped = () => done(new MeasureStopped('The measurement was stopped.'));
-    const timer = setTimeout(() => done(new Error(`Timed out waiting for ${what}.`)), timeoutMs);
-    if (signal?.aborted) return stopped();
-    signal?.addEventListener('abort', stopped);
-    for (const target of targets) for (const type of events) target.addEventListener(type, look);
-    look();
-  });
 }
 
 /** The variant's map, made first if need be, at the variant's effort. */
