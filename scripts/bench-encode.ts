@@ -308,7 +308,7 @@ if (!process.env.SKIP_THREADS) {
 }
 
 /** The WebAssembly encoders beside the TypeScript ones (scripts/bench/encode-wasm.ts): speed and digests. */
-log('WebAssembly: BC5 (two BC4 channels), TypeScript against WebAssembly …');
+log('WebAssembly: BC1, BC1 Z-stripped and BC5 (two BC4 channels), TypeScript against WebAssembly …');
 const wasm = wasmRows(maps, Math.max(1, RUNS));
 log(['', ...wasmTable(wasm), ''].join('\n'));
 

@@ -2,7 +2,7 @@
  * `npm run wasm`: compiles the WebAssembly encoders from their AssemblyScript sources (wasm/*.ts,
  * AssemblyScript 0.28 from npm, SIMD on, the stub runtime: they allocate nothing after start) and
  * writes each module's bytes, as base64, into a TypeScript module the encoders import
- * (src/texture/codecs/bc4/bc4-wasm-bytes.ts), so that the page, its Workers, Node and the CLI all
+ * (src/texture/codecs/bc4/bc4-wasm-bytes.ts, bc1/bc1-wasm-bytes.ts), so that the page, its Workers, Node and the CLI all
  * instantiate it the same way, with nothing to fetch. `--check` only says whether the committed
  * modules are what the sources compile to now (tests/unit/texture/codecs/bc4-wasm.test.ts runs it).
  */
@@ -26,7 +26,10 @@ const asc = ((await import(COMPILER)) as { default: Asc }).default;
 const root = join(import.meta.dirname, '..');
 
 /** The modules: source, and the TypeScript file that carries its bytes. */
-export const WASM_MODULES = [{ source: 'wasm/bc4.ts', bytes: 'src/texture/codecs/bc4/bc4-wasm-bytes.ts', name: 'BC4_WASM' }] as const;
+export const WASM_MODULES = [
+  { source: 'wasm/bc4.ts', bytes: 'src/texture/codecs/bc4/bc4-wasm-bytes.ts', name: 'BC4_WASM' },
+  { source: 'wasm/bc1.ts', bytes: 'src/texture/codecs/bc1/bc1-wasm-bytes.ts', name: 'BC1_WASM' },
+] as const;
 
 /** The flags every module is compiled with. */
 export const ASC_FLAGS = ['--enable', 'simd', '-O3', '--runtime', 'stub', '--noAssert'];

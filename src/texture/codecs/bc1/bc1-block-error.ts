@@ -31,7 +31,7 @@ const EXPAND5 = EXPAND5_,
  * sum lets one texel at a sharp rim go 55° wrong to gain a little everywhere else. Rebuilding z
  * magnifies a steep texel's error by about 1/z, so the Z-stripped metric weighs it more.
  */
-const WORST_WEIGHT: Readonly<Record<Exclude<BC1Metric, 'rgb'>, number>> = { normal: 4, 'normal-xy': 6 };
+export const WORST_WEIGHT: Readonly<Record<Exclude<BC1Metric, 'rgb'>, number>> = { normal: 4, 'normal-xy': 6 };
 /**
  * The angle (radians) beyond which one texel is far off: where `high` with the mean objective
  * keeps the worst texel in check (see bc1-worst-texel.ts), and where the polishing objective

@@ -35,6 +35,7 @@ import { BlockAxis, leastSquaresEndpoints } from './bc1-endpoints';
 import type { BC1EncodeOptions, BC1Metric, BC1Quality } from './bc1-options';
 import { solidColourPair, writeBC1Block } from './bc1-pack';
 import { createSavedBlock, PairSearch } from './bc1-pair-search';
+import { encodeBC1NormalsWasm } from './bc1-wasm';
 import { WiderSearch } from './bc1-wider-search';
 import { WorstTexel } from './bc1-worst-texel';
 
@@ -247,19 +248,33 @@ export function encodeBC1(rgba: Uint8Array, width: number, height: number, optio
   return out;
 }
 
+/** What encodeBC1Normals is asked: the options of a normal metric. */
+export type BC1NormalsOptions = Omit<BC1EncodeOptions, 'normals' | 'weights' | 'fourColourOnly'> & { metric: Exclude<BC1Metric, 'rgb'> };
+
 /**
  * Encodes a field of unit normals to BC1 for a normal metric (`normal`, or `normal-xy` for the
  * Z-stripped map): the bytes encodeBC1 makes from encodeNormalsRGBA8's image of the field (blue
- * zeroed for `normal-xy`), aiming at the normals themselves, without making that image.
+ * zeroed for `normal-xy`), aiming at the normals themselves, without making that image. By the
+ * WebAssembly encoder where it runs (bc1-wasm.ts, the same bytes), else by encodeBC1NormalsScalar.
  */
-export function encodeBC1Normals(
-  field: { width: number; height: number; normals: Float32Array },
-  options: Omit<BC1EncodeOptions, 'normals' | 'weights' | 'fourColourOnly'> & { metric: Exclude<BC1Metric, 'rgb'> },
-): Uint8Array {
-  const { width, height, normals } = field;
+export function encodeBC1Normals(field: { width: number; height: number; normals: Float32Array }, options: BC1NormalsOptions): Uint8Array {
+  checkField(field);
+  return encodeBC1NormalsWasm(field, options) ?? encodeBC1NormalsScalar(field, options);
+}
+
+function checkField({ width, height, normals }: { width: number; height: number; normals: Float32Array }): void {
   if (normals.length !== width * height * 3) {
     throw new RangeError(`encodeBC1Normals: ${normals.length / 3} normals for a ${width}×${height} image.`);
   }
+}
+
+/** encodeBC1Normals by the TypeScript encoder: the WebAssembly one's oracle and fallback. */
+export function encodeBC1NormalsScalar(
+  field: { width: number; height: number; normals: Float32Array },
+  options: BC1NormalsOptions,
+): Uint8Array {
+  checkField(field);
+  const { width, height, normals } = field;
   const bw = blocksAcross(width);
   const bh = blocksAcross(height);
   const out = new Uint8Array(bw * bh * BC1_BLOCK_BYTES);

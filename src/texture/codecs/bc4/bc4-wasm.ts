@@ -5,6 +5,7 @@
  * bundle carries (a module of 2 KB: the page, a Worker and Node alike). Null where WebAssembly or
  * its SIMD is missing; `encodeBC4Channel` then runs the TypeScript encoder.
  */
+import { instantiateWasm } from '../wasm-instance';
 import { BC4_WASM } from './bc4-wasm-bytes';
 
 interface Exports {
@@ -17,24 +18,8 @@ interface Exports {
 
 let instance: Exports | null | undefined;
 
-function decodeBase64(text: string): Uint8Array<ArrayBuffer> {
-  const binary = atob(text);
-  const bytes = new Uint8Array(binary.length);
-  for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
-  return bytes;
-}
-
 function load(): Exports | null {
-  if (instance !== undefined) return instance;
-  try {
-    const module = new WebAssembly.Module(decodeBase64(BC4_WASM));
-    const abort = () => {
-      throw new Error('The BC4 WebAssembly encoder stopped.');
-    };
-    instance = new WebAssembly.Instance(module, { env: { abort } }).exports as unknown as Exports;
-  } catch {
-    instance = null; // no WebAssembly, or no SIMD: the TypeScript encoder does the work
-  }
+  if (instance === undefined) instance = instantiateWasm<Exports>(BC4_WASM, 'BC4');
   return instance;
 }
 

@@ -2,7 +2,8 @@
  * The WebAssembly BC4 encoder (wasm/bc4.ts) against the TypeScript one, its oracle: the same bytes
  * for every quality and channel, on the built-in maps' BC5 texels, on random images of odd sizes
  * (edges read as `readBlock` reads them) and on the blocks that steer the search (flat, two values,
- * touching 0 and 255); and the committed module is what its source compiles to now.
+ * touching 0 and 255); and the committed modules (this one and wasm/bc1.ts) are what their sources
+ * compile to now.
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
@@ -56,7 +57,7 @@ describe('the WebAssembly BC4 encoder', () => {
     );
   });
 
-  it('the committed module is what wasm/bc4.ts compiles to now (npm run wasm)', async () => {
+  it('every committed module (BC4’s and BC1’s) is what its source compiles to now (npm run wasm)', async () => {
     for (const { source, bytes, name } of WASM_MODULES)
       expect(readFileSync(join(root, bytes), 'utf8')).toBe(bytesModule(name, source, await compile(source)));
   });
