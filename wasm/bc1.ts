@@ -13,29 +13,33 @@
  * lanes.
  *
  * Memory: the caller writes a strip of 4 rows of unit normals (`width` × 3 f32 each, the rows
- * past the image's edge copies of its last) at INPUT and reads the strip's blocks at OUTPUT.
+ * past the image's edge copies of its last) at inputOffset() and reads the strip's blocks at
+ * outputOffset(width), after reserve(width).
  */
 import { axisEndpoints, leastSquaresEndpoints, startAxis } from './bc1/axis';
 import { writeBlock, solidColourPair } from './bc1/pack';
 import { clusterCandidates, consider, fitMode, restart, searchNeighbours } from './bc1/search';
-import { state, texels, tx, ty, tz, bestIndices, fastIndices } from './bc1/state';
+import { state, texels, bestIndices, fastIndices } from './bc1/state';
+import { fastPair, laneB, laneG, laneR, laneResult, laneX, laneY, laneZ, loadLane, writeLane } from './bc1/pair';
 import { keepInCheck } from './bc1/worst';
 
-const INPUT: usize = 65536;
+/** The strip's normals, then its blocks: a buffer on the heap, above the tables (reserve). */
+let input: usize = 0;
+let capacity: i32 = 0;
 
 export function inputOffset(): usize {
-  return INPUT;
+  return input;
 }
 export function outputOffset(width: i32): usize {
-  return INPUT + <usize>(width * 48);
+  return input + <usize>(width * 48);
 }
 
-/** Grows the memory to hold a strip `width` wide and its blocks. */
+/** Makes room for a strip `width` wide and its blocks (the memory grows as the heap needs). */
 export function reserve(width: i32): void {
-  const needed = outputOffset(width) + <usize>(((width + 3) >> 2) * 8);
-  const pages = <i32>((needed + 65535) >> 16);
-  const have = memory.size();
-  if (pages > have) memory.grow(pages - have);
+  const needed = width * 48 + ((width + 3) >> 2) * 8;
+  if (needed <= capacity) return;
+  input = heap.alloc(<usize>needed);
+  capacity = needed;
 }
 
 /**
@@ -98,35 +102,77 @@ function encodeBlock(out: usize): void {
   writeBlock(out, state.bestColour0, state.bestColour1, bestIndices);
 }
 
-/** A normal's component as the byte encodeNormalsRGBA8 makes of it. */
-function toByte(v: f64): f64 {
-  let c = (v * 0.5 + 0.5) * 255;
-  c = c > 0 ? (c < 255 ? c : 255) : 0;
-  return <f64>(<i32>(c + 0.5));
+/** Normals' components (two lanes) as the bytes encodeNormalsRGBA8 makes of them. */
+function toBytes(v: v128): v128 {
+  const c = f64x2.mul(f64x2.add(f64x2.mul(v, f64x2.splat(0.5)), f64x2.splat(0.5)), f64x2.splat(255));
+  // c > 0 ? (c < 255 ? c : 255) : 0, then (c + 0.5) | 0, which truncates a number in [0.5, 255.5].
+  const clamped = f64x2.pmin(f64x2.splat(255), f64x2.pmax(f64x2.splat(0), c));
+  return f64x2.trunc(f64x2.add(clamped, f64x2.splat(0.5)));
 }
 
-/** Encodes the strip at INPUT to BC1 blocks at outputOffset(width); columns past the edge repeat the last. */
+/** Blocks bx (lane 0) and bx2 (lane 1) of the strip into pair.ts's lanes; columns past the edge repeat the last. */
+function readLanes(width: i32, bx: i32, bx2: i32): void {
+  const blue = !state.xy;
+  for (let y = 0; y < 4; y++) {
+    for (let x = 0; x < 4; x++) {
+      const a = input + <usize>((y * width + min(bx * 4 + x, width - 1)) * 12),
+        b = input + <usize>((y * width + min(bx2 * 4 + x, width - 1)) * 12);
+      const nx = f64x2(<f64>load<f32>(a), <f64>load<f32>(b)),
+        ny = f64x2(<f64>load<f32>(a + 4), <f64>load<f32>(b + 4)),
+        nz = f64x2(<f64>load<f32>(a + 8), <f64>load<f32>(b + 8));
+      const at = <usize>((y * 4 + x) << 4);
+      v128.store(changetype<usize>(laneX) + at, nx);
+      v128.store(changetype<usize>(laneY) + at, ny);
+      v128.store(changetype<usize>(laneZ) + at, nz);
+      v128.store(changetype<usize>(laneR) + at, toBytes(nx));
+      v128.store(changetype<usize>(laneG) + at, toBytes(ny));
+      v128.store(changetype<usize>(laneB) + at, blue ? toBytes(nz) : f64x2.splat(0));
+    }
+  }
+}
+
+/** Whether lane n's block is one colour, as isSolid judges. */
+function laneSolid(n: i32): bool {
+  const blue = state.w2 != 0;
+  const r = laneR[n],
+    g = laneG[n],
+    b = laneB[n];
+  for (let i = 1; i < 16; i++) {
+    const o = 2 * i + n;
+    if (laneR[o] != r || laneG[o] != g || (blue && laneB[o] != b)) return false;
+  }
+  return true;
+}
+
+/**
+ * Encodes the strip at inputOffset() to BC1 blocks at outputOffset(width), two blocks at a time
+ * through `fast`'s start in lanes (pair.ts) where both are of several colours and the objective is
+ * the mean; a block alone, one of one colour, or the worst objective, by the scalar encoder.
+ */
 export function encodeStrip(width: i32): void {
   const out = outputOffset(width);
   const across = (width + 3) >> 2;
-  const blue = !state.xy;
-  for (let bx = 0; bx < across; bx++) {
-    for (let y = 0; y < 4; y++) {
-      for (let x = 0; x < 4; x++) {
-        const sx = min(bx * 4 + x, width - 1);
-        const from = INPUT + <usize>((y * width + sx) * 12);
-        const nx = <f64>load<f32>(from),
-          ny = <f64>load<f32>(from + 4),
-          nz = <f64>load<f32>(from + 8);
-        const i = y * 4 + x;
-        unchecked((tx[i] = nx));
-        unchecked((ty[i] = ny));
-        unchecked((tz[i] = nz));
-        unchecked((texels[3 * i] = toByte(nx)));
-        unchecked((texels[3 * i + 1] = toByte(ny)));
-        unchecked((texels[3 * i + 2] = blue ? toByte(nz) : 0));
+  for (let bx = 0; bx < across; bx += 2) {
+    const two = bx + 1 < across;
+    readLanes(width, bx, two ? bx + 1 : bx);
+    const blocks = two ? 2 : 1;
+    if (two && state.worstWeight == 0 && !laneSolid(0) && !laneSolid(1)) {
+      fastPair();
+      for (let n = 0; n < 2; n++) {
+        const at = out + <usize>((bx + n) * 8);
+        if (!state.high) {
+          writeLane(at, n);
+          continue;
+        }
+        laneResult(n);
+        encodeHigh();
+        writeBlock(at, state.bestColour0, state.bestColour1, bestIndices);
+      }
+    } else {
+      for (let n = 0; n < blocks; n++) {
+        loadLane(n);
+        encodeBlock(out + <usize>((bx + n) * 8));
       }
     }
-    encodeBlock(out + <usize>(bx * 8));
   }
 }

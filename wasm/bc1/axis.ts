@@ -181,3 +181,14 @@ export function leastSquaresEndpoints(chosen: StaticArray<i32>, fourColour: bool
   }
   return true;
 }
+
+/**
+ * The axis of a block whose fast start was made elsewhere (pair.ts, two blocks at once): its
+ * mean, covariance and vector (12 numbers at from[at..]), the steps made and whether it stopped,
+ * so that `high` goes on from there as from startAxis and axisEndpoints.
+ */
+export function setAxis(from: StaticArray<f64>, at: i32, made: i32, stop: bool): void {
+  for (let n = 0; n < 12; n++) axisState[n] = from[at + n];
+  steps = made;
+  stopped = stop;
+}

@@ -47,32 +47,77 @@ function fillPalette(colour0: i32, colour1: i32): void {
   }
 }
 
-function unpackEntries(entries: i32): void {
-  const xy = state.xy;
-  for (let k = 0; k < entries; k++) {
-    const x = unchecked(UNPACK[unchecked(palette[3 * k])]),
-      y = unchecked(UNPACK[unchecked(palette[3 * k + 1])]);
-    const z = xy ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : unchecked(UNPACK[unchecked(palette[3 * k + 2])]);
-    const length = Math.sqrt(x * x + y * y + z * z);
-    const o = 3 * k;
-    if (length > 1e-9) {
-      const inverse = 1 / length;
-      unchecked((entryNormals[o] = x * inverse));
-      unchecked((entryNormals[o + 1] = y * inverse));
-      unchecked((entryNormals[o + 2] = z * inverse));
-    } else {
-      unchecked((entryNormals[o] = 0));
-      unchecked((entryNormals[o + 1] = 0));
-      unchecked((entryNormals[o + 2] = 1));
-    }
+/** Entry k's palette bytes as a unit normal, the shader's way, into entryNormals. */
+function unpackEntry(k: i32, xy: bool): void {
+  const x = unchecked(UNPACK[unchecked(palette[3 * k])]),
+    y = unchecked(UNPACK[unchecked(palette[3 * k + 1])]);
+  const z = xy ? Math.sqrt(Math.max(0, 1 - x * x - y * y)) : unchecked(UNPACK[unchecked(palette[3 * k + 2])]);
+  const length = Math.sqrt(x * x + y * y + z * z);
+  const o = 3 * k;
+  if (length > 1e-9) {
+    const inverse = 1 / length;
+    unchecked((entryNormals[o] = x * inverse));
+    unchecked((entryNormals[o + 1] = y * inverse));
+    unchecked((entryNormals[o + 2] = z * inverse));
+  } else {
+    unchecked((entryNormals[o] = 0));
+    unchecked((entryNormals[o + 1] = 0));
+    unchecked((entryNormals[o + 2] = 1));
   }
+}
+
+/**
+ * The unit normals of the 565 codes met so far, per metric: entries 0 and 1 are a code's own
+ * bytes, so each is unpacked once per image rather than once per pair (the same numbers: the same
+ * arithmetic on the same bytes).
+ */
+const codeNormals = new StaticArray<f64>(2 * 65536 * 3);
+const codeKnown = new StaticArray<u8>(2 * 65536);
+
+function endpointEntry(k: i32, code: i32, xy: bool): void {
+  const slot = (xy ? 65536 : 0) + code;
+  const o = 3 * k,
+    c = 3 * slot;
+  if (unchecked(codeKnown[slot]) == 0) {
+    unpackEntry(k, xy);
+    unchecked((codeNormals[c] = entryNormals[o]));
+    unchecked((codeNormals[c + 1] = entryNormals[o + 1]));
+    unchecked((codeNormals[c + 2] = entryNormals[o + 2]));
+    unchecked((codeKnown[slot] = 1));
+    return;
+  }
+  unchecked((entryNormals[o] = codeNormals[c]));
+  unchecked((entryNormals[o + 1] = codeNormals[c + 1]));
+  unchecked((entryNormals[o + 2] = codeNormals[c + 2]));
+}
+
+/** The palette's first `entries` entries as unit normals (the pair's codes, then its mixes). */
+function unpackEntries(colour0: i32, colour1: i32, entries: i32): void {
+  const xy = state.xy;
+  endpointEntry(0, colour0, xy);
+  if (entries == 1) return;
+  endpointEntry(1, colour1, xy);
+  unpackEntry(2, xy);
+  unpackEntry(3, xy);
+}
+
+/**
+ * The four entries of a pair as unit normals into out[at..at+11], as measure unpacks them; a pair
+ * of equal codes has one entry, which then stands in all four places (the nearest of four equal
+ * entries is the first, at the same angle, so the block and its sum are those of the one).
+ */
+export function entriesOf(colour0: i32, colour1: i32, out: StaticArray<f64>, at: i32): void {
+  fillPalette(colour0, colour1);
+  const one = colour0 == colour1;
+  unpackEntries(colour0, colour1, one ? 1 : 4);
+  for (let n = 0; n < 12; n++) unchecked((out[at + n] = entryNormals[one ? n % 3 : n]));
 }
 
 /** The pair's objective, each texel's nearest entry into `indices`; stops once the sum reaches `limit`. */
 export function measure(colour0: i32, colour1: i32, limit: f64): f64 {
   fillPalette(colour0, colour1);
   const entries = colour0 == colour1 ? 1 : 4;
-  unpackEntries(entries);
+  unpackEntries(colour0, colour1, entries);
   if (entries == 4 && state.worstWeight == 0 && state.polishWeight == 0) return meanOfFour(limit);
   return general(entries, limit);
 }
@@ -169,7 +214,7 @@ function general(entries: i32, limit: f64): f64 {
 /** Σ of the exact angles (radians) of a pair with its indices; the largest into state.worstAngle. */
 export function exactAngles(colour0: i32, colour1: i32, chosen: StaticArray<i32>): f64 {
   fillPalette(colour0, colour1);
-  unpackEntries(4);
+  unpackEntries(colour0, colour1, 4);
   let total: f64 = 0,
     worst: f64 = 0;
   for (let i = 0; i < 16; i++) {

@@ -22,7 +22,7 @@ let stamp: i32 = 0;
 let triedCount: i32 = 0;
 
 /** Whether the pair was tried since the last restart; adds it if not (until 3/4 full). */
-function tried(key: i32): bool {
+export function tried(key: i32): bool {
   for (let slot = <i32>((<u32>(key * <i32>0x9e3779b1)) >> 23); ; slot = (slot + 1) & 511) {
     if (unchecked(triedStamps[slot]) != stamp) {
       if (triedCount < 384) {
