@@ -5,7 +5,8 @@
  * (DDS, or KTX2 for ETC2/EAC/ASTC) at the shipped effort, and the figures — measured by the
  * workbench's own analyseVariant on the file just made, as the page would measure it. ASTC is
  * made and decoded by ARM's astcenc (scripts/lib/astcenc.ts), which must be installed; without it
- * the script stops and says so.
+ * the script stops and says so. And per map its Basis Universal files (UASTC and ETC1S in KTX2),
+ * made by basisu (scripts/lib/basisu.ts, deterministic) from the lossless PNG just made.
  *
  * `npm run assets -- --maps tiles,rock` remakes only those maps' files.
  */
@@ -15,13 +16,14 @@ import { fileURLToPath } from 'node:url';
 import { PNG } from 'pngjs';
 import { builtInMapImages } from '../src/assets/built-in';
 import { figuresToJSON, type MapFigures, type ShippedVariant } from '../src/assets/figures';
-import { BUILT_IN_MAPS, containerOf, SHIPPED_QUALITY, type BuiltInMap } from '../src/assets/manifest';
+import { BUILT_IN_MAPS, containerOf, SHIPPED_BASIS_CODECS, SHIPPED_QUALITY, type BuiltInMap } from '../src/assets/manifest';
 import { ERROR_RAMP_TOP_DEGREES } from '../src/texture/normals/error-ramp';
 import { encodeNormalMap, NORMAL_FORMAT_NAMES, type NormalFormat } from '../src/texture/normal-codec';
 import { encodeNormalsRGBA8 } from '../src/texture/normals/normal-map';
 import { writeTextureFile } from '../src/texture/containers/texture-file';
 import { analyseVariant } from '../src/workbench/analyse';
 import { AstcencMissing, decodeASTCLevel0, encodeASTCNormalMap } from './lib/astcenc';
+import { encodeBasis } from './lib/basisu';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
 
 export const ASSET_DIR = join(dirname(fileURLToPath(import.meta.url)), '..', 'public', 'assets');
@@ -64,6 +66,8 @@ export interface BuildOptions {
    * is made only when every format is.
    */
   formats?: readonly NormalFormat[];
+  /** Whether the Basis Universal files are made (by default; basisu must be there). */
+  basis?: boolean;
   /** Hears what is being made, for the command line. */
   onStep?: (what: string) => void;
 }
@@ -76,6 +80,12 @@ export function buildAssetFiles(options: BuildOptions = {}): Map<string, Uint8Ar
     const { normals, colour } = builtInMapImages(map.id, map.width);
     files.set(map.normalSource, png(encodeNormalsRGBA8(normals), map.width, map.height));
     files.set(map.colour, png(colour, map.width, map.height));
+    if (options.basis ?? true) {
+      for (const codec of SHIPPED_BASIS_CODECS) {
+        options.onStep?.(`${map.id}: ${codec} (basisu)`);
+        files.set(map.basis[codec], encodeBasis(files.get(map.normalSource)!, codec));
+      }
+    }
     const variants: MapFigures['variants'] = {};
     for (const format of options.formats ?? NORMAL_FORMAT_NAMES) {
       options.onStep?.(`${map.id}: ${format}`);

@@ -16,10 +16,16 @@
  * `encodeNormalMap(builtInNormals(id), { format: 'rgba8' })` (src/assets/built-in.ts), which
  * gives exactly the bytes a shipped file would hold, in milliseconds once the normals are made.
  * Its figures and error picture are shipped like every other format's.
+ *
+ * Per map also its Basis Universal files, UASTC and ETC1S in KTX2 as glTF ships normal maps
+ * (basisu `-normal_map -separate_rg_to_color_alpha -mipmap`: x in the colour, y in alpha;
+ * scripts/lib/basisu.ts), which the page transcodes with three.js's transcoder only when one is
+ * opened (src/app/basis-file.ts); the service worker keeps them only once fetched.
  */
 import type { Language } from '../i18n/i18n';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type EncodeQuality, type NormalFormat } from '../texture/normal-formats/registry';
 import { defaultContainer, type TextureContainer } from '../texture/containers/kinds';
+import type { BasisCodec } from '../devices/basis-targets';
 
 export type BuiltInMapId = 'wavy' | 'tiles' | 'rock';
 export const BUILT_IN_MAP_IDS: readonly BuiltInMapId[] = ['wavy', 'tiles', 'rock'];
@@ -55,7 +61,12 @@ export interface BuiltInMap {
   errorImage: Readonly<Record<NormalFormat, string>>;
   /** The figures file, JSON (src/assets/figures.ts). */
   figures: string;
+  /** Per Basis Universal codec, the KTX2 file basisu makes from the lossless PNG (normal-map options, full mip chain). */
+  basis: Readonly<Record<BasisCodec, string>>;
 }
+
+/** The Basis Universal codecs a built-in map is shipped in, in the order the files are made. */
+export const SHIPPED_BASIS_CODECS: readonly BasisCodec[] = ['uastc', 'etc1s'];
 
 function builtInMap(id: BuiltInMapId, colour: string, label: Record<Language, string>, description: Record<Language, string>): BuiltInMap {
   const perFormat = (name: (format: NormalFormat) => string | null) =>
@@ -71,6 +82,7 @@ function builtInMap(id: BuiltInMapId, colour: string, label: Record<Language, st
     textures: perFormat((format) => (TEXTURE_NOT_SHIPPED.has(format) ? null : `${id}-${format}.${containerOf(format)}`)),
     errorImage: perFormat((format) => `${id}-${format}-error.png`) as Record<NormalFormat, string>,
     figures: `${id}-figures.json`,
+    basis: { uastc: `${id}-uastc.ktx2`, etc1s: `${id}-etc1s.ktx2` },
   };
 }
 
@@ -122,6 +134,7 @@ export function manifestFiles(): string[] {
       if (texture) files.add(texture);
       files.add(map.errorImage[format]);
     }
+    for (const codec of SHIPPED_BASIS_CODECS) files.add(map.basis[codec]);
   }
   return [...files];
 }
