@@ -121,6 +121,47 @@ export function transcodedLevel0(ktx2: Uint8Array): Record<UnpackedTarget, { wid
   });
 }
 
+/** Level 0 of one target as basisu -unpack writes it: its blocks (the transcoded KTX 1 file's) and, where basisu decodes it, its texels. */
+export interface UnpackedLevel {
+  width: number;
+  height: number;
+  /** The blocks, as basisu's own transcoder made them. */
+  blocks: Uint8Array;
+  /** basisu's decode of those blocks, RGBA8 rows top first (alpha 255 for a target without alpha); null where it writes none (ASTC). */
+  rgba: Uint8Array | null;
+}
+
+/**
+ * Level 0 of a Basis KTX2 file transcoded by basisu to each target named (its names:
+ * `BC3_RGBA`, `ETC2_RGBA`, `BC1_RGB`, `ETC1_RGB`, `BC7_RGBA`, `ASTC_RGBA`, …).
+ */
+export function unpackLevel0(ktx2: Uint8Array, names: readonly string[]): Record<string, UnpackedLevel> {
+  return withTemp((dir) => {
+    const input = join(dir, 'map.ktx2');
+    writeFileSync(input, ktx2);
+    execFileSync(tool(), ['-unpack', input], { cwd: dir, stdio: 'pipe' });
+    const out: Record<string, UnpackedLevel> = {};
+    for (const name of names) {
+      const blocks = ktx1Level0(new Uint8Array(readFileSync(join(dir, `map_transcoded_${name}_0000.ktx`))));
+      const rgbaPng = join(dir, `map_unpacked_rgba_${name}_0_0000.png`);
+      const rgbPng = join(dir, `map_unpacked_rgb_${name}_0_0_0000.png`);
+      const png = existsSync(rgbaPng) ? readPng(rgbaPng) : existsSync(rgbPng) ? readPng(rgbPng) : null;
+      out[name] = { ...blocks, rgba: png ? new Uint8Array(png.data) : null };
+    }
+    return out;
+  });
+}
+
+/** Level 0 of a KTX 1 file (little-endian): its size and its image bytes. */
+function ktx1Level0(bytes: Uint8Array): { width: number; height: number; blocks: Uint8Array } {
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const width = view.getUint32(36, true);
+  const height = view.getUint32(40, true);
+  const start = 64 + view.getUint32(60, true);
+  const size = view.getUint32(start, true);
+  return { width, height, blocks: bytes.slice(start + 4, start + 4 + size) };
+}
+
 function astcencTool(): string {
   const path = astcencPath();
   if (!path) throw new AstcencMissing();

@@ -41,11 +41,36 @@ export function ktx2LoaderTarget(
   codec: BasisCodec,
   options: { hasAlpha?: boolean; width?: number; height?: number } = {},
 ): BasisTarget {
-  const { hasAlpha = false, width = 512, height = 512 } = options;
+  return ktx2LoaderTargetOn(profileExtensions(profile), codec, options);
+}
+
+/**
+ * The same choice for a GL context's own extensions (the page's, once a Basis file is opened).
+ * `desktopLinux`: the browser runs on Linux but not Android (KTX2Loader reads navigator.platform
+ * and the user agent), where it drops ASTC, ETC1 and ETC2 from a GPU that claims all four
+ * families, as emulated.
+ */
+export function ktx2LoaderTargetOn(
+  extensions: readonly string[],
+  codec: BasisCodec,
+  options: { hasAlpha?: boolean; width?: number; height?: number; desktopLinux?: boolean } = {},
+): BasisTarget {
+  const { hasAlpha = false, width = 512, height = 512, desktopLinux = false } = options;
+  const has = new Set<string>(extensions);
+  const emulated: readonly CompressionExtension[] = [
+    'WEBGL_compressed_texture_astc',
+    'WEBGL_compressed_texture_etc',
+    'EXT_texture_compression_bptc',
+    'WEBGL_compressed_texture_s3tc',
+  ];
+  if (desktopLinux && emulated.every((name) => has.has(name))) {
+    for (const name of ['WEBGL_compressed_texture_astc', 'WEBGL_compressed_texture_etc', 'WEBGL_compressed_texture_etc1']) has.delete(name);
+  }
+  if (has.has('WEBKIT_WEBGL_compressed_texture_pvrtc')) has.add('WEBGL_compressed_texture_pvrtc');
   const powerOfTwo = (n: number) => n <= 2 || (n & (n - 1)) === 0;
   const ranked = BASIS_OPTIONS.filter((option) => option.codecs.includes(codec)).sort((a, b) => a[codec] - b[codec]);
   for (const option of ranked) {
-    if (!profileExtensions(profile).includes(option.needs)) continue;
+    if (!has.has(option.needs)) continue;
     if (hasAlpha && option.targets.length < 2) continue;
     if (option.targets[0] === 'pvrtc' && !(powerOfTwo(width) && powerOfTwo(height))) continue;
     return option.targets[hasAlpha ? 1 : 0] ?? option.targets[0];

@@ -4,6 +4,7 @@ import { decodeBC3, decodeBC4, decodeBC5 } from './codecs/bc4/bc4';
 import { decodeEACR11, decodeEACRG11 } from './codecs/eac/eac';
 import { decodeBC7Mode6, isBC7Mode6Only } from './codecs/bc7/bc7-mode6';
 import { decodeETC2 } from './codecs/etc2/etc2';
+import { decodeETC2RGBA } from './codecs/etc2/etc2-rgba';
 import { PhrasedError } from '../i18n/phrase';
 import { STORAGES, type TextureFormat } from './storage';
 
@@ -22,6 +23,7 @@ const DECODERS: Readonly<Record<TextureFormat, Decoder | null>> = {
   bc4: decodeBC4,
   bc5: decodeBC5,
   etc2: decodeETC2,
+  'etc2-rgba': decodeETC2RGBA,
   'eac-r': decodeEACR11,
   'eac-rg': decodeEACRG11,
   bc7: decodeBC7Mode6,

@@ -17,6 +17,8 @@
  *            WEBGL_compressed_texture_etc).
  * - `eac-r`  EAC R11, one 11-bit channel, 4 bits per texel: the phones' BC4.
  * - `eac-rg` EAC RG11, two R11 blocks, 8 bits per texel: the phones' BC5.
+ * - `etc2-rgba` ETC2 RGBA8 (EAC alpha block, then an ETC2 RGB block), 8 bits per texel: what
+ *            three.js's KTX2Loader transcodes a Basis file with alpha to on phones.
  * - `bc7`    BPTC, 8 bits per texel; decoded on the CPU only when all its blocks are mode 6.
  * - `astc`   ASTC LDR with 4×4 blocks, 8 bits per texel; read from other tools' files
  *            (ARM's astcenc), no CPU decoder here.
@@ -26,7 +28,7 @@
  */
 import { blocksAcross } from './blocks';
 
-export type TextureFormat = 'bc1' | 'bc3' | 'bc4' | 'bc5' | 'rgba8' | 'etc2' | 'eac-r' | 'eac-rg' | 'bc7' | 'astc';
+export type TextureFormat = 'bc1' | 'bc3' | 'bc4' | 'bc5' | 'rgba8' | 'etc2' | 'etc2-rgba' | 'eac-r' | 'eac-rg' | 'bc7' | 'astc';
 
 /** The WebGL2 extension objects a storage's GL enums live on, by the key src/gl/texture.ts keeps them under. */
 export interface GLExtensions {
@@ -114,6 +116,14 @@ export const STORAGES: Readonly<Record<TextureFormat, StorageDescriptor>> = {
     dds: true,
   },
   etc2: { id: 'etc2', blockBytes: 8, gl: etc('COMPRESSED_RGB8_ETC2'), flip: { kind: 'none' }, cpuDecoder: 'always', dds: false },
+  'etc2-rgba': {
+    id: 'etc2-rgba',
+    blockBytes: 16,
+    gl: { ...etc('COMPRESSED_RGBA8_ETC2_EAC'), srgb: { extension: 'etc', internalFormat: 'COMPRESSED_SRGB8_ALPHA8_ETC2_EAC' } },
+    flip: { kind: 'none' },
+    cpuDecoder: 'always',
+    dds: false,
+  },
   'eac-r': {
     id: 'eac-r',
     blockBytes: 8,

@@ -198,6 +198,34 @@ export const files: Section = {
     es: 'KTX2 roto: su Data Format Descriptor dice modelo de color {model}, y vkFormat {format} significa {expected}.',
     en: 'Broken KTX2: its Data Format Descriptor says colour model {model}, vkFormat {format} means {expected}.',
   },
+  'file.basis.model': {
+    es: 'KTX2 no admitido: vkFormat 0 con modelo de color {model}, que no es Basis Universal (ETC1S es 163, UASTC 166).',
+    en: 'Unsupported KTX2: vkFormat 0 with colour model {model}, which is not Basis Universal (ETC1S is 163, UASTC 166).',
+  },
+  'file.basis.scheme': {
+    es: 'Archivo Basis {codec} roto: su supercompresión es {scheme}, y {codec} va con {expected}.',
+    en: 'Broken Basis {codec} file: its supercompression is {scheme}, and {codec} goes with {expected}.',
+  },
+  'file.basis.refused': {
+    es: 'El transcodificador Basis de three.js rechaza este archivo (en {step}): está roto o no es un KTX2 de Basis que sepa leer.',
+    en: 'three.js’s Basis transcoder refuses this file (at {step}): it is broken or not a Basis KTX2 it can read.',
+  },
+  'file.basis.noTarget': {
+    es: 'KTX2Loader transcodificaría este archivo Basis a {target} en este dispositivo, y la lección no tiene ese formato.',
+    en: 'KTX2Loader would transcode this Basis file to {target} on this device, and the lesson has no such format.',
+  },
+  'file.basis.noAlpha': {
+    es: 'Este archivo Basis no tiene alfa: un mapa de normales en Basis guarda y en alfa (basisu -normal_map -separate_rg_to_color_alpha), así que no se puede leer como tal.',
+    en: 'This Basis file has no alpha: a normal map in Basis keeps y in alpha (basisu -normal_map -separate_rg_to_color_alpha), so it cannot be read as one.',
+  },
+  'file.basis.load': {
+    es: 'No se pudo cargar el transcodificador Basis de three.js: {reason}',
+    en: 'three.js’s Basis transcoder could not be loaded: {reason}',
+  },
+  'file.basis.measured': {
+    es: '{name} (Basis {codec}) se transcodificó a {target}, como haría KTX2Loader en este dispositivo, y es ahora el lado «x en RGB, y en alfa» de {map}, medido contra {map}.',
+    en: '{name} (Basis {codec}) was transcoded to {target}, as KTX2Loader would on this device, and is now the “x in RGB, y in alpha” side of {map}, measured against {map}.',
+  },
   'file.astc.magic': {
     es: 'No es un archivo .astc: no empieza por 0x5CA1AB13.',
     en: 'Not an .astc file: it does not start with 0x5CA1AB13.',

@@ -69,6 +69,8 @@ const VK_FORMATS: Record<number, [TextureFormat, boolean]> = {
   146: ['bc7', true], //           BC7
   147: ['etc2', false],
   148: ['etc2', true], // ETC2_R8G8B8
+  151: ['etc2-rgba', false],
+  152: ['etc2-rgba', true], // ETC2_R8G8B8A8 (EAC alpha)
   153: ['eac-r', false],
   155: ['eac-rg', false], // EAC_R11_UNORM, EAC_R11G11_UNORM
   157: ['astc', false],
@@ -97,8 +99,6 @@ const VK_NAMES: Record<number, string> = {
   144: 'BC6H (HDR)',
   149: 'ETC2 RGB with 1-bit alpha',
   150: 'ETC2 RGB with 1-bit alpha',
-  151: 'ETC2 RGBA (EAC alpha)',
-  152: 'ETC2 RGBA (EAC alpha)',
   154: 'EAC_R11_SNORM (signed)',
   156: 'EAC_R11G11_SNORM (signed)',
   97: 'R16G16B16A16_SFLOAT',
@@ -116,6 +116,7 @@ const VK_WRITE: Record<TextureFormat, [number, number]> = {
   bc5: [141, 141],
   bc7: [145, 146],
   etc2: [147, 148],
+  'etc2-rgba': [151, 152],
   'eac-r': [153, 153],
   'eac-rg': [155, 155],
   astc: [157, 158],
@@ -262,7 +263,7 @@ function blockSample(channel: number, offset: number, bits: number): KTX2BasicFo
 /**
  * The Data Format Descriptor of each format, after the Khronos Data Format Specification's
  * tables for BC1–BC7 (channel ids: BC1 colour 0; BC3 alpha 15 then colour 0; BC5 red 0, green 1),
- * ETC2 (colour 2; EAC red 0, green 1) and ASTC (data 0).
+ * ETC2 (colour 2; RGBA: alpha 15 then colour 2; EAC red 0, green 1) and ASTC (data 0).
  */
 function descriptorFor(format: TextureFormat, srgb: boolean): KTX2DataFormatDescriptorBasicFormat {
   const blocks = format !== 'rgba8';
@@ -286,7 +287,9 @@ function descriptorFor(format: TextureFormat, srgb: boolean): KTX2DataFormatDesc
           ? [blockSample(0, 0, 64), blockSample(1, 64, 64)]
           : format === 'etc2'
             ? [blockSample(2, 0, 64)]
-            : [blockSample(0, 0, 8 * bytes)];
+            : format === 'etc2-rgba'
+              ? [blockSample(15, 0, 64), blockSample(2, 64, 64)]
+              : [blockSample(0, 0, 8 * bytes)];
   return {
     vendorId: KHR_DF_VENDORID_KHRONOS,
     descriptorType: KHR_DF_KHR_DESCRIPTORTYPE_BASICFORMAT,
