@@ -12,7 +12,8 @@
  */
 import { setAxis } from './axis';
 import { entriesOf } from './error';
-import { bracket565, nearest565, writeBlock } from './pack';
+import { bracket565, writeBlock } from './pack';
+import { NEAREST5, NEAREST6 } from './tables';
 import { restart, tried } from './search';
 import { state, texels, tx, ty, tz, bestIndices, e0, e1 } from './state';
 
@@ -95,22 +96,53 @@ function measureBoth(a0: i32, a1: i32, b0: i32, b1: i32): v128 {
   return total;
 }
 
-/** considerEndpoints' pair for lane n's ends (four-colour order), as c0 << 16 | c1. */
-function pairOf(e0r: v128, e0g: v128, e0b: v128, e1r: v128, e1g: v128, e1b: v128, n: i32): i32 {
-  const r0 = lane(e0r, n),
-    g0 = lane(e0g, n),
-    b0 = lane(e0b, n),
-    r1 = lane(e1r, n),
-    g1 = lane(e1g, n),
-    b1 = lane(e1b, n);
-  let a = nearest565(r0, g0, b0);
-  let b = nearest565(r1, g1, b1);
-  if (a == b) {
-    const pair = bracket565((r0 + r1) / 2, (g0 + g1) / 2, (b0 + b1) / 2);
-    a = pair >>> 16;
-    b = pair & 0xffff;
+/** clampByte for both lanes: v ≤ 0 → 0, v ≥ 255 → 255, else Math.round(v) (ceil(v), less 1 where ceil(v) − 0.5 > v). */
+function bytes(v: v128): v128 {
+  const up = f64x2.ceil(v);
+  const rounded = v128.bitselect(up, f64x2.sub(up, f64x2.splat(1)), f64x2.le(f64x2.sub(up, f64x2.splat(0.5)), v));
+  const high = v128.bitselect(f64x2.splat(255), rounded, f64x2.ge(v, f64x2.splat(255)));
+  return i32x4.trunc_sat_f64x2_s_zero(v128.bitselect(f64x2.splat(0), high, f64x2.le(v, f64x2.splat(0))));
+}
+
+const codes = new StaticArray<i32>(2);
+
+/** nearest565 of both lanes' colour into codes[0], codes[1]. */
+function nearestBoth(r: v128, g: v128, b: v128): void {
+  const rr = bytes(r),
+    gg = bytes(g),
+    bb = bytes(b);
+  unchecked(
+    (codes[0] =
+      (unchecked(NEAREST5[i32x4.extract_lane(rr, 0)]) << 11) |
+      (unchecked(NEAREST6[i32x4.extract_lane(gg, 0)]) << 5) |
+      unchecked(NEAREST5[i32x4.extract_lane(bb, 0)])),
+  );
+  unchecked(
+    (codes[1] =
+      (unchecked(NEAREST5[i32x4.extract_lane(rr, 1)]) << 11) |
+      (unchecked(NEAREST6[i32x4.extract_lane(gg, 1)]) << 5) |
+      unchecked(NEAREST5[i32x4.extract_lane(bb, 1)])),
+  );
+}
+
+const pairs = new StaticArray<i32>(2);
+
+/** considerEndpoints' pair for each lane's ends (four-colour order), as c0 << 16 | c1, into pairs. */
+function pairsOf(e0r: v128, e0g: v128, e0b: v128, e1r: v128, e1g: v128, e1b: v128): void {
+  nearestBoth(e0r, e0g, e0b);
+  const a0 = codes[0],
+    a1 = codes[1];
+  nearestBoth(e1r, e1g, e1b);
+  for (let n = 0; n < 2; n++) {
+    let a = n == 0 ? a0 : a1;
+    let b = codes[n];
+    if (a == b) {
+      const pair = bracket565((lane(e0r, n) + lane(e1r, n)) / 2, (lane(e0g, n) + lane(e1g, n)) / 2, (lane(e0b, n) + lane(e1b, n)) / 2);
+      a = pair >>> 16;
+      b = pair & 0xffff;
+    }
+    unchecked((pairs[n] = (max(a, b) << 16) | min(a, b)));
   }
-  return (max(a, b) << 16) | min(a, b);
 }
 
 /** Keeps lane n's measure if it beats the lane's best. */
@@ -129,9 +161,9 @@ function indexSums(n: i32): void {
   for (let k = 0; k < 16; k++) unchecked((sums[s + k] = 0));
   for (let i = 0; i < 16; i++) {
     const o = s + 4 * unchecked(bestIdx[16 * n + i]);
-    unchecked((sums[o] += lane(at(laneR, i), n)));
-    unchecked((sums[o + 1] += lane(at(laneG, i), n)));
-    unchecked((sums[o + 2] += lane(at(laneB, i), n)));
+    unchecked((sums[o] += laneR[2 * i + n]));
+    unchecked((sums[o + 1] += laneG[2 * i + n]));
+    unchecked((sums[o + 2] += laneB[2 * i + n]));
     unchecked((sums[o + 3] += 1));
   }
 }
@@ -220,7 +252,7 @@ export function fastPair(): void {
     ab = v128.bitselect(f64x2.div(nb, len), ab, ok);
     going = ok;
   }
-  for (let n = 0; n < 2; n++) {
+  for (let n = 0; n < 2 && state.high; n++) {
     const a = 12 * n;
     axes[a] = lane(mr, n);
     axes[a + 1] = lane(mg, n);
@@ -270,8 +302,9 @@ export function fastPair(): void {
   // fitMode(four colours, 1 refit): the first pair…
   bestError[0] = Infinity;
   bestError[1] = Infinity;
-  const a = pairOf(e0r, e0g, e0b, e1r, e1g, e1b, 0),
-    b = pairOf(e0r, e0g, e0b, e1r, e1g, e1b, 1);
+  pairsOf(e0r, e0g, e0b, e1r, e1g, e1b);
+  const a = pairs[0],
+    b = pairs[1];
   firstPair[0] = a;
   firstPair[1] = b;
   let totals = measureBoth(a >>> 16, a & 0xffff, b >>> 16, b & 0xffff);
@@ -303,14 +336,19 @@ export function fastPair(): void {
   e1b = v128.bitselect(refitEnd(2, false, aa, bbb, abb, det), e1b, refit);
   refitted[0] = i64x2.extract_lane(refit, 0) != 0;
   refitted[1] = i64x2.extract_lane(refit, 1) != 0;
-  const c = pairOf(e0r, e0g, e0b, e1r, e1g, e1b, 0),
-    d = pairOf(e0r, e0g, e0b, e1r, e1g, e1b, 1);
+  pairsOf(e0r, e0g, e0b, e1r, e1g, e1b);
+  const c = pairs[0],
+    d = pairs[1];
   secondPair[0] = c;
   secondPair[1] = d;
-  if (refitted[0] || refitted[1]) {
+  // A lane whose refit rounds to its first pair would measure the same sum again, which cannot
+  // win: only a lane with another pair is measured (both, if either has one).
+  const other0 = refitted[0] && c != a,
+    other1 = refitted[1] && d != b;
+  if (other0 || other1) {
     totals = measureBoth(c >>> 16, c & 0xffff, d >>> 16, d & 0xffff);
-    if (refitted[0]) keep(totals, 0, c);
-    if (refitted[1]) keep(totals, 1, d);
+    if (other0) keep(totals, 0, c);
+    if (other1) keep(totals, 1, d);
   }
   for (let n = 0; n < 2; n++) {
     ends[6 * n] = lane(e0r, n);
