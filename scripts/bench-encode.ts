@@ -17,7 +17,9 @@
  * Worker's peak memory, against the page's way before the pool, and its helpers' speed-up.
  * Writes bench/results/encode-results.json; `npx tsx scripts/bench/encode-tables.ts` puts its tables in
  * docs/benchmarks/encoders.md.
- *   RUNS=3 SIZE=256 npm run bench:encode        SKIP_MEMORY=1 SKIP_THREADS=1 to leave those out
+ * Also what more cores would give the pools, replayed on every band's measured cost
+ * (scripts/bench/pool-scaling.ts, its own key poolScaling).
+ *   RUNS=3 SIZE=256 npm run bench:encode        SKIP_MEMORY=1 SKIP_THREADS=1 SKIP_SCALING=1 to leave those out
  */
 import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
@@ -33,6 +35,8 @@ import { decodeNormalLevel, encodeNormalLevel, encodeNormalMap, NORMAL_FORMATS, 
 import { decodeNormalsRGBA8, encodeNormalsRGBA8, type NormalField } from '../src/texture/normals/normal-map';
 import { EncodePool, encodeOnThreads } from './lib/encode-pool';
 import { measurePageMemory, parallelControl, type PageMemoryResult } from './bench/encode-memory';
+import { measurePoolScaling, type PoolScalingResult } from './bench/pool-scaling';
+import { scalingTables } from './bench/pool-scaling-report';
 import { loadRealMaps, REAL_MAP_PACKAGE, REAL_MAPS } from './bench/encode-real-maps';
 import { wasmRows, wasmTable } from './bench/encode-wasm';
 import '../src/i18n/sections'; // every text, for the messages this tool prints
@@ -307,6 +311,14 @@ if (!process.env.SKIP_THREADS) {
   };
 }
 
+/**
+ * What more cores would give the pools (scripts/bench/pool-scaling.ts): every band's cost on one
+ * thread, the pools replayed on them for 1…16 threads, and the pool of 2 against one thread here.
+ * `npx tsx scripts/bench/pool-scaling.ts --from-results` puts its tables in docs/benchmarks/multi-core.md.
+ */
+let poolScaling: PoolScalingResult | null = null;
+if (!process.env.SKIP_SCALING) poolScaling = await measurePoolScaling({ runs: Math.max(1, RUNS), log });
+
 /** The WebAssembly encoders beside the TypeScript ones (scripts/bench/encode-wasm.ts): speed and digests. */
 log('WebAssembly: BC5 (two BC4 channels), TypeScript against WebAssembly …');
 const wasm = wasmRows(maps, Math.max(1, RUNS));
@@ -338,6 +350,7 @@ const result = {
   rows,
   targets,
   threads,
+  poolScaling,
   wasm,
   memory,
 };
@@ -358,6 +371,7 @@ log('\nTargets per map\n');
 for (const t of targets)
   log(`${t.map}, ${NORMAL_FORMATS[t.format].label}: ${t.checks.map((c) => `${c.met ? '✓' : '✗'} ${c.target} (${c.value})`).join('; ')}`);
 if (threads) log(`\nthreads: ${JSON.stringify(threads)}`);
+if (poolScaling) log(scalingTables(poolScaling, 'npm run bench:encode').join('\n'));
 if (memory) log(`memory: ${JSON.stringify(memory)}`);
 if (!magick) log('\n(ImageMagick not installed: apt-get install imagemagick adds its rows.)');
 log(`\nwrote ${OUT}`);

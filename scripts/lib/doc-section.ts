@@ -11,6 +11,7 @@ export const GENERATED_DOCS = {
   encoders: 'docs/benchmarks/encoders.md',
   cost: 'docs/benchmarks/cost-of-accuracy.md',
   mips: 'docs/benchmarks/mip-chains.md',
+  multiCore: 'docs/benchmarks/multi-core.md',
 } as const;
 
 export function markersOf(name: string): readonly [string, string] {

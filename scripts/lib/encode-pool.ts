@@ -62,13 +62,20 @@ export function defaultThreads(): number {
   return Math.max(1, Math.min(16, availableParallelism()));
 }
 
+/** Rows per band for `threads` threads: `bandRows` (default 64), halved (to 8) until every thread gets four, for an even finish. */
+export function poolBandRows(height: number, threads: number, bandRows = 64): number {
+  let rows = bandRows;
+  while (rows > 8 && Math.ceil(height / rows) < 4 * threads) rows >>= 1;
+  return rows;
+}
+
 /** Encodes on `threads` worker_threads; resolves to the same image encodeNormalMap gives. */
 export async function encodeOnThreads(field: NormalField, options: PoolEncodeOptions): Promise<DDSImage> {
   const threads = Math.max(1, Math.floor(options.threads ?? options.pool?.workers.length ?? defaultThreads()));
-  // Bands small enough that every thread gets several, for an even finish.
-  let bandRows = options.bandRows ?? 64;
-  while (bandRows > 8 && Math.ceil(field.height / bandRows) < 4 * threads) bandRows >>= 1;
-  const plan = planBands(field.width, field.height, { mips: options.mips, bandRows });
+  const plan = planBands(field.width, field.height, {
+    mips: options.mips,
+    bandRows: poolBandRows(field.height, threads, options.bandRows),
+  });
   const shared = new Float32Array(new SharedArrayBuffer(field.normals.byteLength));
   shared.set(field.normals);
   const quality = options.quality ?? 'high';

@@ -33,6 +33,7 @@ describe('generated sections of the docs', () => {
       encoders: ['bench:encode'],
       cost: ['bench:cost', 'bench:three', 'bench:tangents'],
       mips: ['mip-figures'],
+      multiCore: ['pool-scaling'],
     };
     for (const [doc, names] of Object.entries(expected) as Array<[keyof typeof GENERATED_DOCS, string[]]>) {
       const text = readFileSync(join(root, GENERATED_DOCS[doc]), 'utf8');
