@@ -34,7 +34,7 @@ export function commandLineReplay(
 ) {
   const plan = planOf(costs, bandRows);
   const message = result.fixed.roundTripMedian / 2,
-    before = median(result.fixed.sharedCopy);
+    before = Math.min(...result.fixed.sharedCopy); // the copy's own cost: the rest is fresh pages or others' work
   const walls = plan.encode.map((bands, r) => scheduleInOrder({ bands, message, before, after: plan.stitch[r] }, threads).wall);
   const bounds = plan.encode.map((bands, r) => before + Math.max(sum(bands) / threads, Math.max(...bands)) + plan.stitch[r]);
   return { plan, walls, bounds, speedUps: walls.map((w, r) => costs.oneThread.cpu[r] / w) };
@@ -116,7 +116,7 @@ export function scalingTables(result: PoolScalingResult, command: string): strin
   for (const c of result.costs) lines.push(`| ${label(c)} | ${counts.map((n) => spread(pageReplay(c, result, n).speedUps)).join(' | ')} |`);
   lines.push(
     '',
-    `**Fixed costs:** a thread’s start (new EncodePool to its first band back, tsx compiling the worker’s modules) ${spread(fixed.threadStart, 0)} ms for one, ${spread(fixed.twoThreadsStart, 0)} ms for two at once; a band’s message out and its result back ${f(fixed.roundTripMedian, 3)} ms (median of 200; 90th percentile ${f(fixed.roundTripP90, 3)} ms); the copy of a 512² map’s normals into fresh shared memory ${spread(fixed.sharedCopy)} ms of CPU. The replays above count the messages and the copy, not the start: a cold pool adds one start to every wall time.`,
+    `**Fixed costs:** a thread’s start (new EncodePool to its first band back, tsx compiling the worker’s modules) ${spread(fixed.threadStart, 0)} ms for one, ${spread(fixed.twoThreadsStart, 0)} ms for two at once; a band’s message out and its result back ${f(fixed.roundTripMedian, 3)} ms (median of 200; 90th percentile ${f(fixed.roundTripP90, 3)} ms); the copy of a 512² map’s normals into fresh shared memory ${spread(fixed.sharedCopy)} ms of CPU. The replays above count the messages and the least of the copies (${f(Math.min(...fixed.sharedCopy))} ms), not the start: a cold pool adds one start to every wall time.`,
   );
   if (result.check.length > 0) {
     lines.push(

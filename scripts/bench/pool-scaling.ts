@@ -13,6 +13,7 @@
  * bench/results/pool-scaling.json; `npm run bench:encode` runs it too, into its own results.
  *   RUNS=3 npx tsx scripts/bench/pool-scaling.ts          --quick: one map, BC1 fast, one run (a dry run)
  *   npx tsx scripts/bench/pool-scaling.ts --from-results  the doc from bench/results/encode-results.json
+ *   npx tsx scripts/bench/pool-scaling.ts --from-last     the doc from bench/results/pool-scaling.json (the last run alone)
  */
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { availableParallelism, cpus, loadavg } from 'node:os';
@@ -318,6 +319,7 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
   const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
   let result: PoolScalingResult;
   let command = 'npx tsx scripts/bench/pool-scaling.ts';
+  const out = join(root, 'bench', 'results', 'pool-scaling.json');
   if (process.argv.includes('--from-results')) {
     const all = JSON.parse(readFileSync(join(root, 'bench', 'results', 'encode-results.json'), 'utf8')) as {
       poolScaling?: PoolScalingResult;
@@ -325,6 +327,9 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
     if (!all.poolScaling) throw new Error('bench/results/encode-results.json has no poolScaling: run npm run bench:encode.');
     result = all.poolScaling;
     command = 'npm run bench:encode';
+  } else if (process.argv.includes('--from-last')) {
+    result = JSON.parse(readFileSync(out, 'utf8')) as PoolScalingResult;
+    command = `RUNS=${result.runs} ${command}`;
   } else {
     const quick = process.argv.includes('--quick');
     result = await measurePoolScaling({
@@ -336,10 +341,11 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
     if (process.env.RUNS) command = `RUNS=${process.env.RUNS} ${command}`;
     if (process.env.FORMATS) command = `FORMATS=${process.env.FORMATS} ${command}`;
     if (quick) command += ' --quick';
-    const out = join(root, 'bench', 'results', 'pool-scaling.json');
-    mkdirSync(dirname(out), { recursive: true });
-    writeFileSync(out, `${JSON.stringify(result, null, 1)}\n`);
-    console.log(`wrote ${out}`);
+    else {
+      mkdirSync(dirname(out), { recursive: true });
+      writeFileSync(out, `${JSON.stringify(result, null, 1)}\n`);
+      console.log(`wrote ${out}`);
+    }
   }
   const lines = scalingTables(result, command);
   console.log(lines.join('\n'));
