@@ -64,8 +64,9 @@ function channelScore2(B: v128, C2: v128, A: v128, x0: v128, x1: v128): v128 {
   return f64x2.add(f64x2.sub(f64x2.mul(f64x2.mul(B, x0), x0), f64x2.mul(f64x2.mul(C2, x0), x1)), f64x2.mul(f64x2.mul(A, x1), x1));
 }
 
-/** The four-colour splits (969): two of a run's k at a time. `blue`: weigh blue (1) or leave it out (0). */
-function searchFour(blue: bool): void {
+/** The four-colour splits (969): two of a run's k at a time. The type argument picks the variant at compile time: f64 weighs blue, i32 leaves it out. */
+function searchFour<Blue>(): void {
+  const blue = isFloat<Blue>();
   const a1: f64 = 2.0 / 3.0;
   const Tr = Pr[16],
     Tg = Pg[16],
@@ -146,7 +147,7 @@ function searchFour(blue: bool): void {
   }
 }
 
-/** The three-colour splits (153, j = k): one at a time. */
+/** The three-colour splits (153, j = k): one at a time (paired in lanes, they were no faster). */
 function searchThree(blue: bool): void {
   const a1: f64 = 1.0 / 2.0;
   const Tr = Pr[16],
@@ -212,8 +213,10 @@ export function clusterFit(fourColour: bool, sameBlock: bool): i32 {
     unchecked((Qb[n] = a2 * Pb[n]));
   }
   const blue = state.w2 != 0;
-  if (fourColour) searchFour(blue);
-  else searchThree(blue);
+  if (fourColour) {
+    if (blue) searchFour<f64>();
+    else searchFour<i32>();
+  } else searchThree(blue);
   const b1 = 1 - a1,
     b2 = 1 - a2;
   let found = 0;
