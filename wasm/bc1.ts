@@ -20,7 +20,21 @@ import { axisEndpoints, leastSquaresEndpoints, startAxis } from './bc1/axis';
 import { writeBlock, solidColourPair } from './bc1/pack';
 import { clusterCandidates, consider, fitMode, restart, searchNeighbours } from './bc1/search';
 import { state, texels, bestIndices, fastIndices } from './bc1/state';
-import { fastPair, laneB, laneG, laneR, laneResult, laneX, laneY, laneZ, loadLane, writeLane } from './bc1/pair';
+import {
+  fastPair,
+  keepSolid,
+  laneB,
+  laneG,
+  laneR,
+  laneResult,
+  laneX,
+  laneY,
+  laneZ,
+  loadLane,
+  loadSolid,
+  solidPair,
+  writeLane,
+} from './bc1/pair';
 import { keepInCheck } from './bc1/worst';
 
 /** The strip's normals, then its blocks: a buffer on the heap, above the tables (reserve). */
@@ -110,23 +124,35 @@ function toBytes(v: v128): v128 {
   return f64x2.trunc(f64x2.add(clamped, f64x2.splat(0.5)));
 }
 
-/** Blocks bx (lane 0) and bx2 (lane 1) of the strip into pair.ts's lanes; columns past the edge repeat the last. */
-function readLanes(width: i32, bx: i32, bx2: i32): void {
+/** Block bx of the strip into lane n of pair.ts's lanes; columns past the edge repeat the last. */
+function readLane(width: i32, bx: i32, n: i32): void {
   const blue = !state.xy;
   for (let y = 0; y < 4; y++) {
-    for (let x = 0; x < 4; x++) {
+    for (let x = 0; x < 4; x += 2) {
+      // Two texels of the row at once: their components in the two lanes of a v128.
       const a = input + <usize>((y * width + min(bx * 4 + x, width - 1)) * 12),
-        b = input + <usize>((y * width + min(bx2 * 4 + x, width - 1)) * 12);
+        b = input + <usize>((y * width + min(bx * 4 + x + 1, width - 1)) * 12);
       const nx = f64x2(<f64>load<f32>(a), <f64>load<f32>(b)),
         ny = f64x2(<f64>load<f32>(a + 4), <f64>load<f32>(b + 4)),
         nz = f64x2(<f64>load<f32>(a + 8), <f64>load<f32>(b + 8));
-      const at = <usize>((y * 4 + x) << 4);
-      v128.store(changetype<usize>(laneX) + at, nx);
-      v128.store(changetype<usize>(laneY) + at, ny);
-      v128.store(changetype<usize>(laneZ) + at, nz);
-      v128.store(changetype<usize>(laneR) + at, toBytes(nx));
-      v128.store(changetype<usize>(laneG) + at, toBytes(ny));
-      v128.store(changetype<usize>(laneB) + at, blue ? toBytes(nz) : f64x2.splat(0));
+      const r = toBytes(nx),
+        g = toBytes(ny),
+        bl = blue ? toBytes(nz) : f64x2.splat(0);
+      const i = y * 4 + x;
+      const first = <usize>((2 * i + n) << 3),
+        second = <usize>((2 * i + 2 + n) << 3);
+      store<f64>(changetype<usize>(laneX) + first, f64x2.extract_lane(nx, 0));
+      store<f64>(changetype<usize>(laneX) + second, f64x2.extract_lane(nx, 1));
+      store<f64>(changetype<usize>(laneY) + first, f64x2.extract_lane(ny, 0));
+      store<f64>(changetype<usize>(laneY) + second, f64x2.extract_lane(ny, 1));
+      store<f64>(changetype<usize>(laneZ) + first, f64x2.extract_lane(nz, 0));
+      store<f64>(changetype<usize>(laneZ) + second, f64x2.extract_lane(nz, 1));
+      store<f64>(changetype<usize>(laneR) + first, f64x2.extract_lane(r, 0));
+      store<f64>(changetype<usize>(laneR) + second, f64x2.extract_lane(r, 1));
+      store<f64>(changetype<usize>(laneG) + first, f64x2.extract_lane(g, 0));
+      store<f64>(changetype<usize>(laneG) + second, f64x2.extract_lane(g, 1));
+      store<f64>(changetype<usize>(laneB) + first, f64x2.extract_lane(bl, 0));
+      store<f64>(changetype<usize>(laneB) + second, f64x2.extract_lane(bl, 1));
     }
   }
 }
@@ -144,35 +170,61 @@ function laneSolid(n: i32): bool {
   return true;
 }
 
+/** Lane n's block, as `fast` left it in the lanes, finished (`high`) and written as block bx. */
+function finishLane(out: usize, bx: i32, n: i32): void {
+  const at = out + <usize>(bx * 8);
+  if (!state.high) {
+    writeLane(at, n);
+    return;
+  }
+  laneResult(n);
+  encodeHigh();
+  writeBlock(at, state.bestColour0, state.bestColour1, bestIndices);
+}
+
 /**
- * Encodes the strip at inputOffset() to BC1 blocks at outputOffset(width), two blocks at a time
- * through `fast`'s start in lanes (pair.ts) where both are of several colours and the objective is
- * the mean; a block alone, one of one colour, or the worst objective, by the scalar encoder.
+ * Encodes the strip at inputOffset() to BC1 blocks at outputOffset(width). Blocks are encoded
+ * each on its own, so they need not go in order: the strip's blocks of several colours go two at
+ * a time through `fast`'s start in lanes (pair.ts), in the mean objective; a block of one colour,
+ * one left without a partner at the strip's end, and every block in the worst objective, by the
+ * scalar encoder.
  */
 export function encodeStrip(width: i32): void {
   const out = outputOffset(width);
   const across = (width + 3) >> 2;
-  for (let bx = 0; bx < across; bx += 2) {
-    const two = bx + 1 < across;
-    readLanes(width, bx, two ? bx + 1 : bx);
-    const blocks = two ? 2 : 1;
-    if (two && state.worstWeight == 0 && !laneSolid(0) && !laneSolid(1)) {
-      fastPair();
-      for (let n = 0; n < 2; n++) {
-        const at = out + <usize>((bx + n) * 8);
-        if (!state.high) {
-          writeLane(at, n);
-          continue;
-        }
-        laneResult(n);
-        encodeHigh();
-        writeBlock(at, state.bestColour0, state.bestColour1, bestIndices);
+  const lanes = state.worstWeight == 0;
+  let waiting = -1; // the block in lane 0 waiting for a partner
+  let solidWaiting = -1; // the block of one colour in solid slot 0 waiting for one
+  for (let bx = 0; bx < across; bx++) {
+    const n = waiting < 0 ? 0 : 1;
+    readLane(width, bx, n);
+    if (!lanes) {
+      loadLane(n);
+      encodeBlock(out + <usize>(bx * 8));
+    } else if (laneSolid(n)) {
+      if (solidWaiting < 0) {
+        keepSolid(n, 0);
+        solidWaiting = bx;
+      } else {
+        keepSolid(n, 1);
+        solidPair(out + <usize>(solidWaiting * 8), out + <usize>(bx * 8));
+        solidWaiting = -1;
       }
+    } else if (n == 0) {
+      waiting = bx;
     } else {
-      for (let n = 0; n < blocks; n++) {
-        loadLane(n);
-        encodeBlock(out + <usize>((bx + n) * 8));
-      }
+      fastPair();
+      finishLane(out, waiting, 0);
+      finishLane(out, bx, 1);
+      waiting = -1;
     }
+  }
+  if (waiting >= 0) {
+    loadLane(0);
+    encodeBlock(out + <usize>(waiting * 8));
+  }
+  if (solidWaiting >= 0) {
+    loadSolid(0);
+    encodeBlock(out + <usize>(solidWaiting * 8));
   }
 }

@@ -12,7 +12,7 @@
  */
 import { setAxis } from './axis';
 import { entriesOf } from './error';
-import { bracket565, writeBlock } from './pack';
+import { bracket565, solidColourPair, writeBlock } from './pack';
 import { NEAREST5, NEAREST6 } from './tables';
 import { restart, tried } from './search';
 import { state, texels, tx, ty, tz, bestIndices, e0, e1 } from './state';
@@ -50,8 +50,8 @@ function at(a: StaticArray<f64>, i: i32): v128 {
   return v128.load(changetype<usize>(a) + <usize>(i << 4));
 }
 
-/** Both pairs measured to the end: the totals, each lane's indices into idx[16 · lane + i]. */
-function measureBoth(a0: i32, a1: i32, b0: i32, b1: i32): v128 {
+/** Both pairs measured to the end against the targets X, Y, Z (two lanes each): the totals, each lane's indices into idx[16 · lane + i]. */
+function measureBoth(a0: i32, a1: i32, b0: i32, b1: i32, X: StaticArray<f64>, Y: StaticArray<f64>, Z: StaticArray<f64>): v128 {
   entriesOf(a0, a1, entries, 0);
   entriesOf(b0, b1, entries, 12);
   const e = changetype<usize>(entries);
@@ -72,9 +72,9 @@ function measureBoth(a0: i32, a1: i32, b0: i32, b1: i32): v128 {
     zero = f64x2.splat(0);
   let total = zero;
   for (let i = 0; i < 16; i++) {
-    const x = at(laneX, i),
-      y = at(laneY, i),
-      z = at(laneZ, i);
+    const x = at(X, i),
+      y = at(Y, i),
+      z = at(Z, i);
     let bestDot = f64x2.add(f64x2.add(f64x2.mul(x, e0x), f64x2.mul(y, e0y)), f64x2.mul(z, e0z));
     let best = i64x2.splat(0);
     const d1 = f64x2.add(f64x2.add(f64x2.mul(x, e1x), f64x2.mul(y, e1y)), f64x2.mul(z, e1z));
@@ -300,14 +300,14 @@ export function fastPair(): void {
     e1g = f64x2.add(mg, f64x2.mul(tMin, dg)),
     e1b = f64x2.add(mb, f64x2.mul(tMin, db));
   // fitMode(four colours, 1 refit): the first pair…
-  bestError[0] = Infinity;
-  bestError[1] = Infinity;
+  unchecked((bestError[0] = Infinity));
+  unchecked((bestError[1] = Infinity));
   pairsOf(e0r, e0g, e0b, e1r, e1g, e1b);
   const a = pairs[0],
     b = pairs[1];
-  firstPair[0] = a;
-  firstPair[1] = b;
-  let totals = measureBoth(a >>> 16, a & 0xffff, b >>> 16, b & 0xffff);
+  unchecked((firstPair[0] = a));
+  unchecked((firstPair[1] = b));
+  let totals = measureBoth(a >>> 16, a & 0xffff, b >>> 16, b & 0xffff, laneX, laneY, laneZ);
   keep(totals, 0, a);
   keep(totals, 1, b);
   // …then, in each lane where it won (it does unless its error is not a number), the refit.
@@ -339,14 +339,14 @@ export function fastPair(): void {
   pairsOf(e0r, e0g, e0b, e1r, e1g, e1b);
   const c = pairs[0],
     d = pairs[1];
-  secondPair[0] = c;
-  secondPair[1] = d;
+  unchecked((secondPair[0] = c));
+  unchecked((secondPair[1] = d));
   // A lane whose refit rounds to its first pair would measure the same sum again, which cannot
   // win: only a lane with another pair is measured (both, if either has one).
   const other0 = refitted[0] && c != a,
     other1 = refitted[1] && d != b;
   if (other0 || other1) {
-    totals = measureBoth(c >>> 16, c & 0xffff, d >>> 16, d & 0xffff);
+    totals = measureBoth(c >>> 16, c & 0xffff, d >>> 16, d & 0xffff, laneX, laneY, laneZ);
     if (other0) keep(totals, 0, c);
     if (other1) keep(totals, 1, d);
   }
@@ -395,10 +395,64 @@ export function laneResult(n: i32): void {
   setAxis(axes, 12 * n, axisSteps[n], axisStopped[n]);
 }
 
+/** Lane n's block as `fast` leaves it, written at `out` (writeBlock's bytes). */
+export function writeLane(out: usize, n: i32): void {
+  const c0 = unchecked(bestC0[n]),
+    c1 = unchecked(bestC1[n]);
+  store<u8>(out, <u8>(c0 & 255));
+  store<u8>(out + 1, <u8>(c0 >> 8));
+  store<u8>(out + 2, <u8>(c1 & 255));
+  store<u8>(out + 3, <u8>(c1 >> 8));
+  let bits: u32 = 0;
+  for (let i = 15; i >= 0; i--) bits = (bits << 2) | (<u32>unchecked(bestIdx[16 * n + i]));
+  store<u32>(out + 4, bits);
+}
+
+/**
+ * Blocks of one colour, two at a time: their targets, by lane, and their colours (r, g, b each).
+ * encodeSolid's pair for each, measured in lanes, and written: `high` does nothing more to such a block.
+ */
+const solidX = new StaticArray<f64>(32);
+const solidY = new StaticArray<f64>(32);
+const solidZ = new StaticArray<f64>(32);
+const solidColour = new StaticArray<i32>(6);
 const laneIndices = new StaticArray<i32>(16);
 
-/** Lane n's block as `fast` leaves it, written at `out`. */
-export function writeLane(out: usize, n: i32): void {
-  for (let i = 0; i < 16; i++) unchecked((laneIndices[i] = bestIdx[16 * n + i]));
-  writeBlock(out, bestC0[n], bestC1[n], laneIndices);
+/** Lane n's block (of one colour) into solid slot m. */
+export function keepSolid(n: i32, m: i32): void {
+  for (let i = 0; i < 16; i++) {
+    unchecked((solidX[2 * i + m] = laneX[2 * i + n]));
+    unchecked((solidY[2 * i + m] = laneY[2 * i + n]));
+    unchecked((solidZ[2 * i + m] = laneZ[2 * i + n]));
+  }
+  solidColour[3 * m] = <i32>laneR[n];
+  solidColour[3 * m + 1] = <i32>laneG[n];
+  solidColour[3 * m + 2] = <i32>laneB[n];
+}
+
+/** Solid slot m's block into the scalar encoder's texels and targets. */
+export function loadSolid(m: i32): void {
+  for (let i = 0; i < 16; i++) {
+    unchecked((texels[3 * i] = <f64>solidColour[3 * m]));
+    unchecked((texels[3 * i + 1] = <f64>solidColour[3 * m + 1]));
+    unchecked((texels[3 * i + 2] = <f64>solidColour[3 * m + 2]));
+    unchecked((tx[i] = solidX[2 * i + m]));
+    unchecked((ty[i] = solidY[2 * i + m]));
+    unchecked((tz[i] = solidZ[2 * i + m]));
+  }
+}
+
+/** The two solid slots' blocks, encoded as encodeSolid encodes each, written at outA and outB. */
+export function solidPair(outA: usize, outB: usize): void {
+  const a = solidColourPair(solidColour[0], solidColour[1], solidColour[2]),
+    b = solidColourPair(solidColour[3], solidColour[4], solidColour[5]);
+  const a0 = max(a >>> 16, a & 0xffff),
+    a1 = min(a >>> 16, a & 0xffff),
+    b0 = max(b >>> 16, b & 0xffff),
+    b1 = min(b >>> 16, b & 0xffff);
+  measureBoth(a0, a1, b0, b1, solidX, solidY, solidZ);
+  for (let i = 0; i < 16; i++) unchecked((laneIndices[i] = idx[i]));
+  writeBlock(outA, a0, a1, laneIndices);
+  for (let i = 0; i < 16; i++) unchecked((laneIndices[i] = idx[16 + i]));
+  writeBlock(outB, b0, b1, laneIndices);
 }
