@@ -20,21 +20,9 @@ import { axisEndpoints, leastSquaresEndpoints, startAxis } from './bc1/axis';
 import { writeBlock, solidColourPair } from './bc1/pack';
 import { clusterCandidates, consider, fitMode, restart, searchNeighbours } from './bc1/search';
 import { state, texels, bestIndices, fastIndices } from './bc1/state';
-import {
-  fastPair,
-  keepSolid,
-  laneB,
-  laneG,
-  laneR,
-  laneResult,
-  laneX,
-  laneY,
-  laneZ,
-  loadLane,
-  loadSolid,
-  solidPair,
-  writeLane,
-} from './bc1/pair';
+import { laneB, laneG, laneR, laneX, laneY, laneZ } from './bc1/lanes';
+import { fastPair, laneResult, loadLane, writeLane } from './bc1/pair';
+import { keepSolid, loadSolid, solidPair } from './bc1/solid';
 import { keepInCheck } from './bc1/worst';
 
 /** The strip's normals, then its blocks: a buffer on the heap, above the tables (reserve). */

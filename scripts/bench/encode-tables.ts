@@ -9,6 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { NORMAL_FORMATS, type NormalFormat } from '../../src/texture/normal-codec';
 import type { EncodeRow } from '../bench-encode';
 import type { PageMemoryResult } from './encode-memory';
+import { wasmTable, type WasmRow } from './encode-wasm';
 import { GENERATED_DOCS, writeSections } from '../lib/doc-section';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
@@ -33,6 +34,7 @@ const results = JSON.parse(readFileSync(join(root, 'bench', 'results', 'encode-r
     loadAverage: number;
   } | null;
   memory: PageMemoryResult | null;
+  wasm?: WasmRow[];
 };
 
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
@@ -131,6 +133,15 @@ if (results.memory) {
   lines.push(`| each helper, above idle | ${range(m.liveMB.helpers)} (${range(m.allocatedMB.helpers)}) |`);
   lines.push(
     `| before the pool: one Worker, the whole level as floats, above the input it was given | ${m.liveMB.wholeLevel.toFixed(0)} (${m.allocatedMB.wholeLevel.toFixed(0)}) |`,
+  );
+}
+if (results.wasm?.length) {
+  const runs = results.wasm[0].typescript.length;
+  lines.push(
+    '',
+    `The WebAssembly encoders (SIMD) beside the TypeScript encoders they must match, level 0 of every map above, one thread, ${runs} alternating rounds (\`scripts/bench/encode-wasm.ts\`); × is the median over rounds of each round's ratio, and the digests are of each engine's bytes:`,
+    '',
+    ...wasmTable(results.wasm),
   );
 }
 if (results.realMaps.missing) lines.push('', `Real maps were missing in this run: ${results.realMaps.missing}.`);

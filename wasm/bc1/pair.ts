@@ -11,19 +11,19 @@
  * made it itself.
  */
 import { setAxis } from './axis';
-import { entriesOf } from './error';
-import { bracket565, solidColourPair, writeBlock } from './pack';
+import { idx, laneB, laneG, laneR, laneX, laneY, laneZ, measureBoth, totals } from './lanes';
+import { bracket565 } from './pack';
 import { NEAREST5, NEAREST6 } from './tables';
 import { restart, tried } from './search';
 import { state, texels, tx, ty, tz, bestIndices, e0, e1 } from './state';
 
-/** The two blocks' texels and target normals, texel by texel, block A in lane 0 and B in lane 1. */
-export const laneR = new StaticArray<f64>(32);
-export const laneG = new StaticArray<f64>(32);
-export const laneB = new StaticArray<f64>(32);
-export const laneX = new StaticArray<f64>(32);
-export const laneY = new StaticArray<f64>(32);
-export const laneZ = new StaticArray<f64>(32);
+function lane(v: v128, n: i32): f64 {
+  return n == 0 ? f64x2.extract_lane(v, 0) : f64x2.extract_lane(v, 1);
+}
+
+function at(a: StaticArray<f64>, i: i32): v128 {
+  return v128.load(changetype<usize>(a) + <usize>(i << 4));
+}
 
 /** Per lane: the best pair, its error and indices, the pairs tried, the ends, the axis. */
 const bestError = new StaticArray<f64>(2);
@@ -37,64 +37,8 @@ const ends = new StaticArray<f64>(12);
 const axes = new StaticArray<f64>(24);
 const axisSteps = new StaticArray<i32>(2);
 const axisStopped = new StaticArray<bool>(2);
-/** Scratch: each lane's four entry normals, its indices, its per-index sums. */
-const entries = new StaticArray<f64>(24);
-const idx = new StaticArray<i32>(32);
+/** Scratch: each lane's per-index sums. */
 const sums = new StaticArray<f64>(32);
-
-function lane(v: v128, n: i32): f64 {
-  return n == 0 ? f64x2.extract_lane(v, 0) : f64x2.extract_lane(v, 1);
-}
-
-function at(a: StaticArray<f64>, i: i32): v128 {
-  return v128.load(changetype<usize>(a) + <usize>(i << 4));
-}
-
-/** Both pairs measured to the end against the targets X, Y, Z (two lanes each): the totals, each lane's indices into idx[16 · lane + i]. */
-function measureBoth(a0: i32, a1: i32, b0: i32, b1: i32, X: StaticArray<f64>, Y: StaticArray<f64>, Z: StaticArray<f64>): v128 {
-  entriesOf(a0, a1, entries, 0);
-  entriesOf(b0, b1, entries, 12);
-  const e = changetype<usize>(entries);
-  // f64x2(A's component, B's component) for each of the 12.
-  const e0x = f64x2(load<f64>(e), load<f64>(e + 96)),
-    e0y = f64x2(load<f64>(e + 8), load<f64>(e + 104)),
-    e0z = f64x2(load<f64>(e + 16), load<f64>(e + 112)),
-    e1x = f64x2(load<f64>(e + 24), load<f64>(e + 120)),
-    e1y = f64x2(load<f64>(e + 32), load<f64>(e + 128)),
-    e1z = f64x2(load<f64>(e + 40), load<f64>(e + 136)),
-    e2x = f64x2(load<f64>(e + 48), load<f64>(e + 144)),
-    e2y = f64x2(load<f64>(e + 56), load<f64>(e + 152)),
-    e2z = f64x2(load<f64>(e + 64), load<f64>(e + 160)),
-    e3x = f64x2(load<f64>(e + 72), load<f64>(e + 168)),
-    e3y = f64x2(load<f64>(e + 80), load<f64>(e + 176)),
-    e3z = f64x2(load<f64>(e + 88), load<f64>(e + 184));
-  const two = f64x2.splat(2),
-    zero = f64x2.splat(0);
-  let total = zero;
-  for (let i = 0; i < 16; i++) {
-    const x = at(X, i),
-      y = at(Y, i),
-      z = at(Z, i);
-    let bestDot = f64x2.add(f64x2.add(f64x2.mul(x, e0x), f64x2.mul(y, e0y)), f64x2.mul(z, e0z));
-    let best = i64x2.splat(0);
-    const d1 = f64x2.add(f64x2.add(f64x2.mul(x, e1x), f64x2.mul(y, e1y)), f64x2.mul(z, e1z));
-    let better = f64x2.gt(d1, bestDot);
-    bestDot = v128.bitselect(d1, bestDot, better);
-    best = v128.bitselect(i64x2.splat(1), best, better);
-    const d2 = f64x2.add(f64x2.add(f64x2.mul(x, e2x), f64x2.mul(y, e2y)), f64x2.mul(z, e2z));
-    better = f64x2.gt(d2, bestDot);
-    bestDot = v128.bitselect(d2, bestDot, better);
-    best = v128.bitselect(i64x2.splat(2), best, better);
-    const d3 = f64x2.add(f64x2.add(f64x2.mul(x, e3x), f64x2.mul(y, e3y)), f64x2.mul(z, e3z));
-    better = f64x2.gt(d3, bestDot);
-    bestDot = v128.bitselect(d3, bestDot, better);
-    best = v128.bitselect(i64x2.splat(3), best, better);
-    total = f64x2.add(total, f64x2.sqrt(f64x2.pmax(zero, f64x2.sub(two, f64x2.mul(two, bestDot)))));
-    unchecked((idx[i] = <i32>i64x2.extract_lane(best, 0)));
-    unchecked((idx[16 + i] = <i32>i64x2.extract_lane(best, 1)));
-  }
-  return total;
-}
 
 /** clampByte for both lanes: v ≤ 0 → 0, v ≥ 255 → 255, else Math.round(v) (ceil(v), less 1 where ceil(v) − 0.5 > v). */
 function bytes(v: v128): v128 {
@@ -146,8 +90,8 @@ function pairsOf(e0r: v128, e0g: v128, e0b: v128, e1r: v128, e1g: v128, e1b: v12
 }
 
 /** Keeps lane n's measure if it beats the lane's best. */
-function keep(totals: v128, n: i32, pair: i32): void {
-  const total = lane(totals, n);
+function keep(n: i32, pair: i32): void {
+  const total = unchecked(totals[n]);
   if (!(total < unchecked(bestError[n]))) return;
   unchecked((bestError[n] = total));
   unchecked((bestC0[n] = pair >>> 16));
@@ -307,9 +251,9 @@ export function fastPair(): void {
     b = pairs[1];
   unchecked((firstPair[0] = a));
   unchecked((firstPair[1] = b));
-  let totals = measureBoth(a >>> 16, a & 0xffff, b >>> 16, b & 0xffff, laneX, laneY, laneZ);
-  keep(totals, 0, a);
-  keep(totals, 1, b);
+  measureBoth(a >>> 16, a & 0xffff, b >>> 16, b & 0xffff, laneX, laneY, laneZ);
+  keep(0, a);
+  keep(1, b);
   // …then, in each lane where it won (it does unless its error is not a number), the refit.
   indexSums(0);
   indexSums(1);
@@ -346,9 +290,9 @@ export function fastPair(): void {
   const other0 = refitted[0] && c != a,
     other1 = refitted[1] && d != b;
   if (other0 || other1) {
-    totals = measureBoth(c >>> 16, c & 0xffff, d >>> 16, d & 0xffff, laneX, laneY, laneZ);
-    if (other0) keep(totals, 0, c);
-    if (other1) keep(totals, 1, d);
+    measureBoth(c >>> 16, c & 0xffff, d >>> 16, d & 0xffff, laneX, laneY, laneZ);
+    if (other0) keep(0, c);
+    if (other1) keep(1, d);
   }
   for (let n = 0; n < 2; n++) {
     ends[6 * n] = lane(e0r, n);
@@ -406,53 +350,4 @@ export function writeLane(out: usize, n: i32): void {
   let bits: u32 = 0;
   for (let i = 15; i >= 0; i--) bits = (bits << 2) | (<u32>unchecked(bestIdx[16 * n + i]));
   store<u32>(out + 4, bits);
-}
-
-/**
- * Blocks of one colour, two at a time: their targets, by lane, and their colours (r, g, b each).
- * encodeSolid's pair for each, measured in lanes, and written: `high` does nothing more to such a block.
- */
-const solidX = new StaticArray<f64>(32);
-const solidY = new StaticArray<f64>(32);
-const solidZ = new StaticArray<f64>(32);
-const solidColour = new StaticArray<i32>(6);
-const laneIndices = new StaticArray<i32>(16);
-
-/** Lane n's block (of one colour) into solid slot m. */
-export function keepSolid(n: i32, m: i32): void {
-  for (let i = 0; i < 16; i++) {
-    unchecked((solidX[2 * i + m] = laneX[2 * i + n]));
-    unchecked((solidY[2 * i + m] = laneY[2 * i + n]));
-    unchecked((solidZ[2 * i + m] = laneZ[2 * i + n]));
-  }
-  solidColour[3 * m] = <i32>laneR[n];
-  solidColour[3 * m + 1] = <i32>laneG[n];
-  solidColour[3 * m + 2] = <i32>laneB[n];
-}
-
-/** Solid slot m's block into the scalar encoder's texels and targets. */
-export function loadSolid(m: i32): void {
-  for (let i = 0; i < 16; i++) {
-    unchecked((texels[3 * i] = <f64>solidColour[3 * m]));
-    unchecked((texels[3 * i + 1] = <f64>solidColour[3 * m + 1]));
-    unchecked((texels[3 * i + 2] = <f64>solidColour[3 * m + 2]));
-    unchecked((tx[i] = solidX[2 * i + m]));
-    unchecked((ty[i] = solidY[2 * i + m]));
-    unchecked((tz[i] = solidZ[2 * i + m]));
-  }
-}
-
-/** The two solid slots' blocks, encoded as encodeSolid encodes each, written at outA and outB. */
-export function solidPair(outA: usize, outB: usize): void {
-  const a = solidColourPair(solidColour[0], solidColour[1], solidColour[2]),
-    b = solidColourPair(solidColour[3], solidColour[4], solidColour[5]);
-  const a0 = max(a >>> 16, a & 0xffff),
-    a1 = min(a >>> 16, a & 0xffff),
-    b0 = max(b >>> 16, b & 0xffff),
-    b1 = min(b >>> 16, b & 0xffff);
-  measureBoth(a0, a1, b0, b1, solidX, solidY, solidZ);
-  for (let i = 0; i < 16; i++) unchecked((laneIndices[i] = idx[i]));
-  writeBlock(outA, a0, a1, laneIndices);
-  for (let i = 0; i < 16; i++) unchecked((laneIndices[i] = idx[16 + i]));
-  writeBlock(outB, b0, b1, laneIndices);
 }
