@@ -107,8 +107,9 @@ export default defineConfig({
       injectManifest: {
         // The whole built site, every map in every format and every error picture: "the lesson".
         globPatterns: ['**/*.{html,js,css,svg,wasm,webmanifest}', 'assets/*.{dds,ktx2,json,png}'],
-        // The Basis Universal files (about 1 MB) are for a student's own three.js page: this one
-        // cannot transcode them under its CSP (docs/benchmarks/phones.md), so the lesson does not carry them.
+        // The Basis Universal files (about 1 MB) are for a student's own three.js page: this one reads
+        // a Basis file only when one is brought from the student's disk (the transcoder, about
+        // 0.6 MB, is in the lesson), never fetches these, so the lesson does not carry them.
         globIgnores: ['assets/*-uastc.ktx2', 'assets/*-etc1s.ktx2'],
         // Only Vite's chunks carry a hash in their names; the maps (public/assets/) are kept by revision.
         dontCacheBustURLsMatching: /^assets\/.+\.(?:js|css)$/,

@@ -7,7 +7,8 @@
  *
  * Such a file is a variant of a map, not a map of its own: it is measured against the map it was
  * made from, which must be the one on screen (the built-in map's PNG, or a map brought before),
- * so its size must be the map's. Loaded the first time such a file is brought.
+ * so its size must be the map's. Loaded the first time such a file is brought. A Basis Universal
+ * KTX2 goes to src/app/basis-file.ts instead, which transcodes it first.
  */
 import { PhrasedError, type Phrase } from '../i18n/phrase';
 import { decodeTextureOnGPU, toRGBA8TopDown } from '../gl/gpu-decode';
@@ -18,6 +19,9 @@ import type { DDSImage } from '../texture/containers/dds';
 import type { NormalFormat } from '../texture/normal-formats/registry';
 import { readTextureFile } from '../texture/containers/texture-file';
 import type { MapSet } from '../workbench/map-set';
+
+/** Whether a texture file is Basis Universal in KTX2 (src/app/basis-file.ts reads those, after this module). */
+export { isBasisKTX2 } from '../texture/containers/basis-ktx2';
 
 /** Runs `use` with the renderer's GL objects, or gives null when there is no context. */
 export type LendGPU = <T>(use: (gpu: GpuResources) => T) => T | null;

@@ -320,6 +320,7 @@ async function startRenderer(
         renderer.requestFrame();
     },
   });
+  status.nameSides((format) => workbench.maps.variant(format)?.label);
   exercise.attach(renderer, (format) => workbench.maps.request(format));
   store.subscribe(({ scene }, previous) => {
     renderer.setScene(scene);

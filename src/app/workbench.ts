@@ -187,14 +187,18 @@ export class Workbench {
 
   /**
    * An ASTC or BC7 file: read here, decoded by the GPU and measured as the current map's variant
-   * of its format, which then shows on the right (src/app/gpu-file.ts, loaded now). False for
-   * any other texture file: the Worker reads those.
+   * of its format, which then shows on the right (src/app/gpu-file.ts, loaded now); a Basis
+   * Universal file likewise, once transcoded (src/app/basis-file.ts). False for any other
+   * texture file: the Worker reads those.
    */
   private async bringGPUFile(name: string, bytes: Uint8Array): Promise<boolean> {
-    const [{ bringGPUFile }] = await Promise.all([import('./gpu-file'), loadTexts('files')]);
+    const [gpuFile] = await Promise.all([import('./gpu-file'), loadTexts('files')]);
     const lend = this.options.lendGPU ?? (() => null);
     const set = this.current;
-    const brought = await bringGPUFile(bytes, name, set, lend);
+    // A Basis Universal KTX2: transcoded by three.js's transcoder first (src/app/basis-file.ts, loaded with the first one).
+    const brought = gpuFile.isBasisKTX2(bytes)
+      ? await (await import('./basis-file')).bringBasisFile(bytes, name, set, lend)
+      : await gpuFile.bringGPUFile(bytes, name, set, lend);
     if (!brought) return false;
     if (this.opening !== name || this.current !== set) return true; // cancelled, or another map came since
     const { maps } = this.options.store.scene;

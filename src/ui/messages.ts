@@ -45,14 +45,22 @@ export function missingUniformMessage(name: string): Message {
 
 const capitalised = (text: string) => text.charAt(0).toUpperCase() + text.slice(1);
 
-export function statusMessages(status: Readonly<RendererStatus>, formats: ReadonlyArray<NormalFormat | null>): Message[] {
+/**
+ * The renderer's status in sentences. `names`: what each side shows, where that is not its
+ * format's name (a transcoded Basis file in ASTC's place: "Basis UASTC → BC7 …").
+ */
+export function statusMessages(
+  status: Readonly<RendererStatus>,
+  formats: ReadonlyArray<NormalFormat | null>,
+  names: ReadonlyArray<string | undefined> = [],
+): Message[] {
   const messages: Message[] = [];
   if (status.contextLost) messages.push({ kind: 'warning', text: t('status.contextLost') });
   const sides = status.normalMaps.length;
   status.normalMaps.forEach((map, i) => {
     const format = formats[i];
     if (!map || !format) return;
-    const vars = { format: formatLabel(format), internal: map.internalFormat, size: kib(map.gpuBytes) };
+    const vars = { format: names[i] ?? formatLabel(format), internal: map.internalFormat, size: kib(map.gpuBytes) };
     const { device } = status;
     const texture = NORMAL_FORMATS[format].texture;
     // Standing in for a device: its name, and, where it lacks the format, the extension it lacks.

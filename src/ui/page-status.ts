@@ -15,9 +15,17 @@ export class PageStatus {
   /** What the page is doing before the renderer reports (loading the textures), or null. */
   private working: Phrase | null = null;
   private readonly list = byId('status', HTMLUListElement);
+  /** What a side shows, where its format's name would not say it (set once the maps are there). */
+  private sideName: (format: NormalFormat) => Phrase | undefined = () => undefined;
 
   constructor(private readonly formats: () => ReadonlyArray<NormalFormat | null>) {
     onLanguage(() => this.render());
+  }
+
+  /** Names the sides by what they show (the workbench's variants' own labels), from now on. */
+  nameSides(name: (format: NormalFormat) => Phrase | undefined): void {
+    this.sideName = name;
+    this.render();
   }
 
   get rendererStatus(): RendererStatus | null {
@@ -42,6 +50,12 @@ export class PageStatus {
 
   render(): void {
     const working: Message[] = this.working ? [{ kind: 'info', text: say(this.working) }] : [];
-    showMessages(this.list, [...working, ...(this.renderer ? statusMessages(this.renderer, this.formats()) : []), ...this.notes.map(said)]);
+    const formats = this.formats();
+    const names = formats.map((format) => {
+      const phrase = format ? this.sideName(format) : undefined;
+      return phrase && say(phrase);
+    });
+    const status = this.renderer ? statusMessages(this.renderer, formats, names) : [];
+    showMessages(this.list, [...working, ...status, ...this.notes.map(said)]);
   }
 }

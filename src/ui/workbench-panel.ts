@@ -4,6 +4,7 @@
  * All text goes in with textContent: map names come from the user's files.
  */
 import { num, t } from '../i18n/i18n';
+import { say } from '../i18n/phrase';
 import { sniffContainer } from '../texture/containers/kinds';
 import { ERROR_RAMP_TOP_DEGREES, rampGradientCSS } from '../texture/normals/error-ramp';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
@@ -35,11 +36,23 @@ function download(variant: Variant, set: MapSet): void {
   // Named by what the bytes are: DDS, KTX2 (ETC2, EAC, the lesson's ASTC) or astcenc's .astc (a brought file).
   const container = sniffContainer(variant.dds) ?? 'astc';
   const type = container === 'dds' ? 'image/vnd-ms.dds' : container === 'ktx2' ? 'image/ktx2' : 'application/octet-stream';
-  downloadFile(`${safeFileName(set.name)}-${variant.format}-${variant.quality}.${container}`, variant.dds as BlobPart, type);
+  // A transcoded Basis file is a plain KTX2 of its target's blocks: named by its storage, not the side it shows on.
+  const what = variant.label ? `basis-${variant.image.format}` : variant.format;
+  downloadFile(`${safeFileName(set.name)}-${what}-${variant.quality}.${container}`, variant.dds as BlobPart, type);
 }
 
 export function gpuBytes(variant: Variant): number {
   return variant.image.levels.reduce((sum, level) => sum + level.data.byteLength, 0);
+}
+
+/** A variant's name in the panels: its own label (a transcoded Basis file's), else its format's. */
+export const variantLabel = (variant: Variant): string => (variant.label ? say(variant.label) : formatLabel(variant.format));
+
+/** Bits per texel of what the GPU holds: the format's, or for a labelled variant its storage's (level 0). */
+function bitsPerTexel(variant: Variant): number {
+  if (!variant.label) return NORMAL_FORMATS[variant.format].bitsPerTexel;
+  const [level] = variant.image.levels;
+  return (level.data.byteLength * 8) / (level.width * level.height);
 }
 
 /** A side's label: all of it, and the short form a narrow canvas shows (format and mean) with the rest. */
@@ -54,12 +67,14 @@ export interface SideLabelText {
 
 export function sideLabel(set: MapSet, format: NormalFormat): SideLabelText {
   const variant = set.variant(format);
-  const name = formatLabel(format);
-  const bits = t('workbench.side.bits', { bits: NORMAL_FORMATS[format].bitsPerTexel });
   if (!variant) {
+    const name = formatLabel(format);
+    const bits = t('workbench.side.bits', { bits: NORMAL_FORMATS[format].bitsPerTexel });
     const state = t(set.failure(format) ? 'workbench.side.failed' : 'workbench.side.measuring');
     return { full: [name, bits, state].join(' · '), short: [name, state], rest: bits };
   }
+  const name = variantLabel(variant);
+  const bits = t('workbench.side.bits', { bits: bitsPerTexel(variant) });
   const size = kib(gpuBytes(variant));
   const mean = t('workbench.side.mean', { value: degrees(variant.stats.mean) });
   const max = t('workbench.side.max', { value: degrees(variant.stats.max) });
@@ -77,9 +92,9 @@ export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
       const row = document.createElement('tr');
       row.dataset.format = format;
       row.dataset.quality = variant.quality;
-      cell(row, formatLabel(format), true);
+      cell(row, variantLabel(variant), true);
       cell(row, format === 'rgba8' ? '—' : t(`effort.${variant.quality}`));
-      cell(row, String(NORMAL_FORMATS[format].bitsPerTexel));
+      cell(row, String(bitsPerTexel(variant)));
       cell(row, kib(gpuBytes(variant)));
       for (const value of [variant.stats.mean, variant.stats.rms, variant.stats.p99, variant.stats.max]) cell(row, degrees(value));
       const texels = variant.image.levels.reduce((sum, level) => sum + level.width * level.height, 0);
@@ -96,7 +111,7 @@ export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
       const container = kind === 'dds' ? 'DDS' : kind === 'ktx2' ? 'KTX2' : '.astc';
       button.setAttribute(
         'aria-label',
-        t('workbench.download.label', { format: formatLabel(format), effort: t(`effort.${variant.quality}`), container }),
+        t('workbench.download.label', { format: variantLabel(variant), effort: t(`effort.${variant.quality}`), container }),
       );
       button.addEventListener('click', () => download(variant, set));
       cell(row, '').append(button);
@@ -130,7 +145,7 @@ export function renderTilt(table: HTMLTableElement, set: MapSet): void {
   const counts = variants[0]?.byTilt.map((band) => band.texels) ?? [];
   const rows = variants.map((variant) => {
     const row = document.createElement('tr');
-    cell(row, formatLabel(variant.format), true);
+    cell(row, variantLabel(variant), true);
     for (const band of variant.byTilt) cell(row, band.texels ? degrees(band.mean) : '—');
     return row;
   });
@@ -166,7 +181,7 @@ export function drawErrorPicture(canvas: HTMLCanvasElement, caption: HTMLElement
     0,
   );
   caption.textContent = t('workbench.caption', {
-    format: formatLabel(variant.format),
+    format: variantLabel(variant),
     mean: degrees(variant.stats.mean),
     max: degrees(variant.stats.max),
   });

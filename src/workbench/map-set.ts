@@ -25,6 +25,8 @@ import type { GreenReading, SourceFile } from './protocol';
 export interface Variant extends VariantResult {
   image: DDSImage;
   quality: EncodeQuality;
+  /** What it is, where that is not its format: a Basis file transcoded for this device ("Basis UASTC → BC7"). */
+  label?: Phrase;
 }
 
 export interface MapSetOptions {
@@ -232,14 +234,15 @@ export class MapSet extends EventTarget {
    * A file someone brought as this map's `format` (an ASTC or BC7 file made from this very map by
    * another tool), measured against the map's source in the Worker on `decoded`, its level 0 as
    * the GPU decoded it (RGBA8, rows top first). It stands for that format at every effort, in
-   * place of what was shipped or encoded, until another map is chosen.
+   * place of what was shipped or encoded, until another map is chosen. `label`: what the panels
+   * call it, where that is not the format (a Basis file, transcoded, shown on its layout's side).
    */
-  async addFile(format: NormalFormat, bytes: Uint8Array, image: DDSImage, decoded: Uint8Array): Promise<void> {
+  async addFile(format: NormalFormat, bytes: Uint8Array, image: DDSImage, decoded: Uint8Array, label?: Phrase): Promise<void> {
     const result = await this.client.analyse(this.source, format, this.effort, { given: bytes, decoded });
     for (const quality of ['fast', 'high'] as const) {
       const key = keyOf(format, quality);
       this.failures.delete(key);
-      this.variants.set(key, { ...result, quality, image });
+      this.variants.set(key, { ...result, quality, image, ...(label && { label }) });
     }
     this.changed('normal-map');
   }

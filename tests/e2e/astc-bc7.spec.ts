@@ -4,7 +4,10 @@
  * lab turns over) go to the GPU compressed; the GPU's decode of what the page uploaded is
  * astcenc's own decode of the committed file, and the bytes our mode-6 decoder gives; the lab's
  * shader rebuilds z from x in RGB and y in alpha; an ASTC file someone brings is decoded by the
- * GPU and measured; a file of 6×6 blocks is refused by name and the maps stay.
+ * GPU and measured; a file of 6×6 blocks is refused by name and the maps stay. The map's Basis
+ * Universal UASTC file, brought, is transcoded under the page's CSP by three.js's transcoder (the
+ * copy without eval) and gives basisu's figures, named for what it is; a transcoder that does not
+ * arrive, and a file it refuses, are said, and the maps stay.
  */
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
@@ -226,6 +229,59 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
       expect(status[1]).toMatchObject({ path: 'compressed' });
       expect(status[1]?.rowsTopDown ?? false).toBe(false); // in GL's order (ASTC) or turned over (BC7 mode 6)
     }
+    // A Basis file: three.js's transcoder (the page's copy without eval, src/vendor/), loaded only
+    // now, under the page's CSP (the preview server's header), transcodes it to the target
+    // KTX2Loader picks on this context; the figures are bench/results/basis-figures.json's, which
+    // basisu's own transcoder and decoders gave (tests/unit/texture/basis-transcode.test.ts: the same blocks).
+    const started = Date.now();
+    const transcoderLoaded = () =>
+      page.evaluate(() => performance.getEntriesByType('resource').some((e) => e.name.includes('basis_transcoder')));
+    expect(await transcoderLoaded()).toBe(false);
+    await page.evaluate(() => {
+      const seen: string[] = [];
+      document.addEventListener('securitypolicyviolation', (e) => seen.push(`${e.violatedDirective} ${e.blockedURI}`));
+      (window as unknown as { cspViolations: string[] }).cspViolations = seen;
+    });
+    const bring = (name: string, buffer: Buffer) => page.setInputFiles('#map-file', { name, mimeType: 'application/octet-stream', buffer });
+    const uastc = readFileSync(join(ASSETS, 'tiles-uastc.ktx2'));
+    // The transcoder's script not arriving ends the bring with a message, the maps stay; the next bring loads it.
+    await page.route(/basis_transcoder[^/]*\.js$/, (route) => route.fulfill({ status: 404 }));
+    await bring('tiles-uastc.ktx2', uastc);
+    await expect(page.locator('#work-messages li.error')).toContainText(
+      'tiles-uastc.ktx2 could not be used: three.js’s Basis transcoder could not be loaded: the file',
+    );
+    expect(await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.label)).toBeUndefined();
+    await page.unroute(/basis_transcoder[^/]*\.js$/);
+    await bring('tiles-uastc.ktx2', uastc);
+    const said = page.locator('#work-messages li', { hasText: 'tiles-uastc.ktx2 (Basis UASTC) was transcoded to' });
+    await expect(said).toContainText('shown in ASTC’s place (x in RGB, y in alpha, as the shader reads it) and measured against tiles');
+    const shownIn = /transcoded to (.+?), as KTX2Loader/.exec((await said.textContent()) ?? '')![1];
+    const TARGETS: Record<string, string> = { 'ASTC 4×4': 'astc-4x4', BC7: 'bc7', BC3: 'bc3', 'ETC2 RGBA': 'etc2' };
+    const target = TARGETS[shownIn];
+    const stats = await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.stats);
+    const expected = (
+      JSON.parse(readFileSync(fileURLToPath(new URL('../../bench/results/basis-figures.json', import.meta.url)), 'utf8')) as {
+        maps: Array<{ map: string; codecs: Array<{ codec: string; targets: Record<string, { mean: number; max: number }> }> }>;
+      }
+    ).maps
+      .find((m) => m.map === 'tiles')!
+      .codecs.find((c) => c.codec === 'uastc')!.targets[target];
+    // The figures are rounded to 1e-6°.
+    expect(Math.abs(stats.mean - expected.mean), `uastc → ${target} mean`).toBeLessThan(2e-6);
+    expect(Math.abs(stats.max - expected.max), `uastc → ${target} max`).toBeLessThan(2e-6);
+    // Shown: the right side is it, named for what it is, with its figure; drawn from its own blocks.
+    expect(await page.evaluate(() => window.normalMapLab!.scene().maps.right)).toBe('astc');
+    await expect(page.locator('#label-right')).toContainText(`Basis UASTC → ${shownIn} (x in RGB, y in alpha)`);
+    await expect(page.locator('#label-right')).toContainText(`mean ${stats.mean.toFixed(2)}°`);
+    const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
+    expect(status[1]).toMatchObject({ path: 'compressed' });
+    await expect(page.locator('#status')).toContainText(`Right: Basis UASTC → ${shownIn} (x in RGB, y in alpha) uploaded compressed as`);
+    // A Basis file the transcoder refuses (cut short): said so, and the last good image stays.
+    await bring('cut.ktx2', uastc.subarray(0, 4000));
+    await expect(page.locator('#work-messages li.error')).toContainText('cut.ktx2 could not be used: three.js’s Basis transcoder refuses');
+    expect(await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.label)).toMatchObject({ key: 'file.basis.label' });
+    expect(await page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
+    console.log(`Basis file in the page (a failed load, a bring, a refusal): ${Date.now() - started} ms`);
   });
 
   test('a PNG brought while a side shows ASTC is adopted; that side shows RGBA8, and the page says it has no ASTC encoder', async ({

@@ -223,8 +223,20 @@ export const files: Section = {
     en: 'three.js’s Basis transcoder could not be loaded: {reason}',
   },
   'file.basis.measured': {
-    es: '{name} (Basis {codec}) se transcodificó a {target}, como haría KTX2Loader en este dispositivo, y es ahora el lado «x en RGB, y en alfa» de {map}, medido contra {map}.',
-    en: '{name} (Basis {codec}) was transcoded to {target}, as KTX2Loader would on this device, and is now the “x in RGB, y in alpha” side of {map}, measured against {map}.',
+    es: '{name} (Basis {codec}) se transcodificó a {target}, como haría KTX2Loader en este dispositivo; se muestra en el lugar de ASTC (x en RGB, y en alfa, como lo lee el shader) y se mide contra {map}.',
+    en: '{name} (Basis {codec}) was transcoded to {target}, as KTX2Loader would on this device; it is shown in ASTC’s place (x in RGB, y in alpha, as the shader reads it) and measured against {map}.',
+  },
+  'file.basis.label': {
+    es: 'Basis {codec} → {target} (x en RGB, y en alfa)',
+    en: 'Basis {codec} → {target} (x in RGB, y in alpha)',
+  },
+  'file.basis.timeout': {
+    es: 'no estaba listo al cabo de {seconds} s.',
+    en: 'it was not ready after {seconds} s.',
+  },
+  'file.basis.fetch': {
+    es: 'no llegó el archivo {url} (estado {status}).',
+    en: 'the file {url} did not arrive (status {status}).',
   },
   'file.astc.magic': {
     es: 'No es un archivo .astc: no empieza por 0x5CA1AB13.',
