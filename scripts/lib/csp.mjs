@@ -4,7 +4,8 @@
  * `vite preview` sends it as a header too, with what only a header can say (frame-ancestors).
  *
  * - script-src 'wasm-unsafe-eval': three.js's MikkTSpace port compiles WebAssembly (the
- *   three.js comparison); it allows WebAssembly compilation and nothing else, not eval.
+ *   three.js comparison), so does the Basis transcoder (src/vendor/basis_transcoder.js, three.js's
+ *   script rewritten to need no eval); it allows WebAssembly compilation and nothing else, not eval.
  * - worker-src 'self': the encoder runs in a module Worker built as its own file; the service
  *   worker is a file of the site too.
  * - style-src 'self': the stylesheet is a file; CodeMirror's styles are constructed stylesheets
