@@ -47,7 +47,9 @@ function restOfTheSite(): number {
     readdirSync(dir).flatMap((name) => (statSync(join(dir, name)).isDirectory() ? walk(join(dir, name)) : [join(dir, name)]));
   const files = walk('dist')
     .map((path) => relative('dist', path))
-    .filter((path) => path !== 'sw.js' && !path.endsWith('.map'));
+    .filter((path) => path !== 'sw.js' && !path.endsWith('.map'))
+    // The built-in maps' Basis files are not the lesson's (vite.config.ts, globIgnores): the page never fetches them.
+    .filter((path) => !/^assets\/[^/]+-(?:uastc|etc1s)\.ktx2$/.test(path));
   return files.filter((path) => !isFirstView(path)).reduce((sum, path) => sum + statSync(join('dist', path)).size, 0) / 1e6;
 }
 
