@@ -48,7 +48,19 @@ const LAYERS = [
 ];
 
 export default tseslint.config(
-  { ignores: ['dist/', 'dist-bench/', 'dev-dist/', 'node_modules/', 'test-results/', 'playwright-report/', '.cache/', 'wasm/', 'src/vendor/'] }, // wasm/: AssemblyScript, checked by its own compiler (npm run wasm); src/vendor/: made by npm run vendor
+  {
+    ignores: [
+      'dist/',
+      'dist-bench/',
+      'dev-dist/',
+      'node_modules/',
+      'test-results/',
+      'playwright-report/',
+      '.cache/',
+      'wasm/',
+      'src/vendor/',
+    ],
+  }, // wasm/: AssemblyScript, checked by its own compiler (npm run wasm); src/vendor/: made by npm run vendor
   js.configs.recommended,
   ...tseslint.configs.recommendedTypeChecked,
   {
