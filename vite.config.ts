@@ -111,6 +111,8 @@ export default defineConfig({
         // a Basis file only when one is brought from the student's disk (the transcoder, about
         // 0.6 MB, is in the lesson), never fetches these, so the lesson does not carry them.
         globIgnores: ['assets/*-uastc.ktx2', 'assets/*-etc1s.ktx2'],
+        // The workbench's Basis Universal encoder (its WebAssembly, 3.3 MB) is part of the lesson: past Workbox's 2 MiB default.
+        maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
         // Only Vite's chunks carry a hash in their names; the maps (public/assets/) are kept by revision.
         dontCacheBustURLsMatching: /^assets\/.+\.(?:js|css)$/,
         manifestTransforms: [lessonFiles],

@@ -67,6 +67,9 @@ export class Workbench {
   private green: Promise<GreenSwitch> | null = null;
   /** The colour each brought file was shown on, when it came with one. */
   private readonly colours = new WeakMap<File, ImageBitmap>();
+  /** The Basis Universal encodes (src/app/workbench-basis.ts), loaded with the first one asked for. */
+  private basis: import('./workbench-basis').BasisEncodes | null = null;
+  private readonly basisSave = byId('basis-save', HTMLButtonElement);
   /** The doctor's repairs asked for each brought file, kept when the same file is brought again. */
   private readonly repairs = new WeakMap<File, Repairs>();
 
@@ -92,6 +95,8 @@ export class Workbench {
       NORMAL_FORMAT_NAMES.forEach((format) => this.current.measure(format)),
     );
     byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
+    byId('basis-encode', HTMLButtonElement).addEventListener('click', () => void this.encodeBasis());
+    this.basisSave.addEventListener('click', () => this.basis?.save());
     this.profilesPanel.addEventListener('toggle', () => {
       if (!this.profilesPanel.open || this.profileTable) return;
       void Promise.all([import('../ui/profile-table'), import('../workbench/profiles'), loadTexts('profiles')]).then(([view, numbers]) => {
@@ -224,8 +229,31 @@ export class Workbench {
     this.render();
   }
 
-  /** Stops whatever the bar shows: a map being brought and the current maps' measurements. */
+  /** Encodes the map on screen as Basis Universal in the codec chosen, then reads it back and measures it. */
+  private async encodeBasis(): Promise<void> {
+    const codec = byId('basis-codec', HTMLSelectElement).value === 'etc1s' ? 'etc1s' : 'uastc';
+    void loadTexts('files'); // the measured file's note, and the reader's refusals
+    if (!this.basis) {
+      const { BasisEncodes } = await import('./workbench-basis');
+      this.basis ??= new BasisEncodes({
+        lend: this.options.lendGPU ?? (() => null),
+        note: (kind, phrase) => this.note({ kind, phrase }),
+        shown: (set, format) => {
+          if (set !== this.current) return;
+          const { maps } = this.options.store.scene;
+          if (maps.left !== format && maps.right !== format)
+            this.options.store.update((scene) => ({ ...scene, maps: { ...scene.maps, right: format } }));
+        },
+        changed: () => this.render(),
+      });
+    }
+    this.notes = [];
+    await this.basis.encode(this.current, codec);
+  }
+
+  /** Stops whatever the bar shows: a Basis encode, or a map being brought and the current maps' measurements. */
   cancel(): void {
+    if (this.basis?.cancel()) return;
     const name = this.incoming?.name ?? this.opening;
     this.incoming?.cancel();
     this.current.cancel();
@@ -307,8 +335,18 @@ export class Workbench {
     drawErrorPicture(byId('error-left', HTMLCanvasElement), byId('error-left-caption', HTMLElement), maps, scene.maps.left);
     drawErrorPicture(byId('error-right', HTMLCanvasElement), byId('error-right-caption', HTMLElement), maps, scene.maps.right);
     const busy = this.incoming ?? maps;
-    this.work.hidden = !busy.progress && !this.opening;
-    if (this.work.hidden) {
+    const basis = this.basis?.progress ?? null;
+    this.basisSave.hidden = !this.basis?.saved;
+    if (this.basis?.saved) {
+      const { codec, map } = this.basis.saved;
+      this.basisSave.setAttribute('aria-label', t('workbench.basis.save.label', { codec: codec.toUpperCase(), name: map }));
+    }
+    this.work.hidden = !busy.progress && !this.opening && !basis;
+    if (basis) {
+      // basis_universal says nothing while it encodes: the bar is indeterminate, the label names the stage.
+      this.progress.removeAttribute('value');
+      this.workLabel.textContent = t(`workbench.basis.stage.${basis.stage}`, { codec: basis.codec.toUpperCase() });
+    } else if (this.work.hidden) {
       this.workLabel.textContent = ''; // the work ended: what became of it is in the messages below
       this.progress.value = 0;
     } else if (this.opening && !this.incoming) {

@@ -94,3 +94,21 @@ export type BandReply =
       tiltCounts: number[];
     }
   | { type: 'band-failed'; job: number; band: number; message: string };
+
+/** From the page to the Basis Worker (basis-worker.ts): one encode per Worker at a time. */
+export interface BasisRequest {
+  type: 'basis-encode';
+  rgba: ArrayBuffer;
+  width: number;
+  height: number;
+  codec: 'uastc' | 'etc1s';
+}
+
+/**
+ * From the Basis Worker: the stages it passes (the encoder loaded, the source handed in; the
+ * encoder itself reports nothing while it runs), then the file, or why not.
+ */
+export type BasisReply =
+  | { type: 'basis-stage'; stage: 'loaded' | 'source' | 'encoded' }
+  | { type: 'basis-done'; file: ArrayBuffer; encodeMs: number }
+  | { type: 'basis-failed'; message: string; loading: boolean };

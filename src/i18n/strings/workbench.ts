@@ -103,5 +103,47 @@ export const workbench: Section = {
     en: 'The encoder stopped unexpectedly; nothing was lost, and it will restart for the next map.',
   },
   'workbench.outOfTurn': { es: 'El codificador ha respondido fuera de turno.', en: 'The encoder answered out of turn.' },
+  'workbench.basis.codec': { es: 'Codificar en Basis Universal', en: 'Encode as Basis Universal' },
+  'workbench.basis.uastc': { es: 'UASTC (8 bits/téxel, zstd)', en: 'UASTC (8 bits/texel, zstd)' },
+  'workbench.basis.etc1s': { es: 'ETC1S (unos 1–2 bits/téxel, BasisLZ)', en: 'ETC1S (about 1–2 bits/texel, BasisLZ)' },
+  'workbench.basis.encode': { es: 'Codificar', en: 'Encode' },
+  'workbench.basis.save': { es: 'Guardar el .ktx2', en: 'Save the .ktx2' },
+  'workbench.basis.save.label': {
+    es: 'Guardar el archivo Basis {codec} (.ktx2) de {name}',
+    en: 'Save the Basis {codec} file (.ktx2) of {name}',
+  },
+  'workbench.basis.stage.loading': {
+    es: 'Basis {codec}: cargando el codificador (3,4 MB la primera vez)…',
+    en: 'Basis {codec}: loading the encoder (3.4 MB the first time)…',
+  },
+  'workbench.basis.stage.loaded': { es: 'Basis {codec}: preparando el mapa…', en: 'Basis {codec}: handing in the map…' },
+  'workbench.basis.stage.source': {
+    es: 'Basis {codec}: codificando todos los niveles (el codificador no informa de su avance)…',
+    en: 'Basis {codec}: encoding every level (the encoder reports no progress of its own)…',
+  },
+  'workbench.basis.stage.encoded': {
+    es: 'Basis {codec}: leyendo y midiendo el archivo escrito…',
+    en: 'Basis {codec}: reading and measuring the written file…',
+  },
+  'workbench.basis.done': {
+    es: 'Basis {codec} de {name}: {kib} en el archivo ({bits} bits/téxel con todos los niveles), codificado en {seconds} s. {measured}',
+    en: 'Basis {codec} of {name}: {kib} in the file ({bits} bits/texel with every level), encoded in {seconds} s. {measured}',
+  },
+  'workbench.basis.cancelled': {
+    es: 'Se ha cancelado la codificación Basis {codec}; se mantienen los mapas anteriores.',
+    en: 'Cancelled the Basis {codec} encode; the previous maps stay.',
+  },
+  'workbench.basis.loadFailed': {
+    es: 'No se ha podido cargar el codificador Basis Universal ({reason}); se mantienen los mapas anteriores.',
+    en: 'The Basis Universal encoder could not be loaded ({reason}); the previous maps stay.',
+  },
+  'workbench.basis.failed': {
+    es: 'El codificador Basis Universal no ha podido codificar {codec} ({reason}); se mantienen los mapas anteriores.',
+    en: 'The Basis Universal encoder could not encode {codec} ({reason}); the previous maps stay.',
+  },
+  'workbench.basis.refused': {
+    es: 'El archivo Basis {codec} recién escrito no se ha podido leer ({reason}); se mantienen los mapas anteriores.',
+    en: 'The Basis {codec} file just written could not be read ({reason}); the previous maps stay.',
+  },
   'workbench.noMap': { es: 'No hay ningún mapa cargado.', en: 'No map is loaded.' },
 };
