@@ -5,7 +5,8 @@
  *
  * - script-src 'wasm-unsafe-eval': three.js's MikkTSpace port compiles WebAssembly (the
  *   three.js comparison), so does the Basis transcoder (src/vendor/basis_transcoder.js, three.js's
- *   script rewritten to need no eval); it allows WebAssembly compilation and nothing else, not eval.
+ *   script rewritten to need no eval), and the workbench's Basis encoder (src/vendor/basis_encoder.js,
+ *   likewise); it allows WebAssembly compilation and nothing else, not eval.
  * - worker-src 'self': the encoder runs in a module Worker built as its own file; the service
  *   worker is a file of the site too.
  * - style-src 'self': the stylesheet is a file; CodeMirror's styles are constructed stylesheets
