@@ -7,7 +7,9 @@
  * GPU and measured; a file of 6×6 blocks is refused by name and the maps stay. The map's Basis
  * Universal UASTC file, brought, is transcoded under the page's CSP by three.js's transcoder (the
  * copy without eval) and gives basisu's figures, named for what it is; a transcoder that does not
- * arrive, and a file it refuses, are said, and the maps stay.
+ * arrive, and a file it refuses, are said, and the maps stay. The map encoded in the page by
+ * basis_universal's encoder (a small brought map, UASTC, with its stages) is measured and saved;
+ * Cancel during an ETC1S encode keeps those maps.
  */
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
@@ -280,8 +282,48 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     await bring('cut.ktx2', uastc.subarray(0, 4000));
     await expect(page.locator('#work-messages li.error')).toContainText('cut.ktx2 could not be used: three.js’s Basis transcoder refuses');
     expect(await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.label)).toMatchObject({ key: 'file.basis.label' });
-    expect(await page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
     console.log(`Basis file in the page (a failed load, a bring, a refusal): ${Date.now() - started} ms`);
+    // A map encoded here by basis_universal's encoder (src/vendor/basis_encoder.js, its own Worker,
+    // under the CSP): a small one brought first (512² UASTC takes 5 to 20 s on this machine's
+    // SwiftShader runs). UASTC, with its stages on the work line, read back and measured as a
+    // brought file is; UASTC's 8 bits beat DXT1's 4 on the same map (the unit test compares the
+    // encoder's files with basisu's figures).
+    const encodeStarted = Date.now();
+    await bring('bumps.png', normalMapPng(128));
+    await expect(page.locator('#work-messages')).toContainText('Now showing bumps.png (128×128)', { timeout: 30_000 });
+    expect(await page.evaluate(() => performance.getEntriesByType('resource').some((e) => e.name.includes('basis_encoder')))).toBe(false);
+    await page.selectOption('#basis-codec', 'uastc');
+    await page.click('#basis-encode');
+    await expect(page.locator('#work-label')).toContainText('Basis UASTC:');
+    const done = page.locator('#work-messages li', { hasText: 'Basis UASTC of bumps.png:' });
+    await expect(done).toContainText(/KiB in the file \(\d\.\d\d bits\/texel with every level\), encoded in \d+\.\d s\./, {
+      timeout: 30_000,
+    });
+    await expect(done).toContainText(`bumps.png (Basis UASTC) was transcoded to ${shownIn}`);
+    const [encoded, dxt1] = await page.evaluate(() => [
+      window.normalMapLab!.maps().variant('astc')!.stats,
+      window.normalMapLab!.maps().variant('bc1')!.stats,
+    ]);
+    expect(encoded.mean).toBeLessThan(dxt1.mean);
+    await expect(page.locator('#label-right')).toContainText(`Basis UASTC → ${shownIn}`);
+    await expect(page.locator('#label-right')).toContainText(`mean ${encoded.mean.toFixed(2)}°`);
+    const download = page.waitForEvent('download');
+    await page.click('#basis-save');
+    expect((await download).suggestedFilename()).toBe('bumps-basis-uastc.ktx2');
+    const uastcEncodeMs = Date.now() - encodeStarted;
+    // Cancel during an ETC1S encode: its Worker is stopped, said so, and the UASTC maps stay.
+    await page.selectOption('#basis-codec', 'etc1s');
+    await page.click('#basis-encode');
+    await expect(page.locator('#work-label')).toContainText('Basis ETC1S:');
+    await page.click('#cancel');
+    await expect(page.locator('#work-messages')).toContainText('Cancelled the Basis ETC1S encode; the previous maps stay.');
+    await expect(page.locator('#work')).toBeHidden();
+    expect(await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.stats.mean)).toBe(encoded.mean);
+    expect(await page.evaluate(() => window.normalMapLab!.scene().maps.right)).toBe('astc');
+    expect(await page.evaluate(() => (window as unknown as { cspViolations: string[] }).cspViolations)).toEqual([]);
+    console.log(
+      `Basis encodes in the page: a 128² map brought, UASTC encoded, measured, saved ${uastcEncodeMs} ms; with the ETC1S cancel ${Date.now() - encodeStarted} ms`,
+    );
   });
 
   test('a PNG brought while a side shows ASTC is adopted; that side shows RGBA8, and the page says it has no ASTC encoder', async ({
