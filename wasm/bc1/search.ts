@@ -8,7 +8,7 @@
  * bc1-tried-pairs.ts: the same pairs skipped, so the same bytes).
  */
 import { leastSquaresEndpoints } from './axis';
-import { clusterFit, clusterEnd, CLUSTER_CANDIDATES } from './cluster';
+import { clusterFit, clusterEnd } from './cluster';
 import { measure } from './error';
 import { bracket565, nearest565 } from './pack';
 import { state, indices, bestIndices, e0, e1 } from './state';
@@ -115,4 +115,3 @@ export function searchNeighbours(): void {
   }
 }
 
-export { CLUSTER_CANDIDATES };
