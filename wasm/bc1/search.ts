@@ -114,4 +114,3 @@ export function searchNeighbours(): void {
     if (!(state.bestError < before)) break;
   }
 }
-
