@@ -10,6 +10,7 @@ import { ANISOTROPY_DEGREES, AUTO_LEVEL, DEFAULT_LEVELS, LEVEL_CHOICES, levelCod
 import { MESH_NAMES, TANGENT_SOURCES, type MeshName, type TangentSource } from '../mesh/scene-meshes';
 import { DEVICE_PROFILES, extensionOf, samples, type DeviceProfile } from '../devices/device-profiles';
 import { NORMAL_FORMAT_NAMES, NORMAL_FORMATS, type NormalFormat } from '../texture/normal-formats/registry';
+import { say, type Phrase } from '../i18n/phrase';
 import { loadTexts } from '../i18n/table';
 import { byId } from '../ui/dom';
 import { formatLabel } from '../ui/messages';
@@ -32,6 +33,11 @@ export interface ControlsOptions {
    * off where it has not.
    */
   shader: PageShader | null;
+  /**
+   * What a format's slot holds when it is not the format itself (a brought Basis file measured in
+   * ASTC's place): the formats menus say that instead of the format's name.
+   */
+  formatName?(format: NormalFormat): Phrase | undefined;
 }
 
 /** The fragment shader on the page (the renderer's shader session): it says 'change' when another text draws. */
@@ -125,7 +131,8 @@ export function withoutLabOnly(scene: Scene, has: (define: string) => boolean): 
   return { ...scene, effects, level: has('FORCE_LEVEL') ? scene.level : undefined };
 }
 
-export function bindControls(store: Store, canvas: HTMLCanvasElement, options: ControlsOptions): void {
+/** Binds the controls; `renameFormats` writes the formats menus' words again (a slot's content changed). */
+export function bindControls(store: Store, canvas: HTMLCanvasElement, options: ControlsOptions): { renameFormats: () => void } {
   const { shader } = options;
   // Which lab-only code the page's shader has, looked for once per text (not on every change of the scene: the turntable changes it every frame).
   const LAB_ONLY = ['TOKSVIG', 'GEOMETRIC_AA', 'FORCE_LEVEL'];
@@ -177,8 +184,10 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement, options: C
         }
         const format = option.value as NormalFormat;
         const texture = NORMAL_FORMATS[format].texture;
-        option.text =
-          device && extensionOf(texture)
+        const given = options.formatName?.(format);
+        option.text = given
+          ? say(given)
+          : device && extensionOf(texture)
             ? t(samples(device, texture) ? 'profiles.menu.native' : 'profiles.menu.cpu', { format: formatLabel(format) })
             : formatLabel(format);
       }
@@ -298,4 +307,5 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement, options: C
   byId('reset-view', HTMLButtonElement).addEventListener('click', () => setView({ ...DEFAULT_VIEW }));
   attachOrbit({ element: canvas, getView: () => store.scene.view, onChange: setView });
   show();
+  return { renameFormats: nameOptions };
 }

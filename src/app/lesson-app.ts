@@ -303,17 +303,23 @@ async function startRenderer(
       () => {},
     );
   });
+  // The formats menus' words, written again when the workbench's slots change (the controls are bound below).
+  const formatMenus = { rename: () => {} };
   const workbench = new Workbench({
     client,
     builtIn,
     store,
     firstFrame: deferred,
-    onAdopt: (set) => renderer.setSource(source(set)),
+    onAdopt: (set) => {
+      renderer.setSource(source(set));
+      formatMenus.rename();
+    },
     lendGPU: (use) => renderer.offscreen.lend((gpu) => use(gpu)),
     setColour: (set, colour) => colourOf.set(set, colour),
     onBrought: (set, file) => bringing.mapBrought(set, file),
     // A frame only when something new is to be drawn: idle stays idle.
     onVariant: (_set, drawn) => {
+      formatMenus.rename(); // a slot may now hold a brought file (a Basis file in ASTC's place)
       const { effects } = store.scene;
       const errorShown = effects.normalMap && effects.errorView;
       if (drawn === 'effort' || drawn === 'normal-map' || (drawn === 'error-image' && errorShown) || (drawn !== null && renderer.isWaiting))
@@ -344,13 +350,15 @@ async function startRenderer(
   if (!firstMap.drawsEarly) renderer.setSource(source(builtIn));
   const bringing = bindBringing({ canvas, store, meshes, renderer, workbench });
   lab.bring = (files) => bringing.bring(files);
-  bindControls(store, canvas, {
+  const { renameFormats } = bindControls(store, canvas, {
     tangentSources: (mesh) => bringing.tangentSources(mesh),
     modelNormalScale: () => bringing.modelNormalScale(),
     // The most anisotropic filtering the context allows (0: none, or no context now).
     maxAnisotropy: () => renderer.offscreen.lend((gpu) => gpu.maxAnisotropy) ?? 0,
     shader: renderer.shader,
+    formatName: (format) => workbench.maps.variant(format)?.label,
   });
+  formatMenus.rename = renameFormats;
   const turntable = bindTurntable(store);
   attachDistancePanel({ update: (change) => store.update(change), turn: () => turntable.start() });
   attachCostPanel({
