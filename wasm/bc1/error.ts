@@ -66,39 +66,10 @@ function unpackEntry(k: i32, xy: bool): void {
   }
 }
 
-/**
- * The unit normals of the 565 codes met so far, per metric: entries 0 and 1 are a code's own
- * bytes, so each is unpacked once per image rather than once per pair (the same numbers: the same
- * arithmetic on the same bytes).
- */
-const codeNormals = new StaticArray<f64>(2 * 65536 * 3);
-const codeKnown = new StaticArray<u8>(2 * 65536);
-
-function endpointEntry(k: i32, code: i32, xy: bool): void {
-  const slot = (xy ? 65536 : 0) + code;
-  const o = 3 * k,
-    c = 3 * slot;
-  if (unchecked(codeKnown[slot]) == 0) {
-    unpackEntry(k, xy);
-    unchecked((codeNormals[c] = entryNormals[o]));
-    unchecked((codeNormals[c + 1] = entryNormals[o + 1]));
-    unchecked((codeNormals[c + 2] = entryNormals[o + 2]));
-    unchecked((codeKnown[slot] = 1));
-    return;
-  }
-  unchecked((entryNormals[o] = codeNormals[c]));
-  unchecked((entryNormals[o + 1] = codeNormals[c + 1]));
-  unchecked((entryNormals[o + 2] = codeNormals[c + 2]));
-}
-
-/** The palette's first `entries` entries as unit normals (the pair's codes, then its mixes). */
-function unpackEntries(colour0: i32, colour1: i32, entries: i32): void {
+/** The palette's first `entries` entries as unit normals. */
+function unpackEntries(entries: i32): void {
   const xy = state.xy;
-  endpointEntry(0, colour0, xy);
-  if (entries == 1) return;
-  endpointEntry(1, colour1, xy);
-  unpackEntry(2, xy);
-  unpackEntry(3, xy);
+  for (let k = 0; k < entries; k++) unpackEntry(k, xy);
 }
 
 /**
@@ -109,7 +80,7 @@ function unpackEntries(colour0: i32, colour1: i32, entries: i32): void {
 export function entriesOf(colour0: i32, colour1: i32, out: StaticArray<f64>, at: i32): void {
   fillPalette(colour0, colour1);
   const one = colour0 == colour1;
-  unpackEntries(colour0, colour1, one ? 1 : 4);
+  unpackEntries(one ? 1 : 4);
   for (let n = 0; n < 12; n++) unchecked((out[at + n] = entryNormals[one ? n % 3 : n]));
 }
 
@@ -117,7 +88,7 @@ export function entriesOf(colour0: i32, colour1: i32, out: StaticArray<f64>, at:
 export function measure(colour0: i32, colour1: i32, limit: f64): f64 {
   fillPalette(colour0, colour1);
   const entries = colour0 == colour1 ? 1 : 4;
-  unpackEntries(colour0, colour1, entries);
+  unpackEntries(entries);
   if (entries == 4 && state.worstWeight == 0 && state.polishWeight == 0) return meanOfFour(limit);
   return general(entries, limit);
 }
@@ -214,7 +185,7 @@ function general(entries: i32, limit: f64): f64 {
 /** Σ of the exact angles (radians) of a pair with its indices; the largest into state.worstAngle. */
 export function exactAngles(colour0: i32, colour1: i32, chosen: StaticArray<i32>): f64 {
   fillPalette(colour0, colour1);
-  unpackEntries(colour0, colour1, 4);
+  unpackEntries(4);
   let total: f64 = 0,
     worst: f64 = 0;
   for (let i = 0; i < 16; i++) {
