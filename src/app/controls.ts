@@ -38,6 +38,8 @@ export interface ControlsOptions {
    * ASTC's place): the formats menus say that instead of the format's name.
    */
   formatName?(format: NormalFormat): Phrase | undefined;
+  /** How many mip levels the map in a format's slot has, where known: the levels past it are not offered. */
+  levelCount?(format: NormalFormat): number | undefined;
 }
 
 /** The fragment shader on the page (the renderer's shader session): it says 'change' when another text draws. */
@@ -71,7 +73,7 @@ function bindTangentSelects(store: Store, options: ControlsOptions): () => void 
 }
 
 /** Each side's mip level: the GPU's, a bias, or a forced level (src/scene/levels.ts). */
-function bindLevelSelects(store: Store): () => void {
+function bindLevelSelects(store: Store, levelCount: (format: NormalFormat) => number | undefined): () => void {
   const selects = { left: byId('level-left', HTMLSelectElement), right: byId('level-right', HTMLSelectElement) };
   for (const [side, select] of Object.entries(selects) as Array<['left' | 'right', HTMLSelectElement]>) {
     select.replaceChildren(...LEVEL_CHOICES.map((choice) => new Option('', levelCode(choice))));
@@ -95,9 +97,18 @@ function bindLevelSelects(store: Store): () => void {
   name();
   onLanguage(name);
   return () => {
-    const level = store.scene.level ?? DEFAULT_LEVELS;
+    const { level = DEFAULT_LEVELS, maps } = store.scene;
     selects.left.value = levelCode(level.left);
     selects.right.value = levelCode(level.right);
+    // A level the side's map does not have is shown greyed (textureLod would clamp it to the last).
+    for (const [side, select] of Object.entries(selects) as Array<['left' | 'right', HTMLSelectElement]>) {
+      const format = maps[side];
+      const count = format ? levelCount(format) : undefined;
+      for (const option of select.options) {
+        const choice = levelOf(option.value);
+        option.disabled = choice?.kind === 'level' && count !== undefined && choice.level >= count;
+      }
+    }
   };
 }
 
@@ -131,7 +142,7 @@ export function withoutLabOnly(scene: Scene, has: (define: string) => boolean): 
   return { ...scene, effects, level: has('FORCE_LEVEL') ? scene.level : undefined };
 }
 
-/** Binds the controls; `renameFormats` writes the formats menus' words again (a slot's content changed). */
+/** Binds the controls; `renameFormats` writes the formats and level menus again (a slot's content changed). */
 export function bindControls(store: Store, canvas: HTMLCanvasElement, options: ControlsOptions): { renameFormats: () => void } {
   const { shader } = options;
   // Which lab-only code the page's shader has, looked for once per text (not on every change of the scene: the turntable changes it every frame).
@@ -206,7 +217,7 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement, options: C
   });
 
   const showTangents = bindTangentSelects(store, options);
-  const showLevels = bindLevelSelects(store);
+  const showLevels = bindLevelSelects(store, (format) => options.levelCount?.(format));
   const showAnisotropy = bindAnisotropy(store, () => options.maxAnisotropy());
   const show = () => {
     const { scene, passes } = store.state;
@@ -307,5 +318,10 @@ export function bindControls(store: Store, canvas: HTMLCanvasElement, options: C
   byId('reset-view', HTMLButtonElement).addEventListener('click', () => setView({ ...DEFAULT_VIEW }));
   attachOrbit({ element: canvas, getView: () => store.scene.view, onChange: setView });
   show();
-  return { renameFormats: nameOptions };
+  return {
+    renameFormats: () => {
+      nameOptions();
+      showLevels();
+    },
+  };
 }

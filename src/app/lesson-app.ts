@@ -357,6 +357,7 @@ async function startRenderer(
     maxAnisotropy: () => renderer.offscreen.lend((gpu) => gpu.maxAnisotropy) ?? 0,
     shader: renderer.shader,
     formatName: (format) => workbench.maps.variant(format)?.label,
+    levelCount: (format) => workbench.maps.variant(format)?.image.levels.length,
   });
   formatMenus.rename = renameFormats;
   const turntable = bindTurntable(store);

@@ -104,6 +104,9 @@ test('a forced level draws that level, a bias moves the level sampled, the link 
   const at = (u: number, v: number) => pixelOf([u * 2 - 1, v * 2 - 1, 1], view, size.width, size.height);
   const faceWidth = at(1, 0.5).x - at(0, 0.5).x;
 
+  // The built-in 512² map has levels 0…9: the menu greys level 10, which it does not have.
+  await expect(page.locator('#level-left option[value="L10"]')).toBeDisabled();
+  await expect(page.locator('#level-left option[value="L9"]')).toBeEnabled();
   // Level 4 forced on both sides (one pass: the same choice does not split the view).
   await choose(page, '#level-left', `L${LEVEL}`);
   await choose(page, '#level-right', `L${LEVEL}`);
