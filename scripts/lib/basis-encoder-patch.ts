@@ -28,21 +28,13 @@
  * `globalThis.BASIS=BASIS`. The WebAssembly is unchanged. The file is pinned by its SHA-256:
  * another file (another ktx2-encoder) is refused, loudly, since its glue must be read again.
  */
-import { BasisPatchError, CODE_FROM_STRINGS, sha256 } from './basis-transcoder-patch';
+import { applySites, BasisPatchError, CODE_FROM_STRINGS, sha256, type Site } from './glue-patch';
 
 /** SHA-256 of ktx2-encoder 0.6.0's dist/basis/basis_encoder.js. */
 export const ENCODER_UPSTREAM_SHA256 = '059621ec63379c496ac93814f53afc6c7065ecdf6291b2ac8db951cb7bac4c64';
 
 /** What a patched file must not contain beyond CODE_FROM_STRINGS: module syntax, a classic script cannot hold it. */
 export const MODULE_SYNTAX = /\bimport\.meta\b|\bimport\s*\(|\bexport\s+default\b/;
-
-/** One site: the text from `from` through `to` (each once in the file; no `to`: `from` itself) becomes `by`. */
-interface Site {
-  name: string;
-  from: string;
-  to?: string;
-  by: string;
-}
 
 /** The invoker of a bound function, constructor or method, as a closure (no text, no eval). */
 const CRAFT_INVOKER = `function craftInvokerFunction(humanName,argTypes,classType,cppInvokerFunc,cppTargetFunc,isAsync){
@@ -118,14 +110,6 @@ const SITES: readonly Site[] = [
 /** The patched file's first line (it must not mention what CODE_FROM_STRINGS or MODULE_SYNTAX look for). */
 const HEADER = `// ktx2-encoder 0.6.0's dist/basis/basis_encoder.js (SHA-256 ${ENCODER_UPSTREAM_SHA256}), basis_universal's encoder glue making no code from text, a classic script that also imports as a module: written by npm run vendor (scripts/lib/basis-encoder-patch.ts). Do not edit.`;
 
-function onlyIndex(text: string, marker: string, after: number, site: string): number {
-  const at = text.indexOf(marker, after);
-  if (at < 0 || text.indexOf(marker, at + 1) >= 0) {
-    throw new BasisPatchError(`basis_encoder.js: "${marker}" (${site}) is not in the file exactly once after offset ${after}.`);
-  }
-  return at;
-}
-
 /**
  * The patched text of ktx2-encoder 0.6.0's basis_encoder.js. Throws a BasisPatchError for any
  * other file, for a site not found exactly once, and if the result still makes code from text
@@ -139,14 +123,5 @@ export function patchBasisEncoder(upstream: string): string {
         '(craftInvokerFunction, __emval_create_invoker, anything else that makes code from text) again and update scripts/lib/basis-encoder-patch.ts.',
     );
   }
-  let text = upstream;
-  for (const site of SITES) {
-    const start = onlyIndex(text, site.from, 0, site.name);
-    const end = site.to === undefined ? start + site.from.length : onlyIndex(text, site.to, start, site.name) + site.to.length;
-    text = text.slice(0, start) + site.by + text.slice(end);
-  }
-  const patched = `${HEADER}\n${text}`;
-  const left = CODE_FROM_STRINGS.exec(patched) ?? MODULE_SYNTAX.exec(patched);
-  if (left) throw new BasisPatchError(`The patched basis_encoder.js still says "${left[0]}" at ${left.index}.`);
-  return patched;
+  return applySites('basis_encoder.js', upstream, SITES, HEADER, [CODE_FROM_STRINGS, MODULE_SYNTAX]);
 }

@@ -24,25 +24,12 @@
  * WebAssembly is unchanged. The file is pinned by its SHA-256: another file (a new three.js)
  * is refused, loudly, since its glue must be read again before it is patched.
  */
-import { createHash } from 'node:crypto';
+import { applySites, BasisPatchError, CODE_FROM_STRINGS, sha256, type Site } from './glue-patch';
+
+export { BasisPatchError, CODE_FROM_STRINGS, sha256 } from './glue-patch';
 
 /** SHA-256 of three 0.187.0's examples/jsm/libs/basis/basis_transcoder.js. */
 export const UPSTREAM_SHA256 = '8478b5b6d6b74e7d3082b89f6417321d8d1dc0307f2b30d4484bb11b441696a1';
-
-/**
- * What a patched file must not contain: the Function constructor used (called, constructed,
- * handed on, compared with, returned) or eval. Function in a sentence ("Function 'x' called
- * with…", an error message) is left alone.
- */
-export const CODE_FROM_STRINGS = /\bnew\s+Function\b|\bFunction\s*[()},;]|\binstanceof\s+Function\b|\breturn\s+Function\b|\beval\b/;
-
-/** One site: the text from `from` through `to` (each once in the file) becomes `by`. */
-interface Site {
-  name: string;
-  from: string;
-  to: string;
-  by: string;
-}
 
 /** The invoker of a bound function, constructor or method, as a closure (no text, no eval). */
 const CRAFT_INVOKER = `function craftInvokerFunction(humanName,argTypes,classType,cppInvokerFunc,cppTargetFunc,isAsync){
@@ -108,20 +95,6 @@ const SITES: readonly Site[] = [
 /** The patched file's first line (it must not mention what CODE_FROM_STRINGS looks for). */
 const HEADER = `// three 0.187.0's examples/jsm/libs/basis/basis_transcoder.js (SHA-256 ${UPSTREAM_SHA256}), its embind glue making no code from text: written by npm run vendor (scripts/lib/basis-transcoder-patch.ts). Do not edit.`;
 
-export class BasisPatchError extends Error {
-  override name = 'BasisPatchError';
-}
-
-export const sha256 = (text: string): string => createHash('sha256').update(text, 'utf8').digest('hex');
-
-function onlyIndex(text: string, marker: string, after: number, site: string): number {
-  const at = text.indexOf(marker, after);
-  if (at < 0 || text.indexOf(marker, at + 1) >= 0) {
-    throw new BasisPatchError(`basis_transcoder.js: "${marker}" (${site}) is not in the file exactly once after offset ${after}.`);
-  }
-  return at;
-}
-
 /**
  * The patched text of three 0.187's basis_transcoder.js. Throws a BasisPatchError for any other
  * file, for a site not found exactly once, and if the result still mentions Function or eval.
@@ -134,14 +107,5 @@ export function patchBasisTranscoder(upstream: string): string {
         '(craftInvokerFunction, __emval_get_method_caller, anything else that makes code from text) again and update scripts/lib/basis-transcoder-patch.ts.',
     );
   }
-  let text = upstream;
-  for (const site of SITES) {
-    const start = onlyIndex(text, site.from, 0, site.name);
-    const end = onlyIndex(text, site.to, start, site.name) + site.to.length;
-    text = text.slice(0, start) + site.by + text.slice(end);
-  }
-  const patched = `${HEADER}\n${text}`;
-  const left = CODE_FROM_STRINGS.exec(patched);
-  if (left) throw new BasisPatchError(`The patched basis_transcoder.js still says "${left[0]}" at ${left.index}.`);
-  return patched;
+  return applySites('basis_transcoder.js', upstream, SITES, HEADER, [CODE_FROM_STRINGS]);
 }
