@@ -9,8 +9,9 @@
  * kept score are noted in order and kept after the run, as the TypeScript search does, so the
  * same splits are kept.
  */
+import { centre, centredFour, centredThree, keptSplit } from './centred';
 import { state, texels, projections } from './state';
-import { FOUR_A, FOUR_B, FOUR_C2, FOUR_INV, THREE_A, THREE_B, THREE_C2, THREE_INV } from './tables';
+import { FOUR_A, FOUR_B, FOUR_C2, FOUR_IJK, FOUR_INV, THREE_A, THREE_B, THREE_C2, THREE_IJK, THREE_INV } from './tables';
 
 /** How many of the best splits `high` tries per mode. */
 export const CLUSTER_CANDIDATES: i32 = 4;
@@ -28,7 +29,6 @@ const splits = new StaticArray<i32>(3 * CLUSTER_CANDIDATES);
 const ends = new StaticArray<f64>(6 * CLUSTER_CANDIDATES);
 const pendingScores = new StaticArray<f64>(17);
 const pendingK = new StaticArray<i32>(17);
-
 /** A real-valued end of a split found (6 per split: e0 rgb, e1 rgb). */
 export function clusterEnd(n: i32): f64 {
   return ends[n];
@@ -60,121 +60,65 @@ function channelScore(B: f64, C2: f64, A: f64, x0: f64, x1: f64): f64 {
   return B * x0 * x0 - C2 * x0 * x1 + A * x1 * x1;
 }
 
-function channelScore2(B: v128, C2: v128, A: v128, x0: v128, x1: v128): v128 {
-  return f64x2.add(f64x2.sub(f64x2.mul(f64x2.mul(B, x0), x0), f64x2.mul(f64x2.mul(C2, x0), x1)), f64x2.mul(f64x2.mul(A, x1), x1));
-}
-
-/** The four-colour splits (969): two of a run's k at a time. The type argument picks the variant at compile time: f64 weighs blue, i32 leaves it out. */
-function searchFour<Blue>(): void {
-  const blue = isFloat<Blue>();
+/** Loads one split's exact score, as the TypeScript search computes it, and keeps it if it is among the best. */
+function exactFour<Blue>(o: i32): void {
   const a1: f64 = 2.0 / 3.0;
-  const Tr = Pr[16],
-    Tg = Pg[16],
-    Tb = Pb[16];
-  const pA = changetype<usize>(FOUR_A),
-    pB = changetype<usize>(FOUR_B),
-    pC = changetype<usize>(FOUR_C2),
-    pI = changetype<usize>(FOUR_INV);
-  const qr = changetype<usize>(Qr),
-    qg = changetype<usize>(Qg),
-    qb = changetype<usize>(Qb);
-  const tr2 = f64x2.splat(Tr),
-    tg2 = f64x2.splat(Tg),
-    tb2 = f64x2.splat(Tb);
-  let threshold = scores[CLUSTER_CANDIDATES - 1];
-  let o = 0;
-  for (let i = 0; i <= 16; i++) {
-    for (let j = i; j <= 16; j++) {
-      const ur = unchecked(Pr[i]) + a1 * (unchecked(Pr[j]) - unchecked(Pr[i])) - unchecked(Qr[j]);
-      const ug = unchecked(Pg[i]) + a1 * (unchecked(Pg[j]) - unchecked(Pg[i])) - unchecked(Qg[j]);
-      const ub = unchecked(Pb[i]) + a1 * (unchecked(Pb[j]) - unchecked(Pb[i])) - unchecked(Qb[j]);
-      const ur2 = f64x2.splat(ur),
-        ug2 = f64x2.splat(ug),
-        ub2 = f64x2.splat(ub);
-      const limit = f64x2.splat(threshold);
-      let pending = 0;
-      let k = j;
-      for (; k < 16; k += 2, o += 2) {
-        const at = <usize>(o << 3),
-          kt = <usize>(k << 3);
-        const A = v128.load(pA + at),
-          B = v128.load(pB + at),
-          C2 = v128.load(pC + at);
-        const x0r = f64x2.add(ur2, v128.load(qr + kt)),
-          x0g = f64x2.add(ug2, v128.load(qg + kt));
-        let score = f64x2.add(channelScore2(B, C2, A, x0r, f64x2.sub(tr2, x0r)), channelScore2(B, C2, A, x0g, f64x2.sub(tg2, x0g)));
-        if (blue) {
-          const x0b = f64x2.add(ub2, v128.load(qb + kt));
-          score = f64x2.add(score, channelScore2(B, C2, A, x0b, f64x2.sub(tb2, x0b)));
-        }
-        score = f64x2.mul(score, v128.load(pI + at));
-        const above = f64x2.gt(score, limit);
-        if (v128.any_true(above)) {
-          if (i64x2.extract_lane(above, 0) != 0) {
-            unchecked((pendingScores[pending] = f64x2.extract_lane(score, 0)));
-            unchecked((pendingK[pending] = k));
-            pending++;
-          }
-          if (i64x2.extract_lane(above, 1) != 0) {
-            unchecked((pendingScores[pending] = f64x2.extract_lane(score, 1)));
-            unchecked((pendingK[pending] = k + 1));
-            pending++;
-          }
-        }
-      }
-      if (k == 16) {
-        // The run's last split, alone.
-        const A = unchecked(FOUR_A[o]),
-          B = unchecked(FOUR_B[o]),
-          C2 = unchecked(FOUR_C2[o]);
-        const x0r = ur + unchecked(Qr[16]),
-          x0g = ug + unchecked(Qg[16]);
-        let score = channelScore(B, C2, A, x0r, Tr - x0r) + channelScore(B, C2, A, x0g, Tg - x0g);
-        if (blue) {
-          const x0b = ub + unchecked(Qb[16]);
-          score += channelScore(B, C2, A, x0b, Tb - x0b);
-        }
-        score *= unchecked(FOUR_INV[o]);
-        if (score > threshold) {
-          unchecked((pendingScores[pending] = score));
-          unchecked((pendingK[pending] = 16));
-          pending++;
-        }
-        o++;
-      }
-      if (pending > 0) threshold = keepPending(pending, i, j);
-    }
+  const ijk = unchecked(FOUR_IJK[o]);
+  const i = ijk & 255,
+    j = (ijk >> 8) & 255,
+    k = ijk >> 16;
+  const A = unchecked(FOUR_A[o]),
+    B = unchecked(FOUR_B[o]),
+    C2 = unchecked(FOUR_C2[o]);
+  const x0r = unchecked(Pr[i]) + a1 * (unchecked(Pr[j]) - unchecked(Pr[i])) - unchecked(Qr[j]) + unchecked(Qr[k]),
+    x0g = unchecked(Pg[i]) + a1 * (unchecked(Pg[j]) - unchecked(Pg[i])) - unchecked(Qg[j]) + unchecked(Qg[k]);
+  let score = channelScore(B, C2, A, x0r, Pr[16] - x0r) + channelScore(B, C2, A, x0g, Pg[16] - x0g);
+  if (isFloat<Blue>()) {
+    const x0b = unchecked(Pb[i]) + a1 * (unchecked(Pb[j]) - unchecked(Pb[i])) - unchecked(Qb[j]) + unchecked(Qb[k]);
+    score += channelScore(B, C2, A, x0b, Pb[16] - x0b);
+  }
+  score *= unchecked(FOUR_INV[o]);
+  if (score > unchecked(scores[CLUSTER_CANDIDATES - 1])) {
+    unchecked((pendingScores[0] = score));
+    unchecked((pendingK[0] = k));
+    keepPending(1, i, j);
   }
 }
 
-/** The three-colour splits (153, j = k): one at a time (paired in lanes, they were no faster). */
-function searchThree(blue: bool): void {
+/** The three-colour counterpart of exactFour (j = k). */
+function exactThree<Blue>(o: i32): void {
   const a1: f64 = 1.0 / 2.0;
-  const Tr = Pr[16],
-    Tg = Pg[16],
-    Tb = Pb[16];
-  let threshold = scores[CLUSTER_CANDIDATES - 1];
-  let o = 0;
-  for (let i = 0; i <= 16; i++) {
-    for (let j = i; j <= 16; j++, o++) {
-      const A = unchecked(THREE_A[o]),
-        B = unchecked(THREE_B[o]),
-        C2 = unchecked(THREE_C2[o]);
-      const x0r = unchecked(Pr[i]) + a1 * (unchecked(Pr[j]) - unchecked(Pr[i])) - unchecked(Qr[j]) + unchecked(Qr[j]),
-        x0g = unchecked(Pg[i]) + a1 * (unchecked(Pg[j]) - unchecked(Pg[i])) - unchecked(Qg[j]) + unchecked(Qg[j]);
-      let score = channelScore(B, C2, A, x0r, Tr - x0r) + channelScore(B, C2, A, x0g, Tg - x0g);
-      if (blue) {
-        const x0b = unchecked(Pb[i]) + a1 * (unchecked(Pb[j]) - unchecked(Pb[i])) - unchecked(Qb[j]) + unchecked(Qb[j]);
-        score += channelScore(B, C2, A, x0b, Tb - x0b);
-      }
-      score *= unchecked(THREE_INV[o]);
-      if (score > threshold) {
-        unchecked((pendingScores[0] = score));
-        unchecked((pendingK[0] = j));
-        threshold = keepPending(1, i, j);
-      }
-    }
+  const ijk = unchecked(THREE_IJK[o]);
+  const i = ijk & 255,
+    j = (ijk >> 8) & 255;
+  const A = unchecked(THREE_A[o]),
+    B = unchecked(THREE_B[o]),
+    C2 = unchecked(THREE_C2[o]);
+  const x0r = unchecked(Pr[i]) + a1 * (unchecked(Pr[j]) - unchecked(Pr[i])) - unchecked(Qr[j]) + unchecked(Qr[j]),
+    x0g = unchecked(Pg[i]) + a1 * (unchecked(Pg[j]) - unchecked(Pg[i])) - unchecked(Qg[j]) + unchecked(Qg[j]);
+  let score = channelScore(B, C2, A, x0r, Pr[16] - x0r) + channelScore(B, C2, A, x0g, Pg[16] - x0g);
+  if (isFloat<Blue>()) {
+    const x0b = unchecked(Pb[i]) + a1 * (unchecked(Pb[j]) - unchecked(Pb[i])) - unchecked(Qb[j]) + unchecked(Qb[j]);
+    score += channelScore(B, C2, A, x0b, Pb[16] - x0b);
   }
+  score *= unchecked(THREE_INV[o]);
+  if (score > unchecked(scores[CLUSTER_CANDIDATES - 1])) {
+    unchecked((pendingScores[0] = score));
+    unchecked((pendingK[0] = j));
+    keepPending(1, i, j);
+  }
+}
+
+/** The four-colour splits (969): the few the first pass keeps (centred.ts), scored exactly in loop order. */
+function searchFour<Blue>(): void {
+  const count = centredFour(isFloat<Blue>());
+  for (let n = 0; n < count; n++) exactFour<Blue>(keptSplit(n));
+}
+
+/** The three-colour splits (153, j = k), as searchFour. */
+function searchThree<Blue>(): void {
+  const count = centredThree(isFloat<Blue>());
+  for (let n = 0; n < count; n++) exactThree<Blue>(keptSplit(n));
 }
 
 /**
@@ -203,6 +147,7 @@ export function clusterFit(fourColour: bool, sameBlock: bool): i32 {
       unchecked((Pg[i + 1] = Pg[i] + texels[t + 1]));
       unchecked((Pb[i + 1] = Pb[i] + texels[t + 2]));
     }
+    centre(Pr, Pg, Pb, state.w2 != 0);
   }
   for (let n = 0; n < CLUSTER_CANDIDATES; n++) scores[n] = -Infinity;
   const a1: f64 = fourColour ? 2.0 / 3.0 : 1.0 / 2.0,
@@ -216,7 +161,8 @@ export function clusterFit(fourColour: bool, sameBlock: bool): i32 {
   if (fourColour) {
     if (blue) searchFour<f64>();
     else searchFour<i32>();
-  } else searchThree(blue);
+  } else if (blue) searchThree<f64>();
+  else searchThree<i32>();
   const b1 = 1 - a1,
     b2 = 1 - a2;
   let found = 0;

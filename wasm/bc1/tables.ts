@@ -117,3 +117,41 @@ function splitTable(fourColour: bool, tA: StaticArray<f64>, tB: StaticArray<f64>
 }
 splitTable(true, FOUR_A, FOUR_B, FOUR_C2, FOUR_INV);
 splitTable(false, THREE_A, THREE_B, THREE_C2, THREE_INV);
+
+/**
+ * The cluster fit's splits for its exact-integer first pass (cluster.ts): each split's (i, j, k)
+ * packed as i | j << 8 | k << 16, and the weight (f32) that turns the centred sums into its score (centred.ts),
+ * 9 / (16 · 81·det) for four colours and 1 / (4 · 16·det) for three (81·det and 16·det are
+ * whole numbers: A, B and C are ninths, or quarters); 0 where no fit is solvable.
+ */
+export const FOUR_IJK = new StaticArray<i32>(FOUR_SPLITS + 1);
+export const FOUR_G32 = new StaticArray<f32>(FOUR_SPLITS + 3);
+export const THREE_IJK = new StaticArray<i32>(THREE_SPLITS + 1);
+export const THREE_G32 = new StaticArray<f32>(THREE_SPLITS + 3);
+
+function centredTable(fourColour: bool, ijk: StaticArray<i32>, g: StaticArray<f32>): void {
+  // In whole numbers: thirds (or halves) of each texel's share in e0, q = 3 or 2.
+  const q = fourColour ? 3 : 2;
+  const share1 = fourColour ? 2 : 1,
+    share2 = 1;
+  let o = 0;
+  for (let i = 0; i <= 16; i++) {
+    for (let j = i; j <= 16; j++) {
+      for (let k = j; k <= (fourColour ? 16 : j); k++) {
+        const n2 = j - i,
+          n3 = k - j,
+          n1 = 16 - k;
+        // q²·A, q²·B, q²·C, whole numbers, and q⁴·det.
+        const A = i * q * q + n2 * share1 * share1 + n3 * share2 * share2;
+        const B = n1 * q * q + n2 * (q - share1) * (q - share1) + n3 * (q - share2) * (q - share2);
+        const C = n2 * share1 * (q - share1) + n3 * share2 * (q - share2);
+        const det = <i64>A * <i64>B - <i64>C * <i64>C;
+        ijk[o] = i | (j << 8) | (k << 16);
+        g[o] = det > 0 ? <f32>(fourColour ? 9.0 / (16.0 * <f64>det) : 1.0 / (4.0 * <f64>det)) : 0;
+        o++;
+      }
+    }
+  }
+}
+centredTable(true, FOUR_IJK, FOUR_G32);
+centredTable(false, THREE_IJK, THREE_G32);

@@ -84,4 +84,36 @@ describe('the WebAssembly BC1 encoder', () => {
       { numRuns: 300, seed: 2718 },
     );
   });
+
+  it('gives the same bytes where many of the cluster fit’s splits tie: blocks of two or three normals, some a byte apart', () => {
+    // Texels alike make splits whose scores are equal in real numbers and differ only by rounding;
+    // the WebAssembly search keeps every split its cheap first pass cannot rule out, and these are
+    // the blocks where that pass has the least room.
+    const unit = fc
+      .tuple(fc.double({ min: -0.9, max: 0.9, noNaN: true }), fc.double({ min: -0.9, max: 0.9, noNaN: true }))
+      .map(([x, y]) => [x, y, Math.sqrt(Math.max(0, 1 - x * x - y * y))] as const);
+    const palette = fc.tuple(unit, fc.integer({ min: 0, max: 2 }), fc.double({ min: 0, max: 0.02, noNaN: true }));
+    fc.assert(
+      fc.property(
+        fc.array(palette, { minLength: 16, maxLength: 16 }),
+        fc.array(fc.integer({ min: 0, max: 2 }), { minLength: 256, maxLength: 256 }),
+        fc.constantFrom(...METRICS),
+        (palettes, picks, metric) => {
+          const normals = new Float32Array(16 * 16 * 3);
+          for (let t = 0; t < 256; t++) {
+            const block = ((t >> 6) << 2) | ((t & 15) >> 2);
+            const [[x, y], extra, spread] = palettes[block];
+            // Entry 0 the base normal, 1 and 2 turned from it by up to `spread` (a byte is about 0.008).
+            const pick = Math.min(picks[t], extra);
+            const a = x + (pick === 1 ? spread : 0),
+              b = y + (pick === 2 ? spread : 0);
+            const length = Math.hypot(a, b, Math.sqrt(Math.max(0, 1 - a * a - b * b))) || 1;
+            normals.set([a / length, b / length, Math.sqrt(Math.max(0, 1 - a * a - b * b)) / length], 3 * t);
+          }
+          expectSame({ width: 16, height: 16, normals }, { metric, quality: 'high' }, `ties ${metric}`);
+        },
+      ),
+      { numRuns: 40, seed: 1618 },
+    );
+  });
 });
