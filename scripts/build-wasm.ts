@@ -31,8 +31,15 @@ export const WASM_MODULES = [
   { source: 'wasm/bc1.ts', bytes: 'src/texture/codecs/bc1/bc1-wasm-bytes.ts', name: 'BC1_WASM' },
 ] as const;
 
-/** The flags every module is compiled with. */
-export const ASC_FLAGS = ['--enable', 'simd', '-O3', '--runtime', 'stub', '--noAssert'];
+/**
+ * The flags every module is compiled with. `--uncheckedBehavior always`: array reads and writes
+ * without the bounds check each would otherwise make (a call, a compare and a branch: 10 % of
+ * BC1 `fast`'s time and 15 % of `high`'s, measured with node --no-liftoff on wavy 256²). Every
+ * index in wasm/ is bounded by its loop (blocks of 16 texels, 17 prefix sums, the tables' known
+ * lengths); a mistake would give other bytes than the TypeScript encoders, which the tests compare
+ * byte for byte on every map, instead of an abort.
+ */
+export const ASC_FLAGS = ['--enable', 'simd', '-O3', '--runtime', 'stub', '--noAssert', '--uncheckedBehavior', 'always'];
 
 export async function compile(source: string): Promise<Uint8Array> {
   let binary: Uint8Array | null = null;
