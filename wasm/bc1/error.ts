@@ -17,34 +17,39 @@ export const WORST_LEVEL_CHORD: f64 = 2 * Math.sin(WORST_LEVEL / 2);
 const palette = new StaticArray<i32>(12);
 const entryNormals = new StaticArray<f64>(12);
 
-function fillPalette(colour0: i32, colour1: i32): void {
+/** The pair's palette bytes (four entries, r g b each) into out[at..at+11]. */
+export function paletteInto(colour0: i32, colour1: i32, out: StaticArray<i32>, at: i32): void {
   const r0 = unchecked(EXPAND5[colour0 >> 11]),
     g0 = unchecked(EXPAND6[(colour0 >> 5) & 63]),
     b0 = unchecked(EXPAND5[colour0 & 31]);
   const r1 = unchecked(EXPAND5[colour1 >> 11]),
     g1 = unchecked(EXPAND6[(colour1 >> 5) & 63]),
     b1 = unchecked(EXPAND5[colour1 & 31]);
-  unchecked((palette[0] = r0));
-  unchecked((palette[1] = g0));
-  unchecked((palette[2] = b0));
-  unchecked((palette[3] = r1));
-  unchecked((palette[4] = g1));
-  unchecked((palette[5] = b1));
+  unchecked((out[at] = r0));
+  unchecked((out[at + 1] = g0));
+  unchecked((out[at + 2] = b0));
+  unchecked((out[at + 3] = r1));
+  unchecked((out[at + 4] = g1));
+  unchecked((out[at + 5] = b1));
   if (colour0 > colour1) {
-    unchecked((palette[6] = ((2 * r0 + r1) * 43691) >> 17));
-    unchecked((palette[7] = ((2 * g0 + g1) * 43691) >> 17));
-    unchecked((palette[8] = ((2 * b0 + b1) * 43691) >> 17));
-    unchecked((palette[9] = ((r0 + 2 * r1) * 43691) >> 17));
-    unchecked((palette[10] = ((g0 + 2 * g1) * 43691) >> 17));
-    unchecked((palette[11] = ((b0 + 2 * b1) * 43691) >> 17));
+    unchecked((out[at + 6] = ((2 * r0 + r1) * 43691) >> 17));
+    unchecked((out[at + 7] = ((2 * g0 + g1) * 43691) >> 17));
+    unchecked((out[at + 8] = ((2 * b0 + b1) * 43691) >> 17));
+    unchecked((out[at + 9] = ((r0 + 2 * r1) * 43691) >> 17));
+    unchecked((out[at + 10] = ((g0 + 2 * g1) * 43691) >> 17));
+    unchecked((out[at + 11] = ((b0 + 2 * b1) * 43691) >> 17));
   } else {
-    unchecked((palette[6] = (r0 + r1) >> 1));
-    unchecked((palette[7] = (g0 + g1) >> 1));
-    unchecked((palette[8] = (b0 + b1) >> 1));
-    unchecked((palette[9] = 0));
-    unchecked((palette[10] = 0));
-    unchecked((palette[11] = 0));
+    unchecked((out[at + 6] = (r0 + r1) >> 1));
+    unchecked((out[at + 7] = (g0 + g1) >> 1));
+    unchecked((out[at + 8] = (b0 + b1) >> 1));
+    unchecked((out[at + 9] = 0));
+    unchecked((out[at + 10] = 0));
+    unchecked((out[at + 11] = 0));
   }
+}
+
+function fillPalette(colour0: i32, colour1: i32): void {
+  paletteInto(colour0, colour1, palette, 0);
 }
 
 /** Entry k's palette bytes as a unit normal, the shader's way, into entryNormals. */
@@ -70,18 +75,6 @@ function unpackEntry(k: i32, xy: bool): void {
 function unpackEntries(entries: i32): void {
   const xy = state.xy;
   for (let k = 0; k < entries; k++) unpackEntry(k, xy);
-}
-
-/**
- * The four entries of a pair as unit normals into out[at..at+11], as measure unpacks them; a pair
- * of equal codes has one entry, which then stands in all four places (the nearest of four equal
- * entries is the first, at the same angle, so the block and its sum are those of the one).
- */
-export function entriesOf(colour0: i32, colour1: i32, out: StaticArray<f64>, at: i32): void {
-  fillPalette(colour0, colour1);
-  const one = colour0 == colour1;
-  unpackEntries(one ? 1 : 4);
-  for (let n = 0; n < 12; n++) unchecked((out[at + n] = entryNormals[one ? n % 3 : n]));
 }
 
 /** The pair's objective, each texel's nearest entry into `indices`; stops once the sum reaches `limit`. */
