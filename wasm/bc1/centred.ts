@@ -27,7 +27,8 @@ for (let n = 17; n < 20; n++) {
   Yb[n] = NaN;
 }
 /** Each split's cheap score, in loop order (three spare lanes), and the splits kept. */
-const cheap = new StaticArray<f32>(972);
+const cheap = new StaticArray<f32>(976);
+for (let n = FOUR_SPLITS; n < 976; n++) cheap[n] = NaN;
 const kept = new StaticArray<i32>(972);
 let energy: f64 = 0;
 
@@ -65,9 +66,15 @@ function keep(count: i32, highest: v128): i32 {
   const limit = f32x4.splat(<f32>(cut - Math.abs(cut) * 9.5367431640625e-7));
   const pC = changetype<usize>(cheap);
   let n = 0;
-  for (let o = 0; o < count; o += 4) {
-    if (!v128.any_true(f32x4.ge(v128.load(pC + <usize>(o << 2)), limit))) continue;
-    for (let m = o; m < o + 4 && m < count; m++)
+  // Sixteen at a time (the array is padded with NaN to a multiple of 16 past the four-colour splits).
+  for (let o = 0; o < count; o += 16) {
+    const p = pC + <usize>(o << 2);
+    const any = v128.or(
+      v128.or(f32x4.ge(v128.load(p), limit), f32x4.ge(v128.load(p + 16), limit)),
+      v128.or(f32x4.ge(v128.load(p + 32), limit), f32x4.ge(v128.load(p + 48), limit)),
+    );
+    if (!v128.any_true(any)) continue;
+    for (let m = o; m < o + 16 && m < count; m++)
       if (<f64>unchecked(cheap[m]) >= cut) {
         unchecked((kept[n] = m));
         n++;
