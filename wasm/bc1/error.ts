@@ -5,7 +5,8 @@
  * objective (Σ chord for the mean; Σ (1 − cos) plus the worst for `worst`; Σ chord plus the
  * worst chord's excess while a block is polished). The mean's loop, the hot one, runs two texels
  * at once in f64x2 lanes: each lane does the scalar loop's operations, and the running total is
- * added texel by texel in order, so the early stop is the scalar one's.
+ * added texel by texel in order; it is compared with the limit every four texels, not after each
+ * (a total at or past the limit only grows, and loses as the scalar one does).
  */
 import { state, tx, ty, tz, indices } from './state';
 import { EXPAND5, EXPAND6, UNPACK } from './tables';
@@ -130,9 +131,9 @@ function meanOfFour(limit: f64): f64 {
     unchecked((indices[i] = <i32>i64x2.extract_lane(best, 0)));
     unchecked((indices[i + 1] = <i32>i64x2.extract_lane(best, 1)));
     total += f64x2.extract_lane(chord, 0);
-    if (total >= limit) return total;
     total += f64x2.extract_lane(chord, 1);
-    if (total >= limit) return total;
+    // Checked every second step: a total at or above the limit only grows, and loses either way.
+    if ((i & 2) != 0 && total >= limit) return total;
   }
   return total;
 }
