@@ -73,9 +73,9 @@ export function scalingTables(result: PoolScalingResult, command: string): strin
   }
   lines.push(
     '',
-    `**What limits it, at ${counts[counts.length - 1]} threads** (medians over runs): the band split the pool picks, the slowest band against the mean, the stitch (one thread, after the last band) as a share of one thread’s time, and the best any schedule could do with these bands (the larger of the total over the threads and the slowest band, plus the stitch) as a speed-up; and the replay with the 16-row bands the pool picks for 8 threads (fewer bands, a smaller stitch), which it does not pick at 16.`,
+    `**What limits it, at ${counts[counts.length - 1]} threads** (medians over runs): the band split the pool picks, the slowest band against the mean, the stitch (one thread, after the last band) as a share of one thread’s time, and the best any schedule could do with these bands (the larger of the total over the threads and the slowest band, plus the stitch) as a speed-up; and the replay with 8-row bands, four a thread, which the pool does not pick (more, smaller bands, and a larger stitch: bands of 8 rows make levels 0 and 1 only).`,
     '',
-    '| map | encode | rows × bands | band ms median (min–max) | slowest / mean | stitch ms (share) | replayed | bound | replayed, 16-row bands |',
+    '| map | encode | rows × bands | band ms median (min–max) | slowest / mean | stitch ms (share) | replayed | bound | replayed, 8-row bands |',
     '|---|---|---|---:|---:|---:|---:|---:|---:|',
   );
   const most = counts[counts.length - 1];
@@ -85,9 +85,9 @@ export function scalingTables(result: PoolScalingResult, command: string): strin
     const slowest = median(plan.encode.map((bands) => Math.max(...bands) / (sum(bands) / bands.length)));
     const stitch = median(plan.stitch);
     const bound = median(bounds.map((b, r) => c.oneThread.cpu[r] / b));
-    const coarser = c.plans.some((p) => p.bandRows === 16) ? f(median(commandLineReplay(c, result, most, 16).speedUps)) : '—';
+    const finer = c.plans.some((p) => p.bandRows === 8) ? f(median(commandLineReplay(c, result, most, 8).speedUps)) : '—';
     lines.push(
-      `| ${label(c)} | ${plan.bandRows} × ${plan.bands} | ${spread(all)} | ${f(slowest)} | ${f(stitch, 1)} (${f((100 * stitch) / median(c.oneThread.cpu), 1)} %) | ${f(median(speedUps))} | ${f(bound)} | ${coarser} |`,
+      `| ${label(c)} | ${plan.bandRows} × ${plan.bands} | ${spread(all)} | ${f(slowest)} | ${f(stitch, 1)} (${f((100 * stitch) / median(c.oneThread.cpu), 1)} %) | ${f(median(speedUps))} | ${f(bound)} | ${finer} |`,
     );
   }
   lines.push(

@@ -113,7 +113,7 @@ const median = (xs: readonly number[]) => [...xs].sort((a, b) => a - b)[Math.flo
 
 /** The band splits either pool uses for a map of `height` rows, over every thread count measured. */
 function bandSplits(height: number): number[] {
-  const rows = new Set<number>();
+  const rows = new Set<number>([8]); // and 8 rows, the finer split the report compares with
   for (const n of THREAD_COUNTS) {
     rows.add(poolBandRows(height, n));
     rows.add(planFor(SIDE, height, Math.max(1, helperCount(n))).bandRows);

@@ -62,10 +62,17 @@ export function defaultThreads(): number {
   return Math.max(1, Math.min(16, availableParallelism()));
 }
 
-/** Rows per band for `threads` threads: `bandRows` (default 64), halved (to 8) until every thread gets four, for an even finish. */
+/**
+ * Rows per band for `threads` threads: `bandRows` (default 64), halved (to 16 at the least) until
+ * every thread gets four, for an even finish. Not to 8: a band of 8 rows makes only levels 0 and
+ * 1, and the rest of the chain falls to the stitch, one thread after the last band (about 7 % of
+ * one thread's time at 512²), which costs more than the uneven finish of fewer bands saves
+ * (docs/benchmarks/multi-core.md: at 16 threads, 512² DXT1 `high` replays at 5.4–5.9× with 8-row
+ * bands and 7.1–8.2× with 16-row ones).
+ */
 export function poolBandRows(height: number, threads: number, bandRows = 64): number {
   let rows = bandRows;
-  while (rows > 8 && Math.ceil(height / rows) < 4 * threads) rows >>= 1;
+  while (rows > 16 && Math.ceil(height / rows) < 4 * threads) rows >>= 1;
   return rows;
 }
 
