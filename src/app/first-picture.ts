@@ -176,6 +176,7 @@ export class BuiltInMaps {
           return fetched ?? (file ? fetchAsset(file) : null);
         },
         errorImage: (format) => this.errorPictures().then(() => fetchPixels(map.errorImage[format])),
+        basis: (codec) => fetchAsset(map.basis[codec]),
       },
     });
     return { set, colour };

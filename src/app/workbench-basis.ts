@@ -6,6 +6,8 @@
  * KTX2Loader's pick on this context, drawn in ASTC's place, level 0 measured against the
  * source), so its figures stand beside the other formats; the file itself can be saved.
  *
+ * A built-in map's own Basis files (basisu's) can be measured the same way (bringShipped).
+ *
  * Progress is the stages, not a fraction: basis_universal encodes every level in one call
  * that says nothing until it returns, so the bar is indeterminate while it runs. Cancel
  * terminates its Worker; a failure is said in the page's language; the maps on screen stay.
@@ -23,10 +25,10 @@ import { mipLevelSizes } from '../texture/normals/mip-chains';
 import { bringBasisFile } from './basis-file';
 import type { LendGPU } from './gpu-file';
 
-/** What the work line shows: the codec and the stage ('loading': the encoder's files on their way). */
+/** What the work line shows: the codec and the stage ('loading': the encoder's files on their way; 'shipped': a built-in map's own file and the transcoder on theirs). */
 export interface BasisProgress {
   codec: BasisCodec;
-  stage: 'loading' | BasisStage;
+  stage: 'loading' | 'shipped' | BasisStage;
 }
 
 export interface BasisEncodesOptions {
@@ -109,6 +111,34 @@ export class BasisEncodes {
     } catch (error) {
       if (run !== this.run) return;
       if (!(error instanceof EncodeCancelled)) this.options.note('error', phraseOf(error));
+    } finally {
+      if (run === this.run) {
+        this.progress = null;
+        this.options.changed();
+      }
+    }
+  }
+
+  /**
+   * Reads the built-in map's own Basis file in `codec` (basisu's, made by `npm run assets` with
+   * its normal-map options) and measures it as a brought one, beside what the encoder here makes.
+   */
+  async bringShipped(set: MapSet, codec: BasisCodec): Promise<void> {
+    const shipped = set.shipped;
+    if (!shipped) return;
+    this.cancelQuietly();
+    const run = ++this.run;
+    this.progress = { codec, stage: 'shipped' };
+    this.options.changed();
+    try {
+      const file = await shipped.basis(codec);
+      if (run !== this.run) return;
+      const brought = await bringBasisFile(file, `${safeFileName(set.name)}-${codec}.ktx2`, set, this.options.lend);
+      if (run !== this.run) return;
+      this.options.shown(set, brought.format);
+      this.options.note('info', brought.note);
+    } catch (error) {
+      if (run === this.run) this.options.note('error', phraseOf(error));
     } finally {
       if (run === this.run) {
         this.progress = null;

@@ -70,6 +70,7 @@ export class Workbench {
   /** The Basis Universal encodes (src/app/workbench-basis.ts), loaded with the first one asked for. */
   private basis: import('./workbench-basis').BasisEncodes | null = null;
   private readonly basisSave = byId('basis-save', HTMLButtonElement);
+  private readonly basisShipped = byId('basis-shipped', HTMLButtonElement);
   /** The doctor's repairs asked for each brought file, kept when the same file is brought again. */
   private readonly repairs = new WeakMap<File, Repairs>();
 
@@ -95,7 +96,9 @@ export class Workbench {
       NORMAL_FORMAT_NAMES.forEach((format) => this.current.measure(format)),
     );
     byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
-    byId('basis-encode', HTMLButtonElement).addEventListener('click', () => void this.encodeBasis());
+    byId('basis-encode', HTMLButtonElement).addEventListener('click', () => void this.encodeBasis(false));
+    this.basisShipped.addEventListener('click', () => void this.encodeBasis(true));
+    byId('basis-codec', HTMLSelectElement).addEventListener('change', () => this.render()); // the labels name the codec
     this.basisSave.addEventListener('click', () => this.basis?.save());
     this.profilesPanel.addEventListener('toggle', () => {
       if (!this.profilesPanel.open || this.profileTable) return;
@@ -229,8 +232,11 @@ export class Workbench {
     this.render();
   }
 
-  /** Encodes the map on screen as Basis Universal in the codec chosen, then reads it back and measures it. */
-  private async encodeBasis(): Promise<void> {
+  /**
+   * Encodes the map on screen as Basis Universal in the codec chosen, then reads it back and
+   * measures it; `shipped`: measures the built-in map's own file in that codec (basisu's) instead.
+   */
+  private async encodeBasis(shipped: boolean): Promise<void> {
     const codec = byId('basis-codec', HTMLSelectElement).value === 'etc1s' ? 'etc1s' : 'uastc';
     void loadTexts('files'); // the measured file's note, and the reader's refusals
     if (!this.basis) {
@@ -248,7 +254,8 @@ export class Workbench {
       });
     }
     this.notes = [];
-    await this.basis.encode(this.current, codec);
+    if (shipped) await this.basis.bringShipped(this.current, codec);
+    else await this.basis.encode(this.current, codec);
   }
 
   /** Stops whatever the bar shows: a Basis encode, or a map being brought and the current maps' measurements. */
@@ -337,6 +344,11 @@ export class Workbench {
     const busy = this.incoming ?? maps;
     const basis = this.basis?.progress ?? null;
     this.basisSave.hidden = !this.basis?.saved;
+    this.basisShipped.hidden = !maps.shipped;
+    this.basisShipped.setAttribute(
+      'aria-label',
+      t('workbench.basis.shipped.label', { codec: byId('basis-codec', HTMLSelectElement).value.toUpperCase(), name: maps.name }),
+    );
     if (this.basis?.saved) {
       const { codec, map } = this.basis.saved;
       this.basisSave.setAttribute('aria-label', t('workbench.basis.save.label', { codec: codec.toUpperCase(), name: map }));

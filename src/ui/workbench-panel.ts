@@ -38,7 +38,11 @@ function download(variant: Variant, set: MapSet): void {
   const type = container === 'dds' ? 'image/vnd-ms.dds' : container === 'ktx2' ? 'image/ktx2' : 'application/octet-stream';
   // A transcoded Basis file is a plain KTX2 of its target's blocks: named by its storage, not the side it shows on.
   const what = variant.label ? `basis-${variant.image.format}` : variant.format;
-  downloadFile(`${safeFileName(set.name)}-${what}-${variant.quality}.${container}`, variant.dds as BlobPart, type);
+  downloadFile(
+    `${safeFileName(set.name)}-${what}-${variant.fromFile ? 'file' : variant.quality}.${container}`,
+    variant.dds as BlobPart,
+    type,
+  );
 }
 
 export function gpuBytes(variant: Variant): number {
@@ -81,11 +85,17 @@ export function sideLabel(set: MapSet, format: NormalFormat): SideLabelText {
   return { full: [name, bits, size, mean, max].join(' · '), short: [name, mean], rest: [bits, size, max].join(' · ') };
 }
 
-/** One row per variant measured, each format's effort levels together: error against time. */
+/** The effort a variant was made with, in words; a file's ("file") where it was read from one. */
+function effortOf(variant: Variant): string {
+  return t(variant.fromFile ? 'effort.file' : `effort.${variant.quality}`);
+}
+
+/** One row per variant measured, each format's effort levels together: error against time. A variant read from a file is one row. */
 export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
   const order = (v: Variant) => NORMAL_FORMAT_NAMES.indexOf(v.format) * 2 + (v.quality === 'fast' ? 0 : 1);
   const rows = set
     .allVariants()
+    .filter((variant) => !(variant.fromFile && variant.quality === 'high'))
     .sort((a, b) => order(a) - order(b))
     .map((variant) => {
       const { format } = variant;
@@ -93,7 +103,7 @@ export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
       row.dataset.format = format;
       row.dataset.quality = variant.quality;
       cell(row, variantLabel(variant), true);
-      cell(row, format === 'rgba8' ? '—' : t(`effort.${variant.quality}`));
+      cell(row, format === 'rgba8' ? '—' : effortOf(variant));
       cell(row, String(bitsPerTexel(variant)));
       cell(row, kib(gpuBytes(variant)));
       for (const value of [variant.stats.mean, variant.stats.rms, variant.stats.p99, variant.stats.max]) cell(row, degrees(value));
@@ -111,7 +121,7 @@ export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
       const container = kind === 'dds' ? 'DDS' : kind === 'ktx2' ? 'KTX2' : '.astc';
       button.setAttribute(
         'aria-label',
-        t('workbench.download.label', { format: variantLabel(variant), effort: t(`effort.${variant.quality}`), container }),
+        t('workbench.download.label', { format: variantLabel(variant), effort: effortOf(variant), container }),
       );
       button.addEventListener('click', () => download(variant, set));
       cell(row, '').append(button);

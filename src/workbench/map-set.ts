@@ -21,12 +21,15 @@ import type { VariantResult } from './analyse';
 import { EncodeCancelled } from '../texture/encode-cancelled';
 import type { EncoderClient, WorkerSource } from './encoder-client';
 import type { GreenReading, SourceFile } from './protocol';
+import type { BasisCodec } from './basis-encode';
 
 export interface Variant extends VariantResult {
   image: DDSImage;
   quality: EncodeQuality;
   /** What it is, where that is not its format: a Basis file transcoded for this device ("Basis UASTC → BC7"). */
   label?: Phrase;
+  /** Read from a file (brought, or written by the Basis encoder): the same variant at either effort, shown once. */
+  fromFile?: true;
 }
 
 export interface MapSetOptions {
@@ -51,6 +54,8 @@ export interface ShippedVariants {
   texture(format: NormalFormat): Promise<Uint8Array> | null;
   /** The error picture of a format, RGBA rows top first. */
   errorImage(format: NormalFormat): Promise<Uint8Array>;
+  /** The map's Basis Universal file in a codec, as basisu made it (`npm run assets`): fetched when asked for. */
+  basis(codec: BasisCodec): Promise<Uint8Array>;
 }
 
 const keyOf = (format: NormalFormat, quality: EncodeQuality) => `${format}:${quality}`;
@@ -242,7 +247,7 @@ export class MapSet extends EventTarget {
     for (const quality of ['fast', 'high'] as const) {
       const key = keyOf(format, quality);
       this.failures.delete(key);
-      this.variants.set(key, { ...result, quality, image, ...(label && { label }) });
+      this.variants.set(key, { ...result, quality, image, fromFile: true, ...(label && { label }) });
     }
     this.changed('normal-map');
   }

@@ -261,13 +261,12 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     const TARGETS: Record<string, string> = { 'ASTC 4×4': 'astc-4x4', BC7: 'bc7', BC3: 'bc3', 'ETC2 RGBA': 'etc2' };
     const target = TARGETS[shownIn];
     const stats = await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.stats);
-    const expected = (
+    const figures = (
       JSON.parse(readFileSync(fileURLToPath(new URL('../../bench/results/basis-figures.json', import.meta.url)), 'utf8')) as {
         maps: Array<{ map: string; codecs: Array<{ codec: string; targets: Record<string, { mean: number; max: number }> }> }>;
       }
-    ).maps
-      .find((m) => m.map === 'tiles')!
-      .codecs.find((c) => c.codec === 'uastc')!.targets[target];
+    ).maps.find((m) => m.map === 'tiles')!.codecs;
+    const expected = figures.find((c) => c.codec === 'uastc')!.targets[target];
     // The figures are rounded to 1e-6°.
     expect(Math.abs(stats.mean - expected.mean), `uastc → ${target} mean`).toBeLessThan(2e-6);
     expect(Math.abs(stats.max - expected.max), `uastc → ${target} max`).toBeLessThan(2e-6);
@@ -278,11 +277,27 @@ test.describe('ASTC 4×4 and BC7 on the cube', () => {
     const status = await page.evaluate(() => window.normalMapLab!.renderer.currentStatus.normalMaps);
     expect(status[1]).toMatchObject({ path: 'compressed' });
     await expect(page.locator('#status')).toContainText(`Right: Basis UASTC → ${shownIn} (x in RGB, y in alpha) uploaded compressed as`);
+    // One row in the figures table, its effort its file's (the file stands at either effort).
+    const rows = page.locator('#numbers tbody tr[data-format="astc"]');
+    await expect(rows).toHaveCount(1);
+    await expect(rows.locator('td').first()).toHaveText('from its file');
     // A Basis file the transcoder refuses (cut short): said so, and the last good image stays.
     await bring('cut.ktx2', uastc.subarray(0, 4000));
     await expect(page.locator('#work-messages li.error')).toContainText('cut.ktx2 could not be used: three.js’s Basis transcoder refuses');
     expect(await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.label)).toMatchObject({ key: 'file.basis.label' });
-    console.log(`Basis file in the page (a failed load, a bring, a refusal): ${Date.now() - started} ms`);
+    // The built-in map's own ETC1S file (basisu's, shipped with the lesson), measured from the
+    // workbench as a brought one is, with basisu's figures; the button is a built-in map's only.
+    await page.selectOption('#basis-codec', 'etc1s');
+    await expect(page.locator('#basis-shipped')).toHaveAccessibleName(/ETC1S file of tiles that basisu/);
+    await page.click('#basis-shipped');
+    const fromBasisu = page.locator('#work-messages li', { hasText: 'tiles-etc1s.ktx2 (Basis ETC1S) was transcoded to' });
+    await expect(fromBasisu).toContainText('measured against tiles');
+    const etc1sTarget = TARGETS[/transcoded to (.+?), as KTX2Loader/.exec((await fromBasisu.textContent()) ?? '')![1]];
+    const etc1s = await page.evaluate(() => window.normalMapLab!.maps().variant('astc')!.stats);
+    const etc1sExpected = figures.find((c) => c.codec === 'etc1s')!.targets[etc1sTarget];
+    expect(Math.abs(etc1s.mean - etc1sExpected.mean), `etc1s → ${etc1sTarget} mean`).toBeLessThan(2e-6);
+    await expect(page.locator('#label-right')).toContainText('Basis ETC1S →');
+    console.log(`Basis file in the page (a failed load, a bring, a refusal, the shipped ETC1S): ${Date.now() - started} ms`);
     // A map encoded here by basis_universal's encoder (src/vendor/basis_encoder.js, its own Worker,
     // under the CSP): a small one brought first (512² UASTC takes 5 to 20 s on this machine's
     // SwiftShader runs). UASTC, with its stages on the work line, read back and measured as a

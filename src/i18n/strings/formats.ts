@@ -21,4 +21,5 @@ export const formats: Section = {
   },
   'effort.fast': { es: 'rápido', en: 'fast' },
   'effort.high': { es: 'alto', en: 'high' },
+  'effort.file': { es: 'de su archivo', en: 'from its file' },
 };

@@ -108,6 +108,15 @@ export const workbench: Section = {
   'workbench.basis.etc1s': { es: 'ETC1S (unos 1–2 bits/téxel, BasisLZ)', en: 'ETC1S (about 1–2 bits/texel, BasisLZ)' },
   'workbench.basis.encode': { es: 'Codificar', en: 'Encode' },
   'workbench.basis.save': { es: 'Guardar el .ktx2', en: 'Save the .ktx2' },
+  'workbench.basis.shipped': { es: 'Usar el archivo de basisu', en: 'Use basisu’s file' },
+  'workbench.basis.shipped.label': {
+    es: 'Medir el archivo Basis {codec} de {name} que hizo basisu, la herramienta de línea de órdenes (viene con la lección)',
+    en: 'Measure the Basis {codec} file of {name} that basisu, the command-line tool, made (it comes with the lesson)',
+  },
+  'workbench.basis.stage.shipped': {
+    es: 'Basis {codec}: descargando el archivo de basisu y el transcodificador…',
+    en: 'Basis {codec}: fetching basisu’s file and the transcoder…',
+  },
   'workbench.basis.save.label': {
     es: 'Guardar el archivo Basis {codec} (.ktx2) de {name}',
     en: 'Save the Basis {codec} file (.ktx2) of {name}',
