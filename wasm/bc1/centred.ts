@@ -13,7 +13,8 @@
  * its real value by less than about 3600·2⁻⁵³·ΣT² (T a channel's sum; det ≥ 5/3, all terms
  * bounded by 16·T²). A split is kept when its cheap score is within both bounds of the fourth
  * highest, each taken far wider than that (2⁻¹⁸ relative, 2⁻³⁶·ΣT²): any split that can be among
- * the four best is kept, and its exact score decides, in loop order, as before.
+ * the four best is kept, and its exact score decides, in loop order, as before. Both bounds are
+ * checked against exact arithmetic in tests/unit/texture/codecs/bc1-centred-bound.test.ts.
  */
 import { FOUR_G32, FOUR_SPLITS, THREE_G32, THREE_SPLITS } from './tables';
 
