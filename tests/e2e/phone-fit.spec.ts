@@ -220,10 +220,10 @@ test.describe('at 360 × 640, what stands in for the wide parts', () => {
     expect((await scroll()).max).toBeGreaterThan(100);
     await box.scrollIntoViewIfNeeded();
     const more = await blueAtRightEdge(page, '.table-scroll:has(#numbers)');
-    // Tab from the control before it (the Basis encode, its Save hidden until a file is made)
-    // reaches the box, and an arrow key scrolls it.
+    // Tab from the control before it (on a built-in map, "Use basisu's file"; the Save after it is
+    // hidden until a file is made) reaches the box, and an arrow key scrolls it.
     await expect(page.locator('#basis-save')).toBeHidden();
-    await page.locator('#basis-encode').focus();
+    await page.locator('#basis-shipped').focus();
     await page.keyboard.press('Tab');
     await expect(box).toBeFocused();
     await page.keyboard.press('ArrowRight');

@@ -110,8 +110,8 @@ export const workbench: Section = {
   'workbench.basis.save': { es: 'Guardar el .ktx2', en: 'Save the .ktx2' },
   'workbench.basis.shipped': { es: 'Usar el archivo de basisu', en: 'Use basisu’s file' },
   'workbench.basis.shipped.label': {
-    es: 'Medir el archivo Basis {codec} de {name} que hizo basisu, la herramienta de línea de órdenes (viene con la lección)',
-    en: 'Measure the Basis {codec} file of {name} that basisu, the command-line tool, made (it comes with the lesson)',
+    es: 'Usar el archivo de basisu: medir el archivo Basis {codec} de {name} que hizo basisu, la herramienta de línea de órdenes (viene con la lección)',
+    en: 'Use basisu’s file: measure the Basis {codec} file of {name} that basisu, the command-line tool, made (it comes with the lesson)',
   },
   'workbench.basis.stage.shipped': {
     es: 'Basis {codec}: descargando el archivo de basisu y el transcodificador…',
