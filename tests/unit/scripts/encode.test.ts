@@ -22,9 +22,10 @@ const png = new PNG({ width: 64, height: 32 });
 png.data = Buffer.from(encodeNormalsRGBA8(testMap('bumps', 64)).subarray(0, 64 * 32 * 4));
 writeFileSync(input, PNG.sync.write(png));
 
+/** The command `npm run encode` runs (tsx scripts/encode.ts), as node with tsx's loader: the same program, without npx's start (about 0.5 s a run). */
 async function encode(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
   try {
-    const { stdout, stderr } = await run('npx', ['tsx', 'scripts/encode.ts', ...args]);
+    const { stdout, stderr } = await run(process.execPath, ['--import', 'tsx', 'scripts/encode.ts', ...args]);
     return { code: 0, stdout, stderr };
   } catch (error) {
     const e = error as { code: number; stdout: string; stderr: string };
