@@ -6,6 +6,7 @@
 import { readFigures } from '../assets/figures';
 import { builtInMapById, type BuiltInMapId } from '../assets/manifest';
 import { fetchAsset, fetchPixels, loadColourTexture } from '../load-assets';
+import { KeptLengths } from './kept-lengths';
 import { MeshLibrary, type MeshEvent } from '../mesh/mesh-library';
 import { Renderer, type TextureSource } from '../scene/renderer';
 import type { ShaderFile } from '../shader/lesson-shaders';
@@ -36,6 +37,8 @@ export interface FirstMap {
   colourOf: Map<MapSet, ImageBitmap>;
   /** What the renderer draws a map set with, once the first map is in. */
   sourceOf: (set: MapSet) => TextureSource;
+  /** Toksvig's kept-length textures, made in a Worker (the sources' normalLength). */
+  keptLengths: KeptLengths;
   /** Whether the first map was handed to the renderer before the page was built. */
   drawsEarly: boolean;
 }
@@ -65,11 +68,16 @@ export function openFirstMap(store: Store, early: { fragment: ShaderFile; fallba
   const meshes = new MeshLibrary();
   const colourOf = new Map<MapSet, ImageBitmap>();
   let firstColour: ImageBitmap | null = null;
+  // Toksvig's kept length, made in a Worker of its own; its arrival asks for a frame.
+  const keptLengths = new KeptLengths(() => {
+    if (renderer instanceof Renderer) renderer.requestFrame();
+  });
   const sourceOf = (set: MapSet): TextureSource => ({
     colour: colourOf.get(set) ?? firstColour, // a map someone brought is shown on the current colour
     normalMap: (format) => set.normalMap(format),
     errorImage: (format) => set.errorImage(format),
     items: (mesh) => meshes.items(mesh),
+    normalLength: (map) => keptLengths.of(map),
   });
   /** Until the map is in: nothing to draw with, so no frame. */
   const nothingYet: TextureSource = { colour: null, normalMap: () => null, errorImage: () => null, items: () => null };
@@ -114,7 +122,7 @@ export function openFirstMap(store: Store, early: { fragment: ShaderFile; fallba
       () => {},
     );
   }
-  return { client, builtIns, opening, firstFrame, deferred, renderer, meshes, colourOf, sourceOf, drawsEarly };
+  return { client, builtIns, opening, firstFrame, deferred, renderer, meshes, colourOf, sourceOf, keptLengths, drawsEarly };
 }
 
 /**

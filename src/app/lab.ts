@@ -21,6 +21,8 @@ export interface Lab extends MeasureLab {
   bring?(files: readonly File[]): Promise<void>;
   /** The loupe, once the renderer exists. */
   loupe?: Loupe;
+  /** Toksvig's kept-length textures made so far: in their Worker, and on the page's thread (where no Worker could). */
+  keptLengths?: Readonly<{ worker: number; page: number }>;
   /** The cost-of-accuracy measurement (loaded on first use). */
   measure(options?: MeasureOptions): Promise<CostResult[]>;
   /**

@@ -15,7 +15,7 @@ import { EXERCISES, modeFromQuery, type ExerciseMode } from '../exercise/starter
 import type { MeshEvent } from '../mesh/mesh-library';
 import type { MeshName } from '../mesh/scene-meshes';
 import type { Renderer, RendererStatus, StatusEvent } from '../scene/renderer';
-import { defaultScene, type Scene } from '../scene/scene';
+import { defaultScene, REFERENCE_FORMAT, type Scene } from '../scene/scene';
 import { isStopped } from '../measure/stopped';
 import { attachCostPanel } from '../ui/cost-panel';
 import { byId } from '../ui/dom';
@@ -275,6 +275,7 @@ async function startRenderer(
     maps: () => workbench.maps,
     firstFrameAt: null,
     editorReady: editor.ready,
+    keptLengths: firstMap.keptLengths.counts,
     lesson,
     exercise,
     measure: async (options) => {
@@ -285,6 +286,9 @@ async function startRenderer(
       const module = await import('../measure/highlight-aliasing');
       // Every map it draws made and uploadable first (RGBA8 goes up through the CPU decoders' module).
       await module.mapsMade(workbench.maps, [module.TRUTH_FORMAT, ...cases.map((c) => c.format)]);
+      // Toksvig's kept length too: it is made in a Worker, and an off-screen frame does not wait.
+      const reference = workbench.maps.normalMap(REFERENCE_FORMAT);
+      if (reference) await firstMap.keptLengths.whenMade(reference);
       await renderer.offscreen.lend((gpu) => gpu.textures.loadDecoders());
       return module.measureHighlight((options) => renderer.offscreen.readFloat(options), setup, cases);
     },

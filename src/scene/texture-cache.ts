@@ -96,8 +96,12 @@ export class TextureCache {
           void this.loadDecoders();
           return null;
         }
+        // Made once per map: by the source where it can (off this thread; null until it comes), else here.
+        const fresh = this.lengths.get(REFERENCE_FORMAT)?.image !== image;
+        const lengthMap = !fresh ? null : source.normalLength ? source.normalLength(image) : normalLengthMap(image);
+        if (fresh && !lengthMap) return null;
         const normalLength = this.cached(this.lengths, REFERENCE_FORMAT, image, null, () =>
-          uploadDDS(this.gl, normalLengthMap(image), this.support, this.decoders),
+          uploadDDS(this.gl, lengthMap!, this.support, this.decoders),
         );
         out.push({ normalMap, errorImage, normalLength });
       } else out.push({ normalMap, errorImage });

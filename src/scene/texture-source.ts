@@ -18,4 +18,10 @@ export interface TextureSource {
   errorImage(format: NormalFormat): RGBAImage | null;
   /** What a mesh name draws, or null while it is being built (three.js loads on demand). */
   items(mesh: MeshName): readonly DrawItem[] | null;
+  /**
+   * Toksvig's kept-length texture of `map`, the RGBA8 map (src/texture/normals/length-map.ts),
+   * made elsewhere (the page: in a Worker): null while it is being made (whoever makes it then
+   * asks for a frame). Absent: the renderer makes it itself, on its own thread.
+   */
+  normalLength?(map: DDSImage): DDSImage | null;
 }

@@ -82,6 +82,8 @@ test('Toksvig and the geometric method stop a distant highlight flickering; the 
   await nextFrame(page, lit);
   await expect.poll(() => page.evaluate(() => window.normalMapLab!.renderer.isWaiting)).toBe(false);
   expect(await glError(page)).toBe(0);
+  // The kept length was made in its Worker (a 4096² map's would be seconds of the page's thread), never on the page.
+  expect(await page.evaluate(() => window.normalMapLab!.keptLengths)).toEqual({ worker: 1, page: 0 });
 
   // The section: its text comes when it opens; "Show me from afar" puts the distant view on and turns it.
   await page.locator('#distance summary').click();
