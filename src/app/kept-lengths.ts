@@ -6,10 +6,10 @@
  * for a big map, never missing.
  */
 import type { DDSImage } from '../texture/containers/dds';
-import { normalLengthMap } from '../texture/normals/length-map';
+import { normalLengthMap, type LengthImage } from '../texture/normals/length-map';
 import type { LengthReply, LengthRequest } from '../workbench/length-worker';
 
-type Entry = { made: DDSImage } | { making: number } | { failed: true };
+type Entry = { made: LengthImage } | { making: number } | { failed: true };
 
 export class KeptLengths {
   private worker: Worker | null = null;
@@ -29,7 +29,7 @@ export class KeptLengths {
   ) {}
 
   /** The kept-length texture of `map` (the RGBA8 map); null while the Worker makes it. */
-  of(map: DDSImage): DDSImage | null {
+  of(map: DDSImage): LengthImage | null {
     const entry = this.entries.get(map);
     if (entry && 'made' in entry) return entry.made;
     if (entry && 'making' in entry) return null;
@@ -49,7 +49,7 @@ export class KeptLengths {
     this.onMade();
   }
 
-  private onPage(map: DDSImage): DDSImage {
+  private onPage(map: DDSImage): LengthImage {
     const made = normalLengthMap(map);
     this.counts.page++;
     this.entries.set(map, { made });

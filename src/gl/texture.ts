@@ -218,6 +218,33 @@ export function uploadRGBA(
 }
 
 /**
+ * Uploads one byte per texel as R8 (the shader reads `.r`), every level given, filtered as a
+ * normal map is (trilinear, repeat); rows top first unless `rowsBottomUp` (then as they are),
+ * flipped on the way as the maps are: Toksvig's kept length.
+ */
+export function uploadR8(
+  gl: WebGL2RenderingContext,
+  image: { levels: ReadonlyArray<{ width: number; height: number; data: Uint8Array }>; rowsBottomUp?: boolean },
+): UploadedTexture {
+  const texture = createTexture(gl);
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  let gpuBytes = 0;
+  image.levels.forEach((level, i) => {
+    let data = level.data;
+    if (!image.rowsBottomUp) {
+      data = new Uint8Array(level.data.byteLength);
+      for (let y = 0; y < level.height; y++)
+        data.set(level.data.subarray(y * level.width, (y + 1) * level.width), (level.height - 1 - y) * level.width);
+    }
+    gl.texImage2D(gl.TEXTURE_2D, i, gl.R8, level.width, level.height, 0, gl.RED, gl.UNSIGNED_BYTE, data);
+    gpuBytes += data.byteLength;
+  });
+  setSampling(gl, image.levels.length);
+  return { texture, path: 'uncompressed', internalFormat: 'R8', gpuBytes };
+}
+
+/**
  * Uploads a colour image as SRGB8_ALPHA8 with a generated mip chain: the sampler then decodes
  * sRGB to linear before filtering, so lighting maths sees linear colour. The image must
  * already be flipped (createImageBitmap with imageOrientation: 'flipY').

@@ -17,7 +17,7 @@
 import { readOnePixel } from '../gl/gpu-timer';
 import { buildProgram, type BuiltProgram } from '../gl/program';
 import { GpuMesh } from '../gl/mesh';
-import { queryCompressionSupport, uploadColourImage, uploadDDS, type UploadedTexture } from '../gl/texture';
+import { queryCompressionSupport, uploadColourImage, uploadDDS, uploadR8, type UploadedTexture } from '../gl/texture';
 import * as decoders from '../texture/cpu-decoders';
 import { LESSON_LAYOUT, VERTEX_ATTRIBUTES } from '../mesh/vertex-layout';
 import { composeShader } from '../shader/compose';
@@ -126,7 +126,7 @@ export class FragmentBench {
           gpuBytes: uploaded.gpuBytes,
         });
       }
-      if (probes.some((p) => p.defines.TOKSVIG)) this.lengths = uploadDDS(gl, normalLengthMap(big(mapOf('rgba8'))), support, decoders);
+      if (probes.some((p) => p.defines.TOKSVIG)) this.lengths = uploadR8(gl, normalLengthMap(big(mapOf('rgba8'))));
       const source = mapOf('rgba8').levels[0];
       this.colour = uploadColourImage(gl, new ImageData(new Uint8ClampedArray(source.data), source.width, source.height));
       const side = this.textures.get('rgba8')?.width ?? BIG_TEXTURE_SIDE; // every map is tiled from the same source

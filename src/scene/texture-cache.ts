@@ -11,7 +11,15 @@
  * part of the first load: the first upload that needs them loads src/texture/cpu-decoders.ts and
  * waits for it as for a map on its way (forPasses gives null, `onLoaded` asks for a frame).
  */
-import { needsCPUDecoders, uploadDDS, uploadRGBA, type CompressionSupport, type CPUDecoders, type UploadedTexture } from '../gl/texture';
+import {
+  needsCPUDecoders,
+  uploadDDS,
+  uploadR8,
+  uploadRGBA,
+  type CompressionSupport,
+  type CPUDecoders,
+  type UploadedTexture,
+} from '../gl/texture';
 import type { DDSImage } from '../texture/containers/dds';
 import type { NormalFormat } from '../texture/normal-formats/registry';
 import { normalLengthMap } from '../texture/normals/length-map';
@@ -90,19 +98,11 @@ export class TextureCache {
       if (pass.reads.normalLength) {
         const image = source.normalMap(REFERENCE_FORMAT);
         if (!image) return null;
-        // RGBA8 goes up through the decoders' module as the reference map does: the frame waits for it.
-        if (this.lengths.get(REFERENCE_FORMAT)?.image !== image && !this.decoders && needsCPUDecoders(image, this.support)) {
-          if (this.decodersFailed) throw this.decodersFailed;
-          void this.loadDecoders();
-          return null;
-        }
         // Made once per map: by the source where it can (off this thread; null until it comes), else here.
         const fresh = this.lengths.get(REFERENCE_FORMAT)?.image !== image;
         const lengthMap = !fresh ? null : source.normalLength ? source.normalLength(image) : normalLengthMap(image);
         if (fresh && !lengthMap) return null;
-        const normalLength = this.cached(this.lengths, REFERENCE_FORMAT, image, null, () =>
-          uploadDDS(this.gl, lengthMap!, this.support, this.decoders),
-        );
+        const normalLength = this.cached(this.lengths, REFERENCE_FORMAT, image, null, () => uploadR8(this.gl, lengthMap!));
         out.push({ normalMap, errorImage, normalLength });
       } else out.push({ normalMap, errorImage });
     }

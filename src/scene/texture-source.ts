@@ -1,5 +1,6 @@
 /** Where the renderer gets its CPU-side textures and meshes; it keeps them, to rebuild after a context loss. */
 import type { DDSImage } from '../texture/containers/dds';
+import type { LengthImage } from '../texture/normals/length-map';
 import type { NormalFormat } from '../texture/normal-formats/registry';
 import type { RGBAImage } from '../texture/rgba-image';
 import type { DrawItem, MeshName } from '../mesh/scene-meshes';
@@ -23,5 +24,5 @@ export interface TextureSource {
    * made elsewhere (the page: in a Worker): null while it is being made (whoever makes it then
    * asks for a frame). Absent: the renderer makes it itself, on its own thread.
    */
-  normalLength?(map: DDSImage): DDSImage | null;
+  normalLength?(map: DDSImage): LengthImage | null;
 }

@@ -6,7 +6,7 @@
  */
 /// <reference lib="webworker" />
 import type { DDSImage } from '../texture/containers/dds';
-import { normalLengthMap } from '../texture/normals/length-map';
+import { normalLengthMap, type LengthImage } from '../texture/normals/length-map';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -16,7 +16,7 @@ export interface LengthRequest {
   map: DDSImage;
 }
 
-export type LengthReply = { id: number; image: DDSImage } | { id: number; message: string };
+export type LengthReply = { id: number; image: LengthImage } | { id: number; message: string };
 
 self.onmessage = (event: MessageEvent<LengthRequest>) => {
   const { id, map } = event.data;

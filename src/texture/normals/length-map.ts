@@ -7,9 +7,8 @@
  * Why a texture of its own rather than the map's own length: renormalising throws the length
  * away (the lab's chains do, as most tools do), DXT1's 5:6:5 endpoints do not keep it to the
  * precision the exponent needs, and a two-channel format rebuilds z so that |n| = 1 always
- * (the reason Toksvig fails on such maps: PlayCanvas #4260). One value per texel at the map's
- * size and levels; it is kept in RGBA8 here (r = g = b), which the renderer already uploads
- * (R8 would take a quarter of the memory).
+ * (the reason Toksvig fails on such maps: PlayCanvas #4260). One byte per texel at the map's
+ * size and levels, uploaded as R8 (src/gl/texture.ts uploadR8): a quarter of an RGBA8 copy.
  *
  * Stored as √(1 − |n̄|) in 8 bits, decoded |n̄| = 1 − stored². Near |n̄| = 1, where a highlight
  * of exponent 256 halves its exponent for 1 − |n̄| = 1/256, plain |n̄| in 8 bits would have one
@@ -34,31 +33,28 @@ export function lengthOfStored(byte: number): number {
   return 1 - s * s;
 }
 
+/** One byte per texel (the stored length), every level; rows as the map's (`rowsBottomUp` as its). */
+export interface LengthImage {
+  width: number;
+  height: number;
+  levels: Array<{ width: number; height: number; data: Uint8Array }>;
+  rowsBottomUp?: true;
+}
+
 /**
  * The kept-length texture of an RGBA8 normal map (rows as the map's, level 0 read as unit
  * normals, normalize(rgb × 2 − 1)), with one level per level of `normalMipChain`.
  */
-export function normalLengthMap(map: DDSImage): DDSImage {
+export function normalLengthMap(map: DDSImage): LengthImage {
   if (map.format !== 'rgba8') throw new Error(`The kept length is made from the RGBA8 map, not ${map.format}.`);
   const top = map.levels[0];
   const chain = averagedKeptLengthChain(decodeNormalsRGBA8(top.data, top.width, top.height, 'rgb'));
   const levels = chain.slice(0, Math.max(1, map.levels.length)).map((level) => {
     const texels = level.width * level.height;
-    const data = new Uint8Array(texels * 4);
-    for (let i = 0; i < texels; i++) {
-      const n = level.normals;
-      const byte = storedLength(Math.hypot(n[3 * i], n[3 * i + 1], n[3 * i + 2]));
-      data[4 * i] = data[4 * i + 1] = data[4 * i + 2] = byte;
-      data[4 * i + 3] = 255;
-    }
+    const data = new Uint8Array(texels);
+    const n = level.normals;
+    for (let i = 0; i < texels; i++) data[i] = storedLength(Math.hypot(n[3 * i], n[3 * i + 1], n[3 * i + 2]));
     return { width: level.width, height: level.height, data };
   });
-  return {
-    format: 'rgba8',
-    width: map.width,
-    height: map.height,
-    levels,
-    srgb: false,
-    ...(map.rowsBottomUp ? { rowsBottomUp: true } : {}),
-  };
+  return { width: map.width, height: map.height, levels, ...(map.rowsBottomUp ? { rowsBottomUp: true as const } : {}) };
 }

@@ -41,17 +41,18 @@ describe('normalLengthMap', () => {
     const map = rgba8Map(8, 4, null);
     const lengths = normalLengthMap(map);
     expect(lengths.levels.map((l) => [l.width, l.height])).toEqual(map.levels.map((l) => [l.width, l.height]));
-    expect(lengths.format).toBe('rgba8');
+    // One byte per texel, every level.
+    expect(lengths.levels.map((l) => l.data.length)).toEqual(map.levels.map((l) => l.width * l.height));
     // 8-bit normals renormalised are unit to Float32 rounding: stored 0 everywhere.
-    expect(Math.max(...lengths.levels[0].data.filter((_, i) => i % 4 === 0))).toBe(0);
+    expect(Math.max(...lengths.levels[0].data)).toBe(0);
   });
 
-  it('two normals tilted ±30° average to cos 30°: the level above says so, in every channel but alpha', () => {
+  it('two normals tilted ±30° average to cos 30°: the level above says so', () => {
     const map = rgba8Map(2, 1, [tilted(30), tilted(-30)]);
     const [, top] = normalLengthMap(map).levels;
     expect(top.width).toBe(1);
-    const [r, g, b, a] = top.data;
-    expect([g, b, a]).toEqual([r, r, 255]);
+    expect(top.data).toHaveLength(1);
+    const [r] = top.data;
     // The 8-bit source turns each normal by up to ~0.3°: cos 30° to within 0.005.
     expect(Math.abs(lengthOfStored(r) - Math.cos(Math.PI / 6))).toBeLessThan(5e-3);
   });
