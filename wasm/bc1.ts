@@ -9,8 +9,9 @@
  * f64 operations in the same order: WebAssembly's arithmetic is IEEE 754's, as JavaScript's, with
  * no fused multiply-add; square roots are exact in both; and AssemblyScript's Math.acos (musl's,
  * from fdlibm) gives V8's results (checked on 2·10⁷ arguments when the port was made; the test
- * compares whole images). The SIMD parts (error.ts, cluster.ts) run the scalar operations in
- * lanes.
+ * compares whole images). The SIMD parts run the scalar operations in lanes (error.ts, lanes.ts,
+ * pair.ts, solid.ts); the cluster fit's cheap first pass (centred.ts) is f32 of its own, and only
+ * picks which splits get the exact score.
  *
  * Memory: the caller writes a strip of 4 rows of unit normals (`width` × 3 f32 each, the rows
  * past the image's edge copies of its last) at inputOffset() and reads the strip's blocks at

@@ -4,10 +4,10 @@
  * principal axis, every split into the palette's runs has a closed-form least-squares pair and
  * score, from prefix sums; the few best splits' real-valued ends are handed back, best first.
  *
- * The four-colour search scores two splits at once (k and k + 1 of one run, in f64x2 lanes),
- * each lane with the scalar score's operations in its order; a run's splits that beat the lowest
- * kept score are noted in order and kept after the run, as the TypeScript search does, so the
- * same splits are kept.
+ * Every split is first scored cheaply (centred.ts: whole numbers, f32x4, with a bound on its
+ * error); only the splits that bound cannot rule out are scored with the TypeScript score's
+ * operations in its order, in loop order, and kept as the TypeScript search keeps them (the top
+ * four, ties to the earlier), so the same splits are kept.
  */
 import { centre, centredFour, centredThree, keptSplit } from './centred';
 import { state, texels, projections } from './state';
@@ -17,7 +17,7 @@ import { FOUR_A, FOUR_B, FOUR_C2, FOUR_IJK, FOUR_INV, THREE_A, THREE_B, THREE_C2
 export const CLUSTER_CANDIDATES: i32 = 4;
 
 const order = new StaticArray<i32>(16);
-/** Prefix sums per channel (17 each, one spare for the paired loads) and a2 times them. */
+/** Prefix sums per channel (17 each, and a spare) and a2 times them. */
 const Pr = new StaticArray<f64>(18);
 const Pg = new StaticArray<f64>(18);
 const Pb = new StaticArray<f64>(18);
@@ -27,8 +27,8 @@ const Qb = new StaticArray<f64>(18);
 const scores = new StaticArray<f64>(CLUSTER_CANDIDATES);
 const splits = new StaticArray<i32>(3 * CLUSTER_CANDIDATES);
 const ends = new StaticArray<f64>(6 * CLUSTER_CANDIDATES);
-const pendingScores = new StaticArray<f64>(17);
-const pendingK = new StaticArray<i32>(17);
+const pendingScores = new StaticArray<f64>(1);
+const pendingK = new StaticArray<i32>(1);
 /** A real-valued end of a split found (6 per split: e0 rgb, e1 rgb). */
 export function clusterEnd(n: i32): f64 {
   return ends[n];

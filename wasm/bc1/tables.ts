@@ -119,7 +119,7 @@ splitTable(true, FOUR_A, FOUR_B, FOUR_C2, FOUR_INV);
 splitTable(false, THREE_A, THREE_B, THREE_C2, THREE_INV);
 
 /**
- * The cluster fit's splits for its exact-integer first pass (cluster.ts): each split's (i, j, k)
+ * The cluster fit's splits for its cheap first pass (centred.ts; cluster.ts scores the kept ones): each split's (i, j, k)
  * packed as i | j << 8 | k << 16, and the weight (f32) that turns the centred sums into its score (centred.ts),
  * 9 / (16 · 81·det) for four colours and 1 / (4 · 16·det) for three (81·det and 16·det are
  * whole numbers: A, B and C are ninths, or quarters); 0 where no fit is solvable.
