@@ -2,8 +2,8 @@
  * Toksvig's kept-length textures for the renderer (TextureSource.normalLength), made off the page's
  * thread by src/workbench/length-worker.ts, one per RGBA8 map, when a pass first reads one. Until
  * it comes, the frame waits (null), and its arrival asks for a frame. Where the Worker cannot be
- * started or fails, the texture is made here instead, on the page's thread, as before: slower
- * for a big map, never missing.
+ * started, fails, dies, cannot read the message or has not answered in a minute, the texture is
+ * made here instead, on the page's thread, as before: slower for a big map, never missing.
  */
 import type { DDSImage } from '../texture/containers/dds';
 import { normalLengthMap, type LengthImage } from '../texture/normals/length-map';
@@ -26,6 +26,8 @@ export class KeptLengths {
     private readonly onMade: () => void,
     private readonly start: () => Worker = () =>
       new Worker(new URL('../workbench/length-worker.ts', import.meta.url), { type: 'module', name: 'kept-length' }),
+    /** How long a texture may take in the Worker before the page gives up on it (a 4096² map: about 3 s here). */
+    private readonly limitMs = 60_000,
   ) {}
 
   /** The kept-length texture of `map` (the RGBA8 map); null while the Worker makes it. */
@@ -64,12 +66,28 @@ export class KeptLengths {
       return false;
     }
     const id = ++this.next;
-    // Only level 0 is read; the other levels go as their sizes.
-    const levels = map.levels.map((level, i) => (i === 0 ? level : { width: level.width, height: level.height, data: new Uint8Array(0) }));
-    this.worker.postMessage({ id, map: { ...map, levels } } satisfies LengthRequest);
+    // Only level 0 is read: a copy of its texels moves (a level read from a file is a view of the
+    // whole file, which a plain post would copy whole); the other levels go as their sizes.
+    const top = map.levels[0].data.slice();
+    const levels = map.levels.map((level, i) => ({ width: level.width, height: level.height, data: i === 0 ? top : new Uint8Array(0) }));
+    this.worker.postMessage({ id, map: { ...map, levels } } satisfies LengthRequest, [top.buffer]);
     this.entries.set(map, { making: id });
     this.waiting.set(id, map);
+    const worker = this.worker;
+    setTimeout(() => {
+      if (this.waiting.has(id)) this.abandon(worker);
+    }, this.limitMs);
     return true;
+  }
+
+  /** Gives up on `worker` (if it is still the one): whatever it was making is made here when next asked for. */
+  private abandon(worker: Worker): void {
+    if (this.worker !== worker) return;
+    for (const map of this.waiting.values()) this.entries.set(map, { failed: true });
+    this.waiting.clear();
+    worker.terminate();
+    this.worker = null;
+    this.came();
   }
 
   private listen(worker: Worker): Worker {
@@ -86,13 +104,9 @@ export class KeptLengths {
     };
     worker.onerror = (event) => {
       event.preventDefault(); // said here by what follows: the page makes it itself
-      // The Worker is gone: whatever it was making is made here when next asked for.
-      for (const map of this.waiting.values()) this.entries.set(map, { failed: true });
-      this.waiting.clear();
-      this.worker?.terminate();
-      this.worker = null;
-      this.came();
+      this.abandon(worker);
     };
+    worker.onmessageerror = () => this.abandon(worker);
     return worker;
   }
 }

@@ -93,9 +93,11 @@ function effortOf(variant: Variant): string {
 /** One row per variant measured, each format's effort levels together: error against time. A variant read from a file is one row. */
 export function renderNumbers(table: HTMLTableElement, set: MapSet): void {
   const order = (v: Variant) => NORMAL_FORMAT_NAMES.indexOf(v.format) * 2 + (v.quality === 'fast' ? 0 : 1);
+  // A file stands at both efforts: its high copy is left out while its fast one is still the file (a measure re-encodes one effort).
+  const twinShown = (variant: Variant) => variant.fromFile && variant.quality === 'high' && set.variant(variant.format, 'fast')?.fromFile;
   const rows = set
     .allVariants()
-    .filter((variant) => !(variant.fromFile && variant.quality === 'high'))
+    .filter((variant) => !twinShown(variant))
     .sort((a, b) => order(a) - order(b))
     .map((variant) => {
       const { format } = variant;

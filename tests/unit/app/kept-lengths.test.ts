@@ -4,7 +4,7 @@
  * have made itself; a map is sent once, level 0 only; where the Worker cannot start, answers a
  * failure or dies, the texture is made on the page's thread instead, never missing.
  */
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { KeptLengths } from '../../../src/app/kept-lengths';
 import { testMap } from '../../../src/assets/test-maps';
 import type { DDSImage } from '../../../src/texture/containers/dds';
@@ -19,10 +19,10 @@ function rgba8Map(): DDSImage {
   return { format: 'rgba8', width: 16, height: 16, levels, srgb: false };
 }
 
-function setUp(start?: () => Worker) {
+function setUp(start?: () => Worker, limitMs?: number) {
   const factory = new FakeWorkerFactory();
   let made = 0;
-  const lengths = new KeptLengths(() => made++, start ?? factory.create);
+  const lengths = new KeptLengths(() => made++, start ?? factory.create, limitMs);
   return { lengths, workers: factory.workers, made: () => made };
 }
 
@@ -86,5 +86,28 @@ describe('kept lengths made off the page’s thread', () => {
     // The next map starts a fresh Worker.
     expect(dying.lengths.of(rgba8Map())).toBeNull();
     expect(dying.workers).toHaveLength(2);
+  });
+
+  it('gives up on a Worker that does not answer in time; the map sent was a copy of level 0', async () => {
+    vi.useFakeTimers();
+    try {
+      const silent = setUp(undefined, 1000);
+      const map = rgba8Map();
+      expect(silent.lengths.of(map)).toBeNull();
+      const request = silent.workers[0].last<LengthRequest>();
+      const waited = silent.lengths.whenMade(map);
+      vi.advanceTimersByTime(999);
+      expect(silent.made()).toBe(0);
+      vi.advanceTimersByTime(1);
+      await waited;
+      expect(silent.workers[0].terminated).toBe(true);
+      expect(silent.lengths.of(map)?.levels).toHaveLength(5);
+      expect(silent.lengths.counts).toEqual({ worker: 0, page: 1 });
+      // The level-0 texels were moved, not the map's own: the map is whole.
+      expect(request.map.levels[0].data).toEqual(map.levels[0].data);
+      expect(map.levels[0].data.byteLength).toBe(16 * 16 * 4);
+    } finally {
+      vi.useRealTimers();
+    }
   });
 });
