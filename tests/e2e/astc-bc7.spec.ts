@@ -7,103 +7,27 @@
  * GPU and measured; a file of 6×6 blocks is refused by name and the maps stay. The map's Basis
  * Universal UASTC file, brought, is transcoded under the page's CSP by three.js's transcoder (the
  * copy without eval) and gives basisu's figures, named for what it is; a transcoder that does not
- * arrive, and a file it refuses, are said, and the maps stay. The map encoded in the page by
- * basis_universal's encoder (a small brought map, UASTC, with its stages) is measured and saved;
- * Cancel during an ETC1S encode keeps those maps.
+ * arrive, and a file it refuses, are said, and the maps stay; the file is one row of the figures
+ * table; the map's own ETC1S file, from the workbench, gives basisu's figures. The map encoded in
+ * the page by basis_universal's encoder (a small brought map, UASTC, with its stages) is measured
+ * and saved; Cancel during an ETC1S encode keeps those maps.
  */
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { delimiter, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { decodeBC7Mode6 } from '../../src/texture/codecs/bc7/bc7-mode6';
 import { flipLevelVertically } from '../../src/texture/flip';
 import { readTextureFile } from '../../src/texture/containers/texture-file';
 import { canvasShot, differingFraction, normalMapPng, openLesson, settle } from './helpers';
+import { uploadedTexels } from './uploaded-texels';
 
 const ASSETS = fileURLToPath(new URL('../../public/assets/', import.meta.url));
 const view = '?step=workbench&yaw=-30&pitch=20&dist=5&laz=-40&lel=35&fx=diffuse,normalMap,specular&lang=en&map=tiles';
 const hasAstcenc = (process.env.PATH ?? '').split(delimiter).some((dir) => dir && existsSync(join(dir, 'astcenc')));
-
-/**
- * Level 0 of the texture the page uploaded for `format`, drawn texel for texel (texelFetch) into
- * an RGBA8 framebuffer on the page's own context and read back: rows in the order the texture
- * holds them (row 0 first).
- */
-async function uploadedTexels(
-  page: Page,
-  format: string,
-): Promise<{ width: number; height: number; rgba: number[]; path: string; internalFormat: string }> {
-  return page.evaluate((format) => {
-    const lab = window.normalMapLab!;
-    const answer = lab.renderer.offscreen.lend((gpu, source) => {
-      const pass = {
-        from: 0,
-        tangents: 'own' as const,
-        to: 1,
-        format: format as 'astc',
-        reads: { colour: false, normalMap: true, errorImage: false },
-        defines: {},
-        uniforms: [],
-      };
-      const texture = gpu.textures.forPasses([pass], source)?.[0].normalMap;
-      const image = source.normalMap(format as 'astc');
-      if (!texture || !image) throw new Error(`No ${format} texture on the GPU.`);
-      const { width, height } = image;
-      const gl = gpu.gl;
-      const shader = (type: number, text: string) => {
-        const s = gl.createShader(type)!;
-        gl.shaderSource(s, text);
-        gl.compileShader(s);
-        return s;
-      };
-      const program = gl.createProgram();
-      gl.attachShader(
-        program,
-        shader(
-          gl.VERTEX_SHADER,
-          '#version 300 es\nvoid main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }',
-        ),
-      );
-      gl.attachShader(
-        program,
-        shader(
-          gl.FRAGMENT_SHADER,
-          '#version 300 es\nprecision highp float; uniform highp sampler2D map; out vec4 colour; void main() { colour = texelFetch(map, ivec2(gl_FragCoord.xy), 0); }',
-        ),
-      );
-      gl.linkProgram(program);
-      const target = gl.createTexture();
-      gl.bindTexture(gl.TEXTURE_2D, target);
-      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, width, height);
-      const framebuffer = gl.createFramebuffer();
-      gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target, 0);
-      gl.viewport(0, 0, width, height);
-      gl.disable(gl.SCISSOR_TEST);
-      gl.disable(gl.DEPTH_TEST);
-      gl.useProgram(program);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.bindTexture(gl.TEXTURE_2D, texture.texture);
-      gl.uniform1i(gl.getUniformLocation(program, 'map'), 0);
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
-      const rgba = new Uint8Array(width * height * 4);
-      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, rgba);
-      const error = gl.getError();
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      gl.deleteFramebuffer(framebuffer);
-      gl.deleteTexture(target);
-      gl.deleteProgram(program);
-      if (error !== gl.NO_ERROR) throw new Error(`GL error ${error}`);
-      return { width, height, rgba: Array.from(rgba), path: texture.path, internalFormat: texture.internalFormat };
-    });
-    lab.renderer.requestFrame(); // the borrowed state is the renderer's to set again
-    if (!answer) throw new Error('No context.');
-    return answer;
-  }, format);
-}
 
 function largestDifference(a: ArrayLike<number>, b: ArrayLike<number>): number {
   expect(a.length).toBe(b.length);
