@@ -71,6 +71,7 @@ export class Workbench {
   private basis: import('./workbench-basis').BasisEncodes | null = null;
   private readonly basisSave = byId('basis-save', HTMLButtonElement);
   private readonly basisShipped = byId('basis-shipped', HTMLButtonElement);
+  private readonly basisCodec = byId('basis-codec', HTMLSelectElement);
   /** The doctor's repairs asked for each brought file, kept when the same file is brought again. */
   private readonly repairs = new WeakMap<File, Repairs>();
 
@@ -98,7 +99,7 @@ export class Workbench {
     byId('cancel', HTMLButtonElement).addEventListener('click', () => this.cancel());
     byId('basis-encode', HTMLButtonElement).addEventListener('click', () => void this.encodeBasis(false));
     this.basisShipped.addEventListener('click', () => void this.encodeBasis(true));
-    byId('basis-codec', HTMLSelectElement).addEventListener('change', () => this.render()); // the labels name the codec
+    this.basisCodec.addEventListener('change', () => this.render()); // the labels name the codec
     this.basisSave.addEventListener('click', () => this.basis?.save());
     this.profilesPanel.addEventListener('toggle', () => {
       if (!this.profilesPanel.open || this.profileTable) return;
@@ -237,7 +238,7 @@ export class Workbench {
    * measures it; `shipped`: measures the built-in map's own file in that codec (basisu's) instead.
    */
   private async encodeBasis(shipped: boolean): Promise<void> {
-    const codec = byId('basis-codec', HTMLSelectElement).value === 'etc1s' ? 'etc1s' : 'uastc';
+    const codec = this.basisCodec.value === 'etc1s' ? 'etc1s' : 'uastc';
     void loadTexts('files'); // the measured file's note, and the reader's refusals
     if (!this.basis) {
       const { BasisEncodes } = await import('./workbench-basis');
@@ -347,7 +348,7 @@ export class Workbench {
     this.basisShipped.hidden = !maps.shipped;
     this.basisShipped.setAttribute(
       'aria-label',
-      t('workbench.basis.shipped.label', { codec: byId('basis-codec', HTMLSelectElement).value.toUpperCase(), name: maps.name }),
+      t('workbench.basis.shipped.label', { codec: this.basisCodec.value.toUpperCase(), name: maps.name }),
     );
     if (this.basis?.saved) {
       const { codec, map } = this.basis.saved;

@@ -11,7 +11,7 @@
  */
 import type { DDSImage } from '../texture/containers/dds';
 import { isBC7Mode6Only } from '../texture/codecs/bc7/bc7-mode6';
-import { canFlipLevel, flipLevelVertically } from '../texture/flip';
+import { canFlipLevel, flipLevelVertically, flipRows } from '../texture/flip';
 import { STORAGES, type TextureFormat } from '../texture/storage';
 
 export interface CompressionSupport {
@@ -231,12 +231,7 @@ export function uploadR8(
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
   let gpuBytes = 0;
   image.levels.forEach((level, i) => {
-    let data = level.data;
-    if (!image.rowsBottomUp) {
-      data = new Uint8Array(level.data.byteLength);
-      for (let y = 0; y < level.height; y++)
-        data.set(level.data.subarray(y * level.width, (y + 1) * level.width), (level.height - 1 - y) * level.width);
-    }
+    const data = image.rowsBottomUp ? level.data : flipRows(level.data, level.width, level.height);
     gl.texImage2D(gl.TEXTURE_2D, i, gl.R8, level.width, level.height, 0, gl.RED, gl.UNSIGNED_BYTE, data);
     gpuBytes += data.byteLength;
   });

@@ -89,16 +89,17 @@ const FLIP_PART: Readonly<Record<BlockPart, typeof flipColourRows>> = {
   eac: flipEACRows,
 };
 
+/** A copy of `height` rows of `stride` bytes each, last row first: an uncompressed level turned over. */
+export function flipRows(data: Uint8Array, stride: number, height: number): Uint8Array {
+  const out = new Uint8Array(data.byteLength);
+  for (let y = 0; y < height; y++) out.set(data.subarray(y * stride, (y + 1) * stride), (height - 1 - y) * stride);
+  return out;
+}
+
 /** Returns a vertically flipped copy of one level. Throws if the blocks cannot be flipped exactly. */
 export function flipLevelVertically(format: TextureFormat, width: number, height: number, data: Uint8Array): Uint8Array {
+  if (format === 'rgba8') return flipRows(data, width * 4, height);
   const out = new Uint8Array(data.byteLength);
-  if (format === 'rgba8') {
-    const stride = width * 4;
-    for (let y = 0; y < height; y++) {
-      out.set(data.subarray(y * stride, (y + 1) * stride), (height - 1 - y) * stride);
-    }
-    return out;
-  }
   if (!canFlipBlocks(height)) {
     throw new RangeError(`A ${format} level ${height} texels high cannot be flipped block by block.`);
   }

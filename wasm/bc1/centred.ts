@@ -90,15 +90,25 @@ export function keptSplit(n: i32): i32 {
 }
 
 /**
- * The four-colour splits (969), four of a run's k at a time: returns how many may be among the
- * best (keptSplit).
+ * Four splits' cheap scores, stored at split o: the run's sums (ur, ug, ub) plus the centred sums
+ * at byte offset `at`, squared, summed over the channels and weighed by g (the table at `g`).
  */
-export function centredFour(blue: bool): i32 {
-  const pG = changetype<usize>(FOUR_G32),
-    pC = changetype<usize>(cheap);
-  const yr = changetype<usize>(Yr),
-    yg = changetype<usize>(Yg),
-    yb = changetype<usize>(Yb);
+function fourScores(ur: v128, ug: v128, ub: v128, at: usize, g: usize, o: i32): v128 {
+  const vr = f32x4.add(ur, v128.load(changetype<usize>(Yr) + at)),
+    vg = f32x4.add(ug, v128.load(changetype<usize>(Yg) + at)),
+    vb = f32x4.add(ub, v128.load(changetype<usize>(Yb) + at));
+  const s = f32x4.add(f32x4.add(f32x4.mul(vr, vr), f32x4.mul(vg, vg)), f32x4.mul(vb, vb));
+  const score = f32x4.mul(s, v128.load(g + <usize>(o << 2)));
+  v128.store(changetype<usize>(cheap) + <usize>(o << 2), score);
+  return score;
+}
+
+/**
+ * The four-colour splits (969), four of a run's k at a time: returns how many may be among the
+ * best (keptSplit). Blue weighs nothing where its sums are 0 (centre).
+ */
+export function centredFour(): i32 {
+  const pG = changetype<usize>(FOUR_G32);
   let highest = f32x4.splat(-Infinity);
   let o = 0;
   for (let i = 0; i <= 16; i++) {
@@ -107,16 +117,7 @@ export function centredFour(blue: bool): i32 {
         ug = f32x4.splat(unchecked(Yg[i]) + unchecked(Yg[j])),
         ub = f32x4.splat(unchecked(Yb[i]) + unchecked(Yb[j]));
       let k = j;
-      for (; k <= 16; k += 4, o += 4) {
-        const kt = <usize>(k << 2);
-        const vr = f32x4.add(ur, v128.load(yr + kt)),
-          vg = f32x4.add(ug, v128.load(yg + kt)),
-          vb = f32x4.add(ub, v128.load(yb + kt));
-        const s = f32x4.add(f32x4.add(f32x4.mul(vr, vr), f32x4.mul(vg, vg)), f32x4.mul(vb, vb));
-        const score = f32x4.mul(s, v128.load(pG + <usize>(o << 2)));
-        v128.store(pC + <usize>(o << 2), score);
-        highest = f32x4.pmax(highest, score); // NaN lanes (past a run's end) left out
-      }
+      for (; k <= 16; k += 4, o += 4) highest = f32x4.pmax(highest, fourScores(ur, ug, ub, <usize>(k << 2), pG, o)); // NaN lanes (past a run's end) left out
       o -= k - 17; // a run's last step wrote past its end (NaN lanes); the next run starts there and overwrites them
     }
   }
@@ -124,12 +125,8 @@ export function centredFour(blue: bool): i32 {
 }
 
 /** The three-colour splits (153, j = k), four of a run's j at a time, as centredFour. */
-export function centredThree(blue: bool): i32 {
-  const pG = changetype<usize>(THREE_G32),
-    pC = changetype<usize>(cheap);
-  const yr = changetype<usize>(Yr),
-    yg = changetype<usize>(Yg),
-    yb = changetype<usize>(Yb);
+export function centredThree(): i32 {
+  const pG = changetype<usize>(THREE_G32);
   let highest = f32x4.splat(-Infinity);
   let o = 0;
   for (let i = 0; i <= 16; i++) {
@@ -137,16 +134,7 @@ export function centredThree(blue: bool): i32 {
       ug = f32x4.splat(unchecked(Yg[i])),
       ub = f32x4.splat(unchecked(Yb[i]));
     let j = i;
-    for (; j <= 16; j += 4, o += 4) {
-      const jt = <usize>(j << 2);
-      const vr = f32x4.add(ur, v128.load(yr + jt)),
-        vg = f32x4.add(ug, v128.load(yg + jt)),
-        vb = f32x4.add(ub, v128.load(yb + jt));
-      const s = f32x4.add(f32x4.add(f32x4.mul(vr, vr), f32x4.mul(vg, vg)), f32x4.mul(vb, vb));
-      const score = f32x4.mul(s, v128.load(pG + <usize>(o << 2)));
-      v128.store(pC + <usize>(o << 2), score);
-      highest = f32x4.pmax(highest, score);
-    }
+    for (; j <= 16; j += 4, o += 4) highest = f32x4.pmax(highest, fourScores(ur, ug, ub, <usize>(j << 2), pG, o));
     o -= j - 17;
   }
   return keep(THREE_SPLITS, highest);

@@ -111,13 +111,13 @@ function exactThree<Blue>(o: i32): void {
 
 /** The four-colour splits (969): the few the first pass keeps (centred.ts), scored exactly in loop order. */
 function searchFour<Blue>(): void {
-  const count = centredFour(isFloat<Blue>());
+  const count = centredFour();
   for (let n = 0; n < count; n++) exactFour<Blue>(keptSplit(n));
 }
 
 /** The three-colour splits (153, j = k), as searchFour. */
 function searchThree<Blue>(): void {
-  const count = centredThree(isFloat<Blue>());
+  const count = centredThree();
   for (let n = 0; n < count; n++) exactThree<Blue>(keptSplit(n));
 }
 
